@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.18)
+project(snakesweep VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# No -ffast-math: results must be bit-reproducible across runs and thread counts.
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+option(SNAKESWEEP_TESTS "Build the Catch2 tests" ON)
+
+find_package(PkgConfig REQUIRED)
+# Debian ships Bullet twice; the double-precision build is the one we want for
+# long chaotic trajectories and exact state save/restore.
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(CLI11 REQUIRED)
+pkg_check_modules(FFTW3 IMPORTED_TARGET fftw3)
+
+add_subdirectory(engine)
+add_subdirectory(output)
+add_subdirectory(sweeps)
+add_subdirectory(bench)
+
+if(SNAKESWEEP_TESTS)
+  find_package(Catch2 2 REQUIRED)
+  include(CTest)
+  include(Catch)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,53 @@
+// Engine benchmark: simulated seconds per wall-clock second on one core, for trains of
+// 1, 2, 3, 4, 5 and 10 cars at the default (converged) settings, and Bullet's share.
+//   bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT]
+#include "engine/simulation.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv) {
+    double duration = 300, a = 1, k = 2, dt = -1;
+    int iterations = -1;
+    std::vector<int> cars = {1, 2, 3, 4, 5, 10};
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string key = argv[i];
+        const char* v = argv[i + 1];
+        if (key == "--duration") duration = std::atof(v);
+        else if (key == "--a") a = std::atof(v);
+        else if (key == "--k") k = std::atof(v);
+        else if (key == "--dt") dt = std::atof(v);
+        else if (key == "--iterations") iterations = std::atoi(v);
+        else if (key == "--cars") {
+            cars.clear();
+            std::stringstream s(v);
+            std::string item;
+            while (std::getline(s, item, ',')) cars.push_back(std::atoi(item.c_str()));
+        } else {
+            std::fprintf(stderr, "bench_engine: unknown option %s\n", key.c_str());
+            return 2;
+        }
+    }
+    std::printf("# a = %g, k = %g, duration = %g s simulated per run\n", a, k, duration);
+    std::printf("%5s %10s %10s %14s %12s %12s %10s\n", "cars", "dt", "iters", "sim_s/wall_s", "bullet_share",
+                "mean_omega", "status");
+    for (int n : cars) {
+        snake::SimSpec spec;
+        spec.cars = n;
+        spec.car.k = k;
+        spec.controller.a = a;
+        spec.numerics.duration = duration;
+        spec.numerics.transient = duration / 2;
+        if (dt > 0) spec.numerics.dt = dt;
+        if (iterations > 0) spec.numerics.solver_iterations = iterations;
+        const snake::RunRecord r = snake::simulate(spec);
+        std::printf("%5d %10g %10d %14.1f %11.1f%% %12.4f %10s\n", n, spec.numerics.dt, spec.numerics.solver_iterations,
+                    duration / r.wall_seconds, 100.0 * r.bullet_seconds / r.wall_seconds, r.stats.mean_omega,
+                    snake::to_string(r.status));
+    }
+    return 0;
+}

@@ -1,0 +1,101 @@
+// Definition structs of one simulation: robot, controller, arena, numerics.
+//
+// Every default is the reference model of shared/DESIGN.md ("The robot"), i.e. the
+// numbers of the authors' original LPZRobots/ODE simulation. All lengths in m, masses
+// in kg, times in s, angles in rad, torques in N m. A SimSpec is plain data: copy it,
+// change a field, hand it to Simulation. validate() says what is wrong with it.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace snake {
+
+/// Geometry and mass of one car (body + two wheels). Reference values of the original.
+struct CarSpec {
+    double body_radius = 0.08;   ///< m, solid cylinder with vertical axis
+    double body_height = 0.06;   ///< m
+    double body_mass = 1.0;      ///< kg
+    double wheel_radius = 0.04;  ///< m, R; also the torque arm of the controller
+    double wheel_width = 0.01;   ///< m, cylinder height along the axle
+    double wheel_mass = 0.1;     ///< kg
+    double k = 2.0;              ///< N, "spring constant" of this car's simulated rods (both wheels)
+};
+
+/// The passive two-axis joint between consecutive cars (yaw with stops, free pitch).
+struct JointSpec {
+    double yaw_limit = 0.7853981633974483;  ///< rad, stops at +-pi/4
+    double stiffness = 1.0;                 ///< C, N m / rad, on yaw and on pitch
+    double damping = 0.005;                 ///< D, N m s / rad
+};
+
+/// The one-neuron controller of every wheel (paper Eqs. 1-2).
+struct ControllerSpec {
+    double a = 1.0;                     ///< neuron gain in y = tanh(a x)
+    double tau = 0.05;                  ///< s, membrane time constant
+    double wheel_friction = 0.002;      ///< f_w, N s / rad: torque = R (F - f_w omega)
+    double phi0 = -1.0471975511965976;  ///< rad, initial wheel angle (-pi/3: forward start)
+    double x0 = 0.0;                    ///< initial membrane potential
+    bool reverse = false;               ///< mirrored start phi0 -> -phi0 (moves the other way)
+};
+
+struct WallSpec {
+    double x = 0, y = 0;      ///< m, centre on the ground
+    double length = 8.0;      ///< m, along its own direction
+    double thickness = 0.3;   ///< m
+    double height = 1.0;      ///< m
+    double angle = 0.0;       ///< rad, direction of the wall's long side, from +x
+};
+
+/// A movable box; its friction with the ground is the ground's friction.
+struct BoxSpec {
+    double x = 0, y = 0;      ///< m, centre on the ground
+    double size_x = 0.2, size_y = 0.4, size_z = 0.2;  ///< m, full edge lengths
+    double mass = 0.3;        ///< kg
+    double angle = 0.0;       ///< rad, yaw
+};
+
+/// Ground, slope, walls, boxes. The slope is modelled by tilting gravity: the ground is
+/// the plane z = 0 of a frame whose +x points uphill, so an infinite slope needs no
+/// geometry and walls and boxes stand on the slope.
+struct ArenaSpec {
+    double gravity = 9.8;          ///< m/s^2
+    double slope = 0.0;            ///< grade g = tan(angle) of the ground; uphill is +x
+    double heading = 0.0;          ///< rad, initial direction of the head car from +x (uphill); pi = downhill
+    double friction = 0.64;        ///< wheel-ground Coulomb friction coefficient
+    double contact_stiffness = 2000.0;  ///< N/m, soft ground contact (ODE original); <= 0: rigid
+    double contact_damping = 25.0;      ///< N s/m
+    std::vector<WallSpec> walls;
+    std::vector<BoxSpec> boxes;
+};
+
+/// Numerics and recording.
+struct NumericsSpec {
+    double dt = 0.001;             ///< s, physics step
+    int control_every = 1;         ///< controller runs every n-th physics step
+    int solver_iterations = 10;    ///< sequential-impulse iterations per step
+    double duration = 60.0;        ///< s, simulated time
+    double record_rate = 100.0;    ///< Hz, samples per second written to the record
+    double transient = 0.0;        ///< s, discarded from the run's summary statistics
+    double max_distance = 1.0e4;   ///< m, a body further than this from the start: diverged
+    double max_speed = 100.0;      ///< m/s, a body faster than this: diverged
+};
+
+/// Everything one simulation needs.
+struct SimSpec {
+    int cars = 5;
+    CarSpec car;                   ///< every car, unless per_car overrides
+    std::vector<CarSpec> per_car;  ///< optional, size == cars: heterogeneous trains
+    JointSpec joint;
+    ControllerSpec controller;
+    ArenaSpec arena;
+    NumericsSpec numerics;
+    unsigned long long seed = 0;   ///< replica id; the engine itself is deterministic
+
+    /// Spec of car i (0 = head), honouring per_car.
+    const CarSpec& car_at(int i) const;
+    /// Empty if the spec is usable, else one line per problem ("field: what is wrong").
+    std::vector<std::string> validate() const;
+};
+
+}  // namespace snake

@@ -1,0 +1,74 @@
+// One headless simulation of a train of cars driven by one-neuron wheel controllers.
+//
+// Each physics step (dt):
+//   1. every wheel's angle phi (unwrapped, relative to its car) and rate omega are measured;
+//   2. on controller steps, x <- cos(phi) + (x - cos(phi)) exp(-h/tau) and the wheel torque
+//      R (k sin(phi)(tanh(a x) - cos(phi)) - f_w omega) is computed and held until the next;
+//   3. the torque acts on the wheel about its axle and, opposite, on its car body; the two
+//      passive joint springs tau = -C theta - D theta_dot act on yaw and pitch of each joint;
+//   4. Bullet advances the world by exactly dt (no sub-stepping, no interpolation).
+// The controller sees only its own wheel's angle and rate. A simulation owns its Bullet
+// world: simulations share nothing and run on any thread; the same spec gives bit-identical
+// results.
+#pragma once
+
+#include "engine/robot_spec.hpp"
+#include "engine/run_record.hpp"
+
+#include <memory>
+#include <stdexcept>
+
+namespace snake {
+
+class InvalidSpec : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
+struct WheelObservation {
+    double phi;    ///< rad, unwrapped measured angle
+    double omega;  ///< rad/s
+    double x;      ///< membrane potential
+    double torque; ///< N m, currently applied
+};
+
+class Simulation {
+public:
+    /// Builds the world. Throws InvalidSpec listing every problem of the spec.
+    explicit Simulation(const SimSpec& spec);
+    ~Simulation();
+    Simulation(const Simulation&) = delete;
+    Simulation& operator=(const Simulation&) = delete;
+
+    /// One physics step. No-op once diverged.
+    void step();
+    /// Steps until time() has advanced by `seconds` (rounded to whole steps) or divergence.
+    void advance(double seconds);
+    /// Runs from now to spec.numerics.duration, recording at the record rate, and
+    /// returns the record with statistics over t >= spec.numerics.transient.
+    RunRecord run();
+
+    double time() const;
+    long long steps() const;
+    RunStatus status() const;
+    const std::string& message() const;
+    const SimSpec& spec() const;
+
+    int wheels() const;
+    WheelObservation wheel(int i) const;
+    /// Centre of mass of the train (m) and its velocity (m/s).
+    void centre_of_mass(double pos[3], double vel[3]) const;
+    /// Contact points currently held by Bullet's manifolds (a cost diagnostic).
+    int contact_points() const;
+    /// Seconds of wall time spent inside Bullet's stepSimulation so far.
+    double bullet_seconds() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+/// Runs spec from the start and returns the record (convenience for one-shot runs).
+RunRecord simulate(const SimSpec& spec);
+
+}  // namespace snake

@@ -1,0 +1,8 @@
+add_library(snake_output
+  h5_file.cpp
+  run_data.cpp
+)
+target_include_directories(snake_output PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(snake_output PRIVATE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(snake_output PUBLIC ${HDF5_C_LIBRARIES})
+target_compile_definitions(snake_output PRIVATE ${HDF5_DEFINITIONS})

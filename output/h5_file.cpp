@@ -1,0 +1,357 @@
+#include "output/h5_file.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <mutex>
+
+namespace snake::out {
+
+namespace {
+
+void quiet_hdf5() {
+    static std::once_flag once;
+    std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+}
+
+// RAII for any hid_t with its close function.
+class Hid {
+public:
+    Hid(hid_t id, herr_t (*close)(hid_t), const std::string& what) : id_(id), close_(close) {
+        if (id_ < 0) throw H5Error("HDF5: cannot " + what);
+    }
+    ~Hid() {
+        if (id_ >= 0) close_(id_);
+    }
+    Hid(const Hid&) = delete;
+    Hid& operator=(const Hid&) = delete;
+    operator hid_t() const { return id_; }
+
+private:
+    hid_t id_;
+    herr_t (*close_)(hid_t);
+};
+
+void check(herr_t status, const std::string& what) {
+    if (status < 0) throw H5Error("HDF5: cannot " + what);
+}
+
+hid_t string_type(std::size_t n) {
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, n);
+    H5Tset_strpad(t, H5T_STR_NULLTERM);
+    return t;
+}
+
+void write_attr(hid_t obj, const std::string& name, const AttrValue& v) {
+    if (H5Aexists(obj, name.c_str()) > 0) check(H5Adelete(obj, name.c_str()), "replace attribute " + name);
+    Hid space(H5Screate(H5S_SCALAR), H5Sclose, "create dataspace");
+    if (const double* d = std::get_if<double>(&v)) {
+        Hid a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+              "create attribute " + name);
+        check(H5Awrite(a, H5T_NATIVE_DOUBLE, d), "write attribute " + name);
+    } else if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) {
+        Hid a(H5Acreate2(obj, name.c_str(), H5T_NATIVE_INT64, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+              "create attribute " + name);
+        check(H5Awrite(a, H5T_NATIVE_INT64, i), "write attribute " + name);
+    } else {
+        const std::string& s = std::get<std::string>(v);
+        Hid t(string_type(std::max<std::size_t>(1, s.size() + 1)), H5Tclose, "create string type");
+        Hid a(H5Acreate2(obj, name.c_str(), t, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, "create attribute " + name);
+        check(H5Awrite(a, t, s.c_str()), "write attribute " + name);
+    }
+}
+
+AttrValue read_attr(hid_t attr) {
+    Hid type(H5Aget_type(attr), H5Tclose, "read attribute type");
+    const H5T_class_t cls = H5Tget_class(type);
+    if (cls == H5T_FLOAT) {
+        double d = 0;
+        check(H5Aread(attr, H5T_NATIVE_DOUBLE, &d), "read attribute");
+        return d;
+    }
+    if (cls == H5T_INTEGER) {
+        std::int64_t i = 0;
+        check(H5Aread(attr, H5T_NATIVE_INT64, &i), "read attribute");
+        return i;
+    }
+    if (cls == H5T_STRING && !H5Tis_variable_str(type)) {
+        std::string s(H5Tget_size(type), '\0');
+        check(H5Aread(attr, type, s.data()), "read attribute");
+        s.resize(std::strlen(s.c_str()));
+        return s;
+    }
+    return std::string("<unsupported attribute type>");
+}
+
+struct Layout {
+    std::vector<std::size_t> offsets;
+    std::size_t size = 0;
+};
+
+Layout layout_of(const std::vector<Column>& cols) {
+    Layout l;
+    for (const Column& c : cols) {
+        l.offsets.push_back(l.size);
+        l.size += c.type == Column::Type::str ? kSummaryStringLength : 8;
+    }
+    return l;
+}
+
+hid_t compound_type(const std::vector<Column>& cols) {
+    const Layout l = layout_of(cols);
+    hid_t t = H5Tcreate(H5T_COMPOUND, l.size);
+    Hid s(string_type(kSummaryStringLength), H5Tclose, "create string type");
+    for (std::size_t i = 0; i < cols.size(); ++i) {
+        const Column& c = cols[i];
+        const hid_t mt = c.type == Column::Type::f64 ? H5T_NATIVE_DOUBLE
+                         : c.type == Column::Type::i64 ? H5T_NATIVE_INT64
+                                                       : static_cast<hid_t>(s);
+        check(H5Tinsert(t, c.name.c_str(), l.offsets[i], mt), "define summary column " + c.name);
+    }
+    return t;
+}
+
+}  // namespace
+
+H5File::H5File(long long id, std::string path) : id_(id), path_(std::move(path)) {}
+
+H5File::H5File(H5File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
+H5File& H5File::operator=(H5File&& o) noexcept {
+    if (this != &o) {
+        close();
+        id_ = o.id_;
+        path_ = std::move(o.path_);
+        o.id_ = -1;
+    }
+    return *this;
+}
+H5File::~H5File() { close(); }
+
+void H5File::close() {
+    if (id_ >= 0) H5Fclose(static_cast<hid_t>(id_));
+    id_ = -1;
+}
+
+H5File H5File::create(const std::string& path, const Attrs& root, const std::vector<Column>& summary) {
+    quiet_hdf5();
+    const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (f < 0) throw H5Error("cannot create HDF5 file " + path);
+    H5File file(f, path);
+    write_attr(f, "format_version", kFormatVersion);
+    for (const auto& [k, v] : root) write_attr(f, k, v);
+    Hid runs(H5Gcreate2(f, "runs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create /runs");
+
+    Hid type(compound_type(summary), H5Tclose, "create summary type");
+    hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {256};
+    Hid space(H5Screate_simple(1, dims, maxdims), H5Sclose, "create summary space");
+    Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create property list");
+    check(H5Pset_chunk(dcpl, 1, chunk), "chunk summary");
+    Hid ds(H5Dcreate2(f, "summary", type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose, "create /summary");
+    for (const Column& c : summary)
+        if (!c.units.empty()) write_attr(ds, "units." + c.name, c.units);
+    file.flush();
+    return file;
+}
+
+H5File H5File::open(const std::string& path, bool writable) {
+    quiet_hdf5();
+    if (H5Fis_hdf5(path.c_str()) <= 0) throw H5Error(path + " is not an HDF5 file (or cannot be read)");
+    const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) throw H5Error("cannot open HDF5 file " + path);
+    H5File file(f, path);
+    if (H5Aexists(f, "format_version") <= 0 || H5Lexists(f, "summary", H5P_DEFAULT) <= 0)
+        throw H5Error(path + " is not a snakesweep file (no format_version or /summary)");
+    return file;
+}
+
+void H5File::write_run(const RunData& run) {
+    const hid_t f = static_cast<hid_t>(id_);
+    const std::string gpath = "runs/" + run.id;
+    if (H5Lexists(f, gpath.c_str(), H5P_DEFAULT) > 0) throw H5Error("run " + run.id + " exists already in " + path_);
+    for (const Array& a : run.arrays) {
+        const std::string why = check_array(a);
+        if (!why.empty()) throw H5Error("run " + run.id + ": " + why);
+    }
+    Hid g(H5Gcreate2(f, gpath.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group " + gpath);
+    for (const auto& [k, v] : run.attrs) write_attr(g, k, v);
+    for (const Array& a : run.arrays) {
+        const int rank = a.cols == 1 && a.column_names.empty() ? 1 : 2;
+        hsize_t dims[2] = {a.rows, a.cols};
+        Hid space(H5Screate_simple(rank, dims, nullptr), H5Sclose, "create dataspace");
+        Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create property list");
+        if (a.rows > 0) {
+            hsize_t chunk[2] = {std::min<hsize_t>(a.rows, std::max<hsize_t>(1, 16384 / std::max<hsize_t>(1, a.cols))),
+                                a.cols};
+            check(H5Pset_chunk(dcpl, rank, chunk), "chunk " + a.name);
+            check(H5Pset_shuffle(dcpl), "shuffle " + a.name);
+            check(H5Pset_deflate(dcpl, 4), "compress " + a.name);
+        }
+        const hid_t file_type = a.float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
+        Hid ds(H5Dcreate2(g, a.name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
+               "create dataset " + a.name);
+        if (a.rows > 0) check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()), "write " + a.name);
+        if (!a.units.empty()) write_attr(ds, "units", a.units);
+        if (!a.description.empty()) write_attr(ds, "description", a.description);
+        if (!a.column_names.empty()) {
+            std::string joined;
+            for (const auto& c : a.column_names) joined += (joined.empty() ? "" : ",") + c;
+            write_attr(ds, "columns", joined);
+        }
+    }
+}
+
+bool H5File::has_run(const std::string& id) const {
+    return H5Lexists(static_cast<hid_t>(id_), ("runs/" + id).c_str(), H5P_DEFAULT) > 0;
+}
+
+std::vector<Column> H5File::summary_columns() const {
+    Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
+    Hid type(H5Dget_type(ds), H5Tclose, "read summary type");
+    std::vector<Column> cols;
+    const int n = H5Tget_nmembers(type);
+    for (int i = 0; i < n; ++i) {
+        char* name = H5Tget_member_name(type, static_cast<unsigned>(i));
+        Column c;
+        c.name = name;
+        H5free_memory(name);
+        const H5T_class_t cls = H5Tget_member_class(type, static_cast<unsigned>(i));
+        c.type = cls == H5T_FLOAT ? Column::Type::f64 : cls == H5T_INTEGER ? Column::Type::i64 : Column::Type::str;
+        const std::string an = "units." + c.name;
+        if (H5Aexists(ds, an.c_str()) > 0) {
+            Hid a(H5Aopen(ds, an.c_str(), H5P_DEFAULT), H5Aclose, "open attribute");
+            c.units = std::get<std::string>(read_attr(a));
+        }
+        cols.push_back(c);
+    }
+    return cols;
+}
+
+void H5File::append_summary(const std::vector<Row>& rows) {
+    if (rows.empty()) return;
+    const std::vector<Column> cols = summary_columns();
+    const Layout l = layout_of(cols);
+    std::vector<unsigned char> buf(l.size * rows.size(), 0);
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        if (rows[r].size() != cols.size()) throw H5Error("summary row has the wrong number of values");
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            unsigned char* dst = buf.data() + r * l.size + l.offsets[c];
+            const AttrValue& v = rows[r][c];
+            switch (cols[c].type) {
+                case Column::Type::f64: {
+                    const double d = std::holds_alternative<double>(v) ? std::get<double>(v)
+                                     : std::holds_alternative<std::int64_t>(v)
+                                         ? static_cast<double>(std::get<std::int64_t>(v))
+                                         : throw H5Error("summary column " + cols[c].name + " takes a number");
+                    std::memcpy(dst, &d, 8);
+                    break;
+                }
+                case Column::Type::i64: {
+                    if (!std::holds_alternative<std::int64_t>(v))
+                        throw H5Error("summary column " + cols[c].name + " takes an integer");
+                    std::memcpy(dst, &std::get<std::int64_t>(v), 8);
+                    break;
+                }
+                case Column::Type::str: {
+                    if (!std::holds_alternative<std::string>(v))
+                        throw H5Error("summary column " + cols[c].name + " takes a string");
+                    const std::string& s = std::get<std::string>(v);
+                    std::memcpy(dst, s.data(), std::min(s.size(), kSummaryStringLength - 1));
+                    break;
+                }
+            }
+        }
+    }
+    Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
+    hsize_t old = 0;
+    {
+        Hid space(H5Dget_space(ds), H5Sclose, "read summary space");
+        H5Sget_simple_extent_dims(space, &old, nullptr);
+    }
+    hsize_t newsize[1] = {old + rows.size()};
+    check(H5Dset_extent(ds, newsize), "extend /summary");
+    Hid fspace(H5Dget_space(ds), H5Sclose, "read summary space");
+    hsize_t start[1] = {old}, count[1] = {rows.size()};
+    check(H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr), "select summary rows");
+    Hid mspace(H5Screate_simple(1, count, nullptr), H5Sclose, "create memory space");
+    Hid type(compound_type(cols), H5Tclose, "create summary type");
+    check(H5Dwrite(ds, type, mspace, fspace, H5P_DEFAULT, buf.data()), "write summary rows");
+}
+
+std::vector<Row> H5File::read_summary() const {
+    const std::vector<Column> cols = summary_columns();
+    const Layout l = layout_of(cols);
+    Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
+    Hid space(H5Dget_space(ds), H5Sclose, "read summary space");
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space, &n, nullptr);
+    std::vector<unsigned char> buf(l.size * n);
+    Hid type(compound_type(cols), H5Tclose, "create summary type");
+    if (n > 0) check(H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "read /summary");
+    std::vector<Row> rows(n);
+    for (hsize_t r = 0; r < n; ++r)
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            const unsigned char* src = buf.data() + r * l.size + l.offsets[c];
+            if (cols[c].type == Column::Type::f64) {
+                double d;
+                std::memcpy(&d, src, 8);
+                rows[r].emplace_back(std::in_place_type<double>, d);
+            } else if (cols[c].type == Column::Type::i64) {
+                std::int64_t i;
+                std::memcpy(&i, src, 8);
+                rows[r].emplace_back(std::in_place_type<std::int64_t>, i);
+            } else {
+                const char* cs = reinterpret_cast<const char*>(src);
+                rows[r].emplace_back(std::in_place_type<std::string>, cs, strnlen(cs, kSummaryStringLength));
+            }
+        }
+    return rows;
+}
+
+void H5File::flush() { check(H5Fflush(static_cast<hid_t>(id_), H5F_SCOPE_GLOBAL), "flush " + path_); }
+
+Attrs H5File::root_attrs() const { return attrs("/"); }
+
+Attrs H5File::attrs(const std::string& object_path) const {
+    Hid obj(H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT), H5Oclose, "open " + object_path);
+    Attrs out;
+    H5O_info_t info;
+    check(H5Oget_info(obj, &info), "inspect " + object_path);
+    for (hsize_t i = 0; i < info.num_attrs; ++i) {
+        Hid a(H5Aopen_by_idx(obj, ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
+              "open attribute");
+        const ssize_t len = H5Aget_name(a, 0, nullptr);
+        std::string name(static_cast<std::size_t>(len) + 1, '\0');
+        H5Aget_name(a, name.size(), name.data());
+        name.resize(static_cast<std::size_t>(len));
+        out[name] = read_attr(a);
+    }
+    return out;
+}
+
+std::vector<double> H5File::read_array(const std::string& p, std::size_t* rows, std::size_t* cols) const {
+    Hid ds(H5Dopen2(static_cast<hid_t>(id_), p.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + p);
+    Hid space(H5Dget_space(ds), H5Sclose, "read dataspace");
+    const int rank = H5Sget_simple_extent_ndims(space);
+    if (rank < 1 || rank > 2) throw H5Error(p + " is not a 1-D or 2-D dataset");
+    hsize_t dims[2] = {0, 1};
+    H5Sget_simple_extent_dims(space, dims, nullptr);
+    std::vector<double> data(dims[0] * dims[1]);
+    if (!data.empty()) check(H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "read " + p);
+    if (rows) *rows = dims[0];
+    if (cols) *cols = dims[1];
+    return data;
+}
+
+AtomicPath::AtomicPath(std::string final_path) : final_(std::move(final_path)), temp_(final_ + ".partial") {}
+AtomicPath::~AtomicPath() {
+    if (!committed_) std::remove(temp_.c_str());
+}
+void AtomicPath::commit() {
+    if (std::rename(temp_.c_str(), final_.c_str()) != 0) throw H5Error("cannot rename " + temp_ + " to " + final_);
+    committed_ = true;
+}
+
+}  // namespace snake::out

@@ -1,0 +1,77 @@
+// The HDF5 file of snakesweep (C API underneath). Layout, format version 1:
+//
+//   /                     attrs: format_version, program, program_version, config, created
+//   /summary              1-D extendable compound table, one row per run (h5py: structured
+//                         array; pandas.DataFrame(f["summary"][:])); attrs "units.<column>"
+//   /runs/<id>/<array>    chunked + deflate-compressed datasets, attrs "units", "description",
+//                         "columns"; group attrs: every parameter of the run
+//
+// A run is written whole (its group, then its summary row, then a flush), so a file killed
+// between runs stays readable; the summary is the list of finished runs.
+#pragma once
+
+#include "output/run_data.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace snake::out {
+
+class H5Error : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+constexpr std::int64_t kFormatVersion = 1;
+
+class H5File {
+public:
+    /// Creates a new file (truncating any file at `path`) with root attributes and an empty
+    /// /summary table of the given columns.
+    static H5File create(const std::string& path, const Attrs& root, const std::vector<Column>& summary);
+    /// Opens an existing snakesweep file.
+    static H5File open(const std::string& path, bool writable);
+
+    H5File(H5File&& other) noexcept;
+    H5File& operator=(H5File&& other) noexcept;
+    H5File(const H5File&) = delete;
+    H5File& operator=(const H5File&) = delete;
+    ~H5File();
+
+    void write_run(const RunData& run);
+    bool has_run(const std::string& id) const;
+    void append_summary(const std::vector<Row>& rows);
+    void flush();
+    void close();
+
+    Attrs root_attrs() const;
+    Attrs attrs(const std::string& object_path) const;
+    std::vector<Column> summary_columns() const;
+    std::vector<Row> read_summary() const;
+    /// Reads a dataset as doubles; rows/cols receive its shape (cols = 1 for 1-D).
+    std::vector<double> read_array(const std::string& dataset_path, std::size_t* rows = nullptr,
+                                   std::size_t* cols = nullptr) const;
+    const std::string& path() const { return path_; }
+
+private:
+    H5File(long long id, std::string path);
+    long long id_ = -1;  // hid_t
+    std::string path_;
+};
+
+/// Writes to "<path>.partial" and renames it to <path> on commit(); removes the partial
+/// file if destroyed uncommitted. Output is thus never half-written under its own name.
+class AtomicPath {
+public:
+    explicit AtomicPath(std::string final_path);
+    ~AtomicPath();
+    const std::string& temp() const { return temp_; }
+    void commit();
+
+private:
+    std::string final_, temp_;
+    bool committed_ = false;
+};
+
+}  // namespace snake::out

@@ -1,0 +1,50 @@
+// Plain data handed to the HDF5 writer. The output library knows nothing of Bullet or
+// of the robot: a run is named arrays with units, and attributes; the summary is a table.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace snake::out {
+
+using AttrValue = std::variant<double, std::int64_t, std::string>;
+using Attrs = std::map<std::string, AttrValue>;
+
+/// A row-major array of rows x cols numbers (cols = 1 for a series).
+struct Array {
+    std::string name;
+    std::vector<double> data;
+    std::size_t rows = 0, cols = 1;
+    bool float32 = false;      ///< stored as 32-bit floats (large per-wheel series)
+    std::string units;         ///< written as attribute "units"
+    std::string description;   ///< written as attribute "description"
+    std::vector<std::string> column_names;  ///< optional, attribute "columns"
+};
+
+struct RunData {
+    std::string id;            ///< group name under /runs
+    std::vector<Array> arrays;
+    Attrs attrs;
+};
+
+/// Column of the /summary table.
+struct Column {
+    enum class Type { f64, i64, str };
+    std::string name;
+    Type type = Type::f64;
+    std::string units;         ///< "" for none; stored in the attribute "units" as name=units;...
+};
+
+/// A summary row: one value per column, in column order.
+using Row = std::vector<AttrValue>;
+
+/// Length of fixed-size string cells in the summary table.
+constexpr std::size_t kSummaryStringLength = 32;
+
+/// Checks an Array's shape; returns an empty string or what is wrong.
+std::string check_array(const Array& a);
+
+}  // namespace snake::out
