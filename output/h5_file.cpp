@@ -178,11 +178,12 @@ void H5File::write_run(const RunData& run) {
     Hid g(H5Gcreate2(f, gpath.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group " + gpath);
     for (const auto& [k, v] : run.attrs) write_attr(g, k, v);
     for (const Array& a : run.arrays) {
-        const int rank = a.cols == 1 && a.column_names.empty() ? 1 : 2;
+        const int rank = a.cols == 1 && a.column_names.empty() ? 1 : 2;  // a 2-D array may have 0 columns
         hsize_t dims[2] = {a.rows, a.cols};
         Hid space(H5Screate_simple(rank, dims, nullptr), H5Sclose, "create dataspace");
         Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create property list");
-        if (a.rows > 0) {
+        const bool empty = a.rows * a.cols == 0;
+        if (!empty) {
             hsize_t chunk[2] = {std::min<hsize_t>(a.rows, std::max<hsize_t>(1, 16384 / std::max<hsize_t>(1, a.cols))),
                                 a.cols};
             check(H5Pset_chunk(dcpl, rank, chunk), "chunk " + a.name);
@@ -192,7 +193,7 @@ void H5File::write_run(const RunData& run) {
         const hid_t file_type = a.float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
         Hid ds(H5Dcreate2(g, a.name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
                "create dataset " + a.name);
-        if (a.rows > 0) check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()), "write " + a.name);
+        if (!empty) check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()), "write " + a.name);
         if (!a.units.empty()) write_attr(ds, "units", a.units);
         if (!a.description.empty()) write_attr(ds, "description", a.description);
         if (!a.column_names.empty()) {

@@ -4,7 +4,6 @@ namespace snake::out {
 
 std::string check_array(const Array& a) {
     if (a.name.empty() || a.name.find('/') != std::string::npos) return "array name '" + a.name + "' is not a plain name";
-    if (a.cols == 0) return "array " + a.name + " has zero columns";
     if (a.data.size() != a.rows * a.cols)
         return "array " + a.name + " holds " + std::to_string(a.data.size()) + " values, not rows x cols = " +
                std::to_string(a.rows) + " x " + std::to_string(a.cols);

@@ -1,0 +1,11 @@
+add_library(snake_sweeps
+  run_to_h5.cpp
+  spec_options.cpp
+  cmd_simulate.cpp
+)
+target_include_directories(snake_sweeps PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(snake_sweeps PUBLIC snake_engine snake_output CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_compile_definitions(snake_sweeps PUBLIC SNAKESWEEP_VERSION="${PROJECT_VERSION}")
+
+add_executable(snakesweep cli_main.cpp)
+target_link_libraries(snakesweep PRIVATE snake_sweeps)

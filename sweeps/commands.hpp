@@ -1,0 +1,18 @@
+// Sub-commands of the `snakesweep` command line. Each adds itself to the app and returns
+// the function that runs it after parsing (exit status: 0 ok, 1 failure, 2 bad input).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace snake {
+
+using CommandRunner = std::function<int()>;
+
+CommandRunner add_simulate_command(CLI::App& app);
+
+/// Exit status for bad input (flags, configs, files).
+constexpr int kExitBadInput = 2;
+
+}  // namespace snake

@@ -1,0 +1,156 @@
+#include "sweeps/run_to_h5.hpp"
+
+#include "engine/parameters.hpp"
+
+#include <cstdio>
+#include <ctime>
+#include <sstream>
+
+#ifndef SNAKESWEEP_VERSION
+#define SNAKESWEEP_VERSION "0.0.0"
+#endif
+
+namespace snake {
+
+namespace {
+
+using out::Array;
+using out::AttrValue;
+using out::Column;
+
+std::vector<std::string> wheel_names(int wheels) {
+    std::vector<std::string> n;
+    for (int w = 0; w < wheels; ++w) n.push_back("car" + std::to_string(w / 2) + (w % 2 ? "_right" : "_left"));
+    return n;
+}
+
+std::vector<std::string> joint_names(int joints) {
+    std::vector<std::string> n;
+    for (int j = 0; j < joints; ++j) n.push_back("car" + std::to_string(j) + "_car" + std::to_string(j + 1));
+    return n;
+}
+
+Array array(const char* name, const std::vector<double>& data, std::size_t rows, std::size_t cols, bool f32, const char* units,
+            const char* description, std::vector<std::string> columns = {}) {
+    Array a;
+    a.name = name;
+    a.data = data;
+    a.cols = cols;
+    a.rows = rows;
+    a.float32 = f32;
+    a.units = units;
+    a.description = description;
+    a.column_names = std::move(columns);
+    return a;
+}
+
+template <class F>
+std::string join_cars(const SimSpec& s, F field) {
+    std::ostringstream o;
+    o.precision(17);
+    for (int i = 0; i < s.cars; ++i) o << (i ? "," : "") << field(s.car_at(i));
+    return o.str();
+}
+
+struct StatField {
+    const char* name;
+    const char* units;
+    double RunStats::*member;
+};
+const StatField kStats[] = {
+    {"mean_omega", "rad/s", &RunStats::mean_omega},       {"mean_abs_omega", "rad/s", &RunStats::mean_abs_omega},
+    {"mean_speed", "m/s", &RunStats::mean_speed},         {"mean_v_forward", "m/s", &RunStats::mean_v_forward},
+    {"v_slope", "m/s", &RunStats::mean_v_slope},          {"displacement", "m", &RunStats::displacement},
+    {"stat_window", "s", &RunStats::window},
+};
+
+}  // namespace
+
+std::string run_group_name(std::int64_t id) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%06lld", static_cast<long long>(id));
+    return buf;
+}
+
+std::vector<Column> summary_columns() {
+    std::vector<Column> c;
+    c.push_back({"run_id", Column::Type::i64, ""});
+    for (const ParamInfo& p : parameter_table()) c.push_back({p.name, Column::Type::f64, p.units});
+    c.push_back({"status", Column::Type::str, ""});
+    for (const StatField& f : kStats) c.push_back({f.name, Column::Type::f64, f.units});
+    c.push_back({"wall_time", Column::Type::f64, "s"});
+    return c;
+}
+
+out::Row to_summary_row(std::int64_t id, const SimSpec& spec, const RunRecord& rec) {
+    out::Row r;
+    r.emplace_back(std::in_place_type<std::int64_t>, id);
+    for (const ParamInfo& p : parameter_table()) r.emplace_back(std::in_place_type<double>, p.get(spec));
+    r.emplace_back(std::in_place_type<std::string>, to_string(rec.status));
+    for (const StatField& f : kStats) r.emplace_back(std::in_place_type<double>, rec.stats.*(f.member));
+    r.emplace_back(std::in_place_type<double>, rec.wall_seconds);
+    return r;
+}
+
+out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& rec) {
+    out::RunData d;
+    d.id = run_group_name(id);
+    const auto W = static_cast<std::size_t>(rec.wheels), J = static_cast<std::size_t>(rec.joints);
+    const std::size_t T = rec.samples();
+    d.arrays.push_back(array("t", rec.t, T, 1, false, "s", "sample times"));
+    d.arrays.push_back(array("omega", rec.omega, T, W, true, "rad/s", "wheel angular velocity relative to its car",
+                             wheel_names(rec.wheels)));
+    d.arrays.push_back(array("phi", rec.phi, T, W, false, "rad", "measured wheel angle, unwrapped", wheel_names(rec.wheels)));
+    d.arrays.push_back(array("x", rec.x, T, W, true, "1", "membrane potential of the wheel's neuron", wheel_names(rec.wheels)));
+    d.arrays.push_back(array("head_pose", rec.head_pose, T, 4, false, "m,m,m,rad", "first car: position and heading",
+                             {"x", "y", "z", "heading"}));
+    d.arrays.push_back(array("tail_pose", rec.tail_pose, T, 4, false, "m,m,m,rad", "last car: position and heading",
+                             {"x", "y", "z", "heading"}));
+    d.arrays.push_back(array("com", rec.com, T, 3, false, "m", "centre of mass of the train", {"x", "y", "z"}));
+    d.arrays.push_back(array("joint_yaw", rec.joint_yaw, T, J, true, "rad", "yaw of car i+1 relative to car i",
+                             joint_names(rec.joints)));
+    d.arrays.push_back(array("joint_pitch", rec.joint_pitch, T, J, true, "rad", "pitch of car i+1 relative to car i",
+                             joint_names(rec.joints)));
+    d.arrays.push_back(array("v_slope", rec.v_slope, T, 1, false, "m/s", "centre-of-mass velocity up the slope"));
+
+    for (const ParamInfo& p : parameter_table()) d.attrs[p.name] = p.get(spec);
+    for (const ParamInfo& p : parameter_table())
+        if (*p.units) d.attrs[std::string("units.") + p.name] = std::string(p.units);
+    d.attrs["car_k"] = join_cars(spec, [](const CarSpec& c) { return c.k; });
+    d.attrs["car_wheel_radius"] = join_cars(spec, [](const CarSpec& c) { return c.wheel_radius; });
+    std::ostringstream walls, boxes;
+    walls.precision(17);
+    boxes.precision(17);
+    for (const WallSpec& w : spec.arena.walls)
+        walls << (walls.tellp() > 0 ? ";" : "") << w.x << "," << w.y << "," << w.length << "," << w.angle << ","
+              << w.thickness << "," << w.height;
+    for (const BoxSpec& b : spec.arena.boxes)
+        boxes << (boxes.tellp() > 0 ? ";" : "") << b.x << "," << b.y << "," << b.angle << "," << b.size_x << ","
+              << b.size_y << "," << b.size_z << "," << b.mass;
+    d.attrs["walls"] = walls.str() + "";
+    d.attrs["walls_format"] = std::string("x,y,length,angle,thickness,height;... (m, rad)");
+    d.attrs["boxes"] = boxes.str() + "";
+    d.attrs["boxes_format"] = std::string("x,y,angle,size_x,size_y,size_z,mass;... (m, rad, kg)");
+    d.attrs["status"] = std::string(to_string(rec.status));
+    d.attrs["message"] = rec.message;
+    for (const StatField& f : kStats) d.attrs[std::string("stats.") + f.name] = rec.stats.*(f.member);
+    d.attrs["wall_time"] = rec.wall_seconds;
+    char hash[32];
+    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(rec.hash()));
+    d.attrs["record_hash"] = std::string(hash);
+    return d;
+}
+
+out::Attrs root_attributes(const std::string& config_text) {
+    out::Attrs a;
+    a["program"] = std::string("snakesweep");
+    a["program_version"] = std::string(SNAKESWEEP_VERSION);
+    a["config"] = config_text;
+    const std::time_t now = std::time(nullptr);
+    char buf[64];
+    std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    a["created"] = std::string(buf);
+    return a;
+}
+
+}  // namespace snake

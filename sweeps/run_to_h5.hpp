@@ -1,0 +1,26 @@
+// Turns an engine run (SimSpec + RunRecord) into the output library's plain data:
+// the datasets of /runs/<id>/, their attributes, and the run's /summary row.
+#pragma once
+
+#include "engine/robot_spec.hpp"
+#include "engine/run_record.hpp"
+#include "output/h5_file.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace snake {
+
+/// Group name of run `id` under /runs ("000042").
+std::string run_group_name(std::int64_t id);
+
+/// Columns of /summary: run_id, every parameter of the table, status, statistics, wall time.
+std::vector<out::Column> summary_columns();
+
+out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& rec);
+out::Row to_summary_row(std::int64_t id, const SimSpec& spec, const RunRecord& rec);
+
+/// Root attributes: program, version, the config text (or command line), creation time.
+out::Attrs root_attributes(const std::string& config_text);
+
+}  // namespace snake
