@@ -52,7 +52,11 @@ Train build_train(World& world, const SimSpec& spec, double x0, double y0, doubl
         const CarSpec& c = spec.car_at(i);
         if (i > 0) along += 1.1 * (spec.car_at(i - 1).body_radius + c.body_radius);
         const btVector3 centre = btVector3(x0, y0, 0) - along * fwd;
-        const btTransform body_pose = pose_of(centre.x(), centre.y(), c.wheel_radius, heading);
+        const double sink = spec.arena.contact_stiffness > 0
+                                ? 0.5 * (c.body_mass + 2 * c.wheel_mass) * spec.arena.gravity *
+                                      std::cos(std::atan(spec.arena.slope)) / spec.arena.contact_stiffness
+                                : 0.0;
+        const btTransform body_pose = pose_of(centre.x(), centre.y(), c.wheel_radius - sink, heading);
 
         // Body: vertical cylinder (Bullet's Z cylinder), centre at axle height.
         auto* cyl = world.make_shape<btCylinderShapeZ>(btVector3(c.body_radius, c.body_radius, c.body_height / 2));

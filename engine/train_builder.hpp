@@ -30,6 +30,8 @@ struct Train {
 /// Creates the train standing on the ground z = 0 with the head car at (x, y) heading
 /// `heading` (rad from +x). Contacts of the train are given the ground's softness by the
 /// arena; the train's own parts never collide with each other.
+/// On a soft ground every car starts lowered by its static compression (half its weight
+/// normal to the ground over the contact stiffness), so the train starts at rest.
 Train build_train(World& world, const SimSpec& spec, double x, double y, double heading);
 
 /// Principal moments of a solid cylinder of mass m, radius r, length h about its centre:

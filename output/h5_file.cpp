@@ -57,10 +57,14 @@ void write_attr(hid_t obj, const std::string& name, const AttrValue& v) {
               "create attribute " + name);
         check(H5Awrite(a, H5T_NATIVE_INT64, i), "write attribute " + name);
     } else {
+        // Variable-length UTF-8: h5py reads it as str, not bytes.
         const std::string& s = std::get<std::string>(v);
-        Hid t(string_type(std::max<std::size_t>(1, s.size() + 1)), H5Tclose, "create string type");
+        Hid t(H5Tcopy(H5T_C_S1), H5Tclose, "create string type");
+        check(H5Tset_size(t, H5T_VARIABLE), "size string type");
+        check(H5Tset_cset(t, H5T_CSET_UTF8), "set UTF-8");
         Hid a(H5Acreate2(obj, name.c_str(), t, space, H5P_DEFAULT, H5P_DEFAULT), H5Aclose, "create attribute " + name);
-        check(H5Awrite(a, t, s.c_str()), "write attribute " + name);
+        const char* cstr = s.c_str();
+        check(H5Awrite(a, t, &cstr), "write attribute " + name);
     }
 }
 
@@ -77,7 +81,17 @@ AttrValue read_attr(hid_t attr) {
         check(H5Aread(attr, H5T_NATIVE_INT64, &i), "read attribute");
         return i;
     }
-    if (cls == H5T_STRING && !H5Tis_variable_str(type)) {
+    if (cls == H5T_STRING && H5Tis_variable_str(type) > 0) {
+        char* cstr = nullptr;
+        Hid mem(H5Tcopy(H5T_C_S1), H5Tclose, "create string type");
+        check(H5Tset_size(mem, H5T_VARIABLE), "size string type");
+        check(H5Tset_cset(mem, H5Tget_cset(type)), "set string charset");
+        check(H5Aread(attr, mem, &cstr), "read attribute");
+        std::string s = cstr ? cstr : "";
+        H5free_memory(cstr);
+        return s;
+    }
+    if (cls == H5T_STRING) {
         std::string s(H5Tget_size(type), '\0');
         check(H5Aread(attr, type, s.data()), "read attribute");
         s.resize(std::strlen(s.c_str()));

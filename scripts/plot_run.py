@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""Draws one run of a snakesweep HDF5 file: omega(t) of one wheel of the first and of the
+last car (top, as the paper's time-series figure), the joint yaw angles (middle) and the
+ground track of the head and the tail (bottom).
+
+    scripts/plot_run.py FILE.h5 [--run 000000] [--last 10] -o PICTURE.png
+"""
+import argparse
+
+import h5py
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("file")
+    p.add_argument("--run", default=None, help="run id under /runs (default: the first)")
+    p.add_argument("--last", type=float, default=10.0, help="seconds of the time series to show (end of the run)")
+    p.add_argument("-o", "--output", required=True)
+    a = p.parse_args()
+    with h5py.File(a.file, "r") as f:
+        run_id = a.run or sorted(f["runs"].keys())[0]
+        r = f["runs"][run_id]
+        t = r["t"][:]
+        om = r["omega"][:]
+        yaw = r["joint_yaw"][:]
+        head = r["head_pose"][:]
+        tail = r["tail_pose"][:]
+        attrs = dict(r.attrs)
+    m = t >= t[-1] - a.last
+    fig, ax = plt.subplots(3, 1, figsize=(8, 9))
+    ax[0].plot(t[m], om[m, 0], label="first car, left wheel")
+    ax[0].plot(t[m], om[m, -2], label="last car, left wheel")
+    ax[0].set_xlabel("t [s]")
+    ax[0].set_ylabel(r"$\omega$ [rad/s]")
+    ax[0].legend(loc="upper right")
+    title = f"cars={int(attrs['cars'])}  a={attrs['a']:g}  k={attrs['k']:g}  slope={attrs['slope']:g}"
+    ax[0].set_title(title)
+    for j in range(yaw.shape[1]):
+        ax[1].plot(t[m], yaw[m, j], lw=0.8, label=f"joint {j}")
+    ax[1].set_xlabel("t [s]")
+    ax[1].set_ylabel("joint yaw [rad]")
+    if yaw.shape[1]:
+        ax[1].legend(loc="upper right", fontsize=7, ncol=4)
+    ax[2].plot(head[:, 0], head[:, 1], lw=0.8, label="head")
+    ax[2].plot(tail[:, 0], tail[:, 1], lw=0.8, label="tail")
+    ax[2].plot(head[0, 0], head[0, 1], "ko", ms=4, label="start")
+    ax[2].set_aspect("equal", adjustable="datalim")
+    ax[2].set_xlabel("x [m] (uphill)")
+    ax[2].set_ylabel("y [m]")
+    ax[2].legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(a.output, dpi=110)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,82 @@
+// Sweep configs (TOML): fixed parameters, swept axes, zip groups; the runs are the
+// cartesian product of the axes in file order, the last axis varying fastest.
+//
+//   name = "paper modes"                 # optional
+//   [fixed]                              # any parameter of engine/parameters.cpp
+//   cars = 5
+//   duration = 300                       # sweep defaults: 300 s, transient 200 s
+//   car_k = [2, 2, 0.3, 2, 2]            # optional per-car lists
+//   [vary]
+//   k = [0.5, 1, 5]                      # a list
+//   a = {from = 0.5, to = 2, step = 0.5} # a range by step (endpoint included within 1e-9 steps)
+//   slope = {from = -0.2, to = 0.2, num = 9}
+//   tau = {from = 0.01, to = 1, num = 5, log = true}
+//   reverse = [false, true]
+//   [[zip]]                              # values that vary together: one axis
+//   a = [0.5, 1, 1]
+//   k = [0.5, 1, 5]
+//   [[walls]]                            # x, y, length, angle, thickness, height
+//   x = 3.0
+//   length = 8
+//   angle = 1.5708
+//   [[boxes]]                            # x, y, angle, size_x, size_y, size_z, mass
+//
+// Errors name the file, the line, the key and what was expected (ConfigError).
+#pragma once
+
+#include "engine/robot_spec.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace snake {
+
+class ConfigError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// One dimension of the grid: one parameter, or a zip group of several of equal length.
+struct Axis {
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> values;  ///< values[p][i]: parameter p at index i
+    int line = 0;
+    std::size_t size() const { return values.empty() ? 0 : values.front().size(); }
+};
+
+struct SweepConfig {
+    std::string path;
+    std::string text;               ///< the file as read
+    std::string name;
+    SimSpec base;                   ///< defaults + [fixed]
+    std::vector<Axis> axes;         ///< in file order
+    std::vector<std::string> warnings;
+    std::uint64_t hash = 0;         ///< of the resolved config (base spec + axes), not of the text
+
+    std::size_t run_count() const;
+    /// Names of every swept parameter, axis by axis.
+    std::vector<std::string> swept() const;
+    /// The value of every swept parameter in run `id` (same order as swept()).
+    std::vector<double> swept_values(std::size_t id) const;
+    SimSpec run_spec(std::size_t id) const;
+    std::string hash_hex() const;
+};
+
+/// Reads and checks a config. Throws ConfigError ("FILE:LINE: key 'k': expected ...").
+SweepConfig load_config(const std::string& path);
+SweepConfig parse_config(const std::string& text, const std::string& path);
+
+/// Values of a range, exactly as the config would expand it (for tests and docs).
+std::vector<double> expand_step(double from, double to, double step);
+std::vector<double> expand_num(double from, double to, std::int64_t num, bool log);
+
+/// Sweep defaults that respect the long transients (DESIGN.md).
+constexpr double kSweepDuration = 300.0;
+constexpr double kSweepTransient = 200.0;
+/// Warn when the statistics window or the discarded transient is shorter than these.
+constexpr double kMinTransient = 150.0;
+constexpr double kMinWindow = 50.0;
+
+}  // namespace snake

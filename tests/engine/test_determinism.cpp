@@ -1,0 +1,80 @@
+// Determinism: the same spec gives bit-identical records, on any thread, in any order.
+#include "engine/simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <thread>
+#include <vector>
+
+using snake::SimSpec;
+
+#define GOLDEN_HASH "ef773deea8672f51"  // 5 cars, k = 2, 2 s, defaults; update consciously
+
+namespace {
+SimSpec spec_for(double k, int cars, double duration) {
+    SimSpec s;
+    s.cars = cars;
+    s.car.k = k;
+    s.numerics.duration = duration;
+    return s;
+}
+std::string hex(std::uint64_t h) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));
+    return b;
+}
+}  // namespace
+
+TEST_CASE("a run's record hashes to the same value twice", "[engine][determinism]") {
+    const SimSpec s = spec_for(2.0, 5, 5.0);
+    const auto a = snake::simulate(s);
+    const auto b = snake::simulate(s);
+    CHECK(a.samples() == 501);
+    CHECK(hex(a.hash()) == hex(b.hash()));
+    CHECK(a.omega == b.omega);
+    CHECK(a.head_pose == b.head_pose);
+}
+
+TEST_CASE("runs on two threads at once equal the same runs in series bit for bit", "[engine][determinism]") {
+    const std::vector<SimSpec> specs = {spec_for(2.0, 5, 4.0), spec_for(5.0, 3, 4.0), spec_for(1.0, 1, 4.0),
+                                        spec_for(0.7, 2, 4.0)};
+    std::vector<std::uint64_t> serial, parallel(specs.size());
+    for (const auto& s : specs) serial.push_back(snake::simulate(s).hash());
+    // Two threads, each taking every other run, in the reverse order.
+    auto worker = [&](std::size_t start) {
+        for (std::size_t i = specs.size() - 1 - start;; i -= 2) {
+            parallel[i] = snake::simulate(specs[i]).hash();
+            if (i < 2) break;
+        }
+    };
+    std::thread t0(worker, 0), t1(worker, 1);
+    t0.join();
+    t1.join();
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        INFO("run " << i);
+        CHECK(hex(parallel[i]) == hex(serial[i]));
+    }
+}
+
+TEST_CASE("stepping through the API equals run(): a Simulation is restartable state", "[engine][determinism]") {
+    SimSpec s = spec_for(2.0, 5, 2.0);
+    snake::Simulation sim(s);
+    sim.advance(1.0);
+    const auto w = sim.wheel(3);
+    snake::Simulation again(s);
+    for (int i = 0; i < 1000; ++i) again.step();
+    const auto w2 = again.wheel(3);
+    CHECK(w.phi == w2.phi);
+    CHECK(w.omega == w2.omega);
+    CHECK(w.x == w2.x);
+    CHECK(sim.time() == Approx(1.0));
+}
+
+TEST_CASE("golden hash of a short reference run", "[engine][determinism][golden]") {
+    // Pins the engine's numerics on this platform (Debian 12, Bullet 3.24 double). A change
+    // of the physics must change this value consciously (see docs/convergence.md).
+    const auto r = snake::simulate(spec_for(2.0, 5, 2.0));
+    INFO("hash " << hex(r.hash()));
+    CHECK(hex(r.hash()) == GOLDEN_HASH);
+}

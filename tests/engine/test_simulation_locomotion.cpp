@@ -1,0 +1,77 @@
+// Self-organized locomotion of the 5-car train and its time-reversal symmetry.
+#include "engine/simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using snake::SimSpec;
+
+namespace {
+SimSpec five_cars(double a, double k, bool reverse) {
+    SimSpec s;
+    s.cars = 5;
+    s.controller.a = a;
+    s.car.k = k;
+    s.controller.reverse = reverse;
+    s.numerics.duration = 150;   // the transient is long (DESIGN.md); statistics over the last 50 s
+    s.numerics.transient = 100;
+    s.numerics.record_rate = 50;
+    return s;
+}
+}  // namespace
+
+TEST_CASE("5 cars with a = 1 and k = 2 on flat ground move and the mirrored start moves them back as fast",
+          "[engine][physics][locomotion]") {
+    const auto fwd = snake::simulate(five_cars(1, 2, false));
+    const auto rev = snake::simulate(five_cars(1, 2, true));
+    REQUIRE(fwd.status == snake::RunStatus::ok);
+    REQUIRE(rev.status == snake::RunStatus::ok);
+    INFO("forward: mean omega " << fwd.stats.mean_omega << " rad/s, v " << fwd.stats.mean_v_forward << " m/s");
+    INFO("reverse: mean omega " << rev.stats.mean_omega << " rad/s, v " << rev.stats.mean_v_forward << " m/s");
+    // Steady mean wheel speed clearly non-zero: > 5 rad/s (0.2 m/s at R = 4 cm).
+    CHECK(fwd.stats.mean_omega > 5.0);
+    CHECK(fwd.stats.mean_speed > 0.2);
+    // The mirrored start (phi0 -> -phi0) runs the wheels the other way, at the same speed.
+    CHECK(rev.stats.mean_omega < -5.0);
+    CHECK(std::fabs(rev.stats.mean_omega + fwd.stats.mean_omega) < 0.02 * std::fabs(fwd.stats.mean_omega));
+    CHECK(rev.stats.mean_speed == Approx(fwd.stats.mean_speed).epsilon(0.02));
+    // and the train goes the other way: forward along its heading vs backward.
+    CHECK(fwd.stats.mean_v_forward * rev.stats.mean_v_forward < 0);
+}
+
+TEST_CASE("below the critical k the train does not move and above it it does", "[engine][physics][locomotion]") {
+    // a = 1: locomotion sets in between k = 0.35 and k = 0.4 in this engine (docs/convergence.md).
+    SimSpec below = five_cars(1, 0.3, false), above = five_cars(1, 0.45, false);
+    for (SimSpec* s : {&below, &above}) {
+        s->numerics.duration = 60;
+        s->numerics.transient = 40;
+    }
+    const auto rb = snake::simulate(below), ra = snake::simulate(above);
+    INFO("k = 0.3: " << rb.stats.mean_omega << " rad/s; k = 0.45: " << ra.stats.mean_omega << " rad/s");
+    CHECK(std::fabs(rb.stats.mean_omega) < 0.1);
+    CHECK(ra.stats.mean_omega > 10.0);
+}
+
+TEST_CASE("regular modes are converged in the step and the solver iterations", "[engine][physics][slow]") {
+    // docs/convergence.md: halving dt or doubling the iterations changes the steady mean
+    // wheel speed of the regular modes by under 2 %. 300 s runs, statistics over 200-300 s.
+    struct Mode {
+        double a, k, phi0;
+    };
+    for (const Mode m : {Mode{0.5, 0.5, -1.5}, Mode{1.0, 1.0, -M_PI / 3}}) {
+        SimSpec s = five_cars(m.a, m.k, false);
+        s.controller.phi0 = m.phi0;
+        s.numerics.duration = 300;
+        s.numerics.transient = 200;
+        const double base = snake::simulate(s).stats.mean_omega;
+        SimSpec half = s, more = s;
+        half.numerics.dt /= 2;
+        more.numerics.solver_iterations *= 2;
+        const double h = snake::simulate(half).stats.mean_omega, i = snake::simulate(more).stats.mean_omega;
+        INFO("a = " << m.a << " k = " << m.k << ": " << base << " / dt/2 " << h << " / 2x iterations " << i);
+        CHECK(base > 10);
+        CHECK(std::fabs(h - base) < 0.02 * base);
+        CHECK(std::fabs(i - base) < 0.02 * base);
+    }
+}

@@ -1,0 +1,113 @@
+// The HDF5 writer and reader: runs, attributes, the summary table, atomic output.
+#include "output/h5_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sys/stat.h>
+
+using namespace snake::out;
+
+namespace {
+std::string tmp(const std::string& name) { return std::string(SNAKESWEEP_TEST_TMP) + "/" + name; }
+bool exists(const std::string& p) {
+    struct stat st;
+    return ::stat(p.c_str(), &st) == 0;
+}
+std::vector<Column> columns() {
+    return {{"run_id", Column::Type::i64, ""}, {"k", Column::Type::f64, "N"}, {"status", Column::Type::str, ""}};
+}
+}  // namespace
+
+TEST_CASE("a run's arrays and attributes read back as written", "[output]") {
+    const std::string path = tmp("roundtrip.h5");
+    {
+        H5File f = H5File::create(path, {{"config", std::string("k = 2")}}, columns());
+        RunData run;
+        run.id = "000007";
+        Array omega;
+        omega.name = "omega";
+        omega.rows = 3;
+        omega.cols = 2;
+        omega.data = {1.5, -2.25, 3.0, 4.0, 5.0, 6.125};
+        omega.float32 = true;
+        omega.units = "rad/s";
+        omega.column_names = {"left", "right"};
+        Array t{"t", {0.0, 0.01, 0.02}, 3, 1, false, "s", "time", {}};
+        Array empty{"joint_yaw", {}, 3, 0, true, "rad", "", {}};
+        run.arrays = {omega, t, empty};
+        run.attrs = {{"k", 2.0}, {"cars", std::int64_t{5}}, {"status", std::string("ok")}};
+        f.write_run(run);
+        CHECK(f.has_run("000007"));
+        CHECK(!f.has_run("000008"));
+        CHECK_THROWS_AS(f.write_run(run), H5Error);  // a run is written once
+    }
+    const H5File f = H5File::open(path, false);
+    std::size_t rows = 0, cols = 0;
+    const auto omega = f.read_array("runs/000007/omega", &rows, &cols);
+    CHECK(rows == 3);
+    CHECK(cols == 2);
+    CHECK(omega == std::vector<double>{1.5, -2.25, 3.0, 4.0, 5.0, 6.125});  // exact in float32
+    CHECK(f.read_array("runs/000007/t") == std::vector<double>{0.0, 0.01, 0.02});
+    f.read_array("runs/000007/joint_yaw", &rows, &cols);
+    CHECK(rows == 3);
+    CHECK(cols == 0);
+    const Attrs a = f.attrs("runs/000007");
+    CHECK(std::get<double>(a.at("k")) == 2.0);
+    CHECK(std::get<std::int64_t>(a.at("cars")) == 5);
+    CHECK(std::get<std::string>(a.at("status")) == "ok");
+    CHECK(std::get<std::string>(f.attrs("runs/000007/omega").at("units")) == "rad/s");
+    CHECK(std::get<std::string>(f.attrs("runs/000007/omega").at("columns")) == "left,right");
+    const Attrs root = f.root_attrs();
+    CHECK(std::get<std::int64_t>(root.at("format_version")) == kFormatVersion);
+    CHECK(std::get<std::string>(root.at("config")) == "k = 2");
+}
+
+TEST_CASE("the summary table appends rows and keeps its columns and units", "[output]") {
+    const std::string path = tmp("summary.h5");
+    {
+        H5File f = H5File::create(path, {}, columns());
+        f.append_summary({{std::int64_t{0}, 0.5, std::string("ok")}});
+        f.append_summary({{std::int64_t{1}, 1.0, std::string("diverged")}, {std::int64_t{2}, 5.0, std::string("ok")}});
+        CHECK_THROWS_AS(f.append_summary({{std::int64_t{3}, 1.0}}), H5Error);                   // too few values
+        CHECK_THROWS_AS(f.append_summary({{0.5, 1.0, std::string("ok")}}), H5Error);           // run_id not integer
+    }
+    const H5File f = H5File::open(path, false);
+    const auto cols = f.summary_columns();
+    REQUIRE(cols.size() == 3);
+    CHECK(cols[1].name == "k");
+    CHECK(cols[1].units == "N");
+    CHECK(cols[2].type == Column::Type::str);
+    const auto rows = f.read_summary();
+    REQUIRE(rows.size() == 3);
+    CHECK(std::get<std::int64_t>(rows[2][0]) == 2);
+    CHECK(std::get<double>(rows[1][1]) == 1.0);
+    CHECK(std::get<std::string>(rows[1][2]) == "diverged");
+}
+
+TEST_CASE("AtomicPath leaves nothing under the final name unless committed", "[output]") {
+    const std::string final_path = tmp("atomic.h5");
+    std::remove(final_path.c_str());
+    {
+        AtomicPath p(final_path);
+        H5File::create(p.temp(), {}, columns());
+        CHECK(exists(p.temp()));
+    }  // not committed: removed
+    CHECK(!exists(final_path));
+    CHECK(!exists(final_path + ".partial"));
+    {
+        AtomicPath p(final_path);
+        H5File::create(p.temp(), {}, columns());
+        p.commit();
+    }
+    CHECK(exists(final_path));
+    CHECK(!exists(final_path + ".partial"));
+}
+
+TEST_CASE("opening what is not a snakesweep file fails clearly", "[output]") {
+    const std::string junk = tmp("junk.h5");
+    std::ofstream(junk) << "not hdf5";
+    CHECK_THROWS_WITH(H5File::open(junk, false), Catch::Contains("not an HDF5 file"));
+    CHECK_THROWS_AS(H5File::open(tmp("does_not_exist.h5"), false), H5Error);
+}

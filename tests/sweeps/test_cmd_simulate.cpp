@@ -1,0 +1,104 @@
+// `snakesweep simulate` end to end: a good run writes the HDF5 layout; bad input gets a
+// message naming the flag, exit status 2, and no output file.
+#include "output/h5_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+namespace {
+std::string tmp(const std::string& name) { return std::string(SNAKESWEEP_TEST_TMP) + "/" + name; }
+bool exists(const std::string& p) {
+    struct stat st;
+    return ::stat(p.c_str(), &st) == 0;
+}
+struct Result {
+    int status;
+    std::string err;
+};
+Result run(const std::string& args) {
+    const std::string err = tmp("stderr.txt");
+    const std::string cmd = std::string(SNAKESWEEP_BIN) + " " + args + " > /dev/null 2> " + err;
+    const int raw = std::system(cmd.c_str());
+    std::ifstream in(err);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, ss.str()};
+}
+}  // namespace
+
+TEST_CASE("simulate writes one run and a one-row summary", "[cli]") {
+    const std::string out = tmp("sim_ok.h5");
+    std::remove(out.c_str());
+    const auto r = run("simulate --cars 3 --k 2 --a 1 --slope 0.05 --duration 2 --reverse -o " + out);
+    REQUIRE(r.status == 0);
+    const auto f = snake::out::H5File::open(out, false);
+    std::size_t rows = 0, cols = 0;
+    f.read_array("runs/000000/omega", &rows, &cols);
+    CHECK(rows == 201);
+    CHECK(cols == 6);
+    f.read_array("runs/000000/joint_yaw", &rows, &cols);
+    CHECK(cols == 2);
+    const auto a = f.attrs("runs/000000");
+    CHECK(std::get<double>(a.at("k")) == 2.0);
+    CHECK(std::get<double>(a.at("reverse")) == 1.0);
+    CHECK(std::get<double>(a.at("slope")) == 0.05);
+    CHECK(std::get<double>(a.at("transient")) == 1.0);  // half the duration by default
+    const auto rows_ = f.read_summary();
+    CHECK(rows_.size() == 1);
+    // refuses to overwrite without --force
+    const auto again = run("simulate --duration 1 -o " + out);
+    CHECK(again.status == 2);
+    CHECK_THAT(again.err, Catch::Contains("--force"));
+    CHECK(run("simulate --duration 0.5 --force -o " + out).status == 0);
+}
+
+TEST_CASE("bad input gets a clear message naming the flag and exit status 2 and no output file", "[cli]") {
+    struct Case {
+        const char* args;
+        const char* says;
+    };
+    const Case cases[] = {
+        {"--bogus 3", "--bogus"},
+        {"--body-mass -1", "--body-mass"},
+        {"--cars 0", "--cars"},
+        {"--k abc", "--k"},
+        {"--slope 2", "--slope"},
+        {"--cars 2.5", "--cars"},
+        {"--car-k 1,2", "--car-k"},
+        {"--wall 1,2,x,0", "--wall"},
+        {"--transient 10 --duration 5", "--transient"},
+        {"--tau 0", "--tau"},
+    };
+    for (const Case& c : cases) {
+        const std::string out = tmp("bad.h5");
+        std::remove(out.c_str());
+        const auto r = run(std::string("simulate ") + c.args + " -o " + out);
+        INFO(c.args << " -> " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(c.says));
+        CHECK(!exists(out));
+        CHECK(!exists(out + ".partial"));
+    }
+    CHECK(run("simulate --duration 1").status == 2);  // no -o
+    CHECK(run("").status == 2);                        // no sub-command
+}
+
+TEST_CASE("--help lists the flags with units and defaults", "[cli]") {
+    const std::string out = tmp("help.txt");
+    const std::string cmd = std::string(SNAKESWEEP_BIN) + " simulate --help > " + out;
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::ifstream in(out);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string help = ss.str();
+    CHECK_THAT(help, Catch::Contains("--k NUMBER"));
+    CHECK_THAT(help, Catch::Contains("[N]"));
+    CHECK_THAT(help, Catch::Contains("(default 0.05"));
+    CHECK_THAT(help, Catch::Contains("--reverse"));
+    CHECK_THAT(help, Catch::Contains("--wall"));
+}
