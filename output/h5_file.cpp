@@ -11,6 +11,21 @@ namespace snake::out {
 
 namespace {
 
+// File access list whose metadata cache holds all dirty metadata until a flush.
+hid_t crash_safe_fapl() {
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5AC_cache_config_t cfg;
+    cfg.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+    if (H5Pget_mdc_config(fapl, &cfg) >= 0) {
+        cfg.evictions_enabled = false;
+        cfg.incr_mode = H5C_incr__off;
+        cfg.flash_incr_mode = H5C_flash_incr__off;
+        cfg.decr_mode = H5C_decr__off;
+        H5Pset_mdc_config(fapl, &cfg);
+    }
+    return fapl;
+}
+
 void quiet_hdf5() {
     static std::once_flag once;
     std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
@@ -151,7 +166,8 @@ void H5File::close() {
 
 H5File H5File::create(const std::string& path, const Attrs& root, const std::vector<Column>& summary) {
     quiet_hdf5();
-    const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    Hid fapl(crash_safe_fapl(), H5Pclose, "create file access list");
+    const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
     if (f < 0) throw H5Error("cannot create HDF5 file " + path);
     H5File file(f, path);
     write_attr(f, "format_version", kFormatVersion);
@@ -173,7 +189,8 @@ H5File H5File::create(const std::string& path, const Attrs& root, const std::vec
 H5File H5File::open(const std::string& path, bool writable) {
     quiet_hdf5();
     if (H5Fis_hdf5(path.c_str()) <= 0) throw H5Error(path + " is not an HDF5 file (or cannot be read)");
-    const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT);
+    Hid fapl(crash_safe_fapl(), H5Pclose, "create file access list");
+    const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl);
     if (f < 0) throw H5Error("cannot open HDF5 file " + path);
     H5File file(f, path);
     if (H5Aexists(f, "format_version") <= 0 || H5Lexists(f, "summary", H5P_DEFAULT) <= 0)
@@ -293,6 +310,39 @@ void H5File::append_summary(const std::vector<Row>& rows) {
     Hid mspace(H5Screate_simple(1, count, nullptr), H5Sclose, "create memory space");
     Hid type(compound_type(cols), H5Tclose, "create summary type");
     check(H5Dwrite(ds, type, mspace, fspace, H5P_DEFAULT, buf.data()), "write summary rows");
+}
+
+void H5File::replace_summary(const std::vector<Row>& rows) {
+    {
+        Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
+        hsize_t zero[1] = {0};
+        check(H5Dset_extent(ds, zero), "truncate /summary");
+    }
+    append_summary(rows);
+}
+
+void H5File::delete_run(const std::string& id) {
+    check(H5Ldelete(static_cast<hid_t>(id_), ("runs/" + id).c_str(), H5P_DEFAULT), "delete run " + id);
+}
+
+std::vector<std::string> H5File::run_ids() const {
+    Hid g(H5Gopen2(static_cast<hid_t>(id_), "runs", H5P_DEFAULT), H5Gclose, "open /runs");
+    H5G_info_t info;
+    check(H5Gget_info(g, &info), "inspect /runs");
+    std::vector<std::string> ids;
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+        const ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+        std::string name(static_cast<std::size_t>(len) + 1, '\0');
+        H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
+        name.resize(static_cast<std::size_t>(len));
+        ids.push_back(name);
+    }
+    return ids;
+}
+
+void H5File::set_attr(const std::string& object_path, const std::string& name, const AttrValue& value) {
+    Hid obj(H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT), H5Oclose, "open " + object_path);
+    write_attr(obj, name, value);
 }
 
 std::vector<Row> H5File::read_summary() const {

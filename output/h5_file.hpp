@@ -42,6 +42,12 @@ public:
     void write_run(const RunData& run);
     bool has_run(const std::string& id) const;
     void append_summary(const std::vector<Row>& rows);
+    /// Replaces the whole summary table (e.g. with its rows sorted).
+    void replace_summary(const std::vector<Row>& rows);
+    /// Removes /runs/<id> (a run written without its summary row by a killed writer).
+    void delete_run(const std::string& id);
+    std::vector<std::string> run_ids() const;
+    void set_attr(const std::string& object_path, const std::string& name, const AttrValue& value);
     void flush();
     void close();
 

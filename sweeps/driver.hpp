@@ -1,0 +1,54 @@
+// The sweep driver: runs the simulations of a SweepConfig on OpenMP threads and writes
+// them, from one writer thread, into one HDF5 file.
+//
+// - Runs are scheduled dynamically (they differ in cost). Each finished run goes through
+//   a bounded queue to the writer, so memory stays bounded however many runs there are.
+// - After every run the file is flushed: a killed sweep leaves a file holding every run
+//   that finished, and `resume` completes it (checked by the config hash).
+// - When the sweep completes, /summary is sorted by run id, so the file's content does not
+//   depend on the number of threads or the order the runs finished in.
+#pragma once
+
+#include "sweeps/config.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace snake {
+
+struct SweepOptions {
+    std::string output;
+    int threads = 0;            ///< 0: all cores (OpenMP's default)
+    bool resume = false;
+    bool force = false;
+    int shard_index = 0;        ///< run only ids with id % shard_count == shard_index
+    int shard_count = 1;
+    bool progress = true;       ///< progress on stderr
+};
+
+struct SweepResult {
+    std::size_t planned = 0;    ///< runs of this shard
+    std::size_t skipped = 0;    ///< already in the file (resume)
+    std::size_t done = 0;       ///< run now
+    std::size_t failed = 0;     ///< diverged or error
+    double wall_seconds = 0;
+};
+
+class SweepError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Ids of the runs of one shard.
+std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int shard_count);
+
+/// Runs the sweep. Throws SweepError on a file problem (exists without --force or
+/// --resume; resume of a file of another config; unreadable file).
+SweepResult run_sweep(const SweepConfig& config, const SweepOptions& options);
+
+/// Rough cost model of one run in core-seconds (calibrated by bench_engine, docs/benchmarks.md).
+double estimated_core_seconds(const SimSpec& spec);
+
+}  // namespace snake
