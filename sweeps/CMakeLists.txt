@@ -2,9 +2,14 @@ add_library(snake_sweeps
   run_to_h5.cpp
   spec_options.cpp
   cmd_simulate.cpp
+  cmd_run.cpp
+  cmd_export.cpp
+  config.cpp
+  driver.cpp
+  progress.cpp
 )
 target_include_directories(snake_sweeps PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snake_sweeps PUBLIC snake_engine snake_output CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_link_libraries(snake_sweeps PUBLIC snake_engine snake_output CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::TOMLPP Threads::Threads)
 target_compile_definitions(snake_sweeps PUBLIC SNAKESWEEP_VERSION="${PROJECT_VERSION}")
 
 add_executable(snakesweep cli_main.cpp)

@@ -10,6 +10,8 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", SNAKESWEEP_VERSION);
     std::map<std::string, snake::CommandRunner> commands;
     commands["simulate"] = snake::add_simulate_command(app);
+    commands["run"] = snake::add_run_command(app);
+    commands["export"] = snake::add_export_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
