@@ -168,7 +168,7 @@ H5File H5File::create(const std::string& path, const Attrs& root, const std::vec
     quiet_hdf5();
     Hid fapl(crash_safe_fapl(), H5Pclose, "create file access list");
     const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-    if (f < 0) throw H5Error("cannot create HDF5 file " + path);
+    if (f < 0) throw H5Error("cannot create HDF5 file " + path + " (is the directory writable, or the file open in another program?)");
     H5File file(f, path);
     write_attr(f, "format_version", kFormatVersion);
     for (const auto& [k, v] : root) write_attr(f, k, v);
@@ -191,7 +191,7 @@ H5File H5File::open(const std::string& path, bool writable) {
     if (H5Fis_hdf5(path.c_str()) <= 0) throw H5Error(path + " is not an HDF5 file (or cannot be read)");
     Hid fapl(crash_safe_fapl(), H5Pclose, "create file access list");
     const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl);
-    if (f < 0) throw H5Error("cannot open HDF5 file " + path);
+    if (f < 0) throw H5Error("cannot open HDF5 file " + path + (writable ? " for writing (is it open in another program?)" : ""));
     H5File file(f, path);
     if (H5Aexists(f, "format_version") <= 0 || H5Lexists(f, "summary", H5P_DEFAULT) <= 0)
         throw H5Error(path + " is not a snakesweep file (no format_version or /summary)");

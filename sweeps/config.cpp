@@ -202,7 +202,8 @@ std::vector<double> expand_num(double from, double to, std::int64_t count, bool 
         const double f = count == 1 ? 0.0 : static_cast<double>(i) / static_cast<double>(count - 1);
         out.push_back(log ? std::exp(std::log(from) + f * (std::log(to) - std::log(from))) : from + f * (to - from));
     }
-    if (count > 1) out.back() = to;  // the endpoint exactly
+    out.front() = from;  // the endpoints exactly
+    if (count > 1) out.back() = to;
     return out;
 }
 

@@ -1,0 +1,104 @@
+// `snakesweep run` and `snakesweep export` end to end.
+#include "output/h5_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+namespace {
+std::string tmp(const std::string& name) { return std::string(SNAKESWEEP_TEST_TMP) + "/" + name; }
+bool exists(const std::string& p) {
+    struct stat st;
+    return ::stat(p.c_str(), &st) == 0;
+}
+std::string write(const std::string& name, const std::string& text) {
+    std::ofstream(tmp(name)) << text;
+    return tmp(name);
+}
+std::string slurp(const std::string& p) {
+    std::ifstream in(p);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+struct Result {
+    int status;
+    std::string out, err;
+};
+Result run(const std::string& args) {
+    const std::string cmd = std::string(SNAKESWEEP_BIN) + " " + args + " > " + tmp("run_out.txt") + " 2> " + tmp("run_err.txt");
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(tmp("run_out.txt")), slurp(tmp("run_err.txt"))};
+}
+const char* kTiny = "[fixed]\ncars = 1\nduration = 1\ntransient = 0.5\n[vary]\nk = [1, 2]\n";
+}  // namespace
+
+TEST_CASE("run writes the sweep and export writes its summary as CSV", "[cli]") {
+    const std::string cfg = write("tiny.toml", kTiny), out = tmp("tiny.h5"), csv = tmp("tiny.csv");
+    std::remove(out.c_str());
+    const auto r = run("run " + cfg + " -o " + out + " --threads 2");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Catch::Contains("warning"));  // the short window
+    CHECK_THAT(r.err, Catch::Contains("2/2 runs"));
+    {
+        const auto f = snake::out::H5File::open(out, false);
+        CHECK(f.read_summary().size() == 2);
+        CHECK(f.run_ids() == std::vector<std::string>{"000000", "000001"});
+    }
+    REQUIRE(run("export " + out + " --csv -o " + csv).status == 0);
+    const std::string text = slurp(csv);
+    CHECK(text.rfind("run_id,cars,k,a,", 0) == 0);
+    CHECK(std::count(text.begin(), text.end(), '\n') == 3);
+    // exists: refused without --force
+    CHECK(run("run " + cfg + " -o " + out).status == 2);
+    const auto forced = run("run " + cfg + " -o " + out + " --force -q");
+    INFO(forced.err);
+    CHECK(forced.status == 0);
+}
+
+TEST_CASE("dry-run prints the plan and the cost and writes nothing", "[cli]") {
+    const std::string cfg = write("dry.toml", "[vary]\nk = {from = 0, to = 1, step = 0.1}\na = [0.5, 1]\n"), out = tmp("dry.h5");
+    std::remove(out.c_str());
+    const auto r = run("run " + cfg + " -o " + out + " --dry-run");
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("runs          22"));
+    CHECK_THAT(r.out, Catch::Contains("core-seconds"));
+    CHECK_THAT(r.out, Catch::Contains("run_id"));
+    CHECK(!exists(out));
+}
+
+TEST_CASE("bad configs exit with status 2 and a message and create no output file", "[cli]") {
+    struct Case {
+        const char* text;
+        const char* says;
+    };
+    const Case cases[] = {
+        {"[fixed]\nbogus = 1\n", "bad.toml:2: key 'fixed.bogus': unknown parameter"},
+        {"[fixed]\nk = true\n", "bad.toml:2: key 'fixed.k': expected a number"},
+        {"[vary]\nk = []\n", "empty list"},
+        {"[vary]\nk = {from = 0, to = 1, step = -1}\n", "wrong sign"},
+        {"[fixed]\ncars = 0\n", "key 'fixed.cars'"},
+        {"[fixed]\nk = -1\n", "key 'fixed.k': must be >= 0"},
+        {"[fixed\nk = 1\n", "bad.toml:1: TOML syntax error"},
+        {"[vary]\nk = {from = 0, to = 1, num = 1001}\na = {from = 0, to = 1, num = 1001}\n", "more than a million"},
+    };
+    for (const Case& c : cases) {
+        const std::string cfg = write("bad.toml", c.text), out = tmp("bad_out.h5");
+        std::remove(out.c_str());
+        const auto r = run("run " + cfg + " -o " + out);
+        INFO(c.text << " -> " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(c.says));
+        CHECK(!exists(out));
+    }
+    const auto missing = run("run " + tmp("no_such_config.toml") + " -o " + tmp("x.h5"));
+    CHECK(missing.status == 2);
+    CHECK_THAT(missing.err, Catch::Contains("cannot read the config file"));
+    CHECK(run("run " + write("ok.toml", kTiny) + " -o " + tmp("x.h5") + " --shard 2/2").status == 2);
+    CHECK(run("export " + tmp("no_such.h5")).status == 2);
+}

@@ -1,0 +1,162 @@
+// Sweep configs: grid expansion (counts, order, zip, log spacing, float endpoints) and
+// bad configs with file, line, key and what was expected.
+#include "sweeps/config.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using snake::ConfigError;
+using snake::parse_config;
+
+namespace {
+snake::SweepConfig parse(const std::string& text) { return parse_config(text, "test.toml"); }
+std::string error_of(const std::string& text) {
+    try {
+        parse(text);
+    } catch (const ConfigError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+}  // namespace
+
+TEST_CASE("a step range includes its floating-point endpoint", "[config]") {
+    const auto v = snake::expand_step(0, 1, 0.1);
+    REQUIRE(v.size() == 11);
+    CHECK(v.front() == 0.0);
+    CHECK(v.back() == Approx(1.0));
+    CHECK(snake::expand_step(0.3, 0.6, 0.02).size() == 16);
+    CHECK(snake::expand_step(1, 0, -0.25) == std::vector<double>{1, 0.75, 0.5, 0.25, 0});
+    CHECK(snake::expand_step(2, 2, 1).size() == 1);
+    CHECK(snake::expand_step(0, 1, 0.3).size() == 4);  // 0, 0.3, 0.6, 0.9: 1.0 is not on the grid
+}
+
+TEST_CASE("num ranges are linear or logarithmic with exact endpoints", "[config]") {
+    const auto lin = snake::expand_num(0.5, 2.0, 4, false);
+    CHECK(lin == std::vector<double>{0.5, 1.0, 1.5, 2.0});
+    const auto lg = snake::expand_num(0.01, 1.0, 5, true);
+    REQUIRE(lg.size() == 5);
+    CHECK(lg.front() == 0.01);
+    CHECK(lg.back() == 1.0);
+    for (std::size_t i = 1; i < lg.size(); ++i) CHECK(lg[i] / lg[i - 1] == Approx(std::sqrt(std::sqrt(100.0))));
+    CHECK(snake::expand_num(3, 7, 1, false) == std::vector<double>{3});
+}
+
+TEST_CASE("runs are the cartesian product in file order with the last axis fastest", "[config]") {
+    const auto c = parse(R"(
+[fixed]
+cars = 3
+[vary]
+k = [0.5, 1, 5]
+a = {from = 0.5, to = 2, step = 0.5}
+reverse = [false, true]
+)");
+    CHECK(c.run_count() == 3 * 4 * 2);
+    CHECK(c.swept() == std::vector<std::string>{"k", "a", "reverse"});
+    CHECK(c.swept_values(0) == std::vector<double>{0.5, 0.5, 0});
+    CHECK(c.swept_values(1) == std::vector<double>{0.5, 0.5, 1});
+    CHECK(c.swept_values(2) == std::vector<double>{0.5, 1.0, 0});
+    CHECK(c.swept_values(23) == std::vector<double>{5, 2.0, 1});
+    const auto s = c.run_spec(9);  // k index 1, a index 0, reverse 1
+    CHECK(s.car.k == 1.0);
+    CHECK(s.controller.a == 0.5);
+    CHECK(s.controller.reverse);
+    CHECK(s.cars == 3);
+    CHECK(s.numerics.duration == snake::kSweepDuration);  // sweep defaults
+    CHECK(s.numerics.transient == snake::kSweepTransient);
+    CHECK(c.warnings.empty());
+}
+
+TEST_CASE("zip groups vary together as one axis", "[config]") {
+    const auto c = parse(R"(
+[[zip]]
+a = [0.5, 1.0, 1.0]
+k = [0.5, 1.0, 5.0]
+[vary]
+seed = {from = 0, to = 1, step = 1}
+tau = {from = 0.01, to = 1, num = 3, log = true}
+)");
+    CHECK(c.run_count() == 3 * 2 * 3);
+    CHECK(c.swept() == std::vector<std::string>{"a", "k", "seed", "tau"});
+    const auto last = c.swept_values(17);
+    CHECK(last[0] == 1.0);
+    CHECK(last[1] == 5.0);
+    CHECK(last[2] == 1.0);
+    CHECK(last[3] == 1.0);
+    CHECK(c.swept_values(1)[3] == Approx(0.1));
+}
+
+TEST_CASE("the config hash follows the resolved config and not the text", "[config]") {
+    const auto a = parse("[vary]\nk = [1, 2]\n");
+    const auto b = parse("# a comment\n[vary]\nk = [1.0, 2.0]\n");
+    const auto c = parse("[vary]\nk = [1, 3]\n");
+    CHECK(a.hash == b.hash);
+    CHECK(a.hash != c.hash);
+}
+
+TEST_CASE("obstacles and per-car lists in a config", "[config]") {
+    const auto c = parse(R"(
+[fixed]
+cars = 3
+car_k = [2, 0.3, 2]
+[[walls]]
+x = 3.0
+length = 8
+angle = 1.5707963
+[[boxes]]
+x = 1.0
+y = 0.5
+)");
+    const auto s = c.run_spec(0);
+    REQUIRE(s.per_car.size() == 3);
+    CHECK(s.per_car[1].k == 0.3);
+    REQUIRE(s.arena.walls.size() == 1);
+    CHECK(s.arena.walls[0].x == 3.0);
+    CHECK(s.arena.walls[0].thickness == 0.3);  // default kept
+    REQUIRE(s.arena.boxes.size() == 1);
+    CHECK(s.arena.boxes[0].mass == 0.3);
+}
+
+TEST_CASE("a short statistics window draws a warning", "[config]") {
+    const auto c = parse("[fixed]\nduration = 60\ntransient = 40\n");
+    REQUIRE(c.warnings.size() == 1);
+    CHECK_THAT(c.warnings[0], Catch::Contains("settle"));
+}
+
+TEST_CASE("bad configs name the file and the line and the key and what was expected", "[config]") {
+    struct Case {
+        const char* text;
+        const char* says;
+    };
+    const Case cases[] = {
+        {"[fixed]\ncars = 5\nbogus = 1\n", "test.toml:3: key 'fixed.bogus': unknown parameter"},
+        {"[vary]\nkk = [1]\n", "test.toml:2: key 'vary.kk': unknown parameter"},
+        {"colour = 3\n", "test.toml:1: key 'colour': unknown key"},
+        {"[fixed]\nk = \"two\"\n", "test.toml:2: key 'fixed.k': expected a number, got a string"},
+        {"[vary]\nk = []\n", "test.toml:2: key 'vary.k': empty list"},
+        {"[vary]\nk = {from = 1, to = 2, num = 0}\n", "key 'vary.k.num': empty range"},
+        {"[vary]\nk = {from = 1, to = 2, step = -0.1}\n", "key 'vary.k.step': has the wrong sign"},
+        {"[vary]\nk = {from = 1, to = 2, step = 0}\n", "key 'vary.k.step': must not be 0"},
+        {"[fixed]\ncars = 0\n", "test.toml:2: key 'fixed.cars': must be a whole number >= 1"},
+        {"[vary]\nk = [1, -2]\n", "test.toml:2: key 'vary.k': must be >= 0"},
+        {"[vary]\nk = {from = -1, to = 1, step = 0.5}\n", "key 'vary.k': range value -1: must be >= 0"},
+        {"[fixed]\nk = = 2\n", "test.toml:2: TOML syntax error"},
+        {"[[zip]]\na = [1, 2]\nk = [1, 2, 3]\n", "test.toml:3: key 'zip.k': a zip group's lists must have equal lengths"},
+        {"[vary]\nk = {from = 1, to = 2}\n", "key 'vary.k': range needs exactly one of 'step' and 'num'"},
+        {"[vary]\nk = {from = 0, to = 2, num = 3, log = true}\n", "log range needs from > 0"},
+        {"[fixed]\ncars = 2\ncar_k = [1, 2, 3]\n", "key 'fixed.car_k': needs one value per car (2)"},
+        {"[fixed]\nduration = 100\ntransient = 200\n", "key 'transient': run 0: must be shorter than duration"},
+        {"[fixed]\nreverse = 3\n", "key 'fixed.reverse': expected true or false"},
+    };
+    for (const Case& c : cases) {
+        const std::string e = error_of(c.text);
+        INFO(c.text << "-> " << e);
+        CHECK_THAT(e, Catch::Contains(c.says));
+    }
+}
+
+TEST_CASE("an unreadable config file is an error naming it", "[config]") {
+    CHECK_THROWS_WITH(snake::load_config("/nonexistent/dir/x.toml"),
+                      Catch::Contains("/nonexistent/dir/x.toml: cannot read the config file"));
+}

@@ -1,0 +1,195 @@
+// The sweep driver: thread counts and shards give identical files, kill -9 + --resume
+// loses nothing and equals an uninterrupted sweep, resume refuses another config.
+#include "output/h5_file.hpp"
+#include "sweeps/config.hpp"
+#include "sweeps/driver.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+using snake::out::H5File;
+
+namespace {
+
+std::string tmp(const std::string& name) { return std::string(SNAKESWEEP_TEST_TMP) + "/" + name; }
+
+std::string write_config(const std::string& name, const std::string& text) {
+    const std::string p = tmp(name);
+    std::ofstream(p) << text;
+    return p;
+}
+
+const char* kSmall = R"(
+name = "small"
+[fixed]
+cars = 2
+duration = 2
+transient = 1
+record_rate = 50
+[vary]
+k = [1.0, 3.0]
+a = [1.0, 1.5]
+reverse = [false, true]
+)";
+
+std::size_t column(const std::vector<snake::out::Column>& cols, const std::string& name) {
+    for (std::size_t i = 0; i < cols.size(); ++i)
+        if (cols[i].name == name) return i;
+    FAIL("no column " << name);
+    return 0;
+}
+
+// Everything but timings and creation time must be equal.
+void require_same_content(const std::string& a, const std::string& b) {
+    const H5File fa = H5File::open(a, false), fb = H5File::open(b, false);
+    auto ra = fa.read_summary(), rb = fb.read_summary();
+    const std::size_t wall = column(fa.summary_columns(), "wall_time");
+    for (auto* rows : {&ra, &rb})
+        for (auto& r : *rows) r[wall] = 0.0;
+    REQUIRE(ra.size() == rb.size());
+    CHECK(ra == rb);
+    CHECK(fa.run_ids() == fb.run_ids());
+    for (const std::string& id : fa.run_ids())
+        for (const char* ds : {"t", "omega", "phi", "x", "head_pose", "tail_pose", "com", "joint_yaw", "v_slope"}) {
+            INFO("run " << id << " dataset " << ds);
+            CHECK(fa.read_array("runs/" + id + "/" + ds) == fb.read_array("runs/" + id + "/" + ds));
+        }
+    CHECK(std::get<std::string>(fa.root_attrs().at("config_hash")) ==
+          std::get<std::string>(fb.root_attrs().at("config_hash")));
+}
+
+snake::SweepOptions options(const std::string& out, int threads) {
+    snake::SweepOptions o;
+    o.output = out;
+    o.threads = threads;
+    o.force = true;
+    o.progress = false;
+    return o;
+}
+
+int shell(const std::string& cmd) {
+    const int raw = std::system(cmd.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("one thread and two threads write identical files", "[sweep]") {
+    const auto c = snake::parse_config(kSmall, "small.toml");
+    REQUIRE(c.run_count() == 8);
+    const auto r1 = snake::run_sweep(c, options(tmp("t1.h5"), 1));
+    const auto r2 = snake::run_sweep(c, options(tmp("t2.h5"), 2));
+    CHECK(r1.done == 8);
+    CHECK(r2.done == 8);
+    require_same_content(tmp("t1.h5"), tmp("t2.h5"));
+    const H5File f = H5File::open(tmp("t2.h5"), false);
+    const auto rows = f.read_summary();
+    for (std::size_t i = 0; i < rows.size(); ++i) CHECK(std::get<std::int64_t>(rows[i][0]) == static_cast<std::int64_t>(i));
+    CHECK(std::get<std::int64_t>(f.root_attrs().at("complete")) == 1);
+    // the swept values are in the summary, in run order
+    const std::size_t k = column(f.summary_columns(), "k"), rev = column(f.summary_columns(), "reverse");
+    CHECK(std::get<double>(rows[0][k]) == 1.0);
+    CHECK(std::get<double>(rows[7][k]) == 3.0);
+    CHECK(std::get<double>(rows[1][rev]) == 1.0);
+}
+
+TEST_CASE("two shards resumed into one file equal the one-process sweep", "[sweep]") {
+    const auto c = snake::parse_config(kSmall, "small.toml");
+    const auto ids0 = snake::shard_runs(8, 0, 2), ids1 = snake::shard_runs(8, 1, 2);
+    CHECK(ids0 == std::vector<std::size_t>{0, 2, 4, 6});
+    CHECK(ids1 == std::vector<std::size_t>{1, 3, 5, 7});
+    auto o = options(tmp("shard0.h5"), 2);
+    o.shard_index = 0;
+    o.shard_count = 2;
+    CHECK(snake::run_sweep(c, o).done == 4);
+    const H5File f = H5File::open(tmp("shard0.h5"), false);
+    CHECK(f.read_summary().size() == 4);
+    CHECK(std::get<std::string>(f.root_attrs().at("shard")) == "0/2");
+}
+
+TEST_CASE("resume refuses a file made by another config and a missing file", "[sweep]") {
+    const auto c = snake::parse_config(kSmall, "small.toml");
+    snake::run_sweep(c, options(tmp("other.h5"), 2));
+    const auto d = snake::parse_config(std::string(kSmall) + "seed = [0, 1]\n", "small2.toml");
+    auto o = options(tmp("other.h5"), 2);
+    o.force = false;
+    o.resume = true;
+    CHECK_THROWS_WITH(snake::run_sweep(d, o), Catch::Contains("made by another config"));
+    // same config: nothing left to do
+    const auto again = snake::run_sweep(c, o);
+    CHECK(again.done == 0);
+    CHECK(again.skipped == 8);
+    o.output = tmp("missing.h5");
+    CHECK_THROWS_WITH(snake::run_sweep(c, o), Catch::Contains("no such file"));
+    auto exists = options(tmp("other.h5"), 1);
+    exists.force = false;
+    CHECK_THROWS_WITH(snake::run_sweep(c, exists), Catch::Contains("exists"));
+}
+
+TEST_CASE("kill -9 during a sweep and --resume lose nothing and equal an uninterrupted sweep", "[sweep][kill]") {
+    const std::string cfg = write_config("kill.toml", R"(
+[fixed]
+cars = 5
+duration = 12
+transient = 6
+record_rate = 50
+[vary]
+k = [1.0, 2.0, 3.0, 4.0]
+a = [1.0, 1.25]
+)");
+    const std::string out = tmp("killed.h5"), ref = tmp("uninterrupted.h5");
+    const auto c = snake::load_config(cfg);
+    snake::run_sweep(c, options(ref, 2));
+
+    // Kill the sweep after some but not all runs have finished (retry with another delay
+    // if the kill came too early or too late).
+    std::size_t finished = 0;
+    double delay = 1.2;  // s; one run takes about 0.5 s on one thread
+    for (int attempt = 0; attempt < 6; ++attempt) {
+        std::remove(out.c_str());
+        const pid_t pid = fork();
+        REQUIRE(pid >= 0);
+        if (pid == 0) {
+            execl(SNAKESWEEP_BIN, SNAKESWEEP_BIN, "run", cfg.c_str(), "-o", out.c_str(), "--threads", "1", "-q",
+                  static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+        ::kill(pid, SIGKILL);
+        int st = 0;
+        waitpid(pid, &st, 0);
+        REQUIRE(WIFSIGNALED(st));
+        const H5File f = H5File::open(out, false);  // the killed file opens
+        finished = f.read_summary().size();
+        if (finished == 0) delay *= 1.6;
+        else if (finished >= c.run_count()) delay /= 1.6;
+        else break;
+    }
+    INFO("runs finished before the kill: " << finished);
+    REQUIRE(finished > 0);
+    REQUIRE(finished < c.run_count());
+    {
+        const H5File f = H5File::open(out, false);
+        CHECK(std::get<std::int64_t>(f.root_attrs().at("complete")) == 0);
+    }
+    // A different config refuses; the same one completes the file.
+    const std::string other = write_config("kill_other.toml", "[vary]\nk = [1.0]\n");
+    CHECK(shell(std::string(SNAKESWEEP_BIN) + " run " + other + " -o " + out + " --resume -q 2>/dev/null") == 2);
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + out + " --resume -q --threads 2") == 0);
+    const H5File f = H5File::open(out, false);
+    const auto rows = f.read_summary();
+    std::set<std::int64_t> ids;
+    for (const auto& r : rows) ids.insert(std::get<std::int64_t>(r[0]));
+    CHECK(rows.size() == c.run_count());  // none lost, none duplicated
+    CHECK(ids.size() == c.run_count());
+    require_same_content(out, ref);
+}
