@@ -6,6 +6,8 @@ add_library(snake_sweeps
   cmd_export.cpp
   config.cpp
   driver.cpp
+  finished_run.cpp
+  sweep_writer.cpp
   progress.cpp
 )
 target_include_directories(snake_sweeps PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/test_tmp.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <sys/stat.h>
@@ -10,11 +12,8 @@
 using namespace snake::out;
 
 namespace {
-std::string tmp(const std::string& name) { return std::string(SNAKESWEEP_TEST_TMP) + "/" + name; }
-bool exists(const std::string& p) {
-    struct stat st;
-    return ::stat(p.c_str(), &st) == 0;
-}
+using snake_test::tmp;
+using snake_test::exists;
 std::vector<Column> columns() {
     return {{"run_id", Column::Type::i64, ""}, {"k", Column::Type::f64, "N"}, {"status", Column::Type::str, ""}};
 }

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/test_tmp.hpp"
+
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -11,11 +13,8 @@
 #include <sys/wait.h>
 
 namespace {
-std::string tmp(const std::string& name) { return std::string(SNAKESWEEP_TEST_TMP) + "/" + name; }
-bool exists(const std::string& p) {
-    struct stat st;
-    return ::stat(p.c_str(), &st) == 0;
-}
+using snake_test::tmp;
+using snake_test::exists;
 struct Result {
     int status;
     std::string err;

@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/test_tmp.hpp"
+
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -20,7 +22,7 @@ using snake::out::H5File;
 
 namespace {
 
-std::string tmp(const std::string& name) { return std::string(SNAKESWEEP_TEST_TMP) + "/" + name; }
+using snake_test::tmp;
 
 std::string write_config(const std::string& name, const std::string& text) {
     const std::string p = tmp(name);

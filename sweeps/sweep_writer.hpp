@@ -1,0 +1,30 @@
+// The one writer of a sweep file: opens (or resumes) it, knows which runs are still to do,
+// writes each finished run whole (group, summary row, flush), and completes the file.
+#pragma once
+
+#include "output/h5_file.hpp"
+#include "sweeps/driver.hpp"
+#include "sweeps/finished_run.hpp"
+
+namespace snake {
+
+class SweepWriter {
+public:
+    /// Throws SweepError (file exists, another config, another shard, no file to resume).
+    SweepWriter(const SweepConfig& config, const SweepOptions& options);
+
+    /// Run ids of this shard not yet in the file, in run order.
+    const std::vector<std::size_t>& pending() const { return pending_; }
+    void write(const FinishedRun& run);
+    /// Sorts /summary by run id and marks the file complete.
+    void finish();
+    SweepResult& result() { return result_; }
+
+private:
+    out::H5File file_;
+    std::vector<out::Row> rows_;
+    std::vector<std::size_t> pending_;
+    SweepResult result_;
+};
+
+}  // namespace snake
