@@ -345,6 +345,13 @@ void H5File::set_attr(const std::string& object_path, const std::string& name, c
     write_attr(obj, name, value);
 }
 
+void H5File::copy_run_from(const H5File& source, const std::string& id) {
+    const std::string p = "runs/" + id;
+    if (has_run(id)) throw H5Error("run " + id + " exists already in " + path_);
+    check(H5Ocopy(static_cast<hid_t>(source.id_), p.c_str(), static_cast<hid_t>(id_), p.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+          "copy run " + id + " from " + source.path_);
+}
+
 std::vector<Row> H5File::read_summary() const {
     const std::vector<Column> cols = summary_columns();
     const Layout l = layout_of(cols);

@@ -48,6 +48,8 @@ public:
     void delete_run(const std::string& id);
     std::vector<std::string> run_ids() const;
     void set_attr(const std::string& object_path, const std::string& name, const AttrValue& value);
+    /// Copies /runs/<id> with everything below it from another file.
+    void copy_run_from(const H5File& source, const std::string& id);
     void flush();
     void close();
 

@@ -2,6 +2,7 @@
 #include "sweeps/commands.hpp"
 #include "sweeps/config.hpp"
 #include "sweeps/driver.hpp"
+#include "sweeps/mpi_driver.hpp"
 
 #include <omp.h>
 
@@ -109,8 +110,9 @@ CommandRunner add_run_command(CLI::App& app) {
             return kExitBadInput;
         }
         const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+        MpiSession* mpi = current_mpi();
         if (args->dry_run) {
-            dry_run(config, o, threads);
+            if (!mpi || mpi->rank() == 0) dry_run(config, o, threads);
             return 0;
         }
         if (o.output.empty()) {
@@ -118,7 +120,9 @@ CommandRunner add_run_command(CLI::App& app) {
             return kExitBadInput;
         }
         try {
-            const SweepResult r = run_sweep(config, o);
+            const bool ranks = mpi && mpi->size() > 1;
+            const SweepResult r = ranks ? run_sweep_mpi(config, o, *mpi) : run_sweep(config, o);
+            if (ranks && mpi->rank() != 0) return 0;
             if (!args->quiet)
                 std::fprintf(stderr, "snakesweep run: %zu runs done, %zu already there, %zu failed, %.1f s -> %s\n", r.done,
                              r.skipped, r.failed, r.wall_seconds, o.output.c_str());

@@ -1,0 +1,100 @@
+// Many machines: the MPI path with two ranks, and shards joined by `merge`, each give the
+// file of a one-process sweep; merge refuses shards of different configs.
+#include "output/h5_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "tests/test_tmp.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+using snake::out::H5File;
+using snake_test::exists;
+using snake_test::tmp;
+
+namespace {
+
+const char* kConfig = R"(
+[fixed]
+cars = 3
+duration = 3
+transient = 1
+record_rate = 50
+[vary]
+k = [1.0, 2.5]
+a = [1.0, 1.5, 2.0]
+)";
+
+int shell(const std::string& cmd) {
+    const int raw = std::system(cmd.c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+
+std::string bin() { return SNAKESWEEP_BIN; }
+
+void require_same_content(const std::string& a, const std::string& b) {
+    const H5File fa = H5File::open(a, false), fb = H5File::open(b, false);
+    auto ra = fa.read_summary(), rb = fb.read_summary();
+    const auto cols = fa.summary_columns();
+    for (std::size_t c = 0; c < cols.size(); ++c)
+        if (cols[c].name == "wall_time")
+            for (auto* rows : {&ra, &rb})
+                for (auto& r : *rows) r[c] = 0.0;
+    REQUIRE(ra.size() == 6);
+    CHECK(ra == rb);
+    REQUIRE(fa.run_ids() == fb.run_ids());
+    for (const std::string& id : fa.run_ids())
+        for (const char* ds : {"t", "omega", "phi", "x", "head_pose", "joint_yaw", "joint_pitch", "v_slope"})
+            CHECK(fa.read_array("runs/" + id + "/" + ds) == fb.read_array("runs/" + id + "/" + ds));
+    CHECK(std::get<std::int64_t>(fb.root_attrs().at("complete")) == 1);
+}
+
+}  // namespace
+
+TEST_CASE("the MPI path with two ranks writes the file of a one-process sweep", "[sweep][mpi]") {
+    const std::string cfg = tmp("mpi.toml"), one = tmp("mpi_one.h5"), two = tmp("mpi_two.h5");
+    std::ofstream(cfg) << kConfig;
+    REQUIRE(shell(bin() + " run " + cfg + " -o " + one + " --force -q 2>/dev/null") == 0);
+    const std::string mpirun = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1 "
+                               "mpirun -np 2 ";
+#ifdef SNAKESWEEP_WITH_MPI
+    REQUIRE(shell(mpirun + bin() + " run " + cfg + " -o " + two + " --force -q 2>/dev/null") == 0);
+    require_same_content(one, two);
+    // rank 0 refuses an existing file without --force, and every rank stops
+    CHECK(shell(mpirun + bin() + " run " + cfg + " -o " + two + " -q 2>/dev/null") != 0);
+#else
+    // Built without MPI: under mpirun it refuses instead of writing one file from N processes.
+    CHECK(shell(mpirun + bin() + " run " + cfg + " -o " + two + " --force -q 2>/dev/null") != 0);
+#endif
+}
+
+TEST_CASE("two shards merged equal the one-process sweep and merge refuses mixed configs", "[sweep][merge]") {
+    const std::string cfg = tmp("merge.toml"), one = tmp("merge_one.h5"), s0 = tmp("s0.h5"), s1 = tmp("s1.h5"),
+                      merged = tmp("merged.h5");
+    std::ofstream(cfg) << kConfig;
+    REQUIRE(shell(bin() + " run " + cfg + " -o " + one + " --force -q 2>/dev/null") == 0);
+    REQUIRE(shell(bin() + " run " + cfg + " -o " + s0 + " --shard 0/2 --force -q 2>/dev/null") == 0);
+    REQUIRE(shell(bin() + " run " + cfg + " -o " + s1 + " --shard 1/2 --force -q 2>/dev/null") == 0);
+    REQUIRE(shell(bin() + " merge " + s1 + " " + s0 + " -o " + merged + " --force 2>/dev/null") == 0);
+    require_same_content(one, merged);
+
+    // One shard alone: the merge reports the missing runs; --resume completes the file.
+    const std::string partial = tmp("partial.h5");
+    REQUIRE(shell(bin() + " merge " + s0 + " -o " + partial + " --force 2> " + tmp("merge_err.txt")) == 0);
+    std::ifstream err(tmp("merge_err.txt"));
+    const std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+    CHECK_THAT(text, Catch::Contains("3 of 6 runs missing: 1 3 5"));
+    REQUIRE(shell(bin() + " run " + cfg + " -o " + partial + " --resume -q 2>/dev/null") == 0);
+    require_same_content(one, partial);
+
+    // Shards of another config, and a shard given twice, are refused.
+    const std::string other_cfg = tmp("other.toml"), other = tmp("other_shard.h5"), bad = tmp("bad_merge.h5");
+    std::ofstream(other_cfg) << std::string(kConfig) + "seed = [7]\n";
+    REQUIRE(shell(bin() + " run " + other_cfg + " -o " + other + " --shard 1/2 --force -q 2>/dev/null") == 0);
+    std::remove(bad.c_str());
+    CHECK(shell(bin() + " merge " + s0 + " " + other + " -o " + bad + " 2>/dev/null") == 2);
+    CHECK(shell(bin() + " merge " + s0 + " " + s0 + " -o " + bad + " 2>/dev/null") == 2);
+    CHECK(!exists(bad));
+}
