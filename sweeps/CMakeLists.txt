@@ -5,6 +5,7 @@ add_library(snake_sweeps
   cmd_run.cpp
   cmd_export.cpp
   cmd_merge.cpp
+  cmd_keys.cpp
   config.cpp
   driver.cpp
   finished_run.cpp

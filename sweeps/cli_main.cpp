@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
     commands["run"] = snake::add_run_command(app);
     commands["export"] = snake::add_export_command(app);
     commands["merge"] = snake::add_merge_command(app);
+    commands["keys"] = snake::add_keys_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -8,7 +8,8 @@ function(snake_test name)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 snake_sweeps)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SNAKESWEEP_BIN="$<TARGET_FILE:snakesweep>"
-                                             SNAKESWEEP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+                                             SNAKESWEEP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+                                             SNAKESWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # "-w NoTests": a CTest entry whose filter runs no test case fails instead of passing.
   # Test names must not contain ',' (the discovery script splits names on it).
   catch_discover_tests(${name} TEST_SPEC "~[slow]" TEST_PREFIX "${name}:" EXTRA_ARGS -w NoTests)
@@ -29,6 +30,8 @@ snake_test(test_sweeps_config sweeps/test_config.cpp)
 snake_test(test_sweeps_driver sweeps/test_driver.cpp)
 snake_test(test_sweeps_cmd_run sweeps/test_cmd_run.cpp)
 snake_test(test_sweeps_mpi_and_merge sweeps/test_mpi_and_merge.cpp)
+snake_test(test_sweeps_cmd_keys sweeps/test_cmd_keys.cpp)
+add_dependencies(test_sweeps_cmd_keys snakesweep)
 add_dependencies(test_sweeps_mpi_and_merge snakesweep)
 add_dependencies(test_sweeps_cmd_run snakesweep)
 add_dependencies(test_sweeps_driver snakesweep)
