@@ -1,2 +1,5 @@
 add_executable(bench_engine bench_engine.cpp)
 target_link_libraries(bench_engine PRIVATE snake_engine)
+
+add_executable(bench_sweep bench_sweep.cpp)
+target_link_libraries(bench_sweep PRIVATE snake_sweeps)

@@ -1,0 +1,55 @@
+// Sweep benchmark: runs per hour, speed-up from 1 to 2 threads, and the driver's overhead
+// against the same simulations in a bare loop.
+//   bench_sweep [CONFIG.toml] [--duration S] [--out DIR]
+// Defaults: sweeps/examples/paper_modes.toml with 60 s simulated per run.
+#include "engine/simulation.hpp"
+#include "sweeps/config.hpp"
+#include "sweeps/driver.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace {
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    std::string path = "sweeps/examples/paper_modes.toml", out = "/tmp";
+    double duration = 60;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--duration" && i + 1 < argc) duration = std::atof(argv[++i]);
+        else if (a == "--out" && i + 1 < argc) out = argv[++i];
+        else path = a;
+    }
+    snake::SweepConfig c = snake::load_config(path);
+    c.base.numerics.duration = duration;
+    c.base.numerics.transient = duration / 2;
+    const std::size_t n = c.run_count();
+    std::printf("# %s: %zu runs of %g s simulated\n", path.c_str(), n, duration);
+
+    auto t0 = std::chrono::steady_clock::now();
+    for (std::size_t id = 0; id < n; ++id) snake::simulate(c.run_spec(id));
+    const double bare = seconds_since(t0);
+
+    double t[3] = {0, 0, 0};
+    for (int threads : {1, 2}) {
+        snake::SweepOptions o;
+        o.output = out + "/bench_sweep_" + std::to_string(threads) + ".h5";
+        o.threads = threads;
+        o.force = true;
+        o.progress = false;
+        t0 = std::chrono::steady_clock::now();
+        snake::run_sweep(c, o);
+        t[threads] = seconds_since(t0);
+    }
+    std::printf("bare loop, 1 core        %8.2f s  (%.0f runs/hour)\n", bare, 3600 * n / bare);
+    std::printf("sweep, 1 thread          %8.2f s  (%.0f runs/hour)  driver overhead %+.2f %%\n", t[1], 3600 * n / t[1],
+                100 * (t[1] - bare) / bare);
+    std::printf("sweep, 2 threads         %8.2f s  (%.0f runs/hour)  speed-up %.2fx\n", t[2], 3600 * n / t[2], t[1] / t[2]);
+    return 0;
+}
