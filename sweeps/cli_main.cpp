@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     commands["export"] = snake::add_export_command(app);
     commands["merge"] = snake::add_merge_command(app);
     commands["keys"] = snake::add_keys_command(app);
+    commands["wheel"] = snake::add_wheel_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

@@ -15,6 +15,7 @@ CommandRunner add_run_command(CLI::App& app);
 CommandRunner add_export_command(CLI::App& app);
 CommandRunner add_merge_command(CLI::App& app);
 CommandRunner add_keys_command(CLI::App& app);
+CommandRunner add_wheel_command(CLI::App& app);
 
 /// Exit status for bad input (flags, configs, files).
 constexpr int kExitBadInput = 2;
