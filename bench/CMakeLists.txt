@@ -3,3 +3,6 @@ target_link_libraries(bench_engine PRIVATE snake_engine)
 
 add_executable(bench_sweep bench_sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE snake_sweeps)
+
+add_executable(bench_wheel bench_wheel.cpp)
+target_link_libraries(bench_wheel PRIVATE snake_wheel)

@@ -1,0 +1,105 @@
+#!/usr/bin/python3
+"""Pictures of the isolated wheel, as the paper's bifurcation figures.
+
+    scripts/plot_wheel.py portrait PORTRAIT.csv -o PICTURE.png     # from `snakesweep wheel portrait`
+    scripts/plot_wheel.py diagram DIAGRAM.csv -o PICTURE.png       # from `snakesweep wheel bifurcations -o`
+
+Portrait: the (phi, omega) projection: sample trajectories (violet), unstable manifolds of the
+saddles (blue), stable cycles (red), saddles (black) and stable fixpoints (green).
+Diagram: mean omega and the omega range of the cycles against k, stable branches solid,
+unstable dashed; stationary states (omega = 0) stable in green, unstable in grey.
+"""
+import argparse
+import csv
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read(path):
+    with open(path) as f:
+        header = f.readline() if False else None  # noqa: F841
+        lines = [ln for ln in f if not ln.startswith("#")]
+    return list(csv.DictReader(lines))
+
+
+def portrait(rows, out, title):
+    curves = defaultdict(list)
+    kinds = {}
+    for r in rows:
+        c = int(r["curve"])
+        curves[c].append((float(r["phi"]), float(r["omega"])))
+        kinds[c] = r["kind"]
+    style = {"trajectory": ("tab:purple", 0.6, 0.7), "unstable_manifold": ("tab:blue", 1.2, 1.0),
+             "rotating_cycle": ("tab:red", 2.0, 1.0), "librating_cycle": ("tab:red", 2.0, 1.0)}
+    fig, ax = plt.subplots(figsize=(8, 5))
+    for c, pts in curves.items():
+        kind = kinds[c]
+        phi = [p[0] for p in pts]
+        om = [p[1] for p in pts]
+        if kind in style:
+            col, lw, al = style[kind]
+            ax.plot(phi, om, color=col, lw=lw, alpha=al)
+        elif kind == "saddle":
+            ax.plot(phi, om, "ko", ms=5)
+        elif kind == "stable_fixpoint":
+            ax.plot(phi, om, "o", color="tab:green", ms=6)
+    ax.set_xlabel(r"$\varphi$")
+    ax.set_ylabel(r"$\omega$")
+    ax.set_xlim(-7, 13)
+    ax.set_ylim(-15, 15)
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+def diagram(rows, out, title):
+    fig, ax = plt.subplots(figsize=(8, 5))
+    branches = defaultdict(list)
+    for r in rows:
+        branches[r["branch"]].append(r)
+    for name, rs in branches.items():
+        if name.startswith("fixpoint"):
+            ks = [float(r["k"]) for r in rs]
+            st = [r["stable"] == "1" for r in rs]
+            ax.scatter(ks, [0.0] * len(ks), s=4, c=["tab:green" if s else "lightgrey" for s in st])
+            continue
+        for stable in (True, False):
+            seg = [r for r in rs if (r["stable"] == "1") == stable]
+            if not seg:
+                continue
+            k = [float(r["k"]) for r in seg]
+            ls = "-" if stable else "--"
+            col = "tab:red" if rs[0]["kind"] == "rotating" else "tab:blue"
+            ax.plot(k, [float(r["mean_omega"]) for r in seg], ls, color=col, lw=1.5,
+                    label=f"{rs[0]['kind']} cycle, {'stable' if stable else 'unstable'}: mean omega")
+            ax.plot(k, [float(r["omega_max"]) for r in seg], ls, color=col, lw=0.7, alpha=0.6)
+            ax.plot(k, [float(r["omega_min"]) for r in seg], ls, color=col, lw=0.7, alpha=0.6)
+    ax.set_xlabel("k")
+    ax.set_ylabel(r"$\omega$ (mean: thick; range: thin)")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("what", choices=["portrait", "diagram"])
+    p.add_argument("file")
+    p.add_argument("-o", "--output", required=True)
+    a = p.parse_args()
+    with open(a.file) as f:
+        first = f.readline().lstrip("# ").strip()
+    rows = read(a.file)
+    if not rows:
+        sys.exit(f"plot_wheel: no rows in {a.file}")
+    (portrait if a.what == "portrait" else diagram)(rows, a.output, first)
+
+
+if __name__ == "__main__":
+    main()
