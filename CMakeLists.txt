@@ -23,12 +23,13 @@ find_package(CLI11 REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(Threads REQUIRED)
 find_package(Boost 1.66 REQUIRED)
-pkg_check_modules(FFTW3 IMPORTED_TARGET fftw3)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 # OpenMPI is optional: without it `snakesweep run` uses the cores of one machine.
 find_package(MPI COMPONENTS CXX)
 
 add_subdirectory(engine)
 add_subdirectory(output)
+add_subdirectory(classify)
 add_subdirectory(sweeps)
 add_subdirectory(bench)
 

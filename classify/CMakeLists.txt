@@ -1,0 +1,12 @@
+# Classification of time series: no Bullet, no robot; FFTW, nanoflann.
+add_library(snake_classify
+  fft.cpp
+  spectrum.cpp
+  embedding.cpp
+  lyapunov.cpp
+  zero_one.cpp
+  surrogates.cpp
+  classify.cpp
+)
+target_include_directories(snake_classify PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(snake_classify PUBLIC PkgConfig::FFTW3)

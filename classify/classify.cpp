@@ -1,0 +1,152 @@
+#include "classify/classify.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace snake::cls {
+
+namespace {
+
+double spread(const std::vector<double>& x, std::size_t from, std::size_t to) {
+    const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
+    return *hi - *lo;
+}
+
+double stddev(const std::vector<double>& x) {
+    const double m = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+    double s = 0;
+    for (double v : x) s += (v - m) * (v - m);
+    return std::sqrt(s / x.size());
+}
+
+}  // namespace
+
+Evidence classify_series(const std::vector<double>& x, double dt, const Thresholds& th) {
+    if (x.size() < 200) throw std::invalid_argument("too few points: " + std::to_string(x.size()) + " (need at least 200)");
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (!std::isfinite(x[i])) throw std::invalid_argument("value " + std::to_string(i) + " is not finite (NaN or Inf)");
+    if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("the time step must be > 0");
+    const double total = spread(x, 0, x.size());
+    if (total == 0) throw std::invalid_argument("the series is constant");
+    Evidence ev;
+    ev.n = x.size();
+    ev.dt = dt;
+    ev.tail_spread = spread(x, 3 * x.size() / 4, x.size()) / total;
+    ev.lag = choose_lag(x);
+    ev.spectrum = summarize(welch(x, dt));
+    ev.zero_one = zero_one_test(x, ev.lag);
+    if (ev.tail_spread < th.fixedpoint_tail) {
+        ev.label = "fixedpoint";
+        ev.reason = "the last quarter varies by " + std::to_string(ev.tail_spread) + " of the total spread";
+        return ev;
+    }
+    // embedding and exponent (evidence for every other label)
+    LyapunovOptions lo;
+    lo.lag = ev.lag;
+    ev.lyapunov = largest_lyapunov(x, dt, lo);
+    ev.dimension = ev.lyapunov.dimension;
+    ev.theiler = ev.lyapunov.theiler;
+    if (!ev.lyapunov.ok) throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
+    if (ev.spectrum.line_share >= th.line_share) {
+        ev.label = ev.spectrum.independent >= 2 ? "quasiperiodic" : "periodic";
+        ev.reason = std::to_string(static_cast<int>(100 * ev.spectrum.line_share)) + " % of the power in spectral lines, " +
+                    std::to_string(ev.spectrum.independent) + " independent frequenc" +
+                    (ev.spectrum.independent == 1 ? "y" : "ies");
+        return ev;
+    }
+    ev.surrogates = surrogate_test(x, std::max<std::size_t>(ev.dimension, 2), ev.lag, ev.lag, ev.theiler);
+    ev.surrogates_run = true;
+    const bool deterministic = ev.surrogates.data_error < th.surrogate_margin * ev.surrogates.surrogate_min;
+    const bool positive = ev.lyapunov.exponent > 0 && ev.lyapunov.exponent > 2 * ev.lyapunov.uncertainty;
+    if (deterministic && positive) {
+        ev.label = "chaotic";
+        ev.reason = "broadband, deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
+                    " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates), positive exponent";
+    } else if (deterministic) {
+        ev.label = ev.spectrum.independent >= 2 ? "quasiperiodic" : "periodic";
+        ev.reason = "deterministic but no positive exponent";
+    } else {
+        ev.label = "noise";
+        ev.reason = "not distinguishable from linear stochastic surrogates (prediction error " +
+                    std::to_string(ev.surrogates.data_error) + " vs " + std::to_string(ev.surrogates.surrogate_min) + ")";
+    }
+    return ev;
+}
+
+RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const Thresholds& th) {
+    RobotEvidence r;
+    if (wheels == 0 || omega.size() < 100 * wheels) {
+        r.label = "stationary";
+        r.reason = "too few samples";
+        return r;
+    }
+    const std::size_t T = omega.size() / wheels;
+    double sum = 0, sum_abs = 0;
+    for (double w : omega) {
+        sum += w;
+        sum_abs += std::fabs(w);
+    }
+    r.mean_omega = sum / omega.size();
+    r.mean_abs_omega = sum_abs / omega.size();
+    auto column = [&](std::size_t c) {
+        std::vector<double> v(T);
+        for (std::size_t t = 0; t < T; ++t) v[t] = omega[t * wheels + c];
+        return v;
+    };
+    const std::vector<double> head = column(0);
+    const SpectralSummary hs = summarize(welch(head, dt));
+    r.dominant_freq = hs.dominant;
+    r.spectral_entropy = hs.entropy;
+    if (r.mean_abs_omega < th.still_omega) {
+        r.label = "stationary";
+        r.reason = "mean |omega| below " + std::to_string(th.still_omega) + " rad/s";
+        return r;
+    }
+    if (std::fabs(r.mean_omega) < th.oscillating_ratio * r.mean_abs_omega) {
+        r.label = "oscillating";
+        r.reason = "omega non-zero with mean near zero (forth-and-back)";
+        return r;
+    }
+    // left-right difference of every car: the lateral swing
+    double sync = 0;
+    std::vector<double> diff_last;
+    for (std::size_t car = 0; car < wheels / 2; ++car) {
+        const auto l = column(2 * car), rr = column(2 * car + 1);
+        std::vector<double> d(T);
+        for (std::size_t t = 0; t < T; ++t) d[t] = l[t] - rr[t];
+        sync += stddev(d) / r.mean_abs_omega;
+        if (car + 1 == wheels / 2) diff_last = d;
+    }
+    r.sync = sync / static_cast<double>(wheels / 2);
+    const SpectralSummary ds = summarize(welch(diff_last, dt));
+    r.swing_freq = ds.dominant;
+    if (r.swing_freq > 0) {
+        const auto l = column(wheels - 2), rr = column(wheels - 1);
+        cross_phase(l, rr, dt, r.swing_freq, &r.swing_phase, nullptr);
+    }
+    if (r.sync < th.sync_ratio) {
+        r.label = "straight";
+        r.reason = "left and right wheels synchronized (std of their difference " + std::to_string(r.sync) +
+                   " of mean |omega|)";
+        return r;
+    }
+    const ZeroOneResult z = zero_one_test(diff_last, choose_lag(diff_last));
+    r.k01 = z.K;
+    if (ds.line_share >= th.swing_share && z.K < 0.5) {
+        r.label = "meandering";
+        r.reason = "a regular lateral swing at " + std::to_string(r.swing_freq) + " Hz, left/right phase " +
+                   std::to_string(r.swing_phase) + " rad";
+        return r;
+    }
+    LyapunovOptions lo;
+    lo.max_references = 5000;
+    const LyapunovResult ly = largest_lyapunov(diff_last, dt, lo);
+    r.lyapunov = ly.exponent;
+    r.label = "chaotic";
+    r.reason = "broadband lateral swing (K = " + std::to_string(z.K) + ", exponent " + std::to_string(ly.exponent) + ")";
+    return r;
+}
+
+}  // namespace snake::cls

@@ -1,0 +1,201 @@
+#include "classify/lyapunov.hpp"
+
+#include "classify/knn.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace snake::cls {
+
+namespace {
+
+struct Line {
+    double slope = 0, intercept = 0, r2 = 0, slope_se = 0;
+};
+
+Line fit(const std::vector<double>& x, const std::vector<double>& y, std::size_t a, std::size_t b) {
+    Line l;
+    const double n = static_cast<double>(b - a + 1);
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+    for (std::size_t i = a; i <= b; ++i) {
+        sx += x[i];
+        sy += y[i];
+        sxx += x[i] * x[i];
+        sxy += x[i] * y[i];
+        syy += y[i] * y[i];
+    }
+    const double vx = sxx - sx * sx / n, vy = syy - sy * sy / n, cxy = sxy - sx * sy / n;
+    if (vx <= 0) return l;
+    l.slope = cxy / vx;
+    l.intercept = (sy - l.slope * sx) / n;
+    l.r2 = vy > 0 ? cxy * cxy / (vx * vy) : 1.0;
+    const double resid = std::max(0.0, vy - l.slope * cxy);
+    l.slope_se = n > 2 ? std::sqrt(resid / (n - 2) / vx) : 0;
+    return l;
+}
+
+}  // namespace
+
+double fit_scaling_region(DivergenceCurve& c, double* slope_error) {
+    const auto& y = c.mean_log;
+    const std::size_t n = y.size();
+    if (n < 3) return 0;
+    // Saturation: the plateau level is the mean of the last third; the region must end
+    // before the curve has risen through 80 % of its total rise.
+    const double y0 = y.front();
+    double plateau = 0;
+    for (std::size_t i = 2 * n / 3; i < n; ++i) plateau += y[i];
+    plateau /= static_cast<double>(n - 2 * n / 3);
+    const double rise = plateau - y0;
+    std::size_t end = n - 1;
+    if (rise > 0)
+        for (std::size_t i = 0; i < n; ++i)
+            if (y[i] > y0 + 0.8 * rise) {
+                end = i;
+                break;
+            }
+    end = std::max<std::size_t>(end, 2);
+    // Candidate windows inside [0, end]: longest with R^2 >= 0.99 (at least 3 points);
+    // ties broken by the larger slope (the early exponential part, before the bend).
+    double best_score = -1, best_slope = 0, best_se = 0;
+    for (std::size_t a = 0; a + 2 <= end; ++a)
+        for (std::size_t b = a + 2; b <= end; ++b) {
+            const Line l = fit(c.steps, y, a, b);
+            if (l.r2 < 0.99 || l.slope <= 0) continue;
+            const double score = static_cast<double>(b - a) + 1e-3 * l.slope;
+            if (score > best_score) {
+                best_score = score;
+                best_slope = l.slope;
+                best_se = l.slope_se;
+                c.fit_first = a;
+                c.fit_last = b;
+            }
+        }
+    if (best_score < 0) {  // no straight stretch: the overall slope up to saturation
+        const Line l = fit(c.steps, y, 0, end);
+        c.fit_first = 0;
+        c.fit_last = end;
+        best_slope = l.slope;
+        best_se = l.slope_se;
+    }
+    if (slope_error) *slope_error = best_se;
+    return best_slope;
+}
+
+LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt) {
+    LyapunovResult r;
+    r.lag = opt.lag ? opt.lag : choose_lag(x);
+    // mean period from the mean frequency of zero crossings of the mean-removed series
+    const double mean = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+    std::size_t crossings = 0;
+    for (std::size_t i = 1; i < x.size(); ++i) crossings += (x[i - 1] - mean) * (x[i] - mean) < 0;
+    const std::size_t period = crossings > 1 ? 2 * x.size() / crossings : x.size();
+    std::size_t theiler = opt.theiler;
+    r.dimension = opt.dimension ? opt.dimension : choose_dimension(x, r.lag, std::max<std::size_t>(r.lag, 1));
+    if (!theiler) theiler = std::max<std::size_t>(r.lag * r.dimension, std::min<std::size_t>(period, x.size() / 20));
+    r.theiler = theiler;
+    const Embedding e = embed(x, r.dimension, r.lag);
+    if (e.n < 2 * theiler + 50) {
+        r.note = "too few points for the embedding (" + std::to_string(e.n) + " delay vectors, Theiler window " +
+                 std::to_string(theiler) + ")";
+        return r;
+    }
+    std::size_t steps = opt.max_steps;
+    if (!steps) steps = std::clamp<std::size_t>(std::max<std::size_t>(3 * period, 10 * r.lag), 12, std::min<std::size_t>(400, e.n / 10));
+    Cloud cloud{e.points.data(), e.n, e.m};
+    KdTree tree(static_cast<int>(e.m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    tree.buildIndex();
+
+    const std::size_t usable = e.n - steps;
+    const std::size_t stride = std::max<std::size_t>(1, usable / opt.max_references);
+    std::vector<double> sum(steps + 1, 0.0), kantz_sum(steps + 1, 0.0);
+    std::vector<std::size_t> count(steps + 1, 0), kantz_count(steps + 1, 0);
+    std::vector<double> nn_dist;
+    auto dist = [&](std::size_t i, std::size_t j) {
+        double d = 0;
+        for (std::size_t k = 0; k < e.m; ++k) {
+            const double v = e.points[i * e.m + k] - e.points[j * e.m + k];
+            d += v * v;
+        }
+        return std::sqrt(d);
+    };
+    for (std::size_t i = 0; i < usable; i += stride) {
+        TheilerNearest nn(i, theiler);
+        tree.findNeighbors(nn, &e.points[i * e.m], nanoflann::SearchParams());
+        if (!nn.size() || nn.index() >= usable || nn.dist2() <= 0) continue;
+        nn_dist.push_back(std::sqrt(nn.dist2()));
+        const std::size_t j = nn.index();
+        for (std::size_t k = 0; k <= steps; ++k) {
+            const double d = dist(i + k, j + k);
+            if (d > 0) {
+                sum[k] += std::log(d);
+                ++count[k];
+            }
+        }
+    }
+    // Kantz: the mean distance to all neighbours within eps of the reference (eps: a small
+    // quantile of the nearest-neighbour distances), its log averaged over references.
+    if (!nn_dist.empty()) {
+        std::vector<double> sorted = nn_dist;
+        std::sort(sorted.begin(), sorted.end());
+        const double eps = sorted[sorted.size() / 2] * 2;
+        std::vector<std::pair<std::size_t, double>> found;
+        const std::size_t kstride = std::max<std::size_t>(stride, usable / 4000);
+        for (std::size_t i = 0; i < usable; i += kstride) {
+            found.clear();
+            tree.radiusSearch(&e.points[i * e.m], eps * eps, found, nanoflann::SearchParams(32, 0, false));
+            std::vector<std::size_t> nbrs;
+            for (const auto& [j, d2] : found) {
+                const std::size_t gap = j > i ? j - i : i - j;
+                if (gap > theiler && j < usable) nbrs.push_back(j);
+            }
+            if (nbrs.empty()) continue;
+            for (std::size_t k = 0; k <= steps; ++k) {
+                double s = 0;
+                for (std::size_t j : nbrs) s += dist(i + k, j + k);
+                s /= static_cast<double>(nbrs.size());
+                if (s > 0) {
+                    kantz_sum[k] += std::log(s);
+                    ++kantz_count[k];
+                }
+            }
+        }
+    }
+    for (std::size_t k = 0; k <= steps; ++k) {
+        if (count[k]) {
+            r.rosenstein.steps.push_back(static_cast<double>(k));
+            r.rosenstein.mean_log.push_back(sum[k] / count[k]);
+        }
+        if (kantz_count[k]) {
+            r.kantz.steps.push_back(static_cast<double>(k));
+            r.kantz.mean_log.push_back(kantz_sum[k] / kantz_count[k]);
+        }
+    }
+    if (r.rosenstein.steps.size() < 3) {
+        r.note = "no neighbours outside the Theiler window";
+        return r;
+    }
+    double se = 0;
+    const double slope = fit_scaling_region(r.rosenstein, &se);
+    r.exponent = slope / dt;
+    // Uncertainty: the fit's standard error, and how far the slopes of the two halves of
+    // the region and the Kantz estimate are from it.
+    double spread = se;
+    const std::size_t a = r.rosenstein.fit_first, b = r.rosenstein.fit_last, m = (a + b) / 2;
+    if (m - a >= 2 && b - m >= 2) {
+        DivergenceCurve h1 = r.rosenstein, h2 = r.rosenstein;
+        const Line l1 = fit(h1.steps, h1.mean_log, a, m), l2 = fit(h2.steps, h2.mean_log, m, b);
+        spread = std::max({spread, std::fabs(l1.slope - slope), std::fabs(l2.slope - slope)});
+    }
+    if (r.kantz.steps.size() >= 3) {
+        DivergenceCurve kc = r.kantz;
+        r.kantz_exponent = fit_scaling_region(kc, nullptr) / dt;
+        r.kantz = kc;
+    }
+    r.uncertainty = spread / dt;
+    r.ok = true;
+    return r;
+}
+
+}  // namespace snake::cls

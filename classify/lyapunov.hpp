@@ -1,0 +1,43 @@
+// The largest Lyapunov exponent of a scalar series from the divergence of nearby
+// trajectories in a delay embedding (Rosenstein et al. 1993; Kantz 1994), with a kd-tree
+// neighbour search, a Theiler window, and an automatic choice of the linear scaling region.
+#pragma once
+
+#include "classify/embedding.hpp"
+
+#include <string>
+#include <vector>
+
+namespace snake::cls {
+
+struct DivergenceCurve {
+    std::vector<double> steps;     ///< k (samples)
+    std::vector<double> mean_log;  ///< <ln d(k)>
+    std::size_t fit_first = 0, fit_last = 0;  ///< the scaling region, inclusive
+};
+
+struct LyapunovResult {
+    double exponent = 0;           ///< per time unit (slope / dt)
+    double uncertainty = 0;        ///< per time unit: spread of the slope over the region's halves and its fit error
+    DivergenceCurve rosenstein, kantz;
+    double kantz_exponent = 0;
+    std::size_t lag = 0, dimension = 0, theiler = 0;
+    bool ok = false;
+    std::string note;
+};
+
+struct LyapunovOptions {
+    std::size_t lag = 0;           ///< 0: from the data
+    std::size_t dimension = 0;     ///< 0: from the data
+    std::size_t theiler = 0;       ///< 0: lag x dimension, at least the mean period estimate
+    std::size_t max_steps = 0;     ///< divergence curve length; 0: automatic
+    std::size_t max_references = 20000;  ///< reference points used (evenly spread)
+};
+
+LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt = {});
+
+/// The scaling region of a divergence curve: the longest stretch before saturation whose
+/// points lie on a line (R^2 >= 0.99), preferring early, steep stretches. Returns the slope.
+double fit_scaling_region(DivergenceCurve& c, double* slope_error);
+
+}  // namespace snake::cls

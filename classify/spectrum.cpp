@@ -1,0 +1,164 @@
+#include "classify/spectrum.hpp"
+
+#include "classify/fft.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+
+namespace snake::cls {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+std::size_t segment_length(std::size_t n, std::size_t want) {
+    if (want) return std::min(want, n);
+    std::size_t s = 64;
+    while (s * 2 <= n / 8) s *= 2;
+    return std::min(s, n);
+}
+
+// Hann-windowed, linearly detrended segment starting at `start`.
+std::vector<double> prepared(const std::vector<double>& x, std::size_t start, std::size_t len, const std::vector<double>& w) {
+    double st = 0, sx = 0, stt = 0, stx = 0;
+    for (std::size_t i = 0; i < len; ++i) {
+        const double t = static_cast<double>(i);
+        st += t;
+        sx += x[start + i];
+        stt += t * t;
+        stx += t * x[start + i];
+    }
+    const double n = static_cast<double>(len);
+    const double slope = (n * stx - st * sx) / (n * stt - st * st), icept = (sx - slope * st) / n;
+    std::vector<double> seg(len);
+    for (std::size_t i = 0; i < len; ++i) seg[i] = (x[start + i] - (icept + slope * static_cast<double>(i))) * w[i];
+    return seg;
+}
+
+std::vector<double> hann(std::size_t len) {
+    std::vector<double> w(len);
+    for (std::size_t i = 0; i < len; ++i) w[i] = 0.5 - 0.5 * std::cos(2 * kPi * static_cast<double>(i) / static_cast<double>(len));
+    return w;
+}
+
+}  // namespace
+
+Psd welch(const std::vector<double>& x, double dt, std::size_t segment) {
+    Psd p;
+    const std::size_t len = segment_length(x.size(), segment), hop = std::max<std::size_t>(1, len / 2);
+    const std::vector<double> w = hann(len);
+    double wss = 0;
+    for (double v : w) wss += v * v;
+    std::vector<double> acc(len / 2 + 1, 0.0);
+    std::size_t count = 0;
+    for (std::size_t start = 0; start + len <= x.size(); start += hop, ++count) {
+        const auto X = rfft(prepared(x, start, len, w));
+        for (std::size_t k = 0; k < X.size(); ++k) acc[k] += std::norm(X[k]);
+    }
+    p.df = 1.0 / (static_cast<double>(len) * dt);
+    for (std::size_t k = 0; k < acc.size(); ++k) {
+        double v = acc[k] / count * dt / wss;
+        if (k != 0 && !(len % 2 == 0 && k == len / 2)) v *= 2;
+        p.freq.push_back(static_cast<double>(k) * p.df);
+        p.power.push_back(v);
+    }
+    return p;
+}
+
+SpectralSummary summarize(const Psd& p, std::size_t max_peaks) {
+    SpectralSummary s;
+    const std::size_t n = p.power.size();
+    double total = 0;
+    for (std::size_t k = 1; k < n; ++k) total += p.power[k];  // without the mean
+    if (total <= 0 || n < 5) return s;
+    double h = 0;
+    for (std::size_t k = 1; k < n; ++k)
+        if (p.power[k] > 0) {
+            const double q = p.power[k] / total;
+            h -= q * std::log(q);
+        }
+    s.entropy = h / std::log(static_cast<double>(n - 1));
+    std::vector<double> sorted(p.power.begin() + 1, p.power.end());
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    const double background = sorted[sorted.size() / 2];
+    // local maxima well above the background, strongest first
+    // (bins 0 and 1 hold the mean and the leakage of the detrended window: no lines there;
+    // the last bin, the Nyquist frequency, is a line if it tops its neighbour)
+    std::vector<std::size_t> cand;
+    for (std::size_t k = 2; k < n; ++k)
+        if (p.power[k] >= p.power[k - 1] && (k + 1 == n || p.power[k] > p.power[k + 1]) &&
+            p.power[k] > 100 * background && p.power[k] > 1e-6 * total)
+            cand.push_back(k);
+    std::sort(cand.begin(), cand.end(), [&](std::size_t a, std::size_t b) { return p.power[a] > p.power[b]; });
+    // a line must carry at least 1e-3 of the strongest one
+    while (!cand.empty() && p.power[cand.back()] < 1e-3 * p.power[cand.front()]) cand.pop_back();
+    std::vector<char> used(n, 0);
+    double in_lines = 0;
+    for (std::size_t k : cand) {
+        if (s.peaks.size() >= max_peaks) break;
+        if (used[k]) continue;
+        Peak pk;
+        double sw = 0, swf = 0;
+        for (std::size_t j = (k >= 2 ? k - 2 : 1); j <= std::min(n - 1, k + 2); ++j) {
+            if (!used[j]) {
+                pk.power += p.power[j];
+                used[j] = 1;
+            }
+            sw += p.power[j];
+            swf += p.power[j] * p.freq[j];
+        }
+        pk.freq = swf / sw;  // power-weighted centre of the line
+        in_lines += pk.power;
+        s.peaks.push_back(pk);
+    }
+    s.line_share = in_lines / total;
+    // harmonics: a peak at an integer multiple (n >= 2) of a stronger peak, or at a sum /
+    // difference of two stronger peaks, within 1.5 bins, is not a new frequency
+    const double tol = 1.5 * p.df;
+    for (std::size_t i = 0; i < s.peaks.size(); ++i) {
+        for (std::size_t j = 0; j < i && s.peaks[i].harmonic_of < 0; ++j) {
+            const double r = s.peaks[i].freq / s.peaks[j].freq;
+            const double m = std::round(r);
+            if (m >= 2 && m <= 20 && std::fabs(s.peaks[i].freq - m * s.peaks[j].freq) < tol * m) {
+                s.peaks[i].harmonic_of = static_cast<int>(j);
+                s.peaks[i].harmonic = static_cast<int>(m);
+            }
+            // a sub-harmonic of a stronger peak (the stronger one is then its harmonic)
+            const double inv = s.peaks[j].freq / s.peaks[i].freq, mi = std::round(inv);
+            if (s.peaks[i].harmonic_of < 0 && mi >= 2 && mi <= 20 && std::fabs(s.peaks[j].freq - mi * s.peaks[i].freq) < tol * mi &&
+                s.peaks[j].harmonic_of < 0) {
+                // keep i as fundamental, re-label j
+                s.peaks[j].harmonic_of = static_cast<int>(i);
+                s.peaks[j].harmonic = static_cast<int>(mi);
+            }
+        }
+        for (std::size_t a = 0; a < i && s.peaks[i].harmonic_of < 0; ++a)
+            for (std::size_t b = a + 1; b < i && s.peaks[i].harmonic_of < 0; ++b)
+                for (double c : {s.peaks[a].freq + s.peaks[b].freq, std::fabs(s.peaks[a].freq - s.peaks[b].freq)})
+                    if (std::fabs(s.peaks[i].freq - c) < tol) s.peaks[i].harmonic_of = static_cast<int>(a), s.peaks[i].harmonic = 0;
+    }
+    for (const Peak& pk : s.peaks) s.independent += pk.harmonic_of < 0;
+    if (!s.peaks.empty()) s.dominant = s.peaks.front().freq;
+    return s;
+}
+
+void cross_phase(const std::vector<double>& a, const std::vector<double>& b, double dt, double f, double* phase,
+                 double* coherence, std::size_t segment) {
+    const std::size_t n = std::min(a.size(), b.size());
+    const std::size_t len = segment_length(n, segment), hop = std::max<std::size_t>(1, len / 2);
+    const std::vector<double> w = hann(len);
+    const std::size_t k = std::min(len / 2, static_cast<std::size_t>(std::llround(f * len * dt)));
+    std::complex<double> sab = 0;
+    double saa = 0, sbb = 0;
+    for (std::size_t start = 0; start + len <= n; start += hop) {
+        const auto A = rfft(prepared(a, start, len, w)), B = rfft(prepared(b, start, len, w));
+        sab += std::conj(A[k]) * B[k];
+        saa += std::norm(A[k]);
+        sbb += std::norm(B[k]);
+    }
+    if (phase) *phase = std::arg(sab);
+    if (coherence) *coherence = saa > 0 && sbb > 0 ? std::norm(sab) / (saa * sbb) : 0.0;
+}
+
+}  // namespace snake::cls

@@ -1,0 +1,85 @@
+#include "classify/surrogates.hpp"
+
+#include "classify/fft.hpp"
+#include "classify/knn.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+namespace snake::cls {
+
+std::vector<double> iaaft(const std::vector<double>& x, std::uint64_t seed, int iterations) {
+    const std::size_t n = x.size();
+    std::vector<double> sorted(x);
+    std::sort(sorted.begin(), sorted.end());
+    const auto X = rfft(x);
+    std::vector<double> amp(X.size());
+    for (std::size_t k = 0; k < X.size(); ++k) amp[k] = std::abs(X[k]);
+    std::vector<double> s(x);
+    std::mt19937_64 rng(seed);
+    std::shuffle(s.begin(), s.end(), rng);
+    std::vector<std::size_t> order(n);
+    for (int it = 0; it < iterations; ++it) {
+        auto S = rfft(s);
+        for (std::size_t k = 0; k < S.size(); ++k) {
+            const double a = std::abs(S[k]);
+            S[k] = a > 0 ? S[k] * (amp[k] / a) : std::complex<double>(amp[k], 0);
+        }
+        s = irfft(S, n);
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s[a] < s[b]; });
+        for (std::size_t r = 0; r < n; ++r) s[order[r]] = sorted[r];
+    }
+    return s;
+}
+
+double prediction_error(const std::vector<double>& x, std::size_t m, std::size_t lag, std::size_t horizon,
+                        std::size_t theiler, std::size_t k) {
+    const Embedding e = embed(x, m, lag);
+    if (e.n <= horizon + 2 * theiler + k + 10) return 1.0;
+    const std::size_t usable = e.n - horizon;
+    Cloud cloud{e.points.data(), usable, m};
+    KdTree tree(static_cast<int>(m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    tree.buildIndex();
+    const double mean = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+    double var = 0;
+    for (double v : x) var += (v - mean) * (v - mean);
+    var /= x.size();
+    const std::size_t stride = std::max<std::size_t>(1, usable / 2000);
+    double err = 0;
+    std::size_t count = 0;
+    const std::size_t last = (m - 1) * lag;  // the newest coordinate of a delay vector
+    for (std::size_t i = 0; i < usable; i += stride) {
+        TheilerKNearest nn(i, theiler, k);
+        tree.findNeighbors(nn, &e.points[i * m], nanoflann::SearchParams());
+        if (nn.indices().empty()) continue;
+        double pred = 0;
+        for (std::size_t j : nn.indices()) pred += x[j + last + horizon];
+        pred /= static_cast<double>(nn.indices().size());
+        const double d = pred - x[i + last + horizon];
+        err += d * d;
+        ++count;
+    }
+    return count && var > 0 ? err / count / var : 1.0;
+}
+
+SurrogateTest surrogate_test(const std::vector<double>& x0, std::size_t m, std::size_t lag, std::size_t horizon,
+                             std::size_t theiler, int n_surrogates, std::uint64_t seed) {
+    // at most 8192 points (the test is a comparison, not an estimate)
+    std::vector<double> x(x0.begin(), x0.begin() + static_cast<long>(std::min<std::size_t>(x0.size(), 8192)));
+    SurrogateTest t;
+    t.data_error = prediction_error(x, m, lag, horizon, theiler);
+    t.surrogate_min = 1e300;
+    for (int i = 0; i < n_surrogates; ++i) {
+        const double e = prediction_error(iaaft(x, seed + static_cast<std::uint64_t>(i)), m, lag, horizon, theiler);
+        t.surrogate_min = std::min(t.surrogate_min, e);
+        t.surrogate_mean += e / n_surrogates;
+    }
+    t.surrogates = n_surrogates;
+    t.deterministic = t.data_error < 0.8 * t.surrogate_min;
+    return t;
+}
+
+}  // namespace snake::cls

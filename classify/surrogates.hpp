@@ -1,0 +1,32 @@
+// The noise guard: iterated amplitude-adjusted Fourier-transform (IAAFT) surrogates keep a
+// series' power spectrum and value distribution and destroy any deterministic nonlinear
+// structure. A series whose nonlinear prediction error is not clearly below that of every
+// surrogate is indistinguishable from a linear stochastic process: noise, not chaos.
+#pragma once
+
+#include "classify/embedding.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace snake::cls {
+
+std::vector<double> iaaft(const std::vector<double>& x, std::uint64_t seed, int iterations = 50);
+
+/// Mean squared error of a locally constant predictor `horizon` samples ahead in the
+/// embedding (k nearest neighbours outside the Theiler window), relative to the variance.
+double prediction_error(const std::vector<double>& x, std::size_t m, std::size_t lag, std::size_t horizon,
+                        std::size_t theiler, std::size_t k = 4);
+
+struct SurrogateTest {
+    double data_error = 0;       ///< prediction error of the series
+    double surrogate_min = 0;    ///< smallest among the surrogates
+    double surrogate_mean = 0;
+    int surrogates = 0;
+    bool deterministic = false;  ///< data_error < all surrogates, by a margin (rank test, p = 1/(n+1))
+};
+
+SurrogateTest surrogate_test(const std::vector<double>& x, std::size_t m, std::size_t lag, std::size_t horizon,
+                             std::size_t theiler, int n_surrogates = 19, std::uint64_t seed = 7);
+
+}  // namespace snake::cls
