@@ -143,6 +143,18 @@ hid_t compound_type(const std::vector<Column>& cols) {
     return t;
 }
 
+// An empty, extendable, chunked /summary table of the given columns, with their units.
+void create_summary(hid_t f, const std::vector<Column>& columns) {
+    Hid type(compound_type(columns), H5Tclose, "create summary type");
+    hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {256};
+    Hid space(H5Screate_simple(1, dims, maxdims), H5Sclose, "create summary space");
+    Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create property list");
+    check(H5Pset_chunk(dcpl, 1, chunk), "chunk summary");
+    Hid ds(H5Dcreate2(f, "summary", type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose, "create /summary");
+    for (const Column& c : columns)
+        if (!c.units.empty()) write_attr(ds, "units." + c.name, c.units);
+}
+
 }  // namespace
 
 H5File::H5File(long long id, std::string path) : id_(id), path_(std::move(path)) {}
@@ -174,14 +186,7 @@ H5File H5File::create(const std::string& path, const Attrs& root, const std::vec
     for (const auto& [k, v] : root) write_attr(f, k, v);
     Hid runs(H5Gcreate2(f, "runs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create /runs");
 
-    Hid type(compound_type(summary), H5Tclose, "create summary type");
-    hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {256};
-    Hid space(H5Screate_simple(1, dims, maxdims), H5Sclose, "create summary space");
-    Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create property list");
-    check(H5Pset_chunk(dcpl, 1, chunk), "chunk summary");
-    Hid ds(H5Dcreate2(f, "summary", type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose, "create /summary");
-    for (const Column& c : summary)
-        if (!c.units.empty()) write_attr(ds, "units." + c.name, c.units);
+    create_summary(f, summary);
     file.flush();
     return file;
 }
@@ -318,6 +323,13 @@ void H5File::replace_summary(const std::vector<Row>& rows) {
         hsize_t zero[1] = {0};
         check(H5Dset_extent(ds, zero), "truncate /summary");
     }
+    append_summary(rows);
+}
+
+void H5File::rewrite_summary(const std::vector<Column>& columns, const std::vector<Row>& rows) {
+    const hid_t f = static_cast<hid_t>(id_);
+    check(H5Ldelete(f, "summary", H5P_DEFAULT), "remove /summary");
+    create_summary(f, columns);
     append_summary(rows);
 }
 

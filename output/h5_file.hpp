@@ -44,6 +44,8 @@ public:
     void append_summary(const std::vector<Row>& rows);
     /// Replaces the whole summary table (e.g. with its rows sorted).
     void replace_summary(const std::vector<Row>& rows);
+    /// Replaces /summary by a table of other columns (e.g. with label columns added).
+    void rewrite_summary(const std::vector<Column>& columns, const std::vector<Row>& rows);
     /// Removes /runs/<id> (a run written without its summary row by a killed writer).
     void delete_run(const std::string& id);
     std::vector<std::string> run_ids() const;

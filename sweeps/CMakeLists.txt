@@ -7,6 +7,8 @@ add_library(snake_sweeps
   cmd_merge.cpp
   cmd_keys.cpp
   cmd_wheel.cpp
+  cmd_series.cpp
+  cmd_classify.cpp
   config.cpp
   driver.cpp
   finished_run.cpp
@@ -15,7 +17,7 @@ add_library(snake_sweeps
   mpi_common.cpp
 )
 target_include_directories(snake_sweeps PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snake_sweeps PUBLIC snake_engine snake_wheel snake_output CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::TOMLPP Threads::Threads)
+target_link_libraries(snake_sweeps PUBLIC snake_engine snake_wheel snake_classify snake_output CLI11::CLI11 OpenMP::OpenMP_CXX PkgConfig::TOMLPP Threads::Threads)
 target_compile_definitions(snake_sweeps PUBLIC SNAKESWEEP_VERSION="${PROJECT_VERSION}")
 
 if(MPI_CXX_FOUND)

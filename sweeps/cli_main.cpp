@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
     commands["merge"] = snake::add_merge_command(app);
     commands["keys"] = snake::add_keys_command(app);
     commands["wheel"] = snake::add_wheel_command(app);
+    commands["series"] = snake::add_series_command(app);
+    commands["classify"] = snake::add_classify_command(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

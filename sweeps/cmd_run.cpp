@@ -16,7 +16,7 @@ namespace {
 struct RunArgs {
     std::string config, output, shard;
     int threads = 0;
-    bool resume = false, force = false, dry_run = false, yes = false, quiet = false;
+    bool resume = false, force = false, dry_run = false, yes = false, quiet = false, no_classify = false;
 };
 
 constexpr std::size_t kManyRuns = 1000000;
@@ -79,6 +79,7 @@ CommandRunner add_run_command(CLI::App& app) {
     cmd->add_flag("--force", args->force, "overwrite an existing output file");
     cmd->add_flag("--yes", args->yes, "allow more than a million runs");
     cmd->add_flag("-q,--quiet", args->quiet, "no progress");
+    cmd->add_flag("--no-classify", args->no_classify, "do not label the runs (snakesweep classify OUT.h5 does it later)");
     return [args]() -> int {
         SweepOptions o;
         o.output = args->output;
@@ -123,6 +124,7 @@ CommandRunner add_run_command(CLI::App& app) {
             const bool ranks = mpi && mpi->size() > 1;
             const SweepResult r = ranks ? run_sweep_mpi(config, o, *mpi) : run_sweep(config, o);
             if (ranks && mpi->rank() != 0) return 0;
+            if (!args->no_classify) classify_sweep_file(o.output);
             if (!args->quiet)
                 std::fprintf(stderr, "snakesweep run: %zu runs done, %zu already there, %zu failed, %.1f s -> %s\n", r.done,
                              r.skipped, r.failed, r.wall_seconds, o.output.c_str());

@@ -16,6 +16,12 @@ CommandRunner add_export_command(CLI::App& app);
 CommandRunner add_merge_command(CLI::App& app);
 CommandRunner add_keys_command(CLI::App& app);
 CommandRunner add_wheel_command(CLI::App& app);
+CommandRunner add_series_command(CLI::App& app);
+CommandRunner add_classify_command(CLI::App& app);
+
+/// Labels every run of a sweep file and writes label and evidence columns into /summary
+/// (re-runnable). Returns the number of runs labelled; throws out::H5Error.
+std::size_t classify_sweep_file(const std::string& path);
 
 /// Exit status for bad input (flags, configs, files).
 constexpr int kExitBadInput = 2;

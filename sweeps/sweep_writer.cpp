@@ -60,6 +60,16 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o) : file_(op
     // killed mid-run, and is removed.
     std::set<std::int64_t> done;
     rows_ = file_.read_summary();
+    // A labelled file (snakesweep classify) has label columns after the run's own: drop
+    // them while runs are added; classify labels the completed file again.
+    const std::vector<out::Column> own = summary_columns(), have = file_.summary_columns();
+    if (have.size() != own.size()) {
+        bool prefix = have.size() > own.size();
+        for (std::size_t i = 0; prefix && i < own.size(); ++i) prefix = have[i].name == own[i].name;
+        if (!prefix) throw SweepError(o.output + ": its /summary has other columns than this program writes");
+        for (out::Row& r : rows_) r.resize(own.size());
+        file_.rewrite_summary(own, rows_);
+    }
     for (const out::Row& r : rows_) done.insert(std::get<std::int64_t>(r[0]));
     for (const std::string& g : file_.run_ids())
         if (!done.count(std::stoll(g))) file_.delete_run(g);

@@ -1,0 +1,98 @@
+// snakesweep classify OUT.h5: labels every run of a sweep (stationary, oscillating, straight,
+// meandering, chaotic, diverged) from the omega of all wheels after the transient, and writes
+// label and evidence columns into /summary. Re-runnable: the columns are replaced.
+#include "classify/classify.hpp"
+#include "output/h5_file.hpp"
+#include "sweeps/commands.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace snake {
+
+namespace {
+
+using out::Column;
+
+const std::vector<Column> kLabelColumns = {
+    {"label", Column::Type::str, ""},           {"lyapunov", Column::Type::f64, "1/s"},
+    {"k01", Column::Type::f64, ""},             {"dominant_freq", Column::Type::f64, "Hz"},
+    {"spectral_entropy", Column::Type::f64, ""}, {"lr_sync", Column::Type::f64, ""},
+    {"swing_freq", Column::Type::f64, "Hz"},     {"swing_phase", Column::Type::f64, "rad"},
+};
+
+double number(const out::Attrs& a, const std::string& k, double fallback) {
+    const auto it = a.find(k);
+    if (it == a.end()) return fallback;
+    if (const double* d = std::get_if<double>(&it->second)) return *d;
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
+    return fallback;
+}
+
+}  // namespace
+
+std::size_t classify_sweep_file(const std::string& path) {
+    out::H5File f = out::H5File::open(path, true);
+    std::vector<Column> cols = f.summary_columns();
+    std::vector<out::Row> rows = f.read_summary();
+    // drop earlier label columns (re-runnable)
+    std::vector<std::size_t> keep;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+        bool is_label = false;
+        for (const Column& l : kLabelColumns) is_label |= l.name == cols[c].name;
+        if (!is_label) keep.push_back(c);
+    }
+    std::vector<Column> new_cols;
+    for (std::size_t c : keep) new_cols.push_back(cols[c]);
+    std::size_t status_col = 0;
+    for (std::size_t c = 0; c < new_cols.size(); ++c)
+        if (new_cols[c].name == "status") status_col = c;
+    new_cols.insert(new_cols.end(), kLabelColumns.begin(), kLabelColumns.end());
+    for (out::Row& r : rows) {
+        out::Row nr;
+        for (std::size_t c : keep) nr.push_back(r[c]);
+        const std::int64_t id = std::get<std::int64_t>(nr[0]);
+        char g[32];
+        std::snprintf(g, sizeof g, "runs/%06lld", static_cast<long long>(id));
+        cls::RobotEvidence ev;
+        if (std::get<std::string>(nr[status_col]) != "ok") {
+            ev.label = "diverged";
+        } else {
+            const out::Attrs at = f.attrs(g);
+            std::size_t T = 0, W = 0;
+            const auto omega = f.read_array(std::string(g) + "/omega", &T, &W);
+            const auto t = f.read_array(std::string(g) + "/t");
+            const double transient = number(at, "transient", 0);
+            std::size_t first = 0;
+            while (first < T && t[first] < transient) ++first;
+            const double dt = T > 1 ? t[1] - t[0] : 1.0;
+            const std::vector<double> tail(omega.begin() + static_cast<long>(first * W), omega.end());
+            ev = cls::classify_robot(tail, W, dt);
+        }
+        nr.emplace_back(std::in_place_type<std::string>, ev.label);
+        for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
+            nr.emplace_back(std::in_place_type<double>, v);
+        r = std::move(nr);
+    }
+    f.rewrite_summary(new_cols, rows);
+    f.flush();
+    return rows.size();
+}
+
+CommandRunner add_classify_command(CLI::App& app) {
+    auto path = std::make_shared<std::string>();
+    CLI::App* cmd = app.add_subcommand("classify", "label every run of a sweep file and write the labels into /summary");
+    cmd->add_option("file", *path, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
+    return [path]() -> int {
+        try {
+            const std::size_t n = classify_sweep_file(*path);
+            std::fprintf(stderr, "snakesweep classify: %zu runs labelled in %s\n", n, path->c_str());
+        } catch (const out::H5Error& e) {
+            std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());
+            return kExitBadInput;
+        }
+        return 0;
+    };
+}
+
+}  // namespace snake
