@@ -48,7 +48,9 @@ Evidence classify_series(const std::vector<double>& x, double dt, const Threshol
     ev.lyapunov = largest_lyapunov(x, dt, lo);
     ev.dimension = ev.lyapunov.dimension;
     ev.theiler = ev.lyapunov.theiler;
-    if (!ev.lyapunov.ok) throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
+    if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)
+        throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
+    // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
     if (ev.spectrum.line_share >= th.line_share) {
         ev.label = ev.spectrum.independent >= 2 ? "quasiperiodic" : "periodic";
         ev.reason = std::to_string(static_cast<int>(100 * ev.spectrum.line_share)) + " % of the power in spectral lines, " +

@@ -48,6 +48,10 @@ TEST_CASE("run writes the sweep and export writes its summary as CSV", "[cli]") 
         const auto f = snake::out::H5File::open(out, false);
         CHECK(f.read_summary().size() == 2);
         CHECK(f.run_ids() == std::vector<std::string>{"000000", "000001"});
+        // labelled by default: a single car with k = 1 and 2 moves straight
+        const auto cols = f.summary_columns();
+        REQUIRE(cols[cols.size() - 8].name == "label");
+        for (const auto& row : f.read_summary()) CHECK(std::get<std::string>(row[cols.size() - 8]) != "");
     }
     REQUIRE(run("export " + out + " --csv -o " + csv).status == 0);
     const std::string text = slurp(csv);

@@ -1,0 +1,74 @@
+// Locomotion labels from the omega of all wheels: robot-like signals.
+#include "classify/classify.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+using snake::cls::classify_robot;
+
+namespace {
+// T x W omega of a 5-car train: every wheel at w0 with a small common modulation at f_mod
+// (the controller is not rotationally invariant), plus a slow lateral swing of amplitude
+// `swing` at f_swing: left and right wheels in anti-phase, growing towards the tail.
+std::vector<double> train(double w0, double f_mod, double swing, double f_swing, double dt, std::size_t T,
+                          double noise_amp = 0.0) {
+    const std::size_t W = 10;
+    std::vector<double> om(T * W);
+    std::mt19937 g(3);
+    std::normal_distribution<double> nd;
+    for (std::size_t t = 0; t < T; ++t) {
+        const double time = dt * t;
+        for (std::size_t w = 0; w < W; ++w) {
+            const double car = static_cast<double>(w / 2);
+            const double side = w % 2 ? -1.0 : 1.0;
+            om[t * W + w] = w0 + 0.02 * w0 * std::sin(2 * M_PI * f_mod * time) +
+                            side * swing * (1 + 0.3 * car) * std::sin(2 * M_PI * f_swing * time - 0.4 * car) +
+                            noise_amp * nd(g);
+        }
+    }
+    return om;
+}
+}  // namespace
+
+TEST_CASE("synchronized wheels with a small modulation are straight", "[classify][robot]") {
+    const auto r = classify_robot(train(40, 13.0, 0.0, 0.5, 0.01, 6000), 10, 0.01);
+    INFO(r.reason);
+    CHECK(r.label == "straight");
+    CHECK(r.sync < 0.01);
+    CHECK(r.dominant_freq == Approx(13.0).epsilon(0.05));
+}
+
+TEST_CASE("an added slow anti-phase swing is meandering", "[classify][robot]") {
+    const auto r = classify_robot(train(40, 13.0, 8.0, 0.8, 0.01, 6000), 10, 0.01);
+    INFO(r.reason);
+    CHECK(r.label == "meandering");
+    CHECK(r.swing_freq == Approx(0.8).epsilon(0.1));
+    CHECK(std::fabs(std::fabs(r.swing_phase) - M_PI) < 0.3);  // left and right in anti-phase
+}
+
+TEST_CASE("at rest is stationary and forth-and-back is oscillating", "[classify][robot]") {
+    CHECK(classify_robot(std::vector<double>(6000 * 10, 0.01), 10, 0.01).label == "stationary");
+    std::vector<double> om(6000 * 10);
+    for (std::size_t t = 0; t < 6000; ++t)
+        for (std::size_t w = 0; w < 10; ++w) om[t * 10 + w] = 3.0 * std::sin(2 * M_PI * 0.7 * 0.01 * t);
+    CHECK(classify_robot(om, 10, 0.01).label == "oscillating");
+}
+
+TEST_CASE("a broadband lateral swing is chaotic", "[classify][robot]") {
+    // the swing's phase wanders randomly: no line in the left-right difference
+    const std::size_t T = 6000, W = 10;
+    std::vector<double> om(T * W);
+    std::mt19937 g(5);
+    std::normal_distribution<double> nd;
+    double phase = 0;
+    for (std::size_t t = 0; t < T; ++t) {
+        phase += 2 * M_PI * 0.8 * 0.01 + 0.3 * nd(g);
+        for (std::size_t w = 0; w < W; ++w)
+            om[t * W + w] = 40 + (w % 2 ? -1.0 : 1.0) * 10 * std::sin(phase + 0.3 * nd(g));
+    }
+    const auto r = classify_robot(om, W, 0.01);
+    INFO(r.reason);
+    CHECK(r.label == "chaotic");
+}
