@@ -6,3 +6,7 @@ target_link_libraries(bench_sweep PRIVATE snake_sweeps)
 
 add_executable(bench_wheel bench_wheel.cpp)
 target_link_libraries(bench_wheel PRIVATE snake_wheel)
+
+add_executable(bench_classify bench_classify.cpp)
+target_link_libraries(bench_classify PRIVATE snake_classify)
+target_include_directories(bench_classify PRIVATE ${PROJECT_SOURCE_DIR})
