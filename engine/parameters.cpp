@@ -60,7 +60,7 @@ const std::vector<ParamInfo> kTable = {
     SNAKE_REAL("max_distance", "m", "a body further than this from the start: diverged", 0, 1e12, true,
                numerics.max_distance),
     SNAKE_REAL("max_speed", "m/s", "a body faster than this: diverged", 0, 1e12, true, numerics.max_speed),
-    SNAKE_INT("seed", "", "replica id (the engine is deterministic; kept with the run)", 0, 9007199254740992.0, seed),
+    SNAKE_INT("seed", "", "replica id: 0 the exact start, s > 0 phi0 of every wheel shifted by ~1e-3 rad drawn from s", 0, 9007199254740992.0, seed),
 };
 
 #undef SNAKE_REAL

@@ -90,7 +90,10 @@ struct SimSpec {
     ControllerSpec controller;
     ArenaSpec arena;
     NumericsSpec numerics;
-    unsigned long long seed = 0;   ///< replica id; the engine itself is deterministic
+    /// Replica id. 0: the original's exact start. s > 0: every wheel's phi0 is shifted by a
+    /// small deterministic amount drawn from s (normal, std 1e-3 rad): replicas over initial
+    /// conditions; the same seed always gives the same run.
+    unsigned long long seed = 0;
 
     /// Spec of car i (0 = head), honouring per_car.
     const CarSpec& car_at(int i) const;

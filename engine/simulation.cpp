@@ -6,6 +6,7 @@
 #include "engine/train_builder.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <mutex>
 #include <sstream>
@@ -31,6 +32,22 @@ void disable_bullet_profiler() {
         btSetCustomEnterProfileZoneFunc([](const char*) {});
         btSetCustomLeaveProfileZoneFunc([] {});
     });
+}
+
+// Deterministic replica perturbation of wheel w's start: splitmix64 of (seed, w) and a
+// Box-Muller normal with std 1e-3 rad; 0 for seed 0.
+double replica_shift(unsigned long long seed, std::size_t w) {
+    if (seed == 0) return 0.0;
+    auto mix = [](std::uint64_t z) {
+        z += 0x9e3779b97f4a7c15ULL;
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+    };
+    const std::uint64_t a = mix(seed * 1000003ULL + 2 * w), b = mix(seed * 1000003ULL + 2 * w + 1);
+    const double u1 = (static_cast<double>(a >> 11) + 1.0) / 9007199254740993.0;
+    const double u2 = static_cast<double>(b >> 11) / 9007199254740992.0;
+    return 1e-3 * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
 }
 
 struct WheelState {
@@ -87,7 +104,7 @@ struct Simulation::Impl {
             ws.p = NeuronParams{c.a, c.tau, train.wheel_k[w], train.wheel_radius[w], c.wheel_friction};
             ws.wheel = train.wheels[w];
             ws.car = train.bodies[w / 2];
-            ws.phi = phi0;
+            ws.phi = phi0 + replica_shift(spec.seed, w);
             ws.theta_prev = 0;
             ws.omega = 0;
             ws.x = c.x0;

@@ -16,7 +16,7 @@ namespace snake {
 namespace {
 
 struct SeriesArgs {
-    std::string input, column;
+    std::string input, column, curve;
     double dt = 0;
     bool json = false;
 };
@@ -206,6 +206,24 @@ int run_series(const SeriesArgs& a) {
         std::fprintf(stderr, "snakesweep series: error: %s: %s\n", a.input.c_str(), e.what());
         return kExitBadInput;
     }
+    if (!a.curve.empty()) {
+        std::ofstream o(a.curve);
+        if (!o) {
+            std::fprintf(stderr, "snakesweep series: error: cannot write %s\n", a.curve.c_str());
+            return kExitBadInput;
+        }
+        // the divergence curves, for plotting: mean log distance against time
+        o << "# divergence curves of " << name << "; fit region: in_fit = 1; slope / dt = exponent\n"
+          << "step,time,rosenstein,in_fit,kantz\n";
+        const auto& r = ev.lyapunov.rosenstein;
+        const auto& kz = ev.lyapunov.kantz;
+        for (std::size_t i = 0; i < r.steps.size(); ++i) {
+            o << r.steps[i] << "," << r.steps[i] * ev.dt << "," << r.mean_log[i] << ","
+              << (i >= r.fit_first && i <= r.fit_last) << ",";
+            if (i < kz.mean_log.size()) o << kz.mean_log[i];
+            o << "\n";
+        }
+    }
     std::string freqs;
     for (const auto& p : ev.spectrum.peaks) {
         char b[64];
@@ -254,6 +272,8 @@ CommandRunner add_series_command(CLI::App& app) {
     cmd->add_option("--column", args->column, "column name (CSV) or index (HDF5 2-D dataset); default: the first data column");
     cmd->add_option("--dt", args->dt, "sampling interval (default: from the time column, else 1)")->check(CLI::PositiveNumber);
     cmd->add_flag("--json", args->json, "machine-readable output");
+    cmd->add_option("--curve", args->curve, "write the divergence curves (Rosenstein, Kantz) and the fit region as CSV")
+        ->type_name("FILE.csv");
     return [args]() { return run_series(*args); };
 }
 

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <thread>
 #include <vector>
@@ -77,4 +78,18 @@ TEST_CASE("golden hash of a short reference run", "[engine][determinism][golden]
     const auto r = snake::simulate(spec_for(2.0, 5, 2.0));
     INFO("hash " << hex(r.hash()));
     CHECK(hex(r.hash()) == GOLDEN_HASH);
+}
+
+TEST_CASE("a replica seed gives a different but reproducible run and seed 0 the exact start", "[engine][determinism]") {
+    SimSpec s = spec_for(2.0, 3, 2.0);
+    const auto base = snake::simulate(s);
+    s.seed = 7;
+    const auto a = snake::simulate(s), b = snake::simulate(s);
+    CHECK(hex(a.hash()) == hex(b.hash()));
+    CHECK(hex(a.hash()) != hex(base.hash()));
+    CHECK(a.phi[0] != base.phi[0]);
+    CHECK(std::fabs(a.phi[0] - base.phi[0]) < 0.01);  // a small shift of the start
+    CHECK(base.phi[0] == Approx(-M_PI / 3).epsilon(1e-12));
+    s.seed = 8;
+    CHECK(hex(snake::simulate(s).hash()) != hex(a.hash()));
 }

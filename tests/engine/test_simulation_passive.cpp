@@ -70,3 +70,24 @@ TEST_CASE("a passive train rolls down a slope with the rolling-body acceleration
         CHECK(std::fabs(r.com[3 * (r.samples() - 1) + 1]) < 0.01);
     }
 }
+
+TEST_CASE("a run that blows up ends as diverged with a message and does not crash", "[engine]") {
+    SimSpec s;
+    s.cars = 3;
+    s.numerics.duration = 5;
+    s.numerics.max_speed = 0.05;  // the moving train exceeds it within a second
+    const auto r = snake::simulate(s);
+    CHECK(r.status == snake::RunStatus::diverged);
+    CHECK(r.message.find("max_speed") != std::string::npos);
+    CHECK(r.samples() < 500);  // it stopped early
+    CHECK(r.samples() > 0);
+    // an absurd drive on a featherweight train: whatever happens, a status, no crash
+    SimSpec wild;
+    wild.car.k = 1e5;
+    wild.car.body_mass = 1e-3;
+    wild.car.wheel_mass = 1e-4;
+    wild.numerics.duration = 2;
+    const auto w = snake::simulate(wild);
+    CHECK((w.status == snake::RunStatus::diverged || w.status == snake::RunStatus::ok));
+    for (double v : w.omega) CHECK(std::isfinite(v));
+}

@@ -4,6 +4,7 @@
 #include "tests/classify/generators.hpp"
 #include "tests/test_tmp.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <sys/wait.h>
@@ -46,6 +47,10 @@ TEST_CASE("series labels a CSV column and takes dt from the time column", "[cli]
     REQUIRE(j.status == 0);
     CHECK_THAT(j.out, Catch::Contains("\"label\": \"chaotic\""));
     CHECK_THAT(j.out, Catch::Contains("\"lyapunov\": 0.8"));  // 0.419 per step / 0.5 per time unit = 0.84
+    REQUIRE(series(f + " --curve " + tmp("curve.csv")).status == 0);
+    const std::string curve = slurp(tmp("curve.csv"));
+    CHECK_THAT(curve, Catch::Contains("step,time,rosenstein,in_fit,kantz"));
+    CHECK(std::count(curve.begin(), curve.end(), '\n') > 5);
     const auto noise = series(write_csv("noise.csv", "t,value", gen::white(4000), 1.0));
     CHECK_THAT(noise.out, Catch::Contains("label         noise"));
 }
