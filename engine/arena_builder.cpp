@@ -4,18 +4,6 @@
 
 namespace snake {
 
-namespace {
-
-btTransform ground_pose(double x, double y, double z, double angle) {
-    btTransform t;
-    t.setIdentity();
-    t.setOrigin(btVector3(x, y, z));
-    t.setRotation(btQuaternion(btVector3(0, 0, 1), angle));
-    return t;
-}
-
-}  // namespace
-
 void prepare_for_soft_ground(btRigidBody* part) {
     // Bullet combines contact stiffness as springs in series and damping as a sum
     // (btManifoldResult); zero damping and infinite stiffness here leave the ground's
@@ -33,7 +21,7 @@ Arena build_arena(World& world, const ArenaSpec& spec) {
     world.dynamics.setGravity(arena.gravity);
 
     auto* plane = world.make_shape<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
-    arena.ground = world.add_body(plane, 0, btVector3(0, 0, 0), ground_pose(0, 0, 0, 0), kGroupStatic,
+    arena.ground = world.add_body(plane, 0, btVector3(0, 0, 0), yaw_pose(0, 0, 0, 0), kGroupStatic,
                                   kGroupTrain | kGroupProps);
     arena.ground->setFriction(spec.friction);
     if (spec.contact_stiffness > 0)
@@ -42,7 +30,7 @@ Arena build_arena(World& world, const ArenaSpec& spec) {
     for (const WallSpec& w : spec.walls) {
         auto* shape = world.make_shape<btBoxShape>(btVector3(w.length / 2, w.thickness / 2, w.height / 2));
         shape->setMargin(0.001);
-        btRigidBody* wall = world.add_body(shape, 0, btVector3(0, 0, 0), ground_pose(w.x, w.y, w.height / 2, w.angle),
+        btRigidBody* wall = world.add_body(shape, 0, btVector3(0, 0, 0), yaw_pose(w.x, w.y, w.height / 2, w.angle),
                                            kGroupStatic, kGroupTrain | kGroupProps);
         wall->setFriction(spec.friction);
         arena.walls.push_back(wall);
@@ -52,7 +40,7 @@ Arena build_arena(World& world, const ArenaSpec& spec) {
         shape->setMargin(0.001);
         btVector3 inertia;
         shape->calculateLocalInertia(b.mass, inertia);  // exact for a box
-        btRigidBody* box = world.add_body(shape, b.mass, inertia, ground_pose(b.x, b.y, b.size_z / 2, b.angle),
+        btRigidBody* box = world.add_body(shape, b.mass, inertia, yaw_pose(b.x, b.y, b.size_z / 2, b.angle),
                                           kGroupProps, kGroupStatic | kGroupTrain | kGroupProps);
         arena.boxes.push_back(box);
     }

@@ -26,6 +26,14 @@ void SnakeDynamicsWorld::solveConstraints(btContactSolverInfo& info) {
     btDiscreteDynamicsWorld::solveConstraints(info);
 }
 
+btTransform yaw_pose(double x, double y, double z, double yaw) {
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(btVector3(x, y, z));
+    t.setRotation(btQuaternion(btVector3(0, 0, 1), yaw));
+    return t;
+}
+
 World::~World() {
     // Bullet's world walks its objects on destruction: take them out first.
     for (auto it = constraints.rbegin(); it != constraints.rend(); ++it) dynamics.removeConstraint(it->get());

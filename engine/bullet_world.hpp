@@ -34,6 +34,9 @@ protected:
     void solveConstraints(btContactSolverInfo& info) override;
 };
 
+/// A pose on the ground frame: origin (x, y, z), rotated by `yaw` (rad) about +z.
+btTransform yaw_pose(double x, double y, double z, double yaw);
+
 struct World {
     btDefaultCollisionConfiguration config;
     btCollisionDispatcher dispatcher{&config};

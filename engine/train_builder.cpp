@@ -26,14 +26,6 @@ void install_contact_callback() {
     std::call_once(once, [] { gContactAddedCallback = support_sphere_friction; });
 }
 
-btTransform pose_of(double x, double y, double z, double heading) {
-    btTransform t;
-    t.setIdentity();
-    t.setOrigin(btVector3(x, y, z));
-    t.setRotation(btQuaternion(btVector3(0, 0, 1), heading));
-    return t;
-}
-
 }  // namespace
 
 CylinderInertia solid_cylinder_inertia(double m, double r, double h) {
@@ -56,7 +48,7 @@ Train build_train(World& world, const SimSpec& spec, double x0, double y0, doubl
                                 ? 0.5 * (c.body_mass + 2 * c.wheel_mass) * spec.arena.gravity *
                                       std::cos(std::atan(spec.arena.slope)) / spec.arena.contact_stiffness
                                 : 0.0;
-        const btTransform body_pose = pose_of(centre.x(), centre.y(), c.wheel_radius - sink, heading);
+        const btTransform body_pose = yaw_pose(centre.x(), centre.y(), c.wheel_radius - sink, heading);
 
         // Body: vertical cylinder (Bullet's Z cylinder), centre at axle height.
         auto* cyl = world.make_shape<btCylinderShapeZ>(btVector3(c.body_radius, c.body_radius, c.body_height / 2));
