@@ -31,7 +31,9 @@ double number(const out::Attrs& a, const std::string& k, double fallback) {
 
 }  // namespace
 
-std::size_t classify_sweep_file(const std::string& path) {
+std::size_t classify_sweep_file(const std::string& path) { return classify_sweep_file(path, cls::Thresholds{}); }
+
+std::size_t classify_sweep_file(const std::string& path, const cls::Thresholds& th) {
     out::H5File f = out::H5File::open(path, true);
     std::vector<Column> cols = f.summary_columns();
     std::vector<out::Row> rows = f.read_summary();
@@ -67,7 +69,7 @@ std::size_t classify_sweep_file(const std::string& path) {
             while (first < T && t[first] < transient) ++first;
             const double dt = T > 1 ? t[1] - t[0] : 1.0;
             const std::vector<double> tail(omega.begin() + static_cast<long>(first * W), omega.end());
-            ev = cls::classify_robot(tail, W, dt);
+            ev = cls::classify_robot(tail, W, dt, th);
         }
         nr.emplace_back(std::in_place_type<std::string>, ev.label);
         for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
@@ -81,11 +83,19 @@ std::size_t classify_sweep_file(const std::string& path) {
 
 CommandRunner add_classify_command(CLI::App& app) {
     auto path = std::make_shared<std::string>();
+    auto th = std::make_shared<cls::Thresholds>();
     CLI::App* cmd = app.add_subcommand("classify", "label every run of a sweep file and write the labels into /summary");
     cmd->add_option("file", *path, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
-    return [path]() -> int {
+    cmd->add_option("--still-omega", th->still_omega, "mean |omega| below this: stationary [rad/s]")->capture_default_str();
+    cmd->add_option("--oscillating-ratio", th->oscillating_ratio, "|mean omega| / mean |omega| below this: oscillating")
+        ->capture_default_str();
+    cmd->add_option("--sync-ratio", th->sync_ratio, "std(left - right) / mean |omega| below this: straight")
+        ->capture_default_str();
+    cmd->add_option("--swing-share", th->swing_share, "share of the left-right difference in spectral lines above this: meandering")
+        ->capture_default_str();
+    return [path, th]() -> int {
         try {
-            const std::size_t n = classify_sweep_file(*path);
+            const std::size_t n = classify_sweep_file(*path, *th);
             std::fprintf(stderr, "snakesweep classify: %zu runs labelled in %s\n", n, path->c_str());
         } catch (const out::H5Error& e) {
             std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());

@@ -16,6 +16,7 @@ namespace snake {
 namespace {
 
 struct SeriesArgs {
+    cls::Thresholds th;
     std::string input, column, curve;
     double dt = 0;
     bool json = false;
@@ -201,7 +202,7 @@ int run_series(const SeriesArgs& a) {
     }
     cls::Evidence ev;
     try {
-        ev = cls::classify_series(x, dt);
+        ev = cls::classify_series(x, dt, a.th);
     } catch (const std::invalid_argument& e) {
         std::fprintf(stderr, "snakesweep series: error: %s: %s\n", a.input.c_str(), e.what());
         return kExitBadInput;
@@ -272,6 +273,13 @@ CommandRunner add_series_command(CLI::App& app) {
     cmd->add_option("--column", args->column, "column name (CSV) or index (HDF5 2-D dataset); default: the first data column");
     cmd->add_option("--dt", args->dt, "sampling interval (default: from the time column, else 1)")->check(CLI::PositiveNumber);
     cmd->add_flag("--json", args->json, "machine-readable output");
+    cmd->add_option("--fixedpoint-tail", args->th.fixedpoint_tail, "last quarter's spread / total spread below this: fixedpoint")
+        ->capture_default_str();
+    cmd->add_option("--line-share", args->th.line_share, "power share in spectral lines above this: (quasi)periodic")
+        ->capture_default_str();
+    cmd->add_option("--surrogate-margin", args->th.surrogate_margin,
+                    "deterministic if the prediction error is below this x the best surrogate's")
+        ->capture_default_str();
     cmd->add_option("--curve", args->curve, "write the divergence curves (Rosenstein, Kantz) and the fit region as CSV")
         ->type_name("FILE.csv");
     return [args]() { return run_series(*args); };

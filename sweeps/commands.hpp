@@ -23,6 +23,11 @@ CommandRunner add_classify_command(CLI::App& app);
 /// (re-runnable). Returns the number of runs labelled; throws out::H5Error.
 std::size_t classify_sweep_file(const std::string& path);
 
+namespace cls {
+struct Thresholds;
+}
+std::size_t classify_sweep_file(const std::string& path, const cls::Thresholds& thresholds);
+
 /// Exit status for bad input (flags, configs, files).
 constexpr int kExitBadInput = 2;
 
