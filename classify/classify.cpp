@@ -77,7 +77,8 @@ Evidence classify_series(const std::vector<double>& x, double dt, const Threshol
     return ev;
 }
 
-RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const Thresholds& th) {
+RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const Thresholds& th,
+                             const std::vector<double>* swing) {
     RobotEvidence r;
     if (wheels == 0 || omega.size() < 100 * wheels) {
         r.label = "stationary";
@@ -134,7 +135,8 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
                    " of mean |omega|)";
         return r;
     }
-    const ZeroOneResult z = zero_one_test(diff_last, choose_lag(diff_last));
+    const std::vector<double>& lateral = swing && swing->size() >= 200 ? *swing : diff_last;
+    const ZeroOneResult z = zero_one_test(lateral, choose_lag(lateral));
     r.k01 = z.K;
     if (ds.line_share >= th.swing_share && z.K < 0.5) {
         r.label = "meandering";
@@ -144,7 +146,7 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
     }
     LyapunovOptions lo;
     lo.max_references = 5000;
-    const LyapunovResult ly = largest_lyapunov(diff_last, dt, lo);
+    const LyapunovResult ly = largest_lyapunov(lateral, dt, lo);
     r.lyapunov = ly.exponent;
     r.label = "chaotic";
     r.reason = "broadband lateral swing (K = " + std::to_string(z.K) + ", exponent " + std::to_string(ly.exponent) + ")";

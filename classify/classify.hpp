@@ -63,6 +63,10 @@ struct RobotEvidence {
 };
 
 /// omega: row-major T x W (W = 2 per car: left, right); from the samples after the transient.
-RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const Thresholds& th = {});
+/// swing (optional, T samples): a smooth signal of the lateral swing, e.g. the last joint's
+/// yaw; the 0-1 test and the exponent of chaotic runs use it (else the last car's
+/// left-right wheel difference, which carries the wheels' fast modulation).
+RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const Thresholds& th = {},
+                             const std::vector<double>* swing = nullptr);
 
 }  // namespace snake::cls

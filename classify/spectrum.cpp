@@ -83,12 +83,18 @@ SpectralSummary summarize(const Psd& p, std::size_t max_peaks) {
     std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
     const double background = sorted[sorted.size() / 2];
     // local maxima well above the background, strongest first
+    // A line is sharp: a Hann-windowed sinusoid falls by ~30 dB three bins from its centre,
+    // while a broad hump (narrow-band chaos, noise) does not.
+    auto sharp = [&](std::size_t k) {
+        const double left = k >= 3 ? p.power[k - 3] : 0.0, right = k + 3 < n ? p.power[k + 3] : 0.0;
+        return p.power[k] > 20 * std::min(left, right);  // one flank may hold a neighbouring line
+    };
     // (bins 0 and 1 hold the mean and the leakage of the detrended window: no lines there;
     // the last bin, the Nyquist frequency, is a line if it tops its neighbour)
     std::vector<std::size_t> cand;
     for (std::size_t k = 2; k < n; ++k)
         if (p.power[k] >= p.power[k - 1] && (k + 1 == n || p.power[k] > p.power[k + 1]) &&
-            p.power[k] > 100 * background && p.power[k] > 1e-6 * total)
+            p.power[k] > 100 * background && p.power[k] > 1e-6 * total && sharp(k))
             cand.push_back(k);
     std::sort(cand.begin(), cand.end(), [&](std::size_t a, std::size_t b) { return p.power[a] > p.power[b]; });
     // a line must carry at least 1e-3 of the strongest one

@@ -69,7 +69,11 @@ std::size_t classify_sweep_file(const std::string& path, const cls::Thresholds& 
             while (first < T && t[first] < transient) ++first;
             const double dt = T > 1 ? t[1] - t[0] : 1.0;
             const std::vector<double> tail(omega.begin() + static_cast<long>(first * W), omega.end());
-            ev = cls::classify_robot(tail, W, dt, th);
+            std::size_t TJ = 0, J = 0;
+            const auto yaw = f.read_array(std::string(g) + "/joint_yaw", &TJ, &J);
+            std::vector<double> swing;  // the last joint's yaw: the tail's sideways swing
+            for (std::size_t i = first; J > 0 && i < TJ; ++i) swing.push_back(yaw[i * J + J - 1]);
+            ev = cls::classify_robot(tail, W, dt, th, swing.empty() ? nullptr : &swing);
         }
         nr.emplace_back(std::in_place_type<std::string>, ev.label);
         for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
