@@ -10,3 +10,6 @@ target_link_libraries(bench_wheel PRIVATE snake_wheel)
 add_executable(bench_classify bench_classify.cpp)
 target_link_libraries(bench_classify PRIVATE snake_classify)
 target_include_directories(bench_classify PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_executable(bench_multibody bench_multibody.cpp)
+target_link_libraries(bench_multibody PRIVATE snake_engine)
