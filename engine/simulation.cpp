@@ -378,6 +378,11 @@ void Simulation::centre_of_mass(double pos[3], double vel[3]) const {
         vel[k] = v[k];
     }
 }
+void Simulation::box_position(int i, double pos[3]) const {
+    const btVector3& p = impl_->arena.boxes.at(static_cast<size_t>(i))->getCenterOfMassPosition();
+    for (int k = 0; k < 3; ++k) pos[k] = p[k];
+}
+
 int Simulation::contact_points() const {
     int n = 0;
     btCollisionDispatcher& d = impl_->world.dispatcher;

@@ -58,6 +58,8 @@ public:
     WheelObservation wheel(int i) const;
     /// Centre of mass of the train (m) and its velocity (m/s).
     void centre_of_mass(double pos[3], double vel[3]) const;
+    /// Centre of movable box i (m).
+    void box_position(int i, double pos[3]) const;
     /// Contact points currently held by Bullet's manifolds (a cost diagnostic).
     int contact_points() const;
     /// Seconds of wall time spent inside Bullet's stepSimulation so far.
