@@ -65,8 +65,16 @@ struct WheelState {
 
 const char* to_string(RunStatus s) { return s == RunStatus::ok ? "ok" : "diverged"; }
 
+struct Change {
+    enum Kind { drive, slope, perturb } kind;
+    long long step;
+    int wheel;
+    double a, b;
+};
+
 struct Simulation::Impl {
-    SimSpec spec;
+    SimSpec spec;                 // as constructed; changes are in `changes`
+    std::vector<Change> changes;
     World world;
     Arena arena;
     Train train;
@@ -193,6 +201,30 @@ struct Simulation::Impl {
     }
 
     double time() const { return static_cast<double>(step_count) * spec.numerics.dt; }
+
+    void apply(const Change& c) {
+        switch (c.kind) {
+            case Change::drive:
+                for (WheelState& ws : wheels) {
+                    ws.p.k = c.a;
+                    ws.p.a = c.b;
+                }
+                break;
+            case Change::slope: {
+                const double theta = std::atan(c.a);
+                arena.gravity = btVector3(-spec.arena.gravity * std::sin(theta), 0, -spec.arena.gravity * std::cos(theta));
+                world.dynamics.setGravity(arena.gravity);
+                break;
+            }
+            case Change::perturb: {
+                WheelState& ws = wheels.at(static_cast<std::size_t>(c.wheel));
+                ws.x += c.a;
+                ws.phi += c.b;
+                break;
+            }
+        }
+        changes.push_back(c);
+    }
 
     // Checks every dynamic body; sets status and message on failure.
     bool check_health() {
@@ -361,6 +393,26 @@ void Simulation::advance(double seconds) {
     impl_->check_health();
 }
 RunRecord Simulation::run() { return impl_->run(); }
+void Simulation::set_drive(double k, double a) { impl_->apply({Change::drive, impl_->step_count, -1, k, a}); }
+void Simulation::set_slope(double grade) {
+    if (!(grade >= -1 && grade <= 1)) throw InvalidSpec("slope: must be >= -1 and <= 1");
+    impl_->apply({Change::slope, impl_->step_count, -1, grade, 0});
+}
+void Simulation::perturb_wheel(int i, double dx, double dphi) {
+    if (i < 0 || i >= wheels()) throw InvalidSpec("perturb_wheel: no wheel " + std::to_string(i));
+    impl_->apply({Change::perturb, impl_->step_count, i, dx, dphi});
+}
+std::unique_ptr<Simulation> Simulation::clone() const {
+    auto c = std::make_unique<Simulation>(impl_->spec);
+    for (const Change& ch : impl_->changes) {
+        while (c->impl_->step_count < ch.step) c->impl_->step();
+        c->impl_->apply(ch);
+    }
+    while (c->impl_->step_count < impl_->step_count) c->impl_->step();
+    c->impl_->status = impl_->status;
+    c->impl_->message = impl_->message;
+    return c;
+}
 double Simulation::time() const { return impl_->time(); }
 long long Simulation::steps() const { return impl_->step_count; }
 RunStatus Simulation::status() const { return impl_->status; }

@@ -48,6 +48,20 @@ public:
     /// returns the record with statistics over t >= spec.numerics.transient.
     RunRecord run();
 
+    /// Changes of a running simulation, for adiabatic continuation and twin runs. Each is
+    /// logged with its step, so that clone() replays it.
+    /// Every wheel's rod constant k (N) and the neuron gain a.
+    void set_drive(double k, double a);
+    /// The ground's grade (tilts gravity; uphill stays +x).
+    void set_slope(double grade);
+    /// Shifts wheel i's membrane potential by dx and its measured angle by dphi (rad): a
+    /// perturbation of the controller's state, the physical wheel untouched.
+    void perturb_wheel(int i, double dx, double dphi);
+    /// An exact copy of the current state: a fresh world that replays the spec and every
+    /// change up to the current step. Its continuation is bit-identical to this one's.
+    /// Costs the steps simulated so far.
+    std::unique_ptr<Simulation> clone() const;
+
     double time() const;
     long long steps() const;
     RunStatus status() const;

@@ -93,3 +93,50 @@ TEST_CASE("a replica seed gives a different but reproducible run and seed 0 the 
     s.seed = 8;
     CHECK(hex(snake::simulate(s).hash()) != hex(a.hash()));
 }
+
+TEST_CASE("clone() continues bit for bit and replays changes and perturbations", "[engine][determinism]") {
+    SimSpec s = spec_for(1.0, 3, 10.0);
+    snake::Simulation a(s);
+    a.advance(0.4);
+    a.set_drive(2.0, 1.2);       // adiabatic-continuation style change
+    a.advance(0.3);
+    a.perturb_wheel(2, 1e-6, 0);  // twin-run style perturbation
+    a.advance(0.3);
+    const auto b = a.clone();
+    CHECK(b->steps() == a.steps());
+    a.advance(1.0);
+    b->advance(1.0);
+    for (int w = 0; w < a.wheels(); ++w) {
+        CHECK(a.wheel(w).phi == b->wheel(w).phi);
+        CHECK(a.wheel(w).omega == b->wheel(w).omega);
+        CHECK(a.wheel(w).x == b->wheel(w).x);
+    }
+    double pa[3], va[3], pb[3], vb[3];
+    a.centre_of_mass(pa, va);
+    b->centre_of_mass(pb, vb);
+    CHECK(pa[0] == pb[0]);
+    CHECK(va[1] == vb[1]);
+    // a twin with a tiny perturbation separates from the original, but only slightly at first
+    const auto twin = a.clone();
+    twin->perturb_wheel(0, 1e-9, 0);
+    twin->advance(0.1);
+    a.advance(0.1);
+    CHECK(twin->wheel(0).x != a.wheel(0).x);
+    CHECK(std::fabs(twin->wheel(0).x - a.wheel(0).x) < 1e-3);
+}
+
+TEST_CASE("set_slope tilts gravity of a running simulation", "[engine]") {
+    SimSpec s = spec_for(0.0, 2, 3.0);
+    s.controller.wheel_friction = 0;
+    snake::Simulation sim(s);
+    sim.advance(0.5);
+    double p0[3], v0[3];
+    sim.centre_of_mass(p0, v0);
+    sim.set_slope(0.2);
+    sim.advance(1.0);
+    double p1[3], v1[3];
+    sim.centre_of_mass(p1, v1);
+    CHECK(std::fabs(v0[0]) < 1e-3);
+    CHECK(v1[0] < -1.0);  // rolls downhill (-x) once the ground is tilted
+    CHECK_THROWS_AS(sim.set_slope(3.0), snake::InvalidSpec);
+}
