@@ -49,18 +49,26 @@ def main():
     im = ax.pcolormesh(ix, iy, grid, shading="nearest", cmap="viridis")
     cb = fig.colorbar(im, ax=ax)
     cb.set_label(f"{a.value} [{units.get(a.value, '')}]")
-    status = np.char.decode(s["status"].astype("S"), "ascii") if s["status"].dtype.kind == "S" else s["status"]
-    for row, st in zip(s, status):
+    def text(col):
+        return [v.decode() if isinstance(v, bytes) else str(v) for v in s[col]]
+
+    status = text("status")
+    labels = text("label") if "label" in s.dtype.names else [""] * len(s)
+    short = {"stationary": "S", "oscillating": "O", "straight": "St", "meandering": "M", "chaotic": "C", "diverged": "D"}
+    for row, st, lab in zip(s, status, labels):
         j, i = np.searchsorted(xs, row[x]), np.searchsorted(ys, row[y])
         if st != "ok":
             ax.plot(j, i, "rx", ms=10)
         elif abs(row["mean_omega"]) < a.still:
             ax.plot(j, i, "wo", ms=6, mfc="none")
+        if lab:
+            ax.text(j, i + 0.28, short.get(lab, lab), ha="center", va="center", color="w", fontsize=8)
     ax.set_xticks(ix, [f"{v:.3g}" for v in xs])
     ax.set_yticks(iy, [f"{v:.3g}" for v in ys])
     ax.set_xlabel(f"{x} [{units.get(x, '')}]".replace(" []", ""))
     ax.set_ylabel(f"{y} [{units.get(y, '')}]".replace(" []", ""))
-    ax.set_title((name + ": " if name else "") + "open circles: stationary, red crosses: diverged", fontsize=9)
+    legend = "S stationary, O oscillating, St straight, M meandering, C chaotic; x diverged"
+    ax.set_title((name + ": " if name else "") + legend, fontsize=8)
     fig.tight_layout()
     fig.savefig(a.output, dpi=110)
 
