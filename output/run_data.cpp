@@ -1,5 +1,7 @@
 #include "output/run_data.hpp"
 
+#include <sys/stat.h>
+
 namespace snake::out {
 
 std::string check_array(const Array& a) {
@@ -11,6 +13,16 @@ std::string check_array(const Array& a) {
         return "array " + a.name + " names " + std::to_string(a.column_names.size()) + " columns of " +
                std::to_string(a.cols);
     return {};
+}
+
+std::string string_attr(const Attrs& attrs, const std::string& key) {
+    const auto it = attrs.find(key);
+    return it != attrs.end() && std::holds_alternative<std::string>(it->second) ? std::get<std::string>(it->second) : "";
+}
+
+bool file_exists(const std::string& path) {
+    struct stat st;
+    return ::stat(path.c_str(), &st) == 0;
 }
 
 }  // namespace snake::out

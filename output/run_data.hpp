@@ -47,4 +47,10 @@ constexpr std::size_t kSummaryStringLength = 32;
 /// Checks an Array's shape; returns an empty string or what is wrong.
 std::string check_array(const Array& a);
 
+/// The string attribute `key`, or "" if it is missing or not a string.
+std::string string_attr(const Attrs& attrs, const std::string& key);
+
+/// True if something exists at `path`.
+bool file_exists(const std::string& path);
+
 }  // namespace snake::out

@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <map>
 #include <memory>
-#include <sys/stat.h>
 
 namespace snake {
 
@@ -20,23 +19,17 @@ struct MergeArgs {
     bool force = false;
 };
 
-std::string str_attr(const out::Attrs& a, const std::string& k) {
-    auto it = a.find(k);
-    return it != a.end() && std::holds_alternative<std::string>(it->second) ? std::get<std::string>(it->second) : "";
-}
-
 int merge(const MergeArgs& a) {
-    struct stat st;
-    if (::stat(a.output.c_str(), &st) == 0 && !a.force) {
+    if (out::file_exists(a.output) && !a.force) {
         std::fprintf(stderr, "snakesweep merge: error: %s exists (use --force to overwrite)\n", a.output.c_str());
         return kExitBadInput;
     }
     std::vector<out::H5File> files;
     for (const std::string& p : a.inputs) files.push_back(out::H5File::open(p, false));
     const out::Attrs first = files.front().root_attrs();
-    const std::string hash = str_attr(first, "config_hash");
+    const std::string hash = out::string_attr(first, "config_hash");
     for (std::size_t i = 1; i < files.size(); ++i) {
-        const std::string h = str_attr(files[i].root_attrs(), "config_hash");
+        const std::string h = out::string_attr(files[i].root_attrs(), "config_hash");
         if (h != hash) {
             std::fprintf(stderr,
                          "snakesweep merge: error: %s and %s were made by different configs (config hash %s vs %s)\n",

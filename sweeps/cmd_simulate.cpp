@@ -7,7 +7,6 @@
 
 #include <cstdio>
 #include <memory>
-#include <sys/stat.h>
 
 namespace snake {
 
@@ -20,11 +19,6 @@ struct SimulateArgs {
     bool quiet = false;
     std::string command_line;
 };
-
-bool file_exists(const std::string& p) {
-    struct stat st;
-    return ::stat(p.c_str(), &st) == 0;
-}
 
 }  // namespace
 
@@ -53,7 +47,7 @@ CommandRunner add_simulate_command(CLI::App& app) {
             std::fprintf(stderr, "snakesweep simulate: error: %s\n", e.what());
             return kExitBadInput;
         }
-        if (file_exists(args->output) && !args->force) {
+        if (out::file_exists(args->output) && !args->force) {
             std::fprintf(stderr, "snakesweep simulate: error: %s exists (use --force to overwrite)\n",
                          args->output.c_str());
             return kExitBadInput;

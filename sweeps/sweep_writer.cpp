@@ -4,22 +4,12 @@
 
 #include <algorithm>
 #include <set>
-#include <sys/stat.h>
 
 namespace snake {
 
 namespace {
 
-bool file_exists(const std::string& p) {
-    struct stat st;
-    return ::stat(p.c_str(), &st) == 0;
-}
-
-std::string str_attr(const out::Attrs& a, const std::string& k) {
-    auto it = a.find(k);
-    if (it == a.end() || !std::holds_alternative<std::string>(it->second)) return {};
-    return std::get<std::string>(it->second);
-}
+using out::file_exists;
 
 std::string shard_text(const SweepOptions& o) {
     return std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
@@ -30,11 +20,11 @@ out::H5File open_output(const SweepConfig& c, const SweepOptions& o) {
         if (!file_exists(o.output)) throw SweepError(o.output + ": no such file to resume");
         out::H5File f = out::H5File::open(o.output, true);
         const out::Attrs root = f.root_attrs();
-        const std::string hash = str_attr(root, "config_hash");
+        const std::string hash = out::string_attr(root, "config_hash");
         if (hash != c.hash_hex())
             throw SweepError(o.output + " was made by another config (config hash " + (hash.empty() ? "none" : hash) +
                              ", this config " + c.hash_hex() + "); refusing to resume");
-        const std::string shard = str_attr(root, "shard");
+        const std::string shard = out::string_attr(root, "shard");
         if (shard != shard_text(o)) throw SweepError(o.output + " holds shard " + shard + ", not " + shard_text(o));
         return f;
     }

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/sweeps/same_sweep.hpp"
 #include "tests/test_tmp.hpp"
 
 #include <chrono>
@@ -51,25 +52,6 @@ std::size_t column(const std::vector<snake::out::Column>& cols, const std::strin
     return 0;
 }
 
-// Everything but timings and creation time must be equal.
-void require_same_content(const std::string& a, const std::string& b) {
-    const H5File fa = H5File::open(a, false), fb = H5File::open(b, false);
-    auto ra = fa.read_summary(), rb = fb.read_summary();
-    const std::size_t wall = column(fa.summary_columns(), "wall_time");
-    for (auto* rows : {&ra, &rb})
-        for (auto& r : *rows) r[wall] = 0.0;
-    REQUIRE(ra.size() == rb.size());
-    CHECK(ra == rb);
-    CHECK(fa.run_ids() == fb.run_ids());
-    for (const std::string& id : fa.run_ids())
-        for (const char* ds : {"t", "omega", "phi", "x", "head_pose", "tail_pose", "com", "joint_yaw", "v_slope"}) {
-            INFO("run " << id << " dataset " << ds);
-            CHECK(fa.read_array("runs/" + id + "/" + ds) == fb.read_array("runs/" + id + "/" + ds));
-        }
-    CHECK(std::get<std::string>(fa.root_attrs().at("config_hash")) ==
-          std::get<std::string>(fb.root_attrs().at("config_hash")));
-}
-
 snake::SweepOptions options(const std::string& out, int threads) {
     snake::SweepOptions o;
     o.output = out;
@@ -93,7 +75,7 @@ TEST_CASE("one thread and two threads write identical files", "[sweep]") {
     const auto r2 = snake::run_sweep(c, options(tmp("t2.h5"), 2));
     CHECK(r1.done == 8);
     CHECK(r2.done == 8);
-    require_same_content(tmp("t1.h5"), tmp("t2.h5"));
+    snake_test::require_same_sweep(tmp("t1.h5"), tmp("t2.h5"));
     const H5File f = H5File::open(tmp("t2.h5"), false);
     const auto rows = f.read_summary();
     for (std::size_t i = 0; i < rows.size(); ++i) CHECK(std::get<std::int64_t>(rows[i][0]) == static_cast<std::int64_t>(i));
@@ -195,5 +177,5 @@ a = [1.0, 1.25]
     for (const auto& r : rows) ids.insert(std::get<std::int64_t>(r[0]));
     CHECK(rows.size() == c.run_count());  // none lost, none duplicated
     CHECK(ids.size() == c.run_count());
-    require_same_content(out, ref);
+    snake_test::require_same_sweep(out, ref);
 }

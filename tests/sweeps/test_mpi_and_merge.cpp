@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/sweeps/same_sweep.hpp"
 #include "tests/test_tmp.hpp"
 
 #include <cstdio>
@@ -34,23 +35,6 @@ int shell(const std::string& cmd) {
 
 std::string bin() { return SNAKESWEEP_BIN; }
 
-void require_same_content(const std::string& a, const std::string& b) {
-    const H5File fa = H5File::open(a, false), fb = H5File::open(b, false);
-    auto ra = fa.read_summary(), rb = fb.read_summary();
-    const auto cols = fa.summary_columns();
-    for (std::size_t c = 0; c < cols.size(); ++c)
-        if (cols[c].name == "wall_time")
-            for (auto* rows : {&ra, &rb})
-                for (auto& r : *rows) r[c] = 0.0;
-    REQUIRE(ra.size() == 6);
-    CHECK(ra == rb);
-    REQUIRE(fa.run_ids() == fb.run_ids());
-    for (const std::string& id : fa.run_ids())
-        for (const char* ds : {"t", "omega", "phi", "x", "head_pose", "joint_yaw", "joint_pitch", "v_slope"})
-            CHECK(fa.read_array("runs/" + id + "/" + ds) == fb.read_array("runs/" + id + "/" + ds));
-    CHECK(std::get<std::int64_t>(fb.root_attrs().at("complete")) == 1);
-}
-
 }  // namespace
 
 TEST_CASE("the MPI path with two ranks writes the file of a one-process sweep", "[sweep][mpi]") {
@@ -61,7 +45,8 @@ TEST_CASE("the MPI path with two ranks writes the file of a one-process sweep", 
                                "mpirun -np 2 ";
 #ifdef SNAKESWEEP_WITH_MPI
     REQUIRE(shell(mpirun + bin() + " run " + cfg + " -o " + two + " --force -q 2>/dev/null") == 0);
-    require_same_content(one, two);
+    snake_test::require_same_sweep(one, two);
+    CHECK(snake::out::H5File::open(two, false).read_summary().size() == 6);
     // rank 0 refuses an existing file without --force, and every rank stops
     CHECK(shell(mpirun + bin() + " run " + cfg + " -o " + two + " -q 2>/dev/null") != 0);
 #else
@@ -78,7 +63,8 @@ TEST_CASE("two shards merged equal the one-process sweep and merge refuses mixed
     REQUIRE(shell(bin() + " run " + cfg + " -o " + s0 + " --shard 0/2 --force -q 2>/dev/null") == 0);
     REQUIRE(shell(bin() + " run " + cfg + " -o " + s1 + " --shard 1/2 --force -q 2>/dev/null") == 0);
     REQUIRE(shell(bin() + " merge " + s1 + " " + s0 + " -o " + merged + " --force 2>/dev/null") == 0);
-    require_same_content(one, merged);
+    snake_test::require_same_sweep(one, merged);
+    CHECK(std::get<std::int64_t>(H5File::open(merged, false).root_attrs().at("complete")) == 1);
 
     // One shard alone: the merge reports the missing runs; --resume completes the file.
     const std::string partial = tmp("partial.h5");
@@ -87,7 +73,7 @@ TEST_CASE("two shards merged equal the one-process sweep and merge refuses mixed
     const std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
     CHECK_THAT(text, Catch::Contains("3 of 6 runs missing: 1 3 5"));
     REQUIRE(shell(bin() + " run " + cfg + " -o " + partial + " --resume -q 2>/dev/null") == 0);
-    require_same_content(one, partial);
+    snake_test::require_same_sweep(one, partial);
 
     // Shards of another config, and a shard given twice, are refused.
     const std::string other_cfg = tmp("other.toml"), other = tmp("other_shard.h5"), bad = tmp("bad_merge.h5");
