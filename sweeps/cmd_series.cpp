@@ -19,6 +19,7 @@ struct SeriesArgs {
     cls::Thresholds th;
     std::string input, column, curve;
     double dt = 0;
+    double from = -1e300;  // time of the first sample to use
     bool json = false;
 };
 
@@ -193,6 +194,14 @@ int run_series(const SeriesArgs& a) {
             dt = d[d.size() / 2];
         }
         if (dt <= 0) dt = 1;
+        if (a.from > -1e299) {
+            // leave out the samples before --from (a transient); without a time column,
+            // sample i is at time i dt
+            std::size_t first = 0;
+            while (first < x.size() && (t.empty() ? dt * static_cast<double>(first) : t[first]) < a.from) ++first;
+            x.erase(x.begin(), x.begin() + static_cast<long>(first));
+            if (!t.empty()) t.erase(t.begin(), t.begin() + static_cast<long>(first));
+        }
     } catch (const InputError& e) {
         std::fprintf(stderr, "snakesweep series: error: %s\n", e.what());
         return kExitBadInput;
@@ -273,6 +282,7 @@ CommandRunner add_series_command(CLI::App& app) {
     cmd->add_option("--column", args->column, "column name (CSV) or index (HDF5 2-D dataset); default: the first data column");
     cmd->add_option("--dt", args->dt, "sampling interval (default: from the time column, else 1)")->check(CLI::PositiveNumber);
     cmd->add_flag("--json", args->json, "machine-readable output");
+    cmd->add_option("--from", args->from, "leave out the samples before this time (a transient)");
     cmd->add_option("--fixedpoint-tail", args->th.fixedpoint_tail, "last quarter's spread / total spread below this: fixedpoint")
         ->capture_default_str();
     cmd->add_option("--line-share", args->th.line_share, "power share in spectral lines above this: (quasi)periodic")

@@ -105,3 +105,27 @@ TEST_CASE("bad configs exit with status 2 and a message and create no output fil
     CHECK(run("run " + write("ok.toml", kTiny) + " -o " + tmp("x.h5") + " --shard 2/2").status == 2);
     CHECK(run("export " + tmp("no_such.h5")).status == 2);
 }
+
+TEST_CASE("the paper-modes sweep: labels of the converged engine", "[cli][physics][slow]") {
+    // docs/classify.md: 300 s runs, labels over 200-300 s.
+    const std::string out = tmp("paper_modes.h5");
+    const auto r = run(std::string("run ") + SNAKESWEEP_SOURCE_DIR + "/sweeps/examples/paper_modes.toml -o " + out + " --force -q");
+    REQUIRE(r.status == 0);
+    const auto f = snake::out::H5File::open(out, false);
+    const auto cols = f.summary_columns();
+    std::size_t label = 0, omega = 0;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+        if (cols[c].name == "label") label = c;
+        if (cols[c].name == "mean_omega") omega = c;
+    }
+    const auto rows = f.read_summary();
+    REQUIRE(rows.size() == 6);
+    // (0.5, 0.5) does not start from the original's start; (1, 1) runs straight both ways
+    CHECK(std::get<std::string>(rows[0][label]) == "stationary");
+    CHECK(std::get<std::string>(rows[1][label]) == "stationary");
+    CHECK(std::get<std::string>(rows[2][label]) == "straight");
+    CHECK(std::get<std::string>(rows[3][label]) == "straight");
+    CHECK(std::get<double>(rows[2][omega]) == Approx(-std::get<double>(rows[3][omega])).epsilon(0.01));
+    // (1, 5) swings: meandering or chaotic, not straight
+    for (std::size_t i : {4, 5}) CHECK(std::get<std::string>(rows[i][label]) != "straight");
+}

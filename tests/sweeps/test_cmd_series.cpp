@@ -51,6 +51,8 @@ TEST_CASE("series labels a CSV column and takes dt from the time column", "[cli]
     const std::string curve = slurp(tmp("curve.csv"));
     CHECK_THAT(curve, Catch::Contains("step,time,rosenstein,in_fit,kantz"));
     CHECK(std::count(curve.begin(), curve.end(), '\n') > 5);
+    const auto tail = series(f + " --from 1000");  // 2000 of the 6000 samples left out
+    CHECK_THAT(tail.out, Catch::Contains("(4000 points"));
     const auto noise = series(write_csv("noise.csv", "t,value", gen::white(4000), 1.0));
     CHECK_THAT(noise.out, Catch::Contains("label         noise"));
 }
