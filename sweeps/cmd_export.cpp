@@ -1,7 +1,8 @@
-// snakesweep export OUT.h5 --csv [-o FILE]: the summary table as CSV.
+// snakesweep export OUT.h5 [--csv | --json] [-o FILE]: the summary table as CSV or JSON.
 #include "output/h5_file.hpp"
 #include "sweeps/commands.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -12,8 +13,24 @@ namespace snake {
 namespace {
 struct ExportArgs {
     std::string input, output;
-    bool csv = false;
+    bool csv = false, json = false;
 };
+
+std::string json_cell(const out::AttrValue& v) {
+    if (const double* d = std::get_if<double>(&v)) {
+        if (!std::isfinite(*d)) return "null";
+        char b[64];
+        std::snprintf(b, sizeof b, "%.17g", *d);
+        return b;
+    }
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
+    std::string q = "\"";
+    for (char c : std::get<std::string>(v)) {
+        if (c == '"' || c == '\\') q += '\\';
+        q += c;
+    }
+    return q + "\"";
+}
 
 std::string csv_cell(const out::AttrValue& v) {
     if (const double* d = std::get_if<double>(&v)) {
@@ -32,9 +49,10 @@ std::string csv_cell(const out::AttrValue& v) {
 
 CommandRunner add_export_command(CLI::App& app) {
     auto args = std::make_shared<ExportArgs>();
-    CLI::App* cmd = app.add_subcommand("export", "write the /summary table of a sweep file as CSV");
+    CLI::App* cmd = app.add_subcommand("export", "write the /summary table of a sweep file as CSV or JSON");
     cmd->add_option("file", args->input, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
-    cmd->add_flag("--csv", args->csv, "CSV (the only format so far; the default)");
+    cmd->add_flag("--csv", args->csv, "CSV (the default)");
+    cmd->add_flag("--json", args->json, "JSON: an array with one object per run");
     cmd->add_option("-o,--output", args->output, "write to FILE instead of standard output")->type_name("FILE");
     return [args]() -> int {
         try {
@@ -50,6 +68,17 @@ CommandRunner add_export_command(CLI::App& app) {
                 }
             }
             std::ostream& os = args->output.empty() ? std::cout : file;
+            if (args->json) {
+                os << "[";
+                for (std::size_t r = 0; r < rows.size(); ++r) {
+                    os << (r ? ",\n " : "\n ") << "{";
+                    for (std::size_t c = 0; c < cols.size(); ++c)
+                        os << (c ? ", " : "") << json_cell(std::string(cols[c].name)) << ": " << json_cell(rows[r][c]);
+                    os << "}";
+                }
+                os << "\n]\n";
+                return 0;
+            }
             for (std::size_t c = 0; c < cols.size(); ++c) os << (c ? "," : "") << cols[c].name;
             os << "\n";
             for (const auto& r : rows) {

@@ -57,6 +57,11 @@ TEST_CASE("run writes the sweep and export writes its summary as CSV", "[cli]") 
     const std::string text = slurp(csv);
     CHECK(text.rfind("run_id,cars,k,a,", 0) == 0);
     CHECK(std::count(text.begin(), text.end(), '\n') == 3);
+    REQUIRE(run("export " + out + " --json -o " + tmp("tiny.json")).status == 0);
+    const std::string json = slurp(tmp("tiny.json"));
+    CHECK(json.rfind("[", 0) == 0);
+    CHECK_THAT(json, Catch::Contains("{\"run_id\": 0, \"cars\": 1, \"k\": 1,"));
+    CHECK_THAT(json, Catch::Contains("\"status\": \"ok\""));
     // exists: refused without --force
     CHECK(run("run " + cfg + " -o " + out).status == 2);
     const auto forced = run("run " + cfg + " -o " + out + " --force -q");
