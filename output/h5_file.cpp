@@ -396,6 +396,14 @@ std::vector<Row> H5File::read_summary() const {
 
 void H5File::flush() { check(H5Fflush(static_cast<hid_t>(id_), H5F_SCOPE_GLOBAL), "flush " + path_); }
 
+void H5File::reopen() {
+    unsigned intent = 0;
+    check(H5Fget_intent(static_cast<hid_t>(id_), &intent), "inspect " + path_);
+    flush();
+    close();
+    *this = open(path_, (intent & H5F_ACC_RDWR) != 0);
+}
+
 Attrs H5File::root_attrs() const { return attrs("/"); }
 
 Attrs H5File::attrs(const std::string& object_path) const {

@@ -53,6 +53,9 @@ public:
     /// Copies /runs/<id> with everything below it from another file.
     void copy_run_from(const H5File& source, const std::string& id);
     void flush();
+    /// Flushes, closes and reopens the file: the crash-safe metadata cache never evicts, so
+    /// a long-lived writer releases it this way every so many runs (memory stays bounded).
+    void reopen();
     void close();
 
     Attrs root_attrs() const;

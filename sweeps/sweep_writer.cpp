@@ -74,7 +74,13 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o) : file_(op
 void SweepWriter::write(const FinishedRun& run) {
     file_.write_run(run.data);
     file_.append_summary({run.row});
-    file_.flush();
+    // The crash-safe metadata cache only grows (~300 kB a run): release it now and then.
+    if (++since_reopen_ >= 20) {
+        file_.reopen();
+        since_reopen_ = 0;
+    } else {
+        file_.flush();
+    }
     rows_.push_back(run.row);
     ++result_.done;
     if (run.failed) ++result_.failed;

@@ -110,3 +110,19 @@ TEST_CASE("opening what is not a snakesweep file fails clearly", "[output]") {
     CHECK_THROWS_WITH(H5File::open(junk, false), Catch::Contains("not an HDF5 file"));
     CHECK_THROWS_AS(H5File::open(tmp("does_not_exist.h5"), false), H5Error);
 }
+
+TEST_CASE("reopen keeps a file usable for writing and reading", "[output]") {
+    const std::string path = tmp("reopen.h5");
+    H5File f = H5File::create(path, {{"config", std::string("x")}}, columns());
+    f.append_summary({{std::int64_t{0}, 1.0, std::string("ok")}});
+    f.reopen();
+    f.append_summary({{std::int64_t{1}, 2.0, std::string("ok")}});
+    RunData run;
+    run.id = "000001";
+    run.arrays = {Array{"t", {0.0, 1.0}, 2, 1, false, "s", "", {}}};
+    f.write_run(run);
+    f.reopen();
+    CHECK(f.read_summary().size() == 2);
+    CHECK(f.has_run("000001"));
+    CHECK(std::get<std::string>(f.root_attrs().at("config")) == "x");
+}

@@ -179,3 +179,26 @@ a = [1.0, 1.25]
     CHECK(ids.size() == c.run_count());
     snake_test::require_same_sweep(out, ref);
 }
+
+TEST_CASE("the writer's memory stays bounded over many runs", "[sweep]") {
+    auto rss_kb = [] {
+        std::ifstream f("/proc/self/status");
+        std::string l;
+        while (std::getline(f, l))
+            if (l.rfind("VmRSS:", 0) == 0) return std::stol(l.substr(6));
+        return 0L;
+    };
+    // 300 tiny runs; HDF5's never-evicting (crash-safe) metadata cache would keep about
+    // 300 kB per run without the writer's periodic reopen
+    const auto c = snake::parse_config("[fixed]\ncars = 1\nduration = 0.02\ntransient = 0.01\n[vary]\nseed = {from = 0, to = 299, step = 1}\n",
+                                       "many.toml");
+    REQUIRE(c.run_count() == 300);
+    snake::run_sweep(snake::parse_config("[fixed]\ncars = 1\nduration = 0.02\ntransient = 0.01\n", "warm.toml"),
+                     options(tmp("warm.h5"), 1));  // warm up the libraries' one-time allocations
+    const long before = rss_kb();
+    const auto r = snake::run_sweep(c, options(tmp("many.h5"), 2));
+    const long grown = rss_kb() - before;
+    INFO("resident memory grew by " << grown << " kB over " << r.done << " runs");
+    CHECK(r.done == 300);
+    CHECK(grown < 40000);
+}
