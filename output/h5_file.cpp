@@ -194,7 +194,8 @@ H5File H5File::create(const std::string& path, const Attrs& root, const std::vec
 H5File H5File::open(const std::string& path, bool writable) {
     quiet_hdf5();
     if (H5Fis_hdf5(path.c_str()) <= 0) throw H5Error(path + " is not an HDF5 file (or cannot be read)");
-    Hid fapl(crash_safe_fapl(), H5Pclose, "create file access list");
+    // Writers get the crash-safe cache; readers HDF5's default one, which evicts.
+    Hid fapl(writable ? crash_safe_fapl() : H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access list");
     const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl);
     if (f < 0) throw H5Error("cannot open HDF5 file " + path + (writable ? " for writing (is it open in another program?)" : ""));
     H5File file(f, path);

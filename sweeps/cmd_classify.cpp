@@ -29,12 +29,14 @@ double number(const out::Attrs& a, const std::string& k, double fallback) {
     return fallback;
 }
 
-}  // namespace
+struct Labelled {
+    std::vector<Column> columns;
+    std::vector<out::Row> rows;
+};
 
-std::size_t classify_sweep_file(const std::string& path) { return classify_sweep_file(path, cls::Thresholds{}); }
-
-std::size_t classify_sweep_file(const std::string& path, const cls::Thresholds& th) {
-    out::H5File f = out::H5File::open(path, true);
+// Reads every run through a read-only handle (HDF5's evicting cache) and labels it.
+Labelled label_runs(const std::string& path, const cls::Thresholds& th) {
+    out::H5File f = out::H5File::open(path, false);
     std::vector<Column> cols = f.summary_columns();
     std::vector<out::Row> rows = f.read_summary();
     // drop earlier label columns (re-runnable)
@@ -80,9 +82,19 @@ std::size_t classify_sweep_file(const std::string& path, const cls::Thresholds& 
             nr.emplace_back(std::in_place_type<double>, v);
         r = std::move(nr);
     }
-    f.rewrite_summary(new_cols, rows);
-    f.flush();
-    return rows.size();
+    return {std::move(new_cols), std::move(rows)};
+}
+
+}  // namespace
+
+std::size_t classify_sweep_file(const std::string& path) { return classify_sweep_file(path, cls::Thresholds{}); }
+
+std::size_t classify_sweep_file(const std::string& path, const cls::Thresholds& th) {
+    const Labelled l = label_runs(path, th);
+    out::H5File w = out::H5File::open(path, true);
+    w.rewrite_summary(l.columns, l.rows);
+    w.flush();
+    return l.rows.size();
 }
 
 CommandRunner add_classify_command(CLI::App& app) {

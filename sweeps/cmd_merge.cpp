@@ -69,10 +69,12 @@ int merge(const MergeArgs& a) {
     out::AtomicPath path(a.output);
     {
         out::H5File dst = out::H5File::create(path.temp(), root, files.front().summary_columns());
+        std::size_t copied = 0;
         for (const auto& [id, i] : owner) {
             char name[32];
             std::snprintf(name, sizeof name, "%06lld", static_cast<long long>(id));
             dst.copy_run_from(files[i], name);
+            if (++copied % 20 == 0) dst.reopen();  // keeps the writer's cache bounded
         }
         dst.append_summary(rows);
         dst.flush();
