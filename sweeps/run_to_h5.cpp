@@ -127,9 +127,9 @@ out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& 
     for (const BoxSpec& b : spec.arena.boxes)
         boxes << (boxes.tellp() > 0 ? ";" : "") << b.x << "," << b.y << "," << b.angle << "," << b.size_x << ","
               << b.size_y << "," << b.size_z << "," << b.mass;
-    d.attrs["walls"] = walls.str() + "";
+    d.attrs["walls"] = walls.str();
     d.attrs["walls_format"] = std::string("x,y,length,angle,thickness,height;... (m, rad)");
-    d.attrs["boxes"] = boxes.str() + "";
+    d.attrs["boxes"] = boxes.str();
     d.attrs["boxes_format"] = std::string("x,y,angle,size_x,size_y,size_z,mass;... (m, rad, kg)");
     d.attrs["status"] = std::string(to_string(rec.status));
     d.attrs["message"] = rec.message;
