@@ -184,8 +184,8 @@ LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const L
     double spread = se;
     const std::size_t a = r.rosenstein.fit_first, b = r.rosenstein.fit_last, m = (a + b) / 2;
     if (m - a >= 2 && b - m >= 2) {
-        DivergenceCurve h1 = r.rosenstein, h2 = r.rosenstein;
-        const Line l1 = fit(h1.steps, h1.mean_log, a, m), l2 = fit(h2.steps, h2.mean_log, m, b);
+        const DivergenceCurve& c = r.rosenstein;
+        const Line l1 = fit(c.steps, c.mean_log, a, m), l2 = fit(c.steps, c.mean_log, m, b);
         spread = std::max({spread, std::fabs(l1.slope - slope), std::fabs(l2.slope - slope)});
     }
     if (r.kantz.steps.size() >= 3) {

@@ -59,6 +59,7 @@ struct WheelState {
     double omega;
     double x;
     double torque;
+    btVector3 axle;    // the car's +y in world, as of the last measurement
 };
 
 }  // namespace
@@ -145,8 +146,8 @@ struct Simulation::Impl {
         const double theta = wrap_pi(2.0 * std::atan2(rel.y(), rel.w()));
         ws.phi += wrap_pi(theta - ws.theta_prev);
         ws.theta_prev = theta;
-        const btVector3 axle(car_basis[0][1], car_basis[1][1], car_basis[2][1]);  // car's +y in world
-        ws.omega = (ws.wheel->getAngularVelocity() - ws.car->getAngularVelocity()).dot(axle);
+        ws.axle = btVector3(car_basis[0][1], car_basis[1][1], car_basis[2][1]);  // car's +y in world
+        ws.omega = (ws.wheel->getAngularVelocity() - ws.car->getAngularVelocity()).dot(ws.axle);
     }
 
     void apply_joint_springs() {
@@ -188,10 +189,8 @@ struct Simulation::Impl {
                 ws.x = advance_membrane(ws.x, ws.phi, decay);
                 ws.torque = wheel_torque(ws.p, ws.x, ws.phi, ws.omega);
             }
-            const btMatrix3x3& cb = ws.car->getWorldTransform().getBasis();
-            const btVector3 axle(cb[0][1], cb[1][1], cb[2][1]);
-            ws.wheel->applyTorque(ws.torque * axle);
-            ws.car->applyTorque(-ws.torque * axle);
+            ws.wheel->applyTorque(ws.torque * ws.axle);
+            ws.car->applyTorque(-ws.torque * ws.axle);
         }
         apply_joint_springs();
         const auto t0 = std::chrono::steady_clock::now();

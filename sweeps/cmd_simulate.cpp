@@ -32,17 +32,15 @@ CommandRunner add_simulate_command(CLI::App& app) {
     cmd->add_option("-o,--output", args->output, "HDF5 file to write")->required()->type_name("FILE");
     cmd->add_flag("--force", args->force, "overwrite an existing output file");
     cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
-    CLI::App* cmd_ptr = cmd;
-    return [args, cmd_ptr]() -> int {
+    return [args]() -> int {
         SimSpec spec;
-        spec.numerics.transient = -1;  // marker: not given
         SpecOptions opts = args->spec;
         if (!opts.values.count("transient")) {
             const double duration = opts.values.count("duration") ? opts.values.at("duration") : spec.numerics.duration;
             opts.values["transient"] = duration / 2;
         }
         try {
-            apply_spec_options(opts, *cmd_ptr, spec);
+            apply_spec_options(opts, spec);
         } catch (const CLI::ValidationError& e) {
             std::fprintf(stderr, "snakesweep simulate: error: %s\n", e.what());
             return kExitBadInput;

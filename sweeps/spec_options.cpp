@@ -98,8 +98,7 @@ void add_spec_options(CLI::App& app, SpecOptions& opts) {
         ->group("Heterogeneous trains and obstacles");
 }
 
-void apply_spec_options(const SpecOptions& opts, const CLI::App& app, SimSpec& spec) {
-    (void)app;
+void apply_spec_options(const SpecOptions& opts, SimSpec& spec) {
     for (const auto& [name, v] : opts.values) find_parameter(name)->set(spec, v);
     if (!opts.car_k.empty() || !opts.car_wheel_radius.empty()) {
         spec.per_car.assign(static_cast<std::size_t>(spec.cars), spec.car);

@@ -25,7 +25,7 @@ void add_spec_options(CLI::App& app, SpecOptions& opts);
 
 /// Applies the parsed flags to `spec`. Throws CLI::ValidationError naming the flag on a
 /// bad value (a malformed --wall, a per-car list of the wrong length, an invalid spec).
-void apply_spec_options(const SpecOptions& opts, const CLI::App& app, SimSpec& spec);
+void apply_spec_options(const SpecOptions& opts, SimSpec& spec);
 
 /// "--wheel-friction" for "wheel_friction".
 std::string flag_name(const std::string& parameter);

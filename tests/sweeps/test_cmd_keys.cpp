@@ -9,12 +9,7 @@
 #include <sstream>
 
 namespace {
-std::string slurp(const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using snake_test::slurp;
 }  // namespace
 
 TEST_CASE("the key reference in docs/config.md is the one the program prints", "[cli][docs]") {

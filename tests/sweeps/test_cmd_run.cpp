@@ -18,12 +18,7 @@ std::string write(const std::string& name, const std::string& text) {
     std::ofstream(tmp(name)) << text;
     return tmp(name);
 }
-std::string slurp(const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using snake_test::slurp;
 struct Result {
     int status;
     std::string out, err;

@@ -16,12 +16,7 @@ struct Result {
     int status;
     std::string out, err;
 };
-std::string slurp(const std::string& p) {
-    std::ifstream in(p);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using snake_test::slurp;
 Result series(const std::string& args) {
     const std::string cmd = std::string(SNAKESWEEP_BIN) + " series " + args + " > " + tmp("s_out.txt") + " 2> " + tmp("s_err.txt");
     const int raw = std::system(cmd.c_str());
