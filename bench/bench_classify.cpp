@@ -2,14 +2,14 @@
 // 1e5 and 1e6 points on one core, and the whole classification at 1e4 and 1e5.
 #include "classify/classify.hpp"
 
-#include "tests/classify/generators.hpp"
+#include "classify/reference_series.hpp"
 
 #include <chrono>
 #include <cstdio>
 
 int main() {
     for (std::size_t n : {10000UL, 100000UL, 1000000UL}) {
-        const auto x = gen::lorenz(n, 0.01);
+        const auto x = snake::cls::reference::lorenz(n, 0.01);
         auto t0 = std::chrono::steady_clock::now();
         const auto r = snake::cls::largest_lyapunov(x, 0.01);
         const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -4,6 +4,7 @@
 // Defaults: sweeps/examples/paper_modes.toml with 60 s simulated per run.
 #include "engine/simulation.hpp"
 #include "sweeps/config.hpp"
+#include "sweeps/config_toml.hpp"
 #include "sweeps/driver.hpp"
 
 #include <chrono>

@@ -2,8 +2,8 @@
 // one a (the stable rotating branch from k = 60 down to its saddle-node and on along the
 // unstable branch), plus the bisections of the heteroclinic connections.
 //   bench_wheel [--a A] [--points N]
-#include "engine/wheel_bifurcations.hpp"
-#include "engine/wheel_cycles.hpp"
+#include "engine/wheel/bifurcations.hpp"
+#include "engine/wheel/cycles.hpp"
 
 #include <chrono>
 #include <cstdio>

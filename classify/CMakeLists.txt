@@ -7,6 +7,7 @@ add_library(snake_classify
   zero_one.cpp
   surrogates.cpp
   classify.cpp
+  robot_labels.cpp
 )
 target_include_directories(snake_classify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snake_classify PUBLIC PkgConfig::FFTW3)

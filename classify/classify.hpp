@@ -9,7 +9,7 @@
 //      beyond its uncertainty, else noise.
 // The embedding, the 0-1 test K, the spectrum and the exponent are reported as evidence.
 //
-// A robot run (omega of all wheels): stationary, oscillating, straight, meandering, chaotic.
+// The labels of a robot run are classify/robot_labels.hpp.
 #pragma once
 
 #include "classify/lyapunov.hpp"
@@ -26,11 +26,6 @@ struct Thresholds {
     double fixedpoint_tail = 1e-3;   ///< tail spread / total spread below this: fixedpoint
     double line_share = 0.90;        ///< power in spectral lines above this: regular
     double surrogate_margin = 0.8;   ///< data prediction error < margin x best surrogate: deterministic
-    // robot
-    double still_omega = 0.5;        ///< rad/s: mean |omega| below this: stationary
-    double oscillating_ratio = 0.2;  ///< |mean omega| / mean |omega| below this: oscillating
-    double sync_ratio = 0.05;        ///< std(left - right) / mean |omega| below this: synchronized wheels
-    double swing_share = 0.5;        ///< share of the L-R difference's power in its lines above this: a regular swing
 };
 
 struct Evidence {
@@ -49,24 +44,5 @@ struct Evidence {
 
 /// Throws std::invalid_argument for unusable input (too short, non-finite, constant).
 Evidence classify_series(const std::vector<double>& x, double dt, const Thresholds& th = {});
-
-struct RobotEvidence {
-    std::string label;
-    double mean_omega = 0, mean_abs_omega = 0;
-    double sync = 0;                 ///< std(left - right) / mean |omega|, averaged over cars
-    double swing_freq = 0;           ///< dominant frequency of the left-right difference
-    double swing_phase = 0;          ///< phase of the right wheel relative to the left at swing_freq (pi: anti-phase)
-    double lyapunov = 0, k01 = 0;
-    double dominant_freq = 0;        ///< of the head car's left wheel
-    double spectral_entropy = 0;
-    std::string reason;
-};
-
-/// omega: row-major T x W (W = 2 per car: left, right); from the samples after the transient.
-/// swing (optional, T samples): a smooth signal of the lateral swing, e.g. the last joint's
-/// yaw; the 0-1 test and the exponent of chaotic runs use it (else the last car's
-/// left-right wheel difference, which carries the wheels' fast modulation).
-RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const Thresholds& th = {},
-                             const std::vector<double>* swing = nullptr);
 
 }  // namespace snake::cls

@@ -1,21 +1,20 @@
+# snake_base: header-only basics (constants, hash, number formatting) for every library.
+add_library(snake_base INTERFACE)
+target_include_directories(snake_base INTERFACE ${PROJECT_SOURCE_DIR})
+
+# snake_engine: the Bullet train. Public headers in engine/, the Bullet builders and the
+# recorder in engine/detail/ (included only by engine/ and its tests; tests/layout_check).
 add_library(snake_engine
-  bullet_world.cpp
   robot_spec.cpp
   parameters.cpp
-  train_builder.cpp
-  arena_builder.cpp
+  run_record.cpp
   simulation.cpp
+  detail/bullet_world.cpp
+  detail/train_builder.cpp
+  detail/arena_builder.cpp
+  detail/recorder.cpp
 )
 target_include_directories(snake_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snake_engine PUBLIC PkgConfig::BULLET Eigen3::Eigen)
+target_link_libraries(snake_engine PUBLIC snake_base PkgConfig::BULLET Eigen3::Eigen)
 
-# The isolated-wheel theory: no Bullet, Eigen + Boost.Odeint (header-only).
-add_library(snake_wheel
-  wheel_model.cpp
-  wheel_flow.cpp
-  wheel_fixpoints.cpp
-  wheel_bifurcations.cpp
-  wheel_cycles.cpp
-)
-target_include_directories(snake_wheel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snake_wheel PUBLIC Eigen3::Eigen Boost::headers)
+add_subdirectory(wheel)

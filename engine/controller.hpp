@@ -10,6 +10,8 @@
 // gives F = k sin(-pi/3)(0 - 1/2) = +0.433 k > 0: the first push is forward.
 #pragma once
 
+#include "engine/force_law.hpp"
+
 #include <cmath>
 
 namespace snake {
@@ -22,10 +24,8 @@ struct NeuronParams {
     double friction = 0.002; ///< f_w, N s/rad
 };
 
-/// Rod force F = k sin(phi) (tanh(a x) - cos(phi)), in N.
-inline double rod_force(const NeuronParams& p, double x, double phi) {
-    return p.k * std::sin(phi) * (std::tanh(p.a * x) - std::cos(phi));
-}
+/// Rod force F = k sin(phi) (tanh(a x) - cos(phi)), in N (engine/force_law.hpp).
+inline double rod_force(const NeuronParams& p, double x, double phi) { return rod_force(p.k, p.a, x, phi); }
 
 /// Wheel torque R (F - f_w omega), in N m.
 inline double wheel_torque(const NeuronParams& p, double x, double phi, double omega) {

@@ -1,5 +1,8 @@
 #include "engine/parameters.hpp"
 
+#include "engine/base/constants.hpp"
+#include "engine/base/format.hpp"
+
 #include <cmath>
 #include <sstream>
 
@@ -8,12 +11,16 @@ namespace snake {
 namespace {
 
 using K = ParamInfo::Kind;
-constexpr double kTwoPi = 6.283185307179586;
 
 #define SNAKE_REAL(NAME, UNITS, HELP, LO, HI, OPEN, FIELD)                                   \
     ParamInfo {                                                                              \
         NAME, UNITS, HELP, K::real, LO, HI, OPEN, [](const SimSpec& s) { return double(s.FIELD); }, \
             [](SimSpec& s, double v) { s.FIELD = v; }                                        \
+    }
+#define SNAKE_CAR(NAME, UNITS, HELP, LO, HI, OPEN, FIELD)                                    \
+    ParamInfo {                                                                              \
+        NAME, UNITS, HELP, K::real, LO, HI, OPEN, [](const SimSpec& s) { return s.car.FIELD; },  \
+            [](SimSpec& s, double v) { s.car.FIELD = v; }, &CarSpec::FIELD                   \
     }
 #define SNAKE_INT(NAME, UNITS, HELP, LO, HI, FIELD)                                          \
     ParamInfo {                                                                              \
@@ -21,9 +28,14 @@ constexpr double kTwoPi = 6.283185307179586;
             [](SimSpec& s, double v) { s.FIELD = static_cast<decltype(s.FIELD)>(std::llround(v)); } \
     }
 
+ParamInfo limit(ParamInfo p) {
+    p.affects_record = false;
+    return p;
+}
+
 const std::vector<ParamInfo> kTable = {
     SNAKE_INT("cars", "", "number of cars in the train", 1, 1000, cars),
-    SNAKE_REAL("k", "N", "spring constant k of the simulated rod (every wheel)", 0, 1e6, false, car.k),
+    SNAKE_CAR("k", "N", "spring constant k of the simulated rod (both wheels of a car)", 0, 1e6, false, k),
     SNAKE_REAL("a", "", "neuron gain a in y = tanh(a x)", 0, 1e3, false, controller.a),
     SNAKE_REAL("tau", "s", "membrane time constant", 0, 1e3, true, controller.tau),
     SNAKE_REAL("wheel_friction", "N s/rad", "wheel friction term f_w: torque = R (F - f_w omega)", 0, 1e3, false,
@@ -33,12 +45,12 @@ const std::vector<ParamInfo> kTable = {
     ParamInfo{"reverse", "", "mirrored start phi0 -> -phi0: the train moves the other way", K::flag, 0, 1, false,
               [](const SimSpec& s) { return s.controller.reverse ? 1.0 : 0.0; },
               [](SimSpec& s, double v) { s.controller.reverse = v != 0; }},
-    SNAKE_REAL("body_radius", "m", "car body radius (solid vertical cylinder)", 0, 10, true, car.body_radius),
-    SNAKE_REAL("body_height", "m", "car body height", 0, 10, true, car.body_height),
-    SNAKE_REAL("body_mass", "kg", "car body mass", 0, 1e6, true, car.body_mass),
-    SNAKE_REAL("wheel_radius", "m", "wheel radius R (also the controller's torque arm)", 0, 10, true, car.wheel_radius),
-    SNAKE_REAL("wheel_width", "m", "wheel width", 0, 10, true, car.wheel_width),
-    SNAKE_REAL("wheel_mass", "kg", "wheel mass", 0, 1e6, true, car.wheel_mass),
+    SNAKE_CAR("body_radius", "m", "car body radius (solid vertical cylinder)", 0, 10, true, body_radius),
+    SNAKE_CAR("body_height", "m", "car body height", 0, 10, true, body_height),
+    SNAKE_CAR("body_mass", "kg", "car body mass", 0, 1e6, true, body_mass),
+    SNAKE_CAR("wheel_radius", "m", "wheel radius R (also the controller's torque arm)", 0, 10, true, wheel_radius),
+    SNAKE_CAR("wheel_width", "m", "wheel width", 0, 10, true, wheel_width),
+    SNAKE_CAR("wheel_mass", "kg", "wheel mass", 0, 1e6, true, wheel_mass),
     SNAKE_REAL("yaw_limit", "rad", "stops of the car-car yaw joint at +-yaw_limit", 0, 1.5, false, joint.yaw_limit),
     SNAKE_REAL("joint_stiffness", "N m/rad", "C of the passive car-car torsion springs (yaw and pitch)", 0, 1e6, false,
                joint.stiffness),
@@ -57,19 +69,62 @@ const std::vector<ParamInfo> kTable = {
     SNAKE_REAL("duration", "s", "simulated time", 0, 1e7, true, numerics.duration),
     SNAKE_REAL("record_rate", "Hz", "samples per second in the record", 0, 1e5, true, numerics.record_rate),
     SNAKE_REAL("transient", "s", "initial time left out of the run's statistics", 0, 1e7, false, numerics.transient),
-    SNAKE_REAL("max_distance", "m", "a body further than this from the start: diverged", 0, 1e12, true,
-               numerics.max_distance),
-    SNAKE_REAL("max_speed", "m/s", "a body faster than this: diverged", 0, 1e12, true, numerics.max_speed),
+    limit(SNAKE_REAL("max_distance", "m", "a body further than this from the start: diverged", 0, 1e12, true,
+                     numerics.max_distance)),
+    limit(SNAKE_REAL("max_speed", "m/s", "a body faster than this: diverged", 0, 1e12, true, numerics.max_speed)),
     SNAKE_INT("seed", "", "replica id: 0 the exact start, s > 0 phi0 of every wheel shifted by ~1e-3 rad drawn from s", 0, 9007199254740992.0, seed),
 };
 
 #undef SNAKE_REAL
+#undef SNAKE_CAR
 #undef SNAKE_INT
 
 std::string num(double v) {
     std::ostringstream s;
     s << v;
     return s.str();
+}
+
+constexpr Range kAnywhere{K::real, -1e9, 1e9, false};
+constexpr Range kSize{K::real, 0, 1e6, true};
+
+const std::vector<FieldInfo<WallSpec>> kWallFields = {
+    {"x", "m", "centre on the ground", kAnywhere, &WallSpec::x},
+    {"y", "m", "centre on the ground", kAnywhere, &WallSpec::y},
+    {"length", "m", "along its own direction", kSize, &WallSpec::length},
+    {"angle", "rad", "direction of the long side, from +x", kAnywhere, &WallSpec::angle},
+    {"thickness", "m", "across", kSize, &WallSpec::thickness},
+    {"height", "m", "above the ground", kSize, &WallSpec::height},
+};
+
+const std::vector<FieldInfo<BoxSpec>> kBoxFields = {
+    {"x", "m", "centre on the ground", kAnywhere, &BoxSpec::x},
+    {"y", "m", "centre on the ground", kAnywhere, &BoxSpec::y},
+    {"angle", "rad", "yaw", kAnywhere, &BoxSpec::angle},
+    {"size_x", "m", "edge length along its own x", kSize, &BoxSpec::size_x},
+    {"size_y", "m", "edge length along its own y", kSize, &BoxSpec::size_y},
+    {"size_z", "m", "height", kSize, &BoxSpec::size_z},
+    {"mass", "kg", "mass", kSize, &BoxSpec::mass},
+};
+
+template <class Object>
+std::string text_of(const std::vector<Object>& objects, const std::vector<FieldInfo<Object>>& fields) {
+    std::string out;
+    for (const Object& o : objects) {
+        if (!out.empty()) out += ";";
+        for (std::size_t i = 0; i < fields.size(); ++i) out += (i ? "," : "") + exact(o.*(fields[i].member));
+    }
+    return out;
+}
+
+template <class Object>
+std::string format_of(const std::vector<FieldInfo<Object>>& fields) {
+    std::string names, units;
+    for (const auto& f : fields) {
+        names += (names.empty() ? "" : ",") + std::string(f.name);
+        if (units.find(f.units) == std::string::npos) units += (units.empty() ? "" : ", ") + std::string(f.units);
+    }
+    return names + ";... (" + units + ")";
 }
 
 }  // namespace
@@ -82,15 +137,50 @@ const ParamInfo* find_parameter(const std::string& name) {
     return nullptr;
 }
 
-std::string check_parameter(const ParamInfo& p, double v) {
+std::string check_range(const Range& p, double v) {
     const bool ok_lo = p.lo_open ? v > p.lo : v >= p.lo;
-    if (std::isfinite(v) && ok_lo && v <= p.hi &&
-        (p.kind == ParamInfo::Kind::real || v == std::round(v)))
-        return {};
-    std::string what = p.kind == ParamInfo::Kind::integer ? "must be a whole number " : "must be ";
-    if (p.kind == ParamInfo::Kind::flag) return "must be true or false (1 or 0), got " + num(v);
+    if (std::isfinite(v) && ok_lo && v <= p.hi && (p.kind == Range::Kind::real || v == std::round(v))) return {};
+    std::string what = p.kind == Range::Kind::integer ? "must be a whole number " : "must be ";
+    if (p.kind == Range::Kind::flag) return "must be true or false (1 or 0), got " + num(v);
     what += (p.lo_open ? "> " : ">= ") + num(p.lo) + " and <= " + num(p.hi);
     return what + ", got " + num(v);
 }
+
+std::string check_parameter(const ParamInfo& p, double v) { return check_range(p.range(), v); }
+
+std::vector<const ParamInfo*> car_fields() {
+    std::vector<const ParamInfo*> out;
+    for (const ParamInfo& p : kTable)
+        if (p.car_field) out.push_back(&p);
+    return out;
+}
+
+const ParamInfo* find_car_field(const std::string& name) {
+    const ParamInfo* p = find_parameter(name);
+    return p && p->car_field ? p : nullptr;
+}
+
+std::string car_list_key(const ParamInfo& field) { return std::string("car_") + field.name; }
+
+double used_value(const ParamInfo& p, const SimSpec& s) {
+    if (!p.car_field || !s.car_list(p.name)) return p.get(s);
+    const double first = s.car_at(0).*(p.car_field);
+    for (int i = 1; i < s.cars; ++i)
+        if (s.car_at(i).*(p.car_field) != first) return std::nan("");
+    return first;
+}
+
+std::string car_values_text(const SimSpec& s, const ParamInfo& field) {
+    std::string out;
+    for (int i = 0; i < s.cars; ++i) out += (i ? "," : "") + exact(s.car_at(i).*(field.car_field));
+    return out;
+}
+
+const std::vector<FieldInfo<WallSpec>>& wall_fields() { return kWallFields; }
+const std::vector<FieldInfo<BoxSpec>>& box_fields() { return kBoxFields; }
+std::string objects_text(const std::vector<WallSpec>& walls) { return text_of(walls, kWallFields); }
+std::string objects_text(const std::vector<BoxSpec>& boxes) { return text_of(boxes, kBoxFields); }
+std::string objects_format(const std::vector<FieldInfo<WallSpec>>& f) { return format_of(f); }
+std::string objects_format(const std::vector<FieldInfo<BoxSpec>>& f) { return format_of(f); }
 
 }  // namespace snake

@@ -1,6 +1,7 @@
-// The table of every scalar parameter of a SimSpec: name, units, meaning, allowed range,
-// and how to read and write it. The command line, the sweep configs and the HDF5
-// attributes are all generated from this one table, so a new parameter is added here once.
+// The tables of every parameter of a SimSpec: name, units, meaning, allowed range, and how
+// to read and write it. The command line, the sweep configs, validation, the HDF5
+// attributes, the summary and the config hash are all generated from these tables, so a
+// new parameter (or a new field of a wall or a box) is added here once.
 #pragma once
 
 #include "engine/robot_spec.hpp"
@@ -10,8 +11,20 @@
 
 namespace snake {
 
-struct ParamInfo {
+/// The allowed values of a number: [lo, hi], or (lo, hi] if lo_open; whole numbers for
+/// integers, 0 or 1 for flags.
+struct Range {
     enum class Kind { real, integer, flag };
+    Kind kind = Kind::real;
+    double lo = 0, hi = 0;
+    bool lo_open = false;
+};
+
+/// "" if v is allowed, else what is expected ("must be > 0 and <= 10, got -1").
+std::string check_range(const Range& r, double v);
+
+struct ParamInfo {
+    using Kind = Range::Kind;
     const char* name;         ///< key in configs and HDF5 attributes, flag --name (with '-' for '_')
     const char* units;        ///< "" if dimensionless
     const char* help;
@@ -20,13 +33,59 @@ struct ParamInfo {
     bool lo_open;
     double (*get)(const SimSpec&);
     void (*set)(SimSpec&, double);
+    /// The CarSpec member for a car field (one that may also be given per car, as
+    /// car_<name>), else nullptr.
+    double CarSpec::*car_field = nullptr;
+    /// False for the few keys that cannot change a healthy run's record (limits that only
+    /// end a run that exceeds them); documented in docs/config.md.
+    bool affects_record = true;
+
+    Range range() const { return {kind, lo, hi, lo_open}; }
 };
 
 /// All scalar parameters, in a stable documented order.
 const std::vector<ParamInfo>& parameter_table();
 /// The entry named `name`, or nullptr.
 const ParamInfo* find_parameter(const std::string& name);
-/// "" if v is allowed for p, else what is expected ("must be > 0 and <= 10, got -1").
+/// "" if v is allowed for p, else what is expected.
 std::string check_parameter(const ParamInfo& p, double v);
+
+/// The car fields of the table (k, body_radius, ..., wheel_mass), in table order.
+std::vector<const ParamInfo*> car_fields();
+/// The car field named `name` ("k"), or nullptr.
+const ParamInfo* find_car_field(const std::string& name);
+/// Key of a per-car list in configs, attributes and the summary: "car_" + field.
+std::string car_list_key(const ParamInfo& field);
+
+/// The value of p that the physics uses: for a car field given per car, the cars' common
+/// value if they all share one, else NaN (the per-car values are in car_<name>).
+double used_value(const ParamInfo& p, const SimSpec& s);
+/// Car i's value of every car field, head first, as "v0,v1,..." (round-trip precision).
+std::string car_values_text(const SimSpec& s, const ParamInfo& field);
+
+/// One number field of an arena object (a wall or a box).
+template <class Object>
+struct FieldInfo {
+    const char* name;
+    const char* units;
+    const char* help;
+    Range range;
+    double Object::*member;
+};
+
+/// Fields of a wall, in the order of the --wall flag and the "walls" attribute; the first
+/// kWallRequired are required on the command line.
+const std::vector<FieldInfo<WallSpec>>& wall_fields();
+constexpr std::size_t kWallRequired = 4;
+/// Fields of a movable box, in the order of the --box flag; the first kBoxRequired required.
+const std::vector<FieldInfo<BoxSpec>>& box_fields();
+constexpr std::size_t kBoxRequired = 3;
+
+/// "f1,f2,...;f1,f2,..." of every object, round-trip precision, fields in table order.
+std::string objects_text(const std::vector<WallSpec>& walls);
+std::string objects_text(const std::vector<BoxSpec>& boxes);
+/// "x,y,length,angle,thickness,height;... (m, rad)": the layout of objects_text.
+std::string objects_format(const std::vector<FieldInfo<WallSpec>>& fields);
+std::string objects_format(const std::vector<FieldInfo<BoxSpec>>& fields);
 
 }  // namespace snake

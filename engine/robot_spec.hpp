@@ -1,6 +1,6 @@
 // Definition structs of one simulation: robot, controller, arena, numerics.
 //
-// Every default is the reference model of shared/DESIGN.md ("The robot"), i.e. the
+// Every default is the reference model of docs/model.md, i.e. the
 // numbers of the authors' original LPZRobots/ODE simulation. All lengths in m, masses
 // in kg, times in s, angles in rad, torques in N m. A SimSpec is plain data: copy it,
 // change a field, hand it to Simulation. validate() says what is wrong with it.
@@ -76,16 +76,37 @@ struct NumericsSpec {
     int solver_iterations = 20;    ///< sequential-impulse iterations per step (docs/convergence.md)
     double duration = 60.0;        ///< s, simulated time
     double record_rate = 100.0;    ///< Hz, samples per second written to the record
-    double transient = 0.0;        ///< s, discarded from the run's summary statistics
+    double transient = 0.0;        ///< s, discarded from the run's summary statistics (0: none;
+                                   ///< the front ends default to default_transient(duration))
     double max_distance = 1.0e4;   ///< m, a body further than this from the start: diverged
     double max_speed = 100.0;      ///< m/s, a body faster than this: diverged
 };
 
+/// Per-car values of one car field: a heterogeneous train. The field is a car field of the
+/// parameter table (engine/parameters.hpp: k, body_radius, ..., wheel_mass); its config key
+/// is car_<field>, its flag --car-<field>.
+struct CarList {
+    std::string field;           ///< e.g. "k"
+    std::vector<double> values;  ///< one per car, head first (size == cars)
+};
+
+/// A problem of a spec: the field (a parameter name, "car_k", "wall[0].x", ...) and what is wrong.
+struct SpecError {
+    std::string field;
+    std::string message;
+    std::string text() const { return field + ": " + message; }
+};
+
+/// The transient that the front ends (simulate, sweeps) leave out of a run's statistics
+/// when none is given: two thirds of the duration, i.e. 200 s of the 300 s that a steady
+/// state wants (the train takes 60-120 s to settle).
+constexpr double default_transient(double duration) { return duration * 2.0 / 3.0; }
+
 /// Everything one simulation needs.
 struct SimSpec {
     int cars = 5;
-    CarSpec car;                   ///< every car, unless per_car overrides
-    std::vector<CarSpec> per_car;  ///< optional, size == cars: heterogeneous trains
+    CarSpec car;                   ///< every car, for each field not listed in per_car
+    std::vector<CarList> per_car;  ///< optional, at most one list per car field
     JointSpec joint;
     ControllerSpec controller;
     ArenaSpec arena;
@@ -95,10 +116,13 @@ struct SimSpec {
     /// conditions; the same seed always gives the same run.
     unsigned long long seed = 0;
 
-    /// Spec of car i (0 = head), honouring per_car.
-    const CarSpec& car_at(int i) const;
-    /// Empty if the spec is usable, else one line per problem ("field: what is wrong").
-    std::vector<std::string> validate() const;
+    /// The one place that decides what car i (0 = head) gets: for each field its per-car
+    /// value where per_car lists that field, else the value in `car`.
+    CarSpec car_at(int i) const;
+    /// The per-car list of `field`, or nullptr.
+    const CarList* car_list(const std::string& field) const;
+    /// Empty if the spec is usable, else every problem.
+    std::vector<SpecError> validate() const;
 };
 
 }  // namespace snake

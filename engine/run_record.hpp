@@ -8,7 +8,11 @@
 
 namespace snake {
 
-enum class RunStatus { ok, diverged };
+/// ok: ran to the end. diverged: a physical blow-up (non-finite state, a body beyond
+/// max_distance or max_speed). error: the run could not be carried out (an exception, e.g. a
+/// spec the engine refused); the message says why.
+enum class RunStatus { ok, diverged, error };
+/// "ok", "diverged", "error".
 const char* to_string(RunStatus s);
 
 struct RunStats {
@@ -35,7 +39,7 @@ struct RunRecord {
     std::vector<double> joint_pitch;///< rad, T x joints
     std::vector<double> v_slope;    ///< m/s, T: COM velocity up the slope
     RunStatus status = RunStatus::ok;
-    std::string message;            ///< why it diverged, empty if ok
+    std::string message;            ///< why it diverged or failed, empty if ok
     RunStats stats;
     double wall_seconds = 0;        ///< s of wall-clock time the run took
     double bullet_seconds = 0;      ///< s of that spent in Bullet's stepSimulation (if profiled)

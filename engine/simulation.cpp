@@ -1,9 +1,11 @@
 #include "engine/simulation.hpp"
 
-#include "engine/arena_builder.hpp"
-#include "engine/bullet_world.hpp"
+#include "engine/base/constants.hpp"
 #include "engine/controller.hpp"
-#include "engine/train_builder.hpp"
+#include "engine/detail/arena_builder.hpp"
+#include "engine/detail/bullet_world.hpp"
+#include "engine/detail/recorder.hpp"
+#include "engine/detail/train_builder.hpp"
 
 #include <chrono>
 #include <cstdint>
@@ -14,15 +16,6 @@
 namespace snake {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-
-double wrap_pi(double a) {
-    // to (-pi, pi]
-    a = std::fmod(a + kPi, 2 * kPi);
-    if (a <= 0) a += 2 * kPi;
-    return a - kPi;
-}
 
 void disable_bullet_profiler() {
     // Bullet's built-in profiler keeps global per-thread trees; it costs time and is not
@@ -64,7 +57,6 @@ struct WheelState {
 
 }  // namespace
 
-const char* to_string(RunStatus s) { return s == RunStatus::ok ? "ok" : "diverged"; }
 
 struct Change {
     enum Kind { drive, slope, perturb } kind;
@@ -210,8 +202,8 @@ struct Simulation::Impl {
                 }
                 break;
             case Change::slope: {
-                const double theta = std::atan(c.a);
-                arena.gravity = btVector3(-spec.arena.gravity * std::sin(theta), 0, -spec.arena.gravity * std::cos(theta));
+                const SlopeGravity g = slope_gravity(spec.arena.gravity, c.a);
+                arena.gravity = btVector3(g.x, 0, g.z);
                 world.dynamics.setGravity(arena.gravity);
                 break;
             }
@@ -225,7 +217,7 @@ struct Simulation::Impl {
         changes.push_back(c);
     }
 
-    // Checks every dynamic body; sets status and message on failure.
+    // Checks every dynamic body and the controllers; sets status and message on failure.
     bool check_health() {
         auto fail = [&](const std::string& why) {
             status = RunStatus::diverged;
@@ -234,25 +226,38 @@ struct Simulation::Impl {
             message = s.str();
             return false;
         };
-        auto check = [&](btRigidBody* b, const char* what) {
-            const btVector3& p = b->getCenterOfMassPosition();
-            const btVector3& v = b->getLinearVelocity();
-            const btVector3& w = b->getAngularVelocity();
-            for (int k = 0; k < 3; ++k)
-                if (!std::isfinite(p[k]) || !std::isfinite(v[k]) || !std::isfinite(w[k]))
-                    return fail(std::string("non-finite state of a ") + what);
-            if ((p - start_pos).length() > spec.numerics.max_distance)
-                return fail(std::string("a ") + what + " left the arena (max_distance)");
-            if (v.length() > spec.numerics.max_speed)
-                return fail(std::string("a ") + what + " exceeded max_speed");
-            return true;
-        };
-        for (btRigidBody* b : train.bodies) if (!check(b, "car body")) return false;
-        for (btRigidBody* b : train.wheels) if (!check(b, "wheel")) return false;
-        for (btRigidBody* b : arena.boxes) if (!check(b, "box")) return false;
+        const HealthLimits lim{start_pos, spec.numerics.max_distance, spec.numerics.max_speed};
+        for (auto [bodies, what] : {std::pair{&train.bodies, "car body"}, std::pair{&train.wheels, "wheel"},
+                                    std::pair{&arena.boxes, "box"}})
+            for (const btRigidBody* b : *bodies) {
+                const std::string why = health_problem(b, what, lim);
+                if (!why.empty()) return fail(why);
+            }
         for (const WheelState& ws : wheels)
             if (!std::isfinite(ws.x) || !std::isfinite(ws.phi)) return fail("non-finite controller state");
         return true;
+    }
+
+    void observe(Observation& o) {
+        o.t = time();
+        for (std::size_t w = 0; w < wheels.size(); ++w) {
+            WheelState& ws = wheels[w];
+            measure(ws);  // idempotent: refreshes phi/omega to the current state
+            o.omega[w] = ws.omega;
+            o.phi[w] = ws.phi;
+            o.x[w] = ws.x;
+        }
+        const btRigidBody* head = train.bodies.front();
+        const btRigidBody* tail = train.bodies.back();
+        o.head = head->getCenterOfMassPosition();
+        o.tail = tail->getCenterOfMassPosition();
+        o.head_heading = heading_of(head);
+        o.tail_heading = heading_of(tail);
+        o.com = com_position();
+        o.com_velocity = com_velocity();
+        for (std::size_t i = 0; i < train.joints.size(); ++i)
+            joint_angles(train.bodies[i]->getWorldTransform().getBasis(), train.bodies[i + 1]->getWorldTransform().getBasis(),
+                         o.joint_yaw[i], o.joint_pitch[i]);
     }
 
     static double heading_of(const btRigidBody* b) {
@@ -267,105 +272,27 @@ RunRecord Simulation::Impl::run() {
     const auto wall0 = std::chrono::steady_clock::now();
     const double bullet0 = bullet_seconds;
     const NumericsSpec& n = spec.numerics;
-    RunRecord r;
-    r.wheels = static_cast<int>(wheels.size());
-    r.joints = static_cast<int>(train.joints.size());
-    const long long every = std::max<long long>(1, std::llround(1.0 / (n.record_rate * n.dt)));
     const long long last = std::llround(n.duration / n.dt);
-    const size_t expected = static_cast<size_t>((last - step_count) / every + 1);
-    r.t.reserve(expected);
-    for (auto* v : {&r.omega, &r.phi, &r.x}) v->reserve(expected * wheels.size());
-    r.head_pose.reserve(expected * 4);
-    r.tail_pose.reserve(expected * 4);
-    r.com.reserve(expected * 3);
-    r.joint_yaw.reserve(expected * train.joints.size());
-    r.joint_pitch.reserve(expected * train.joints.size());
-    r.v_slope.reserve(expected);
-
-    double head_unwrapped = 0, tail_unwrapped = 0, head_prev = 0, tail_prev = 0;
-    bool first = true;
-    const btVector3 fwd0(std::cos(spec.arena.heading), std::sin(spec.arena.heading), 0);
-    double sum_omega = 0, sum_abs = 0, sum_speed = 0, sum_fwd = 0, sum_slope = 0;
-    long long nstat = 0;
-    btVector3 stat_start(0, 0, 0), stat_end(0, 0, 0);
-    double t_stat0 = 0, t_stat1 = 0;
-
+    Recorder rec(n, spec.arena.heading, arena.uphill, static_cast<int>(wheels.size()),
+                 static_cast<int>(train.joints.size()), last - step_count);
+    Observation o;
+    for (auto* v : {&o.omega, &o.phi, &o.x}) v->assign(wheels.size(), 0.0);
+    for (auto* v : {&o.joint_yaw, &o.joint_pitch}) v->assign(train.joints.size(), 0.0);
     auto sample = [&]() {
         if (!check_health()) return false;
-        const double t = time();
-        r.t.push_back(t);
-        for (WheelState& ws : wheels) {
-            measure(ws);  // idempotent: refreshes phi/omega to the current state
-            r.omega.push_back(ws.omega);
-            r.phi.push_back(ws.phi);
-            r.x.push_back(ws.x);
-        }
-        const btRigidBody* head = train.bodies.front();
-        const btRigidBody* tail = train.bodies.back();
-        const double hh = heading_of(head), th = heading_of(tail);
-        if (first) {
-            head_unwrapped = hh;
-            tail_unwrapped = th;
-        } else {
-            head_unwrapped += wrap_pi(hh - head_prev);
-            tail_unwrapped += wrap_pi(th - tail_prev);
-        }
-        head_prev = hh;
-        tail_prev = th;
-        first = false;
-        for (auto [b, hd, out] : {std::tuple{head, head_unwrapped, &r.head_pose}, std::tuple{tail, tail_unwrapped, &r.tail_pose}}) {
-            const btVector3& p = b->getCenterOfMassPosition();
-            out->insert(out->end(), {p.x(), p.y(), p.z(), hd});
-        }
-        const btVector3 c = com_position();
-        const btVector3 v = com_velocity();
-        r.com.insert(r.com.end(), {c.x(), c.y(), c.z()});
-        for (size_t i = 0; i < train.joints.size(); ++i) {
-            double yaw, pitch;
-            joint_angles(train.bodies[i]->getWorldTransform().getBasis(), train.bodies[i + 1]->getWorldTransform().getBasis(),
-                         yaw, pitch);
-            r.joint_yaw.push_back(yaw);
-            r.joint_pitch.push_back(pitch);
-        }
-        const double vs = v.dot(arena.uphill);
-        r.v_slope.push_back(vs);
-        if (t >= n.transient - 1e-12) {
-            if (nstat == 0) {
-                stat_start = c;
-                t_stat0 = t;
-            }
-            stat_end = c;
-            t_stat1 = t;
-            for (const WheelState& ws : wheels) {
-                sum_omega += ws.omega;
-                sum_abs += std::fabs(ws.omega);
-            }
-            sum_speed += std::hypot(v.x(), v.y());
-            sum_fwd += v.dot(fwd0);
-            sum_slope += vs;
-            ++nstat;
-        }
+        observe(o);
+        rec.add(o);
         return true;
     };
-
+    const long long every = rec.every();
     bool healthy = step_count % every != 0 || sample();
     while (healthy && step_count < last) {
         step();
         if (step_count % every == 0 || step_count == last) healthy = sample();
     }
+    RunRecord r = rec.finish();
     r.status = status;
     r.message = message;
-    if (nstat > 0) {
-        const double nw = static_cast<double>(nstat) * static_cast<double>(wheels.size());
-        r.stats.mean_omega = sum_omega / nw;
-        r.stats.mean_abs_omega = sum_abs / nw;
-        r.stats.mean_speed = sum_speed / static_cast<double>(nstat);
-        r.stats.mean_v_forward = sum_fwd / static_cast<double>(nstat);
-        r.stats.mean_v_slope = sum_slope / static_cast<double>(nstat);
-        const btVector3 d = stat_end - stat_start;
-        r.stats.displacement = std::hypot(d.x(), d.y());
-        r.stats.window = t_stat1 - t_stat0;
-    }
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     r.bullet_seconds = bullet_seconds - bullet0;
     return r;
@@ -376,7 +303,7 @@ SimSpec checked(const SimSpec& spec) {
     const auto errors = spec.validate();
     if (!errors.empty()) {
         std::string msg = "invalid simulation spec:";
-        for (const auto& e : errors) msg += "\n  " + e;
+        for (const auto& e : errors) msg += "\n  " + e.text();
         throw InvalidSpec(msg);
     }
     return spec;
@@ -445,22 +372,6 @@ double Simulation::bullet_seconds() const { return impl_->bullet_seconds; }
 RunRecord simulate(const SimSpec& spec) {
     Simulation sim(spec);
     return sim.run();
-}
-
-std::uint64_t RunRecord::hash() const {
-    std::uint64_t h = 1469598103934665603ULL;
-    auto mix = [&](const void* data, size_t bytes) {
-        const auto* p = static_cast<const unsigned char*>(data);
-        for (size_t i = 0; i < bytes; ++i) {
-            h ^= p[i];
-            h *= 1099511628211ULL;
-        }
-    };
-    for (const auto* v : {&t, &omega, &phi, &x, &head_pose, &tail_pose, &com, &joint_yaw, &joint_pitch, &v_slope})
-        mix(v->data(), v->size() * sizeof(double));
-    const int st = static_cast<int>(status);
-    mix(&st, sizeof st);
-    return h;
 }
 
 }  // namespace snake

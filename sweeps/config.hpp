@@ -1,11 +1,12 @@
-// Sweep configs (TOML): fixed parameters, swept axes, zip groups; the runs are the
-// cartesian product of the axes in file order, the last axis varying fastest.
+// Sweep configs: fixed parameters, swept axes, zip groups; the runs are the cartesian
+// product of the axes in file order, the last axis varying fastest. This file is the grid;
+// sweeps/config_toml.hpp reads it from TOML:
 //
 //   name = "paper modes"                 # optional
 //   [fixed]                              # any parameter of engine/parameters.cpp
 //   cars = 5
-//   duration = 300                       # sweep defaults: 300 s, transient 200 s
-//   car_k = [2, 2, 0.3, 2, 2]            # optional per-car lists
+//   duration = 300                       # sweep default 300 s; transient default_transient(duration)
+//   car_k = [2, 2, 0.3, 2, 2]            # optional per-car lists: car_<field> of any car field
 //   [vary]
 //   k = [0.5, 1, 5]                      # a list
 //   a = {from = 0.5, to = 2, step = 0.5} # a range by step (endpoint included within 1e-9 steps)
@@ -50,8 +51,9 @@ struct SweepConfig {
     std::string path;
     std::string text;               ///< the file as read
     std::string name;
-    SimSpec base;                   ///< defaults + [fixed]
+    SimSpec base;                   ///< defaults + [fixed] (+ per-car lists, walls, boxes)
     std::vector<Axis> axes;         ///< in file order
+    bool transient_given = false;   ///< fixed or swept; else each run's is default_transient(duration)
     std::vector<std::string> warnings;
     std::uint64_t hash = 0;         ///< of the resolved config (base spec + axes), not of the text
 
@@ -64,17 +66,15 @@ struct SweepConfig {
     std::string hash_hex() const;
 };
 
-/// Reads and checks a config. Throws ConfigError ("FILE:LINE: key 'k': expected ...").
-SweepConfig load_config(const std::string& path);
-SweepConfig parse_config(const std::string& text, const std::string& path);
+/// Hash of the resolved config (every base parameter, per-car lists, walls, boxes, axes).
+std::uint64_t config_hash(const SweepConfig& c);
 
 /// Values of a range, exactly as the config would expand it (for tests and docs).
 std::vector<double> expand_step(double from, double to, double step);
 std::vector<double> expand_num(double from, double to, std::int64_t num, bool log);
 
-/// Sweep defaults that respect the long transients (DESIGN.md).
+/// The sweep default duration, which respects the long transients (docs/model.md).
 constexpr double kSweepDuration = 300.0;
-constexpr double kSweepTransient = 200.0;
 /// Warn when the statistics window or the discarded transient is shorter than these.
 constexpr double kMinTransient = 150.0;
 constexpr double kMinWindow = 50.0;

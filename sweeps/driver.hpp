@@ -10,6 +10,7 @@
 #pragma once
 
 #include "sweeps/config.hpp"
+#include "sweeps/sweep_file.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -36,10 +37,6 @@ struct SweepResult {
     double wall_seconds = 0;
 };
 
-class SweepError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 /// Ids of the runs of one shard.
 std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int shard_count);

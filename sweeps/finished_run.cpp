@@ -15,8 +15,8 @@ FinishedRun simulate_run(const SweepConfig& c, std::size_t id) {
         rec = simulate(spec);
     } catch (const std::exception& e) {
         rec = RunRecord{};
-        rec.status = RunStatus::diverged;
-        rec.message = std::string("error: ") + e.what();
+        rec.status = RunStatus::error;
+        rec.message = e.what();
     }
     const auto sid = static_cast<std::int64_t>(id);
     return FinishedRun{sid, to_run_data(sid, spec, rec), to_summary_row(sid, spec, rec), rec.status != RunStatus::ok};

@@ -1,6 +1,7 @@
 #include "sweeps/run_to_h5.hpp"
 
 #include "engine/parameters.hpp"
+#include "engine/base/format.hpp"
 
 #include <cstdio>
 #include <ctime>
@@ -44,14 +45,6 @@ Array array(const char* name, const std::vector<double>& data, std::size_t rows,
     return a;
 }
 
-template <class F>
-std::string join_cars(const SimSpec& s, F field) {
-    std::ostringstream o;
-    o.precision(17);
-    for (int i = 0; i < s.cars; ++i) o << (i ? "," : "") << field(s.car_at(i));
-    return o.str();
-}
-
 struct StatField {
     const char* name;
     const char* units;
@@ -66,16 +59,11 @@ const StatField kStats[] = {
 
 }  // namespace
 
-std::string run_group_name(std::int64_t id) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%06lld", static_cast<long long>(id));
-    return buf;
-}
-
 std::vector<Column> summary_columns() {
     std::vector<Column> c;
     c.push_back({"run_id", Column::Type::i64, ""});
     for (const ParamInfo& p : parameter_table()) c.push_back({p.name, Column::Type::f64, p.units});
+    for (const ParamInfo* f : car_fields()) c.push_back({car_list_key(*f), Column::Type::str, f->units});
     c.push_back({"status", Column::Type::str, ""});
     for (const StatField& f : kStats) c.push_back({f.name, Column::Type::f64, f.units});
     c.push_back({"wall_time", Column::Type::f64, "s"});
@@ -85,7 +73,8 @@ std::vector<Column> summary_columns() {
 out::Row to_summary_row(std::int64_t id, const SimSpec& spec, const RunRecord& rec) {
     out::Row r;
     r.emplace_back(std::in_place_type<std::int64_t>, id);
-    for (const ParamInfo& p : parameter_table()) r.emplace_back(std::in_place_type<double>, p.get(spec));
+    for (const ParamInfo& p : parameter_table()) r.emplace_back(std::in_place_type<double>, used_value(p, spec));
+    for (const ParamInfo* f : car_fields()) r.emplace_back(std::in_place_type<std::string>, car_values_text(spec, *f));
     r.emplace_back(std::in_place_type<std::string>, to_string(rec.status));
     for (const StatField& f : kStats) r.emplace_back(std::in_place_type<double>, rec.stats.*(f.member));
     r.emplace_back(std::in_place_type<double>, rec.wall_seconds);
@@ -113,31 +102,19 @@ out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& 
                              joint_names(rec.joints)));
     d.arrays.push_back(array("v_slope", rec.v_slope, T, 1, false, "m/s", "centre-of-mass velocity up the slope"));
 
-    for (const ParamInfo& p : parameter_table()) d.attrs[p.name] = p.get(spec);
+    for (const ParamInfo& p : parameter_table()) d.attrs[p.name] = used_value(p, spec);
     for (const ParamInfo& p : parameter_table())
         if (*p.units) d.attrs[std::string("units.") + p.name] = std::string(p.units);
-    d.attrs["car_k"] = join_cars(spec, [](const CarSpec& c) { return c.k; });
-    d.attrs["car_wheel_radius"] = join_cars(spec, [](const CarSpec& c) { return c.wheel_radius; });
-    std::ostringstream walls, boxes;
-    walls.precision(17);
-    boxes.precision(17);
-    for (const WallSpec& w : spec.arena.walls)
-        walls << (walls.tellp() > 0 ? ";" : "") << w.x << "," << w.y << "," << w.length << "," << w.angle << ","
-              << w.thickness << "," << w.height;
-    for (const BoxSpec& b : spec.arena.boxes)
-        boxes << (boxes.tellp() > 0 ? ";" : "") << b.x << "," << b.y << "," << b.angle << "," << b.size_x << ","
-              << b.size_y << "," << b.size_z << "," << b.mass;
-    d.attrs["walls"] = walls.str();
-    d.attrs["walls_format"] = std::string("x,y,length,angle,thickness,height;... (m, rad)");
-    d.attrs["boxes"] = boxes.str();
-    d.attrs["boxes_format"] = std::string("x,y,angle,size_x,size_y,size_z,mass;... (m, rad, kg)");
+    for (const ParamInfo* f : car_fields()) d.attrs[car_list_key(*f)] = car_values_text(spec, *f);
+    d.attrs["walls"] = objects_text(spec.arena.walls);
+    d.attrs["walls_format"] = objects_format(wall_fields());
+    d.attrs["boxes"] = objects_text(spec.arena.boxes);
+    d.attrs["boxes_format"] = objects_format(box_fields());
     d.attrs["status"] = std::string(to_string(rec.status));
     d.attrs["message"] = rec.message;
     for (const StatField& f : kStats) d.attrs[std::string("stats.") + f.name] = rec.stats.*(f.member);
     d.attrs["wall_time"] = rec.wall_seconds;
-    char hash[32];
-    std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(rec.hash()));
-    d.attrs["record_hash"] = std::string(hash);
+    d.attrs["record_hash"] = hex16(rec.hash());
     return d;
 }
 

@@ -5,16 +5,16 @@
 #include "engine/robot_spec.hpp"
 #include "engine/run_record.hpp"
 #include "output/h5_file.hpp"
+#include "sweeps/sweep_file.hpp"
 
 #include <cstdint>
 #include <string>
 
 namespace snake {
 
-/// Group name of run `id` under /runs ("000042").
-std::string run_group_name(std::int64_t id);
-
-/// Columns of /summary: run_id, every parameter of the table, status, statistics, wall time.
+/// Columns of /summary: run_id, every parameter of the table (the value the physics used;
+/// NaN for a car field whose cars differ), car_<field> for every car field (the cars'
+/// values, head first), status, statistics, wall time.
 std::vector<out::Column> summary_columns();
 
 out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& rec);

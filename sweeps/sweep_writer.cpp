@@ -1,6 +1,7 @@
 #include "sweeps/sweep_writer.hpp"
 
 #include "sweeps/run_to_h5.hpp"
+#include "sweeps/sweep_file.hpp"
 
 #include <algorithm>
 #include <set>
@@ -9,38 +10,11 @@ namespace snake {
 
 namespace {
 
-using out::file_exists;
-
-std::string shard_text(const SweepOptions& o) {
-    return std::to_string(o.shard_index) + "/" + std::to_string(o.shard_count);
-}
-
 out::H5File open_output(const SweepConfig& c, const SweepOptions& o) {
-    if (o.resume) {
-        if (!file_exists(o.output)) throw SweepError(o.output + ": no such file to resume");
-        out::H5File f = out::H5File::open(o.output, true);
-        const out::Attrs root = f.root_attrs();
-        const std::string hash = out::string_attr(root, "config_hash");
-        if (hash != c.hash_hex())
-            throw SweepError(o.output + " was made by another config (config hash " + (hash.empty() ? "none" : hash) +
-                             ", this config " + c.hash_hex() + "); refusing to resume");
-        const std::string shard = out::string_attr(root, "shard");
-        if (shard != shard_text(o)) throw SweepError(o.output + " holds shard " + shard + ", not " + shard_text(o));
-        return f;
-    }
-    if (file_exists(o.output) && !o.force)
+    if (o.resume) return open_to_resume(o.output, c, o.shard_index, o.shard_count);
+    if (out::file_exists(o.output) && !o.force)
         throw SweepError(o.output + " exists (use --force to overwrite or --resume to complete it)");
-    out::Attrs root = root_attributes(c.text);
-    root["config_path"] = c.path;
-    root["config_hash"] = c.hash_hex();
-    root["config_name"] = c.name;
-    root["run_count"] = static_cast<std::int64_t>(c.run_count());
-    root["shard"] = shard_text(o);
-    root["complete"] = std::int64_t{0};
-    std::string swept;
-    for (const auto& n : c.swept()) swept += (swept.empty() ? "" : ",") + n;
-    root["swept"] = swept;
-    return out::H5File::create(o.output, root, summary_columns());
+    return out::H5File::create(o.output, sweep_root_attributes(c, o.shard_index, o.shard_count), summary_columns());
 }
 
 }  // namespace
@@ -75,7 +49,7 @@ void SweepWriter::write(const FinishedRun& run) {
     file_.write_run(run.data);
     file_.append_summary({run.row});
     // The crash-safe metadata cache only grows (~300 kB a run): release it now and then.
-    if (++since_reopen_ >= 20) {
+    if (++since_reopen_ >= kReopenEvery) {
         file_.reopen();
         since_reopen_ = 0;
     } else {

@@ -3,12 +3,12 @@
 
 #include <catch2/catch.hpp>
 
-#include "tests/classify/generators.hpp"
+#include "classify/reference_series.hpp"
 
 using snake::cls::classify_series;
 
 TEST_CASE("logistic map r = 4 is chaotic with exponent ln 2", "[classify]") {
-    const auto ev = classify_series(gen::logistic(4.0, 10000), 1.0);
+    const auto ev = classify_series(snake::cls::reference::logistic(4.0, 10000), 1.0);
     INFO(ev.reason);
     CHECK(ev.label == "chaotic");
     CHECK(ev.lyapunov.exponent == Approx(std::log(2.0)).epsilon(0.10));
@@ -16,7 +16,7 @@ TEST_CASE("logistic map r = 4 is chaotic with exponent ln 2", "[classify]") {
 }
 
 TEST_CASE("logistic map r = 3.5 is periodic", "[classify]") {
-    const auto ev = classify_series(gen::logistic(3.5, 10000), 1.0);
+    const auto ev = classify_series(snake::cls::reference::logistic(3.5, 10000), 1.0);
     INFO(ev.reason);
     CHECK(ev.label == "periodic");
     CHECK(ev.zero_one.K < 0.2);
@@ -24,14 +24,14 @@ TEST_CASE("logistic map r = 3.5 is periodic", "[classify]") {
 }
 
 TEST_CASE("Henon map (1.4 and 0.3) is chaotic with exponent 0.419", "[classify]") {
-    const auto ev = classify_series(gen::henon(10000), 1.0);
+    const auto ev = classify_series(snake::cls::reference::henon(10000), 1.0);
     INFO(ev.reason);
     CHECK(ev.label == "chaotic");
     CHECK(ev.lyapunov.exponent == Approx(0.419).epsilon(0.15));
 }
 
 TEST_CASE("Lorenz x(t) is chaotic with exponent 0.906 per time unit", "[classify]") {
-    const auto ev = classify_series(gen::lorenz(20000, 0.01), 0.01);
+    const auto ev = classify_series(snake::cls::reference::lorenz(20000, 0.01), 0.01);
     INFO(ev.reason << " lag " << ev.lag << " m " << ev.dimension);
     CHECK(ev.label == "chaotic");
     CHECK(ev.lyapunov.exponent == Approx(0.906).epsilon(0.15));
@@ -42,10 +42,10 @@ TEST_CASE("Lorenz x(t) is chaotic with exponent 0.906 per time unit", "[classify
 
 TEST_CASE("a sine is periodic and two incommensurate sines are quasiperiodic", "[classify]") {
     const double dt = 0.01;
-    const auto sine = classify_series(gen::sampled(10000, dt, [](double t) { return std::sin(2 * M_PI * 1.3 * t); }), dt);
+    const auto sine = classify_series(snake::cls::reference::sampled(10000, dt, [](double t) { return std::sin(2 * M_PI * 1.3 * t); }), dt);
     CHECK(sine.label == "periodic");
     CHECK(sine.spectrum.dominant == Approx(1.3).epsilon(0.05));
-    const auto qp = classify_series(gen::sampled(10000, dt,
+    const auto qp = classify_series(snake::cls::reference::sampled(10000, dt,
                                                  [](double t) {
                                                      return std::sin(2 * M_PI * t) + 0.7 * std::sin(2 * M_PI * std::sqrt(2.0) * t);
                                                  }),
@@ -57,7 +57,7 @@ TEST_CASE("a sine is periodic and two incommensurate sines are quasiperiodic", "
 }
 
 TEST_CASE("white noise and AR(1) noise are noise and not chaos", "[classify]") {
-    for (const auto& x : {gen::white(10000), gen::ar1(10000, 0.9)}) {
+    for (const auto& x : {snake::cls::reference::white(10000), snake::cls::reference::ar1(10000, 0.9)}) {
         const auto ev = classify_series(x, 1.0);
         INFO(ev.reason);
         CHECK(ev.label == "noise");
@@ -68,14 +68,14 @@ TEST_CASE("white noise and AR(1) noise are noise and not chaos", "[classify]") {
 TEST_CASE("a damped oscillation is a fixedpoint", "[classify]") {
     const double dt = 0.01;
     const auto ev =
-        classify_series(gen::sampled(10000, dt, [](double t) { return std::exp(-0.5 * t) * std::sin(2 * M_PI * 2 * t); }), dt);
+        classify_series(snake::cls::reference::sampled(10000, dt, [](double t) { return std::exp(-0.5 * t) * std::sin(2 * M_PI * 2 * t); }), dt);
     CHECK(ev.label == "fixedpoint");
 }
 
 TEST_CASE("unusable series are refused with a reason", "[classify]") {
     CHECK_THROWS_WITH(classify_series(std::vector<double>(5000, 2.0), 1.0), Catch::Contains("constant"));
     CHECK_THROWS_WITH(classify_series(std::vector<double>(50, 1.0), 1.0), Catch::Contains("too few points"));
-    auto x = gen::white(1000);
+    auto x = snake::cls::reference::white(1000);
     x[17] = std::nan("");
     CHECK_THROWS_WITH(classify_series(x, 1.0), Catch::Contains("not finite"));
 }

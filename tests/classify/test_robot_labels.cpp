@@ -1,5 +1,5 @@
 // Locomotion labels from the omega of all wheels: robot-like signals.
-#include "classify/classify.hpp"
+#include "classify/robot_labels.hpp"
 
 #include <catch2/catch.hpp>
 

@@ -3,13 +3,13 @@
 
 #include <catch2/catch.hpp>
 
-#include "tests/classify/generators.hpp"
+#include "classify/reference_series.hpp"
 
 using namespace snake::cls;
 
 TEST_CASE("Welch PSD integrates to the variance and finds a line and its harmonics", "[classify][spectrum]") {
     const double dt = 0.01;
-    const auto x = gen::sampled(20000, dt, [](double t) {
+    const auto x = snake::cls::reference::sampled(20000, dt, [](double t) {
         return std::sin(2 * M_PI * 2.0 * t) + 0.3 * std::sin(2 * M_PI * 4.0 * t) + 0.1 * std::sin(2 * M_PI * 6.0 * t);
     });
     const Psd p = welch(x, dt);
@@ -25,15 +25,15 @@ TEST_CASE("Welch PSD integrates to the variance and finds a line and its harmoni
 }
 
 TEST_CASE("white noise has a flat spectrum of high entropy and no lines", "[classify][spectrum]") {
-    const SpectralSummary s = summarize(welch(gen::white(20000), 1.0));
+    const SpectralSummary s = summarize(welch(snake::cls::reference::white(20000), 1.0));
     CHECK(s.entropy > 0.95);
     CHECK(s.line_share < 0.05);
 }
 
 TEST_CASE("the cross-spectral phase of anti-phase series is pi", "[classify][spectrum]") {
     const double dt = 0.01;
-    const auto a = gen::sampled(10000, dt, [](double t) { return std::sin(2 * M_PI * 0.8 * t); });
-    const auto b = gen::sampled(10000, dt, [](double t) { return -std::sin(2 * M_PI * 0.8 * t) + 0.01 * std::cos(9 * t); });
+    const auto a = snake::cls::reference::sampled(10000, dt, [](double t) { return std::sin(2 * M_PI * 0.8 * t); });
+    const auto b = snake::cls::reference::sampled(10000, dt, [](double t) { return -std::sin(2 * M_PI * 0.8 * t) + 0.01 * std::cos(9 * t); });
     double phase = 0, coh = 0;
     cross_phase(a, b, dt, 0.8, &phase, &coh);
     CHECK(std::fabs(std::fabs(phase) - M_PI) < 0.05);

@@ -1,5 +1,6 @@
 // The controller's equations against hand-computed values, and the torque sign convention.
 #include "engine/controller.hpp"
+#include "engine/wheel/model.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -64,4 +65,31 @@ TEST_CASE("membrane update solves tau dx/dt = cos(phi) - x exactly for held phi"
     CHECK(x == Approx(std::cos(phi)).margin(1e-8));
     // A fixpoint stays put.
     CHECK(snake::advance_membrane(std::cos(phi), phi, decay) == Approx(std::cos(phi)).epsilon(1e-15));
+}
+
+TEST_CASE("the controller and the isolated-wheel theory use the same force law", "[controller][wheel]") {
+    // The wheel theory's angular acceleration times I plus f omega is the controller's rod
+    // force for R = 1: one law, two models.
+    snake::wheel::Params w;
+    w.a = 1.3;
+    w.k = 2.7;
+    w.I = 0.25;
+    w.f = 0.5;
+    NeuronParams c;
+    c.a = w.a;
+    c.k = w.k;
+    c.radius = 1.0;
+    c.friction = w.f;
+    for (double x : {-0.8, 0.0, 0.35}) {
+        for (double phi : {-2.0, -M_PI / 3, 0.4, 2.9}) {
+            const double omega = 1.7;
+            const auto ds = snake::wheel::field(w, snake::wheel::State(x, phi, omega));
+            CHECK(ds[2] * w.I == Approx(snake::wheel_torque(c, x, phi, omega)).epsilon(1e-14));
+            // and the Jacobian's force derivatives against finite differences of the same law
+            const auto j = snake::wheel::jacobian(w, snake::wheel::State(x, phi, omega));
+            const double h = 1e-6;
+            CHECK(j(2, 0) * w.I == Approx((snake::rod_force(w.k, w.a, x + h, phi) - snake::rod_force(w.k, w.a, x - h, phi)) / (2 * h)).epsilon(1e-7).margin(1e-8));
+            CHECK(j(2, 1) * w.I == Approx((snake::rod_force(w.k, w.a, x, phi + h) - snake::rod_force(w.k, w.a, x, phi - h)) / (2 * h)).epsilon(1e-7).margin(1e-8));
+        }
+    }
 }

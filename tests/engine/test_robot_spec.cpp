@@ -1,17 +1,18 @@
-// Spec defaults (the reference robot of DESIGN.md), validation, and the parameter table.
+// Spec defaults (the reference robot of docs/model.md), validation, and the parameter table.
 #include "engine/parameters.hpp"
 #include "engine/robot_spec.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 using snake::SimSpec;
 
 namespace {
-bool mentions(const std::vector<std::string>& errors, const std::string& what) {
-    return std::any_of(errors.begin(), errors.end(), [&](const std::string& e) { return e.rfind(what, 0) == 0; });
+bool mentions(const std::vector<snake::SpecError>& errors, const std::string& what) {
+    return std::any_of(errors.begin(), errors.end(), [&](const snake::SpecError& e) { return e.text().rfind(what, 0) == 0; });
 }
 }  // namespace
 
@@ -62,14 +63,41 @@ TEST_CASE("a car must stand on its wheels and per-car lists must match the train
     s.car.body_height = 0.09;  // half height 0.045 > wheel radius 0.04
     CHECK(mentions(s.validate(), "body_height:"));
     SimSpec h;
-    h.per_car.assign(3, h.car);  // 5 cars, 3 entries
-    CHECK(mentions(h.validate(), "per_car:"));
-    h.per_car.assign(5, h.car);
-    h.per_car[2].k = -1;
-    CHECK(mentions(h.validate(), "car[2].k:"));
-    h.per_car[2].k = 0.3;
+    h.per_car.push_back({"k", {2, 2, 2}});  // 5 cars, 3 entries
+    CHECK(mentions(h.validate(), "car_k: needs one value per car (5), got 3"));
+    h.per_car[0].values = {2, 2, -1, 2, 2};
+    CHECK(mentions(h.validate(), "car_k[2]:"));
+    h.per_car[0].values = {2, 2, 0.3, 2, 2};
     CHECK(h.validate().empty());
     CHECK(h.car_at(2).k == 0.3);
+    CHECK(h.car_at(2).wheel_radius == h.car.wheel_radius);  // other fields: the shared value
+    h.car.wheel_mass = 0.2;                                  // a change of the shared spec reaches every car
+    CHECK(h.car_at(2).wheel_mass == 0.2);
+    h.per_car.push_back({"k", {1, 1, 1, 1, 1}});
+    CHECK(mentions(h.validate(), "car_k: is given twice"));
+    h.per_car.pop_back();
+    h.per_car.push_back({"colour", {1, 1, 1, 1, 1}});
+    CHECK(mentions(h.validate(), "car_colour: is not a car field"));
+    h.per_car.pop_back();
+    h.per_car.push_back({"body_height", {0.06, 0.06, 0.09, 0.06, 0.06}});
+    CHECK(mentions(h.validate(), "car[2].body_height:"));
+}
+
+TEST_CASE("car_at decides every field of every car from one place", "[spec]") {
+    SimSpec s;
+    s.cars = 3;
+    for (const snake::ParamInfo* f : snake::car_fields()) {
+        INFO(f->name);
+        SimSpec t = s;
+        const double shared = f->get(t);
+        t.per_car.push_back({f->name, {shared, shared * 0.9, shared}});
+        CHECK(t.car_at(0).*(f->car_field) == shared);
+        CHECK(t.car_at(1).*(f->car_field) == shared * 0.9);
+        CHECK(std::isnan(snake::used_value(*f, t)));
+        t.per_car.back().values[1] = shared;
+        CHECK(snake::used_value(*f, t) == shared);
+    }
+    CHECK(snake::car_fields().size() == 7);
 }
 
 TEST_CASE("the parameter table reads and writes every field it names", "[spec]") {

@@ -14,7 +14,7 @@ SimSpec five_cars(double a, double k, bool reverse) {
     s.controller.a = a;
     s.car.k = k;
     s.controller.reverse = reverse;
-    s.numerics.duration = 150;   // the transient is long (DESIGN.md); statistics over the last 50 s
+    s.numerics.duration = 150;   // the transient is long (docs/model.md); statistics over the last 50 s
     s.numerics.transient = 100;
     s.numerics.record_rate = 50;
     return s;

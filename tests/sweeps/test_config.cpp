@@ -1,6 +1,8 @@
 // Sweep configs: grid expansion (counts, order, zip, log spacing, float endpoints) and
 // bad configs with file, line, key and what was expected.
 #include "sweeps/config.hpp"
+#include "sweeps/config_toml.hpp"
+#include "engine/simulation.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -64,7 +66,7 @@ reverse = [false, true]
     CHECK(s.controller.reverse);
     CHECK(s.cars == 3);
     CHECK(s.numerics.duration == snake::kSweepDuration);  // sweep defaults
-    CHECK(s.numerics.transient == snake::kSweepTransient);
+    CHECK(s.numerics.transient == snake::default_transient(snake::kSweepDuration));
     CHECK(c.warnings.empty());
 }
 
@@ -109,13 +111,21 @@ x = 1.0
 y = 0.5
 )");
     const auto s = c.run_spec(0);
-    REQUIRE(s.per_car.size() == 3);
-    CHECK(s.per_car[1].k == 0.3);
+    REQUIRE(s.per_car.size() == 1);
+    CHECK(s.car_at(1).k == 0.3);
+    CHECK(s.car_at(2).k == 2);
     REQUIRE(s.arena.walls.size() == 1);
     CHECK(s.arena.walls[0].x == 3.0);
     CHECK(s.arena.walls[0].thickness == 0.3);  // default kept
     REQUIRE(s.arena.boxes.size() == 1);
     CHECK(s.arena.boxes[0].mass == 0.3);
+}
+
+TEST_CASE("the transient defaults to 2/3 of each run's duration", "[config]") {
+    const auto c = parse("[vary]\nduration = [300, 60]\n");
+    CHECK(c.run_spec(0).numerics.transient == 200.0);
+    CHECK(c.run_spec(1).numerics.transient == 40.0);
+    CHECK(parse("[fixed]\ntransient = 10\n").run_spec(0).numerics.transient == 10.0);
 }
 
 TEST_CASE("a short statistics window draws a warning", "[config]") {
@@ -145,8 +155,20 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
         {"[[zip]]\na = [1, 2]\nk = [1, 2, 3]\n", "test.toml:3: key 'zip.k': a zip group's lists must have equal lengths"},
         {"[vary]\nk = {from = 1, to = 2}\n", "key 'vary.k': range needs exactly one of 'step' and 'num'"},
         {"[vary]\nk = {from = 0, to = 2, num = 3, log = true}\n", "log range needs from > 0"},
-        {"[fixed]\ncars = 2\ncar_k = [1, 2, 3]\n", "key 'fixed.car_k': needs one value per car (2)"},
-        {"[fixed]\nduration = 100\ntransient = 200\n", "key 'transient': run 0: must be shorter than duration"},
+        {"[fixed]\ncars = 2\ncar_k = [1, 2, 3]\n", "test.toml:3: key 'fixed.car_k': needs one value per car (2)"},
+        {"[fixed]\ncars = 2\ncar_k = [1, -2]\n", "test.toml:3: key 'fixed.car_k': must be >= 0"},
+        {"[fixed]\ncars = 2\ncar_colour = [1, 2]\n", "test.toml:3: key 'fixed.car_colour': unknown per-car list"},
+        {"[fixed]\ncars = 2\ncar_k = [1, 2]\n[vary]\nk = [0, 1]\n",
+         "test.toml:3: key 'fixed.car_k': gives k per car, and vary.k (line 5) sweeps it"},
+        {"[fixed]\ncars = 2\ncar_body_mass = [1, 2]\n[[zip]]\nbody_mass = [0.5, 1]\na = [1, 2]\n",
+         "key 'fixed.car_body_mass': gives body_mass per car, and zip.body_mass (line 5) sweeps it"},
+        {"[fixed]\ncars = 2\nk = 5\ncar_k = [2, 2]\n", "test.toml:4: key 'fixed.car_k': gives k per car, and fixed.k (line 3)"},
+        {"[fixed]\nk = 5\n[vary]\nk = [1, 2]\n", "test.toml:2: key 'fixed.k': is also swept (vary.k at line 4)"},
+        {"[vary]\nk = [1, 2]\n[[zip]]\nk = [1, 2]\na = [1, 2]\n", "key 'zip.k': is swept twice (also vary.k at line 2)"},
+        {"[fixed]\ncar_k = [1, 2, 3, 4, 5]\n[vary]\ncars = [5, 6]\n", "cannot be combined with a swept 'cars'"},
+        {"[[walls]]\nx = 1\nlength = -2\n", "test.toml:3: key 'walls.length': must be > 0"},
+        {"[fixed]\nduration = 100\ntransient = 200\n", "test.toml:3: key 'fixed.transient': must be shorter than duration"},
+        {"[fixed]\ntransient = 100\n[vary]\nduration = [300, 50]\n", "key 'fixed.transient': run 1: must be shorter than duration"},
         {"[fixed]\nreverse = 3\n", "key 'fixed.reverse': expected true or false"},
     };
     for (const Case& c : cases) {
@@ -159,4 +181,23 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
 TEST_CASE("an unreadable config file is an error naming it", "[config]") {
     CHECK_THROWS_WITH(snake::load_config("/nonexistent/dir/x.toml"),
                       Catch::Contains("/nonexistent/dir/x.toml: cannot read the config file"));
+}
+
+TEST_CASE("a swept k reaches the physics when another car field is given per car", "[config][per_car]") {
+    // The bug: a per-car wheel-radius list used to freeze every other car field at parse
+    // time, so the swept k = 0 run moved at the speed of k = 2 while /summary said k = 0.
+    auto c = parse(R"(
+[fixed]
+cars = 3
+duration = 3
+transient = 2
+car_wheel_radius = [0.04, 0.04, 0.04]
+[vary]
+k = [0.0, 2.0]
+)");
+    const auto still = snake::simulate(c.run_spec(0));
+    const auto moving = snake::simulate(c.run_spec(1));
+    CHECK(c.run_spec(0).car_at(1).k == 0.0);
+    CHECK(still.stats.mean_abs_omega < 0.5);
+    CHECK(moving.stats.mean_abs_omega > 5.0);
 }

@@ -1,8 +1,9 @@
 // The sweep driver: thread counts and shards give identical files, kill -9 + --resume
 // loses nothing and equals an uninterrupted sweep, resume refuses another config.
 #include "output/h5_file.hpp"
-#include "sweeps/commands.hpp"
+#include "sweeps/label_sweep.hpp"
 #include "sweeps/config.hpp"
+#include "sweeps/config_toml.hpp"
 #include "sweeps/driver.hpp"
 
 #include <catch2/catch.hpp>
@@ -134,7 +135,7 @@ a = [1.0, 1.25]
     const std::string out = tmp("killed.h5"), ref = tmp("uninterrupted.h5");
     const auto c = snake::load_config(cfg);
     snake::run_sweep(c, options(ref, 2));
-    snake::classify_sweep_file(ref);  // as `snakesweep run` does by default
+    snake::label_sweep_file(ref);  // as `snakesweep run` does by default
 
     // Kill the sweep after some but not all runs have finished (retry with another delay
     // if the kill came too early or too late).

@@ -1,0 +1,100 @@
+#include "classify/robot_labels.hpp"
+
+#include "classify/lyapunov.hpp"
+#include "classify/spectrum.hpp"
+#include "classify/zero_one.hpp"
+
+#include <cmath>
+#include <numeric>
+#include <string>
+
+namespace snake::cls {
+
+namespace {
+
+double stddev(const std::vector<double>& x) {
+    const double m = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
+    double s = 0;
+    for (double v : x) s += (v - m) * (v - m);
+    return std::sqrt(s / x.size());
+}
+
+}  // namespace
+
+RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const RobotThresholds& th,
+                             const std::vector<double>* swing) {
+    RobotEvidence r;
+    if (wheels == 0 || omega.size() < 100 * wheels) {
+        r.label = "stationary";
+        r.reason = "too few samples";
+        return r;
+    }
+    const std::size_t T = omega.size() / wheels;
+    double sum = 0, sum_abs = 0;
+    for (double w : omega) {
+        sum += w;
+        sum_abs += std::fabs(w);
+    }
+    r.mean_omega = sum / omega.size();
+    r.mean_abs_omega = sum_abs / omega.size();
+    auto column = [&](std::size_t c) {
+        std::vector<double> v(T);
+        for (std::size_t t = 0; t < T; ++t) v[t] = omega[t * wheels + c];
+        return v;
+    };
+    const std::vector<double> head = column(0);
+    const SpectralSummary hs = summarize(welch(head, dt));
+    r.dominant_freq = hs.dominant;
+    r.spectral_entropy = hs.entropy;
+    if (r.mean_abs_omega < th.still_omega) {
+        r.label = "stationary";
+        r.reason = "mean |omega| below " + std::to_string(th.still_omega) + " rad/s";
+        return r;
+    }
+    if (std::fabs(r.mean_omega) < th.oscillating_ratio * r.mean_abs_omega) {
+        r.label = "oscillating";
+        r.reason = "omega non-zero with mean near zero (forth-and-back)";
+        return r;
+    }
+    // left-right difference of every car: the lateral swing
+    double sync = 0;
+    std::vector<double> diff_last;
+    for (std::size_t car = 0; car < wheels / 2; ++car) {
+        const auto l = column(2 * car), rr = column(2 * car + 1);
+        std::vector<double> d(T);
+        for (std::size_t t = 0; t < T; ++t) d[t] = l[t] - rr[t];
+        sync += stddev(d) / r.mean_abs_omega;
+        if (car + 1 == wheels / 2) diff_last = d;
+    }
+    r.sync = sync / static_cast<double>(wheels / 2);
+    const SpectralSummary ds = summarize(welch(diff_last, dt));
+    r.swing_freq = ds.dominant;
+    if (r.swing_freq > 0) {
+        const auto l = column(wheels - 2), rr = column(wheels - 1);
+        cross_phase(l, rr, dt, r.swing_freq, &r.swing_phase, nullptr);
+    }
+    if (r.sync < th.sync_ratio) {
+        r.label = "straight";
+        r.reason = "left and right wheels synchronized (std of their difference " + std::to_string(r.sync) +
+                   " of mean |omega|)";
+        return r;
+    }
+    const std::vector<double>& lateral = swing && swing->size() >= 200 ? *swing : diff_last;
+    const ZeroOneResult z = zero_one_test(lateral, choose_lag(lateral));
+    r.k01 = z.K;
+    if (ds.line_share >= th.swing_share && z.K < 0.5) {
+        r.label = "meandering";
+        r.reason = "a regular lateral swing at " + std::to_string(r.swing_freq) + " Hz, left/right phase " +
+                   std::to_string(r.swing_phase) + " rad";
+        return r;
+    }
+    LyapunovOptions lo;
+    lo.max_references = 5000;
+    const LyapunovResult ly = largest_lyapunov(lateral, dt, lo);
+    r.lyapunov = ly.exponent;
+    r.label = "chaotic";
+    r.reason = "broadband lateral swing (K = " + std::to_string(z.K) + ", exponent " + std::to_string(ly.exponent) + ")";
+    return r;
+}
+
+}  // namespace snake::cls

@@ -1,0 +1,44 @@
+// Labels of a robot run from the angular velocities of its wheels (and, optionally, a
+// signal of the tail's sideways swing): stationary, oscillating, straight, meandering,
+// chaotic, decided in that order by
+//   1. stationary: mean |omega| below still_omega;
+//   2. oscillating: |mean omega| below oscillating_ratio x mean |omega| (forth and back);
+//   3. straight: the std of every car's left-right difference below sync_ratio x mean |omega|;
+//   4. meandering: the last car's left-right difference has >= swing_share of its power in
+//      spectral lines and the 0-1 test of the swing gives K < 0.5;
+//   5. otherwise chaotic, with the swing's largest Lyapunov exponent as evidence.
+// Robot-specific; the general classifier (classify/classify.hpp) knows nothing of wheels.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace snake::cls {
+
+struct RobotThresholds {
+    double still_omega = 0.5;        ///< rad/s: mean |omega| below this: stationary
+    double oscillating_ratio = 0.2;  ///< |mean omega| / mean |omega| below this: oscillating
+    double sync_ratio = 0.05;        ///< std(left - right) / mean |omega| below this: synchronized wheels
+    double swing_share = 0.5;        ///< share of the L-R difference's power in its lines above this: a regular swing
+};
+
+struct RobotEvidence {
+    std::string label;
+    double mean_omega = 0, mean_abs_omega = 0;
+    double sync = 0;                 ///< std(left - right) / mean |omega|, averaged over cars
+    double swing_freq = 0;           ///< dominant frequency of the left-right difference
+    double swing_phase = 0;          ///< phase of the right wheel relative to the left at swing_freq (pi: anti-phase)
+    double lyapunov = 0, k01 = 0;
+    double dominant_freq = 0;        ///< of the head car's left wheel
+    double spectral_entropy = 0;
+    std::string reason;
+};
+
+/// omega: row-major T x W (W = 2 per car: left, right); from the samples after the transient.
+/// swing (optional, T samples): a smooth signal of the lateral swing, e.g. the last joint's
+/// yaw; the 0-1 test and the exponent of chaotic runs use it (else the last car's
+/// left-right wheel difference, which carries the wheels' fast modulation).
+RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const RobotThresholds& th = {},
+                             const std::vector<double>* swing = nullptr);
+
+}  // namespace snake::cls

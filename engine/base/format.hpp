@@ -1,0 +1,26 @@
+// Number formatting, once for the project.
+//   exact(v):  the shortest text that reads back as the same double ("0.1", "1", "2.5e-07");
+//              for anything that is read again: command lines, attributes, config hashes.
+//   hex16(h):  a 64-bit hash as 16 hex digits.
+#pragma once
+
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+namespace snake {
+
+inline std::string exact(double v) {
+    char buf[64];
+    const auto r = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, r.ptr);
+}
+
+inline std::string hex16(std::uint64_t h) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+}
+
+}  // namespace snake

@@ -1,0 +1,62 @@
+#include "engine/detail/bullet_world.hpp"
+
+namespace snake {
+
+void SnakeDynamicsWorld::solveConstraints(btContactSolverInfo& info) {
+    if (single_wheel_contact) {
+        btDispatcher* d = getDispatcher();
+        for (int m = 0; m < d->getNumManifolds(); ++m) {
+            btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
+            if (pm->getNumContacts() < 2) continue;
+            const bool wheel0 = pm->getBody0()->getUserIndex() == kWheelTag;
+            const bool wheel1 = pm->getBody1()->getUserIndex() == kWheelTag;
+            const bool ground0 = pm->getBody0()->getCollisionShape()->getShapeType() == STATIC_PLANE_PROXYTYPE;
+            const bool ground1 = pm->getBody1()->getCollisionShape()->getShapeType() == STATIC_PLANE_PROXYTYPE;
+            if (!((wheel0 && ground1) || (wheel1 && ground0))) continue;
+            int deepest = 0;
+            for (int i = 1; i < pm->getNumContacts(); ++i)
+                if (pm->getContactPoint(i).getDistance() < pm->getContactPoint(deepest).getDistance()) deepest = i;
+            for (int i = pm->getNumContacts() - 1; i >= 0; --i)
+                if (i != deepest) {
+                    pm->removeContactPoint(i);  // moves the last point into slot i
+                    if (deepest == pm->getNumContacts()) deepest = i;
+                }
+        }
+    }
+    btDiscreteDynamicsWorld::solveConstraints(info);
+}
+
+btTransform yaw_pose(double x, double y, double z, double yaw) {
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(btVector3(x, y, z));
+    t.setRotation(btQuaternion(btVector3(0, 0, 1), yaw));
+    return t;
+}
+
+World::~World() {
+    // Bullet's world walks its objects on destruction: take them out first.
+    for (auto it = constraints.rbegin(); it != constraints.rend(); ++it) dynamics.removeConstraint(it->get());
+    for (auto it = bodies.rbegin(); it != bodies.rend(); ++it) dynamics.removeRigidBody(it->get());
+}
+
+btRigidBody* World::add_body(btCollisionShape* shape, double mass, const btVector3& inertia,
+                             const btTransform& pose, int group, int mask) {
+    // No motion state: the body's world transform is the state (no interpolation copies).
+    btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, inertia);
+    info.m_startWorldTransform = pose;
+    info.m_friction = 1.0;         // combined friction is the product: the ground sets mu
+    info.m_rollingFriction = 0.0;
+    info.m_spinningFriction = 0.0;
+    info.m_restitution = 0.0;
+    info.m_linearDamping = 0.0;
+    info.m_angularDamping = 0.0;
+    auto body = std::make_unique<btRigidBody>(info);
+    if (mass > 0) body->setActivationState(DISABLE_DEACTIVATION);
+    btRigidBody* raw = body.get();
+    dynamics.addRigidBody(raw, group, mask);
+    bodies.push_back(std::move(body));
+    return raw;
+}
+
+}  // namespace snake

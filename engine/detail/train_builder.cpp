@@ -1,0 +1,128 @@
+#include "engine/detail/train_builder.hpp"
+
+#include "engine/base/constants.hpp"
+
+#include <cmath>
+#include <mutex>
+
+namespace snake {
+
+namespace {
+
+constexpr int kSupportSphereTag = 0x5355;  // user index of a single car's compound body
+constexpr double kSupportRadius = 0.01;    // m
+constexpr double kShapeMargin = 0.001;     // m; Bullet's 0.04 default exceeds a wheel's half width
+
+// Support spheres are casters in the original (spheres on ball joints): free rolling,
+// so their contacts carry no friction. Children >= 1 of a tagged compound are spheres.
+bool support_sphere_friction(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int i0,
+                             const btCollisionObjectWrapper* w1, int, int i1) {
+    const bool s0 = w0->getCollisionObject()->getUserIndex() == kSupportSphereTag && i0 >= 1;
+    const bool s1 = w1->getCollisionObject()->getUserIndex() == kSupportSphereTag && i1 >= 1;
+    if (s0 || s1) cp.m_combinedFriction = 0;
+    return true;
+}
+
+void install_contact_callback() {
+    static std::once_flag once;
+    std::call_once(once, [] { gContactAddedCallback = support_sphere_friction; });
+}
+
+}  // namespace
+
+CylinderInertia solid_cylinder_inertia(double m, double r, double h) {
+    return {0.5 * m * r * r, m * (3 * r * r + h * h) / 12.0};
+}
+
+Train build_train(World& world, const SimSpec& spec, double x0, double y0, double heading) {
+    Train train;
+    const int mask = kGroupStatic | kGroupProps;  // never the train itself
+    const btVector3 fwd(std::cos(heading), std::sin(heading), 0);
+    const bool single = spec.cars == 1;
+    if (single) install_contact_callback();
+
+    double along = 0;  // distance of car i's centre behind the head
+    for (int i = 0; i < spec.cars; ++i) {
+        const CarSpec c = spec.car_at(i);
+        if (i > 0) along += 1.1 * (spec.car_at(i - 1).body_radius + c.body_radius);
+        const btVector3 centre = btVector3(x0, y0, 0) - along * fwd;
+        const double sink = spec.arena.contact_stiffness > 0
+                                ? 0.5 * (c.body_mass + 2 * c.wheel_mass) *
+                                      -slope_gravity(spec.arena.gravity, spec.arena.slope).z / spec.arena.contact_stiffness
+                                : 0.0;
+        const btTransform body_pose = yaw_pose(centre.x(), centre.y(), c.wheel_radius - sink, heading);
+
+        // Body: vertical cylinder (Bullet's Z cylinder), centre at axle height.
+        auto* cyl = world.make_shape<btCylinderShapeZ>(btVector3(c.body_radius, c.body_radius, c.body_height / 2));
+        cyl->setMargin(kShapeMargin);
+        btCollisionShape* body_shape = cyl;
+        if (single) {
+            auto* compound = world.make_shape<btCompoundShape>(false);
+            btTransform id;
+            id.setIdentity();
+            compound->addChildShape(id, cyl);
+            auto* sphere = world.make_shape<btSphereShape>(kSupportRadius);
+            const double sx = c.body_radius - kSupportRadius;
+            const double sz = -(c.wheel_radius - kSupportRadius);
+            for (double sgn : {1.0, -1.0}) {
+                btTransform t;
+                t.setIdentity();
+                t.setOrigin(btVector3(sgn * sx, 0, sz));
+                compound->addChildShape(t, sphere);
+            }
+            body_shape = compound;
+        }
+        const auto bi = solid_cylinder_inertia(c.body_mass, c.body_radius, c.body_height);
+        btRigidBody* body = world.add_body(body_shape, c.body_mass, btVector3(bi.transverse, bi.transverse, bi.axial),
+                                           body_pose, kGroupTrain, mask);
+        if (single) {
+            body->setUserIndex(kSupportSphereTag);
+            body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+        }
+        train.bodies.push_back(body);
+        train.total_mass += c.body_mass;
+
+        // Wheels: Y cylinders (axis = axle), left then right.
+        auto* wshape = world.make_shape<btCylinderShape>(btVector3(c.wheel_radius, c.wheel_width / 2, c.wheel_radius));
+        wshape->setMargin(kShapeMargin);
+        const auto wi = solid_cylinder_inertia(c.wheel_mass, c.wheel_radius, c.wheel_width);
+        const double lateral = c.body_radius + c.wheel_width / 2;
+        for (double side : {1.0, -1.0}) {
+            btTransform local;
+            local.setIdentity();
+            local.setOrigin(btVector3(0, side * lateral, 0));
+            btRigidBody* wheel = world.add_body(wshape, c.wheel_mass, btVector3(wi.transverse, wi.axial, wi.transverse),
+                                                body_pose * local, kGroupTrain, mask);
+            auto hinge = std::make_unique<btHingeConstraint>(*body, *wheel, btVector3(0, side * lateral, 0),
+                                                             btVector3(0, 0, 0), btVector3(0, 1, 0), btVector3(0, 1, 0));
+            world.add_constraint(std::move(hinge));
+            wheel->setUserIndex(kWheelTag);
+            train.wheels.push_back(wheel);
+            train.wheel_radius.push_back(c.wheel_radius);
+            train.wheel_k.push_back(c.k);
+            train.total_mass += c.wheel_mass;
+        }
+
+        if (i > 0) {
+            // Joint between car i-1 (A, front) and car i (B), midway, at mean axle height.
+            const CarSpec p = spec.car_at(i - 1);
+            btRigidBody* front = train.bodies[static_cast<size_t>(i - 1)];
+            const double zj = 0.5 * (p.wheel_radius + c.wheel_radius);
+            btTransform fa, fb;
+            fa.setIdentity();
+            fb.setIdentity();
+            fa.setOrigin(btVector3(-1.1 * p.body_radius, 0, zj - p.wheel_radius));
+            fb.setOrigin(btVector3(1.1 * c.body_radius, 0, zj - c.wheel_radius));
+            auto joint = std::make_unique<btGeneric6DofSpring2Constraint>(*front, *body, fa, fb, RO_XYZ);
+            joint->setLinearLowerLimit(btVector3(0, 0, 0));
+            joint->setLinearUpperLimit(btVector3(0, 0, 0));
+            // roll locked, pitch free (lower > upper), yaw within the stops
+            joint->setAngularLowerLimit(btVector3(0, 1, -spec.joint.yaw_limit));
+            joint->setAngularUpperLimit(btVector3(0, -1, spec.joint.yaw_limit));
+            train.joints.push_back(world.add_constraint(std::move(joint)));
+        }
+    }
+    return train;
+}
+
+}  // namespace snake

@@ -1,0 +1,12 @@
+# snake_wheel: the isolated-wheel theory (paper Eq. 3), a second model of the same wheel:
+# no Bullet, Eigen + Boost.Odeint (header-only); the force law is engine/force_law.hpp.
+add_library(snake_wheel
+  model.cpp
+  flow.cpp
+  fixpoints.cpp
+  bifurcations.cpp
+  cycles.cpp
+  diagram.cpp
+)
+target_include_directories(snake_wheel PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(snake_wheel PUBLIC snake_base Eigen3::Eigen Boost::headers)

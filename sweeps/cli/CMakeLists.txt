@@ -1,0 +1,15 @@
+# The `snakesweep` executable: one file per sub-command, the flags of the spec; the domain
+# logic it calls lives in the libraries.
+add_executable(snakesweep
+  main.cpp
+  spec_options.cpp
+  cmd_simulate.cpp
+  cmd_run.cpp
+  cmd_export.cpp
+  cmd_merge.cpp
+  cmd_keys.cpp
+  cmd_wheel.cpp
+  cmd_series.cpp
+  cmd_classify.cpp
+)
+target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11)

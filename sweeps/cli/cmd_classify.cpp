@@ -1,0 +1,37 @@
+// snakesweep classify OUT.h5: labels every run of a sweep (stationary, oscillating, straight,
+// meandering, chaotic, diverged) from the omega of all wheels after the transient, and writes
+// label and evidence columns into /summary. Re-runnable: the columns are replaced.
+#include "output/h5_file.hpp"
+#include "sweeps/cli/commands.hpp"
+#include "sweeps/label_sweep.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace snake {
+
+CommandRunner add_classify_command(CLI::App& app) {
+    auto path = std::make_shared<std::string>();
+    auto th = std::make_shared<cls::RobotThresholds>();
+    CLI::App* cmd = app.add_subcommand("classify", "label every run of a sweep file and write the labels into /summary");
+    cmd->add_option("file", *path, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
+    cmd->add_option("--still-omega", th->still_omega, "mean |omega| below this: stationary [rad/s]")->capture_default_str();
+    cmd->add_option("--oscillating-ratio", th->oscillating_ratio, "|mean omega| / mean |omega| below this: oscillating")
+        ->capture_default_str();
+    cmd->add_option("--sync-ratio", th->sync_ratio, "std(left - right) / mean |omega| below this: straight")
+        ->capture_default_str();
+    cmd->add_option("--swing-share", th->swing_share, "share of the left-right difference in spectral lines above this: meandering")
+        ->capture_default_str();
+    return [path, th]() -> int {
+        try {
+            const std::size_t n = label_sweep_file(*path, *th);
+            std::fprintf(stderr, "snakesweep classify: %zu runs labelled in %s\n", n, path->c_str());
+        } catch (const out::H5Error& e) {
+            std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());
+            return kExitBadInput;
+        }
+        return 0;
+    };
+}
+
+}  // namespace snake

@@ -1,0 +1,96 @@
+// snakesweep export OUT.h5 [--csv | --json] [-o FILE]: the summary table as CSV or JSON.
+#include "output/h5_file.hpp"
+#include "sweeps/cli/commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+namespace snake {
+
+namespace {
+struct ExportArgs {
+    std::string input, output;
+    bool csv = false, json = false;
+};
+
+std::string json_cell(const out::AttrValue& v) {
+    if (const double* d = std::get_if<double>(&v)) {
+        if (!std::isfinite(*d)) return "null";
+        char b[64];
+        std::snprintf(b, sizeof b, "%.17g", *d);
+        return b;
+    }
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
+    std::string q = "\"";
+    for (char c : std::get<std::string>(v)) {
+        if (c == '"' || c == '\\') q += '\\';
+        q += c;
+    }
+    return q + "\"";
+}
+
+std::string csv_cell(const out::AttrValue& v) {
+    if (const double* d = std::get_if<double>(&v)) {
+        char b[64];
+        std::snprintf(b, sizeof b, "%.17g", *d);
+        return b;
+    }
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
+    const std::string& s = std::get<std::string>(v);
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+}  // namespace
+
+CommandRunner add_export_command(CLI::App& app) {
+    auto args = std::make_shared<ExportArgs>();
+    CLI::App* cmd = app.add_subcommand("export", "write the /summary table of a sweep file as CSV or JSON");
+    cmd->add_option("file", args->input, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
+    cmd->add_flag("--csv", args->csv, "CSV (the default)");
+    cmd->add_flag("--json", args->json, "JSON: an array with one object per run");
+    cmd->add_option("-o,--output", args->output, "write to FILE instead of standard output")->type_name("FILE");
+    return [args]() -> int {
+        try {
+            const out::H5File f = out::H5File::open(args->input, false);
+            const auto cols = f.summary_columns();
+            const auto rows = f.read_summary();
+            std::ofstream file;
+            if (!args->output.empty()) {
+                file.open(args->output);
+                if (!file) {
+                    std::fprintf(stderr, "snakesweep export: error: cannot write %s\n", args->output.c_str());
+                    return kExitBadInput;
+                }
+            }
+            std::ostream& os = args->output.empty() ? std::cout : file;
+            if (args->json) {
+                os << "[";
+                for (std::size_t r = 0; r < rows.size(); ++r) {
+                    os << (r ? ",\n " : "\n ") << "{";
+                    for (std::size_t c = 0; c < cols.size(); ++c)
+                        os << (c ? ", " : "") << json_cell(std::string(cols[c].name)) << ": " << json_cell(rows[r][c]);
+                    os << "}";
+                }
+                os << "\n]\n";
+                return 0;
+            }
+            for (std::size_t c = 0; c < cols.size(); ++c) os << (c ? "," : "") << cols[c].name;
+            os << "\n";
+            for (const auto& r : rows) {
+                for (std::size_t c = 0; c < r.size(); ++c) os << (c ? "," : "") << csv_cell(r[c]);
+                os << "\n";
+            }
+        } catch (const out::H5Error& e) {
+            std::fprintf(stderr, "snakesweep export: error: %s\n", e.what());
+            return kExitBadInput;
+        }
+        return 0;
+    };
+}
+
+}  // namespace snake

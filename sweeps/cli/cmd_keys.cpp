@@ -1,0 +1,64 @@
+// snakesweep keys [--markdown]: every parameter with units, default and allowed range,
+// as accepted by `simulate` flags and by sweep configs ([fixed], [vary], [[zip]]); the
+// per-car lists; the fields of [[walls]] and [[boxes]]. All from engine/parameters.hpp.
+#include "engine/parameters.hpp"
+#include "sweeps/cli/commands.hpp"
+#include "sweeps/config.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace snake {
+
+CommandRunner add_keys_command(CLI::App& app) {
+    auto markdown = std::make_shared<bool>(false);
+    CLI::App* cmd = app.add_subcommand("keys", "list every parameter: units, default, allowed range");
+    cmd->add_flag("--markdown", *markdown, "as a Markdown table");
+    return [markdown]() -> int {
+        const SimSpec d;
+        const bool md = *markdown;
+        if (md) std::printf("| key | units | default | allowed | meaning |\n|---|---|---|---|---|\n");
+        for (const ParamInfo& p : parameter_table()) {
+            char def[64], range[96];
+            if (p.kind == ParamInfo::Kind::flag) {
+                std::snprintf(def, sizeof def, "%s", p.get(d) != 0 ? "true" : "false");
+                std::snprintf(range, sizeof range, "true, false");
+            } else {
+                std::snprintf(def, sizeof def, "%g", p.get(d));
+                std::snprintf(range, sizeof range, "%s %g, <= %g%s", p.lo_open ? ">" : ">=", p.lo, p.hi,
+                              p.kind == ParamInfo::Kind::integer ? " (whole)" : "");
+            }
+            const std::string help = std::string(p.help) + (p.affects_record ? "" : " (a limit: changes no healthy run)");
+            if (md)
+                std::printf("| `%s` | %s | %s | %s | %s |\n", p.name, *p.units ? p.units : "-", def, range, help.c_str());
+            else
+                std::printf("%-18s %-10s %-10s %-28s %s\n", p.name, *p.units ? p.units : "-", def, range, help.c_str());
+        }
+        std::printf(md ? "\nPer-car lists in [fixed] (one value per car, head first; a field is given per car or for "
+                         "every car, never both, and is never swept):\n\n| key | units | meaning |\n|---|---|---|\n"
+                       : "\nper-car lists ([fixed], one value per car):\n");
+        for (const ParamInfo* f : car_fields()) {
+            const std::string key = car_list_key(*f);
+            if (md) std::printf("| `%s` | %s | %s, per car |\n", key.c_str(), *f->units ? f->units : "-", f->help);
+            else std::printf("%-18s %-10s %s, per car\n", key.c_str(), *f->units ? f->units : "-", f->help);
+        }
+        auto objects = [md](const char* title, const auto& fields, std::size_t required, const auto& defaults) {
+            std::printf(md ? "\n%s\n\n| key | units | default | meaning |\n|---|---|---|---|\n" : "\n%s\n", title);
+            for (std::size_t i = 0; i < fields.size(); ++i) {
+                const auto& f = fields[i];
+                char def[64];
+                std::snprintf(def, sizeof def, "%g", defaults.*(f.member));
+                const std::string help = std::string(f.help) + (i < required ? " (required on the command line)" : "");
+                if (md) std::printf("| `%s` | %s | %s | %s |\n", f.name, f.units, def, help.c_str());
+                else std::printf("%-18s %-10s %-10s %s\n", f.name, f.units, def, help.c_str());
+            }
+        };
+        objects(md ? "Fields of `[[walls]]` (static; `--wall` takes them in this order):" : "[[walls]] fields (--wall order):",
+                wall_fields(), kWallRequired, WallSpec{});
+        objects(md ? "Fields of `[[boxes]]` (movable; `--box` takes them in this order):" : "[[boxes]] fields (--box order):",
+                box_fields(), kBoxRequired, BoxSpec{});
+        return 0;
+    };
+}
+
+}  // namespace snake

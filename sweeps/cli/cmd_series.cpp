@@ -1,0 +1,298 @@
+// snakesweep series FILE.csv [--column NAME] [--dt DT] [--json]; also FILE.h5:/path/to/dataset.
+// "Is this chaotic?" for anyone's time series: the label and its evidence.
+#include "classify/classify.hpp"
+#include "output/h5_file.hpp"
+#include "sweeps/cli/commands.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+namespace snake {
+
+namespace {
+
+struct SeriesArgs {
+    cls::Thresholds th;
+    std::string input, column, curve;
+    double dt = 0;
+    double from = -1e300;  // time of the first sample to use
+    bool json = false;
+};
+
+class InputError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+std::vector<std::string> split_csv(const std::string& line) {
+    std::vector<std::string> out;
+    std::string cell;
+    bool quoted = false;
+    for (char c : line) {
+        if (c == '"') quoted = !quoted;
+        else if ((c == ',' || c == ';' || c == '\t') && !quoted) {
+            out.push_back(cell);
+            cell.clear();
+        } else if (c != '\r') cell += c;
+    }
+    out.push_back(cell);
+    for (auto& s : out) {
+        s.erase(0, s.find_first_not_of(" "));
+        s.erase(s.find_last_not_of(" ") + 1);
+    }
+    return out;
+}
+
+bool parse_number(const std::string& s, double& v) {
+    if (s.empty()) return false;
+    char* end = nullptr;
+    v = std::strtod(s.c_str(), &end);
+    return end && *end == '\0';
+}
+
+bool is_time_name(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), ::tolower);
+    return s == "t" || s == "time" || s == "t [s]" || s == "time [s]" || s == "t_s";
+}
+
+// Reads the column (by name, else the first column that is not time) and the time column.
+void read_csv(const std::string& path, const std::string& want, std::vector<double>& x, std::vector<double>& t,
+              std::string& name) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot read the file");
+    {
+        char head[8] = {0};
+        in.read(head, 8);
+        if (std::string(head, 4) == "\x89HDF")
+            throw InputError(path + " is an HDF5 file: name the dataset, as " + path + ":/runs/000000/omega");
+        for (std::streamsize i = 0; i < in.gcount(); ++i)
+            if (head[i] == '\0') throw InputError(path + " is not a text (CSV) file");
+        in.clear();
+        in.seekg(0);
+    }
+    std::string line;
+    std::size_t lineno = 0;
+    std::vector<std::string> header;
+    while (std::getline(in, line)) {
+        ++lineno;
+        if (line.empty() || line[0] == '#') continue;
+        header = split_csv(line);
+        break;
+    }
+    if (header.empty()) throw InputError(path + ": the file is empty");
+    double probe;
+    const bool has_header = !parse_number(header[0], probe);
+    std::vector<std::string> names = header;
+    if (!has_header)
+        for (std::size_t i = 0; i < names.size(); ++i) names[i] = "column" + std::to_string(i + 1);
+    int tcol = -1, xcol = -1;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (has_header && is_time_name(names[i])) tcol = static_cast<int>(i);
+    if (!want.empty()) {
+        for (std::size_t i = 0; i < names.size(); ++i)
+            if (names[i] == want) xcol = static_cast<int>(i);
+        if (xcol < 0) {
+            std::string known;
+            for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+            throw InputError(path + ": no column '" + want + "' (columns: " + known + ")");
+        }
+    } else {
+        for (std::size_t i = 0; i < names.size() && xcol < 0; ++i)
+            if (static_cast<int>(i) != tcol) xcol = static_cast<int>(i);
+        if (xcol < 0) throw InputError(path + ": no data column besides the time column");
+    }
+    name = names[static_cast<std::size_t>(xcol)];
+    auto take = [&](const std::vector<std::string>& cells, std::size_t ln) {
+        const auto need = static_cast<std::size_t>(std::max(xcol, tcol)) + 1;
+        if (cells.size() < need)
+            throw InputError(path + ":" + std::to_string(ln) + ": expected at least " + std::to_string(need) + " cells, got " +
+                             std::to_string(cells.size()));
+        double v;
+        if (!parse_number(cells[static_cast<std::size_t>(xcol)], v))
+            throw InputError(path + ":" + std::to_string(ln) + ": column '" + name + "': '" +
+                             cells[static_cast<std::size_t>(xcol)] + "' is not a number");
+        if (!std::isfinite(v))
+            throw InputError(path + ":" + std::to_string(ln) + ": column '" + name + "': " +
+                             cells[static_cast<std::size_t>(xcol)] + " (NaN or Inf) is not a usable value");
+        x.push_back(v);
+        if (tcol >= 0) {
+            double tv;
+            if (!parse_number(cells[static_cast<std::size_t>(tcol)], tv) || !std::isfinite(tv))
+                throw InputError(path + ":" + std::to_string(ln) + ": time column: '" +
+                                 cells[static_cast<std::size_t>(tcol)] + "' is not a number");
+            if (!t.empty() && !(tv > t.back()))
+                throw InputError(path + ":" + std::to_string(ln) + ": the time column is not increasing (" +
+                                 cells[static_cast<std::size_t>(tcol)] + " after " + std::to_string(t.back()) + ")");
+            t.push_back(tv);
+        }
+    };
+    if (!has_header) take(header, lineno);
+    while (std::getline(in, line)) {
+        ++lineno;
+        if (line.empty() || line[0] == '#') continue;
+        take(split_csv(line), lineno);
+    }
+    if (x.empty()) throw InputError(path + ": no data rows");
+}
+
+void read_h5(const std::string& spec, std::vector<double>& x, std::vector<double>& t, std::string& name,
+             const std::string& column) {
+    const auto colon = spec.find(".h5:");
+    const std::string path = spec.substr(0, colon + 3), ds = spec.substr(colon + 4);
+    out::H5File f = out::H5File::open(path, false);
+    std::size_t rows = 0, cols = 0;
+    const auto data = f.read_array(ds, &rows, &cols);
+    std::size_t c = 0;
+    if (!column.empty()) {
+        char* end = nullptr;
+        c = std::strtoul(column.c_str(), &end, 10);
+        if (!end || *end || c >= cols) throw InputError(spec + ": --column must be a column index below " + std::to_string(cols));
+    }
+    for (std::size_t r = 0; r < rows; ++r) {
+        const double v = data[r * cols + c];
+        if (!std::isfinite(v)) throw InputError(spec + ": row " + std::to_string(r) + " is not finite (NaN or Inf)");
+        x.push_back(v);
+    }
+    name = ds + (cols > 1 ? "[" + std::to_string(c) + "]" : "");
+    // a sibling "t" dataset gives the time step
+    const auto slash = ds.rfind('/');
+    const std::string tpath = (slash == std::string::npos ? std::string() : ds.substr(0, slash + 1)) + "t";
+    try {
+        if (tpath != ds) t = f.read_array(tpath);
+    } catch (const out::H5Error&) {
+        t.clear();
+    }
+    if (t.size() != x.size()) t.clear();
+}
+
+std::string json_escape(const std::string& s) {
+    std::string o;
+    for (char c : s) {
+        if (c == '"' || c == '\\') o += '\\';
+        o += c;
+    }
+    return o;
+}
+
+}  // namespace
+
+int run_series(const SeriesArgs& a) {
+    std::vector<double> x, t;
+    std::string name;
+    double dt = a.dt;
+    try {
+        if (a.input.find(".h5:") != std::string::npos) read_h5(a.input, x, t, name, a.column);
+        else read_csv(a.input, a.column, x, t, name);
+        if (!t.empty() && dt <= 0) {
+            std::vector<double> d;
+            for (std::size_t i = 1; i < t.size(); ++i) d.push_back(t[i] - t[i - 1]);
+            std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+            dt = d[d.size() / 2];
+        }
+        if (dt <= 0) dt = 1;
+        if (a.from > -1e299) {
+            // leave out the samples before --from (a transient); without a time column,
+            // sample i is at time i dt
+            std::size_t first = 0;
+            while (first < x.size() && (t.empty() ? dt * static_cast<double>(first) : t[first]) < a.from) ++first;
+            x.erase(x.begin(), x.begin() + static_cast<long>(first));
+            if (!t.empty()) t.erase(t.begin(), t.begin() + static_cast<long>(first));
+        }
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "snakesweep series: error: %s\n", e.what());
+        return kExitBadInput;
+    } catch (const out::H5Error& e) {
+        std::fprintf(stderr, "snakesweep series: error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    cls::Evidence ev;
+    try {
+        ev = cls::classify_series(x, dt, a.th);
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "snakesweep series: error: %s: %s\n", a.input.c_str(), e.what());
+        return kExitBadInput;
+    }
+    if (!a.curve.empty()) {
+        std::ofstream o(a.curve);
+        if (!o) {
+            std::fprintf(stderr, "snakesweep series: error: cannot write %s\n", a.curve.c_str());
+            return kExitBadInput;
+        }
+        // the divergence curves, for plotting: mean log distance against time
+        o << "# divergence curves of " << name << "; fit region: in_fit = 1; slope / dt = exponent\n"
+          << "step,time,rosenstein,in_fit,kantz\n";
+        const auto& r = ev.lyapunov.rosenstein;
+        const auto& kz = ev.lyapunov.kantz;
+        for (std::size_t i = 0; i < r.steps.size(); ++i) {
+            o << r.steps[i] << "," << r.steps[i] * ev.dt << "," << r.mean_log[i] << ","
+              << (i >= r.fit_first && i <= r.fit_last) << ",";
+            if (i < kz.mean_log.size()) o << kz.mean_log[i];
+            o << "\n";
+        }
+    }
+    std::string freqs;
+    for (const auto& p : ev.spectrum.peaks) {
+        char b[64];
+        std::snprintf(b, sizeof b, "%s%.6g%s", freqs.empty() ? "" : ", ", p.freq,
+                      p.harmonic_of >= 0 && p.harmonic > 1 ? ("(h" + std::to_string(p.harmonic) + ")").c_str() : "");
+        freqs += b;
+        if (freqs.size() > 120) break;
+    }
+    if (a.json) {
+        std::printf("{\"series\": \"%s\", \"label\": \"%s\", \"reason\": \"%s\", \"n\": %zu, \"dt\": %.17g,\n", json_escape(name).c_str(),
+                    ev.label.c_str(), json_escape(ev.reason).c_str(), ev.n, ev.dt);
+        std::printf(" \"lyapunov\": %.10g, \"lyapunov_uncertainty\": %.10g, \"lyapunov_kantz\": %.10g,\n", ev.lyapunov.exponent,
+                    ev.lyapunov.uncertainty, ev.lyapunov.kantz_exponent);
+        std::printf(" \"k01\": %.6g, \"spectral_entropy\": %.6g, \"line_share\": %.6g, \"independent_frequencies\": %d,\n",
+                    ev.zero_one.K, ev.spectrum.entropy, ev.spectrum.line_share, ev.spectrum.independent);
+        std::printf(" \"frequencies\": [");
+        for (std::size_t i = 0; i < ev.spectrum.peaks.size(); ++i)
+            std::printf("%s%.10g", i ? ", " : "", ev.spectrum.peaks[i].freq);
+        std::printf("],\n \"embedding\": {\"lag\": %zu, \"dimension\": %zu, \"theiler\": %zu},\n", ev.lag, ev.dimension, ev.theiler);
+        std::printf(" \"surrogates\": {\"run\": %s, \"data_error\": %.6g, \"surrogate_min\": %.6g, \"count\": %d}}\n",
+                    ev.surrogates_run ? "true" : "false", ev.surrogates.data_error, ev.surrogates.surrogate_min,
+                    ev.surrogates.surrogates);
+        return 0;
+    }
+    std::printf("series        %s (%zu points, dt = %g)\n", name.c_str(), ev.n, ev.dt);
+    std::printf("label         %s\n", ev.label.c_str());
+    std::printf("because       %s\n", ev.reason.c_str());
+    std::printf("lyapunov      %.6g +- %.3g per time unit (Rosenstein; Kantz %.6g)\n", ev.lyapunov.exponent,
+                ev.lyapunov.uncertainty, ev.lyapunov.kantz_exponent);
+    std::printf("0-1 test      K = %.3f (subsampled every %zu)\n", ev.zero_one.K, ev.zero_one.subsample);
+    std::printf("spectrum      entropy %.3f, %.1f %% in lines; frequencies %s\n", ev.spectrum.entropy,
+                100 * ev.spectrum.line_share, freqs.empty() ? "(none)" : freqs.c_str());
+    std::printf("embedding     lag %zu, dimension %zu, Theiler window %zu\n", ev.lag, ev.dimension, ev.theiler);
+    if (ev.surrogates_run)
+        std::printf("surrogates    prediction error %.4g vs >= %.4g for %d IAAFT surrogates\n", ev.surrogates.data_error,
+                    ev.surrogates.surrogate_min, ev.surrogates.surrogates);
+    return 0;
+}
+
+CommandRunner add_series_command(CLI::App& app) {
+    auto args = std::make_shared<SeriesArgs>();
+    CLI::App* cmd = app.add_subcommand("series", "classify one time series: fixedpoint, periodic, quasiperiodic, chaotic or noise");
+    cmd->add_option("input", args->input, "CSV file (a header names the columns; a column t or time gives dt), or FILE.h5:/dataset")
+        ->required()
+        ->type_name("FILE.csv|FILE.h5:/path");
+    cmd->add_option("--column", args->column, "column name (CSV) or index (HDF5 2-D dataset); default: the first data column");
+    cmd->add_option("--dt", args->dt, "sampling interval (default: from the time column, else 1)")->check(CLI::PositiveNumber);
+    cmd->add_flag("--json", args->json, "machine-readable output");
+    cmd->add_option("--from", args->from, "leave out the samples before this time (a transient)");
+    cmd->add_option("--fixedpoint-tail", args->th.fixedpoint_tail, "last quarter's spread / total spread below this: fixedpoint")
+        ->capture_default_str();
+    cmd->add_option("--line-share", args->th.line_share, "power share in spectral lines above this: (quasi)periodic")
+        ->capture_default_str();
+    cmd->add_option("--surrogate-margin", args->th.surrogate_margin,
+                    "deterministic if the prediction error is below this x the best surrogate's")
+        ->capture_default_str();
+    cmd->add_option("--curve", args->curve, "write the divergence curves (Rosenstein, Kantz) and the fit region as CSV")
+        ->type_name("FILE.csv");
+    return [args]() { return run_series(*args); };
+}
+
+}  // namespace snake

@@ -1,0 +1,86 @@
+// snakesweep simulate: one simulation, written to HDF5 as run 000000 with a one-row summary.
+#include "engine/simulation.hpp"
+#include "output/h5_file.hpp"
+#include "sweeps/cli/commands.hpp"
+#include "sweeps/run_to_h5.hpp"
+#include "sweeps/cli/spec_options.hpp"
+
+#include <cstdio>
+#include <memory>
+
+namespace snake {
+
+namespace {
+
+struct SimulateArgs {
+    SpecOptions spec;
+    std::string output;
+    bool force = false;
+    bool quiet = false;
+    std::string command_line;
+};
+
+}  // namespace
+
+CommandRunner add_simulate_command(CLI::App& app) {
+    auto args = std::make_shared<SimulateArgs>();
+    CLI::App* cmd = app.add_subcommand("simulate", "run one simulation and write it to HDF5");
+    cmd->footer(
+        "The transient left out of the statistics defaults to 2/3 of the duration.\n"
+        "Example: snakesweep simulate --cars 5 --k 2 --a 1 --slope 0 --duration 60 --reverse -o run.h5");
+    add_spec_options(*cmd, args->spec);
+    cmd->add_option("-o,--output", args->output, "HDF5 file to write")->required()->type_name("FILE");
+    cmd->add_flag("--force", args->force, "overwrite an existing output file");
+    cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
+    return [args]() -> int {
+        SimSpec spec;
+        SpecOptions opts = args->spec;
+        if (!opts.values.count("transient")) {
+            const double duration = opts.values.count("duration") ? opts.values.at("duration") : spec.numerics.duration;
+            opts.values["transient"] = default_transient(duration);
+        }
+        try {
+            apply_spec_options(opts, spec);
+        } catch (const CLI::ValidationError& e) {
+            std::fprintf(stderr, "snakesweep simulate: error: %s\n", e.what());
+            return kExitBadInput;
+        }
+        if (out::file_exists(args->output) && !args->force) {
+            std::fprintf(stderr, "snakesweep simulate: error: %s exists (use --force to overwrite)\n",
+                         args->output.c_str());
+            return kExitBadInput;
+        }
+        const std::string cli = command_line("snakesweep simulate", args->spec);
+        const RunRecord rec = simulate(spec);
+        try {
+            out::AtomicPath path(args->output);
+            {
+                out::H5File f = out::H5File::create(path.temp(), root_attributes(cli), summary_columns());
+                f.write_run(to_run_data(0, spec, rec));
+                f.append_summary({to_summary_row(0, spec, rec)});
+                f.flush();
+            }
+            path.commit();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "snakesweep simulate: error: %s\n", e.what());
+            return 1;
+        }
+        if (!args->quiet) {
+            std::printf("status        %s%s%s\n", to_string(rec.status), rec.message.empty() ? "" : ": ",
+                        rec.message.c_str());
+            std::printf("samples       %zu (%.0f Hz over %.3f s)\n", rec.samples(), spec.numerics.record_rate,
+                        spec.numerics.duration);
+            std::printf("window        t >= %.3f s\n", spec.numerics.transient);
+            std::printf("mean_omega    %.6f rad/s\n", rec.stats.mean_omega);
+            std::printf("mean_speed    %.6f m/s\n", rec.stats.mean_speed);
+            std::printf("v_forward     %.6f m/s\n", rec.stats.mean_v_forward);
+            std::printf("v_slope       %.6f m/s\n", rec.stats.mean_v_slope);
+            std::printf("wall_time     %.3f s (%.1fx real time)\n", rec.wall_seconds,
+                        spec.numerics.duration / rec.wall_seconds);
+            std::printf("output        %s\n", args->output.c_str());
+        }
+        return 0;
+    };
+}
+
+}  // namespace snake

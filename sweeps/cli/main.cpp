@@ -1,0 +1,47 @@
+// The `snakesweep` command line.
+#include "sweeps/cli/commands.hpp"
+#include "sweeps/mpi_driver.hpp"
+
+#include <cstdio>
+#include <map>
+#include <memory>
+
+int main(int argc, char** argv) {
+    std::unique_ptr<snake::MpiSession> mpi;
+    if (snake::launched_by_mpirun()) {
+        if (!snake::mpi_available()) {
+            std::fprintf(stderr, "snakesweep: error: started by mpirun, but built without MPI (install libopenmpi-dev "
+                                 "and rebuild); every rank would write the same file\n");
+            return snake::kExitBadInput;
+        }
+        mpi = std::make_unique<snake::MpiSession>(&argc, &argv);
+        snake::set_current_mpi(mpi.get());
+        if (mpi->rank() != 0) std::freopen("/dev/null", "w", stderr);  // rank 0 speaks for all
+    }
+    CLI::App app{"snakesweep: parameter sweeps of self-organized wheeled snake robots"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", SNAKESWEEP_VERSION);
+    std::map<std::string, snake::CommandRunner> commands;
+    commands["simulate"] = snake::add_simulate_command(app);
+    commands["run"] = snake::add_run_command(app);
+    commands["export"] = snake::add_export_command(app);
+    commands["merge"] = snake::add_merge_command(app);
+    commands["keys"] = snake::add_keys_command(app);
+    commands["wheel"] = snake::add_wheel_command(app);
+    commands["series"] = snake::add_series_command(app);
+    commands["classify"] = snake::add_classify_command(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::fprintf(stderr, "snakesweep: error: %s\nRun with --help for the flags.\n", e.what());
+        return snake::kExitBadInput;
+    }
+    for (CLI::App* sub : app.get_subcommands()) return commands.at(sub->get_name())();
+    return snake::kExitBadInput;
+}

@@ -1,0 +1,177 @@
+#include "sweeps/cli/spec_options.hpp"
+
+#include "engine/base/format.hpp"
+#include "engine/parameters.hpp"
+
+#include <sstream>
+
+namespace snake {
+
+namespace {
+
+std::string fmt(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+std::vector<double> parse_numbers(const std::string& flag, const std::string& text, std::size_t min_n,
+                                  std::size_t max_n) {
+    std::vector<double> out;
+    std::stringstream ss(text);
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        std::size_t used = 0;
+        double v = 0;
+        try {
+            v = std::stod(item, &used);
+        } catch (const std::exception&) {
+            used = 0;
+        }
+        while (used < item.size() && std::isspace(static_cast<unsigned char>(item[used]))) ++used;
+        if (used == 0 || used != item.size())
+            throw CLI::ValidationError(flag, "'" + item + "' is not a number in '" + text + "'");
+        out.push_back(v);
+    }
+    if (out.size() < min_n || out.size() > max_n)
+        throw CLI::ValidationError(flag, "expects " + std::to_string(min_n) + (min_n == max_n ? "" : " to " + std::to_string(max_n)) +
+                                             " comma-separated numbers, got '" + text + "'");
+    return out;
+}
+
+}  // namespace
+
+std::string flag_name(const std::string& parameter) {
+    std::string f = "--" + parameter;
+    for (char& c : f)
+        if (c == '_') c = '-';
+    return f;
+}
+
+void add_spec_options(CLI::App& app, SpecOptions& opts) {
+    const SimSpec defaults;
+    for (const ParamInfo& p : parameter_table()) {
+        std::string help = p.help;
+        if (*p.units) help += " [" + std::string(p.units) + "]";
+        const std::string name = p.name;
+        if (p.kind == ParamInfo::Kind::flag) {
+            app.add_flag_callback(flag_name(name), [&opts, name] { opts.values[name] = 1.0; }, help)
+                ->group("Robot, controller, arena and numerics");
+            continue;
+        }
+        help += " (default " + fmt(p.get(defaults)) + "; " +
+                (p.lo_open ? "> " : ">= ") + fmt(p.lo) + ", <= " + fmt(p.hi) + ")";
+        const ParamInfo* info = &p;
+        CLI::Validator range(
+            [info](std::string& text) {
+                double v = 0;
+                std::size_t used = 0;
+                try {
+                    v = std::stod(text, &used);
+                } catch (const std::exception&) {
+                    return std::string("'" + text + "' is not a number");
+                }
+                if (used != text.size()) return std::string("'" + text + "' is not a number");
+                return check_parameter(*info, v);
+            },
+            "", "");
+        app.add_option_function<std::string>(
+               flag_name(name), [&opts, name](const std::string& s) { opts.values[name] = std::stod(s); }, help)
+            ->check(range)
+            ->type_name(p.kind == ParamInfo::Kind::integer ? "INT" : "NUMBER")
+            ->group("Robot, controller, arena and numerics");
+    }
+    for (const ParamInfo* f : car_fields()) {
+        const std::string field = f->name;
+        app.add_option_function<std::vector<double>>(
+               flag_name(car_list_key(*f)), [&opts, field](const std::vector<double>& v) { opts.car_lists[field] = v; },
+               std::string("per-car ") + f->name + ", one value per car, head first [" + f->units + "]")
+            ->delimiter(',')
+            ->type_name("V0,V1,...")
+            ->group("Heterogeneous trains and obstacles");
+    }
+    auto object_help = [](const auto& fields, std::size_t required, const char* what) {
+        std::string h = std::string(what) + " ";
+        for (std::size_t i = 0; i < fields.size(); ++i) {
+            if (i == required) h += "[";
+            std::string n = fields[i].name;
+            for (char& c : n) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+            h += (i ? "," : "") + n;
+        }
+        h += "] (";
+        for (std::size_t i = 0; i < fields.size(); ++i)
+            h += std::string(i ? ", " : "") + fields[i].name + " " + fields[i].units;
+        return h + "); repeatable";
+    };
+    app.add_option("--wall", opts.walls, object_help(wall_fields(), kWallRequired, "static wall"))
+        ->type_name("SPEC")
+        ->group("Heterogeneous trains and obstacles");
+    app.add_option("--box", opts.boxes, object_help(box_fields(), kBoxRequired, "movable box"))
+        ->type_name("SPEC")
+        ->group("Heterogeneous trains and obstacles");
+}
+
+namespace {
+
+template <class Object>
+Object parse_object(const std::string& flag, const std::string& text, const std::vector<FieldInfo<Object>>& fields,
+                    std::size_t required) {
+    const auto v = parse_numbers(flag, text, required, fields.size());
+    Object o;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string why = check_range(fields[i].range, v[i]);
+        if (!why.empty()) throw CLI::ValidationError(flag, std::string(fields[i].name) + " " + why + " in '" + text + "'");
+        o.*(fields[i].member) = v[i];
+    }
+    return o;
+}
+
+}  // namespace
+
+void apply_spec_options(const SpecOptions& opts, SimSpec& spec) {
+    for (const auto& [name, v] : opts.values) find_parameter(name)->set(spec, v);
+    for (const auto& [field, vals] : opts.car_lists) {
+        const std::string flag = flag_name("car_" + field);
+        if (opts.values.count(field))
+            throw CLI::ValidationError(flag, "gives " + field + " per car, and " + flag_name(field) +
+                                                 " gives it for every car; give one of them");
+        if (static_cast<int>(vals.size()) != spec.cars)
+            throw CLI::ValidationError(flag, "needs one value per car (" + std::to_string(spec.cars) + "), got " +
+                                                 std::to_string(vals.size()));
+        spec.per_car.push_back({field, vals});
+    }
+    for (const std::string& w : opts.walls) spec.arena.walls.push_back(parse_object("--wall", w, wall_fields(), kWallRequired));
+    for (const std::string& b : opts.boxes) spec.arena.boxes.push_back(parse_object("--box", b, box_fields(), kBoxRequired));
+    const auto errors = spec.validate();
+    if (!errors.empty()) {
+        // Name the flag: "wheel_radius: must be ..." -> "--wheel-radius: must be ..."
+        const SpecError& e = errors.front();
+        std::string flag = e.field;
+        if (find_parameter(e.field)) flag = flag_name(e.field);
+        else if (e.field.rfind("car_", 0) == 0) flag = flag_name(e.field);
+        else if (e.field.rfind("wall", 0) == 0) flag = "--wall (" + e.field + ")";
+        else if (e.field.rfind("box", 0) == 0) flag = "--box (" + e.field + ")";
+        throw CLI::ValidationError(flag, e.message);
+    }
+}
+
+std::string command_line(const std::string& command, const SpecOptions& opts) {
+    std::string cli = command;
+    for (const auto& [k, v] : opts.values) {
+        const ParamInfo* p = find_parameter(k);
+        if (p && p->kind == ParamInfo::Kind::flag) {
+            if (v != 0) cli += " " + flag_name(k);
+            continue;
+        }
+        cli += " " + flag_name(k) + " " + exact(v);
+    }
+    for (const auto& [field, vals] : opts.car_lists) {
+        cli += " " + flag_name("car_" + field) + " ";
+        for (std::size_t i = 0; i < vals.size(); ++i) cli += (i ? "," : "") + exact(vals[i]);
+    }
+    for (const std::string& w : opts.walls) cli += " --wall " + w;
+    for (const std::string& b : opts.boxes) cli += " --box " + b;
+    return cli;
+}
+
+}  // namespace snake

@@ -1,0 +1,38 @@
+// Command-line flags for every parameter of a SimSpec, generated from the tables of
+// engine/parameters.hpp: --name VALUE with units, default and allowed range in --help;
+// --car-<field> V0,V1,... for every car field; --wall and --box in their tables' order.
+#pragma once
+
+#include "engine/robot_spec.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace snake {
+
+struct SpecOptions {
+    std::map<std::string, double> values;                    ///< parameter name -> value given
+    std::map<std::string, std::vector<double>> car_lists;    ///< car field -> --car-<field> values
+    std::vector<std::string> walls;                          ///< --wall texts
+    std::vector<std::string> boxes;                          ///< --box texts
+};
+
+/// Adds the flags to `app`; their values land in `opts` when parsed.
+void add_spec_options(CLI::App& app, SpecOptions& opts);
+
+/// Applies the parsed flags to `spec`. Throws CLI::ValidationError naming the flag on a
+/// bad value (a malformed --wall, a per-car list of the wrong length, a field given both
+/// for every car and per car, an invalid spec).
+void apply_spec_options(const SpecOptions& opts, SimSpec& spec);
+
+/// The command line that gives `opts` again, numbers at round-trip precision:
+/// "snakesweep simulate --cars 5 --k 2 --reverse --car-k 2,2,0.3 --wall 3,0,8,1.5708".
+std::string command_line(const std::string& command, const SpecOptions& opts);
+
+/// "--wheel-friction" for "wheel_friction".
+std::string flag_name(const std::string& parameter);
+
+}  // namespace snake

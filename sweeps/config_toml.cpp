@@ -1,0 +1,375 @@
+#include "sweeps/config_toml.hpp"
+
+#include "engine/base/format.hpp"
+#include "engine/parameters.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace snake {
+
+namespace {
+
+std::string num(double v) { return exact(v); }
+
+class Reader {
+public:
+    Reader(const std::string& path) : path_(path) {}
+
+    [[noreturn]] void fail(int line, const std::string& key, const std::string& what) const {
+        std::string where = path_;
+        if (line > 0) where += ":" + std::to_string(line);
+        throw ConfigError(where + ": " + (key.empty() ? "" : "key '" + key + "': ") + what);
+    }
+
+    static int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+    static int line_of(const toml::key& k) { return static_cast<int>(k.source().begin.line); }
+
+    /// A number (integer, float, or for flags a boolean) for parameter p.
+    double number(const toml::node& n, const std::string& key, const ParamInfo* p) const {
+        double v;
+        if (n.is_boolean()) {
+            if (p && p->kind != ParamInfo::Kind::flag)
+                fail(line_of(n), key, "expected a number, got a boolean");
+            v = *n.value<bool>() ? 1.0 : 0.0;
+        } else if (n.is_integer()) {
+            v = static_cast<double>(*n.value<std::int64_t>());
+        } else if (n.is_floating_point()) {
+            v = *n.value<double>();
+        } else {
+            fail(line_of(n), key,
+                 std::string("expected ") + (p && p->kind == ParamInfo::Kind::flag ? "true or false" : "a number") +
+                     ", got " + type_name(n));
+        }
+        if (p && p->kind == ParamInfo::Kind::flag && !n.is_boolean() && v != 0 && v != 1)
+            fail(line_of(n), key, "expected true or false");
+        if (p) {
+            const std::string why = check_parameter(*p, v);
+            if (!why.empty()) fail(line_of(n), key, why);
+        }
+        return v;
+    }
+
+    static std::string type_name(const toml::node& n) {
+        switch (n.type()) {
+            case toml::node_type::string: return "a string";
+            case toml::node_type::integer: return "an integer";
+            case toml::node_type::floating_point: return "a float";
+            case toml::node_type::boolean: return "a boolean";
+            case toml::node_type::array: return "an array";
+            case toml::node_type::table: return "a table";
+            default: return "a date or time";
+        }
+    }
+
+    /// Values of a swept parameter: a list or a {from, to, step|num[, log]} table.
+    std::vector<double> values(const toml::node& n, const std::string& key, const ParamInfo* p) const {
+        std::vector<double> out;
+        if (const toml::array* arr = n.as_array()) {
+            for (const toml::node& e : *arr) out.push_back(number(e, key, p));
+            if (out.empty()) fail(line_of(n), key, "empty list: expected at least one value");
+            return out;
+        }
+        const toml::table* t = n.as_table();
+        if (!t) fail(line_of(n), key, "expected a list of values or a range {from, to, step} / {from, to, num}, got " + type_name(n));
+        for (auto&& [k, v] : *t) {
+            const std::string ks(k.str());
+            if (ks != "from" && ks != "to" && ks != "step" && ks != "num" && ks != "log")
+                fail(line_of(k), key + "." + ks, "unknown range key: expected from, to, step, num or log");
+            (void)v;
+        }
+        auto need = [&](const char* what) -> const toml::node& {
+            const toml::node* x = t->get(what);
+            if (!x) fail(line_of(n), key, std::string("range needs '") + what + "'");
+            return *x;
+        };
+        const double from = number(need("from"), key + ".from", nullptr);
+        const double to = number(need("to"), key + ".to", nullptr);
+        const bool has_step = t->contains("step"), has_num = t->contains("num");
+        if (has_step == has_num) fail(line_of(n), key, "range needs exactly one of 'step' and 'num'");
+        bool log = false;
+        if (const toml::node* l = t->get("log")) {
+            if (!l->is_boolean()) fail(line_of(*l), key + ".log", "expected true or false, got " + type_name(*l));
+            log = *l->value<bool>();
+        }
+        if (has_step) {
+            if (log) fail(line_of(n), key, "'log' goes with 'num', not with 'step'");
+            const double step = number(*t->get("step"), key + ".step", nullptr);
+            if (step == 0) fail(line_of(*t->get("step")), key + ".step", "must not be 0");
+            if ((to - from) * step < 0)
+                fail(line_of(*t->get("step")), key + ".step",
+                     "has the wrong sign: from " + num(from) + " to " + num(to) + " needs a step of sign " +
+                         (to > from ? "+" : "-") + ", got " + num(step));
+            out = expand_step(from, to, step);
+        } else {
+            const toml::node& nn = *t->get("num");
+            if (!nn.is_integer()) fail(line_of(nn), key + ".num", "expected a whole number, got " + type_name(nn));
+            const std::int64_t count = *nn.value<std::int64_t>();
+            if (count < 1) fail(line_of(nn), key + ".num", "empty range: expected num >= 1, got " + std::to_string(count));
+            if (count > 100000000) fail(line_of(nn), key + ".num", "expected num <= 1e8");
+            if (log && !(from > 0 && to > 0)) fail(line_of(n), key, "a log range needs from > 0 and to > 0");
+            out = expand_num(from, to, count, log);
+        }
+        if (p)
+            for (double v : out) {
+                const std::string why = check_parameter(*p, v);
+                if (!why.empty()) fail(line_of(n), key, "range value " + num(v) + ": " + why);
+            }
+        return out;
+    }
+
+private:
+    std::string path_;
+};
+
+// Entries of a table in file order (toml++ keeps tables sorted by key).
+std::vector<std::pair<const toml::key*, const toml::node*>> in_file_order(const toml::table& t) {
+    std::vector<std::pair<const toml::key*, const toml::node*>> v;
+    for (auto&& [k, n] : t) v.emplace_back(&k, &n);
+    std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) {
+        const auto& sa = a.first->source().begin;
+        const auto& sb = b.first->source().begin;
+        return sa.line != sb.line ? sa.line < sb.line : sa.column < sb.column;
+    });
+    return v;
+}
+
+const ParamInfo* parameter_or_fail(const Reader& r, const toml::key& k, const std::string& section) {
+    const std::string name(k.str());
+    const ParamInfo* p = find_parameter(name);
+    if (!p) {
+        std::string known;
+        for (const ParamInfo& q : parameter_table()) known += std::string(known.empty() ? "" : ", ") + q.name;
+        r.fail(Reader::line_of(k), section + name, "unknown parameter; expected one of: " + known);
+    }
+    return p;
+}
+
+template <class Object>
+std::vector<Object> objects(const Reader& r, const toml::node& n, const std::string& key,
+                            const std::vector<FieldInfo<Object>>& fields) {
+    const toml::array* arr = n.as_array();
+    if (!arr || !arr->is_array_of_tables())
+        r.fail(Reader::line_of(n), key, "expected an array of tables ([[" + key + "]])");
+    std::vector<Object> out;
+    for (const toml::node& e : *arr) {
+        Object s;
+        for (auto&& [k, v] : *e.as_table()) {
+            const std::string ks(k.str());
+            auto it = std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return ks == f.name; });
+            if (it == fields.end()) {
+                std::string known;
+                for (const auto& f : fields) known += std::string(known.empty() ? "" : ", ") + f.name;
+                r.fail(Reader::line_of(k), key + "." + ks, "unknown key; expected one of: " + known);
+            }
+            const double x = r.number(v, key + "." + ks, nullptr);
+            const std::string why = check_range(it->range, x);
+            if (!why.empty()) r.fail(Reader::line_of(v), key + "." + ks, why);
+            s.*(it->member) = x;
+        }
+        out.push_back(s);
+    }
+    return out;
+}
+
+/// Where each key was given, for messages about keys given twice.
+struct Places {
+    std::map<std::string, int> fixed;                         ///< parameter -> line
+    std::map<std::string, std::pair<std::string, int>> swept; ///< parameter -> (section.key, line)
+    std::map<std::string, int> per_car;                       ///< car field -> line of car_<field>
+};
+
+class ConfigReader {
+public:
+    ConfigReader(const std::string& text, const std::string& path) : r_(path) {
+        c_.path = path;
+        c_.text = text;
+        c_.base.numerics.duration = kSweepDuration;
+    }
+
+    SweepConfig read() {
+        toml::table root;
+        try {
+            root = toml::parse(c_.text, c_.path);
+        } catch (const toml::parse_error& e) {
+            r_.fail(static_cast<int>(e.source().begin.line), "", "TOML syntax error: " + std::string(e.description()));
+        }
+        for (auto [k, n] : in_file_order(root)) section(*k, *n);
+        check_given_once();
+        c_.transient_given = places_.fixed.count("transient") || places_.swept.count("transient");
+        check_runs();
+        warn_short_window();
+        c_.hash = config_hash(c_);
+        return std::move(c_);
+    }
+
+private:
+    void section(const toml::key& k, const toml::node& n) {
+        const std::string key(k.str());
+        if (key == "name" || key == "description") {
+            if (!n.is_string()) r_.fail(Reader::line_of(k), key, "expected a string, got " + Reader::type_name(n));
+            if (key == "name") c_.name = *n.value<std::string>();
+        } else if (key == "fixed") {
+            const toml::table* t = n.as_table();
+            if (!t) r_.fail(Reader::line_of(k), key, "expected a table [fixed]");
+            for (auto [fk, fn] : in_file_order(*t)) fixed(*fk, *fn);
+        } else if (key == "vary") {
+            const toml::table* t = n.as_table();
+            if (!t) r_.fail(Reader::line_of(k), key, "expected a table [vary]");
+            for (auto [vk, vn] : in_file_order(*t)) {
+                Axis a;
+                a.line = Reader::line_of(*vk);
+                add_to_axis(a, *vk, *vn, "vary.");
+                c_.axes.push_back(a);
+            }
+        } else if (key == "zip") {
+            zip(k, n);
+        } else if (key == "walls") {
+            c_.base.arena.walls = objects<WallSpec>(r_, n, "walls", wall_fields());
+        } else if (key == "boxes") {
+            c_.base.arena.boxes = objects<BoxSpec>(r_, n, "boxes", box_fields());
+        } else {
+            r_.fail(Reader::line_of(k), key,
+                    "unknown key; expected name, description, [fixed], [vary], [[zip]], [[walls]] or [[boxes]]");
+        }
+    }
+
+    void fixed(const toml::key& k, const toml::node& n) {
+        const std::string name(k.str());
+        if (name.rfind("car_", 0) == 0) {
+            const ParamInfo* f = find_car_field(name.substr(4));
+            if (!f) {
+                std::string known;
+                for (const ParamInfo* q : car_fields()) known += (known.empty() ? "" : ", ") + car_list_key(*q);
+                r_.fail(Reader::line_of(k), "fixed." + name, "unknown per-car list; expected one of: " + known);
+            }
+            const toml::array* arr = n.as_array();
+            if (!arr) r_.fail(Reader::line_of(n), "fixed." + name, "expected a list of numbers, one per car, got " + Reader::type_name(n));
+            CarList l{f->name, {}};
+            for (const toml::node& e : *arr) l.values.push_back(r_.number(e, "fixed." + name, f));
+            places_.per_car[f->name] = Reader::line_of(k);
+            c_.base.per_car.push_back(std::move(l));
+            return;
+        }
+        const ParamInfo* p = parameter_or_fail(r_, k, "fixed.");
+        p->set(c_.base, r_.number(n, "fixed." + name, p));
+        places_.fixed[name] = Reader::line_of(k);
+    }
+
+    void add_to_axis(Axis& a, const toml::key& k, const toml::node& n, const std::string& section) {
+        const ParamInfo* p = parameter_or_fail(r_, k, section);
+        const std::string name(k.str());
+        a.names.push_back(name);
+        a.values.push_back(r_.values(n, section + name, p));
+        if (places_.swept.count(name))
+            r_.fail(Reader::line_of(k), section + name,
+                    "is swept twice (also " + places_.swept[name].first + " at line " +
+                        std::to_string(places_.swept[name].second) + ")");
+        places_.swept[name] = {section + name, Reader::line_of(k)};
+    }
+
+    void zip(const toml::key& k, const toml::node& n) {
+        const toml::array* arr = n.as_array();
+        if (!arr || !arr->is_array_of_tables()) r_.fail(Reader::line_of(k), "zip", "expected [[zip]] tables");
+        for (const toml::node& z : *arr) {
+            Axis a;
+            a.line = Reader::line_of(z);
+            for (auto [zk, zn] : in_file_order(*z.as_table())) {
+                add_to_axis(a, *zk, *zn, "zip.");
+                if (a.values.back().size() != a.values.front().size())
+                    r_.fail(Reader::line_of(*zk), "zip." + a.names.back(),
+                            "a zip group's lists must have equal lengths: " + std::to_string(a.values.back().size()) +
+                                " values here, " + std::to_string(a.values.front().size()) + " for '" + a.names[0] + "'");
+            }
+            if (a.names.empty()) r_.fail(a.line, "zip", "empty [[zip]] group");
+            c_.axes.push_back(a);
+        }
+    }
+
+    // A value has one source: fixed or swept, per car or for the whole train.
+    void check_given_once() const {
+        for (const auto& [name, line] : places_.fixed) {
+            const auto s = places_.swept.find(name);
+            if (s != places_.swept.end())
+                r_.fail(line, "fixed." + name,
+                        "is also swept (" + s->second.first + " at line " + std::to_string(s->second.second) +
+                            "); give it in one place");
+        }
+        for (const auto& [field, line] : places_.per_car) {
+            const std::string key = "fixed.car_" + field;
+            if (places_.fixed.count(field))
+                r_.fail(line, key,
+                        "gives " + field + " per car, and fixed." + field + " (line " +
+                            std::to_string(places_.fixed.at(field)) + ") gives it for every car; give one of them");
+            const auto s = places_.swept.find(field);
+            if (s != places_.swept.end())
+                r_.fail(line, key,
+                        "gives " + field + " per car, and " + s->second.first + " (line " +
+                            std::to_string(s->second.second) + ") sweeps it; a field is either per car or swept");
+            if (places_.swept.count("cars"))
+                r_.fail(line, key, "per-car lists cannot be combined with a swept 'cars' (" +
+                                       places_.swept.at("cars").first + ")");
+        }
+    }
+
+    // Every run must be a valid spec (cross-field rules such as transient < duration).
+    void check_runs() const {
+        const std::size_t check = std::min<std::size_t>(c_.run_count(), 2000000);
+        for (std::size_t id = 0; id < check; ++id) {
+            const auto errors = c_.run_spec(id).validate();
+            if (errors.empty()) continue;
+            const SpecError& e = errors.front();
+            int line = 0;
+            std::string key = e.field;
+            if (places_.fixed.count(e.field)) {
+                line = places_.fixed.at(e.field);
+                key = "fixed." + e.field;
+            } else if (places_.swept.count(e.field)) {
+                line = places_.swept.at(e.field).second;
+                key = places_.swept.at(e.field).first;
+            } else if (e.field.rfind("car_", 0) == 0) {
+                const std::string field = e.field.substr(4, e.field.find('[') == std::string::npos ? std::string::npos
+                                                                                                   : e.field.find('[') - 4);
+                if (places_.per_car.count(field)) line = places_.per_car.at(field);
+                key = "fixed." + e.field;
+            }
+            r_.fail(line, key, (c_.run_count() > 1 ? "run " + std::to_string(id) + ": " : std::string()) + e.message);
+        }
+    }
+
+    void warn_short_window() {
+        if (!places_.fixed.count("duration") && !places_.fixed.count("transient")) return;
+        if (places_.swept.count("duration") || places_.swept.count("transient")) return;
+        const SimSpec s = c_.run_spec(0);
+        const double transient = s.numerics.transient, window = s.numerics.duration - transient;
+        if (transient < kMinTransient || window < kMinWindow)
+            c_.warnings.push_back(c_.path + ": statistics over t in [" + num(transient) + ", " + num(s.numerics.duration) +
+                                  "] s: the train needs 60-120 s to settle; steady-state statistics want about 300 s "
+                                  "runs with the first 200 s discarded (transient >= " + num(kMinTransient) +
+                                  " s, window >= " + num(kMinWindow) + " s)");
+    }
+
+    Reader r_;
+    SweepConfig c_;
+    Places places_;
+};
+
+}  // namespace
+
+SweepConfig parse_config(const std::string& text, const std::string& path) { return ConfigReader(text, path).read(); }
+
+SweepConfig load_config(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ConfigError(path + ": cannot read the config file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw ConfigError(path + ": cannot read the config file");
+    return parse_config(ss.str(), path);
+}
+
+}  // namespace snake

@@ -1,0 +1,88 @@
+#include "sweeps/label_sweep.hpp"
+
+#include "output/h5_file.hpp"
+#include "sweeps/sweep_file.hpp"
+
+namespace snake {
+
+namespace {
+
+using out::Column;
+
+double number(const out::Attrs& a, const std::string& k, double fallback) {
+    const auto it = a.find(k);
+    if (it == a.end()) return fallback;
+    if (const double* d = std::get_if<double>(&it->second)) return *d;
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
+    return fallback;
+}
+
+struct Labelled {
+    std::vector<Column> columns;
+    std::vector<out::Row> rows;
+};
+
+// Reads every run through a read-only handle (HDF5's evicting cache) and labels it.
+Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
+    out::H5File f = out::H5File::open(path, false);
+    std::vector<Column> cols = f.summary_columns();
+    std::vector<out::Row> rows = f.read_summary();
+    // drop earlier label columns (re-runnable)
+    std::vector<std::size_t> keep;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+        bool is_label = false;
+        for (const Column& l : label_columns()) is_label |= l.name == cols[c].name;
+        if (!is_label) keep.push_back(c);
+    }
+    std::vector<Column> new_cols;
+    for (std::size_t c : keep) new_cols.push_back(cols[c]);
+    std::size_t status_col = 0;
+    for (std::size_t c = 0; c < new_cols.size(); ++c)
+        if (new_cols[c].name == "status") status_col = c;
+    new_cols.insert(new_cols.end(), label_columns().begin(), label_columns().end());
+    for (out::Row& r : rows) {
+        out::Row nr;
+        for (std::size_t c : keep) nr.push_back(r[c]);
+        const std::int64_t id = std::get<std::int64_t>(nr[0]);
+        const std::string g = run_path(id);
+        cls::RobotEvidence ev;
+        const std::string& status = std::get<std::string>(nr[status_col]);
+        if (status != "ok") {
+            ev.label = status;  // diverged (a physical blow-up) or error (the run failed)
+        } else {
+            const out::Attrs at = f.attrs(g);
+            std::size_t T = 0, W = 0;
+            const auto omega = f.read_array(std::string(g) + "/omega", &T, &W);
+            const auto t = f.read_array(std::string(g) + "/t");
+            const double transient = number(at, "transient", 0);
+            std::size_t first = 0;
+            while (first < T && t[first] < transient) ++first;
+            const double dt = T > 1 ? t[1] - t[0] : 1.0;
+            const std::vector<double> tail(omega.begin() + static_cast<long>(first * W), omega.end());
+            std::size_t TJ = 0, J = 0;
+            const auto yaw = f.read_array(std::string(g) + "/joint_yaw", &TJ, &J);
+            std::vector<double> swing;  // the last joint's yaw: the tail's sideways swing
+            for (std::size_t i = first; J > 0 && i < TJ; ++i) swing.push_back(yaw[i * J + J - 1]);
+            ev = cls::classify_robot(tail, W, dt, th, swing.empty() ? nullptr : &swing);
+        }
+        nr.emplace_back(std::in_place_type<std::string>, ev.label);
+        for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
+            nr.emplace_back(std::in_place_type<double>, v);
+        r = std::move(nr);
+    }
+    return {std::move(new_cols), std::move(rows)};
+}
+
+}  // namespace
+
+std::size_t label_sweep_file(const std::string& path) { return label_sweep_file(path, cls::RobotThresholds{}); }
+
+std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& th) {
+    const Labelled l = label_runs(path, th);
+    out::H5File w = out::H5File::open(path, true);
+    w.rewrite_summary(l.columns, l.rows);
+    w.flush();
+    return l.rows.size();
+}
+
+}  // namespace snake

@@ -1,0 +1,116 @@
+#include "sweeps/sweep_file.hpp"
+
+#include "sweeps/run_to_h5.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+namespace snake {
+
+std::string run_group_name(std::int64_t id) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%06lld", static_cast<long long>(id));
+    return buf;
+}
+
+std::string run_path(std::int64_t id) { return "runs/" + run_group_name(id); }
+
+std::string shard_text(int shard_index, int shard_count) {
+    return std::to_string(shard_index) + "/" + std::to_string(shard_count);
+}
+
+const std::vector<out::Column>& label_columns() {
+    using out::Column;
+    static const std::vector<Column> cols = {
+        {"label", Column::Type::str, ""},           {"lyapunov", Column::Type::f64, "1/s"},
+        {"k01", Column::Type::f64, ""},             {"dominant_freq", Column::Type::f64, "Hz"},
+        {"spectral_entropy", Column::Type::f64, ""}, {"lr_sync", Column::Type::f64, ""},
+        {"swing_freq", Column::Type::f64, "Hz"},     {"swing_phase", Column::Type::f64, "rad"},
+    };
+    return cols;
+}
+
+out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shard_count) {
+    out::Attrs root = root_attributes(c.text);
+    root["config_path"] = c.path;
+    root["config_hash"] = c.hash_hex();
+    root["config_name"] = c.name;
+    root["run_count"] = static_cast<std::int64_t>(c.run_count());
+    root["shard"] = shard_text(shard_index, shard_count);
+    root["complete"] = std::int64_t{0};
+    std::string swept;
+    for (const auto& n : c.swept()) swept += (swept.empty() ? "" : ",") + n;
+    root["swept"] = swept;
+    return root;
+}
+
+out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int shard_index, int shard_count) {
+    if (!out::file_exists(path)) throw SweepError(path + ": no such file to resume");
+    out::H5File f = out::H5File::open(path, true);
+    const out::Attrs root = f.root_attrs();
+    const std::string hash = out::string_attr(root, "config_hash");
+    if (hash != c.hash_hex())
+        throw SweepError(path + " was made by another config (config hash " + (hash.empty() ? "none" : hash) +
+                         ", this config " + c.hash_hex() + "); refusing to resume");
+    const std::string shard = out::string_attr(root, "shard"), mine = shard_text(shard_index, shard_count);
+    if (shard != mine) throw SweepError(path + " holds shard " + shard + ", not " + mine);
+    return f;
+}
+
+MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std::string& output, bool force) {
+    if (inputs.empty()) throw SweepError("merge: no input files");
+    if (out::file_exists(output) && !force) throw SweepError(output + " exists (use --force to overwrite)");
+    std::vector<out::H5File> files;
+    for (const std::string& p : inputs) files.push_back(out::H5File::open(p, false));
+    const out::Attrs first = files.front().root_attrs();
+    const std::string hash = out::string_attr(first, "config_hash");
+    for (std::size_t i = 1; i < files.size(); ++i) {
+        const std::string h = out::string_attr(files[i].root_attrs(), "config_hash");
+        if (h != hash)
+            throw SweepError(inputs[0] + " and " + inputs[i] + " were made by different configs (config hash " + hash +
+                             " vs " + h + ")");
+    }
+    std::map<std::int64_t, std::size_t> owner;  // run id -> input index
+    std::vector<out::Row> rows;
+    for (std::size_t i = 0; i < files.size(); ++i)
+        for (out::Row& r : files[i].read_summary()) {
+            const std::int64_t id = std::get<std::int64_t>(r[0]);
+            if (owner.count(id))
+                throw SweepError("run " + std::to_string(id) + " is in both " + inputs[owner[id]] + " and " + inputs[i]);
+            owner[id] = i;
+            rows.push_back(std::move(r));
+        }
+    std::sort(rows.begin(), rows.end(), [](const out::Row& x, const out::Row& y) {
+        return std::get<std::int64_t>(x[0]) < std::get<std::int64_t>(y[0]);
+    });
+    MergeResult m;
+    const auto it = first.find("run_count");
+    m.total = it != first.end() ? std::get<std::int64_t>(it->second) : static_cast<std::int64_t>(rows.size());
+    for (std::int64_t id = 0; id < m.total; ++id)
+        if (!owner.count(id)) m.missing.push_back(id);
+
+    out::Attrs root = first;
+    root.erase("format_version");
+    root["shard"] = shard_text(0, 1);
+    root["complete"] = static_cast<std::int64_t>(m.missing.empty() ? 1 : 0);
+    std::string from;
+    for (const auto& p : inputs) from += (from.empty() ? "" : ",") + p;
+    root["merged_from"] = from;
+    out::AtomicPath path(output);
+    {
+        out::H5File dst = out::H5File::create(path.temp(), root, files.front().summary_columns());
+        int copied = 0;
+        for (const auto& [id, i] : owner) {
+            dst.copy_run_from(files[i], run_group_name(id));
+            if (++copied % kReopenEvery == 0) dst.reopen();  // keeps the writer's cache bounded
+        }
+        dst.append_summary(rows);
+        dst.flush();
+    }
+    path.commit();
+    m.runs = rows.size();
+    return m;
+}
+
+}  // namespace snake

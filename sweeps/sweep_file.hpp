@@ -1,0 +1,58 @@
+// The one owner of a sweep file's schema (the layout is documented in docs/output.md):
+//   root attributes   program, version, config text/path/name/hash, run_count, swept,
+//                     shard ("I/N"), complete (0/1), merged_from
+//   /runs/<id>/       one group per finished run, id = 6-digit run id ("000042")
+//   /summary          one row per finished run (run_to_h5.hpp's columns), then the label
+//                     columns that `classify` adds (label_columns())
+// plus the rules that keep it consistent: how a resumed file is checked, how often a writer
+// releases HDF5's metadata cache, how shards are merged.
+#pragma once
+
+#include "output/h5_file.hpp"
+#include "sweeps/config.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace snake {
+
+class SweepError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Group name of run `id` under /runs ("000042") and its path ("runs/000042").
+std::string run_group_name(std::int64_t id);
+std::string run_path(std::int64_t id);
+
+/// "I/N".
+std::string shard_text(int shard_index, int shard_count);
+
+/// A writer releases HDF5's never-evicting (crash-safe) metadata cache by reopening the
+/// file after this many runs (the cache grows by ~300 kB a run; docs/output.md).
+constexpr int kReopenEvery = 20;
+
+/// The columns `classify` appends to /summary.
+const std::vector<out::Column>& label_columns();
+
+/// Root attributes of a new sweep file (complete = 0).
+out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shard_count);
+
+/// Opens `path` to complete it: it must exist and have been made by this config and shard.
+/// Throws SweepError saying what does not match.
+out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int shard_index, int shard_count);
+
+struct MergeResult {
+    std::size_t runs = 0;                ///< runs in the merged file
+    std::int64_t total = 0;              ///< runs of the config
+    std::vector<std::int64_t> missing;   ///< run ids in no input
+};
+
+/// Joins shard files of one sweep into `output` (written to a temporary file and renamed).
+/// Throws SweepError for inputs of different configs, a run in two inputs or an existing
+/// output without `force`; out::H5Error for unreadable files.
+MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std::string& output, bool force);
+
+}  // namespace snake

@@ -1,0 +1,58 @@
+# The architecture's rules (docs/architecture.md), checked on the sources:
+#   1. classify/ and output/ know neither Bullet nor the engine nor sweeps;
+#   2. engine/ never includes sweeps/, classify/ or output/; engine/wheel/ and engine/base/
+#      never include Bullet or the Bullet engine's headers;
+#   3. engine/detail/ headers are included only from engine/ and tests/engine/ (and bench/);
+#   4. nothing includes sweeps/cli/ but sweeps/cli/ itself;
+#   5. bench/ and the libraries include nothing from tests/;
+#   6. comments and docs cite no design document outside this repository.
+# Run: cmake -DROOT=<source dir> -P tests/layout_check.cmake
+set(errors "")
+file(GLOB_RECURSE sources RELATIVE ${ROOT}
+     ${ROOT}/engine/*.hpp ${ROOT}/engine/*.cpp ${ROOT}/classify/*.hpp ${ROOT}/classify/*.cpp
+     ${ROOT}/output/*.hpp ${ROOT}/output/*.cpp ${ROOT}/sweeps/*.hpp ${ROOT}/sweeps/*.cpp
+     ${ROOT}/tests/*.hpp ${ROOT}/tests/*.cpp ${ROOT}/bench/*.cpp)
+
+function(forbid file pattern why)
+  file(STRINGS ${ROOT}/${file} hits REGEX "${pattern}")
+  if(hits)
+    list(GET hits 0 first)
+    set(errors "${errors}\n  ${file}: ${why}: ${first}" PARENT_SCOPE)
+  endif()
+endfunction()
+
+foreach(f ${sources})
+  if(f MATCHES "^(classify|output)/")
+    forbid(${f} "#include [<\"](bt[A-Z]|btBullet|engine/|sweeps/)" "classify/ and output/ must not know Bullet, the engine or sweeps")
+  endif()
+  if(f MATCHES "^engine/")
+    forbid(${f} "#include \"(sweeps|classify|output)/" "engine/ must not include the libraries built on it")
+  endif()
+  if(f MATCHES "^engine/(wheel|base)/" OR f MATCHES "^engine/force_law.hpp$")
+    forbid(${f} "#include [<\"](bt[A-Z]|btBullet|engine/detail/|engine/simulation)" "the wheel theory and the basics must not know Bullet")
+  endif()
+  if(NOT f MATCHES "^(engine|tests/engine|bench)/")
+    forbid(${f} "#include \"engine/detail/" "engine/detail/ is private to the engine")
+  endif()
+  if(NOT f MATCHES "^sweeps/cli/")
+    forbid(${f} "#include \"sweeps/cli/" "sweeps/cli/ is the executable only")
+  endif()
+  if(NOT f MATCHES "^tests/")
+    forbid(${f} "#include \"tests/" "only tests include tests/")
+  endif()
+endforeach()
+
+file(GLOB_RECURSE texts RELATIVE ${ROOT} ${ROOT}/*.md ${ROOT}/engine/* ${ROOT}/classify/* ${ROOT}/output/*
+     ${ROOT}/sweeps/* ${ROOT}/scripts/* ${ROOT}/tests/*.cpp ${ROOT}/bench/*)
+foreach(f ${texts})
+  if(f MATCHES "^build" OR f MATCHES "layout_check.cmake$")
+    continue()
+  endif()
+  forbid(${f} "DESIGN\\.md" "cites a design document that is not in this repository")
+endforeach()
+
+if(errors)
+  message(FATAL_ERROR "layout check failed:${errors}")
+endif()
+list(LENGTH sources n)
+message(STATUS "layout check: ${n} source files follow the rules")

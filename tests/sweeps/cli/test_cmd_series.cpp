@@ -1,0 +1,84 @@
+// `snakesweep series` on files: labels with evidence, JSON, and bad input with exit status 2.
+#include <catch2/catch.hpp>
+
+#include "classify/reference_series.hpp"
+#include "tests/test_tmp.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+using snake_test::tmp;
+
+namespace {
+struct Result {
+    int status;
+    std::string out, err;
+};
+using snake_test::slurp;
+Result series(const std::string& args) {
+    const std::string cmd = std::string(SNAKESWEEP_BIN) + " series " + args + " > " + tmp("s_out.txt") + " 2> " + tmp("s_err.txt");
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(tmp("s_out.txt")), slurp(tmp("s_err.txt"))};
+}
+std::string write_csv(const std::string& name, const std::string& header, const std::vector<double>& x, double dt) {
+    std::ofstream o(tmp(name));
+    o.precision(17);
+    if (!header.empty()) o << header << "\n";
+    for (std::size_t i = 0; i < x.size(); ++i) o << dt * i << "," << x[i] << "\n";
+    return tmp(name);
+}
+}  // namespace
+
+TEST_CASE("series labels a CSV column and takes dt from the time column", "[cli][classify]") {
+    const std::string f = write_csv("henon.csv", "time,x", snake::cls::reference::henon(6000), 0.5);
+    const auto r = series(f + " --column x");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("label         chaotic"));
+    CHECK_THAT(r.out, Catch::Contains("dt = 0.5"));
+    const auto j = series(f + " --json");
+    REQUIRE(j.status == 0);
+    CHECK_THAT(j.out, Catch::Contains("\"label\": \"chaotic\""));
+    CHECK_THAT(j.out, Catch::Contains("\"lyapunov\": 0.8"));  // 0.419 per step / 0.5 per time unit = 0.84
+    REQUIRE(series(f + " --curve " + tmp("curve.csv")).status == 0);
+    const std::string curve = slurp(tmp("curve.csv"));
+    CHECK_THAT(curve, Catch::Contains("step,time,rosenstein,in_fit,kantz"));
+    CHECK(std::count(curve.begin(), curve.end(), '\n') > 5);
+    const auto tail = series(f + " --from 1000");  // 2000 of the 6000 samples left out
+    CHECK_THAT(tail.out, Catch::Contains("(4000 points"));
+    const auto noise = series(write_csv("noise.csv", "t,value", snake::cls::reference::white(4000), 1.0));
+    CHECK_THAT(noise.out, Catch::Contains("label         noise"));
+}
+
+TEST_CASE("series refuses bad input with a clear message and exit status 2", "[cli][classify]") {
+    std::ofstream(tmp("empty.csv")) << "";
+    std::ofstream(tmp("text.csv")) << "t,x\n0,1\n1,abc\n";
+    std::ofstream(tmp("nan.csv")) << "t,x\n0,1\n1,nan\n";
+    std::ofstream(tmp("inf.csv")) << "t,x\n0,1\n1,inf\n";
+    std::ofstream(tmp("backwards.csv")) << "t,x\n0,1\n2,2\n1,3\n";
+    write_csv("constant.csv", "t,x", std::vector<double>(1000, 3.0), 1.0);
+    write_csv("short.csv", "t,x", snake::cls::reference::white(40), 1.0);
+    struct Case {
+        std::string args, says;
+    };
+    const Case cases[] = {
+        {tmp("no_such_file.csv"), "cannot read"},
+        {tmp("empty.csv"), "empty"},
+        {tmp("henon.csv") + " --column nope", "no column 'nope'"},
+        {tmp("text.csv"), "text.csv:3: column 'x': 'abc' is not a number"},
+        {tmp("nan.csv"), "NaN or Inf"},
+        {tmp("inf.csv"), "NaN or Inf"},
+        {tmp("constant.csv"), "constant"},
+        {tmp("short.csv"), "too few points"},
+        {tmp("backwards.csv"), "backwards.csv:4: the time column is not increasing"},
+    };
+    write_csv("henon.csv", "time,x", snake::cls::reference::henon(3000), 1.0);
+    for (const Case& c : cases) {
+        const auto r = series(c.args);
+        INFO(c.args << " -> " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(c.says));
+    }
+}
