@@ -10,4 +10,4 @@ add_library(snake_classify
   robot_labels.cpp
 )
 target_include_directories(snake_classify PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snake_classify PUBLIC PkgConfig::FFTW3)
+target_link_libraries(snake_classify PUBLIC snake_base PkgConfig::FFTW3)

@@ -1,5 +1,7 @@
 #include "classify/spectrum.hpp"
 
+#include "engine/base/constants.hpp"
+
 #include "classify/fft.hpp"
 
 #include <algorithm>
@@ -10,7 +12,6 @@ namespace snake::cls {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::size_t segment_length(std::size_t n, std::size_t want) {
     if (want) return std::min(want, n);

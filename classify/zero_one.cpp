@@ -1,5 +1,7 @@
 #include "classify/zero_one.hpp"
 
+#include "engine/base/constants.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -17,7 +19,7 @@ ZeroOneResult zero_one_test(const std::vector<double>& x0, std::size_t subsample
     const double mean = std::accumulate(x.begin(), x.end(), 0.0) / N;
     const std::size_t ncut = N / 10;
     std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> uc(M_PI / 5, 4 * M_PI / 5);
+    std::uniform_real_distribution<double> uc(kPi / 5, 4 * kPi / 5);
     std::vector<double> ks, p(N), q(N), D(ncut), nvec(ncut);
     std::iota(nvec.begin(), nvec.end(), 1.0);
     for (int ci = 0; ci < n_c; ++ci) {

@@ -4,5 +4,5 @@ add_library(snake_output
 )
 target_include_directories(snake_output PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(snake_output PRIVATE ${HDF5_INCLUDE_DIRS})
-target_link_libraries(snake_output PUBLIC ${HDF5_C_LIBRARIES})
+target_link_libraries(snake_output PUBLIC snake_base ${HDF5_C_LIBRARIES})
 target_compile_definitions(snake_output PRIVATE ${HDF5_DEFINITIONS})

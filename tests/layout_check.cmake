@@ -1,5 +1,6 @@
 # The architecture's rules (docs/architecture.md), checked on the sources:
-#   1. classify/ and output/ know neither Bullet nor the engine nor sweeps;
+#   1. classify/ and output/ know neither Bullet nor the engine nor sweeps (engine/base/,
+#      header-only basics, is for every library);
 #   2. engine/ never includes sweeps/, classify/ or output/; engine/wheel/ and engine/base/
 #      never include Bullet or the Bullet engine's headers;
 #   3. engine/detail/ headers are included only from engine/ and tests/engine/ (and bench/);
@@ -23,7 +24,7 @@ endfunction()
 
 foreach(f ${sources})
   if(f MATCHES "^(classify|output)/")
-    forbid(${f} "#include [<\"](bt[A-Z]|btBullet|engine/|sweeps/)" "classify/ and output/ must not know Bullet, the engine or sweeps")
+    forbid(${f} "#include [<\"](bt[A-Z]|btBullet|engine/[a-z_]+\\.hpp|engine/(detail|wheel)/|sweeps/)" "classify/ and output/ must not know Bullet, the engine or sweeps (engine/base/ is for everyone)")
   endif()
   if(f MATCHES "^engine/")
     forbid(${f} "#include \"(sweeps|classify|output)/" "engine/ must not include the libraries built on it")

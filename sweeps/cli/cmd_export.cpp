@@ -1,4 +1,5 @@
 // snakesweep export OUT.h5 [--csv | --json] [-o FILE]: the summary table as CSV or JSON.
+#include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/cli/commands.hpp"
 
@@ -19,9 +20,7 @@ struct ExportArgs {
 std::string json_cell(const out::AttrValue& v) {
     if (const double* d = std::get_if<double>(&v)) {
         if (!std::isfinite(*d)) return "null";
-        char b[64];
-        std::snprintf(b, sizeof b, "%.17g", *d);
-        return b;
+        return exact(*d);
     }
     if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
     std::string q = "\"";
@@ -33,11 +32,7 @@ std::string json_cell(const out::AttrValue& v) {
 }
 
 std::string csv_cell(const out::AttrValue& v) {
-    if (const double* d = std::get_if<double>(&v)) {
-        char b[64];
-        std::snprintf(b, sizeof b, "%.17g", *d);
-        return b;
-    }
+    if (const double* d = std::get_if<double>(&v)) return exact(*d);
     if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
     const std::string& s = std::get<std::string>(v);
     if (s.find_first_of(",\"\n") == std::string::npos) return s;

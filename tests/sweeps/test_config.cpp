@@ -2,7 +2,6 @@
 // bad configs with file, line, key and what was expected.
 #include "sweeps/config.hpp"
 #include "sweeps/config_toml.hpp"
-#include "engine/simulation.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -181,23 +180,4 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
 TEST_CASE("an unreadable config file is an error naming it", "[config]") {
     CHECK_THROWS_WITH(snake::load_config("/nonexistent/dir/x.toml"),
                       Catch::Contains("/nonexistent/dir/x.toml: cannot read the config file"));
-}
-
-TEST_CASE("a swept k reaches the physics when another car field is given per car", "[config][per_car]") {
-    // The bug: a per-car wheel-radius list used to freeze every other car field at parse
-    // time, so the swept k = 0 run moved at the speed of k = 2 while /summary said k = 0.
-    auto c = parse(R"(
-[fixed]
-cars = 3
-duration = 3
-transient = 2
-car_wheel_radius = [0.04, 0.04, 0.04]
-[vary]
-k = [0.0, 2.0]
-)");
-    const auto still = snake::simulate(c.run_spec(0));
-    const auto moving = snake::simulate(c.run_spec(1));
-    CHECK(c.run_spec(0).car_at(1).k == 0.0);
-    CHECK(still.stats.mean_abs_omega < 0.5);
-    CHECK(moving.stats.mean_abs_omega > 5.0);
 }

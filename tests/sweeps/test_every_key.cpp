@@ -127,28 +127,23 @@ TEST_CASE("every field of a wall and of a box reaches the physics and the record
     CHECK(std::get<std::string>(both.data.attrs.at("walls")) == "1.2,0,2,1.5707963267948966,0.3,1");
     CHECK(std::get<std::string>(both.data.attrs.at("boxes")) == "0.35,0.05,0.3,0.2,0.4,0.2,0.3");
     CHECK(std::get<std::string>(ref_wall.data.attrs.at("boxes")).empty());
-    const std::map<std::string, std::string> wall_changes = {
-        {"x", "x = 1.4"}, {"y", "y = 1.3"}, {"length", "length = 0.15"}, {"angle", "angle = 0.7"},
-        {"thickness", "thickness = 0.05"}, {"height", "height = 0.01"}};
-    for (const auto& f : snake::wall_fields()) {
-        INFO("wall field " << f.name);
-        std::string w = wall;
-        const std::string line = std::string(f.name) + " = ";
-        const auto at = w.find("\n" + line) + 1;
-        w.replace(at, w.find('\n', at) - at, wall_changes.at(f.name));
-        const FinishedRun r = snake::simulate_run(snake::parse_config(base + w, "w.toml"), 0);
-        CHECK_FALSE(same_record(r, ref_wall));
-    }
-    const std::map<std::string, std::string> box_changes = {
-        {"x", "x = 0.45"}, {"y", "y = -0.3"}, {"angle", "angle = 1.2"}, {"size_x", "size_x = 0.1"},
-        {"size_y", "size_y = 0.2"}, {"size_z", "size_z = 0.1"}, {"mass", "mass = 3"}};
-    for (const auto& f : snake::box_fields()) {
-        INFO("box field " << f.name);
-        std::string b = box;
-        const std::string line = std::string(f.name) + " = ";
-        const auto at = b.find("\n" + line) + 1;
-        b.replace(at, b.find('\n', at) - at, box_changes.at(f.name));
-        const FinishedRun r = snake::simulate_run(snake::parse_config(base + b, "b.toml"), 0);
-        CHECK_FALSE(same_record(r, ref_box));
-    }
+    // Each field in turn: its line of the object's table replaced by another value.
+    auto each_field = [&](const auto& fields, const std::string& object, const std::map<std::string, std::string>& changes,
+                          const FinishedRun& ref, const char* what) {
+        for (const auto& f : fields) {
+            INFO(what << " field " << f.name);
+            std::string o = object;
+            const auto at = o.find("\n" + std::string(f.name) + " = ") + 1;
+            o.replace(at, o.find('\n', at) - at, changes.at(f.name));
+            CHECK_FALSE(same_record(snake::simulate_run(snake::parse_config(base + o, "o.toml"), 0), ref));
+        }
+    };
+    each_field(snake::wall_fields(), wall,
+               {{"x", "x = 1.4"}, {"y", "y = 1.3"}, {"length", "length = 0.15"}, {"angle", "angle = 0.7"},
+                {"thickness", "thickness = 0.05"}, {"height", "height = 0.01"}},
+               ref_wall, "wall");
+    each_field(snake::box_fields(), box,
+               {{"x", "x = 0.45"}, {"y", "y = -0.3"}, {"angle", "angle = 1.2"}, {"size_x", "size_x = 0.1"},
+                {"size_y", "size_y = 0.2"}, {"size_z", "size_z = 0.1"}, {"mass", "mass = 3"}},
+               ref_box, "box");
 }
