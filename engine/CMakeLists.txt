@@ -13,6 +13,7 @@ add_library(snake_engine
   detail/train_builder.cpp
   detail/arena_builder.cpp
   detail/recorder.cpp
+  detail/contact_model.cpp
 )
 target_include_directories(snake_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snake_engine PUBLIC snake_base PkgConfig::BULLET Eigen3::Eigen)

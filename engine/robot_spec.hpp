@@ -62,9 +62,13 @@ struct ArenaSpec {
     double gravity = 9.8;          ///< m/s^2
     double slope = 0.0;            ///< grade g = tan(angle) of the ground; uphill is +x
     double heading = 0.0;          ///< rad, initial direction of the head car from +x (uphill); pi = downhill
-    double friction = 0.64;        ///< wheel-ground Coulomb friction coefficient
-    double contact_stiffness = 2000.0;  ///< N/m, soft ground contact (ODE original); <= 0: rigid
+    /// One substance for every contact (ground, walls, boxes, wheels, bodies), as in the
+    /// original (engine/detail/contact_model.hpp); the values are per contact point.
+    double friction = 0.64;             ///< Coulomb friction coefficient mu
+    double contact_stiffness = 2000.0;  ///< N/m, soft normal contact (ODE's soft ERP/CFM); 0: rigid
     double contact_damping = 25.0;      ///< N s/m
+    double contact_slip = 0.02;         ///< m/(N s), force-dependent slip of both friction rows: v_t = slip F_t
+    double contact_layer = 0.001;       ///< m, penetration allowed before the contact pushes back (ODE's surface layer)
     std::vector<WallSpec> walls;
     std::vector<BoxSpec> boxes;
 };

@@ -88,10 +88,11 @@ struct Simulation::Impl {
         btContactSolverInfo& info = world.dynamics.getSolverInfo();
         info.m_numIterations = spec.numerics.solver_iterations;
         info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
-        // Two friction rows per contact (a friction pyramid, as ODE's): with Bullet's
-        // default single row along the momentary slip, a rolling wheel's sideways grip
-        // depends on the direction of its tiny slip.
-        info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS;
+        // Two friction rows per contact along fixed directions (ODE's friction pyramid with
+        // dPlaneSpace axes), each with the force-dependent slip (contact_model.hpp).
+        info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
+        info.m_linearSlop = spec.arena.contact_layer;
+        world.solver.slip = spec.arena.contact_slip;
 
         arena = build_arena(world, spec.arena);
         train = build_train(world, spec, 0.0, 0.0, spec.arena.heading);
@@ -116,7 +117,7 @@ struct Simulation::Impl {
         for (btRigidBody* b : train.wheels) train_parts.push_back(b);
         for (btRigidBody* b : train_parts) {
             part_mass.push_back(1.0 / b->getInvMass());
-            prepare_for_soft_ground(b);
+            give_substance(b, substance_of(spec.arena));
         }
         start_pos = com_position();
     }

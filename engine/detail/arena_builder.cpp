@@ -6,14 +6,7 @@
 
 namespace snake {
 
-void prepare_for_soft_ground(btRigidBody* part) {
-    // Bullet combines contact stiffness as springs in series and damping as a sum
-    // (btManifoldResult); zero damping and infinite stiffness here leave the ground's
-    // values as they are. The flag is cleared again so that contacts with rigid walls
-    // and boxes stay Bullet's default rigid contacts.
-    part->setContactStiffnessAndDamping(BT_LARGE_FLOAT, 0.0);
-    part->setCollisionFlags(part->getCollisionFlags() & ~btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING);
-}
+Substance substance_of(const ArenaSpec& spec) { return {spec.friction, spec.contact_stiffness, spec.contact_damping}; }
 
 Arena build_arena(World& world, const ArenaSpec& spec) {
     Arena arena;
@@ -25,16 +18,14 @@ Arena build_arena(World& world, const ArenaSpec& spec) {
     auto* plane = world.make_shape<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
     arena.ground = world.add_body(plane, 0, btVector3(0, 0, 0), yaw_pose(0, 0, 0, 0), kGroupStatic,
                                   kGroupTrain | kGroupProps);
-    arena.ground->setFriction(spec.friction);
-    if (spec.contact_stiffness > 0)
-        arena.ground->setContactStiffnessAndDamping(spec.contact_stiffness, spec.contact_damping);
+    give_substance(arena.ground, substance_of(spec));
 
     for (const WallSpec& w : spec.walls) {
         auto* shape = world.make_shape<btBoxShape>(btVector3(w.length / 2, w.thickness / 2, w.height / 2));
         shape->setMargin(0.001);
         btRigidBody* wall = world.add_body(shape, 0, btVector3(0, 0, 0), yaw_pose(w.x, w.y, w.height / 2, w.angle),
                                            kGroupStatic, kGroupTrain | kGroupProps);
-        wall->setFriction(spec.friction);
+        give_substance(wall, substance_of(spec));
         arena.walls.push_back(wall);
     }
     for (const BoxSpec& b : spec.boxes) {
@@ -44,6 +35,7 @@ Arena build_arena(World& world, const ArenaSpec& spec) {
         shape->calculateLocalInertia(b.mass, inertia);  // exact for a box
         btRigidBody* box = world.add_body(shape, b.mass, inertia, yaw_pose(b.x, b.y, b.size_z / 2, b.angle),
                                           kGroupProps, kGroupStatic | kGroupTrain | kGroupProps);
+        give_substance(box, substance_of(spec));
         arena.boxes.push_back(box);
     }
     return arena;

@@ -22,8 +22,7 @@ struct Arena {
 
 Arena build_arena(World& world, const ArenaSpec& spec);
 
-/// Gives the train's collision objects the contact properties the arena expects: their
-/// contacts with the ground take the ground's softness undiluted (damping not added to).
-void prepare_for_soft_ground(btRigidBody* part);
+/// The one contact substance of the arena's spec (engine/detail/contact_model.hpp).
+Substance substance_of(const ArenaSpec& spec);
 
 }  // namespace snake

@@ -2,28 +2,10 @@
 
 namespace snake {
 
-void SnakeDynamicsWorld::solveConstraints(btContactSolverInfo& info) {
-    if (single_wheel_contact) {
-        btDispatcher* d = getDispatcher();
-        for (int m = 0; m < d->getNumManifolds(); ++m) {
-            btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
-            if (pm->getNumContacts() < 2) continue;
-            const bool wheel0 = pm->getBody0()->getUserIndex() == kWheelTag;
-            const bool wheel1 = pm->getBody1()->getUserIndex() == kWheelTag;
-            const bool ground0 = pm->getBody0()->getCollisionShape()->getShapeType() == STATIC_PLANE_PROXYTYPE;
-            const bool ground1 = pm->getBody1()->getCollisionShape()->getShapeType() == STATIC_PLANE_PROXYTYPE;
-            if (!((wheel0 && ground1) || (wheel1 && ground0))) continue;
-            int deepest = 0;
-            for (int i = 1; i < pm->getNumContacts(); ++i)
-                if (pm->getContactPoint(i).getDistance() < pm->getContactPoint(deepest).getDistance()) deepest = i;
-            for (int i = pm->getNumContacts() - 1; i >= 0; --i)
-                if (i != deepest) {
-                    pm->removeContactPoint(i);  // moves the last point into slot i
-                    if (deepest == pm->getNumContacts()) deepest = i;
-                }
-        }
-    }
-    btDiscreteDynamicsWorld::solveConstraints(info);
+World::World() {
+    plane_cylinder.m_swapped = true;
+    dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, STATIC_PLANE_PROXYTYPE, &cylinder_plane);
+    dispatcher.registerCollisionCreateFunc(STATIC_PLANE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE, &plane_cylinder);
 }
 
 btTransform yaw_pose(double x, double y, double z, double yaw) {

@@ -2,6 +2,8 @@
 // simulations: each Simulation has its own World, so simulations run on any thread.
 #pragma once
 
+#include "engine/detail/contact_model.hpp"
+
 #include <btBulletDynamicsCommon.h>
 
 #include <memory>
@@ -9,7 +11,9 @@
 
 namespace snake {
 
-/// Collision groups: the train never collides with itself (as in the original).
+/// Collision groups. As in the original, the train's parts collide with each other except
+/// jointed pairs (a wheel and its car body, neighbouring car bodies): World::add_constraint
+/// disables collisions between the two bodies of every constraint.
 enum CollisionGroup : int {
     kGroupTrain = 1 << 6,
     kGroupStatic = 1 << 7,
@@ -19,36 +23,24 @@ enum CollisionGroup : int {
 /// User index that marks a wheel's collision object.
 constexpr int kWheelTag = 0x5748;
 
-/// Bullet's discrete world with one change: a wheel's persistent contact manifold with
-/// the ground is cut to its single deepest point before the solver runs. Bullet keeps up
-/// to four points per pair across steps; for a rolling wheel the older ones sit on the
-/// rim behind the contact and, with a soft (ERP/CFM) ground, each carries part of the
-/// load, which would multiply the ground's stiffness by the number of points and cost
-/// solver rows. One point per wheel is what a rolling disc on a plane has.
-class SnakeDynamicsWorld : public btDiscreteDynamicsWorld {
-public:
-    using btDiscreteDynamicsWorld::btDiscreteDynamicsWorld;
-    bool single_wheel_contact = true;
-
-protected:
-    void solveConstraints(btContactSolverInfo& info) override;
-};
-
 /// A pose on the ground frame: origin (x, y, z), rotated by `yaw` (rad) about +z.
 btTransform yaw_pose(double x, double y, double z, double yaw);
 
+/// A dynamics world with the original's contact model (engine/detail/contact_model.hpp):
+/// cylinders touch a plane at their rim edges, friction rows slip.
 struct World {
     btDefaultCollisionConfiguration config;
     btCollisionDispatcher dispatcher{&config};
     btDbvtBroadphase broadphase;
-    btSequentialImpulseConstraintSolver solver;
-    SnakeDynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &config};
+    SlipSolver solver;
+    btDiscreteDynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &config};
+    CylinderPlaneAlgorithm::CreateFunc cylinder_plane, plane_cylinder;
 
     std::vector<std::unique_ptr<btCollisionShape>> shapes;
     std::vector<std::unique_ptr<btRigidBody>> bodies;
     std::vector<std::unique_ptr<btTypedConstraint>> constraints;
 
-    World() = default;
+    World();
     World(const World&) = delete;
     World& operator=(const World&) = delete;
     ~World();

@@ -36,7 +36,7 @@ CylinderInertia solid_cylinder_inertia(double m, double r, double h) {
 
 Train build_train(World& world, const SimSpec& spec, double x0, double y0, double heading) {
     Train train;
-    const int mask = kGroupStatic | kGroupProps;  // never the train itself
+    const int mask = kGroupStatic | kGroupProps | kGroupTrain;  // jointed pairs excluded by the constraints
     const btVector3 fwd(std::cos(heading), std::sin(heading), 0);
     const bool single = spec.cars == 1;
     if (single) install_contact_callback();
@@ -46,9 +46,13 @@ Train build_train(World& world, const SimSpec& spec, double x0, double y0, doubl
         const CarSpec c = spec.car_at(i);
         if (i > 0) along += 1.1 * (spec.car_at(i - 1).body_radius + c.body_radius);
         const btVector3 centre = btVector3(x0, y0, 0) - along * fwd;
+        // each wheel carries half the car's weight on its kRimContacts points, each of which
+        // sinks by its share over the stiffness plus the surface layer
         const double sink = spec.arena.contact_stiffness > 0
                                 ? 0.5 * (c.body_mass + 2 * c.wheel_mass) *
-                                      -slope_gravity(spec.arena.gravity, spec.arena.slope).z / spec.arena.contact_stiffness
+                                          -slope_gravity(spec.arena.gravity, spec.arena.slope).z /
+                                          (kRimContacts * spec.arena.contact_stiffness) +
+                                      spec.arena.contact_layer
                                 : 0.0;
         const btTransform body_pose = yaw_pose(centre.x(), centre.y(), c.wheel_radius - sink, heading);
 

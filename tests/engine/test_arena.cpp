@@ -12,7 +12,7 @@ SimSpec straight_train() {
     SimSpec s;
     s.cars = 5;
     s.controller.a = 1;
-    s.car.k = 1;  // the straight mode (docs/convergence.md)
+    s.car.k = 1;  // snaking at about 32 rad/s (docs/fidelity.md)
     s.numerics.duration = 8;
     return s;
 }
@@ -32,7 +32,10 @@ TEST_CASE("a wall across the path stops the train: nothing passes it", "[engine]
     for (std::size_t i = 0; i < r.samples(); ++i) max_head = std::max(max_head, r.head_pose[4 * i]);
     INFO("head reached x = " << max_head << ", wall face at " << face);
     CHECK(max_head > face - 0.3);           // it got to the wall
-    CHECK(max_head < face - 0.08 + 0.005);  // and its body (radius 0.08) did not enter it
+    // and its body (radius 0.08) did not pass it: the soft contact (2000 N/m a point, as in
+    // the original) gives way by a few cm on impact and the train comes to rest against it
+    CHECK(max_head < face - 0.08 + 0.06);
+    CHECK(r.head_pose[4 * (r.samples() - 1)] < face - 0.08 + 0.03);
     // without the wall it runs on
     SimSpec free = straight_train();
     const auto f = snake::simulate(free);

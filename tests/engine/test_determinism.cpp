@@ -10,7 +10,9 @@
 
 using snake::SimSpec;
 
-#define GOLDEN_HASH "ef773deea8672f51"  // 5 cars, k = 2, 2 s, defaults; update consciously
+// 5 cars, k = 2, 2 s, defaults. A change of the physics changes it: update it consciously with
+// the value this test prints (build/tests/test_engine_determinism "[golden]").
+#define GOLDEN_HASH "469de4f03359b836"  // the original's contact model (slip, two rim contacts)
 
 namespace {
 SimSpec spec_for(double k, int cars, double duration) {

@@ -21,27 +21,41 @@ SimSpec five_cars(double a, double k, bool reverse) {
 }
 }  // namespace
 
-TEST_CASE("5 cars with a = 1 and k = 2 on flat ground move and the mirrored start moves them back as fast",
+TEST_CASE("5 cars with a = 1 and k = 2 on flat ground move and the mirrored start moves them the other way",
           "[engine][physics][locomotion]") {
-    const auto fwd = snake::simulate(five_cars(1, 2, false));
-    const auto rev = snake::simulate(five_cars(1, 2, true));
+    SimSpec f = five_cars(1, 2, false), r = five_cars(1, 2, true);
+    for (SimSpec* s : {&f, &r}) {
+        s->numerics.duration = 60;
+        s->numerics.transient = 40;
+    }
+    const auto fwd = snake::simulate(f);
+    const auto rev = snake::simulate(r);
     REQUIRE(fwd.status == snake::RunStatus::ok);
     REQUIRE(rev.status == snake::RunStatus::ok);
     INFO("forward: mean omega " << fwd.stats.mean_omega << " rad/s, v " << fwd.stats.mean_v_forward << " m/s");
     INFO("reverse: mean omega " << rev.stats.mean_omega << " rad/s, v " << rev.stats.mean_v_forward << " m/s");
-    // Steady mean wheel speed clearly non-zero: > 5 rad/s (0.2 m/s at R = 4 cm).
-    CHECK(fwd.stats.mean_omega > 5.0);
-    CHECK(fwd.stats.mean_speed > 0.2);
-    // The mirrored start (phi0 -> -phi0) runs the wheels the other way, at the same speed.
-    CHECK(rev.stats.mean_omega < -5.0);
-    CHECK(std::fabs(rev.stats.mean_omega + fwd.stats.mean_omega) < 0.02 * std::fabs(fwd.stats.mean_omega));
-    CHECK(rev.stats.mean_speed == Approx(fwd.stats.mean_speed).epsilon(0.02));
-    // and the train goes the other way: forward along its heading vs backward.
-    CHECK(fwd.stats.mean_v_forward * rev.stats.mean_v_forward < 0);
+    // Locomotion: a steady mean wheel speed clearly non-zero (the replica of the original:
+    // about 30 rad/s at k = 2, tests/data/fidelity_oracle.tsv).
+    CHECK(std::fabs(fwd.stats.mean_omega) > 20.0);
+    CHECK(std::fabs(rev.stats.mean_omega) > 20.0);
+    // The mirrored start (phi0 -> -phi0) is the time-reversed motion: until the train starts
+    // to snake (a symmetry breaking that grows from round-off), every wheel turns the other
+    // way at the same rate, and the train goes the other way.
+    const std::size_t until = 3 * 50;  // 3 s at 50 Hz
+    double worst = 0, scale = 0;
+    for (std::size_t i = 0; i < until * 10; ++i) {
+        worst = std::max(worst, std::fabs(fwd.omega[i] + rev.omega[i]));
+        scale = std::max(scale, std::fabs(fwd.omega[i]));
+    }
+    CHECK(scale > 5.0);
+    CHECK(worst < 1e-2 * scale);
+    CHECK(fwd.head_pose[4 * until] > 0.2);
+    CHECK(rev.head_pose[4 * until] < -0.2);
 }
 
 TEST_CASE("below the critical k the train does not move and above it it does", "[engine][physics][locomotion]") {
-    // a = 1: locomotion sets in between k = 0.35 and k = 0.4 in this engine (docs/convergence.md).
+    // a = 1: locomotion from rest sets in between k = 0.35 and k = 0.4 (docs/fidelity.md;
+    // the replica of the original: between 0.34 and 0.35).
     SimSpec below = five_cars(1, 0.3, false), above = five_cars(1, 0.45, false);
     for (SimSpec* s : {&below, &above}) {
         s->numerics.duration = 60;
@@ -55,20 +69,20 @@ TEST_CASE("below the critical k the train does not move and above it it does", "
 
 TEST_CASE("regular modes are converged in the step and the solver iterations", "[engine][physics][slow]") {
     // docs/convergence.md: halving dt or doubling the iterations changes the steady mean
-    // wheel speed of the regular modes by under 2 %. 300 s runs, statistics over 200-300 s.
+    // |omega| of the regular (snaking) modes by under 2 %. 300 s runs, statistics over 200-300 s.
     struct Mode {
         double a, k, phi0;
     };
-    for (const Mode m : {Mode{0.5, 0.5, -1.5}, Mode{1.0, 1.0, -M_PI / 3}}) {
+    for (const Mode m : {Mode{1.0, 0.6, -M_PI / 3}, Mode{1.0, 1.0, -M_PI / 3}}) {
         SimSpec s = five_cars(m.a, m.k, false);
         s.controller.phi0 = m.phi0;
         s.numerics.duration = 300;
         s.numerics.transient = 200;
-        const double base = snake::simulate(s).stats.mean_omega;
+        const double base = snake::simulate(s).stats.mean_abs_omega;
         SimSpec half = s, more = s;
         half.numerics.dt /= 2;
         more.numerics.solver_iterations *= 2;
-        const double h = snake::simulate(half).stats.mean_omega, i = snake::simulate(more).stats.mean_omega;
+        const double h = snake::simulate(half).stats.mean_abs_omega, i = snake::simulate(more).stats.mean_abs_omega;
         INFO("a = " << m.a << " k = " << m.k << ": " << base << " / dt/2 " << h << " / 2x iterations " << i);
         CHECK(base > 10);
         CHECK(std::fabs(h - base) < 0.02 * base);

@@ -1,0 +1,137 @@
+#include "engine/detail/contact_model.hpp"
+
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+#include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
+
+#include <cmath>
+#include <new>
+
+namespace snake {
+
+void give_substance(btCollisionObject* o, const Substance& s) {
+    o->setFriction(std::sqrt(s.friction));
+    o->setRollingFriction(0);
+    o->setSpinningFriction(0);
+    o->setRestitution(0);
+    if (s.stiffness > 0) {
+        o->setContactStiffnessAndDamping(2 * s.stiffness, s.damping / 2);  // sets CF_HAS_CONTACT_STIFFNESS_DAMPING
+    } else {
+        o->setCollisionFlags(o->getCollisionFlags() & ~btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING);
+    }
+}
+
+btScalar SlipSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+                                                  int numManifolds, btTypedConstraint** constraints, int numConstraints,
+                                                  const btContactSolverInfo& info, btIDebugDraw* debugDrawer) {
+    const btScalar r = btSequentialImpulseConstraintSolver::solveGroupCacheFriendlySetup(
+        bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+    if (slip > 0) {
+        const double s = slip / info.m_timeStep;  // the row's compliance in impulse units
+        for (int i = 0; i < m_tmpSolverContactFrictionConstraintPool.size(); ++i) {
+            btSolverConstraint& c = m_tmpSolverContactFrictionConstraintPool[i];
+            if (!(c.m_jacDiagABInv > 0)) continue;
+            const double A = info.m_sor / c.m_jacDiagABInv;  // J M^-1 J^T of the row
+            const double inv = 1.0 / (A + s);
+            c.m_rhs *= inv / c.m_jacDiagABInv;  // = -v_t / (A + s)
+            c.m_jacDiagABInv = inv;
+            c.m_cfm = s * inv;
+        }
+    }
+    return r;
+}
+
+int cylinder_plane_points(const btTransform& cyl, int up, double radius, double half, const btVector3& n, double c,
+                          btVector3 points[kMaxCylinderPoints], double distance[kMaxCylinderPoints]) {
+    const btVector3 axis = cyl.getBasis().getColumn(up);
+    const btVector3& centre = cyl.getOrigin();
+    const btVector3 across = n - n.dot(axis) * axis;  // the normal's part across the axis
+    btVector3 down;  // from a cap's centre towards its rim's lowest point
+    if (across.length2() > 1e-12) {
+        down = -across.normalized();
+    } else {
+        btVector3 v;
+        btPlaneSpace1(axis, down, v);  // a cap lies flat: any rim direction, fixed
+    }
+    const btVector3 side_dir = axis.cross(down);
+    const double lower = n.dot(axis) > 0 ? -1.0 : 1.0;  // the cap that faces the plane
+    int count = 0;
+    auto add = [&](const btVector3& p) {
+        points[count] = p;
+        distance[count] = n.dot(p) - c;
+        ++count;
+    };
+    // slots 0, 1: the lowest point of each rim edge (a rolling wheel's two contacts)
+    add(centre + half * axis + radius * down);
+    add(centre - half * axis + radius * down);
+    // slots 2-4: three more points of the lower cap's rim, a quarter turn apart, which
+    // touch only when that cap lies (nearly) flat
+    const btVector3 cap = centre + lower * half * axis;
+    add(cap + radius * side_dir);
+    add(cap - radius * down);
+    add(cap - radius * side_dir);
+    return count;
+}
+
+CylinderPlaneAlgorithm::CylinderPlaneAlgorithm(const btCollisionAlgorithmConstructionInfo& ci,
+                                               const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
+                                               bool swapped)
+    : btCollisionAlgorithm(ci), manifold_(ci.m_manifold), swapped_(swapped) {
+    const btCollisionObject* cyl = (swapped ? w1 : w0)->getCollisionObject();
+    const btCollisionObject* plane = (swapped ? w0 : w1)->getCollisionObject();
+    if (!manifold_ && m_dispatcher->needsCollision(cyl, plane)) {
+        manifold_ = m_dispatcher->getNewManifold(cyl, plane);
+        own_ = true;
+    }
+}
+
+CylinderPlaneAlgorithm::~CylinderPlaneAlgorithm() {
+    if (own_ && manifold_) m_dispatcher->releaseManifold(manifold_);
+}
+
+void CylinderPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
+                                              const btDispatcherInfo&, btManifoldResult* result) {
+    if (!manifold_) return;
+    const btCollisionObjectWrapper* cw = swapped_ ? w1 : w0;
+    const btCollisionObjectWrapper* pw = swapped_ ? w0 : w1;
+    const auto* shape = static_cast<const btCylinderShape*>(cw->getCollisionShape());
+    const auto* plane = static_cast<const btStaticPlaneShape*>(pw->getCollisionShape());
+    const int up = shape->getUpAxis();
+    const btVector3 ext = shape->getHalfExtentsWithMargin();
+    const double radius = ext[up == 0 ? 1 : 0], half = ext[up];
+    const btTransform& pt = pw->getWorldTransform();
+    const btVector3 n = pt.getBasis() * plane->getPlaneNormal();
+    const double c = plane->getPlaneConstant() + n.dot(pt.getOrigin());
+
+    btVector3 points[kMaxCylinderPoints];
+    double dist[kMaxCylinderPoints];
+    const int count = cylinder_plane_points(cw->getWorldTransform(), up, radius, half, n, c, points, dist);
+
+    // Fresh points every step (the rim's lowest points move around the wheel as it rolls);
+    // each point keeps the warm-start impulse of the same slot from the last step.
+    btScalar warm[kMaxCylinderPoints] = {0, 0, 0, 0, 0};
+    for (int i = 0; i < manifold_->getNumContacts(); ++i) {
+        const btManifoldPoint& p = manifold_->getContactPoint(i);
+        if (p.m_index0 >= 0 && p.m_index0 < kMaxCylinderPoints) warm[p.m_index0] = p.m_appliedImpulse;
+    }
+    manifold_->clearManifold();
+    result->setPersistentManifold(manifold_);
+    const double threshold = manifold_->getContactBreakingThreshold();
+    for (int i = 0; i < count && manifold_->getNumContacts() < MANIFOLD_CACHE_SIZE; ++i) {
+        if (dist[i] >= threshold) continue;
+        result->setShapeIdentifiersA(-1, i);
+        result->setShapeIdentifiersB(-1, i);
+        result->addContactPoint(n, points[i] - dist[i] * n, dist[i]);
+        btManifoldPoint& added = manifold_->getContactPoint(manifold_->getNumContacts() - 1);
+        added.m_appliedImpulse = warm[i];
+    }
+}
+
+btCollisionAlgorithm* CylinderPlaneAlgorithm::CreateFunc::CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                                                   const btCollisionObjectWrapper* w0,
+                                                                                   const btCollisionObjectWrapper* w1) {
+    void* mem = ci.m_dispatcher1->allocateCollisionAlgorithm(sizeof(CylinderPlaneAlgorithm));
+    return new (mem) CylinderPlaneAlgorithm(ci, w0, w1, m_swapped);
+}
+
+}  // namespace snake

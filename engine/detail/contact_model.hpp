@@ -1,0 +1,94 @@
+// The contact model of the original simulation (ODE, as LPZRobots sets it up), in Bullet:
+//
+// 1. One substance for every contact (ground, walls, boxes, wheels, bodies): Coulomb
+//    friction mu, a soft normal contact of stiffness kp and damping kd (ODE's soft ERP/CFM
+//    = Bullet's contact stiffness/damping), and force-dependent slip s on both friction rows.
+//    Bullet combines two objects' values as mu0 mu1, kp0 kp1 / (kp0 + kp1), kd0 + kd1, so
+//    every object carries sqrt(mu), 2 kp and kd / 2 (give_substance) and every pair gets
+//    (mu, kp, kd).
+// 2. Force-dependent slip (SlipSolver): ODE puts the slip s (m/(N s)) into each friction
+//    row's constraint force mixing, so the converged row satisfies v_t = -s F_t: the contact
+//    point creeps at a speed proportional to the friction force. In Bullet's impulse form
+//    (P = F dt) a friction row with effective inverse mass A solves (A + s/dt) P = -v_t; the
+//    solver's row is set up for A alone, and SlipSolver rescales it after setup:
+//      jacDiagABInv = 1 / (A + s/dt),  rhs = -v_t jacDiagABInv,  cfm = (s/dt) jacDiagABInv,
+//    the projected Gauss-Seidel update of the regularized row (stable for any s, unlike an
+//    explicit creep force, whose time scale m s = 0.2-0.3 ms is below the 1 ms step).
+//    The friction directions are ODE's: btPlaneSpace1 of the normal, which equals ODE's
+//    dPlaneSpace (for the ground: -y and +x), fixed, not along the momentary slip.
+// 3. A cylinder on a plane touches at the lowest point of each rim edge (ODE's
+//    cylinder-plane collider): two contacts per rolling wheel, w apart along the axle, each
+//    with the full substance; together they resist the wheel's spin about the normal.
+//    A cylinder standing (nearly) flat on a cap touches at four points of that cap's rim.
+//    (CylinderPlaneAlgorithm; registered for every cylinder against a static plane.)
+#pragma once
+
+#include <btBulletCollisionCommon.h>
+#include <btBulletDynamicsCommon.h>
+
+namespace snake {
+
+/// Contact points of a rolling wheel on the ground.
+constexpr int kRimContacts = 2;
+
+/// The contact substance of every object in a world.
+struct Substance {
+    double friction = 0.64;     ///< mu of every pair
+    double stiffness = 2000;    ///< N/m per contact point; <= 0: rigid contacts
+    double damping = 25;        ///< N s/m per contact point
+};
+
+/// Gives `o` its share of the substance, so that any pair of such objects gets `s`.
+void give_substance(btCollisionObject* o, const Substance& s);
+
+/// Force-dependent slip on every friction row of every contact.
+class SlipSolver : public btSequentialImpulseConstraintSolver {
+public:
+    double slip = 0;  ///< m/(N s); 0: Bullet's rigid friction rows
+
+protected:
+    btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+                                          int numManifolds, btTypedConstraint** constraints, int numConstraints,
+                                          const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
+};
+
+/// Cylinder against a static plane: the lowest point of each rim edge (see above).
+class CylinderPlaneAlgorithm : public btCollisionAlgorithm {
+public:
+    CylinderPlaneAlgorithm(const btCollisionAlgorithmConstructionInfo& ci, const btCollisionObjectWrapper* w0,
+                           const btCollisionObjectWrapper* w1, bool swapped);
+    ~CylinderPlaneAlgorithm() override;
+
+    void processCollision(const btCollisionObjectWrapper* w0, const btCollisionObjectWrapper* w1,
+                          const btDispatcherInfo& info, btManifoldResult* result) override;
+    btScalar calculateTimeOfImpact(btCollisionObject*, btCollisionObject*, const btDispatcherInfo&,
+                                   btManifoldResult*) override {
+        return 1;
+    }
+    void getAllContactManifolds(btManifoldArray& out) override {
+        if (manifold_ && own_) out.push_back(manifold_);
+    }
+
+    struct CreateFunc : public btCollisionAlgorithmCreateFunc {
+        btCollisionAlgorithm* CreateCollisionAlgorithm(btCollisionAlgorithmConstructionInfo& ci,
+                                                       const btCollisionObjectWrapper* w0,
+                                                       const btCollisionObjectWrapper* w1) override;
+    };
+
+private:
+    btPersistentManifold* manifold_ = nullptr;
+    bool own_ = false;
+    bool swapped_ = false;
+};
+
+/// Candidate points (world) where a cylinder touches the plane n.x = c: [0], [1] the lowest
+/// point of each rim edge; [2..4] three more points of the rim of the cap facing the plane,
+/// a quarter turn apart (they touch only when that cap lies flat). distance[i] is the signed
+/// distance of point i from the plane (< 0: penetrating); the caller keeps those within its
+/// contact threshold. Returns kMaxCylinderPoints.
+constexpr int kMaxCylinderPoints = 5;
+int cylinder_plane_points(const btTransform& cylinder, int up_axis, double radius, double half_height,
+                          const btVector3& n, double c, btVector3 points[kMaxCylinderPoints],
+                          double distance[kMaxCylinderPoints]);
+
+}  // namespace snake

@@ -1,0 +1,140 @@
+"""snakesweep against the replica of the original, side by side: docs/fidelity.md's table.
+
+Runs every case of cases.py in one snakesweep sweep (all cores), measures both programs
+with the same statistics (cases.stats), and writes
+
+  tests/data/fidelity_snakesweep.tsv   snakesweep's numbers (same columns as the replica's)
+  docs/fidelity_table.md               the side-by-side table (included in docs/fidelity.md)
+
+The replica's numbers come from tests/data/fidelity_oracle.tsv (oracle_runs.sh; the replica
+is a measuring instrument and is not run here).
+
+  /usr/bin/python3 scripts/fidelity/fidelity_table.py [--snakesweep build/sweeps/cli/snakesweep]
+      [--threads N] [--set key=value ...] [--out-tsv F] [--out-md F] [--keep F.h5]
+"""
+import argparse
+import os
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import cases  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+
+def config_text(extra):
+    names = list(cases.CASES)
+    col = lambda i: ", ".join(f"{cases.CASES[n][i]:g}" for n in names)
+    fixed = "\n".join(f"{k} = {v}" for k, v in extra)
+    return (f'name = "fidelity: snakesweep against the replica of the original"\n'
+            f"[fixed]\nduration = {cases.T:g}\ntransient = {cases.T0:g}\nrecord_rate = 100\n{fixed}\n"
+            f"[[zip]]\nk = [{col(0)}]\na = [{col(1)}]\ncars = [{col(2)}]\nslope = [{col(3)}]\n")
+
+
+def measure(h5path):
+    rows = {}
+    with h5py.File(h5path, "r") as f:
+        for i, name in enumerate(cases.CASES):
+            r = f[f"runs/{i:06d}"]
+            t = r["t"][:]
+            omega = r["omega"][:].astype(float)
+            head = r["head_pose"][:, :2]
+            yaw = r["joint_yaw"][:].astype(float)
+            if yaw.ndim == 1:
+                yaw = yaw.reshape(len(t), -1)
+            st = cases.stats(t, omega, head, np.array([1.0, 0.0]), yaw)
+            rows[name] = st
+    return rows
+
+
+def fmt_pct(a, b):
+    if b == 0:
+        return "-" if a == 0 else "inf"
+    return f"{100 * (a - b) / b:+.1f} %"
+
+
+def kc_of(table):
+    """Smallest k of the a = 1, 5-car k scan that moves (mean |omega| >= 1), with the largest
+    k below it that does not: the critical value to the scan's resolution."""
+    ks = sorted((float(v["k"]), float(v["mean_abs_omega"])) for n, v in table.items() if n.startswith("k"))
+    lo, hi = None, None
+    for k, w in ks:
+        if w >= 1.0:
+            hi = k
+            break
+        lo = k
+    return lo, hi
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--snakesweep", default=os.path.join(ROOT, "build/sweeps/cli/snakesweep"))
+    ap.add_argument("--threads", type=int, default=0)
+    ap.add_argument("--set", action="append", default=[], help="extra [fixed] key=value for snakesweep")
+    ap.add_argument("--out-tsv", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep.tsv"))
+    ap.add_argument("--out-md", default=os.path.join(ROOT, "docs/fidelity_table.md"))
+    ap.add_argument("--keep", default="")
+    a = ap.parse_args()
+    extra = [tuple(s.split("=", 1)) for s in a.set]
+    oracle = cases.read_table(os.path.join(ROOT, "tests/data/fidelity_oracle.tsv"))
+    with tempfile.TemporaryDirectory() as d:
+        cfg = os.path.join(d, "fidelity.toml")
+        out = a.keep or os.path.join(d, "fidelity.h5")
+        with open(cfg, "w") as f:
+            f.write(config_text(extra))
+        cmd = [a.snakesweep, "run", cfg, "-o", out, "--force", "-q"]
+        if a.threads:
+            cmd += ["--threads", str(a.threads)]
+        subprocess.run(cmd, check=True)
+        mine = measure(out)
+    command = "snakesweep run (scripts/fidelity/fidelity_table.py" + "".join(f" --set {k}={v}" for k, v in extra) + ")"
+    with open(a.out_tsv, "w") as f:
+        f.write("\t".join(cases.COLUMNS) + "\n")
+        for name, st in mine.items():
+            f.write(cases.row(name, st, command) + "\n")
+    ours = cases.read_table(a.out_tsv)
+
+    lines = ["| case | k | a | cars | grade | mean abs omega: replica | snakesweep | diff | v_up (m/s): replica | snakesweep "
+             "| mode: replica | snakesweep | yaw freq (Hz): replica | snakesweep | last yaw amp (rad): replica | snakesweep |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    misses = []
+    for name in cases.CASES:
+        o, m = oracle[name], ours[name]
+        wo, wm = float(o["mean_abs_omega"]), float(m["mean_abs_omega"])
+        last = lambda r: r["yaw_amp"].split(",")[-1] if r["yaw_amp"] else "-"
+        diff = fmt_pct(wm, wo)
+        ok_w = (wo == 0 and wm < 1) or (wo > 0 and abs(wm - wo) <= 0.05 * wo)
+        ok_mode = o["mode"] == m["mode"]
+        if not (ok_w and ok_mode):
+            misses.append(name)
+        mark = "" if ok_w and ok_mode else " **miss**"
+        lines.append(f"| {name}{mark} | {o['k']} | {o['a']} | {o['cars']} | {o['grade']} | {wo:.2f} | {wm:.2f} | {diff} | "
+                     f"{float(o['v_up']):+.3f} | {float(m['v_up']):+.3f} | {o['mode']} | {m['mode']} | "
+                     f"{float(o['yaw_freq']):.2f} | {float(m['yaw_freq']):.2f} | {last(o)} | {last(m)} |")
+    klo, khi = kc_of(oracle)
+    mlo, mhi = kc_of(ours)
+    lines += ["", f"k_c (a = 1, 5 cars, from rest; smallest k of the scan that moves): replica in ({klo:g}, {khi:g}], "
+                  f"snakesweep in ({mlo:g}, {mhi:g}].",
+              "", "First 60 s at k = 1 (mean |omega| in 4 s bins, rad/s):", "",
+              "| t (s) | " + " | ".join(f"{4 * i}-{4 * i + 4}" for i in range(15)) + " |",
+              "|---|" + "---|" * 15,
+              "| replica | " + " | ".join(oracle["k1"]["course"].split(",")) + " |",
+              "| snakesweep | " + " | ".join(ours["k1"]["course"].split(",")) + " |",
+              "", f"Snaking onset at k = 1 (first 1 s bin with a last-joint yaw swing > 0.05 rad): replica "
+                  f"{oracle['k1']['onset']} s, snakesweep {ours['k1']['onset']} s. Yaw amplitude per joint at k = 1, head "
+                  f"to tail: replica {oracle['k1']['yaw_amp']}, snakesweep {ours['k1']['yaw_amp']} rad.",
+              "", f"Rows that miss (mean |omega| off by more than 5 % or another mode): {len(misses)} of {len(cases.CASES)}"
+                  + (": " + ", ".join(misses) if misses else "") + ".",
+              "", f"snakesweep: `{command}`; replica: tests/data/fidelity_oracle.tsv."]
+    with open(a.out_md, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,139 @@
+// The contact model of the original (engine/detail/contact_model.hpp) against analytic
+// values: a friction row with slip creeps at v = slip F; a cylinder touches a plane at the
+// lowest point of each rim edge; two rim contacts resist a wheel's spin about the normal.
+#include "engine/detail/bullet_world.hpp"
+#include "engine/detail/contact_model.hpp"
+#include "engine/simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using snake::World;
+
+namespace {
+
+struct Bench {
+    World w;
+    btRigidBody* ground;
+    explicit Bench(double slip, double mu = 0.64) {
+        btContactSolverInfo& info = w.dynamics.getSolverInfo();
+        info.m_numIterations = 50;
+        info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
+        info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
+        w.solver.slip = slip;
+        w.dynamics.setGravity(btVector3(0, 0, -9.8));
+        auto* plane = w.make_shape<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
+        ground = w.add_body(plane, 0, btVector3(0, 0, 0), snake::yaw_pose(0, 0, 0, 0), snake::kGroupStatic,
+                            snake::kGroupTrain | snake::kGroupProps);
+        sub = {mu, 2000, 25};
+        snake::give_substance(ground, sub);
+    }
+    btRigidBody* cylinder(btCylinderShape* shape, double mass, const btTransform& pose) {
+        shape->setMargin(0.001);
+        btVector3 inertia;
+        shape->calculateLocalInertia(mass, inertia);
+        btRigidBody* b = w.add_body(shape, mass, inertia, pose, snake::kGroupTrain, snake::kGroupStatic);
+        snake::give_substance(b, sub);
+        return b;
+    }
+    void step(int n) {
+        for (int i = 0; i < n; ++i) w.dynamics.stepSimulation(0.001, 0, 0.001);
+    }
+    int contacts() {
+        int n = 0;
+        for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) n += w.dispatcher.getManifoldByIndexInternal(i)->getNumContacts();
+        return n;
+    }
+    snake::Substance sub;
+};
+
+}  // namespace
+
+TEST_CASE("a cylinder touches a plane at the lowest point of each rim edge", "[engine][contact]") {
+    // a wheel: axis along y, radius 0.04, half width 0.005, centre 0.039 above the plane z = 0
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(btVector3(1, 2, 0.039));
+    btVector3 p[snake::kMaxCylinderPoints];
+    double d[snake::kMaxCylinderPoints];
+    REQUIRE(snake::cylinder_plane_points(t, 1, 0.04, 0.005, btVector3(0, 0, 1), 0, p, d) == 5);
+    for (int i = 2; i < 5; ++i) CHECK(d[i] > 0.03);  // the other rim points stand off the plane
+    for (int i = 0; i < 2; ++i) {
+        CHECK(p[i].x() == Approx(1));
+        CHECK(p[i].z() == Approx(-0.001));
+        CHECK(d[i] == Approx(-0.001));
+    }
+    CHECK(std::fabs(p[0].y() - p[1].y()) == Approx(0.01));  // the two rim edges, a wheel width apart
+    // tilted by 0.1 rad about x: the lower rim edge is deeper
+    t.setRotation(btQuaternion(btVector3(1, 0, 0), 0.1));
+    snake::cylinder_plane_points(t, 1, 0.04, 0.005, btVector3(0, 0, 1), 0, p, d);
+    CHECK(std::fabs(d[0] - d[1]) == Approx(0.01 * std::sin(0.1)).epsilon(1e-9));
+    // standing on a cap: the lower cap's rim touches at four points a quarter turn apart
+    t.setRotation(btQuaternion(btVector3(1, 0, 0), M_PI / 2));
+    snake::cylinder_plane_points(t, 1, 0.04, 0.005, btVector3(0, 0, 1), 0, p, d);
+    int touching = 0;
+    for (int i = 0; i < 5; ++i)
+        if (std::fabs(p[i].z() - (0.039 - 0.005)) < 1e-12) ++touching;
+    CHECK(touching == 4);
+}
+
+TEST_CASE("every wheel of a train holds two ground contacts", "[engine][contact]") {
+    snake::SimSpec s;
+    s.cars = 3;
+    s.car.k = 0;
+    s.numerics.duration = 0.05;
+    snake::Simulation sim(s);
+    sim.advance(0.05);
+    CHECK(sim.contact_points() == 3 * 2 * snake::kRimContacts);
+}
+
+TEST_CASE("a friction row with slip creeps at v = slip F", "[engine][contact]") {
+    // A puck (a cylinder standing on its cap: four rim contacts) pushed sideways by a force
+    // F well below mu N: each contact creeps at v = slip F_i, all at the puck's speed, so
+    // v = slip F / 4. Without slip it does not move.
+    for (double slip : {0.02, 0.005}) {
+        Bench b(slip, 2.0);
+        btTransform pose = snake::yaw_pose(0, 0, 0.02, 0.3);
+        btRigidBody* puck = b.cylinder(b.w.make_shape<btCylinderShapeZ>(btVector3(0.05, 0.05, 0.02)), 1.0, pose);
+        b.step(200);  // settle on the soft ground
+        const double F = 2.0;  // N, against mu N = 19.6 N
+        for (int i = 0; i < 300; ++i) {
+            puck->applyCentralForce(btVector3(F, 0, 0));
+            b.step(1);
+        }
+        INFO("slip " << slip);
+        CHECK(b.contacts() == 4);
+        CHECK(puck->getLinearVelocity().x() == Approx(slip * F / 4).epsilon(0.02));
+        CHECK(std::fabs(puck->getLinearVelocity().y()) < 1e-3 * slip * F / 4);
+    }
+    Bench rigid(0.0, 2.0);
+    btRigidBody* puck = rigid.cylinder(rigid.w.make_shape<btCylinderShapeZ>(btVector3(0.05, 0.05, 0.02)), 1.0,
+                                       snake::yaw_pose(0, 0, 0.02, 0.3));
+    rigid.step(200);
+    for (int i = 0; i < 300; ++i) {
+        puck->applyCentralForce(btVector3(2.0, 0, 0));
+        rigid.step(1);
+    }
+    CHECK(std::fabs(puck->getLinearVelocity().x()) < 1e-4);
+}
+
+TEST_CASE("two rim contacts resist a wheel's spin about the normal", "[engine][contact]") {
+    // A wheel on its rim spinning about the vertical at omega: its rim contacts, w apart,
+    // slide at +-omega w / 2, so each pushes back slip^-1 omega w / 2 and the torque is
+    // c omega with c = w^2 / (2 slip): omega decays with time constant I_z / c.
+    const double slip = 0.02, w = 0.01, R = 0.04, m = 0.1;
+    Bench b(slip);
+    btRigidBody* wheel = b.cylinder(b.w.make_shape<btCylinderShape>(btVector3(R, w / 2, R)), m,
+                                    snake::yaw_pose(0, 0, R - 0.001 - m * 9.8 / 2 / 2000, 0));
+    b.step(50);
+    const double omega0 = 0.3;  // rad/s: the rim speed 1.5 mm/s asks 0.075 N of each contact, below mu N = 0.31 N
+    wheel->setAngularVelocity(btVector3(0, 0, omega0));
+    const double I = m * (3 * R * R + w * w) / 12, c = w * w / (2 * slip);
+    const double tau = I / c;  // 16 ms
+    b.step(10);
+    const double omega = wheel->getAngularVelocity().z();
+    // the implicit step decays by 1 / (1 + dt / tau) per step
+    CHECK(omega == Approx(omega0 * std::pow(1.0 / (1.0 + 0.001 / tau), 10)).epsilon(0.05));
+    CHECK(omega < 0.6 * omega0);
+}
