@@ -1,12 +1,13 @@
 #!/usr/bin/python3
 """Convergence of the 5-car train in the physics step and the solver iterations.
 
-For the paper's three modes, runs `snakesweep simulate` for 300 s (statistics over
-200-300 s) at the default settings and at halved step / doubled iterations (and a few
-cheaper settings), and prints the mean wheel speed, the mean planar speed and a mode
-signature (yaw swing of the last joint, left-right wheel difference, heading range).
+For four modes of the 5-car train at a = 1 (snaking at k = 0.6, 1 and 2, irregular at
+k = 5), runs `snakesweep simulate` for 300 s (statistics over 200-300 s) at the default
+settings and at halved step / doubled iterations (and a few cheaper settings), and prints
+the mean |omega| of the wheels, the mean planar speed and a mode signature (yaw swing of the
+last joint, left-right wheel difference, heading range).
 
-    scripts/convergence_study.py [--bin build/sweeps/snakesweep] [--out DIR] [--jobs 2]
+    /usr/bin/python3 scripts/convergence_study.py [--bin build/sweeps/cli/snakesweep] [--out DIR] [--jobs 2]
 """
 import argparse
 import os
@@ -18,7 +19,7 @@ import h5py
 import numpy as np
 
 MODES = [  # (label, a, k, extra flags)
-    ("straight (a=0.5, k=0.5)", 0.5, 0.5, ["--phi0", "-1.5"]),
+    ("(a=1, k=0.6)", 1.0, 0.6, []),
     ("(a=1, k=1)", 1.0, 1.0, []),
     ("(a=1, k=2)", 1.0, 2.0, []),
     ("(a=1, k=5)", 1.0, 5.0, []),
@@ -48,14 +49,14 @@ def run(binary, out, a, k, extra, dt, it):
         yaw = r["joint_yaw"][:][m]
         hp = r["head_pose"][:][m]
         s = f["summary"][0]
-        return dict(mean_omega=float(s["mean_omega"]), mean_speed=float(s["mean_speed"]),
+        return dict(mean_omega=float(s["mean_abs_omega"]), mean_speed=float(s["mean_speed"]),
                     yaw_std=float(yaw[:, -1].std()), lr=float(np.std(om[:, 0] - om[:, 1])),
                     heading=float(np.ptp(hp[:, 3])), wall=float(s["wall_time"]))
 
 
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("--bin", default="build/sweeps/snakesweep")
+    p.add_argument("--bin", default="build/sweeps/cli/snakesweep")
     p.add_argument("--out", default="build/convergence")
     p.add_argument("--jobs", type=int, default=2)
     args = p.parse_args()
@@ -64,7 +65,7 @@ def main():
     with ThreadPoolExecutor(args.jobs) as ex:
         results = list(ex.map(lambda j: run(args.bin, args.out, j[1], j[2], j[3], j[5], j[6]), jobs))
     base = {}
-    print(f"{'mode':26s} {'setting':22s} {'mean_omega':>10s} {'d_omega':>8s} {'speed':>7s} {'d_speed':>8s} "
+    print(f"{'mode':26s} {'setting':22s} {'mean|omega|':>10s} {'d_omega':>8s} {'speed':>7s} {'d_speed':>8s} "
           f"{'yaw_std':>8s} {'L-R std':>8s} {'heading':>8s} {'x_real':>7s}")
     for j, r in zip(jobs, results):
         ml, sl = j[0], j[4]

@@ -32,6 +32,7 @@ snake_test(test_engine_simulation snake_engine engine/test_simulation_passive.cp
 snake_test(test_engine_locomotion snake_engine engine/test_simulation_locomotion.cpp)
 snake_test(test_engine_determinism snake_engine engine/test_determinism.cpp)
 snake_test(test_engine_arena snake_engine engine/test_arena.cpp)
+snake_test(test_engine_fidelity snake_engine engine/test_fidelity.cpp)
 snake_test(test_engine_recorder snake_engine engine/detail/test_recorder.cpp)
 snake_test(test_engine_contact_model snake_engine engine/detail/test_contact_model.cpp)
 snake_test(test_engine_wheel_model snake_wheel engine/wheel/test_model.cpp)

@@ -79,7 +79,13 @@ def main():
     ap.add_argument("--out-tsv", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep.tsv"))
     ap.add_argument("--out-md", default=os.path.join(ROOT, "docs/fidelity_table.md"))
     ap.add_argument("--keep", default="")
+    ap.add_argument("--cases", default="", help="comma-separated subset (for experiments; the table wants all)")
     a = ap.parse_args()
+    if a.cases:
+        keep = a.cases.split(",")
+        for n in list(cases.CASES):
+            if n not in keep:
+                del cases.CASES[n]
     extra = [tuple(s.split("=", 1)) for s in a.set]
     oracle = cases.read_table(os.path.join(ROOT, "tests/data/fidelity_oracle.tsv"))
     with tempfile.TemporaryDirectory() as d:
@@ -92,7 +98,7 @@ def main():
             cmd += ["--threads", str(a.threads)]
         subprocess.run(cmd, check=True)
         mine = measure(out)
-    command = "snakesweep run (scripts/fidelity/fidelity_table.py" + "".join(f" --set {k}={v}" for k, v in extra) + ")"
+    command = "/usr/bin/python3 scripts/fidelity/fidelity_table.py" + "".join(f" --set {k}={v}" for k, v in extra)
     with open(a.out_tsv, "w") as f:
         f.write("\t".join(cases.COLUMNS) + "\n")
         for name, st in mine.items():
@@ -116,18 +122,19 @@ def main():
         lines.append(f"| {name}{mark} | {o['k']} | {o['a']} | {o['cars']} | {o['grade']} | {wo:.2f} | {wm:.2f} | {diff} | "
                      f"{float(o['v_up']):+.3f} | {float(m['v_up']):+.3f} | {o['mode']} | {m['mode']} | "
                      f"{float(o['yaw_freq']):.2f} | {float(m['yaw_freq']):.2f} | {last(o)} | {last(m)} |")
-    klo, khi = kc_of(oracle)
+    klo, khi = kc_of({n: oracle[n] for n in cases.CASES})
     mlo, mhi = kc_of(ours)
-    lines += ["", f"k_c (a = 1, 5 cars, from rest; smallest k of the scan that moves): replica in ({klo:g}, {khi:g}], "
-                  f"snakesweep in ({mlo:g}, {mhi:g}].",
+    lines += ["", f"k_c (a = 1, 5 cars, from rest; smallest k of the scan that moves): replica in ({klo}, {khi}], "
+                  f"snakesweep in ({mlo}, {mhi}].",
               "", "First 60 s at k = 1 (mean |omega| in 4 s bins, rad/s):", "",
               "| t (s) | " + " | ".join(f"{4 * i}-{4 * i + 4}" for i in range(15)) + " |",
               "|---|" + "---|" * 15,
               "| replica | " + " | ".join(oracle["k1"]["course"].split(",")) + " |",
-              "| snakesweep | " + " | ".join(ours["k1"]["course"].split(",")) + " |",
+              "| snakesweep | " + (" | ".join(ours["k1"]["course"].split(",")) if "k1" in ours else "-") + " |",
               "", f"Snaking onset at k = 1 (first 1 s bin with a last-joint yaw swing > 0.05 rad): replica "
-                  f"{oracle['k1']['onset']} s, snakesweep {ours['k1']['onset']} s. Yaw amplitude per joint at k = 1, head "
-                  f"to tail: replica {oracle['k1']['yaw_amp']}, snakesweep {ours['k1']['yaw_amp']} rad.",
+                  f"{oracle['k1']['onset']} s, snakesweep {ours.get('k1', {}).get('onset', '-')} s. Yaw amplitude per joint "
+                  f"at k = 1, head to tail: replica {oracle['k1']['yaw_amp']}, snakesweep "
+                  f"{ours.get('k1', {}).get('yaw_amp', '-')} rad.",
               "", f"Rows that miss (mean |omega| off by more than 5 % or another mode): {len(misses)} of {len(cases.CASES)}"
                   + (": " + ", ".join(misses) if misses else "") + ".",
               "", f"snakesweep: `{command}`; replica: tests/data/fidelity_oracle.tsv."]
