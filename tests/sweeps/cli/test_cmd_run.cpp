@@ -120,12 +120,13 @@ TEST_CASE("the paper-modes sweep: labels of the converged engine", "[cli][physic
     }
     const auto rows = f.read_summary();
     REQUIRE(rows.size() == 6);
-    // (0.5, 0.5) does not start from the original's start; (1, 1) runs straight both ways
+    // (0.5, 0.5) does not start from the original's start; (1, 1) meanders (snakes) both
+    // ways, head first and tail first within 10 %; (1, 5) is chaotic both ways: the paper's
+    // modes, with the original's contact model (docs/fidelity.md, docs/classify.md)
     CHECK(std::get<std::string>(rows[0][label]) == "stationary");
     CHECK(std::get<std::string>(rows[1][label]) == "stationary");
-    CHECK(std::get<std::string>(rows[2][label]) == "straight");
-    CHECK(std::get<std::string>(rows[3][label]) == "straight");
-    CHECK(std::get<double>(rows[2][omega]) == Approx(-std::get<double>(rows[3][omega])).epsilon(0.01));
-    // (1, 5) swings: meandering or chaotic, not straight
-    for (std::size_t i : {4, 5}) CHECK(std::get<std::string>(rows[i][label]) != "straight");
+    CHECK(std::get<std::string>(rows[2][label]) == "meandering");
+    CHECK(std::get<std::string>(rows[3][label]) == "meandering");
+    CHECK(std::get<double>(rows[2][omega]) == Approx(-std::get<double>(rows[3][omega])).epsilon(0.1));
+    for (std::size_t i : {4, 5}) CHECK(std::get<std::string>(rows[i][label]) == "chaotic");
 }
