@@ -75,6 +75,10 @@ std::vector<double> expand_num(double from, double to, std::int64_t num, bool lo
 
 /// The sweep default duration, which respects the long transients (docs/model.md).
 constexpr double kSweepDuration = 300.0;
+/// At most this many values on one axis, and this many runs in a grid (refused at once,
+/// before anything is expanded); more than kManyRuns (sweeps/cli) needs --yes.
+constexpr std::size_t kMaxAxisValues = 1000000;
+constexpr std::size_t kMaxRuns = 1000000000000ULL;
 /// Warn when the statistics window or the discarded transient is shorter than these.
 constexpr double kMinTransient = 150.0;
 constexpr double kMinWindow = 50.0;

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <sys/stat.h>
 
 namespace snake {
 
@@ -55,6 +56,13 @@ public:
         return v;
     }
 
+    /// A finite number (range ends and steps).
+    double finite(const toml::node& n, const std::string& key) const {
+        const double v = number(n, key, nullptr);
+        if (!std::isfinite(v)) fail(line_of(n), key, "expected a finite number, got " + num(v));
+        return v;
+    }
+
     static std::string type_name(const toml::node& n) {
         switch (n.type()) {
             case toml::node_type::string: return "a string";
@@ -88,8 +96,8 @@ public:
             if (!x) fail(line_of(n), key, std::string("range needs '") + what + "'");
             return *x;
         };
-        const double from = number(need("from"), key + ".from", nullptr);
-        const double to = number(need("to"), key + ".to", nullptr);
+        const double from = finite(need("from"), key + ".from");
+        const double to = finite(need("to"), key + ".to");
         const bool has_step = t->contains("step"), has_num = t->contains("num");
         if (has_step == has_num) fail(line_of(n), key, "range needs exactly one of 'step' and 'num'");
         bool log = false;
@@ -99,19 +107,25 @@ public:
         }
         if (has_step) {
             if (log) fail(line_of(n), key, "'log' goes with 'num', not with 'step'");
-            const double step = number(*t->get("step"), key + ".step", nullptr);
+            const double step = finite(*t->get("step"), key + ".step");
             if (step == 0) fail(line_of(*t->get("step")), key + ".step", "must not be 0");
             if ((to - from) * step < 0)
                 fail(line_of(*t->get("step")), key + ".step",
                      "has the wrong sign: from " + num(from) + " to " + num(to) + " needs a step of sign " +
                          (to > from ? "+" : "-") + ", got " + num(step));
+            // count before expanding: a tiny step must be refused at once, not after it ran out of memory
+            const double count = std::floor((to - from) / step + 1e-9) + 1;
+            if (!(count <= static_cast<double>(kMaxAxisValues)))
+                fail(line_of(*t->get("step")), key + ".step",
+                     "gives " + num(count) + " values; an axis holds at most " + std::to_string(kMaxAxisValues));
             out = expand_step(from, to, step);
         } else {
             const toml::node& nn = *t->get("num");
             if (!nn.is_integer()) fail(line_of(nn), key + ".num", "expected a whole number, got " + type_name(nn));
             const std::int64_t count = *nn.value<std::int64_t>();
             if (count < 1) fail(line_of(nn), key + ".num", "empty range: expected num >= 1, got " + std::to_string(count));
-            if (count > 100000000) fail(line_of(nn), key + ".num", "expected num <= 1e8");
+            if (count > static_cast<std::int64_t>(kMaxAxisValues))
+                fail(line_of(nn), key + ".num", "expected num <= " + std::to_string(kMaxAxisValues) + ", got " + std::to_string(count));
             if (log && !(from > 0 && to > 0)) fail(line_of(n), key, "a log range needs from > 0 and to > 0");
             out = expand_num(from, to, count, log);
         }
@@ -201,6 +215,7 @@ public:
         }
         for (auto [k, n] : in_file_order(root)) section(*k, *n);
         check_given_once();
+        check_run_count();
         c_.transient_given = places_.fixed.count("transient") || places_.swept.count("transient");
         check_runs();
         warn_short_window();
@@ -317,6 +332,18 @@ private:
         }
     }
 
+    // The grid's size, without overflow: a product beyond kMaxRuns is refused at once.
+    void check_run_count() const {
+        double runs = 1;
+        for (const Axis& a : c_.axes) {
+            runs *= static_cast<double>(a.size());
+            if (runs > static_cast<double>(kMaxRuns))
+                r_.fail(a.line, a.names.front(),
+                        "the grid has more than " + std::to_string(kMaxRuns) + " runs (the axes up to this one: " +
+                            num(runs) + ")");
+        }
+    }
+
     // Every run must be a valid spec (cross-field rules such as transient < duration).
     void check_runs() const {
         const std::size_t check = std::min<std::size_t>(c_.run_count(), 2000000);
@@ -364,6 +391,9 @@ private:
 SweepConfig parse_config(const std::string& text, const std::string& path) { return ConfigReader(text, path).read(); }
 
 SweepConfig load_config(const std::string& path) {
+    struct stat st;
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+        throw ConfigError(path + ": not a config file (a directory or a special file)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ConfigError(path + ": cannot read the config file");
     std::stringstream ss;

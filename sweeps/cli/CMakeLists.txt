@@ -11,5 +11,6 @@ add_executable(snakesweep
   cmd_wheel.cpp
   cmd_series.cpp
   cmd_classify.cpp
+  cli_checks.cpp
 )
 target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11)

@@ -1,4 +1,5 @@
 // snakesweep run CONFIG.toml -o OUT.h5: the sweep.
+#include "sweeps/cli/cli_checks.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/config.hpp"
 #include "sweeps/config_toml.hpp"
@@ -117,6 +118,10 @@ CommandRunner add_run_command(CLI::App& app) {
         if (args->dry_run) {
             if (!mpi || mpi->rank() == 0) dry_run(config, o, threads);
             return 0;
+        }
+        if (const std::string why = bad_output(o.output, {args->config}); !o.output.empty() && !why.empty()) {
+            std::fprintf(stderr, "snakesweep run: error: %s\n", why.c_str());
+            return kExitBadInput;
         }
         if (o.output.empty()) {
             std::fprintf(stderr, "snakesweep run: error: -o OUT.h5 is required (or --dry-run)\n");

@@ -146,6 +146,8 @@ void read_h5(const std::string& spec, std::vector<double>& x, std::vector<double
     out::H5File f = out::H5File::open(path, false);
     std::size_t rows = 0, cols = 0;
     const auto data = f.read_array(ds, &rows, &cols);
+    if (rows == 0 || cols == 0)
+        throw InputError(spec + ": the dataset holds no values (" + std::to_string(rows) + " x " + std::to_string(cols) + ")");
     std::size_t c = 0;
     if (!column.empty()) {
         char* end = nullptr;

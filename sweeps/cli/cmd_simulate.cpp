@@ -1,6 +1,7 @@
 // snakesweep simulate: one simulation, written to HDF5 as run 000000 with a one-row summary.
 #include "engine/simulation.hpp"
 #include "output/h5_file.hpp"
+#include "sweeps/cli/cli_checks.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/run_to_h5.hpp"
 #include "sweeps/cli/spec_options.hpp"
@@ -43,6 +44,10 @@ CommandRunner add_simulate_command(CLI::App& app) {
             apply_spec_options(opts, spec);
         } catch (const CLI::ValidationError& e) {
             std::fprintf(stderr, "snakesweep simulate: error: %s\n", e.what());
+            return kExitBadInput;
+        }
+        if (const std::string why = bad_output(args->output, {}); !why.empty()) {
+            std::fprintf(stderr, "snakesweep simulate: error: %s\n", why.c_str());
             return kExitBadInput;
         }
         if (out::file_exists(args->output) && !args->force) {

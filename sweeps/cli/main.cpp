@@ -1,4 +1,5 @@
 // The `snakesweep` command line.
+#include "sweeps/cli/cli_checks.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/mpi_driver.hpp"
 
@@ -30,6 +31,11 @@ int main(int argc, char** argv) {
     commands["wheel"] = snake::add_wheel_command(app);
     commands["series"] = snake::add_series_command(app);
     commands["classify"] = snake::add_classify_command(app);
+    const std::string non_finite = snake::non_finite_argument(argc, argv);
+    if (!non_finite.empty()) {
+        std::fprintf(stderr, "snakesweep: error: %s\n", non_finite.c_str());
+        return snake::kExitBadInput;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {

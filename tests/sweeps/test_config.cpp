@@ -166,6 +166,12 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
         {"[vary]\nk = [1, 2]\n[[zip]]\nk = [1, 2]\na = [1, 2]\n", "key 'zip.k': is swept twice (also vary.k at line 2)"},
         {"[fixed]\ncar_k = [1, 2, 3, 4, 5]\n[vary]\ncars = [5, 6]\n", "cannot be combined with a swept 'cars'"},
         {"[[walls]]\nx = 1\nlength = -2\n", "test.toml:3: key 'walls.length': must be > 0"},
+        {"[vary]\nk = {from = 0, to = 1, step = nan}\n", "key 'vary.k.step': expected a finite number"},
+        {"[vary]\nk = {from = 0, to = nan, step = 0.1}\n", "key 'vary.k.to': expected a finite number"},
+        {"[vary]\nk = {from = 0, to = 1, step = 1e-11}\n", "test.toml:2: key 'vary.k.step': gives 100000000001 values; an axis holds at most 1000000"},
+        {"[vary]\nk = {from = 0, to = 1, num = 100000000}\n", "test.toml:2: key 'vary.k.num': expected num <= 1000000"},
+        {"[vary]\nk = {from = 0, to = 1, num = 65536}\na = {from = 0, to = 1, num = 65536}\ntau = {from = 0.1, to = 1, num = 65536}\n",
+         "test.toml:4: key 'tau': the grid has more than 1000000000000 runs"},
         {"[fixed]\nduration = 100\ntransient = 200\n", "test.toml:3: key 'fixed.transient': must be shorter than duration"},
         {"[fixed]\ntransient = 100\n[vary]\nduration = [300, 50]\n", "key 'fixed.transient': run 1: must be shorter than duration"},
         {"[fixed]\nreverse = 3\n", "key 'fixed.reverse': expected true or false"},
@@ -175,6 +181,10 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
         INFO(c.text << "-> " << e);
         CHECK_THAT(e, Catch::Contains(c.says));
     }
+}
+
+TEST_CASE("a directory given as the config is refused", "[config]") {
+    CHECK_THROWS_WITH(snake::load_config("/tmp"), Catch::Contains("/tmp: not a config file"));
 }
 
 TEST_CASE("an unreadable config file is an error naming it", "[config]") {

@@ -104,6 +104,22 @@ TEST_CASE("bad configs exit with status 2 and a message and create no output fil
     CHECK_THAT(missing.err, Catch::Contains("cannot read the config file"));
     CHECK(run("run " + write("ok.toml", kTiny) + " -o " + tmp("x.h5") + " --shard 2/2").status == 2);
     CHECK(run("export " + tmp("no_such.h5")).status == 2);
+    // a directory as the config, "-o -", and the config as its own output are refused
+    const auto dir = run("run " + tmp("") + " -o " + tmp("d.h5"));
+    CHECK(dir.status == 2);
+    CHECK_THAT(dir.err, Catch::Contains("not a config file"));
+    const std::string self = write("self.toml", kTiny);
+    const auto dash = run("run " + self + " -o -");
+    CHECK(dash.status == 2);
+    CHECK_THAT(dash.err, Catch::Contains("standard output"));
+    const auto over = run("run " + self + " -o " + self + " --force");
+    CHECK(over.status == 2);
+    CHECK_THAT(over.err, Catch::Contains("refusing to overwrite"));
+    CHECK(snake_test::slurp(self) == kTiny);  // untouched
+    const auto nan = run("simulate --k nan -o " + tmp("nan.h5"));
+    CHECK(nan.status == 2);
+    CHECK_THAT(nan.err, Catch::Contains("--k nan: expected a finite number"));
+    CHECK(run("wheel fixpoints --a nan").status == 2);
 }
 
 TEST_CASE("the paper-modes sweep: labels of the converged engine", "[cli][physics][slow]") {

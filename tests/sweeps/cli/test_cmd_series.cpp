@@ -73,7 +73,12 @@ TEST_CASE("series refuses bad input with a clear message and exit status 2", "[c
         {tmp("constant.csv"), "constant"},
         {tmp("short.csv"), "too few points"},
         {tmp("backwards.csv"), "backwards.csv:4: the time column is not increasing"},
+        {tmp("henon.csv") + " --from nan", "--from nan: expected a finite number"},
+        {tmp("one_car.h5") + ":/runs/000000/joint_yaw", "the dataset holds no values"},
     };
+    // a one-car run has no joints: its joint_yaw dataset has zero columns
+    REQUIRE(std::system((std::string(SNAKESWEEP_BIN) + " simulate --cars 1 --duration 0.2 -q --force -o " +
+                         tmp("one_car.h5")).c_str()) == 0);
     write_csv("henon.csv", "time,x", snake::cls::reference::henon(3000), 1.0);
     for (const Case& c : cases) {
         const auto r = series(c.args);

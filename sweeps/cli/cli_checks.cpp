@@ -1,0 +1,34 @@
+#include "sweeps/cli/cli_checks.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sys/stat.h>
+
+namespace snake {
+
+std::string non_finite_argument(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const char* s = argv[i];
+        char* end = nullptr;
+        const double v = std::strtod(s, &end);
+        if (end == s || *end != '\0' || std::isfinite(v)) continue;
+        const std::string flag = i > 1 && argv[i - 1][0] == '-' ? std::string(argv[i - 1]) + " " : std::string();
+        return flag + s + ": expected a finite number (NaN and Inf are refused)";
+    }
+    return {};
+}
+
+std::string bad_output(const std::string& output, const std::vector<std::string>& inputs) {
+    if (output == "-") return "-o -: writing to standard output is not supported; give a file name";
+    struct stat so;
+    if (::stat(output.c_str(), &so) != 0) return {};
+    for (const std::string& in : inputs) {
+        struct stat si;
+        if (::stat(in.c_str(), &si) == 0 && si.st_dev == so.st_dev && si.st_ino == so.st_ino)
+            return output + " is the input " + in + "; refusing to overwrite it";
+    }
+    return {};
+}
+
+}  // namespace snake
