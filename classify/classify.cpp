@@ -16,10 +16,19 @@ double spread(const std::vector<double>& x, std::size_t from, std::size_t to) {
 
 }  // namespace
 
-Evidence classify_series(const std::vector<double>& x, double dt, const Thresholds& th) {
-    if (x.size() < 200) throw std::invalid_argument("too few points: " + std::to_string(x.size()) + " (need at least 200)");
-    for (std::size_t i = 0; i < x.size(); ++i)
-        if (!std::isfinite(x[i])) throw std::invalid_argument("value " + std::to_string(i) + " is not finite (NaN or Inf)");
+Evidence classify_series(const std::vector<double>& raw, double dt, const Thresholds& th) {
+    // Scale-free: the series is centred and scaled to unit spread first (with the range
+    // computed in two steps so that values near the limits of double neither overflow nor
+    // underflow), so the label does not depend on the units of the data.
+    if (raw.size() < 200) throw std::invalid_argument("too few points: " + std::to_string(raw.size()) + " (need at least 200)");
+    for (std::size_t i = 0; i < raw.size(); ++i)
+        if (!std::isfinite(raw[i])) throw std::invalid_argument("value " + std::to_string(i) + " is not finite (NaN or Inf)");
+    const auto [lo_it, hi_it] = std::minmax_element(raw.begin(), raw.end());
+    const double low = *lo_it, high = *hi_it;
+    const double mid = low / 2 + high / 2, half = high / 2 - low / 2;
+    if (!(half > 0)) throw std::invalid_argument("the series is constant");
+    std::vector<double> x(raw.size());
+    for (std::size_t i = 0; i < raw.size(); ++i) x[i] = (raw[i] / 2 - mid / 2) / (half / 2);
     if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("the time step must be > 0");
     const double total = spread(x, 0, x.size());
     if (total == 0) throw std::invalid_argument("the series is constant");

@@ -1,6 +1,7 @@
 // snakesweep series FILE.csv [--column NAME] [--dt DT] [--json]; also FILE.h5:/path/to/dataset.
 // "Is this chaotic?" for anyone's time series: the label and its evidence.
 #include "classify/classify.hpp"
+#include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/cli/commands.hpp"
 
@@ -245,19 +246,22 @@ int run_series(const SeriesArgs& a) {
         if (freqs.size() > 120) break;
     }
     if (a.json) {
-        std::printf("{\"series\": \"%s\", \"label\": \"%s\", \"reason\": \"%s\", \"n\": %zu, \"dt\": %.17g,\n", json_escape(name).c_str(),
-                    ev.label.c_str(), json_escape(ev.reason).c_str(), ev.n, ev.dt);
-        std::printf(" \"lyapunov\": %.10g, \"lyapunov_uncertainty\": %.10g, \"lyapunov_kantz\": %.10g,\n", ev.lyapunov.exponent,
-                    ev.lyapunov.uncertainty, ev.lyapunov.kantz_exponent);
-        std::printf(" \"k01\": %.6g, \"spectral_entropy\": %.6g, \"line_share\": %.6g, \"independent_frequencies\": %d,\n",
-                    ev.zero_one.K, ev.spectrum.entropy, ev.spectrum.line_share, ev.spectrum.independent);
+        // JSON has no NaN or Inf: a non-finite number is null
+        const auto J = [](double v) { return std::isfinite(v) ? exact(v) : std::string("null"); };
+        std::printf("{\"series\": \"%s\", \"label\": \"%s\", \"reason\": \"%s\", \"n\": %zu, \"dt\": %s,\n",
+                    json_escape(name).c_str(), ev.label.c_str(), json_escape(ev.reason).c_str(), ev.n, J(ev.dt).c_str());
+        std::printf(" \"lyapunov\": %s, \"lyapunov_uncertainty\": %s, \"lyapunov_kantz\": %s,\n", J(ev.lyapunov.exponent).c_str(),
+                    J(ev.lyapunov.uncertainty).c_str(), J(ev.lyapunov.kantz_exponent).c_str());
+        std::printf(" \"k01\": %s, \"spectral_entropy\": %s, \"line_share\": %s, \"independent_frequencies\": %d,\n",
+                    J(ev.zero_one.K).c_str(), J(ev.spectrum.entropy).c_str(), J(ev.spectrum.line_share).c_str(),
+                    ev.spectrum.independent);
         std::printf(" \"frequencies\": [");
         for (std::size_t i = 0; i < ev.spectrum.peaks.size(); ++i)
-            std::printf("%s%.10g", i ? ", " : "", ev.spectrum.peaks[i].freq);
+            std::printf("%s%s", i ? ", " : "", J(ev.spectrum.peaks[i].freq).c_str());
         std::printf("],\n \"embedding\": {\"lag\": %zu, \"dimension\": %zu, \"theiler\": %zu},\n", ev.lag, ev.dimension, ev.theiler);
-        std::printf(" \"surrogates\": {\"run\": %s, \"data_error\": %.6g, \"surrogate_min\": %.6g, \"count\": %d}}\n",
-                    ev.surrogates_run ? "true" : "false", ev.surrogates.data_error, ev.surrogates.surrogate_min,
-                    ev.surrogates.surrogates);
+        std::printf(" \"surrogates\": {\"run\": %s, \"data_error\": %s, \"surrogate_min\": %s, \"count\": %d}}\n",
+                    ev.surrogates_run ? "true" : "false", J(ev.surrogates.data_error).c_str(),
+                    J(ev.surrogates.surrogate_min).c_str(), ev.surrogates.surrogates);
         return 0;
     }
     std::printf("series        %s (%zu points, dt = %g)\n", name.c_str(), ev.n, ev.dt);

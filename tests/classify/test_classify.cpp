@@ -79,3 +79,25 @@ TEST_CASE("unusable series are refused with a reason", "[classify]") {
     x[17] = std::nan("");
     CHECK_THROWS_WITH(classify_series(x, 1.0), Catch::Contains("not finite"));
 }
+
+TEST_CASE("the label does not depend on the scale of the data", "[classify]") {
+    // Two incommensurate sines and white noise at scales from 1e-200 to 1e300: the same
+    // labels, the same 0-1 test K, the same exponent (the classifier normalizes first).
+    const double dt = 0.01;
+    const auto qp = snake::cls::reference::sampled(8000, dt, [](double t) {
+        return std::sin(2 * M_PI * t) + 0.7 * std::sin(2 * M_PI * std::sqrt(2.0) * t);
+    });
+    const auto noise = snake::cls::reference::white(8000);
+    const auto base_qp = classify_series(qp, dt), base_noise = classify_series(noise, 1.0);
+    for (double scale : {1e-200, 1e-100, 1e10, 1e100, 1e160, 1e300}) {
+        INFO("scale " << scale);
+        std::vector<double> a = qp, b = noise;
+        for (double& v : a) v *= scale;
+        for (double& v : b) v *= scale;
+        const auto ea = classify_series(a, dt), eb = classify_series(b, 1.0);
+        CHECK(ea.label == base_qp.label);
+        CHECK(eb.label == base_noise.label);
+        CHECK(ea.zero_one.K == Approx(base_qp.zero_one.K).margin(1e-9));
+        CHECK(eb.lyapunov.exponent == Approx(base_noise.lyapunov.exponent).margin(1e-9));
+    }
+}

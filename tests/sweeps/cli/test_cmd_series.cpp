@@ -87,3 +87,16 @@ TEST_CASE("series refuses bad input with a clear message and exit status 2", "[c
         CHECK_THAT(r.err, Catch::Contains(c.says));
     }
 }
+
+TEST_CASE("series --json holds no NaN: a number that is not finite is null", "[cli][classify]") {
+    // a sine: its exponent is not computed as finite in every field; whatever is missing
+    // must be null, never nan
+    std::vector<double> x;
+    for (int i = 0; i < 4000; ++i) x.push_back(1e160 * std::sin(0.05 * i));
+    write_csv("sine_big.csv", "t,x", x, 0.01);
+    const auto r = series(tmp("sine_big.csv") + " --json");
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, !Catch::Contains("nan"));
+    CHECK_THAT(r.out, !Catch::Contains("inf"));
+    CHECK_THAT(r.out, Catch::Contains("\"label\": \"periodic\""));
+}
