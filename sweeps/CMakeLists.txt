@@ -10,6 +10,7 @@ add_library(snake_sweeps
   driver.cpp
   finished_run.cpp
   progress.cpp
+  interrupt.cpp
   mpi_common.cpp
 )
 target_include_directories(snake_sweeps PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,10 +1,13 @@
 #include "sweeps/driver.hpp"
 
+#include "sweeps/interrupt.hpp"
+
 #include "sweeps/progress.hpp"
 #include "sweeps/sweep_writer.hpp"
 
 #include <omp.h>
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -60,9 +63,9 @@ std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int 
 }
 
 double estimated_core_seconds(const SimSpec& spec) {
-    // bench_engine, 20 iterations at 1 ms (docs/benchmarks.md): about (0.5 + 8.5 cars)
+    // bench_engine, 15 iterations at 1 ms (docs/benchmarks.md): about (0.5 + 10.7 cars)
     // microseconds per step, nearly all of it in Bullet's solver (so ~ iterations).
-    const double per_step = (0.5 + 8.5 * spec.cars) * 1e-6 * spec.numerics.solver_iterations / 20.0;
+    const double per_step = (0.5 + 10.7 * spec.cars) * 1e-6 * spec.numerics.solver_iterations / 15.0;
     return spec.numerics.duration / spec.numerics.dt * per_step;
 }
 
@@ -78,6 +81,7 @@ SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
     Queue queue(static_cast<std::size_t>(2 * threads));
     Progress progress(res.planned, res.skipped, o.progress);
     std::string writer_error;
+    std::atomic<bool> writer_failed{false};
     std::thread writer_thread([&] {
         Finished f;
         while (queue.pop(f)) {
@@ -85,18 +89,30 @@ SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
                 if (writer_error.empty()) writer.write(f);
             } catch (const std::exception& e) {
                 writer_error = e.what();
+                writer_failed = true;
             }
             progress.tick(f.failed);
         }
     });
 
+    // A write error (a full disk) or a signal stops the sweep at once: no new run starts;
+    // the runs in flight finish and are written (if the file still can be).
+    InterruptGuard interrupts;
     const auto n = static_cast<long long>(pending.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (long long i = 0; i < n; ++i) queue.push(simulate_run(c, pending[static_cast<std::size_t>(i)]));
+    for (long long i = 0; i < n; ++i) {
+        if (writer_failed || interrupt_signal() != 0) continue;
+        queue.push(simulate_run(c, pending[static_cast<std::size_t>(i)]));
+    }
     queue.close();
     writer_thread.join();
     progress.finish();
-    if (!writer_error.empty()) throw SweepError("writing " + o.output + ": " + writer_error);
+    if (!writer_error.empty()) throw SweepError("writing " + o.output + ": " + writer_error + " (the file keeps every run written before; --resume completes it)", 1);
+    if (interrupt_signal() != 0) {
+        res.interrupted = interrupt_signal();
+        res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return res;  // not complete: --resume continues
+    }
 
     // Complete: the summary in run order, so the file does not depend on who finished first.
     writer.finish();

@@ -34,6 +34,7 @@ struct SweepResult {
     std::size_t skipped = 0;    ///< already in the file (resume)
     std::size_t done = 0;       ///< run now
     std::size_t failed = 0;     ///< diverged or error
+    int interrupted = 0;        ///< the signal that stopped the sweep early (SIGINT, SIGTERM), else 0
     double wall_seconds = 0;
 };
 

@@ -58,7 +58,7 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
         }
     }
     progress.finish();
-    if (!error.empty()) throw SweepError("writing " + o.output + ": " + error);
+    if (!error.empty()) throw SweepError("writing " + o.output + ": " + error + " (the file keeps every run written before; --resume completes it)", 1);
     writer.finish();
     res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;

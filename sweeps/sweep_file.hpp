@@ -18,9 +18,16 @@
 
 namespace snake {
 
+/// A sweep that cannot go on. status(): the exit status it calls for, 2 for bad input (a
+/// file that exists, another config, no file to resume), 1 for a failure while running (a
+/// write error such as a full disk).
 class SweepError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    explicit SweepError(const std::string& what, int status = 2) : std::runtime_error(what), status_(status) {}
+    int status() const { return status_; }
+
+private:
+    int status_;
 };
 
 /// Group name of run `id` under /runs ("000042") and its path ("runs/000042").

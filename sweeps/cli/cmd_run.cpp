@@ -5,6 +5,7 @@
 #include "sweeps/config_toml.hpp"
 #include "sweeps/driver.hpp"
 #include "sweeps/mpi_driver.hpp"
+#include "sweeps/interrupt.hpp"
 #include "sweeps/label_sweep.hpp"
 
 #include <omp.h>
@@ -131,13 +132,18 @@ CommandRunner add_run_command(CLI::App& app) {
             const bool ranks = mpi && mpi->size() > 1;
             const SweepResult r = ranks ? run_sweep_mpi(config, o, *mpi) : run_sweep(config, o);
             if (ranks && mpi->rank() != 0) return 0;
+            if (r.interrupted) {
+                std::fprintf(stderr, "snakesweep run: interrupted: %zu runs kept in %s; --resume continues\n",
+                             r.done + r.skipped, o.output.c_str());
+                return interrupted_exit_status(r.interrupted);
+            }
             if (!args->no_classify) label_sweep_file(o.output);
             if (!args->quiet)
                 std::fprintf(stderr, "snakesweep run: %zu runs done, %zu already there, %zu failed, %.1f s -> %s\n", r.done,
                              r.skipped, r.failed, r.wall_seconds, o.output.c_str());
         } catch (const SweepError& e) {
             std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
-            return kExitBadInput;
+            return e.status();
         } catch (const std::exception& e) {
             std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
             return 1;

@@ -22,6 +22,9 @@ int main(int argc, char** argv) {
     CLI::App app{"snakesweep: parameter sweeps of self-organized wheeled snake robots"};
     app.require_subcommand(1);
     app.set_version_flag("--version", SNAKESWEEP_VERSION);
+    app.footer("Exit status: 0 done; 1 a failure while running (e.g. a write error: the file keeps what was\n"
+               "written and --resume completes it); 2 bad input (flags, configs, files; nothing is written);\n"
+               "130 / 143 a sweep stopped by SIGINT / SIGTERM (the finished runs are kept; --resume continues).");
     std::map<std::string, snake::CommandRunner> commands;
     commands["simulate"] = snake::add_simulate_command(app);
     commands["run"] = snake::add_run_command(app);

@@ -203,3 +203,47 @@ TEST_CASE("the writer's memory stays bounded over many runs", "[sweep]") {
     CHECK(r.done == 300);
     CHECK(grown < 40000);
 }
+
+TEST_CASE("SIGINT and SIGTERM stop a sweep cleanly: exit 130 or 143 and --resume completes it", "[sweep][kill]") {
+    const std::string cfg = write_config("interrupt.toml", R"(
+[fixed]
+cars = 5
+duration = 12
+transient = 6
+record_rate = 50
+[vary]
+k = [1.0, 2.0, 3.0, 4.0]
+a = [1.0, 1.25]
+)");
+    const auto c = snake::load_config(cfg);
+    const std::string ref = tmp("interrupt_ref.h5");
+    snake::run_sweep(c, options(ref, 2));
+    snake::label_sweep_file(ref);
+    for (const int sig : {SIGINT, SIGTERM}) {
+        INFO("signal " << sig);
+        const std::string out = tmp("interrupted.h5"), err = tmp("interrupted.err");
+        std::remove(out.c_str());
+        const pid_t pid = fork();
+        REQUIRE(pid >= 0);
+        if (pid == 0) {
+            std::freopen(err.c_str(), "w", stderr);
+            execl(SNAKESWEEP_BIN, SNAKESWEEP_BIN, "run", cfg.c_str(), "-o", out.c_str(), "--threads", "1", "-q",
+                  static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        std::this_thread::sleep_for(std::chrono::duration<double>(1.0));
+        ::kill(pid, sig);
+        int st = 0;
+        waitpid(pid, &st, 0);
+        REQUIRE(WIFEXITED(st));  // it handled the signal and exited by itself
+        CHECK(WEXITSTATUS(st) == 128 + sig);
+        CHECK_THAT(snake_test::slurp(err), Catch::Contains("interrupted:") && Catch::Contains("--resume continues"));
+        {
+            const H5File f = H5File::open(out, false);
+            CHECK(std::get<std::int64_t>(f.root_attrs().at("complete")) == 0);
+            CHECK(f.read_summary().size() < c.run_count());
+        }
+        REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + out + " --resume -q --threads 2") == 0);
+        snake_test::require_same_sweep(out, ref);
+    }
+}
