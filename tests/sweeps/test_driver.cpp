@@ -121,8 +121,8 @@ TEST_CASE("resume refuses a file made by another config and a missing file", "[s
     CHECK_THROWS_WITH(snake::run_sweep(c, exists), Catch::Contains("exists"));
 }
 
-TEST_CASE("kill -9 during a sweep and --resume lose nothing and equal an uninterrupted sweep", "[sweep][kill]") {
-    const std::string cfg = write_config("kill.toml", R"(
+// Eight 12 s runs of 5 cars: about 0.5 s each on one thread, for kill and signal tests.
+const char* const kEightRuns = R"(
 [fixed]
 cars = 5
 duration = 12
@@ -131,7 +131,10 @@ record_rate = 50
 [vary]
 k = [1.0, 2.0, 3.0, 4.0]
 a = [1.0, 1.25]
-)");
+)";
+
+TEST_CASE("kill -9 during a sweep and --resume lose nothing and equal an uninterrupted sweep", "[sweep][kill]") {
+    const std::string cfg = write_config("kill.toml", kEightRuns);
     const std::string out = tmp("killed.h5"), ref = tmp("uninterrupted.h5");
     const auto c = snake::load_config(cfg);
     snake::run_sweep(c, options(ref, 2));
@@ -205,16 +208,7 @@ TEST_CASE("the writer's memory stays bounded over many runs", "[sweep]") {
 }
 
 TEST_CASE("SIGINT and SIGTERM stop a sweep cleanly: exit 130 or 143 and --resume completes it", "[sweep][kill]") {
-    const std::string cfg = write_config("interrupt.toml", R"(
-[fixed]
-cars = 5
-duration = 12
-transient = 6
-record_rate = 50
-[vary]
-k = [1.0, 2.0, 3.0, 4.0]
-a = [1.0, 1.25]
-)");
+    const std::string cfg = write_config("interrupt.toml", kEightRuns);
     const auto c = snake::load_config(cfg);
     const std::string ref = tmp("interrupt_ref.h5");
     snake::run_sweep(c, options(ref, 2));
