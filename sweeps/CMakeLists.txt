@@ -6,6 +6,7 @@ add_library(snake_sweeps
   run_to_h5.cpp
   sweep_file.cpp
   sweep_writer.cpp
+  writer_lock.cpp
   label_sweep.cpp
   driver.cpp
   finished_run.cpp

@@ -2,6 +2,7 @@
 
 #include "output/h5_file.hpp"
 #include "sweeps/sweep_file.hpp"
+#include "sweeps/writer_lock.hpp"
 
 namespace snake {
 
@@ -78,6 +79,7 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
 std::size_t label_sweep_file(const std::string& path) { return label_sweep_file(path, cls::RobotThresholds{}); }
 
 std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& th) {
+    const WriterLock lock(path);
     const Labelled l = label_runs(path, th);
     out::H5File w = out::H5File::open(path, true);
     w.rewrite_summary(l.columns, l.rows);

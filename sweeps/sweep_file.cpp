@@ -1,6 +1,7 @@
 #include "sweeps/sweep_file.hpp"
 
 #include "sweeps/run_to_h5.hpp"
+#include "sweeps/writer_lock.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -60,6 +61,7 @@ out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int sh
 
 MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std::string& output, bool force) {
     if (inputs.empty()) throw SweepError("merge: no input files");
+    const WriterLock lock(output);
     if (out::file_exists(output) && !force) throw SweepError(output + " exists (use --force to overwrite)");
     std::vector<out::H5File> files;
     for (const std::string& p : inputs) files.push_back(out::H5File::open(p, false));

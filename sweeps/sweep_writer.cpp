@@ -19,7 +19,7 @@ out::H5File open_output(const SweepConfig& c, const SweepOptions& o) {
 
 }  // namespace
 
-SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o) : file_(open_output(c, o)) {
+SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o) : lock_(o.output), file_(open_output(c, o)) {
     // The summary lists finished runs; a group without a row is the trace of a writer
     // killed mid-run, and is removed.
     std::set<std::int64_t> done;

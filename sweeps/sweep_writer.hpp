@@ -5,6 +5,7 @@
 #include "output/h5_file.hpp"
 #include "sweeps/driver.hpp"
 #include "sweeps/finished_run.hpp"
+#include "sweeps/writer_lock.hpp"
 
 namespace snake {
 
@@ -21,6 +22,7 @@ public:
     SweepResult& result() { return result_; }
 
 private:
+    WriterLock lock_;  ///< taken before the file is opened, held until the writer is gone
     out::H5File file_;
     std::vector<out::Row> rows_;
     std::vector<std::size_t> pending_;

@@ -4,6 +4,7 @@
 #include "output/h5_file.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/label_sweep.hpp"
+#include "sweeps/sweep_file.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -26,6 +27,9 @@ CommandRunner add_classify_command(CLI::App& app) {
         try {
             const std::size_t n = label_sweep_file(*path, *th);
             std::fprintf(stderr, "snakesweep classify: %zu runs labelled in %s\n", n, path->c_str());
+        } catch (const SweepError& e) {
+            std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());
+            return e.status();
         } catch (const out::H5Error& e) {
             std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());
             return kExitBadInput;

@@ -241,3 +241,32 @@ TEST_CASE("SIGINT and SIGTERM stop a sweep cleanly: exit 130 or 143 and --resume
         snake_test::require_same_sweep(out, ref);
     }
 }
+
+TEST_CASE("a second writer is refused before it touches the file: run --force and classify name the holder", "[sweep][lock]") {
+    const std::string cfg = write_config("lock.toml", kEightRuns);
+    const std::string out = tmp("locked.h5");
+    std::remove(out.c_str());
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        execl(SNAKESWEEP_BIN, SNAKESWEEP_BIN, "run", cfg.c_str(), "-o", out.c_str(), "--threads", "1", "-q",
+              static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(0.8));
+    const std::string err = tmp("lock.err");
+    const int forced = shell(std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + out + " --force -q 2> " + err);
+    const std::string said = snake_test::slurp(err);
+    const int labelled = shell(std::string(SNAKESWEEP_BIN) + " classify " + out + " 2>/dev/null");
+    int st = 0;
+    waitpid(pid, &st, 0);
+    CHECK(forced == 2);
+    CHECK_THAT(said, Catch::Contains("being written by another snakesweep (pid " + std::to_string(pid)));
+    CHECK(labelled == 2);
+    // the first writer was not disturbed: it finished a complete, readable file
+    REQUIRE(WIFEXITED(st));
+    CHECK(WEXITSTATUS(st) == 0);
+    const H5File f = H5File::open(out, false);
+    CHECK(std::get<std::int64_t>(f.root_attrs().at("complete")) == 1);
+    CHECK(f.read_summary().size() == 8);
+}
