@@ -67,6 +67,19 @@ int shell(const std::string& cmd) {
     return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
 }
 
+/// Starts `snakesweep run CFG -o OUT --threads 1 -q` in a child process (stderr to `err` if given).
+pid_t start_sweep(const std::string& cfg, const std::string& out, const std::string& err = "") {
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        if (!err.empty()) std::freopen(err.c_str(), "w", stderr);
+        execl(SNAKESWEEP_BIN, SNAKESWEEP_BIN, "run", cfg.c_str(), "-o", out.c_str(), "--threads", "1", "-q",
+              static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    return pid;
+}
+
 }  // namespace
 
 TEST_CASE("one thread and two threads write identical files", "[sweep]") {
@@ -146,13 +159,7 @@ TEST_CASE("kill -9 during a sweep and --resume lose nothing and equal an uninter
     double delay = 1.2;  // s; one run takes about 0.5 s on one thread
     for (int attempt = 0; attempt < 6; ++attempt) {
         std::remove(out.c_str());
-        const pid_t pid = fork();
-        REQUIRE(pid >= 0);
-        if (pid == 0) {
-            execl(SNAKESWEEP_BIN, SNAKESWEEP_BIN, "run", cfg.c_str(), "-o", out.c_str(), "--threads", "1", "-q",
-                  static_cast<char*>(nullptr));
-            _exit(127);
-        }
+        const pid_t pid = start_sweep(cfg, out);
         std::this_thread::sleep_for(std::chrono::duration<double>(delay));
         ::kill(pid, SIGKILL);
         int st = 0;
@@ -217,14 +224,7 @@ TEST_CASE("SIGINT and SIGTERM stop a sweep cleanly: exit 130 or 143 and --resume
         INFO("signal " << sig);
         const std::string out = tmp("interrupted.h5"), err = tmp("interrupted.err");
         std::remove(out.c_str());
-        const pid_t pid = fork();
-        REQUIRE(pid >= 0);
-        if (pid == 0) {
-            std::freopen(err.c_str(), "w", stderr);
-            execl(SNAKESWEEP_BIN, SNAKESWEEP_BIN, "run", cfg.c_str(), "-o", out.c_str(), "--threads", "1", "-q",
-                  static_cast<char*>(nullptr));
-            _exit(127);
-        }
+        const pid_t pid = start_sweep(cfg, out, err);
         std::this_thread::sleep_for(std::chrono::duration<double>(1.0));
         ::kill(pid, sig);
         int st = 0;
@@ -246,13 +246,7 @@ TEST_CASE("a second writer is refused before it touches the file: run --force an
     const std::string cfg = write_config("lock.toml", kEightRuns);
     const std::string out = tmp("locked.h5");
     std::remove(out.c_str());
-    const pid_t pid = fork();
-    REQUIRE(pid >= 0);
-    if (pid == 0) {
-        execl(SNAKESWEEP_BIN, SNAKESWEEP_BIN, "run", cfg.c_str(), "-o", out.c_str(), "--threads", "1", "-q",
-              static_cast<char*>(nullptr));
-        _exit(127);
-    }
+    const pid_t pid = start_sweep(cfg, out);
     std::this_thread::sleep_for(std::chrono::duration<double>(0.8));
     const std::string err = tmp("lock.err");
     const int forced = shell(std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + out + " --force -q 2> " + err);
