@@ -48,7 +48,13 @@ out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shar
 
 out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int shard_index, int shard_count) {
     if (!out::file_exists(path)) throw SweepError(path + ": no such file to resume");
-    out::H5File f = out::H5File::open(path, true);
+    out::H5File f = [&] {
+        try {
+            return out::H5File::open(path, true);
+        } catch (const out::H5Error& e) {
+            throw SweepError(path + ": not a sweep file to resume (" + e.what() + ")");
+        }
+    }();
     const out::Attrs root = f.root_attrs();
     const std::string hash = out::string_attr(root, "config_hash");
     if (hash != c.hash_hex())

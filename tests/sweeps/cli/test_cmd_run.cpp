@@ -120,6 +120,14 @@ TEST_CASE("bad configs exit with status 2 and a message and create no output fil
     CHECK(nan.status == 2);
     CHECK_THAT(nan.err, Catch::Contains("--k nan: expected a finite number"));
     CHECK(run("wheel fixpoints --a nan").status == 2);
+    // --resume on a file that is not a sweep file, an output directory that does not exist
+    const auto notes = run("run " + self + " -o " + self + ".txt --resume");
+    CHECK(notes.status == 2);
+    std::ofstream(self + ".txt") << "not hdf5\n";
+    const auto text = run("run " + self + " -o " + self + ".txt --resume");
+    CHECK(text.status == 2);
+    CHECK_THAT(text.err, Catch::Contains("not a sweep file"));
+    CHECK(run("run " + self + " -o /nonexistent/dir/x.h5").status == 2);
 }
 
 TEST_CASE("the paper-modes sweep: labels of the converged engine", "[cli][physics][slow]") {
