@@ -7,7 +7,7 @@ settings and at halved step / doubled iterations (and a few cheaper settings), a
 the mean |omega| of the wheels, the mean planar speed and a mode signature (yaw swing of the
 last joint, left-right wheel difference, heading range).
 
-    /usr/bin/python3 scripts/convergence_study.py [--bin build/sweeps/cli/snakesweep] [--out DIR] [--jobs 2]
+    /usr/bin/python3 scripts/convergence_study.py [--bin build/sweeps/snakesweep] [--out DIR] [--jobs 2]
 """
 import argparse
 import os
@@ -56,7 +56,7 @@ def run(binary, out, a, k, extra, dt, it):
 
 def main():
     p = argparse.ArgumentParser()
-    p.add_argument("--bin", default="build/sweeps/cli/snakesweep")
+    p.add_argument("--bin", default="build/sweeps/snakesweep")
     p.add_argument("--out", default="build/convergence")
     p.add_argument("--jobs", type=int, default=2)
     args = p.parse_args()

@@ -9,7 +9,7 @@ with the same statistics (cases.stats), and writes
 The replica's numbers come from tests/data/fidelity_oracle.tsv (oracle_runs.sh; the replica
 is a measuring instrument and is not run here).
 
-  /usr/bin/python3 scripts/fidelity/fidelity_table.py [--snakesweep build/sweeps/cli/snakesweep]
+  /usr/bin/python3 scripts/fidelity/fidelity_table.py [--snakesweep build/sweeps/snakesweep]
       [--threads N] [--set key=value ...] [--out-tsv F] [--out-md F] [--keep F.h5]
 """
 import argparse
@@ -73,7 +73,7 @@ def kc_of(table):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--snakesweep", default=os.path.join(ROOT, "build/sweeps/cli/snakesweep"))
+    ap.add_argument("--snakesweep", default=os.path.join(ROOT, "build/sweeps/snakesweep"))
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--set", action="append", default=[], help="extra [fixed] key=value for snakesweep")
     ap.add_argument("--out-tsv", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep.tsv"))

@@ -14,3 +14,5 @@ add_executable(snakesweep
   cli_checks.cpp
 )
 target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11)
+# Users (README, scripts) run it as build/sweeps/snakesweep.
+set_target_properties(snakesweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/sweeps)
