@@ -14,6 +14,16 @@ int main(int argc, char** argv) {
     double duration = 300, a = 1, k = 2, dt = -1;
     int iterations = -1;
     std::vector<int> cars = {1, 2, 3, 4, 5, 10};
+    for (int i = 1; i < argc; ++i)
+        if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+            std::printf("bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT]\n"
+                        "simulated seconds per wall second on one core, per train length (docs/benchmarks.md)\n");
+            return 0;
+        }
+    if (argc % 2 == 0) {
+        std::fprintf(stderr, "bench_engine: every option takes a value (--help)\n");
+        return 2;
+    }
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i];
         const char* v = argv[i + 1];
