@@ -94,6 +94,7 @@ struct Simulation::Impl {
         info.m_linearSlop = spec.arena.contact_layer;
         world.solver.slip = spec.arena.contact_slip;
 
+        world.substance = substance_of(spec.arena);  // every body of the world is made of it
         arena = build_arena(world, spec.arena);
         train = build_train(world, spec, 0.0, 0.0, spec.arena.heading);
 
@@ -115,10 +116,7 @@ struct Simulation::Impl {
         }
         for (btRigidBody* b : train.bodies) train_parts.push_back(b);
         for (btRigidBody* b : train.wheels) train_parts.push_back(b);
-        for (btRigidBody* b : train_parts) {
-            part_mass.push_back(1.0 / b->getInvMass());
-            give_substance(b, substance_of(spec.arena));
-        }
+        for (btRigidBody* b : train_parts) part_mass.push_back(1.0 / b->getInvMass());
         start_pos = com_position();
     }
 

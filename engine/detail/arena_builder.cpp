@@ -18,14 +18,12 @@ Arena build_arena(World& world, const ArenaSpec& spec) {
     auto* plane = world.make_shape<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
     arena.ground = world.add_body(plane, 0, btVector3(0, 0, 0), yaw_pose(0, 0, 0, 0), kGroupStatic,
                                   kGroupTrain | kGroupProps);
-    give_substance(arena.ground, substance_of(spec));
 
     for (const WallSpec& w : spec.walls) {
         auto* shape = world.make_shape<btBoxShape>(btVector3(w.length / 2, w.thickness / 2, w.height / 2));
         shape->setMargin(0.001);
         btRigidBody* wall = world.add_body(shape, 0, btVector3(0, 0, 0), yaw_pose(w.x, w.y, w.height / 2, w.angle),
                                            kGroupStatic, kGroupTrain | kGroupProps);
-        give_substance(wall, substance_of(spec));
         arena.walls.push_back(wall);
     }
     for (const BoxSpec& b : spec.boxes) {
@@ -35,7 +33,6 @@ Arena build_arena(World& world, const ArenaSpec& spec) {
         shape->calculateLocalInertia(b.mass, inertia);  // exact for a box
         btRigidBody* box = world.add_body(shape, b.mass, inertia, yaw_pose(b.x, b.y, b.size_z / 2, b.angle),
                                           kGroupProps, kGroupStatic | kGroupTrain | kGroupProps);
-        give_substance(box, substance_of(spec));
         arena.boxes.push_back(box);
     }
     return arena;

@@ -20,6 +20,7 @@ struct Arena {
     btVector3 uphill;      ///< unit vector up the slope (+x)
 };
 
+/// Builds the arena; its objects take the world's substance (World::substance).
 Arena build_arena(World& world, const ArenaSpec& spec);
 
 /// The one contact substance of the arena's spec (engine/detail/contact_model.hpp).

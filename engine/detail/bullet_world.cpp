@@ -27,15 +27,12 @@ btRigidBody* World::add_body(btCollisionShape* shape, double mass, const btVecto
     // No motion state: the body's world transform is the state (no interpolation copies).
     btRigidBody::btRigidBodyConstructionInfo info(mass, nullptr, shape, inertia);
     info.m_startWorldTransform = pose;
-    info.m_friction = 1.0;         // combined friction is the product: the ground sets mu
-    info.m_rollingFriction = 0.0;
-    info.m_spinningFriction = 0.0;
-    info.m_restitution = 0.0;
     info.m_linearDamping = 0.0;
     info.m_angularDamping = 0.0;
     auto body = std::make_unique<btRigidBody>(info);
     if (mass > 0) body->setActivationState(DISABLE_DEACTIVATION);
     btRigidBody* raw = body.get();
+    give_substance(raw, substance);
     dynamics.addRigidBody(raw, group, mask);
     bodies.push_back(std::move(body));
     return raw;

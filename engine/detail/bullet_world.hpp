@@ -20,9 +20,6 @@ enum CollisionGroup : int {
     kGroupProps = 1 << 8,
 };
 
-/// User index that marks a wheel's collision object.
-constexpr int kWheelTag = 0x5748;
-
 /// A pose on the ground frame: origin (x, y, z), rotated by `yaw` (rad) about +z.
 btTransform yaw_pose(double x, double y, double z, double yaw);
 
@@ -35,6 +32,8 @@ struct World {
     SlipSolver solver;
     btDiscreteDynamicsWorld dynamics{&dispatcher, &broadphase, &solver, &config};
     CylinderPlaneAlgorithm::CreateFunc cylinder_plane, plane_cylinder;
+    /// What every body added from now on is made of (contact_model.hpp): set it first.
+    Substance substance;
 
     std::vector<std::unique_ptr<btCollisionShape>> shapes;
     std::vector<std::unique_ptr<btRigidBody>> bodies;
@@ -53,7 +52,8 @@ struct World {
         return raw;
     }
 
-    /// Creates a body (mass 0: static) with the given principal inertia and adds it.
+    /// Creates a body (mass 0: static) of the world's substance with the given principal
+    /// inertia and adds it.
     btRigidBody* add_body(btCollisionShape* shape, double mass, const btVector3& inertia,
                           const btTransform& pose, int group, int mask);
 

@@ -100,7 +100,6 @@ Train build_train(World& world, const SimSpec& spec, double x0, double y0, doubl
             auto hinge = std::make_unique<btHingeConstraint>(*body, *wheel, btVector3(0, side * lateral, 0),
                                                              btVector3(0, 0, 0), btVector3(0, 1, 0), btVector3(0, 1, 0));
             world.add_constraint(std::move(hinge));
-            wheel->setUserIndex(kWheelTag);
             train.wheels.push_back(wheel);
             train.wheel_radius.push_back(c.wheel_radius);
             train.wheel_k.push_back(c.k);

@@ -1,6 +1,5 @@
 #include "sweeps/cli/cli_checks.hpp"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <sys/stat.h>

@@ -22,20 +22,17 @@ struct Bench {
         info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
         info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
         w.solver.slip = slip;
+        w.substance = {mu, 2000, 25};
         w.dynamics.setGravity(btVector3(0, 0, -9.8));
         auto* plane = w.make_shape<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
         ground = w.add_body(plane, 0, btVector3(0, 0, 0), snake::yaw_pose(0, 0, 0, 0), snake::kGroupStatic,
                             snake::kGroupTrain | snake::kGroupProps);
-        sub = {mu, 2000, 25};
-        snake::give_substance(ground, sub);
     }
     btRigidBody* cylinder(btCylinderShape* shape, double mass, const btTransform& pose) {
         shape->setMargin(0.001);
         btVector3 inertia;
         shape->calculateLocalInertia(mass, inertia);
-        btRigidBody* b = w.add_body(shape, mass, inertia, pose, snake::kGroupTrain, snake::kGroupStatic);
-        snake::give_substance(b, sub);
-        return b;
+        return w.add_body(shape, mass, inertia, pose, snake::kGroupTrain, snake::kGroupStatic);
     }
     void step(int n) {
         for (int i = 0; i < n; ++i) w.dynamics.stepSimulation(0.001, 0, 0.001);
@@ -45,7 +42,6 @@ struct Bench {
         for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) n += w.dispatcher.getManifoldByIndexInternal(i)->getNumContacts();
         return n;
     }
-    snake::Substance sub;
 };
 
 }  // namespace
