@@ -16,8 +16,6 @@ namespace snake {
 
 namespace {
 
-std::string num(double v) { return exact(v); }
-
 class Reader {
 public:
     Reader(const std::string& path) : path_(path) {}
@@ -59,7 +57,7 @@ public:
     /// A finite number (range ends and steps).
     double finite(const toml::node& n, const std::string& key) const {
         const double v = number(n, key, nullptr);
-        if (!std::isfinite(v)) fail(line_of(n), key, "expected a finite number, got " + num(v));
+        if (!std::isfinite(v)) fail(line_of(n), key, "expected a finite number, got " + exact(v));
         return v;
     }
 
@@ -111,13 +109,13 @@ public:
             if (step == 0) fail(line_of(*t->get("step")), key + ".step", "must not be 0");
             if ((to - from) * step < 0)
                 fail(line_of(*t->get("step")), key + ".step",
-                     "has the wrong sign: from " + num(from) + " to " + num(to) + " needs a step of sign " +
-                         (to > from ? "+" : "-") + ", got " + num(step));
+                     "has the wrong sign: from " + exact(from) + " to " + exact(to) + " needs a step of sign " +
+                         (to > from ? "+" : "-") + ", got " + exact(step));
             // count before expanding: a tiny step must be refused at once, not after it ran out of memory
             const double count = std::floor((to - from) / step + 1e-9) + 1;
             if (!(count <= static_cast<double>(kMaxAxisValues)))
                 fail(line_of(*t->get("step")), key + ".step",
-                     "gives " + num(count) + " values; an axis holds at most " + std::to_string(kMaxAxisValues));
+                     "gives " + exact(count) + " values; an axis holds at most " + std::to_string(kMaxAxisValues));
             out = expand_step(from, to, step);
         } else {
             const toml::node& nn = *t->get("num");
@@ -132,7 +130,7 @@ public:
         if (p)
             for (double v : out) {
                 const std::string why = check_parameter(*p, v);
-                if (!why.empty()) fail(line_of(n), key, "range value " + num(v) + ": " + why);
+                if (!why.empty()) fail(line_of(n), key, "range value " + exact(v) + ": " + why);
             }
         return out;
     }
@@ -340,7 +338,7 @@ private:
             if (runs > static_cast<double>(kMaxRuns))
                 r_.fail(a.line, a.names.front(),
                         "the grid has more than " + std::to_string(kMaxRuns) + " runs (the axes up to this one: " +
-                            num(runs) + ")");
+                            exact(runs) + ")");
         }
     }
 
@@ -375,10 +373,10 @@ private:
         const SimSpec s = c_.run_spec(0);
         const double transient = s.numerics.transient, window = s.numerics.duration - transient;
         if (transient < kMinTransient || window < kMinWindow)
-            c_.warnings.push_back(c_.path + ": statistics over t in [" + num(transient) + ", " + num(s.numerics.duration) +
+            c_.warnings.push_back(c_.path + ": statistics over t in [" + exact(transient) + ", " + exact(s.numerics.duration) +
                                   "] s: the train needs 60-120 s to settle; steady-state statistics want about 300 s "
-                                  "runs with the first 200 s discarded (transient >= " + num(kMinTransient) +
-                                  " s, window >= " + num(kMinWindow) + " s)");
+                                  "runs with the first 200 s discarded (transient >= " + exact(kMinTransient) +
+                                  " s, window >= " + exact(kMinWindow) + " s)");
     }
 
     Reader r_;
