@@ -1,4 +1,6 @@
 add_library(snake_output
+  atomic_file.cpp
+  h5_atomic_driver.cpp
   h5_file.cpp
   run_data.cpp
 )

@@ -1,5 +1,8 @@
 #include "output/h5_file.hpp"
 
+#include "output/atomic_file.hpp"
+#include "output/h5_atomic_driver.hpp"
+
 #include <hdf5.h>
 
 #include <algorithm>
@@ -11,19 +14,21 @@ namespace snake::out {
 
 namespace {
 
-// File access list whose metadata cache holds all dirty metadata until a flush.
-hid_t crash_safe_fapl() {
-    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-    H5AC_cache_config_t cfg;
-    cfg.version = H5AC__CURR_CACHE_CONFIG_VERSION;
-    if (H5Pget_mdc_config(fapl, &cfg) >= 0) {
-        cfg.evictions_enabled = false;
-        cfg.incr_mode = H5C_incr__off;
-        cfg.flash_incr_mode = H5C_flash_incr__off;
-        cfg.decr_mode = H5C_decr__off;
-        H5Pset_mdc_config(fapl, &cfg);
-    }
-    return fapl;
+// The signature HDF5 writes at the start of a file (snakesweep files have no user block).
+bool has_hdf5_signature(const std::string& path) {
+    static const unsigned char sig[8] = {0x89, 'H', 'D', 'F', '\r', '\n', 0x1a, '\n'};
+    unsigned char head[8] = {};
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return false;
+    const std::size_t n = std::fread(head, 1, 8, f);
+    std::fclose(f);
+    return n == 8 && std::memcmp(head, sig, 8) == 0;
+}
+
+// The driver's message if it has one, else HDF5's generic one.
+std::string why(const std::string& fallback) {
+    const std::string e = atomic_driver_error();
+    return e.empty() ? fallback : e;
 }
 
 void quiet_hdf5() {
@@ -178,9 +183,9 @@ void H5File::close() {
 
 H5File H5File::create(const std::string& path, const Attrs& root, const std::vector<Column>& summary) {
     quiet_hdf5();
-    Hid fapl(crash_safe_fapl(), H5Pclose, "create file access list");
+    Hid fapl(atomic_fapl(), H5Pclose, "create file access list");
     const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-    if (f < 0) throw H5Error("cannot create HDF5 file " + path + " (is the directory writable, or the file open in another program?)");
+    if (f < 0) throw H5Error(why("cannot create HDF5 file " + path) + " (is the directory writable?)");
     H5File file(f, path);
     write_attr(f, "format_version", kFormatVersion);
     for (const auto& [k, v] : root) write_attr(f, k, v);
@@ -193,11 +198,18 @@ H5File H5File::create(const std::string& path, const Attrs& root, const std::vec
 
 H5File H5File::open(const std::string& path, bool writable) {
     quiet_hdf5();
-    if (H5Fis_hdf5(path.c_str()) <= 0) throw H5Error(path + " is not an HDF5 file (or cannot be read)");
-    // Writers get the crash-safe cache; readers HDF5's default one, which evicts.
-    Hid fapl(writable ? crash_safe_fapl() : H5Pcreate(H5P_FILE_ACCESS), H5Pclose, "create file access list");
+    if (!file_exists(path)) throw H5Error(path + ": no such file");
+    // A hot journal (a writer killed inside a commit) is rolled back before the signature
+    // is looked at: a file killed in its first commit has none yet.
+    try {
+        recover_journal(path);
+    } catch (const IoError& e) {
+        throw H5Error(e.what());
+    }
+    if (!has_hdf5_signature(path)) throw H5Error(path + " is not an HDF5 file (or cannot be read)");
+    Hid fapl(atomic_fapl(), H5Pclose, "create file access list");
     const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl);
-    if (f < 0) throw H5Error("cannot open HDF5 file " + path + (writable ? " for writing (is it open in another program?)" : ""));
+    if (f < 0) throw H5Error(why("cannot open HDF5 file " + path) + (writable ? " for writing" : ""));
     H5File file(f, path);
     if (H5Aexists(f, "format_version") <= 0 || H5Lexists(f, "summary", H5P_DEFAULT) <= 0)
         throw H5Error(path + " is not a snakesweep file (no format_version or /summary)");
@@ -395,14 +407,20 @@ std::vector<Row> H5File::read_summary() const {
     return rows;
 }
 
-void H5File::flush() { check(H5Fflush(static_cast<hid_t>(id_), H5F_SCOPE_GLOBAL), "flush " + path_); }
+void H5File::flush(bool wait_for_readers) {
+    const hid_t f = static_cast<hid_t>(id_);
+    AtomicHandle* h = atomic_handle_of(f);
+    if (h) h->wait_for_readers = wait_for_readers;
+    const herr_t rc = H5Fflush(f, H5F_SCOPE_GLOBAL);
+    if (h) h->wait_for_readers = true;
+    if (h && h->file->failed())
+        throw H5Error(h->file->error() + " (" + path_ + " keeps what its last complete flush wrote)");
+    check(rc, "flush " + path_);
+}
 
-void H5File::reopen() {
-    unsigned intent = 0;
-    check(H5Fget_intent(static_cast<hid_t>(id_), &intent), "inspect " + path_);
-    flush();
-    close();
-    *this = open(path_, (intent & H5F_ACC_RDWR) != 0);
+bool H5File::flush_deferred() const {
+    const AtomicHandle* h = atomic_handle_of(static_cast<hid_t>(id_));
+    return h && h->deferred;
 }
 
 Attrs H5File::root_attrs() const { return attrs("/"); }

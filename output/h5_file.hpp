@@ -6,8 +6,9 @@
 //   /runs/<id>/<array>    chunked + deflate-compressed datasets, attrs "units", "description",
 //                         "columns"; group attrs: every parameter of the run
 //
-// A run is written whole (its group, then its summary row, then a flush), so a file killed
-// between runs stays readable; the summary is the list of finished runs.
+// Every flush is one atomic, durable commit (output/h5_atomic_driver.hpp): a file killed at
+// any instant opens exactly as of its last flush. A run is written whole (its group, then its
+// summary row, then a flush); the summary is the list of finished runs.
 #pragma once
 
 #include "output/run_data.hpp"
@@ -52,10 +53,13 @@ public:
     void set_attr(const std::string& object_path, const std::string& name, const AttrValue& value);
     /// Copies /runs/<id> with everything below it from another file.
     void copy_run_from(const H5File& source, const std::string& id);
-    void flush();
-    /// Flushes, closes and reopens the file: the crash-safe metadata cache never evicts, so
-    /// a long-lived writer releases it this way every so many runs (memory stays bounded).
-    void reopen();
+    /// Commits every change since the last flush, atomically and durably (the file then
+    /// opens as of this flush whatever happens next). wait_for_readers = false: while
+    /// another process reads the file, the commit is deferred to the next flush instead of
+    /// waiting (flush_deferred() says so). Throws H5Error on a write error (e.g. a full disk);
+    /// the file on disk then stays as of the previous flush.
+    void flush(bool wait_for_readers = true);
+    bool flush_deferred() const;
     void close();
 
     Attrs root_attrs() const;

@@ -1,7 +1,10 @@
 #include "sweeps/sweep_file.hpp"
 
+#include "output/atomic_file.hpp"
 #include "sweeps/run_to_h5.hpp"
 #include "sweeps/writer_lock.hpp"
+
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -44,6 +47,16 @@ out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shar
     for (const auto& n : c.swept()) swept += (swept.empty() ? "" : ",") + n;
     root["swept"] = swept;
     return root;
+}
+
+bool empty_sweep_file(const std::string& path) {
+    try {
+        out::recover_journal(path);
+    } catch (const out::IoError& e) {
+        throw SweepError(e.what());
+    }
+    struct stat st;
+    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_size == 0;
 }
 
 out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int shard_index, int shard_count) {
@@ -108,10 +121,9 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
     out::AtomicPath path(output);
     {
         out::H5File dst = out::H5File::create(path.temp(), root, files.front().summary_columns());
-        int copied = 0;
         for (const auto& [id, i] : owner) {
             dst.copy_run_from(files[i], run_group_name(id));
-            if (++copied % kReopenEvery == 0) dst.reopen();  // keeps the writer's cache bounded
+            dst.flush();  // bounds the memory of the pending commit
         }
         dst.append_summary(rows);
         dst.flush();

@@ -4,8 +4,7 @@
 //   /runs/<id>/       one group per finished run, id = 6-digit run id ("000042")
 //   /summary          one row per finished run (run_to_h5.hpp's columns), then the label
 //                     columns that `classify` adds (label_columns())
-// plus the rules that keep it consistent: how a resumed file is checked, how often a writer
-// releases HDF5's metadata cache, how shards are merged.
+// plus the rules that keep it consistent: how a resumed file is checked, how shards are merged.
 #pragma once
 
 #include "output/h5_file.hpp"
@@ -37,15 +36,15 @@ std::string run_path(std::int64_t id);
 /// "I/N".
 std::string shard_text(int shard_index, int shard_count);
 
-/// A writer releases HDF5's never-evicting (crash-safe) metadata cache by reopening the
-/// file after this many runs (the cache grows by ~300 kB a run; docs/output.md).
-constexpr int kReopenEvery = 20;
-
 /// The columns `classify` appends to /summary.
 const std::vector<out::Column>& label_columns();
 
 /// Root attributes of a new sweep file (complete = 0).
 out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shard_count);
+
+/// True if `path` is an empty file (after rolling back an interrupted commit): a sweep
+/// killed before its first commit, which --resume simply starts again.
+bool empty_sweep_file(const std::string& path);
 
 /// Opens `path` to complete it: it must exist and have been made by this config and shard.
 /// Throws SweepError saying what does not match.

@@ -11,8 +11,8 @@ namespace snake {
 namespace {
 
 out::H5File open_output(const SweepConfig& c, const SweepOptions& o) {
-    if (o.resume) return open_to_resume(o.output, c, o.shard_index, o.shard_count);
-    if (out::file_exists(o.output) && !o.force)
+    if (o.resume && !empty_sweep_file(o.output)) return open_to_resume(o.output, c, o.shard_index, o.shard_count);
+    if (out::file_exists(o.output) && !o.force && !o.resume)
         throw SweepError(o.output + " exists (use --force to overwrite or --resume to complete it)");
     return out::H5File::create(o.output, sweep_root_attributes(c, o.shard_index, o.shard_count), summary_columns());
 }
@@ -48,13 +48,8 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o) : lock_(o.
 void SweepWriter::write(const FinishedRun& run) {
     file_.write_run(run.data);
     file_.append_summary({run.row});
-    // The crash-safe metadata cache only grows (~300 kB a run): release it now and then.
-    if (++since_reopen_ >= kReopenEvery) {
-        file_.reopen();
-        since_reopen_ = 0;
-    } else {
-        file_.flush();
-    }
+    // One atomic commit per run; deferred (not waited for) while a reader has the file open.
+    file_.flush(false);
     rows_.push_back(run.row);
     ++result_.done;
     if (run.failed) ++result_.failed;

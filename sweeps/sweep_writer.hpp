@@ -27,7 +27,6 @@ private:
     std::vector<out::Row> rows_;
     std::vector<std::size_t> pending_;
     SweepResult result_;
-    int since_reopen_ = 0;
 };
 
 }  // namespace snake

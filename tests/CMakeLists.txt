@@ -26,6 +26,11 @@ endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
+# The fault injector (LD_PRELOAD) of the crash-consistency tests: support/fault_shim.c.
+add_library(fault_shim SHARED support/fault_shim.c)
+target_link_libraries(fault_shim PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(fault_shim PRIVATE -Wno-pedantic)  # dlsym's object-to-function pointer casts
+
 snake_test(test_engine_controller snake_wheel engine/test_controller.cpp)
 snake_test(test_engine_robot_spec snake_engine engine/test_robot_spec.cpp)
 snake_test(test_engine_simulation snake_engine engine/test_simulation_passive.cpp)
@@ -42,6 +47,13 @@ snake_test(test_classify_series snake_classify classify/test_classify.cpp)
 snake_test(test_classify_robot_labels snake_classify classify/test_robot_labels.cpp)
 snake_test(test_classify_spectrum snake_classify classify/test_spectrum.cpp)
 snake_test(test_output_h5_file snake_output output/test_h5_file.cpp)
+snake_test(test_output_atomic_file snake_output output/test_atomic_file.cpp)
+add_executable(atomic_file_victim output/atomic_file_victim.cpp)
+target_link_libraries(atomic_file_victim PRIVATE snake_output)
+target_include_directories(atomic_file_victim PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(test_output_atomic_file atomic_file_victim fault_shim)
+target_compile_definitions(test_output_atomic_file PRIVATE VICTIM_BIN="$<TARGET_FILE:atomic_file_victim>"
+                                                           FAULT_SHIM="$<TARGET_FILE:fault_shim>")
 snake_test(test_sweeps_config snake_sweeps sweeps/test_config.cpp)
 snake_test(test_sweeps_every_key snake_sweeps sweeps/test_every_key.cpp)
 snake_test(test_sweeps_finished_run snake_sweeps sweeps/test_finished_run.cpp)
@@ -51,6 +63,9 @@ snake_test(test_sweeps_simulate snake_output sweeps/cli/test_cmd_simulate.cpp BI
 snake_test(test_sweeps_cmd_run snake_output sweeps/cli/test_cmd_run.cpp BINARY)
 snake_test(test_sweeps_cmd_keys snake_engine sweeps/cli/test_cmd_keys.cpp BINARY)
 snake_test(test_sweeps_cmd_series snake_classify sweeps/cli/test_cmd_series.cpp BINARY)
+snake_test(test_sweeps_crash_consistency snake_output sweeps/cli/test_crash_consistency.cpp BINARY)
+add_dependencies(test_sweeps_crash_consistency fault_shim)
+target_compile_definitions(test_sweeps_crash_consistency PRIVATE FAULT_SHIM="$<TARGET_FILE:fault_shim>")
 
 # The architecture's rules (docs/architecture.md), checked on the sources.
 add_test(NAME layout_check COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.cmake)

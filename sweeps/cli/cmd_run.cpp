@@ -145,7 +145,8 @@ CommandRunner add_run_command(CLI::App& app) {
             std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
             return e.status();
         } catch (const std::exception& e) {
-            std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
+            std::fprintf(stderr, "snakesweep run: error: %s; --resume completes %s once the cause is fixed\n", e.what(),
+                         o.output.c_str());
             return 1;
         }
         return 0;

@@ -3,6 +3,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+
 #include "tests/test_tmp.hpp"
 
 #include <cstdio>
@@ -111,18 +116,62 @@ TEST_CASE("opening what is not a snakesweep file fails clearly", "[output]") {
     CHECK_THROWS_AS(H5File::open(tmp("does_not_exist.h5"), false), H5Error);
 }
 
-TEST_CASE("reopen keeps a file usable for writing and reading", "[output]") {
-    const std::string path = tmp("reopen.h5");
-    H5File f = H5File::create(path, {{"config", std::string("x")}}, columns());
-    f.append_summary({{std::int64_t{0}, 1.0, std::string("ok")}});
-    f.reopen();
-    f.append_summary({{std::int64_t{1}, 2.0, std::string("ok")}});
-    RunData run;
-    run.id = "000001";
-    run.arrays = {Array{"t", {0.0, 1.0}, 2, 1, false, "s", "", {}}};
-    f.write_run(run);
-    f.reopen();
-    CHECK(f.read_summary().size() == 2);
-    CHECK(f.has_run("000001"));
+TEST_CASE("a writer that dies without flushing leaves the file as of its last flush", "[output]") {
+    const std::string path = tmp("died.h5");
+    {
+        H5File f = H5File::create(path, {{"config", std::string("x")}}, columns());
+        f.append_summary({{std::int64_t{0}, 1.0, std::string("ok")}});
+        f.flush();
+    }
+    const pid_t child = fork();
+    REQUIRE(child >= 0);
+    if (child == 0) {  // writes a run and a row, flushes part of HDF5's cache, then dies
+        H5File f = H5File::open(path, true);
+        f.append_summary({{std::int64_t{1}, 2.0, std::string("ok")}});
+        RunData run;
+        run.id = "000001";
+        run.arrays = {Array{"t", std::vector<double>(5000, 1.0), 5000, 1, false, "s", "", {}}};
+        f.write_run(run);
+        std::_Exit(0);  // no flush, no close: as a kill
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    REQUIRE(WIFEXITED(status));
+    const H5File f = H5File::open(path, false);
+    CHECK(f.read_summary().size() == 1);
+    CHECK_FALSE(f.has_run("000001"));
     CHECK(std::get<std::string>(f.root_attrs().at("config")) == "x");
+}
+
+TEST_CASE("a reader keeps its snapshot while the writer goes on and the writer never waits for it", "[output]") {
+    const std::string path = tmp("shared.h5");
+    {
+        H5File w = H5File::create(path, {}, columns());
+        w.append_summary({{std::int64_t{0}, 1.0, std::string("ok")}});
+    }
+    const pid_t child = fork();  // (before the writer opens: the child shares no HDF5 state)
+    REQUIRE(child >= 0);
+    if (child == 0) {  // a reader that holds the file open for a while
+        int rc = 1;
+        try {
+            const H5File r = H5File::open(path, false);
+            rc = r.read_summary().size() == 1 ? 0 : 2;
+            usleep(600000);
+            rc = rc == 0 && r.read_summary().size() == 1 ? 0 : 3;  // its snapshot stays whole
+        } catch (...) {
+        }
+        std::_Exit(rc);
+    }
+    usleep(200000);
+    H5File w = H5File::open(path, true);
+    w.append_summary({{std::int64_t{1}, 2.0, std::string("ok")}});
+    w.flush(false);  // a reader has the file: deferred, not waited for
+    CHECK(w.flush_deferred());
+    int status = 0;
+    waitpid(child, &status, 0);
+    CHECK(WEXITSTATUS(status) == 0);
+    w.flush(false);  // the reader is gone: committed now
+    CHECK_FALSE(w.flush_deferred());
+    w.close();
+    CHECK(H5File::open(path, false).read_summary().size() == 2);
 }

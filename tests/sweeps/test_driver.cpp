@@ -199,8 +199,8 @@ TEST_CASE("the writer's memory stays bounded over many runs", "[sweep]") {
             if (l.rfind("VmRSS:", 0) == 0) return std::stol(l.substr(6));
         return 0L;
     };
-    // 300 tiny runs; HDF5's never-evicting (crash-safe) metadata cache would keep about
-    // 300 kB per run without the writer's periodic reopen
+    // 300 tiny runs: neither HDF5's metadata cache (capped at 4 MB by the atomic driver's
+    // access list; 32 MB by default) nor the driver's pending commit may grow with them
     const auto c = snake::parse_config("[fixed]\ncars = 1\nduration = 0.02\ntransient = 0.01\n[vary]\nseed = {from = 0, to = 299, step = 1}\n",
                                        "many.toml");
     REQUIRE(c.run_count() == 300);

@@ -1,0 +1,140 @@
+// A sweep file survives a kill at any instant of any write: the fault injector
+// (tests/support/fault_shim.c) kills `run`, `classify` and `merge` at each counted call on
+// the output in turn (every write, truncate, sync and unlink of the file and its journal),
+// and a full disk is simulated by failing writes with ENOSPC. After each fault, the
+// documented repair (`--resume`, or the same command again) must give a file equal to the
+// uninterrupted one: every /summary row but wall times, every /runs dataset bit for bit.
+#include "output/h5_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "tests/support/fault_run.hpp"
+#include "tests/sweeps/same_sweep.hpp"
+#include "tests/test_tmp.hpp"
+
+#include <cstdio>
+#include <fstream>
+
+using snake_test::tmp;
+
+namespace {
+
+const char* kConfig = "[fixed]\ncars = 1\nduration = 1.5\ntransient = 0.5\n[vary]\nk = [1, 2, 3]\n";
+
+std::string config() {
+    const std::string p = tmp("crash.toml");
+    std::ofstream(p) << kConfig;
+    return p;
+}
+
+void remove_output(const std::string& p) {
+    for (const std::string& f : {p, p + "-journal", p + ".partial", p + ".partial-journal"}) std::remove(f.c_str());
+}
+
+void copy_file(const std::string& from, const std::string& to) {
+    remove_output(to);
+    std::ofstream(to, std::ios::binary) << std::ifstream(from, std::ios::binary).rdbuf();
+}
+
+snake_test::Outcome snakesweep(std::vector<std::string> args, const snake_test::Fault& f = {}) {
+    args.insert(args.begin(), SNAKESWEEP_BIN);
+    return snake_test::run_with_fault(args, f, tmp("crash.log"));
+}
+
+std::string log_text() { return snake_test::slurp(tmp("crash.log")); }
+
+// Calls the shim counts on `match` while args run uninterrupted.
+long count_calls(const std::vector<std::string>& args, const std::string& match) {
+    const std::string count = tmp("crash.count");
+    REQUIRE(snakesweep(args, {match, 0, false, count}).status == 0);
+    return snake_test::read_count(count);
+}
+
+}  // namespace
+
+TEST_CASE("run killed at every write of its file then --resume gives the uninterrupted sweep", "[kill]") {
+    const std::string cfg = config(), ref = tmp("crash_ref.h5"), out = tmp("crash_run.h5");
+    remove_output(ref);
+    REQUIRE(snakesweep({"run", cfg, "-o", ref, "--threads", "1", "-q"}).status == 0);
+    remove_output(out);
+    const std::vector<std::string> args = {"run", cfg, "-o", out, "--threads", "1", "-q"};
+    const long calls = count_calls(args, "crash_run.h5");
+    INFO(calls << " counted calls in an uninterrupted run");
+    REQUIRE(calls > 20);
+    for (long n = 1; n <= calls; ++n) {
+        INFO("killed at call " << n);
+        remove_output(out);
+        REQUIRE(snakesweep(args, {"crash_run.h5", n, false, ""}).killed);
+        const auto resumed = snakesweep({"run", cfg, "-o", out, "--threads", "1", "-q", "--resume"});
+        INFO(log_text());
+        REQUIRE(resumed.status == 0);
+        snake_test::require_same_sweep(ref, out);
+        REQUIRE_FALSE(snake_test::exists(out + "-journal"));
+    }
+}
+
+TEST_CASE("classify killed at every write of its commit leaves a file that classify completes", "[kill]") {
+    const std::string cfg = config(), plain = tmp("crash_plain.h5"), ref = tmp("crash_labelled.h5"),
+                      out = tmp("crash_classify.h5");
+    remove_output(plain);
+    REQUIRE(snakesweep({"run", cfg, "-o", plain, "--threads", "1", "-q", "--no-classify"}).status == 0);
+    copy_file(plain, ref);
+    REQUIRE(snakesweep({"classify", ref}).status == 0);
+    copy_file(plain, out);
+    const long calls = count_calls({"classify", out}, "crash_classify.h5");
+    REQUIRE(calls > 5);
+    for (long n = 1; n <= calls; ++n) {
+        INFO("killed at call " << n);
+        copy_file(plain, out);
+        REQUIRE(snakesweep({"classify", out}, {"crash_classify.h5", n, false, ""}).killed);
+        REQUIRE(snakesweep({"export", out, "--csv", "-o", tmp("crash.csv")}).status == 0);  // it opens and reads
+        REQUIRE(snakesweep({"classify", out}).status == 0);
+        snake_test::require_same_sweep(ref, out);
+    }
+}
+
+TEST_CASE("merge killed at every write leaves no output or a whole one and merge again completes it", "[kill]") {
+    const std::string cfg = config(), s0 = tmp("crash_s0.h5"), s1 = tmp("crash_s1.h5"), ref = tmp("crash_mref.h5"),
+                      out = tmp("crash_merged.h5");
+    for (const auto& [shard, file] : {std::pair{"0/2", s0}, std::pair{"1/2", s1}}) {
+        remove_output(file);
+        REQUIRE(snakesweep({"run", cfg, "-o", file, "--threads", "1", "-q", "--shard", shard}).status == 0);
+    }
+    remove_output(ref);
+    REQUIRE(snakesweep({"merge", s0, s1, "-o", ref}).status == 0);
+    remove_output(out);
+    const long calls = count_calls({"merge", s0, s1, "-o", out}, "crash_merged.h5");
+    REQUIRE(calls > 5);
+    for (long n = 1; n <= calls; ++n) {
+        INFO("killed at call " << n);
+        remove_output(out);
+        REQUIRE(snakesweep({"merge", s0, s1, "-o", out}, {"crash_merged.h5", n, false, ""}).killed);
+        if (snake_test::exists(out)) snake_test::require_same_sweep(ref, out);  // whole, or not there at all
+        REQUIRE(snakesweep({"merge", s0, s1, "-o", out, "--force"}).status == 0);
+        snake_test::require_same_sweep(ref, out);
+    }
+}
+
+TEST_CASE("a full disk stops run with exit status 1 and --resume completes the file once there is space", "[kill]") {
+    const std::string cfg = config(), ref = tmp("full_ref.h5"), out = tmp("full_run.h5");
+    remove_output(ref);
+    REQUIRE(snakesweep({"run", cfg, "-o", ref, "--threads", "1", "-q"}).status == 0);
+    remove_output(out);
+    const std::vector<std::string> args = {"run", cfg, "-o", out, "--threads", "1", "-q"};
+    const long calls = count_calls(args, "full_run.h5");
+    for (long n = 1; n <= calls; n += 4) {
+        INFO("ENOSPC from call " << n);
+        remove_output(out);
+        const auto o = snakesweep(args, {"full_run.h5", n, true, ""});
+        INFO(log_text());
+        if (o.status == 0) {  // only calls that need no new space were left (the last unlink)
+            snake_test::require_same_sweep(ref, out);
+            continue;
+        }
+        REQUIRE(o.status == 1);  // exited by itself: no crash in HDF5's shutdown
+        CHECK_THAT(log_text(), Catch::Contains("No space left on device"));
+        CHECK_THAT(log_text(), Catch::Contains("--resume"));
+        REQUIRE(snakesweep({"run", cfg, "-o", out, "--threads", "1", "-q", "--resume"}).status == 0);
+        snake_test::require_same_sweep(ref, out);
+    }
+}
