@@ -76,6 +76,17 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
 
 }  // namespace
 
+std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std::string& path,
+                                                                       const cls::RobotThresholds& th) {
+    const Labelled l = label_runs(path, th);
+    std::size_t label_col = 0;
+    for (std::size_t c = 0; c < l.columns.size(); ++c)
+        if (l.columns[c].name == "label") label_col = c;
+    std::vector<std::pair<std::int64_t, std::string>> out;
+    for (const out::Row& r : l.rows) out.emplace_back(std::get<std::int64_t>(r[0]), std::get<std::string>(r[label_col]));
+    return out;
+}
+
 std::size_t label_sweep_file(const std::string& path) { return label_sweep_file(path, cls::RobotThresholds{}); }
 
 std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& th) {

@@ -7,9 +7,17 @@
 #include "classify/robot_labels.hpp"
 
 #include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
 #include <string>
 
 namespace snake {
+
+/// Every run's id and label, as label_sweep_file would write them, without writing anything
+/// and without the writer's lock (readable while the sweep runs: its last commit).
+std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std::string& path,
+                                                                       const cls::RobotThresholds& thresholds);
 
 /// Returns the number of runs labelled; throws out::H5Error.
 std::size_t label_sweep_file(const std::string& path);

@@ -78,6 +78,44 @@ out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int sh
     return f;
 }
 
+SweepInfo read_sweep_info(const std::string& path) {
+    const out::H5File f = out::H5File::open(path, false);
+    const out::Attrs root = f.root_attrs();
+    SweepInfo i;
+    i.program = out::string_attr(root, "program");
+    i.program_version = out::string_attr(root, "program_version");
+    i.created = out::string_attr(root, "created");
+    i.config_name = out::string_attr(root, "config_name");
+    i.config_path = out::string_attr(root, "config_path");
+    i.config_hash = out::string_attr(root, "config_hash");
+    i.shard = out::string_attr(root, "shard");
+    i.swept = out::string_attr(root, "swept");
+    i.merged_from = out::string_attr(root, "merged_from");
+    auto integer = [&](const char* key) {
+        const auto it = root.find(key);
+        const std::int64_t* v = it == root.end() ? nullptr : std::get_if<std::int64_t>(&it->second);
+        return v ? *v : std::int64_t{0};
+    };
+    i.format_version = integer("format_version");
+    i.run_count = integer("run_count");
+    i.complete = integer("complete") == 1;
+    const std::vector<out::Column> cols = f.summary_columns();
+    const std::vector<out::Row> rows = f.read_summary();
+    i.finished = rows.size();
+    std::map<std::string, std::size_t> statuses, labels;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+        std::map<std::string, std::size_t>* counts =
+            cols[c].name == "status" ? &statuses : cols[c].name == "label" ? &labels : nullptr;
+        if (!counts) continue;
+        if (counts == &labels) i.labelled = true;
+        for (const out::Row& r : rows)
+            if (const std::string* v = std::get_if<std::string>(&r[c])) ++(*counts)[*v];
+    }
+    i.statuses.assign(statuses.begin(), statuses.end());
+    i.labels.assign(labels.begin(), labels.end());
+    return i;
+}
+
 MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std::string& output, bool force) {
     if (inputs.empty()) throw SweepError("merge: no input files");
     const WriterLock lock(output);

@@ -50,6 +50,19 @@ bool empty_sweep_file(const std::string& path);
 /// Throws SweepError saying what does not match.
 out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int shard_index, int shard_count);
 
+/// What `snakesweep info` shows: a sweep file's identity and progress, from its root
+/// attributes and /summary (readable while the sweep runs: the last commit).
+struct SweepInfo {
+    std::string program, program_version, created, config_name, config_path, config_hash, shard, swept, merged_from;
+    std::int64_t format_version = 0;
+    std::int64_t run_count = 0;  ///< runs of the config (all shards); 0 if unknown (simulate)
+    std::size_t finished = 0;    ///< rows of /summary
+    bool complete = false;
+    bool labelled = false;                              ///< /summary has the label columns
+    std::vector<std::pair<std::string, std::size_t>> statuses, labels;  ///< counts, sorted by name
+};
+SweepInfo read_sweep_info(const std::string& path);
+
 struct MergeResult {
     std::size_t runs = 0;                ///< runs in the merged file
     std::int64_t total = 0;              ///< runs of the config

@@ -2,6 +2,7 @@
 //   exact(v):  the shortest text that reads back as the same double ("0.1", "1", "2.5e-07");
 //              for anything that is read again: command lines, attributes, config hashes.
 //   hex16(h):  a 64-bit hash as 16 hex digits.
+//   json_string(s): s as a quoted JSON string (quotes, backslashes and control characters escaped).
 #pragma once
 
 #include <charconv>
@@ -21,6 +22,23 @@ inline std::string hex16(std::uint64_t h) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
     return buf;
+}
+
+inline std::string json_string(const std::string& s) {
+    std::string q = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') {
+            q += '\\';
+            q += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+            q += buf;
+        } else {
+            q += c;
+        }
+    }
+    return q + "\"";
 }
 
 }  // namespace snake

@@ -11,6 +11,7 @@ add_executable(snakesweep
   cmd_wheel.cpp
   cmd_series.cpp
   cmd_classify.cpp
+  cmd_info.cpp
   cli_checks.cpp
 )
 target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11)

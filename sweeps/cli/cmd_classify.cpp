@@ -7,6 +7,7 @@
 #include "sweeps/sweep_file.hpp"
 
 #include <cstdio>
+#include <map>
 #include <memory>
 
 namespace snake {
@@ -14,6 +15,7 @@ namespace snake {
 CommandRunner add_classify_command(CLI::App& app) {
     auto path = std::make_shared<std::string>();
     auto th = std::make_shared<cls::RobotThresholds>();
+    auto dry = std::make_shared<bool>(false);
     CLI::App* cmd = app.add_subcommand("classify", "label every run of a sweep file and write the labels into /summary");
     cmd->add_option("file", *path, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
     cmd->add_option("--still-omega", th->still_omega, "mean |omega| below this: stationary [rad/s]")->capture_default_str();
@@ -23,8 +25,21 @@ CommandRunner add_classify_command(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--swing-share", th->swing_share, "share of the left-right difference in spectral lines above this: meandering")
         ->capture_default_str();
-    return [path, th]() -> int {
+    cmd->add_flag("--dry-run", *dry,
+                  "print each run's id and label, write nothing (works while the sweep is running)");
+    return [path, th, dry]() -> int {
         try {
+            if (*dry) {
+                std::map<std::string, std::size_t> counts;
+                for (const auto& [id, label] : labels_of_sweep_file(*path, *th)) {
+                    std::printf("%lld %s\n", static_cast<long long>(id), label.c_str());
+                    ++counts[label];
+                }
+                std::string s;
+                for (const auto& [label, n] : counts) s += (s.empty() ? "" : ", ") + label + " " + std::to_string(n);
+                std::fprintf(stderr, "snakesweep classify: dry run, nothing written: %s\n", s.empty() ? "no runs" : s.c_str());
+                return 0;
+            }
             const std::size_t n = label_sweep_file(*path, *th);
             std::fprintf(stderr, "snakesweep classify: %zu runs labelled in %s\n", n, path->c_str());
         } catch (const SweepError& e) {

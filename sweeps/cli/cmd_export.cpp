@@ -23,12 +23,7 @@ std::string json_cell(const out::AttrValue& v) {
         return exact(*d);
     }
     if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
-    std::string q = "\"";
-    for (char c : std::get<std::string>(v)) {
-        if (c == '"' || c == '\\') q += '\\';
-        q += c;
-    }
-    return q + "\"";
+    return json_string(std::get<std::string>(v));
 }
 
 std::string csv_cell(const out::AttrValue& v) {

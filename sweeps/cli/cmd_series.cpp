@@ -172,15 +172,6 @@ void read_h5(const std::string& spec, std::vector<double>& x, std::vector<double
     if (t.size() != x.size()) t.clear();
 }
 
-std::string json_escape(const std::string& s) {
-    std::string o;
-    for (char c : s) {
-        if (c == '"' || c == '\\') o += '\\';
-        o += c;
-    }
-    return o;
-}
-
 }  // namespace
 
 int run_series(const SeriesArgs& a) {
@@ -248,8 +239,9 @@ int run_series(const SeriesArgs& a) {
     if (a.json) {
         // JSON has no NaN or Inf: a non-finite number is null
         const auto J = [](double v) { return std::isfinite(v) ? exact(v) : std::string("null"); };
-        std::printf("{\"series\": \"%s\", \"label\": \"%s\", \"reason\": \"%s\", \"n\": %zu, \"dt\": %s,\n",
-                    json_escape(name).c_str(), ev.label.c_str(), json_escape(ev.reason).c_str(), ev.n, J(ev.dt).c_str());
+        std::printf("{\"series\": %s, \"label\": %s, \"reason\": %s, \"n\": %zu, \"dt\": %s,\n",
+                    json_string(name).c_str(), json_string(ev.label).c_str(), json_string(ev.reason).c_str(), ev.n,
+                    J(ev.dt).c_str());
         std::printf(" \"lyapunov\": %s, \"lyapunov_uncertainty\": %s, \"lyapunov_kantz\": %s,\n", J(ev.lyapunov.exponent).c_str(),
                     J(ev.lyapunov.uncertainty).c_str(), J(ev.lyapunov.kantz_exponent).c_str());
         std::printf(" \"k01\": %s, \"spectral_entropy\": %s, \"line_share\": %s, \"independent_frequencies\": %d,\n",

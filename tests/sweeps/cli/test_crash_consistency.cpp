@@ -138,3 +138,47 @@ TEST_CASE("a full disk stops run with exit status 1 and --resume completes the f
         snake_test::require_same_sweep(ref, out);
     }
 }
+
+TEST_CASE("info export and classify --dry-run read a sweep while it runs and the sweep ends as without them", "[kill]") {
+    const std::string cfg = tmp("readers.toml"), ref = tmp("readers_ref.h5"), out = tmp("readers_run.h5");
+    std::ofstream(cfg) << "[fixed]\ncars = 2\nduration = 20\ntransient = 10\n[vary]\nk = [0.5, 1, 1.5, 2, 2.5, 3]\n";
+    remove_output(ref);
+    REQUIRE(snakesweep({"run", cfg, "-o", ref, "--threads", "1", "-q"}).status == 0);
+    remove_output(out);
+    const pid_t writer = fork();
+    REQUIRE(writer >= 0);
+    if (writer == 0) {
+        execl(SNAKESWEEP_BIN, SNAKESWEEP_BIN, "run", cfg.c_str(), "-o", out.c_str(), "--threads", "1", "-q",
+              static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    long last_finished = -1;
+    int reads = 0, seen_partial = 0;
+    for (;;) {
+        int st = 0;
+        if (waitpid(writer, &st, WNOHANG) == writer) {
+            REQUIRE(WIFEXITED(st));
+            REQUIRE(WEXITSTATUS(st) == 0);
+            break;
+        }
+        if (!snake_test::exists(out)) continue;
+        const std::string json = tmp("readers.json");
+        const auto info = snake_test::run_with_fault({SNAKESWEEP_BIN, "info", out, "--json"}, {}, json);
+        const std::string text = snake_test::slurp(json);
+        if (info.status == 2 && text.find("not an HDF5 file") != std::string::npos) continue;  // before the first commit
+        INFO(text);
+        REQUIRE(info.status == 0);
+        const auto at = text.find("\"finished\": ");
+        REQUIRE(at != std::string::npos);
+        const long finished = std::stol(text.substr(at + 12));
+        CHECK(finished >= last_finished);  // never goes back
+        last_finished = finished;
+        if (text.find("\"complete\": false") != std::string::npos) ++seen_partial;
+        CHECK(snakesweep({"export", out, "--csv", "-o", tmp("readers.csv")}).status == 0);
+        CHECK(snakesweep({"classify", "--dry-run", out}).status == 0);
+        ++reads;
+    }
+    INFO(reads << " reads, " << seen_partial << " of an unfinished file");
+    CHECK(seen_partial > 0);
+    snake_test::require_same_sweep(ref, out);
+}

@@ -1,0 +1,76 @@
+// snakesweep info OUT.h5 [--json]: what a sweep file holds (its config, shard, how many runs
+// are finished of how many, complete or not, the count of each status and label). Safe
+// while the sweep runs: it reads the last commit and never blocks the writer.
+#include "engine/base/format.hpp"
+#include "output/h5_file.hpp"
+#include "sweeps/cli/commands.hpp"
+#include "sweeps/sweep_file.hpp"
+
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace snake {
+
+namespace {
+
+std::string counts_text(const std::vector<std::pair<std::string, std::size_t>>& counts) {
+    std::string s;
+    for (const auto& [name, n] : counts) s += (s.empty() ? "" : ", ") + name + " " + std::to_string(n);
+    return s.empty() ? "none" : s;
+}
+
+std::string counts_json(const std::vector<std::pair<std::string, std::size_t>>& counts) {
+    std::string s = "{";
+    for (const auto& [name, n] : counts) s += (s.size() > 1 ? ", " : "") + json_string(name) + ": " + std::to_string(n);
+    return s + "}";
+}
+
+}  // namespace
+
+CommandRunner add_info_command(CLI::App& app) {
+    auto path = std::make_shared<std::string>();
+    auto json = std::make_shared<bool>(false);
+    CLI::App* cmd = app.add_subcommand("info", "what a sweep file holds: config, progress, statuses and labels");
+    cmd->add_option("file", *path, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
+    cmd->add_flag("--json", *json, "one JSON object");
+    return [path, json]() -> int {
+        SweepInfo i;
+        try {
+            i = read_sweep_info(*path);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "snakesweep info: error: %s\n", e.what());
+            return kExitBadInput;
+        }
+        const std::string of = i.run_count > 0 ? std::to_string(i.run_count) : std::string("?");
+        if (*json) {
+            std::printf("{\"file\": %s, \"program\": %s, \"program_version\": %s, \"format_version\": %lld, "
+                        "\"created\": %s, \"config_name\": %s, \"config_path\": %s, \"config_hash\": %s, "
+                        "\"shard\": %s, \"swept\": %s, \"run_count\": %lld, \"finished\": %zu, \"complete\": %s, "
+                        "\"labelled\": %s, \"statuses\": %s, \"labels\": %s}\n",
+                        json_string(*path).c_str(), json_string(i.program).c_str(), json_string(i.program_version).c_str(),
+                        static_cast<long long>(i.format_version), json_string(i.created).c_str(),
+                        json_string(i.config_name).c_str(), json_string(i.config_path).c_str(), json_string(i.config_hash).c_str(),
+                        json_string(i.shard).c_str(), json_string(i.swept).c_str(), static_cast<long long>(i.run_count),
+                        i.finished, i.complete ? "true" : "false", i.labelled ? "true" : "false",
+                        counts_json(i.statuses).c_str(), counts_json(i.labels).c_str());
+            return 0;
+        }
+        std::printf("file      %s\n", path->c_str());
+        std::printf("program   %s %s, format %lld, created %s\n", i.program.c_str(), i.program_version.c_str(),
+                    static_cast<long long>(i.format_version), i.created.c_str());
+        if (!i.config_hash.empty())
+            std::printf("config    %s%s%s, hash %s\n", i.config_name.c_str(), i.config_name.empty() ? "" : " ",
+                        (i.config_name.empty() ? i.config_path : "(" + i.config_path + ")").c_str(), i.config_hash.c_str());
+        if (!i.swept.empty()) std::printf("swept     %s\n", i.swept.c_str());
+        if (!i.shard.empty()) std::printf("shard     %s\n", i.shard.c_str());
+        if (!i.merged_from.empty()) std::printf("merged    from %s\n", i.merged_from.c_str());
+        std::printf("runs      %zu finished of %s%s\n", i.finished, of.c_str(),
+                    i.complete ? ", complete" : ", not complete (--resume continues)");
+        std::printf("status    %s\n", counts_text(i.statuses).c_str());
+        std::printf("labels    %s\n", i.labelled ? counts_text(i.labels).c_str() : "not labelled (snakesweep classify)");
+        return 0;
+    };
+}
+
+}  // namespace snake
