@@ -226,6 +226,7 @@ void H5File::write_run(const RunData& run) {
     }
     Hid g(H5Gcreate2(f, gpath.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group " + gpath);
     for (const auto& [k, v] : run.attrs) write_attr(g, k, v);
+    write_attr(g, "data_hash", stored_data_hash(run.arrays));
     for (const Array& a : run.arrays) {
         const int rank = a.cols == 1 && a.column_names.empty() ? 1 : 2;  // a 2-D array may have 0 columns
         hsize_t dims[2] = {a.rows, a.cols};
@@ -251,6 +252,35 @@ void H5File::write_run(const RunData& run) {
             write_attr(ds, "columns", joined);
         }
     }
+}
+
+std::string H5File::verify_run(const std::string& id) const {
+    const hid_t f = static_cast<hid_t>(id_);
+    const std::string gpath = "runs/" + id;
+    if (H5Lexists(f, gpath.c_str(), H5P_DEFAULT) <= 0) return "no group " + gpath;
+    const std::string want = string_attr(attrs(gpath), "data_hash");
+    if (want.empty()) return {};
+    Hid g(H5Gopen2(f, gpath.c_str(), H5P_DEFAULT), H5Gclose, "open " + gpath);
+    H5G_info_t info;
+    check(H5Gget_info(g, &info), "inspect " + gpath);
+    std::vector<Array> arrays;
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+        const ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+        if (len < 0) return "cannot list " + gpath;
+        std::string name(static_cast<std::size_t>(len) + 1, '\0');
+        H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
+        name.resize(static_cast<std::size_t>(len));
+        Array a;
+        a.name = name;
+        try {
+            a.data = read_array(gpath + "/" + name, &a.rows, &a.cols);
+        } catch (const H5Error& e) {
+            return e.what();
+        }
+        arrays.push_back(std::move(a));
+    }
+    const std::string got = stored_data_hash(arrays);
+    return got == want ? std::string() : gpath + ": its data hash " + got + " is not the recorded " + want;
 }
 
 bool H5File::has_run(const std::string& id) const {

@@ -40,7 +40,12 @@ public:
     H5File& operator=(const H5File&) = delete;
     ~H5File();
 
+    /// Writes /runs/<run.id> with its arrays and attributes, and the attribute data_hash
+    /// (stored_data_hash(run)).
     void write_run(const RunData& run);
+    /// Checks /runs/<id> against its data_hash attribute by reading every dataset back.
+    /// Returns "" if it matches (or the group predates data_hash), else what is wrong.
+    std::string verify_run(const std::string& id) const;
     bool has_run(const std::string& id) const;
     void append_summary(const std::vector<Row>& rows);
     /// Replaces the whole summary table (e.g. with its rows sorted).

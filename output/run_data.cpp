@@ -1,6 +1,13 @@
 #include "output/run_data.hpp"
 
+#include "engine/base/fnv1a.hpp"
+#include "engine/base/format.hpp"
+
 #include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace snake::out {
 
@@ -13,6 +20,24 @@ std::string check_array(const Array& a) {
         return "array " + a.name + " names " + std::to_string(a.column_names.size()) + " columns of " +
                std::to_string(a.cols);
     return {};
+}
+
+std::string stored_data_hash(const std::vector<Array>& arrays) {
+    std::vector<const Array*> sorted;
+    for (const Array& a : arrays) sorted.push_back(&a);
+    std::sort(sorted.begin(), sorted.end(), [](const Array* x, const Array* y) { return x->name < y->name; });
+    Fnv1a h;
+    for (const Array* a : sorted) {
+        h.add(a->name);
+        const std::uint64_t shape[2] = {a->rows, a->cols};
+        h.add(shape, sizeof shape);
+        for (double v : a->data) {
+            double stored = a->float32 ? static_cast<double>(static_cast<float>(v)) : v;
+            if (std::isnan(stored)) stored = std::numeric_limits<double>::quiet_NaN();  // one NaN, whatever its payload
+            h.add(&stored, sizeof stored);
+        }
+    }
+    return hex16(h.value());
 }
 
 std::string string_attr(const Attrs& attrs, const std::string& key) {

@@ -44,6 +44,10 @@ using Row = std::vector<AttrValue>;
 /// Length of fixed-size string cells in the summary table.
 constexpr std::size_t kSummaryStringLength = 32;
 
+/// FNV-1a of a run's arrays as stored and read back (float32 arrays rounded to float): name,
+/// rows, columns and values of each array in name order. As 16 hex digits.
+std::string stored_data_hash(const std::vector<Array>& arrays);
+
 /// Checks an Array's shape; returns an empty string or what is wrong.
 std::string check_array(const Array& a);
 

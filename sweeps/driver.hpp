@@ -36,6 +36,7 @@ struct SweepResult {
     std::size_t failed = 0;     ///< diverged or error
     int interrupted = 0;        ///< the signal that stopped the sweep early (SIGINT, SIGTERM), else 0
     double wall_seconds = 0;
+    std::vector<std::string> repaired;  ///< runs of a resumed file that failed their check (then run again)
 };
 
 

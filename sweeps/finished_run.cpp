@@ -19,7 +19,10 @@ FinishedRun simulate_run(const SweepConfig& c, std::size_t id) {
         rec.message = e.what();
     }
     const auto sid = static_cast<std::int64_t>(id);
-    return FinishedRun{sid, to_run_data(sid, spec, rec), to_summary_row(sid, spec, rec), rec.status != RunStatus::ok};
+    FinishedRun run{sid, to_run_data(sid, spec, rec), to_summary_row(sid, spec, rec), rec.status != RunStatus::ok};
+    run.data.attrs["run_id"] = sid;  // what --resume checks a group against (sweep_writer.cpp)
+    run.data.attrs["config_hash"] = c.hash_hex();
+    return run;
 }
 
 namespace {

@@ -34,7 +34,34 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o) : lock_(o.
         for (out::Row& r : rows_) r.resize(own.size());
         file_.rewrite_summary(own, rows_);
     }
-    for (const out::Row& r : rows_) done.insert(std::get<std::int64_t>(r[0]));
+    // Every run is checked before it is trusted: its group exists, says it is this run of
+    // this config, and its datasets read back to its data hash. A run that fails is removed
+    // and simulated again.
+    const std::string config_hash = c.hash_hex();
+    std::vector<out::Row> trusted;
+    for (out::Row& r : rows_) {
+        const std::int64_t id = std::get<std::int64_t>(r[0]);
+        const std::string g = run_group_name(id);
+        std::string why = file_.verify_run(g);
+        if (why.empty()) {
+            const out::Attrs a = file_.attrs(run_path(id));
+            const auto it = a.find("run_id");
+            const std::int64_t* gid = it != a.end() ? std::get_if<std::int64_t>(&it->second) : nullptr;
+            if (it != a.end() && (!gid || *gid != id))
+                why = "its group holds run " + (gid ? std::to_string(*gid) : std::string("?"));
+            const std::string h = out::string_attr(a, "config_hash");
+            if (!h.empty() && h != config_hash) why = "its group was made by config " + h;
+        }
+        if (!why.empty()) {
+            result_.repaired.push_back("run " + g + ": " + why + "; simulating it again");
+            if (file_.has_run(g)) file_.delete_run(g);
+            continue;
+        }
+        done.insert(id);
+        trusted.push_back(std::move(r));
+    }
+    if (trusted.size() != rows_.size()) file_.replace_summary(trusted);
+    rows_ = std::move(trusted);
     for (const std::string& g : file_.run_ids())
         if (!done.count(std::stoll(g))) file_.delete_run(g);
     file_.flush();

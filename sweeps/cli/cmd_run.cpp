@@ -132,6 +132,7 @@ CommandRunner add_run_command(CLI::App& app) {
             const bool ranks = mpi && mpi->size() > 1;
             const SweepResult r = ranks ? run_sweep_mpi(config, o, *mpi) : run_sweep(config, o);
             if (ranks && mpi->rank() != 0) return 0;
+            for (const std::string& note : r.repaired) std::fprintf(stderr, "snakesweep run: warning: %s\n", note.c_str());
             if (r.interrupted) {
                 std::fprintf(stderr, "snakesweep run: interrupted: %zu runs kept in %s; --resume continues\n",
                              r.done + r.skipped, o.output.c_str());

@@ -146,6 +146,33 @@ k = [1.0, 2.0, 3.0, 4.0]
 a = [1.0, 1.25]
 )";
 
+TEST_CASE("resume checks every run before it trusts it and simulates a bad one again", "[sweep]") {
+    const auto c = snake::parse_config(kSmall, "small.toml");
+    const std::string ref = tmp("verify_ref.h5"), bad = tmp("verify_bad.h5");
+    snake::run_sweep(c, options(ref, 2));
+    snake::run_sweep(c, options(bad, 2));
+    {
+        H5File f = H5File::open(bad, true);
+        CHECK(f.verify_run("000003").empty());
+        f.set_attr("runs/000003", "run_id", std::int64_t{4});                   // a group holding another run
+        f.set_attr("runs/000005", "data_hash", std::string("0123456789abcdef"));  // data that does not read back
+        f.set_attr("runs/000006", "config_hash", std::string("ffffffffffffffff"));
+        f.set_attr("/", "complete", std::int64_t{0});
+        CHECK_THAT(f.verify_run("000005"), Catch::Contains("is not the recorded 0123456789abcdef"));
+    }
+    auto o = options(bad, 2);
+    o.force = false;
+    o.resume = true;
+    const auto r = snake::run_sweep(c, o);
+    CHECK(r.done == 3);
+    CHECK(r.skipped == 5);
+    REQUIRE(r.repaired.size() == 3);
+    CHECK_THAT(r.repaired[0], Catch::Contains("run 000003: its group holds run 4; simulating it again"));
+    CHECK_THAT(r.repaired[1], Catch::Contains("run 000005"));
+    CHECK_THAT(r.repaired[2], Catch::Contains("made by config ffffffffffffffff"));
+    snake_test::require_same_sweep(ref, bad);
+}
+
 TEST_CASE("kill -9 during a sweep and --resume lose nothing and equal an uninterrupted sweep", "[sweep][kill]") {
     const std::string cfg = write_config("kill.toml", kEightRuns);
     const std::string out = tmp("killed.h5"), ref = tmp("uninterrupted.h5");
