@@ -25,10 +25,26 @@ bool has_hdf5_signature(const std::string& path) {
     return n == 8 && std::memcmp(head, sig, 8) == 0;
 }
 
-// The driver's message if it has one, else HDF5's generic one.
+// The innermost message of HDF5's error stack (e.g. "truncated file: eof = 3000, ..."),
+// or "" if there is none; the stack itself is never printed.
+std::string hdf5_reason() {
+    std::string reason;
+    H5Ewalk2(
+        H5E_DEFAULT, H5E_WALK_UPWARD,
+        [](unsigned n, const H5E_error2_t* e, void* out) -> herr_t {
+            if (n == 0 && e->desc) *static_cast<std::string*>(out) = e->desc;
+            return 0;
+        },
+        &reason);
+    return reason;
+}
+
+// The driver's message if it has one, else HDF5's innermost one after `fallback`.
 std::string why(const std::string& fallback) {
     const std::string e = atomic_driver_error();
-    return e.empty() ? fallback : e;
+    if (!e.empty()) return e;
+    const std::string r = hdf5_reason();
+    return r.empty() ? fallback : fallback + " (" + r + ")";
 }
 
 void quiet_hdf5() {

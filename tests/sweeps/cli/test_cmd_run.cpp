@@ -154,3 +154,23 @@ TEST_CASE("the paper-modes sweep: labels of the converged engine", "[cli][physic
     CHECK(std::get<double>(rows[2][omega]) == Approx(-std::get<double>(rows[3][omega])).epsilon(0.1));
     for (std::size_t i : {4, 5}) CHECK(std::get<std::string>(rows[i][label]) == "chaotic");
 }
+
+TEST_CASE("a damaged file gives one line that says what and where and never HDF5's error stack", "[cli]") {
+    const std::string cfg = write("damaged.toml", kTiny), out = tmp("damaged_src.h5"), cut = tmp("damaged.h5");
+    std::remove(out.c_str());
+    REQUIRE(run("run " + cfg + " -o " + out + " -q").status == 0);
+    {
+        std::ifstream in(out, std::ios::binary);
+        std::string head(3000, '\0');
+        in.read(head.data(), 3000);
+        std::ofstream(cut, std::ios::binary) << head;
+    }
+    for (const std::string& cmd : {"export " + cut, "info " + cut, "classify " + cut, "run " + cfg + " -o " + cut + " --resume"}) {
+        INFO(cmd);
+        const auto r = run(cmd);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(cut) && Catch::Contains("truncated file"));
+        CHECK_THAT(r.err, !Catch::Contains("HDF5-DIAG") && !Catch::Contains("#000"));
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') <= 2);  // the warning about the short window, the error
+    }
+}
