@@ -11,6 +11,12 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(SNAKESWEEP_TESTS "Build the Catch2 tests" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer for the project's code (scripts/test.sh --sanitize).
+option(SNAKESWEEP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(SNAKESWEEP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(PkgConfig REQUIRED)
 # Debian ships Bullet twice; the double-precision build is the one we want for

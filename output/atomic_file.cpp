@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 
@@ -379,12 +380,19 @@ void AtomicFile::discard_pending() {
 bool AtomicFile::commit(bool wait_for_readers) {
     if (mode_ == Mode::read || failed()) return true;
     if (pending_.empty() && size_ == disk_size_ && low_water_ == disk_size_) return true;
-    while (::flock(fd_, LOCK_EX | (wait_for_readers ? 0 : LOCK_NB)) != 0) {
-        if (errno == EWOULDBLOCK && !wait_for_readers) return false;
-        if (errno != EINTR) {
+    bool told = false;
+    while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+        if (errno == EINTR) continue;
+        if (errno != EWOULDBLOCK) {
             error_ = errno_text("lock", path_);
             throw IoError(error_);
         }
+        if (!wait_for_readers) return false;
+        if (!told) {  // a reader holds the file (an open h5py session, say)
+            std::fprintf(stderr, "snakesweep: waiting for the programs reading %s to close it\n", path_.c_str());
+            told = true;
+        }
+        ::usleep(20000);
     }
     try {
         write_journal(regions_to_restore());

@@ -4,9 +4,13 @@
 // a message (empty at first, then its finished run) and gets back the next run id, or -1
 // when there is nothing left: ranks that finish early ask for more. Rank 0 writes every run
 // through the same SweepWriter as the threaded driver, so the file equals a one-process
-// sweep. Each worker simulates one run at a time.
+// sweep. Each worker simulates one run at a time. SIGINT / SIGTERM (which mpirun forwards to
+// every rank) stop the sweep: rank 0 stops at once, abandoning the runs in flight (every run
+// written is committed), reports the interruption and ends the job; the workers ignore the
+// signal so that rank 0 can do so.
 #include "sweeps/mpi_driver.hpp"
 
+#include "sweeps/interrupt.hpp"
 #include "sweeps/progress.hpp"
 #include "sweeps/sweep_writer.hpp"
 
@@ -16,6 +20,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <thread>
 
 namespace snake {
 
@@ -31,12 +36,22 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
     const std::vector<std::size_t> pending = writer.pending();
     SweepResult& res = writer.result();
     Progress progress(res.planned, res.skipped, o.progress);
+    InterruptGuard interrupts;
     std::size_t next = 0;
     int running = size - 1;
     std::string error;
     while (running > 0) {
+        // Polled, not blocking, so that a signal is seen at once: mpirun kills the ranks a
+        // second after it forwards SIGTERM, so the runs in flight are abandoned (every run
+        // written so far is committed) and the caller ends the job (MpiSession::abort).
         MPI_Status st;
-        MPI_Probe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &st);
+        int ready = 0;
+        MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &ready, &st);
+        if (interrupt_signal() != 0) break;
+        if (!ready) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            continue;
+        }
         int bytes = 0;
         MPI_Get_count(&st, MPI_CHAR, &bytes);
         std::vector<char> buf(static_cast<std::size_t>(bytes));
@@ -50,7 +65,7 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
                 error = e.what();  // stop handing out work; let every worker finish
             }
         }
-        if (next < pending.size() && error.empty()) {
+        if (next < pending.size() && error.empty() && interrupt_signal() == 0) {
             send_work(st.MPI_SOURCE, static_cast<std::int64_t>(pending[next++]));
         } else {
             send_work(st.MPI_SOURCE, -1);
@@ -58,13 +73,19 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
         }
     }
     progress.finish();
-    if (!error.empty()) throw SweepError("writing " + o.output + ": " + error + " (the file keeps every run written before; --resume completes it)", 1);
+    if (!error.empty()) throw SweepError(error + "; --resume completes it once the cause is fixed", 1);
+    if (interrupt_signal() != 0) {
+        res.interrupted = interrupt_signal();
+        res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return res;  // not complete: --resume continues
+    }
     writer.finish();
     res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;
 }
 
 void work(const SweepConfig& c) {
+    InterruptGuard interrupts;  // the signal is rank 0's to act on
     std::vector<char> message;  // empty: "give me work"
     for (;;) {
         MPI_Send(message.data(), static_cast<int>(message.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);

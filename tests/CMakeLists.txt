@@ -19,9 +19,16 @@ function(snake_test name library)
   endif()
   # "-w NoTests": a CTest entry whose filter runs no test case fails instead of passing.
   # Test names must not contain ',' (the discovery script splits names on it).
-  catch_discover_tests(${name} TEST_SPEC "~[slow]" TEST_PREFIX "${name}:" EXTRA_ARGS -w NoTests)
+  # Under the sanitizers, the memory-bound test of the sweep driver needs ASan's quarantine
+  # off (freed memory is otherwise held back and counted as growth).
+  set(env "")
+  if(SNAKESWEEP_SANITIZE AND name STREQUAL "test_sweeps_driver")
+    set(env ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0:quarantine_size_mb=0")
+  endif()
+  catch_discover_tests(${name} TEST_SPEC "~[slow]" TEST_PREFIX "${name}:" EXTRA_ARGS -w NoTests
+                       PROPERTIES LABELS default ${env})
   catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}:" EXTRA_ARGS -w NoTests
-                       PROPERTIES LABELS slow)
+                       PROPERTIES LABELS slow ${env})
 endfunction()
 
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)

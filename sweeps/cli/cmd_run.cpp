@@ -136,6 +136,10 @@ CommandRunner add_run_command(CLI::App& app) {
             if (r.interrupted) {
                 std::fprintf(stderr, "snakesweep run: interrupted: %zu runs kept in %s; --resume continues\n",
                              r.done + r.skipped, o.output.c_str());
+                if (ranks) {  // the workers wait for work: end the job
+                    std::fflush(stderr);
+                    mpi->abort(interrupted_exit_status(r.interrupted));
+                }
                 return interrupted_exit_status(r.interrupted);
             }
             if (!args->no_classify) label_sweep_file(o.output);

@@ -93,23 +93,17 @@ static ssize_t torn(ssize_t (*w)(int, const void*, size_t, off_t), int fd, const
     return -1;
 }
 
-ssize_t pwrite(int fd, const void* buf, size_t n, off_t off) {
-    REAL(pwrite);
-    switch (step_of(fd_matches(fd), grows(fd, off, n))) {
-        case FAIL_NOSPC: errno = ENOSPC; return -1;
-        case KILL_NOW: return torn(real_pwrite, fd, buf, n, off, 1);
+#define POSITIONAL_WRITE(name)                                      \
+    ssize_t name(int fd, const void* buf, size_t n, off_t off) {    \
+        REAL(name);                                                 \
+        switch (step_of(fd_matches(fd), grows(fd, off, n))) {       \
+            case FAIL_NOSPC: errno = ENOSPC; return -1;             \
+            case KILL_NOW: return torn(real_##name, fd, buf, n, off, 1); \
+        }                                                           \
+        return real_##name(fd, buf, n, off);                        \
     }
-    return real_pwrite(fd, buf, n, off);
-}
-
-ssize_t pwrite64(int fd, const void* buf, size_t n, off_t off) {
-    REAL(pwrite64);
-    switch (step_of(fd_matches(fd), grows(fd, off, n))) {
-        case FAIL_NOSPC: errno = ENOSPC; return -1;
-        case KILL_NOW: return torn(real_pwrite64, fd, buf, n, off, 1);
-    }
-    return real_pwrite64(fd, buf, n, off);
-}
+POSITIONAL_WRITE(pwrite)
+POSITIONAL_WRITE(pwrite64)
 
 ssize_t write(int fd, const void* buf, size_t n) {
     REAL(write);

@@ -269,7 +269,7 @@ TEST_CASE("SIGINT and SIGTERM stop a sweep cleanly: exit 130 or 143 and --resume
     }
 }
 
-TEST_CASE("a second writer is refused before it touches the file: run --force and classify name the holder", "[sweep][lock]") {
+TEST_CASE("a second writer is refused before it touches the file: run --force and --resume and classify name the holder", "[sweep][lock]") {
     const std::string cfg = write_config("lock.toml", kEightRuns);
     const std::string out = tmp("locked.h5");
     std::remove(out.c_str());
@@ -279,11 +279,15 @@ TEST_CASE("a second writer is refused before it touches the file: run --force an
     const int forced = shell(std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + out + " --force -q 2> " + err);
     const std::string said = snake_test::slurp(err);
     const int labelled = shell(std::string(SNAKESWEEP_BIN) + " classify " + out + " 2>/dev/null");
+    // HDF5's own file locking off (as the issue tried): the writer lock does not depend on it
+    const int resumed = shell("HDF5_USE_FILE_LOCKING=FALSE " + std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + out +
+                              " --resume -q 2>/dev/null");
     int st = 0;
     waitpid(pid, &st, 0);
     CHECK(forced == 2);
     CHECK_THAT(said, Catch::Contains("being written by another snakesweep (pid " + std::to_string(pid)));
     CHECK(labelled == 2);
+    CHECK(resumed == 2);
     // the first writer was not disturbed: it finished a complete, readable file
     REQUIRE(WIFEXITED(st));
     CHECK(WEXITSTATUS(st) == 0);

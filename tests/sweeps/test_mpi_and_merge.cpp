@@ -10,6 +10,10 @@
 #include <cstdio>
 #include <fstream>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdlib>
 
 using snake::out::H5File;
 using snake_test::exists;
@@ -54,6 +58,36 @@ TEST_CASE("the MPI path with two ranks writes the file of a one-process sweep", 
     CHECK(shell(mpirun + bin() + " run " + cfg + " -o " + two + " --force -q 2>/dev/null") != 0);
 #endif
 }
+
+#ifdef SNAKESWEEP_WITH_MPI  // (without MPI, the test above checks that mpirun is refused)
+TEST_CASE("SIGTERM to mpirun stops an MPI sweep cleanly and --resume completes it", "[sweep][mpi][kill]") {
+    const std::string cfg = tmp("mpi_term.toml"), ref = tmp("mpi_term_ref.h5"), out = tmp("mpi_term.h5"),
+                      err = tmp("mpi_term.err");
+    std::ofstream(cfg) << "[fixed]\ncars = 3\nduration = 40\ntransient = 20\n[vary]\nk = [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4]\n";
+    REQUIRE(shell(bin() + " run " + cfg + " -o " + ref + " --force -q 2>/dev/null") == 0);
+    std::remove(out.c_str());
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        std::freopen(err.c_str(), "w", stderr);
+        setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+        setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+        setenv("OMPI_MCA_rmaps_base_oversubscribe", "1", 1);
+        execlp("mpirun", "mpirun", "-np", "3", SNAKESWEEP_BIN, "run", cfg.c_str(), "-o", out.c_str(), "-q",
+               static_cast<char*>(nullptr));
+        _exit(127);
+    }
+    usleep(2500000);  // MPI start-up, then a few of the 8 runs (each about 1.3 s of one core)
+    ::kill(pid, SIGTERM);
+    int st = 0;
+    waitpid(pid, &st, 0);
+    const std::string text = snake_test::slurp(err);
+    INFO(text);
+    CHECK_THAT(text, Catch::Contains("interrupted:") && Catch::Contains("--resume continues"));
+    REQUIRE(shell(bin() + " run " + cfg + " -o " + out + " --resume -q 2>/dev/null") == 0);
+    snake_test::require_same_sweep(ref, out);
+}
+#endif
 
 TEST_CASE("two shards merged equal the one-process sweep and merge refuses mixed configs", "[sweep][merge]") {
     const std::string cfg = tmp("merge.toml"), one = tmp("merge_one.h5"), s0 = tmp("s0.h5"), s1 = tmp("s1.h5"),
