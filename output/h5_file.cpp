@@ -460,7 +460,7 @@ void H5File::flush(bool wait_for_readers) {
     const herr_t rc = H5Fflush(f, H5F_SCOPE_GLOBAL);
     if (h) h->wait_for_readers = true;
     if (h && h->file->failed())
-        throw H5Error(h->file->error() + " (" + path_ + " keeps what its last complete flush wrote)");
+        throw H5WriteError(h->file->error() + " (" + path_ + " keeps what its last complete flush wrote)");
     check(rc, "flush " + path_);
 }
 

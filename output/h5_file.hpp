@@ -24,6 +24,12 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// A write that failed while running (a full disk): exit status 1, not 2.
+class H5WriteError : public H5Error {
+public:
+    using H5Error::H5Error;
+};
+
 constexpr std::int64_t kFormatVersion = 1;
 
 class H5File {

@@ -3,6 +3,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
 
 namespace snake {
 
@@ -20,8 +23,15 @@ std::string non_finite_argument(int argc, char** argv) {
 
 std::string bad_output(const std::string& output, const std::vector<std::string>& inputs) {
     if (output == "-") return "-o -: writing to standard output is not supported; give a file name";
+    std::string dir = std::filesystem::path(output).parent_path().string();
+    if (dir.empty()) dir = ".";
+    struct stat sd;
+    if (::stat(dir.c_str(), &sd) != 0 || !S_ISDIR(sd.st_mode))
+        return "-o " + output + ": the directory " + dir + " does not exist";
+    if (::access(dir.c_str(), W_OK) != 0) return "-o " + output + ": the directory " + dir + " is not writable";
     struct stat so;
     if (::stat(output.c_str(), &so) != 0) return {};
+    if (S_ISDIR(so.st_mode)) return "-o " + output + " is a directory";
     for (const std::string& in : inputs) {
         struct stat si;
         if (::stat(in.c_str(), &si) == 0 && si.st_dev == so.st_dev && si.st_ino == so.st_ino)

@@ -45,6 +45,9 @@ CommandRunner add_classify_command(CLI::App& app) {
         } catch (const SweepError& e) {
             std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());
             return e.status();
+        } catch (const out::H5WriteError& e) {  // a write error (a full disk)
+            std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());
+            return 1;
         } catch (const out::H5Error& e) {
             std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());
             return kExitBadInput;

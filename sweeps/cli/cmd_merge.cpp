@@ -2,6 +2,7 @@
 // Refuses shards of different configs and runs present twice; reports missing runs (the
 // merged file can then be completed with `snakesweep run CONFIG --resume -o OUT.h5`).
 #include "output/h5_file.hpp"
+#include "sweeps/cli/cli_checks.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/sweep_file.hpp"
 
@@ -19,6 +20,10 @@ struct MergeArgs {
 };
 
 int merge(const MergeArgs& a) {
+    if (const std::string why = bad_output(a.output, a.inputs); !why.empty()) {
+        std::fprintf(stderr, "snakesweep merge: error: %s\n", why.c_str());
+        return kExitBadInput;
+    }
     const MergeResult m = merge_sweep_files(a.inputs, a.output, a.force);
     std::fprintf(stderr, "snakesweep merge: %zu runs from %zu files -> %s\n", m.runs, a.inputs.size(), a.output.c_str());
     if (!m.missing.empty()) {
@@ -45,9 +50,15 @@ CommandRunner add_merge_command(CLI::App& app) {
         } catch (const SweepError& e) {
             std::fprintf(stderr, "snakesweep merge: error: %s\n", e.what());
             return kExitBadInput;
+        } catch (const out::H5WriteError& e) {  // a write error (a full disk)
+            std::fprintf(stderr, "snakesweep merge: error: %s\n", e.what());
+            return 1;
         } catch (const out::H5Error& e) {
             std::fprintf(stderr, "snakesweep merge: error: %s\n", e.what());
             return kExitBadInput;
+        } catch (const std::exception& e) {  // a write error while merging
+            std::fprintf(stderr, "snakesweep merge: error: %s\n", e.what());
+            return 1;
         }
     };
 }

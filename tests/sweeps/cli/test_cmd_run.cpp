@@ -174,3 +174,19 @@ TEST_CASE("a damaged file gives one line that says what and where and never HDF5
         CHECK(std::count(r.err.begin(), r.err.end(), '\n') <= 2);  // the warning about the short window, the error
     }
 }
+
+TEST_CASE("an output in a missing directory or that is a directory or an input is refused with status 2", "[cli]") {
+    const std::string cfg = write("outdir.toml", kTiny), src = tmp("outdir_src.h5");
+    for (const std::string& cmd : {"run " + cfg + " -o " + tmp("no_such_dir/x.h5"), "run " + cfg + " -o " + tmp(""),
+                                   "merge " + src + " -o " + tmp("no_such_dir/x.h5")}) {
+        INFO(cmd);
+        const auto r = run(cmd);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains("does not exist") || Catch::Contains("is a directory"));
+    }
+    std::remove(src.c_str());
+    REQUIRE(run("run " + cfg + " -o " + src + " -q").status == 0);
+    const auto r = run("merge " + src + " -o " + src + " --force");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("refusing to overwrite"));
+}
