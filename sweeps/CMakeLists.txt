@@ -9,6 +9,7 @@ add_library(snake_sweeps
   writer_lock.cpp
   label_sweep.cpp
   driver.cpp
+  critical_k.cpp
   finished_run.cpp
   progress.cpp
   interrupt.cpp

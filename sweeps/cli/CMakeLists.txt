@@ -12,6 +12,7 @@ add_executable(snakesweep
   cmd_series.cpp
   cmd_classify.cpp
   cmd_info.cpp
+  cmd_kc.cpp
   cli_checks.cpp
 )
 target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11)

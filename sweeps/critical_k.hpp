@@ -1,0 +1,61 @@
+// The critical rod constant k_c of a train: where locomotion sets in (paper, Sec. "critical
+// k"). Two values, each bracketed to a tolerance:
+//   k_c(start): the smallest k at which the train, started from the spec's initial condition
+//               (at rest), moves and keeps moving: bisection over independent runs;
+//   k_c(cycle): the smallest k at which the locomotive limit cycle exists: from a moving
+//               state the train keeps its state while k is lowered step by step (adiabatic
+//               continuation); the last interval is then bisected from the restored state.
+// k_c(cycle) <= k_c(start) where the rest state and the limit cycle coexist (hysteresis).
+//
+// "Moving" is the criterion: mean |omega| of all wheels over the last `window` seconds of a
+// trial above `moving_omega`. Results do not depend on the number of threads: every round
+// evaluates the same points (a fixed three per interval), in parallel across cases and points.
+#pragma once
+
+#include "engine/robot_spec.hpp"
+
+#include <string>
+#include <vector>
+
+namespace snake {
+
+struct KcCriterion {
+    double trial = 120;         ///< s, length of a start trial (from rest)
+    double settle = 40;         ///< s at each k of the continuation (and of its bisection trials)
+    double window = 20;         ///< s, the end of a trial over which mean |omega| is taken
+    double moving_omega = 2.0;  ///< rad/s; mean |omega| above this: moving
+};
+
+struct KcOptions {
+    double k_lo = 0.0;          ///< N, the search interval
+    double k_hi = 2.0;
+    double tol = 0.005;         ///< N, width of the final brackets
+    double cycle_step = 0.02;   ///< N, the continuation's step down in k
+    bool cycle = true;          ///< also k_c(cycle) (the continuation)
+    int threads = 0;            ///< 0: all cores
+    KcCriterion criterion;
+};
+
+/// One critical value: k_c in (below, above]; NaN bounds when not found (see note).
+struct KcBracket {
+    double below = 0, above = 0;
+    int trials = 0;              ///< simulations (or continuation steps) it took
+    double simulated = 0;        ///< s of simulated time it took
+    std::string note;            ///< why it was not found ("" when found)
+    bool found() const { return note.empty(); }
+    double value() const { return 0.5 * (below + above); }
+};
+
+struct KcResult {
+    KcBracket start, cycle;
+};
+
+/// Mean |omega| over all wheels of a running simulation during the last `window` of the next
+/// `seconds` (sampled every step's 10 ms). Advances the simulation by `seconds`.
+double mean_abs_omega_ahead(class Simulation& sim, double seconds, double window);
+
+/// k_c of each case (the spec's k is ignored; its a, cars, slope, ... are used). Cases and
+/// trials run in parallel. Throws InvalidSpec for a bad case or options.
+std::vector<KcResult> find_kc(const std::vector<SimSpec>& cases, const KcOptions& options);
+
+}  // namespace snake
