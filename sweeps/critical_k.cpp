@@ -25,7 +25,6 @@ SimSpec with_k(const SimSpec& base, double k) {
     return s;
 }
 
-bool moving(double mean_abs_omega, const KcCriterion& c) { return mean_abs_omega > c.moving_omega; }
 
 // One bisection round's points in (lo, hi]: a fixed three, so results do not depend on threads.
 std::vector<double> interior_points(double lo, double hi) {
@@ -49,22 +48,23 @@ void narrow(double& lo, double& hi, const std::vector<std::pair<double, bool>>& 
 struct Trial {
     std::size_t case_index;
     double k;
-    double mean = 0;
+    OmegaWindows omega;
 };
 
 template <class Run>
 void run_parallel(std::vector<Trial>& trials, int threads, Run run) {
     const auto n = static_cast<long long>(trials.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (long long i = 0; i < n; ++i) trials[static_cast<std::size_t>(i)].mean = run(trials[static_cast<std::size_t>(i)]);
+    for (long long i = 0; i < n; ++i) trials[static_cast<std::size_t>(i)].omega = run(trials[static_cast<std::size_t>(i)]);
 }
 
 void check(const std::vector<SimSpec>& cases, const KcOptions& o) {
     if (!(o.k_lo >= 0 && o.k_hi > o.k_lo)) throw InvalidSpec("kc: the search interval needs 0 <= k_lo < k_hi");
     if (!(o.tol > 0) || !(o.cycle_step > 0)) throw InvalidSpec("kc: tol and the continuation step must be > 0");
     const KcCriterion& c = o.criterion;
-    if (!(c.window > 0 && c.trial >= c.window && c.settle >= c.window))
-        throw InvalidSpec("kc: the window must be > 0 and no longer than a trial or a settle");
+    if (!(c.window > 0 && c.trial >= 2 * c.window && c.settle >= 2 * c.window))
+        throw InvalidSpec("kc: the window must be > 0 and at most half a trial and half a settle");
+    if (!(c.hold >= 0 && c.hold <= 1)) throw InvalidSpec("kc: hold must be in [0, 1]");
     for (const SimSpec& s : cases) {
         for (const CarList& l : s.per_car)
             if (l.field == "k" || l.field == "a")
@@ -92,7 +92,7 @@ void find_start(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
                 ks.insert(ks.begin(), lo[i]);
                 ks.push_back(hi[i]);
             }
-            for (double k : ks) trials.push_back({i, k});
+            for (double k : ks) trials.push_back({i, k, {}});
         }
         if (trials.empty()) break;
         run_parallel(trials, threads, run);
@@ -100,7 +100,7 @@ void find_start(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
             if (!active[i]) continue;
             std::vector<std::pair<double, bool>> ev;
             for (const Trial& t : trials)
-                if (t.case_index == i) ev.emplace_back(t.k, moving(t.mean, c));
+                if (t.case_index == i) ev.emplace_back(t.k, t.omega.moving(c));
             KcBracket& b = out[i].start;
             b.trials += static_cast<int>(ev.size());
             b.simulated += c.trial * static_cast<double>(ev.size());
@@ -143,10 +143,10 @@ std::vector<double> descend(const SimSpec& spec, double k0, const KcOptions& o, 
             break;
         }
         sim.set_drive(next, a);
-        const double m = mean_abs_omega_ahead(sim, c.settle, c.window);
+        const OmegaWindows m = mean_abs_omega_ahead(sim, c.settle, c.window);
         ++b.trials;
         b.simulated += c.settle;
-        if (!moving(m, c)) {
+        if (!m.moving(c)) {
             b.below = next;
             b.above = k;
             break;
@@ -200,14 +200,14 @@ void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
         std::vector<Trial> trials;
         for (std::size_t i = 0; i < cases.size(); ++i)
             if (active[i])
-                for (double k : interior_points(out[i].cycle.below, out[i].cycle.above)) trials.push_back({i, k});
+                for (double k : interior_points(out[i].cycle.below, out[i].cycle.above)) trials.push_back({i, k, {}});
         if (trials.empty()) break;
         run_parallel(trials, threads, run);
         for (std::size_t i = 0; i < cases.size(); ++i) {
             if (!active[i]) continue;
             std::vector<std::pair<double, bool>> ev;
             for (const Trial& t : trials)
-                if (t.case_index == i) ev.emplace_back(t.k, moving(t.mean, c));
+                if (t.case_index == i) ev.emplace_back(t.k, t.omega.moving(c));
             KcBracket& b = out[i].cycle;
             b.trials += static_cast<int>(ev.size());
             b.simulated += (base_time[i] + c.settle) * static_cast<double>(ev.size());
@@ -221,22 +221,24 @@ void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
 
 }  // namespace
 
-double mean_abs_omega_ahead(Simulation& sim, double seconds, double window) {
+OmegaWindows mean_abs_omega_ahead(Simulation& sim, double seconds, double window) {
     const double dt = sim.spec().numerics.dt;
-    const long long total = std::llround(seconds / dt), last = std::min(total, std::llround(window / dt));
+    const long long total = std::llround(seconds / dt), w = std::min(total / 2, std::llround(window / dt));
     const long long every = std::max(1LL, std::llround(kSampleEvery / dt));
-    for (long long i = 0; i < total - last; ++i) sim.step();
-    double sum = 0;
-    long long samples = 0;
-    for (long long i = 0; i < last; ++i) {
+    for (long long i = 0; i < total - 2 * w; ++i) sim.step();
+    double sum[2] = {0, 0};
+    long long samples[2] = {0, 0};
+    for (long long i = 0; i < 2 * w; ++i) {
         sim.step();
         if ((i + 1) % every != 0) continue;
-        for (int w = 0; w < sim.wheels(); ++w) sum += std::fabs(sim.wheel(w).omega);
-        samples += sim.wheels();
+        const int which = i < w ? 0 : 1;
+        for (int k = 0; k < sim.wheels(); ++k) sum[which] += std::fabs(sim.wheel(k).omega);
+        samples[which] += sim.wheels();
     }
     sim.advance(0);  // the health check that advance() does after its steps
-    if (sim.status() != RunStatus::ok) return kNaN;  // diverged: neither moving nor at rest
-    return samples > 0 ? sum / static_cast<double>(samples) : 0.0;
+    if (sim.status() != RunStatus::ok) return {kNaN, kNaN};  // diverged: neither moving nor at rest
+    auto mean = [&](int j) { return samples[j] > 0 ? sum[j] / static_cast<double>(samples[j]) : 0.0; };
+    return {mean(0), mean(1)};
 }
 
 std::vector<KcResult> find_kc(const std::vector<SimSpec>& cases, const KcOptions& options) {

@@ -8,7 +8,9 @@
 // k_c(cycle) <= k_c(start) where the rest state and the limit cycle coexist (hysteresis).
 //
 // "Moving" is the criterion: mean |omega| of all wheels over the last `window` seconds of a
-// trial above `moving_omega`. Results do not depend on the number of threads: every round
+// trial above `moving_omega`, and not dying away: at least `hold` times its mean over the
+// window before. (A train whose drive is too weak coasts to rest with a time constant of
+// about 13 s; the hold keeps such coasting from passing for a limit cycle.) Results do not depend on the number of threads: every round
 // evaluates the same points (a fixed three per interval), in parallel across cases and points.
 #pragma once
 
@@ -24,6 +26,13 @@ struct KcCriterion {
     double settle = 40;         ///< s at each k of the continuation (and of its bisection trials)
     double window = 20;         ///< s, the end of a trial over which mean |omega| is taken
     double moving_omega = 2.0;  ///< rad/s; mean |omega| above this: moving
+    double hold = 0.7;          ///< ... if also at least this share of the window before
+};
+
+/// Mean |omega| of all wheels over the last two windows of a stretch of simulation.
+struct OmegaWindows {
+    double previous = 0, last = 0;  ///< rad/s; NaN if the run diverged
+    bool moving(const KcCriterion& c) const { return last > c.moving_omega && last >= c.hold * previous; }
 };
 
 struct KcOptions {
@@ -50,9 +59,9 @@ struct KcResult {
     KcBracket start, cycle;
 };
 
-/// Mean |omega| over all wheels of a running simulation during the last `window` of the next
-/// `seconds` (sampled every step's 10 ms). Advances the simulation by `seconds`.
-double mean_abs_omega_ahead(class Simulation& sim, double seconds, double window);
+/// Mean |omega| over all wheels of a running simulation during the last two windows of the
+/// next `seconds` (sampled every 10 ms). Advances the simulation by `seconds` (>= 2 windows).
+OmegaWindows mean_abs_omega_ahead(class Simulation& sim, double seconds, double window);
 
 /// k_c of each case (the spec's k is ignored; its a, cars, slope, ... are used). Cases and
 /// trials run in parallel. Throws InvalidSpec for a bad case or options.

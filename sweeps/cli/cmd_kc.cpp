@@ -113,7 +113,7 @@ int run_kc(const KcArgs& args) {
             std::ofstream f(tmp);
             f << "# snakesweep kc: " << command_line("snakesweep kc", args.spec) << (args.vary.empty() ? "" : " --vary " + args.vary)
               << "\n# moving: mean |omega| over the last " << exact(c.window) << " s above " << exact(c.moving_omega)
-              << " rad/s; start trials " << exact(c.trial) << " s from rest; continuation steps of "
+              << " rad/s and at least " << exact(c.hold) << " of the window before; start trials " << exact(c.trial) << " s from rest; continuation steps of "
               << exact(args.kc.cycle_step) << " N, " << exact(c.settle) << " s each\n";
             f << (vp ? vp->name : "case") << "\tstart_below\tstart_above\tcycle_below\tcycle_above\tstart_trials\tcycle_trials\n";
             for (std::size_t i = 0; i < results.size(); ++i)
@@ -137,16 +137,16 @@ int run_kc(const KcArgs& args) {
             if (vp) std::printf("\"%s\": %s, ", vp->name, exact(varied[i]).c_str());
             std::printf("\"start\": %s,\n  \"cycle\": %s,\n", bracket_json(results[i].start).c_str(),
                         bracket_json(results[i].cycle).c_str());
-            std::printf("  \"criterion\": {\"moving_omega\": %s, \"window_s\": %s, \"trial_s\": %s, \"settle_s\": %s, "
+            std::printf("  \"criterion\": {\"moving_omega\": %s, \"hold\": %s, \"window_s\": %s, \"trial_s\": %s, \"settle_s\": %s, "
                         "\"cycle_step\": %s, \"tol\": %s}}",
-                        exact(c.moving_omega).c_str(), exact(c.window).c_str(), exact(c.trial).c_str(),
+                        exact(c.moving_omega).c_str(), exact(c.hold).c_str(), exact(c.window).c_str(), exact(c.trial).c_str(),
                         exact(c.settle).c_str(), exact(args.kc.cycle_step).c_str(), exact(args.kc.tol).c_str());
         }
         std::printf("\n]\n");
         return 0;
     }
-    std::printf("moving: mean |omega| of all wheels over the last %s s above %s rad/s\n", exact(c.window).c_str(),
-                exact(c.moving_omega).c_str());
+    std::printf("moving: mean |omega| of all wheels over the last %s s above %s rad/s and at least %s of the %s s before\n",
+                exact(c.window).c_str(), exact(c.moving_omega).c_str(), exact(c.hold).c_str(), exact(c.window).c_str());
     for (std::size_t i = 0; i < results.size(); ++i) {
         const KcResult& r = results[i];
         if (vp) std::printf("%s = %s\n", vp->name, exact(varied[i]).c_str());
@@ -176,6 +176,8 @@ CommandRunner add_kc_command(CLI::App& app) {
     cmd->add_option("--settle", o.criterion.settle, "time at each k of the continuation [s]")->capture_default_str();
     cmd->add_option("--window", o.criterion.window, "the end of a trial that is averaged [s]")->capture_default_str();
     cmd->add_option("--moving-omega", o.criterion.moving_omega, "mean |omega| above this: moving [rad/s]")
+        ->capture_default_str();
+    cmd->add_option("--hold", o.criterion.hold, "... and at least this share of the window before (not coasting to rest)")
         ->capture_default_str();
     cmd->add_option("--threads", o.threads, "threads (default: all cores)");
     cmd->add_option("--vary", args->vary, "one k_c per value of a parameter")->type_name("NAME=V1,V2,...");

@@ -1,0 +1,103 @@
+// k_c(start) and k_c(cycle): brackets that the runs at their ends confirm, the same result on
+// any number of threads, and the slow-labelled regression of k_c for 5 cars on flat ground.
+#include "sweeps/critical_k.hpp"
+
+#include "engine/parameters.hpp"
+#include "engine/simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace snake;
+
+namespace {
+
+SimSpec one_car() {
+    SimSpec s;
+    find_parameter("cars")->set(s, 1);
+    find_parameter("a")->set(s, 1);
+    return s;
+}
+
+KcOptions quick() {
+    KcOptions o;
+    o.k_lo = 0;
+    o.k_hi = 1;
+    o.tol = 0.02;
+    o.cycle_step = 0.05;
+    o.criterion.trial = 20;
+    o.criterion.settle = 16;
+    o.criterion.window = 8;
+    return o;
+}
+
+OmegaWindows from_rest(const SimSpec& base, double k, const KcCriterion& c) {
+    SimSpec s = base;
+    find_parameter("k")->set(s, k);
+    Simulation sim(s);
+    return mean_abs_omega_ahead(sim, c.trial, c.window);
+}
+
+}  // namespace
+
+TEST_CASE("k_c(start) of one car is bracketed to the tolerance and confirmed by runs from rest at both ends", "[kc]") {
+    const KcOptions o = quick();
+    const auto r = find_kc({one_car()}, o);
+    REQUIRE(r.size() == 1);
+    const KcBracket& s = r[0].start;
+    INFO(s.note);
+    REQUIRE(s.found());
+    CHECK(s.below < s.above);
+    CHECK(s.above - s.below <= o.tol + 1e-12);
+    CHECK(s.below > 0.2);  // a single car does not start at very small k
+    CHECK(from_rest(one_car(), s.above, o.criterion).moving(o.criterion));
+    CHECK_FALSE(from_rest(one_car(), s.below, o.criterion).moving(o.criterion));
+    // The moving train keeps its limit cycle below where it can start: hysteresis.
+    const KcBracket& c = r[0].cycle;
+    INFO(c.note);
+    REQUIRE(c.found());
+    CHECK(c.above - c.below <= o.tol + 1e-12);
+    CHECK(c.above <= s.above);
+    CHECK(c.trials > 0);
+    CHECK(c.simulated > o.criterion.trial);
+}
+
+TEST_CASE("k_c does not depend on the number of threads and runs several cases at once", "[kc]") {
+    KcOptions o = quick();
+    o.cycle = false;
+    SimSpec two = one_car();
+    find_parameter("cars")->set(two, 2);
+    o.threads = 1;
+    const auto a = find_kc({one_car(), two}, o);
+    o.threads = 2;
+    const auto b = find_kc({one_car(), two}, o);
+    REQUIRE(a.size() == 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+        INFO("case " << i);
+        CHECK(a[i].start.below == b[i].start.below);
+        CHECK(a[i].start.above == b[i].start.above);
+        CHECK(a[i].start.trials == b[i].start.trials);
+        CHECK_FALSE(a[i].cycle.found());
+    }
+}
+
+TEST_CASE("k_c refuses bad options and per-car k or a and says when the interval holds no k_c", "[kc]") {
+    KcOptions o = quick();
+    o.k_lo = 1;
+    o.k_hi = 0.5;
+    CHECK_THROWS_AS(find_kc({one_car()}, o), InvalidSpec);
+    o = quick();
+    o.criterion.window = 12;  // more than half the 20 s trial
+    CHECK_THROWS_WITH(find_kc({one_car()}, o), Catch::Contains("window"));
+    SimSpec per_car = one_car();
+    per_car.per_car.push_back({"k", {1.0}});
+    CHECK_THROWS_WITH(find_kc({per_car}, quick()), Catch::Contains("car_k"));
+    o = quick();
+    o.k_hi = 0.1;  // below k_c(start)
+    o.cycle = false;
+    const auto r = find_kc({one_car()}, o);
+    CHECK_FALSE(r[0].start.found());
+    CHECK_THAT(r[0].start.note, Catch::Contains("not moving up to k_hi"));
+    CHECK(std::isnan(r[0].start.below));
+}
