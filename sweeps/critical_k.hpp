@@ -9,8 +9,10 @@
 //
 // "Moving" is the criterion: mean |omega| of all wheels over the last `window` seconds of a
 // trial above `moving_omega`, and not dying away: at least `hold` times its mean over the
-// window before. (A train whose drive is too weak coasts to rest with a time constant of
-// about 13 s; the hold keeps such coasting from passing for a limit cycle.) Results do not depend on the number of threads: every round
+// window before. A train whose drive is too weak coasts to rest (time constant about 13 s
+// without drive), but just below k_c(cycle) the decay is very slow (one car at k = 0.1, just
+// below its k_c(cycle), rolls for ~1000 s before it stops): the hold over whole windows
+// tells the decay from a limit cycle; a longer settle checks it. Results do not depend on the number of threads: every round
 // evaluates the same points (a fixed three per interval), in parallel across cases and points.
 #pragma once
 
@@ -23,10 +25,10 @@ namespace snake {
 
 struct KcCriterion {
     double trial = 120;         ///< s, length of a start trial (from rest)
-    double settle = 40;         ///< s at each k of the continuation (and of its bisection trials)
+    double settle = 60;         ///< s at each k of the continuation (and of its bisection trials)
     double window = 20;         ///< s, the end of a trial over which mean |omega| is taken
     double moving_omega = 2.0;  ///< rad/s; mean |omega| above this: moving
-    double hold = 0.7;          ///< ... if also at least this share of the window before
+    double hold = 0.9;          ///< ... if also at least this share of the window before
 };
 
 /// Mean |omega| of all wheels over the last two windows of a stretch of simulation.

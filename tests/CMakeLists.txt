@@ -71,6 +71,7 @@ snake_test(test_sweeps_simulate snake_output sweeps/cli/test_cmd_simulate.cpp BI
 snake_test(test_sweeps_cmd_run snake_output sweeps/cli/test_cmd_run.cpp BINARY)
 snake_test(test_sweeps_cmd_keys snake_engine sweeps/cli/test_cmd_keys.cpp BINARY)
 snake_test(test_sweeps_cmd_series snake_classify sweeps/cli/test_cmd_series.cpp BINARY)
+snake_test(test_sweeps_cmd_kc snake_output sweeps/cli/test_cmd_kc.cpp BINARY)
 snake_test(test_sweeps_crash_consistency snake_output sweeps/cli/test_crash_consistency.cpp BINARY)
 add_dependencies(test_sweeps_crash_consistency fault_shim)
 target_compile_definitions(test_sweeps_crash_consistency PRIVATE FAULT_SHIM="$<TARGET_FILE:fault_shim>")

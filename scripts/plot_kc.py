@@ -1,0 +1,72 @@
+#!/usr/bin/python3
+"""k_c against one parameter, from the table that `snakesweep kc --vary NAME=... -o T.tsv`
+writes: k_c(start) (from rest) and k_c(cycle) (by continuation) as their brackets, the
+hysteresis region between them shaded.
+
+    scripts/plot_kc.py T.tsv -o PICTURE.png   (or .svg)
+
+Prints the picture's number of distinct colours (a check that it is not blank).
+Exit status 2 for a file that is not such a table.
+"""
+import argparse
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+COLUMNS = ["start_below", "start_above", "cycle_below", "cycle_above"]
+
+
+def read_table(path):
+    try:
+        with open(path) as f:
+            lines = [line.rstrip("\n") for line in f]
+    except OSError as e:
+        sys.stderr.write(f"plot_kc: cannot read {path}: {e.strerror}\n")
+        sys.exit(2)
+    comments = [line[1:].strip() for line in lines if line.startswith("#")]
+    rows = [line.split("\t") for line in lines if line and not line.startswith("#")]
+    if not rows or rows[0][1:5] != COLUMNS:
+        sys.stderr.write(f"plot_kc: {path} is not a table of snakesweep kc (no header NAME\t{chr(9).join(COLUMNS)})\n")
+        sys.exit(2)
+    header, body = rows[0], rows[1:]
+
+    def value(text):
+        return float("nan") if text == "null" else float(text)
+
+    data = np.array([[value(c) for c in r[:5]] for r in body], dtype=float).reshape(-1, 5)
+    return header[0], data, comments
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("table")
+    p.add_argument("-o", "--output", required=True)
+    a = p.parse_args()
+    name, d, comments = read_table(a.table)
+    x = d[:, 0]
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for lo, hi, colour, label in ((1, 2, "tab:red", "$k_c$(start): from rest"),
+                                  (3, 4, "tab:blue", "$k_c$(cycle): limit cycle lost")):
+        mid = 0.5 * (d[:, lo] + d[:, hi])
+        ax.errorbar(x, mid, yerr=0.5 * (d[:, hi] - d[:, lo]), fmt="o-", color=colour, capsize=3, label=label)
+    ok = np.isfinite(d[:, 2]) & np.isfinite(d[:, 3])
+    if ok.any():
+        ax.fill_between(x[ok], d[ok, 3], d[ok, 2], color="0.85", label="rest and cycle coexist")
+    ax.set_xlabel(name)
+    ax.set_ylabel("$k$ (N)")
+    ax.legend(fontsize=8)
+    if comments:
+        ax.set_title(comments[0][:90], fontsize=7)
+    fig.tight_layout()
+    fig.savefig(a.output, dpi=120)
+    fig.canvas.draw()
+    pixels = np.asarray(fig.canvas.buffer_rgba())[:, :, :3].reshape(-1, 3)
+    print(f"plot_kc: {a.output}: {len(np.unique(pixels, axis=0))} distinct colours")
+
+
+if __name__ == "__main__":
+    main()
