@@ -50,7 +50,10 @@ TEST_CASE("k_c(start) of one car is bracketed to the tolerance and confirmed by 
     REQUIRE(s.found());
     CHECK(s.below < s.above);
     CHECK(s.above - s.below <= o.tol + 1e-12);
-    CHECK(s.below > 0.2);  // a single car does not start at very small k
+    // Pinned (snakesweep kc --cars 1 --a 1 --k-hi 1 --tol 0.02 --trial 20 --settle 16 --window 8
+    // --step 0.05 gave start (0.390625, 0.40625], cycle (0.15625, 0.16875]): a change of the
+    // engine that moves k_c by more than the tolerance fails here.
+    CHECK(s.value() == Approx(0.398).margin(0.02));
     CHECK(from_rest(one_car(), s.above, o.criterion).moving(o.criterion));
     CHECK_FALSE(from_rest(one_car(), s.below, o.criterion).moving(o.criterion));
     // The moving train keeps its limit cycle below where it can start: hysteresis.
@@ -59,6 +62,7 @@ TEST_CASE("k_c(start) of one car is bracketed to the tolerance and confirmed by 
     REQUIRE(c.found());
     CHECK(c.above - c.below <= o.tol + 1e-12);
     CHECK(c.above <= s.above);
+    CHECK(c.value() == Approx(0.1625).margin(0.03));
     CHECK(c.trials > 0);
     CHECK(c.simulated > o.criterion.trial);
 }
@@ -100,4 +104,19 @@ TEST_CASE("k_c refuses bad options and per-car k or a and says when the interval
     CHECK_FALSE(r[0].start.found());
     CHECK_THAT(r[0].start.note, Catch::Contains("not moving up to k_hi"));
     CHECK(std::isnan(r[0].start.below));
+}
+
+TEST_CASE("k_c of 5 cars on flat ground with a = 1 stays where snakesweep measured it", "[kc][slow]") {
+    // snakesweep kc --cars 5 --a 1 --json (the default criterion: 120 s trials from rest, a
+    // continuation in steps of 0.02 N of 60 s each, 20 s windows, hold 0.9, tol 0.005) gave
+    // start (0.388671875, 0.390625] and cycle (0.100625, 0.105625] (5 min on 2 cores).
+    SimSpec five;
+    find_parameter("cars")->set(five, 5);
+    find_parameter("a")->set(five, 1);
+    const auto r = find_kc({five}, KcOptions{});
+    INFO(r[0].start.note << " / " << r[0].cycle.note);
+    REQUIRE(r[0].start.found());
+    REQUIRE(r[0].cycle.found());
+    CHECK(r[0].start.value() == Approx(0.3896).margin(0.01));
+    CHECK(r[0].cycle.value() == Approx(0.1031).margin(0.01));
 }

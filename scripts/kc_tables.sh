@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# k_c(start) and k_c(cycle) against the number of cars (1..8, a = 1), against a (0.75..2,
+# 5 cars) and against the slope grade (5 cars, a = 1): a table (TSV) and a figure each, in
+# docs/kc/ (or the folder given by OUT=...). One `snakesweep kc --vary` per table; its cases
+# and trials run in parallel on all cores.
+#   scripts/kc_tables.sh [cars|a|slope|all] [--quick]
+# --quick: k_c(start) only, 40 s trials, tol 0.02 (a few minutes on 2 cores).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+WHAT=${1:-all}
+QUICK=()
+if [ "${2:-}" = "--quick" ] || [ "${1:-}" = "--quick" ]; then
+  QUICK=(--no-cycle --trial 40 --window 10 --tol 0.02)
+  [ "${1:-}" = "--quick" ] && WHAT=all
+fi
+OUT=${OUT:-docs/kc}
+mkdir -p "$OUT"
+BIN=build/sweeps/snakesweep
+table() {  # name, then the kc arguments
+  local name=$1; shift
+  echo "kc_tables: $name ($*)" >&2
+  "$BIN" kc "$@" "${QUICK[@]}" -o "$OUT/kc_$name.tsv"
+  /usr/bin/python3 scripts/plot_kc.py "$OUT/kc_$name.tsv" -o "$OUT/kc_$name.png"
+}
+case "$WHAT" in cars|all) table cars --a 1 --vary cars=1,2,3,4,5,6,7,8 ;; esac
+case "$WHAT" in a|all) table a --cars 5 --vary a=0.75,1,1.25,1.5,1.75,2 ;; esac
+case "$WHAT" in slope|all) table slope --cars 5 --a 1 --k-hi 3 --vary slope=-0.05,-0.025,0,0.025,0.05 ;; esac
