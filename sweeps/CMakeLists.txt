@@ -10,6 +10,7 @@ add_library(snake_sweeps
   label_sweep.cpp
   driver.cpp
   critical_k.cpp
+  continuation.cpp
   finished_run.cpp
   progress.cpp
   interrupt.cpp

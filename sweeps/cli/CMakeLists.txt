@@ -13,6 +13,7 @@ add_executable(snakesweep
   cmd_classify.cpp
   cmd_info.cpp
   cmd_kc.cpp
+  cmd_continuation.cpp
   cli_checks.cpp
 )
 target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11)

@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
-#include <sstream>
 
 namespace snake {
 
@@ -41,28 +40,6 @@ std::string bracket_text(const KcBracket& b) {
     return buf;
 }
 
-// "cars=1,2,3" -> ("cars", {1, 2, 3}); throws CLI::ValidationError.
-std::pair<const ParamInfo*, std::vector<double>> parse_vary(const std::string& text) {
-    const auto eq = text.find('=');
-    const ParamInfo* p = eq == std::string::npos ? nullptr : find_parameter(text.substr(0, eq));
-    if (!p) throw CLI::ValidationError("--vary", "expected NAME=V1,V2,... with NAME a parameter (snakesweep keys), got '" + text + "'");
-    if (std::string(p->name) == "k") throw CLI::ValidationError("--vary", "k is what kc searches");
-    std::vector<double> values;
-    std::stringstream ss(text.substr(eq + 1));
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        char* end = nullptr;
-        const double v = std::strtod(item.c_str(), &end);
-        if (item.empty() || *end != '\0' || !std::isfinite(v))
-            throw CLI::ValidationError("--vary", "'" + item + "' is not a finite number");
-        if (const std::string why = check_parameter(*p, v); !why.empty())
-            throw CLI::ValidationError("--vary", std::string(p->name) + ": " + why);
-        values.push_back(v);
-    }
-    if (values.empty()) throw CLI::ValidationError("--vary", "no values in '" + text + "'");
-    return {p, values};
-}
-
 int run_kc(const KcArgs& args) {
     SimSpec base;
     std::vector<SimSpec> cases;
@@ -79,7 +56,7 @@ int run_kc(const KcArgs& args) {
         if (args.vary.empty()) {
             cases.push_back(base);
         } else {
-            auto [p, values] = parse_vary(args.vary);
+            auto [p, values] = parse_vary(args.vary, "k");
             vp = p;
             varied = values;
             for (double v : values) {

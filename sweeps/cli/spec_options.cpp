@@ -174,4 +174,26 @@ std::string command_line(const std::string& command, const SpecOptions& opts) {
     return cli;
 }
 
+std::pair<const ParamInfo*, std::vector<double>> parse_vary(const std::string& text, const std::string& searched) {
+    const auto eq = text.find('=');
+    const ParamInfo* p = eq == std::string::npos ? nullptr : find_parameter(text.substr(0, eq));
+    if (!p) throw CLI::ValidationError("--vary", "expected NAME=V1,V2,... with NAME a parameter (snakesweep keys), got '" + text + "'");
+    if (p->name == searched) throw CLI::ValidationError("--vary", searched + " is what this command changes itself");
+    std::vector<double> values;
+    std::stringstream ss(text.substr(eq + 1));
+    std::string item;
+    while (std::getline(ss, item, ',')) {
+        char* end = nullptr;
+        const double v = std::strtod(item.c_str(), &end);
+        if (item.empty() || *end != '\0' || !std::isfinite(v))
+            throw CLI::ValidationError("--vary", "'" + item + "' is not a finite number");
+        if (const std::string why = check_parameter(*p, v); !why.empty())
+            throw CLI::ValidationError("--vary", std::string(p->name) + ": " + why);
+        values.push_back(v);
+    }
+    if (values.empty()) throw CLI::ValidationError("--vary", "no values in '" + text + "'");
+    return {p, values};
+}
+
+
 }  // namespace snake

@@ -3,6 +3,7 @@
 // --car-<field> V0,V1,... for every car field; --wall and --box in their tables' order.
 #pragma once
 
+#include "engine/parameters.hpp"
 #include "engine/robot_spec.hpp"
 
 #include <CLI/CLI.hpp>
@@ -31,6 +32,11 @@ void apply_spec_options(const SpecOptions& opts, SimSpec& spec);
 /// The command line that gives `opts` again, numbers at round-trip precision:
 /// "snakesweep simulate --cars 5 --k 2 --reverse --car-k 2,2,0.3 --wall 3,0,8,1.5708".
 std::string command_line(const std::string& command, const SpecOptions& opts);
+
+/// --vary NAME=V1,V2,...: the parameter and its values, each checked against the parameter's
+/// range. `searched`: the parameter the command changes itself (refused). Throws
+/// CLI::ValidationError.
+std::pair<const ParamInfo*, std::vector<double>> parse_vary(const std::string& text, const std::string& searched);
 
 /// "--wheel-friction" for "wheel_friction".
 std::string flag_name(const std::string& parameter);

@@ -4,6 +4,7 @@
 
 #include "tests/test_tmp.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <sstream>
 #include <sys/wait.h>
@@ -70,4 +71,30 @@ TEST_CASE("kc refuses --k and --duration and a bad --vary with status 2", "[cli]
         CHECK(r.status == 2);
         CHECK_THAT(r.err, Catch::Contains("error"));
     }
+}
+
+TEST_CASE("continuation writes its table there and back and plot_continuation.py draws it", "[cli][continuation]") {
+    const std::string table = tmp("profile.tsv"), png = tmp("profile.png");
+    std::remove(table.c_str());
+    const auto r = run("continuation --cars 1 --a 1 --parameter slope --from 0 --to 0.04 --step 0.02 --warmup 20 "
+                       "--settle 10 --window 5 --vary k=1,2 -o " + table);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    const std::string text = slurp(table);
+    CHECK_THAT(text, Catch::Contains("\nk\tslope\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n"));
+    CHECK(std::count(text.begin(), text.end(), '\n') == 3 + 2 * 5);  // 2 comments + header, 5 rows per case
+    CHECK_THAT(text, Catch::Contains("\n2\t0.04\tout\t") && Catch::Contains("\n2\t0\tback\t60\t"));
+    const int raw = std::system(("/usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/scripts/plot_continuation.py " + table +
+                                 " -o " + png + " > " + tmp("plot.txt") + " 2>&1").c_str());
+    const std::string said = slurp(tmp("plot.txt"));
+    INFO(said);
+    REQUIRE(WEXITSTATUS(raw) == 0);
+    const auto at = said.find(": ", said.find(png));
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stoi(said.substr(at + 2)) > 20);
+    CHECK(run("continuation --parameter cars").status == 2);
+    CHECK(run("continuation --slope 0.1").status == 2);  // the ramped parameter given as a flag
+    const int bad = std::system(("/usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/scripts/plot_continuation.py " +
+                                 tmp("kc_err.txt") + " -o " + png + " > /dev/null 2>&1").c_str());
+    CHECK(WEXITSTATUS(bad) == 2);
 }

@@ -1,0 +1,72 @@
+#!/usr/bin/python3
+"""A continuation's steady motion against the ramped parameter, from the table that
+`snakesweep continuation ... -o T.tsv` writes: the velocity up the slope (or --value) on the
+way out (solid) and back (dashed), one colour per case. Hysteresis shows as two branches.
+
+    scripts/plot_continuation.py T.tsv [--value v_slope|mean_abs_omega|speed] -o PICTURE.png
+
+Prints the picture's number of distinct colours (a check that it is not blank).
+Exit status 2 for a file that is not such a table.
+"""
+import argparse
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+UNITS = {"v_slope": "velocity up the slope (m/s)", "mean_abs_omega": "mean |omega| (rad/s)",
+         "speed": "planar speed (m/s)"}
+
+
+def read_table(path):
+    try:
+        with open(path) as f:
+            lines = [line.rstrip("\n") for line in f]
+    except OSError as e:
+        sys.stderr.write(f"plot_continuation: cannot read {path}: {e.strerror}\n")
+        sys.exit(2)
+    comments = [line[1:].strip() for line in lines if line.startswith("#")]
+    rows = [line.split("\t") for line in lines if line and not line.startswith("#")]
+    if not rows or rows[0][2:4] != ["leg", "time"] or "v_slope" not in rows[0]:
+        sys.stderr.write(f"plot_continuation: {path} is not a table of snakesweep continuation\n")
+        sys.exit(2)
+    return rows[0], rows[1:], comments
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("table")
+    p.add_argument("--value", default="v_slope", choices=sorted(UNITS))
+    p.add_argument("-o", "--output", required=True)
+    a = p.parse_args()
+    header, body, comments = read_table(a.table)
+    col = header.index(a.value)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    cases = sorted({r[0] for r in body}, key=float)
+    colours = plt.cm.viridis(np.linspace(0, 0.85, max(1, len(cases))))
+    for case, colour in zip(cases, colours):
+        for leg, style in (("out", "-"), ("back", "--")):
+            pts = [(float(r[1]), float(r[col])) for r in body if r[0] == case and r[2] == leg]
+            if not pts:
+                continue
+            x, y = zip(*pts)
+            label = f"{header[0]} = {case}, {leg}" if header[0] != "case" else leg
+            ax.plot(x, y, style, marker="o", ms=3, color=colour, label=label)
+    ax.axhline(0, color="0.6", lw=0.8)
+    ax.set_xlabel(header[1])
+    ax.set_ylabel(UNITS[a.value])
+    ax.legend(fontsize=7)
+    if comments:
+        ax.set_title(comments[0][:95], fontsize=6)
+    fig.tight_layout()
+    fig.savefig(a.output, dpi=120)
+    fig.canvas.draw()
+    pixels = np.asarray(fig.canvas.buffer_rgba())[:, :, :3].reshape(-1, 3)
+    print(f"plot_continuation: {a.output}: {len(np.unique(pixels, axis=0))} distinct colours")
+
+
+if __name__ == "__main__":
+    main()

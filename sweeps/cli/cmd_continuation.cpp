@@ -1,0 +1,146 @@
+// snakesweep continuation: one parameter (slope, k or a) ramped slowly while the train runs,
+// there and back (sweeps/continuation.hpp), for one case or for every value of another
+// parameter (--vary): text, --json, or a table (-o FILE.tsv) that
+// scripts/plot_continuation.py draws.
+#include "engine/base/format.hpp"
+#include "engine/simulation.hpp"
+#include "sweeps/cli/cli_checks.hpp"
+#include "sweeps/cli/commands.hpp"
+#include "sweeps/cli/spec_options.hpp"
+#include "sweeps/continuation.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+namespace snake {
+
+namespace {
+
+struct ContinuationArgs {
+    SpecOptions spec;
+    ContinuationSpec c;
+    bool one_way = false, json = false;
+    std::string vary, output;
+    int threads = 0;
+};
+
+int run_continuation(const ContinuationArgs& args) {
+    ContinuationSpec c = args.c;
+    c.there_and_back = !args.one_way;
+    SimSpec base;
+    std::vector<SimSpec> cases;
+    std::vector<double> varied;
+    const ParamInfo* vp = nullptr;
+    try {
+        for (const char* refused : {"duration", "transient"})
+            if (args.spec.values.count(refused))
+                throw CLI::ValidationError("--" + std::string(refused), "the run's length is --warmup, --settle and the values");
+        if (args.spec.values.count(c.parameter))
+            throw CLI::ValidationError("--" + c.parameter, c.parameter + " is what the continuation ramps (--from, --to)");
+        apply_spec_options(args.spec, base);
+        if (args.vary.empty()) {
+            cases.push_back(base);
+        } else {
+            auto [p, values] = parse_vary(args.vary, c.parameter);
+            vp = p;
+            varied = values;
+            for (double v : values) {
+                SimSpec s = base;
+                p->set(s, v);
+                cases.push_back(s);
+            }
+        }
+        if (!args.output.empty())
+            if (const std::string why = bad_output(args.output, {}); !why.empty()) throw CLI::ValidationError("-o", why);
+    } catch (const CLI::ValidationError& e) {
+        std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    std::vector<std::vector<ContinuationPoint>> results;
+    try {
+        results = run_continuations(cases, c, args.threads);
+    } catch (const InvalidSpec& e) {
+        std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    const std::string case_name = vp ? vp->name : "case";
+    auto case_value = [&](std::size_t i) { return vp ? exact(varied[i]) : std::string("0"); };
+    if (!args.output.empty()) {
+        const std::string tmp = args.output + ".partial";
+        {
+            std::ofstream f(tmp);
+            f << "# snakesweep continuation: " << command_line("snakesweep continuation", args.spec)
+              << " --parameter " << c.parameter << " --from " << exact(c.start) << " --to " << exact(c.stop) << " --step "
+              << exact(c.step) << (c.there_and_back ? "" : " --one-way") << (args.vary.empty() ? "" : " --vary " + args.vary)
+              << "\n# warm-up " << exact(c.warmup) << " s from rest at the first value, then " << exact(c.settle)
+              << " s at each value; means over its last " << exact(c.window) << " s\n";
+            f << case_name << "\t" << c.parameter << "\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n";
+            for (std::size_t i = 0; i < results.size(); ++i)
+                for (const ContinuationPoint& p : results[i])
+                    f << case_value(i) << "\t" << exact(p.value) << "\t" << (p.leg ? "back" : "out") << "\t" << exact(p.time)
+                      << "\t" << exact(p.mean_abs_omega) << "\t" << exact(p.v_slope) << "\t" << exact(p.speed) << "\t"
+                      << (p.diverged ? 1 : 0) << "\n";
+            if (!f) {
+                std::fprintf(stderr, "snakesweep continuation: error: cannot write %s\n", tmp.c_str());
+                return 1;
+            }
+        }
+        if (std::rename(tmp.c_str(), args.output.c_str()) != 0) {
+            std::fprintf(stderr, "snakesweep continuation: error: cannot rename %s\n", tmp.c_str());
+            return 1;
+        }
+    }
+    if (args.json) {
+        std::printf("[");
+        for (std::size_t i = 0; i < results.size(); ++i) {
+            std::printf("%s\n {\"%s\": %s, \"parameter\": %s, \"points\": [", i ? "," : "", case_name.c_str(),
+                        case_value(i).c_str(), json_string(c.parameter).c_str());
+            for (std::size_t j = 0; j < results[i].size(); ++j) {
+                const ContinuationPoint& p = results[i][j];
+                std::printf("%s\n  {\"value\": %s, \"leg\": \"%s\", \"time\": %s, \"mean_abs_omega\": %s, \"v_slope\": %s, "
+                            "\"speed\": %s, \"diverged\": %s}",
+                            j ? "," : "", exact(p.value).c_str(), p.leg ? "back" : "out", exact(p.time).c_str(),
+                            exact(p.mean_abs_omega).c_str(), exact(p.v_slope).c_str(), exact(p.speed).c_str(),
+                            p.diverged ? "true" : "false");
+            }
+            std::printf("]}");
+        }
+        std::printf("\n]\n");
+        return 0;
+    }
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        if (vp) std::printf("%s = %s\n", vp->name, exact(varied[i]).c_str());
+        std::printf("  %-8s %-5s %10s %12s %10s\n", c.parameter.c_str(), "leg", "t [s]", "|omega| r/s", "v_up m/s");
+        for (const ContinuationPoint& p : results[i])
+            std::printf("  %-8.4g %-5s %10.1f %12.3f %10.4f%s\n", p.value, p.leg ? "back" : "out", p.time, p.mean_abs_omega,
+                        p.v_slope, p.diverged ? "  diverged" : "");
+    }
+    return 0;
+}
+
+}  // namespace
+
+CommandRunner add_continuation_command(CLI::App& app) {
+    auto args = std::make_shared<ContinuationArgs>();
+    CLI::App* cmd = app.add_subcommand("continuation", "ramp slope, k or a slowly while the train runs, there and back");
+    cmd->footer("Example (the paper's velocity profile): snakesweep continuation --cars 5 --a 1 --parameter slope\n"
+                "         --from 0 --to 0.1 --step 0.01 --vary k=2,1.2,0.2 -o profile.tsv   (then scripts/plot_continuation.py)");
+    add_spec_options(*cmd, args->spec);
+    ContinuationSpec& c = args->c;
+    cmd->add_option("--parameter", c.parameter, "what is ramped: slope, k or a")->capture_default_str();
+    cmd->add_option("--from", c.start, "first value")->capture_default_str();
+    cmd->add_option("--to", c.stop, "last value of the way out")->capture_default_str();
+    cmd->add_option("--step", c.step, "step between values (> 0)")->capture_default_str();
+    cmd->add_flag("--one-way", args->one_way, "do not come back from --to to --from");
+    cmd->add_option("--warmup", c.warmup, "s at the first value, from rest")->capture_default_str();
+    cmd->add_option("--settle", c.settle, "s at each later value")->capture_default_str();
+    cmd->add_option("--window", c.window, "s at the end of each value that are averaged")->capture_default_str();
+    cmd->add_option("--vary", args->vary, "one continuation per value of another parameter")->type_name("NAME=V1,V2,...");
+    cmd->add_option("--threads", args->threads, "threads (default: all cores)");
+    cmd->add_flag("--json", args->json, "JSON: one object per case with its points");
+    cmd->add_option("-o,--output", args->output, "also write a table (TSV)")->type_name("FILE.tsv");
+    return [args]() -> int { return run_continuation(*args); };
+}
+
+}  // namespace snake

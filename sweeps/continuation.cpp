@@ -1,0 +1,113 @@
+#include "sweeps/continuation.hpp"
+
+#include "engine/parameters.hpp"
+#include "engine/simulation.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+
+namespace snake {
+
+namespace {
+
+constexpr double kSampleEvery = 0.01;  // s
+
+void check(const std::vector<SimSpec>& cases, const ContinuationSpec& c) {
+    if (c.parameter != "slope" && c.parameter != "k" && c.parameter != "a")
+        throw InvalidSpec("continuation: parameter must be slope, k or a (what a running train can change), not '" +
+                          c.parameter + "'");
+    if (!(c.step > 0) || !std::isfinite(c.start) || !std::isfinite(c.stop))
+        throw InvalidSpec("continuation: needs finite start and stop and a step > 0");
+    if (std::fabs(c.stop - c.start) / c.step > 1e5) throw InvalidSpec("continuation: more than 100000 values");
+    if (!(c.window > 0 && c.settle >= c.window && c.warmup >= c.window))
+        throw InvalidSpec("continuation: the window must be > 0 and no longer than the settle or the warm-up");
+    const ParamInfo* p = find_parameter(c.parameter);
+    for (double v : {c.start, c.stop})
+        if (const std::string why = check_parameter(*p, v); !why.empty())
+            throw InvalidSpec("continuation: " + c.parameter + ": " + why);
+    for (const SimSpec& s : cases) {
+        for (const CarList& l : s.per_car)
+            if (l.field == "k" || l.field == "a")
+                throw InvalidSpec("continuation: car_" + l.field + " is not allowed (k and a are set for every wheel)");
+        const auto errors = s.validate();
+        if (!errors.empty()) throw InvalidSpec("continuation: " + errors.front().text());
+    }
+}
+
+void apply(Simulation& sim, const std::string& parameter, double value, const SimSpec& spec) {
+    if (parameter == "slope") {
+        sim.set_slope(value);
+        return;
+    }
+    double k = used_value(*find_parameter("k"), spec), a = used_value(*find_parameter("a"), spec);
+    (parameter == "k" ? k : a) = value;
+    sim.set_drive(k, a);
+}
+
+// Runs `seconds` and measures the last `window` of it.
+ContinuationPoint measure(Simulation& sim, double seconds, double window) {
+    const double dt = sim.spec().numerics.dt;
+    const long long total = std::llround(seconds / dt), w = std::min(total, std::llround(window / dt));
+    const long long every = std::max(1LL, std::llround(kSampleEvery / dt));
+    for (long long i = 0; i < total - w; ++i) sim.step();
+    double omega = 0, vx = 0, speed = 0;
+    long long n = 0, wheel_samples = 0;
+    for (long long i = 0; i < w; ++i) {
+        sim.step();
+        if ((i + 1) % every != 0) continue;
+        for (int k = 0; k < sim.wheels(); ++k) omega += std::fabs(sim.wheel(k).omega);
+        wheel_samples += sim.wheels();
+        double pos[3], vel[3];
+        sim.centre_of_mass(pos, vel);
+        vx += vel[0];
+        speed += std::hypot(vel[0], vel[1]);
+        ++n;
+    }
+    sim.advance(0);  // the health check
+    ContinuationPoint p;
+    p.time = sim.time();
+    p.diverged = sim.status() != RunStatus::ok;
+    p.mean_abs_omega = wheel_samples ? omega / static_cast<double>(wheel_samples) : 0;
+    p.v_slope = n ? vx / static_cast<double>(n) : 0;
+    p.speed = n ? speed / static_cast<double>(n) : 0;
+    return p;
+}
+
+}  // namespace
+
+std::vector<std::pair<double, int>> continuation_values(const ContinuationSpec& c) {
+    std::vector<std::pair<double, int>> out;
+    const double dir = c.stop >= c.start ? 1.0 : -1.0;
+    const long long n = std::llround(std::floor(std::fabs(c.stop - c.start) / c.step + 1e-9));
+    for (long long i = 0; i <= n; ++i) out.emplace_back(c.start + dir * static_cast<double>(i) * c.step, 0);
+    if (c.there_and_back)
+        for (long long i = n - 1; i >= 0; --i) out.emplace_back(c.start + dir * static_cast<double>(i) * c.step, 1);
+    return out;
+}
+
+std::vector<std::vector<ContinuationPoint>> run_continuations(const std::vector<SimSpec>& cases,
+                                                              const ContinuationSpec& c, int threads) {
+    check(cases, c);
+    const auto values = continuation_values(c);
+    std::vector<std::vector<ContinuationPoint>> out(cases.size());
+    const auto n = static_cast<long long>(cases.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : omp_get_max_threads())
+    for (long long ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        SimSpec start = cases[i];
+        find_parameter(c.parameter)->set(start, values.front().first);
+        Simulation sim(start);
+        for (std::size_t j = 0; j < values.size(); ++j) {
+            if (j > 0) apply(sim, c.parameter, values[j].first, start);
+            ContinuationPoint p = measure(sim, j == 0 ? c.warmup : c.settle, c.window);
+            p.value = values[j].first;
+            p.leg = values[j].second;
+            out[i].push_back(p);
+            if (p.diverged) break;
+        }
+    }
+    return out;
+}
+
+}  // namespace snake

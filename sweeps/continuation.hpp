@@ -1,0 +1,42 @@
+// Adiabatic continuation: one parameter of a running train ramped slowly, the state carried
+// from each value to the next (no restart), the steady motion measured at each value; there
+// and back, to show first-order transitions and their hysteresis (the paper's velocity
+// profile on slopes: a = 1, k = 2.0, 1.2, 0.2).
+#pragma once
+
+#include "engine/robot_spec.hpp"
+
+#include <string>
+#include <vector>
+
+namespace snake {
+
+struct ContinuationSpec {
+    std::string parameter = "slope";  ///< what changes while the train runs: slope, k or a
+    double start = 0, stop = 0.1, step = 0.01;  ///< the values: start, start +- step, ..., stop
+    bool there_and_back = true;       ///< then back from stop to start
+    double warmup = 120;              ///< s at the first value, from rest
+    double settle = 60;               ///< s at each later value
+    double window = 20;               ///< s at the end of each value that is averaged
+};
+
+/// The steady motion at one value of the ramp (means over the window).
+struct ContinuationPoint {
+    double value = 0;
+    int leg = 0;                 ///< 0 on the way out, 1 on the way back
+    double time = 0;             ///< s, simulated time at the end of the window
+    double mean_abs_omega = 0;   ///< rad/s, all wheels
+    double v_slope = 0;          ///< m/s, centre of mass velocity up the slope (+x)
+    double speed = 0;            ///< m/s, planar speed of the centre of mass
+    bool diverged = false;
+};
+
+/// The values of the ramp, in order (start..stop, then back without repeating stop).
+std::vector<std::pair<double, int>> continuation_values(const ContinuationSpec& c);
+
+/// One continuation per case (cases in parallel; results independent of threads). Throws
+/// InvalidSpec for a bad spec or parameter.
+std::vector<std::vector<ContinuationPoint>> run_continuations(const std::vector<SimSpec>& cases,
+                                                              const ContinuationSpec& c, int threads = 0);
+
+}  // namespace snake
