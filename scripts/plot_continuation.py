@@ -9,31 +9,22 @@ Prints the picture's number of distinct colours (a check that it is not blank).
 Exit status 2 for a file that is not such a table.
 """
 import argparse
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from plot_common import read_tsv, save_and_count  # noqa: E402
 
 UNITS = {"v_slope": "velocity up the slope (m/s)", "mean_abs_omega": "mean |omega| (rad/s)",
          "speed": "planar speed (m/s)"}
 
 
 def read_table(path):
-    try:
-        with open(path) as f:
-            lines = [line.rstrip("\n") for line in f]
-    except OSError as e:
-        sys.stderr.write(f"plot_continuation: cannot read {path}: {e.strerror}\n")
-        sys.exit(2)
-    comments = [line[1:].strip() for line in lines if line.startswith("#")]
-    rows = [line.split("\t") for line in lines if line and not line.startswith("#")]
-    if not rows or rows[0][2:4] != ["leg", "time"] or "v_slope" not in rows[0]:
-        sys.stderr.write(f"plot_continuation: {path} is not a table of snakesweep continuation\n")
-        sys.exit(2)
-    return rows[0], rows[1:], comments
+    comments, header, body = read_tsv(path, "plot_continuation", lambda h: h[2:4] == ["leg", "time"] and "v_slope" in h,
+                                      "a table of snakesweep continuation")
+    return header, body, comments
 
 
 def main():
@@ -61,11 +52,7 @@ def main():
     ax.legend(fontsize=7)
     if comments:
         ax.set_title(comments[0][:95], fontsize=6)
-    fig.tight_layout()
-    fig.savefig(a.output, dpi=120)
-    fig.canvas.draw()
-    pixels = np.asarray(fig.canvas.buffer_rgba())[:, :, :3].reshape(-1, 3)
-    print(f"plot_continuation: {a.output}: {len(np.unique(pixels, axis=0))} distinct colours")
+    save_and_count(fig, a.output, "plot_continuation")
 
 
 if __name__ == "__main__":

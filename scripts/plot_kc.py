@@ -9,30 +9,20 @@ Prints the picture's number of distinct colours (a check that it is not blank).
 Exit status 2 for a file that is not such a table.
 """
 import argparse
-import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from plot_common import read_tsv, save_and_count  # noqa: E402
 
 COLUMNS = ["start_below", "start_above", "cycle_below", "cycle_above"]
 
 
 def read_table(path):
-    try:
-        with open(path) as f:
-            lines = [line.rstrip("\n") for line in f]
-    except OSError as e:
-        sys.stderr.write(f"plot_kc: cannot read {path}: {e.strerror}\n")
-        sys.exit(2)
-    comments = [line[1:].strip() for line in lines if line.startswith("#")]
-    rows = [line.split("\t") for line in lines if line and not line.startswith("#")]
-    if not rows or rows[0][1:5] != COLUMNS:
-        sys.stderr.write(f"plot_kc: {path} is not a table of snakesweep kc (no header NAME\t{chr(9).join(COLUMNS)})\n")
-        sys.exit(2)
-    header, body = rows[0], rows[1:]
+    comments, header, body = read_tsv(path, "plot_kc", lambda h: h[1:5] == COLUMNS,
+                                      "a table of snakesweep kc (header NAME, " + ", ".join(COLUMNS) + ")")
 
     def value(text):
         return float("nan") if text == "null" else float(text)
@@ -61,11 +51,7 @@ def main():
     ax.legend(fontsize=8)
     if comments:
         ax.set_title(comments[0][:90], fontsize=7)
-    fig.tight_layout()
-    fig.savefig(a.output, dpi=120)
-    fig.canvas.draw()
-    pixels = np.asarray(fig.canvas.buffer_rgba())[:, :, :3].reshape(-1, 3)
-    print(f"plot_kc: {a.output}: {len(np.unique(pixels, axis=0))} distinct colours")
+    save_and_count(fig, a.output, "plot_kc")
 
 
 if __name__ == "__main__":

@@ -51,6 +51,14 @@ struct Trial {
     OmegaWindows omega;
 };
 
+// The points of case i in this round's trials, with whether the train moved at each.
+std::vector<std::pair<double, bool>> evaluated(const std::vector<Trial>& trials, std::size_t i, const KcCriterion& c) {
+    std::vector<std::pair<double, bool>> ev;
+    for (const Trial& t : trials)
+        if (t.case_index == i) ev.emplace_back(t.k, t.omega.moving(c));
+    return ev;
+}
+
 template <class Run>
 void run_parallel(std::vector<Trial>& trials, int threads, Run run) {
     const auto n = static_cast<long long>(trials.size());
@@ -98,9 +106,7 @@ void find_start(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
         run_parallel(trials, threads, run);
         for (std::size_t i = 0; i < cases.size(); ++i) {
             if (!active[i]) continue;
-            std::vector<std::pair<double, bool>> ev;
-            for (const Trial& t : trials)
-                if (t.case_index == i) ev.emplace_back(t.k, t.omega.moving(c));
+            std::vector<std::pair<double, bool>> ev = evaluated(trials, i, c);
             KcBracket& b = out[i].start;
             b.trials += static_cast<int>(ev.size());
             b.simulated += c.trial * static_cast<double>(ev.size());
@@ -205,9 +211,7 @@ void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
         run_parallel(trials, threads, run);
         for (std::size_t i = 0; i < cases.size(); ++i) {
             if (!active[i]) continue;
-            std::vector<std::pair<double, bool>> ev;
-            for (const Trial& t : trials)
-                if (t.case_index == i) ev.emplace_back(t.k, t.omega.moving(c));
+            std::vector<std::pair<double, bool>> ev = evaluated(trials, i, c);
             KcBracket& b = out[i].cycle;
             b.trials += static_cast<int>(ev.size());
             b.simulated += (base_time[i] + c.settle) * static_cast<double>(ev.size());

@@ -5,7 +5,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 
 namespace snake {
 
@@ -37,6 +39,21 @@ std::string bad_output(const std::string& output, const std::vector<std::string>
         if (::stat(in.c_str(), &si) == 0 && si.st_dev == so.st_dev && si.st_ino == so.st_ino)
             return output + " is the input " + in + "; refusing to overwrite it";
     }
+    return {};
+}
+
+std::string write_text_atomically(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".partial";
+    {
+        std::ofstream f(tmp);
+        f << text;
+        f.flush();
+        if (!f) {
+            std::remove(tmp.c_str());
+            return "cannot write " + tmp;
+        }
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) return "cannot rename " + tmp + " to " + path;
     return {};
 }
 

@@ -14,4 +14,8 @@ std::string non_finite_argument(int argc, char** argv);
 /// program writes), or the same file as one of `inputs` (it would be overwritten).
 std::string bad_output(const std::string& output, const std::vector<std::string>& inputs);
 
+/// Writes `text` to "<path>.partial" and renames it to `path`: whole or absent. Returns "" or
+/// what failed.
+std::string write_text_atomically(const std::string& path, const std::string& text);
+
 }  // namespace snake

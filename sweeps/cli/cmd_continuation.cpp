@@ -10,7 +10,7 @@
 #include "sweeps/continuation.hpp"
 
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <memory>
 
 namespace snake {
@@ -29,9 +29,7 @@ int run_continuation(const ContinuationArgs& args) {
     ContinuationSpec c = args.c;
     c.there_and_back = !args.one_way;
     SimSpec base;
-    std::vector<SimSpec> cases;
-    std::vector<double> varied;
-    const ParamInfo* vp = nullptr;
+    VariedCases cases;
     try {
         for (const char* refused : {"duration", "transient"})
             if (args.spec.values.count(refused))
@@ -39,18 +37,7 @@ int run_continuation(const ContinuationArgs& args) {
         if (args.spec.values.count(c.parameter))
             throw CLI::ValidationError("--" + c.parameter, c.parameter + " is what the continuation ramps (--from, --to)");
         apply_spec_options(args.spec, base);
-        if (args.vary.empty()) {
-            cases.push_back(base);
-        } else {
-            auto [p, values] = parse_vary(args.vary, c.parameter);
-            vp = p;
-            varied = values;
-            for (double v : values) {
-                SimSpec s = base;
-                p->set(s, v);
-                cases.push_back(s);
-            }
-        }
+        cases = varied_cases(base, args.vary, c.parameter);
         if (!args.output.empty())
             if (const std::string why = bad_output(args.output, {}); !why.empty()) throw CLI::ValidationError("-o", why);
     } catch (const CLI::ValidationError& e) {
@@ -59,35 +46,28 @@ int run_continuation(const ContinuationArgs& args) {
     }
     std::vector<std::vector<ContinuationPoint>> results;
     try {
-        results = run_continuations(cases, c, args.threads);
+        results = run_continuations(cases.specs, c, args.threads);
     } catch (const InvalidSpec& e) {
         std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
         return kExitBadInput;
     }
-    const std::string case_name = vp ? vp->name : "case";
-    auto case_value = [&](std::size_t i) { return vp ? exact(varied[i]) : std::string("0"); };
+    const std::string case_name = cases.name();
+    auto case_value = [&](std::size_t i) { return cases.value_text(i); };
     if (!args.output.empty()) {
-        const std::string tmp = args.output + ".partial";
-        {
-            std::ofstream f(tmp);
-            f << "# snakesweep continuation: " << command_line("snakesweep continuation", args.spec)
-              << " --parameter " << c.parameter << " --from " << exact(c.start) << " --to " << exact(c.stop) << " --step "
-              << exact(c.step) << (c.there_and_back ? "" : " --one-way") << (args.vary.empty() ? "" : " --vary " + args.vary)
-              << "\n# warm-up " << exact(c.warmup) << " s from rest at the first value, then " << exact(c.settle)
-              << " s at each value; means over its last " << exact(c.window) << " s\n";
-            f << case_name << "\t" << c.parameter << "\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n";
-            for (std::size_t i = 0; i < results.size(); ++i)
-                for (const ContinuationPoint& p : results[i])
-                    f << case_value(i) << "\t" << exact(p.value) << "\t" << (p.leg ? "back" : "out") << "\t" << exact(p.time)
-                      << "\t" << exact(p.mean_abs_omega) << "\t" << exact(p.v_slope) << "\t" << exact(p.speed) << "\t"
-                      << (p.diverged ? 1 : 0) << "\n";
-            if (!f) {
-                std::fprintf(stderr, "snakesweep continuation: error: cannot write %s\n", tmp.c_str());
-                return 1;
-            }
-        }
-        if (std::rename(tmp.c_str(), args.output.c_str()) != 0) {
-            std::fprintf(stderr, "snakesweep continuation: error: cannot rename %s\n", tmp.c_str());
+        std::ostringstream f;
+        f << "# snakesweep continuation: " << command_line("snakesweep continuation", args.spec) << " --parameter "
+          << c.parameter << " --from " << exact(c.start) << " --to " << exact(c.stop) << " --step " << exact(c.step)
+          << (c.there_and_back ? "" : " --one-way") << (args.vary.empty() ? "" : " --vary " + args.vary) << "\n# warm-up "
+          << exact(c.warmup) << " s from rest at the first value, then " << exact(c.settle)
+          << " s at each value; means over its last " << exact(c.window) << " s\n";
+        f << case_name << "\t" << c.parameter << "\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n";
+        for (std::size_t i = 0; i < results.size(); ++i)
+            for (const ContinuationPoint& p : results[i])
+                f << case_value(i) << "\t" << exact(p.value) << "\t" << (p.leg ? "back" : "out") << "\t" << exact(p.time)
+                  << "\t" << exact(p.mean_abs_omega) << "\t" << exact(p.v_slope) << "\t" << exact(p.speed) << "\t"
+                  << (p.diverged ? 1 : 0) << "\n";
+        if (const std::string why = write_text_atomically(args.output, f.str()); !why.empty()) {
+            std::fprintf(stderr, "snakesweep continuation: error: %s\n", why.c_str());
             return 1;
         }
     }
@@ -110,7 +90,7 @@ int run_continuation(const ContinuationArgs& args) {
         return 0;
     }
     for (std::size_t i = 0; i < results.size(); ++i) {
-        if (vp) std::printf("%s = %s\n", vp->name, exact(varied[i]).c_str());
+        if (cases.parameter) std::printf("%s = %s\n", case_name.c_str(), case_value(i).c_str());
         std::printf("  %-8s %-5s %10s %12s %10s\n", c.parameter.c_str(), "leg", "t [s]", "|omega| r/s", "v_up m/s");
         for (const ContinuationPoint& p : results[i])
             std::printf("  %-8.4g %-5s %10.1f %12.3f %10.4f%s\n", p.value, p.leg ? "back" : "out", p.time, p.mean_abs_omega,

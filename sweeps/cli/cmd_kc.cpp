@@ -11,7 +11,7 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <memory>
 
 namespace snake {
@@ -42,9 +42,7 @@ std::string bracket_text(const KcBracket& b) {
 
 int run_kc(const KcArgs& args) {
     SimSpec base;
-    std::vector<SimSpec> cases;
-    std::vector<double> varied;
-    const ParamInfo* vp = nullptr;
+    VariedCases cases;
     try {
         for (const char* refused : {"k", "duration", "transient"})
             if (args.spec.values.count(refused))
@@ -53,18 +51,7 @@ int run_kc(const KcArgs& args) {
                                                ? "k is what kc searches (use --k-lo and --k-hi)"
                                                : "a kc trial's length is --trial, --settle and --window");
         apply_spec_options(args.spec, base);
-        if (args.vary.empty()) {
-            cases.push_back(base);
-        } else {
-            auto [p, values] = parse_vary(args.vary, "k");
-            vp = p;
-            varied = values;
-            for (double v : values) {
-                SimSpec s = base;
-                p->set(s, v);
-                cases.push_back(s);
-            }
-        }
+        cases = varied_cases(base, args.vary, "k");
     } catch (const CLI::ValidationError& e) {
         std::fprintf(stderr, "snakesweep kc: error: %s\n", e.what());
         return kExitBadInput;
@@ -78,32 +65,25 @@ int run_kc(const KcArgs& args) {
     try {
         KcOptions o = args.kc;
         o.cycle = !args.no_cycle;
-        results = find_kc(cases, o);
+        results = find_kc(cases.specs, o);
     } catch (const InvalidSpec& e) {
         std::fprintf(stderr, "snakesweep kc: error: %s\n", e.what());
         return kExitBadInput;
     }
     const KcCriterion& c = args.kc.criterion;
     if (!args.output.empty()) {
-        const std::string tmp = args.output + ".partial";
-        {
-            std::ofstream f(tmp);
-            f << "# snakesweep kc: " << command_line("snakesweep kc", args.spec) << (args.vary.empty() ? "" : " --vary " + args.vary)
-              << "\n# moving: mean |omega| over the last " << exact(c.window) << " s above " << exact(c.moving_omega)
-              << " rad/s and at least " << exact(c.hold) << " of the window before; start trials " << exact(c.trial) << " s from rest; continuation steps of "
-              << exact(args.kc.cycle_step) << " N, " << exact(c.settle) << " s each\n";
-            f << (vp ? vp->name : "case") << "\tstart_below\tstart_above\tcycle_below\tcycle_above\tstart_trials\tcycle_trials\n";
-            for (std::size_t i = 0; i < results.size(); ++i)
-                f << (vp ? exact(varied[i]) : std::string("0")) << "\t" << num(results[i].start.below) << "\t"
-                  << num(results[i].start.above) << "\t" << num(results[i].cycle.below) << "\t"
-                  << num(results[i].cycle.above) << "\t" << results[i].start.trials << "\t" << results[i].cycle.trials << "\n";
-            if (!f) {
-                std::fprintf(stderr, "snakesweep kc: error: cannot write %s\n", tmp.c_str());
-                return 1;
-            }
-        }
-        if (std::rename(tmp.c_str(), args.output.c_str()) != 0) {
-            std::fprintf(stderr, "snakesweep kc: error: cannot rename %s\n", tmp.c_str());
+        std::ostringstream f;
+        f << "# snakesweep kc: " << command_line("snakesweep kc", args.spec) << (args.vary.empty() ? "" : " --vary " + args.vary)
+          << "\n# moving: mean |omega| over the last " << exact(c.window) << " s above " << exact(c.moving_omega)
+          << " rad/s and at least " << exact(c.hold) << " of the window before; start trials " << exact(c.trial)
+          << " s from rest; continuation steps of " << exact(args.kc.cycle_step) << " N, " << exact(c.settle) << " s each\n";
+        f << cases.name() << "\tstart_below\tstart_above\tcycle_below\tcycle_above\tstart_trials\tcycle_trials\n";
+        for (std::size_t i = 0; i < results.size(); ++i)
+            f << cases.value_text(i) << "\t" << num(results[i].start.below) << "\t" << num(results[i].start.above) << "\t"
+              << num(results[i].cycle.below) << "\t" << num(results[i].cycle.above) << "\t" << results[i].start.trials
+              << "\t" << results[i].cycle.trials << "\n";
+        if (const std::string why = write_text_atomically(args.output, f.str()); !why.empty()) {
+            std::fprintf(stderr, "snakesweep kc: error: %s\n", why.c_str());
             return 1;
         }
     }
@@ -111,7 +91,7 @@ int run_kc(const KcArgs& args) {
         std::printf("[");
         for (std::size_t i = 0; i < results.size(); ++i) {
             std::printf("%s\n {", i ? "," : "");
-            if (vp) std::printf("\"%s\": %s, ", vp->name, exact(varied[i]).c_str());
+            if (cases.parameter) std::printf("\"%s\": %s, ", cases.parameter->name, cases.value_text(i).c_str());
             std::printf("\"start\": %s,\n  \"cycle\": %s,\n", bracket_json(results[i].start).c_str(),
                         bracket_json(results[i].cycle).c_str());
             std::printf("  \"criterion\": {\"moving_omega\": %s, \"hold\": %s, \"window_s\": %s, \"trial_s\": %s, \"settle_s\": %s, "
@@ -126,7 +106,7 @@ int run_kc(const KcArgs& args) {
                 exact(c.window).c_str(), exact(c.moving_omega).c_str(), exact(c.hold).c_str(), exact(c.window).c_str());
     for (std::size_t i = 0; i < results.size(); ++i) {
         const KcResult& r = results[i];
-        if (vp) std::printf("%s = %s\n", vp->name, exact(varied[i]).c_str());
+        if (cases.parameter) std::printf("%s = %s\n", cases.parameter->name, cases.value_text(i).c_str());
         std::printf("  k_c(start)  %s   (runs from rest, %d trials of %s s)\n", bracket_text(r.start).c_str(),
                     r.start.trials, exact(c.trial).c_str());
         std::printf("  k_c(cycle)  %s   (continuation down in steps of %s N, %s s each, then bisection; %d trials)\n",

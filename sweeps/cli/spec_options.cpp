@@ -196,4 +196,23 @@ std::pair<const ParamInfo*, std::vector<double>> parse_vary(const std::string& t
 }
 
 
+std::string VariedCases::value_text(std::size_t i) const { return parameter ? exact(values.at(i)) : std::string("0"); }
+
+VariedCases varied_cases(const SimSpec& base, const std::string& vary, const std::string& searched) {
+    VariedCases c;
+    if (vary.empty()) {
+        c.specs.push_back(base);
+        return c;
+    }
+    auto [p, values] = parse_vary(vary, searched);
+    c.parameter = p;
+    c.values = values;
+    for (double v : values) {
+        SimSpec s = base;
+        p->set(s, v);
+        c.specs.push_back(s);
+    }
+    return c;
+}
+
 }  // namespace snake

@@ -38,6 +38,18 @@ std::string command_line(const std::string& command, const SpecOptions& opts);
 /// CLI::ValidationError.
 std::pair<const ParamInfo*, std::vector<double>> parse_vary(const std::string& text, const std::string& searched);
 
+/// The cases of a command with --vary: `base` once if `vary` is "", else one copy of it per
+/// value (the varied parameter and its values kept). Throws CLI::ValidationError.
+struct VariedCases {
+    std::vector<SimSpec> specs;
+    const ParamInfo* parameter = nullptr;  ///< nullptr without --vary
+    std::vector<double> values;
+    /// The column name and the value of case i in tables ("case" and "0" without --vary).
+    std::string name() const { return parameter ? parameter->name : "case"; }
+    std::string value_text(std::size_t i) const;
+};
+VariedCases varied_cases(const SimSpec& base, const std::string& vary, const std::string& searched);
+
 /// "--wheel-friction" for "wheel_friction".
 std::string flag_name(const std::string& parameter);
 
