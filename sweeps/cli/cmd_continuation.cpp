@@ -55,7 +55,7 @@ int run_continuation(const ContinuationArgs& args) {
     auto case_value = [&](std::size_t i) { return cases.value_text(i); };
     if (!args.output.empty()) {
         std::ostringstream f;
-        f << "# snakesweep continuation: " << command_line("snakesweep continuation", args.spec) << " --parameter "
+        f << "# " << command_line("snakesweep continuation", args.spec) << " --parameter "
           << c.parameter << " --from " << exact(c.start) << " --to " << exact(c.stop) << " --step " << exact(c.step)
           << (c.there_and_back ? "" : " --one-way") << (args.vary.empty() ? "" : " --vary " + args.vary) << "\n# warm-up "
           << exact(c.warmup) << " s from rest at the first value, then " << exact(c.settle)

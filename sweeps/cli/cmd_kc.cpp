@@ -73,7 +73,7 @@ int run_kc(const KcArgs& args) {
     const KcCriterion& c = args.kc.criterion;
     if (!args.output.empty()) {
         std::ostringstream f;
-        f << "# snakesweep kc: " << command_line("snakesweep kc", args.spec) << (args.vary.empty() ? "" : " --vary " + args.vary)
+        f << "# " << command_line("snakesweep kc", args.spec) << (args.vary.empty() ? "" : " --vary " + args.vary)
           << "\n# moving: mean |omega| over the last " << exact(c.window) << " s above " << exact(c.moving_omega)
           << " rad/s and at least " << exact(c.hold) << " of the window before; start trials " << exact(c.trial)
           << " s from rest; continuation steps of " << exact(args.kc.cycle_step) << " N, " << exact(c.settle) << " s each\n";

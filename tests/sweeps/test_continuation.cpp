@@ -82,3 +82,29 @@ TEST_CASE("a continuation refuses what a running train cannot change and bad ran
     c.stop = 5;  // beyond the slope's range
     CHECK_THROWS_WITH(run_continuations({one_car(1)}, c), Catch::Contains("slope"));
 }
+
+TEST_CASE("5 cars with k = 0.2 cannot climb a 5 % grade and with k = 1.2 climb 2 % and are turned round at 4 %", "[continuation][slow]") {
+    // docs/continuation.md: the paper's velocity profile (a = 1).
+    auto five = [](double k) {
+        SimSpec s;
+        find_parameter("cars")->set(s, 5);
+        find_parameter("a")->set(s, 1);
+        find_parameter("k")->set(s, k);
+        return s;
+    };
+    ContinuationSpec at5;
+    at5.start = at5.stop = 0.05;
+    at5.there_and_back = false;
+    const auto weak = run_continuations({five(0.2)}, at5);
+    CHECK(weak[0][0].v_slope < 0);  // pushed downhill
+    ContinuationSpec ramp;
+    ramp.start = 0;
+    ramp.stop = 0.04;
+    ramp.step = 0.02;
+    ramp.there_and_back = false;
+    const auto strong = run_continuations({five(1.2)}, ramp);
+    REQUIRE(strong[0].size() == 3);
+    CHECK(strong[0][0].v_slope > 0.5);
+    CHECK(strong[0][1].v_slope > 0.5);  // climbs 2 %
+    CHECK(strong[0][2].v_slope < 0);    // turned round at 4 % (a step of 0.02 here, 0.01 in the figure)
+}

@@ -44,7 +44,7 @@ TEST_CASE("kc --vary writes one row per value and plot_kc.py draws it", "[cli][k
     INFO(r.err);
     REQUIRE(r.status == 0);
     const std::string text = slurp(table);
-    CHECK_THAT(text, Catch::Contains("# snakesweep kc:") && Catch::Contains("\ncars\tstart_below\tstart_above\t"));
+    CHECK_THAT(text, Catch::Contains("# snakesweep kc ") && Catch::Contains("\ncars\tstart_below\tstart_above\t"));
     CHECK_THAT(text, Catch::Contains("\n1\t0.") && Catch::Contains("\n2\t0."));
     const std::string plot = "/usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/scripts/plot_kc.py " + table + " -o " + png +
                              " > " + tmp("plot.txt") + " 2>&1";
