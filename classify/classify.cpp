@@ -79,4 +79,13 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     return ev;
 }
 
+std::string lyapunov_not_applicable(const Evidence& e) {
+    if (e.label == "chaotic") return {};
+    if (e.label == "fixedpoint") return "fixed point";
+    if (e.label == "periodic") return "line spectrum";
+    if (e.label == "quasiperiodic") return "line spectrum, " + std::to_string(e.spectrum.independent) + " independent frequencies";
+    if (e.label == "noise") return "noise: no deterministic divergence to measure";
+    return e.label;
+}
+
 }  // namespace snake::cls

@@ -42,6 +42,11 @@ struct Evidence {
     std::string reason;
 };
 
+/// "" if the largest Lyapunov exponent means something for this label (chaotic), else why it
+/// does not ("fixed point", "line spectrum", "noise: ..."): the exponent is then shown as not
+/// applicable, its computed value only as a diagnostic.
+std::string lyapunov_not_applicable(const Evidence& e);
+
 /// Throws std::invalid_argument for unusable input (too short, non-finite, constant).
 Evidence classify_series(const std::vector<double>& x, double dt, const Thresholds& th = {});
 

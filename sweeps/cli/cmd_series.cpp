@@ -242,8 +242,19 @@ int run_series(const SeriesArgs& a) {
         std::printf("{\"series\": %s, \"label\": %s, \"reason\": %s, \"n\": %zu, \"dt\": %s,\n",
                     json_string(name).c_str(), json_string(ev.label).c_str(), json_string(ev.reason).c_str(), ev.n,
                     J(ev.dt).c_str());
-        std::printf(" \"lyapunov\": %s, \"lyapunov_uncertainty\": %s, \"lyapunov_kantz\": %s,\n", J(ev.lyapunov.exponent).c_str(),
-                    J(ev.lyapunov.uncertainty).c_str(), J(ev.lyapunov.kantz_exponent).c_str());
+        // The exponent only where it means something (chaotic); else null with the reason, and
+        // the fit's value only under the diagnostic names.
+        const std::string na = cls::lyapunov_not_applicable(ev);
+        if (na.empty()) {
+            std::printf(" \"lyapunov\": %s, \"lyapunov_uncertainty\": %s, \"lyapunov_kantz\": %s, \"lyapunov_note\": null,\n",
+                        J(ev.lyapunov.exponent).c_str(), J(ev.lyapunov.uncertainty).c_str(),
+                        J(ev.lyapunov.kantz_exponent).c_str());
+        } else {
+            std::printf(" \"lyapunov\": null, \"lyapunov_uncertainty\": null, \"lyapunov_kantz\": null, \"lyapunov_note\": %s,\n"
+                        " \"diagnostic_divergence_fit\": %s, \"diagnostic_divergence_fit_uncertainty\": %s,\n",
+                        json_string("not applicable: " + na).c_str(), J(ev.lyapunov.exponent).c_str(),
+                        J(ev.lyapunov.uncertainty).c_str());
+        }
         std::printf(" \"k01\": %s, \"spectral_entropy\": %s, \"line_share\": %s, \"independent_frequencies\": %d,\n",
                     J(ev.zero_one.K).c_str(), J(ev.spectrum.entropy).c_str(), J(ev.spectrum.line_share).c_str(),
                     ev.spectrum.independent);
@@ -259,8 +270,14 @@ int run_series(const SeriesArgs& a) {
     std::printf("series        %s (%zu points, dt = %g)\n", name.c_str(), ev.n, ev.dt);
     std::printf("label         %s\n", ev.label.c_str());
     std::printf("because       %s\n", ev.reason.c_str());
-    std::printf("lyapunov      %.6g +- %.3g per time unit (Rosenstein; Kantz %.6g)\n", ev.lyapunov.exponent,
-                ev.lyapunov.uncertainty, ev.lyapunov.kantz_exponent);
+    if (const std::string na = cls::lyapunov_not_applicable(ev); na.empty()) {
+        std::printf("lyapunov      %.6g +- %.3g per time unit (Rosenstein; Kantz %.6g)\n", ev.lyapunov.exponent,
+                    ev.lyapunov.uncertainty, ev.lyapunov.kantz_exponent);
+    } else {
+        std::printf("lyapunov      n/a (%s)\n", na.c_str());
+        std::printf("diagnostic    divergence-curve fit %.4g +- %.3g per time unit (no exponent: see above)\n",
+                    ev.lyapunov.exponent, ev.lyapunov.uncertainty);
+    }
     std::printf("0-1 test      K = %.3f (subsampled every %zu)\n", ev.zero_one.K, ev.zero_one.subsample);
     std::printf("spectrum      entropy %.3f, %.1f %% in lines; frequencies %s\n", ev.spectrum.entropy,
                 100 * ev.spectrum.line_share, freqs.empty() ? "(none)" : freqs.c_str());

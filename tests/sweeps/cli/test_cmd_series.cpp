@@ -50,6 +50,12 @@ TEST_CASE("series labels a CSV column and takes dt from the time column", "[cli]
     CHECK_THAT(tail.out, Catch::Contains("(4000 points"));
     const auto noise = series(write_csv("noise.csv", "t,value", snake::cls::reference::white(4000), 1.0));
     CHECK_THAT(noise.out, Catch::Contains("label         noise"));
+    // no exponent where none is meaningful: n/a with the reason, the fit only as a diagnostic
+    CHECK_THAT(noise.out, Catch::Contains("lyapunov      n/a (noise") && Catch::Contains("diagnostic    divergence-curve fit"));
+    const auto nj = series(tmp("noise.csv") + " --json");
+    CHECK_THAT(nj.out, Catch::Contains("\"lyapunov\": null") && Catch::Contains("\"lyapunov_note\": \"not applicable: noise"));
+    CHECK_THAT(nj.out, Catch::Contains("\"diagnostic_divergence_fit\": "));
+    CHECK_THAT(j.out, Catch::Contains("\"lyapunov_note\": null"));  // chaotic: the exponent stands
 }
 
 TEST_CASE("series refuses bad input with a clear message and exit status 2", "[cli][classify]") {
@@ -99,4 +105,5 @@ TEST_CASE("series --json holds no NaN: a number that is not finite is null", "[c
     CHECK_THAT(r.out, !Catch::Contains("nan"));
     CHECK_THAT(r.out, !Catch::Contains("inf"));
     CHECK_THAT(r.out, Catch::Contains("\"label\": \"periodic\""));
+    CHECK_THAT(r.out, Catch::Contains("\"lyapunov\": null") && Catch::Contains("not applicable: line spectrum"));
 }
