@@ -15,6 +15,9 @@ def read_tsv(path, who, looks_right, what):
     except OSError as e:
         sys.stderr.write(f"{who}: cannot read {path}: {e.strerror}\n")
         sys.exit(2)
+    except UnicodeDecodeError:
+        sys.stderr.write(f"{who}: {path} is not {what} (not text)\n")
+        sys.exit(2)
     comments = [line[1:].strip() for line in lines if line.startswith("#")]
     rows = [line.split("\t") for line in lines if line and not line.startswith("#")]
     if not rows or not looks_right(rows[0]):
@@ -32,3 +35,25 @@ def save_and_count(fig, path, who, dpi=120):
     n = len(np.unique(pixels, axis=0))
     print(f"{who}: {path}: {n} distinct colours")
     return n
+
+
+def open_sweep(path, who):
+    """A snakesweep HDF5 file opened with h5py; exits with status 2 and one line if it is
+    missing, not HDF5, or not a snakesweep file (no /summary)."""
+    import h5py
+
+    try:
+        f = h5py.File(path, "r")
+    except OSError as e:
+        sys.stderr.write(f"{who}: cannot open {path} as HDF5 ({e})\n")
+        sys.exit(2)
+    if "summary" not in f or "format_version" not in f.attrs:
+        sys.stderr.write(f"{who}: {path} is not a snakesweep file (no /summary or format_version)\n")
+        sys.exit(2)
+    return f
+
+
+def fail(who, message):
+    """One line on stderr and exit status 2 (bad input)."""
+    sys.stderr.write(f"{who}: {message}\n")
+    sys.exit(2)

@@ -1,19 +1,35 @@
 #!/usr/bin/python3
-"""Phase diagram of a sweep: one summary column (default: mean wheel speed |omega|) over two
-swept parameters, from the /summary table of a snakesweep HDF5 file. Runs that did not move
-(|mean omega| below --still) are marked as stationary, diverged runs with a cross.
+"""Phase diagram of a sweep over two swept parameters, from the /summary table of a snakesweep
+HDF5 file: each run's label in a fixed colour per mode with a legend (or, with --value, a
+summary column on a colour scale), optional contours of a column, k_c marked from a table of
+`snakesweep kc --vary`, diverged runs crossed.
 
-    scripts/plot_phase_diagram.py OUT.h5 [--x k] [--y a] [--value mean_abs_omega] -o PICTURE.png
+    scripts/plot_phase_diagram.py OUT.h5 [--x k] [--y a] [--value COLUMN] [--contour mean_abs_omega]
+                                  [--kc kc_a.tsv] -o PICTURE.png   (or .svg)
+
+Prints the picture's number of distinct colours. Exit status 2 for bad input.
 """
 import argparse
-import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+from matplotlib.patches import Patch  # noqa: E402
+from plot_common import fail, open_sweep, read_tsv, save_and_count  # noqa: E402
+
+WHO = "plot_phase_diagram"
+# One legible colour per label, the same in every diagram (colour-blind safe, Okabe-Ito).
+LABEL_COLOURS = {
+    "stationary": "#bbbbbb", "oscillating": "#56b4e9", "straight": "#009e73", "meandering": "#e69f00",
+    "chaotic": "#d55e00", "diverged": "#000000", "error": "#cc79a7",
+}
+
+
+def text(column):
+    return [v.decode() if isinstance(v, bytes) else str(v) for v in column]
 
 
 def main():
@@ -21,56 +37,83 @@ def main():
     p.add_argument("file")
     p.add_argument("--x", help="parameter on the x axis (default: the last swept one)")
     p.add_argument("--y", help="parameter on the y axis (default: the one before it)")
-    p.add_argument("--value", default="mean_abs_omega", help="summary column to colour by")
-    p.add_argument("--still", type=float, default=0.5, help="|mean omega| below this (rad/s): stationary")
+    p.add_argument("--value", help="colour by this summary column instead of the label")
+    p.add_argument("--contour", help="summary column drawn as contour lines (e.g. mean_abs_omega)")
+    p.add_argument("--kc", help="table of snakesweep kc --vary Y=... : k_c(start) and k_c(cycle) marked (x must be k)")
     p.add_argument("-o", "--output", required=True)
     a = p.parse_args()
-    with h5py.File(a.file, "r") as f:
+    with open_sweep(a.file, WHO) as f:
         s = f["summary"][:]
-        swept = [x for x in str(f.attrs.get("swept", "")).split(",") if x]
+        swept = [v for v in str(f.attrs.get("swept", "")).split(",") if v]
         units = {k[len("units."):]: v for k, v in f["summary"].attrs.items() if k.startswith("units.")}
         name = str(f.attrs.get("config_name", ""))
     if len(s) == 0:
-        sys.exit("plot_phase_diagram: the summary table is empty")
+        fail(WHO, f"{a.file}: the summary table is empty (no finished run)")
     x = a.x or (swept[-1] if swept else "k")
     y = a.y or (swept[-2] if len(swept) > 1 else "a")
-    for col in (x, y, a.value):
+    by_label = a.value is None and "label" in s.dtype.names
+    value = a.value or ("mean_abs_omega" if not by_label else None)
+    for col in [c for c in (x, y, value, a.contour) if c]:
         if col not in s.dtype.names:
-            sys.exit(f"plot_phase_diagram: no column '{col}' in /summary")
+            fail(WHO, f"no column '{col}' in /summary of {a.file}")
     xs, ys = np.unique(s[x]), np.unique(s[y])
-    grid = np.full((len(ys), len(xs)), np.nan)
-    for row in s:
-        i, j = np.searchsorted(ys, row[y]), np.searchsorted(xs, row[x])
-        v = row[a.value]
-        grid[i, j] = v if np.isnan(grid[i, j]) else max(grid[i, j], v)  # other axes: the largest
-    fig, ax = plt.subplots(figsize=(7, 5))
-    ix = np.arange(len(xs))
-    iy = np.arange(len(ys))
-    im = ax.pcolormesh(ix, iy, grid, shading="nearest", cmap="viridis")
-    cb = fig.colorbar(im, ax=ax)
-    cb.set_label(f"{a.value} [{units.get(a.value, '')}]")
-    def text(col):
-        return [v.decode() if isinstance(v, bytes) else str(v) for v in s[col]]
-
-    status = text("status")
-    labels = text("label") if "label" in s.dtype.names else [""] * len(s)
-    short = {"stationary": "S", "oscillating": "O", "straight": "St", "meandering": "M", "chaotic": "C", "diverged": "D"}
-    for row, st, lab in zip(s, status, labels):
-        j, i = np.searchsorted(xs, row[x]), np.searchsorted(ys, row[y])
+    ix = {v: i for i, v in enumerate(xs)}
+    iy = {v: i for i, v in enumerate(ys)}
+    fig, ax = plt.subplots(figsize=(7.5, 5))
+    handles = []
+    status = text(s["status"])
+    if by_label:
+        labels = text(s["label"])
+        present = [lab for lab in LABEL_COLOURS if lab in labels] + sorted(set(labels) - set(LABEL_COLOURS))
+        code = {lab: i for i, lab in enumerate(present)}
+        grid = np.full((len(ys), len(xs)), np.nan)
+        for row, lab in zip(s, labels):
+            grid[iy[row[y]], ix[row[x]]] = code[lab]  # other swept axes: the last run wins
+        colours = [LABEL_COLOURS.get(lab, "#999999") for lab in present]
+        ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), grid, shading="nearest",
+                      cmap=ListedColormap(colours), vmin=-0.5, vmax=len(present) - 0.5)
+        handles += [Patch(color=c, label=lab) for lab, c in zip(present, colours)]
+    else:
+        grid = np.full((len(ys), len(xs)), np.nan)
+        for row in s:
+            v = row[value]
+            g = grid[iy[row[y]], ix[row[x]]]
+            grid[iy[row[y]], ix[row[x]]] = v if np.isnan(g) else max(g, v)  # other axes: the largest
+        im = ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), grid, shading="nearest", cmap="viridis")
+        fig.colorbar(im, ax=ax).set_label(f"{value} [{units.get(value, '')}]".replace(" []", ""))
+    if a.contour and len(xs) > 1 and len(ys) > 1:
+        cg = np.full((len(ys), len(xs)), np.nan)
+        for row in s:
+            cg[iy[row[y]], ix[row[x]]] = row[a.contour]
+        cs = ax.contour(np.arange(len(xs)), np.arange(len(ys)), cg, colors="k", linewidths=0.7)
+        ax.clabel(cs, fontsize=7)
+    for row, st in zip(s, status):
         if st != "ok":
-            ax.plot(j, i, "rx", ms=10)
-        elif abs(row["mean_omega"]) < a.still:
-            ax.plot(j, i, "wo", ms=6, mfc="none")
-        if lab:
-            ax.text(j, i + 0.28, short.get(lab, lab), ha="center", va="center", color="w", fontsize=8)
-    ax.set_xticks(ix, [f"{v:.3g}" for v in xs])
-    ax.set_yticks(iy, [f"{v:.3g}" for v in ys])
+            ax.plot(ix[row[x]], iy[row[y]], "rx", ms=10)
+    if a.kc:
+        if x != "k":
+            fail(WHO, "--kc needs k on the x axis")
+        comments, header, body = read_tsv(a.kc, WHO, lambda h: h[1:3] == ["start_below", "start_above"],
+                                          "a table of snakesweep kc")
+        if header[0] != y:
+            fail(WHO, f"--kc: the table varies {header[0]}, the diagram's y axis is {y}")
+
+        def k_index(k):  # k in units of the x axis' cells
+            return np.interp(k, xs, np.arange(len(xs))) if np.isfinite(k) else np.nan
+
+        yv = np.array([float(r[0]) for r in body])
+        for cols, style, label in (((1, 2), "w-", "$k_c$(start)"), ((3, 4), "w--", "$k_c$(cycle)")):
+            kc = np.array([0.5 * (float(r[cols[0]].replace("null", "nan")) + float(r[cols[1]].replace("null", "nan")))
+                           for r in body])
+            handles += ax.plot([k_index(k) for k in kc], np.interp(yv, ys, np.arange(len(ys))), style, lw=2, label=label)
+    if handles:
+        ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1), facecolor="0.9")
+    ax.set_xticks(np.arange(len(xs)), [f"{v:.3g}" for v in xs])
+    ax.set_yticks(np.arange(len(ys)), [f"{v:.3g}" for v in ys])
     ax.set_xlabel(f"{x} [{units.get(x, '')}]".replace(" []", ""))
     ax.set_ylabel(f"{y} [{units.get(y, '')}]".replace(" []", ""))
-    legend = "S stationary, O oscillating, St straight, M meandering, C chaotic; x diverged"
-    ax.set_title((name + ": " if name else "") + legend, fontsize=8)
-    fig.tight_layout()
-    fig.savefig(a.output, dpi=110)
+    ax.set_title((name + ": " if name else "") + ("modes" if by_label else value) + "; x: diverged", fontsize=9)
+    save_and_count(fig, a.output, WHO, dpi=110)
 
 
 if __name__ == "__main__":

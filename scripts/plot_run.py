@@ -3,16 +3,18 @@
 last car (top, as the paper's time-series figure), the joint yaw angles (middle) and the
 ground track of the head and the tail (bottom).
 
-    scripts/plot_run.py FILE.h5 [--run 000000] [--last 10] -o PICTURE.png
+    scripts/plot_run.py FILE.h5 [--run 000000] [--last 10] -o PICTURE.png   (or .svg)
+
+Prints the picture's number of distinct colours. Exit status 2 for bad input.
 """
 import argparse
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from plot_common import fail, open_sweep, save_and_count  # noqa: E402
 
 
 def main():
@@ -22,8 +24,12 @@ def main():
     p.add_argument("--last", type=float, default=10.0, help="seconds of the time series to show (end of the run)")
     p.add_argument("-o", "--output", required=True)
     a = p.parse_args()
-    with h5py.File(a.file, "r") as f:
+    with open_sweep(a.file, "plot_run") as f:
+        if not len(f["runs"]):
+            fail("plot_run", f"{a.file} has no runs")
         run_id = a.run or sorted(f["runs"].keys())[0]
+        if run_id not in f["runs"]:
+            fail("plot_run", f"{a.file} has no run {run_id}")
         r = f["runs"][run_id]
         t = r["t"][:]
         om = r["omega"][:]
@@ -53,8 +59,7 @@ def main():
     ax[2].set_xlabel("x [m] (uphill)")
     ax[2].set_ylabel("y [m]")
     ax[2].legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(a.output, dpi=110)
+    save_and_count(fig, a.output, "plot_run", dpi=110)
 
 
 if __name__ == "__main__":

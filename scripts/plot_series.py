@@ -1,0 +1,86 @@
+#!/usr/bin/python3
+"""omega(t) of chosen wheels of chosen runs (like the paper's time-series figure), each with
+its power spectrum beside it, from a snakesweep HDF5 file.
+
+    scripts/plot_series.py OUT.h5 --run 000003 [--run 000007 ...] [--wheels 0,-2] [--last 10]
+                           [--dataset omega] -o PICTURE.png   (or .svg)
+
+--wheels: column indices of the dataset (negative from the end; 0 = first car's left wheel,
+-2 = last car's left wheel). The spectrum is of the whole stretch after the run's transient.
+Prints the picture's number of distinct colours. Exit status 2 for bad input.
+"""
+import argparse
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from plot_common import fail, open_sweep, save_and_count  # noqa: E402
+
+WHO = "plot_series"
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("file")
+    p.add_argument("--run", action="append", help="run id under /runs (repeatable; default: the first)")
+    p.add_argument("--wheels", default="0,-2", help="comma-separated column indices")
+    p.add_argument("--dataset", default="omega", help="a 2-D dataset of the run (omega, phi, x, joint_yaw, ...)")
+    p.add_argument("--last", type=float, default=10.0, help="seconds of the time series shown (end of the run)")
+    p.add_argument("-o", "--output", required=True)
+    a = p.parse_args()
+    try:
+        wheels = [int(w) for w in a.wheels.split(",")]
+    except ValueError:
+        fail(WHO, f"--wheels {a.wheels}: expected comma-separated integers")
+    with open_sweep(a.file, WHO) as f:
+        runs = a.run or sorted(f["runs"].keys())[:1]
+        data = []
+        for run in runs:
+            if run not in f["runs"]:
+                fail(WHO, f"{a.file} has no run {run} (runs: {', '.join(sorted(f['runs'].keys())[:8])} ...)")
+            r = f["runs"][run]
+            if a.dataset not in r or r[a.dataset].ndim != 2:
+                fail(WHO, f"run {run} has no 2-D dataset {a.dataset}")
+            d = r[a.dataset][:]
+            cols = str(r[a.dataset].attrs.get("columns", "")).split(",")
+            for w in wheels:
+                if not -d.shape[1] <= w < d.shape[1]:
+                    fail(WHO, f"run {run}: {a.dataset} has {d.shape[1]} columns, no column {w}")
+            transient = float(r.attrs.get("transient", 0.0))
+            data.append((run, r["t"][:], d, cols, transient, dict(r.attrs)))
+        summary = f["summary"][:]
+    labels = {}
+    if "label" in summary.dtype.names:
+        for row in summary:
+            lab = row["label"]
+            labels["%06d" % row["run_id"]] = lab.decode() if isinstance(lab, bytes) else str(lab)
+    fig, ax = plt.subplots(len(data), 2, figsize=(10, 2.6 * len(data)), squeeze=False,
+                           gridspec_kw={"width_ratios": [2, 1]})
+    for row, (run, t, d, cols, transient, attrs) in enumerate(data):
+        shown = t >= t[-1] - a.last
+        steady = t >= transient
+        dt = t[1] - t[0] if len(t) > 1 else 1.0
+        for w in wheels:
+            name = cols[w] if len(cols) == d.shape[1] else f"column {w}"
+            ax[row, 0].plot(t[shown], d[shown, w], lw=0.9, label=name)
+            y = d[steady, w] - d[steady, w].mean()
+            if len(y) > 8:
+                power = np.abs(np.fft.rfft(y * np.hanning(len(y)))) ** 2
+                freq = np.fft.rfftfreq(len(y), dt)
+                ax[row, 1].semilogy(freq[1:], power[1:] + 1e-30, lw=0.8, label=name)
+        k, aa = attrs.get("k", float("nan")), attrs.get("a", float("nan"))
+        title = f"run {run}: k = {k:.3g}, a = {aa:.3g}" + (f", {labels[run]}" if run in labels else "")
+        ax[row, 0].set_title(title, fontsize=9)
+        ax[row, 0].set_xlabel("t [s]")
+        ax[row, 0].set_ylabel(a.dataset)
+        ax[row, 0].legend(fontsize=7, loc="upper right")
+        ax[row, 1].set_xlabel("f [Hz]")
+        ax[row, 1].set_ylabel("power")
+        ax[row, 1].set_title("spectrum after the transient", fontsize=9)
+    save_and_count(fig, a.output, WHO)
+
+
+if __name__ == "__main__":
+    main()

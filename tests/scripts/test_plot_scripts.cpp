@@ -1,0 +1,98 @@
+// The plotting scripts render a small file made here to a picture that is not blank (their
+// count of distinct colours), and refuse bad input with one line and exit status 2.
+#include <catch2/catch.hpp>
+
+#include "tests/test_tmp.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace {
+using snake_test::slurp;
+using snake_test::tmp;
+
+struct Result {
+    int status;
+    std::string text;
+};
+Result shell(const std::string& cmd) {
+    const int raw = std::system((cmd + " > " + tmp("script.txt") + " 2>&1").c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(tmp("script.txt"))};
+}
+Result script(const std::string& name, const std::string& args) {
+    return shell("/usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/scripts/" + name + " " + args);
+}
+// The count the script printed for its picture.
+int colours(const Result& r) {
+    const auto at = r.text.rfind(": ", r.text.find(" distinct colours"));
+    return at == std::string::npos ? -1 : std::atoi(r.text.c_str() + at + 2);
+}
+// A labelled 2 x 2 (k, a) sweep of one car, made once.
+const std::string& sweep() {
+    static const std::string out = [] {
+        const std::string cfg = tmp("plots.toml"), h5 = tmp("plots.h5");
+        std::ofstream(cfg) << "name = \"plots\"\n[fixed]\ncars = 2\nduration = 6\ntransient = 2\n[vary]\nk = [0.2, 2]\na = [1, 1.5]\n";
+        std::remove(h5.c_str());
+        REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + h5 + " -q").status == 0);
+        return h5;
+    }();
+    return out;
+}
+}  // namespace
+
+TEST_CASE("the phase diagram draws labels with a legend or a value with contours as PNG and SVG", "[scripts]") {
+    for (const std::string& args : {"--x k --y a -o " + tmp("pd.png"), "--x k --y a --value mean_abs_omega --contour mean_speed -o " + tmp("pd2.png"),
+                                    "--x k --y a -o " + tmp("pd.svg")}) {
+        INFO(args);
+        const auto r = script("plot_phase_diagram.py", sweep() + " " + args);
+        INFO(r.text);
+        REQUIRE(r.status == 0);
+        CHECK(colours(r) > 30);
+    }
+    CHECK(snake_test::exists(tmp("pd.svg")));
+    CHECK_THAT(slurp(tmp("pd.svg")), Catch::Contains("<svg"));
+}
+
+TEST_CASE("the phase diagram marks k_c from a table of snakesweep kc", "[scripts]") {
+    const std::string table = tmp("kc_a.tsv");
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " kc --cars 2 --k-hi 1 --tol 0.05 --trial 20 --window 8 --no-cycle "
+                  "--vary a=1,1.5 -o " + table).status == 0);
+    const auto r = script("plot_phase_diagram.py", sweep() + " --x k --y a --kc " + table + " -o " + tmp("pd_kc.png"));
+    INFO(r.text);
+    REQUIRE(r.status == 0);
+    CHECK(colours(r) > 30);
+    CHECK(script("plot_phase_diagram.py", sweep() + " --x a --y k --kc " + table + " -o " + tmp("x.png")).status == 2);
+}
+
+TEST_CASE("plot_series and plot_run draw a run", "[scripts]") {
+    auto r = script("plot_series.py", sweep() + " --run 000003 --run 000001 --wheels 0,-2 -o " + tmp("series.png"));
+    INFO(r.text);
+    REQUIRE(r.status == 0);
+    CHECK(colours(r) > 30);
+    r = script("plot_run.py", sweep() + " --run 000003 --last 3 -o " + tmp("run.png"));
+    REQUIRE(r.status == 0);
+    CHECK(colours(r) > 30);
+}
+
+TEST_CASE("the scripts refuse bad input with one line and exit status 2", "[scripts]") {
+    std::ofstream(tmp("not.h5")) << "not hdf5";
+    const std::string no = tmp("no.png");
+    for (const auto& [name, args] : std::vector<std::pair<std::string, std::string>>{
+             {"plot_phase_diagram.py", tmp("not.h5") + " -o " + no},
+             {"plot_phase_diagram.py", sweep() + " --x k --y nope -o " + no},
+             {"plot_series.py", sweep() + " --run 424242 -o " + no},
+             {"plot_series.py", sweep() + " --wheels 0,99 -o " + no},
+             {"plot_series.py", sweep() + " --dataset t -o " + no},
+             {"plot_run.py", tmp("does_not_exist.h5") + " -o " + no},
+             {"plot_kc.py", sweep() + " -o " + no},
+             {"plot_continuation.py", tmp("not.h5") + " -o " + no}}) {
+        INFO(name << " " << args);
+        const auto r = script(name, args);
+        CHECK(r.status == 2);
+        CHECK(std::count(r.text.begin(), r.text.end(), '\n') == 1);
+        CHECK_THAT(r.text, !Catch::Contains("Traceback"));
+    }
+    CHECK_FALSE(snake_test::exists(no));
+}
