@@ -63,20 +63,30 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     ev.surrogates = surrogate_test(x, std::max<std::size_t>(ev.dimension, 2), ev.lag, ev.lag, ev.theiler);
     ev.surrogates_run = true;
     const bool deterministic = ev.surrogates.data_error < th.surrogate_margin * ev.surrogates.surrogate_min;
-    const bool positive = ev.lyapunov.exponent > 0 && ev.lyapunov.exponent > 2 * ev.lyapunov.uncertainty;
-    if (deterministic && positive) {
+    ev.label = broadband_label(deterministic, ev.lyapunov.exponent, ev.lyapunov.uncertainty);
+    if (ev.label == "chaotic") {
         ev.label = "chaotic";
         ev.reason = "broadband, deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
                     " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates), positive exponent";
-    } else if (deterministic) {
-        ev.label = ev.spectrum.independent >= 2 ? "quasiperiodic" : "periodic";
-        ev.reason = "deterministic but no positive exponent";
+    } else if (ev.label == "undetermined") {
+        // Split evidence: broadband yet deterministic, but the exponent is not positive beyond
+        // its error. Neither chaos nor a regular motion is shown: no label is forced.
+        ev.reason = "split evidence: broadband (" + std::to_string(static_cast<int>(100 * ev.spectrum.line_share)) +
+                    " % in lines) and deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
+                    " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates), but the exponent " +
+                    std::to_string(ev.lyapunov.exponent) + " +- " + std::to_string(ev.lyapunov.uncertainty) +
+                    " is not positive beyond its error";
     } else {
-        ev.label = "noise";
         ev.reason = "not distinguishable from linear stochastic surrogates (prediction error " +
                     std::to_string(ev.surrogates.data_error) + " vs " + std::to_string(ev.surrogates.surrogate_min) + ")";
     }
     return ev;
+}
+
+std::string broadband_label(bool deterministic, double exponent, double uncertainty) {
+    const bool positive = exponent > 0 && exponent > 2 * uncertainty;
+    if (!deterministic) return "noise";
+    return positive ? "chaotic" : "undetermined";
 }
 
 std::string lyapunov_not_applicable(const Evidence& e) {
@@ -85,6 +95,7 @@ std::string lyapunov_not_applicable(const Evidence& e) {
     if (e.label == "periodic") return "line spectrum";
     if (e.label == "quasiperiodic") return "line spectrum, " + std::to_string(e.spectrum.independent) + " independent frequencies";
     if (e.label == "noise") return "noise: no deterministic divergence to measure";
+    if (e.label == "undetermined") return "undetermined: the exponent is not positive beyond its error";
     return e.label;
 }
 

@@ -6,7 +6,8 @@
 //      harmonics) or quasiperiodic (two or more independent frequencies);
 //   3. otherwise broadband: chaotic if the series beats all 19 IAAFT surrogates in
 //      nonlinear prediction (deterministic) and its largest Lyapunov exponent is positive
-//      beyond its uncertainty, else noise.
+//      beyond its uncertainty; undetermined if it is deterministic but the exponent is not
+//      positive beyond its error (split evidence: no label is forced); else noise.
 // The embedding, the 0-1 test K, the spectrum and the exponent are reported as evidence.
 //
 // The labels of a robot run are classify/robot_labels.hpp.
@@ -41,6 +42,9 @@ struct Evidence {
     double tail_spread = 0;          ///< fixedpoint evidence
     std::string reason;
 };
+
+/// Step 3's label from the surrogate test and the exponent: chaotic, undetermined or noise.
+std::string broadband_label(bool deterministic, double exponent, double uncertainty);
 
 /// "" if the largest Lyapunov exponent means something for this label (chaotic), else why it
 /// does not ("fixed point", "line spectrum", "noise: ..."): the exponent is then shown as not

@@ -290,7 +290,7 @@ int run_series(const SeriesArgs& a) {
 
 CommandRunner add_series_command(CLI::App& app) {
     auto args = std::make_shared<SeriesArgs>();
-    CLI::App* cmd = app.add_subcommand("series", "classify one time series: fixedpoint, periodic, quasiperiodic, chaotic or noise");
+    CLI::App* cmd = app.add_subcommand("series", "classify one time series: fixedpoint, periodic, quasiperiodic, chaotic, noise or undetermined");
     cmd->add_option("input", args->input, "CSV file (a header names the columns; a column t or time gives dt), or FILE.h5:/dataset")
         ->required()
         ->type_name("FILE.csv|FILE.h5:/path");

@@ -101,3 +101,15 @@ TEST_CASE("the label does not depend on the scale of the data", "[classify]") {
         CHECK(eb.lyapunov.exponent == Approx(base_noise.lyapunov.exponent).margin(1e-9));
     }
 }
+
+TEST_CASE("split evidence gives undetermined instead of a forced label", "[classify]") {
+    using snake::cls::broadband_label;
+    CHECK(broadband_label(true, 0.5, 0.1) == "chaotic");
+    CHECK(broadband_label(true, 0.01, 0.05) == "undetermined");  // deterministic, exponent within its error of 0
+    CHECK(broadband_label(true, -0.2, 0.05) == "undetermined");
+    CHECK(broadband_label(false, 0.5, 0.1) == "noise");  // Rosenstein's positive slope on noise
+    CHECK(broadband_label(false, -0.1, 0.05) == "noise");
+    snake::cls::Evidence e;
+    e.label = "undetermined";
+    CHECK_THAT(snake::cls::lyapunov_not_applicable(e), Catch::Contains("not positive beyond its error"));
+}
