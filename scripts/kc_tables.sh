@@ -4,13 +4,15 @@
 # docs/kc/ (or the folder given by OUT=...). One `snakesweep kc --vary` per table; its cases
 # and trials run in parallel on all cores.
 #   scripts/kc_tables.sh [cars|a|slope|all] [--quick]
-# --quick: k_c(start) only, 40 s trials, tol 0.02 (a few minutes on 2 cores).
+# --quick: k_c(start) only, tol 0.02 (about 10 min on 2 cores). Shorter trials are not quicker
+# in a useful way: near k_c a train needs more than 40 s to start (5 cars: 0.63 with 40 s
+# trials against 0.39 with the default 120 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 WHAT=${1:-all}
 QUICK=()
 if [ "${2:-}" = "--quick" ] || [ "${1:-}" = "--quick" ]; then
-  QUICK=(--no-cycle --trial 40 --window 10 --tol 0.02)
+  QUICK=(--no-cycle --tol 0.02)
   [ "${1:-}" = "--quick" ] && WHAT=all
 fi
 OUT=${OUT:-docs/kc}

@@ -81,6 +81,12 @@ std::uint64_t config_hash(const SweepConfig& c) {
         }
         canon += ";";
     }
+    if (c.has_continuation) {
+        const ContinuationSpec& k = c.continuation;
+        canon += "continuation:" + k.parameter + "=" + exact(k.start) + "," + exact(k.stop) + "," + exact(k.step) +
+                 (k.there_and_back ? ",back" : ",oneway") + ",warmup=" + exact(k.warmup) + ",settle=" + exact(k.settle) +
+                 ",window=" + exact(k.window) + ";";
+    }
     return fnv1a(canon);
 }
 

@@ -26,6 +26,7 @@
 #pragma once
 
 #include "engine/robot_spec.hpp"
+#include "sweeps/continuation.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -56,6 +57,10 @@ struct SweepConfig {
     bool transient_given = false;   ///< fixed or swept; else each run's is default_transient(duration)
     std::vector<std::string> warnings;
     std::uint64_t hash = 0;         ///< of the resolved config (base spec + axes), not of the text
+    /// A [continuation] table: the config is then run by `snakesweep continuation CONFIG`
+    /// (each run of the grid is one case that the continuation ramps), not by `run`.
+    bool has_continuation = false;
+    ContinuationSpec continuation;
 
     std::size_t run_count() const;
     /// Names of every swept parameter, axis by axis.

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <sys/stat.h>
 
@@ -246,10 +247,71 @@ private:
             c_.base.arena.walls = objects<WallSpec>(r_, n, "walls", wall_fields());
         } else if (key == "boxes") {
             c_.base.arena.boxes = objects<BoxSpec>(r_, n, "boxes", box_fields());
+        } else if (key == "continuation") {
+            continuation(k, n);
         } else {
             r_.fail(Reader::line_of(k), key,
-                    "unknown key; expected name, description, [fixed], [vary], [[zip]], [[walls]] or [[boxes]]");
+                    "unknown key; expected name, description, [fixed], [vary], [[zip]], [[walls]], [[boxes]] or "
+                    "[continuation]");
         }
+    }
+
+    // [continuation] parameter = "slope", values = {from, to, step}, there_and_back, warmup,
+    // settle, window (docs/continuation.md).
+    void continuation(const toml::key& k, const toml::node& n) {
+        const toml::table* t = n.as_table();
+        if (!t) r_.fail(Reader::line_of(k), "continuation", "expected a table [continuation]");
+        ContinuationSpec c;
+        bool have_values = false;
+        int values_line = Reader::line_of(k);
+        for (auto [ck, cn] : in_file_order(*t)) {
+            const std::string name(ck->str()), key = "continuation." + name;
+            const int line = Reader::line_of(*ck);
+            if (name == "parameter") {
+                const std::optional<std::string> v = cn->value<std::string>();
+                if (!cn->is_string() || (*v != "slope" && *v != "k" && *v != "a"))
+                    r_.fail(line, key, "expected \"slope\", \"k\" or \"a\" (what a running train can change)");
+                c.parameter = *v;
+            } else if (name == "values") {
+                const toml::table* vt = cn->as_table();
+                if (!vt) r_.fail(line, key, "expected {from = ..., to = ..., step = ...}");
+                std::map<std::string, double> got;
+                for (auto [vk, vn] : in_file_order(*vt)) {
+                    const std::string part(vk->str());
+                    if (part != "from" && part != "to" && part != "step")
+                        r_.fail(Reader::line_of(*vk), key + "." + part, "unknown key; expected from, to and step");
+                    got[part] = r_.finite(*vn, key + "." + part);
+                }
+                for (const char* need : {"from", "to", "step"})
+                    if (!got.count(need)) r_.fail(line, key, std::string("missing '") + need + "'");
+                if (!(got["step"] > 0)) r_.fail(line, key + ".step", "must be > 0");
+                c.start = got["from"];
+                c.stop = got["to"];
+                c.step = got["step"];
+                have_values = true;
+                values_line = line;
+            } else if (name == "there_and_back") {
+                if (!cn->is_boolean()) r_.fail(line, key, "expected true or false");
+                c.there_and_back = *cn->value<bool>();
+            } else if (name == "warmup" || name == "settle" || name == "window") {
+                const double v = r_.finite(*cn, key);
+                if (!(v > 0)) r_.fail(line, key, "must be > 0 (seconds)");
+                (name == "warmup" ? c.warmup : name == "settle" ? c.settle : c.window) = v;
+            } else {
+                r_.fail(line, key, "unknown key; expected parameter, values, there_and_back, warmup, settle or window");
+            }
+        }
+        if (!have_values) r_.fail(Reader::line_of(k), "continuation.values", "missing: values = {from = ..., to = ..., step = ...}");
+        const ParamInfo* p = find_parameter(c.parameter);
+        for (double v : {c.start, c.stop})
+            if (const std::string why = check_parameter(*p, v); !why.empty())
+                r_.fail(values_line, "continuation.values", c.parameter + ": " + why);
+        if (std::fabs(c.stop - c.start) / c.step > 1e5) r_.fail(values_line, "continuation.values", "more than 100000 values");
+        if (c.window > c.settle || c.window > c.warmup)
+            r_.fail(Reader::line_of(k), "continuation.window", "must not be longer than settle and warmup");
+        c_.has_continuation = true;
+        c_.continuation = c;
+        continuation_line_ = Reader::line_of(k);
     }
 
     void fixed(const toml::key& k, const toml::node& n) {
@@ -304,8 +366,15 @@ private:
         }
     }
 
-    // A value has one source: fixed or swept, per car or for the whole train.
+    // A value has one source: fixed or swept, per car or for the whole train; the parameter
+    // that a [continuation] ramps is none of them.
     void check_given_once() const {
+        if (c_.has_continuation) {
+            const std::string& p = c_.continuation.parameter;
+            if (places_.fixed.count(p) || places_.swept.count(p) || places_.per_car.count(p))
+                r_.fail(continuation_line_, "continuation.parameter",
+                        p + " is ramped by [continuation]; it cannot also be given in [fixed], [vary] or per car");
+        }
         for (const auto& [name, line] : places_.fixed) {
             const auto s = places_.swept.find(name);
             if (s != places_.swept.end())
@@ -382,6 +451,7 @@ private:
     Reader r_;
     SweepConfig c_;
     Places places_;
+    int continuation_line_ = 0;
 };
 
 }  // namespace

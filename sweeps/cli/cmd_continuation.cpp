@@ -3,10 +3,12 @@
 // parameter (--vary): text, --json, or a table (-o FILE.tsv) that
 // scripts/plot_continuation.py draws.
 #include "engine/base/format.hpp"
+#include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 #include "sweeps/cli/cli_checks.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/cli/spec_options.hpp"
+#include "sweeps/config_toml.hpp"
 #include "sweeps/continuation.hpp"
 
 #include <cstdio>
@@ -18,6 +20,7 @@ namespace snake {
 namespace {
 
 struct ContinuationArgs {
+    std::string config;  ///< a TOML config with [continuation] (then no spec flags)
     SpecOptions spec;
     ContinuationSpec c;
     bool one_way = false, json = false;
@@ -25,21 +28,51 @@ struct ContinuationArgs {
     int threads = 0;
 };
 
+// The cases of a config with [continuation]: every run of its grid; named by the swept
+// parameter if there is one, else by run id.
+VariedCases config_cases(const SweepConfig& config) {
+    VariedCases cases;
+    const std::vector<std::string> swept = config.swept();
+    if (swept.size() == 1) cases.parameter = find_parameter(swept[0]);
+    for (std::size_t id = 0; id < config.run_count(); ++id) {
+        cases.specs.push_back(config.run_spec(id));
+        cases.values.push_back(cases.parameter ? config.swept_values(id)[0] : static_cast<double>(id));
+    }
+    return cases;
+}
+
 int run_continuation(const ContinuationArgs& args) {
     ContinuationSpec c = args.c;
     c.there_and_back = !args.one_way;
     SimSpec base;
     VariedCases cases;
     try {
-        for (const char* refused : {"duration", "transient"})
-            if (args.spec.values.count(refused))
-                throw CLI::ValidationError("--" + std::string(refused), "the run's length is --warmup, --settle and the values");
-        if (args.spec.values.count(c.parameter))
-            throw CLI::ValidationError("--" + c.parameter, c.parameter + " is what the continuation ramps (--from, --to)");
-        apply_spec_options(args.spec, base);
-        cases = varied_cases(base, args.vary, c.parameter);
+        if (!args.config.empty()) {
+            if (!args.spec.values.empty() || !args.spec.car_lists.empty() || !args.spec.walls.empty() ||
+                !args.spec.boxes.empty() || !args.vary.empty())
+                throw CLI::ValidationError("config", "a config gives the train and the cases; no spec flags or --vary with it");
+            SweepConfig config;
+            try {
+                config = load_config(args.config);
+            } catch (const ConfigError& e) {
+                std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
+                return kExitBadInput;
+            }
+            if (!config.has_continuation)
+                throw CLI::ValidationError("config", args.config + " has no [continuation] table (a sweep: snakesweep run)");
+            c = config.continuation;
+            cases = config_cases(config);
+        } else {
+            for (const char* refused : {"duration", "transient"})
+                if (args.spec.values.count(refused))
+                    throw CLI::ValidationError("--" + std::string(refused), "the run's length is --warmup, --settle and the values");
+            if (args.spec.values.count(c.parameter))
+                throw CLI::ValidationError("--" + c.parameter, c.parameter + " is what the continuation ramps (--from, --to)");
+            apply_spec_options(args.spec, base);
+            cases = varied_cases(base, args.vary, c.parameter);
+        }
         if (!args.output.empty())
-            if (const std::string why = bad_output(args.output, {}); !why.empty()) throw CLI::ValidationError("-o", why);
+            if (const std::string why = bad_output(args.output, {args.config}); !why.empty()) throw CLI::ValidationError("-o", why);
     } catch (const CLI::ValidationError& e) {
         std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
         return kExitBadInput;
@@ -57,7 +90,8 @@ int run_continuation(const ContinuationArgs& args) {
         std::ostringstream f;
         f << "# " << command_line("snakesweep continuation", args.spec) << " --parameter "
           << c.parameter << " --from " << exact(c.start) << " --to " << exact(c.stop) << " --step " << exact(c.step)
-          << (c.there_and_back ? "" : " --one-way") << (args.vary.empty() ? "" : " --vary " + args.vary) << "\n# warm-up "
+          << (c.there_and_back ? "" : " --one-way") << (args.vary.empty() ? "" : " --vary " + args.vary)
+          << (args.config.empty() ? "" : " (config " + args.config + ")") << "\n# warm-up "
           << exact(c.warmup) << " s from rest at the first value, then " << exact(c.settle)
           << " s at each value; means over its last " << exact(c.window) << " s\n";
         f << case_name << "\t" << c.parameter << "\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n";
@@ -106,6 +140,8 @@ CommandRunner add_continuation_command(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand("continuation", "ramp slope, k or a slowly while the train runs, there and back");
     cmd->footer("Example (the paper's velocity profile): snakesweep continuation --cars 5 --a 1 --parameter slope\n"
                 "         --from 0 --to 0.1 --step 0.01 --vary k=2,1.2,0.2 -o profile.tsv   (then scripts/plot_continuation.py)");
+    cmd->add_option("config", args->config, "a config with a [continuation] table (instead of the flags)")
+        ->type_name("CONFIG.toml");
     add_spec_options(*cmd, args->spec);
     ContinuationSpec& c = args->c;
     cmd->add_option("--parameter", c.parameter, "what is ramped: slope, k or a")->capture_default_str();

@@ -108,6 +108,11 @@ CommandRunner add_run_command(CLI::App& app) {
             std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
             return kExitBadInput;
         }
+        if (config.has_continuation) {
+            std::fprintf(stderr, "snakesweep run: error: %s has a [continuation]: run it with snakesweep continuation %s -o T.tsv\n",
+                         args->config.c_str(), args->config.c_str());
+            return kExitBadInput;
+        }
         for (const auto& w : config.warnings) std::fprintf(stderr, "snakesweep run: warning: %s\n", w.c_str());
         if (config.run_count() > kManyRuns && !args->yes) {
             std::fprintf(stderr, "snakesweep run: error: %s: %zu runs (more than a million); pass --yes to run them\n",

@@ -191,3 +191,35 @@ TEST_CASE("an unreadable config file is an error naming it", "[config]") {
     CHECK_THROWS_WITH(snake::load_config("/nonexistent/dir/x.toml"),
                       Catch::Contains("/nonexistent/dir/x.toml: cannot read the config file"));
 }
+
+TEST_CASE("a [continuation] table is read, hashed and checked with file:line:key", "[config][continuation]") {
+    const std::string ok =
+        "[fixed]\ncars = 5\n[vary]\nk = [2, 1.2, 0.2]\n[continuation]\nparameter = \"slope\"\n"
+        "values = {from = 0, to = 0.1, step = 0.01}\nthere_and_back = false\nsettle = 30\nwindow = 10\n";
+    const auto c = parse_config(ok, "c.toml");
+    REQUIRE(c.has_continuation);
+    CHECK(c.continuation.parameter == "slope");
+    CHECK(c.continuation.stop == 0.1);
+    CHECK(c.continuation.step == 0.01);
+    CHECK_FALSE(c.continuation.there_and_back);
+    CHECK(c.continuation.settle == 30);
+    CHECK(c.continuation.warmup == 120);  // the default
+    CHECK(c.run_count() == 3);             // the cases
+    std::string other = ok;
+    other.replace(other.find("settle = 30"), 11, "settle = 40");
+    CHECK(parse_config(other, "c.toml").hash != c.hash);  // part of the config's identity
+    auto fails = [](const std::string& text, const std::string& says) {
+        INFO(text);
+        CHECK_THROWS_WITH(parse_config(text, "c.toml"), Catch::Contains(says));
+    };
+    fails("[continuation]\nparameter = \"cars\"\nvalues = {from = 0, to = 1, step = 1}\n",
+          "c.toml:2: key 'continuation.parameter': expected \"slope\", \"k\" or \"a\"");
+    fails("[continuation]\nparameter = \"slope\"\n", "c.toml:1: key 'continuation.values': missing");
+    fails("[continuation]\nvalues = {from = 0, to = 0.1}\n", "key 'continuation.values': missing 'step'");
+    fails("[continuation]\nvalues = {from = 0, to = 0.1, step = 0}\n", "continuation.values.step': must be > 0");
+    fails("[continuation]\nvalues = {from = 0, to = 3, step = 0.1}\n", "key 'continuation.values': slope: must be");
+    fails("[continuation]\nvalues = {from = 0, to = 0.1, step = 0.01}\nspeed = 3\n", "c.toml:3: key 'continuation.speed': unknown key");
+    fails("[continuation]\nvalues = {from = 0, to = 0.1, step = 0.01}\nwindow = 100\n", "continuation.window");
+    fails("[fixed]\nslope = 0.02\n[continuation]\nparameter = \"slope\"\nvalues = {from = 0, to = 0.1, step = 0.01}\n",
+          "c.toml:3: key 'continuation.parameter': slope is ramped by [continuation]");
+}

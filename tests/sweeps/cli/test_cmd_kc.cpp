@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -97,4 +98,19 @@ TEST_CASE("continuation writes its table there and back and plot_continuation.py
     const int bad = std::system(("/usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/scripts/plot_continuation.py " +
                                  tmp("kc_err.txt") + " -o " + png + " > /dev/null 2>&1").c_str());
     CHECK(WEXITSTATUS(bad) == 2);
+}
+
+TEST_CASE("a config with [continuation] gives the same continuation as the flags and run refuses it", "[cli][continuation]") {
+    const std::string cfg = tmp("cont.toml"), a = tmp("cont_config.tsv"), b = tmp("cont_flags.tsv");
+    std::ofstream(cfg) << "[fixed]\ncars = 1\na = 1\n[vary]\nk = [1, 2]\n[continuation]\nparameter = \"slope\"\n"
+                          "values = {from = 0, to = 0.04, step = 0.02}\nwarmup = 20\nsettle = 10\nwindow = 5\n";
+    REQUIRE(run("continuation " + cfg + " -o " + a).status == 0);
+    REQUIRE(run("continuation --cars 1 --a 1 --parameter slope --from 0 --to 0.04 --step 0.02 --warmup 20 --settle 10 "
+                "--window 5 --vary k=1,2 -o " + b).status == 0);
+    auto rows = [](const std::string& text) { return text.substr(text.find("\nk\t")); };  // past the comments
+    CHECK(rows(slurp(a)) == rows(slurp(b)));
+    const auto r = run("run " + cfg + " -o " + tmp("cont.h5"));
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("has a [continuation]: run it with snakesweep continuation"));
+    CHECK(run("continuation " + cfg + " --cars 2").status == 2);  // the config gives the train
 }
