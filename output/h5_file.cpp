@@ -4,6 +4,7 @@
 #include "output/h5_atomic_driver.hpp"
 
 #include <hdf5.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -222,6 +223,9 @@ H5File H5File::open(const std::string& path, bool writable) {
     } catch (const IoError& e) {
         throw H5Error(e.what());
     }
+    struct stat st;
+    if (::stat(path.c_str(), &st) == 0 && st.st_size == 0)
+        throw H5Error(path + " is empty (its writer has committed nothing yet, or was killed before it did)");
     if (!has_hdf5_signature(path)) throw H5Error(path + " is not an HDF5 file (or cannot be read)");
     Hid fapl(atomic_fapl(), H5Pclose, "create file access list");
     const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl);

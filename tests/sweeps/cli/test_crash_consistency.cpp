@@ -165,7 +165,8 @@ TEST_CASE("info export and classify --dry-run read a sweep while it runs and the
         const std::string json = tmp("readers.json");
         const auto info = snake_test::run_with_fault({SNAKESWEEP_BIN, "info", out, "--json"}, {}, json);
         const std::string text = snake_test::slurp(json);
-        if (info.status == 2 && text.find("not an HDF5 file") != std::string::npos) continue;  // before the first commit
+        if (info.status == 2 && text.find("is empty (its writer has committed nothing yet") != std::string::npos)
+            continue;  // before the first commit
         INFO(text);
         REQUIRE(info.status == 0);
         const auto at = text.find("\"finished\": ");
