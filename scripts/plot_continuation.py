@@ -51,7 +51,7 @@ def main():
     ax.set_ylabel(UNITS[a.value])
     ax.legend(fontsize=7)
     if comments:
-        ax.set_title(comments[0][:95], fontsize=6)
+        ax.set_title(comments[0][:140], fontsize=5)
     save_and_count(fig, a.output, "plot_continuation")
 
 

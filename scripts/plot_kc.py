@@ -41,8 +41,12 @@ def main():
     fig, ax = plt.subplots(figsize=(6, 4))
     for lo, hi, colour, label in ((1, 2, "tab:red", "$k_c$(start): from rest"),
                                   (3, 4, "tab:blue", "$k_c$(cycle): limit cycle lost")):
-        mid = 0.5 * (d[:, lo] + d[:, hi])
-        ax.errorbar(x, mid, yerr=0.5 * (d[:, hi] - d[:, lo]), fmt="o-", color=colour, capsize=3, label=label)
+        found = np.isfinite(d[:, lo]) & np.isfinite(d[:, hi])  # not found / not searched: left out
+        if not found.any():
+            continue
+        mid = 0.5 * (d[found, lo] + d[found, hi])
+        ax.errorbar(x[found], mid, yerr=0.5 * (d[found, hi] - d[found, lo]), fmt="o-", color=colour, capsize=3,
+                    label=label)
     ok = np.isfinite(d[:, 2]) & np.isfinite(d[:, 3])
     if ok.any():
         ax.fill_between(x[ok], d[ok, 3], d[ok, 2], color="0.85", label="rest and cycle coexist")
@@ -50,7 +54,7 @@ def main():
     ax.set_ylabel("$k$ (N)")
     ax.legend(fontsize=8)
     if comments:
-        ax.set_title(comments[0][:90], fontsize=7)
+        ax.set_title(comments[0][:140], fontsize=5)
     save_and_count(fig, a.output, "plot_kc")
 
 

@@ -90,6 +90,7 @@ int run_continuation(const ContinuationArgs& args) {
         std::ostringstream f;
         f << "# " << command_line("snakesweep continuation", args.spec) << " --parameter "
           << c.parameter << " --from " << exact(c.start) << " --to " << exact(c.stop) << " --step " << exact(c.step)
+          << " --warmup " << exact(c.warmup) << " --settle " << exact(c.settle) << " --window " << exact(c.window)
           << (c.there_and_back ? "" : " --one-way") << (args.vary.empty() ? "" : " --vary " + args.vary)
           << (args.config.empty() ? "" : " (config " + args.config + ")") << "\n# warm-up "
           << exact(c.warmup) << " s from rest at the first value, then " << exact(c.settle)

@@ -73,7 +73,11 @@ int run_kc(const KcArgs& args) {
     const KcCriterion& c = args.kc.criterion;
     if (!args.output.empty()) {
         std::ostringstream f;
-        f << "# " << command_line("snakesweep kc", args.spec) << (args.vary.empty() ? "" : " --vary " + args.vary)
+        const KcOptions& o = args.kc;
+        f << "# " << command_line("snakesweep kc", args.spec) << " --k-lo " << exact(o.k_lo) << " --k-hi " << exact(o.k_hi)
+          << " --tol " << exact(o.tol) << " --step " << exact(o.cycle_step) << " --trial " << exact(c.trial) << " --settle "
+          << exact(c.settle) << " --window " << exact(c.window) << " --moving-omega " << exact(c.moving_omega) << " --hold "
+          << exact(c.hold) << (args.no_cycle ? " --no-cycle" : "") << (args.vary.empty() ? "" : " --vary " + args.vary)
           << "\n# moving: mean |omega| over the last " << exact(c.window) << " s above " << exact(c.moving_omega)
           << " rad/s and at least " << exact(c.hold) << " of the window before; start trials " << exact(c.trial)
           << " s from rest; continuation steps of " << exact(args.kc.cycle_step) << " N, " << exact(c.settle) << " s each\n";
