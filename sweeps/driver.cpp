@@ -107,17 +107,7 @@ SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
     queue.close();
     writer_thread.join();
     progress.finish();
-    if (!writer_error.empty()) throw SweepError(writer_error + "; --resume completes it once the cause is fixed", 1);
-    if (interrupt_signal() != 0) {
-        res.interrupted = interrupt_signal();
-        res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        return res;  // not complete: --resume continues
-    }
-
-    // Complete: the summary in run order, so the file does not depend on who finished first.
-    writer.finish();
-    res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return res;
+    return writer.conclude(writer_error, t0);
 }
 
 }  // namespace snake

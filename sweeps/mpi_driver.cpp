@@ -73,15 +73,7 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
         }
     }
     progress.finish();
-    if (!error.empty()) throw SweepError(error + "; --resume completes it once the cause is fixed", 1);
-    if (interrupt_signal() != 0) {
-        res.interrupted = interrupt_signal();
-        res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        return res;  // not complete: --resume continues
-    }
-    writer.finish();
-    res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return res;
+    return writer.conclude(error, t0);
 }
 
 void work(const SweepConfig& c) {

@@ -1,5 +1,6 @@
 #include "sweeps/sweep_writer.hpp"
 
+#include "sweeps/interrupt.hpp"
 #include "sweeps/run_to_h5.hpp"
 #include "sweeps/sweep_file.hpp"
 
@@ -89,6 +90,17 @@ void SweepWriter::finish() {
     file_.replace_summary(rows_);
     file_.set_attr("/", "complete", std::int64_t{1});
     file_.flush();
+}
+
+SweepResult SweepWriter::conclude(const std::string& error, std::chrono::steady_clock::time_point started) {
+    if (!error.empty()) throw SweepError(error + "; --resume completes it once the cause is fixed", 1);
+    if (interrupt_signal() != 0) {
+        result_.interrupted = interrupt_signal();  // not complete: --resume continues
+    } else {
+        finish();  // the summary in run order: the file does not depend on who finished first
+    }
+    result_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return result_;
 }
 
 }  // namespace snake

@@ -7,6 +7,9 @@
 #include "sweeps/finished_run.hpp"
 #include "sweeps/writer_lock.hpp"
 
+#include <chrono>
+#include <string>
+
 namespace snake {
 
 class SweepWriter {
@@ -19,6 +22,10 @@ public:
     void write(const FinishedRun& run);
     /// Sorts /summary by run id and marks the file complete.
     void finish();
+    /// How a driver ends a sweep: a write error (`error`, not empty) throws SweepError with
+    /// status 1; a signal leaves the file resumable and records it; else finish(). Returns
+    /// the result with its wall time since `started`.
+    SweepResult conclude(const std::string& error, std::chrono::steady_clock::time_point started);
     SweepResult& result() { return result_; }
 
 private:
