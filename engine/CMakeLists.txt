@@ -14,6 +14,8 @@ add_library(snake_engine
   detail/arena_builder.cpp
   detail/recorder.cpp
   detail/contact_model.cpp
+  detail/canonical_order.cpp
+  detail/contact_cache.cpp
 )
 target_include_directories(snake_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snake_engine PUBLIC snake_base PkgConfig::BULLET Eigen3::Eigen)

@@ -1,9 +1,11 @@
 #include "engine/simulation.hpp"
 
 #include "engine/base/constants.hpp"
+#include "engine/base/fnv1a.hpp"
 #include "engine/controller.hpp"
 #include "engine/detail/arena_builder.hpp"
 #include "engine/detail/bullet_world.hpp"
+#include "engine/detail/contact_cache.hpp"
 #include "engine/detail/recorder.hpp"
 #include "engine/detail/train_builder.hpp"
 
@@ -59,11 +61,28 @@ struct WheelState {
 
 
 struct Change {
-    enum Kind { drive, slope, perturb } kind;
+    enum Kind { drive, slope, perturb, restore } kind;
     long long step;
     int wheel;
     double a, b;
+    std::shared_ptr<const SimulationState> state = nullptr;  // restore
 };
+
+namespace {
+
+void put(const btMatrix3x3& m, std::array<double, 9>& out) {
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) out[static_cast<std::size_t>(3 * r + c)] = m[r][c];
+}
+void put(const btVector3& v, std::array<double, 3>& out) {
+    for (int k = 0; k < 3; ++k) out[static_cast<std::size_t>(k)] = v[k];
+}
+btVector3 vec(const std::array<double, 3>& a) { return btVector3(a[0], a[1], a[2]); }
+btTransform pose(const std::array<double, 9>& b, const std::array<double, 3>& o) {
+    return btTransform(btMatrix3x3(b[0], b[1], b[2], b[3], b[4], b[5], b[6], b[7], b[8]), vec(o));
+}
+
+}  // namespace
 
 struct Simulation::Impl {
     SimSpec spec;                 // as constructed; changes are in `changes`
@@ -81,6 +100,10 @@ struct Simulation::Impl {
     std::string message;
     double bullet_seconds = 0;
     btVector3 start_pos;
+    double grade = 0;                        // the ground's grade now
+    std::vector<btRigidBody*> dynamic;       // the bodies a state holds, world order
+    std::vector<btTransform> collision_pose; // of `dynamic`, at the start of the last step
+    std::uint64_t world_key = 0;
 
     explicit Impl(const SimSpec& s) : spec(s) {
         disable_bullet_profiler();
@@ -118,7 +141,27 @@ struct Simulation::Impl {
         for (btRigidBody* b : train.wheels) train_parts.push_back(b);
         for (btRigidBody* b : train_parts) part_mass.push_back(1.0 / b->getInvMass());
         start_pos = com_position();
+        grade = spec.arena.slope;
+        Fnv1a key;
+        for (const auto& b : world.bodies) {
+            const double mass = b->getInvMass() > 0 ? 1.0 / b->getInvMass() : 0.0;
+            const btVector3 inertia = b->getLocalInertia();
+            const int shape = b->getCollisionShape()->getShapeType();
+            key.add(&mass, sizeof mass);
+            key.add(&shape, sizeof shape);
+            for (int k = 0; k < 3; ++k) key.add(&inertia[k], sizeof(double));
+            if (b->getInvMass() > 0) {
+                dynamic.push_back(b.get());
+                collision_pose.push_back(b->getWorldTransform());
+            }
+        }
+        const std::size_t counts[2] = {world.constraints.size(), wheels.size()};
+        key.add(counts, sizeof counts);
+        world_key = key.value();
     }
+
+    SimulationState save() const;
+    void restore(const SimulationState& st);
 
     btVector3 com_position() const {
         btVector3 p(0, 0, 0);
@@ -184,6 +227,7 @@ struct Simulation::Impl {
             ws.car->applyTorque(-ws.torque * ws.axle);
         }
         apply_joint_springs();
+        for (std::size_t i = 0; i < dynamic.size(); ++i) collision_pose[i] = dynamic[i]->getWorldTransform();
         const auto t0 = std::chrono::steady_clock::now();
         world.dynamics.stepSimulation(spec.numerics.dt, 0, spec.numerics.dt);
         bullet_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -204,6 +248,7 @@ struct Simulation::Impl {
                 const SlopeGravity g = slope_gravity(spec.arena.gravity, c.a);
                 arena.gravity = btVector3(g.x, 0, g.z);
                 world.dynamics.setGravity(arena.gravity);
+                grade = c.a;
                 break;
             }
             case Change::perturb: {
@@ -212,6 +257,10 @@ struct Simulation::Impl {
                 ws.phi += c.b;
                 break;
             }
+            case Change::restore:
+                restore(*c.state);
+                changes.clear();  // the state holds all history before it
+                break;
         }
         changes.push_back(c);
     }
@@ -266,6 +315,100 @@ struct Simulation::Impl {
 
     RunRecord run();
 };
+
+SimulationState Simulation::Impl::save() const {
+    SimulationState st;
+    st.world_key = world_key;
+    for (std::size_t i = 0; i < dynamic.size(); ++i) {
+        const btRigidBody* b = dynamic[i];
+        BodyState bs;
+        put(b->getWorldTransform().getBasis(), bs.basis);
+        put(b->getWorldTransform().getOrigin(), bs.origin);
+        put(b->getLinearVelocity(), bs.velocity);
+        put(b->getAngularVelocity(), bs.angular_velocity);
+        put(b->getInterpolationWorldTransform().getBasis(), bs.interpolation_basis);
+        put(b->getInterpolationWorldTransform().getOrigin(), bs.interpolation_origin);
+        put(b->getInterpolationLinearVelocity(), bs.interpolation_velocity);
+        put(b->getInterpolationAngularVelocity(), bs.interpolation_angular_velocity);
+        put(collision_pose[i].getBasis(), bs.collision_basis);
+        put(collision_pose[i].getOrigin(), bs.collision_origin);
+        bs.deactivation_time = b->getDeactivationTime();
+        st.bodies.push_back(bs);
+    }
+    for (const WheelState& ws : wheels) {
+        ControllerState c;
+        c.phi = ws.phi;
+        c.theta_prev = ws.theta_prev;
+        c.omega = ws.omega;
+        c.x = ws.x;
+        c.torque = ws.torque;
+        put(ws.axle, c.axle);
+        c.k = ws.p.k;
+        c.a = ws.p.a;
+        st.wheels.push_back(c);
+    }
+    st.slope = grade;
+    st.steps = step_count;
+    st.status = status;
+    st.message = message;
+    put(start_pos, st.start_com);
+    // Bullet's const-incorrect API: reading the pairs does not change the world.
+    auto& w = const_cast<btDiscreteDynamicsWorld&>(world.dynamics);
+    st.contacts = std::make_shared<const detail::ContactCache>(detail::save_contacts(w));
+    return st;
+}
+
+void Simulation::Impl::restore(const SimulationState& st) {
+    if (st.world_key != world_key || st.bodies.size() != dynamic.size() || st.wheels.size() != wheels.size())
+        throw InvalidSpec("restore_state: the state belongs to a simulation of another spec");
+    // Gravity of the state's grade (each body's copy too).
+    const SlopeGravity g = slope_gravity(spec.arena.gravity, st.slope);
+    arena.gravity = btVector3(g.x, 0, g.z);
+    world.dynamics.setGravity(arena.gravity);
+    grade = st.slope;
+    // 1. The collision detection of the saved world's last step, at its poses: the same
+    //    pairs and manifolds come to exist (engine/detail/contact_cache.hpp).
+    for (std::size_t i = 0; i < dynamic.size(); ++i) {
+        const BodyState& bs = st.bodies[i];
+        const btTransform cp = pose(bs.collision_basis, bs.collision_origin);
+        dynamic[i]->setWorldTransform(cp);
+        dynamic[i]->setInterpolationWorldTransform(cp);
+        collision_pose[i] = cp;
+    }
+    world.dynamics.performDiscreteCollisionDetection();
+    // 2. Their points as saved.
+    detail::restore_contacts(world.dynamics, st.contacts ? *st.contacts : detail::ContactCache{});
+    // 3. Bodies as saved (setCenterOfMassTransform also refreshes the world inertia tensor,
+    //    as the end of a step does).
+    for (std::size_t i = 0; i < dynamic.size(); ++i) {
+        const BodyState& bs = st.bodies[i];
+        btRigidBody* b = dynamic[i];
+        b->setCenterOfMassTransform(pose(bs.basis, bs.origin));
+        b->setLinearVelocity(vec(bs.velocity));
+        b->setAngularVelocity(vec(bs.angular_velocity));
+        b->setInterpolationWorldTransform(pose(bs.interpolation_basis, bs.interpolation_origin));
+        b->setInterpolationLinearVelocity(vec(bs.interpolation_velocity));
+        b->setInterpolationAngularVelocity(vec(bs.interpolation_angular_velocity));
+        b->setDeactivationTime(bs.deactivation_time);
+        b->clearForces();
+    }
+    for (std::size_t w = 0; w < wheels.size(); ++w) {
+        const ControllerState& c = st.wheels[w];
+        WheelState& ws = wheels[w];
+        ws.phi = c.phi;
+        ws.theta_prev = c.theta_prev;
+        ws.omega = c.omega;
+        ws.x = c.x;
+        ws.torque = c.torque;
+        ws.axle = vec(c.axle);
+        ws.p.k = c.k;
+        ws.p.a = c.a;
+    }
+    step_count = st.steps;
+    status = st.status;
+    message = st.message;
+    start_pos = vec(st.start_com);
+}
 
 RunRecord Simulation::Impl::run() {
     const auto wall0 = std::chrono::steady_clock::now();
@@ -327,10 +470,20 @@ void Simulation::perturb_wheel(int i, double dx, double dphi) {
     if (i < 0 || i >= wheels()) throw InvalidSpec("perturb_wheel: no wheel " + std::to_string(i));
     impl_->apply({Change::perturb, impl_->step_count, i, dx, dphi});
 }
+SimulationState Simulation::save_state() const { return impl_->save(); }
+void Simulation::restore_state(const SimulationState& state) {
+    impl_->apply({Change::restore, state.steps, -1, 0, 0, std::make_shared<const SimulationState>(state)});
+}
 std::unique_ptr<Simulation> Simulation::clone() const {
     auto c = std::make_unique<Simulation>(impl_->spec);
+    c->restore_state(save_state());
+    return c;
+}
+std::unique_ptr<Simulation> Simulation::replay_clone() const {
+    auto c = std::make_unique<Simulation>(impl_->spec);
     for (const Change& ch : impl_->changes) {
-        while (c->impl_->step_count < ch.step) c->impl_->step();
+        if (ch.kind != Change::restore)
+            while (c->impl_->step_count < ch.step) c->impl_->step();
         c->impl_->apply(ch);
     }
     while (c->impl_->step_count < impl_->step_count) c->impl_->step();

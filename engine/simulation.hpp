@@ -14,6 +14,7 @@
 
 #include "engine/robot_spec.hpp"
 #include "engine/run_record.hpp"
+#include "engine/simulation_state.hpp"
 
 #include <memory>
 #include <stdexcept>
@@ -49,7 +50,7 @@ public:
     RunRecord run();
 
     /// Changes of a running simulation, for adiabatic continuation and twin runs. Each is
-    /// logged with its step, so that clone() replays it.
+    /// logged with its step, so that replay_clone() replays it.
     /// Every wheel's rod constant k (N) and the neuron gain a.
     void set_drive(double k, double a);
     /// The ground's grade (tilts gravity; uphill stays +x).
@@ -57,10 +58,21 @@ public:
     /// Shifts wheel i's membrane potential by dx and its measured angle by dphi (rad): a
     /// perturbation of the controller's state, the physical wheel untouched.
     void perturb_wheel(int i, double dx, double dphi);
-    /// An exact copy of the current state: a fresh world that replays the spec and every
-    /// change up to the current step. Its continuation is bit-identical to this one's.
-    /// Costs the steps simulated so far.
+    /// Everything the next step depends on (engine/simulation_state.hpp). Costs a copy of
+    /// the bodies, controllers and contact points.
+    SimulationState save_state() const;
+    /// Puts a saved state into this simulation, which must have been built from the same spec
+    /// (else InvalidSpec); its continuation is then bit-identical to the saved one's. The
+    /// state may be edited first (a displaced body, a shifted potential: a twin). Costs one
+    /// collision detection.
+    void restore_state(const SimulationState& state);
+    /// An exact copy: a fresh world of the same spec with this one's state restored. Its
+    /// continuation is bit-identical to this one's.
     std::unique_ptr<Simulation> clone() const;
+    /// The same copy made the slow way, the oracle of restore_state in tests: a fresh world
+    /// that replays the spec and every change (drives, slopes, perturbations, restores) up to
+    /// the current step. Costs the steps simulated since the last restore.
+    std::unique_ptr<Simulation> replay_clone() const;
 
     double time() const;
     long long steps() const;

@@ -1,11 +1,15 @@
 #include "engine/detail/bullet_world.hpp"
 
+#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
+
 namespace snake {
 
 World::World() {
     plane_cylinder.m_swapped = true;
     dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, STATIC_PLANE_PROXYTYPE, &cylinder_plane);
     dispatcher.registerCollisionCreateFunc(STATIC_PLANE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE, &plane_cylinder);
+    // One solver call for the whole world (its order is canonical, contact_model.hpp 4.).
+    dynamics.getSimulationIslandManager()->setSplitIslands(false);
 }
 
 btTransform yaw_pose(double x, double y, double z, double yaw) {

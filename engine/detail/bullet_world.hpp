@@ -57,10 +57,12 @@ struct World {
     btRigidBody* add_body(btCollisionShape* shape, double mass, const btVector3& inertia,
                           const btTransform& pose, int group, int mask);
 
-    /// Adds a constraint; collisions between its two bodies are left to the groups.
+    /// Adds a constraint; collisions between its two bodies are left to the groups. Its user
+    /// constraint id is its index (the solver's order, canonical_order.hpp).
     template <class C>
     C* add_constraint(std::unique_ptr<C> c) {
         C* raw = c.get();
+        raw->setUserConstraintId(static_cast<int>(constraints.size()));
         dynamics.addConstraint(raw, true);
         constraints.push_back(std::move(c));
         return raw;

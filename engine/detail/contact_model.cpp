@@ -1,9 +1,12 @@
 #include "engine/detail/contact_model.hpp"
 
+#include "engine/detail/canonical_order.hpp"
+
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
 #include <BulletCollision/CollisionShapes/btStaticPlaneShape.h>
 
+#include <algorithm>
 #include <cmath>
 #include <new>
 
@@ -19,6 +22,19 @@ void give_substance(btCollisionObject* o, const Substance& s) {
     } else {
         o->setCollisionFlags(o->getCollisionFlags() & ~btCollisionObject::CF_HAS_CONTACT_STIFFNESS_DAMPING);
     }
+}
+
+btScalar SlipSolver::solveGroup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
+                                int numManifolds, btTypedConstraint** constraints, int numConstraints,
+                                const btContactSolverInfo& info, btIDebugDraw* debugDrawer, btDispatcher* dispatcher) {
+    for (int i = 0; i < numManifolds; ++i) sort_points(manifolds[i]);
+    sorted_manifolds_.assign(manifolds, manifolds + numManifolds);
+    std::sort(sorted_manifolds_.begin(), sorted_manifolds_.end(), manifold_before);
+    sorted_constraints_.assign(constraints, constraints + numConstraints);
+    std::sort(sorted_constraints_.begin(), sorted_constraints_.end(), constraint_before);
+    return btSequentialImpulseConstraintSolver::solveGroup(bodies, numBodies, sorted_manifolds_.data(), numManifolds,
+                                                           sorted_constraints_.data(), numConstraints, info,
+                                                           debugDrawer, dispatcher);
 }
 
 btScalar SlipSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,

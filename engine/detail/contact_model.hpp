@@ -21,10 +21,18 @@
 //    with the full substance; together they resist the wheel's spin about the normal.
 //    A cylinder standing (nearly) flat on a cap touches at four points of that cap's rim.
 //    (CylinderPlaneAlgorithm; registered for every cylinder against a static plane.)
+// 4. The order of solving is a function of the state alone (SlipSolver::solveGroup): Bullet
+//    hands the solver its manifolds in the order pairs entered the broadphase's pair cache and
+//    its constraints sorted (unstably) by island, both of which depend on the run's history.
+//    The solver sorts manifolds by their bodies and contents, each manifold's points by their
+//    features, and constraints by the index they were added with, before Gauss-Seidel. So a
+//    world rebuilt from a saved state (engine/simulation_state.hpp) continues bit for bit.
 #pragma once
 
 #include <btBulletCollisionCommon.h>
 #include <btBulletDynamicsCommon.h>
+
+#include <vector>
 
 namespace snake {
 
@@ -41,15 +49,24 @@ struct Substance {
 /// Gives `o` its share of the substance, so that any pair of such objects gets `s`.
 void give_substance(btCollisionObject* o, const Substance& s);
 
-/// Force-dependent slip on every friction row of every contact.
+/// Force-dependent slip on every friction row of every contact, solved in a canonical order.
 class SlipSolver : public btSequentialImpulseConstraintSolver {
 public:
     double slip = 0;  ///< m/(N s); 0: Bullet's rigid friction rows
+
+    /// Sorts manifolds, their points and the constraints (see 4. above), then solves.
+    btScalar solveGroup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds, int numManifolds,
+                        btTypedConstraint** constraints, int numConstraints, const btContactSolverInfo& info,
+                        btIDebugDraw* debugDrawer, btDispatcher* dispatcher) override;
 
 protected:
     btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
                                           int numManifolds, btTypedConstraint** constraints, int numConstraints,
                                           const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
+
+private:
+    std::vector<btPersistentManifold*> sorted_manifolds_;  // scratch of solveGroup
+    std::vector<btTypedConstraint*> sorted_constraints_;
 };
 
 /// Cylinder against a static plane: the lowest point of each rim edge (see above).
