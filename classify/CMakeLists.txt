@@ -8,6 +8,9 @@ add_library(snake_classify
   surrogates.cpp
   classify.cpp
   robot_labels.cpp
+  benettin.cpp
+  cross_distance.cpp
+  reference_flows.cpp
 )
 target_include_directories(snake_classify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snake_classify PUBLIC snake_base PkgConfig::FFTW3)

@@ -10,6 +10,8 @@ add_library(snake_sweeps
   label_sweep.cpp
   driver.cpp
   critical_k.cpp
+  robot_twin.cpp
+  model_tests.cpp
   continuation.cpp
   finished_run.cpp
   progress.cpp

@@ -87,6 +87,11 @@ std::uint64_t config_hash(const SweepConfig& c) {
                  (k.there_and_back ? ",back" : ",oneway") + ",warmup=" + exact(k.warmup) + ",settle=" + exact(k.settle) +
                  ",window=" + exact(k.window) + ";";
     }
+    if (c.model_tests) {
+        const ModelTestOptions& m = c.model_options;
+        canon += "model_tests:interval=" + exact(m.interval) + ",pairs=" + std::to_string(m.pairs) +
+                 ",max_horizon=" + exact(m.max_horizon) + (m.cross_distance ? ",cross" : ",nocross") + ";";
+    }
     return fnv1a(canon);
 }
 

@@ -27,6 +27,7 @@
 
 #include "engine/robot_spec.hpp"
 #include "sweeps/continuation.hpp"
+#include "sweeps/model_tests.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -61,6 +62,10 @@ struct SweepConfig {
     /// (each run of the grid is one case that the continuation ramps), not by `run`.
     bool has_continuation = false;
     ContinuationSpec continuation;
+    /// [classify] model_tests = true: every run also gets the model-based chaos tests
+    /// (sweeps/model_tests.hpp; stored as model_* attributes, used by the labels).
+    bool model_tests = false;
+    ModelTestOptions model_options;
 
     std::size_t run_count() const;
     /// Names of every swept parameter, axis by axis.

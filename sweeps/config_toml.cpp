@@ -249,11 +249,42 @@ private:
             c_.base.arena.boxes = objects<BoxSpec>(r_, n, "boxes", box_fields());
         } else if (key == "continuation") {
             continuation(k, n);
+        } else if (key == "classify") {
+            classify(k, n);
         } else {
             r_.fail(Reader::line_of(k), key,
-                    "unknown key; expected name, description, [fixed], [vary], [[zip]], [[walls]], [[boxes]] or "
-                    "[continuation]");
+                    "unknown key; expected name, description, [fixed], [vary], [[zip]], [[walls]], [[boxes]], "
+                    "[continuation] or [classify]");
         }
+    }
+
+    // [classify] model_tests = true, model_interval, model_pairs, model_max_horizon,
+    // cross_distance (docs/classify.md, "Chaos from the model").
+    void classify(const toml::key& k, const toml::node& n) {
+        const toml::table* t = n.as_table();
+        if (!t) r_.fail(Reader::line_of(k), "classify", "expected a table [classify]");
+        ModelTestOptions& m = c_.model_options;
+        for (auto [ck, cn] : in_file_order(*t)) {
+            const std::string name(ck->str()), key = "classify." + name;
+            const int line = Reader::line_of(*ck);
+            if (name == "model_tests" || name == "cross_distance") {
+                if (!cn->is_boolean()) r_.fail(line, key, "expected true or false");
+                (name == "model_tests" ? c_.model_tests : m.cross_distance) = *cn->value<bool>();
+            } else if (name == "model_interval" || name == "model_max_horizon") {
+                const double v = r_.finite(*cn, key);
+                if (!(v > 0)) r_.fail(line, key, "must be > 0 (seconds)");
+                (name == "model_interval" ? m.interval : m.max_horizon) = v;
+            } else if (name == "model_pairs") {
+                if (!cn->is_integer() || *cn->value<std::int64_t>() < 3 || *cn->value<std::int64_t>() > 1000)
+                    r_.fail(line, key, "expected an integer from 3 to 1000");
+                m.pairs = static_cast<int>(*cn->value<std::int64_t>());
+            } else {
+                r_.fail(line, key,
+                        "unknown key; expected model_tests, model_interval, model_pairs, model_max_horizon or "
+                        "cross_distance");
+            }
+        }
+        if (m.max_horizon < m.min_horizon) m.min_horizon = m.max_horizon;
     }
 
     // [continuation] parameter = "slope", values = {from, to, step}, there_and_back, warmup,

@@ -1,6 +1,7 @@
 #include "sweeps/finished_run.hpp"
 
 #include "engine/simulation.hpp"
+#include "sweeps/model_tests.hpp"
 #include "sweeps/run_to_h5.hpp"
 
 #include <cstring>
@@ -20,6 +21,14 @@ FinishedRun simulate_run(const SweepConfig& c, std::size_t id) {
     }
     const auto sid = static_cast<std::int64_t>(id);
     FinishedRun run{sid, to_run_data(sid, spec, rec), to_summary_row(sid, spec, rec), rec.status != RunStatus::ok};
+    if (c.model_tests && rec.status == RunStatus::ok) {
+        try {
+            add_model_tests(model_tests(spec, c.model_options), run.data);
+        } catch (const std::exception& e) {
+            run.data.attrs["model_exponent_verdict"] = std::string("undetermined");
+            run.data.attrs["model_lyapunov_note"] = std::string("model tests failed: ") + e.what();
+        }
+    }
     run.data.attrs["run_id"] = sid;  // what --resume checks a group against (sweep_writer.cpp)
     run.data.attrs["config_hash"] = c.hash_hex();
     return run;

@@ -1,5 +1,7 @@
 #include "sweeps/label_sweep.hpp"
 
+#include <limits>
+
 #include "output/h5_file.hpp"
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/writer_lock.hpp"
@@ -22,6 +24,36 @@ struct Labelled {
     std::vector<Column> columns;
     std::vector<out::Row> rows;
 };
+
+struct ModelEvidence {
+    double lyapunov = std::numeric_limits<double>::quiet_NaN();  // not computed
+    std::string cross;                                           // "" if not run
+    std::string evidence = "data";
+};
+
+std::string text_attr(const out::Attrs& at, const std::string& name) {
+    const auto it = at.find(name);
+    if (it == at.end()) return "";
+    const std::string* s = std::get_if<std::string>(&it->second);
+    return s ? *s : "";
+}
+
+// A run with model tests (sweeps/model_tests.hpp): "chaotic" needs a positive model exponent,
+// and a positive one makes a swinging train chaotic even if its swing looks regular. The data
+// alone decide stationary, oscillating and straight.
+ModelEvidence model_evidence(const out::Attrs& at, std::string& label) {
+    ModelEvidence m;
+    const std::string verdict = text_attr(at, "model_exponent_verdict");
+    if (verdict.empty()) return m;
+    m.lyapunov = number(at, "model_lyapunov", m.lyapunov);
+    m.cross = text_attr(at, "model_cross_label");
+    if ((label == "chaotic" || label == "meandering") && (verdict == "chaotic" || verdict == "regular")) {
+        const std::string by_model = verdict == "chaotic" ? "chaotic" : "meandering";
+        m.evidence = by_model == label ? "data+model" : "model";
+        label = by_model;
+    }
+    return m;
+}
 
 // Reads every run through a read-only handle (HDF5's evicting cache) and labels it.
 Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
@@ -47,6 +79,7 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
         const std::int64_t id = std::get<std::int64_t>(nr[0]);
         const std::string g = run_path(id);
         cls::RobotEvidence ev;
+        ModelEvidence model;
         const std::string& status = std::get<std::string>(nr[status_col]);
         if (status != "ok") {
             ev.label = status;  // diverged (a physical blow-up) or error (the run failed)
@@ -65,10 +98,14 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
             std::vector<double> swing;  // the last joint's yaw: the tail's sideways swing
             for (std::size_t i = first; J > 0 && i < TJ; ++i) swing.push_back(yaw[i * J + J - 1]);
             ev = cls::classify_robot(tail, W, dt, th, swing.empty() ? nullptr : &swing);
+            model = model_evidence(at, ev.label);
         }
         nr.emplace_back(std::in_place_type<std::string>, ev.label);
         for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
             nr.emplace_back(std::in_place_type<double>, v);
+        nr.emplace_back(std::in_place_type<double>, model.lyapunov);
+        nr.emplace_back(std::in_place_type<std::string>, model.cross);
+        nr.emplace_back(std::in_place_type<std::string>, model.evidence);
         r = std::move(nr);
     }
     return {std::move(new_cols), std::move(rows)};

@@ -31,6 +31,9 @@ const std::vector<out::Column>& label_columns() {
         {"k01", Column::Type::f64, ""},             {"dominant_freq", Column::Type::f64, "Hz"},
         {"spectral_entropy", Column::Type::f64, ""}, {"lr_sync", Column::Type::f64, ""},
         {"swing_freq", Column::Type::f64, "Hz"},     {"swing_phase", Column::Type::f64, "rad"},
+        // model tests (sweeps/model_tests.hpp), where a run has them: NaN and "" where not
+        {"model_lyapunov", Column::Type::f64, "1/s"}, {"model_cross", Column::Type::str, ""},
+        {"chaos_evidence", Column::Type::str, ""},  // data, model or data+model: what decided the label
     };
     return cols;
 }

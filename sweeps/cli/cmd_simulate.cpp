@@ -1,8 +1,10 @@
 // snakesweep simulate: one simulation, written to HDF5 as run 000000 with a one-row summary.
+#include "engine/base/format.hpp"
 #include "engine/simulation.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/cli/cli_checks.hpp"
 #include "sweeps/cli/commands.hpp"
+#include "sweeps/model_tests.hpp"
 #include "sweeps/run_to_h5.hpp"
 #include "sweeps/cli/spec_options.hpp"
 
@@ -18,6 +20,10 @@ struct SimulateArgs {
     std::string output;
     bool force = false;
     bool quiet = false;
+    bool json = false;
+    bool model = false;
+    ModelTestOptions model_options;
+    bool no_cross = false;
     std::string command_line;
 };
 
@@ -33,6 +39,22 @@ CommandRunner add_simulate_command(CLI::App& app) {
     cmd->add_option("-o,--output", args->output, "HDF5 file to write")->required()->type_name("FILE");
     cmd->add_flag("--force", args->force, "overwrite an existing output file");
     cmd->add_flag("-q,--quiet", args->quiet, "print nothing on success");
+    cmd->add_flag("--json", args->json, "print the result as one JSON object");
+    cmd->add_flag("--model-tests", args->model,
+                  "also test the model for chaos: the largest Lyapunov exponent from a twin simulation "
+                  "(Benettin) and the cross-distance test of Wernecke, Sandor and Gros (docs/classify.md); "
+                  "stored as model_* attributes of the run");
+    cmd->add_option("--model-interval", args->model_options.interval, "s, renormalization interval of the exponent")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--model-pairs", args->model_options.pairs, "pairs of the cross-distance test")
+        ->check(CLI::Range(3, 1000))
+        ->capture_default_str();
+    cmd->add_option("--model-max-horizon", args->model_options.max_horizon,
+                    "s, longest horizon of the cross-distance test")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_flag("--no-cross-distance", args->no_cross, "the exponent only");
     return [args]() -> int {
         SimSpec spec;
         SpecOptions opts = args->spec;
@@ -57,11 +79,19 @@ CommandRunner add_simulate_command(CLI::App& app) {
         }
         const std::string cli = command_line("snakesweep simulate", args->spec);
         const RunRecord rec = simulate(spec);
+        ModelTestResult model;
+        if (args->model) {
+            ModelTestOptions mo = args->model_options;
+            mo.cross_distance = !args->no_cross;
+            model = model_tests(spec, mo);
+        }
         try {
             out::AtomicPath path(args->output);
             {
                 out::H5File f = out::H5File::create(path.temp(), root_attributes(cli), summary_columns());
-                f.write_run(to_run_data(0, spec, rec));
+                out::RunData run = to_run_data(0, spec, rec);
+                if (args->model) add_model_tests(model, run);
+                f.write_run(run);
                 f.append_summary({to_summary_row(0, spec, rec)});
                 f.flush();
             }
@@ -70,7 +100,16 @@ CommandRunner add_simulate_command(CLI::App& app) {
             std::fprintf(stderr, "snakesweep simulate: error: %s\n", e.what());
             return 1;
         }
-        if (!args->quiet) {
+        if (args->json) {
+            std::printf("{\"status\": %s, \"message\": %s, \"samples\": %zu, \"mean_omega\": %s, "
+                        "\"mean_speed\": %s, \"v_forward\": %s, \"v_slope\": %s, \"wall_seconds\": %s, "
+                        "\"output\": %s, \"model_tests\": %s}\n",
+                        json_string(to_string(rec.status)).c_str(), json_string(rec.message).c_str(), rec.samples(),
+                        exact(rec.stats.mean_omega).c_str(), exact(rec.stats.mean_speed).c_str(),
+                        exact(rec.stats.mean_v_forward).c_str(), exact(rec.stats.mean_v_slope).c_str(),
+                        exact(rec.wall_seconds).c_str(), json_string(args->output).c_str(),
+                        args->model ? model_tests_json(model).c_str() : "null");
+        } else if (!args->quiet) {
             std::printf("status        %s%s%s\n", to_string(rec.status), rec.message.empty() ? "" : ": ",
                         rec.message.c_str());
             std::printf("samples       %zu (%.0f Hz over %.3f s)\n", rec.samples(), spec.numerics.record_rate,
@@ -83,6 +122,7 @@ CommandRunner add_simulate_command(CLI::App& app) {
             std::printf("wall_time     %.3f s (%.1fx real time)\n", rec.wall_seconds,
                         spec.numerics.duration / rec.wall_seconds);
             std::printf("output        %s\n", args->output.c_str());
+            if (args->model) std::printf("%s", model_tests_text(model).c_str());
         }
         return 0;
     };

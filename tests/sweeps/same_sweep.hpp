@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <string>
 
 namespace snake_test {
@@ -20,6 +21,11 @@ inline void require_same_sweep(const std::string& a, const std::string& b) {
         if (cols[c].name == "wall_time")
             for (auto* rows : {&ra, &rb})
                 for (auto& r : *rows) r[c] = 0.0;
+    // NaN (e.g. model_lyapunov of a run without model tests) compares equal to NaN here
+    for (auto* rows : {&ra, &rb})
+        for (auto& r : *rows)
+            for (auto& cell : r)
+                if (const double* v = std::get_if<double>(&cell); v && std::isnan(*v)) cell = std::string("NaN");
     REQUIRE(ra.size() == rb.size());
     CHECK(ra == rb);
     REQUIRE(fa.run_ids() == fb.run_ids());

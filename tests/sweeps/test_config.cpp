@@ -223,3 +223,23 @@ TEST_CASE("a [continuation] table is read, hashed and checked with file:line:key
     fails("[fixed]\nslope = 0.02\n[continuation]\nparameter = \"slope\"\nvalues = {from = 0, to = 0.1, step = 0.01}\n",
           "c.toml:3: key 'continuation.parameter': slope is ramped by [continuation]");
 }
+
+TEST_CASE("a [classify] table asks for model tests and is part of the config's identity", "[config]") {
+    const std::string base = "[vary]\nk = [1, 2]\n";
+    const auto plain = parse(base);
+    CHECK_FALSE(plain.model_tests);
+    const auto c = parse(base + "[classify]\nmodel_tests = true\nmodel_pairs = 5\nmodel_interval = 0.25\n"
+                                "model_max_horizon = 8\ncross_distance = false\n");
+    CHECK(c.model_tests);
+    CHECK(c.model_options.pairs == 5);
+    CHECK(c.model_options.interval == 0.25);
+    CHECK(c.model_options.max_horizon == 8);
+    CHECK_FALSE(c.model_options.cross_distance);
+    CHECK(c.hash != plain.hash);
+    CHECK(parse(base + "[classify]\nmodel_tests = false\n").hash == plain.hash);
+    CHECK_THROWS_WITH(parse(base + "[classify]\nmodel_test = true\n"),
+                      Catch::Contains("test.toml:4") && Catch::Contains("classify.model_test") &&
+                          Catch::Contains("expected model_tests"));
+    CHECK_THROWS_WITH(parse(base + "[classify]\nmodel_pairs = 2\n"), Catch::Contains("from 3 to 1000"));
+    CHECK_THROWS_WITH(parse(base + "[classify]\nmodel_tests = 1\n"), Catch::Contains("true or false"));
+}

@@ -45,8 +45,8 @@ TEST_CASE("run writes the sweep and export writes its summary as CSV", "[cli]") 
         CHECK(f.run_ids() == std::vector<std::string>{"000000", "000001"});
         // labelled by default: a single car with k = 1 and 2 moves straight
         const auto cols = f.summary_columns();
-        REQUIRE(cols[cols.size() - 8].name == "label");
-        for (const auto& row : f.read_summary()) CHECK(std::get<std::string>(row[cols.size() - 8]) != "");
+        REQUIRE(cols[cols.size() - 11].name == "label");
+        for (const auto& row : f.read_summary()) CHECK(std::get<std::string>(row[cols.size() - 11]) != "");
     }
     REQUIRE(run("export " + out + " --csv -o " + csv).status == 0);
     const std::string text = slurp(csv);
@@ -189,4 +189,63 @@ TEST_CASE("an output in a missing directory or that is a directory or an input i
     const auto r = run("merge " + src + " -o " + src + " --force");
     CHECK(r.status == 2);
     CHECK_THAT(r.err, Catch::Contains("refusing to overwrite"));
+}
+
+TEST_CASE("a sweep with [classify] model_tests stores the model evidence and the label follows it", "[cli]") {
+    const std::string cfg = write("model.toml",
+                                  "[fixed]\ncars = 5\nduration = 10\ntransient = 4\n[vary]\nk = [2, 5]\n"
+                                  "[classify]\nmodel_tests = true\nmodel_pairs = 3\nmodel_max_horizon = 2\n");
+    const std::string out = tmp("model.h5");
+    std::remove(out.c_str());
+    const auto r = run("run " + cfg + " -o " + out + " --threads 2");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    auto column = [](const snake::out::H5File& f, const std::string& name) {
+        const auto cols = f.summary_columns();
+        for (std::size_t c = 0; c < cols.size(); ++c)
+            if (cols[c].name == name) return c;
+        FAIL("no column " << name);
+        return std::size_t{0};
+    };
+    std::string chaotic_run;  // a run the data call chaotic or meandering, whose label the model decides
+    {
+        const auto f = snake::out::H5File::open(out, false);
+        const auto rows = f.read_summary();
+        REQUIRE(rows.size() == 2);
+        const std::size_t lc = column(f, "label"), ec = column(f, "chaos_evidence"), mc = column(f, "model_lyapunov");
+        for (const auto& row : rows) {
+            const double lambda = std::get<double>(row[mc]);
+            CHECK(std::isfinite(lambda));
+            const std::string label = std::get<std::string>(row[lc]), evidence = std::get<std::string>(row[ec]);
+            const auto a = f.attrs("runs/" + std::string(6 - std::to_string(std::get<std::int64_t>(row[0])).size(), '0') +
+                                   std::to_string(std::get<std::int64_t>(row[0])));
+            CHECK(std::get<double>(a.at("model_lyapunov")) == lambda);
+            if (label == "chaotic" || label == "meandering") {
+                CHECK(evidence != "data");
+                chaotic_run = "runs/" + std::string(6 - std::to_string(std::get<std::int64_t>(row[0])).size(), '0') +
+                              std::to_string(std::get<std::int64_t>(row[0]));
+            } else {
+                CHECK(evidence == "data");
+            }
+        }
+    }
+    REQUIRE_FALSE(chaotic_run.empty());
+    // the model's verdict decides between chaotic and meandering: flip it and label again
+    for (const char* verdict : {"regular", "chaotic"}) {
+        {
+            auto f = snake::out::H5File::open(out, true);
+            f.set_attr(chaotic_run, "model_exponent_verdict", std::string(verdict));
+            f.flush();
+        }
+        REQUIRE(run("classify " + out).status == 0);
+        const auto f = snake::out::H5File::open(out, false);
+        const auto rows = f.read_summary();
+        const std::size_t lc = column(f, "label");
+        bool seen = false;
+        for (const auto& row : rows) {
+            const std::string label = std::get<std::string>(row[lc]);
+            seen |= label == (std::string(verdict) == "regular" ? "meandering" : "chaotic");
+        }
+        CHECK(seen);
+    }
 }

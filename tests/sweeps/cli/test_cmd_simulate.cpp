@@ -124,3 +124,29 @@ TEST_CASE("the recorded command line re-runs the same simulation", "[cli]") {
     const auto hb = std::get<std::string>(snake::out::H5File::open(b, false).attrs("runs/000000").at("record_hash"));
     CHECK(ha == hb);
 }
+
+TEST_CASE("simulate --model-tests stores the model's exponent and prints it as JSON", "[cli]") {
+    const std::string out = tmp("sim_model.h5"), json = tmp("sim_model.json");
+    std::remove(out.c_str());
+    const std::string cmd = std::string(SNAKESWEEP_BIN) +
+                            " simulate --cars 2 --k 2 --duration 6 --transient 2 --model-tests --model-pairs 3"
+                            " --model-max-horizon 2 --json -o " + out + " > " + json;
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    std::ifstream in(json);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string text = ss.str();
+    CHECK_THAT(text, Catch::StartsWith("{\"status\": \"ok\""));
+    CHECK_THAT(text, Catch::Contains("\"model_tests\": {\"lyapunov\": {\"exponent\": "));
+    CHECK_THAT(text, Catch::Contains("\"cross_distance\": {\"nu\": "));
+    const auto f = snake::out::H5File::open(out, false);
+    const auto a = f.attrs("runs/000000");
+    CHECK(a.count("model_lyapunov"));
+    CHECK(a.count("model_cross_label"));
+    std::size_t rows = 0, cols = 0;
+    f.read_array("runs/000000/model_lyapunov_running", &rows, &cols);
+    CHECK(rows == 8);  // (6 - 2) s / 0.5 s
+    f.read_array("runs/000000/model_cross_distance", &rows, &cols);
+    CHECK(rows == 3);
+    CHECK(cols == 2);
+}

@@ -1,0 +1,113 @@
+#include "classify/reference_flows.hpp"
+
+#include <cmath>
+#include <utility>
+
+namespace snake {
+
+namespace {
+struct VectorSnapshot : TwinSystem::Snapshot {
+    std::vector<double> s;
+};
+const std::vector<double>& state_of(const TwinSystem::Snapshot& at) {
+    return dynamic_cast<const VectorSnapshot&>(at).s;
+}
+std::vector<double> minus(const std::vector<double>& a, const std::vector<double>& b) {
+    std::vector<double> d(a.size());
+    for (std::size_t i = 0; i < a.size(); ++i) d[i] = a[i] - b[i];
+    return d;
+}
+bool finite(const std::vector<double>& v) {
+    for (double x : v)
+        if (!std::isfinite(x)) return false;
+    return true;
+}
+}  // namespace
+
+OdeTwin::OdeTwin(Field f, std::vector<double> start, double step, std::string name)
+    : f_(std::move(f)), ref_(start), twin_(std::move(start)), h_(step), name_(std::move(name)) {}
+
+void OdeTwin::advance(std::vector<double>& s, double span) const {
+    const long n = std::lround(span / h_);
+    const std::size_t m = s.size();
+    std::vector<double> k1(m), k2(m), k3(m), k4(m), tmp(m);
+    for (long i = 0; i < n; ++i) {
+        f_(s, k1);
+        for (std::size_t j = 0; j < m; ++j) tmp[j] = s[j] + 0.5 * h_ * k1[j];
+        f_(tmp, k2);
+        for (std::size_t j = 0; j < m; ++j) tmp[j] = s[j] + 0.5 * h_ * k2[j];
+        f_(tmp, k3);
+        for (std::size_t j = 0; j < m; ++j) tmp[j] = s[j] + h_ * k3[j];
+        f_(tmp, k4);
+        for (std::size_t j = 0; j < m; ++j) s[j] += h_ / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+    }
+}
+
+void OdeTwin::advance_reference(double span) {
+    advance(ref_, span);
+    t_ += static_cast<double>(std::lround(span / h_)) * h_;
+}
+void OdeTwin::advance_twin(double span) { advance(twin_, span); }
+std::unique_ptr<TwinSystem::Snapshot> OdeTwin::snapshot() const {
+    auto s = std::make_unique<VectorSnapshot>();
+    s->s = ref_;
+    return s;
+}
+void OdeTwin::place_twin(const Snapshot& at, const std::vector<double>& d) {
+    twin_ = state_of(at);
+    for (std::size_t i = 0; i < twin_.size(); ++i) twin_[i] += d[i];
+}
+std::vector<double> OdeTwin::difference() const { return minus(twin_, ref_); }
+bool OdeTwin::healthy() const { return finite(ref_) && finite(twin_); }
+
+MapTwin::MapTwin(Map g, std::vector<double> start, std::string name)
+    : g_(std::move(g)), ref_(start), twin_(std::move(start)), name_(std::move(name)) {}
+void MapTwin::advance_reference(double span) {
+    const long n = std::lround(span);
+    for (long i = 0; i < n; ++i) g_(ref_);
+    t_ += static_cast<double>(n);
+}
+void MapTwin::advance_twin(double span) {
+    const long n = std::lround(span);
+    for (long i = 0; i < n; ++i) g_(twin_);
+}
+std::unique_ptr<TwinSystem::Snapshot> MapTwin::snapshot() const {
+    auto s = std::make_unique<VectorSnapshot>();
+    s->s = ref_;
+    return s;
+}
+void MapTwin::place_twin(const Snapshot& at, const std::vector<double>& d) {
+    twin_ = state_of(at);
+    for (std::size_t i = 0; i < twin_.size(); ++i) twin_[i] += d[i];
+}
+std::vector<double> MapTwin::difference() const { return minus(twin_, ref_); }
+bool MapTwin::healthy() const { return finite(ref_) && finite(twin_); }
+
+std::unique_ptr<OdeTwin> lorenz_twin(double h) {
+    auto f = [](const std::vector<double>& s, std::vector<double>& ds) {
+        ds[0] = 10.0 * (s[1] - s[0]);
+        ds[1] = s[0] * (28.0 - s[2]) - s[1];
+        ds[2] = s[0] * s[1] - 8.0 / 3.0 * s[2];
+    };
+    return std::make_unique<OdeTwin>(f, std::vector<double>{1, 1, 1}, h, "Lorenz (10, 28, 8/3)");
+}
+
+std::unique_ptr<OdeTwin> limit_cycle_twin(double w, double h) {
+    auto f = [w](const std::vector<double>& s, std::vector<double>& ds) {
+        const double r2 = s[0] * s[0] + s[1] * s[1];
+        ds[0] = s[0] - w * s[1] - r2 * s[0];
+        ds[1] = w * s[0] + s[1] - r2 * s[1];
+    };
+    return std::make_unique<OdeTwin>(f, std::vector<double>{0.5, 0}, h, "Stuart-Landau limit cycle");
+}
+
+std::unique_ptr<MapTwin> henon_twin() {
+    auto g = [](std::vector<double>& s) {
+        const double x = 1.0 - 1.4 * s[0] * s[0] + s[1];
+        s[1] = 0.3 * s[0];
+        s[0] = x;
+    };
+    return std::make_unique<MapTwin>(g, std::vector<double>{0.1, 0.1}, "Henon (1.4, 0.3)");
+}
+
+}  // namespace snake

@@ -1,0 +1,74 @@
+// Reference systems as TwinSystems, with known largest Lyapunov exponents: the ground truth
+// of the model-based chaos tests (tests/classify/test_benettin.cpp, test_cross_distance.cpp).
+//   Lorenz (10, 28, 8/3)           lambda = 0.9056 (Sprott's table)   strongly chaotic
+//   Henon map (1.4, 0.3)           lambda = 0.4192 per iteration      strongly chaotic
+//   Stuart-Landau limit cycle      lambda = 0 (a neutral phase)       regular
+#pragma once
+
+#include "classify/twin_system.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace snake {
+
+/// A flow ds/dt = f(s), integrated with classical RK4 at a fixed step (the same steps for
+/// reference and twin, so their difference is the flow's, not the integrator's).
+class OdeTwin : public TwinSystem {
+public:
+    using Field = std::function<void(const std::vector<double>& s, std::vector<double>& ds)>;
+    OdeTwin(Field f, std::vector<double> start, double step, std::string name);
+
+    int dimension() const override { return static_cast<int>(ref_.size()); }
+    double time() const override { return t_; }
+    void advance_reference(double span) override;
+    void advance_twin(double span) override;
+    std::unique_ptr<Snapshot> snapshot() const override;
+    void place_twin(const Snapshot& at, const std::vector<double>& d) override;
+    std::vector<double> difference() const override;
+    std::vector<double> observable(bool twin) const override { return twin ? twin_ : ref_; }
+    bool healthy() const override;
+    std::string norm() const override { return name_ + ": Euclidean in the state coordinates"; }
+
+private:
+    void advance(std::vector<double>& s, double span) const;
+    Field f_;
+    std::vector<double> ref_, twin_;
+    double h_, t_ = 0;
+    std::string name_;
+};
+
+/// A map s -> g(s); span counts iterations (rounded).
+class MapTwin : public TwinSystem {
+public:
+    using Map = std::function<void(std::vector<double>& s)>;
+    MapTwin(Map g, std::vector<double> start, std::string name);
+
+    int dimension() const override { return static_cast<int>(ref_.size()); }
+    double time() const override { return t_; }
+    void advance_reference(double span) override;
+    void advance_twin(double span) override;
+    std::unique_ptr<Snapshot> snapshot() const override;
+    void place_twin(const Snapshot& at, const std::vector<double>& d) override;
+    std::vector<double> difference() const override;
+    std::vector<double> observable(bool twin) const override { return twin ? twin_ : ref_; }
+    bool healthy() const override;
+    std::string norm() const override { return name_ + ": Euclidean in the state coordinates"; }
+
+private:
+    Map g_;
+    std::vector<double> ref_, twin_;
+    double t_ = 0;
+    std::string name_;
+};
+
+/// Lorenz (sigma 10, rho 28, beta 8/3) from (1, 1, 1), RK4 step h.
+std::unique_ptr<OdeTwin> lorenz_twin(double h = 0.005);
+/// Stuart-Landau: dz/dt = (1 + i w) z - |z|^2 z, a stable limit cycle |z| = 1 of period 2 pi / w.
+std::unique_ptr<OdeTwin> limit_cycle_twin(double w = 2.0, double h = 0.005);
+/// Henon (a 1.4, b 0.3) from (0.1, 0.1).
+std::unique_ptr<MapTwin> henon_twin();
+
+}  // namespace snake
