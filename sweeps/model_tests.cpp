@@ -52,6 +52,14 @@ ModelTestResult model_tests(const SimSpec& spec, const ModelTestOptions& o) {
     return r;
 }
 
+double model_tests_simulated(const SimSpec& spec, const ModelTestOptions& o) {
+    const double span = o.span > 0 ? o.span : spec.numerics.duration - spec.numerics.transient;
+    double s = spec.numerics.transient + 2 * (o.settle + std::max(span, 4 * o.interval));
+    if (o.cross_distance)
+        s += o.pairs * (static_cast<double>(o.deltas.size()) + 1) * o.max_horizon + (o.pairs - 1) * o.spacing;
+    return s;
+}
+
 void add_model_tests(const ModelTestResult& r, out::RunData& run) {
     const BenettinResult& l = r.lyapunov;
     run.attrs["model_lyapunov"] = l.exponent;

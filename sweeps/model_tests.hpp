@@ -52,6 +52,10 @@ struct ModelTestResult {
 
 ModelTestResult model_tests(const SimSpec& spec, const ModelTestOptions& options = {});
 
+/// At most the seconds model_tests(spec, options) simulates (the cross-distance test at its
+/// longest horizon), for cost estimates.
+double model_tests_simulated(const SimSpec& spec, const ModelTestOptions& options);
+
 /// The result as run-group attributes (model_*) and arrays (model_lyapunov_running,
 /// model_cross_distance) of the run's HDF5 group.
 void add_model_tests(const ModelTestResult& r, out::RunData& run);

@@ -48,13 +48,20 @@ void dry_run(const SweepConfig& c, const SweepOptions& o, int threads) {
         axes += (axes.empty() ? "" : " x ") + n + "(" + std::to_string(a.size()) + ")";
     }
     std::printf("axes          %s\n", axes.empty() ? "(none: one run)" : axes.c_str());
-    double core_s = 0, sim_s = 0;
+    double core_s = 0, sim_s = 0, model_s = 0;
     for (std::size_t id : ids) {
         const SimSpec s = c.run_spec(id);
-        core_s += estimated_core_seconds(s);
+        const double run_core = estimated_core_seconds(s);
+        core_s += run_core;
         sim_s += s.numerics.duration;
+        if (c.model_tests) {
+            const double m = model_tests_simulated(s, c.model_options);
+            model_s += m;
+            core_s += run_core * m / s.numerics.duration;  // the same train, m seconds more
+        }
     }
     std::printf("simulated     %.0f s in all\n", sim_s);
+    if (c.model_tests) std::printf("model tests   at most %.0f s more ([classify] model_tests)\n", model_s);
     std::printf("estimate      %.0f core-seconds, about %.1f min on %d thread%s\n", core_s, core_s / threads / 60,
                 threads, threads == 1 ? "" : "s");
     const auto names = c.swept();

@@ -1,4 +1,4 @@
-// Arenas: a wall stops the train, a box is pushed, a slope's grade and heading.
+// Arenas: a wall stops the train, walls reverse it as in the original, a box is pushed, a slope's grade and heading.
 #include "engine/simulation.hpp"
 
 #include <catch2/catch.hpp>
@@ -71,4 +71,51 @@ TEST_CASE("heading pi on a slope faces the train downhill", "[engine][arena]") {
     CHECK(r.v_slope.back() < -0.5);
     CHECK(r.omega.back() > 10);
     CHECK(std::fabs(r.head_pose[4 * (r.samples() - 1) + 3]) == Approx(M_PI).margin(0.01));
+}
+
+TEST_CASE("walls reverse the train as in the original: ahead and back and ahead again", "[engine][arena]") {
+    // The original's "wall" scene (fkubandt/wheeled_snake_robots, env = 1 of the replica in
+    // ../shared/oracle) in the train's frame: a 10 x 0.3 x 1.5 m wall whose face is 4.296 m
+    // ahead of the head and an 8 x 0.3 x 1 m wall 4.704 m behind it. The replica (k = 2, a = 1,
+    // 5 cars; `lpz_replica k=2 a=1 cars=5 env=1 T=30 print=2`) reaches the far wall at
+    // t ~ 4.5 s, comes back, turns at the near wall at t ~ 10 s, turns again at the far wall
+    // at t ~ 14 s and then leaves diagonally. Pinned here: two reversals within 15 s.
+    SimSpec s = straight_train();
+    s.car.k = 2;
+    s.numerics.duration = 15;
+    s.numerics.record_rate = 20;
+    snake::WallSpec front, back;
+    front.x = 4.296 + front.thickness / 2;
+    front.length = 10;
+    front.height = 1.5;
+    front.angle = M_PI / 2;
+    back.x = -(4.704 + back.thickness / 2);
+    back.length = 8;
+    back.height = 1.0;
+    back.angle = M_PI / 2;
+    s.arena.walls = {front, back};
+    const auto r = snake::simulate(s);
+    REQUIRE(r.status == snake::RunStatus::ok);
+    // the head's x: up to the far wall, down towards the near one, up again
+    std::size_t i = 0;
+    const std::size_t n = r.samples();
+    auto x = [&](std::size_t j) { return r.head_pose[4 * j]; };
+    double high = -1e9;
+    while (i < n && x(i) < 4.296 - 1.5) ++i;  // reached the far wall's neighbourhood
+    REQUIRE(i < n);
+    for (; i < n && x(i) > high - 0.5; ++i) high = std::max(high, x(i));  // until clearly on the way back
+    INFO("turned at x = " << high << " (far wall face 4.296)");
+    CHECK(high < 4.296);  // never through it
+    double low = 1e9;
+    std::size_t turn = n;
+    for (std::size_t j = i; j < n; ++j)
+        if (x(j) < low) {
+            low = x(j);
+            turn = j;
+        }
+    INFO("turned back at x = " << low << " (near wall face -4.704), t = " << (turn < n ? r.t[turn] : -1.0));
+    CHECK(low < -2.0);    // it ran back towards the near wall
+    CHECK(low > -4.704);  // and did not pass it
+    REQUIRE(turn < n);
+    CHECK(x(n - 1) > low + 2.0);  // and turned once more
 }
