@@ -11,6 +11,7 @@ add_library(snake_sweeps
   driver.cpp
   critical_k.cpp
   robot_twin.cpp
+  adaptive.cpp
   model_tests.cpp
   continuation.cpp
   finished_run.cpp

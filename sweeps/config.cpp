@@ -87,6 +87,7 @@ std::uint64_t config_hash(const SweepConfig& c) {
                  (k.there_and_back ? ",back" : ",oneway") + ",warmup=" + exact(k.warmup) + ",settle=" + exact(k.settle) +
                  ",window=" + exact(k.window) + ";";
     }
+    if (c.adaptive_levels > 0) canon += "adaptive:levels=" + std::to_string(c.adaptive_levels) + ";";
     if (c.model_tests) {
         const ModelTestOptions& m = c.model_options;
         canon += "model_tests:interval=" + exact(m.interval) + ",pairs=" + std::to_string(m.pairs) +

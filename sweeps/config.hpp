@@ -66,6 +66,9 @@ struct SweepConfig {
     /// (sweeps/model_tests.hpp; stored as model_* attributes, used by the labels).
     bool model_tests = false;
     ModelTestOptions model_options;
+    /// [adaptive] levels = L (> 0): an adaptive phase diagram over the two axes, starting on
+    /// every 2^L-th value (sweeps/adaptive.hpp); 0: the full grid.
+    int adaptive_levels = 0;
 
     std::size_t run_count() const;
     /// Names of every swept parameter, axis by axis.

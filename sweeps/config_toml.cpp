@@ -217,6 +217,12 @@ public:
         check_run_count();
         c_.transient_given = places_.fixed.count("transient") || places_.swept.count("transient");
         check_runs();
+        if (c_.adaptive_levels > 0 && c_.axes.size() != 2)
+            r_.fail(adaptive_line_, "adaptive",
+                    "refines a diagram over two axes ([vary] keys or [[zip]] groups); this config has " +
+                        std::to_string(c_.axes.size()));
+        if (c_.adaptive_levels > 0 && c_.has_continuation)
+            r_.fail(adaptive_line_, "adaptive", "a [continuation] config is not a grid to refine");
         warn_short_window();
         c_.hash = config_hash(c_);
         return std::move(c_);
@@ -251,11 +257,29 @@ private:
             continuation(k, n);
         } else if (key == "classify") {
             classify(k, n);
+        } else if (key == "adaptive") {
+            adaptive(k, n);
         } else {
             r_.fail(Reader::line_of(k), key,
                     "unknown key; expected name, description, [fixed], [vary], [[zip]], [[walls]], [[boxes]], "
-                    "[continuation] or [classify]");
+                    "[continuation], [classify] or [adaptive]");
         }
+    }
+
+    // [adaptive] levels = L (sweeps/adaptive.hpp, docs/adaptive.md).
+    void adaptive(const toml::key& k, const toml::node& n) {
+        const toml::table* t = n.as_table();
+        if (!t) r_.fail(Reader::line_of(k), "adaptive", "expected a table [adaptive]");
+        for (auto [ak, an] : in_file_order(*t)) {
+            const std::string name(ak->str()), key = "adaptive." + name;
+            const int line = Reader::line_of(*ak);
+            if (name != "levels") r_.fail(line, key, "unknown key; expected levels");
+            if (!an->is_integer() || *an->value<std::int64_t>() < 1 || *an->value<std::int64_t>() > 10)
+                r_.fail(line, key, "expected an integer from 1 to 10 (the first level takes every 2^levels-th value)");
+            c_.adaptive_levels = static_cast<int>(*an->value<std::int64_t>());
+        }
+        if (c_.adaptive_levels == 0) r_.fail(Reader::line_of(k), "adaptive.levels", "missing: levels = 1..10");
+        adaptive_line_ = Reader::line_of(k);
     }
 
     // [classify] model_tests = true, model_interval, model_pairs, model_max_horizon,
@@ -483,6 +507,7 @@ private:
     SweepConfig c_;
     Places places_;
     int continuation_line_ = 0;
+    int adaptive_line_ = 0;
 };
 
 }  // namespace

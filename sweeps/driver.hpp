@@ -27,6 +27,10 @@ struct SweepOptions {
     int shard_index = 0;        ///< run only ids with id % shard_count == shard_index
     int shard_count = 1;
     bool progress = true;       ///< progress on stderr
+    /// Not empty: run only these ids (of this shard), e.g. one level of an adaptive sweep.
+    std::vector<std::size_t> only;
+    /// false: the file is not marked complete at the end (more levels follow).
+    bool final_pass = true;
 };
 
 struct SweepResult {

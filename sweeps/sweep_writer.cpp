@@ -5,6 +5,7 @@
 #include "sweeps/sweep_file.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <set>
 
 namespace snake {
@@ -20,7 +21,8 @@ out::H5File open_output(const SweepConfig& c, const SweepOptions& o) {
 
 }  // namespace
 
-SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o) : lock_(o.output), file_(open_output(c, o)) {
+SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
+    : lock_(o.output), file_(open_output(c, o)), final_pass_(o.final_pass) {
     // The summary lists finished runs; a group without a row is the trace of a writer
     // killed mid-run, and is removed.
     std::set<std::int64_t> done;
@@ -66,7 +68,13 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o) : lock_(o.
     for (const std::string& g : file_.run_ids())
         if (!done.count(std::stoll(g))) file_.delete_run(g);
     file_.flush();
-    const std::vector<std::size_t> mine = shard_runs(c.run_count(), o.shard_index, o.shard_count);
+    std::vector<std::size_t> mine = shard_runs(c.run_count(), o.shard_index, o.shard_count);
+    if (!o.only.empty()) {
+        std::vector<std::size_t> only = o.only, subset;
+        std::sort(only.begin(), only.end());
+        std::set_intersection(mine.begin(), mine.end(), only.begin(), only.end(), std::back_inserter(subset));
+        mine = std::move(subset);
+    }
     result_.planned = mine.size();
     for (std::size_t id : mine)
         if (done.count(static_cast<std::int64_t>(id))) ++result_.skipped;
@@ -88,7 +96,7 @@ void SweepWriter::finish() {
         return std::get<std::int64_t>(a[0]) < std::get<std::int64_t>(b[0]);
     });
     file_.replace_summary(rows_);
-    file_.set_attr("/", "complete", std::int64_t{1});
+    if (final_pass_) file_.set_attr("/", "complete", std::int64_t{1});
     file_.flush();
 }
 

@@ -34,6 +34,7 @@ private:
     std::vector<out::Row> rows_;
     std::vector<std::size_t> pending_;
     SweepResult result_;
+    bool final_pass_ = true;
 };
 
 }  // namespace snake

@@ -1,4 +1,5 @@
 // snakesweep run CONFIG.toml -o OUT.h5: the sweep.
+#include "sweeps/adaptive.hpp"
 #include "sweeps/cli/cli_checks.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/config.hpp"
@@ -142,7 +143,24 @@ CommandRunner add_run_command(CLI::App& app) {
         }
         try {
             const bool ranks = mpi && mpi->size() > 1;
-            const SweepResult r = ranks ? run_sweep_mpi(config, o, *mpi) : run_sweep(config, o);
+            if (ranks && config.adaptive_levels > 0) {
+                if (mpi->rank() == 0)
+                    std::fprintf(stderr, "snakesweep run: error: an [adaptive] sweep runs in one process (with threads)\n");
+                return kExitBadInput;
+            }
+            AdaptiveResult adaptive;
+            if (config.adaptive_levels > 0) adaptive = run_adaptive(config, o);
+            const SweepResult r = config.adaptive_levels > 0 ? adaptive.last
+                                  : ranks                    ? run_sweep_mpi(config, o, *mpi)
+                                                             : run_sweep(config, o);
+            if (config.adaptive_levels > 0 && !args->quiet && !adaptive.interrupted) {
+                std::string levels;
+                for (std::size_t n : adaptive.runs_per_level) levels += (levels.empty() ? "" : ", ") + std::to_string(n);
+                std::fprintf(stderr, "snakesweep run: adaptive: %zu of the grid's %zu runs (%.0f %%); runs after each level: %s\n",
+                             adaptive.runs_per_level.empty() ? 0 : adaptive.runs_per_level.back(), adaptive.full,
+                             100.0 * (adaptive.runs_per_level.empty() ? 0 : adaptive.runs_per_level.back()) / adaptive.full,
+                             levels.c_str());
+            }
             if (ranks && mpi->rank() != 0) return 0;
             for (const std::string& note : r.repaired) std::fprintf(stderr, "snakesweep run: warning: %s\n", note.c_str());
             if (r.interrupted) {

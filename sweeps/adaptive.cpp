@@ -1,0 +1,90 @@
+#include "sweeps/adaptive.hpp"
+
+#include "engine/base/format.hpp"
+#include "output/h5_file.hpp"
+#include "sweeps/label_sweep.hpp"
+#include "sweeps/writer_lock.hpp"
+
+#include <map>
+#include <set>
+#include <string>
+
+namespace snake {
+
+std::vector<std::size_t> coarse_indices(std::size_t n, std::size_t stride) {
+    std::vector<std::size_t> v;
+    for (std::size_t i = 0; i < n; i += stride) v.push_back(i);
+    if (n > 0 && v.back() != n - 1) v.push_back(n - 1);
+    return v;
+}
+
+AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
+    if (c.axes.size() != 2)
+        throw SweepError("[adaptive] refines a diagram over two axes ([vary] keys or [[zip]] groups); " + c.path +
+                         " has " + std::to_string(c.axes.size()));
+    if (o.shard_count > 1) throw SweepError("[adaptive] sweeps cannot be sharded (each level needs the last one's labels)");
+    const std::size_t na = c.axes[0].size(), nb = c.axes[1].size();
+    const std::size_t stride = std::size_t{1} << c.adaptive_levels;
+    auto id = [nb](std::size_t i, std::size_t j) { return i * nb + j; };
+
+    std::vector<Cell> cells;
+    const auto ia = coarse_indices(na, stride), jb = coarse_indices(nb, stride);
+    for (std::size_t p = 0; p < std::max<std::size_t>(ia.size() - 1, 1); ++p)
+        for (std::size_t q = 0; q < std::max<std::size_t>(jb.size() - 1, 1); ++q)
+            cells.push_back({ia[p], ia[std::min(p + 1, ia.size() - 1)], jb[q], jb[std::min(q + 1, jb.size() - 1)]});
+    std::set<std::size_t> chosen;
+    auto add_corners = [&](const std::vector<Cell>& cs) {
+        for (const Cell& k : cs)
+            for (std::size_t i : {k.i0, k.i1})
+                for (std::size_t j : {k.j0, k.j1}) chosen.insert(id(i, j));
+    };
+    add_corners(cells);
+
+    AdaptiveResult r;
+    r.full = na * nb;
+    SweepOptions lo = o;
+    lo.final_pass = false;
+    std::size_t ran = 0;  // runs asked for so far
+    while (true) {
+        if (chosen.size() > ran) {
+            lo.only.assign(chosen.begin(), chosen.end());
+            r.last = run_sweep(c, lo);
+            r.runs_per_level.push_back(chosen.size());
+            ran = chosen.size();
+            lo.resume = true;  // the next levels add to the file
+            lo.force = false;
+            if (r.last.interrupted) {
+                r.interrupted = r.last.interrupted;
+                return r;
+            }
+        }
+        if (cells.empty()) break;
+        std::map<std::int64_t, std::string> label;
+        for (auto& [run, lab] : labels_of_sweep_file(o.output, cls::RobotThresholds{})) label[run] = lab;
+        cells = refine(cells, [&](std::size_t i, std::size_t j) {
+            const auto it = label.find(static_cast<std::int64_t>(id(i, j)));
+            return it == label.end() ? std::string("?") : it->second;
+        });
+        add_corners(cells);
+    }
+    // The end: the file marked complete, with the grid it samples (for the diagram).
+    lo.only.assign(chosen.begin(), chosen.end());
+    lo.final_pass = true;
+    lo.progress = false;
+    r.last = run_sweep(c, lo);
+    {
+        WriterLock lock(o.output);
+        out::H5File f = out::H5File::open(o.output, true);
+        f.set_attr("/", "adaptive_levels", static_cast<std::int64_t>(c.adaptive_levels));
+        f.set_attr("/", "adaptive_runs", static_cast<std::int64_t>(chosen.size()));
+        for (const Axis& a : c.axes) {
+            std::string values;
+            for (double v : a.values.front()) values += (values.empty() ? "" : ",") + exact(v);
+            f.set_attr("/", "grid." + a.names.front(), values);
+        }
+        f.flush();
+    }
+    return r;
+}
+
+}  // namespace snake
