@@ -2,7 +2,9 @@
 """Phase diagram of a sweep over two swept parameters, from the /summary table of a snakesweep
 HDF5 file: each run's label in a fixed colour per mode with a legend (or, with --value, a
 summary column on a colour scale), optional contours of a column, k_c marked from a table of
-`snakesweep kc --vary`, diverged runs crossed.
+`snakesweep kc --vary`, diverged runs crossed. An adaptive sweep ([adaptive], docs/adaptive.md)
+is drawn on its full grid: a cell not run gets the label (or value) of the nearest run, and
+the runs are dotted.
 
     scripts/plot_phase_diagram.py OUT.h5 [--x k] [--y a] [--value COLUMN] [--contour mean_abs_omega]
                                   [--kc kc_a.tsv] -o PICTURE.png   (or .svg)
@@ -47,6 +49,8 @@ def main():
         swept = [v for v in str(f.attrs.get("swept", "")).split(",") if v]
         units = {k[len("units."):]: v for k, v in f["summary"].attrs.items() if k.startswith("units.")}
         name = str(f.attrs.get("config_name", ""))
+        grids = {k[len("grid."):]: np.array([float(v) for v in str(f.attrs[k]).split(",")])
+                 for k in f.attrs if k.startswith("grid.")}
     if len(s) == 0:
         fail(WHO, f"{a.file}: the summary table is empty (no finished run)")
     x = a.x or (swept[-1] if swept else "k")
@@ -56,9 +60,22 @@ def main():
     for col in [c for c in (x, y, value, a.contour) if c]:
         if col not in s.dtype.names:
             fail(WHO, f"no column '{col}' in /summary of {a.file}")
-    xs, ys = np.unique(s[x]), np.unique(s[y])
+    adaptive = x in grids and y in grids
+    xs, ys = (grids[x], grids[y]) if adaptive else (np.unique(s[x]), np.unique(s[y]))
     ix = {v: i for i, v in enumerate(xs)}
     iy = {v: i for i, v in enumerate(ys)}
+
+    def filled(grid):  # an adaptive sweep: each cell not run takes its nearest run's value
+        if not adaptive:
+            return grid
+        done = np.argwhere(np.isfinite(grid))
+        out = grid.copy()
+        for r, c in np.argwhere(~np.isfinite(grid)):
+            d = np.abs(done[:, 0] - r) + np.abs(done[:, 1] - c)
+            best = done[np.argmin(d)]
+            out[r, c] = grid[best[0], best[1]]
+        return out
+
     fig, ax = plt.subplots(figsize=(7.5, 5))
     handles = []
     status = text(s["status"])
@@ -70,7 +87,7 @@ def main():
         for row, lab in zip(s, labels):
             grid[iy[row[y]], ix[row[x]]] = code[lab]  # other swept axes: the last run wins
         colours = [LABEL_COLOURS.get(lab, "#999999") for lab in present]
-        ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), grid, shading="nearest",
+        ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid), shading="nearest",
                       cmap=ListedColormap(colours), vmin=-0.5, vmax=len(present) - 0.5)
         handles += [Patch(color=c, label=lab) for lab, c in zip(present, colours)]
     else:
@@ -79,7 +96,7 @@ def main():
             v = row[value]
             g = grid[iy[row[y]], ix[row[x]]]
             grid[iy[row[y]], ix[row[x]]] = v if np.isnan(g) else max(g, v)  # other axes: the largest
-        im = ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), grid, shading="nearest", cmap="viridis")
+        im = ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid), shading="nearest", cmap="viridis")
         fig.colorbar(im, ax=ax).set_label(f"{value} [{units.get(value, '')}]".replace(" []", ""))
     if a.contour and len(xs) > 1 and len(ys) > 1:
         cg = np.full((len(ys), len(xs)), np.nan)
@@ -87,6 +104,9 @@ def main():
             cg[iy[row[y]], ix[row[x]]] = row[a.contour]
         cs = ax.contour(np.arange(len(xs)), np.arange(len(ys)), cg, colors="k", linewidths=0.7)
         ax.clabel(cs, fontsize=7)
+    if adaptive:
+        ax.plot([ix[r[x]] for r in s], [iy[r[y]] for r in s], "k.", ms=3)
+        handles.append(ax.plot([], [], "k.", ms=3, label=f"run ({len(s)} of {len(xs) * len(ys)})")[0])
     for row, st in zip(s, status):
         if st != "ok":
             ax.plot(ix[row[x]], iy[row[y]], "rx", ms=10)
@@ -112,7 +132,8 @@ def main():
     ax.set_yticks(np.arange(len(ys)), [f"{v:.3g}" for v in ys])
     ax.set_xlabel(f"{x} [{units.get(x, '')}]".replace(" []", ""))
     ax.set_ylabel(f"{y} [{units.get(y, '')}]".replace(" []", ""))
-    ax.set_title((name + ": " if name else "") + ("modes" if by_label else value) + "; x: diverged", fontsize=9)
+    ax.set_title((name + ": " if name else "") + ("modes" if by_label else value) + "; x: diverged" +
+                 ("; cells not run: nearest run" if adaptive else ""), fontsize=9)
     save_and_count(fig, a.output, WHO, dpi=110)
 
 

@@ -18,20 +18,24 @@ std::vector<std::size_t> coarse_indices(std::size_t n, std::size_t stride) {
     return v;
 }
 
+std::vector<Cell> first_cells(std::size_t na, std::size_t nb, int levels) {
+    const std::size_t stride = std::size_t{1} << levels;
+    const auto ia = coarse_indices(na, stride), jb = coarse_indices(nb, stride);
+    std::vector<Cell> cells;
+    for (std::size_t p = 0; p < std::max<std::size_t>(ia.size() - 1, 1); ++p)
+        for (std::size_t q = 0; q < std::max<std::size_t>(jb.size() - 1, 1); ++q)
+            cells.push_back({ia[p], ia[std::min(p + 1, ia.size() - 1)], jb[q], jb[std::min(q + 1, jb.size() - 1)]});
+    return cells;
+}
+
 AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
     if (c.axes.size() != 2)
         throw SweepError("[adaptive] refines a diagram over two axes ([vary] keys or [[zip]] groups); " + c.path +
                          " has " + std::to_string(c.axes.size()));
     if (o.shard_count > 1) throw SweepError("[adaptive] sweeps cannot be sharded (each level needs the last one's labels)");
     const std::size_t na = c.axes[0].size(), nb = c.axes[1].size();
-    const std::size_t stride = std::size_t{1} << c.adaptive_levels;
     auto id = [nb](std::size_t i, std::size_t j) { return i * nb + j; };
-
-    std::vector<Cell> cells;
-    const auto ia = coarse_indices(na, stride), jb = coarse_indices(nb, stride);
-    for (std::size_t p = 0; p < std::max<std::size_t>(ia.size() - 1, 1); ++p)
-        for (std::size_t q = 0; q < std::max<std::size_t>(jb.size() - 1, 1); ++q)
-            cells.push_back({ia[p], ia[std::min(p + 1, ia.size() - 1)], jb[q], jb[std::min(q + 1, jb.size() - 1)]});
+    std::vector<Cell> cells = first_cells(na, nb, c.adaptive_levels);
     std::set<std::size_t> chosen;
     auto add_corners = [&](const std::vector<Cell>& cs) {
         for (const Cell& k : cs)

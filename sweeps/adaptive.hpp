@@ -61,6 +61,27 @@ std::vector<Cell> refine(const std::vector<Cell>& cells, LabelOf label_of) {
     return out;
 }
 
+/// The first level's cells over an na x nb grid (corners every 2^levels-th index and the last).
+std::vector<Cell> first_cells(std::size_t na, std::size_t nb, int levels);
+
+/// Every point an adaptive sweep runs when the labels are known in advance (label_of(i, j)):
+/// the corners of the first level's cells, then of every refined cell; ids i * nb + j.
+template <class LabelOf>
+std::vector<std::size_t> adaptive_plan(std::size_t na, std::size_t nb, int levels, LabelOf label_of) {
+    std::vector<bool> on(na * nb, false);
+    std::vector<Cell> cells = first_cells(na, nb, levels);
+    while (!cells.empty()) {
+        for (const Cell& c : cells)
+            for (std::size_t i : {c.i0, c.i1})
+                for (std::size_t j : {c.j0, c.j1}) on[i * nb + j] = true;
+        cells = refine(cells, label_of);
+    }
+    std::vector<std::size_t> ids;
+    for (std::size_t id = 0; id < on.size(); ++id)
+        if (on[id]) ids.push_back(id);
+    return ids;
+}
+
 /// Runs the adaptive sweep of `config` (config.adaptive_levels > 0, exactly two axes). Throws
 /// SweepError as run_sweep does, and for a config that is not two-dimensional.
 AdaptiveResult run_adaptive(const SweepConfig& config, const SweepOptions& options);

@@ -96,3 +96,17 @@ TEST_CASE("the scripts refuse bad input with one line and exit status 2", "[scri
     }
     CHECK_FALSE(snake_test::exists(no));
 }
+
+TEST_CASE("reproduce.sh makes a figure of the report quickly and refuses bad options", "[scripts]") {
+    const std::string out = tmp("reproduction");
+    const Result r = shell("SNAKESWEEP_BIN=" SNAKESWEEP_BIN " bash " SNAKESWEEP_SOURCE_DIR
+                           "/scripts/reproduce.sh --quick --only 5 --out " + out);
+    INFO(r.text);
+    CHECK(r.status == 0);
+    CHECK(std::ifstream(out + "/hetero.png").good());
+    CHECK(std::ifstream(out + "/hetero_all_sub.h5").good());
+    const Result bad = shell("bash " SNAKESWEEP_SOURCE_DIR "/scripts/reproduce.sh --fast");
+    CHECK(bad.status == 2);
+    CHECK_THAT(bad.text, Catch::Contains("unknown option --fast"));
+    CHECK(shell("bash " SNAKESWEEP_SOURCE_DIR "/scripts/reproduce.sh --only 7").status == 2);
+}

@@ -249,3 +249,18 @@ TEST_CASE("a sweep with [classify] model_tests stores the model evidence and the
         CHECK(seen);
     }
 }
+
+TEST_CASE("run of an [adaptive] config says how many of the grid's runs it took", "[cli]") {
+    const std::string cfg = write("adaptive.toml",
+                                  "[fixed]\ncars = 1\nduration = 4\ntransient = 2\n[vary]\na = [0.6, 1.0, 1.4]\n"
+                                  "k = {from = 0.1, to = 1.3, step = 0.3}\n[adaptive]\nlevels = 1\n");
+    const std::string out = tmp("adaptive_cli.h5");
+    std::remove(out.c_str());
+    const auto r = run("run " + cfg + " -o " + out + " --threads 2");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.err, Catch::Contains("adaptive: ") && Catch::Contains("of the grid's 15 runs"));
+    const auto f = snake::out::H5File::open(out, false);
+    const auto cols = f.summary_columns();
+    CHECK(cols[cols.size() - 11].name == "label");  // labelled like any sweep
+}
