@@ -24,10 +24,24 @@ bool finite(const std::vector<double>& v) {
 }
 }  // namespace
 
-OdeTwin::OdeTwin(Field f, std::vector<double> start, double step, std::string name)
-    : f_(std::move(f)), ref_(start), twin_(std::move(start)), h_(step), name_(std::move(name)) {}
+VectorTwin::VectorTwin(std::vector<double> start, std::string name)
+    : ref_(start), twin_(std::move(start)), name_(std::move(name)) {}
+std::unique_ptr<TwinSystem::Snapshot> VectorTwin::snapshot() const {
+    auto s = std::make_unique<VectorSnapshot>();
+    s->s = ref_;
+    return s;
+}
+void VectorTwin::place_twin(const Snapshot& at, const std::vector<double>& d) {
+    twin_ = state_of(at);
+    for (std::size_t i = 0; i < twin_.size(); ++i) twin_[i] += d[i];
+}
+std::vector<double> VectorTwin::difference() const { return minus(twin_, ref_); }
+bool VectorTwin::healthy() const { return finite(ref_) && finite(twin_); }
 
-void OdeTwin::advance(std::vector<double>& s, double span) const {
+OdeTwin::OdeTwin(Field f, std::vector<double> start, double step, std::string name)
+    : VectorTwin(std::move(start), std::move(name)), f_(std::move(f)), h_(step) {}
+
+double OdeTwin::advance(std::vector<double>& s, double span) const {
     const long n = std::lround(span / h_);
     const std::size_t m = s.size();
     std::vector<double> k1(m), k2(m), k3(m), k4(m), tmp(m);
@@ -41,47 +55,16 @@ void OdeTwin::advance(std::vector<double>& s, double span) const {
         f_(tmp, k4);
         for (std::size_t j = 0; j < m; ++j) s[j] += h_ / 6.0 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
     }
+    return static_cast<double>(n) * h_;
 }
-
-void OdeTwin::advance_reference(double span) {
-    advance(ref_, span);
-    t_ += static_cast<double>(std::lround(span / h_)) * h_;
-}
-void OdeTwin::advance_twin(double span) { advance(twin_, span); }
-std::unique_ptr<TwinSystem::Snapshot> OdeTwin::snapshot() const {
-    auto s = std::make_unique<VectorSnapshot>();
-    s->s = ref_;
-    return s;
-}
-void OdeTwin::place_twin(const Snapshot& at, const std::vector<double>& d) {
-    twin_ = state_of(at);
-    for (std::size_t i = 0; i < twin_.size(); ++i) twin_[i] += d[i];
-}
-std::vector<double> OdeTwin::difference() const { return minus(twin_, ref_); }
-bool OdeTwin::healthy() const { return finite(ref_) && finite(twin_); }
 
 MapTwin::MapTwin(Map g, std::vector<double> start, std::string name)
-    : g_(std::move(g)), ref_(start), twin_(std::move(start)), name_(std::move(name)) {}
-void MapTwin::advance_reference(double span) {
+    : VectorTwin(std::move(start), std::move(name)), g_(std::move(g)) {}
+double MapTwin::advance(std::vector<double>& s, double span) const {
     const long n = std::lround(span);
-    for (long i = 0; i < n; ++i) g_(ref_);
-    t_ += static_cast<double>(n);
+    for (long i = 0; i < n; ++i) g_(s);
+    return static_cast<double>(n);
 }
-void MapTwin::advance_twin(double span) {
-    const long n = std::lround(span);
-    for (long i = 0; i < n; ++i) g_(twin_);
-}
-std::unique_ptr<TwinSystem::Snapshot> MapTwin::snapshot() const {
-    auto s = std::make_unique<VectorSnapshot>();
-    s->s = ref_;
-    return s;
-}
-void MapTwin::place_twin(const Snapshot& at, const std::vector<double>& d) {
-    twin_ = state_of(at);
-    for (std::size_t i = 0; i < twin_.size(); ++i) twin_[i] += d[i];
-}
-std::vector<double> MapTwin::difference() const { return minus(twin_, ref_); }
-bool MapTwin::healthy() const { return finite(ref_) && finite(twin_); }
 
 std::unique_ptr<OdeTwin> lorenz_twin(double h) {
     auto f = [](const std::vector<double>& s, std::vector<double>& ds) {

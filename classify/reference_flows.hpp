@@ -14,54 +14,59 @@
 
 namespace snake {
 
+/// A system whose state is a vector of doubles: reference and twin, the Euclidean norm, the
+/// state as its own observable. Derived classes advance a state.
+class VectorTwin : public TwinSystem {
+public:
+    VectorTwin(std::vector<double> start, std::string name);
+
+    int dimension() const override { return static_cast<int>(ref_.size()); }
+    double time() const override { return t_; }
+    void advance_reference(double span) override { t_ += advance(ref_, span); }
+    void advance_twin(double span) override { advance(twin_, span); }
+    std::unique_ptr<Snapshot> snapshot() const override;
+    void place_twin(const Snapshot& at, const std::vector<double>& d) override;
+    std::vector<double> difference() const override;
+    std::vector<double> observable(bool twin) const override { return twin ? twin_ : ref_; }
+    bool healthy() const override;
+    std::string norm() const override { return name_ + ": Euclidean in the state coordinates"; }
+
+protected:
+    /// Advances s by span; returns the time actually advanced (whole steps).
+    virtual double advance(std::vector<double>& s, double span) const = 0;
+
+private:
+    std::vector<double> ref_, twin_;
+    double t_ = 0;
+    std::string name_;
+};
+
 /// A flow ds/dt = f(s), integrated with classical RK4 at a fixed step (the same steps for
 /// reference and twin, so their difference is the flow's, not the integrator's).
-class OdeTwin : public TwinSystem {
+class OdeTwin : public VectorTwin {
 public:
     using Field = std::function<void(const std::vector<double>& s, std::vector<double>& ds)>;
     OdeTwin(Field f, std::vector<double> start, double step, std::string name);
 
-    int dimension() const override { return static_cast<int>(ref_.size()); }
-    double time() const override { return t_; }
-    void advance_reference(double span) override;
-    void advance_twin(double span) override;
-    std::unique_ptr<Snapshot> snapshot() const override;
-    void place_twin(const Snapshot& at, const std::vector<double>& d) override;
-    std::vector<double> difference() const override;
-    std::vector<double> observable(bool twin) const override { return twin ? twin_ : ref_; }
-    bool healthy() const override;
-    std::string norm() const override { return name_ + ": Euclidean in the state coordinates"; }
+protected:
+    double advance(std::vector<double>& s, double span) const override;
 
 private:
-    void advance(std::vector<double>& s, double span) const;
     Field f_;
-    std::vector<double> ref_, twin_;
-    double h_, t_ = 0;
-    std::string name_;
+    double h_;
 };
 
 /// A map s -> g(s); span counts iterations (rounded).
-class MapTwin : public TwinSystem {
+class MapTwin : public VectorTwin {
 public:
     using Map = std::function<void(std::vector<double>& s)>;
     MapTwin(Map g, std::vector<double> start, std::string name);
 
-    int dimension() const override { return static_cast<int>(ref_.size()); }
-    double time() const override { return t_; }
-    void advance_reference(double span) override;
-    void advance_twin(double span) override;
-    std::unique_ptr<Snapshot> snapshot() const override;
-    void place_twin(const Snapshot& at, const std::vector<double>& d) override;
-    std::vector<double> difference() const override;
-    std::vector<double> observable(bool twin) const override { return twin ? twin_ : ref_; }
-    bool healthy() const override;
-    std::string norm() const override { return name_ + ": Euclidean in the state coordinates"; }
+protected:
+    double advance(std::vector<double>& s, double span) const override;
 
 private:
     Map g_;
-    std::vector<double> ref_, twin_;
-    double t_ = 0;
-    std::string name_;
 };
 
 /// Lorenz (sigma 10, rho 28, beta 8/3) from (1, 1, 1), RK4 step h.

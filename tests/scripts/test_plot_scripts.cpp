@@ -110,3 +110,26 @@ TEST_CASE("reproduce.sh makes a figure of the report quickly and refuses bad opt
     CHECK_THAT(bad.text, Catch::Contains("unknown option --fast"));
     CHECK(shell("bash " SNAKESWEEP_SOURCE_DIR "/scripts/reproduce.sh --only 7").status == 2);
 }
+
+TEST_CASE("an adaptive diagram is drawn on its full grid and beside the full sweep", "[scripts]") {
+    const std::string grid = "[fixed]\ncars = 1\nduration = 4\ntransient = 2\n[vary]\na = [0.6, 1.0, 1.4]\n"
+                             "k = {from = 0.1, to = 1.3, step = 0.3}\n";
+    const std::string ca = tmp("ad_plot.toml"), cf = tmp("full_plot.toml"), ha = tmp("ad_plot.h5"), hf = tmp("full_plot.h5");
+    std::ofstream(ca) << grid << "[adaptive]\nlevels = 1\n";
+    std::ofstream(cf) << grid;
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " run " + ca + " -o " + ha + " -q --force").status == 0);
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " run " + cf + " -o " + hf + " -q --force").status == 0);
+    const Result one = script("plot_phase_diagram.py", ha + " --x k --y a -o " + tmp("ad_plot.png"));
+    INFO(one.text);
+    CHECK(one.status == 0);
+    CHECK(colours(one) > 3);
+    const Result both = script("plot_adaptive_vs_full.py", ha + " " + hf + " -o " + tmp("ad_vs_full.png"));
+    INFO(both.text);
+    CHECK(both.status == 0);
+    CHECK_THAT(both.text, Catch::Contains("full 15 runs") && Catch::Contains("cells filled wrong"));
+    CHECK(colours(both) > 3);
+    // the two the wrong way round: the "full" one has holes
+    const Result swapped = script("plot_adaptive_vs_full.py", hf + " " + ha + " -o " + tmp("x.png"));
+    CHECK(swapped.status == 2);
+    CHECK_THAT(swapped.text, Catch::Contains("does not cover its grid"));
+}

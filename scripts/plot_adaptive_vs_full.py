@@ -1,0 +1,101 @@
+#!/usr/bin/python3
+"""An adaptive phase diagram beside the full grid it samples (docs/adaptive.md): both drawn
+with the same colours, the adaptive one filled from its nearest runs, the cells where the two
+disagree outlined.
+
+    scripts/plot_adaptive_vs_full.py ADAPTIVE.h5 FULL.h5 [--x k] [--y a] -o PICTURE.png
+
+Prints how many runs each took, how many cells the filled diagram gets wrong, and the
+picture's number of distinct colours. Exit status 2 for bad input.
+"""
+import argparse
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.colors import ListedColormap  # noqa: E402
+from matplotlib.patches import Patch, Rectangle  # noqa: E402
+from plot_common import fail, open_sweep, save_and_count  # noqa: E402
+from plot_phase_diagram import LABEL_COLOURS, text  # noqa: E402
+
+WHO = "plot_adaptive_vs_full"
+
+
+def labels_on_grid(path, x, y):
+    with open_sweep(path, WHO) as f:
+        s = f["summary"][:]
+        grids = {k[len("grid."):]: np.array([float(v) for v in str(f.attrs[k]).split(",")])
+                 for k in f.attrs if k.startswith("grid.")}
+    if "label" not in s.dtype.names:
+        fail(WHO, f"{path} is not labelled (snakesweep classify {path})")
+    for col in (x, y):
+        if col not in s.dtype.names:
+            fail(WHO, f"no column '{col}' in /summary of {path}")
+    xs = grids.get(x, np.unique(s[x]))
+    ys = grids.get(y, np.unique(s[y]))
+    grid = np.full((len(ys), len(xs)), "", dtype=object)
+    ix = {v: i for i, v in enumerate(xs)}
+    iy = {v: i for i, v in enumerate(ys)}
+    for row, lab in zip(s, text(s["label"])):
+        if row[x] not in ix or row[y] not in iy:
+            fail(WHO, f"{path}: run at {x} = {row[x]}, {y} = {row[y]} is off the grid")
+        grid[iy[row[y]], ix[row[x]]] = lab
+    return xs, ys, grid, len(s)
+
+
+def filled(grid):
+    done = np.argwhere(grid != "")
+    out = grid.copy()
+    for r, c in np.argwhere(grid == ""):
+        d = np.abs(done[:, 0] - r) + np.abs(done[:, 1] - c)
+        b = done[np.argmin(d)]
+        out[r, c] = grid[b[0], b[1]]
+    return out
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("adaptive")
+    p.add_argument("full")
+    p.add_argument("--x", default="k")
+    p.add_argument("--y", default="a")
+    p.add_argument("-o", "--output", required=True)
+    a = p.parse_args()
+    xs, ys, ga, na = labels_on_grid(a.adaptive, a.x, a.y)
+    xf, yf, gf, nf = labels_on_grid(a.full, a.x, a.y)
+    if not (np.array_equal(xs, xf) and np.array_equal(ys, yf)):
+        fail(WHO, "the two files do not sample the same grid")
+    if (gf == "").any():
+        fail(WHO, f"{a.full} does not cover its grid (is it the full sweep?)")
+    fa = filled(ga)
+    wrong = fa != gf
+    present = [lab for lab in LABEL_COLOURS if lab in set(gf.ravel()) | set(fa.ravel())]
+    present += sorted((set(gf.ravel()) | set(fa.ravel())) - set(present))
+    code = {lab: i for i, lab in enumerate(present)}
+    cmap = ListedColormap([LABEL_COLOURS.get(lab, "#999999") for lab in present])
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5), sharey=True)
+    for ax, g, title in ((axes[0], fa, f"adaptive: {na} runs, cells not run from the nearest"),
+                         (axes[1], gf, f"full grid: {nf} runs")):
+        ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), np.vectorize(code.get)(g).astype(float),
+                      shading="nearest", cmap=cmap, vmin=-0.5, vmax=len(present) - 0.5)
+        ax.set_title(title, fontsize=9)
+        ax.set_xticks(np.arange(len(xs)), [f"{v:.3g}" for v in xs], fontsize=7)
+        ax.set_xlabel(a.x)
+    axes[0].set_yticks(np.arange(len(ys)), [f"{v:.3g}" for v in ys])
+    axes[0].set_ylabel(a.y)
+    run = np.argwhere(ga != "")
+    axes[0].plot(run[:, 1], run[:, 0], "k.", ms=3)
+    for r, c in np.argwhere(wrong):
+        axes[0].add_patch(Rectangle((c - 0.5, r - 0.5), 1, 1, fill=False, ec="k", lw=1.5))
+    axes[1].legend(handles=[Patch(color=cmap(code[lab]), label=lab) for lab in present] +
+                   [Rectangle((0, 0), 1, 1, fill=False, ec="k", lw=1.5, label="filled wrong")],
+                   fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
+    print(f"{WHO}: adaptive {na} runs, full {nf} runs ({100 * (1 - na / nf):.0f} % saved); "
+          f"{int(wrong.sum())} of {wrong.size} cells filled wrong")
+    save_and_count(fig, a.output, WHO, dpi=110)
+
+
+if __name__ == "__main__":
+    main()
