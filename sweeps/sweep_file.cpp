@@ -102,6 +102,7 @@ SweepInfo read_sweep_info(const std::string& path) {
     i.format_version = integer("format_version");
     i.run_count = integer("run_count");
     i.complete = integer("complete") == 1;
+    i.adaptive_levels = integer("adaptive_levels");
     const std::vector<out::Column> cols = f.summary_columns();
     const std::vector<out::Row> rows = f.read_summary();
     i.finished = rows.size();

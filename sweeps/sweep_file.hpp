@@ -58,6 +58,7 @@ struct SweepInfo {
     std::int64_t run_count = 0;  ///< runs of the config (all shards); 0 if unknown (simulate)
     std::size_t finished = 0;    ///< rows of /summary
     bool complete = false;
+    std::int64_t adaptive_levels = 0;  ///< > 0: an adaptive sweep (docs/adaptive.md), of run_count
     bool labelled = false;                              ///< /summary has the label columns
     std::vector<std::pair<std::string, std::size_t>> statuses, labels;  ///< counts, sorted by name
 };

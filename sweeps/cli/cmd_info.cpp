@@ -47,12 +47,13 @@ CommandRunner add_info_command(CLI::App& app) {
             std::printf("{\"file\": %s, \"program\": %s, \"program_version\": %s, \"format_version\": %lld, "
                         "\"created\": %s, \"config_name\": %s, \"config_path\": %s, \"config_hash\": %s, "
                         "\"shard\": %s, \"swept\": %s, \"run_count\": %lld, \"finished\": %zu, \"complete\": %s, "
-                        "\"labelled\": %s, \"statuses\": %s, \"labels\": %s}\n",
+                        "\"adaptive_levels\": %lld, \"labelled\": %s, \"statuses\": %s, \"labels\": %s}\n",
                         json_string(*path).c_str(), json_string(i.program).c_str(), json_string(i.program_version).c_str(),
                         static_cast<long long>(i.format_version), json_string(i.created).c_str(),
                         json_string(i.config_name).c_str(), json_string(i.config_path).c_str(), json_string(i.config_hash).c_str(),
                         json_string(i.shard).c_str(), json_string(i.swept).c_str(), static_cast<long long>(i.run_count),
-                        i.finished, i.complete ? "true" : "false", i.labelled ? "true" : "false",
+                        i.finished, i.complete ? "true" : "false", static_cast<long long>(i.adaptive_levels),
+                        i.labelled ? "true" : "false",
                         counts_json(i.statuses).c_str(), counts_json(i.labels).c_str());
             return 0;
         }
@@ -65,7 +66,8 @@ CommandRunner add_info_command(CLI::App& app) {
         if (!i.swept.empty()) std::printf("swept     %s\n", i.swept.c_str());
         if (!i.shard.empty()) std::printf("shard     %s\n", i.shard.c_str());
         if (!i.merged_from.empty()) std::printf("merged    from %s\n", i.merged_from.c_str());
-        std::printf("runs      %zu finished of %s%s\n", i.finished, of.c_str(),
+        std::printf("runs      %zu finished of %s%s%s\n", i.finished, of.c_str(),
+                    i.adaptive_levels > 0 ? " (an adaptive sweep: it runs a part of the grid)" : "",
                     i.complete ? ", complete" : ", not complete (--resume continues)");
         std::printf("status    %s\n", counts_text(i.statuses).c_str());
         std::printf("labels    %s\n", i.labelled ? counts_text(i.labels).c_str() : "not labelled (snakesweep classify)");
