@@ -15,7 +15,7 @@ const char* to_string(RunStatus s) {
 
 std::uint64_t RunRecord::hash() const {
     Fnv1a h;
-    for (const auto* v : {&t, &omega, &phi, &x, &head_pose, &tail_pose, &com, &joint_yaw, &joint_pitch, &v_slope})
+    for (const auto* v : {&t, &omega, &phi, &x, &head_pose, &tail_pose, &com, &joint_yaw, &joint_pitch, &v_slope, &pose, &box_pose})
         h.add(v->data(), v->size() * sizeof(double));
     const int st = static_cast<int>(status);
     h.add(&st, sizeof st);

@@ -38,6 +38,8 @@ struct RunRecord {
     std::vector<double> joint_yaw;  ///< rad, T x joints (rear car relative to front car)
     std::vector<double> joint_pitch;///< rad, T x joints
     std::vector<double> v_slope;    ///< m/s, T: COM velocity up the slope
+    std::vector<double> pose;       ///< T x cars x 3: every car body's x (m), y (m), yaw (rad, wrapped)
+    std::vector<double> box_pose;   ///< T x boxes x 3: every movable box's x, y, yaw (empty without boxes)
     RunStatus status = RunStatus::ok;
     std::string message;            ///< why it diverged or failed, empty if ok
     RunStats stats;

@@ -306,6 +306,14 @@ struct Simulation::Impl {
         for (std::size_t i = 0; i < train.joints.size(); ++i)
             joint_angles(train.bodies[i]->getWorldTransform().getBasis(), train.bodies[i + 1]->getWorldTransform().getBasis(),
                          o.joint_yaw[i], o.joint_pitch[i]);
+        for (auto [bodies, out] : {std::pair{&train.bodies, &o.car_pose}, std::pair{&arena.boxes, &o.box_pose}})
+            for (std::size_t i = 0; i < bodies->size(); ++i) {
+                const btRigidBody* b = (*bodies)[i];
+                const btVector3& p = b->getCenterOfMassPosition();
+                (*out)[3 * i] = p.x();
+                (*out)[3 * i + 1] = p.y();
+                (*out)[3 * i + 2] = heading_of(b);
+            }
     }
 
     static double heading_of(const btRigidBody* b) {
@@ -420,6 +428,8 @@ RunRecord Simulation::Impl::run() {
     Observation o;
     for (auto* v : {&o.omega, &o.phi, &o.x}) v->assign(wheels.size(), 0.0);
     for (auto* v : {&o.joint_yaw, &o.joint_pitch}) v->assign(train.joints.size(), 0.0);
+    o.car_pose.assign(3 * train.bodies.size(), 0.0);
+    o.box_pose.assign(3 * arena.boxes.size(), 0.0);
     auto sample = [&]() {
         if (!check_health()) return false;
         observe(o);

@@ -87,11 +87,11 @@ if want 4; then
     # the original's wall scene (fkubandt/wheeled_snake_robots, replica env = 1) in the train's frame
     $BIN simulate --cars 5 --k 2 --a 1 --duration 40 --transient 20 --force -q -o "$OUT/trace_walls.h5" \
         --wall 4.446,0,10,1.5707963267948966,0.3,1.5 --wall -4.854,0,8,1.5707963267948966,0.3,1
-    $PY scripts/plot_run.py "$OUT/trace_walls.h5" -o "$OUT/trace_walls.png" > /dev/null
+    $PY scripts/plot_trace.py "$OUT/trace_walls.h5" -o "$OUT/trace_walls.png" > /dev/null
     # its boxes scene (replica env = 2): boxes 0.2 x 0.4 x 0.2 m, 0.3 kg, 6 m ahead, one 3 m to the left
     $BIN simulate --cars 5 --k 2 --a 1 --duration $([ "$QUICK" = 1 ] && echo 60 || echo 120) --transient 20 --force -q \
         -o "$OUT/trace_boxes.h5" --box 6,0,2.6179938779914944 --box 6,3,2.6179938779914944
-    $PY scripts/plot_run.py "$OUT/trace_boxes.h5" -o "$OUT/trace_boxes.png" > /dev/null
+    $PY scripts/plot_trace.py "$OUT/trace_boxes.h5" -o "$OUT/trace_boxes.png" > /dev/null
 fi
 
 if want 5; then

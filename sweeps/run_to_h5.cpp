@@ -101,6 +101,18 @@ out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& 
     d.arrays.push_back(array("joint_pitch", rec.joint_pitch, T, J, true, "rad", "pitch of car i+1 relative to car i",
                              joint_names(rec.joints)));
     d.arrays.push_back(array("v_slope", rec.v_slope, T, 1, false, "m/s", "centre-of-mass velocity up the slope"));
+    auto pose_names = [](const char* what, std::size_t n) {
+        std::vector<std::string> c;
+        for (std::size_t i = 0; i < n; ++i)
+            for (const char* q : {"_x", "_y", "_yaw"}) c.push_back(what + std::to_string(i) + q);
+        return c;
+    };
+    const std::size_t cars = T ? rec.pose.size() / (3 * T) : 0, boxes = T ? rec.box_pose.size() / (3 * T) : 0;
+    d.arrays.push_back(array("pose", rec.pose, T, 3 * cars, true, "m,m,rad",
+                             "every car body: x, y, yaw (wrapped), head first", pose_names("car", cars)));
+    if (boxes > 0)
+        d.arrays.push_back(array("box_pose", rec.box_pose, T, 3 * boxes, true, "m,m,rad",
+                                 "every movable box: x, y, yaw (wrapped)", pose_names("box", boxes)));
 
     for (const ParamInfo& p : parameter_table()) d.attrs[p.name] = used_value(p, spec);
     for (const ParamInfo& p : parameter_table())

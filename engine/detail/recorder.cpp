@@ -23,6 +23,7 @@ Recorder::Recorder(const NumericsSpec& n, double heading, const btVector3& uphil
     r_.joint_yaw.reserve(expected * J);
     r_.joint_pitch.reserve(expected * J);
     r_.v_slope.reserve(expected);
+    r_.pose.reserve(expected * 3 * (W / 2));
 }
 
 void Recorder::add(const Observation& o) {
@@ -49,6 +50,8 @@ void Recorder::add(const Observation& o) {
         r_.joint_yaw.push_back(o.joint_yaw[j]);
         r_.joint_pitch.push_back(o.joint_pitch[j]);
     }
+    r_.pose.insert(r_.pose.end(), o.car_pose.begin(), o.car_pose.end());
+    r_.box_pose.insert(r_.box_pose.end(), o.box_pose.begin(), o.box_pose.end());
     const btVector3& v = o.com_velocity;
     const double vs = v.dot(uphill_);
     r_.v_slope.push_back(vs);

@@ -22,6 +22,7 @@ struct Observation {
     double head_heading = 0, tail_heading = 0;      ///< rad, wrapped to (-pi, pi]
     btVector3 com, com_velocity;                    ///< m, m/s
     std::vector<double> joint_yaw, joint_pitch;     ///< rad, per joint
+    std::vector<double> car_pose, box_pose;         ///< per car / box: x (m), y (m), yaw (rad, wrapped)
 };
 
 class Recorder {

@@ -133,3 +133,18 @@ TEST_CASE("an adaptive diagram is drawn on its full grid and beside the full swe
     CHECK(swapped.status == 2);
     CHECK_THAT(swapped.text, Catch::Contains("does not cover its grid"));
 }
+
+TEST_CASE("plot_trace draws the ground trace with the cars and a box and refuses a run without poses", "[scripts]") {
+    const std::string h5 = tmp("trace.h5"), png = tmp("trace.png");
+    std::remove(h5.c_str());
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " simulate --cars 3 --k 2 --duration 6 --box 0.6,0,0 --wall 2,0,4,1.5708 -q -o " +
+                  h5).status == 0);
+    const Result r = script("plot_trace.py", h5 + " --at 1,3,5 -o " + png);
+    INFO(r.text);
+    CHECK(r.status == 0);
+    CHECK(colours(r) > 20);
+    CHECK(script("plot_trace.py", h5 + " --at x -o " + png).status == 2);
+    CHECK(script("plot_trace.py", h5 + " --run 000009 -o " + png).status == 2);
+    const Result none = script("plot_trace.py", tmp("no_such.h5") + " -o " + png);
+    CHECK(none.status == 2);
+}

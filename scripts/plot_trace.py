@@ -1,0 +1,118 @@
+#!/usr/bin/python3
+"""Top-down ground trace of one run, like the paper's screenshots: the paths of the head and of
+the last car, the cars drawn to scale (body disc and its two wheels) at chosen times, walls
+where they stand, boxes where they started (dashed) and where they ended up, the slope's
+uphill direction.
+
+    scripts/plot_trace.py FILE.h5 [--run 000000] [--at 10,20,30] [--cars-every 1] -o PICTURE.png   (or .svg)
+
+--at: times (s) at which the train is drawn (default: five times spread over the run).
+Needs the run's `pose` dataset (recorded since format version 1 with poses). Prints the
+picture's number of distinct colours. Exit status 2 for bad input.
+"""
+import argparse
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.patches import Circle, Polygon  # noqa: E402
+from plot_common import fail, open_sweep, save_and_count  # noqa: E402
+
+WHO = "plot_trace"
+
+
+def per_car(attrs, field, cars):
+    text = attrs.get("car_" + field)
+    if isinstance(text, bytes):
+        text = text.decode()
+    if text:
+        return [float(v) for v in str(text).split(",")]
+    return [float(attrs[field])] * cars
+
+
+def objects(attrs, key):
+    text = attrs.get(key, "")
+    if isinstance(text, bytes):
+        text = text.decode()
+    return [[float(v) for v in item.split(",")] for item in str(text).split(";") if item.strip()]
+
+
+def rectangle(x, y, angle, length, width):
+    c, s = np.cos(angle), np.sin(angle)
+    corners = [(-length / 2, -width / 2), (length / 2, -width / 2), (length / 2, width / 2), (-length / 2, width / 2)]
+    return [(x + c * u - s * v, y + s * u + c * v) for u, v in corners]
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("file")
+    p.add_argument("--run", default=None, help="run id under /runs (default: the first)")
+    p.add_argument("--at", default=None, help="comma-separated times (s) at which the train is drawn")
+    p.add_argument("-o", "--output", required=True)
+    a = p.parse_args()
+    with open_sweep(a.file, WHO) as f:
+        if "runs" not in f or not len(f["runs"]):
+            fail(WHO, f"{a.file} has no runs")
+        run_id = a.run or sorted(f["runs"].keys())[0]
+        if run_id not in f["runs"]:
+            fail(WHO, f"{a.file} has no run {run_id}")
+        g = f["runs"][run_id]
+        if "pose" not in g:
+            fail(WHO, f"{a.file}: run {run_id} has no pose dataset (written by an older snakesweep: simulate it again)")
+        t = g["t"][:]
+        pose = g["pose"][:].astype(float)
+        box_pose = g["box_pose"][:].astype(float) if "box_pose" in g else None
+        attrs = dict(g.attrs)
+    if len(t) == 0 or pose.shape[1] == 0:
+        fail(WHO, f"{a.file}: run {run_id} has no samples")
+    cars = pose.shape[1] // 3
+    body_r = per_car(attrs, "body_radius", cars)
+    wheel_r = per_car(attrs, "wheel_radius", cars)
+    wheel_w = per_car(attrs, "wheel_width", cars)
+    if a.at:
+        try:
+            times = [float(v) for v in a.at.split(",")]
+        except ValueError:
+            fail(WHO, f"--at: expected comma-separated seconds, got '{a.at}'")
+    else:
+        times = list(np.linspace(t[0], t[-1], 5))
+    fig, ax = plt.subplots(figsize=(7.5, 7))
+    ax.plot(pose[:, 0], pose[:, 1], color="#0072b2", lw=1, label="head")
+    ax.plot(pose[:, 3 * (cars - 1)], pose[:, 3 * (cars - 1) + 1], color="#e69f00", lw=1, label="last car")
+    shades = plt.cm.Greys(np.linspace(0.45, 0.95, len(times)))
+    for tt, shade in zip(times, shades):
+        i = int(np.argmin(np.abs(t - tt)))
+        for c in range(cars):
+            x, y, yaw = pose[i, 3 * c:3 * c + 3]
+            ax.add_patch(Circle((x, y), body_r[c], color=shade, alpha=0.8))
+            lateral = body_r[c] + wheel_w[c] / 2
+            for side in (1, -1):
+                wx, wy = x - side * lateral * np.sin(yaw), y + side * lateral * np.cos(yaw)
+                ax.add_patch(Polygon(rectangle(wx, wy, yaw, 2 * wheel_r[c], wheel_w[c]), color="k"))
+        ax.annotate(f"{t[i]:.0f} s", (pose[i, 0], pose[i, 1]), xytext=(6, 6), textcoords="offset points", fontsize=8)
+    for w in objects(attrs, "walls"):  # x, y, length, angle, thickness, height
+        ax.add_patch(Polygon(rectangle(w[0], w[1], w[3], w[2], w[4]), color="#555555"))
+    for b, box in enumerate(objects(attrs, "boxes")):  # x, y, angle, size_x, size_y, size_z, mass
+        ax.add_patch(Polygon(rectangle(box[0], box[1], box[2], box[3], box[4]), fill=False, ls="--", ec="#d55e00"))
+        if box_pose is not None and box_pose.shape[1] >= 3 * (b + 1):
+            bx, by, byaw = box_pose[-1, 3 * b:3 * b + 3]
+            ax.add_patch(Polygon(rectangle(bx, by, byaw, box[3], box[4]), color="#d55e00"))
+            ax.plot(box_pose[:, 3 * b], box_pose[:, 3 * b + 1], color="#d55e00", lw=0.8)
+    slope = float(attrs.get("slope", 0.0))
+    if slope != 0:
+        ax.annotate("", xy=(0.95, 0.05), xytext=(0.80, 0.05), xycoords="axes fraction",
+                    arrowprops=dict(arrowstyle="->", lw=2))
+        ax.text(0.80, 0.08, f"uphill ({100 * slope:.0f} %)", transform=ax.transAxes, fontsize=8)
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    ax.set_xlabel("x [m]")
+    ax.set_ylabel("y [m]")
+    ax.legend(fontsize=8, loc="best")
+    ax.set_title(f"{a.file}: run {run_id}, cars drawn at the times marked", fontsize=9)
+    save_and_count(fig, a.output, WHO, dpi=110)
+
+
+if __name__ == "__main__":
+    main()
