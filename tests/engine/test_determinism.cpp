@@ -1,5 +1,6 @@
 // Determinism: the same spec gives bit-identical records, on any thread, in any order.
 #include "engine/simulation.hpp"
+#include "tests/engine/spec_for.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -15,13 +16,7 @@ using snake::SimSpec;
 #define GOLDEN_HASH "5a87ee5ef5762284"  // the original's contact model, 15 iterations, canonical solver order; hashes the car poses too (ed8a6a6ed0bd1377 without them, same physics)
 
 namespace {
-SimSpec spec_for(double k, int cars, double duration) {
-    SimSpec s;
-    s.cars = cars;
-    s.car.k = k;
-    s.numerics.duration = duration;
-    return s;
-}
+using snake_test::spec_for;
 std::string hex(std::uint64_t h) {
     char b[32];
     std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(h));

@@ -2,6 +2,7 @@
 // oracle (replay_clone) and against the original, also after changes, with walls and boxes,
 // into a used simulation, and for the single car whose body is a compound shape.
 #include "engine/simulation.hpp"
+#include "tests/engine/spec_for.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -13,13 +14,7 @@ using snake::Simulation;
 
 namespace {
 
-SimSpec spec_for(double k, int cars, double duration) {
-    SimSpec s;
-    s.cars = cars;
-    s.car.k = k;
-    s.numerics.duration = duration;
-    return s;
-}
+using snake_test::spec_for;
 
 // Everything a record holds that the dynamics produce.
 void check_same(const snake::RunRecord& a, const snake::RunRecord& b) {
