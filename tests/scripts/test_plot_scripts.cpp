@@ -148,3 +148,21 @@ TEST_CASE("plot_trace draws the ground trace with the cars and a box and refuses
     const Result none = script("plot_trace.py", tmp("no_such.h5") + " -o " + png);
     CHECK(none.status == 2);
 }
+
+TEST_CASE("animate writes a GIF of a run seen from above and refuses bad input", "[scripts]") {
+    const std::string h5 = tmp("movie.h5"), gif = tmp("movie.gif");
+    std::remove(h5.c_str());
+    std::remove(gif.c_str());
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " simulate --cars 2 --k 2 --duration 3 --box 0.5,0.3,0 -q -o " + h5).status == 0);
+    const Result r = script("animate.py", h5 + " --speed 1 --fps 5 --from 1 --to 3 -o " + gif);
+    INFO(r.text);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.text, Catch::Contains("11 frames"));  // 2 s at 5 frames per second, both ends
+    std::ifstream in(gif, std::ios::binary);
+    char magic[6] = {};
+    in.read(magic, 6);
+    CHECK(std::string(magic, 6) == "GIF89a");
+    CHECK(script("animate.py", h5 + " --from 2 --to 1 -o " + gif).status == 2);
+    CHECK(script("animate.py", h5 + " -o " + tmp("movie.avi")).status == 2);
+    CHECK(script("animate.py", h5 + " --speed 0 -o " + gif).status == 2);
+}
