@@ -93,4 +93,28 @@ std::unique_ptr<MapTwin> henon_twin() {
     return std::make_unique<MapTwin>(g, std::vector<double>{0.1, 0.1}, "Henon (1.4, 0.3)");
 }
 
+std::unique_ptr<OdeTwin> lorenz96_twin(int n, double forcing, double h) {
+    auto f = [n, forcing](const std::vector<double>& s, std::vector<double>& ds) {
+        const auto at = [&](int i) { return s[static_cast<std::size_t>(((i % n) + n) % n)]; };
+        for (int i = 0; i < n; ++i) ds[static_cast<std::size_t>(i)] = (at(i + 1) - at(i - 2)) * at(i - 1) - at(i) + forcing;
+    };
+    std::vector<double> start(static_cast<std::size_t>(n), forcing);
+    start[0] += 0.01;
+    return std::make_unique<OdeTwin>(f, start, h, "Lorenz-96 (N = " + std::to_string(n) + ", F = " + std::to_string(forcing) + ")");
+}
+
+std::unique_ptr<MapTwin> coupled_map_lattice_twin(int n, double eps) {
+    auto g = [n, eps](std::vector<double>& s) {
+        std::vector<double> f(s.size());
+        for (std::size_t i = 0; i < s.size(); ++i) f[i] = 4.0 * s[i] * (1.0 - s[i]);
+        for (int i = 0; i < n; ++i) {
+            const double left = f[static_cast<std::size_t>((i + n - 1) % n)], right = f[static_cast<std::size_t>((i + 1) % n)];
+            s[static_cast<std::size_t>(i)] = (1.0 - eps) * f[static_cast<std::size_t>(i)] + 0.5 * eps * (left + right);
+        }
+    };
+    std::vector<double> start(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) start[static_cast<std::size_t>(i)] = 0.1 + 0.8 * std::fmod(0.618033988749895 * (i + 1), 1.0);
+    return std::make_unique<MapTwin>(g, start, "coupled logistic maps (N = " + std::to_string(n) + ", eps = " + std::to_string(eps) + ")");
+}
+
 }  // namespace snake

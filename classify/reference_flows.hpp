@@ -3,6 +3,8 @@
 //   Lorenz (10, 28, 8/3)           lambda = 0.9056 (Sprott's table)   strongly chaotic
 //   Henon map (1.4, 0.3)           lambda = 0.4192 per iteration      strongly chaotic
 //   Stuart-Landau limit cycle      lambda = 0 (a neutral phase)       regular
+//   Lorenz-96 (N, F = 8)           high-dimensional chaos (its exponent: from Benettin here)
+//   coupled logistic maps          lambda = ln 2 per iteration without coupling
 #pragma once
 
 #include "classify/twin_system.hpp"
@@ -75,5 +77,11 @@ std::unique_ptr<OdeTwin> lorenz_twin(double h = 0.005);
 std::unique_ptr<OdeTwin> limit_cycle_twin(double w = 2.0, double h = 0.005);
 /// Henon (a 1.4, b 0.3) from (0.1, 0.1).
 std::unique_ptr<MapTwin> henon_twin();
+/// Lorenz-96: dx_i/dt = (x_{i+1} - x_{i-2}) x_{i-1} - x_i + F, i = 0..n-1 cyclic, from x_i = F
+/// with x_0 += 0.01; RK4 step h.
+std::unique_ptr<OdeTwin> lorenz96_twin(int n, double forcing = 8.0, double h = 0.01);
+/// A ring of n logistic maps f(x) = 4 x (1 - x), diffusively coupled:
+/// x_i <- (1 - eps) f(x_i) + eps / 2 (f(x_{i-1}) + f(x_{i+1})); from a fixed irregular start.
+std::unique_ptr<MapTwin> coupled_map_lattice_twin(int n, double eps);
 
 }  // namespace snake

@@ -84,3 +84,42 @@ TEST_CASE("a failing system stops the estimate with a note", "[classify][benetti
     CHECK(r.intervals < 10);
     CHECK(r.note.find("failed") != std::string::npos);
 }
+
+TEST_CASE("uncoupled logistic maps: ln 2 per iteration, and coupling keeps the lattice chaotic", "[classify][benettin]") {
+    BenettinOptions o;
+    o.transient = 100;
+    o.interval = 1;
+    o.intervals = 20000;
+    auto free = snake::coupled_map_lattice_twin(10, 0.0);
+    const auto r0 = snake::largest_lyapunov(*free, o);
+    INFO("eps 0: " << r0.exponent << " +- " << r0.uncertainty);
+    CHECK(r0.exponent == Approx(std::log(2.0)).epsilon(0.02));
+    auto coupled = snake::coupled_map_lattice_twin(10, 0.3);
+    const auto r1 = snake::largest_lyapunov(*coupled, o);
+    INFO("eps 0.3: " << r1.exponent << " +- " << r1.uncertainty);
+    CHECK(r1.exponent > 0.2);
+    CHECK(r1.converged);
+}
+
+TEST_CASE("Lorenz-96 (F = 8): a positive exponent that does not depend on how it is measured", "[classify][benettin]") {
+    // the reference of high-dimensional chaos for the classifier's tests: computed here from
+    // the equations, with two renormalization intervals and two start directions
+    for (int n : {10, 40}) {
+        double value[2];
+        for (int v = 0; v < 2; ++v) {
+            auto l96 = snake::lorenz96_twin(n);
+            BenettinOptions o;
+            o.transient = 20;
+            o.interval = v == 0 ? 0.2 : 0.5;
+            o.intervals = static_cast<int>(300 / o.interval);
+            o.seed = 1 + static_cast<unsigned long long>(v);
+            const auto r = snake::largest_lyapunov(*l96, o);
+            INFO("N " << n << " interval " << o.interval << ": " << r.exponent << " +- " << r.uncertainty);
+            CHECK(r.exponent > 0.5);
+            CHECK(r.converged);
+            value[v] = r.exponent;
+        }
+        INFO("N " << n << ": " << value[0] << " and " << value[1]);
+        CHECK(value[0] == Approx(value[1]).epsilon(0.1));
+    }
+}
