@@ -65,7 +65,6 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     const bool deterministic = ev.surrogates.data_error < th.surrogate_margin * ev.surrogates.surrogate_min;
     ev.label = broadband_label(deterministic, ev.lyapunov.exponent, ev.lyapunov.uncertainty);
     if (ev.label == "chaotic") {
-        ev.label = "chaotic";
         ev.reason = "broadband, deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
                     " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates), positive exponent";
     } else if (ev.label == "undetermined") {

@@ -236,6 +236,14 @@ struct Simulation::Impl {
 
     double time() const { return static_cast<double>(step_count) * spec.numerics.dt; }
 
+    // Tilts gravity for the ground's grade (the world's and every body's copy).
+    void set_grade(double g) {
+        const SlopeGravity s = slope_gravity(spec.arena.gravity, g);
+        arena.gravity = btVector3(s.x, 0, s.z);
+        world.dynamics.setGravity(arena.gravity);
+        grade = g;
+    }
+
     void apply(const Change& c) {
         switch (c.kind) {
             case Change::drive:
@@ -244,13 +252,9 @@ struct Simulation::Impl {
                     ws.p.a = c.b;
                 }
                 break;
-            case Change::slope: {
-                const SlopeGravity g = slope_gravity(spec.arena.gravity, c.a);
-                arena.gravity = btVector3(g.x, 0, g.z);
-                world.dynamics.setGravity(arena.gravity);
-                grade = c.a;
+            case Change::slope:
+                set_grade(c.a);
                 break;
-            }
             case Change::perturb: {
                 WheelState& ws = wheels.at(static_cast<std::size_t>(c.wheel));
                 ws.x += c.a;
@@ -369,11 +373,7 @@ SimulationState Simulation::Impl::save() const {
 void Simulation::Impl::restore(const SimulationState& st) {
     if (st.world_key != world_key || st.bodies.size() != dynamic.size() || st.wheels.size() != wheels.size())
         throw InvalidSpec("restore_state: the state belongs to a simulation of another spec");
-    // Gravity of the state's grade (each body's copy too).
-    const SlopeGravity g = slope_gravity(spec.arena.gravity, st.slope);
-    arena.gravity = btVector3(g.x, 0, g.z);
-    world.dynamics.setGravity(arena.gravity);
-    grade = st.slope;
+    set_grade(st.slope);
     // 1. The collision detection of the saved world's last step, at its poses: the same
     //    pairs and manifolds come to exist (engine/detail/contact_cache.hpp).
     for (std::size_t i = 0; i < dynamic.size(); ++i) {

@@ -18,8 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
-from plot_common import fail, open_sweep  # noqa: E402
-from plot_trace import objects, per_car, rectangle  # noqa: E402
+from plot_common import fail, objects, per_car, read_run_poses, rectangle  # noqa: E402
 
 WHO = "animate"
 
@@ -40,27 +39,9 @@ def main():
         fail(WHO, f"{a.output}: the movie must be a .gif or an .mp4")
     if a.output.endswith(".mp4") and not shutil.which("ffmpeg"):
         fail(WHO, "an .mp4 needs ffmpeg (not installed); write a .gif")
-    with open_sweep(a.file, WHO) as f:
-        if "runs" not in f or not len(f["runs"]):
-            fail(WHO, f"{a.file} has no runs")
-        run_id = a.run or sorted(f["runs"].keys())[0]
-        if run_id not in f["runs"]:
-            fail(WHO, f"{a.file} has no run {run_id}")
-        g = f["runs"][run_id]
-        if "pose" not in g:
-            fail(WHO, f"{a.file}: run {run_id} has no pose dataset (written by an older snakesweep: simulate it again)")
-        t = g["t"][:]
-        pose = g["pose"][:].astype(float)
-        omega = g["omega"][:, 0].astype(float)
-        box_pose = g["box_pose"][:].astype(float) if "box_pose" in g else None
-        attrs = dict(g.attrs)
-        label = ""
-        if "summary" in f and "label" in f["summary"].dtype.names:
-            rows = f["summary"][:]
-            hit = rows[rows["run_id"] == int(run_id)]
-            if len(hit):
-                label = hit["label"][0].decode()
-    if len(t) < 2 or pose.shape[1] == 0:
+    run_id, r = read_run_poses(a.file, a.run, WHO)
+    t, pose, omega, box_pose, attrs, label = r["t"], r["pose"], r["omega0"], r["box_pose"], r["attrs"], r["label"]
+    if len(t) < 2:
         fail(WHO, f"{a.file}: run {run_id} has too few samples")
     t0 = t[0] if a.t0 is None else a.t0
     t1 = t[-1] if a.t1 is None else a.t1

@@ -17,7 +17,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
-from plot_common import fail, open_sweep, save_and_count  # noqa: E402
+from plot_common import fail, nearest_fill, open_sweep, save_and_count  # noqa: E402
 from plot_phase_diagram import LABEL_COLOURS, text  # noqa: E402
 
 WHO = "plot_adaptive_vs_full"
@@ -45,16 +45,6 @@ def labels_on_grid(path, x, y):
     return xs, ys, grid, len(s)
 
 
-def filled(grid):
-    done = np.argwhere(grid != "")
-    out = grid.copy()
-    for r, c in np.argwhere(grid == ""):
-        d = np.abs(done[:, 0] - r) + np.abs(done[:, 1] - c)
-        b = done[np.argmin(d)]
-        out[r, c] = grid[b[0], b[1]]
-    return out
-
-
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("adaptive")
@@ -69,7 +59,7 @@ def main():
         fail(WHO, "the two files do not sample the same grid")
     if (gf == "").any():
         fail(WHO, f"{a.full} does not cover its grid (is it the full sweep?)")
-    fa = filled(ga)
+    fa = nearest_fill(ga, ga == "")
     wrong = fa != gf
     present = [lab for lab in LABEL_COLOURS if lab in set(gf.ravel()) | set(fa.ravel())]
     present += sorted((set(gf.ravel()) | set(fa.ravel())) - set(present))

@@ -57,3 +57,68 @@ def fail(who, message):
     """One line on stderr and exit status 2 (bad input)."""
     sys.stderr.write(f"{who}: {message}\n")
     sys.exit(2)
+
+
+def nearest_fill(grid, missing):
+    """A copy of `grid` in which every cell where `missing` is true takes the value of the
+    nearest cell that is not (city-block distance in cells): how the cells an adaptive sweep
+    did not run are drawn."""
+    done = np.argwhere(~missing)
+    out = grid.copy()
+    for r, c in np.argwhere(missing):
+        d = np.abs(done[:, 0] - r) + np.abs(done[:, 1] - c)
+        b = done[np.argmin(d)]
+        out[r, c] = grid[b[0], b[1]]
+    return out
+
+
+def read_run_poses(path, run, who):
+    """One run with the poses of its cars: (run id, dict with t, pose (T x 3 cars), box_pose
+    (T x 3 boxes, or None), omega0 (the head car's left wheel), attrs, label ("" unless the
+    file is labelled)). Exits with status 2 and one line if the file has no such run, or the
+    run no pose dataset or no samples."""
+    with open_sweep(path, who) as f:
+        if "runs" not in f or not len(f["runs"]):
+            fail(who, f"{path} has no runs")
+        run_id = run or sorted(f["runs"].keys())[0]
+        if run_id not in f["runs"]:
+            fail(who, f"{path} has no run {run_id}")
+        g = f["runs"][run_id]
+        if "pose" not in g:
+            fail(who, f"{path}: run {run_id} has no pose dataset (written by an older snakesweep: simulate it again)")
+        r = {"t": g["t"][:], "pose": g["pose"][:].astype(float), "omega0": g["omega"][:, 0].astype(float),
+             "box_pose": g["box_pose"][:].astype(float) if "box_pose" in g else None, "attrs": dict(g.attrs), "label": ""}
+        if "label" in f["summary"].dtype.names:
+            rows = f["summary"][:]
+            hit = rows[rows["run_id"] == int(run_id)]
+            if len(hit):
+                r["label"] = hit["label"][0].decode()
+    if len(r["t"]) == 0 or r["pose"].shape[1] == 0:
+        fail(who, f"{path}: run {run_id} has no samples")
+    return run_id, r
+
+
+def per_car(attrs, field, cars):
+    """A car field of a run's attributes, one value per car (its per-car list, else the shared value)."""
+    text = attrs.get("car_" + field)
+    if isinstance(text, bytes):
+        text = text.decode()
+    if text:
+        return [float(v) for v in str(text).split(",")]
+    return [float(attrs[field])] * cars
+
+
+def objects(attrs, key):
+    """The walls or boxes of a run's attributes ("walls", "boxes"): one list of numbers each,
+    in the order of their *_format attribute."""
+    text = attrs.get(key, "")
+    if isinstance(text, bytes):
+        text = text.decode()
+    return [[float(v) for v in item.split(",")] for item in str(text).split(";") if item.strip()]
+
+
+def rectangle(x, y, angle, length, width):
+    """Corners of a length x width rectangle centred at (x, y), its length along `angle`."""
+    c, s = np.cos(angle), np.sin(angle)
+    corners = [(-length / 2, -width / 2), (length / 2, -width / 2), (length / 2, width / 2), (-length / 2, width / 2)]
+    return [(x + c * u - s * v, y + s * u + c * v) for u, v in corners]

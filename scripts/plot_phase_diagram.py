@@ -20,7 +20,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch  # noqa: E402
-from plot_common import fail, open_sweep, read_tsv, save_and_count  # noqa: E402
+from plot_common import fail, nearest_fill, open_sweep, read_tsv, save_and_count  # noqa: E402
 
 WHO = "plot_phase_diagram"
 # One legible colour per label, the same in every diagram (colour-blind safe, Okabe-Ito).
@@ -66,15 +66,7 @@ def main():
     iy = {v: i for i, v in enumerate(ys)}
 
     def filled(grid):  # an adaptive sweep: each cell not run takes its nearest run's value
-        if not adaptive:
-            return grid
-        done = np.argwhere(np.isfinite(grid))
-        out = grid.copy()
-        for r, c in np.argwhere(~np.isfinite(grid)):
-            d = np.abs(done[:, 0] - r) + np.abs(done[:, 1] - c)
-            best = done[np.argmin(d)]
-            out[r, c] = grid[best[0], best[1]]
-        return out
+        return nearest_fill(grid, ~np.isfinite(grid)) if adaptive else grid
 
     fig, ax = plt.subplots(figsize=(7.5, 5))
     handles = []

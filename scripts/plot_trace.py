@@ -18,31 +18,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
-from plot_common import fail, open_sweep, save_and_count  # noqa: E402
+from plot_common import fail, objects, per_car, read_run_poses, rectangle, save_and_count  # noqa: E402
 
 WHO = "plot_trace"
-
-
-def per_car(attrs, field, cars):
-    text = attrs.get("car_" + field)
-    if isinstance(text, bytes):
-        text = text.decode()
-    if text:
-        return [float(v) for v in str(text).split(",")]
-    return [float(attrs[field])] * cars
-
-
-def objects(attrs, key):
-    text = attrs.get(key, "")
-    if isinstance(text, bytes):
-        text = text.decode()
-    return [[float(v) for v in item.split(",")] for item in str(text).split(";") if item.strip()]
-
-
-def rectangle(x, y, angle, length, width):
-    c, s = np.cos(angle), np.sin(angle)
-    corners = [(-length / 2, -width / 2), (length / 2, -width / 2), (length / 2, width / 2), (-length / 2, width / 2)]
-    return [(x + c * u - s * v, y + s * u + c * v) for u, v in corners]
 
 
 def main():
@@ -52,21 +30,8 @@ def main():
     p.add_argument("--at", default=None, help="comma-separated times (s) at which the train is drawn")
     p.add_argument("-o", "--output", required=True)
     a = p.parse_args()
-    with open_sweep(a.file, WHO) as f:
-        if "runs" not in f or not len(f["runs"]):
-            fail(WHO, f"{a.file} has no runs")
-        run_id = a.run or sorted(f["runs"].keys())[0]
-        if run_id not in f["runs"]:
-            fail(WHO, f"{a.file} has no run {run_id}")
-        g = f["runs"][run_id]
-        if "pose" not in g:
-            fail(WHO, f"{a.file}: run {run_id} has no pose dataset (written by an older snakesweep: simulate it again)")
-        t = g["t"][:]
-        pose = g["pose"][:].astype(float)
-        box_pose = g["box_pose"][:].astype(float) if "box_pose" in g else None
-        attrs = dict(g.attrs)
-    if len(t) == 0 or pose.shape[1] == 0:
-        fail(WHO, f"{a.file}: run {run_id} has no samples")
+    run_id, r = read_run_poses(a.file, a.run, WHO)
+    t, pose, box_pose, attrs = r["t"], r["pose"], r["box_pose"], r["attrs"]
     cars = pose.shape[1] // 3
     body_r = per_car(attrs, "body_radius", cars)
     wheel_r = per_car(attrs, "wheel_radius", cars)

@@ -57,10 +57,7 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
             ran = chosen.size();
             lo.resume = true;  // the next levels add to the file
             lo.force = false;
-            if (r.last.interrupted) {
-                r.interrupted = r.last.interrupted;
-                return r;
-            }
+            if (r.last.interrupted) return r;
         }
         if (cells.empty()) break;
         std::map<std::int64_t, std::string> label;

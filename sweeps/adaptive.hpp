@@ -22,10 +22,10 @@
 namespace snake {
 
 struct AdaptiveResult {
-    SweepResult last;                        ///< of the last level's sweep
+    SweepResult last;                        ///< of the last level's sweep (its `interrupted`: the
+                                             ///< signal that stopped it, then resumable)
     std::vector<std::size_t> runs_per_level; ///< runs asked for at each level (cumulative)
     std::size_t full = 0;                    ///< runs of the full grid
-    int interrupted = 0;                     ///< signal that stopped it (then resumable)
 };
 
 /// The corner points of the first level: every stride-th index of an axis of n values, and

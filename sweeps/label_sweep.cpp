@@ -1,10 +1,10 @@
 #include "sweeps/label_sweep.hpp"
 
-#include <limits>
-
 #include "output/h5_file.hpp"
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/writer_lock.hpp"
+
+#include <limits>
 
 namespace snake {
 
@@ -31,22 +31,15 @@ struct ModelEvidence {
     std::string evidence = "data";
 };
 
-std::string text_attr(const out::Attrs& at, const std::string& name) {
-    const auto it = at.find(name);
-    if (it == at.end()) return "";
-    const std::string* s = std::get_if<std::string>(&it->second);
-    return s ? *s : "";
-}
-
 // A run with model tests (sweeps/model_tests.hpp): "chaotic" needs a positive model exponent,
 // and a positive one makes a swinging train chaotic even if its swing looks regular. The data
 // alone decide stationary, oscillating and straight.
 ModelEvidence model_evidence(const out::Attrs& at, std::string& label) {
     ModelEvidence m;
-    const std::string verdict = text_attr(at, "model_exponent_verdict");
+    const std::string verdict = out::string_attr(at, "model_exponent_verdict");
     if (verdict.empty()) return m;
     m.lyapunov = number(at, "model_lyapunov", m.lyapunov);
-    m.cross = text_attr(at, "model_cross_label");
+    m.cross = out::string_attr(at, "model_cross_label");
     if ((label == "chaotic" || label == "meandering") && (verdict == "chaotic" || verdict == "regular")) {
         const std::string by_model = verdict == "chaotic" ? "chaotic" : "meandering";
         m.evidence = by_model == label ? "data+model" : "model";

@@ -153,13 +153,12 @@ CommandRunner add_run_command(CLI::App& app) {
             const SweepResult r = config.adaptive_levels > 0 ? adaptive.last
                                   : ranks                    ? run_sweep_mpi(config, o, *mpi)
                                                              : run_sweep(config, o);
-            if (config.adaptive_levels > 0 && !args->quiet && !adaptive.interrupted) {
+            if (config.adaptive_levels > 0 && !args->quiet && !r.interrupted) {
                 std::string levels;
                 for (std::size_t n : adaptive.runs_per_level) levels += (levels.empty() ? "" : ", ") + std::to_string(n);
+                const std::size_t ran = adaptive.runs_per_level.empty() ? 0 : adaptive.runs_per_level.back();
                 std::fprintf(stderr, "snakesweep run: adaptive: %zu of the grid's %zu runs (%.0f %%); runs after each level: %s\n",
-                             adaptive.runs_per_level.empty() ? 0 : adaptive.runs_per_level.back(), adaptive.full,
-                             100.0 * (adaptive.runs_per_level.empty() ? 0 : adaptive.runs_per_level.back()) / adaptive.full,
-                             levels.c_str());
+                             ran, adaptive.full, 100.0 * ran / adaptive.full, levels.c_str());
             }
             if (ranks && mpi->rank() != 0) return 0;
             for (const std::string& note : r.repaired) std::fprintf(stderr, "snakesweep run: warning: %s\n", note.c_str());

@@ -61,7 +61,7 @@ TEST_CASE("an adaptive sweep runs a subset of the full grid whose runs equal the
     o.force = true;
     o.output = snake_test::tmp("adaptive.h5");
     const auto r = snake::run_adaptive(ad, o);
-    REQUIRE(r.interrupted == 0);
+    REQUIRE(r.last.interrupted == 0);
     REQUIRE_FALSE(r.runs_per_level.empty());
     CHECK(r.full == 15);
     o.output = snake_test::tmp("adaptive_full.h5");
