@@ -7,7 +7,7 @@ settings and at halved step / doubled iterations (and a few cheaper settings), a
 the mean |omega| of the wheels, the mean planar speed and a mode signature (yaw swing of the
 last joint, left-right wheel difference, heading range).
 
-    /usr/bin/python3 scripts/convergence_study.py [--bin build/sweeps/snakesweep] [--out DIR] [--jobs 2]
+    /usr/bin/python3 scripts/convergence_study.py [--bin build/sweeps/snakesweep] [--out DIR] [--jobs 2] [--reuse]
 """
 import argparse
 import os
@@ -35,9 +35,9 @@ SETTINGS = [  # (label, dt, iterations); the first is the default
 ]
 
 
-def run(binary, out, a, k, extra, dt, it):
+def run(binary, out, a, k, extra, dt, it, reuse):
     name = os.path.join(out, f"a{a}_k{k}_dt{dt}_it{it}.h5")
-    if not os.path.exists(name):
+    if not (reuse and os.path.exists(name)):
         cmd = [binary, "simulate", "--a", str(a), "--k", str(k), "--dt", str(dt), "--solver-iterations", str(it),
                "--duration", "300", "--transient", "200", "--record-rate", "100", "-q", "--force", "-o", name] + extra
         subprocess.run(cmd, check=True)
@@ -59,11 +59,13 @@ def main():
     p.add_argument("--bin", default="build/sweeps/snakesweep")
     p.add_argument("--out", default="build/convergence")
     p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--reuse", action="store_true",
+                   help="keep run files already in --out (they may come from an older engine: off by default)")
     args = p.parse_args()
     os.makedirs(args.out, exist_ok=True)
     jobs = [(ml, a, k, extra, sl, dt, it) for (ml, a, k, extra) in MODES for (sl, dt, it) in SETTINGS]
     with ThreadPoolExecutor(args.jobs) as ex:
-        results = list(ex.map(lambda j: run(args.bin, args.out, j[1], j[2], j[3], j[5], j[6]), jobs))
+        results = list(ex.map(lambda j: run(args.bin, args.out, j[1], j[2], j[3], j[5], j[6], args.reuse), jobs))
     base = {}
     print(f"{'mode':26s} {'setting':22s} {'mean|omega|':>10s} {'d_omega':>8s} {'speed':>7s} {'d_speed':>8s} "
           f"{'yaw_std':>8s} {'L-R std':>8s} {'heading':>8s} {'x_real':>7s}")
