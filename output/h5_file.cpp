@@ -307,6 +307,10 @@ bool H5File::has_run(const std::string& id) const {
     return H5Lexists(static_cast<hid_t>(id_), ("runs/" + id).c_str(), H5P_DEFAULT) > 0;
 }
 
+bool H5File::has_run_dataset(const std::string& id, const std::string& name) const {
+    return has_run(id) && H5Lexists(static_cast<hid_t>(id_), ("runs/" + id + "/" + name).c_str(), H5P_DEFAULT) > 0;
+}
+
 std::vector<Column> H5File::summary_columns() const {
     Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
     Hid type(H5Dget_type(ds), H5Tclose, "read summary type");

@@ -53,6 +53,8 @@ public:
     /// Returns "" if it matches (or the group predates data_hash), else what is wrong.
     std::string verify_run(const std::string& id) const;
     bool has_run(const std::string& id) const;
+    /// True if /runs/<id>/<name> exists.
+    bool has_run_dataset(const std::string& id, const std::string& name) const;
     void append_summary(const std::vector<Row>& rows);
     /// Replaces the whole summary table (e.g. with its rows sorted).
     void replace_summary(const std::vector<Row>& rows);

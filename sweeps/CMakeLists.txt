@@ -18,7 +18,23 @@ add_library(snake_sweeps
   progress.cpp
   interrupt.cpp
   mpi_common.cpp
+  report.cpp
+  report_run.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
 )
+# The report page's own files, compiled in (sweeps/report.hpp).
+set(SNAKE_REPORT_ASSETS index.html report.js report.css)
+list(TRANSFORM SNAKE_REPORT_ASSETS PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/report_assets/ OUTPUT_VARIABLE _report_asset_paths)
+string(REPLACE ";" "," _report_asset_list "${SNAKE_REPORT_ASSETS}")
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+          -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/report_assets "-DFILES=${_report_asset_list}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/report_assets/embed.cmake
+  DEPENDS ${_report_asset_paths} ${CMAKE_CURRENT_SOURCE_DIR}/report_assets/embed.cmake
+  COMMENT "Embedding the report page's files"
+  VERBATIM)
+
 target_include_directories(snake_sweeps PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snake_sweeps PUBLIC snake_engine snake_classify snake_output OpenMP::OpenMP_CXX PkgConfig::TOMLPP Threads::Threads)
 target_compile_definitions(snake_sweeps PUBLIC SNAKESWEEP_VERSION="${PROJECT_VERSION}")

@@ -14,6 +14,7 @@ add_executable(snakesweep
   cmd_info.cpp
   cmd_kc.cpp
   cmd_continuation.cpp
+  cmd_report.cpp
   cli_checks.cpp
 )
 target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11)

@@ -21,6 +21,7 @@ CommandRunner add_classify_command(CLI::App& app);
 CommandRunner add_info_command(CLI::App& app);
 CommandRunner add_kc_command(CLI::App& app);
 CommandRunner add_continuation_command(CLI::App& app);
+CommandRunner add_report_command(CLI::App& app);
 
 /// Exit status for bad input (flags, configs, files).
 constexpr int kExitBadInput = 2;

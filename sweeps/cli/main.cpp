@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
     commands["info"] = snake::add_info_command(app);
     commands["kc"] = snake::add_kc_command(app);
     commands["continuation"] = snake::add_continuation_command(app);
+    commands["report"] = snake::add_report_command(app);
     const std::string non_finite = snake::non_finite_argument(argc, argv);
     if (!non_finite.empty()) {
         std::fprintf(stderr, "snakesweep: error: %s\n", non_finite.c_str());

@@ -1,0 +1,96 @@
+"""Opens a page of `snakesweep report` in headless Chromium (Debian's chromium and
+chromium-driver, driven by python3-selenium) from disk, checks that it renders without a
+script error, clicks the diagram cell of one run and checks that the run panel then shows
+that run: its title, its label, its omega(t), spectrum and ground-trace charts with drawn
+lines. Saves a screenshot and prints its number of distinct colours. Exit status 0 if every
+check passed, 1 if one failed (it says which), 2 for bad arguments."""
+import argparse
+import os
+import sys
+import tempfile
+
+from selenium import webdriver
+from selenium.common.exceptions import TimeoutException
+from selenium.webdriver.chrome.service import Service
+from selenium.webdriver.common.by import By
+from selenium.webdriver.support import expected_conditions as EC
+from selenium.webdriver.support.ui import WebDriverWait
+
+
+def browser(user_dir):
+    o = webdriver.ChromeOptions()
+    o.binary_location = "/usr/bin/chromium"
+    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 "--disable-dev-shm-usage", "--window-size=1400,1200", "--user-data-dir=" + user_dir):
+        o.add_argument(flag)
+    o.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    return webdriver.Chrome(service=Service("/usr/bin/chromedriver"), options=o)
+
+
+def check(ok, what):
+    print(("ok    " if ok else "FAIL  ") + what)
+    if not ok:
+        sys.exit(1)
+
+
+def wait_for(d, condition, what):
+    """Waits up to 15 s for `condition`; a timeout is a failed check that shows the run panel."""
+    try:
+        WebDriverWait(d, 15).until(condition)
+    except TimeoutException:
+        panel = d.find_element(By.ID, "run-panel").text.replace("\n", " | ")[:300]
+        check(False, f"{what} (the run panel shows: {panel})")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__)
+    p.add_argument("dir", help="the report's directory")
+    p.add_argument("--run", required=True, help="run id whose cell is clicked")
+    p.add_argument("--label", help="the label the run panel must show")
+    p.add_argument("--cells", type=int, help="the number of cells the diagram must have")
+    p.add_argument("--screenshot", required=True, help="PNG to write")
+    a = p.parse_args()
+    index = os.path.abspath(os.path.join(a.dir, "index.html"))
+    if not os.path.exists(index):
+        sys.stderr.write(f"report_in_browser: no {index}\n")
+        sys.exit(2)
+    with tempfile.TemporaryDirectory() as user_dir:
+        d = browser(user_dir)
+        try:
+            d.get("file://" + index)
+            wait_for(d, EC.presence_of_element_located((By.ID, "diagram-svg")), "the page draws the diagram")
+            cells = d.find_elements(By.CSS_SELECTOR, "#diagram-svg rect.cell")
+            check(len(cells) > 0 and (a.cells is None or len(cells) == a.cells),
+                  f"the diagram has {len(cells)} cells" + (f" (want {a.cells})" if a.cells else ""))
+            check(d.find_element(By.ID, "legend").text.strip() != "", "the legend: " + d.find_element(By.ID, "legend").text)
+            cell = d.find_element(By.CSS_SELECTOR, f'#diagram-svg rect.cell[data-run="{a.run}"]')
+            cell.click()
+            wait_for(d, EC.text_to_be_present_in_element((By.ID, "run-title"), a.run), f"the panel names run {a.run}")
+            wait_for(d, EC.presence_of_element_located((By.ID, "parameters")), f"the panel shows run {a.run}")
+            title = d.find_element(By.ID, "run-title").text
+            check(a.run in title, f"clicking the cell of run {a.run} shows '{title}'")
+            if a.label:
+                check(d.find_element(By.ID, "run-label").text == a.label, f"the run's label is {a.label}")
+                check(a.label in d.find_element(By.ID, "evidence").text, "the evidence table names the label")
+            for chart in ("omega-chart", "spectrum-chart", "trace-chart"):
+                lines = d.find_elements(By.CSS_SELECTOR, f"#{chart} polyline.series")
+                points = max([len(l.get_attribute("points").split()) for l in lines] or [0])
+                check(points > 10, f"{chart}: {len(lines)} lines, the longest of {points} points")
+            check(len(d.find_elements(By.CSS_SELECTOR, "#trace-chart circle.car")) > 0, "the trace draws the cars")
+            check("selected" in cell.get_attribute("class"), "the clicked cell is marked")
+            check(d.current_url.endswith("#run=" + a.run), "the address names the run: " + d.current_url)
+            errors = [e["message"] for e in d.get_log("browser") if e["level"] == "SEVERE"]
+            check(not errors, "no script error" + ("".join("\n      " + e for e in errors)))
+            d.save_screenshot(a.screenshot)
+        finally:
+            d.quit()
+    from PIL import Image
+    img = Image.open(a.screenshot).convert("RGB")
+    n = len(set(img.getdata()))
+    print(f"report_in_browser: {a.screenshot}: {n} distinct colours")
+    check(n > 50, "the screenshot is not blank")
+
+
+if __name__ == "__main__":
+    main()
