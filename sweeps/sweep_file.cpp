@@ -1,6 +1,8 @@
 #include "sweeps/sweep_file.hpp"
 
+#include "engine/parameters.hpp"
 #include "output/atomic_file.hpp"
+#include "sweeps/driver.hpp"
 #include "sweeps/run_to_h5.hpp"
 #include "sweeps/writer_lock.hpp"
 
@@ -8,7 +10,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <map>
+#include <set>
 
 namespace snake {
 
@@ -117,6 +121,35 @@ SweepInfo read_sweep_info(const std::string& path) {
     }
     i.statuses.assign(statuses.begin(), statuses.end());
     i.labels.assign(labels.begin(), labels.end());
+    i.config = out::string_attr(root, "config");
+    i.file_bytes = std::filesystem::file_size(path);
+    if (i.run_count > 0) {
+        i.shard_runs = i.run_count;
+        int index = 0, count = 1;
+        if (std::sscanf(i.shard.c_str(), "%d/%d", &index, &count) == 2 && count > 1 && index >= 0 && index < count)
+            i.shard_runs = static_cast<std::int64_t>(shard_runs(static_cast<std::size_t>(i.run_count), index, count).size());
+    }
+    // Ranges: the swept parameters (comma-separated), else every numeric parameter column that varies.
+    std::vector<std::string> names;
+    for (std::size_t at = 0; !i.swept.empty() && at != std::string::npos;) {
+        const std::size_t comma = i.swept.find(',', at);
+        names.push_back(i.swept.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+        at = comma == std::string::npos ? comma : comma + 1;
+    }
+    if (names.empty())
+        for (const ParamInfo& p : parameter_table()) names.push_back(p.name);
+    for (const std::string& name : names) {
+        const auto col = std::find_if(cols.begin(), cols.end(), [&](const out::Column& c) { return c.name == name; });
+        if (col == cols.end() || col->type == out::Column::Type::str) continue;
+        std::set<double> values;
+        for (const out::Row& r : rows) {
+            const out::AttrValue& v = r[static_cast<std::size_t>(col - cols.begin())];
+            if (const double* d = std::get_if<double>(&v)) values.insert(*d);
+            if (const std::int64_t* n = std::get_if<std::int64_t>(&v)) values.insert(static_cast<double>(*n));
+        }
+        if (values.empty() || (i.swept.empty() && values.size() < 2)) continue;
+        i.ranges.push_back({name, col->units, *values.begin(), *values.rbegin(), values.size()});
+    }
     return i;
 }
 

@@ -61,6 +61,17 @@ struct SweepInfo {
     std::int64_t adaptive_levels = 0;  ///< > 0: an adaptive sweep (docs/adaptive.md), of run_count
     bool labelled = false;                              ///< /summary has the label columns
     std::vector<std::pair<std::string, std::size_t>> statuses, labels;  ///< counts, sorted by name
+    std::string config;                ///< the config text (root attribute "config")
+    std::int64_t shard_runs = 0;       ///< runs of this file's shard (run_count without shards); 0 if unknown
+    std::uintmax_t file_bytes = 0;     ///< size of the file on disk
+    /// The range of every swept parameter over the finished runs, in the config's order
+    /// (without a sweep config: every parameter column that varies).
+    struct Range {
+        std::string name, units;
+        double min = 0, max = 0;
+        std::size_t values = 0;        ///< distinct values
+    };
+    std::vector<Range> ranges;
 };
 SweepInfo read_sweep_info(const std::string& path);
 

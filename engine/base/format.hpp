@@ -2,7 +2,8 @@
 //   exact(v):  the shortest text that reads back as the same double ("0.1", "1", "2.5e-07");
 //              for anything that is read again: command lines, attributes, config hashes.
 //   hex16(h):  a 64-bit hash as 16 hex digits.
-//   json_string(s): s as a quoted JSON string (quotes, backslashes and control characters escaped).
+//   json_string(s): s as a quoted JSON string (quotes, backslashes and control characters escaped:
+//              \n, \t, \r by name, the others as \u00XX).
 #pragma once
 
 #include <charconv>
@@ -30,6 +31,12 @@ inline std::string json_string(const std::string& s) {
         if (c == '"' || c == '\\') {
             q += '\\';
             q += c;
+        } else if (c == '\n') {
+            q += "\\n";
+        } else if (c == '\t') {
+            q += "\\t";
+        } else if (c == '\r') {
+            q += "\\r";
         } else if (static_cast<unsigned char>(c) < 0x20) {
             char buf[8];
             std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));

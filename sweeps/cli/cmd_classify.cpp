@@ -17,6 +17,8 @@ CommandRunner add_classify_command(CLI::App& app) {
     auto th = std::make_shared<cls::RobotThresholds>();
     auto dry = std::make_shared<bool>(false);
     CLI::App* cmd = app.add_subcommand("classify", "label every run of a sweep file and write the labels into /summary");
+    cmd->footer("Example: snakesweep classify pd.h5            (then snakesweep info pd.h5: the labels counted)\n"
+                "         snakesweep classify pd.h5 --dry-run  (print the labels, write nothing)");
     cmd->add_option("file", *path, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
     cmd->add_option("--still-omega", th->still_omega, "mean |omega| below this: stationary [rad/s]")->capture_default_str();
     cmd->add_option("--oscillating-ratio", th->oscillating_ratio, "|mean omega| / mean |omega| below this: oscillating")

@@ -139,8 +139,9 @@ int run_continuation(const ContinuationArgs& args) {
 CommandRunner add_continuation_command(CLI::App& app) {
     auto args = std::make_shared<ContinuationArgs>();
     CLI::App* cmd = app.add_subcommand("continuation", "ramp slope, k or a slowly while the train runs, there and back");
-    cmd->footer("Example (the paper's velocity profile): snakesweep continuation --cars 5 --a 1 --parameter slope\n"
-                "         --from 0 --to 0.1 --step 0.01 --vary k=2,1.2,0.2 -o profile.tsv   (then scripts/plot_continuation.py)");
+    cmd->footer("Example: snakesweep continuation --cars 5 --a 1 --parameter slope --from 0 --to 0.1 --step 0.01 \\\n"
+                "             --vary k=2,1.2,0.2 -o profile.tsv\n"
+                "         (the paper's velocity profile; then scripts/plot_continuation.py profile.tsv -o profile.png)");
     cmd->add_option("config", args->config, "a config with a [continuation] table (instead of the flags)")
         ->type_name("CONFIG.toml");
     add_spec_options(*cmd, args->spec);

@@ -40,6 +40,8 @@ std::string csv_cell(const out::AttrValue& v) {
 CommandRunner add_export_command(CLI::App& app) {
     auto args = std::make_shared<ExportArgs>();
     CLI::App* cmd = app.add_subcommand("export", "write the /summary table of a sweep file as CSV or JSON");
+    cmd->footer("Example: snakesweep export pd.h5 --csv -o summary.csv\n"
+                "         snakesweep export pd.h5 --json | python3 -m json.tool");
     cmd->add_option("file", args->input, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
     cmd->add_flag("--csv", args->csv, "CSV (the default)");
     cmd->add_flag("--json", args->json, "JSON: an array with one object per run");

@@ -26,15 +26,45 @@ std::string counts_json(const std::vector<std::pair<std::string, std::size_t>>& 
     return s + "}";
 }
 
+std::string size_text(std::uintmax_t bytes) {
+    char buf[32];
+    if (bytes < 10000) std::snprintf(buf, sizeof buf, "%ju bytes", bytes);
+    else if (bytes < 10000000) std::snprintf(buf, sizeof buf, "%.1f kB", static_cast<double>(bytes) / 1e3);
+    else std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(bytes) / 1e6);
+    return buf;
+}
+
+std::string range_text(const SweepInfo::Range& r) {
+    std::string s = r.name + " " + exact(r.min);
+    if (r.values > 1) s += ".." + exact(r.max);
+    if (!r.units.empty()) s += " " + r.units;
+    return s + " (" + std::to_string(r.values) + (r.values == 1 ? " value)" : " values)");
+}
+
+/// What --resume would still do, or "" for a complete file.
+std::string resume_text(const SweepInfo& i) {
+    if (i.complete || i.shard_runs <= 0) return "";
+    if (i.adaptive_levels > 0)
+        return "--resume continues the adaptive refinement (" + std::to_string(i.finished) + " of at most " +
+               std::to_string(i.run_count) + " grid runs done)";
+    const std::int64_t left = i.shard_runs - static_cast<std::int64_t>(i.finished);
+    return "--resume would run the " + std::to_string(left > 0 ? left : 0) + " runs left of " +
+           std::to_string(i.shard_runs) + (i.shard_runs == i.run_count ? "" : " in this shard");
+}
+
 }  // namespace
 
 CommandRunner add_info_command(CLI::App& app) {
     auto path = std::make_shared<std::string>();
     auto json = std::make_shared<bool>(false);
+    auto config = std::make_shared<bool>(false);
     CLI::App* cmd = app.add_subcommand("info", "what a sweep file holds: config, progress, statuses and labels");
+    cmd->footer("Example: snakesweep info pd.h5\n"
+                "         snakesweep info pd.h5 --json --config   (with the config text)");
     cmd->add_option("file", *path, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
     cmd->add_flag("--json", *json, "one JSON object");
-    return [path, json]() -> int {
+    cmd->add_flag("--config", *config, "also print the config text the file was made from");
+    return [path, json, config]() -> int {
         SweepInfo i;
         try {
             i = read_sweep_info(*path);
@@ -43,18 +73,27 @@ CommandRunner add_info_command(CLI::App& app) {
             return kExitBadInput;
         }
         const std::string of = i.run_count > 0 ? std::to_string(i.run_count) : std::string("?");
+        std::string ranges = "[";
+        for (const SweepInfo::Range& r : i.ranges)
+            ranges += std::string(ranges.size() > 1 ? ", " : "") + "{\"name\": " + json_string(r.name) + ", \"units\": " +
+                      json_string(r.units) + ", \"min\": " + exact(r.min) + ", \"max\": " + exact(r.max) +
+                      ", \"values\": " + std::to_string(r.values) + "}";
+        ranges += "]";
         if (*json) {
             std::printf("{\"file\": %s, \"program\": %s, \"program_version\": %s, \"format_version\": %lld, "
                         "\"created\": %s, \"config_name\": %s, \"config_path\": %s, \"config_hash\": %s, "
                         "\"shard\": %s, \"swept\": %s, \"run_count\": %lld, \"finished\": %zu, \"complete\": %s, "
-                        "\"adaptive_levels\": %lld, \"labelled\": %s, \"statuses\": %s, \"labels\": %s}\n",
+                        "\"adaptive_levels\": %lld, \"labelled\": %s, \"statuses\": %s, \"labels\": %s, "
+                        "\"file_bytes\": %ju, \"shard_runs\": %lld, \"resume\": %s, \"ranges\": %s%s}\n",
                         json_string(*path).c_str(), json_string(i.program).c_str(), json_string(i.program_version).c_str(),
                         static_cast<long long>(i.format_version), json_string(i.created).c_str(),
                         json_string(i.config_name).c_str(), json_string(i.config_path).c_str(), json_string(i.config_hash).c_str(),
                         json_string(i.shard).c_str(), json_string(i.swept).c_str(), static_cast<long long>(i.run_count),
                         i.finished, i.complete ? "true" : "false", static_cast<long long>(i.adaptive_levels),
                         i.labelled ? "true" : "false",
-                        counts_json(i.statuses).c_str(), counts_json(i.labels).c_str());
+                        counts_json(i.statuses).c_str(), counts_json(i.labels).c_str(), i.file_bytes,
+                        static_cast<long long>(i.shard_runs), json_string(resume_text(i)).c_str(), ranges.c_str(),
+                        *config ? (", \"config\": " + json_string(i.config)).c_str() : "");
             return 0;
         }
         std::printf("file      %s\n", path->c_str());
@@ -64,6 +103,8 @@ CommandRunner add_info_command(CLI::App& app) {
             std::printf("config    %s%s%s, hash %s\n", i.config_name.c_str(), i.config_name.empty() ? "" : " ",
                         (i.config_name.empty() ? i.config_path : "(" + i.config_path + ")").c_str(), i.config_hash.c_str());
         if (!i.swept.empty()) std::printf("swept     %s\n", i.swept.c_str());
+        for (std::size_t r = 0; r < i.ranges.size(); ++r)
+            std::printf("%s%s\n", r == 0 ? "ranges    " : "          ", range_text(i.ranges[r]).c_str());
         if (!i.shard.empty()) std::printf("shard     %s\n", i.shard.c_str());
         if (!i.merged_from.empty()) std::printf("merged    from %s\n", i.merged_from.c_str());
         std::printf("runs      %zu finished of %s%s%s\n", i.finished, of.c_str(),
@@ -71,6 +112,11 @@ CommandRunner add_info_command(CLI::App& app) {
                     i.complete ? ", complete" : ", not complete (--resume continues)");
         std::printf("status    %s\n", counts_text(i.statuses).c_str());
         std::printf("labels    %s\n", i.labelled ? counts_text(i.labels).c_str() : "not labelled (snakesweep classify)");
+        const std::string resume = resume_text(i);
+        if (!resume.empty()) std::printf("resume    %s\n", resume.c_str());
+        std::printf("size      %s\n", size_text(i.file_bytes).c_str());
+        if (*config) std::printf("\n# config the file was made from\n%s%s", i.config.c_str(),
+                                 i.config.empty() || i.config.back() == '\n' ? "" : "\n");
         return 0;
     };
 }

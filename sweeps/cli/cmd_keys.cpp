@@ -13,6 +13,7 @@ namespace snake {
 CommandRunner add_keys_command(CLI::App& app) {
     auto markdown = std::make_shared<bool>(false);
     CLI::App* cmd = app.add_subcommand("keys", "list every parameter: units, default, allowed range");
+    cmd->footer("Example: snakesweep keys | grep contact");
     cmd->add_flag("--markdown", *markdown, "as a Markdown table");
     return [markdown]() -> int {
         const SimSpec d;

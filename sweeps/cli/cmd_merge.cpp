@@ -41,6 +41,7 @@ int merge(const MergeArgs& a) {
 CommandRunner add_merge_command(CLI::App& app) {
     auto args = std::make_shared<MergeArgs>();
     CLI::App* cmd = app.add_subcommand("merge", "join the shards of one sweep into one file");
+    cmd->footer("Example: snakesweep merge shard0.h5 shard1.h5 shard2.h5 -o pd.h5   (docs/cluster.md)");
     cmd->add_option("inputs", args->inputs, "shard files")->required()->type_name("A.h5 B.h5 ...");
     cmd->add_option("-o,--output", args->output, "merged file")->required()->type_name("OUT.h5");
     cmd->add_flag("--force", args->force, "overwrite an existing output file");

@@ -82,6 +82,8 @@ void dry_run(const SweepConfig& c, const SweepOptions& o, int threads) {
 CommandRunner add_run_command(CLI::App& app) {
     auto args = std::make_shared<RunArgs>();
     CLI::App* cmd = app.add_subcommand("run", "run a sweep config and write every run to one HDF5 file");
+    cmd->footer("Example: snakesweep run sweeps/examples/phase_diagram.toml -o pd.h5 --threads 2\n"
+                "         snakesweep run CONFIG.toml -o pd.h5 --resume     (complete a stopped sweep)");
     cmd->add_option("config", args->config, "sweep config (TOML), see docs/config.md")->required()->type_name("CONFIG.toml");
     cmd->add_option("-o,--output", args->output, "HDF5 file to write")->type_name("OUT.h5");
     cmd->add_option("--threads", args->threads, "threads (default: all cores)")->check(CLI::Range(1, 4096));

@@ -291,6 +291,8 @@ int run_series(const SeriesArgs& a) {
 CommandRunner add_series_command(CLI::App& app) {
     auto args = std::make_shared<SeriesArgs>();
     CLI::App* cmd = app.add_subcommand("series", "classify one time series: fixedpoint, periodic, quasiperiodic, chaotic, noise or undetermined");
+    cmd->footer("Example: snakesweep series data.csv --column x --dt 0.01 --json\n"
+                "         snakesweep series pd.h5:/runs/000004/joint_yaw --column 3");
     cmd->add_option("input", args->input, "CSV file (a header names the columns; a column t or time gives dt), or FILE.h5:/dataset")
         ->required()
         ->type_name("FILE.csv|FILE.h5:/path");

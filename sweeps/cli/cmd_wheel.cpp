@@ -139,11 +139,17 @@ int cmd_portrait(const WheelArgs& a) {
 CommandRunner add_wheel_command(CLI::App& app) {
     auto args = std::make_shared<WheelArgs>();
     CLI::App* cmd = app.add_subcommand("wheel", "the isolated wheel as a dynamical system (paper Eq. 3)");
+    cmd->footer("Example: snakesweep wheel bifurcations --a 1.5 -o diag.csv\n"
+                "         snakesweep wheel fixpoints --a 1.5 --k 2");
     cmd->require_subcommand(1);
     CLI::App* fx = cmd->add_subcommand("fixpoints", "fixpoints, eigenvalues and types at one k");
     CLI::App* bf = cmd->add_subcommand("bifurcations", "critical values in k and a bifurcation diagram");
     CLI::App* cy = cmd->add_subcommand("cycles", "stable limit cycles at one k: period, mean omega, Floquet multipliers");
     CLI::App* pt = cmd->add_subcommand("portrait", "trajectories, unstable manifolds and cycles, for the (phi, omega) plane");
+    fx->footer("Example: snakesweep wheel fixpoints --a 1.5 --k 2");
+    bf->footer("Example: snakesweep wheel bifurcations --a 1.5 -o diag.csv");
+    cy->footer("Example: snakesweep wheel cycles --a 0.95 --k 15");
+    pt->footer("Example: snakesweep wheel portrait --a 0.95 --k 15 -o portrait.csv   (then scripts/plot_wheel.py portrait)");
     for (CLI::App* c : {fx, bf, cy, pt}) add_params(c, *args);
     bf->add_option("--k-min", args->d.k_lo, "lower end of k searched")->capture_default_str();
     bf->add_option("--k-max", args->d.k_hi, "upper end of k searched")->capture_default_str();

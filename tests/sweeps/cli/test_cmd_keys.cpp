@@ -1,4 +1,5 @@
-// `snakesweep keys` lists every parameter, and docs/config.md carries the same table.
+// `snakesweep keys` lists every parameter, and docs/config.md carries the same table; every
+// sub-command's --help shows an example.
 #include "engine/parameters.hpp"
 
 #include <catch2/catch.hpp>
@@ -7,6 +8,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <sys/wait.h>
 
 namespace {
 using snake_test::slurp;
@@ -20,4 +22,18 @@ TEST_CASE("the key reference in docs/config.md is the one the program prints", "
     const std::string doc = slurp(std::string(SNAKESWEEP_SOURCE_DIR) + "/docs/config.md");
     INFO("regenerate with: build/sweeps/snakesweep keys --markdown (the end of docs/config.md)");
     CHECK_THAT(doc, Catch::Contains(table));
+}
+
+TEST_CASE("every sub-command's --help has an example line", "[cli]") {
+    for (const char* sub : {"simulate", "run", "export", "merge", "keys", "wheel", "wheel fixpoints", "wheel bifurcations",
+                            "wheel cycles", "wheel portrait", "series", "classify", "info", "kc", "continuation", "report"}) {
+        INFO(sub);
+        const std::string out = snake_test::tmp("help.txt");
+        const int raw = std::system((std::string(SNAKESWEEP_BIN) + " " + sub + " --help > " + out + " 2>&1").c_str());
+        CHECK(WIFEXITED(raw));
+        CHECK(WEXITSTATUS(raw) == 0);
+        const std::string text = snake_test::slurp(out);
+        CHECK_THAT(text, Catch::Contains("Example: snakesweep " + std::string(sub)));
+        CHECK_THAT(text, Catch::Contains("Usage:") || Catch::Contains("Usage"));
+    }
 }

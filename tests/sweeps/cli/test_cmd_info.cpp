@@ -1,0 +1,106 @@
+// snakesweep info: config, ranges of the swept parameters, counts by status and label,
+// complete or what --resume would still do, the file's size.
+#include "output/h5_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "tests/test_tmp.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace {
+using snake_test::slurp;
+using snake_test::tmp;
+struct Result {
+    int status;
+    std::string out, err;
+};
+Result snakesweep(const std::string& args) {
+    const std::string cmd = std::string(SNAKESWEEP_BIN) + " " + args + " > " + tmp("info_out.txt") + " 2> " + tmp("info_err.txt");
+    const int raw = std::system(cmd.c_str());
+    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(tmp("info_out.txt")), slurp(tmp("info_err.txt"))};
+}
+const char* kConfig = "name = \"info\"\n[fixed]\ncars = 1\nduration = 1\ntransient = 0.5\n[vary]\nk = [0.2, 1, 2]\na = [1, 1.5]\n";
+}  // namespace
+
+TEST_CASE("info shows the config, the swept ranges, the counts and the size of a complete sweep", "[cli]") {
+    const std::string cfg = tmp("info.toml"), out = tmp("info.h5");
+    std::ofstream(cfg) << kConfig;
+    std::remove(out.c_str());
+    REQUIRE(snakesweep("run " + cfg + " -o " + out + " -q").status == 0);
+    Result r = snakesweep("info " + out);
+    INFO(r.out << r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("ranges    k 0.2..2 N (3 values)\n          a 1..1.5 (2 values)"));
+    CHECK_THAT(r.out, Catch::Contains("runs      6 finished of 6, complete"));
+    CHECK_THAT(r.out, Catch::Contains("status    ok 6"));
+    CHECK_THAT(r.out, Catch::Contains("labels    "));
+    CHECK_THAT(r.out, Catch::Contains(" kB\n"));
+    CHECK_THAT(r.out, !Catch::Contains("resume"));
+    CHECK_THAT(r.out, !Catch::Contains("[vary]"));
+    r = snakesweep("info " + out + " --config");
+    CHECK_THAT(r.out, Catch::Contains("# config the file was made from\n" + std::string(kConfig)));
+    r = snakesweep("info " + out + " --json --config");
+    CHECK_THAT(r.out, Catch::Contains("\"ranges\": [{\"name\": \"k\", \"units\": \"N\", \"min\": 0.2, \"max\": 2, \"values\": 3}"));
+    CHECK_THAT(r.out, Catch::Contains("\"resume\": \"\""));
+    CHECK_THAT(r.out, Catch::Contains("\"config\": \"name = \\\"info\\\"\\n[fixed]"));
+    std::FILE* f = std::fopen(out.c_str(), "rb");
+    std::fseek(f, 0, SEEK_END);
+    const long size = std::ftell(f);
+    std::fclose(f);
+    CHECK_THAT(r.out, Catch::Contains("\"file_bytes\": " + std::to_string(size) + ","));
+}
+
+TEST_CASE("info of a stopped sweep says what --resume would still run", "[cli]") {
+    const std::string cfg = tmp("info_cut.toml"), out = tmp("info_cut.h5");
+    std::ofstream(cfg) << kConfig;
+    std::remove(out.c_str());
+    REQUIRE(snakesweep("run " + cfg + " -o " + out + " -q --no-classify").status == 0);
+    {  // as a sweep killed after its first two runs leaves it
+        snake::out::H5File h = snake::out::H5File::open(out, true);
+        auto rows = h.read_summary();
+        rows.resize(2);
+        h.replace_summary(rows);
+        for (const char* id : {"000002", "000003", "000004", "000005"}) h.delete_run(id);
+        h.set_attr("/", "complete", std::int64_t{0});
+        h.flush();
+    }
+    Result r = snakesweep("info " + out);
+    INFO(r.out << r.err);
+    CHECK_THAT(r.out, Catch::Contains("runs      2 finished of 6, not complete"));
+    CHECK_THAT(r.out, Catch::Contains("resume    --resume would run the 4 runs left of 6\n"));
+    CHECK_THAT(r.out, Catch::Contains("not labelled"));
+    REQUIRE(snakesweep("run " + cfg + " -o " + out + " -q --resume").status == 0);
+    r = snakesweep("info " + out);
+    CHECK_THAT(r.out, Catch::Contains("runs      6 finished of 6, complete"));
+    CHECK_THAT(r.out, !Catch::Contains("resume "));
+}
+
+TEST_CASE("info of a shard counts the runs of its shard", "[cli]") {
+    const std::string cfg = tmp("info_shard.toml"), out = tmp("info_shard.h5");
+    std::ofstream(cfg) << kConfig;
+    std::remove(out.c_str());
+    REQUIRE(snakesweep("run " + cfg + " -o " + out + " -q --shard 1/4").status == 0);
+    {
+        snake::out::H5File h = snake::out::H5File::open(out, true);
+        auto rows = h.read_summary();
+        REQUIRE(rows.size() == 2);  // runs 1 and 5
+        rows.resize(1);
+        h.replace_summary(rows);
+        h.delete_run("000005");
+        h.set_attr("/", "complete", std::int64_t{0});
+        h.flush();
+    }
+    const Result r = snakesweep("info " + out);
+    INFO(r.out << r.err);
+    CHECK_THAT(r.out, Catch::Contains("resume    --resume would run the 1 runs left of 2 in this shard"));
+}
+
+TEST_CASE("info refuses a file that is not a snakesweep file", "[cli]") {
+    std::ofstream(tmp("info_not.h5")) << "not hdf5";
+    const Result r = snakesweep("info " + tmp("info_not.h5"));
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::StartsWith("snakesweep info: error:"));
+}
