@@ -2,8 +2,18 @@
 # Set-up + build + the main job on a small default: the (k, a) sweep of
 # sweeps/examples/demo.toml (12 runs of 60 s, 5 cars, flat ground) to out/demo.h5, its
 # phase diagram out/demo_phase.png, and omega(t) of one run (as the paper's time-series
-# figure) out/demo_run.png. About half a minute on 2 cores after the build.
+# figure) out/demo_run.png, the ground trace of that run out/demo_trace.png, and the
+# browsable report out/demo_report/index.html. About half a minute on 2 cores after the
+# build. --readme: also copy the phase diagram and the trace to docs/readme/ (the README's
+# pictures are made this way).
 set -euo pipefail
+README=0
+for arg in "$@"; do
+  case "$arg" in
+    --readme) README=1 ;;
+    *) echo "usage: bash scripts/demo.sh [--readme]" >&2; exit 2 ;;
+  esac
+done
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 BUILD=${BUILD_DIR:-build}
@@ -14,4 +24,13 @@ mkdir -p out
 "$BUILD"/sweeps/snakesweep export out/demo.h5 --csv -o out/demo_summary.csv
 /usr/bin/python3 scripts/plot_phase_diagram.py out/demo.h5 --x k --y a -o out/demo_phase.png
 /usr/bin/python3 scripts/plot_run.py out/demo.h5 --run 000007 --last 2 -o out/demo_run.png
-echo "demo: wrote out/demo.h5, out/demo_summary.csv, out/demo_phase.png, out/demo_run.png"
+/usr/bin/python3 scripts/plot_trace.py out/demo.h5 --run 000007 -o out/demo_trace.png
+"$BUILD"/sweeps/snakesweep report out/demo.h5 -o out/demo_report
+echo "demo: wrote out/demo.h5, out/demo_summary.csv, out/demo_phase.png, out/demo_run.png, out/demo_trace.png,"
+echo "      out/demo_report/index.html (open it in a browser)"
+if [ "$README" = 1 ]; then
+  mkdir -p docs/readme
+  cp out/demo_phase.png docs/readme/demo_phase.png
+  cp out/demo_trace.png docs/readme/demo_trace.png
+  echo "demo: copied the phase diagram and the trace to docs/readme/"
+fi

@@ -124,7 +124,8 @@ def main():
     ax.set_yticks(np.arange(len(ys)), [f"{v:.3g}" for v in ys])
     ax.set_xlabel(f"{x} [{units.get(x, '')}]".replace(" []", ""))
     ax.set_ylabel(f"{y} [{units.get(y, '')}]".replace(" []", ""))
-    ax.set_title((name + ": " if name else "") + ("modes" if by_label else value) + "; x: diverged" +
+    ax.set_title((name + ": " if name else "") + ("modes" if by_label else value) +
+                 ("; x: diverged or failed" if any(st != "ok" for st in status) else "") +
                  ("; cells not run: nearest run" if adaptive else ""), fontsize=9)
     save_and_count(fig, a.output, WHO, dpi=110)
 

@@ -43,7 +43,10 @@ def main():
             fail(WHO, f"--at: expected comma-separated seconds, got '{a.at}'")
     else:
         times = list(np.linspace(t[0], t[-1], 5))
-    fig, ax = plt.subplots(figsize=(7.5, 7))
+    # The figure's shape follows the path's (a long straight run is a wide, low picture).
+    span_x = np.ptp(pose[:, 0::3]) + 4 * max(body_r)
+    span_y = np.ptp(pose[:, 1::3]) + 4 * max(body_r)
+    fig, ax = plt.subplots(figsize=(9, float(np.clip(9 * span_y / span_x + 1.5, 3.5, 8.5))))
     ax.plot(pose[:, 0], pose[:, 1], color="#0072b2", lw=1, label="head")
     ax.plot(pose[:, 3 * (cars - 1)], pose[:, 3 * (cars - 1) + 1], color="#e69f00", lw=1, label="last car")
     shades = plt.cm.Greys(np.linspace(0.45, 0.95, len(times)))
@@ -70,7 +73,7 @@ def main():
         ax.annotate("", xy=(0.95, 0.05), xytext=(0.80, 0.05), xycoords="axes fraction",
                     arrowprops=dict(arrowstyle="->", lw=2))
         ax.text(0.80, 0.08, f"uphill ({100 * slope:.0f} %)", transform=ax.transAxes, fontsize=8)
-    ax.set_aspect("equal")
+    ax.set_aspect("equal", adjustable="datalim")
     ax.autoscale_view()
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")

@@ -166,3 +166,18 @@ TEST_CASE("animate writes a GIF of a run seen from above and refuses bad input",
     CHECK(script("animate.py", h5 + " -o " + tmp("movie.avi")).status == 2);
     CHECK(script("animate.py", h5 + " --speed 0 -o " + gif).status == 2);
 }
+
+TEST_CASE("the pandas and xarray example of docs/python.md reads a sweep", "[scripts]") {
+    const auto r = script("read_sweep_example.py", sweep() + " --run 000003");
+    INFO(r.text);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.text, Catch::Contains("summary: 4 runs x "));
+    CHECK_THAT(r.text, Catch::Contains("swept: k, a"));
+    CHECK_THAT(r.text, Catch::Contains("runs per label"));
+    CHECK_THAT(r.text, Catch::Contains("mean |omega| as xarray: dims {'k': 2, 'a': 2}"));
+    CHECK_THAT(r.text, Catch::Contains("run 000003 (k = 2, a = 1.5): omega {'t': "));
+    CHECK_THAT(r.text, Catch::Contains("car1_right"));
+    CHECK(script("read_sweep_example.py", sweep() + " --run 999999").status == 2);
+    std::ofstream(tmp("not_sweep.h5")) << "text";
+    CHECK(script("read_sweep_example.py", tmp("not_sweep.h5")).status == 2);
+}
