@@ -3,7 +3,7 @@
 the train), walls and boxes, the head's recent path, and in a corner the time, omega of the
 head car's left wheel and the run's label.
 
-    scripts/animate.py FILE.h5 [--run 000000] [--speed 1] [--fps 20] [--from 0] [--to END] -o run.gif   (or .mp4 with ffmpeg)
+    scripts/animate.py FILE.h5 [--run 000000] [--speed 1] [--fps 20] [--from 0] [--to END] -o run.gif   (or .mp4: ffmpeg, installed by scripts/setup.sh)
 
 --speed: simulated seconds per second of movie (1: real time). Needs the run's `pose`
 dataset. Prints the number of frames written. Exit status 2 for bad input.

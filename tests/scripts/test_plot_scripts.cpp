@@ -167,6 +167,27 @@ TEST_CASE("animate writes a GIF of a run seen from above and refuses bad input",
     CHECK(script("animate.py", h5 + " --speed 0 -o " + gif).status == 2);
 }
 
+TEST_CASE("animate writes an MP4 with the set-up's ffmpeg", "[scripts]") {
+    const std::string h5 = tmp("movie_mp4.h5"), mp4 = tmp("movie.mp4");
+    std::remove(h5.c_str());
+    std::remove(mp4.c_str());
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " simulate --cars 2 --k 2 --duration 2 -q -o " + h5).status == 0);
+    const Result r = script("animate.py", h5 + " --fps 5 -o " + mp4);
+    INFO(r.text);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.text, Catch::Contains("11 frames"));
+    // An MP4 (ISO base media file): a box of type "ftyp" first; ffprobe reads its video stream back.
+    std::ifstream in(mp4, std::ios::binary);
+    char head[8] = {};
+    in.read(head, 8);
+    CHECK(std::string(head + 4, 4) == "ftyp");
+    const Result probe = shell("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
+                               "-of csv=p=0 " + mp4);
+    INFO(probe.text);
+    CHECK(probe.status == 0);
+    CHECK(std::atoi(probe.text.c_str()) == 11);
+}
+
 TEST_CASE("the pandas and xarray example of docs/python.md reads a sweep", "[scripts]") {
     const auto r = script("read_sweep_example.py", sweep() + " --run 000003");
     INFO(r.text);
