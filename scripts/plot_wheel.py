@@ -8,23 +8,47 @@ Portrait: the (phi, omega) projection: sample trajectories (violet), unstable ma
 saddles (blue), stable cycles (red), saddles (black) and stable fixpoints (green).
 Diagram: mean omega and the omega range of the cycles against k, stable branches solid,
 unstable dashed; stationary states (omega = 0) stable in green, unstable in grey.
+PNG or SVG by the output's suffix. Prints the picture's number of distinct colours. Exit
+status 2 for bad input (a file that is not the table of the command named).
 """
 import argparse
 import csv
-import sys
 from collections import defaultdict
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import fail, save_and_count  # noqa: E402
+
+WHO = "plot_wheel"
+# The columns each table must have, and the command that writes it.
+NEEDS = {"portrait": ({"curve", "kind", "phi", "omega"}, "snakesweep wheel portrait -o"),
+         "diagram": ({"branch", "kind", "k", "stable", "mean_omega", "omega_min", "omega_max"},
+                     "snakesweep wheel bifurcations -o")}
 
 
-def read(path):
-    with open(path) as f:
-        header = f.readline() if False else None  # noqa: F841
-        lines = [ln for ln in f if not ln.startswith("#")]
-    return list(csv.DictReader(lines))
+def read(path, what):
+    """The title (first comment line) and the rows of a table; exits with status 2 if it cannot
+    be read, has no rows, lacks a column or a number does not parse."""
+    try:
+        with open(path) as f:
+            lines = f.readlines()
+    except (OSError, UnicodeDecodeError) as e:
+        fail(WHO, f"cannot read {path}: {e}")
+    title = lines[0].lstrip("# ").strip() if lines and lines[0].startswith("#") else path
+    rows = list(csv.DictReader([ln for ln in lines if not ln.startswith("#")]))
+    columns, command = NEEDS[what]
+    if not rows or not columns <= set(rows[0].keys()):
+        fail(WHO, f"{path} is not a table of `{command}` (it needs the columns {', '.join(sorted(columns))})")
+    number = {"curve", "phi", "omega", "k", "mean_omega", "omega_min", "omega_max"} & columns
+    for n, r in enumerate(rows, 1):
+        try:
+            for c in number:
+                float(r[c])
+        except (TypeError, ValueError):
+            fail(WHO, f"{path}: row {n}: {c} is not a number")
+    return title, rows
 
 
 def portrait(rows, out, title):
@@ -53,8 +77,7 @@ def portrait(rows, out, title):
     ax.set_xlim(-7, 13)
     ax.set_ylim(-15, 15)
     ax.set_title(title, fontsize=9)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save_and_count(fig, out, WHO, dpi=110)
 
 
 def diagram(rows, out, title):
@@ -83,8 +106,7 @@ def diagram(rows, out, title):
     ax.set_ylabel(r"$\omega$ (mean: thick; range: thin)")
     ax.legend(fontsize=7, loc="upper left")
     ax.set_title(title, fontsize=9)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
+    save_and_count(fig, out, WHO, dpi=110)
 
 
 def main():
@@ -93,12 +115,10 @@ def main():
     p.add_argument("file")
     p.add_argument("-o", "--output", required=True)
     a = p.parse_args()
-    with open(a.file) as f:
-        first = f.readline().lstrip("# ").strip()
-    rows = read(a.file)
-    if not rows:
-        sys.exit(f"plot_wheel: no rows in {a.file}")
-    (portrait if a.what == "portrait" else diagram)(rows, a.output, first)
+    if not (a.output.endswith(".png") or a.output.endswith(".svg")):
+        fail(WHO, f"{a.output}: the picture must be a .png or an .svg")
+    title, rows = read(a.file, a.what)
+    (portrait if a.what == "portrait" else diagram)(rows, a.output, title)
 
 
 if __name__ == "__main__":

@@ -4,6 +4,7 @@
 
 #include "tests/test_tmp.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -201,4 +202,23 @@ TEST_CASE("the pandas and xarray example of docs/python.md reads a sweep", "[scr
     CHECK(script("read_sweep_example.py", sweep() + " --run 999999").status == 2);
     std::ofstream(tmp("not_sweep.h5")) << "text";
     CHECK(script("read_sweep_example.py", tmp("not_sweep.h5")).status == 2);
+}
+
+TEST_CASE("plot_wheel draws a portrait and a bifurcation diagram and refuses the wrong table", "[scripts]") {
+    const std::string portrait = tmp("wheel_portrait.csv"), diagram = tmp("wheel_diagram.csv");
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " wheel portrait --a 0.95 --k 15 -o " + portrait).status == 0);
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " wheel bifurcations --a 1.5 -o " + diagram).status == 0);
+    Result r = script("plot_wheel.py", "portrait " + portrait + " -o " + tmp("wheel_portrait.png"));
+    INFO(r.text);
+    REQUIRE(r.status == 0);
+    CHECK(colours(r) > 30);
+    r = script("plot_wheel.py", "diagram " + diagram + " -o " + tmp("wheel_diagram.svg"));
+    REQUIRE(r.status == 0);
+    CHECK_THAT(slurp(tmp("wheel_diagram.svg")), Catch::Contains("<svg"));
+    r = script("plot_wheel.py", "diagram " + portrait + " -o " + tmp("x.png"));
+    CHECK(r.status == 2);
+    CHECK_THAT(r.text, Catch::Contains("is not a table of `snakesweep wheel bifurcations -o`"));
+    CHECK(std::count(r.text.begin(), r.text.end(), '\n') == 1);
+    CHECK(script("plot_wheel.py", "portrait " + tmp("no_such.csv") + " -o " + tmp("x.png")).status == 2);
+    CHECK(script("plot_wheel.py", "portrait " + portrait + " -o " + tmp("x.jpg")).status == 2);
 }
