@@ -4,6 +4,7 @@ add_library(snake_classify
   spectrum.cpp
   embedding.cpp
   lyapunov.cpp
+  noise.cpp
   zero_one.cpp
   surrogates.cpp
   classify.cpp

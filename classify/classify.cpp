@@ -47,7 +47,10 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     // embedding and exponent (evidence for every other label)
     LyapunovOptions lo;
     lo.lag = ev.lag;
-    ev.lyapunov = largest_lyapunov(x, dt, lo);
+    const NoiseReduction nr = reduce_noise(x, ev.lag);
+    ev.noise = nr.before;
+    ev.noise_method = nr.method;
+    ev.lyapunov = largest_lyapunov(nr.series, dt, lo);
     ev.dimension = ev.lyapunov.dimension;
     ev.theiler = ev.lyapunov.theiler;
     if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)

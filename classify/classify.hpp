@@ -9,11 +9,15 @@
 //      beyond its uncertainty; undetermined if it is deterministic but the exponent is not
 //      positive beyond its error (split evidence: no label is forced); else noise.
 // The embedding, the 0-1 test K, the spectrum and the exponent are reported as evidence.
+// The exponent (and the embedding dimension it uses) comes from the series after a nonlinear
+// noise reduction where the data show measurement noise (classify/noise.hpp); the spectrum,
+// the 0-1 test and the surrogate test see the series as given.
 //
 // The labels of a robot run are classify/robot_labels.hpp.
 #pragma once
 
 #include "classify/lyapunov.hpp"
+#include "classify/noise.hpp"
 #include "classify/spectrum.hpp"
 #include "classify/surrogates.hpp"
 #include "classify/zero_one.hpp"
@@ -35,6 +39,8 @@ struct Evidence {
     double dt = 1;
     std::size_t lag = 0, dimension = 0, theiler = 0;
     LyapunovResult lyapunov;
+    NoiseEstimate noise;             ///< the series' measurement noise, as estimated
+    std::string noise_method;        ///< what was done about it before the exponent
     ZeroOneResult zero_one;
     SpectralSummary spectrum;
     SurrogateTest surrogates;

@@ -97,13 +97,15 @@ double false_neighbours(const std::vector<double>& x, std::size_t m, std::size_t
 }
 
 std::size_t choose_dimension(const std::vector<double>& x, std::size_t lag, std::size_t theiler, std::size_t max_m) {
-    // The smallest m with under 1 % false neighbours; with noise the fraction never gets
-    // there: then the m after which it stops falling by half.
+    // The smallest m with under 1 % false neighbours. With noise the fraction never gets
+    // there; it levels off: then the m at which it stops falling (by less than a fifth), or,
+    // once it is below 10 %, by less than half. (Noisy chaos falls slowly from a high level
+    // before it levels off low; noise stays high from the start.)
     double prev = 1.0;
     for (std::size_t m = 1; m < max_m; ++m) {
         const double f = false_neighbours(x, m, lag, theiler);
         if (f < 0.01) return m;
-        if (m > 1 && f > 0.5 * prev) return m;
+        if (m > 1 && (f > 0.8 * prev || (f < 0.1 && f > 0.5 * prev))) return m;
         prev = f;
     }
     return max_m;

@@ -37,6 +37,24 @@ Line fit(const std::vector<double>& x, const std::vector<double>& y, std::size_t
 
 }  // namespace
 
+std::size_t mean_period(const std::vector<double>& x) {
+    // Crossings of the mean with hysteresis (a Schmitt trigger at +- a quarter of the standard
+    // deviation): measurement noise does not add crossings of its own, which would make the
+    // period, and with it the Theiler window and the divergence curve, far too short.
+    const double mean = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+    double var = 0;
+    for (double v : x) var += (v - mean) * (v - mean);
+    const double h = 0.25 * std::sqrt(var / static_cast<double>(x.size()));
+    std::size_t crossings = 0;
+    int side = 0;  // -1 below mean - h, +1 above mean + h
+    for (double v : x) {
+        const int now = v > mean + h ? 1 : v < mean - h ? -1 : side;
+        if (side != 0 && now != side) ++crossings;
+        side = now;
+    }
+    return crossings > 1 ? 2 * x.size() / crossings : x.size();
+}
+
 double fit_scaling_region(DivergenceCurve& c, double* slope_error) {
     const auto& y = c.mean_log;
     const std::size_t n = y.size();
@@ -86,11 +104,7 @@ double fit_scaling_region(DivergenceCurve& c, double* slope_error) {
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt) {
     LyapunovResult r;
     r.lag = opt.lag ? opt.lag : choose_lag(x);
-    // mean period from the mean frequency of zero crossings of the mean-removed series
-    const double mean = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
-    std::size_t crossings = 0;
-    for (std::size_t i = 1; i < x.size(); ++i) crossings += (x[i - 1] - mean) * (x[i] - mean) < 0;
-    const std::size_t period = crossings > 1 ? 2 * x.size() / crossings : x.size();
+    const std::size_t period = mean_period(x);
     std::size_t theiler = opt.theiler;
     r.dimension = opt.dimension ? opt.dimension : choose_dimension(x, r.lag, std::max<std::size_t>(r.lag, 1));
     if (!theiler) theiler = std::max<std::size_t>(r.lag * r.dimension, std::min<std::size_t>(period, x.size() / 20));

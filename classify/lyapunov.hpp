@@ -36,6 +36,10 @@ struct LyapunovOptions {
 
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt = {});
 
+/// The mean period in samples: twice the mean spacing of the series' crossings of its mean,
+/// counted with hysteresis (robust to measurement noise); the length of x if it never crosses.
+std::size_t mean_period(const std::vector<double>& x);
+
 /// The scaling region of a divergence curve: the longest stretch before saturation whose
 /// points lie on a line (R^2 >= 0.99), preferring early, steep stretches. Returns the slope.
 double fit_scaling_region(DivergenceCurve& c, double* slope_error);

@@ -262,6 +262,11 @@ int run_series(const SeriesArgs& a) {
         for (std::size_t i = 0; i < ev.spectrum.peaks.size(); ++i)
             std::printf("%s%s", i ? ", " : "", J(ev.spectrum.peaks[i].freq).c_str());
         std::printf("],\n \"embedding\": {\"lag\": %zu, \"dimension\": %zu, \"theiler\": %zu},\n", ev.lag, ev.dimension, ev.theiler);
+        std::printf(" \"noise\": {\"estimated\": %s, \"level\": %s, \"relative\": %s, \"difference_order\": %d, "
+                    "\"method\": %s},\n",
+                    ev.noise.estimated ? "true" : "false", ev.noise.estimated ? J(ev.noise.level).c_str() : "null",
+                    ev.noise.estimated ? J(ev.noise.relative).c_str() : "null", ev.noise.order,
+                    json_string(ev.noise_method).c_str());
         std::printf(" \"surrogates\": {\"run\": %s, \"data_error\": %s, \"surrogate_min\": %s, \"count\": %d}}\n",
                     ev.surrogates_run ? "true" : "false", J(ev.surrogates.data_error).c_str(),
                     J(ev.surrogates.surrogate_min).c_str(), ev.surrogates.surrogates);
@@ -282,6 +287,12 @@ int run_series(const SeriesArgs& a) {
     std::printf("spectrum      entropy %.3f, %.1f %% in lines; frequencies %s\n", ev.spectrum.entropy,
                 100 * ev.spectrum.line_share, freqs.empty() ? "(none)" : freqs.c_str());
     std::printf("embedding     lag %zu, dimension %zu, Theiler window %zu\n", ev.lag, ev.dimension, ev.theiler);
+    if (ev.noise.estimated)
+        std::printf("noise         %.3g %% of the standard deviation (differences of order %d)\n", 100 * ev.noise.relative,
+                    ev.noise.order);
+    else
+        std::printf("noise         not estimated (the series is not oversampled)\n");
+    if (!ev.noise_method.empty()) std::printf("before fit    %s\n", ev.noise_method.c_str());
     if (ev.surrogates_run)
         std::printf("surrogates    prediction error %.4g vs >= %.4g for %d IAAFT surrogates\n", ev.surrogates.data_error,
                     ev.surrogates.surrogate_min, ev.surrogates.surrogates);

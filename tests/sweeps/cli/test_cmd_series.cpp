@@ -1,6 +1,8 @@
 // `snakesweep series` on files: labels with evidence, JSON, and bad input with exit status 2.
 #include <catch2/catch.hpp>
 
+#include <random>
+
 #include "classify/reference_series.hpp"
 #include "tests/test_tmp.hpp"
 
@@ -56,6 +58,25 @@ TEST_CASE("series labels a CSV column and takes dt from the time column", "[cli]
     CHECK_THAT(nj.out, Catch::Contains("\"lyapunov\": null") && Catch::Contains("\"lyapunov_note\": \"not applicable: noise"));
     CHECK_THAT(nj.out, Catch::Contains("\"diagnostic_divergence_fit\": "));
     CHECK_THAT(j.out, Catch::Contains("\"lyapunov_note\": null"));  // chaotic: the exponent stands
+    // a map is not oversampled: no noise level is claimed, nothing is filtered
+    CHECK_THAT(r.out, Catch::Contains("noise         not estimated (the series is not oversampled)"));
+    CHECK_THAT(j.out, Catch::Contains("\"noise\": {\"estimated\": false, \"level\": null"));
+}
+
+TEST_CASE("series reports the measurement noise of a noisy flow and what it did about it", "[cli][classify]") {
+    std::vector<double> x = snake::cls::reference::lorenz(8000, 0.01);
+    std::mt19937 g(3);
+    std::normal_distribution<double> n(0, 1);
+    for (double& v : x) v += 0.05 * 7.9 * n(g);  // about 5 % of x's standard deviation (7.9)
+    const std::string f = write_csv("lorenz_noisy.csv", "t,x", x, 0.01);
+    const auto r = series(f);
+    INFO(r.out << r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("noise         4.") || Catch::Contains("noise         5."));
+    CHECK_THAT(r.out, Catch::Contains("before fit    simple nonlinear noise reduction (Schreiber), 3 passes"));
+    const auto j = series(f + " --json");
+    CHECK_THAT(j.out, Catch::Contains("\"noise\": {\"estimated\": true, \"level\": "));
+    CHECK_THAT(j.out, Catch::Contains("\"method\": \"simple nonlinear noise reduction"));
 }
 
 TEST_CASE("series refuses bad input with a clear message and exit status 2", "[cli][classify]") {
