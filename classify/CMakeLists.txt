@@ -5,6 +5,7 @@ add_library(snake_classify
   embedding.cpp
   lyapunov.cpp
   noise.cpp
+  multivariate.cpp
   zero_one.cpp
   surrogates.cpp
   classify.cpp

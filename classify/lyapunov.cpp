@@ -102,27 +102,37 @@ double fit_scaling_region(DivergenceCurve& c, double* slope_error) {
 }
 
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt) {
-    LyapunovResult r;
-    r.lag = opt.lag ? opt.lag : choose_lag(x);
+    const std::size_t lag = opt.lag ? opt.lag : choose_lag(x);
     const std::size_t period = mean_period(x);
+    const std::size_t dimension = opt.dimension ? opt.dimension : choose_dimension(x, lag, std::max<std::size_t>(lag, 1));
     std::size_t theiler = opt.theiler;
-    r.dimension = opt.dimension ? opt.dimension : choose_dimension(x, r.lag, std::max<std::size_t>(r.lag, 1));
-    if (!theiler) theiler = std::max<std::size_t>(r.lag * r.dimension, std::min<std::size_t>(period, x.size() / 20));
+    if (!theiler) theiler = std::max<std::size_t>(lag * dimension, std::min<std::size_t>(period, x.size() / 20));
+    std::size_t steps = opt.max_steps;
+    if (!steps) steps = std::max<std::size_t>(3 * period, 10 * lag);
+    LyapunovResult r = divergence_exponent(embed(x, dimension, lag), dt, theiler, steps, opt.max_references);
+    r.lag = lag;
+    r.dimension = dimension;
+    return r;
+}
+
+LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
+                                   std::size_t max_references) {
+    LyapunovResult r;
+    r.lag = e.lag;
+    r.dimension = e.m;
     r.theiler = theiler;
-    const Embedding e = embed(x, r.dimension, r.lag);
     if (e.n < 2 * theiler + 50) {
         r.note = "too few points for the embedding (" + std::to_string(e.n) + " delay vectors, Theiler window " +
                  std::to_string(theiler) + ")";
         return r;
     }
-    std::size_t steps = opt.max_steps;
-    if (!steps) steps = std::clamp<std::size_t>(std::max<std::size_t>(3 * period, 10 * r.lag), 12, std::min<std::size_t>(400, e.n / 10));
+    steps = std::clamp<std::size_t>(steps, 12, std::max<std::size_t>(12, std::min<std::size_t>(400, e.n / 10)));
     Cloud cloud{e.points.data(), e.n, e.m};
     KdTree tree(static_cast<int>(e.m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
     tree.buildIndex();
 
     const std::size_t usable = e.n - steps;
-    const std::size_t stride = std::max<std::size_t>(1, usable / opt.max_references);
+    const std::size_t stride = std::max<std::size_t>(1, usable / std::max<std::size_t>(1, max_references));
     std::vector<double> sum(steps + 1, 0.0), kantz_sum(steps + 1, 0.0);
     std::vector<std::size_t> count(steps + 1, 0), kantz_count(steps + 1, 0);
     std::vector<double> nn_dist;

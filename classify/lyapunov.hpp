@@ -36,6 +36,13 @@ struct LyapunovOptions {
 
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt = {});
 
+/// The exponent from the divergence of nearest neighbours in a given embedding (any delay
+/// vectors: a scalar's, or a mixed embedding of several series, classify/multivariate.hpp):
+/// Rosenstein's curve over `steps` samples (clamped to 12..min(400, n/10)) with Kantz's as
+/// a second estimate; neighbours closer in time than `theiler` samples are not neighbours.
+LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
+                                   std::size_t max_references = 20000);
+
 /// The mean period in samples: twice the mean spacing of the series' crossings of its mean,
 /// counted with hysteresis (robust to measurement noise); the length of x if it never crosses.
 std::size_t mean_period(const std::vector<double>& x);

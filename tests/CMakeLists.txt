@@ -56,6 +56,7 @@ snake_test(test_classify_robot_labels snake_classify classify/test_robot_labels.
 snake_test(test_classify_spectrum snake_classify classify/test_spectrum.cpp)
 snake_test(test_classify_benettin "snake_classify;snake_wheel" classify/test_benettin.cpp)
 snake_test(test_classify_noise snake_classify classify/test_noise.cpp)
+snake_test(test_classify_multivariate snake_classify classify/test_multivariate.cpp)
 snake_test(test_classify_cross_distance snake_classify classify/test_cross_distance.cpp)
 snake_test(test_output_h5_file snake_output output/test_h5_file.cpp)
 snake_test(test_output_atomic_file snake_output output/test_atomic_file.cpp)

@@ -1,6 +1,7 @@
 // snakesweep series FILE.csv [--column NAME] [--dt DT] [--json]; also FILE.h5:/path/to/dataset.
 // "Is this chaotic?" for anyone's time series: the label and its evidence.
 #include "classify/classify.hpp"
+#include "classify/multivariate.hpp"
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/cli/commands.hpp"
@@ -19,6 +20,7 @@ namespace {
 struct SeriesArgs {
     cls::Thresholds th;
     std::string input, column, curve;
+    std::vector<std::string> columns;  // several: a mixed embedding
     double dt = 0;
     double from = -1e300;  // time of the first sample to use
     bool json = false;
@@ -299,15 +301,118 @@ int run_series(const SeriesArgs& a) {
     return 0;
 }
 
+namespace {
+
+/// Several columns of one file together (--columns): the mixed embedding of multivariate.hpp.
+int run_series_columns(const SeriesArgs& a) {
+    cls::Columns cols;
+    std::vector<std::string> names;
+    std::vector<double> t;
+    double dt = a.dt;
+    try {
+        if (!a.column.empty()) throw InputError("give --column or --columns, not both");
+        if (a.columns.size() < 2) throw InputError("--columns needs at least two columns (one: --column)");
+        for (const std::string& c : a.columns) {
+            std::vector<double> x, tc;
+            std::string name;
+            if (a.input.find(".h5:") != std::string::npos) read_h5(a.input, x, tc, name, c);
+            else read_csv(a.input, c, x, tc, name);
+            if (std::find(names.begin(), names.end(), name) != names.end()) throw InputError("--columns names " + name + " twice");
+            cols.push_back(std::move(x));
+            names.push_back(name);
+            t = tc;
+        }
+        if (!t.empty() && dt <= 0) {
+            std::vector<double> d;
+            for (std::size_t i = 1; i < t.size(); ++i) d.push_back(t[i] - t[i - 1]);
+            std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+            dt = d[d.size() / 2];
+        }
+        if (dt <= 0) dt = 1;
+        if (a.from > -1e299) {
+            std::size_t first = 0;
+            while (first < cols[0].size() && (t.empty() ? dt * static_cast<double>(first) : t[first]) < a.from) ++first;
+            for (auto& x : cols) x.erase(x.begin(), x.begin() + static_cast<long>(std::min(first, x.size())));
+        }
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "snakesweep series: error: %s\n", e.what());
+        return kExitBadInput;
+    } catch (const out::H5Error& e) {
+        std::fprintf(stderr, "snakesweep series: error: %s\n", e.what());
+        return kExitBadInput;
+    }
+    cls::MultivariateEvidence ev;
+    try {
+        ev = cls::classify_multivariate(cols, dt, a.th);
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "snakesweep series: error: %s: %s\n", a.input.c_str(), e.what());
+        return kExitBadInput;
+    }
+    auto list = [](const auto& v) {
+        std::string s;
+        for (const auto& x : v) s += (s.empty() ? "" : ",") + std::to_string(x);
+        return s;
+    };
+    std::string joined;
+    for (const auto& n : names) joined += (joined.empty() ? "" : ", ") + n;
+    const std::string na = cls::lyapunov_not_applicable(ev);
+    if (a.json) {
+        const auto J = [](double v) { return std::isfinite(v) ? exact(v) : std::string("null"); };
+        std::string jn;
+        for (const auto& n : names) jn += (jn.empty() ? "" : ", ") + json_string(n);
+        std::printf("{\"columns\": [%s], \"label\": %s, \"reason\": %s, \"n\": %zu, \"dt\": %s,\n", jn.c_str(),
+                    json_string(ev.label).c_str(), json_string(ev.reason).c_str(), ev.n, J(ev.dt).c_str());
+        if (na.empty())
+            std::printf(" \"lyapunov\": %s, \"lyapunov_uncertainty\": %s, \"lyapunov_kantz\": %s, \"lyapunov_note\": null,\n",
+                        J(ev.lyapunov.exponent).c_str(), J(ev.lyapunov.uncertainty).c_str(), J(ev.lyapunov.kantz_exponent).c_str());
+        else
+            std::printf(" \"lyapunov\": null, \"lyapunov_uncertainty\": null, \"lyapunov_kantz\": null, \"lyapunov_note\": %s,\n"
+                        " \"diagnostic_divergence_fit\": %s,\n",
+                        json_string("not applicable: " + na).c_str(), J(ev.lyapunov.exponent).c_str());
+        std::printf(" \"k01_median\": %s, \"least_line_share\": %s, \"independent_frequencies\": %d,\n", J(ev.k01).c_str(),
+                    J(ev.line_share).c_str(), ev.independent);
+        std::printf(" \"embedding\": {\"kind\": \"mixed\", \"lags\": [%s], \"delays\": [%s], \"dimension\": %zu, \"theiler\": %zu},\n",
+                    list(ev.lags).c_str(), list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
+        std::printf(" \"surrogates\": {\"run\": %s, \"kind\": \"multivariate IAAFT\", \"data_error\": %s, \"surrogate_min\": %s, "
+                    "\"horizon\": %zu, \"count\": %d}}\n",
+                    ev.surrogates_run ? "true" : "false", J(ev.data_error).c_str(), J(ev.surrogate_min).c_str(), ev.horizon,
+                    ev.surrogates);
+        return 0;
+    }
+    std::printf("series        %s (%zu columns, %zu points, dt = %g)\n", joined.c_str(), names.size(), ev.n, ev.dt);
+    std::printf("label         %s\n", ev.label.c_str());
+    std::printf("because       %s\n", ev.reason.c_str());
+    if (na.empty())
+        std::printf("lyapunov      %.6g +- %.3g per time unit (Rosenstein in the mixed embedding; Kantz %.6g)\n",
+                    ev.lyapunov.exponent, ev.lyapunov.uncertainty, ev.lyapunov.kantz_exponent);
+    else
+        std::printf("lyapunov      n/a (%s)\n", na.c_str());
+    std::printf("0-1 test      K = %.3f (median over the columns)\n", ev.k01);
+    std::printf("spectrum      least line share %.1f %%; up to %d independent frequencies in a column\n", 100 * ev.line_share,
+                ev.independent);
+    std::printf("embedding     mixed: lags %s, delays %s (%zu coordinates), Theiler window %zu\n", list(ev.lags).c_str(),
+                list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
+    if (ev.surrogates_run)
+        std::printf("surrogates    prediction error %.4g vs >= %.4g for %d multivariate IAAFT surrogates, %zu samples ahead\n",
+                    ev.data_error, ev.surrogate_min, ev.surrogates, ev.horizon);
+    return 0;
+}
+
+}  // namespace
+
 CommandRunner add_series_command(CLI::App& app) {
     auto args = std::make_shared<SeriesArgs>();
     CLI::App* cmd = app.add_subcommand("series", "classify one time series: fixedpoint, periodic, quasiperiodic, chaotic, noise or undetermined");
     cmd->footer("Example: snakesweep series data.csv --column x --dt 0.01 --json\n"
-                "         snakesweep series pd.h5:/runs/000004/joint_yaw --column 3");
+                "         snakesweep series pd.h5:/runs/000004/joint_yaw --column 3\n"
+                "         snakesweep series pd.h5:/runs/000004/omega --columns 0,2,4,6,8   (several at once)");
     cmd->add_option("input", args->input, "CSV file (a header names the columns; a column t or time gives dt), or FILE.h5:/dataset")
         ->required()
         ->type_name("FILE.csv|FILE.h5:/path");
     cmd->add_option("--column", args->column, "column name (CSV) or index (HDF5 2-D dataset); default: the first data column");
+    cmd->add_option("--columns", args->columns, "several columns of one system together, comma-separated (a mixed embedding)")
+        ->delimiter(',')
+        ->type_name("A,B,...");
     cmd->add_option("--dt", args->dt, "sampling interval (default: from the time column, else 1)")->check(CLI::PositiveNumber);
     cmd->add_flag("--json", args->json, "machine-readable output");
     cmd->add_option("--from", args->from, "leave out the samples before this time (a transient)");
@@ -320,7 +425,7 @@ CommandRunner add_series_command(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--curve", args->curve, "write the divergence curves (Rosenstein, Kantz) and the fit region as CSV")
         ->type_name("FILE.csv");
-    return [args]() { return run_series(*args); };
+    return [args]() { return args->columns.empty() ? run_series(*args) : run_series_columns(*args); };
 }
 
 }  // namespace snake

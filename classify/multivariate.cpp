@@ -1,0 +1,312 @@
+#include "classify/multivariate.hpp"
+
+#include "classify/fft.hpp"
+#include "classify/knn.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+namespace snake::cls {
+
+namespace {
+
+constexpr std::size_t kMaxDelaysPerColumn = 3;
+constexpr std::size_t kMaxCoordinates = 24;
+
+/// Zero mean, unit standard deviation; throws for a constant or non-finite column.
+std::vector<double> scaled(const std::vector<double>& x, std::size_t c) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+        if (!std::isfinite(x[i]))
+            throw std::invalid_argument("column " + std::to_string(c) + ": value " + std::to_string(i) + " is not finite");
+    const double mean = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
+    double var = 0;
+    for (double v : x) var += (v - mean) * (v - mean);
+    const double sd = std::sqrt(var / static_cast<double>(x.size()));
+    if (!(sd > 0)) throw std::invalid_argument("column " + std::to_string(c) + " is constant");
+    std::vector<double> y(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) y[i] = (x[i] - mean) / sd;
+    return y;
+}
+
+double spread(const std::vector<double>& x, std::size_t from, std::size_t to) {
+    const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
+    return *hi - *lo;
+}
+
+std::size_t total(const std::vector<std::size_t>& delays) { return std::accumulate(delays.begin(), delays.end(), std::size_t{0}); }
+
+}  // namespace
+
+MixedEmbedding mixed_embedding(const Columns& columns, const std::vector<std::size_t>& lags,
+                               const std::vector<std::size_t>& delays) {
+    MixedEmbedding m;
+    m.lags = lags;
+    m.delays = delays;
+    const std::size_t n = columns.empty() ? 0 : columns[0].size();
+    for (std::size_t c = 0; c < columns.size(); ++c) m.span = std::max(m.span, (delays[c] - 1) * lags[c]);
+    m.e.m = total(delays);
+    if (n <= m.span) return m;
+    m.e.n = n - m.span;
+    m.e.points.resize(m.e.n * m.e.m);
+    for (std::size_t i = 0; i < m.e.n; ++i) {
+        std::size_t k = 0;
+        for (std::size_t c = 0; c < columns.size(); ++c)
+            for (std::size_t d = 0; d < delays[c]; ++d) m.e.points[i * m.e.m + k++] = columns[c][i + m.span - d * lags[c]];
+    }
+    return m;
+}
+
+double mixed_false_neighbours(const Columns& columns, const std::vector<std::size_t>& lags,
+                              const std::vector<std::size_t>& delays, std::size_t c, std::size_t theiler) {
+    // The rows that exist with the extra delay; the tree over the old coordinates of those rows.
+    std::vector<std::size_t> more = delays;
+    ++more[c];
+    const MixedEmbedding old = mixed_embedding(columns, lags, delays), now = mixed_embedding(columns, lags, more);
+    if (now.e.n < 10) return 1.0;
+    const std::size_t shift = now.span - old.span;  // row i of `now` ends where row i + shift of `old` does
+    const std::size_t m = old.e.m;
+    const double* base = old.e.points.data() + shift * m;
+    Cloud cloud{base, now.e.n, m};
+    KdTree tree(static_cast<int>(m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    tree.buildIndex();
+    const std::vector<double>& x = columns[c];
+    const std::size_t extra_back = delays[c] * lags[c];  // the new coordinate: x_c(t - delays x lag)
+    std::size_t falses = 0, counted = 0;
+    const std::size_t step = std::max<std::size_t>(1, now.e.n / 4000);
+    for (std::size_t i = 0; i < now.e.n; i += step) {
+        TheilerNearest nn(i, theiler);
+        tree.findNeighbors(nn, base + i * m, nanoflann::SearchParams());
+        if (!nn.size()) continue;
+        const std::size_t j = nn.index();
+        const double d = std::sqrt(nn.dist2());
+        const double extra = std::fabs(x[i + now.span - extra_back] - x[j + now.span - extra_back]);
+        ++counted;
+        // Kennel's two criteria; the columns have unit standard deviation
+        if ((d > 0 && extra / d > 10.0) || std::sqrt(d * d + extra * extra) > 2.0 * std::sqrt(static_cast<double>(m + 1))) ++falses;
+    }
+    return counted ? static_cast<double>(falses) / static_cast<double>(counted) : 1.0;
+}
+
+std::vector<std::size_t> choose_mixed_delays(const Columns& columns, const std::vector<std::size_t>& lags,
+                                             std::size_t theiler) {
+    std::vector<std::size_t> delays(columns.size(), 1);
+    double prev = 1.0;
+    while (total(delays) < kMaxCoordinates) {
+        double best = 2.0;
+        std::size_t pick = columns.size();
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+            if (delays[c] >= kMaxDelaysPerColumn) continue;
+            const double f = mixed_false_neighbours(columns, lags, delays, c, theiler);
+            if (f < best) {
+                best = f;
+                pick = c;
+            }
+        }
+        if (pick == columns.size()) break;
+        if (prev < 1.0 && (best > 0.8 * prev || (best < 0.1 && best > 0.5 * prev))) break;  // levelled off
+        ++delays[pick];
+        if (best < 0.01) break;
+        prev = best;
+    }
+    return delays;
+}
+
+Columns multivariate_iaaft(const Columns& columns, std::uint64_t seed, int iterations) {
+    const std::size_t nc = columns.size(), n = columns.empty() ? 0 : columns[0].size();
+    std::vector<std::vector<double>> sorted(nc), amp(nc), phase(nc);
+    for (std::size_t c = 0; c < nc; ++c) {
+        sorted[c] = columns[c];
+        std::sort(sorted[c].begin(), sorted[c].end());
+        const auto X = rfft(columns[c]);
+        amp[c].resize(X.size());
+        phase[c].resize(X.size());
+        for (std::size_t k = 0; k < X.size(); ++k) {
+            amp[c][k] = std::abs(X[k]);
+            phase[c][k] = std::arg(X[k]);
+        }
+    }
+    Columns s = columns;
+    std::mt19937_64 rng(seed);
+    for (auto& col : s) std::shuffle(col.begin(), col.end(), rng);
+    std::vector<std::size_t> order(n);
+    std::vector<std::vector<std::complex<double>>> S(nc);
+    for (int it = 0; it < iterations; ++it) {
+        for (std::size_t c = 0; c < nc; ++c) S[c] = rfft(s[c]);
+        const std::size_t bins = S[0].size();
+        for (std::size_t k = 0; k < bins; ++k) {
+            // the common rotation that brings the surrogate's phases closest to the data's
+            double sn = 0, cs = 0;
+            for (std::size_t c = 0; c < nc; ++c) {
+                const double dpsi = std::arg(S[c][k]) - phase[c][k];
+                sn += std::sin(dpsi);
+                cs += std::cos(dpsi);
+            }
+            const double alpha = std::atan2(sn, cs);
+            for (std::size_t c = 0; c < nc; ++c) S[c][k] = std::polar(amp[c][k], phase[c][k] + alpha);
+        }
+        bool changed = false;  // converged once no column's rank order changes any more
+        for (std::size_t c = 0; c < nc; ++c) {
+            const std::vector<double> before = s[c];
+            s[c] = irfft(S[c], n);
+            std::iota(order.begin(), order.end(), 0);
+            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s[c][a] < s[c][b]; });
+            for (std::size_t r = 0; r < n; ++r) s[c][order[r]] = sorted[c][r];
+            changed = changed || s[c] != before;
+        }
+        if (!changed) break;
+    }
+    return s;
+}
+
+double mixed_prediction_error(const Columns& columns, const MixedEmbedding& m, std::size_t horizon, std::size_t theiler,
+                              std::size_t k) {
+    if (m.e.n <= horizon + 2 * theiler + k + 10) return 1.0;
+    const std::size_t usable = m.e.n - horizon;
+    Cloud cloud{m.e.points.data(), usable, m.e.m};
+    KdTree tree(static_cast<int>(m.e.m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    tree.buildIndex();
+    std::vector<double> var(columns.size(), 0.0);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+        const double mean = std::accumulate(columns[c].begin(), columns[c].end(), 0.0) / static_cast<double>(columns[c].size());
+        for (double v : columns[c]) var[c] += (v - mean) * (v - mean);
+        var[c] /= static_cast<double>(columns[c].size());
+    }
+    const std::size_t stride = std::max<std::size_t>(1, usable / 2000);
+    double err = 0;
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < usable; i += stride) {
+        TheilerKNearest nn(i, theiler, k);
+        tree.findNeighbors(nn, &m.e.points[i * m.e.m], nanoflann::SearchParams());
+        if (nn.indices().empty()) continue;
+        for (std::size_t c = 0; c < columns.size(); ++c) {
+            if (!(var[c] > 0)) continue;
+            double pred = 0;
+            for (std::size_t j : nn.indices()) pred += columns[c][j + m.span + horizon];
+            pred /= static_cast<double>(nn.indices().size());
+            const double d = pred - columns[c][i + m.span + horizon];
+            err += d * d / var[c];
+        }
+        ++count;
+    }
+    return count ? err / static_cast<double>(count * columns.size()) : 1.0;
+}
+
+std::string lyapunov_not_applicable(const MultivariateEvidence& e) {
+    Evidence scalar;
+    scalar.label = e.label;
+    scalar.spectrum.independent = e.independent;
+    return lyapunov_not_applicable(scalar);
+}
+
+MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const Thresholds& th) {
+    if (raw.empty()) throw std::invalid_argument("no columns");
+    const std::size_t n = raw[0].size();
+    if (n < 200) throw std::invalid_argument("too few points: " + std::to_string(n) + " (need at least 200)");
+    for (std::size_t c = 0; c < raw.size(); ++c)
+        if (raw[c].size() != n) throw std::invalid_argument("column " + std::to_string(c) + " has another length");
+    if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("the time step must be > 0");
+    Columns x(raw.size());
+    for (std::size_t c = 0; c < raw.size(); ++c) x[c] = scaled(raw[c], c);
+
+    MultivariateEvidence ev;
+    ev.n = n;
+    ev.dt = dt;
+    // fixed point: every column settles
+    bool settled = true;
+    for (const auto& col : x) settled = settled && spread(col, 3 * n / 4, n) / spread(col, 0, n) < th.fixedpoint_tail;
+    std::vector<double> ks;
+    std::size_t period = 0;
+    ev.line_share = 1;
+    for (const auto& col : x) {
+        const std::size_t lag = choose_lag(col);
+        ev.lags.push_back(lag);
+        ks.push_back(zero_one_test(col, lag).K);
+        const SpectralSummary sp = summarize(welch(col, dt));
+        ev.line_share = std::min(ev.line_share, sp.line_share);
+        ev.independent = std::max(ev.independent, sp.independent);
+        period = std::max(period, std::min<std::size_t>(mean_period(col), n / 20));
+    }
+    std::sort(ks.begin(), ks.end());
+    ev.k01 = ks[ks.size() / 2];
+    if (settled) {
+        ev.label = "fixedpoint";
+        ev.reason = "every column's last quarter varies by less than " + std::to_string(th.fixedpoint_tail) + " of its spread";
+        return ev;
+    }
+    std::size_t max_lag = 0;
+    for (std::size_t lag : ev.lags) max_lag = std::max(max_lag, lag);
+    const std::size_t fnn_theiler = std::max<std::size_t>(max_lag, 1);
+    {  // the delays from at most 8192 samples
+        Columns head(x.size());
+        for (std::size_t c = 0; c < x.size(); ++c) head[c].assign(x[c].begin(), x[c].begin() + static_cast<long>(std::min<std::size_t>(n, 8192)));
+        ev.delays = choose_mixed_delays(head, ev.lags, fnn_theiler);
+    }
+    std::size_t reach = 0;
+    for (std::size_t c = 0; c < x.size(); ++c) reach = std::max(reach, ev.delays[c] * ev.lags[c]);
+    ev.theiler = std::max(reach, period);
+    const MixedEmbedding me = mixed_embedding(x, ev.lags, ev.delays);
+    ev.lyapunov = divergence_exponent(me.e, dt, ev.theiler, std::max<std::size_t>(3 * period, 10 * max_lag));
+    ev.lyapunov.lag = max_lag;
+    ev.lyapunov.dimension = me.e.m;
+    if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)
+        throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
+    if (ev.line_share >= th.line_share) {
+        ev.label = ev.independent >= 2 ? "quasiperiodic" : "periodic";
+        ev.reason = "every column has >= " + std::to_string(static_cast<int>(100 * th.line_share)) +
+                    " % of its power in spectral lines; " + std::to_string(ev.independent) + " independent frequenc" +
+                    (ev.independent == 1 ? "y" : "ies");
+        return ev;
+    }
+    // The noise guard on at most 8192 samples: the chosen embedding and a short one (a quarter
+    // of each lag, 3 delays per column: a high-dimensional flow is predictable only over a
+    // short span), each at three horizons; the combination where the data do best decides.
+    Columns head(x.size());
+    for (std::size_t c = 0; c < x.size(); ++c) head[c].assign(x[c].begin(), x[c].begin() + static_cast<long>(std::min<std::size_t>(n, 8192)));
+    std::vector<std::size_t> lags_sorted = ev.lags;
+    std::sort(lags_sorted.begin(), lags_sorted.end());
+    const std::size_t lag = lags_sorted[lags_sorted.size() / 2];
+    struct Guard {
+        std::vector<std::size_t> lags, delays;
+        std::size_t horizon;
+        double data = 0, best = 1e300;
+    };
+    std::vector<Guard> guards;
+    std::vector<std::size_t> short_lags(x.size()), short_delays(x.size(), std::clamp<std::size_t>(kMaxCoordinates / x.size(), 1, 3));
+    for (std::size_t c = 0; c < x.size(); ++c) short_lags[c] = std::max<std::size_t>(1, ev.lags[c] / 4);
+    for (std::size_t h : {std::size_t{1}, std::max<std::size_t>(1, lag / 4), lag}) {
+        guards.push_back({ev.lags, ev.delays, h});
+        guards.push_back({short_lags, short_delays, h});
+    }
+    for (Guard& g : guards) g.data = mixed_prediction_error(head, mixed_embedding(head, g.lags, g.delays), g.horizon, ev.theiler);
+    constexpr int kSurrogates = 19;
+    for (int s = 0; s < kSurrogates; ++s) {
+        const Columns sur = multivariate_iaaft(head, 7 + static_cast<std::uint64_t>(s));
+        for (Guard& g : guards)
+            g.best = std::min(g.best, mixed_prediction_error(sur, mixed_embedding(sur, g.lags, g.delays), g.horizon, ev.theiler));
+    }
+    std::size_t pick = 0;
+    for (std::size_t i = 0; i < guards.size(); ++i)
+        if (guards[i].data / guards[i].best < guards[pick].data / guards[pick].best) pick = i;
+    ev.horizon = guards[pick].horizon;
+    ev.data_error = guards[pick].data;
+    ev.surrogate_min = guards[pick].best;
+    ev.guard_short = pick % 2 == 1;
+    ev.surrogates_run = true;
+    ev.surrogates = kSurrogates;
+    const bool deterministic = ev.data_error < th.surrogate_margin * ev.surrogate_min;
+    ev.label = broadband_label(deterministic, ev.lyapunov.exponent, ev.lyapunov.uncertainty);
+    const std::string errors = "prediction error " + std::to_string(ev.data_error) + " vs >= " + std::to_string(ev.surrogate_min) +
+                               " for multivariate surrogates, " + std::to_string(ev.horizon) + " samples ahead" +
+                               (ev.guard_short ? " in the short embedding" : "");
+    if (ev.label == "chaotic") ev.reason = "broadband, deterministic (" + errors + "), positive exponent";
+    else if (ev.label == "undetermined")
+        ev.reason = "split evidence: deterministic (" + errors + "), but the exponent is not positive beyond its error";
+    else ev.reason = "not distinguishable from linear stochastic surrogates (" + errors + ")";
+    return ev;
+}
+
+}  // namespace snake::cls
