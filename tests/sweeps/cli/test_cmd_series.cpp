@@ -3,6 +3,7 @@
 
 #include <random>
 
+#include "classify/reference_flows.hpp"
 #include "classify/reference_series.hpp"
 #include "tests/test_tmp.hpp"
 
@@ -127,4 +128,32 @@ TEST_CASE("series --json holds no NaN: a number that is not finite is null", "[c
     CHECK_THAT(r.out, !Catch::Contains("inf"));
     CHECK_THAT(r.out, Catch::Contains("\"label\": \"periodic\""));
     CHECK_THAT(r.out, Catch::Contains("\"lyapunov\": null") && Catch::Contains("not applicable: line spectrum"));
+}
+
+TEST_CASE("series --columns labels several columns together in a mixed embedding", "[cli][classify]") {
+    auto l96 = snake::lorenz96_twin(10);
+    l96->advance_reference(50);
+    std::ofstream csv(tmp("l96.csv"));
+    csv << "t,x0,x3,x6\n";
+    for (int i = 0; i < 8000; ++i) {
+        l96->advance_reference(0.05);
+        const auto o = l96->observable(false);
+        csv << 0.05 * i << "," << o[0] << "," << o[3] << "," << o[6] << "\n";
+    }
+    csv.close();
+    const auto r = series(tmp("l96.csv") + " --columns x0,x3,x6");
+    INFO(r.out << r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("series        x0, x3, x6 (3 columns, 8000 points, dt = 0.05)"));
+    CHECK_THAT(r.out, Catch::Contains("label         chaotic"));
+    CHECK_THAT(r.out, Catch::Contains("embedding     mixed: lags "));
+    CHECK_THAT(r.out, Catch::Contains("multivariate IAAFT surrogates"));
+    const auto j = series(tmp("l96.csv") + " --columns x0,x3,x6 --json");
+    CHECK_THAT(j.out, Catch::Contains("\"columns\": [\"x0\", \"x3\", \"x6\"]") && Catch::Contains("\"kind\": \"mixed\""));
+    CHECK(series(tmp("l96.csv") + " --columns x0").status == 2);              // one column: --column
+    CHECK(series(tmp("l96.csv") + " --columns x0,x3 --column x6").status == 2);
+    const auto bad = series(tmp("l96.csv") + " --columns x0,nope");
+    CHECK(bad.status == 2);
+    CHECK_THAT(bad.err, Catch::Contains("no column 'nope'"));
+    CHECK(series(tmp("l96.csv") + " --columns x0,x0").status == 2);
 }
