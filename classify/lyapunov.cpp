@@ -10,6 +10,8 @@ namespace snake::cls {
 
 namespace {
 
+constexpr std::size_t kMaxSteps = 2000;  // the longest divergence curve (samples)
+
 struct Line {
     double slope = 0, intercept = 0, r2 = 0, slope_se = 0;
 };
@@ -109,9 +111,27 @@ LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const L
     if (!theiler) theiler = std::max<std::size_t>(lag * dimension, std::min<std::size_t>(period, x.size() / 20));
     std::size_t steps = opt.max_steps;
     if (!steps) steps = std::max<std::size_t>(3 * period, 10 * lag);
-    LyapunovResult r = divergence_exponent(embed(x, dimension, lag), dt, theiler, steps, opt.max_references);
+    const Embedding e = embed(x, dimension, lag);
+    LyapunovResult r = opt.max_steps ? divergence_exponent(e, dt, theiler, steps, opt.max_references)
+                                     : saturated_divergence_exponent(e, dt, theiler, steps, opt.max_references);
     r.lag = lag;
     r.dimension = dimension;
+    return r;
+}
+
+bool divergence_saturated(const DivergenceCurve& c) {
+    return c.mean_log.empty() || c.mean_log.back() >= c.random_level - 1.0;
+}
+
+LyapunovResult saturated_divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
+                                             std::size_t max_references) {
+    const std::size_t cap = std::min<std::size_t>(kMaxSteps, e.n / 10);
+    steps = std::min<std::size_t>(steps, 400);  // first at most 400 samples; longer only if it has not levelled off
+    LyapunovResult r = divergence_exponent(e, dt, theiler, steps, max_references);
+    while (r.ok && !divergence_saturated(r.rosenstein) && steps < cap) {
+        steps = std::min(cap, 2 * std::max<std::size_t>(steps, 12));
+        r = divergence_exponent(e, dt, theiler, steps, max_references);
+    }
     return r;
 }
 
@@ -126,7 +146,7 @@ LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t th
                  std::to_string(theiler) + ")";
         return r;
     }
-    steps = std::clamp<std::size_t>(steps, 12, std::max<std::size_t>(12, std::min<std::size_t>(400, e.n / 10)));
+    steps = std::clamp<std::size_t>(steps, 12, std::max<std::size_t>(12, std::min<std::size_t>(kMaxSteps, e.n / 10)));
     Cloud cloud{e.points.data(), e.n, e.m};
     KdTree tree(static_cast<int>(e.m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
     tree.buildIndex();
@@ -144,6 +164,20 @@ LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t th
         }
         return std::sqrt(d);
     };
+    {  // the saturation level: pairs half the series apart
+        double s = 0;
+        std::size_t m = 0;
+        const std::size_t half = e.n / 2, pstride = std::max<std::size_t>(1, half / 2000);
+        for (std::size_t i = 0; i + half < e.n; i += pstride) {
+            const double d = dist(i, i + half);
+            if (d > 0) {
+                s += std::log(d);
+                ++m;
+            }
+        }
+        r.rosenstein.random_level = m ? s / static_cast<double>(m) : 0;
+        r.kantz.random_level = r.rosenstein.random_level;
+    }
     for (std::size_t i = 0; i < usable; i += stride) {
         TheilerNearest nn(i, theiler);
         tree.findNeighbors(nn, &e.points[i * e.m], nanoflann::SearchParams());

@@ -14,6 +14,7 @@ struct DivergenceCurve {
     std::vector<double> steps;     ///< k (samples)
     std::vector<double> mean_log;  ///< <ln d(k)>
     std::size_t fit_first = 0, fit_last = 0;  ///< the scaling region, inclusive
+    double random_level = 0;       ///< <ln d> of pairs of delay vectors far apart in time: where the curve saturates
 };
 
 struct LyapunovResult {
@@ -30,15 +31,25 @@ struct LyapunovOptions {
     std::size_t lag = 0;           ///< 0: from the data
     std::size_t dimension = 0;     ///< 0: from the data
     std::size_t theiler = 0;       ///< 0: lag x dimension, at least the mean period estimate
-    std::size_t max_steps = 0;     ///< divergence curve length; 0: automatic
+    std::size_t max_steps = 0;     ///< divergence curve length; 0: automatic (3 mean periods, lengthened until it levels off)
     std::size_t max_references = 20000;  ///< reference points used (evenly spread)
 };
 
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt = {});
 
+/// True once a divergence curve has come within a factor e of its saturation level (the mean
+/// log distance of unrelated pairs of delay vectors).
+bool divergence_saturated(const DivergenceCurve& c);
+
+/// divergence_exponent over at most 400 samples first, the curve then lengthened (doubled, up
+/// to min(2000, n / 10) samples) until it has levelled off: a slow divergence (Mackey-Glass: one e-fold in 200 samples) is
+/// otherwise fitted on its early bend only and comes out several times too fast.
+LyapunovResult saturated_divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
+                                             std::size_t max_references = 20000);
+
 /// The exponent from the divergence of nearest neighbours in a given embedding (any delay
 /// vectors: a scalar's, or a mixed embedding of several series, classify/multivariate.hpp):
-/// Rosenstein's curve over `steps` samples (clamped to 12..min(400, n/10)) with Kantz's as
+/// Rosenstein's curve over `steps` samples (clamped to 12..min(2000, n/10)) with Kantz's as
 /// a second estimate; neighbours closer in time than `theiler` samples are not neighbours.
 LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
                                    std::size_t max_references = 20000);

@@ -249,7 +249,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     for (std::size_t c = 0; c < x.size(); ++c) reach = std::max(reach, ev.delays[c] * ev.lags[c]);
     ev.theiler = std::max(reach, period);
     const MixedEmbedding me = mixed_embedding(x, ev.lags, ev.delays);
-    ev.lyapunov = divergence_exponent(me.e, dt, ev.theiler, std::max<std::size_t>(3 * period, 10 * max_lag));
+    ev.lyapunov = saturated_divergence_exponent(me.e, dt, ev.theiler, std::max<std::size_t>(3 * period, 10 * max_lag));
     ev.lyapunov.lag = max_lag;
     ev.lyapunov.dimension = me.e.m;
     if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)

@@ -1,5 +1,6 @@
 #include "classify/reference_flows.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -115,6 +116,36 @@ std::unique_ptr<MapTwin> coupled_map_lattice_twin(int n, double eps) {
     std::vector<double> start(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) start[static_cast<std::size_t>(i)] = 0.1 + 0.8 * std::fmod(0.618033988749895 * (i + 1), 1.0);
     return std::make_unique<MapTwin>(g, start, "coupled logistic maps (N = " + std::to_string(n) + ", eps = " + std::to_string(eps) + ")");
+}
+
+namespace {
+
+class DelayTwin : public VectorTwin {
+public:
+    DelayTwin(double tau, double h, std::string name)
+        : VectorTwin(std::vector<double>(static_cast<std::size_t>(std::lround(tau / h)) + 1, 1.2), std::move(name)), h_(h) {}
+
+protected:
+    double advance(std::vector<double>& s, double span) const override {
+        const auto steps = static_cast<long>(std::lround(span / h_));
+        const auto f = [](double x, double delayed) { return 0.2 * delayed / (1 + std::pow(delayed, 10)) - 0.1 * x; };
+        for (long i = 0; i < steps; ++i) {
+            const double x = s.back();
+            const double k1 = f(x, s[0]), k2 = f(x + h_ * k1, s[1]);
+            std::rotate(s.begin(), s.begin() + 1, s.end());  // the oldest value leaves, the slot takes the new one
+            s.back() = x + 0.5 * h_ * (k1 + k2);
+        }
+        return static_cast<double>(steps) * h_;
+    }
+
+private:
+    double h_;
+};
+
+}  // namespace
+
+std::unique_ptr<VectorTwin> mackey_glass_twin(double tau, double h) {
+    return std::make_unique<DelayTwin>(tau, h, "Mackey-Glass (tau = " + std::to_string(tau) + ")");
 }
 
 }  // namespace snake

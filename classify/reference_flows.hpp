@@ -5,6 +5,7 @@
 //   Stuart-Landau limit cycle      lambda = 0 (a neutral phase)       regular
 //   Lorenz-96 (N, F = 8)           high-dimensional chaos (its exponent: from Benettin here)
 //   coupled logistic maps          lambda = ln 2 per iteration without coupling
+//   Mackey-Glass (tau 17, 30)      a delay equation: chaos in an infinite-dimensional state
 #pragma once
 
 #include "classify/twin_system.hpp"
@@ -83,5 +84,10 @@ std::unique_ptr<OdeTwin> lorenz96_twin(int n, double forcing = 8.0, double h = 0
 /// A ring of n logistic maps f(x) = 4 x (1 - x), diffusively coupled:
 /// x_i <- (1 - eps) f(x_i) + eps / 2 (f(x_{i-1}) + f(x_{i+1})); from a fixed irregular start.
 std::unique_ptr<MapTwin> coupled_map_lattice_twin(int n, double eps);
+/// Mackey-Glass: dx/dt = 0.2 x(t - tau) / (1 + x(t - tau)^10) - 0.1 x(t), from x = 1.2 on
+/// [-tau, 0]. The state is the history x(t - tau .. t) on a grid of step h (tau / h + 1
+/// values, oldest first; observable(..).back() is x(t)), advanced by Heun's method, whose two
+/// delayed values lie on the grid. The twin is displaced in that history.
+std::unique_ptr<VectorTwin> mackey_glass_twin(double tau, double h = 0.05);
 
 }  // namespace snake

@@ -3,6 +3,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "classify/benettin.hpp"
+#include "classify/reference_flows.hpp"
 #include "classify/reference_series.hpp"
 
 using snake::cls::classify_series;
@@ -112,4 +114,30 @@ TEST_CASE("split evidence gives undetermined instead of a forced label", "[class
     snake::cls::Evidence e;
     e.label = "undetermined";
     CHECK_THAT(snake::cls::lyapunov_not_applicable(e), Catch::Contains("not positive beyond its error"));
+}
+
+TEST_CASE("Mackey-Glass (tau 17 and 30, sampled every time unit) is chaotic with the exponent of its equations", "[classify]") {
+    // A delay equation: slow chaos (one e-fold in about 200 samples). The reference is the
+    // largest exponent of the same discretized equations, by Benettin's method on its history.
+    for (const double tau : {17.0, 30.0}) {
+        auto twin = snake::mackey_glass_twin(tau);
+        snake::BenettinOptions o;
+        o.transient = 1000;
+        o.interval = 10;
+        o.intervals = 3000;
+        const double reference = snake::largest_lyapunov(*twin, o).exponent;
+        auto run = snake::mackey_glass_twin(tau);
+        run->advance_reference(500);
+        std::vector<double> x;
+        for (int i = 0; i < 20000; ++i) {
+            run->advance_reference(1.0);
+            x.push_back(run->observable(false).back());
+        }
+        const auto ev = classify_series(x, 1.0);
+        INFO("tau " << tau << ": Benettin " << reference << ", series " << ev.lyapunov.exponent << " +- " << ev.lyapunov.uncertainty
+                    << " (m " << ev.dimension << ", curve of " << ev.lyapunov.rosenstein.steps.size() << " samples)");
+        CHECK(reference > 0.003);
+        CHECK(ev.label == "chaotic");
+        CHECK(ev.lyapunov.exponent == Approx(reference).epsilon(0.15));
+    }
 }
