@@ -1,10 +1,12 @@
 #include "sweeps/label_sweep.hpp"
 
+#include "classify/multivariate.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/writer_lock.hpp"
 
 #include <limits>
+#include <stdexcept>
 
 namespace snake {
 
@@ -48,8 +50,38 @@ ModelEvidence model_evidence(const out::Attrs& at, std::string& label) {
     return m;
 }
 
+struct MultivariateLabel {
+    std::string label;  // "" if not run
+    double lyapunov = std::numeric_limits<double>::quiet_NaN();
+    std::int64_t coordinates = 0;
+};
+
+// Every wheel's omega and every joint's yaw after the transient, labelled together.
+MultivariateLabel multivariate_label(const std::vector<double>& omega, std::size_t W, const std::vector<double>& yaw,
+                                     std::size_t J, std::size_t first, std::size_t T, double dt) {
+    MultivariateLabel m;
+    cls::Columns cols;
+    for (std::size_t w = 0; w < W; ++w) {
+        cols.emplace_back();
+        for (std::size_t i = first; i < T; ++i) cols.back().push_back(omega[i * W + w]);
+    }
+    for (std::size_t j = 0; j < J; ++j) {
+        cols.emplace_back();
+        for (std::size_t i = first; i < T; ++i) cols.back().push_back(yaw[i * J + j]);
+    }
+    try {
+        const cls::MultivariateEvidence ev = cls::classify_multivariate(cols, dt);
+        m.label = ev.label;
+        if (cls::lyapunov_not_applicable(ev).empty()) m.lyapunov = ev.lyapunov.exponent;
+        m.coordinates = static_cast<std::int64_t>(ev.lyapunov.dimension);
+    } catch (const std::invalid_argument& e) {
+        m.label = "";  // too short, or a column that does not move: not labelled this way
+    }
+    return m;
+}
+
 // Reads every run through a read-only handle (HDF5's evicting cache) and labels it.
-Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
+Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, bool multivariate) {
     out::H5File f = out::H5File::open(path, false);
     std::vector<Column> cols = f.summary_columns();
     std::vector<out::Row> rows = f.read_summary();
@@ -73,6 +105,7 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
         const std::string g = run_path(id);
         cls::RobotEvidence ev;
         ModelEvidence model;
+        MultivariateLabel mv;
         const std::string& status = std::get<std::string>(nr[status_col]);
         if (status != "ok") {
             ev.label = status;  // diverged (a physical blow-up) or error (the run failed)
@@ -92,6 +125,7 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
             for (std::size_t i = first; J > 0 && i < TJ; ++i) swing.push_back(yaw[i * J + J - 1]);
             ev = cls::classify_robot(tail, W, dt, th, swing.empty() ? nullptr : &swing);
             model = model_evidence(at, ev.label);
+            if (multivariate && ev.label != "stationary") mv = multivariate_label(omega, W, yaw, J, first, T, dt);
         }
         nr.emplace_back(std::in_place_type<std::string>, ev.label);
         for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
@@ -99,6 +133,9 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
         nr.emplace_back(std::in_place_type<double>, model.lyapunov);
         nr.emplace_back(std::in_place_type<std::string>, model.cross);
         nr.emplace_back(std::in_place_type<std::string>, model.evidence);
+        nr.emplace_back(std::in_place_type<std::string>, mv.label);
+        nr.emplace_back(std::in_place_type<double>, mv.lyapunov);
+        nr.emplace_back(std::in_place_type<std::int64_t>, mv.coordinates);
         r = std::move(nr);
     }
     return {std::move(new_cols), std::move(rows)};
@@ -107,8 +144,8 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th) {
 }  // namespace
 
 std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std::string& path,
-                                                                       const cls::RobotThresholds& th) {
-    const Labelled l = label_runs(path, th);
+                                                                       const cls::RobotThresholds& th, bool multivariate) {
+    const Labelled l = label_runs(path, th, multivariate);
     std::size_t label_col = 0;
     for (std::size_t c = 0; c < l.columns.size(); ++c)
         if (l.columns[c].name == "label") label_col = c;
@@ -119,9 +156,9 @@ std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std
 
 std::size_t label_sweep_file(const std::string& path) { return label_sweep_file(path, cls::RobotThresholds{}); }
 
-std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& th) {
+std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& th, bool multivariate) {
     const WriterLock lock(path);
-    const Labelled l = label_runs(path, th);
+    const Labelled l = label_runs(path, th, multivariate);
     out::H5File w = out::H5File::open(path, true);
     w.rewrite_summary(l.columns, l.rows);
     w.flush();

@@ -1,7 +1,9 @@
 // Labels every run of a sweep file (stationary, oscillating, straight, meandering, chaotic,
 // diverged, error) from the omega of all wheels after each run's transient and the last
 // joint's yaw, and writes the label and evidence columns (sweep_file.hpp's label_columns())
-// into /summary. Re-runnable: earlier label columns are replaced.
+// into /summary. Re-runnable: earlier label columns are replaced. With `multivariate`, every
+// moving run is also labelled from all its wheel speeds and joint yaws together (a mixed
+// embedding, classify/multivariate.hpp; columns mv_label, mv_lyapunov, mv_coordinates).
 #pragma once
 
 #include "classify/robot_labels.hpp"
@@ -17,10 +19,11 @@ namespace snake {
 /// Every run's id and label, as label_sweep_file would write them, without writing anything
 /// and without the writer's lock (readable while the sweep runs: its last commit).
 std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std::string& path,
-                                                                       const cls::RobotThresholds& thresholds);
+                                                                       const cls::RobotThresholds& thresholds,
+                                                                       bool multivariate = false);
 
 /// Returns the number of runs labelled; throws out::H5Error.
 std::size_t label_sweep_file(const std::string& path);
-std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& thresholds);
+std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& thresholds, bool multivariate = false);
 
 }  // namespace snake

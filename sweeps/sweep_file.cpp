@@ -38,6 +38,10 @@ const std::vector<out::Column>& label_columns() {
         // model tests (sweeps/model_tests.hpp), where a run has them: NaN and "" where not
         {"model_lyapunov", Column::Type::f64, "1/s"}, {"model_cross", Column::Type::str, ""},
         {"chaos_evidence", Column::Type::str, ""},  // data, model or data+model: what decided the label
+        // every wheel's omega and every joint's yaw together (classify --multivariate,
+        // classify/multivariate.hpp): "" and NaN where not run
+        {"mv_label", Column::Type::str, ""},        {"mv_lyapunov", Column::Type::f64, "1/s"},
+        {"mv_coordinates", Column::Type::i64, ""},
     };
     return cols;
 }

@@ -83,6 +83,7 @@ snake_test(test_sweeps_cmd_series snake_classify sweeps/cli/test_cmd_series.cpp 
 snake_test(test_sweeps_cmd_kc snake_output sweeps/cli/test_cmd_kc.cpp BINARY)
 snake_test(test_sweeps_cmd_report snake_output sweeps/cli/test_cmd_report.cpp BINARY)
 snake_test(test_sweeps_cmd_info snake_output sweeps/cli/test_cmd_info.cpp BINARY)
+snake_test(test_sweeps_cmd_classify snake_output sweeps/cli/test_cmd_classify.cpp BINARY)
 snake_test(test_scripts_plots snake_output scripts/test_plot_scripts.cpp BINARY)
 snake_test(test_scripts_slurm_array snake_output scripts/test_slurm_array.cpp BINARY)
 snake_test(test_sweeps_crash_consistency snake_output sweeps/cli/test_crash_consistency.cpp BINARY)

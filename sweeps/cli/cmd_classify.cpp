@@ -16,9 +16,11 @@ CommandRunner add_classify_command(CLI::App& app) {
     auto path = std::make_shared<std::string>();
     auto th = std::make_shared<cls::RobotThresholds>();
     auto dry = std::make_shared<bool>(false);
+    auto mv = std::make_shared<bool>(false);
     CLI::App* cmd = app.add_subcommand("classify", "label every run of a sweep file and write the labels into /summary");
     cmd->footer("Example: snakesweep classify pd.h5            (then snakesweep info pd.h5: the labels counted)\n"
-                "         snakesweep classify pd.h5 --dry-run  (print the labels, write nothing)");
+                "         snakesweep classify pd.h5 --dry-run  (print the labels, write nothing)\n"
+                "         snakesweep classify pd.h5 --multivariate   (and from all wheels and joints together)");
     cmd->add_option("file", *path, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
     cmd->add_option("--still-omega", th->still_omega, "mean |omega| below this: stationary [rad/s]")->capture_default_str();
     cmd->add_option("--oscillating-ratio", th->oscillating_ratio, "|mean omega| / mean |omega| below this: oscillating")
@@ -29,11 +31,14 @@ CommandRunner add_classify_command(CLI::App& app) {
         ->capture_default_str();
     cmd->add_flag("--dry-run", *dry,
                   "print each run's id and label, write nothing (works while the sweep is running)");
-    return [path, th, dry]() -> int {
+    cmd->add_flag("--multivariate", *mv,
+                  "also label each moving run from all its wheel speeds and joint yaws together (a mixed embedding; "
+                  "columns mv_label, mv_lyapunov, mv_coordinates; seconds per run)");
+    return [path, th, dry, mv]() -> int {
         try {
             if (*dry) {
                 std::map<std::string, std::size_t> counts;
-                for (const auto& [id, label] : labels_of_sweep_file(*path, *th)) {
+                for (const auto& [id, label] : labels_of_sweep_file(*path, *th, *mv)) {
                     std::printf("%lld %s\n", static_cast<long long>(id), label.c_str());
                     ++counts[label];
                 }
@@ -42,7 +47,7 @@ CommandRunner add_classify_command(CLI::App& app) {
                 std::fprintf(stderr, "snakesweep classify: dry run, nothing written: %s\n", s.empty() ? "no runs" : s.c_str());
                 return 0;
             }
-            const std::size_t n = label_sweep_file(*path, *th);
+            const std::size_t n = label_sweep_file(*path, *th, *mv);
             std::fprintf(stderr, "snakesweep classify: %zu runs labelled in %s\n", n, path->c_str());
         } catch (const SweepError& e) {
             std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());

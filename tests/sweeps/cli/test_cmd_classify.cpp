@@ -1,0 +1,66 @@
+// snakesweep classify: labels written into /summary; with --multivariate also the label from
+// all wheel speeds and joint yaws together (classify/multivariate.hpp).
+#include "output/h5_file.hpp"
+
+#include <catch2/catch.hpp>
+
+#include "tests/test_tmp.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace {
+using snake_test::slurp;
+using snake_test::tmp;
+int snakesweep(const std::string& args) {
+    const int raw = std::system((std::string(SNAKESWEEP_BIN) + " " + args + " > " + tmp("classify.txt") + " 2>&1").c_str());
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+}
+struct Column {
+    std::vector<std::string> text;
+    std::vector<double> number;
+};
+Column column(const std::string& h5, const std::string& name) {
+    const snake::out::H5File f = snake::out::H5File::open(h5, false);
+    const auto cols = f.summary_columns();
+    std::size_t c = cols.size();
+    for (std::size_t i = 0; i < cols.size(); ++i)
+        if (cols[i].name == name) c = i;
+    REQUIRE(c < cols.size());
+    Column out;
+    for (const auto& row : f.read_summary()) {
+        if (const auto* s = std::get_if<std::string>(&row[c])) out.text.push_back(*s);
+        if (const auto* d = std::get_if<double>(&row[c])) out.number.push_back(*d);
+        if (const auto* i = std::get_if<std::int64_t>(&row[c])) out.number.push_back(static_cast<double>(*i));
+    }
+    return out;
+}
+}  // namespace
+
+TEST_CASE("classify --multivariate labels the moving runs from all wheels and joints together", "[cli][classify]") {
+    const std::string cfg = tmp("mv.toml"), h5 = tmp("mv.h5");
+    std::ofstream(cfg) << "[fixed]\ncars = 2\nduration = 30\ntransient = 10\n[vary]\nk = [0.2, 2]\n";
+    std::remove(h5.c_str());
+    REQUIRE(snakesweep("run " + cfg + " -o " + h5 + " -q") == 0);
+    // the default labels leave the multivariate columns empty
+    CHECK(column(h5, "mv_label").text == std::vector<std::string>{"", ""});
+    CHECK(std::isnan(column(h5, "mv_lyapunov").number[0]));
+    REQUIRE(snakesweep("classify " + h5 + " --multivariate") == 0);
+    INFO(slurp(tmp("classify.txt")));
+    const auto label = column(h5, "label").text, mv = column(h5, "mv_label").text;
+    const auto coordinates = column(h5, "mv_coordinates").number;
+    REQUIRE(label.size() == 2);
+    CHECK(label[0] == "stationary");
+    CHECK(mv[0] == "");                  // a train at rest is not embedded
+    CHECK(coordinates[0] == 0);
+    CHECK(label[1] != "stationary");
+    CHECK_FALSE(mv[1].empty());          // 4 wheels and 1 joint: at least 5 coordinates
+    CHECK(coordinates[1] >= 5);
+    INFO("moving run: " << label[1] << ", multivariate " << mv[1]);
+    CHECK((mv[1] == "periodic" || mv[1] == "quasiperiodic" || mv[1] == "chaotic" || mv[1] == "noise" || mv[1] == "undetermined"));
+    // labelling again without the flag empties them again (re-runnable, one set of columns)
+    REQUIRE(snakesweep("classify " + h5) == 0);
+    CHECK(column(h5, "mv_label").text == std::vector<std::string>{"", ""});
+}
