@@ -5,6 +5,7 @@
 
 #include "tests/test_tmp.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -45,8 +46,9 @@ TEST_CASE("run writes the sweep and export writes its summary as CSV", "[cli]") 
         CHECK(f.run_ids() == std::vector<std::string>{"000000", "000001"});
         // labelled by default: a single car with k = 1 and 2 moves straight
         const auto cols = f.summary_columns();
-        REQUIRE(cols[cols.size() - 11].name == "label");
-        for (const auto& row : f.read_summary()) CHECK(std::get<std::string>(row[cols.size() - 11]) != "");
+        const auto label = std::find_if(cols.begin(), cols.end(), [](const auto& c) { return c.name == "label"; });
+        REQUIRE(label != cols.end());
+        for (const auto& row : f.read_summary()) CHECK(std::get<std::string>(row[static_cast<std::size_t>(label - cols.begin())]) != "");
     }
     REQUIRE(run("export " + out + " --csv -o " + csv).status == 0);
     const std::string text = slurp(csv);
@@ -262,5 +264,5 @@ TEST_CASE("run of an [adaptive] config says how many of the grid's runs it took"
     CHECK_THAT(r.err, Catch::Contains("adaptive: ") && Catch::Contains("of the grid's 15 runs"));
     const auto f = snake::out::H5File::open(out, false);
     const auto cols = f.summary_columns();
-    CHECK(cols[cols.size() - 11].name == "label");  // labelled like any sweep
+    CHECK(std::any_of(cols.begin(), cols.end(), [](const auto& c) { return c.name == "label"; }));  // labelled like any sweep
 }
