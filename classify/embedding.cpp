@@ -46,14 +46,15 @@ double mutual_information(const std::vector<double>& x, std::size_t lag, std::si
 std::size_t choose_lag(const std::vector<double>& x, std::size_t max_lag) {
     if (max_lag == 0) max_lag = std::min<std::size_t>(x.size() / 10, 500);
     max_lag = std::max<std::size_t>(max_lag, 1);
-    // Not oversampled (a map, or noise): successive samples are already nearly
-    // independent, and the lag is 1.
+    // Not oversampled (a map, or noise): successive samples are not strongly alike (lag-1
+    // autocorrelation below 0.5; a map that alternates, as coupled logistic maps do, has a
+    // strongly negative one), and the lag is 1.
     {
         const double mean = std::accumulate(x.begin(), x.end(), 0.0) / x.size();
         double c0 = 0, c1 = 0;
         for (std::size_t i = 0; i < x.size(); ++i) c0 += (x[i] - mean) * (x[i] - mean);
         for (std::size_t i = 0; i + 1 < x.size(); ++i) c1 += (x[i] - mean) * (x[i + 1] - mean);
-        if (c0 > 0 && std::fabs(c1 / c0) < 0.5) return 1;
+        if (c0 > 0 && c1 / c0 < 0.5) return 1;
     }
     double prev = mutual_information(x, 1);
     for (std::size_t lag = 2; lag <= max_lag; ++lag) {

@@ -169,3 +169,20 @@ TEST_CASE("Mackey-Glass (tau 17 and 30, sampled every time unit) is chaotic with
         CHECK(ev.lyapunov.exponent == Approx(reference).epsilon(0.15));
     }
 }
+
+TEST_CASE("coupled logistic maps seen at one site are chaotic: an alternating map is not taken for a flow", "[classify]") {
+    // Diffusive coupling makes successive values anticorrelated (rho_1 = -0.58 at eps = 0.1):
+    // the lag must stay 1 (a map), else the guard predicts 12 steps ahead and sees noise.
+    auto lattice = snake::coupled_map_lattice_twin(10, 0.1);
+    lattice->advance_reference(1000);
+    std::vector<double> x;
+    for (int i = 0; i < 10000; ++i) {
+        lattice->advance_reference(1);
+        x.push_back(lattice->observable(false)[0]);
+    }
+    const auto ev = classify_series(x, 1.0);
+    INFO(ev.reason << "; exponent " << ev.lyapunov.exponent);
+    CHECK(ev.lag == 1);
+    CHECK(ev.label == "chaotic");
+    CHECK(ev.lyapunov.exponent > 0.3);
+}
