@@ -40,6 +40,14 @@ std::string stored_data_hash(const std::vector<Array>& arrays) {
     return hex16(h.value());
 }
 
+double number_attr(const Attrs& attrs, const std::string& key, double fallback) {
+    const auto it = attrs.find(key);
+    if (it == attrs.end()) return fallback;
+    if (const double* d = std::get_if<double>(&it->second)) return *d;
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
+    return fallback;
+}
+
 std::string string_attr(const Attrs& attrs, const std::string& key) {
     const auto it = attrs.find(key);
     return it != attrs.end() && std::holds_alternative<std::string>(it->second) ? std::get<std::string>(it->second) : "";

@@ -53,6 +53,8 @@ std::string check_array(const Array& a);
 
 /// The string attribute `key`, or "" if it is missing or not a string.
 std::string string_attr(const Attrs& attrs, const std::string& key);
+/// The number attribute `key` (a float or an integer), or `fallback` if it is missing or a string.
+double number_attr(const Attrs& attrs, const std::string& key, double fallback);
 
 /// True if something exists at `path`.
 bool file_exists(const std::string& path);

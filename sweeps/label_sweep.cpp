@@ -14,14 +14,6 @@ namespace {
 
 using out::Column;
 
-double number(const out::Attrs& a, const std::string& k, double fallback) {
-    const auto it = a.find(k);
-    if (it == a.end()) return fallback;
-    if (const double* d = std::get_if<double>(&it->second)) return *d;
-    if (const std::int64_t* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
-    return fallback;
-}
-
 struct Labelled {
     std::vector<Column> columns;
     std::vector<out::Row> rows;
@@ -40,7 +32,7 @@ ModelEvidence model_evidence(const out::Attrs& at, std::string& label) {
     ModelEvidence m;
     const std::string verdict = out::string_attr(at, "model_exponent_verdict");
     if (verdict.empty()) return m;
-    m.lyapunov = number(at, "model_lyapunov", m.lyapunov);
+    m.lyapunov = out::number_attr(at, "model_lyapunov", m.lyapunov);
     m.cross = out::string_attr(at, "model_cross_label");
     if ((label == "chaotic" || label == "meandering") && (verdict == "chaotic" || verdict == "regular")) {
         const std::string by_model = verdict == "chaotic" ? "chaotic" : "meandering";
@@ -114,7 +106,7 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
             std::size_t T = 0, W = 0;
             const auto omega = f.read_array(std::string(g) + "/omega", &T, &W);
             const auto t = f.read_array(std::string(g) + "/t");
-            const double transient = number(at, "transient", 0);
+            const double transient = out::number_attr(at, "transient", 0);
             std::size_t first = 0;
             while (first < T && t[first] < transient) ++first;
             const double dt = T > 1 ? t[1] - t[0] : 1.0;

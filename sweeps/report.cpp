@@ -24,12 +24,6 @@ std::string value_json(const out::AttrValue& v) {
     return json_string(std::get<std::string>(v));
 }
 
-std::string counts_json(const std::vector<std::pair<std::string, std::size_t>>& counts) {
-    std::string s = "{";
-    for (const auto& [name, n] : counts) s += (s.size() > 1 ? "," : "") + json_string(name) + ":" + std::to_string(n);
-    return s + "}";
-}
-
 /// The run id of a summary row as the group name ("000007").
 std::string group_name(std::int64_t id) {
     char buf[32];
@@ -50,7 +44,7 @@ std::string summary_json(const std::string& h5_path, const out::H5File& f, const
     s += "},\"finished\":" + std::to_string(info.finished) + ",\"run_count\":" + std::to_string(info.run_count);
     s += ",\"complete\":" + std::string(info.complete ? "true" : "false");
     s += ",\"labelled\":" + std::string(info.labelled ? "true" : "false");
-    s += ",\"statuses\":" + counts_json(info.statuses) + ",\"labels\":" + counts_json(info.labels);
+    s += ",\"statuses\":" + json_counts(info.statuses) + ",\"labels\":" + json_counts(info.labels);
     s += ",\"columns\":[";
     for (std::size_t c = 0; c < cols.size(); ++c) {
         const char* type = cols[c].type == out::Column::Type::str ? "str" : "num";

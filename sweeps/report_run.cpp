@@ -56,14 +56,6 @@ std::string array_json(const std::vector<double>& v) {
     return s + "]";
 }
 
-double number_attr(const out::Attrs& a, const std::string& key, double fallback) {
-    const auto it = a.find(key);
-    if (it == a.end()) return fallback;
-    if (const double* d = std::get_if<double>(&it->second)) return *d;
-    if (const std::int64_t* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
-    return fallback;
-}
-
 /// The Welch spectrum of column c over the samples at t >= from, at most `max_points` bins
 /// (every n-th), or "null" if fewer than 64 samples are left.
 std::string spectrum_json(const Table& t, const Table& omega, std::size_t c, double from, std::size_t max_points) {
@@ -101,7 +93,7 @@ std::string run_json(const out::H5File& f, const std::string& id, const ReportOp
     // The head's left wheel and the last car's left wheel (a single car: its two wheels).
     const std::size_t last = omega.cols >= 4 ? omega.cols - 2 : omega.cols - 1;
     const std::vector<std::size_t> wheels = last == 0 ? std::vector<std::size_t>{0} : std::vector<std::size_t>{0, last};
-    const double transient = number_attr(attrs, "transient", 0.0);
+    const double transient = out::number_attr(attrs, "transient", 0.0);
     std::string names, values, spectra;
     for (std::size_t w : wheels) {
         const std::size_t car = w / 2;

@@ -2,6 +2,7 @@
 //   exact(v):  the shortest text that reads back as the same double ("0.1", "1", "2.5e-07");
 //              for anything that is read again: command lines, attributes, config hashes.
 //   hex16(h):  a 64-bit hash as 16 hex digits.
+//   json_counts(v): counts by name as a JSON object.
 //   json_string(s): s as a quoted JSON string (quotes, backslashes and control characters escaped:
 //              \n, \t, \r by name, the others as \u00XX).
 #pragma once
@@ -10,6 +11,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace snake {
 
@@ -46,6 +49,13 @@ inline std::string json_string(const std::string& s) {
         }
     }
     return q + "\"";
+}
+
+/// Counts by name as a JSON object: {"a": 1, "b": 2}.
+inline std::string json_counts(const std::vector<std::pair<std::string, std::size_t>>& counts) {
+    std::string s = "{";
+    for (const auto& [name, n] : counts) s += (s.size() > 1 ? ", " : "") + json_string(name) + ": " + std::to_string(n);
+    return s + "}";
 }
 
 }  // namespace snake

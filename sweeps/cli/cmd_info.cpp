@@ -20,12 +20,6 @@ std::string counts_text(const std::vector<std::pair<std::string, std::size_t>>& 
     return s.empty() ? "none" : s;
 }
 
-std::string counts_json(const std::vector<std::pair<std::string, std::size_t>>& counts) {
-    std::string s = "{";
-    for (const auto& [name, n] : counts) s += (s.size() > 1 ? ", " : "") + json_string(name) + ": " + std::to_string(n);
-    return s + "}";
-}
-
 std::string size_text(std::uintmax_t bytes) {
     char buf[32];
     if (bytes < 10000) std::snprintf(buf, sizeof buf, "%ju bytes", bytes);
@@ -91,7 +85,7 @@ CommandRunner add_info_command(CLI::App& app) {
                         json_string(i.shard).c_str(), json_string(i.swept).c_str(), static_cast<long long>(i.run_count),
                         i.finished, i.complete ? "true" : "false", static_cast<long long>(i.adaptive_levels),
                         i.labelled ? "true" : "false",
-                        counts_json(i.statuses).c_str(), counts_json(i.labels).c_str(), i.file_bytes,
+                        json_counts(i.statuses).c_str(), json_counts(i.labels).c_str(), i.file_bytes,
                         static_cast<long long>(i.shard_runs), json_string(resume_text(i)).c_str(), ranges.c_str(),
                         *config ? (", \"config\": " + json_string(i.config)).c_str() : "");
             return 0;

@@ -174,6 +174,25 @@ void read_h5(const std::string& spec, std::vector<double>& x, std::vector<double
     if (t.size() != x.size()) t.clear();
 }
 
+/// The sampling interval: `given` if set (> 0), else the median step of the time column, else 1.
+double time_step(const std::vector<double>& t, double given) {
+    if (given > 0) return given;
+    if (t.size() < 2) return 1;
+    std::vector<double> d;
+    for (std::size_t i = 1; i < t.size(); ++i) d.push_back(t[i] - t[i - 1]);
+    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+    return d[d.size() / 2] > 0 ? d[d.size() / 2] : 1;
+}
+
+/// The first of n samples at or after time `from` (--from: a transient left out); without a
+/// time column sample i is at i dt. 0 if --from was not given.
+std::size_t first_sample(const std::vector<double>& t, std::size_t n, double dt, double from) {
+    if (!(from > -1e299)) return 0;
+    std::size_t first = 0;
+    while (first < n && (t.empty() ? dt * static_cast<double>(first) : t[first]) < from) ++first;
+    return first;
+}
+
 }  // namespace
 
 int run_series(const SeriesArgs& a) {
@@ -183,25 +202,11 @@ int run_series(const SeriesArgs& a) {
     try {
         if (a.input.find(".h5:") != std::string::npos) read_h5(a.input, x, t, name, a.column);
         else read_csv(a.input, a.column, x, t, name);
-        if (!t.empty() && dt <= 0) {
-            std::vector<double> d;
-            for (std::size_t i = 1; i < t.size(); ++i) d.push_back(t[i] - t[i - 1]);
-            std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-            dt = d[d.size() / 2];
-        }
-        if (dt <= 0) dt = 1;
-        if (a.from > -1e299) {
-            // leave out the samples before --from (a transient); without a time column,
-            // sample i is at time i dt
-            std::size_t first = 0;
-            while (first < x.size() && (t.empty() ? dt * static_cast<double>(first) : t[first]) < a.from) ++first;
-            x.erase(x.begin(), x.begin() + static_cast<long>(first));
-            if (!t.empty()) t.erase(t.begin(), t.begin() + static_cast<long>(first));
-        }
-    } catch (const InputError& e) {
-        std::fprintf(stderr, "snakesweep series: error: %s\n", e.what());
-        return kExitBadInput;
-    } catch (const out::H5Error& e) {
+        dt = time_step(t, dt);
+        const std::size_t first = first_sample(t, x.size(), dt, a.from);
+        x.erase(x.begin(), x.begin() + static_cast<long>(first));
+        if (!t.empty()) t.erase(t.begin(), t.begin() + static_cast<long>(first));
+    } catch (const std::runtime_error& e) {  // InputError, out::H5Error: the input cannot be read
         std::fprintf(stderr, "snakesweep series: error: %s\n", e.what());
         return kExitBadInput;
     }
@@ -322,22 +327,10 @@ int run_series_columns(const SeriesArgs& a) {
             names.push_back(name);
             t = tc;
         }
-        if (!t.empty() && dt <= 0) {
-            std::vector<double> d;
-            for (std::size_t i = 1; i < t.size(); ++i) d.push_back(t[i] - t[i - 1]);
-            std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
-            dt = d[d.size() / 2];
-        }
-        if (dt <= 0) dt = 1;
-        if (a.from > -1e299) {
-            std::size_t first = 0;
-            while (first < cols[0].size() && (t.empty() ? dt * static_cast<double>(first) : t[first]) < a.from) ++first;
-            for (auto& x : cols) x.erase(x.begin(), x.begin() + static_cast<long>(std::min(first, x.size())));
-        }
-    } catch (const InputError& e) {
-        std::fprintf(stderr, "snakesweep series: error: %s\n", e.what());
-        return kExitBadInput;
-    } catch (const out::H5Error& e) {
+        dt = time_step(t, dt);
+        const std::size_t first = first_sample(t, cols[0].size(), dt, a.from);
+        for (auto& x : cols) x.erase(x.begin(), x.begin() + static_cast<long>(std::min(first, x.size())));
+    } catch (const std::runtime_error& e) {  // InputError, out::H5Error: the input cannot be read
         std::fprintf(stderr, "snakesweep series: error: %s\n", e.what());
         return kExitBadInput;
     }

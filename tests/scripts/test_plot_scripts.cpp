@@ -2,7 +2,7 @@
 // count of distinct colours), and refuse bad input with one line and exit status 2.
 #include <catch2/catch.hpp>
 
-#include "tests/test_tmp.hpp"
+#include "tests/command.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -14,21 +14,16 @@ namespace {
 using snake_test::slurp;
 using snake_test::tmp;
 
-struct Result {
-    int status;
-    std::string text;
-};
-Result shell(const std::string& cmd) {
-    const int raw = std::system((cmd + " > " + tmp("script.txt") + " 2>&1").c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(tmp("script.txt"))};
-}
+using Result = snake_test::CommandResult;
+std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
+Result shell(const std::string& cmd) { return snake_test::run_command(cmd, "script"); }
 Result script(const std::string& name, const std::string& args) {
     return shell("/usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/scripts/" + name + " " + args);
 }
 // The count the script printed for its picture.
 int colours(const Result& r) {
-    const auto at = r.text.rfind(": ", r.text.find(" distinct colours"));
-    return at == std::string::npos ? -1 : std::atoi(r.text.c_str() + at + 2);
+    const auto at = r.text().rfind(": ", r.text().find(" distinct colours"));
+    return at == std::string::npos ? -1 : std::atoi(r.text().c_str() + at + 2);
 }
 // A labelled 2 x 2 (k, a) sweep of one car, made once.
 const std::string& sweep() {
@@ -48,7 +43,7 @@ TEST_CASE("the phase diagram draws labels with a legend or a value with contours
                                     "--x k --y a -o " + tmp("pd.svg")}) {
         INFO(args);
         const auto r = script("plot_phase_diagram.py", sweep() + " " + args);
-        INFO(r.text);
+        INFO(r.text());
         REQUIRE(r.status == 0);
         CHECK(colours(r) > 30);
     }
@@ -61,7 +56,7 @@ TEST_CASE("the phase diagram marks k_c from a table of snakesweep kc", "[scripts
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " kc --cars 2 --k-hi 1 --tol 0.05 --trial 20 --window 8 --no-cycle "
                   "--vary a=1,1.5 -o " + table).status == 0);
     const auto r = script("plot_phase_diagram.py", sweep() + " --x k --y a --kc " + table + " -o " + tmp("pd_kc.png"));
-    INFO(r.text);
+    INFO(r.text());
     REQUIRE(r.status == 0);
     CHECK(colours(r) > 30);
     CHECK(script("plot_phase_diagram.py", sweep() + " --x a --y k --kc " + table + " -o " + tmp("x.png")).status == 2);
@@ -69,7 +64,7 @@ TEST_CASE("the phase diagram marks k_c from a table of snakesweep kc", "[scripts
 
 TEST_CASE("plot_series and plot_run draw a run", "[scripts]") {
     auto r = script("plot_series.py", sweep() + " --run 000003 --run 000001 --wheels 0,-2 -o " + tmp("series.png"));
-    INFO(r.text);
+    INFO(r.text());
     REQUIRE(r.status == 0);
     CHECK(colours(r) > 30);
     r = script("plot_run.py", sweep() + " --run 000003 --last 3 -o " + tmp("run.png"));
@@ -92,8 +87,8 @@ TEST_CASE("the scripts refuse bad input with one line and exit status 2", "[scri
         INFO(name << " " << args);
         const auto r = script(name, args);
         CHECK(r.status == 2);
-        CHECK(std::count(r.text.begin(), r.text.end(), '\n') == 1);
-        CHECK_THAT(r.text, !Catch::Contains("Traceback"));
+        CHECK(lines(r.text()) == 1);
+        CHECK_THAT(r.text(), !Catch::Contains("Traceback"));
     }
     CHECK_FALSE(snake_test::exists(no));
 }
@@ -102,13 +97,13 @@ TEST_CASE("reproduce.sh makes a figure of the report quickly and refuses bad opt
     const std::string out = tmp("reproduction");
     const Result r = shell("SNAKESWEEP_BIN=" SNAKESWEEP_BIN " bash " SNAKESWEEP_SOURCE_DIR
                            "/scripts/reproduce.sh --quick --only 5 --out " + out);
-    INFO(r.text);
+    INFO(r.text());
     CHECK(r.status == 0);
     CHECK(std::ifstream(out + "/hetero.png").good());
     CHECK(std::ifstream(out + "/hetero_all_sub.h5").good());
     const Result bad = shell("bash " SNAKESWEEP_SOURCE_DIR "/scripts/reproduce.sh --fast");
     CHECK(bad.status == 2);
-    CHECK_THAT(bad.text, Catch::Contains("unknown option --fast"));
+    CHECK_THAT(bad.text(), Catch::Contains("unknown option --fast"));
     CHECK(shell("bash " SNAKESWEEP_SOURCE_DIR "/scripts/reproduce.sh --only 7").status == 2);
 }
 
@@ -121,18 +116,18 @@ TEST_CASE("an adaptive diagram is drawn on its full grid and beside the full swe
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " run " + ca + " -o " + ha + " -q --force").status == 0);
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " run " + cf + " -o " + hf + " -q --force").status == 0);
     const Result one = script("plot_phase_diagram.py", ha + " --x k --y a -o " + tmp("ad_plot.png"));
-    INFO(one.text);
+    INFO(one.text());
     CHECK(one.status == 0);
     CHECK(colours(one) > 3);
     const Result both = script("plot_adaptive_vs_full.py", ha + " " + hf + " -o " + tmp("ad_vs_full.png"));
-    INFO(both.text);
+    INFO(both.text());
     CHECK(both.status == 0);
-    CHECK_THAT(both.text, Catch::Contains("full 15 runs") && Catch::Contains("cells filled wrong"));
+    CHECK_THAT(both.text(), Catch::Contains("full 15 runs") && Catch::Contains("cells filled wrong"));
     CHECK(colours(both) > 3);
     // the two the wrong way round: the "full" one has holes
     const Result swapped = script("plot_adaptive_vs_full.py", hf + " " + ha + " -o " + tmp("x.png"));
     CHECK(swapped.status == 2);
-    CHECK_THAT(swapped.text, Catch::Contains("does not cover its grid"));
+    CHECK_THAT(swapped.text(), Catch::Contains("does not cover its grid"));
 }
 
 TEST_CASE("plot_trace draws the ground trace with the cars and a box and refuses a run without poses", "[scripts]") {
@@ -141,7 +136,7 @@ TEST_CASE("plot_trace draws the ground trace with the cars and a box and refuses
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " simulate --cars 3 --k 2 --duration 6 --box 0.6,0,0 --wall 2,0,4,1.5708 -q -o " +
                   h5).status == 0);
     const Result r = script("plot_trace.py", h5 + " --at 1,3,5 -o " + png);
-    INFO(r.text);
+    INFO(r.text());
     CHECK(r.status == 0);
     CHECK(colours(r) > 20);
     CHECK(script("plot_trace.py", h5 + " --at x -o " + png).status == 2);
@@ -156,9 +151,9 @@ TEST_CASE("animate writes a GIF of a run seen from above and refuses bad input",
     std::remove(gif.c_str());
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " simulate --cars 2 --k 2 --duration 3 --box 0.5,0.3,0 -q -o " + h5).status == 0);
     const Result r = script("animate.py", h5 + " --speed 1 --fps 5 --from 1 --to 3 -o " + gif);
-    INFO(r.text);
+    INFO(r.text());
     CHECK(r.status == 0);
-    CHECK_THAT(r.text, Catch::Contains("11 frames"));  // 2 s at 5 frames per second, both ends
+    CHECK_THAT(r.text(), Catch::Contains("11 frames"));  // 2 s at 5 frames per second, both ends
     std::ifstream in(gif, std::ios::binary);
     char magic[6] = {};
     in.read(magic, 6);
@@ -174,9 +169,9 @@ TEST_CASE("animate writes an MP4 with the set-up's ffmpeg", "[scripts]") {
     std::remove(mp4.c_str());
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " simulate --cars 2 --k 2 --duration 2 -q -o " + h5).status == 0);
     const Result r = script("animate.py", h5 + " --fps 5 -o " + mp4);
-    INFO(r.text);
+    INFO(r.text());
     REQUIRE(r.status == 0);
-    CHECK_THAT(r.text, Catch::Contains("11 frames"));
+    CHECK_THAT(r.text(), Catch::Contains("11 frames"));
     // An MP4 (ISO base media file): a box of type "ftyp" first; ffprobe reads its video stream back.
     std::ifstream in(mp4, std::ios::binary);
     char head[8] = {};
@@ -184,21 +179,21 @@ TEST_CASE("animate writes an MP4 with the set-up's ffmpeg", "[scripts]") {
     CHECK(std::string(head + 4, 4) == "ftyp");
     const Result probe = shell("ffprobe -v error -count_frames -select_streams v:0 -show_entries stream=nb_read_frames "
                                "-of csv=p=0 " + mp4);
-    INFO(probe.text);
+    INFO(probe.text());
     CHECK(probe.status == 0);
-    CHECK(std::atoi(probe.text.c_str()) == 11);
+    CHECK(std::atoi(probe.text().c_str()) == 11);
 }
 
 TEST_CASE("the pandas and xarray example of docs/python.md reads a sweep", "[scripts]") {
     const auto r = script("read_sweep_example.py", sweep() + " --run 000003");
-    INFO(r.text);
+    INFO(r.text());
     REQUIRE(r.status == 0);
-    CHECK_THAT(r.text, Catch::Contains("summary: 4 runs x "));
-    CHECK_THAT(r.text, Catch::Contains("swept: k, a"));
-    CHECK_THAT(r.text, Catch::Contains("runs per label"));
-    CHECK_THAT(r.text, Catch::Contains("mean |omega| as xarray: dims {'k': 2, 'a': 2}"));
-    CHECK_THAT(r.text, Catch::Contains("run 000003 (k = 2, a = 1.5): omega {'t': "));
-    CHECK_THAT(r.text, Catch::Contains("car1_right"));
+    CHECK_THAT(r.text(), Catch::Contains("summary: 4 runs x "));
+    CHECK_THAT(r.text(), Catch::Contains("swept: k, a"));
+    CHECK_THAT(r.text(), Catch::Contains("runs per label"));
+    CHECK_THAT(r.text(), Catch::Contains("mean |omega| as xarray: dims {'k': 2, 'a': 2}"));
+    CHECK_THAT(r.text(), Catch::Contains("run 000003 (k = 2, a = 1.5): omega {'t': "));
+    CHECK_THAT(r.text(), Catch::Contains("car1_right"));
     CHECK(script("read_sweep_example.py", sweep() + " --run 999999").status == 2);
     std::ofstream(tmp("not_sweep.h5")) << "text";
     CHECK(script("read_sweep_example.py", tmp("not_sweep.h5")).status == 2);
@@ -209,7 +204,7 @@ TEST_CASE("plot_wheel draws a portrait and a bifurcation diagram and refuses the
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " wheel portrait --a 0.95 --k 15 -o " + portrait).status == 0);
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " wheel bifurcations --a 1.5 -o " + diagram).status == 0);
     Result r = script("plot_wheel.py", "portrait " + portrait + " -o " + tmp("wheel_portrait.png"));
-    INFO(r.text);
+    INFO(r.text());
     REQUIRE(r.status == 0);
     CHECK(colours(r) > 30);
     r = script("plot_wheel.py", "diagram " + diagram + " -o " + tmp("wheel_diagram.svg"));
@@ -217,8 +212,8 @@ TEST_CASE("plot_wheel draws a portrait and a bifurcation diagram and refuses the
     CHECK_THAT(slurp(tmp("wheel_diagram.svg")), Catch::Contains("<svg"));
     r = script("plot_wheel.py", "diagram " + portrait + " -o " + tmp("x.png"));
     CHECK(r.status == 2);
-    CHECK_THAT(r.text, Catch::Contains("is not a table of `snakesweep wheel bifurcations -o`"));
-    CHECK(std::count(r.text.begin(), r.text.end(), '\n') == 1);
+    CHECK_THAT(r.text(), Catch::Contains("is not a table of `snakesweep wheel bifurcations -o`"));
+    CHECK(lines(r.text()) == 1);
     CHECK(script("plot_wheel.py", "portrait " + tmp("no_such.csv") + " -o " + tmp("x.png")).status == 2);
     CHECK(script("plot_wheel.py", "portrait " + portrait + " -o " + tmp("x.jpg")).status == 2);
 }

@@ -4,7 +4,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "tests/test_tmp.hpp"
+#include "tests/command.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -14,10 +14,7 @@
 namespace {
 using snake_test::slurp;
 using snake_test::tmp;
-int snakesweep(const std::string& args) {
-    const int raw = std::system((std::string(SNAKESWEEP_BIN) + " " + args + " > " + tmp("classify.txt") + " 2>&1").c_str());
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-}
+int snakesweep(const std::string& args) { return snake_test::run_snakesweep(args, "classify").status; }
 struct Column {
     std::vector<std::string> text;
     std::vector<double> number;
@@ -48,7 +45,7 @@ TEST_CASE("classify --multivariate labels the moving runs from all wheels and jo
     CHECK(column(h5, "mv_label").text == std::vector<std::string>{"", ""});
     CHECK(std::isnan(column(h5, "mv_lyapunov").number[0]));
     REQUIRE(snakesweep("classify " + h5 + " --multivariate") == 0);
-    INFO(slurp(tmp("classify.txt")));
+    INFO(slurp(tmp("classify_err.txt")));
     const auto label = column(h5, "label").text, mv = column(h5, "mv_label").text;
     const auto coordinates = column(h5, "mv_coordinates").number;
     REQUIRE(label.size() == 2);

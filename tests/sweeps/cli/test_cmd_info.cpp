@@ -4,7 +4,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "tests/test_tmp.hpp"
+#include "tests/command.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -13,15 +13,8 @@
 namespace {
 using snake_test::slurp;
 using snake_test::tmp;
-struct Result {
-    int status;
-    std::string out, err;
-};
-Result snakesweep(const std::string& args) {
-    const std::string cmd = std::string(SNAKESWEEP_BIN) + " " + args + " > " + tmp("info_out.txt") + " 2> " + tmp("info_err.txt");
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(tmp("info_out.txt")), slurp(tmp("info_err.txt"))};
-}
+using Result = snake_test::CommandResult;
+Result snakesweep(const std::string& args) { return snake_test::run_snakesweep(args, "info"); }
 const char* kConfig = "name = \"info\"\n[fixed]\ncars = 1\nduration = 1\ntransient = 0.5\n[vary]\nk = [0.2, 1, 2]\na = [1, 1.5]\n";
 }  // namespace
 

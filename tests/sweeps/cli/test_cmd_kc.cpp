@@ -2,7 +2,7 @@
 // bad input refused with status 2.
 #include <catch2/catch.hpp>
 
-#include "tests/test_tmp.hpp"
+#include "tests/command.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -14,16 +14,8 @@ namespace {
 using snake_test::slurp;
 using snake_test::tmp;
 
-struct Result {
-    int status;
-    std::string out, err;
-};
-Result run(const std::string& args) {
-    const std::string cmd =
-        std::string(SNAKESWEEP_BIN) + " " + args + " > " + tmp("kc_out.txt") + " 2> " + tmp("kc_err.txt");
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(tmp("kc_out.txt")), slurp(tmp("kc_err.txt"))};
-}
+using Result = snake_test::CommandResult;
+Result run(const std::string& args) { return snake_test::run_snakesweep(args, "kc"); }
 const std::string kQuick = " --a 1 --k-hi 1 --tol 0.02 --trial 20 --settle 16 --window 8 --step 0.05 ";
 }  // namespace
 

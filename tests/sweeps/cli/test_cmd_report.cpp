@@ -4,7 +4,7 @@
 // that run.
 #include <catch2/catch.hpp>
 
-#include "tests/test_tmp.hpp"
+#include "tests/command.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -16,14 +16,8 @@ using snake_test::exists;
 using snake_test::slurp;
 using snake_test::tmp;
 
-struct Result {
-    int status;
-    std::string text;
-};
-Result shell(const std::string& cmd) {
-    const int raw = std::system((cmd + " > " + tmp("report.txt") + " 2>&1").c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(tmp("report.txt"))};
-}
+using Result = snake_test::CommandResult;
+Result shell(const std::string& cmd) { return snake_test::run_command(cmd, "report"); }
 Result snakesweep(const std::string& args) { return shell(std::string(SNAKESWEEP_BIN) + " " + args); }
 Result browser(const std::string& args) {
     return shell("/usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/tests/sweeps/cli/report_in_browser.py " + args);
@@ -44,21 +38,21 @@ const std::string& sweep() {
 // The label of a run in the file, as `export` prints it.
 std::string label_of(const std::string& h5, const std::string& run_id) {
     const Result r = snakesweep("export " + h5 + " --json");
-    const auto at = r.text.find("\"run_id\": " + run_id + ",");
+    const auto at = r.text().find("\"run_id\": " + run_id + ",");
     REQUIRE(at != std::string::npos);
-    const auto l = r.text.find("\"label\": \"", at);
+    const auto l = r.text().find("\"label\": \"", at);
     REQUIRE(l != std::string::npos);
     const auto from = l + 10;
-    return r.text.substr(from, r.text.find('"', from) - from);
+    return r.text().substr(from, r.text().find('"', from) - from);
 }
 }  // namespace
 
 TEST_CASE("report writes the page, the summary and one data file per run", "[report]") {
     const std::string dir = tmp("rep_files");
     const Result r = snakesweep("report " + sweep() + " -o " + dir + "/");
-    INFO(r.text);
+    INFO(r.text());
     REQUIRE(r.status == 0);
-    CHECK_THAT(r.text, Catch::Contains(dir + "/index.html: 4 runs"));
+    CHECK_THAT(r.text(), Catch::Contains(dir + "/index.html: 4 runs"));
     for (const char* f : {"index.html", "report.js", "report.css", ".snakesweep-report", "data/summary.js"})
         CHECK(exists(dir + "/" + f));
     const std::string summary = slurp(dir + "/data/summary.js");
@@ -94,7 +88,7 @@ TEST_CASE("report refuses bad input and a directory that is not a report and lea
     std::ofstream(tmp("rep_not.h5")) << "not hdf5";
     Result r = snakesweep("report " + tmp("rep_not.h5") + " -o " + tmp("rep_bad"));
     CHECK(r.status == 2);
-    CHECK_THAT(r.text, Catch::Contains("snakesweep report: error:"));
+    CHECK_THAT(r.text(), Catch::Contains("snakesweep report: error:"));
     CHECK_FALSE(exists(tmp("rep_bad")));
     CHECK_FALSE(exists(tmp("rep_bad.partial")));
     CHECK(snakesweep("report " + tmp("rep_missing.h5") + " -o " + tmp("rep_bad")).status == 2);
@@ -105,7 +99,7 @@ TEST_CASE("report refuses bad input and a directory that is not a report and lea
     std::ofstream(mine + "/notes.txt") << "keep me";
     r = snakesweep("report " + sweep() + " -o " + mine);
     CHECK(r.status == 2);
-    CHECK_THAT(r.text, Catch::Contains("is not a snakesweep report"));
+    CHECK_THAT(r.text(), Catch::Contains("is not a snakesweep report"));
     CHECK(slurp(mine + "/notes.txt") == "keep me");
     CHECK_FALSE(exists(mine + "/index.html"));
     std::ofstream(tmp("rep_file")) << "a file";
@@ -129,10 +123,10 @@ TEST_CASE("the report renders in headless Chromium and a click on a cell shows t
         const std::string label = label_of(sweep(), std::to_string(std::atoi(id)));
         const Result r = browser(dir + " --run " + id + " --label " + label + " --cells 4 --screenshot " +
                                  tmp("rep_" + std::string(id) + ".png"));
-        INFO(r.text);
+        INFO(r.text());
         CHECK(r.status == 0);
-        CHECK_THAT(r.text, Catch::Contains("clicking the cell of run " + std::string(id)));
-        CHECK_THAT(r.text, Catch::Contains("no script error"));
+        CHECK_THAT(r.text(), Catch::Contains("clicking the cell of run " + std::string(id)));
+        CHECK_THAT(r.text(), Catch::Contains("no script error"));
     }
 }
 
@@ -146,7 +140,7 @@ TEST_CASE("the report of one simulation with a wall and a box draws its trace in
     CHECK_THAT(run, Catch::Contains("\"box_pose\":[["));
     CHECK_THAT(run, Catch::Contains("\"walls\":\"-1.2,0,2,1.5708"));
     const Result r = browser(dir + " --run 000000 --cells 1 --screenshot " + tmp("rep_sim.png"));
-    INFO(r.text);
+    INFO(r.text());
     CHECK(r.status == 0);
 }
 
@@ -156,7 +150,7 @@ TEST_CASE("the browser check fails on a page that does not show the run", "[repo
     REQUIRE(snakesweep("report " + sweep() + " -o " + dir).status == 0);
     std::remove((dir + "/data/run_000002.js").c_str());
     const Result r = browser(dir + " --run 000002 --screenshot " + tmp("rep_broken.png"));
-    INFO(r.text);
+    INFO(r.text());
     CHECK(r.status == 1);
-    CHECK_THAT(r.text, Catch::Contains("FAIL"));
+    CHECK_THAT(r.text(), Catch::Contains("FAIL"));
 }

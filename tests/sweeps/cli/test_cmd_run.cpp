@@ -3,7 +3,7 @@
 
 #include <catch2/catch.hpp>
 
-#include "tests/test_tmp.hpp"
+#include "tests/command.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -20,15 +20,8 @@ std::string write(const std::string& name, const std::string& text) {
     return tmp(name);
 }
 using snake_test::slurp;
-struct Result {
-    int status;
-    std::string out, err;
-};
-Result run(const std::string& args) {
-    const std::string cmd = std::string(SNAKESWEEP_BIN) + " " + args + " > " + tmp("run_out.txt") + " 2> " + tmp("run_err.txt");
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(tmp("run_out.txt")), slurp(tmp("run_err.txt"))};
-}
+using Result = snake_test::CommandResult;
+Result run(const std::string& args) { return snake_test::run_snakesweep(args, "run"); }
 const char* kTiny = "[fixed]\ncars = 1\nduration = 1\ntransient = 0.5\n[vary]\nk = [1, 2]\n";
 }  // namespace
 
