@@ -40,6 +40,12 @@ std::string stored_data_hash(const std::vector<Array>& arrays) {
     return hex16(h.value());
 }
 
+std::string attr_json(const AttrValue& v) {
+    if (const double* d = std::get_if<double>(&v)) return std::isfinite(*d) ? exact(*d) : "null";
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
+    return json_string(std::get<std::string>(v));
+}
+
 double number_attr(const Attrs& attrs, const std::string& key, double fallback) {
     const auto it = attrs.find(key);
     if (it == attrs.end()) return fallback;

@@ -53,6 +53,9 @@ std::string check_array(const Array& a);
 
 /// The string attribute `key`, or "" if it is missing or not a string.
 std::string string_attr(const Attrs& attrs, const std::string& key);
+/// An attribute or summary cell as JSON: a number (the shortest text that reads back the same;
+/// null for NaN and infinities, which JSON lacks), an integer, or a quoted string.
+std::string attr_json(const AttrValue& v);
 /// The number attribute `key` (a float or an integer), or `fallback` if it is missing or a string.
 double number_attr(const Attrs& attrs, const std::string& key, double fallback);
 

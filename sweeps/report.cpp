@@ -18,12 +18,6 @@ namespace {
 
 constexpr const char* kMarker = ".snakesweep-report";
 
-std::string value_json(const out::AttrValue& v) {
-    if (const double* d = std::get_if<double>(&v)) return std::isfinite(*d) ? exact(*d) : "null";
-    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
-    return json_string(std::get<std::string>(v));
-}
-
 /// The run id of a summary row as the group name ("000007").
 std::string group_name(std::int64_t id) {
     char buf[32];
@@ -38,7 +32,7 @@ std::string summary_json(const std::string& h5_path, const out::H5File& f, const
     s += ",\"root\":{";
     bool first = true;
     for (const auto& [key, value] : f.root_attrs()) {
-        s += (first ? "" : ",") + json_string(key) + ":" + value_json(value);
+        s += (first ? "" : ",") + json_string(key) + ":" + out::attr_json(value);
         first = false;
     }
     s += "},\"finished\":" + std::to_string(info.finished) + ",\"run_count\":" + std::to_string(info.run_count);
@@ -54,7 +48,7 @@ std::string summary_json(const std::string& h5_path, const out::H5File& f, const
     s += "],\"rows\":[";
     for (std::size_t r = 0; r < rows.size(); ++r) {
         s += std::string(r ? ",\n" : "\n") + "[";
-        for (std::size_t c = 0; c < rows[r].size(); ++c) s += (c ? "," : "") + value_json(rows[r][c]);
+        for (std::size_t c = 0; c < rows[r].size(); ++c) s += (c ? "," : "") + out::attr_json(rows[r][c]);
         s += "]";
     }
     s += "],\"run_files\":{";

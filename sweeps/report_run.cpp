@@ -23,12 +23,6 @@ std::string num(double v) {
     return buf;
 }
 
-std::string attr_json(const out::AttrValue& v) {
-    if (const double* d = std::get_if<double>(&v)) return std::isfinite(*d) ? exact(*d) : "null";
-    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
-    return json_string(std::get<std::string>(v));
-}
-
 /// A row-major rows x cols table read from the file.
 struct Table {
     std::vector<double> v;
@@ -82,7 +76,7 @@ std::string run_json(const out::H5File& f, const std::string& id, const ReportOp
     std::string s = "{\"id\":" + json_string(id) + ",\"attrs\":{";
     bool first = true;
     for (const auto& [key, value] : attrs) {
-        s += (first ? "" : ",") + json_string(key) + ":" + attr_json(value);
+        s += (first ? "" : ",") + json_string(key) + ":" + out::attr_json(value);
         first = false;
     }
     s += "}";

@@ -17,15 +17,6 @@ struct ExportArgs {
     bool csv = false, json = false;
 };
 
-std::string json_cell(const out::AttrValue& v) {
-    if (const double* d = std::get_if<double>(&v)) {
-        if (!std::isfinite(*d)) return "null";
-        return exact(*d);
-    }
-    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
-    return json_string(std::get<std::string>(v));
-}
-
 std::string csv_cell(const out::AttrValue& v) {
     if (const double* d = std::get_if<double>(&v)) return exact(*d);
     if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
@@ -65,7 +56,7 @@ CommandRunner add_export_command(CLI::App& app) {
                 for (std::size_t r = 0; r < rows.size(); ++r) {
                     os << (r ? ",\n " : "\n ") << "{";
                     for (std::size_t c = 0; c < cols.size(); ++c)
-                        os << (c ? ", " : "") << json_cell(std::string(cols[c].name)) << ": " << json_cell(rows[r][c]);
+                        os << (c ? ", " : "") << out::attr_json(std::string(cols[c].name)) << ": " << out::attr_json(rows[r][c]);
                     os << "}";
                 }
                 os << "\n]\n";
