@@ -7,14 +7,10 @@
 
 namespace snake::cls {
 
-namespace {
-
-double spread(const std::vector<double>& x, std::size_t from, std::size_t to) {
+double value_range(const std::vector<double>& x, std::size_t from, std::size_t to) {
     const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
     return *hi - *lo;
 }
-
-}  // namespace
 
 Evidence classify_series(const std::vector<double>& raw, double dt, const Thresholds& th) {
     // Scale-free: the series is centred and scaled to unit spread first (with the range
@@ -30,12 +26,12 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     std::vector<double> x(raw.size());
     for (std::size_t i = 0; i < raw.size(); ++i) x[i] = (raw[i] / 2 - mid / 2) / (half / 2);
     if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("the time step must be > 0");
-    const double total = spread(x, 0, x.size());
+    const double total = value_range(x, 0, x.size());
     if (total == 0) throw std::invalid_argument("the series is constant");
     Evidence ev;
     ev.n = x.size();
     ev.dt = dt;
-    ev.tail_spread = spread(x, 3 * x.size() / 4, x.size()) / total;
+    ev.tail_spread = value_range(x, 3 * x.size() / 4, x.size()) / total;
     ev.lag = choose_lag(x);
     ev.spectrum = summarize(welch(x, dt));
     ev.zero_one = zero_one_test(x, ev.lag);

@@ -49,6 +49,9 @@ struct Evidence {
     std::string reason;
 };
 
+/// max - min of x[from, to) (the fixedpoint test: the tail's range against the whole's).
+double value_range(const std::vector<double>& x, std::size_t from, std::size_t to);
+
 /// Step 3's label from the surrogate test and the exponent: chaotic, undetermined or noise.
 std::string broadband_label(bool deterministic, double exponent, double uncertainty);
 

@@ -32,11 +32,6 @@ std::vector<double> scaled(const std::vector<double>& x, std::size_t c) {
     return y;
 }
 
-double spread(const std::vector<double>& x, std::size_t from, std::size_t to) {
-    const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
-    return *hi - *lo;
-}
-
 std::size_t total(const std::vector<std::size_t>& delays) { return std::accumulate(delays.begin(), delays.end(), std::size_t{0}); }
 
 }  // namespace
@@ -217,7 +212,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     ev.dt = dt;
     // fixed point: every column settles
     bool settled = true;
-    for (const auto& col : x) settled = settled && spread(col, 3 * n / 4, n) / spread(col, 0, n) < th.fixedpoint_tail;
+    for (const auto& col : x) settled = settled && value_range(col, 3 * n / 4, n) / value_range(col, 0, n) < th.fixedpoint_tail;
     std::vector<double> ks;
     std::size_t period = 0;
     ev.line_share = 1;
@@ -240,18 +235,16 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     std::size_t max_lag = 0;
     for (std::size_t lag : ev.lags) max_lag = std::max(max_lag, lag);
     const std::size_t fnn_theiler = std::max<std::size_t>(max_lag, 1);
-    {  // the delays from at most 8192 samples
-        Columns head(x.size());
-        for (std::size_t c = 0; c < x.size(); ++c) head[c].assign(x[c].begin(), x[c].begin() + static_cast<long>(std::min<std::size_t>(n, 8192)));
-        ev.delays = choose_mixed_delays(head, ev.lags, fnn_theiler);
-    }
+    // The delays and the noise guard from at most 8192 samples.
+    Columns head(x.size());
+    for (std::size_t c = 0; c < x.size(); ++c) head[c].assign(x[c].begin(), x[c].begin() + static_cast<long>(std::min<std::size_t>(n, 8192)));
+    ev.delays = choose_mixed_delays(head, ev.lags, fnn_theiler);
     std::size_t reach = 0;
     for (std::size_t c = 0; c < x.size(); ++c) reach = std::max(reach, ev.delays[c] * ev.lags[c]);
     ev.theiler = std::max(reach, period);
     const MixedEmbedding me = mixed_embedding(x, ev.lags, ev.delays);
     ev.lyapunov = saturated_divergence_exponent(me.e, dt, ev.theiler, std::max<std::size_t>(3 * period, 10 * max_lag));
-    ev.lyapunov.lag = max_lag;
-    ev.lyapunov.dimension = me.e.m;
+    ev.lyapunov.lag = max_lag;  // (its dimension is the embedding's, me.e.m)
     if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
     if (ev.line_share >= th.line_share) {
@@ -261,11 +254,9 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
                     (ev.independent == 1 ? "y" : "ies");
         return ev;
     }
-    // The noise guard on at most 8192 samples: the chosen embedding and a short one (a quarter
-    // of each lag, 3 delays per column: a high-dimensional flow is predictable only over a
-    // short span), each at three horizons; the combination where the data do best decides.
-    Columns head(x.size());
-    for (std::size_t c = 0; c < x.size(); ++c) head[c].assign(x[c].begin(), x[c].begin() + static_cast<long>(std::min<std::size_t>(n, 8192)));
+    // The noise guard: the chosen embedding and a short one (a quarter of each lag, 3 delays
+    // per column: a high-dimensional flow is predictable only over a short span), each at three
+    // horizons; the combination where the data do best decides.
     std::vector<std::size_t> lags_sorted = ev.lags;
     std::sort(lags_sorted.begin(), lags_sorted.end());
     const std::size_t lag = lags_sorted[lags_sorted.size() / 2];
