@@ -51,11 +51,13 @@ struct Trial {
     OmegaWindows omega;
 };
 
-// The points of case i in this round's trials, with whether the train moved at each.
-std::vector<std::pair<double, bool>> evaluated(const std::vector<Trial>& trials, std::size_t i, const KcCriterion& c) {
+// The points of case i in this round's trials, with whether the train moved at each (a
+// start trial: started; a continuation trial: holds its cycle).
+std::vector<std::pair<double, bool>> evaluated(const std::vector<Trial>& trials, std::size_t i, const KcCriterion& c,
+                                               bool start) {
     std::vector<std::pair<double, bool>> ev;
     for (const Trial& t : trials)
-        if (t.case_index == i) ev.emplace_back(t.k, t.omega.moving(c));
+        if (t.case_index == i) ev.emplace_back(t.k, start ? t.omega.started(c) : t.omega.holds(c));
     return ev;
 }
 
@@ -72,6 +74,7 @@ void check(const std::vector<SimSpec>& cases, const KcOptions& o) {
     const KcCriterion& c = o.criterion;
     if (!(c.window > 0 && c.trial >= 2 * c.window && c.settle >= 2 * c.window))
         throw InvalidSpec("kc: the window must be > 0 and at most half a trial and half a settle");
+    if (!(c.horizon >= 0 && std::isfinite(c.horizon))) throw InvalidSpec("kc: the horizon must be >= 0 s");
     if (!(c.hold >= 0 && c.hold <= 1)) throw InvalidSpec("kc: hold must be in [0, 1]");
     for (const SimSpec& s : cases) {
         for (const CarList& l : s.per_car)
@@ -106,7 +109,7 @@ void find_start(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
         run_parallel(trials, threads, run);
         for (std::size_t i = 0; i < cases.size(); ++i) {
             if (!active[i]) continue;
-            std::vector<std::pair<double, bool>> ev = evaluated(trials, i, c);
+            std::vector<std::pair<double, bool>> ev = evaluated(trials, i, c, true);
             KcBracket& b = out[i].start;
             b.trials += static_cast<int>(ev.size());
             b.simulated += c.trial * static_cast<double>(ev.size());
@@ -152,7 +155,7 @@ std::vector<double> descend(const SimSpec& spec, double k0, const KcOptions& o, 
         const OmegaWindows m = mean_abs_omega_ahead(sim, c.settle, c.window);
         ++b.trials;
         b.simulated += c.settle;
-        if (!m.moving(c)) {
+        if (!m.holds(c)) {
             b.below = next;
             b.above = k;
             break;
@@ -211,7 +214,7 @@ void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
         run_parallel(trials, threads, run);
         for (std::size_t i = 0; i < cases.size(); ++i) {
             if (!active[i]) continue;
-            std::vector<std::pair<double, bool>> ev = evaluated(trials, i, c);
+            std::vector<std::pair<double, bool>> ev = evaluated(trials, i, c, false);
             KcBracket& b = out[i].cycle;
             b.trials += static_cast<int>(ev.size());
             b.simulated += (base_time[i] + c.settle) * static_cast<double>(ev.size());
@@ -224,6 +227,11 @@ void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
 }
 
 }  // namespace
+
+double OmegaWindows::extrapolated(double ahead, double window) const {
+    if (!(last > 0) || !(previous > 0) || last >= previous) return last;  // NaN stays NaN
+    return last * std::pow(last / previous, ahead / window);
+}
 
 OmegaWindows mean_abs_omega_ahead(Simulation& sim, double seconds, double window) {
     const double dt = sim.spec().numerics.dt;

@@ -8,12 +8,19 @@
 // k_c(cycle) <= k_c(start) where the rest state and the limit cycle coexist (hysteresis).
 //
 // "Moving" is the criterion: mean |omega| of all wheels over the last `window` seconds of a
-// trial above `moving_omega`, and not dying away: at least `hold` times its mean over the
-// window before. A train whose drive is too weak coasts to rest (time constant about 13 s
-// without drive), but just below k_c(cycle) the decay is very slow (one car at k = 0.1, just
-// below its k_c(cycle), rolls for ~1000 s before it stops): the hold over whole windows
-// tells the decay from a limit cycle; a longer settle checks it. Results do not depend on the number of threads: every round
-// evaluates the same points (a fixed three per interval), in parallel across cases and points.
+// trial above `moving_omega`, and not dying away, judged by the question asked:
+// - a start trial (k_c(start)): extrapolated at the rate it changed from the window before
+//   (geometrically, per window; growth counts as no change), mean |omega| is still above
+//   `moving_omega` `horizon` seconds after the trial. A train whose drive is too weak
+//   coasts to rest (time constant about 13 s without drive: a fifth per 20 s window) and
+//   fails; one that started fast and settles onto a slower limit cycle (it loses a tenth a
+//   window: 5 cars, a = 0.75, k = 2) passes;
+// - a continuation step (k_c(cycle)): at least `hold` of its mean over the window before. Just
+//   below k_c(cycle) the decay is very slow (one car at k = 0.1, just below its k_c(cycle),
+//   rolls for ~1000 s before it stops), slow enough to pass the trend test: only a speed that
+//   holds over whole windows counts as a limit cycle; a longer settle checks it.
+// Results do not depend on the number of threads: every round evaluates the same points (a
+// fixed three per interval), in parallel across cases and points.
 #pragma once
 
 #include "engine/robot_spec.hpp"
@@ -28,13 +35,22 @@ struct KcCriterion {
     double settle = 60;         ///< s at each k of the continuation (and of its bisection trials)
     double window = 20;         ///< s, the end of a trial over which mean |omega| is taken
     double moving_omega = 2.0;  ///< rad/s; mean |omega| above this: moving
-    double hold = 0.9;          ///< ... if also at least this share of the window before
+    double horizon = 60;        ///< s; start trials: ... and still above it this long after, at its trend
+    double hold = 0.9;          ///< continuation: ... and at least this share of the window before
 };
 
 /// Mean |omega| of all wheels over the last two windows of a stretch of simulation.
 struct OmegaWindows {
     double previous = 0, last = 0;  ///< rad/s; NaN if the run diverged
-    bool moving(const KcCriterion& c) const { return last > c.moving_omega && last >= c.hold * previous; }
+    /// mean |omega| `ahead` s after the last window, extrapolated at the trend of the two
+    /// windows (geometric per `window` s; a rising trend counts as flat)
+    double extrapolated(double ahead, double window) const;
+    /// a start trial: the train started and is not coasting to rest
+    bool started(const KcCriterion& c) const {
+        return last > c.moving_omega && extrapolated(c.horizon, c.window) > c.moving_omega;
+    }
+    /// a continuation step: the train holds a limit cycle
+    bool holds(const KcCriterion& c) const { return last > c.moving_omega && last >= c.hold * previous; }
 };
 
 struct KcOptions {

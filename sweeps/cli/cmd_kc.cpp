@@ -76,10 +76,12 @@ int run_kc(const KcArgs& args) {
         const KcOptions& o = args.kc;
         f << "# " << command_line("snakesweep kc", args.spec) << " --k-lo " << exact(o.k_lo) << " --k-hi " << exact(o.k_hi)
           << " --tol " << exact(o.tol) << " --step " << exact(o.cycle_step) << " --trial " << exact(c.trial) << " --settle "
-          << exact(c.settle) << " --window " << exact(c.window) << " --moving-omega " << exact(c.moving_omega) << " --hold "
-          << exact(c.hold) << (args.no_cycle ? " --no-cycle" : "") << (args.vary.empty() ? "" : " --vary " + args.vary)
+          << exact(c.settle) << " --window " << exact(c.window) << " --moving-omega " << exact(c.moving_omega) << " --horizon "
+          << exact(c.horizon) << " --hold " << exact(c.hold) << (args.no_cycle ? " --no-cycle" : "") << (args.vary.empty() ? "" : " --vary " + args.vary)
           << "\n# moving: mean |omega| over the last " << exact(c.window) << " s above " << exact(c.moving_omega)
-          << " rad/s and at least " << exact(c.hold) << " of the window before; start trials " << exact(c.trial)
+          << " rad/s; from rest: still above it " << exact(c.horizon)
+          << " s later at the trend from the window before; continuation: at least " << exact(c.hold)
+          << " of the window before; start trials " << exact(c.trial)
           << " s from rest; continuation steps of " << exact(args.kc.cycle_step) << " N, " << exact(c.settle) << " s each\n";
         f << cases.name() << "\tstart_below\tstart_above\tcycle_below\tcycle_above\tstart_trials\tcycle_trials\n";
         for (std::size_t i = 0; i < results.size(); ++i)
@@ -98,16 +100,19 @@ int run_kc(const KcArgs& args) {
             if (cases.parameter) std::printf("\"%s\": %s, ", cases.parameter->name, cases.value_text(i).c_str());
             std::printf("\"start\": %s,\n  \"cycle\": %s,\n", bracket_json(results[i].start).c_str(),
                         bracket_json(results[i].cycle).c_str());
-            std::printf("  \"criterion\": {\"moving_omega\": %s, \"hold\": %s, \"window_s\": %s, \"trial_s\": %s, \"settle_s\": %s, "
+            std::printf("  \"criterion\": {\"moving_omega\": %s, \"horizon_s\": %s, \"hold\": %s, \"window_s\": %s, \"trial_s\": %s, \"settle_s\": %s, "
                         "\"cycle_step\": %s, \"tol\": %s}}",
-                        exact(c.moving_omega).c_str(), exact(c.hold).c_str(), exact(c.window).c_str(), exact(c.trial).c_str(),
+                        exact(c.moving_omega).c_str(), exact(c.horizon).c_str(), exact(c.hold).c_str(), exact(c.window).c_str(),
+                        exact(c.trial).c_str(),
                         exact(c.settle).c_str(), exact(args.kc.cycle_step).c_str(), exact(args.kc.tol).c_str());
         }
         std::printf("\n]\n");
         return 0;
     }
-    std::printf("moving: mean |omega| of all wheels over the last %s s above %s rad/s and at least %s of the %s s before\n",
-                exact(c.window).c_str(), exact(c.moving_omega).c_str(), exact(c.hold).c_str(), exact(c.window).c_str());
+    std::printf("moving: mean |omega| of all wheels over the last %s s above %s rad/s; from rest: still above it %s s "
+                "later at its trend from the %s s before; continuation: at least %s of the %s s before\n",
+                exact(c.window).c_str(), exact(c.moving_omega).c_str(), exact(c.horizon).c_str(), exact(c.window).c_str(),
+                exact(c.hold).c_str(), exact(c.window).c_str());
     for (std::size_t i = 0; i < results.size(); ++i) {
         const KcResult& r = results[i];
         if (cases.parameter) std::printf("%s = %s\n", cases.parameter->name, cases.value_text(i).c_str());
@@ -138,7 +143,12 @@ CommandRunner add_kc_command(CLI::App& app) {
     cmd->add_option("--window", o.criterion.window, "the end of a trial that is averaged [s]")->capture_default_str();
     cmd->add_option("--moving-omega", o.criterion.moving_omega, "mean |omega| above this: moving [rad/s]")
         ->capture_default_str();
-    cmd->add_option("--hold", o.criterion.hold, "... and at least this share of the window before (not coasting to rest)")
+    cmd->add_option("--horizon", o.criterion.horizon,
+                    "start trials: ... and still above it this long after the trial, extrapolated at its trend "
+                    "from the window before (not coasting to rest) [s]")
+        ->capture_default_str();
+    cmd->add_option("--hold", o.criterion.hold,
+                    "continuation: ... and at least this share of the window before (a limit cycle, not a slow decay)")
         ->capture_default_str();
     cmd->add_option("--threads", o.threads, "threads (default: all cores)");
     cmd->add_option("--vary", args->vary, "one k_c per value of a parameter")->type_name("NAME=V1,V2,...");

@@ -41,6 +41,30 @@ OmegaWindows from_rest(const SimSpec& base, double k, const KcCriterion& c) {
 
 }  // namespace
 
+TEST_CASE("moving from rest: above the threshold now and at its trend a horizon later and in a continuation held", "[kc]") {
+    const KcCriterion c;  // 2 rad/s, 20 s windows, 60 s horizon: three windows ahead, hold 0.9
+    // settling from a fast start onto a slower cycle (5 cars, a = 0.75, k = 2: 35.0 -> 31.2)
+    const OmegaWindows settling{35.0, 31.2};
+    CHECK(settling.extrapolated(60, 20) == Approx(31.2 * std::pow(31.2 / 35.0, 3)));
+    CHECK(settling.started(c));
+    CHECK_FALSE(settling.holds(c));                   // 0.89 of the window before
+    CHECK(OmegaWindows{20.0, 31.2}.extrapolated(60, 20) == 31.2);  // rising: taken as flat
+    CHECK(OmegaWindows{20.0, 31.2}.started(c));
+    CHECK(OmegaWindows{20.0, 31.2}.holds(c));
+    CHECK_FALSE(OmegaWindows{30.0, 6.0}.started(c));  // coasting to rest (a fifth per window)
+    CHECK_FALSE(OmegaWindows{3.0, 1.9}.started(c));   // below the threshold already
+    CHECK_FALSE(OmegaWindows{3.0, 1.9}.holds(c));
+    CHECK(OmegaWindows{2.25, 2.2}.started(c));        // 2.2 (2.2 / 2.25)^3 = 2.06
+    CHECK_FALSE(OmegaWindows{2.4, 2.2}.started(c));   // 1.69
+    CHECK(OmegaWindows{12.0, 11.0}.holds(c));         // a slow decay holds over one window
+    const double nan = std::nan("");
+    CHECK_FALSE(OmegaWindows{nan, nan}.started(c));   // diverged
+    CHECK_FALSE(OmegaWindows{nan, nan}.holds(c));
+    KcCriterion no_horizon = c;
+    no_horizon.horizon = 0;
+    CHECK(OmegaWindows{30.0, 6.0}.started(no_horizon));  // only the level counts
+}
+
 TEST_CASE("k_c(start) of one car is bracketed to the tolerance and confirmed by runs from rest at both ends", "[kc]") {
     const KcOptions o = quick();
     const auto r = find_kc({one_car()}, o);
@@ -54,8 +78,8 @@ TEST_CASE("k_c(start) of one car is bracketed to the tolerance and confirmed by 
     // --step 0.05 gave start (0.390625, 0.40625], cycle (0.15625, 0.16875]): a change of the
     // engine that moves k_c by more than the tolerance fails here.
     CHECK(s.value() == Approx(0.398).margin(0.02));
-    CHECK(from_rest(one_car(), s.above, o.criterion).moving(o.criterion));
-    CHECK_FALSE(from_rest(one_car(), s.below, o.criterion).moving(o.criterion));
+    CHECK(from_rest(one_car(), s.above, o.criterion).started(o.criterion));
+    CHECK_FALSE(from_rest(one_car(), s.below, o.criterion).started(o.criterion));
     // The moving train keeps its limit cycle below where it can start: hysteresis.
     const KcBracket& c = r[0].cycle;
     INFO(c.note);
@@ -108,7 +132,7 @@ TEST_CASE("k_c refuses bad options and per-car k or a and says when the interval
 
 TEST_CASE("k_c of 5 cars on flat ground with a = 1 stays where snakesweep measured it", "[kc][slow]") {
     // snakesweep kc --cars 5 --a 1 --json (the default criterion: 120 s trials from rest, a
-    // continuation in steps of 0.02 N of 60 s each, 20 s windows, hold 0.9, tol 0.005) gave
+    // continuation in steps of 0.02 N of 60 s each, 20 s windows, 60 s horizon from rest, hold 0.9 in the continuation, tol 0.005) gave
     // start (0.388671875, 0.390625] and cycle (0.100625, 0.105625] (5 min on 2 cores).
     SimSpec five;
     find_parameter("cars")->set(five, 5);

@@ -25,7 +25,7 @@ TEST_CASE("kc --json gives both critical values with their criterion", "[cli][kc
     REQUIRE(r.status == 0);
     CHECK_THAT(r.out, Catch::StartsWith("[") && Catch::Contains("\"start\": {\"value\": 0."));
     CHECK_THAT(r.out, Catch::Contains("\"cycle\": {\"value\": null") && Catch::Contains("\"note\": \"not searched\""));
-    CHECK_THAT(r.out, Catch::Contains("\"criterion\": {\"moving_omega\": 2, \"hold\": 0.9, \"window_s\": 8, \"trial_s\": 20"));
+    CHECK_THAT(r.out, Catch::Contains("\"criterion\": {\"moving_omega\": 2, \"horizon_s\": 60, \"hold\": 0.9, \"window_s\": 8, \"trial_s\": 20"));
     const std::string plain = run("kc --cars 1" + kQuick + "--no-cycle").out;
     CHECK_THAT(plain, Catch::Contains("k_c(start)  0.") && Catch::Contains("runs from rest"));
 }
