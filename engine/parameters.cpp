@@ -111,6 +111,13 @@ const std::vector<FieldInfo<BoxSpec>> kBoxFields = {
     {"mass", "kg", "mass", kSize, &BoxSpec::mass},
 };
 
+const std::vector<FieldInfo<RampSpec>> kRampFields = {
+    {"x", "m", "a point of the foot line on the ground", kAnywhere, &RampSpec::x},
+    {"y", "m", "a point of the foot line on the ground", kAnywhere, &RampSpec::y},
+    {"angle", "rad", "direction the ramp rises, from +x", kAnywhere, &RampSpec::angle},
+    {"grade", "", "tan of the incline against the ground", Range{K::real, 0, 10, true}, &RampSpec::grade},
+};
+
 template <class Object>
 std::string text_of(const std::vector<Object>& objects, const std::vector<FieldInfo<Object>>& fields) {
     std::string out;
@@ -186,5 +193,8 @@ std::string objects_text(const std::vector<WallSpec>& walls) { return text_of(wa
 std::string objects_text(const std::vector<BoxSpec>& boxes) { return text_of(boxes, kBoxFields); }
 std::string objects_format(const std::vector<FieldInfo<WallSpec>>& f) { return format_of(f); }
 std::string objects_format(const std::vector<FieldInfo<BoxSpec>>& f) { return format_of(f); }
+const std::vector<FieldInfo<RampSpec>>& ramp_fields() { return kRampFields; }
+std::string objects_text(const std::vector<RampSpec>& ramps) { return text_of(ramps, kRampFields); }
+std::string objects_format(const std::vector<FieldInfo<RampSpec>>& f) { return format_of(f); }
 
 }  // namespace snake

@@ -81,11 +81,18 @@ constexpr std::size_t kWallRequired = 4;
 const std::vector<FieldInfo<BoxSpec>>& box_fields();
 constexpr std::size_t kBoxRequired = 3;
 
+/// Fields of a ramp (an inclined ground plane), in the order of the --ramp flag; the first
+/// kRampRequired required.
+const std::vector<FieldInfo<RampSpec>>& ramp_fields();
+constexpr std::size_t kRampRequired = 3;
+
 /// "f1,f2,...;f1,f2,..." of every object, round-trip precision, fields in table order.
 std::string objects_text(const std::vector<WallSpec>& walls);
 std::string objects_text(const std::vector<BoxSpec>& boxes);
+std::string objects_text(const std::vector<RampSpec>& ramps);
 /// "x,y,length,angle,thickness,height;... (m, rad)": the layout of objects_text.
 std::string objects_format(const std::vector<FieldInfo<WallSpec>>& fields);
 std::string objects_format(const std::vector<FieldInfo<BoxSpec>>& fields);
+std::string objects_format(const std::vector<FieldInfo<RampSpec>>& fields);
 
 }  // namespace snake

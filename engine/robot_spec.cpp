@@ -76,6 +76,7 @@ std::vector<SpecError> SimSpec::validate() const {
     }
     check_objects(errors, "wall", arena.walls, wall_fields());
     check_objects(errors, "box", arena.boxes, box_fields());
+    check_objects(errors, "ramp", arena.ramps, ramp_fields());
     if (numerics.record_rate * numerics.dt > 1.001)
         errors.push_back({"record_rate", "must be <= 1/dt (one sample per physics step at most)"});
     if (numerics.transient >= numerics.duration) errors.push_back({"transient", "must be shorter than duration"});

@@ -55,7 +55,18 @@ struct BoxSpec {
     double angle = 0.0;       ///< rad, yaw
 };
 
-/// Ground, slope, walls, boxes. The slope is modelled by tilting gravity: the ground is
+/// A ramp: one more ground plane, rising from a foot line on the ground at a grade (relative
+/// to the ground, which itself may be a slope). The ground is the union of the solid below
+/// the plane z = 0 and below every ramp's plane, so a ramp meets the ground at its foot line
+/// and two ramps meet along their intersection (a crease); behind its foot line a ramp lies
+/// below the ground and touches nothing. Intersecting slopes are ramps.
+struct RampSpec {
+    double x = 0, y = 0;      ///< m, a point of the foot line on the ground
+    double angle = 0.0;       ///< rad, the direction the ramp rises, from +x (the foot line is across it)
+    double grade = 0.1;       ///< tan of the ramp's incline against the ground
+};
+
+/// Ground, slope, walls, boxes, ramps. The slope is modelled by tilting gravity: the ground is
 /// the plane z = 0 of a frame whose +x points uphill, so an infinite slope needs no
 /// geometry and walls and boxes stand on the slope.
 struct ArenaSpec {
@@ -71,6 +82,7 @@ struct ArenaSpec {
     double contact_layer = 0.001;       ///< m, penetration allowed before the contact pushes back (ODE's surface layer)
     std::vector<WallSpec> walls;
     std::vector<BoxSpec> boxes;
+    std::vector<RampSpec> ramps;
 };
 
 /// Numerics and recording.

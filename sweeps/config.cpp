@@ -73,6 +73,7 @@ std::uint64_t config_hash(const SweepConfig& c) {
         canon += ";";
     }
     canon += "walls:" + objects_text(c.base.arena.walls) + ";boxes:" + objects_text(c.base.arena.boxes) + ";";
+    if (!c.base.arena.ramps.empty()) canon += "ramps:" + objects_text(c.base.arena.ramps) + ";";  // older hashes kept
     for (const Axis& a : c.axes) {
         canon += "axis";
         for (std::size_t p = 0; p < a.names.size(); ++p) {

@@ -253,6 +253,8 @@ private:
             c_.base.arena.walls = objects<WallSpec>(r_, n, "walls", wall_fields());
         } else if (key == "boxes") {
             c_.base.arena.boxes = objects<BoxSpec>(r_, n, "boxes", box_fields());
+        } else if (key == "ramps") {
+            c_.base.arena.ramps = objects<RampSpec>(r_, n, "ramps", ramp_fields());
         } else if (key == "continuation") {
             continuation(k, n);
         } else if (key == "classify") {
@@ -261,7 +263,7 @@ private:
             adaptive(k, n);
         } else {
             r_.fail(Reader::line_of(k), key,
-                    "unknown key; expected name, description, [fixed], [vary], [[zip]], [[walls]], [[boxes]], "
+                    "unknown key; expected name, description, [fixed], [vary], [[zip]], [[walls]], [[boxes]], [[ramps]], "
                     "[continuation], [classify] or [adaptive]");
         }
     }

@@ -42,7 +42,7 @@ RobotTwin::RobotTwin(const SimSpec& spec)
     : reference_(spec),
       twin_(spec),
       length_(spec.car_at(0).wheel_radius),
-      translate_(spec.arena.walls.empty() && spec.arena.boxes.empty()),
+      translate_(spec.arena.walls.empty() && spec.arena.boxes.empty() && spec.arena.ramps.empty()),
       turn_(translate_ && spec.arena.slope == 0) {}
 
 int RobotTwin::dimension() const {

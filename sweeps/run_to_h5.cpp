@@ -122,6 +122,8 @@ out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& 
     d.attrs["walls_format"] = objects_format(wall_fields());
     d.attrs["boxes"] = objects_text(spec.arena.boxes);
     d.attrs["boxes_format"] = objects_format(box_fields());
+    d.attrs["ramps"] = objects_text(spec.arena.ramps);
+    d.attrs["ramps_format"] = objects_format(ramp_fields());
     d.attrs["status"] = std::string(to_string(rec.status));
     d.attrs["message"] = rec.message;
     for (const StatField& f : kStats) d.attrs[std::string("stats.") + f.name] = rec.stats.*(f.member);

@@ -26,6 +26,14 @@ Arena build_arena(World& world, const ArenaSpec& spec) {
                                            kGroupStatic, kGroupTrain | kGroupProps);
         arena.walls.push_back(wall);
     }
+    for (const RampSpec& r : spec.ramps) {
+        // the solid below z = grade ((p - foot) . d): normal (-grade d, 1) / |.|, through the foot
+        const double cx = std::cos(r.angle), cy = std::sin(r.angle);
+        const btVector3 normal = btVector3(-r.grade * cx, -r.grade * cy, 1).normalized();
+        auto* shape = world.make_shape<btStaticPlaneShape>(normal, 0);
+        arena.ramps.push_back(world.add_body(shape, 0, btVector3(0, 0, 0), yaw_pose(r.x, r.y, 0, 0), kGroupStatic,
+                                             kGroupTrain | kGroupProps));
+    }
     for (const BoxSpec& b : spec.boxes) {
         auto* shape = world.make_shape<btBoxShape>(btVector3(b.size_x / 2, b.size_y / 2, b.size_z / 2));
         shape->setMargin(0.001);

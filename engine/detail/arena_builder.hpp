@@ -1,4 +1,5 @@
-// Builds the arena in a World: ground plane, walls, movable boxes, gravity.
+// Builds the arena in a World: ground plane, ramps (more ground planes), walls, movable
+// boxes, gravity.
 //
 // Slope: the ground is always z = 0; a grade g tilts gravity instead,
 //   g_vec = gravity * (-sin(theta), 0, -cos(theta)),  theta = atan(g),
@@ -16,6 +17,7 @@ struct Arena {
     btRigidBody* ground = nullptr;
     std::vector<btRigidBody*> walls;
     std::vector<btRigidBody*> boxes;
+    std::vector<btRigidBody*> ramps;
     btVector3 gravity;     ///< m/s^2, in the ground frame
     btVector3 uphill;      ///< unit vector up the slope (+x)
 };

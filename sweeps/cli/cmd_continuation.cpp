@@ -49,7 +49,7 @@ int run_continuation(const ContinuationArgs& args) {
     try {
         if (!args.config.empty()) {
             if (!args.spec.values.empty() || !args.spec.car_lists.empty() || !args.spec.walls.empty() ||
-                !args.spec.boxes.empty() || !args.vary.empty())
+                !args.spec.boxes.empty() || !args.spec.ramps.empty() || !args.vary.empty())
                 throw CLI::ValidationError("config", "a config gives the train and the cases; no spec flags or --vary with it");
             SweepConfig config;
             try {

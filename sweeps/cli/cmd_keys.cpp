@@ -58,6 +58,9 @@ CommandRunner add_keys_command(CLI::App& app) {
                 wall_fields(), kWallRequired, WallSpec{});
         objects(md ? "Fields of `[[boxes]]` (movable; `--box` takes them in this order):" : "[[boxes]] fields (--box order):",
                 box_fields(), kBoxRequired, BoxSpec{});
+        objects(md ? "Fields of `[[ramps]]` (inclined ground planes; `--ramp` takes them in this order):"
+                   : "[[ramps]] fields (--ramp order):",
+                ramp_fields(), kRampRequired, RampSpec{});
         return 0;
     };
 }

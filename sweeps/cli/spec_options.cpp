@@ -109,6 +109,9 @@ void add_spec_options(CLI::App& app, SpecOptions& opts) {
     app.add_option("--box", opts.boxes, object_help(box_fields(), kBoxRequired, "movable box"))
         ->type_name("SPEC")
         ->group("Heterogeneous trains and obstacles");
+    app.add_option("--ramp", opts.ramps, object_help(ramp_fields(), kRampRequired, "ramp (an inclined ground plane)"))
+        ->type_name("SPEC")
+        ->group("Heterogeneous trains and obstacles");
 }
 
 namespace {
@@ -142,6 +145,7 @@ void apply_spec_options(const SpecOptions& opts, SimSpec& spec) {
     }
     for (const std::string& w : opts.walls) spec.arena.walls.push_back(parse_object("--wall", w, wall_fields(), kWallRequired));
     for (const std::string& b : opts.boxes) spec.arena.boxes.push_back(parse_object("--box", b, box_fields(), kBoxRequired));
+    for (const std::string& r : opts.ramps) spec.arena.ramps.push_back(parse_object("--ramp", r, ramp_fields(), kRampRequired));
     const auto errors = spec.validate();
     if (!errors.empty()) {
         // Name the flag: "wheel_radius: must be ..." -> "--wheel-radius: must be ..."
@@ -151,6 +155,7 @@ void apply_spec_options(const SpecOptions& opts, SimSpec& spec) {
         else if (e.field.rfind("car_", 0) == 0) flag = flag_name(e.field);
         else if (e.field.rfind("wall", 0) == 0) flag = "--wall (" + e.field + ")";
         else if (e.field.rfind("box", 0) == 0) flag = "--box (" + e.field + ")";
+        else if (e.field.rfind("ramp", 0) == 0) flag = "--ramp (" + e.field + ")";
         throw CLI::ValidationError(flag, e.message);
     }
 }
@@ -171,6 +176,7 @@ std::string command_line(const std::string& command, const SpecOptions& opts) {
     }
     for (const std::string& w : opts.walls) cli += " --wall " + w;
     for (const std::string& b : opts.boxes) cli += " --box " + b;
+    for (const std::string& r : opts.ramps) cli += " --ramp " + r;
     return cli;
 }
 

@@ -19,6 +19,7 @@ struct SpecOptions {
     std::map<std::string, std::vector<double>> car_lists;    ///< car field -> --car-<field> values
     std::vector<std::string> walls;                          ///< --wall texts
     std::vector<std::string> boxes;                          ///< --box texts
+    std::vector<std::string> ramps;                          ///< --ramp texts
 };
 
 /// Adds the flags to `app`; their values land in `opts` when parsed.

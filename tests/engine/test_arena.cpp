@@ -1,4 +1,4 @@
-// Arenas: a wall stops the train, walls reverse it as in the original, a box is pushed, a slope's grade and heading.
+// Arenas: a wall stops the train, walls reverse it as in the original, a box is pushed, a slope's grade and heading, ramps climbed or turning the train.
 #include "engine/simulation.hpp"
 
 #include <catch2/catch.hpp>
@@ -118,4 +118,40 @@ TEST_CASE("walls reverse the train as in the original: ahead and back and ahead 
     CHECK(low > -4.704);  // and did not pass it
     REQUIRE(turn < n);
     CHECK(x(n - 1) > low + 2.0);  // and turned once more
+}
+
+TEST_CASE("a ramp is climbed: the train rises on it by its grade", "[engine][arena][ramp]") {
+    SimSpec s = straight_train();
+    snake::RampSpec ramp;  // foot line across +x at x = 1, rising ahead at 2 %
+    ramp.x = 1.0;
+    ramp.grade = 0.02;
+    s.arena.ramps.push_back(ramp);
+    snake::Simulation sim(s);
+    double p0[3], v0[3], p[3], v[3];
+    sim.centre_of_mass(p0, v0);
+    sim.advance(12.0);
+    sim.centre_of_mass(p, v);
+    INFO("centre of mass from (" << p0[0] << ", " << p0[2] << ") to (" << p[0] << ", " << p[2] << ")");
+    REQUIRE(sim.status() == snake::RunStatus::ok);
+    REQUIRE(p[0] > ramp.x + 1.0);  // well onto the ramp
+    // on the ramp the train stands on the plane z = grade (x - foot), at the height it has on flat ground
+    CHECK(p[2] - p0[2] == Approx(ramp.grade * (p[0] - ramp.x)).margin(0.01));
+}
+
+TEST_CASE("a ramp too steep to climb turns the train round", "[engine][arena][ramp]") {
+    SimSpec s = straight_train();
+    s.numerics.duration = 12;
+    snake::RampSpec ahead;  // a 1:2 slope ahead: too steep to climb
+    ahead.x = 2.0;
+    ahead.grade = 0.5;
+    s.arena.ramps.push_back(ahead);
+    const auto r = snake::simulate(s);
+    REQUIRE(r.status == snake::RunStatus::ok);
+    double max_head = -1e9;
+    for (std::size_t i = 0; i < r.samples(); ++i) max_head = std::max(max_head, r.head_pose[4 * i]);
+    const double end_x = r.head_pose[4 * (r.samples() - 1)];
+    INFO("head reached x = " << max_head << ", ended at " << end_x);
+    CHECK(max_head > ahead.x);       // it ran onto the ramp
+    CHECK(max_head < ahead.x + 1.0); // but not far up it (0.5 m up a 1:2 slope at most)
+    CHECK(end_x < max_head - 2.0);   // and came back down and ran off the other way
 }

@@ -108,6 +108,14 @@ angle = 1.5707963
 [[boxes]]
 x = 1.0
 y = 0.5
+[[ramps]]
+x = 4
+angle = 1.5707963
+[[ramps]]
+x = 0
+y = -2
+angle = -1.5707963
+grade = 0.2
 )");
     const auto s = c.run_spec(0);
     REQUIRE(s.per_car.size() == 1);
@@ -118,6 +126,11 @@ y = 0.5
     CHECK(s.arena.walls[0].thickness == 0.3);  // default kept
     REQUIRE(s.arena.boxes.size() == 1);
     CHECK(s.arena.boxes[0].mass == 0.3);
+    REQUIRE(s.arena.ramps.size() == 2);
+    CHECK(s.arena.ramps[0].x == 4);
+    CHECK(s.arena.ramps[0].grade == 0.1);  // default kept
+    CHECK(s.arena.ramps[1].y == -2);
+    CHECK(s.arena.ramps[1].grade == 0.2);
 }
 
 TEST_CASE("the transient defaults to 2/3 of each run's duration", "[config]") {
@@ -166,6 +179,8 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
         {"[vary]\nk = [1, 2]\n[[zip]]\nk = [1, 2]\na = [1, 2]\n", "key 'zip.k': is swept twice (also vary.k at line 2)"},
         {"[fixed]\ncar_k = [1, 2, 3, 4, 5]\n[vary]\ncars = [5, 6]\n", "cannot be combined with a swept 'cars'"},
         {"[[walls]]\nx = 1\nlength = -2\n", "test.toml:3: key 'walls.length': must be > 0"},
+        {"[[ramps]]\nx = 1\ngrade = 0\n", "test.toml:3: key 'ramps.grade': must be > 0"},
+        {"[[ramps]]\nx = 1\nslope = 0.1\n", "test.toml:3: key 'ramps.slope': unknown key; expected one of: x, y, angle, grade"},
         {"[vary]\nk = {from = 0, to = 1, step = nan}\n", "key 'vary.k.step': expected a finite number"},
         {"[vary]\nk = {from = 0, to = nan, step = 0.1}\n", "key 'vary.k.to': expected a finite number"},
         {"[vary]\nk = {from = 0, to = 1, step = 1e-11}\n", "test.toml:2: key 'vary.k.step': gives 100000000001 values; an axis holds at most 1000000"},

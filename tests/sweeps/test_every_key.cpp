@@ -115,7 +115,7 @@ k = [0.0, 2.0]
     CHECK(std::get<std::string>(moving.data.attrs.at("car_k")) == "2,2,2");
 }
 
-TEST_CASE("every field of a wall and of a box reaches the physics and the record", "[sweeps][every_key][arena]") {
+TEST_CASE("every field of a wall and of a box and of a ramp reaches the physics and the record", "[sweeps][every_key][arena]") {
     // The train drives (+x) into a wall 1 m ahead (without the box) and into a box just
     // ahead (without the wall); moving any field of either changes the run.
     const std::string wall = "[[walls]]\nx = 1.2\ny = 0\nlength = 2\nangle = 1.5707963267948966\nthickness = 0.3\nheight = 1\n";
@@ -146,4 +146,12 @@ TEST_CASE("every field of a wall and of a box reaches the physics and the record
                {{"x", "x = 0.45"}, {"y", "y = -0.3"}, {"angle", "angle = 1.2"}, {"size_x", "size_x = 0.1"},
                 {"size_y", "size_y = 0.2"}, {"size_z", "size_z = 0.1"}, {"mass", "mass = 3"}},
                ref_box, "box");
+    // A ramp rising ahead of the train, its foot line turned (so that x and y both move it).
+    const std::string ramp = "[[ramps]]\nx = 0.2\ny = 0\nangle = 0.3\ngrade = 0.3\n";
+    const FinishedRun ref_ramp = snake::simulate_run(snake::parse_config(base + ramp, "r0.toml"), 0);
+    CHECK(std::get<std::string>(ref_ramp.data.attrs.at("ramps")) == "0.2,0,0.3,0.3");
+    CHECK(std::get<std::string>(ref_ramp.data.attrs.at("ramps_format")) == "x,y,angle,grade;... (m, rad)");
+    CHECK(std::get<std::string>(both.data.attrs.at("ramps")).empty());
+    each_field(snake::ramp_fields(), ramp, {{"x", "x = 0.3"}, {"y", "y = 1"}, {"angle", "angle = 0.6"}, {"grade", "grade = 0.1"}},
+               ref_ramp, "ramp");
 }
