@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """A movie of one run, seen from above: the cars drawn to scale as they move (the view follows
-the train), walls and boxes, the head's recent path, and in a corner the time, omega of the
+the train), walls, boxes and ramps, the head's recent path, and in a corner the time, omega of the
 head car's left wheel and the run's label.
 
     scripts/animate.py FILE.h5 [--run 000000] [--speed 1] [--fps 20] [--from 0] [--to END] -o run.gif   (or .mp4: ffmpeg, installed by scripts/setup.sh)
@@ -18,7 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.animation import FFMpegWriter, FuncAnimation, PillowWriter  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
-from plot_common import fail, objects, per_car, read_run_poses, rectangle  # noqa: E402
+from plot_common import draw_ramps, fail, objects, per_car, read_run_poses, rectangle  # noqa: E402
 
 WHO = "animate"
 
@@ -56,6 +56,9 @@ def main():
     span = 0.6 + 0.25 * cars  # m, half width of the view
     fig, ax = plt.subplots(figsize=(5, 5))
     ax.set_aspect("equal")
+    ax.set_xlim(pose[:, 0::3].min() - span, pose[:, 0::3].max() + span)  # the ground under the whole path
+    ax.set_ylim(pose[:, 1::3].min() - span, pose[:, 1::3].max() + span)
+    draw_ramps(ax, attrs)
     for w in objects(attrs, "walls"):
         ax.add_patch(Polygon(rectangle(w[0], w[1], w[3], w[2], w[4]), color="#555555"))
     box_specs = objects(attrs, "boxes")

@@ -109,12 +109,46 @@ def per_car(attrs, field, cars):
 
 
 def objects(attrs, key):
-    """The walls or boxes of a run's attributes ("walls", "boxes"): one list of numbers each,
-    in the order of their *_format attribute."""
+    """The walls, boxes or ramps of a run's attributes ("walls", "boxes", "ramps"): one list of
+    numbers each, in the order of their *_format attribute (missing in files of older versions: none)."""
     text = attrs.get(key, "")
     if isinstance(text, bytes):
         text = text.decode()
     return [[float(v) for v in item.split(",")] for item in str(text).split(";") if item.strip()]
+
+
+def ground_height(attrs, x, y):
+    """Height of the ground above the plane z = 0 at (x, y) (arrays): the highest of 0 and every
+    ramp's plane (x, y, angle, grade: z = grade ((x, y) - foot) . (cos angle, sin angle))."""
+    h = np.zeros(np.broadcast(x, y).shape)
+    for rx, ry, angle, grade in objects(attrs, "ramps"):
+        h = np.maximum(h, grade * ((x - rx) * np.cos(angle) + (y - ry) * np.sin(angle)))
+    return h
+
+
+def draw_ramps(ax, attrs):
+    """Shades the ground's height over the axes' current extent (ramps; nothing without) and
+    draws each ramp's foot line dashed. Call after the extent is set."""
+    ramps = objects(attrs, "ramps")
+    if not ramps:
+        return
+    (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
+    mx, my = 0.5 * (x1 - x0), 0.5 * (y1 - y0)  # beyond the extent: the colour bar may widen it
+    gx, gy = np.meshgrid(np.linspace(x0 - mx, x1 + mx, 300), np.linspace(y0 - my, y1 + my, 300))
+    h = ground_height(attrs, gx, gy)
+    inside = (gx >= x0) & (gx <= x1) & (gy >= y0) & (gy <= y1)
+    top = h[inside].max() if inside.any() else 0.0  # the colours span the heights in view
+    if top > 0:
+        cs = ax.contourf(gx, gy, h, levels=np.linspace(0, top, 11), extend="max", cmap="Greens", alpha=0.5, zorder=0)
+        ax.figure.colorbar(cs, ax=ax, shrink=0.8, label="ground height [m]")
+    for rx, ry, angle, grade in ramps:
+        c, s = np.cos(angle), np.sin(angle)
+        span = np.hypot(x1 - x0, y1 - y0)
+        ax.plot([rx - s * span, rx + s * span], [ry + c * span, ry - c * span], ls="--", lw=0.8, color="#2e7d32",
+                zorder=1)
+        ax.annotate("", xy=(rx + 0.3 * c, ry + 0.3 * s), xytext=(rx, ry), arrowprops=dict(arrowstyle="->", color="#2e7d32"))
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
 
 
 def rectangle(x, y, angle, length, width):

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Top-down ground trace of one run, like the paper's screenshots: the paths of the head and of
 the last car, the cars drawn to scale (body disc and its two wheels) at chosen times, walls
-where they stand, boxes where they started (dashed) and where they ended up, the slope's
+where they stand, boxes where they started (dashed) and where they ended up, ramps (the ground's height shaded, foot lines dashed), the slope's
 uphill direction.
 
     scripts/plot_trace.py FILE.h5 [--run 000000] [--at 10,20,30] [--cars-every 1] -o PICTURE.png   (or .svg)
@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
-from plot_common import fail, objects, per_car, read_run_poses, rectangle, save_and_count  # noqa: E402
+from plot_common import draw_ramps, fail, objects, per_car, read_run_poses, rectangle, save_and_count  # noqa: E402
 
 WHO = "plot_trace"
 
@@ -75,6 +75,8 @@ def main():
         ax.text(0.80, 0.08, f"uphill ({100 * slope:.0f} %)", transform=ax.transAxes, fontsize=8)
     ax.set_aspect("equal", adjustable="datalim")
     ax.autoscale_view()
+    ax.apply_aspect()
+    draw_ramps(ax, attrs)  # ground height and foot lines, over the extent just set
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.legend(fontsize=8, loc="best")

@@ -22,6 +22,7 @@ void check(const std::vector<SimSpec>& cases, const ContinuationSpec& c) {
     if (std::fabs(c.stop - c.start) / c.step > 1e5) throw InvalidSpec("continuation: more than 100000 values");
     if (!(c.window > 0 && c.settle >= c.window && c.warmup >= c.window))
         throw InvalidSpec("continuation: the window must be > 0 and no longer than the settle or the warm-up");
+    if (!(c.record >= 0 && c.record <= 1e6)) throw InvalidSpec("continuation: record must be >= 0 and <= 1e6 s");
     const ParamInfo* p = find_parameter(c.parameter);
     for (double v : {c.start, c.stop})
         if (const std::string why = check_parameter(*p, v); !why.empty())
@@ -87,9 +88,13 @@ std::vector<std::pair<double, int>> continuation_values(const ContinuationSpec& 
 }
 
 std::vector<std::vector<ContinuationPoint>> run_continuations(const std::vector<SimSpec>& cases,
-                                                              const ContinuationSpec& c, int threads) {
+                                                              const ContinuationSpec& c, int threads,
+                                                              std::vector<ContinuationRun>* runs) {
     check(cases, c);
     const auto values = continuation_values(c);
+    const double ramp = c.warmup + c.settle * static_cast<double>(values.size() - 1);  // s
+    const bool recording = runs && c.record > 0;
+    if (recording) runs->assign(cases.size(), {});
     std::vector<std::vector<ContinuationPoint>> out(cases.size());
     const auto n = static_cast<long long>(cases.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 0 ? threads : omp_get_max_threads())
@@ -97,6 +102,10 @@ std::vector<std::vector<ContinuationPoint>> run_continuations(const std::vector<
         const auto i = static_cast<std::size_t>(ii);
         SimSpec start = cases[i];
         find_parameter(c.parameter)->set(start, values.front().first);
+        if (recording) {  // the run's length: the ramp, then the recorded stretch
+            start.numerics.duration = ramp + c.record;
+            start.numerics.transient = ramp;
+        }
         Simulation sim(start);
         for (std::size_t j = 0; j < values.size(); ++j) {
             if (j > 0) apply(sim, c.parameter, values[j].first, start);
@@ -105,6 +114,17 @@ std::vector<std::vector<ContinuationPoint>> run_continuations(const std::vector<
             p.leg = values[j].second;
             out[i].push_back(p);
             if (p.diverged) break;
+        }
+        if (recording) {
+            ContinuationRun& r = (*runs)[i];
+            r.spec = start;
+            find_parameter(c.parameter)->set(r.spec, out[i].back().value);
+            if (sim.status() == RunStatus::ok) {
+                r.record = sim.run();  // from the end of the ramp
+            } else {
+                r.record.status = sim.status();
+                r.record.message = sim.message();
+            }
         }
     }
     return out;

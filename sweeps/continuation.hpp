@@ -5,6 +5,7 @@
 #pragma once
 
 #include "engine/robot_spec.hpp"
+#include "engine/run_record.hpp"
 
 #include <string>
 #include <vector>
@@ -18,6 +19,15 @@ struct ContinuationSpec {
     double warmup = 120;              ///< s at the first value, from rest
     double settle = 60;               ///< s at each later value
     double window = 20;               ///< s at the end of each value that is averaged
+    double record = 0;                ///< s kept at the last value after the ramp, recorded as a run (0: none)
+};
+
+/// The recorded end of one continuation (ContinuationSpec::record > 0): the spec at the ramp's
+/// last value, its duration the whole continuation and its transient the ramp (so the run's
+/// statistics cover the recorded stretch), and the record of that stretch.
+struct ContinuationRun {
+    SimSpec spec;
+    RunRecord record;
 };
 
 /// The steady motion at one value of the ramp (means over the window).
@@ -34,9 +44,11 @@ struct ContinuationPoint {
 /// The values of the ramp, in order (start..stop, then back without repeating stop).
 std::vector<std::pair<double, int>> continuation_values(const ContinuationSpec& c);
 
-/// One continuation per case (cases in parallel; results independent of threads). Throws
+/// One continuation per case (cases in parallel; results independent of threads). With
+/// c.record > 0 and `runs`, also the recorded end of each (one per case, in order). Throws
 /// InvalidSpec for a bad spec or parameter.
 std::vector<std::vector<ContinuationPoint>> run_continuations(const std::vector<SimSpec>& cases,
-                                                              const ContinuationSpec& c, int threads = 0);
+                                                              const ContinuationSpec& c, int threads = 0,
+                                                              std::vector<ContinuationRun>* runs = nullptr);
 
 }  // namespace snake

@@ -144,4 +144,11 @@ out::Attrs root_attributes(const std::string& config_text) {
     return a;
 }
 
+out::Attrs whole_file_attributes(const std::string& command_text, std::size_t runs) {
+    out::Attrs a = root_attributes(command_text);
+    a["run_count"] = static_cast<std::int64_t>(runs);
+    a["complete"] = std::int64_t{1};
+    return a;
+}
+
 }  // namespace snake

@@ -22,5 +22,8 @@ out::Row to_summary_row(std::int64_t id, const SimSpec& spec, const RunRecord& r
 
 /// Root attributes: program, version, the config text (or command line), creation time.
 out::Attrs root_attributes(const std::string& config_text);
+/// root_attributes of a file written whole by one command (simulate, continuation
+/// --record-h5): its run count, and complete (nothing for --resume to do).
+out::Attrs whole_file_attributes(const std::string& command_text, std::size_t runs);
 
 }  // namespace snake

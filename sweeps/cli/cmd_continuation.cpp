@@ -10,6 +10,8 @@
 #include "sweeps/cli/spec_options.hpp"
 #include "sweeps/config_toml.hpp"
 #include "sweeps/continuation.hpp"
+#include "sweeps/run_to_h5.hpp"
+#include "output/h5_file.hpp"
 
 #include <cstdio>
 #include <sstream>
@@ -23,8 +25,9 @@ struct ContinuationArgs {
     std::string config;  ///< a TOML config with [continuation] (then no spec flags)
     SpecOptions spec;
     ContinuationSpec c;
-    bool one_way = false, json = false;
+    bool one_way = false, json = false, force = false;
     std::string vary, output;
+    std::string record_h5;  ///< --record-h5: the recorded end of every case
     int threads = 0;
 };
 
@@ -73,25 +76,62 @@ int run_continuation(const ContinuationArgs& args) {
         }
         if (!args.output.empty())
             if (const std::string why = bad_output(args.output, {args.config}); !why.empty()) throw CLI::ValidationError("-o", why);
+        if ((c.record > 0) != !args.record_h5.empty())
+            throw CLI::ValidationError("--record", "--record S and --record-h5 FILE.h5 go together");
+        if (!args.record_h5.empty()) {
+            if (const std::string why = bad_output(args.record_h5, {args.config, args.output}); !why.empty())
+                throw CLI::ValidationError("--record-h5", why);
+            if (out::file_exists(args.record_h5) && !args.force)
+                throw CLI::ValidationError("--record-h5", args.record_h5 + " exists (use --force to overwrite)");
+        }
     } catch (const CLI::ValidationError& e) {
         std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
         return kExitBadInput;
     }
     std::vector<std::vector<ContinuationPoint>> results;
+    std::vector<ContinuationRun> recorded;
     try {
-        results = run_continuations(cases.specs, c, args.threads);
+        results = run_continuations(cases.specs, c, args.threads, &recorded);
     } catch (const InvalidSpec& e) {
         std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
         return kExitBadInput;
     }
     const std::string case_name = cases.name();
     auto case_value = [&](std::size_t i) { return cases.value_text(i); };
+    const std::string ramp_text = " --parameter " + c.parameter + " --from " + exact(c.start) + " --to " + exact(c.stop) +
+                                  " --step " + exact(c.step) + " --warmup " + exact(c.warmup) + " --settle " +
+                                  exact(c.settle) + " --window " + exact(c.window) + (c.there_and_back ? "" : " --one-way");
+    if (!recorded.empty()) {
+        // one run per case: the recorded end, with the ramp that led there as an attribute
+        try {
+            out::AtomicPath path(args.record_h5);
+            {
+                const std::string cli = command_line("snakesweep continuation", args.spec) + ramp_text + " --record " +
+                                        exact(c.record) + (args.vary.empty() ? "" : " --vary " + args.vary);
+                out::H5File f = out::H5File::create(path.temp(), whole_file_attributes(cli, recorded.size()), summary_columns());
+                std::vector<out::Row> rows;
+                for (std::size_t i = 0; i < recorded.size(); ++i) {
+                    const auto id = static_cast<std::int64_t>(i);
+                    out::RunData run = to_run_data(id, recorded[i].spec, recorded[i].record);
+                    run.attrs["continuation"] = "reached by continuation:" + ramp_text + "; " + case_name + " = " +
+                                                case_value(i) + "; recorded " + exact(c.record) + " s at " + c.parameter +
+                                                " = " + exact(results[i].back().value);
+                    f.write_run(run);
+                    rows.push_back(to_summary_row(id, recorded[i].spec, recorded[i].record));
+                }
+                f.append_summary(rows);
+                f.flush();
+            }
+            path.commit();
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
+            return 1;
+        }
+    }
     if (!args.output.empty()) {
         std::ostringstream f;
-        f << "# " << command_line("snakesweep continuation", args.spec) << " --parameter "
-          << c.parameter << " --from " << exact(c.start) << " --to " << exact(c.stop) << " --step " << exact(c.step)
-          << " --warmup " << exact(c.warmup) << " --settle " << exact(c.settle) << " --window " << exact(c.window)
-          << (c.there_and_back ? "" : " --one-way") << (args.vary.empty() ? "" : " --vary " + args.vary)
+        f << "# " << command_line("snakesweep continuation", args.spec) << ramp_text
+          << (args.vary.empty() ? "" : " --vary " + args.vary)
           << (args.config.empty() ? "" : " (config " + args.config + ")") << "\n# warm-up "
           << exact(c.warmup) << " s from rest at the first value, then " << exact(c.settle)
           << " s at each value; means over its last " << exact(c.window) << " s\n";
@@ -154,6 +194,12 @@ CommandRunner add_continuation_command(CLI::App& app) {
     cmd->add_option("--warmup", c.warmup, "s at the first value, from rest")->capture_default_str();
     cmd->add_option("--settle", c.settle, "s at each later value")->capture_default_str();
     cmd->add_option("--window", c.window, "s at the end of each value that are averaged")->capture_default_str();
+    cmd->add_option("--record", c.record, "s kept at the last value after the ramp and recorded (with --record-h5)")
+        ->capture_default_str();
+    cmd->add_option("--record-h5", args->record_h5,
+                    "write the recorded end of every case as a run (omega(t), poses, ...; classify and plot it)")
+        ->type_name("FILE.h5");
+    cmd->add_flag("--force", args->force, "overwrite an existing --record-h5 file");
     cmd->add_option("--vary", args->vary, "one continuation per value of another parameter")->type_name("NAME=V1,V2,...");
     cmd->add_option("--threads", args->threads, "threads (default: all cores)");
     cmd->add_flag("--json", args->json, "JSON: one object per case with its points");

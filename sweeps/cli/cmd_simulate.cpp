@@ -88,7 +88,7 @@ CommandRunner add_simulate_command(CLI::App& app) {
         try {
             out::AtomicPath path(args->output);
             {
-                out::H5File f = out::H5File::create(path.temp(), root_attributes(cli), summary_columns());
+                out::H5File f = out::H5File::create(path.temp(), whole_file_attributes(cli, 1), summary_columns());
                 out::RunData run = to_run_data(0, spec, rec);
                 if (args->model) add_model_tests(model, run);
                 f.write_run(run);

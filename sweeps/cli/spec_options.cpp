@@ -100,7 +100,7 @@ void add_spec_options(CLI::App& app, SpecOptions& opts) {
         }
         h += "] (";
         for (std::size_t i = 0; i < fields.size(); ++i)
-            h += std::string(i ? ", " : "") + fields[i].name + " " + fields[i].units;
+            h += std::string(i ? ", " : "") + fields[i].name + (*fields[i].units ? std::string(" ") + fields[i].units : "");
         return h + "); repeatable";
     };
     app.add_option("--wall", opts.walls, object_help(wall_fields(), kWallRequired, "static wall"))
