@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# k_c(start) and k_c(cycle) against the number of cars (1..8, a = 1), against a (0.75..2,
-# 5 cars) and against the slope grade (5 cars, a = 1): a table (TSV) and a figure each, in
-# docs/kc/ (or the folder given by OUT=...). One `snakesweep kc --vary` per table; its cases
-# and trials run in parallel on all cores.
+# k_c(start) and k_c(cycle) against the number of cars (1..8, a = 1) and against a (0.75..2,
+# 5 cars): a table (TSV) and a figure each, in docs/kc/ (or the folder given by OUT=...). One
+# `snakesweep kc --vary` per table; its cases and trials run in parallel on all cores.
+# Against the slope's grade (5 cars, a = 1) k_c is the continuation's (no train climbs from
+# rest): one `snakesweep continuation` up the slope per k, then scripts/kc_climb.py.
 #   scripts/kc_tables.sh [cars|a|slope|all] [--quick]
 # --quick: k_c(start) only, tol 0.02 (about 10 min on 2 cores). Shorter trials are not quicker
 # in a useful way: near k_c a train needs more than 40 s to start (5 cars: 0.63 with 40 s
@@ -26,4 +27,10 @@ table() {  # name, then the kc arguments
 }
 case "$WHAT" in cars|all) table cars --a 1 --vary cars=1,2,3,4,5,6,7,8 ;; esac
 case "$WHAT" in a|all) table a --cars 5 --vary a=0.75,1,1.25,1.5,1.75,2 ;; esac
-case "$WHAT" in slope|all) table slope --cars 5 --a 1 --k-hi 3 --vary slope=-0.05,-0.025,0,0.025,0.05 ;; esac
+case "$WHAT" in slope|all)
+  STEP=$([ ${#QUICK[@]} -gt 0 ] && echo 0.01 || echo 0.005)
+  echo "kc_tables: slope (continuation up to 6 % in steps of $STEP)" >&2
+  "$BIN" continuation --cars 5 --a 1 --parameter slope --from 0 --to 0.06 --step "$STEP" --one-way \
+    --vary k=0.4,0.5,0.75,1,1.2,1.5,2,3 -o "$OUT/climb.tsv" > /dev/null
+  /usr/bin/python3 scripts/kc_climb.py "$OUT/climb.tsv" -o "$OUT/kc_slope.tsv" --figure "$OUT/kc_slope.png" ;;
+esac

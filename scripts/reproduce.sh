@@ -63,9 +63,15 @@ if want 2; then
         $BIN classify "$f" > /dev/null
         $PY scripts/plot_run.py "$f" -o "$OUT/mode_a$1_k$2.png" > /dev/null
     done
-    # (0.5, 0.5) does not start from rest: it is reached by lowering a from 1 at k = 0.5
+    # (0.5, 0.5) does not start from rest: it is reached by lowering a from 1 at k = 0.5; its
+    # omega(t) is the recorded end of that continuation (the last value kept, recorded)
     $BIN continuation --cars 5 --parameter a --from 1 --to 0.5 --step 0.1 --vary k=0.5 \
         $([ "$QUICK" = 1 ] && echo "--warmup 60 --settle 20 --window 10") -o "$OUT/mode_a0.5_k0.5_continuation.tsv" > /dev/null
+    $BIN continuation --cars 5 --parameter a --from 1 --to 0.5 --step 0.1 --one-way --vary k=0.5 \
+        $([ "$QUICK" = 1 ] && echo "--warmup 60 --settle 20 --window 10") --record $((D - T)) \
+        --record-h5 "$OUT/mode_a0.5_k0.5.h5" --force > /dev/null
+    $BIN classify "$OUT/mode_a0.5_k0.5.h5" > /dev/null
+    $PY scripts/plot_run.py "$OUT/mode_a0.5_k0.5.h5" -o "$OUT/mode_a0.5_k0.5.png" > /dev/null
     $BIN simulate --cars 5 --a 0.5 --k 0.5 --duration $D --transient $T --force -q -o "$OUT/mode_a0.5_k0.5_from_rest.h5"
     $BIN classify "$OUT/mode_a0.5_k0.5_from_rest.h5" > /dev/null
 fi
@@ -83,7 +89,7 @@ if want 3; then
 fi
 
 if want 4; then
-    say "4. ground traces: bouncing between walls, pushing boxes"
+    say "4. ground traces: bouncing between walls, pushing boxes, intersecting slopes"
     # the original's wall scene (fkubandt/wheeled_snake_robots, replica env = 1) in the train's frame
     $BIN simulate --cars 5 --k 2 --a 1 --duration 40 --transient 20 --force -q -o "$OUT/trace_walls.h5" \
         --wall 4.446,0,10,1.5707963267948966,0.3,1.5 --wall -4.854,0,8,1.5707963267948966,0.3,1
@@ -92,6 +98,9 @@ if want 4; then
     $BIN simulate --cars 5 --k 2 --a 1 --duration $([ "$QUICK" = 1 ] && echo 60 || echo 120) --transient 20 --force -q \
         -o "$OUT/trace_boxes.h5" --box 6,0,2.6179938779914944 --box 6,3,2.6179938779914944
     $PY scripts/plot_trace.py "$OUT/trace_boxes.h5" -o "$OUT/trace_boxes.png" > /dev/null
+    # intersecting slopes (the paper's Fig. 1, right): a 2 % slope between two 15 % flanks
+    $BIN run sweeps/examples/intersecting_slopes.toml -o "$OUT/trace_slopes.h5" --force -q
+    $PY scripts/plot_trace.py "$OUT/trace_slopes.h5" --at 0,30,60,90,120 -o "$OUT/trace_slopes.png" > /dev/null
 fi
 
 if want 5; then

@@ -130,7 +130,7 @@ TEST_CASE("an adaptive diagram is drawn on its full grid and beside the full swe
     CHECK_THAT(swapped.text(), Catch::Contains("does not cover its grid"));
 }
 
-TEST_CASE("plot_trace draws the ground trace with the cars and a box and refuses a run without poses", "[scripts]") {
+TEST_CASE("plot_trace draws the ground trace with the cars and a box and a ramp and refuses a run without poses", "[scripts]") {
     const std::string h5 = tmp("trace.h5"), png = tmp("trace.png");
     std::remove(h5.c_str());
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " simulate --cars 3 --k 2 --duration 6 --box 0.6,0,0 --wall 2,0,4,1.5708 -q -o " +
@@ -143,6 +143,15 @@ TEST_CASE("plot_trace draws the ground trace with the cars and a box and refuses
     CHECK(script("plot_trace.py", h5 + " --run 000009 -o " + png).status == 2);
     const Result none = script("plot_trace.py", tmp("no_such.h5") + " -o " + png);
     CHECK(none.status == 2);
+    // a ramp ahead: the ground's height shaded under the trace
+    const std::string ramp = tmp("trace_ramp.h5"), ramp_png = tmp("trace_ramp.png");
+    std::remove(ramp.c_str());
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " simulate --cars 3 --k 2 --duration 6 --ramp 0.5,0,0.3,0.05 -q -o " + ramp)
+                .status == 0);
+    const Result shaded = script("plot_trace.py", ramp + " -o " + ramp_png);
+    INFO(shaded.text());
+    CHECK(shaded.status == 0);
+    CHECK(colours(shaded) > colours(r));
 }
 
 TEST_CASE("animate writes a GIF of a run seen from above and refuses bad input", "[scripts]") {
@@ -216,4 +225,29 @@ TEST_CASE("plot_wheel draws a portrait and a bifurcation diagram and refuses the
     CHECK(lines(r.text()) == 1);
     CHECK(script("plot_wheel.py", "portrait " + tmp("no_such.csv") + " -o " + tmp("x.png")).status == 2);
     CHECK(script("plot_wheel.py", "portrait " + portrait + " -o " + tmp("x.jpg")).status == 2);
+}
+
+TEST_CASE("kc_climb finds the largest grade each k climbs and k_c of each grade from a continuation table", "[scripts]") {
+    const std::string in = tmp("climb.tsv"), out = tmp("kc_slope.tsv"), png = tmp("kc_slope.png");
+    std::ofstream f(in);
+    f << "# snakesweep continuation (made by hand for the test)\n# warm-up ...\n"
+         "k\tslope\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n";
+    // k = 0.5 climbs the flat only (at 1 % it runs across the slope); k = 1 up to 1 % (turned
+    // at 2 %; climbing again at 3 % does not count); k = 2 all four grades
+    const char* rows[] = {"0.5\t0\tout\t120\t28\t1.1\t1.1\t0", "0.5\t0.01\tout\t180\t30\t0.15\t1.0\t0",
+                          "1\t0\tout\t120\t31\t1.2\t1.25\t0",   "1\t0.01\tout\t180\t31\t1.0\t1.1\t0",
+                          "1\t0.02\tout\t240\t33\t-0.6\t0.9\t0", "1\t0.03\tout\t300\t33\t0.5\t0.6\t0",
+                          "2\t0\tout\t120\t30\t0.9\t0.9\t0",    "2\t0.01\tout\t180\t30\t0.9\t0.9\t0",
+                          "2\t0.02\tout\t240\t30\t0.7\t0.8\t0",  "2\t0.03\tout\t300\t30\t0.2\t0.3\t0",
+                          "2\t0.02\tback\t360\t30\t-0.9\t0.9\t0"};
+    for (const char* r : rows) f << r << "\n";
+    f.close();
+    const Result r = script("kc_climb.py", in + " -o " + out + " --figure " + png);
+    INFO(r.text());
+    REQUIRE(r.status == 0);
+    CHECK(colours(r) > 10);
+    const std::string t = slurp(out);
+    CHECK_THAT(t, Catch::Contains("\nk\tclimbs_to\tturned_at\n0.5\t0\t0.01\n1\t0.01\t0.02\n2\t0.03\tnan\n"));
+    CHECK_THAT(t, Catch::Contains("\ngrade\tkc_below\tkc_above\n0\tnan\t0.5\n0.01\t0.5\t1\n0.02\t1\t2\n0.03\t1\t2\n"));
+    CHECK(script("kc_climb.py", tmp("kc_err.txt") + " -o " + out).status == 2);
 }

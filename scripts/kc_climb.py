@@ -1,0 +1,135 @@
+#!/usr/bin/python3
+"""k_c against the slope's grade, from a continuation up the slope: the table that
+`snakesweep continuation --parameter slope --vary k=... -o C.tsv` writes (the train climbing
+from the flat, the grade raised step by step, its state carried). From rest no train climbs
+(it rolls down first, docs/kc.md), so on a slope k_c is the continuation's: the smallest k that
+climbs the grade when it arrives there climbing.
+
+    scripts/kc_climb.py C.tsv [--v-min 0.1] [--share 0.5] -o KC.tsv [--figure PICTURE.png]
+
+Climbing at a grade: the centre of mass moves up the slope faster than --v-min (m/s) and
+that is at least --share of its planar speed (not running across the slope). For each k the
+table gives the largest grade climbed without a break from the first value ("climbs_to") and
+the grade at which the train was turned round ("turned_at", nan if it climbed them all); then,
+for each grade, k_c as the bracket (k_below, k_above] of the ks of the table (nan: none
+climbs it, or the smallest does). Prints the picture's number of distinct colours.
+Exit status 2 for a file that is not such a table.
+"""
+import argparse
+import math
+import sys
+
+from plot_common import read_tsv
+
+WHO = "kc_climb"
+
+
+def read_table(path):
+    comments, header, body = read_tsv(path, WHO, lambda h: h[:3] == ["k", "slope", "leg"] and "v_slope" in h,
+                                      "a table of snakesweep continuation --parameter slope --vary k=...")
+    return comments, header, body
+
+
+def climbs(header, body, v_min, share):
+    """{k: [(grade, climbing), ...]} of the way out, in ramp order."""
+    iv, isp, ileg = header.index("v_slope"), header.index("speed"), header.index("leg")
+    out = {}
+    for r in body:
+        if r[ileg] != "out":
+            continue
+        v, speed = float(r[iv]), float(r[isp])
+        out.setdefault(float(r[0]), []).append((float(r[1]), v > v_min and v >= share * speed))
+    return out
+
+
+def summary(table):
+    """{k: (climbs_to, turned_at)}: the last grade of the unbroken climbing run from the start."""
+    out = {}
+    for k, points in table.items():
+        climbed, turned = math.nan, math.nan
+        for grade, ok in points:
+            if not ok:
+                turned = grade
+                break
+            climbed = grade
+        out[k] = (climbed, turned)
+    return out
+
+
+def kc_of_grade(per_k, grades):
+    """For each grade: (k_below, k_above] with k_above the smallest k of the table that climbs
+    it (and every larger k of the table too), k_below the next smaller k."""
+    ks = sorted(per_k)
+    rows = []
+    for g in grades:
+        ok = [not math.isnan(per_k[k][0]) and per_k[k][0] >= g - 1e-12 for k in ks]
+        above = math.nan
+        for i in range(len(ks) - 1, -1, -1):  # from the top: the run of climbing ks
+            if not ok[i]:
+                break
+            above = ks[i]
+        below = math.nan
+        if not math.isnan(above) and ks.index(above) > 0:
+            below = ks[ks.index(above) - 1]
+        rows.append((g, below, above))
+    return rows
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("table")
+    p.add_argument("--v-min", type=float, default=0.1)
+    p.add_argument("--share", type=float, default=0.5)
+    p.add_argument("-o", "--output", required=True)
+    p.add_argument("--figure")
+    a = p.parse_args()
+    comments, header, body = read_table(a.table)
+    table = climbs(header, body, a.v_min, a.share)
+    if not table:
+        print(f"{WHO}: error: {a.table}: no rows of the way out", file=sys.stderr)
+        sys.exit(2)
+    per_k = summary(table)
+    grades = sorted({g for pts in table.values() for g, _ in pts})
+    lines = [f"# scripts/kc_climb.py {a.table} --v-min {a.v_min} --share {a.share}"]
+    lines += ["# from: " + c for c in comments]
+    lines.append(f"# climbing: velocity up the slope > {a.v_min} m/s and >= {a.share} of the planar speed")
+    lines.append("k\tclimbs_to\tturned_at")
+    lines += [f"{k:g}\t{per_k[k][0]:g}\t{per_k[k][1]:g}" for k in sorted(per_k)]
+    lines.append("")
+    lines.append("grade\tkc_below\tkc_above")
+    kc = kc_of_grade(per_k, grades)
+    lines += [f"{g:g}\t{lo:g}\t{hi:g}" for g, lo, hi in kc]
+    with open(a.output, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"{WHO}: {a.output}: {len(per_k)} ks, {len(grades)} grades")
+    if a.figure:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        import numpy as np
+        from plot_common import save_and_count
+
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ks = sorted(per_k)
+        for k in ks:
+            pts = table[k]
+            ax.scatter([100 * g for g, ok in pts if ok], [k] * sum(ok for _, ok in pts), marker="^", color="tab:green",
+                       s=18, label="climbs" if k == ks[0] else None)
+            ax.scatter([100 * g for g, ok in pts if not ok], [k] * sum(not ok for _, ok in pts), marker="v",
+                       color="tab:red", s=18, label="turned round / rolls down" if k == ks[0] else None)
+        g = np.array([r[0] for r in kc])
+        hi = np.array([r[2] for r in kc])
+        ok = np.isfinite(hi)
+        if ok.any():
+            ax.step(100 * g[ok], hi[ok], where="post", color="k", lw=1.2, label="$k_c$(grade): smallest k that climbs")
+        ax.set_xlabel("grade (%)")
+        ax.set_ylabel("$k$ (N)")
+        ax.legend(fontsize=8)
+        if comments:
+            ax.set_title(comments[0][:140], fontsize=5)
+        save_and_count(fig, a.figure, WHO)
+
+
+if __name__ == "__main__":
+    main()
