@@ -227,27 +227,39 @@ TEST_CASE("plot_wheel draws a portrait and a bifurcation diagram and refuses the
     CHECK(script("plot_wheel.py", "portrait " + portrait + " -o " + tmp("x.jpg")).status == 2);
 }
 
-TEST_CASE("kc_climb finds the largest grade each k climbs and k_c of each grade from a continuation table", "[scripts]") {
-    const std::string in = tmp("climb.tsv"), out = tmp("kc_slope.tsv"), png = tmp("kc_slope.png");
-    std::ofstream f(in);
-    f << "# snakesweep continuation (made by hand for the test)\n# warm-up ...\n"
-         "k\tslope\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n";
+TEST_CASE("kc_climb finds the largest grade each k climbs and k_c of each grade from continuation tables", "[scripts]") {
+    const std::string up = tmp("climb.tsv"), down = tmp("climb_down.tsv"), out = tmp("kc_slope.tsv"), png = tmp("kc_slope.png");
+    const char* header = "# snakesweep continuation (made by hand for the test)\n# warm-up ...\n"
+                         "k\tslope\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n";
+    std::ofstream f(up);
+    f << header;
     // k = 0.5 climbs the flat only (at 1 % it runs across the slope); k = 1 up to 1 % (turned
-    // at 2 %; climbing again at 3 % does not count); k = 2 all four grades
+    // at 2 %; climbing again at 3 % does not count); k = 2 all four grades; k = 3 runs towards
+    // -x on the flat, so its climb is in the table of negated grades
     const char* rows[] = {"0.5\t0\tout\t120\t28\t1.1\t1.1\t0", "0.5\t0.01\tout\t180\t30\t0.15\t1.0\t0",
                           "1\t0\tout\t120\t31\t1.2\t1.25\t0",   "1\t0.01\tout\t180\t31\t1.0\t1.1\t0",
                           "1\t0.02\tout\t240\t33\t-0.6\t0.9\t0", "1\t0.03\tout\t300\t33\t0.5\t0.6\t0",
                           "2\t0\tout\t120\t30\t0.9\t0.9\t0",    "2\t0.01\tout\t180\t30\t0.9\t0.9\t0",
                           "2\t0.02\tout\t240\t30\t0.7\t0.8\t0",  "2\t0.03\tout\t300\t30\t0.2\t0.3\t0",
-                          "2\t0.02\tback\t360\t30\t-0.9\t0.9\t0"};
+                          "2\t0.02\tback\t360\t30\t-0.9\t0.9\t0", "3\t0\tout\t120\t40\t-1.0\t1.0\t0",
+                          "3\t0.01\tout\t180\t40\t-1.1\t1.1\t0"};
     for (const char* r : rows) f << r << "\n";
     f.close();
-    const Result r = script("kc_climb.py", in + " -o " + out + " --figure " + png);
+    std::ofstream g(down);
+    g << header << "3\t0\tout\t120\t40\t-1.0\t1.0\t0\n3\t-0.01\tout\t180\t40\t-0.9\t1.0\t0\n"
+      << "3\t-0.02\tout\t240\t40\t0.5\t1.0\t0\n1\t0\tout\t120\t31\t1.2\t1.25\t0\n";
+    g.close();
+    const Result r = script("kc_climb.py", up + " " + down + " -o " + out + " --figure " + png);
     INFO(r.text());
     REQUIRE(r.status == 0);
     CHECK(colours(r) > 10);
     const std::string t = slurp(out);
-    CHECK_THAT(t, Catch::Contains("\nk\tclimbs_to\tturned_at\n0.5\t0\t0.01\n1\t0.01\t0.02\n2\t0.03\tnan\n"));
-    CHECK_THAT(t, Catch::Contains("\ngrade\tkc_below\tkc_above\n0\tnan\t0.5\n0.01\t0.5\t1\n0.02\t1\t2\n0.03\t1\t2\n"));
+    CHECK_THAT(t, Catch::Contains("\nk\tclimbs_to\tturned_at\tuphill\n0.5\t0\t0.01\t+x\n1\t0.01\t0.02\t+x\n"
+                                  "2\t0.03\tnan\t+x\n3\t0.01\t0.02\t-x\n"));
+    CHECK_THAT(t, Catch::Contains("\ngrade\tkc_below\tkc_above\tfail_above\n0\tnan\t0.5\t-\n0.01\t0.5\t1\t-\n"
+                                  "0.02\t1\t2\t3\n0.03\t1\t2\t3\n"));
+    // without the table of negated grades k = 3 climbs nothing (it runs downhill)
+    REQUIRE(script("kc_climb.py", up + " -o " + out).status == 0);
+    CHECK_THAT(slurp(out), Catch::Contains("\n3\tnan\t0\t+x\n"));
     CHECK(script("kc_climb.py", tmp("kc_err.txt") + " -o " + out).status == 2);
 }

@@ -7,26 +7,32 @@
 
 #include <algorithm>
 
-TEST_CASE("intersecting slopes: the train climbs the main slope into a flank and is turned round", "[sweeps][examples][ramp]") {
+TEST_CASE("intersecting slopes: the train climbs into a flank and then shuttles across the channel reversing at each flank", "[sweeps][examples][ramp]") {
     const snake::SweepConfig c = snake::load_config(SNAKESWEEP_SOURCE_DIR "/sweeps/examples/intersecting_slopes.toml");
     REQUIRE(c.run_count() == 1);
     snake::SimSpec s = c.run_spec(0);
     REQUIRE(s.arena.ramps.size() == 3);
-    s.numerics.duration = 45;  // the first reversal (at about 30 s)
+    s.numerics.duration = 50;
     s.numerics.transient = 0;
     const auto r = snake::simulate(s);
     REQUIRE(r.status == snake::RunStatus::ok);
     std::size_t top = 0;  // the sample where the head is furthest up the main slope
     double max_abs_y = 0;
+    int crossings = 0, side = 0;  // channel crossings: from one flank's foot (|y| > 1.5 m) to the other's
     for (std::size_t i = 0; i < r.samples(); ++i) {
-        if (r.head_pose[4 * i] > r.head_pose[4 * top]) top = i;
-        max_abs_y = std::max(max_abs_y, std::abs(r.head_pose[4 * i + 1]));
+        const double x = r.head_pose[4 * i], y = r.head_pose[4 * i + 1];
+        if (x > r.head_pose[4 * top]) top = i;
+        max_abs_y = std::max(max_abs_y, std::abs(y));
+        const int now = y > 1.5 ? 1 : y < -1.5 ? -1 : 0;
+        if (now != 0 && side != 0 && now != side) ++crossings;
+        if (now != 0) side = now;
     }
     const double x_top = r.head_pose[4 * top], x_end = r.head_pose[4 * (r.samples() - 1)];
     INFO("head furthest up at x = " << x_top << " (t = " << r.t[top] << " s), |y| up to " << max_abs_y
-                                    << ", at the end x = " << x_end);
+                                    << ", at the end x = " << x_end << ", " << crossings << " channel crossings");
     CHECK(x_top > 6.0);          // it climbed the 2 % slope (foot at x = 1)
     CHECK(max_abs_y > 2.0);      // onto a flank (foot lines at y = +-2)
-    CHECK(max_abs_y < 6.0);      // but not over it (15 %: 0.6 m up at |y| = 6)
+    CHECK(max_abs_y < 3.5);      // never over one (30 %: 0.45 m up at |y| = 3.5)
     CHECK(x_end < x_top - 3.0);  // turned round: back down the slope
+    CHECK(crossings >= 2);       // and reversed at the flanks, from one to the other and back
 }
