@@ -134,7 +134,7 @@ def main():
         import numpy as np
         from plot_common import save_and_count
 
-        fig, ax = plt.subplots(figsize=(6, 4))
+        fig, ax = plt.subplots(figsize=(8, 4))
         ks = sorted(per_k)
         for k in ks:
             pts = table[k]
@@ -149,7 +149,8 @@ def main():
             ax.step(100 * g[ok], hi[ok], where="post", color="k", lw=1.2, label="$k_c$(grade): smallest k that climbs")
         ax.set_xlabel("grade (%)")
         ax.set_ylabel("$k$ (N)")
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+        fig.tight_layout()
         if comments:
             ax.set_title(comments[0][:140], fontsize=5)
         save_and_count(fig, a.figure, WHO)

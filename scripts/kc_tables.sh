@@ -30,7 +30,12 @@ case "$WHAT" in a|all) table a --cars 5 --vary a=0.75,1,1.25,1.5,1.75,2 ;; esac
 case "$WHAT" in slope|all)
   STEP=$([ ${#QUICK[@]} -gt 0 ] && echo 0.01 || echo 0.005)
   echo "kc_tables: slope (continuation up to 6 % in steps of $STEP)" >&2
-  "$BIN" continuation --cars 5 --a 1 --parameter slope --from 0 --to 0.06 --step "$STEP" --one-way \
-    --vary k=0.4,0.5,0.75,1,1.2,1.5,2,3 -o "$OUT/climb.tsv" > /dev/null
-  /usr/bin/python3 scripts/kc_climb.py "$OUT/climb.tsv" -o "$OUT/kc_slope.tsv" --figure "$OUT/kc_slope.png" ;;
+  # both ways: a train runs towards +x or -x on the flat; each k climbs in the direction it runs
+  for dir in up down; do
+    to=$([ $dir = up ] && echo 0.06 || echo -0.06)
+    "$BIN" continuation --cars 5 --a 1 --parameter slope --from 0 --to $to --step "$STEP" --one-way \
+      --vary k=0.4,0.5,0.75,1,1.2,1.5,2,3 -o "$OUT/climb_$dir.tsv" > /dev/null
+  done
+  /usr/bin/python3 scripts/kc_climb.py "$OUT/climb_up.tsv" "$OUT/climb_down.tsv" -o "$OUT/kc_slope.tsv" \
+    --figure "$OUT/kc_slope.png" ;;
 esac
