@@ -42,6 +42,20 @@ btScalar SlipSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, in
                                                   const btContactSolverInfo& info, btIDebugDraw* debugDrawer) {
     const btScalar r = btSequentialImpulseConstraintSolver::solveGroupCacheFriendlySetup(
         bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+    // Bullet's friction rows take the velocity error without this step's applied torques
+    // (btSequentialImpulseConstraintSolver::setupFrictionConstraint adds the external force
+    // impulse but not the external torque impulse, which its normal rows and joints include):
+    // the ground then answers a wheel's drive torque one step late. Add the missing term, so
+    // that every row solves for the velocity the step ends with, as ODE's LCP does.
+    for (int i = 0; i < m_tmpSolverContactFrictionConstraintPool.size(); ++i) {
+        btSolverConstraint& c = m_tmpSolverContactFrictionConstraintPool[i];
+        const btSolverBody& a = m_tmpSolverBodyPool[c.m_solverBodyIdA];
+        const btSolverBody& b = m_tmpSolverBodyPool[c.m_solverBodyIdB];
+        double missing = 0;  // m/s, the rows' relative velocity from the torque impulses
+        if (a.m_originalBody) missing += c.m_relpos1CrossNormal.dot(a.m_externalTorqueImpulse);
+        if (b.m_originalBody) missing += c.m_relpos2CrossNormal.dot(b.m_externalTorqueImpulse);
+        c.m_rhs -= missing * c.m_jacDiagABInv;
+    }
     if (slip > 0) {
         const double s = slip / info.m_timeStep;  // the row's compliance in impulse units
         for (int i = 0; i < m_tmpSolverContactFrictionConstraintPool.size(); ++i) {

@@ -75,9 +75,9 @@ TEST_CASE("k_c(start) of one car is bracketed to the tolerance and confirmed by 
     CHECK(s.below < s.above);
     CHECK(s.above - s.below <= o.tol + 1e-12);
     // Pinned (snakesweep kc --cars 1 --a 1 --k-hi 1 --tol 0.02 --trial 20 --settle 16 --window 8
-    // --step 0.05 gave start (0.390625, 0.40625], cycle (0.15625, 0.16875]): a change of the
+    // --step 0.05 gave start (0.34375, 0.359375], cycle (0.121875, 0.134375]): a change of the
     // engine that moves k_c by more than the tolerance fails here.
-    CHECK(s.value() == Approx(0.398).margin(0.02));
+    CHECK(s.value() == Approx(0.3516).margin(0.02));
     CHECK(from_rest(one_car(), s.above, o.criterion).started(o.criterion));
     CHECK_FALSE(from_rest(one_car(), s.below, o.criterion).started(o.criterion));
     // The moving train keeps its limit cycle below where it can start: hysteresis.
@@ -86,7 +86,7 @@ TEST_CASE("k_c(start) of one car is bracketed to the tolerance and confirmed by 
     REQUIRE(c.found());
     CHECK(c.above - c.below <= o.tol + 1e-12);
     CHECK(c.above <= s.above);
-    CHECK(c.value() == Approx(0.1625).margin(0.03));
+    CHECK(c.value() == Approx(0.1281).margin(0.03));
     CHECK(c.trials > 0);
     CHECK(c.simulated > o.criterion.trial);
 }

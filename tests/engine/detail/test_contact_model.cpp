@@ -1,6 +1,7 @@
 // The contact model of the original (engine/detail/contact_model.hpp) against analytic
 // values: a friction row with slip creeps at v = slip F; a cylinder touches a plane at the
-// lowest point of each rim edge; two rim contacts resist a wheel's spin about the normal.
+// lowest point of each rim edge; two rim contacts resist a wheel's spin about the normal; the
+// ground answers a drive torque in the step it is applied.
 #include "engine/detail/bullet_world.hpp"
 #include "engine/detail/contact_model.hpp"
 #include "engine/simulation.hpp"
@@ -132,4 +133,29 @@ TEST_CASE("two rim contacts resist a wheel's spin about the normal", "[engine][c
     // the implicit step decays by 1 / (1 + dt / tau) per step
     CHECK(omega == Approx(omega0 * std::pow(1.0 / (1.0 + 0.001 / tau), 10)).epsilon(0.05));
     CHECK(omega < 0.6 * omega0);
+}
+
+TEST_CASE("the ground answers a wheel's drive torque in the same step", "[engine][contact]") {
+    // A wheel at rest on its rim, a torque tau about its axle for one step dt. As in ODE's LCP,
+    // the friction impulse P of that step already sees the torque: the contact points creep at
+    // v_c = v - omega R = -(slip / 2) P / dt (two rim contacts), with v = P / m and
+    // omega = (tau dt - R P) / I, so P (1/m + R^2/I + slip / (2 dt)) = R tau dt / I. Bullet's own
+    // friction rows leave this step's torques out (they answer one step late): P = 0, v = 0.
+    const double slip = 0.02, w = 0.1, R = 0.04, m = 0.1, dt = 0.001;  // a wide wheel: it stands
+    Bench b(slip);
+    btRigidBody* wheel = b.cylinder(b.w.make_shape<btCylinderShape>(btVector3(R, w / 2, R)), m,
+                                    snake::yaw_pose(0, 0, R - 0.001 - m * 9.8 / 2 / 2000, 0));
+    b.step(200);  // settled
+    wheel->setLinearVelocity(btVector3(0, 0, 0));
+    wheel->setAngularVelocity(btVector3(0, 0, 0));
+    const double tau = 1e-3;  // N m; the friction force it asks is far below mu N
+    wheel->applyTorque(btVector3(0, tau, 0));  // about the axle (+y): the wheel rolls along +x
+    b.step(1);
+    const double I = m * R * R / 2;
+    const double P = R * tau * dt / I / (1 / m + R * R / I + slip / 2 / dt);
+    const double v = wheel->getLinearVelocity().x(), omega = wheel->getAngularVelocity().y();
+    INFO("v " << v << " m/s, omega " << omega << " rad/s, expected |v| " << P / m);
+    CHECK(std::fabs(v) == Approx(P / m).epsilon(0.03));
+    CHECK(v * omega > 0);                                                      // rolling, not spinning in place
+    CHECK(std::fabs(omega) == Approx((tau * dt - R * P) / I).epsilon(0.03));
 }
