@@ -13,7 +13,8 @@ DOWN.tsv, the same continuation with the grades negated (uphill towards -x), ser
 others: for each k the table in whose uphill direction the train runs at the first value.
 
 Climbing at a grade: the centre of mass moves up the slope faster than --v-min (m/s) and
-that is at least --share of its planar speed (not running across the slope). For each k the
+that is at least --share of its planar speed (not running across the slope; on the flat,
+moving the uphill way is enough: a strongly snaking train has a small share there). For each k the
 table gives the largest grade climbed without a break from the first value ("climbs_to"), the
 grade at which the train was turned round ("turned_at", nan if it climbed them all) and the
 uphill direction used (+x or -x); then, for each grade, k_c as the bracket (k_below, k_above]
@@ -46,7 +47,9 @@ def climbs(header, body, v_min, share, sign=1.0):
         if r[ileg] != "out":
             continue
         v, speed = sign * float(r[iv]), float(r[isp])
-        out.setdefault(float(r[0]), []).append((sign * float(r[1]) + 0.0, v > v_min and v >= share * speed))
+        grade = sign * float(r[1]) + 0.0
+        # on the flat there is no slope to run across: moving the uphill way is enough
+        out.setdefault(float(r[0]), []).append((grade, v > v_min and (grade == 0 or v >= share * speed)))
     return out
 
 

@@ -236,7 +236,8 @@ TEST_CASE("kc_climb finds the largest grade each k climbs and k_c of each grade 
     // k = 0.5 climbs the flat only (at 1 % it runs across the slope); k = 1 up to 1 % (turned
     // at 2 %; climbing again at 3 % does not count); k = 2 all four grades; k = 3 runs towards
     // -x on the flat, so its climb is in the table of negated grades
-    const char* rows[] = {"0.5\t0\tout\t120\t28\t1.1\t1.1\t0", "0.5\t0.01\tout\t180\t30\t0.15\t1.0\t0",
+    // (on the flat its forward speed is only a third of its planar speed: that is enough there)
+    const char* rows[] = {"0.5\t0\tout\t120\t28\t0.5\t1.5\t0", "0.5\t0.01\tout\t180\t30\t0.15\t1.0\t0",
                           "1\t0\tout\t120\t31\t1.2\t1.25\t0",   "1\t0.01\tout\t180\t31\t1.0\t1.1\t0",
                           "1\t0.02\tout\t240\t33\t-0.6\t0.9\t0", "1\t0.03\tout\t300\t33\t0.5\t0.6\t0",
                           "2\t0\tout\t120\t30\t0.9\t0.9\t0",    "2\t0.01\tout\t180\t30\t0.9\t0.9\t0",

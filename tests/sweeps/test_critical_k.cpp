@@ -133,7 +133,8 @@ TEST_CASE("k_c refuses bad options and per-car k or a and says when the interval
 TEST_CASE("k_c of 5 cars on flat ground with a = 1 stays where snakesweep measured it", "[kc][slow]") {
     // snakesweep kc --cars 5 --a 1 --json (the default criterion: 120 s trials from rest, a
     // continuation in steps of 0.02 N of 60 s each, 20 s windows, 60 s horizon from rest, hold 0.9 in the continuation, tol 0.005) gave
-    // start (0.388671875, 0.390625] and cycle (0.100625, 0.105625] (5 min on 2 cores).
+    // start (0.3359375, 0.337890625] and cycle (0.102890625, 0.107890625] (5 min on 2 cores;
+    // before the friction rows saw the step's torques: start 0.3896, cycle 0.1031).
     SimSpec five;
     find_parameter("cars")->set(five, 5);
     find_parameter("a")->set(five, 1);
@@ -141,6 +142,6 @@ TEST_CASE("k_c of 5 cars on flat ground with a = 1 stays where snakesweep measur
     INFO(r[0].start.note << " / " << r[0].cycle.note);
     REQUIRE(r[0].start.found());
     REQUIRE(r[0].cycle.found());
-    CHECK(r[0].start.value() == Approx(0.3896).margin(0.01));
-    CHECK(r[0].cycle.value() == Approx(0.1031).margin(0.01));
+    CHECK(r[0].start.value() == Approx(0.3369).margin(0.01));
+    CHECK(r[0].cycle.value() == Approx(0.1054).margin(0.01));
 }
