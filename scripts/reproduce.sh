@@ -104,7 +104,7 @@ if want 4; then
 fi
 
 if want 5; then
-    say "5. a heterogeneous train: cars 2-4 with k = 0.2, below k_c = 0.39, and the all-0.2 train"
+    say "5. a heterogeneous train: cars 2-4 with k = 0.2, below k_c = 0.34, and the all-0.2 train"
     $BIN simulate --cars 5 --car-k 2,0.2,0.2,0.2,2 --duration $D --transient $T --force -q -o "$OUT/hetero.h5"
     $BIN simulate --cars 5 --car-k 0.2,0.2,0.2,0.2,0.2 --duration $D --transient $T --force -q -o "$OUT/hetero_all_sub.h5"
     $PY scripts/plot_run.py "$OUT/hetero.h5" -o "$OUT/hetero.png" > /dev/null
