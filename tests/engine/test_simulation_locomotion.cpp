@@ -54,7 +54,7 @@ TEST_CASE("5 cars with a = 1 and k = 2 on flat ground move and the mirrored star
 }
 
 TEST_CASE("below the critical k the train does not move and above it it does", "[engine][physics][locomotion]") {
-    // a = 1: locomotion from rest sets in between k = 0.35 and k = 0.4 (docs/fidelity.md;
+    // a = 1: locomotion from rest sets in between k = 0.33 and k = 0.34 (docs/fidelity.md;
     // the replica of the original: between 0.34 and 0.35).
     SimSpec below = five_cars(1, 0.3, false), above = five_cars(1, 0.45, false);
     for (SimSpec* s : {&below, &above}) {
