@@ -144,11 +144,19 @@ out::Attrs root_attributes(const std::string& config_text) {
     return a;
 }
 
-out::Attrs whole_file_attributes(const std::string& command_text, std::size_t runs) {
+void write_whole_file(const std::string& path, const std::string& command_text, const std::vector<out::RunData>& runs,
+                      const std::vector<out::Row>& rows) {
     out::Attrs a = root_attributes(command_text);
-    a["run_count"] = static_cast<std::int64_t>(runs);
+    a["run_count"] = static_cast<std::int64_t>(runs.size());
     a["complete"] = std::int64_t{1};
-    return a;
+    out::AtomicPath file(path);
+    {
+        out::H5File f = out::H5File::create(file.temp(), a, summary_columns());
+        for (const out::RunData& run : runs) f.write_run(run);
+        f.append_summary(rows);
+        f.flush();
+    }
+    file.commit();
 }
 
 }  // namespace snake

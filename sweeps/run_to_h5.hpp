@@ -22,8 +22,11 @@ out::Row to_summary_row(std::int64_t id, const SimSpec& spec, const RunRecord& r
 
 /// Root attributes: program, version, the config text (or command line), creation time.
 out::Attrs root_attributes(const std::string& config_text);
-/// root_attributes of a file written whole by one command (simulate, continuation
-/// --record-h5): its run count, and complete (nothing for --resume to do).
-out::Attrs whole_file_attributes(const std::string& command_text, std::size_t runs);
+/// Writes `path` whole, atomically (path.partial, renamed when complete), for a command that
+/// makes all its runs at once (simulate, continuation --record-h5): root_attributes with the
+/// run count and complete (nothing for --resume to do), every run and its summary row.
+/// Throws on an I/O error (nothing is left at `path`).
+void write_whole_file(const std::string& path, const std::string& command_text, const std::vector<out::RunData>& runs,
+                      const std::vector<out::Row>& rows);
 
 }  // namespace snake

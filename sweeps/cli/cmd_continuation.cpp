@@ -11,7 +11,6 @@
 #include "sweeps/config_toml.hpp"
 #include "sweeps/continuation.hpp"
 #include "sweeps/run_to_h5.hpp"
-#include "output/h5_file.hpp"
 
 #include <cstdio>
 #include <sstream>
@@ -104,25 +103,19 @@ int run_continuation(const ContinuationArgs& args) {
     if (!recorded.empty()) {
         // one run per case: the recorded end, with the ramp that led there as an attribute
         try {
-            out::AtomicPath path(args.record_h5);
-            {
-                const std::string cli = command_line("snakesweep continuation", args.spec) + ramp_text + " --record " +
-                                        exact(c.record) + (args.vary.empty() ? "" : " --vary " + args.vary);
-                out::H5File f = out::H5File::create(path.temp(), whole_file_attributes(cli, recorded.size()), summary_columns());
-                std::vector<out::Row> rows;
-                for (std::size_t i = 0; i < recorded.size(); ++i) {
-                    const auto id = static_cast<std::int64_t>(i);
-                    out::RunData run = to_run_data(id, recorded[i].spec, recorded[i].record);
-                    run.attrs["continuation"] = "reached by continuation:" + ramp_text + "; " + case_name + " = " +
-                                                case_value(i) + "; recorded " + exact(c.record) + " s at " + c.parameter +
-                                                " = " + exact(results[i].back().value);
-                    f.write_run(run);
-                    rows.push_back(to_summary_row(id, recorded[i].spec, recorded[i].record));
-                }
-                f.append_summary(rows);
-                f.flush();
+            const std::string cli = command_line("snakesweep continuation", args.spec) + ramp_text + " --record " +
+                                    exact(c.record) + (args.vary.empty() ? "" : " --vary " + args.vary);
+            std::vector<out::RunData> runs;
+            std::vector<out::Row> rows;
+            for (std::size_t i = 0; i < recorded.size(); ++i) {
+                const auto id = static_cast<std::int64_t>(i);
+                runs.push_back(to_run_data(id, recorded[i].spec, recorded[i].record));
+                runs.back().attrs["continuation"] = "reached by continuation:" + ramp_text + "; " + case_name + " = " +
+                                                    case_value(i) + "; recorded " + exact(c.record) + " s at " +
+                                                    c.parameter + " = " + exact(results[i].back().value);
+                rows.push_back(to_summary_row(id, recorded[i].spec, recorded[i].record));
             }
-            path.commit();
+            write_whole_file(args.record_h5, cli, runs, rows);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
             return 1;

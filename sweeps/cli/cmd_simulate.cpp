@@ -86,16 +86,9 @@ CommandRunner add_simulate_command(CLI::App& app) {
             model = model_tests(spec, mo);
         }
         try {
-            out::AtomicPath path(args->output);
-            {
-                out::H5File f = out::H5File::create(path.temp(), whole_file_attributes(cli, 1), summary_columns());
-                out::RunData run = to_run_data(0, spec, rec);
-                if (args->model) add_model_tests(model, run);
-                f.write_run(run);
-                f.append_summary({to_summary_row(0, spec, rec)});
-                f.flush();
-            }
-            path.commit();
+            out::RunData run = to_run_data(0, spec, rec);
+            if (args->model) add_model_tests(model, run);
+            write_whole_file(args->output, cli, {run}, {to_summary_row(0, spec, rec)});
         } catch (const std::exception& e) {
             std::fprintf(stderr, "snakesweep simulate: error: %s\n", e.what());
             return 1;
