@@ -13,7 +13,8 @@ columns of docs/fidelity.md are measured the same way:
   onset           first time the last joint's yaw swings over 0.05 rad in a 1 s bin   s
   course          mean |omega| in 4 s bins over the first 60 s              rad/s
 
-Usage (called by the scripts): cases.py oracle-commands | header | oracle-stats NAME STDOUT CSV CMD
+Usage (called by the scripts): cases.py oracle-commands | oracle-ensemble-commands | header |
+  ensemble-header | oracle-stats NAME[:MEMBER] STDOUT CSV CMD
 """
 import sys
 
@@ -32,6 +33,17 @@ for _n in [2, 3]:
     CASES[f"cars{_n}_k1"] = (1.0, 1.0, _n, 0.0)
 for _g in [0.05, -0.05]:
     CASES[f"grade{_g:+g}_k1.2"] = (1.2, 1.0, 5, _g)
+
+# Rows where the train settles in one of several coexisting states (found by replicas of
+# snakesweep's runs: the state depends on a 1e-3 rad change of the start). For these the table
+# also compares ensembles: snakesweep's replicas (seed 0 .. MEMBERS-1: every wheel's start
+# angle shifted by ~1e-3 rad) against the replica of the original given the same number of
+# small yaw kicks early in the acceleration (kickT = 1 s, kickW in KICKS rad/s added to the
+# middle car's yaw rate; none for member 0).
+ENSEMBLE = ["k1.5", "k3", "k5", "a0.75_k2", "a1.5_k2"]
+KICKS = [0.0, 0.01, -0.01, 0.03, -0.03]
+MEMBERS = len(KICKS)
+ENSEMBLE_COLUMNS = ["case", "member", "mean_abs_omega", "mode", "yaw_freq", "command"]
 
 COLUMNS = ["case", "k", "a", "cars", "grade", "mean_abs_omega", "v_up", "yaw_amp", "yaw_freq", "mode", "onset",
            "course", "command"]
@@ -94,6 +106,15 @@ def stats(t, omega, head_xy, uphill, yaw):
     return out
 
 
+def oracle_member_args(case, member):
+    kick = KICKS[member]
+    return oracle_args(case) + ([f"kickT=1", f"kickW={kick:g}"] if kick != 0 else [])
+
+
+def ensemble_row(case, member, st, command):
+    return "\t".join([case, str(member), f"{st['mean_abs_omega']:.3f}", st["mode"], f"{st['yaw_freq']:.3f}", command])
+
+
 def row(case, st, command):
     k, a, cars, grade = CASES[case]
     vals = [case, f"{k:g}", f"{a:g}", str(cars), f"{grade:g}", f"{st['mean_abs_omega']:.3f}", f"{st['v_up']:.4f}",
@@ -116,11 +137,17 @@ def main(argv):
     if cmd == "oracle-commands":
         for c in CASES:
             print(c, *oracle_args(c))
+    elif cmd == "oracle-ensemble-commands":
+        for c in ENSEMBLE:
+            for m in range(MEMBERS):
+                print(f"{c}:{m}", *oracle_member_args(c, m))
     elif cmd == "header":
         print("\t".join(COLUMNS))
+    elif cmd == "ensemble-header":
+        print("\t".join(ENSEMBLE_COLUMNS))
     elif cmd == "oracle-stats":
         case, stdout_path, csv_path, command = argv[2:6]
-        cars = CASES[case][2]
+        cars = CASES[case.split(":")[0]][2]
         d = np.loadtxt(csv_path, delimiter=",", ndmin=2)
         t = d[:, 0]
         nw = 2 * cars
@@ -131,7 +158,11 @@ def main(argv):
         result = [l for l in open(stdout_path) if l.startswith("RESULT")]
         if not result:
             sys.exit(f"{case}: no RESULT line in {stdout_path}")
-        print(row(case, st, "lpz_replica " + command))
+        if ":" in case:  # an ensemble member, case:member
+            name, member = case.split(":")
+            print(ensemble_row(name, int(member), st, "lpz_replica " + command))
+        else:
+            print(row(case, st, "lpz_replica " + command))
     else:
         sys.exit(f"unknown command {cmd}")
 

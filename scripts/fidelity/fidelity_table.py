@@ -3,11 +3,13 @@
 Runs every case of cases.py in one snakesweep sweep (all cores), measures both programs
 with the same statistics (cases.stats), and writes
 
-  tests/data/fidelity_snakesweep.tsv   snakesweep's numbers (same columns as the replica's)
-  docs/fidelity_table.md               the side-by-side table (included in docs/fidelity.md)
+  tests/data/fidelity_snakesweep.tsv            snakesweep's numbers (same columns as the replica's)
+  tests/data/fidelity_snakesweep_ensemble.tsv   the members of the multistable rows (cases.ENSEMBLE)
+  docs/fidelity_table.md                        the side-by-side tables (included in docs/fidelity.md)
 
-The replica's numbers come from tests/data/fidelity_oracle.tsv (oracle_runs.sh; the replica
-is a measuring instrument and is not run here).
+The replica's numbers come from tests/data/fidelity_oracle.tsv and
+tests/data/fidelity_oracle_ensemble.tsv (oracle_runs.sh [--ensemble]; the replica is a
+measuring instrument and is not run here).
 
   /usr/bin/python3 scripts/fidelity/fidelity_table.py [--snakesweep build/sweeps/snakesweep]
       [--threads N] [--set key=value ...] [--out-tsv F] [--out-md F] [--keep F.h5]
@@ -27,19 +29,28 @@ import cases  # noqa: E402
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
-def config_text(extra):
-    names = list(cases.CASES)
-    col = lambda i: ", ".join(f"{cases.CASES[n][i]:g}" for n in names)
+def runs_of(with_ensemble):
+    """(case, member) of every run of the sweep, in run order: every case (member 0: seed 0,
+    the exact start), then members 1 .. MEMBERS-1 of the ensemble cases (seed = member)."""
+    runs = [(n, 0) for n in cases.CASES]
+    if with_ensemble:
+        runs += [(n, m) for n in cases.ENSEMBLE if n in cases.CASES for m in range(1, cases.MEMBERS)]
+    return runs
+
+
+def config_text(extra, runs):
+    col = lambda i: ", ".join(f"{cases.CASES[n][i]:g}" for n, _ in runs)
+    seeds = ", ".join(str(m) for _, m in runs)
     fixed = "\n".join(f"{k} = {v}" for k, v in extra)
     return (f'name = "fidelity: snakesweep against the replica of the original"\n'
             f"[fixed]\nduration = {cases.T:g}\ntransient = {cases.T0:g}\nrecord_rate = 100\n{fixed}\n"
-            f"[[zip]]\nk = [{col(0)}]\na = [{col(1)}]\ncars = [{col(2)}]\nslope = [{col(3)}]\n")
+            f"[[zip]]\nk = [{col(0)}]\na = [{col(1)}]\ncars = [{col(2)}]\nslope = [{col(3)}]\nseed = [{seeds}]\n")
 
 
-def measure(h5path):
+def measure(h5path, runs):
     rows = {}
     with h5py.File(h5path, "r") as f:
-        for i, name in enumerate(cases.CASES):
+        for i, name in enumerate(runs):
             r = f[f"runs/{i:06d}"]
             t = r["t"][:]
             omega = r["omega"][:].astype(float)
@@ -71,13 +82,57 @@ def kc_of(table):
     return lo, hi
 
 
+def read_members(path):
+    """case -> [(mean |omega|, mode), ...] in member order."""
+    out = {}
+    with open(path) as f:
+        head = f.readline().rstrip("\n").split("\t")
+        for line in f:
+            r = dict(zip(head, line.rstrip("\n").split("\t")))
+            out.setdefault(r["case"], []).append((int(r["member"]), float(r["mean_abs_omega"]), r["mode"]))
+    return {c: [(w, mode) for _, w, mode in sorted(v)] for c, v in out.items()}
+
+
+def covered(ws, others, tol=0.05):
+    """How many of the speeds ws lie within tol of one of the speeds others."""
+    return sum(any(abs(w - o) <= tol * o for o in others) for w in ws)
+
+
+def ensemble_table(oracle, ours):
+    """The multistable rows member by member. A row's states agree when every member of each
+    program lies within 5 % of a member of the other (the same set of states reached)."""
+    lines = ["", f"Multistable rows, member by member ({cases.MEMBERS} members each: snakesweep's seeds "
+                 f"0 .. {cases.MEMBERS - 1}, the replica with yaw kicks at 1 s of "
+                 + ", ".join(f"{k:g}" for k in cases.KICKS) + " rad/s; mean |omega| over "
+                 f"{cases.T0:g}-{cases.T:g} s, rad/s):", "",
+             "| case | replica members | snakesweep members | ensemble mean: replica | snakesweep | diff | states |",
+             "|---|---|---|---|---|---|---|"]
+    disagree = []
+    for c in cases.ENSEMBLE:
+        if c not in oracle or c not in ours:
+            continue
+        wo = [w for w, _ in oracle[c]]
+        wm = [w for w, _ in ours[c]]
+        same = covered(wo, wm) == len(wo) and covered(wm, wo) == len(wm)
+        if not same:
+            disagree.append(c)
+        mo, mm = float(np.mean(wo)), float(np.mean(wm))
+        lines.append(f"| {c} | " + ", ".join(f"{w:.1f}" for w in wo) + " | " + ", ".join(f"{w:.1f}" for w in wm) +
+                     f" | {mo:.2f} | {mm:.2f} | {fmt_pct(mm, mo)} | {'the same' if same else '**differ**'} |")
+    lines += ["", f"Multistable rows whose states differ: {len(disagree)} of {len(cases.ENSEMBLE)}"
+                  + (": " + ", ".join(disagree) if disagree else "") + "."]
+    return lines
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--snakesweep", default=os.path.join(ROOT, "build/sweeps/snakesweep"))
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--set", action="append", default=[], help="extra [fixed] key=value for snakesweep")
     ap.add_argument("--out-tsv", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep.tsv"))
+    ap.add_argument("--out-ensemble", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep_ensemble.tsv"))
     ap.add_argument("--out-md", default=os.path.join(ROOT, "docs/fidelity_table.md"))
+    ap.add_argument("--no-ensemble", action="store_true", help="leave out the ensemble members (for experiments)")
     ap.add_argument("--keep", default="")
     ap.add_argument("--cases", default="", help="comma-separated subset (for experiments; the table wants all)")
     a = ap.parse_args()
@@ -87,23 +142,36 @@ def main():
             if n not in keep:
                 del cases.CASES[n]
     extra = [tuple(s.split("=", 1)) for s in a.set]
+    if any(k == "seed" for k, _ in extra):
+        sys.exit("--set seed=... is taken by the ensemble members")
+    runs = runs_of(not a.no_ensemble)
     oracle = cases.read_table(os.path.join(ROOT, "tests/data/fidelity_oracle.tsv"))
     with tempfile.TemporaryDirectory() as d:
         cfg = os.path.join(d, "fidelity.toml")
         out = a.keep or os.path.join(d, "fidelity.h5")
         with open(cfg, "w") as f:
-            f.write(config_text(extra))
+            f.write(config_text(extra, runs))
         cmd = [a.snakesweep, "run", cfg, "-o", out, "--force", "-q"]
         if a.threads:
             cmd += ["--threads", str(a.threads)]
         subprocess.run(cmd, check=True)
-        mine = measure(out)
+        measured = measure(out, runs)
+    mine = {n: st for (n, m), st in measured.items() if m == 0}
     command = "/usr/bin/python3 scripts/fidelity/fidelity_table.py" + "".join(f" --set {k}={v}" for k, v in extra)
     with open(a.out_tsv, "w") as f:
         f.write("\t".join(cases.COLUMNS) + "\n")
         for name, st in mine.items():
             f.write(cases.row(name, st, command) + "\n")
     ours = cases.read_table(a.out_tsv)
+    ensemble_lines = []
+    if not a.no_ensemble:
+        with open(a.out_ensemble, "w") as f:
+            f.write("\t".join(cases.ENSEMBLE_COLUMNS) + "\n")
+            for (n, m), st in measured.items():
+                if n in cases.ENSEMBLE:
+                    f.write(cases.ensemble_row(n, m, st, command + f" (seed {m})") + "\n")
+        ensemble_lines = ensemble_table(read_members(os.path.join(ROOT, "tests/data/fidelity_oracle_ensemble.tsv")),
+                                        read_members(a.out_ensemble))
 
     lines = ["| case | k | a | cars | grade | mean abs omega: replica | snakesweep | diff | v_up (m/s): replica | snakesweep "
              "| mode: replica | snakesweep | yaw freq (Hz): replica | snakesweep | last yaw amp (rad): replica | snakesweep |",
@@ -137,7 +205,7 @@ def main():
                   f"{ours.get('k1', {}).get('yaw_amp', '-')} rad.",
               "", f"Rows that miss (mean |omega| off by more than 5 % or another mode): {len(misses)} of {len(cases.CASES)}"
                   + (": " + ", ".join(misses) if misses else "") + ".",
-              "", f"snakesweep: `{command}`; replica: tests/data/fidelity_oracle.tsv."]
+              "", f"snakesweep: `{command}`; replica: tests/data/fidelity_oracle.tsv."] + ensemble_lines
     with open(a.out_md, "w") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines))
