@@ -146,6 +146,31 @@ std::string format_of(const std::vector<FieldInfo<Object>>& fields) {
 
 const std::vector<ParamInfo>& parameter_table() { return kTable; }
 
+const std::vector<Preset>& presets() {
+    static const std::vector<Preset> kPresets = {
+        {"faithful", "the defaults: the converged settings of docs/convergence.md", {}},
+        {"fast", "dt = 2 ms and 10 solver iterations: about 2x faster, fidelity in docs/fidelity.md",
+         {{"dt", 0.002}, {"solver_iterations", 10}}},
+    };
+    return kPresets;
+}
+
+const Preset* find_preset(const std::string& name) {
+    for (const Preset& p : presets())
+        if (name == p.name) return &p;
+    return nullptr;
+}
+
+std::string preset_names() {
+    std::string out;
+    for (const Preset& p : presets()) out += std::string(out.empty() ? "" : ", ") + p.name;
+    return out;
+}
+
+void apply_preset(const Preset& preset, SimSpec& spec) {
+    for (const auto& [name, v] : preset.values) find_parameter(name)->set(spec, v);
+}
+
 const ParamInfo* find_parameter(const std::string& name) {
     for (const ParamInfo& p : kTable)
         if (name == p.name) return &p;

@@ -7,6 +7,7 @@
 #include "engine/robot_spec.hpp"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace snake {
@@ -49,6 +50,24 @@ const std::vector<ParamInfo>& parameter_table();
 const ParamInfo* find_parameter(const std::string& name);
 /// "" if v is allowed for p, else what is expected.
 std::string check_parameter(const ParamInfo& p, double v);
+
+/// A named set of parameter values, applied before every value given explicitly (a config's
+/// [fixed] and [vary] keys, the command line's flags). The defaults are the converged,
+/// faithful settings (docs/convergence.md, docs/fidelity.md); a preset trades fidelity for
+/// speed, with its fidelity figures in docs/fidelity.md and its speed in docs/benchmarks.md.
+struct Preset {
+    const char* name;
+    const char* help;
+    std::vector<std::pair<const char*, double>> values;  ///< parameter name -> value
+};
+/// Every preset: "faithful" (the defaults, no values) and "fast".
+const std::vector<Preset>& presets();
+/// The preset named `name`, or nullptr.
+const Preset* find_preset(const std::string& name);
+/// "faithful, fast": the names, for messages.
+std::string preset_names();
+/// Sets every value of the preset in `spec`.
+void apply_preset(const Preset& preset, SimSpec& spec);
 
 /// The car fields of the table (k, body_radius, ..., wheel_mass), in table order.
 std::vector<const ParamInfo*> car_fields();

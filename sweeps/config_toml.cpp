@@ -234,6 +234,13 @@ private:
         if (key == "name" || key == "description") {
             if (!n.is_string()) r_.fail(Reader::line_of(k), key, "expected a string, got " + Reader::type_name(n));
             if (key == "name") c_.name = *n.value<std::string>();
+        } else if (key == "preset") {
+            // a top-level key, so it precedes every table: [fixed] and [vary] override it
+            const std::string expected = "expected one of: " + preset_names();
+            if (!n.is_string()) r_.fail(Reader::line_of(k), key, expected + " (a string), got " + Reader::type_name(n));
+            const Preset* p = find_preset(*n.value<std::string>());
+            if (!p) r_.fail(Reader::line_of(k), key, "unknown preset '" + *n.value<std::string>() + "'; " + expected);
+            apply_preset(*p, c_.base);
         } else if (key == "fixed") {
             const toml::table* t = n.as_table();
             if (!t) r_.fail(Reader::line_of(k), key, "expected a table [fixed]");
@@ -263,7 +270,7 @@ private:
             adaptive(k, n);
         } else {
             r_.fail(Reader::line_of(k), key,
-                    "unknown key; expected name, description, [fixed], [vary], [[zip]], [[walls]], [[boxes]], [[ramps]], "
+                    "unknown key; expected name, description, preset, [fixed], [vary], [[zip]], [[walls]], [[boxes]], [[ramps]], "
                     "[continuation], [classify] or [adaptive]");
         }
     }

@@ -24,6 +24,22 @@ void give_substance(btCollisionObject* o, const Substance& s) {
     }
 }
 
+namespace {
+
+/// Gives a solver row the compliance s (velocity per impulse): the row, set up for its
+/// J M^-1 J^T = A alone, becomes the projected Gauss-Seidel update of (A + s) P = b, whose
+/// converged impulse satisfies J v = b_rhs - s P (contact_model.hpp, 2. and 5.).
+void regularize(btSolverConstraint& c, double s, double sor) {
+    if (!(c.m_jacDiagABInv > 0)) return;
+    const double A = sor / c.m_jacDiagABInv;
+    const double inv = 1.0 / (A + s);
+    c.m_rhs *= inv / c.m_jacDiagABInv;
+    c.m_jacDiagABInv = inv;
+    c.m_cfm = s * inv;
+}
+
+}  // namespace
+
 btScalar SlipSolver::solveGroup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
                                 int numManifolds, btTypedConstraint** constraints, int numConstraints,
                                 const btContactSolverInfo& info, btIDebugDraw* debugDrawer, btDispatcher* dispatcher) {
@@ -56,18 +72,16 @@ btScalar SlipSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, in
         if (b.m_originalBody) missing += c.m_relpos2CrossNormal.dot(b.m_externalTorqueImpulse);
         c.m_rhs -= missing * c.m_jacDiagABInv;
     }
-    if (slip > 0) {
-        const double s = slip / info.m_timeStep;  // the row's compliance in impulse units
-        for (int i = 0; i < m_tmpSolverContactFrictionConstraintPool.size(); ++i) {
-            btSolverConstraint& c = m_tmpSolverContactFrictionConstraintPool[i];
-            if (!(c.m_jacDiagABInv > 0)) continue;
-            const double A = info.m_sor / c.m_jacDiagABInv;  // J M^-1 J^T of the row
-            const double inv = 1.0 / (A + s);
-            c.m_rhs *= inv / c.m_jacDiagABInv;  // = -v_t / (A + s)
-            c.m_jacDiagABInv = inv;
-            c.m_cfm = s * inv;
+    if (slip > 0)
+        for (int i = 0; i < m_tmpSolverContactFrictionConstraintPool.size(); ++i)
+            regularize(m_tmpSolverContactFrictionConstraintPool[i], slip / info.m_timeStep, info.m_sor);
+    if (joint_cfm > 0)
+        for (int i = 0; i < m_tmpSolverNonContactConstraintPool.size(); ++i) {
+            btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[i];
+            const auto* joint = static_cast<const btTypedConstraint*>(c.m_originalContactPoint);
+            if (joint && joint->getUserConstraintType() == kSoftJointType)
+                regularize(c, joint_cfm / info.m_timeStep, info.m_sor);
         }
-    }
     return r;
 }
 

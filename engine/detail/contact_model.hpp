@@ -27,6 +27,11 @@
 //    The solver sorts manifolds by their bodies and contents, each manifold's points by their
 //    features, and constraints by the index they were added with, before Gauss-Seidel. So a
 //    world rebuilt from a saved state (engine/simulation_state.hpp) continues bit for bit.
+// 5. ODE's joint softness (world CFM) on the rows of the constraints typed kSoftJointType
+//    (the car-car joints, train_builder.cpp): the same regularized row as the slip, with
+//    compliance joint_cfm / dt. Bullet's own joint-row CFM (cfm relative to the row, no
+//    rescaling of the row's diagonal) is the over-relaxed update of the same row, which
+//    diverges once the compliance exceeds about twice the row's J M^-1 J^T.
 #pragma once
 
 #include <btBulletCollisionCommon.h>
@@ -38,6 +43,9 @@ namespace snake {
 
 /// Contact points of a rolling wheel on the ground.
 constexpr int kRimContacts = 2;
+
+/// User constraint type of the constraints whose rows get SlipSolver::joint_cfm.
+constexpr int kSoftJointType = 0x534a;
 
 /// The contact substance of every object in a world.
 struct Substance {
@@ -52,7 +60,8 @@ void give_substance(btCollisionObject* o, const Substance& s);
 /// Force-dependent slip on every friction row of every contact, solved in a canonical order.
 class SlipSolver : public btSequentialImpulseConstraintSolver {
 public:
-    double slip = 0;  ///< m/(N s); 0: Bullet's rigid friction rows
+    double slip = 0;       ///< m/(N s); 0: Bullet's rigid friction rows
+    double joint_cfm = 0;  ///< (m/s)/N or (rad/s)/(N m), ODE's CFM of kSoftJointType rows; 0: rigid
 
     /// Sorts manifolds, their points and the constraints (see 4. above), then solves.
     btScalar solveGroup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds, int numManifolds,

@@ -28,32 +28,12 @@ void install_contact_callback() {
     std::call_once(once, [] { gContactAddedCallback = support_sphere_friction; });
 }
 
-/// J M^-1 J^T of a constraint row between bodies a and b along the world direction n: a
-/// linear row at the world point p, or an angular row.
-double row_inverse_mass(const btRigidBody& a, const btRigidBody& b, const btVector3& n, const btVector3& p,
-                        bool angular) {
-    if (angular) return n.dot(a.getInvInertiaTensorWorld() * n) + n.dot(b.getInvInertiaTensorWorld() * n);
-    const btVector3 ra = (p - a.getCenterOfMassPosition()).cross(n);
-    const btVector3 rb = (p - b.getCenterOfMassPosition()).cross(n);
-    return a.getInvMass() + b.getInvMass() + ra.dot(a.getInvInertiaTensorWorld() * ra) +
-           rb.dot(b.getInvInertiaTensorWorld() * rb);
-}
-
-/// The joint's locked axes and yaw stops get ODE's softness (JointSpec::erp, cfm). ODE's CFM
-/// is velocity per force, J v = e - cfm f; Bullet's joint-row CFM is relative to the row's
-/// J M^-1 J^T and per impulse, J v = e - cfm_bullet (J M^-1 J^T) f dt, so cfm_bullet =
-/// cfm / (dt J M^-1 J^T), from the rows as built (the cars' inertia about their axes of
-/// symmetry does not change as they yaw).
-void soften(btGeneric6DofSpring2Constraint& joint, const JointSpec& js, double dt) {
-    const btRigidBody& a = joint.getRigidBodyA();
-    const btRigidBody& b = joint.getRigidBodyB();
-    const btTransform frame = a.getCenterOfMassTransform() * joint.getFrameOffsetA();
-    for (int axis = 0; axis < 6; ++axis) {
-        const btVector3 n = frame.getBasis().getColumn(axis % 3);
-        const double inv_mass = row_inverse_mass(a, b, n, frame.getOrigin(), axis >= 3);
-        joint.setParam(BT_CONSTRAINT_STOP_ERP, js.erp, axis);
-        joint.setParam(BT_CONSTRAINT_STOP_CFM, js.cfm / (dt * inv_mass), axis);
-    }
+/// The joint's locked axes and yaw stops get ODE's error reduction (JointSpec::erp) here
+/// and its compliance (JointSpec::cfm) in the solver, as a kSoftJointType constraint
+/// (contact_model.hpp, 5.).
+void soften(btGeneric6DofSpring2Constraint& joint, const JointSpec& js) {
+    for (int axis = 0; axis < 6; ++axis) joint.setParam(BT_CONSTRAINT_STOP_ERP, js.erp, axis);
+    joint.setUserConstraintType(kSoftJointType);
 }
 
 }  // namespace
@@ -64,6 +44,7 @@ CylinderInertia solid_cylinder_inertia(double m, double r, double h) {
 
 Train build_train(World& world, const SimSpec& spec, double x0, double y0, double heading) {
     Train train;
+    world.solver.joint_cfm = spec.joint.cfm;  // of the car-car joints' rows (soften)
     const int mask = kGroupStatic | kGroupProps | kGroupTrain;  // jointed pairs excluded by the constraints
     const btVector3 fwd(std::cos(heading), std::sin(heading), 0);
     const bool single = spec.cars == 1;
@@ -150,7 +131,7 @@ Train build_train(World& world, const SimSpec& spec, double x0, double y0, doubl
             // roll locked, pitch free (lower > upper), yaw within the stops
             joint->setAngularLowerLimit(btVector3(0, 1, -spec.joint.yaw_limit));
             joint->setAngularUpperLimit(btVector3(0, -1, spec.joint.yaw_limit));
-            soften(*joint, spec.joint, spec.numerics.dt);
+            soften(*joint, spec.joint);
             train.joints.push_back(world.add_constraint(std::move(joint)));
         }
     }

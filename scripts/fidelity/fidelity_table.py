@@ -12,7 +12,7 @@ tests/data/fidelity_oracle_ensemble.tsv (oracle_runs.sh [--ensemble]; the replic
 measuring instrument and is not run here).
 
   /usr/bin/python3 scripts/fidelity/fidelity_table.py [--snakesweep build/sweeps/snakesweep]
-      [--threads N] [--set key=value ...] [--out-tsv F] [--out-md F] [--keep F.h5]
+      [--threads N] [--preset NAME] [--set key=value ...] [--out-tsv F] [--out-md F] [--keep F.h5 [--reuse]]
 """
 import argparse
 import os
@@ -38,11 +38,12 @@ def runs_of(with_ensemble):
     return runs
 
 
-def config_text(extra, runs):
+def config_text(extra, runs, preset=""):
     col = lambda i: ", ".join(f"{cases.CASES[n][i]:g}" for n, _ in runs)
     seeds = ", ".join(str(m) for _, m in runs)
     fixed = "\n".join(f"{k} = {v}" for k, v in extra)
     return (f'name = "fidelity: snakesweep against the replica of the original"\n'
+            + (f'preset = "{preset}"\n' if preset else "") +
             f"[fixed]\nduration = {cases.T:g}\ntransient = {cases.T0:g}\nrecord_rate = 100\n{fixed}\n"
             f"[[zip]]\nk = [{col(0)}]\na = [{col(1)}]\ncars = [{col(2)}]\nslope = [{col(3)}]\nseed = [{seeds}]\n")
 
@@ -99,28 +100,36 @@ def covered(ws, others, tol=0.05):
 
 
 def ensemble_table(oracle, ours):
-    """The multistable rows member by member. A row's states agree when every member of each
-    program lies within 5 % of a member of the other (the same set of states reached)."""
+    """The multistable rows member by member. A row agrees when the two ensemble means differ
+    by at most 5 % or by twice their combined standard error, whichever is larger (which state
+    each member settles in is a draw; five members measure the mix only to that error). The
+    states column says whether every member of each program lies within 5 % of a member of
+    the other (the same states reached; informative, not the verdict)."""
     lines = ["", f"Multistable rows, member by member ({cases.MEMBERS} members each: snakesweep's seeds "
                  f"0 .. {cases.MEMBERS - 1}, the replica with yaw kicks at 1 s of "
                  + ", ".join(f"{k:g}" for k in cases.KICKS) + " rad/s; mean |omega| over "
                  f"{cases.T0:g}-{cases.T:g} s, rad/s):", "",
-             "| case | replica members | snakesweep members | ensemble mean: replica | snakesweep | diff | states |",
-             "|---|---|---|---|---|---|---|"]
-    disagree = []
+             "| case | replica members | snakesweep members | ensemble mean: replica | snakesweep | diff | allowed | "
+             "states | verdict |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    misses = []
     for c in cases.ENSEMBLE:
         if c not in oracle or c not in ours:
             continue
-        wo = [w for w, _ in oracle[c]]
-        wm = [w for w, _ in ours[c]]
+        wo = np.array([w for w, _ in oracle[c]])
+        wm = np.array([w for w, _ in ours[c]])
         same = covered(wo, wm) == len(wo) and covered(wm, wo) == len(wm)
-        if not same:
-            disagree.append(c)
-        mo, mm = float(np.mean(wo)), float(np.mean(wm))
+        mo, mm = float(wo.mean()), float(wm.mean())
+        se = np.sqrt(wo.var(ddof=1) / len(wo) + wm.var(ddof=1) / len(wm))
+        allowed = max(0.05 * mo, 2 * float(se))
+        ok = abs(mm - mo) <= allowed
+        if not ok:
+            misses.append(c)
         lines.append(f"| {c} | " + ", ".join(f"{w:.1f}" for w in wo) + " | " + ", ".join(f"{w:.1f}" for w in wm) +
-                     f" | {mo:.2f} | {mm:.2f} | {fmt_pct(mm, mo)} | {'the same' if same else '**differ**'} |")
-    lines += ["", f"Multistable rows whose states differ: {len(disagree)} of {len(cases.ENSEMBLE)}"
-                  + (": " + ", ".join(disagree) if disagree else "") + "."]
+                     f" | {mo:.2f} | {mm:.2f} | {fmt_pct(mm, mo)} | +-{100 * allowed / mo:.1f} % | "
+                     f"{'the same' if same else 'differ'} | {'agree' if ok else '**miss**'} |")
+    lines += ["", f"Multistable rows that miss (ensemble means apart by more than allowed): {len(misses)} of "
+                  f"{len(cases.ENSEMBLE)}" + (": " + ", ".join(misses) if misses else "") + "."]
     return lines
 
 
@@ -129,11 +138,13 @@ def main():
     ap.add_argument("--snakesweep", default=os.path.join(ROOT, "build/sweeps/snakesweep"))
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--set", action="append", default=[], help="extra [fixed] key=value for snakesweep")
+    ap.add_argument("--preset", default="", help="snakesweep's preset (docs/config.md), e.g. fast")
     ap.add_argument("--out-tsv", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep.tsv"))
     ap.add_argument("--out-ensemble", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep_ensemble.tsv"))
     ap.add_argument("--out-md", default=os.path.join(ROOT, "docs/fidelity_table.md"))
     ap.add_argument("--no-ensemble", action="store_true", help="leave out the ensemble members (for experiments)")
-    ap.add_argument("--keep", default="")
+    ap.add_argument("--keep", default="", help="keep snakesweep's HDF5 file here")
+    ap.add_argument("--reuse", action="store_true", help="measure the --keep file of an earlier run instead of running")
     ap.add_argument("--cases", default="", help="comma-separated subset (for experiments; the table wants all)")
     a = ap.parse_args()
     if a.cases:
@@ -150,14 +161,16 @@ def main():
         cfg = os.path.join(d, "fidelity.toml")
         out = a.keep or os.path.join(d, "fidelity.h5")
         with open(cfg, "w") as f:
-            f.write(config_text(extra, runs))
+            f.write(config_text(extra, runs, a.preset))
         cmd = [a.snakesweep, "run", cfg, "-o", out, "--force", "-q"]
         if a.threads:
             cmd += ["--threads", str(a.threads)]
-        subprocess.run(cmd, check=True)
+        if not (a.reuse and a.keep):
+            subprocess.run(cmd, check=True)
         measured = measure(out, runs)
     mine = {n: st for (n, m), st in measured.items() if m == 0}
-    command = "/usr/bin/python3 scripts/fidelity/fidelity_table.py" + "".join(f" --set {k}={v}" for k, v in extra)
+    command = ("/usr/bin/python3 scripts/fidelity/fidelity_table.py" + (f" --preset {a.preset}" if a.preset else "")
+               + "".join(f" --set {k}={v}" for k, v in extra))
     with open(a.out_tsv, "w") as f:
         f.write("\t".join(cases.COLUMNS) + "\n")
         for name, st in mine.items():
@@ -184,9 +197,10 @@ def main():
         diff = fmt_pct(wm, wo)
         ok_w = (wo == 0 and wm < 1) or (wo > 0 and abs(wm - wo) <= 0.05 * wo)
         ok_mode = o["mode"] == m["mode"]
-        if not (ok_w and ok_mode):
+        multistable = name in cases.ENSEMBLE and not a.no_ensemble
+        if not (ok_w and ok_mode) and not multistable:
             misses.append(name)
-        mark = "" if ok_w and ok_mode else " **miss**"
+        mark = "" if ok_w and ok_mode else (" (multistable: its ensemble below)" if multistable else " **miss**")
         lines.append(f"| {name}{mark} | {o['k']} | {o['a']} | {o['cars']} | {o['grade']} | {wo:.2f} | {wm:.2f} | {diff} | "
                      f"{float(o['v_up']):+.3f} | {float(m['v_up']):+.3f} | {o['mode']} | {m['mode']} | "
                      f"{float(o['yaw_freq']):.2f} | {float(m['yaw_freq']):.2f} | {last(o)} | {last(m)} |")
@@ -203,7 +217,8 @@ def main():
                   f"{oracle['k1']['onset']} s, snakesweep {ours.get('k1', {}).get('onset', '-')} s. Yaw amplitude per joint "
                   f"at k = 1, head to tail: replica {oracle['k1']['yaw_amp']}, snakesweep "
                   f"{ours.get('k1', {}).get('yaw_amp', '-')} rad.",
-              "", f"Rows that miss (mean |omega| off by more than 5 % or another mode): {len(misses)} of {len(cases.CASES)}"
+              "", f"Rows that miss (mean |omega| off by more than 5 % or another mode; the multistable rows are "
+                  f"judged by their ensembles below): {len(misses)} of {len(cases.CASES)}"
                   + (": " + ", ".join(misses) if misses else "") + ".",
               "", f"snakesweep: `{command}`; replica: tests/data/fidelity_oracle.tsv."] + ensemble_lines
     with open(a.out_md, "w") as f:

@@ -50,6 +50,17 @@ std::string flag_name(const std::string& parameter) {
 
 void add_spec_options(CLI::App& app, SpecOptions& opts) {
     const SimSpec defaults;
+    std::string preset_help = "named settings applied before every other flag:";
+    for (const Preset& p : presets()) preset_help += std::string(" ") + p.name + " (" + p.help + ");";
+    preset_help.back() = '.';
+    app.add_option("--preset", opts.preset, preset_help)
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                return find_preset(text) ? std::string() : "unknown preset '" + text + "'; expected one of: " + preset_names();
+            },
+            "", ""))
+        ->type_name("NAME")
+        ->group("Robot, controller, arena and numerics");
     for (const ParamInfo& p : parameter_table()) {
         std::string help = p.help;
         if (*p.units) help += " [" + std::string(p.units) + "]";
@@ -132,6 +143,7 @@ Object parse_object(const std::string& flag, const std::string& text, const std:
 }  // namespace
 
 void apply_spec_options(const SpecOptions& opts, SimSpec& spec) {
+    if (!opts.preset.empty()) apply_preset(*find_preset(opts.preset), spec);
     for (const auto& [name, v] : opts.values) find_parameter(name)->set(spec, v);
     for (const auto& [field, vals] : opts.car_lists) {
         const std::string flag = flag_name("car_" + field);
@@ -162,6 +174,7 @@ void apply_spec_options(const SpecOptions& opts, SimSpec& spec) {
 
 std::string command_line(const std::string& command, const SpecOptions& opts) {
     std::string cli = command;
+    if (!opts.preset.empty()) cli += " --preset " + opts.preset;
     for (const auto& [k, v] : opts.values) {
         const ParamInfo* p = find_parameter(k);
         if (p && p->kind == ParamInfo::Kind::flag) {

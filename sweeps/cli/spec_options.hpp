@@ -15,6 +15,7 @@
 namespace snake {
 
 struct SpecOptions {
+    std::string preset;                                       ///< --preset NAME ("": none), applied first
     std::map<std::string, double> values;                    ///< parameter name -> value given
     std::map<std::string, std::vector<double>> car_lists;    ///< car field -> --car-<field> values
     std::vector<std::string> walls;                          ///< --wall texts

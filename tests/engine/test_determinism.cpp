@@ -13,7 +13,7 @@ using snake::SimSpec;
 
 // 5 cars, k = 2, 2 s, defaults. A change of the physics changes it: update it consciously with
 // the value this test prints (build/tests/test_engine_determinism "[golden]").
-#define GOLDEN_HASH "9e12c02a4d44161f"  // the original's contact model, 15 iterations, canonical solver order, friction rows that see the step's torques (5a87ee5ef5762284 before)
+#define GOLDEN_HASH "8c8900c7dbafac05"  // the original's contact model, 15 iterations, canonical solver order, friction rows that see the step's torques, ODE's joint softness on the car-car joints (9e12c02a4d44161f before)
 
 namespace {
 using snake_test::spec_for;

@@ -1,5 +1,6 @@
 // Sweep configs: grid expansion (counts, order, zip, log spacing, float endpoints) and
 // bad configs with file, line, key and what was expected.
+#include "engine/parameters.hpp"
 #include "sweeps/config.hpp"
 #include "sweeps/config_toml.hpp"
 
@@ -146,6 +147,27 @@ TEST_CASE("a short statistics window draws a warning", "[config]") {
     CHECK_THAT(c.warnings[0], Catch::Contains("settle"));
 }
 
+TEST_CASE("a preset sets its values first and [fixed] and [vary] override them", "[config]") {
+    const snake::SimSpec defaults;
+    CHECK(parse("preset = \"faithful\"\n").run_spec(0).numerics.dt == defaults.numerics.dt);
+    const auto fast = parse("preset = \"fast\"\n");
+    CHECK(fast.run_spec(0).numerics.dt == 0.002);
+    CHECK(fast.run_spec(0).numerics.solver_iterations == 10);
+    CHECK(fast.hash != parse("").hash);  // a different run, a different config
+    const auto mixed = parse("preset = \"fast\"\n[fixed]\nsolver_iterations = 12\n[vary]\ndt = [0.001, 0.0015]\n");
+    CHECK(mixed.run_spec(0).numerics.solver_iterations == 12);
+    CHECK(mixed.run_spec(0).numerics.dt == 0.001);
+    CHECK(mixed.run_spec(1).numerics.dt == 0.0015);
+    // every value of every preset is a parameter within its range
+    for (const snake::Preset& p : snake::presets())
+        for (const auto& [name, v] : p.values) {
+            INFO(p.name << ": " << name);
+            const snake::ParamInfo* info = snake::find_parameter(name);
+            REQUIRE(info);
+            CHECK(snake::check_parameter(*info, v).empty());
+        }
+}
+
 TEST_CASE("bad configs name the file and the line and the key and what was expected", "[config]") {
     struct Case {
         const char* text;
@@ -190,6 +212,8 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
         {"[fixed]\nduration = 100\ntransient = 200\n", "test.toml:3: key 'fixed.transient': must be shorter than duration"},
         {"[fixed]\ntransient = 100\n[vary]\nduration = [300, 50]\n", "key 'fixed.transient': run 1: must be shorter than duration"},
         {"[fixed]\nreverse = 3\n", "key 'fixed.reverse': expected true or false"},
+        {"preset = \"quick\"\n", "test.toml:1: key 'preset': unknown preset 'quick'; expected one of: faithful, fast"},
+        {"preset = 2\n", "test.toml:1: key 'preset': expected one of: faithful, fast (a string), got"},
     };
     for (const Case& c : cases) {
         const std::string e = error_of(c.text);

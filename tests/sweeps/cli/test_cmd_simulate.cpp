@@ -76,6 +76,7 @@ TEST_CASE("bad input gets a clear message naming the flag and exit status 2 and 
         {"--cars 2 --car-body-mass 1,-1", "--car-body-mass"},
         {"--box 1,2", "--box"},
         {"--wall 1,2,-3,0", "--wall: length must be > 0"},
+        {"--preset quick", "--preset: unknown preset 'quick'; expected one of: faithful, fast"},
     };
     for (const Case& c : cases) {
         const std::string out = tmp("bad.h5");
@@ -105,6 +106,17 @@ TEST_CASE("--help lists the flags with units and defaults", "[cli]") {
     CHECK_THAT(help, Catch::Contains("--reverse"));
     CHECK_THAT(help, Catch::Contains("--wall"));
     CHECK_THAT(help, Catch::Contains("--car-wheel-mass"));  // every car field has a per-car flag
+}
+
+TEST_CASE("--preset fast sets its values first, a flag overrides one, and the record says what ran", "[cli]") {
+    const std::string out = tmp("preset.h5");
+    std::remove(out.c_str());
+    REQUIRE(run("simulate --preset fast --solver-iterations 12 --duration 0.5 -q -o " + out).status == 0);
+    const auto f = snake::out::H5File::open(out, false);
+    const auto a = f.attrs("runs/000000");
+    CHECK(std::get<double>(a.at("dt")) == 0.002);
+    CHECK(std::get<double>(a.at("solver_iterations")) == 12);
+    CHECK_THAT(std::get<std::string>(f.root_attrs().at("config")), Catch::Contains("--preset fast"));
 }
 
 TEST_CASE("the recorded command line re-runs the same simulation", "[cli]") {
