@@ -1,6 +1,7 @@
 // Engine benchmark: simulated seconds per wall-clock second on one core, for trains of
 // 1, 2, 3, 4, 5 and 10 cars at the default (converged) settings, and Bullet's share.
-//   bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT]
+//   bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT] [--preset NAME]
+#include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 
 #include <cstdio>
@@ -13,10 +14,11 @@
 int main(int argc, char** argv) {
     double duration = 300, a = 1, k = 2, dt = -1;
     int iterations = -1;
+    const snake::Preset* preset = nullptr;
     std::vector<int> cars = {1, 2, 3, 4, 5, 10};
     for (int i = 1; i < argc; ++i)
         if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-            std::printf("bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT]\n"
+            std::printf("bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT] [--preset NAME]\n"
                         "simulated seconds per wall second on one core, per train length (docs/benchmarks.md)\n");
             return 0;
         }
@@ -32,6 +34,13 @@ int main(int argc, char** argv) {
         else if (key == "--k") k = std::atof(v);
         else if (key == "--dt") dt = std::atof(v);
         else if (key == "--iterations") iterations = std::atoi(v);
+        else if (key == "--preset") {
+            preset = snake::find_preset(v);
+            if (!preset) {
+                std::fprintf(stderr, "bench_engine: unknown preset %s; expected one of: %s\n", v, snake::preset_names().c_str());
+                return 2;
+            }
+        }
         else if (key == "--cars") {
             cars.clear();
             std::stringstream s(v);
@@ -42,7 +51,8 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
-    std::printf("# a = %g, k = %g, duration = %g s simulated per run\n", a, k, duration);
+    std::printf("# a = %g, k = %g, duration = %g s simulated per run, preset %s\n", a, k, duration,
+                preset ? preset->name : "none (the defaults)");
     std::printf("%5s %10s %10s %14s %12s %12s %10s\n", "cars", "dt", "iters", "sim_s/wall_s", "bullet_share",
                 "mean_omega", "status");
     for (int n : cars) {
@@ -52,6 +62,7 @@ int main(int argc, char** argv) {
         spec.controller.a = a;
         spec.numerics.duration = duration;
         spec.numerics.transient = duration / 2;
+        if (preset) snake::apply_preset(*preset, spec);
         if (dt > 0) spec.numerics.dt = dt;
         if (iterations > 0) spec.numerics.solver_iterations = iterations;
         const snake::RunRecord r = snake::simulate(spec);

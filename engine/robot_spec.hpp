@@ -29,9 +29,9 @@ struct JointSpec {
     double damping = 0.005;                 ///< D, N m s / rad
     /// Softness of the joint's constrained axes (the three linear ones and roll) and of its yaw
     /// stops, as ODE's world ERP and CFM of the original: a violated row is corrected by erp of
-    /// its error per step and yields cfm of velocity per unit of constraint force. It decides
-    /// which of two snaking states the train settles in at k = 3, where the tail's yaw swing
-    /// reaches the stops (docs/fidelity.md). The wheel hinges stay rigid (docs/model.md).
+    /// its error per step and yields cfm of velocity per unit of constraint force. Where the
+    /// train has coexisting snaking states (k = 1.5, 3) it changes which one a run settles in
+    /// (docs/fidelity.md). The wheel hinges stay rigid (docs/model.md).
     double erp = 0.3;      ///< ODE's world ERP of the original (Bullet's 6-dof default: 0.2)
     double cfm = 1.0e-4;   ///< (m/s)/N on linear axes, (rad/s)/(N m) on the angular ones; 0: rigid
 };

@@ -152,7 +152,7 @@ TEST_CASE("a preset sets its values first and [fixed] and [vary] override them",
     CHECK(parse("preset = \"faithful\"\n").run_spec(0).numerics.dt == defaults.numerics.dt);
     const auto fast = parse("preset = \"fast\"\n");
     CHECK(fast.run_spec(0).numerics.dt == 0.002);
-    CHECK(fast.run_spec(0).numerics.solver_iterations == 10);
+    CHECK(fast.run_spec(0).numerics.solver_iterations == 15);
     CHECK(fast.hash != parse("").hash);  // a different run, a different config
     const auto mixed = parse("preset = \"fast\"\n[fixed]\nsolver_iterations = 12\n[vary]\ndt = [0.001, 0.0015]\n");
     CHECK(mixed.run_spec(0).numerics.solver_iterations == 12);

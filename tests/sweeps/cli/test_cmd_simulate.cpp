@@ -108,7 +108,7 @@ TEST_CASE("--help lists the flags with units and defaults", "[cli]") {
     CHECK_THAT(help, Catch::Contains("--car-wheel-mass"));  // every car field has a per-car flag
 }
 
-TEST_CASE("--preset fast sets its values first, a flag overrides one, and the record says what ran", "[cli]") {
+TEST_CASE("the preset fast on the command line sets its values first, a flag overrides one, and the record says what ran", "[cli]") {
     const std::string out = tmp("preset.h5");
     std::remove(out.c_str());
     REQUIRE(run("simulate --preset fast --solver-iterations 12 --duration 0.5 -q -o " + out).status == 0);
