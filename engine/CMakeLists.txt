@@ -9,6 +9,7 @@ add_library(snake_engine
   parameters.cpp
   run_record.cpp
   simulation.cpp
+  stage_profile.cpp
   detail/bullet_world.cpp
   detail/train_builder.cpp
   detail/arena_builder.cpp

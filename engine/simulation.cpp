@@ -2,6 +2,7 @@
 
 #include "engine/base/constants.hpp"
 #include "engine/base/fnv1a.hpp"
+#include "engine/detail/profile_hooks.hpp"
 #include "engine/controller.hpp"
 #include "engine/detail/arena_builder.hpp"
 #include "engine/detail/bullet_world.hpp"
@@ -19,15 +20,6 @@ namespace snake {
 
 namespace {
 
-void disable_bullet_profiler() {
-    // Bullet's built-in profiler keeps global per-thread trees; it costs time and is not
-    // needed headless. Installed once, before any world steps.
-    static std::once_flag once;
-    std::call_once(once, [] {
-        btSetCustomEnterProfileZoneFunc([](const char*) {});
-        btSetCustomLeaveProfileZoneFunc([] {});
-    });
-}
 
 // Deterministic replica perturbation of wheel w's start: splitmix64 of (seed, w) and a
 // Box-Muller normal with std 1e-3 rad; 0 for seed 0.
@@ -106,7 +98,7 @@ struct Simulation::Impl {
     std::uint64_t world_key = 0;
 
     explicit Impl(const SimSpec& s) : spec(s) {
-        disable_bullet_profiler();
+        install_profile_hooks();  // Bullet's profiler off (engine/stage_profile.hpp)
         world.solver.setRandSeed(0);
         btContactSolverInfo& info = world.dynamics.getSolverInfo();
         info.m_numIterations = spec.numerics.solver_iterations;

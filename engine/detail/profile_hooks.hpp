@@ -1,0 +1,9 @@
+// Bullet's profile zones go to the engine's hooks (engine/stage_profile.cpp): nothing unless
+// a benchmark turns the stage profile on. Installed once, before any world steps.
+#pragma once
+
+namespace snake {
+
+void install_profile_hooks();
+
+}  // namespace snake
