@@ -149,7 +149,7 @@ const std::vector<ParamInfo>& parameter_table() { return kTable; }
 const std::vector<Preset>& presets() {
     static const std::vector<Preset> kPresets = {
         {"faithful", "the defaults: the converged settings of docs/convergence.md", {}},
-        {"fast", "dt = 2 ms with 15 solver iterations: about 1.5x faster, fidelity in docs/fidelity.md",
+        {"fast", "dt = 2 ms with 15 solver iterations: about 2x faster, fidelity in docs/fidelity.md",
          {{"dt", 0.002}, {"solver_iterations", 15}}},
     };
     return kPresets;
