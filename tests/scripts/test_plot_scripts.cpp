@@ -8,7 +8,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <string>
 #include <sys/wait.h>
+#include <utility>
+#include <vector>
 
 namespace {
 using snake_test::slurp;
@@ -263,4 +266,28 @@ TEST_CASE("kc_climb finds the largest grade each k climbs and k_c of each grade 
     REQUIRE(script("kc_climb.py", up + " -o " + out).status == 0);
     CHECK_THAT(slurp(out), Catch::Contains("\n3\tnan\t0\t+x\n"));
     CHECK(script("kc_climb.py", tmp("kc_err.txt") + " -o " + out).status == 2);
+}
+
+TEST_CASE("the fidelity table judges a multistable row by its ensemble: within 5 % or twice the standard error", "[scripts]") {
+    const std::string oracle = tmp("ens_oracle.tsv"), ours = tmp("ens_ours.tsv");
+    auto table = [](const std::string& path, const std::vector<std::pair<std::string, std::vector<double>>>& rows) {
+        std::ofstream f(path);
+        f << "case\tmember\tmean_abs_omega\tmode\tyaw_freq\tcommand\n";
+        for (const auto& [c, ws] : rows)
+            for (std::size_t m = 0; m < ws.size(); ++m) f << c << "\t" << m << "\t" << ws[m] << "\tsnaking\t3\thand-made\n";
+    };
+    // k1.5: one state in both (agree); k3: the replica splits between 38.5 and 51, every member
+    // here is in the fast state: 11 % apart, but five draws of the replica's mix allow 13 %
+    // (agree, the states differ); k5: 14 % apart with little spread (miss)
+    table(oracle, {{"k1.5", {27.6, 27.6, 27.6, 27.6, 27.6}}, {"k3", {38.5, 51, 51, 38.5, 51}}, {"k5", {52, 53, 54, 53, 52}}});
+    table(ours, {{"k1.5", {27.7, 27.7, 27.7, 27.7, 27.7}}, {"k3", {51, 51, 51, 51, 51}}, {"k5", {60, 61, 60, 61, 60}}});
+    const Result r = shell("cd " SNAKESWEEP_SOURCE_DIR "/scripts/fidelity && /usr/bin/python3 -c \"import fidelity_table as f; "
+                           "print(chr(10).join(f.ensemble_table(f.read_members('" + oracle + "'), f.read_members('" + ours + "'))))\"");
+    INFO(r.text());
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.text(), Catch::Contains("| k1.5 | 27.6, 27.6, 27.6, 27.6, 27.6 | 27.7, 27.7, 27.7, 27.7, 27.7 | 27.60 | 27.70 | +0.4 % | +-5.0 % | the same | agree |"));
+    CHECK_THAT(r.text(), Catch::Contains("| k3 | 38.5, 51.0, 51.0, 38.5, 51.0 | 51.0, 51.0, 51.0, 51.0, 51.0 | 46.00 | 51.00 | +10.9 % | +-13.3 % | differ | agree |"));
+    CHECK_THAT(r.text(), Catch::Contains("| k5 |"));
+    CHECK_THAT(r.text(), Catch::Contains("| **miss** |"));
+    CHECK_THAT(r.text(), Catch::Contains("Multistable rows that miss (ensemble means apart by more than allowed): 1 of 5: k5."));
 }
