@@ -4,10 +4,44 @@
 
 namespace snake {
 
+namespace {
+
+/// Pairs inside the train whose bounding spheres are further apart than twice the contact
+/// breaking threshold cannot touch and cannot hold a contact point (a point that far apart
+/// would be dropped by the manifold's refresh): skip their narrowphase (convex-convex GJK),
+/// which took about a fifth of a step although such contacts are rare. Pairs closer than
+/// that get Bullet's default treatment, so a contact is found exactly as before.
+void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
+    const btBroadphaseProxy* p0 = pair.m_pProxy0;
+    const btBroadphaseProxy* p1 = pair.m_pProxy1;
+    if (p0->m_collisionFilterGroup == kGroupTrain && p1->m_collisionFilterGroup == kGroupTrain) {
+        const auto* a = static_cast<const btCollisionObject*>(p0->m_clientObject);
+        const auto* b = static_cast<const btCollisionObject*>(p1->m_clientObject);
+        btVector3 ca, cb;
+        btScalar ra, rb;
+        a->getCollisionShape()->getBoundingSphere(ca, ra);
+        b->getCollisionShape()->getBoundingSphere(cb, rb);
+        const btVector3 d = a->getWorldTransform() * ca - b->getWorldTransform() * cb;
+        const btScalar reach = ra + rb + 2 * gContactBreakingThreshold;
+        if (d.length2() > reach * reach) {
+            if (pair.m_algorithm) {
+                btManifoldArray manifolds;
+                pair.m_algorithm->getAllContactManifolds(manifolds);
+                for (int i = 0; i < manifolds.size(); ++i) manifolds[i]->clearManifold();
+            }
+            return;
+        }
+    }
+    btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+}
+
+}  // namespace
+
 World::World() {
     plane_cylinder.m_swapped = true;
     dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, STATIC_PLANE_PROXYTYPE, &cylinder_plane);
     dispatcher.registerCollisionCreateFunc(STATIC_PLANE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE, &plane_cylinder);
+    dispatcher.setNearCallback(near_callback);
     // One solver call for the whole world (its order is canonical, contact_model.hpp 4.).
     dynamics.getSimulationIslandManager()->setSplitIslands(false);
 }
