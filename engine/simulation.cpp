@@ -13,13 +13,11 @@
 #include <chrono>
 #include <cstdint>
 #include <cmath>
-#include <mutex>
 #include <sstream>
 
 namespace snake {
 
 namespace {
-
 
 // Deterministic replica perturbation of wheel w's start: splitmix64 of (seed, w) and a
 // Box-Muller normal with std 1e-3 rad; 0 for seed 0.

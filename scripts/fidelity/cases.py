@@ -108,7 +108,7 @@ def stats(t, omega, head_xy, uphill, yaw):
 
 def oracle_member_args(case, member):
     kick = KICKS[member]
-    return oracle_args(case) + ([f"kickT=1", f"kickW={kick:g}"] if kick != 0 else [])
+    return oracle_args(case) + (["kickT=1", f"kickW={kick:g}"] if kick != 0 else [])
 
 
 def ensemble_row(case, member, st, command):
