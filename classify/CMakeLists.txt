@@ -1,4 +1,4 @@
-# Classification of time series: no Bullet, no robot; FFTW, nanoflann.
+# Classification of time series: no Bullet, no robot; FFTW, nanoflann, Eigen.
 add_library(snake_classify
   fft.cpp
   spectrum.cpp
@@ -6,6 +6,7 @@ add_library(snake_classify
   lyapunov.cpp
   noise.cpp
   multivariate.cpp
+  global_model.cpp
   zero_one.cpp
   surrogates.cpp
   classify.cpp
@@ -15,4 +16,4 @@ add_library(snake_classify
   reference_flows.cpp
 )
 target_include_directories(snake_classify PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snake_classify PUBLIC snake_base PkgConfig::FFTW3)
+target_link_libraries(snake_classify PUBLIC snake_base PkgConfig::FFTW3 PRIVATE Eigen3::Eigen)

@@ -51,6 +51,21 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     ev.theiler = ev.lyapunov.theiler;
     if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
+    // The global model: tried for a map (lag 1), whose delay vector is its state; a flow seen
+    // in one coordinate is not (its delay coordinates' derivatives are not functions of the
+    // delay vector).
+    const std::size_t model_m = std::max<std::size_t>(ev.dimension, 1);
+    if (ev.lag == 1) ev.model = model_exponent(states_of_embedding(embed(x, model_m, 1)), dt, false);
+    else ev.model.note = "not tried: a flow seen in one coordinate (its delay vector is not a state to model)";
+    if (ev.model.accepted) {
+        ev.exponent = ev.model.exponent;
+        ev.uncertainty = ev.model.uncertainty;
+        ev.exponent_method = "model";
+    } else {
+        ev.exponent = ev.lyapunov.exponent;
+        ev.uncertainty = ev.lyapunov.uncertainty;
+        ev.exponent_method = "divergence";
+    }
     // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
     if (ev.spectrum.line_share >= th.line_share) {
         ev.label = ev.spectrum.independent >= 2 ? "quasiperiodic" : "periodic";
@@ -61,8 +76,21 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     }
     ev.surrogates = surrogate_test(x, std::max<std::size_t>(ev.dimension, 2), ev.lag, ev.lag, ev.theiler);
     ev.surrogates_run = true;
-    const bool deterministic = ev.surrogates.data_error < th.surrogate_margin * ev.surrogates.surrogate_min;
-    ev.label = broadband_label(deterministic, ev.lyapunov.exponent, ev.lyapunov.uncertainty);
+    bool deterministic = ev.surrogates.data_error < th.surrogate_margin * ev.surrogates.surrogate_min;
+    if (ev.model.accepted) {
+        // the model's error against the same kind of surrogates' (first 8192 samples)
+        ev.model_guard = true;
+        const std::vector<double> head(x.begin(), x.begin() + static_cast<long>(std::min<std::size_t>(x.size(), 8192)));
+        const auto error = [&](const std::vector<double>& y) {
+            return fit_model(states_of_embedding(embed(y, model_m, 1)), dt, false, ev.model.fit.degree).error;
+        };
+        ev.model_error = error(head);
+        ev.model_surrogate_min = 1e300;
+        for (int s = 0; s < ev.surrogates.surrogates; ++s)
+            ev.model_surrogate_min = std::min(ev.model_surrogate_min, error(iaaft(head, 7 + static_cast<std::uint64_t>(s))));
+        deterministic = deterministic || ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
+    }
+    ev.label = broadband_label(deterministic, ev.exponent, ev.uncertainty);
     if (ev.label == "chaotic") {
         ev.reason = "broadband, deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
                     " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates), positive exponent";
@@ -72,7 +100,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         ev.reason = "split evidence: broadband (" + std::to_string(static_cast<int>(100 * ev.spectrum.line_share)) +
                     " % in lines) and deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
                     " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates), but the exponent " +
-                    std::to_string(ev.lyapunov.exponent) + " +- " + std::to_string(ev.lyapunov.uncertainty) +
+                    std::to_string(ev.exponent) + " +- " + std::to_string(ev.uncertainty) +
                     " is not positive beyond its error";
     } else {
         ev.reason = "not distinguishable from linear stochastic surrogates (prediction error " +

@@ -5,10 +5,13 @@
 //   2. spectral lines carry >= 90 % of the power: periodic (one fundamental with its
 //      harmonics) or quasiperiodic (two or more independent frequencies);
 //   3. otherwise broadband: chaotic if the series beats all 19 IAAFT surrogates in
-//      nonlinear prediction (deterministic) and its largest Lyapunov exponent is positive
+//      nonlinear prediction (deterministic: by the locally constant predictor, or by the
+//      accepted global model's error) and its largest Lyapunov exponent is positive
 //      beyond its uncertainty; undetermined if it is deterministic but the exponent is not
 //      positive beyond its error (split evidence: no label is forced); else noise.
 // The embedding, the 0-1 test K, the spectrum and the exponent are reported as evidence.
+// The exponent is the global model's (global_model.hpp) where one is accepted, else the
+// divergence of nearest neighbours.
 // The exponent (and the embedding dimension it uses) comes from the series after a nonlinear
 // noise reduction where the data show measurement noise (classify/noise.hpp); the spectrum,
 // the 0-1 test and the surrogate test see the series as given.
@@ -16,6 +19,7 @@
 // The labels of a robot run are classify/robot_labels.hpp.
 #pragma once
 
+#include "classify/global_model.hpp"
 #include "classify/lyapunov.hpp"
 #include "classify/noise.hpp"
 #include "classify/spectrum.hpp"
@@ -38,7 +42,15 @@ struct Evidence {
     std::size_t n = 0;
     double dt = 1;
     std::size_t lag = 0, dimension = 0, theiler = 0;
-    LyapunovResult lyapunov;
+    /// The largest Lyapunov exponent the label uses (per time unit) and where it comes from:
+    /// "model" (the Jacobians of a fitted global model, global_model.hpp; tried for a map, whose
+    /// delay vector is its state) or "divergence" (of nearest neighbours, `lyapunov`).
+    double exponent = 0, uncertainty = 0;
+    std::string exponent_method;
+    LyapunovResult lyapunov;         ///< the divergence estimate (always computed)
+    ModelExponent model;             ///< the model's attempt: accepted, or why not
+    bool model_guard = false;        ///< the model's error was also compared with the surrogates'
+    double model_error = 0, model_surrogate_min = 0;
     NoiseEstimate noise;             ///< the series' measurement noise, as estimated
     std::string noise_method;        ///< what was done about it before the exponent
     ZeroOneResult zero_one;

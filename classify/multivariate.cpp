@@ -1,4 +1,5 @@
 #include "classify/multivariate.hpp"
+#include "classify/global_model.hpp"
 
 #include "classify/fft.hpp"
 #include "classify/knn.hpp"
@@ -247,6 +248,27 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     ev.lyapunov.lag = max_lag;  // (its dimension is the embedding's, me.e.m)
     if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
+    // The global model: of the columns' time derivative for a flow (every lag > 1), of the
+    // next mixed delay vector for a map (every lag 1).
+    bool map = true, flow = true;
+    for (std::size_t l : ev.lags) {
+        map = map && l == 1;
+        flow = flow && l > 1;
+    }
+    const auto model_states = [&](const Columns& cols) {
+        return flow ? states_of_columns(cols) : states_of_embedding(mixed_embedding(cols, ev.lags, ev.delays).e);
+    };
+    if (map || flow) ev.model = model_exponent(model_states(x), dt, flow);
+    else ev.model.note = "not tried: some columns are sampled as a map (lag 1), others as a flow";
+    if (ev.model.accepted) {
+        ev.exponent = ev.model.exponent;
+        ev.uncertainty = ev.model.uncertainty;
+        ev.exponent_method = "model";
+    } else {
+        ev.exponent = ev.lyapunov.exponent;
+        ev.uncertainty = ev.lyapunov.uncertainty;
+        ev.exponent_method = "divergence";
+    }
     if (ev.line_share >= th.line_share) {
         ev.label = ev.independent >= 2 ? "quasiperiodic" : "periodic";
         ev.reason = "every column has >= " + std::to_string(static_cast<int>(100 * th.line_share)) +
@@ -273,11 +295,17 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         guards.push_back({short_lags, short_delays, h});
     }
     for (Guard& g : guards) g.data = mixed_prediction_error(head, mixed_embedding(head, g.lags, g.delays), g.horizon, ev.theiler);
+    // With an accepted model, its error is a second statistic against the same surrogates.
+    ev.model_guard = ev.model.accepted;
+    ev.model_surrogate_min = 1e300;
+    if (ev.model_guard) ev.model_error = fit_model(model_states(head), dt, flow, ev.model.fit.degree).error;
     constexpr int kSurrogates = 19;
     for (int s = 0; s < kSurrogates; ++s) {
         const Columns sur = multivariate_iaaft(head, 7 + static_cast<std::uint64_t>(s));
         for (Guard& g : guards)
             g.best = std::min(g.best, mixed_prediction_error(sur, mixed_embedding(sur, g.lags, g.delays), g.horizon, ev.theiler));
+        if (ev.model_guard)
+            ev.model_surrogate_min = std::min(ev.model_surrogate_min, fit_model(model_states(sur), dt, flow, ev.model.fit.degree).error);
     }
     std::size_t pick = 0;
     for (std::size_t i = 0; i < guards.size(); ++i)
@@ -288,11 +316,14 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     ev.guard_short = pick % 2 == 1;
     ev.surrogates_run = true;
     ev.surrogates = kSurrogates;
-    const bool deterministic = ev.data_error < th.surrogate_margin * ev.surrogate_min;
-    ev.label = broadband_label(deterministic, ev.lyapunov.exponent, ev.lyapunov.uncertainty);
-    const std::string errors = "prediction error " + std::to_string(ev.data_error) + " vs >= " + std::to_string(ev.surrogate_min) +
-                               " for multivariate surrogates, " + std::to_string(ev.horizon) + " samples ahead" +
-                               (ev.guard_short ? " in the short embedding" : "");
+    const bool by_predictor = ev.data_error < th.surrogate_margin * ev.surrogate_min;
+    const bool by_model = ev.model_guard && ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
+    ev.label = broadband_label(by_predictor || by_model, ev.exponent, ev.uncertainty);
+    std::string errors = "prediction error " + std::to_string(ev.data_error) + " vs >= " + std::to_string(ev.surrogate_min) +
+                         " for multivariate surrogates, " + std::to_string(ev.horizon) + " samples ahead" +
+                         (ev.guard_short ? " in the short embedding" : "");
+    if (ev.model_guard)
+        errors += "; model error " + std::to_string(ev.model_error) + " vs >= " + std::to_string(ev.model_surrogate_min);
     if (ev.label == "chaotic") ev.reason = "broadband, deterministic (" + errors + "), positive exponent";
     else if (ev.label == "undetermined")
         ev.reason = "split evidence: deterministic (" + errors + "), but the exponent is not positive beyond its error";

@@ -18,7 +18,10 @@
 // a high-dimensional flow is predictable only over a short span), 1, lag/4 and lag samples
 // ahead (lag: the columns' median); deterministic if at one of these six the data's mean
 // error over the columns is below 0.8 x that of every one of 19 surrogates.
-// Exponent: classify/lyapunov.hpp's divergence_exponent on the mixed embedding.
+// With an accepted global model (global_model.hpp), its error against the same surrogates'
+// model errors is a second statistic: deterministic if either beats every surrogate.
+// Exponent: the global model's where one is accepted, else classify/lyapunov.hpp's
+// divergence_exponent on the mixed embedding.
 #pragma once
 
 #include "classify/classify.hpp"
@@ -65,7 +68,16 @@ struct MultivariateEvidence {
     double dt = 1;
     std::vector<std::size_t> lags, delays;
     std::size_t theiler = 0;
+    /// As in Evidence: the exponent the label uses, "model" or "divergence", the divergence
+    /// estimate in the mixed embedding, and the model's attempt. The model is of the columns
+    /// themselves for a flow (every lag > 1: their time derivative), of the mixed embedding for
+    /// a map (every lag 1: the next delay vector).
+    double exponent = 0, uncertainty = 0;
+    std::string exponent_method;
     LyapunovResult lyapunov;
+    ModelExponent model;
+    bool model_guard = false;
+    double model_error = 0, model_surrogate_min = 0;
     double k01 = 0;                     ///< median over the columns of the 0-1 test's K
     double line_share = 0;              ///< the smallest over the columns
     int independent = 0;                ///< the most over the columns

@@ -193,6 +193,59 @@ std::size_t first_sample(const std::vector<double>& t, std::size_t n, double dt,
     return first;
 }
 
+/// The exponent's JSON fields (chaotic: the value; else null with the reason and the
+/// computed values under diagnostic names) and the model's, for either kind of evidence.
+template <class Ev>
+void print_exponent_json(const Ev& ev, const std::string& na) {
+    const auto J = [](double v) { return std::isfinite(v) ? exact(v) : std::string("null"); };
+    if (na.empty()) {
+        std::printf(" \"lyapunov\": %s, \"lyapunov_uncertainty\": %s, \"lyapunov_method\": %s, \"lyapunov_divergence\": %s, "
+                    "\"lyapunov_kantz\": %s, \"lyapunov_note\": null,\n",
+                    J(ev.exponent).c_str(), J(ev.uncertainty).c_str(), json_string(ev.exponent_method).c_str(),
+                    J(ev.lyapunov.exponent).c_str(), J(ev.lyapunov.kantz_exponent).c_str());
+    } else {
+        std::printf(" \"lyapunov\": null, \"lyapunov_uncertainty\": null, \"lyapunov_method\": null, \"lyapunov_divergence\": null, "
+                    "\"lyapunov_kantz\": null, \"lyapunov_note\": %s,\n"
+                    " \"diagnostic_divergence_fit\": %s, \"diagnostic_divergence_fit_uncertainty\": %s, \"diagnostic_model_exponent\": %s,\n",
+                    json_string("not applicable: " + na).c_str(), J(ev.lyapunov.exponent).c_str(),
+                    J(ev.lyapunov.uncertainty).c_str(), ev.model.accepted ? J(ev.model.exponent).c_str() : "null");
+    }
+    const auto& m = ev.model;
+    std::printf(" \"model\": {\"accepted\": %s, \"kind\": %s, \"degree\": %d, \"terms\": %zu, \"error\": %s, "
+                "\"linear_error\": %s, \"note\": %s, \"surrogate_test\": %s, \"data_error\": %s, \"surrogate_min\": %s},\n",
+                m.accepted ? "true" : "false", json_string(m.flow ? "flow" : "map").c_str(), m.fit.degree, m.fit.terms,
+                J(m.fit.error).c_str(), J(m.linear_error).c_str(), json_string(m.note).c_str(), ev.model_guard ? "true" : "false",
+                ev.model_guard ? J(ev.model_error).c_str() : "null", ev.model_guard ? J(ev.model_surrogate_min).c_str() : "null");
+}
+
+/// "; model error A vs >= B" where the model's error was compared with the surrogates'.
+template <class Ev>
+std::string model_guard_text(const Ev& ev) {
+    if (!ev.model_guard) return {};
+    char b[96];
+    std::snprintf(b, sizeof b, "; model error %.4g vs >= %.4g", ev.model_error, ev.model_surrogate_min);
+    return b;
+}
+
+/// The exponent's and the model's text lines.
+template <class Ev>
+void print_exponent_text(const Ev& ev, const std::string& na, const char* divergence_where) {
+    if (na.empty()) {
+        if (ev.exponent_method == "model")
+            std::printf("lyapunov      %.6g +- %.3g per time unit (the model's Jacobians; divergence%s: Rosenstein %.4g, Kantz %.4g)\n",
+                        ev.exponent, ev.uncertainty, divergence_where, ev.lyapunov.exponent, ev.lyapunov.kantz_exponent);
+        else
+            std::printf("lyapunov      %.6g +- %.3g per time unit (Rosenstein%s; Kantz %.6g)\n", ev.exponent, ev.uncertainty,
+                        divergence_where, ev.lyapunov.kantz_exponent);
+    } else {
+        std::printf("lyapunov      n/a (%s)\n", na.c_str());
+        std::printf("diagnostic    divergence-curve fit %.4g +- %.3g per time unit", ev.lyapunov.exponent, ev.lyapunov.uncertainty);
+        if (ev.model.accepted) std::printf(", model %.4g +- %.3g", ev.model.exponent, ev.model.uncertainty);
+        std::printf(" (no exponent: see above)\n");
+    }
+    std::printf("model         %s%s\n", ev.model.accepted ? "" : "none: ", ev.model.note.c_str());
+}
+
 }  // namespace
 
 int run_series(const SeriesArgs& a) {
@@ -250,18 +303,8 @@ int run_series(const SeriesArgs& a) {
                     json_string(name).c_str(), json_string(ev.label).c_str(), json_string(ev.reason).c_str(), ev.n,
                     J(ev.dt).c_str());
         // The exponent only where it means something (chaotic); else null with the reason, and
-        // the fit's value only under the diagnostic names.
-        const std::string na = cls::lyapunov_not_applicable(ev);
-        if (na.empty()) {
-            std::printf(" \"lyapunov\": %s, \"lyapunov_uncertainty\": %s, \"lyapunov_kantz\": %s, \"lyapunov_note\": null,\n",
-                        J(ev.lyapunov.exponent).c_str(), J(ev.lyapunov.uncertainty).c_str(),
-                        J(ev.lyapunov.kantz_exponent).c_str());
-        } else {
-            std::printf(" \"lyapunov\": null, \"lyapunov_uncertainty\": null, \"lyapunov_kantz\": null, \"lyapunov_note\": %s,\n"
-                        " \"diagnostic_divergence_fit\": %s, \"diagnostic_divergence_fit_uncertainty\": %s,\n",
-                        json_string("not applicable: " + na).c_str(), J(ev.lyapunov.exponent).c_str(),
-                        J(ev.lyapunov.uncertainty).c_str());
-        }
+        // the computed values only under the diagnostic names.
+        print_exponent_json(ev, cls::lyapunov_not_applicable(ev));
         std::printf(" \"k01\": %s, \"spectral_entropy\": %s, \"line_share\": %s, \"independent_frequencies\": %d,\n",
                     J(ev.zero_one.K).c_str(), J(ev.spectrum.entropy).c_str(), J(ev.spectrum.line_share).c_str(),
                     ev.spectrum.independent);
@@ -282,14 +325,7 @@ int run_series(const SeriesArgs& a) {
     std::printf("series        %s (%zu points, dt = %g)\n", name.c_str(), ev.n, ev.dt);
     std::printf("label         %s\n", ev.label.c_str());
     std::printf("because       %s\n", ev.reason.c_str());
-    if (const std::string na = cls::lyapunov_not_applicable(ev); na.empty()) {
-        std::printf("lyapunov      %.6g +- %.3g per time unit (Rosenstein; Kantz %.6g)\n", ev.lyapunov.exponent,
-                    ev.lyapunov.uncertainty, ev.lyapunov.kantz_exponent);
-    } else {
-        std::printf("lyapunov      n/a (%s)\n", na.c_str());
-        std::printf("diagnostic    divergence-curve fit %.4g +- %.3g per time unit (no exponent: see above)\n",
-                    ev.lyapunov.exponent, ev.lyapunov.uncertainty);
-    }
+    print_exponent_text(ev, cls::lyapunov_not_applicable(ev), "");
     std::printf("0-1 test      K = %.3f (subsampled every %zu)\n", ev.zero_one.K, ev.zero_one.subsample);
     std::printf("spectrum      entropy %.3f, %.1f %% in lines; frequencies %s\n", ev.spectrum.entropy,
                 100 * ev.spectrum.line_share, freqs.empty() ? "(none)" : freqs.c_str());
@@ -301,8 +337,8 @@ int run_series(const SeriesArgs& a) {
         std::printf("noise         not estimated (the series is not oversampled)\n");
     if (!ev.noise_method.empty()) std::printf("before fit    %s\n", ev.noise_method.c_str());
     if (ev.surrogates_run)
-        std::printf("surrogates    prediction error %.4g vs >= %.4g for %d IAAFT surrogates\n", ev.surrogates.data_error,
-                    ev.surrogates.surrogate_min, ev.surrogates.surrogates);
+        std::printf("surrogates    prediction error %.4g vs >= %.4g for %d IAAFT surrogates%s\n", ev.surrogates.data_error,
+                    ev.surrogates.surrogate_min, ev.surrogates.surrogates, model_guard_text(ev).c_str());
     return 0;
 }
 
@@ -355,13 +391,7 @@ int run_series_columns(const SeriesArgs& a) {
         for (const auto& n : names) jn += (jn.empty() ? "" : ", ") + json_string(n);
         std::printf("{\"columns\": [%s], \"label\": %s, \"reason\": %s, \"n\": %zu, \"dt\": %s,\n", jn.c_str(),
                     json_string(ev.label).c_str(), json_string(ev.reason).c_str(), ev.n, J(ev.dt).c_str());
-        if (na.empty())
-            std::printf(" \"lyapunov\": %s, \"lyapunov_uncertainty\": %s, \"lyapunov_kantz\": %s, \"lyapunov_note\": null,\n",
-                        J(ev.lyapunov.exponent).c_str(), J(ev.lyapunov.uncertainty).c_str(), J(ev.lyapunov.kantz_exponent).c_str());
-        else
-            std::printf(" \"lyapunov\": null, \"lyapunov_uncertainty\": null, \"lyapunov_kantz\": null, \"lyapunov_note\": %s,\n"
-                        " \"diagnostic_divergence_fit\": %s,\n",
-                        json_string("not applicable: " + na).c_str(), J(ev.lyapunov.exponent).c_str());
+        print_exponent_json(ev, na);
         std::printf(" \"k01_median\": %s, \"least_line_share\": %s, \"independent_frequencies\": %d,\n", J(ev.k01).c_str(),
                     J(ev.line_share).c_str(), ev.independent);
         std::printf(" \"embedding\": {\"kind\": \"mixed\", \"lags\": [%s], \"delays\": [%s], \"dimension\": %zu, \"theiler\": %zu},\n",
@@ -375,19 +405,15 @@ int run_series_columns(const SeriesArgs& a) {
     std::printf("series        %s (%zu columns, %zu points, dt = %g)\n", joined.c_str(), names.size(), ev.n, ev.dt);
     std::printf("label         %s\n", ev.label.c_str());
     std::printf("because       %s\n", ev.reason.c_str());
-    if (na.empty())
-        std::printf("lyapunov      %.6g +- %.3g per time unit (Rosenstein in the mixed embedding; Kantz %.6g)\n",
-                    ev.lyapunov.exponent, ev.lyapunov.uncertainty, ev.lyapunov.kantz_exponent);
-    else
-        std::printf("lyapunov      n/a (%s)\n", na.c_str());
+    print_exponent_text(ev, na, " in the mixed embedding");
     std::printf("0-1 test      K = %.3f (median over the columns)\n", ev.k01);
     std::printf("spectrum      least line share %.1f %%; up to %d independent frequencies in a column\n", 100 * ev.line_share,
                 ev.independent);
     std::printf("embedding     mixed: lags %s, delays %s (%zu coordinates), Theiler window %zu\n", list(ev.lags).c_str(),
                 list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
     if (ev.surrogates_run)
-        std::printf("surrogates    prediction error %.4g vs >= %.4g for %d multivariate IAAFT surrogates, %zu samples ahead\n",
-                    ev.data_error, ev.surrogate_min, ev.surrogates, ev.horizon);
+        std::printf("surrogates    prediction error %.4g vs >= %.4g for %d multivariate IAAFT surrogates, %zu samples ahead%s\n",
+                    ev.data_error, ev.surrogate_min, ev.surrogates, ev.horizon, model_guard_text(ev).c_str());
     return 0;
 }
 

@@ -16,7 +16,11 @@ TEST_CASE("logistic map r = 4 is chaotic with exponent ln 2", "[classify]") {
     const auto ev = classify_series(snake::cls::reference::logistic(4.0, 10000), 1.0);
     INFO(ev.reason);
     CHECK(ev.label == "chaotic");
-    CHECK(ev.lyapunov.exponent == Approx(std::log(2.0)).epsilon(0.10));
+    // a map whose delay vector is its state: the quadratic model's Jacobians (exact here)
+    CHECK(ev.exponent_method == "model");
+    CHECK(ev.model.fit.degree == 2);
+    CHECK(ev.exponent == Approx(std::log(2.0)).epsilon(0.02));
+    CHECK(ev.lyapunov.exponent == Approx(std::log(2.0)).epsilon(0.10));  // the divergence estimate agrees
     CHECK(ev.zero_one.K > 0.9);
 }
 
@@ -32,6 +36,8 @@ TEST_CASE("Henon map (1.4 and 0.3) is chaotic with exponent 0.419", "[classify]"
     const auto ev = classify_series(snake::cls::reference::henon(10000), 1.0);
     INFO(ev.reason);
     CHECK(ev.label == "chaotic");
+    CHECK(ev.exponent_method == "model");
+    CHECK(ev.exponent == Approx(0.419).epsilon(0.02));
     CHECK(ev.lyapunov.exponent == Approx(0.419).epsilon(0.15));
 }
 
@@ -39,6 +45,10 @@ TEST_CASE("Lorenz x(t) is chaotic with exponent 0.906 per time unit", "[classify
     const auto ev = classify_series(snake::cls::reference::lorenz(20000, 0.01), 0.01);
     INFO(ev.reason << " lag " << ev.lag << " m " << ev.dimension);
     CHECK(ev.label == "chaotic");
+    // one coordinate of a flow: no model, the divergence of neighbours
+    CHECK(ev.exponent_method == "divergence");
+    CHECK_FALSE(ev.model.accepted);
+    CHECK(ev.exponent == ev.lyapunov.exponent);
     CHECK(ev.lyapunov.exponent == Approx(0.906).epsilon(0.15));
     CHECK(ev.lyapunov.uncertainty > 0);
     CHECK(ev.lag > 1);  // an oversampled flow gets a lag from its mutual information

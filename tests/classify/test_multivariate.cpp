@@ -1,6 +1,7 @@
 // Several observables at once (classify/multivariate.hpp): the mixed embedding's layout, the
 // multivariate surrogates' invariants, and the labels of high-dimensional chaos observed in
 // several coordinates against linear noise observed in as many.
+#include "classify/benettin.hpp"
 #include "classify/multivariate.hpp"
 #include "classify/reference_flows.hpp"
 
@@ -22,6 +23,20 @@ Columns observe(snake::TwinSystem& s, double dt, std::size_t n, const std::vecto
         for (std::size_t c = 0; c < coords.size(); ++c) x[c].push_back(o[static_cast<std::size_t>(coords[c])]);
     }
     return x;
+}
+
+double benettin(snake::TwinSystem& s, double transient, double interval, int intervals) {
+    snake::BenettinOptions o;
+    o.transient = transient;
+    o.interval = interval;
+    o.intervals = intervals;
+    return snake::largest_lyapunov(s, o).exponent;
+}
+
+std::vector<int> all_coordinates(int n) {
+    std::vector<int> c;
+    for (int i = 0; i < n; ++i) c.push_back(i);
+    return c;
 }
 
 /// Three cross-coupled linear AR processes (red noise with cross-correlations).
@@ -102,6 +117,35 @@ TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coo
     CHECK(ev.delays.size() == 3);
     CHECK(ev.k01 > 0.9);
     CHECK(lyapunov_not_applicable(ev).empty());
+}
+
+TEST_CASE("Lorenz-96 (N = 10) seen in every coordinate: chaotic and the model's exponent within 15 % of Benettin's", "[classify][multivariate]") {
+    auto l96 = snake::lorenz96_twin(10);
+    const MultivariateEvidence ev = classify_multivariate(observe(*l96, 0.05, 20000, all_coordinates(10), 50), 0.05);
+    auto ref = snake::lorenz96_twin(10);
+    const double want = benettin(*ref, 20, 0.2, 1500);
+    INFO(ev.reason << "; " << ev.model.note << "; exponent " << ev.exponent << " +- " << ev.uncertainty << ", Benettin " << want);
+    CHECK(ev.label == "chaotic");
+    CHECK(ev.exponent_method == "model");
+    CHECK(ev.model.flow);
+    CHECK(ev.model_guard);
+    CHECK(ev.model_error < 0.1 * ev.model_surrogate_min);
+    CHECK(ev.exponent == Approx(want).epsilon(0.15));
+}
+
+TEST_CASE("a coupled-map lattice seen at every site: chaotic and the exponent of Benettin's method", "[classify][multivariate]") {
+    for (double eps : {0.1, 0.3}) {
+        auto lattice = snake::coupled_map_lattice_twin(10, eps);
+        const MultivariateEvidence ev = classify_multivariate(observe(*lattice, 1, 8000, all_coordinates(10), 1000), 1);
+        auto ref = snake::coupled_map_lattice_twin(10, eps);
+        const double want = benettin(*ref, 1000, 1, 20000);
+        INFO("eps " << eps << ": " << ev.reason << "; " << ev.model.note << "; exponent " << ev.exponent << " +- " << ev.uncertainty
+                    << ", Benettin " << want);
+        CHECK(ev.label == "chaotic");
+        CHECK(ev.exponent_method == "model");
+        CHECK_FALSE(ev.model.flow);
+        CHECK(ev.exponent == Approx(want).epsilon(0.05));
+    }
 }
 
 TEST_CASE("linear noise in three columns, and passed through a static nonlinearity, stays noise", "[classify][multivariate]") {
