@@ -66,6 +66,10 @@ struct SweepConfig {
     /// (sweeps/model_tests.hpp; stored as model_* attributes, used by the labels).
     bool model_tests = false;
     ModelTestOptions model_options;
+    /// [classify] multivariate = true: `run` labels every moving run also from all wheel speeds
+    /// and joint yaws together (mv_* columns, as `classify --multivariate`). Labels only: not
+    /// part of the config hash (labels can be redone at any time).
+    bool multivariate_labels = false;
     /// [adaptive] levels = L (> 0): an adaptive phase diagram over the two axes, starting on
     /// every 2^L-th value (sweeps/adaptive.hpp); 0: the full grid.
     int adaptive_levels = 0;

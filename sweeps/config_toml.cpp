@@ -292,7 +292,8 @@ private:
     }
 
     // [classify] model_tests = true, model_interval, model_pairs, model_max_horizon,
-    // cross_distance (docs/classify.md, "Chaos from the model").
+    // cross_distance (docs/classify.md, "Chaos from the model"); multivariate = true (the
+    // labels of `run` also from all wheels and joints together).
     void classify(const toml::key& k, const toml::node& n) {
         const toml::table* t = n.as_table();
         if (!t) r_.fail(Reader::line_of(k), "classify", "expected a table [classify]");
@@ -300,9 +301,10 @@ private:
         for (auto [ck, cn] : in_file_order(*t)) {
             const std::string name(ck->str()), key = "classify." + name;
             const int line = Reader::line_of(*ck);
-            if (name == "model_tests" || name == "cross_distance") {
+            if (name == "model_tests" || name == "cross_distance" || name == "multivariate") {
                 if (!cn->is_boolean()) r_.fail(line, key, "expected true or false");
-                (name == "model_tests" ? c_.model_tests : m.cross_distance) = *cn->value<bool>();
+                (name == "model_tests" ? c_.model_tests : name == "multivariate" ? c_.multivariate_labels : m.cross_distance) =
+                    *cn->value<bool>();
             } else if (name == "model_interval" || name == "model_max_horizon") {
                 const double v = r_.finite(*cn, key);
                 if (!(v > 0)) r_.fail(line, key, "must be > 0 (seconds)");
@@ -313,8 +315,8 @@ private:
                 m.pairs = static_cast<int>(*cn->value<std::int64_t>());
             } else {
                 r_.fail(line, key,
-                        "unknown key; expected model_tests, model_interval, model_pairs, model_max_horizon or "
-                        "cross_distance");
+                        "unknown key; expected model_tests, model_interval, model_pairs, model_max_horizon, "
+                        "cross_distance or multivariate");
             }
         }
         if (m.max_horizon < m.min_horizon) m.min_horizon = m.max_horizon;

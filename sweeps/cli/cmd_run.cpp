@@ -173,7 +173,7 @@ CommandRunner add_run_command(CLI::App& app) {
                 }
                 return interrupted_exit_status(r.interrupted);
             }
-            if (!args->no_classify) label_sweep_file(o.output);
+            if (!args->no_classify) label_sweep_file(o.output, cls::RobotThresholds{}, config.multivariate_labels);
             if (!args->quiet)
                 std::fprintf(stderr, "snakesweep run: %zu runs done, %zu already there, %zu failed, %.1f s -> %s\n", r.done,
                              r.skipped, r.failed, r.wall_seconds, o.output.c_str());

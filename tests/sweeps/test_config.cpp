@@ -281,4 +281,11 @@ TEST_CASE("a [classify] table asks for model tests and is part of the config's i
                           Catch::Contains("expected model_tests"));
     CHECK_THROWS_WITH(parse(base + "[classify]\nmodel_pairs = 2\n"), Catch::Contains("from 3 to 1000"));
     CHECK_THROWS_WITH(parse(base + "[classify]\nmodel_tests = 1\n"), Catch::Contains("true or false"));
+    // multivariate labels: a labelling choice, not part of the identity
+    const auto mv = parse(base + "[classify]\nmultivariate = true\n");
+    CHECK(mv.multivariate_labels);
+    CHECK_FALSE(plain.multivariate_labels);
+    CHECK(mv.hash == plain.hash);
+    CHECK_THROWS_WITH(parse(base + "[classify]\nmultivariate = \"yes\"\n"),
+                      Catch::Contains("classify.multivariate") && Catch::Contains("true or false"));
 }

@@ -61,3 +61,15 @@ TEST_CASE("classify --multivariate labels the moving runs from all wheels and jo
     REQUIRE(snakesweep("classify " + h5) == 0);
     CHECK(column(h5, "mv_label").text == std::vector<std::string>{"", ""});
 }
+
+TEST_CASE("[classify] multivariate = true makes run label from all wheels and joints too", "[cli][classify]") {
+    const std::string cfg = tmp("mvcfg.toml"), h5 = tmp("mvcfg.h5");
+    std::ofstream(cfg) << "[fixed]\ncars = 2\nduration = 30\ntransient = 10\n[vary]\nk = [0.2, 2]\n[classify]\nmultivariate = true\n";
+    std::remove(h5.c_str());
+    REQUIRE(snakesweep("run " + cfg + " -o " + h5 + " -q") == 0);
+    const auto mv = column(h5, "mv_label").text;
+    REQUIRE(mv.size() == 2);
+    CHECK(mv[0] == "");            // at rest: not embedded
+    CHECK_FALSE(mv[1].empty());    // the moving run got its multivariate label from run itself
+    CHECK(column(h5, "mv_coordinates").number[1] >= 5);
+}
