@@ -11,6 +11,7 @@ namespace snake::cls {
 namespace {
 
 constexpr std::size_t kMaxSteps = 2000;  // the longest divergence curve (samples)
+constexpr std::size_t kKantzNeighbours = 64;  // neighbours per reference in Kantz's average, the closest
 
 struct Line {
     double slope = 0, intercept = 0, r2 = 0, slope_se = 0;
@@ -203,12 +204,20 @@ LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t th
         for (std::size_t i = 0; i < usable; i += kstride) {
             found.clear();
             tree.radiusSearch(&e.points[i * e.m], eps * eps, found, nanoflann::SearchParams(32, 0, false));
-            std::vector<std::size_t> nbrs;
+            std::vector<std::pair<double, std::size_t>> within;
             for (const auto& [j, d2] : found) {
                 const std::size_t gap = j > i ? j - i : i - j;
-                if (gap > theiler && j < usable) nbrs.push_back(j);
+                if (gap > theiler && j < usable) within.emplace_back(d2, j);
             }
-            if (nbrs.empty()) continue;
+            if (within.empty()) continue;
+            // at most the closest kKantzNeighbours: in a high-dimensional embedding the ball
+            // holds a good part of the series, and every member costs a pass over the curve
+            if (within.size() > kKantzNeighbours) {
+                std::nth_element(within.begin(), within.begin() + kKantzNeighbours, within.end());
+                within.resize(kKantzNeighbours);
+            }
+            std::vector<std::size_t> nbrs;
+            for (const auto& w : within) nbrs.push_back(w.second);
             for (std::size_t k = 0; k <= steps; ++k) {
                 double s = 0;
                 for (std::size_t j : nbrs) s += dist(i + k, j + k);

@@ -244,12 +244,8 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     for (std::size_t c = 0; c < x.size(); ++c) reach = std::max(reach, ev.delays[c] * ev.lags[c]);
     ev.theiler = std::max(reach, period);
     const MixedEmbedding me = mixed_embedding(x, ev.lags, ev.delays);
-    ev.lyapunov = saturated_divergence_exponent(me.e, dt, ev.theiler, std::max<std::size_t>(3 * period, 10 * max_lag));
-    ev.lyapunov.lag = max_lag;  // (its dimension is the embedding's, me.e.m)
-    if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)
-        throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
-    // The global model: of the columns' time derivative for a flow (every lag > 1), of the
-    // next mixed delay vector for a map (every lag 1).
+    // The global model first: of the columns' time derivative for a flow (every lag > 1), of
+    // the next mixed delay vector for a map (every lag 1).
     bool map = true, flow = true;
     for (std::size_t l : ev.lags) {
         map = map && l == 1;
@@ -260,6 +256,16 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     };
     if (map || flow) ev.model = model_exponent(model_states(x), dt, flow);
     else ev.model.note = "not tried: some columns are sampled as a map (lag 1), others as a flow";
+    // The divergence of neighbours: the exponent where no model is accepted; beside an accepted
+    // model only a second estimate, over the first curve length (not lengthened until it
+    // saturates: in a high-dimensional embedding it never comes close, and each doubling costs
+    // a full pass).
+    const std::size_t steps = std::max<std::size_t>(3 * period, 10 * max_lag);
+    ev.lyapunov = ev.model.accepted ? divergence_exponent(me.e, dt, ev.theiler, std::min<std::size_t>(steps, 400))
+                                    : saturated_divergence_exponent(me.e, dt, ev.theiler, steps);
+    ev.lyapunov.lag = max_lag;  // (its dimension is the embedding's, me.e.m)
+    if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)
+        throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
     if (ev.model.accepted) {
         ev.exponent = ev.model.exponent;
         ev.uncertainty = ev.model.uncertainty;
@@ -290,13 +296,17 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     std::vector<Guard> guards;
     std::vector<std::size_t> short_lags(x.size()), short_delays(x.size(), std::clamp<std::size_t>(kMaxCoordinates / x.size(), 1, 3));
     for (std::size_t c = 0; c < x.size(); ++c) short_lags[c] = std::max<std::size_t>(1, ev.lags[c] / 4);
-    for (std::size_t h : {std::size_t{1}, std::max<std::size_t>(1, lag / 4), lag}) {
-        guards.push_back({ev.lags, ev.delays, h});
-        guards.push_back({short_lags, short_delays, h});
-    }
-    for (Guard& g : guards) g.data = mixed_prediction_error(head, mixed_embedding(head, g.lags, g.delays), g.horizon, ev.theiler);
-    // With an accepted model, its error is a second statistic against the same surrogates.
+    // With an accepted model the statistic is the model's out-of-sample error (a global
+    // predictor: it needs no close neighbours, which a high-dimensional embedding lacks, and a
+    // locally constant predictor in 40 dimensions costs a brute-force search per sample).
     ev.model_guard = ev.model.accepted;
+    ev.predictor_run = !ev.model_guard;
+    if (ev.predictor_run)
+        for (std::size_t h : {std::size_t{1}, std::max<std::size_t>(1, lag / 4), lag}) {
+            guards.push_back({ev.lags, ev.delays, h});
+            guards.push_back({short_lags, short_delays, h});
+        }
+    for (Guard& g : guards) g.data = mixed_prediction_error(head, mixed_embedding(head, g.lags, g.delays), g.horizon, ev.theiler);
     ev.model_surrogate_min = 1e300;
     if (ev.model_guard) ev.model_error = fit_model(model_states(head), dt, flow, ev.model.fit.degree).error;
     constexpr int kSurrogates = 19;
@@ -307,23 +317,29 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         if (ev.model_guard)
             ev.model_surrogate_min = std::min(ev.model_surrogate_min, fit_model(model_states(sur), dt, flow, ev.model.fit.degree).error);
     }
-    std::size_t pick = 0;
-    for (std::size_t i = 0; i < guards.size(); ++i)
-        if (guards[i].data / guards[i].best < guards[pick].data / guards[pick].best) pick = i;
-    ev.horizon = guards[pick].horizon;
-    ev.data_error = guards[pick].data;
-    ev.surrogate_min = guards[pick].best;
-    ev.guard_short = pick % 2 == 1;
     ev.surrogates_run = true;
     ev.surrogates = kSurrogates;
-    const bool by_predictor = ev.data_error < th.surrogate_margin * ev.surrogate_min;
-    const bool by_model = ev.model_guard && ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
-    ev.label = broadband_label(by_predictor || by_model, ev.exponent, ev.uncertainty);
-    std::string errors = "prediction error " + std::to_string(ev.data_error) + " vs >= " + std::to_string(ev.surrogate_min) +
-                         " for multivariate surrogates, " + std::to_string(ev.horizon) + " samples ahead" +
-                         (ev.guard_short ? " in the short embedding" : "");
-    if (ev.model_guard)
-        errors += "; model error " + std::to_string(ev.model_error) + " vs >= " + std::to_string(ev.model_surrogate_min);
+    bool deterministic = false;
+    std::string errors;
+    if (ev.predictor_run) {
+        std::size_t pick = 0;
+        for (std::size_t i = 0; i < guards.size(); ++i)
+            if (guards[i].data / guards[i].best < guards[pick].data / guards[pick].best) pick = i;
+        ev.horizon = guards[pick].horizon;
+        ev.data_error = guards[pick].data;
+        ev.surrogate_min = guards[pick].best;
+        ev.guard_short = pick % 2 == 1;
+        deterministic = ev.data_error < th.surrogate_margin * ev.surrogate_min;
+        errors = "prediction error " + std::to_string(ev.data_error) + " vs >= " + std::to_string(ev.surrogate_min) +
+                 " for multivariate surrogates, " + std::to_string(ev.horizon) + " samples ahead" +
+                 (ev.guard_short ? " in the short embedding" : "");
+    } else {
+        ev.data_error = ev.surrogate_min = std::nan("");
+        deterministic = ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
+        errors = "model error " + std::to_string(ev.model_error) + " vs >= " + std::to_string(ev.model_surrogate_min) +
+                 " for multivariate surrogates";
+    }
+    ev.label = broadband_label(deterministic, ev.exponent, ev.uncertainty);
     if (ev.label == "chaotic") ev.reason = "broadband, deterministic (" + errors + "), positive exponent";
     else if (ev.label == "undetermined")
         ev.reason = "split evidence: deterministic (" + errors + "), but the exponent is not positive beyond its error";

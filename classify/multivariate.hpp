@@ -18,8 +18,9 @@
 // a high-dimensional flow is predictable only over a short span), 1, lag/4 and lag samples
 // ahead (lag: the columns' median); deterministic if at one of these six the data's mean
 // error over the columns is below 0.8 x that of every one of 19 surrogates.
-// With an accepted global model (global_model.hpp), its error against the same surrogates'
-// model errors is a second statistic: deterministic if either beats every surrogate.
+// With an accepted global model (global_model.hpp) the statistic is instead the model's
+// out-of-sample error against the surrogates' (the same degree fitted to each):
+// deterministic if it is below 0.8 x every surrogate's.
 // Exponent: the global model's where one is accepted, else classify/lyapunov.hpp's
 // divergence_exponent on the mixed embedding.
 #pragma once
@@ -76,13 +77,14 @@ struct MultivariateEvidence {
     std::string exponent_method;
     LyapunovResult lyapunov;
     ModelExponent model;
-    bool model_guard = false;
+    bool model_guard = false;           ///< the guard's statistic was the model's error
     double model_error = 0, model_surrogate_min = 0;
+    bool predictor_run = false;         ///< the guard's statistic was the locally constant predictor's (no model)
     double k01 = 0;                     ///< median over the columns of the 0-1 test's K
     double line_share = 0;              ///< the smallest over the columns
     int independent = 0;                ///< the most over the columns
     bool surrogates_run = false;
-    double data_error = 0, surrogate_min = 0;  ///< at the deciding horizon
+    double data_error = 0, surrogate_min = 0;  ///< at the deciding horizon (NaN: the predictor was not run)
     std::size_t horizon = 0;            ///< the deciding horizon (samples)
     bool guard_short = false;           ///< decided in the short embedding (lag / 4, 3 delays per column)
     int surrogates = 0;

@@ -396,10 +396,10 @@ int run_series_columns(const SeriesArgs& a) {
                     J(ev.line_share).c_str(), ev.independent);
         std::printf(" \"embedding\": {\"kind\": \"mixed\", \"lags\": [%s], \"delays\": [%s], \"dimension\": %zu, \"theiler\": %zu},\n",
                     list(ev.lags).c_str(), list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
-        std::printf(" \"surrogates\": {\"run\": %s, \"kind\": \"multivariate IAAFT\", \"data_error\": %s, \"surrogate_min\": %s, "
-                    "\"horizon\": %zu, \"count\": %d}}\n",
-                    ev.surrogates_run ? "true" : "false", J(ev.data_error).c_str(), J(ev.surrogate_min).c_str(), ev.horizon,
-                    ev.surrogates);
+        std::printf(" \"surrogates\": {\"run\": %s, \"kind\": \"multivariate IAAFT\", \"statistic\": %s, \"data_error\": %s, "
+                    "\"surrogate_min\": %s, \"horizon\": %zu, \"count\": %d}}\n",
+                    ev.surrogates_run ? "true" : "false", ev.model_guard ? "\"model error\"" : "\"prediction error\"",
+                    J(ev.data_error).c_str(), J(ev.surrogate_min).c_str(), ev.horizon, ev.surrogates);
         return 0;
     }
     std::printf("series        %s (%zu columns, %zu points, dt = %g)\n", joined.c_str(), names.size(), ev.n, ev.dt);
@@ -411,9 +411,14 @@ int run_series_columns(const SeriesArgs& a) {
                 ev.independent);
     std::printf("embedding     mixed: lags %s, delays %s (%zu coordinates), Theiler window %zu\n", list(ev.lags).c_str(),
                 list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
-    if (ev.surrogates_run)
-        std::printf("surrogates    prediction error %.4g vs >= %.4g for %d multivariate IAAFT surrogates, %zu samples ahead%s\n",
-                    ev.data_error, ev.surrogate_min, ev.surrogates, ev.horizon, model_guard_text(ev).c_str());
+    if (ev.surrogates_run) {
+        if (ev.predictor_run)
+            std::printf("surrogates    prediction error %.4g vs >= %.4g for %d multivariate IAAFT surrogates, %zu samples ahead\n",
+                        ev.data_error, ev.surrogate_min, ev.surrogates, ev.horizon);
+        else
+            std::printf("surrogates    model error %.4g vs >= %.4g for %d multivariate IAAFT surrogates\n", ev.model_error,
+                        ev.model_surrogate_min, ev.surrogates);
+    }
     return 0;
 }
 

@@ -133,6 +133,22 @@ TEST_CASE("Lorenz-96 (N = 10) seen in every coordinate: chaotic and the model's 
     CHECK(ev.exponent == Approx(want).epsilon(0.15));
 }
 
+TEST_CASE("Lorenz-96 (N = 40) seen in every coordinate: chaotic and the model's exponent within 15 % of Benettin's", "[classify][multivariate]") {
+    // Kaplan-Yorke dimension near 27: nearest neighbours are as far apart as the attractor is
+    // wide, and only the model resolves the exponent (the divergence curve saturates at once)
+    auto l96 = snake::lorenz96_twin(40);
+    const MultivariateEvidence ev = classify_multivariate(observe(*l96, 0.05, 4000, all_coordinates(40), 50), 0.05);
+    auto ref = snake::lorenz96_twin(40);
+    const double want = benettin(*ref, 20, 0.2, 1500);
+    INFO(ev.reason << "; " << ev.model.note << "; exponent " << ev.exponent << " +- " << ev.uncertainty << ", Benettin " << want
+                   << ", divergence " << ev.lyapunov.exponent);
+    CHECK(ev.label == "chaotic");
+    CHECK(ev.exponent_method == "model");
+    CHECK(ev.model.fit.degree == 2);
+    CHECK(ev.model_error < 0.1 * ev.model_surrogate_min);
+    CHECK(ev.exponent == Approx(want).epsilon(0.15));
+}
+
 TEST_CASE("a coupled-map lattice seen at every site: chaotic and the exponent of Benettin's method", "[classify][multivariate]") {
     for (double eps : {0.1, 0.3}) {
         auto lattice = snake::coupled_map_lattice_twin(10, eps);
