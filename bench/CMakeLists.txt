@@ -8,7 +8,7 @@ add_executable(bench_wheel bench_wheel.cpp)
 target_link_libraries(bench_wheel PRIVATE snake_wheel)
 
 add_executable(bench_classify bench_classify.cpp)
-target_link_libraries(bench_classify PRIVATE snake_classify)
+target_link_libraries(bench_classify PRIVATE snake_classify snake_engine)
 target_include_directories(bench_classify PRIVATE ${PROJECT_SOURCE_DIR})
 
 add_executable(bench_multibody bench_multibody.cpp)
@@ -16,3 +16,8 @@ target_link_libraries(bench_multibody PRIVATE snake_engine)
 
 add_executable(bench_state bench_state.cpp)
 target_link_libraries(bench_state PRIVATE snake_engine)
+
+# not a benchmark: the classifier's reference table of docs/classify.md
+add_executable(classify_references classify_references.cpp)
+target_link_libraries(classify_references PRIVATE snake_classify)
+target_include_directories(classify_references PRIVATE ${PROJECT_SOURCE_DIR})

@@ -76,6 +76,22 @@ std::unique_ptr<OdeTwin> lorenz_twin(double h) {
     return std::make_unique<OdeTwin>(f, std::vector<double>{1, 1, 1}, h, "Lorenz (10, 28, 8/3)");
 }
 
+std::vector<std::vector<double>> sample_observable(TwinSystem& s, double dt, std::size_t n, const std::vector<int>& coords,
+                                                   double skip) {
+    if (skip > 0) s.advance_reference(skip);
+    std::vector<int> which = coords;
+    if (which.empty())
+        for (int i = 0; i < static_cast<int>(s.observable(false).size()); ++i) which.push_back(i);
+    std::vector<std::vector<double>> out(which.size());
+    for (auto& col : out) col.reserve(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        s.advance_reference(dt);
+        const std::vector<double> o = s.observable(false);
+        for (std::size_t c = 0; c < which.size(); ++c) out[c].push_back(o[static_cast<std::size_t>(which[c])]);
+    }
+    return out;
+}
+
 std::unique_ptr<OdeTwin> limit_cycle_twin(double w, double h) {
     auto f = [w](const std::vector<double>& s, std::vector<double>& ds) {
         const double r2 = s[0] * s[0] + s[1] * s[1];

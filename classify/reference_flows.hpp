@@ -72,6 +72,11 @@ private:
     Map g_;
 };
 
+/// n samples of the reference's observable, dt apart, after `skip` time units: one column per
+/// coordinate in `coords` (every coordinate if empty).
+std::vector<std::vector<double>> sample_observable(TwinSystem& s, double dt, std::size_t n, const std::vector<int>& coords = {},
+                                                   double skip = 0);
+
 /// Lorenz (sigma 10, rho 28, beta 8/3) from (1, 1, 1), RK4 step h.
 std::unique_ptr<OdeTwin> lorenz_twin(double h = 0.005);
 /// Stuart-Landau: dz/dt = (1 + i w) z - |z|^2 z, a stable limit cycle |z| = 1 of period 2 pi / w.

@@ -1,6 +1,8 @@
 // Reference series with known dynamics (logistic and Henon maps, the Lorenz flow, sines,
-// white and AR(1) noise, a damped oscillation), generated in code: for checking the
-// classifier, in tests and benchmarks, and for users who want to check it themselves.
+// white, AR(1) and 1/f noise, a damped oscillation), generated in code: for checking the
+// classifier, in tests and benchmarks, and for users who want to check it themselves
+// (bench/classify_references prints the table of docs/classify.md). The flows of
+// classify/reference_flows.hpp are sampled with sample_observable there.
 #pragma once
 
 #include <cmath>
@@ -73,6 +75,20 @@ inline std::vector<double> ar1(std::size_t n, double phi, unsigned seed = 2) {
     for (std::size_t i = 0; i < n; ++i) {
         a = phi * a + nd(g);
         out.push_back(a);
+    }
+    return out;
+}
+
+/// 1/f noise: a sum of AR(1) processes with time constants 2, 4, ..., 256 samples (equal
+/// power per octave).
+inline std::vector<double> pink(std::size_t n, unsigned seed = 3) {
+    std::mt19937 g(seed);
+    std::normal_distribution<double> nd;
+    std::vector<double> out(n, 0.0);
+    for (int k = 0; k < 8; ++k) {
+        const double phi = 1 - std::pow(2.0, -k - 1), a = std::sqrt(1 - phi * phi);
+        double s = 0;
+        for (double& v : out) v += s = phi * s + a * nd(g);
     }
     return out;
 }

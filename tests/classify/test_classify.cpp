@@ -81,19 +81,14 @@ TEST_CASE("white noise and AR(1) noise are noise and not chaos", "[classify]") {
 }
 
 TEST_CASE("red and 1/f noise and noise through a static nonlinearity are noise and not chaos", "[classify]") {
-    // 1/f: a sum of AR(1) processes with time constants 2, 4, ..., 256 samples (equal power
-    // per octave); static nonlinearities of red noise: the classic false positive of surrogate
+    // 1/f (reference::pink: equal power per octave from 2 to 256 samples); static nonlinearities of red noise: the classic false positive of surrogate
     // tests that do not adjust the amplitudes.
     std::mt19937 g(5);
     std::normal_distribution<double> n(0, 1);
-    std::vector<double> red(10000), pink(10000, 0.0);
+    std::vector<double> red(10000);
     double r = 0;
     for (double& v : red) v = r = 0.95 * r + n(g);
-    for (int k = 0; k < 8; ++k) {
-        const double phi = 1 - std::pow(2.0, -k - 1), a = std::sqrt(1 - phi * phi);
-        double s = 0;
-        for (double& v : pink) v += s = phi * s + a * n(g);
-    }
+    std::vector<double> pink = snake::cls::reference::pink(10000);
     std::vector<double> cubed = red, exponential = red;
     for (double& v : cubed) v = v * v * v;
     for (double& v : exponential) v = std::exp(v / 3);

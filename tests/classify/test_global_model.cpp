@@ -17,16 +17,7 @@ using namespace snake::cls;
 
 /// n samples of the system's full state, dt apart, after `skip` time units.
 StateSeries observe(snake::TwinSystem& s, double dt, std::size_t n, double skip) {
-    s.advance_reference(skip);
-    StateSeries out;
-    out.n = n;
-    out.d = static_cast<std::size_t>(s.dimension());
-    for (std::size_t i = 0; i < n; ++i) {
-        s.advance_reference(dt);
-        const auto o = s.observable(false);
-        out.values.insert(out.values.end(), o.begin(), o.end());
-    }
-    return out;
+    return states_of_columns(snake::sample_observable(s, dt, n, {}, skip));
 }
 
 double benettin(snake::TwinSystem& s, double transient, double interval, int intervals) {

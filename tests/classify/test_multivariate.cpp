@@ -15,14 +15,7 @@ namespace {
 using namespace snake::cls;
 
 Columns observe(snake::TwinSystem& s, double dt, std::size_t n, const std::vector<int>& coords, double skip) {
-    s.advance_reference(skip);
-    Columns x(coords.size());
-    for (std::size_t i = 0; i < n; ++i) {
-        s.advance_reference(dt);
-        const auto o = s.observable(false);
-        for (std::size_t c = 0; c < coords.size(); ++c) x[c].push_back(o[static_cast<std::size_t>(coords[c])]);
-    }
-    return x;
+    return snake::sample_observable(s, dt, n, coords, skip);
 }
 
 double benettin(snake::TwinSystem& s, double transient, double interval, int intervals) {
