@@ -82,6 +82,10 @@ NoiseReduction reduce_noise(const std::vector<double>& x, std::size_t lag) {
         r.method = buf;
         return r;
     }
+    // At most the first kMaxReduced samples: each pass searches every sample's neighbourhood
+    // (10 s for 10^5 samples), and the exponent needs no more (its references are capped too;
+    // measured: 10^5 noisy Lorenz samples gave a worse exponent, -13 %, than 2 x 10^4, -6 %).
+    if (r.series.size() > kMaxReduced) r.series.resize(kMaxReduced);
     constexpr std::size_t kCoordinates = 7;
     const std::size_t spacing = std::max<std::size_t>(1, lag / 6);
     for (int pass = 0; pass < 3; ++pass) {
@@ -90,8 +94,10 @@ NoiseReduction reduce_noise(const std::vector<double>& x, std::size_t lag) {
         r.after = estimate_noise(r.series, lag);
         ++r.passes;
     }
-    std::snprintf(buf, sizeof buf, "simple nonlinear noise reduction (Schreiber), %d passes: level %.3g -> %.3g of the standard deviation",
-                  r.passes, r.before.relative, r.after.relative);
+    std::snprintf(buf, sizeof buf,
+                  "simple nonlinear noise reduction (Schreiber), %d passes%s: level %.3g -> %.3g of the standard deviation",
+                  r.passes, x.size() > kMaxReduced ? (" on the first " + std::to_string(kMaxReduced) + " samples").c_str() : "",
+                  r.before.relative, r.after.relative);
     r.method = buf;
     return r;
 }

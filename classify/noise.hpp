@@ -41,8 +41,13 @@ struct NoiseReduction {
     std::string method;            ///< what was done, in words
 };
 
+/// Longest stretch that is noise-reduced (the first samples): the reduced series, on which the
+/// exponent is measured, is then this long.
+constexpr std::size_t kMaxReduced = 32768;
+
 /// Reduces the measurement noise of x if it has a measurable level (at least 1e-3 and at most
 /// 0.3 of its standard deviation; larger is mostly noise, and a filter would invent structure).
+/// Of a longer series only the first kMaxReduced samples are reduced and returned.
 NoiseReduction reduce_noise(const std::vector<double>& x, std::size_t lag);
 
 }  // namespace snake::cls

@@ -99,3 +99,16 @@ TEST_CASE("Lorenz x with 5 and 10 percent measurement noise: the exponent within
             CHECK_THAT(ev.noise_method, Catch::Contains("Schreiber"));
         }
 }
+
+TEST_CASE("of a long noisy series only the first kMaxReduced samples are reduced and measured", "[classify][noise]") {
+    std::vector<double> x = snake::cls::reference::lorenz(40000, 0.01);
+    std::mt19937 g(4);
+    std::normal_distribution<double> e(0, 0.05 * 7.9);  // Lorenz x: standard deviation about 7.9
+    for (double& v : x) v += e(g);
+    const snake::cls::NoiseReduction r = snake::cls::reduce_noise(x, 18);
+    INFO(r.method);
+    CHECK(r.passes == 3);
+    CHECK(r.series.size() == snake::cls::kMaxReduced);
+    CHECK_THAT(r.method, Catch::Contains("on the first 32768 samples"));
+    CHECK(r.after.relative < 0.5 * r.before.relative);
+}
