@@ -105,6 +105,20 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     } else {
         ev.reason = "not distinguishable from linear stochastic surrogates (prediction error " +
                     std::to_string(ev.surrogates.data_error) + " vs " + std::to_string(ev.surrogates.surrogate_min) + ")";
+        // One coordinate of a high-dimensional flow beats its surrogates only a little, but
+        // consistently: then say so instead of "noise".
+        if (ev.lag > 1) {
+            ev.weak = weak_determinism(x, ev.lag);
+            ev.weak_run = true;
+            if (ev.weak.below_all) {
+                ev.label = "undetermined";
+                ev.reason = "weak determinism: the prediction error is below every one of " +
+                            std::to_string(ev.surrogates.surrogates) + " surrogates in all four short embeddings (ratio " +
+                            std::to_string(ev.weak.ratio_min) + " to " + std::to_string(ev.weak.ratio_max) +
+                            "), but not by the margin " + std::to_string(th.surrogate_margin) +
+                            " in the chosen embedding: possibly high-dimensional chaos seen in one coordinate (observe several: --columns)";
+            }
+        }
     }
     return ev;
 }
@@ -121,6 +135,8 @@ std::string lyapunov_not_applicable(const Evidence& e) {
     if (e.label == "periodic") return "line spectrum";
     if (e.label == "quasiperiodic") return "line spectrum, " + std::to_string(e.spectrum.independent) + " independent frequencies";
     if (e.label == "noise") return "noise: no deterministic divergence to measure";
+    if (e.label == "undetermined" && e.weak.below_all)
+        return "undetermined: weakly deterministic, and no exponent is resolved in one coordinate";
     if (e.label == "undetermined") return "undetermined: the exponent is not positive beyond its error";
     return e.label;
 }

@@ -8,7 +8,9 @@
 //      nonlinear prediction (deterministic: by the locally constant predictor, or by the
 //      accepted global model's error) and its largest Lyapunov exponent is positive
 //      beyond its uncertainty; undetermined if it is deterministic but the exponent is not
-//      positive beyond its error (split evidence: no label is forced); else noise.
+//      positive beyond its error (split evidence: no label is forced), or if an oversampled
+//      series fails the margin but beats every surrogate in four short embeddings at once
+//      (weak determinism: one coordinate of high-dimensional chaos); else noise.
 // The embedding, the 0-1 test K, the spectrum and the exponent are reported as evidence.
 // The exponent is the global model's (global_model.hpp) where one is accepted, else the
 // divergence of nearest neighbours.
@@ -57,6 +59,8 @@ struct Evidence {
     SpectralSummary spectrum;
     SurrogateTest surrogates;
     bool surrogates_run = false;
+    WeakDeterminism weak;            ///< for an oversampled series the surrogate test calls noise
+    bool weak_run = false;
     double tail_spread = 0;          ///< fixedpoint evidence
     std::string reason;
 };

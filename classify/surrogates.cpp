@@ -82,4 +82,32 @@ SurrogateTest surrogate_test(const std::vector<double>& x0, std::size_t m, std::
     return t;
 }
 
+WeakDeterminism weak_determinism(const std::vector<double>& x0, std::size_t lag, int n_surrogates, std::uint64_t seed) {
+    std::vector<double> x(x0.begin(), x0.begin() + static_cast<long>(std::min<std::size_t>(x0.size(), 8192)));
+    const std::size_t delay = std::max<std::size_t>(1, lag / 4);
+    struct Probe {
+        std::size_t m, horizon, theiler;
+        double data = 0, best = 1e300;
+    };
+    std::vector<Probe> probes;
+    for (std::size_t m : {std::size_t{4}, std::size_t{8}})
+        for (std::size_t h : {std::size_t{1}, delay}) probes.push_back({m, h, std::max(lag, m * delay)});
+    for (Probe& p : probes) p.data = prediction_error(x, p.m, delay, p.horizon, p.theiler);
+    for (int i = 0; i < n_surrogates; ++i) {
+        const std::vector<double> s = iaaft(x, seed + static_cast<std::uint64_t>(i));
+        for (Probe& p : probes) p.best = std::min(p.best, prediction_error(s, p.m, delay, p.horizon, p.theiler));
+    }
+    WeakDeterminism w;
+    w.below_all = true;
+    w.ratio_min = 1e300;
+    w.ratio_max = 0;
+    for (const Probe& p : probes) {
+        const double r = p.data / p.best;
+        w.below_all = w.below_all && p.data < p.best;
+        w.ratio_min = std::min(w.ratio_min, r);
+        w.ratio_max = std::max(w.ratio_max, r);
+    }
+    return w;
+}
+
 }  // namespace snake::cls

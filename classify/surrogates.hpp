@@ -26,6 +26,17 @@ struct SurrogateTest {
     bool deterministic = false;  ///< data_error < all surrogates, by a margin (rank test, p = 1/(n+1))
 };
 
+/// The weaker check for an oversampled series that the test above calls noise: in four short
+/// embeddings (delays of a quarter of the lag, 4 and 8 coordinates, 1 and lag / 4 samples
+/// ahead) the series' prediction error is below that of every one of the surrogates, in all
+/// four at once (but not by the margin). One coordinate of a high-dimensional flow
+/// (Lorenz-96, N = 10 and 40) passes; white, red, 1/f and transformed noise do not.
+struct WeakDeterminism {
+    bool below_all = false;                 ///< below every surrogate in every one of the embeddings
+    double ratio_min = 0, ratio_max = 0;    ///< data error / best surrogate's, over the embeddings
+};
+WeakDeterminism weak_determinism(const std::vector<double>& x, std::size_t lag, int n_surrogates = 19, std::uint64_t seed = 7);
+
 SurrogateTest surrogate_test(const std::vector<double>& x, std::size_t m, std::size_t lag, std::size_t horizon,
                              std::size_t theiler, int n_surrogates = 19, std::uint64_t seed = 7);
 

@@ -317,9 +317,12 @@ int run_series(const SeriesArgs& a) {
                     ev.noise.estimated ? "true" : "false", ev.noise.estimated ? J(ev.noise.level).c_str() : "null",
                     ev.noise.estimated ? J(ev.noise.relative).c_str() : "null", ev.noise.order,
                     json_string(ev.noise_method).c_str());
-        std::printf(" \"surrogates\": {\"run\": %s, \"data_error\": %s, \"surrogate_min\": %s, \"count\": %d}}\n",
+        std::printf(" \"surrogates\": {\"run\": %s, \"data_error\": %s, \"surrogate_min\": %s, \"count\": %d},\n",
                     ev.surrogates_run ? "true" : "false", J(ev.surrogates.data_error).c_str(),
                     J(ev.surrogates.surrogate_min).c_str(), ev.surrogates.surrogates);
+        std::printf(" \"weak_determinism\": {\"run\": %s, \"below_all\": %s, \"ratio_min\": %s, \"ratio_max\": %s}}\n",
+                    ev.weak_run ? "true" : "false", ev.weak.below_all ? "true" : "false",
+                    ev.weak_run ? J(ev.weak.ratio_min).c_str() : "null", ev.weak_run ? J(ev.weak.ratio_max).c_str() : "null");
         return 0;
     }
     std::printf("series        %s (%zu points, dt = %g)\n", name.c_str(), ev.n, ev.dt);
@@ -339,6 +342,9 @@ int run_series(const SeriesArgs& a) {
     if (ev.surrogates_run)
         std::printf("surrogates    prediction error %.4g vs >= %.4g for %d IAAFT surrogates%s\n", ev.surrogates.data_error,
                     ev.surrogates.surrogate_min, ev.surrogates.surrogates, model_guard_text(ev).c_str());
+    if (ev.weak_run)
+        std::printf("weak check    short embeddings: error / best surrogate's %.3f to %.3f%s\n", ev.weak.ratio_min,
+                    ev.weak.ratio_max, ev.weak.below_all ? " (below every surrogate in all four)" : "");
     return 0;
 }
 

@@ -97,10 +97,15 @@ TEST_CASE("multivariate surrogates keep each column's values and spectrum and th
     CHECK(correlation(shead, slagged) == Approx(correlation(head, lagged)).margin(0.05));
 }
 
-TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coordinate looks like noise", "[classify][multivariate]") {
+TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coordinate is only weakly deterministic", "[classify][multivariate]") {
     auto one = snake::lorenz96_twin(10);
     const Columns single = observe(*one, 0.05, 8000, {0}, 50);
-    CHECK(classify_series(single[0], 0.05).label == "noise");  // the scalar embedding's limit
+    // the scalar embedding's limit: weakly deterministic, no exponent (not "noise")
+    const Evidence scalar = classify_series(single[0], 0.05);
+    INFO(scalar.reason);
+    CHECK(scalar.label == "undetermined");
+    CHECK(scalar.weak.below_all);
+    CHECK_THAT(lyapunov_not_applicable(scalar), Catch::Contains("weakly deterministic"));
     auto three = snake::lorenz96_twin(10);
     const MultivariateEvidence ev = classify_multivariate(observe(*three, 0.05, 8000, {0, 3, 6}, 50), 0.05);
     INFO(ev.reason << "; exponent " << ev.lyapunov.exponent << ", dimension " << ev.lyapunov.dimension);
