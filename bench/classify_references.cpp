@@ -38,11 +38,7 @@ Outcome several(const Columns& x, double dt) {
 }
 
 double benettin(snake::TwinSystem& s, double transient, double interval, int intervals) {
-    snake::BenettinOptions o;
-    o.transient = transient;
-    o.interval = interval;
-    o.intervals = intervals;
-    return snake::largest_lyapunov(s, o).exponent;
+    return snake::largest_lyapunov(s, transient, interval, intervals).exponent;
 }
 
 std::vector<double> with_noise(std::vector<double> x, double level, unsigned seed) {
@@ -114,21 +110,11 @@ int main(int argc, char** argv) {
     }
     for (double tau : {17.0, 30.0}) {
         auto mg = snake::mackey_glass_twin(tau);
-        snake::BenettinOptions o;
-        o.transient = 1000;
-        o.interval = 10;
-        o.intervals = 3000;
-        const double want = snake::largest_lyapunov(*mg, o).exponent;
+        const double want = benettin(*mg, 1000, 10, 3000);
         const std::string name = "Mackey-Glass tau = " + std::to_string(static_cast<int>(tau)) + ", every 1";
         row(name.c_str(), "x(t)", 20000, "chaotic", want, [tau] {
             auto run = snake::mackey_glass_twin(tau);
-            run->advance_reference(500);
-            std::vector<double> x;
-            for (int i = 0; i < 20000; ++i) {
-                run->advance_reference(1.0);
-                x.push_back(run->observable(false).back());
-            }
-            return scalar(x, 1);
+            return scalar(snake::sample_observable(*run, 1.0, 20000, {run->dimension() - 1}, 500)[0], 1);  // x(t)
         });
     }
     for (int n : {10, 40}) {

@@ -101,4 +101,12 @@ BenettinResult largest_lyapunov(TwinSystem& sys, const BenettinOptions& o) {
     return r;
 }
 
+BenettinResult largest_lyapunov(TwinSystem& system, double transient, double interval, int intervals) {
+    BenettinOptions o;
+    o.transient = transient;
+    o.interval = interval;
+    o.intervals = intervals;
+    return largest_lyapunov(system, o);
+}
+
 }  // namespace snake

@@ -39,5 +39,7 @@ struct BenettinResult {
 };
 
 BenettinResult largest_lyapunov(TwinSystem& system, const BenettinOptions& options = {});
+/// The same with the default options but these three (the form of the reference exponents).
+BenettinResult largest_lyapunov(TwinSystem& system, double transient, double interval, int intervals);
 
 }  // namespace snake

@@ -57,15 +57,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     const std::size_t model_m = std::max<std::size_t>(ev.dimension, 1);
     if (ev.lag == 1) ev.model = model_exponent(states_of_embedding(embed(x, model_m, 1)), dt, false);
     else ev.model.note = "not tried: a flow seen in one coordinate (its delay vector is not a state to model)";
-    if (ev.model.accepted) {
-        ev.exponent = ev.model.exponent;
-        ev.uncertainty = ev.model.uncertainty;
-        ev.exponent_method = "model";
-    } else {
-        ev.exponent = ev.lyapunov.exponent;
-        ev.uncertainty = ev.lyapunov.uncertainty;
-        ev.exponent_method = "divergence";
-    }
+    choose_exponent(ev.model, ev.lyapunov, ev.exponent, ev.uncertainty, ev.exponent_method);
     // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
     if (ev.spectrum.line_share >= th.line_share) {
         ev.label = ev.spectrum.independent >= 2 ? "quasiperiodic" : "periodic";
@@ -121,6 +113,13 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         }
     }
     return ev;
+}
+
+void choose_exponent(const ModelExponent& model, const LyapunovResult& divergence, double& exponent, double& uncertainty,
+                     std::string& method) {
+    exponent = model.accepted ? model.exponent : divergence.exponent;
+    uncertainty = model.accepted ? model.uncertainty : divergence.uncertainty;
+    method = model.accepted ? "model" : "divergence";
 }
 
 std::string broadband_label(bool deterministic, double exponent, double uncertainty) {

@@ -68,6 +68,10 @@ struct Evidence {
 /// max - min of x[from, to) (the fixedpoint test: the tail's range against the whole's).
 double value_range(const std::vector<double>& x, std::size_t from, std::size_t to);
 
+/// The exponent a label uses: the model's if it was accepted, else the divergence's.
+void choose_exponent(const ModelExponent& model, const LyapunovResult& divergence, double& exponent, double& uncertainty,
+                     std::string& method);
+
 /// Step 3's label from the surrogate test and the exponent: chaotic, undetermined or noise.
 std::string broadband_label(bool deterministic, double exponent, double uncertainty);
 

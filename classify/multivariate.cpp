@@ -266,15 +266,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     ev.lyapunov.lag = max_lag;  // (its dimension is the embedding's, me.e.m)
     if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
-    if (ev.model.accepted) {
-        ev.exponent = ev.model.exponent;
-        ev.uncertainty = ev.model.uncertainty;
-        ev.exponent_method = "model";
-    } else {
-        ev.exponent = ev.lyapunov.exponent;
-        ev.uncertainty = ev.lyapunov.uncertainty;
-        ev.exponent_method = "divergence";
-    }
+    choose_exponent(ev.model, ev.lyapunov, ev.exponent, ev.uncertainty, ev.exponent_method);
     if (ev.line_share >= th.line_share) {
         ev.label = ev.independent >= 2 ? "quasiperiodic" : "periodic";
         ev.reason = "every column has >= " + std::to_string(static_cast<int>(100 * th.line_share)) +

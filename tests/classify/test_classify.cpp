@@ -154,18 +154,9 @@ TEST_CASE("Mackey-Glass (tau 17 and 30, sampled every time unit) is chaotic with
     // largest exponent of the same discretized equations, by Benettin's method on its history.
     for (const double tau : {17.0, 30.0}) {
         auto twin = snake::mackey_glass_twin(tau);
-        snake::BenettinOptions o;
-        o.transient = 1000;
-        o.interval = 10;
-        o.intervals = 3000;
-        const double reference = snake::largest_lyapunov(*twin, o).exponent;
+        const double reference = snake::largest_lyapunov(*twin, 1000, 10, 3000).exponent;
         auto run = snake::mackey_glass_twin(tau);
-        run->advance_reference(500);
-        std::vector<double> x;
-        for (int i = 0; i < 20000; ++i) {
-            run->advance_reference(1.0);
-            x.push_back(run->observable(false).back());
-        }
+        const std::vector<double> x = snake::sample_observable(*run, 1.0, 20000, {run->dimension() - 1}, 500)[0];  // x(t)
         const auto ev = classify_series(x, 1.0);
         INFO("tau " << tau << ": Benettin " << reference << ", series " << ev.lyapunov.exponent << " +- " << ev.lyapunov.uncertainty
                     << " (m " << ev.dimension << ", curve of " << ev.lyapunov.rosenstein.steps.size() << " samples)");

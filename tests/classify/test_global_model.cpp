@@ -21,11 +21,7 @@ StateSeries observe(snake::TwinSystem& s, double dt, std::size_t n, double skip)
 }
 
 double benettin(snake::TwinSystem& s, double transient, double interval, int intervals) {
-    snake::BenettinOptions o;
-    o.transient = transient;
-    o.interval = interval;
-    o.intervals = intervals;
-    return snake::largest_lyapunov(s, o).exponent;
+    return snake::largest_lyapunov(s, transient, interval, intervals).exponent;
 }
 }  // namespace
 
