@@ -83,15 +83,19 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         deterministic = deterministic || ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
     }
     ev.label = broadband_label(deterministic, ev.exponent, ev.uncertainty);
+    const std::string model_errors = ev.model_guard ? "; model error " + std::to_string(ev.model_error) + " vs >= " +
+                                                          std::to_string(ev.model_surrogate_min)
+                                                    : std::string();
     if (ev.label == "chaotic") {
         ev.reason = "broadband, deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
-                    " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates), positive exponent";
+                    " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates" + model_errors +
+                    "), positive exponent";
     } else if (ev.label == "undetermined") {
         // Split evidence: broadband yet deterministic, but the exponent is not positive beyond
         // its error. Neither chaos nor a regular motion is shown: no label is forced.
         ev.reason = "split evidence: broadband (" + std::to_string(static_cast<int>(100 * ev.spectrum.line_share)) +
                     " % in lines) and deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
-                    " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates), but the exponent " +
+                    " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates" + model_errors + "), but the exponent " +
                     std::to_string(ev.exponent) + " +- " + std::to_string(ev.uncertainty) +
                     " is not positive beyond its error";
     } else {
