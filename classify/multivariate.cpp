@@ -291,29 +291,38 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     // With an accepted model the statistic is the model's out-of-sample error (a global
     // predictor: it needs no close neighbours, which a high-dimensional embedding lacks, and a
     // locally constant predictor in 40 dimensions costs a brute-force search per sample).
-    ev.model_guard = ev.model.accepted;
-    ev.predictor_run = !ev.model_guard;
-    if (ev.predictor_run)
-        for (std::size_t h : {std::size_t{1}, std::max<std::size_t>(1, lag / 4), lag}) {
-            guards.push_back({ev.lags, ev.delays, h});
-            guards.push_back({short_lags, short_delays, h});
-        }
-    for (Guard& g : guards) g.data = mixed_prediction_error(head, mixed_embedding(head, g.lags, g.delays), g.horizon, ev.theiler);
-    ev.model_surrogate_min = 1e300;
-    if (ev.model_guard) ev.model_error = fit_model(model_states(head), dt, flow, ev.model.fit.degree).error;
     constexpr int kSurrogates = 19;
-    for (int s = 0; s < kSurrogates; ++s) {
-        const Columns sur = multivariate_iaaft(head, 7 + static_cast<std::uint64_t>(s));
-        for (Guard& g : guards)
-            g.best = std::min(g.best, mixed_prediction_error(sur, mixed_embedding(sur, g.lags, g.delays), g.horizon, ev.theiler));
-        if (ev.model_guard)
-            ev.model_surrogate_min = std::min(ev.model_surrogate_min, fit_model(model_states(sur), dt, flow, ev.model.fit.degree).error);
-    }
     ev.surrogates_run = true;
     ev.surrogates = kSurrogates;
     bool deterministic = false;
     std::string errors;
+    ev.model_guard = ev.model.accepted;
+    if (ev.model_guard) {
+        ev.model_error = fit_model(model_states(head), dt, flow, ev.model.fit.degree).error;
+        ev.model_surrogate_min = 1e300;
+        for (int s = 0; s < kSurrogates; ++s)
+            ev.model_surrogate_min = std::min(
+                ev.model_surrogate_min,
+                fit_model(model_states(multivariate_iaaft(head, 7 + static_cast<std::uint64_t>(s))), dt, flow, ev.model.fit.degree).error);
+        deterministic = ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
+        errors = "model error " + std::to_string(ev.model_error) + " vs >= " + std::to_string(ev.model_surrogate_min) +
+                 " for multivariate surrogates";
+    }
+    // The locally constant predictor where no model is accepted, or where the model's error
+    // does not beat the surrogates' (the same surrogates: the same seeds).
+    ev.predictor_run = !deterministic;
+    ev.data_error = ev.surrogate_min = std::nan("");
     if (ev.predictor_run) {
+        for (std::size_t h : {std::size_t{1}, std::max<std::size_t>(1, lag / 4), lag}) {
+            guards.push_back({ev.lags, ev.delays, h});
+            guards.push_back({short_lags, short_delays, h});
+        }
+        for (Guard& g : guards) g.data = mixed_prediction_error(head, mixed_embedding(head, g.lags, g.delays), g.horizon, ev.theiler);
+        for (int s = 0; s < kSurrogates; ++s) {
+            const Columns sur = multivariate_iaaft(head, 7 + static_cast<std::uint64_t>(s));
+            for (Guard& g : guards)
+                g.best = std::min(g.best, mixed_prediction_error(sur, mixed_embedding(sur, g.lags, g.delays), g.horizon, ev.theiler));
+        }
         std::size_t pick = 0;
         for (std::size_t i = 0; i < guards.size(); ++i)
             if (guards[i].data / guards[i].best < guards[pick].data / guards[pick].best) pick = i;
@@ -322,14 +331,9 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         ev.surrogate_min = guards[pick].best;
         ev.guard_short = pick % 2 == 1;
         deterministic = ev.data_error < th.surrogate_margin * ev.surrogate_min;
-        errors = "prediction error " + std::to_string(ev.data_error) + " vs >= " + std::to_string(ev.surrogate_min) +
-                 " for multivariate surrogates, " + std::to_string(ev.horizon) + " samples ahead" +
-                 (ev.guard_short ? " in the short embedding" : "");
-    } else {
-        ev.data_error = ev.surrogate_min = std::nan("");
-        deterministic = ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
-        errors = "model error " + std::to_string(ev.model_error) + " vs >= " + std::to_string(ev.model_surrogate_min) +
-                 " for multivariate surrogates";
+        errors += (errors.empty() ? "" : "; ") + std::string("prediction error ") + std::to_string(ev.data_error) + " vs >= " +
+                  std::to_string(ev.surrogate_min) + " for multivariate surrogates, " + std::to_string(ev.horizon) +
+                  " samples ahead" + (ev.guard_short ? " in the short embedding" : "");
     }
     ev.label = broadband_label(deterministic, ev.exponent, ev.uncertainty);
     if (ev.label == "chaotic") ev.reason = "broadband, deterministic (" + errors + "), positive exponent";

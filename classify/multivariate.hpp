@@ -18,9 +18,10 @@
 // a high-dimensional flow is predictable only over a short span), 1, lag/4 and lag samples
 // ahead (lag: the columns' median); deterministic if at one of these six the data's mean
 // error over the columns is below 0.8 x that of every one of 19 surrogates.
-// With an accepted global model (global_model.hpp) the statistic is instead the model's
+// With an accepted global model (global_model.hpp) the statistic is first the model's
 // out-of-sample error against the surrogates' (the same degree fitted to each):
-// deterministic if it is below 0.8 x every surrogate's.
+// deterministic if it is below 0.8 x every surrogate's; only if it is not, the locally
+// constant predictor above decides.
 // Exponent: the global model's where one is accepted, else classify/lyapunov.hpp's
 // divergence_exponent on the mixed embedding.
 #pragma once
@@ -79,7 +80,7 @@ struct MultivariateEvidence {
     ModelExponent model;
     bool model_guard = false;           ///< the guard's statistic was the model's error
     double model_error = 0, model_surrogate_min = 0;
-    bool predictor_run = false;         ///< the guard's statistic was the locally constant predictor's (no model)
+    bool predictor_run = false;         ///< the locally constant predictor was run (no model, or the model's error did not decide)
     double k01 = 0;                     ///< median over the columns of the 0-1 test's K
     double line_share = 0;              ///< the smallest over the columns
     int independent = 0;                ///< the most over the columns

@@ -404,7 +404,7 @@ int run_series_columns(const SeriesArgs& a) {
                     list(ev.lags).c_str(), list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
         std::printf(" \"surrogates\": {\"run\": %s, \"kind\": \"multivariate IAAFT\", \"statistic\": %s, \"data_error\": %s, "
                     "\"surrogate_min\": %s, \"horizon\": %zu, \"count\": %d}}\n",
-                    ev.surrogates_run ? "true" : "false", ev.model_guard ? "\"model error\"" : "\"prediction error\"",
+                    ev.surrogates_run ? "true" : "false", !ev.predictor_run ? "\"model error\"" : "\"prediction error\"",
                     J(ev.data_error).c_str(), J(ev.surrogate_min).c_str(), ev.horizon, ev.surrogates);
         return 0;
     }
@@ -417,14 +417,12 @@ int run_series_columns(const SeriesArgs& a) {
                 ev.independent);
     std::printf("embedding     mixed: lags %s, delays %s (%zu coordinates), Theiler window %zu\n", list(ev.lags).c_str(),
                 list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
-    if (ev.surrogates_run) {
-        if (ev.predictor_run)
-            std::printf("surrogates    prediction error %.4g vs >= %.4g for %d multivariate IAAFT surrogates, %zu samples ahead\n",
-                        ev.data_error, ev.surrogate_min, ev.surrogates, ev.horizon);
-        else
-            std::printf("surrogates    model error %.4g vs >= %.4g for %d multivariate IAAFT surrogates\n", ev.model_error,
-                        ev.model_surrogate_min, ev.surrogates);
-    }
+    if (ev.surrogates_run && ev.model_guard)
+        std::printf("surrogates    model error %.4g vs >= %.4g for %d multivariate IAAFT surrogates\n", ev.model_error,
+                    ev.model_surrogate_min, ev.surrogates);
+    if (ev.surrogates_run && ev.predictor_run)
+        std::printf("surrogates    prediction error %.4g vs >= %.4g for %d multivariate IAAFT surrogates, %zu samples ahead\n",
+                    ev.data_error, ev.surrogate_min, ev.surrogates, ev.horizon);
     return 0;
 }
 
