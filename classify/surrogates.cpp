@@ -20,7 +20,10 @@ std::vector<double> iaaft(const std::vector<double>& x, std::uint64_t seed, int 
     std::vector<double> s(x);
     std::mt19937_64 rng(seed);
     std::shuffle(s.begin(), s.end(), rng);
-    std::vector<std::size_t> order(n);
+    // Up to `iterations` rounds, and fewer once the rank order no longer changes (the fixed
+    // point of Schreiber and Schmitz's iteration: a further round returns the same series).
+    std::vector<std::size_t> order(n, n);
+    std::vector<std::pair<double, std::size_t>> keyed(n);
     for (int it = 0; it < iterations; ++it) {
         auto S = rfft(s);
         for (std::size_t k = 0; k < S.size(); ++k) {
@@ -28,9 +31,16 @@ std::vector<double> iaaft(const std::vector<double>& x, std::uint64_t seed, int 
             S[k] = a > 0 ? S[k] * (amp[k] / a) : std::complex<double>(amp[k], 0);
         }
         s = irfft(S, n);
-        std::iota(order.begin(), order.end(), 0);
-        std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s[a] < s[b]; });
-        for (std::size_t r = 0; r < n; ++r) s[order[r]] = sorted[r];
+        for (std::size_t i = 0; i < n; ++i) keyed[i] = {s[i], i};
+        std::sort(keyed.begin(), keyed.end());  // ties by index: the same order on every machine
+        bool changed = false;
+        for (std::size_t r = 0; r < n; ++r) {
+            const std::size_t i = keyed[r].second;
+            changed = changed || order[r] != i;
+            order[r] = i;
+            s[i] = sorted[r];
+        }
+        if (!changed) break;
     }
     return s;
 }
