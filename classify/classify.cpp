@@ -66,20 +66,19 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
                     (ev.spectrum.independent == 1 ? "y" : "ies");
         return ev;
     }
-    ev.surrogates = surrogate_test(x, std::max<std::size_t>(ev.dimension, 2), ev.lag, ev.lag, ev.theiler);
+    const SurrogateSet set = surrogate_set(x);  // one set for every statistic below
+    ev.surrogates = surrogate_test(set, std::max<std::size_t>(ev.dimension, 2), ev.lag, ev.lag, ev.theiler);
     ev.surrogates_run = true;
     bool deterministic = ev.surrogates.data_error < th.surrogate_margin * ev.surrogates.surrogate_min;
     if (ev.model.accepted) {
-        // the model's error against the same kind of surrogates' (first 8192 samples)
+        // the model's error against the same surrogates'
         ev.model_guard = true;
-        const std::vector<double> head(x.begin(), x.begin() + static_cast<long>(std::min<std::size_t>(x.size(), 8192)));
         const auto error = [&](const std::vector<double>& y) {
             return fit_model(states_of_embedding(embed(y, model_m, 1)), dt, false, ev.model.fit.degree).error;
         };
-        ev.model_error = error(head);
+        ev.model_error = error(set.head);
         ev.model_surrogate_min = 1e300;
-        for (int s = 0; s < ev.surrogates.surrogates; ++s)
-            ev.model_surrogate_min = std::min(ev.model_surrogate_min, error(iaaft(head, 7 + static_cast<std::uint64_t>(s))));
+        for (const std::vector<double>& s : set.series) ev.model_surrogate_min = std::min(ev.model_surrogate_min, error(s));
         deterministic = deterministic || ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
     }
     ev.label = broadband_label(deterministic, ev.exponent, ev.uncertainty);
@@ -104,7 +103,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         // One coordinate of a high-dimensional flow beats its surrogates only a little, but
         // consistently: then say so instead of "noise".
         if (ev.lag > 1) {
-            ev.weak = weak_determinism(x, ev.lag);
+            ev.weak = weak_determinism(set, ev.lag);
             ev.weak_run = true;
             if (ev.weak.below_all) {
                 ev.label = "undetermined";

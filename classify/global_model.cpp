@@ -60,7 +60,7 @@ void target(const StateSeries& s, double dt, bool flow, std::size_t i, double* o
 void jacobian_times(const ModelFit& f, std::size_t d, const double* z, const double* v, std::vector<double>& dphi,
                     double* out) {
     const std::size_t p = f.monomials.size();
-    dphi.assign(p, 0.0);
+    dphi.resize(p);  // every entry is set below
     for (std::size_t t = 0; t < p; ++t) {
         const auto& m = f.monomials[t];
         double sum = 0;

@@ -75,25 +75,30 @@ double prediction_error(const std::vector<double>& x, std::size_t m, std::size_t
     return count && var > 0 ? err / count / var : 1.0;
 }
 
-SurrogateTest surrogate_test(const std::vector<double>& x0, std::size_t m, std::size_t lag, std::size_t horizon,
-                             std::size_t theiler, int n_surrogates, std::uint64_t seed) {
-    // at most 8192 points (the test is a comparison, not an estimate)
-    std::vector<double> x(x0.begin(), x0.begin() + static_cast<long>(std::min<std::size_t>(x0.size(), 8192)));
+SurrogateSet surrogate_set(const std::vector<double>& x, int count, std::uint64_t seed) {
+    SurrogateSet set;
+    set.head.assign(x.begin(), x.begin() + static_cast<long>(std::min<std::size_t>(x.size(), 8192)));
+    for (int i = 0; i < count; ++i) set.series.push_back(iaaft(set.head, seed + static_cast<std::uint64_t>(i)));
+    return set;
+}
+
+SurrogateTest surrogate_test(const SurrogateSet& set, std::size_t m, std::size_t lag, std::size_t horizon, std::size_t theiler) {
     SurrogateTest t;
-    t.data_error = prediction_error(x, m, lag, horizon, theiler);
+    t.data_error = prediction_error(set.head, m, lag, horizon, theiler);
     t.surrogate_min = 1e300;
-    for (int i = 0; i < n_surrogates; ++i) {
-        const double e = prediction_error(iaaft(x, seed + static_cast<std::uint64_t>(i)), m, lag, horizon, theiler);
+    const int n = static_cast<int>(set.series.size());
+    for (const std::vector<double>& s : set.series) {
+        const double e = prediction_error(s, m, lag, horizon, theiler);
         t.surrogate_min = std::min(t.surrogate_min, e);
-        t.surrogate_mean += e / n_surrogates;
+        t.surrogate_mean += e / n;
     }
-    t.surrogates = n_surrogates;
+    t.surrogates = n;
     t.deterministic = t.data_error < 0.8 * t.surrogate_min;
     return t;
 }
 
-WeakDeterminism weak_determinism(const std::vector<double>& x0, std::size_t lag, int n_surrogates, std::uint64_t seed) {
-    std::vector<double> x(x0.begin(), x0.begin() + static_cast<long>(std::min<std::size_t>(x0.size(), 8192)));
+WeakDeterminism weak_determinism(const SurrogateSet& set, std::size_t lag) {
+    const std::vector<double>& x = set.head;
     const std::size_t delay = std::max<std::size_t>(1, lag / 4);
     struct Probe {
         std::size_t m, horizon, theiler;
@@ -103,10 +108,8 @@ WeakDeterminism weak_determinism(const std::vector<double>& x0, std::size_t lag,
     for (std::size_t m : {std::size_t{4}, std::size_t{8}})
         for (std::size_t h : {std::size_t{1}, delay}) probes.push_back({m, h, std::max(lag, m * delay)});
     for (Probe& p : probes) p.data = prediction_error(x, p.m, delay, p.horizon, p.theiler);
-    for (int i = 0; i < n_surrogates; ++i) {
-        const std::vector<double> s = iaaft(x, seed + static_cast<std::uint64_t>(i));
+    for (const std::vector<double>& s : set.series)
         for (Probe& p : probes) p.best = std::min(p.best, prediction_error(s, p.m, delay, p.horizon, p.theiler));
-    }
     WeakDeterminism w;
     w.below_all = true;
     w.ratio_min = 1e300;

@@ -26,6 +26,16 @@ struct SurrogateTest {
     bool deterministic = false;  ///< data_error < all surrogates, by a margin (rank test, p = 1/(n+1))
 };
 
+/// The series a surrogate comparison uses: the first 8192 samples of x (a comparison, not an
+/// estimate) and `count` IAAFT surrogates of them (seeds seed, seed + 1, ...). Made once and
+/// shared by every statistic that is compared (surrogate_test, weak_determinism, the global
+/// model's error in classify.cpp).
+struct SurrogateSet {
+    std::vector<double> head;
+    std::vector<std::vector<double>> series;
+};
+SurrogateSet surrogate_set(const std::vector<double>& x, int count = 19, std::uint64_t seed = 7);
+
 /// The weaker check for an oversampled series that the test above calls noise: in four short
 /// embeddings (delays of a quarter of the lag, 4 and 8 coordinates, 1 and lag / 4 samples
 /// ahead) the series' prediction error is below that of every one of the surrogates, in all
@@ -35,9 +45,8 @@ struct WeakDeterminism {
     bool below_all = false;                 ///< below every surrogate in every one of the embeddings
     double ratio_min = 0, ratio_max = 0;    ///< data error / best surrogate's, over the embeddings
 };
-WeakDeterminism weak_determinism(const std::vector<double>& x, std::size_t lag, int n_surrogates = 19, std::uint64_t seed = 7);
+WeakDeterminism weak_determinism(const SurrogateSet& set, std::size_t lag);
 
-SurrogateTest surrogate_test(const std::vector<double>& x, std::size_t m, std::size_t lag, std::size_t horizon,
-                             std::size_t theiler, int n_surrogates = 19, std::uint64_t seed = 7);
+SurrogateTest surrogate_test(const SurrogateSet& set, std::size_t m, std::size_t lag, std::size_t horizon, std::size_t theiler);
 
 }  // namespace snake::cls

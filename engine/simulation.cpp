@@ -2,11 +2,11 @@
 
 #include "engine/base/constants.hpp"
 #include "engine/base/fnv1a.hpp"
-#include "engine/detail/profile_hooks.hpp"
 #include "engine/controller.hpp"
 #include "engine/detail/arena_builder.hpp"
 #include "engine/detail/bullet_world.hpp"
 #include "engine/detail/contact_cache.hpp"
+#include "engine/detail/profile_hooks.hpp"
 #include "engine/detail/recorder.hpp"
 #include "engine/detail/train_builder.hpp"
 
