@@ -20,14 +20,20 @@ Embedding embed(const std::vector<double>& x, std::size_t m, std::size_t lag) {
     return e;
 }
 
-double mutual_information(const std::vector<double>& x, std::size_t lag, std::size_t bins) {
-    const std::size_t n = x.size() - lag;
-    // rank-based (equal-probability) bins
+namespace {
+
+/// The equal-probability bin (0 .. bins-1) of every sample, from its rank (ties by index).
+std::vector<std::size_t> rank_bins(const std::vector<double>& x, std::size_t bins) {
     std::vector<std::size_t> order(x.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
     std::vector<std::size_t> bin(x.size());
     for (std::size_t r = 0; r < order.size(); ++r) bin[order[r]] = r * bins / order.size();
+    return bin;
+}
+
+double binned_mutual_information(const std::vector<std::size_t>& bin, std::size_t lag, std::size_t bins) {
+    const std::size_t n = bin.size() - lag;
     std::vector<double> joint(bins * bins, 0), pa(bins, 0), pb(bins, 0);
     for (std::size_t i = 0; i < n; ++i) {
         joint[bin[i] * bins + bin[i + lag]] += 1;
@@ -43,6 +49,12 @@ double mutual_information(const std::vector<double>& x, std::size_t lag, std::si
     return mi;
 }
 
+}  // namespace
+
+double mutual_information(const std::vector<double>& x, std::size_t lag, std::size_t bins) {
+    return binned_mutual_information(rank_bins(x, bins), lag, bins);
+}
+
 std::size_t choose_lag(const std::vector<double>& x, std::size_t max_lag) {
     if (max_lag == 0) max_lag = std::min<std::size_t>(x.size() / 10, 500);
     max_lag = std::max<std::size_t>(max_lag, 1);
@@ -56,9 +68,11 @@ std::size_t choose_lag(const std::vector<double>& x, std::size_t max_lag) {
         for (std::size_t i = 0; i + 1 < x.size(); ++i) c1 += (x[i] - mean) * (x[i + 1] - mean);
         if (c0 > 0 && c1 / c0 < 0.5) return 1;
     }
-    double prev = mutual_information(x, 1);
+    constexpr std::size_t kBins = kMutualInformationBins;
+    const std::vector<std::size_t> bin = rank_bins(x, kBins);  // the ranks do not depend on the lag
+    double prev = binned_mutual_information(bin, 1, kBins);
     for (std::size_t lag = 2; lag <= max_lag; ++lag) {
-        const double mi = mutual_information(x, lag);
+        const double mi = binned_mutual_information(bin, lag, kBins);
         if (mi > prev) return lag - 1;  // first minimum
         prev = mi;
     }

@@ -16,8 +16,10 @@ struct Embedding {
 
 Embedding embed(const std::vector<double>& x, std::size_t m, std::size_t lag);
 
+/// Equal-probability bins of the auto mutual information (choose_lag's).
+constexpr std::size_t kMutualInformationBins = 16;
 /// Auto mutual information I(x_t; x_{t+lag}) in nats (equal-probability bins).
-double mutual_information(const std::vector<double>& x, std::size_t lag, std::size_t bins = 16);
+double mutual_information(const std::vector<double>& x, std::size_t lag, std::size_t bins = kMutualInformationBins);
 std::size_t choose_lag(const std::vector<double>& x, std::size_t max_lag = 0);
 /// Fraction of false nearest neighbours going from dimension m to m + 1.
 double false_neighbours(const std::vector<double>& x, std::size_t m, std::size_t lag, std::size_t theiler);

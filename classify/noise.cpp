@@ -19,23 +19,57 @@ double standard_deviation(const std::vector<double>& x) {
     return std::sqrt(s / static_cast<double>(x.size()));
 }
 
-/// One pass of the simple nonlinear noise reduction with neighbourhood radius eps.
-std::vector<double> simple_pass(const std::vector<double>& x, double eps, std::size_t m, std::size_t lag) {
+/// The embedding dimension of the noise reduction's neighbourhoods.
+constexpr std::size_t kCoordinates = 7;
+
+/// A kd-tree of 7-dimensional points, the dimension at compile time (its distance loops
+/// unrolled), with leaves of up to 48 points (these radius searches are wide: 10 per leaf
+/// made them slower). The neighbourhood sums are the same up to their order.
+using KdTree7 = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, Cloud>, Cloud,
+                                                    static_cast<int>(kCoordinates), std::size_t>;
+
+/// Result set of a radius search that keeps only the count and the sum of one coordinate of
+/// the points found, in the order the tree finds them (no list of neighbours).
+class RadiusMean {
+public:
+    RadiusMean(double radius2, const double* value, std::size_t offset) : r2_(radius2), value_(value), offset_(offset) {}
+    void init() {}
+    std::size_t size() const { return count_; }
+    bool full() const { return true; }
+    bool addPoint(double dist, std::size_t index) {
+        if (dist < r2_) {
+            sum_ += value_[index + offset_];
+            ++count_;
+        }
+        return true;
+    }
+    double worstDist() const { return r2_; }
+    double sum() const { return sum_; }
+
+private:
+    double r2_;
+    const double* value_;
+    std::size_t offset_;
+    double sum_ = 0;
+    std::size_t count_ = 0;
+};
+
+/// One pass of the simple nonlinear noise reduction with neighbourhood radius eps: the
+/// middle coordinate of every delay vector replaced by its mean over the neighbourhood.
+std::vector<double> simple_pass(const std::vector<double>& x, double eps, std::size_t lag) {
+    constexpr std::size_t m = kCoordinates;
     const Embedding e = embed(x, m, lag);
     std::vector<double> y = x;
     if (e.n < 2) return y;
     Cloud cloud{e.points.data(), e.n, e.m};
-    KdTree tree(static_cast<int>(e.m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
+    KdTree7 tree(static_cast<int>(m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(48));
     tree.buildIndex();
     const std::size_t mid = (m / 2) * lag;
-    std::vector<std::pair<std::size_t, double>> found;
     for (std::size_t i = 0; i < e.n; ++i) {
-        found.clear();
-        tree.radiusSearch(&e.points[i * m], eps * eps, found, nanoflann::SearchParams(32, 0, false));
+        RadiusMean found(eps * eps, x.data(), mid);
+        tree.findNeighbors(found, &e.points[i * m], nanoflann::SearchParams(32, 0, false));
         if (found.size() < 3) continue;  // too few neighbours: left as it is
-        double s = 0;
-        for (const auto& f : found) s += x[f.first + mid];
-        y[i + mid] = s / static_cast<double>(found.size());
+        y[i + mid] = found.sum() / static_cast<double>(found.size());
     }
     return y;
 }
@@ -86,11 +120,10 @@ NoiseReduction reduce_noise(const std::vector<double>& x, std::size_t lag) {
     // (10 s for 10^5 samples), and the exponent needs no more (its references are capped too;
     // measured: 10^5 noisy Lorenz samples gave a worse exponent, -13 %, than 2 x 10^4, -6 %).
     if (r.series.size() > kMaxReduced) r.series.resize(kMaxReduced);
-    constexpr std::size_t kCoordinates = 7;
     const std::size_t spacing = std::max<std::size_t>(1, lag / 6);
     for (int pass = 0; pass < 3; ++pass) {
         const double eps = 2.5 * std::sqrt(static_cast<double>(kCoordinates)) * r.after.level;
-        r.series = simple_pass(r.series, eps, kCoordinates, spacing);
+        r.series = simple_pass(r.series, eps, spacing);
         r.after = estimate_noise(r.series, lag);
         ++r.passes;
     }
