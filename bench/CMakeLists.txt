@@ -14,6 +14,10 @@ target_include_directories(bench_classify PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(bench_multibody bench_multibody.cpp)
 target_link_libraries(bench_multibody PRIVATE snake_engine)
 
+add_executable(bench_multibody_cars bench_multibody_cars.cpp)
+target_link_libraries(bench_multibody_cars PRIVATE snake_engine)
+target_include_directories(bench_multibody_cars PRIVATE ${PROJECT_SOURCE_DIR})
+
 add_executable(bench_state bench_state.cpp)
 target_link_libraries(bench_state PRIVATE snake_engine)
 

@@ -20,15 +20,29 @@ namespace {
 
 using Finished = FinishedRun;
 
-/// Bounded hand-over from the simulating threads to the writer.
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Bounded hand-over from the simulating threads to the writer. It sums the time the
+/// simulating threads spend waiting for room (the writer stalling them).
 class Queue {
 public:
     explicit Queue(std::size_t capacity) : capacity_(capacity) {}
     void push(Finished f) {
         std::unique_lock<std::mutex> lock(m_);
-        not_full_.wait(lock, [&] { return q_.size() < capacity_; });
+        if (q_.size() >= capacity_) {
+            const auto t0 = std::chrono::steady_clock::now();
+            not_full_.wait(lock, [&] { return q_.size() < capacity_; });
+            waited_ += seconds_since(t0);
+        }
         q_.push_back(std::move(f));
         not_empty_.notify_one();
+    }
+    /// s, summed over the pushing threads.
+    double waited() {
+        std::lock_guard<std::mutex> lock(m_);
+        return waited_;
     }
     bool pop(Finished& f) {
         std::unique_lock<std::mutex> lock(m_);
@@ -49,6 +63,7 @@ private:
     std::size_t capacity_;
     std::deque<Finished> q_;
     bool closed_ = false;
+    double waited_ = 0;
     std::mutex m_;
     std::condition_variable not_empty_, not_full_;
 };
@@ -82,11 +97,14 @@ SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
     Progress progress(res.planned, res.skipped, o.progress);
     std::string writer_error;
     std::atomic<bool> writer_failed{false};
+    double writing = 0;  // s, the writer thread's (read after the join)
     std::thread writer_thread([&] {
         Finished f;
         while (queue.pop(f)) {
             try {
+                const auto tw = std::chrono::steady_clock::now();
                 if (writer_error.empty()) writer.write(f);
+                writing += seconds_since(tw);
             } catch (const std::exception& e) {
                 writer_error = e.what();
                 writer_failed = true;
@@ -107,6 +125,8 @@ SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
     queue.close();
     writer_thread.join();
     progress.finish();
+    res.writer_seconds = writing;
+    res.writer_wait_seconds = queue.waited();
     return writer.conclude(writer_error, t0);
 }
 

@@ -99,6 +99,13 @@ TEST_CASE("one thread and two threads write identical files", "[sweep]") {
     CHECK(std::get<double>(rows[0][k]) == 1.0);
     CHECK(std::get<double>(rows[7][k]) == 3.0);
     CHECK(std::get<double>(rows[1][rev]) == 1.0);
+    // the writer's own time is measured, and what the workers waited for it is within the sweep
+    for (const auto& r : {r1, r2}) {
+        CHECK(r.writer_seconds > 0);
+        CHECK(r.writer_seconds < r.wall_seconds);
+        CHECK(r.writer_wait_seconds >= 0);
+        CHECK(r.writer_wait_seconds <= 2 * r.wall_seconds);
+    }
 }
 
 TEST_CASE("two shards resumed into one file equal the one-process sweep", "[sweep]") {
