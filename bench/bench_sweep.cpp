@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     for (std::size_t id = 0; id < n; ++id) snake::simulate(c.run_spec(id));
     const double bare = seconds_since(t0);
 
-    double t[3] = {0, 0, 0}, writing[3] = {0, 0, 0}, waiting[3] = {0, 0, 0};
+    double t[3] = {0, 0, 0}, writing[3] = {0, 0, 0}, cpu[3] = {0, 0, 0}, waiting[3] = {0, 0, 0};
     for (int threads : {1, 2}) {
         snake::SweepOptions o;
         o.output = out + "/bench_sweep_" + std::to_string(threads) + ".h5";
@@ -51,14 +51,15 @@ int main(int argc, char** argv) {
         t[threads] = seconds_since(t0);
         writing[threads] = r.writer_seconds;
         waiting[threads] = r.writer_wait_seconds;
+        cpu[threads] = r.writer_cpu_seconds;
     }
     std::printf("bare loop, 1 core        %8.2f s  (%.0f runs/hour)\n", bare, 3600 * n / bare);
     std::printf("sweep, 1 thread          %8.2f s  (%.0f runs/hour)  driver overhead %+.2f %%\n", t[1], 3600 * n / t[1],
                 100 * (t[1] - bare) / bare);
     std::printf("sweep, 2 threads         %8.2f s  (%.0f runs/hour)  speed-up %.2fx\n", t[2], 3600 * n / t[2], t[1] / t[2]);
     for (int threads : {1, 2})
-        std::printf("writer, %d thread%s        %8.3f s writing (%.2f ms per run), simulating threads waited %.3f s\n",
+        std::printf("writer, %d thread%s        %8.3f s writing (%.2f ms per run; CPU %.3f s), simulating threads waited %.3f s\n",
                     threads, threads == 1 ? " " : "s", writing[threads], 1e3 * writing[threads] / static_cast<double>(n),
-                    waiting[threads]);
+                    cpu[threads], waiting[threads]);
     return 0;
 }

@@ -41,6 +41,7 @@ struct SweepResult {
     int interrupted = 0;        ///< the signal that stopped the sweep early (SIGINT, SIGTERM), else 0
     double wall_seconds = 0;
     double writer_seconds = 0;       ///< s, the writer thread's time in writing finished runs to the file
+    double writer_cpu_seconds = 0;   ///< s, the writer thread's CPU time (user + system) over the sweep
     double writer_wait_seconds = 0;  ///< s, summed over the simulating threads: time blocked on a full hand-over
     std::vector<std::string> repaired;  ///< runs of a resumed file that failed their check (then run again)
 };

@@ -105,6 +105,8 @@ TEST_CASE("one thread and two threads write identical files", "[sweep]") {
         CHECK(r.writer_seconds < r.wall_seconds);
         CHECK(r.writer_wait_seconds >= 0);
         CHECK(r.writer_wait_seconds <= 2 * r.wall_seconds);
+        CHECK(r.writer_cpu_seconds > 0);
+        CHECK(r.writer_cpu_seconds <= r.wall_seconds);
     }
 }
 
