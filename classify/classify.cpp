@@ -114,6 +114,22 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
                             " in the chosen embedding: possibly high-dimensional chaos seen in one coordinate (observe several: --columns)";
             }
         }
+        // Not predictable, but not time-reversible either: not a linear Gaussian process
+        // however transformed, so not the noise the surrogates stand for.
+        if (ev.label == "noise") {
+            ev.asymmetry = time_asymmetry(set, ev.lag);
+            ev.asymmetry_run = true;
+            if (ev.asymmetry.significant) {
+                ev.label = "undetermined";
+                ev.reason = "time-irreversible: Q(" + std::to_string(ev.asymmetry.tau) + ") = " + std::to_string(ev.asymmetry.q) +
+                            " of the ranks, " + std::to_string(ev.asymmetry.z) + " standard deviations from " +
+                            std::to_string(ev.surrogates.surrogates) +
+                            " time-reversible surrogates, yet no better predicted than they are (prediction error " +
+                            std::to_string(ev.surrogates.data_error) + " vs " + std::to_string(ev.surrogates.surrogate_min) +
+                            "): high-dimensional chaos seen in one coordinate (observe several: --columns), or noise that is not "
+                            "Gaussian (a linear process driven by skewed noise)";
+            }
+        }
     }
     return ev;
 }
@@ -139,6 +155,8 @@ std::string lyapunov_not_applicable(const Evidence& e) {
     if (e.label == "noise") return "noise: no deterministic divergence to measure";
     if (e.label == "undetermined" && e.weak.below_all)
         return "undetermined: weakly deterministic, and no exponent is resolved in one coordinate";
+    if (e.label == "undetermined" && e.asymmetry.significant)
+        return "undetermined: time-irreversible but not predictable, no exponent to measure";
     if (e.label == "undetermined") return "undetermined: the exponent is not positive beyond its error";
     return e.label;
 }

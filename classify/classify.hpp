@@ -10,7 +10,9 @@
 //      beyond its uncertainty; undetermined if it is deterministic but the exponent is not
 //      positive beyond its error (split evidence: no label is forced), or if an oversampled
 //      series fails the margin but beats every surrogate in four short embeddings at once
-//      (weak determinism: one coordinate of high-dimensional chaos); else noise.
+//      (weak determinism: one coordinate of high-dimensional chaos), or if it is not
+//      predictable but time-irreversible against the surrogates (not a transformed linear
+//      Gaussian process: high-dimensional chaos, or non-Gaussian noise); else noise.
 // The embedding, the 0-1 test K, the spectrum and the exponent are reported as evidence.
 // The exponent is the global model's (global_model.hpp) where one is accepted, else the
 // divergence of nearest neighbours.
@@ -61,6 +63,8 @@ struct Evidence {
     bool surrogates_run = false;
     WeakDeterminism weak;            ///< for an oversampled series the surrogate test calls noise
     bool weak_run = false;
+    TimeAsymmetry asymmetry;         ///< for a series still called noise: time-reversal asymmetry against the surrogates
+    bool asymmetry_run = false;
     double tail_spread = 0;          ///< fixedpoint evidence
     std::string reason;
 };

@@ -195,6 +195,7 @@ std::string lyapunov_not_applicable(const MultivariateEvidence& e) {
     Evidence scalar;
     scalar.label = e.label;
     scalar.spectrum.independent = e.independent;
+    scalar.asymmetry = e.asymmetry;
     return lyapunov_not_applicable(scalar);
 }
 
@@ -312,16 +313,25 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     // does not beat the surrogates' (the same surrogates: the same seeds).
     ev.predictor_run = !deterministic;
     ev.data_error = ev.surrogate_min = std::nan("");
+    // each column's time-reversal asymmetry against the same surrogates (used if it is noise)
+    std::vector<std::vector<std::size_t>> taus(x.size());
+    std::vector<std::vector<double>> data_q(x.size());
+    std::vector<std::vector<std::vector<double>>> surrogate_q(x.size());
     if (ev.predictor_run) {
         for (std::size_t h : {std::size_t{1}, std::max<std::size_t>(1, lag / 4), lag}) {
             guards.push_back({ev.lags, ev.delays, h});
             guards.push_back({short_lags, short_delays, h});
         }
         for (Guard& g : guards) g.data = mixed_prediction_error(head, mixed_embedding(head, g.lags, g.delays), g.horizon, ev.theiler);
+        for (std::size_t c = 0; c < x.size(); ++c) {
+            taus[c] = asymmetry_delays(ev.lags[c]);
+            data_q[c] = rank_asymmetry(head[c], taus[c]);
+        }
         for (int s = 0; s < kSurrogates; ++s) {
             const Columns sur = multivariate_iaaft(head, 7 + static_cast<std::uint64_t>(s));
             for (Guard& g : guards)
                 g.best = std::min(g.best, mixed_prediction_error(sur, mixed_embedding(sur, g.lags, g.delays), g.horizon, ev.theiler));
+            for (std::size_t c = 0; c < x.size(); ++c) surrogate_q[c].push_back(rank_asymmetry(sur[c], taus[c]));
         }
         std::size_t pick = 0;
         for (std::size_t i = 0; i < guards.size(); ++i)
@@ -340,6 +350,26 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     else if (ev.label == "undetermined")
         ev.reason = "split evidence: deterministic (" + errors + "), but the exponent is not positive beyond its error";
     else ev.reason = "not distinguishable from linear stochastic surrogates (" + errors + ")";
+    if (ev.label == "noise" && ev.predictor_run) {
+        // Not predictable, but a column that is not time-reversible is not the noise the
+        // surrogates stand for (classify.hpp, surrogates.hpp).
+        ev.asymmetry_run = true;
+        for (std::size_t c = 0; c < x.size(); ++c) {
+            TimeAsymmetry a = judge_asymmetry(data_q[c], surrogate_q[c], taus[c]);
+            a.column = c;
+            if (c == 0 || (a.significant && !ev.asymmetry.significant) ||
+                (a.significant == ev.asymmetry.significant && std::fabs(a.z) > std::fabs(ev.asymmetry.z)))
+                ev.asymmetry = a;
+        }
+        if (ev.asymmetry.significant) {
+            ev.label = "undetermined";
+            ev.reason = "time-irreversible: column " + std::to_string(ev.asymmetry.column) + " has Q(" +
+                        std::to_string(ev.asymmetry.tau) + ") = " + std::to_string(ev.asymmetry.q) + " of its ranks, " +
+                        std::to_string(ev.asymmetry.z) + " standard deviations from " + std::to_string(kSurrogates) +
+                        " time-reversible surrogates, yet it is no better predicted than they are (" + errors +
+                        "): high-dimensional chaos not fully observed (observe more coordinates), or noise that is not Gaussian";
+        }
+    }
     return ev;
 }
 

@@ -89,6 +89,8 @@ struct MultivariateEvidence {
     std::size_t horizon = 0;            ///< the deciding horizon (samples)
     bool guard_short = false;           ///< decided in the short embedding (lag / 4, 3 delays per column)
     int surrogates = 0;
+    TimeAsymmetry asymmetry;            ///< for a label still noise: the most asymmetric column against the surrogates
+    bool asymmetry_run = false;
 };
 
 /// As lyapunov_not_applicable of classify.hpp: "" for chaotic, else why no exponent is shown.

@@ -162,4 +162,65 @@ WeakDeterminism weak_determinism(const SurrogateSet& set, std::size_t lag) {
     return w;
 }
 
+std::vector<double> rank_asymmetry(const std::vector<double>& x, const std::vector<std::size_t>& taus) {
+    const std::size_t n = x.size();
+    std::vector<std::uint64_t> key;
+    std::vector<std::size_t> tmp, order;
+    rank_order(x, key, tmp, order);
+    std::vector<double> r(n);
+    for (std::size_t k = 0; k < n; ++k) r[order[k]] = static_cast<double>(k) / static_cast<double>(n);
+    std::vector<double> q;
+    for (std::size_t tau : taus) {
+        double s2 = 0, s3 = 0;
+        for (std::size_t i = 0; i + tau < n; ++i) {
+            const double d = r[i + tau] - r[i];
+            s2 += d * d;
+            s3 += d * d * d;
+        }
+        const double m = static_cast<double>(n > tau ? n - tau : 1);
+        q.push_back(s2 > 0 ? (s3 / m) / std::pow(s2 / m, 1.5) : 0.0);
+    }
+    return q;
+}
+
+std::vector<std::size_t> asymmetry_delays(std::size_t lag) {
+    std::vector<std::size_t> taus;
+    for (std::size_t t : {std::size_t{1}, lag / 4, lag / 2, lag})
+        if (t >= 1 && std::find(taus.begin(), taus.end(), t) == taus.end()) taus.push_back(t);
+    return taus;
+}
+
+TimeAsymmetry judge_asymmetry(const std::vector<double>& data_q, const std::vector<std::vector<double>>& surrogate_q,
+                              const std::vector<std::size_t>& taus) {
+    TimeAsymmetry a;
+    if (surrogate_q.size() < 2) return a;
+    const double count = static_cast<double>(surrogate_q.size());
+    for (std::size_t j = 0; j < taus.size(); ++j) {
+        double mean = 0, lo = 1e300, hi = -1e300;
+        for (const auto& sq : surrogate_q) {
+            mean += sq[j] / count;
+            lo = std::min(lo, sq[j]);
+            hi = std::max(hi, sq[j]);
+        }
+        double var = 0;
+        for (const auto& sq : surrogate_q) var += (sq[j] - mean) * (sq[j] - mean) / (count - 1);
+        const double sd = std::sqrt(var);
+        const double z = sd > 0 ? (data_q[j] - mean) / sd : 0.0;
+        if (j == 0 || std::fabs(z) > std::fabs(a.z)) {
+            a.z = z;
+            a.q = data_q[j];
+            a.tau = taus[j];
+        }
+        a.significant = a.significant || ((data_q[j] < lo || data_q[j] > hi) && std::fabs(z) > kAsymmetryZ);
+    }
+    return a;
+}
+
+TimeAsymmetry time_asymmetry(const SurrogateSet& set, std::size_t lag) {
+    const std::vector<std::size_t> taus = asymmetry_delays(lag);
+    std::vector<std::vector<double>> sq;
+    for (const auto& s : set.series) sq.push_back(rank_asymmetry(s, taus));
+    return judge_asymmetry(rank_asymmetry(set.head, taus), sq, taus);
+}
+
 }  // namespace snake::cls

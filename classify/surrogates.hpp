@@ -49,4 +49,31 @@ WeakDeterminism weak_determinism(const SurrogateSet& set, std::size_t lag);
 
 SurrogateTest surrogate_test(const SurrogateSet& set, std::size_t m, std::size_t lag, std::size_t horizon, std::size_t theiler);
 
+/// Time-reversal asymmetry of a series against its surrogates: the other check for a series the
+/// prediction test calls noise. A linear Gaussian process is time-reversible, and so is any
+/// static transform of it, and so are its IAAFT surrogates; deterministic dissipative chaos is
+/// generally not (Lorenz-96 seen in one coordinate rises and falls at different rates, where its
+/// prediction error does not beat the surrogates'). The statistic (Theiler et al. 1992) is
+/// Q(tau) = <(r_{t+tau} - r_t)^3> / <(r_{t+tau} - r_t)^2>^{3/2} of the series' ranks r (so that
+/// no static monotone transform of the values changes it), at delays tau of 1, a quarter, half
+/// and one lag. A linear process driven by skewed noise is irreversible too: a significant
+/// asymmetry says "not a transformed linear Gaussian process", not "deterministic".
+struct TimeAsymmetry {
+    bool significant = false;  ///< at some delay outside every surrogate's Q and > kAsymmetryZ of their spread from their mean
+    double q = 0, z = 0;       ///< at the delay with the largest |z|: the series' Q, (Q - surrogates' mean) / their standard deviation
+    std::size_t tau = 0;       ///< that delay (samples)
+    std::size_t column = 0;    ///< of several columns: the column it was found in
+};
+constexpr double kAsymmetryZ = 6;
+
+/// Q(tau) of the ranks of x (time_asymmetry's statistic), one value per delay.
+std::vector<double> rank_asymmetry(const std::vector<double>& x, const std::vector<std::size_t>& taus);
+/// The delays of the asymmetry check for a series with this lag: 1, lag / 4, lag / 2, lag (distinct).
+std::vector<std::size_t> asymmetry_delays(std::size_t lag);
+/// The verdict from the data's Q at each delay and every surrogate's (surrogates x delays).
+TimeAsymmetry judge_asymmetry(const std::vector<double>& data_q, const std::vector<std::vector<double>>& surrogate_q,
+                              const std::vector<std::size_t>& taus);
+/// The check on a scalar series' surrogate set.
+TimeAsymmetry time_asymmetry(const SurrogateSet& set, std::size_t lag);
+
 }  // namespace snake::cls

@@ -227,6 +227,24 @@ std::string model_guard_text(const Ev& ev) {
     return b;
 }
 
+/// The time-reversal asymmetry check (run for a series the prediction test calls noise), the
+/// last JSON field.
+void print_asymmetry_json(bool run, const cls::TimeAsymmetry& a, bool columns) {
+    const auto J = [](double v) { return std::isfinite(v) ? exact(v) : std::string("null"); };
+    std::printf(" \"time_asymmetry\": {\"run\": %s, \"significant\": %s, \"q\": %s, \"z\": %s, \"tau\": %s",
+                run ? "true" : "false", a.significant ? "true" : "false", run ? J(a.q).c_str() : "null",
+                run ? J(a.z).c_str() : "null", run ? std::to_string(a.tau).c_str() : "null");
+    if (columns) std::printf(", \"column\": %s", run ? std::to_string(a.column).c_str() : "null");
+    std::printf("}}\n");
+}
+
+void print_asymmetry_text(bool run, const cls::TimeAsymmetry& a, bool columns) {
+    if (!run) return;
+    std::printf("asymmetry     Q(%zu) = %.3f of the ranks%s, %.1f standard deviations from the surrogates'%s\n", a.tau, a.q,
+                columns ? (" in column " + std::to_string(a.column)).c_str() : "", a.z,
+                a.significant ? " (time-irreversible)" : "");
+}
+
 /// The exponent's and the model's text lines.
 template <class Ev>
 void print_exponent_text(const Ev& ev, const std::string& na, const char* divergence_where) {
@@ -320,9 +338,10 @@ int run_series(const SeriesArgs& a) {
         std::printf(" \"surrogates\": {\"run\": %s, \"data_error\": %s, \"surrogate_min\": %s, \"count\": %d},\n",
                     ev.surrogates_run ? "true" : "false", J(ev.surrogates.data_error).c_str(),
                     J(ev.surrogates.surrogate_min).c_str(), ev.surrogates.surrogates);
-        std::printf(" \"weak_determinism\": {\"run\": %s, \"below_all\": %s, \"ratio_min\": %s, \"ratio_max\": %s}}\n",
+        std::printf(" \"weak_determinism\": {\"run\": %s, \"below_all\": %s, \"ratio_min\": %s, \"ratio_max\": %s},\n",
                     ev.weak_run ? "true" : "false", ev.weak.below_all ? "true" : "false",
                     ev.weak_run ? J(ev.weak.ratio_min).c_str() : "null", ev.weak_run ? J(ev.weak.ratio_max).c_str() : "null");
+        print_asymmetry_json(ev.asymmetry_run, ev.asymmetry, false);
         return 0;
     }
     std::printf("series        %s (%zu points, dt = %g)\n", name.c_str(), ev.n, ev.dt);
@@ -345,6 +364,7 @@ int run_series(const SeriesArgs& a) {
     if (ev.weak_run)
         std::printf("weak check    short embeddings: error / best surrogate's %.3f to %.3f%s\n", ev.weak.ratio_min,
                     ev.weak.ratio_max, ev.weak.below_all ? " (below every surrogate in all four)" : "");
+    print_asymmetry_text(ev.asymmetry_run, ev.asymmetry, false);
     return 0;
 }
 
@@ -403,9 +423,10 @@ int run_series_columns(const SeriesArgs& a) {
         std::printf(" \"embedding\": {\"kind\": \"mixed\", \"lags\": [%s], \"delays\": [%s], \"dimension\": %zu, \"theiler\": %zu},\n",
                     list(ev.lags).c_str(), list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
         std::printf(" \"surrogates\": {\"run\": %s, \"kind\": \"multivariate IAAFT\", \"statistic\": %s, \"data_error\": %s, "
-                    "\"surrogate_min\": %s, \"horizon\": %zu, \"count\": %d}}\n",
+                    "\"surrogate_min\": %s, \"horizon\": %zu, \"count\": %d},\n",
                     ev.surrogates_run ? "true" : "false", !ev.predictor_run ? "\"model error\"" : "\"prediction error\"",
                     J(ev.data_error).c_str(), J(ev.surrogate_min).c_str(), ev.horizon, ev.surrogates);
+        print_asymmetry_json(ev.asymmetry_run, ev.asymmetry, true);
         return 0;
     }
     std::printf("series        %s (%zu columns, %zu points, dt = %g)\n", joined.c_str(), names.size(), ev.n, ev.dt);
@@ -423,6 +444,7 @@ int run_series_columns(const SeriesArgs& a) {
     if (ev.surrogates_run && ev.predictor_run)
         std::printf("surrogates    prediction error %.4g vs >= %.4g for %d multivariate IAAFT surrogates, %zu samples ahead\n",
                     ev.data_error, ev.surrogate_min, ev.surrogates, ev.horizon);
+    print_asymmetry_text(ev.asymmetry_run, ev.asymmetry, true);
     return 0;
 }
 

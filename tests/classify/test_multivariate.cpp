@@ -113,6 +113,23 @@ TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coo
     CHECK(lyapunov_not_applicable(ev).empty());
 }
 
+TEST_CASE("Lorenz-96 (N = 40) seen in one coordinate is not called noise: time-irreversible, undetermined", "[classify][multivariate]") {
+    // Its prediction error does not beat the surrogates' (a 27-dimensional attractor seen in
+    // one coordinate), but it rises and falls at different rates, which no transformed linear
+    // Gaussian process does.
+    // (20,000 points, as in docs/classify.md's table; with 8000 the weak-determinism check
+    // already says undetermined)
+    auto l96 = snake::lorenz96_twin(40);
+    const Columns single = observe(*l96, 0.05, 20000, {0}, 50);
+    const Evidence ev = classify_series(single[0], 0.05);
+    INFO(ev.reason);
+    CHECK(ev.label == "undetermined");
+    CHECK(ev.asymmetry_run);
+    CHECK(ev.asymmetry.significant);
+    CHECK(std::fabs(ev.asymmetry.z) > 10);
+    CHECK_THAT(lyapunov_not_applicable(ev), Catch::Contains("time-irreversible"));
+}
+
 TEST_CASE("Lorenz-96 (N = 10) seen in every coordinate: chaotic and the model's exponent within 15 % of Benettin's", "[classify][multivariate]") {
     auto l96 = snake::lorenz96_twin(10);
     const MultivariateEvidence ev = classify_multivariate(observe(*l96, 0.05, 20000, all_coordinates(10), 50), 0.05);
