@@ -130,6 +130,17 @@ TEST_CASE("Lorenz-96 (N = 40) seen in one coordinate is not called noise: time-i
     CHECK_THAT(lyapunov_not_applicable(ev), Catch::Contains("time-irreversible"));
 }
 
+TEST_CASE("Lorenz-96 (N = 40) seen in three coordinates is not called noise: a column is time-irreversible", "[classify][multivariate]") {
+    auto l96 = snake::lorenz96_twin(40);
+    const MultivariateEvidence ev = classify_multivariate(observe(*l96, 0.05, 20000, {0, 13, 26}, 50), 0.05);
+    INFO(ev.reason);
+    CHECK(ev.label == "undetermined");
+    CHECK(ev.asymmetry_run);
+    CHECK(ev.asymmetry.significant);
+    CHECK(ev.asymmetry.column < 3);
+    CHECK_THAT(lyapunov_not_applicable(ev), Catch::Contains("time-irreversible"));
+}
+
 TEST_CASE("Lorenz-96 (N = 10) seen in every coordinate: chaotic and the model's exponent within 15 % of Benettin's", "[classify][multivariate]") {
     auto l96 = snake::lorenz96_twin(10);
     const MultivariateEvidence ev = classify_multivariate(observe(*l96, 0.05, 20000, all_coordinates(10), 50), 0.05);
