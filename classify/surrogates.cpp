@@ -206,12 +206,14 @@ TimeAsymmetry judge_asymmetry(const std::vector<double>& data_q, const std::vect
         for (const auto& sq : surrogate_q) var += (sq[j] - mean) * (sq[j] - mean) / (count - 1);
         const double sd = std::sqrt(var);
         const double z = sd > 0 ? (data_q[j] - mean) / sd : 0.0;
-        if (j == 0 || std::fabs(z) > std::fabs(a.z)) {
+        const bool significant = (data_q[j] < lo || data_q[j] > hi) && std::fabs(z) > kAsymmetryZ;
+        // report the delay with the largest |z|, among the significant ones if there are any
+        if (j == 0 || (significant && !a.significant) || (significant == a.significant && std::fabs(z) > std::fabs(a.z))) {
             a.z = z;
             a.q = data_q[j];
             a.tau = taus[j];
+            a.significant = significant;
         }
-        a.significant = a.significant || ((data_q[j] < lo || data_q[j] > hi) && std::fabs(z) > kAsymmetryZ);
     }
     return a;
 }
