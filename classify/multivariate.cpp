@@ -357,9 +357,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         for (std::size_t c = 0; c < x.size(); ++c) {
             TimeAsymmetry a = judge_asymmetry(data_q[c], surrogate_q[c], taus[c]);
             a.column = c;
-            if (c == 0 || (a.significant && !ev.asymmetry.significant) ||
-                (a.significant == ev.asymmetry.significant && std::fabs(a.z) > std::fabs(ev.asymmetry.z)))
-                ev.asymmetry = a;
+            if (c == 0 || more_telling(a, ev.asymmetry)) ev.asymmetry = a;
         }
         if (ev.asymmetry.significant) {
             ev.label = "undetermined";

@@ -205,17 +205,19 @@ TimeAsymmetry judge_asymmetry(const std::vector<double>& data_q, const std::vect
         double var = 0;
         for (const auto& sq : surrogate_q) var += (sq[j] - mean) * (sq[j] - mean) / (count - 1);
         const double sd = std::sqrt(var);
-        const double z = sd > 0 ? (data_q[j] - mean) / sd : 0.0;
-        const bool significant = (data_q[j] < lo || data_q[j] > hi) && std::fabs(z) > kAsymmetryZ;
-        // report the delay with the largest |z|, among the significant ones if there are any
-        if (j == 0 || (significant && !a.significant) || (significant == a.significant && std::fabs(z) > std::fabs(a.z))) {
-            a.z = z;
-            a.q = data_q[j];
-            a.tau = taus[j];
-            a.significant = significant;
-        }
+        TimeAsymmetry here;
+        here.z = sd > 0 ? (data_q[j] - mean) / sd : 0.0;
+        here.q = data_q[j];
+        here.tau = taus[j];
+        here.significant = (here.q < lo || here.q > hi) && std::fabs(here.z) > kAsymmetryZ;
+        if (j == 0 || more_telling(here, a)) a = here;  // the largest |z|, among the significant delays if any
     }
     return a;
+}
+
+bool more_telling(const TimeAsymmetry& a, const TimeAsymmetry& b) {
+    if (a.significant != b.significant) return a.significant;
+    return std::fabs(a.z) > std::fabs(b.z);
 }
 
 TimeAsymmetry time_asymmetry(const SurrogateSet& set, std::size_t lag) {

@@ -73,6 +73,8 @@ std::vector<std::size_t> asymmetry_delays(std::size_t lag);
 /// The verdict from the data's Q at each delay and every surrogate's (surrogates x delays).
 TimeAsymmetry judge_asymmetry(const std::vector<double>& data_q, const std::vector<std::vector<double>>& surrogate_q,
                               const std::vector<std::size_t>& taus);
+/// a says more than b: significant where b is not, or as significant with a larger |z|.
+bool more_telling(const TimeAsymmetry& a, const TimeAsymmetry& b);
 /// The check on a scalar series' surrogate set.
 TimeAsymmetry time_asymmetry(const SurrogateSet& set, std::size_t lag);
 
