@@ -13,6 +13,7 @@
 // Usage: bench_multibody_cars [--cars N] [--duration S] [--iterations N] [--k K] [--a A]
 #include "engine/controller.hpp"
 #include "engine/detail/contact_model.hpp"
+#include "engine/detail/train_builder.hpp"
 #include "engine/robot_spec.hpp"
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
@@ -85,9 +86,6 @@ private:
     btVector3 pivot_a_, pivot_b_;
 };
 
-double inertia_axial(double m, double r) { return 0.5 * m * r * r; }
-double inertia_transverse(double m, double r, double h) { return m * (3 * r * r + h * h) / 12.0; }
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -138,12 +136,10 @@ int main(int argc, char** argv) {
     body_shape.setMargin(0.001);
     btCylinderShape wheel_shape(btVector3(c.wheel_radius, c.wheel_width / 2, c.wheel_radius));
     wheel_shape.setMargin(0.001);
-    const btVector3 body_I(inertia_transverse(c.body_mass, c.body_radius, c.body_height),
-                           inertia_transverse(c.body_mass, c.body_radius, c.body_height),
-                           inertia_axial(c.body_mass, c.body_radius));
-    const btVector3 wheel_I(inertia_transverse(c.wheel_mass, c.wheel_radius, c.wheel_width),
-                            inertia_axial(c.wheel_mass, c.wheel_radius),
-                            inertia_transverse(c.wheel_mass, c.wheel_radius, c.wheel_width));
+    // the engine's inertias (engine/detail/train_builder.hpp): body axis z, wheel axle y
+    const snake::CylinderInertia bi = snake::solid_cylinder_inertia(c.body_mass, c.body_radius, c.body_height);
+    const snake::CylinderInertia wi = snake::solid_cylinder_inertia(c.wheel_mass, c.wheel_radius, c.wheel_width);
+    const btVector3 body_I(bi.transverse, bi.transverse, bi.axial), wheel_I(wi.transverse, wi.axial, wi.transverse);
     const double sink = 0.5 * (c.body_mass + 2 * c.wheel_mass) * ar.gravity / (2 * ar.contact_stiffness) + ar.contact_layer;
     const double spacing = 2.2 * c.body_radius, lateral = c.body_radius + c.wheel_width / 2;
 

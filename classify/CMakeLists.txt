@@ -8,6 +8,7 @@ add_library(snake_classify
   multivariate.cpp
   global_model.cpp
   zero_one.cpp
+  ranks.cpp
   surrogates.cpp
   classify.cpp
   robot_labels.cpp

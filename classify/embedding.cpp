@@ -1,6 +1,7 @@
 #include "classify/embedding.hpp"
 
 #include "classify/knn.hpp"
+#include "classify/ranks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -24,9 +25,7 @@ namespace {
 
 /// The equal-probability bin (0 .. bins-1) of every sample, from its rank (ties by index).
 std::vector<std::size_t> rank_bins(const std::vector<double>& x, std::size_t bins) {
-    std::vector<std::size_t> order(x.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return x[a] < x[b]; });
+    const std::vector<std::size_t> order = rank_order(x);
     std::vector<std::size_t> bin(x.size());
     for (std::size_t r = 0; r < order.size(); ++r) bin[order[r]] = r * bins / order.size();
     return bin;

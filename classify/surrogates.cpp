@@ -1,54 +1,15 @@
 #include "classify/surrogates.hpp"
 
 #include "classify/fft.hpp"
+#include "classify/ranks.hpp"
 #include "classify/knn.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <numeric>
 #include <random>
 
 namespace snake::cls {
-
-namespace {
-
-/// An unsigned key with the order of the double v (-0 taken as +0; no NaN).
-std::uint64_t order_key(double v) {
-    if (v == 0) v = 0;  // -0 == +0, as std::sort sees them
-    std::uint64_t u;
-    std::memcpy(&u, &v, sizeof u);
-    return (u & 0x8000000000000000ULL) ? ~u : (u | 0x8000000000000000ULL);
-}
-
-/// The indices of v in ascending order of value, ties by index: the order of sorting
-/// (value, index) pairs, by a stable LSD radix sort on 8-bit digits (passes where every key
-/// has the same digit are skipped). `key`, `tmp` and `out` are work buffers.
-void rank_order(const std::vector<double>& v, std::vector<std::uint64_t>& key, std::vector<std::size_t>& tmp,
-                std::vector<std::size_t>& out) {
-    const std::size_t n = v.size();
-    key.resize(n);
-    tmp.resize(n);
-    out.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        key[i] = order_key(v[i]);
-        out[i] = i;
-    }
-    for (int shift = 0; shift < 64; shift += 8) {
-        std::size_t count[257] = {};
-        for (std::size_t i = 0; i < n; ++i) ++count[((key[i] >> shift) & 0xFF) + 1];
-        if (n && count[((key[0] >> shift) & 0xFF) + 1] == n) continue;  // one digit for all
-        for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
-        for (std::size_t r = 0; r < n; ++r) {
-            const std::size_t i = out[r];
-            tmp[count[(key[i] >> shift) & 0xFF]++] = i;
-        }
-        out.swap(tmp);
-    }
-}
-
-}  // namespace
 
 std::vector<double> iaaft(const std::vector<double>& x, std::uint64_t seed, int iterations) {
     const std::size_t n = x.size();
@@ -62,8 +23,8 @@ std::vector<double> iaaft(const std::vector<double>& x, std::uint64_t seed, int 
     std::shuffle(s.begin(), s.end(), rng);
     // Up to `iterations` rounds, and fewer once the rank order no longer changes (the fixed
     // point of Schreiber and Schmitz's iteration: a further round returns the same series).
-    std::vector<std::size_t> order(n, n), ranked, tmp;
-    std::vector<std::uint64_t> key;
+    std::vector<std::size_t> order(n, n), ranked;
+    RankBuffers work;
     for (int it = 0; it < iterations; ++it) {
         auto S = rfft(s);
         for (std::size_t k = 0; k < S.size(); ++k) {
@@ -71,7 +32,7 @@ std::vector<double> iaaft(const std::vector<double>& x, std::uint64_t seed, int 
             S[k] = a > 0 ? S[k] * (amp[k] / a) : std::complex<double>(amp[k], 0);
         }
         s = irfft(S, n);
-        rank_order(s, key, tmp, ranked);  // ties by index: the same order on every machine
+        rank_order(s, work, ranked);  // ties by index: the same order on every machine
         bool changed = false;
         for (std::size_t r = 0; r < n; ++r) {
             const std::size_t i = ranked[r];
@@ -164,9 +125,7 @@ WeakDeterminism weak_determinism(const SurrogateSet& set, std::size_t lag) {
 
 std::vector<double> rank_asymmetry(const std::vector<double>& x, const std::vector<std::size_t>& taus) {
     const std::size_t n = x.size();
-    std::vector<std::uint64_t> key;
-    std::vector<std::size_t> tmp, order;
-    rank_order(x, key, tmp, order);
+    const std::vector<std::size_t> order = rank_order(x);
     std::vector<double> r(n);
     for (std::size_t k = 0; k < n; ++k) r[order[k]] = static_cast<double>(k) / static_cast<double>(n);
     std::vector<double> q;
