@@ -89,6 +89,8 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         ev.reason = "broadband, deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
                     " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates" + model_errors +
                     "), positive exponent";
+        if (const std::string why = exponent_unresolved(ev.exponent_method, ev.lyapunov); !why.empty())
+            ev.reason += ", but its value is " + why;
     } else if (ev.label == "undetermined") {
         // Split evidence: broadband yet deterministic, but the exponent is not positive beyond
         // its error. Neither chaos nor a regular motion is shown: no label is forced.
@@ -147,8 +149,14 @@ std::string broadband_label(bool deterministic, double exponent, double uncertai
     return positive ? "chaotic" : "undetermined";
 }
 
+std::string exponent_unresolved(const std::string& method, const LyapunovResult& divergence) {
+    if (method != "divergence") return {};
+    const std::string why = unresolved_reason(divergence);
+    return why.empty() ? why : why + "; observe more coordinates or a longer series";
+}
+
 std::string lyapunov_not_applicable(const Evidence& e) {
-    if (e.label == "chaotic") return {};
+    if (e.label == "chaotic") return exponent_unresolved(e.exponent_method, e.lyapunov);
     if (e.label == "fixedpoint") return "fixed point";
     if (e.label == "periodic") return "line spectrum";
     if (e.label == "quasiperiodic") return "line spectrum, " + std::to_string(e.spectrum.independent) + " independent frequencies";

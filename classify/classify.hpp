@@ -79,9 +79,14 @@ void choose_exponent(const ModelExponent& model, const LyapunovResult& divergenc
 /// Step 3's label from the surrogate test and the exponent: chaotic, undetermined or noise.
 std::string broadband_label(bool deterministic, double exponent, double uncertainty);
 
-/// "" if the largest Lyapunov exponent means something for this label (chaotic), else why it
-/// does not ("fixed point", "line spectrum", "noise: ..."): the exponent is then shown as not
-/// applicable, its computed value only as a diagnostic.
+/// "" if the exponent a chaotic label uses is resolved (the model's, or a divergence curve
+/// that starts far enough below saturation: LyapunovResult::resolved), else why not, with
+/// what would resolve it.
+std::string exponent_unresolved(const std::string& method, const LyapunovResult& divergence);
+
+/// "" if the largest Lyapunov exponent means something for this label (chaotic, and resolved),
+/// else why it does not ("fixed point", "line spectrum", "noise: ...", "not resolved: ..."):
+/// the exponent is then shown as not applicable, its computed value only as a diagnostic.
 std::string lyapunov_not_applicable(const Evidence& e);
 
 /// Throws std::invalid_argument for unusable input (too short, non-finite, constant).

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 
 namespace snake::cls {
@@ -118,6 +119,17 @@ LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const L
     r.lag = lag;
     r.dimension = dimension;
     return r;
+}
+
+std::string unresolved_reason(const LyapunovResult& r) {
+    if (r.resolved()) return {};
+    if (!r.ok) return "not resolved: " + (r.note.empty() ? std::string("no divergence curve") : r.note);
+    char b[200];
+    std::snprintf(b, sizeof b,
+                  "not resolved: the nearest neighbours are only %.3g times closer than unrelated points (at least 10 needed "
+                  "for a scaling region below saturation)",
+                  std::exp(r.range));
+    return b;
 }
 
 bool divergence_saturated(const DivergenceCurve& c) {
@@ -243,6 +255,7 @@ LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t th
         r.note = "no neighbours outside the Theiler window";
         return r;
     }
+    r.range = r.rosenstein.random_level - r.rosenstein.mean_log.front();
     double se = 0;
     const double slope = fit_scaling_region(r.rosenstein, &se);
     r.exponent = slope / dt;

@@ -17,14 +17,28 @@ struct DivergenceCurve {
     double random_level = 0;       ///< <ln d> of pairs of delay vectors far apart in time: where the curve saturates
 };
 
+/// The divergence resolves an exponent only where the nearest neighbours are at least ten
+/// times closer than unrelated pairs of delay vectors (a range of ln 10 e-folds below the
+/// saturation level): else the curve saturates before it can show a scaling region, and its
+/// slope says nothing about the exponent. Partially observed high-dimensional chaos (Lorenz-96
+/// in 3 of 10, or 10 of 40, coordinates: a factor of 3.3-6.2) gave slopes from -61 % to +419 %
+/// of the exponent; every series whose neighbours were 14 or more times closer gave it within
+/// the method's usual error (docs/classify.md, "Resolution").
+inline constexpr double kMinDivergenceRange = 2.302585092994046;  // ln 10
+
 struct LyapunovResult {
     double exponent = 0;           ///< per time unit (slope / dt)
     double uncertainty = 0;        ///< per time unit: spread of the slope over the region's halves and its fit error
     DivergenceCurve rosenstein, kantz;
     double kantz_exponent = 0;
     std::size_t lag = 0, dimension = 0, theiler = 0;
+    /// e-folds from the nearest neighbours' mean log distance up to unrelated pairs'
+    /// (rosenstein.random_level - rosenstein.mean_log[0]); 0 without a curve
+    double range = 0;
     bool ok = false;
     std::string note;
+    /// True if the curve starts far enough below saturation to resolve an exponent.
+    bool resolved() const { return ok && range >= kMinDivergenceRange; }
 };
 
 struct LyapunovOptions {
@@ -34,6 +48,10 @@ struct LyapunovOptions {
     std::size_t max_steps = 0;     ///< divergence curve length; 0: automatic (3 mean periods, lengthened until it levels off)
     std::size_t max_references = 20000;  ///< reference points used (evenly spread)
 };
+
+/// "" if r resolves an exponent, else why not ("not resolved: the nearest neighbours are only
+/// 5.5 times closer than unrelated points ...").
+std::string unresolved_reason(const LyapunovResult& r);
 
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt = {});
 

@@ -196,6 +196,10 @@ std::string lyapunov_not_applicable(const MultivariateEvidence& e) {
     scalar.label = e.label;
     scalar.spectrum.independent = e.independent;
     scalar.asymmetry = e.asymmetry;
+    scalar.exponent_method = e.exponent_method;
+    scalar.lyapunov.ok = e.lyapunov.ok;
+    scalar.lyapunov.range = e.lyapunov.range;
+    scalar.lyapunov.note = e.lyapunov.note;
     return lyapunov_not_applicable(scalar);
 }
 
@@ -346,8 +350,11 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
                   " samples ahead" + (ev.guard_short ? " in the short embedding" : "");
     }
     ev.label = broadband_label(deterministic, ev.exponent, ev.uncertainty);
-    if (ev.label == "chaotic") ev.reason = "broadband, deterministic (" + errors + "), positive exponent";
-    else if (ev.label == "undetermined")
+    if (ev.label == "chaotic") {
+        ev.reason = "broadband, deterministic (" + errors + "), positive exponent";
+        if (const std::string why = exponent_unresolved(ev.exponent_method, ev.lyapunov); !why.empty())
+            ev.reason += ", but its value is " + why;
+    } else if (ev.label == "undetermined")
         ev.reason = "split evidence: deterministic (" + errors + "), but the exponent is not positive beyond its error";
     else ev.reason = "not distinguishable from linear stochastic surrogates (" + errors + ")";
     if (ev.label == "noise" && ev.predictor_run) {

@@ -207,9 +207,12 @@ void print_exponent_json(const Ev& ev, const std::string& na) {
         std::printf(" \"lyapunov\": null, \"lyapunov_uncertainty\": null, \"lyapunov_method\": null, \"lyapunov_divergence\": null, "
                     "\"lyapunov_kantz\": null, \"lyapunov_note\": %s,\n"
                     " \"diagnostic_divergence_fit\": %s, \"diagnostic_divergence_fit_uncertainty\": %s, \"diagnostic_model_exponent\": %s,\n",
-                    json_string("not applicable: " + na).c_str(), J(ev.lyapunov.exponent).c_str(),
+                    json_string(na.rfind("not resolved", 0) == 0 ? na : "not applicable: " + na).c_str(), J(ev.lyapunov.exponent).c_str(),
                     J(ev.lyapunov.uncertainty).c_str(), ev.model.accepted ? J(ev.model.exponent).c_str() : "null");
     }
+    // e-folds from the nearest neighbours up to unrelated pairs (resolved from ln 10)
+    std::printf(" \"divergence_range\": %s, \"divergence_resolved\": %s,\n", ev.lyapunov.ok ? J(ev.lyapunov.range).c_str() : "null",
+                ev.lyapunov.resolved() ? "true" : "false");
     const auto& m = ev.model;
     std::printf(" \"model\": {\"accepted\": %s, \"kind\": %s, \"degree\": %d, \"terms\": %zu, \"error\": %s, "
                 "\"linear_error\": %s, \"note\": %s, \"surrogate_test\": %s, \"data_error\": %s, \"surrogate_min\": %s},\n",
@@ -258,6 +261,7 @@ void print_exponent_text(const Ev& ev, const std::string& na, const char* diverg
     } else {
         std::printf("lyapunov      n/a (%s)\n", na.c_str());
         std::printf("diagnostic    divergence-curve fit %.4g +- %.3g per time unit", ev.lyapunov.exponent, ev.lyapunov.uncertainty);
+        if (ev.lyapunov.ok) std::printf(" (nearest neighbours %.3g times closer than unrelated points)", std::exp(ev.lyapunov.range));
         if (ev.model.accepted) std::printf(", model %.4g +- %.3g", ev.model.exponent, ev.model.uncertainty);
         std::printf(" (no exponent: see above)\n");
     }

@@ -51,6 +51,8 @@ TEST_CASE("Lorenz x(t) is chaotic with exponent 0.906 per time unit", "[classify
     CHECK(ev.exponent == ev.lyapunov.exponent);
     CHECK(ev.lyapunov.exponent == Approx(0.906).epsilon(0.15));
     CHECK(ev.lyapunov.uncertainty > 0);
+    CHECK(ev.lyapunov.resolved());  // its neighbours are ~130 times closer than unrelated points
+    CHECK(snake::cls::lyapunov_not_applicable(ev).empty());
     CHECK(ev.lag > 1);  // an oversampled flow gets a lag from its mutual information
     CHECK(ev.dimension >= 3);
 }
@@ -162,6 +164,7 @@ TEST_CASE("Mackey-Glass (tau 17 and 30, sampled every time unit) is chaotic with
                     << " (m " << ev.dimension << ", curve of " << ev.lyapunov.rosenstein.steps.size() << " samples)");
         CHECK(reference > 0.003);
         CHECK(ev.label == "chaotic");
+        CHECK(ev.lyapunov.resolved());  // neighbours 40-150 times closer than unrelated points
         CHECK(ev.lyapunov.exponent == Approx(reference).epsilon(0.15));
     }
 }

@@ -93,7 +93,7 @@ TEST_CASE("multivariate surrogates keep each column's values and spectrum and th
     CHECK(correlation(shead, slagged) == Approx(correlation(head, lagged)).margin(0.05));
 }
 
-TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coordinate is only weakly deterministic", "[classify][multivariate]") {
+TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coordinate is only weakly deterministic, its exponent not resolved", "[classify][multivariate]") {
     auto one = snake::lorenz96_twin(10);
     const Columns single = observe(*one, 0.05, 8000, {0}, 50);
     // the scalar embedding's limit: weakly deterministic, no exponent (not "noise")
@@ -110,7 +110,14 @@ TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coo
     CHECK(ev.lyapunov.exponent > 0);
     CHECK(ev.delays.size() == 3);
     CHECK(ev.k01 > 0.9);
-    CHECK(lyapunov_not_applicable(ev).empty());
+    // but a 6-dimensional attractor in 8000 points: the nearest neighbours are a few times
+    // closer than unrelated points (3.3-6.2 in docs/classify.md), and the curve's slope (here
+    // about 5x the exponent) is no exponent: none is shown
+    CHECK(ev.exponent_method == "divergence");
+    CHECK(ev.lyapunov.range < std::log(10.0));
+    CHECK_FALSE(ev.lyapunov.resolved());
+    CHECK_THAT(lyapunov_not_applicable(ev), Catch::Contains("not resolved") && Catch::Contains("times closer"));
+    CHECK_THAT(ev.reason, Catch::Contains("not resolved"));
 }
 
 TEST_CASE("Lorenz-96 (N = 40) seen in one coordinate is not called noise: time-irreversible, undetermined", "[classify][multivariate]") {

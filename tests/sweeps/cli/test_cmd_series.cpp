@@ -59,6 +59,7 @@ TEST_CASE("series labels a CSV column and takes dt from the time column", "[cli]
     CHECK_THAT(nj.out, Catch::Contains("\"lyapunov\": null") && Catch::Contains("\"lyapunov_note\": \"not applicable: noise"));
     CHECK_THAT(nj.out, Catch::Contains("\"diagnostic_divergence_fit\": "));
     CHECK_THAT(j.out, Catch::Contains("\"lyapunov_note\": null"));  // chaotic: the exponent stands
+    CHECK_THAT(j.out, Catch::Contains("\"divergence_resolved\": true") && Catch::Contains("\"divergence_range\": "));
     // a map is not oversampled: no noise level is claimed, nothing is filtered
     CHECK_THAT(r.out, Catch::Contains("noise         not estimated (the series is not oversampled)"));
     CHECK_THAT(j.out, Catch::Contains("\"noise\": {\"estimated\": false, \"level\": null"));
@@ -148,8 +149,13 @@ TEST_CASE("series --columns labels several columns together in a mixed embedding
     CHECK_THAT(r.out, Catch::Contains("label         chaotic"));
     CHECK_THAT(r.out, Catch::Contains("embedding     mixed: lags "));
     CHECK_THAT(r.out, Catch::Contains("multivariate IAAFT surrogates"));
+    // chaotic, but 3 of 10 coordinates leave the neighbours too far apart for an exponent
+    CHECK_THAT(r.out, Catch::Contains("lyapunov      n/a (not resolved: the nearest neighbours are only"));
+    CHECK_THAT(r.out, Catch::Contains("times closer than unrelated points)"));
     const auto j = series(tmp("l96.csv") + " --columns x0,x3,x6 --json");
     CHECK_THAT(j.out, Catch::Contains("\"columns\": [\"x0\", \"x3\", \"x6\"]") && Catch::Contains("\"kind\": \"mixed\""));
+    CHECK_THAT(j.out, Catch::Contains("\"lyapunov\": null") && Catch::Contains("\"lyapunov_note\": \"not resolved: "));
+    CHECK_THAT(j.out, Catch::Contains("\"divergence_resolved\": false"));
     CHECK(series(tmp("l96.csv") + " --columns x0").status == 2);              // one column: --column
     CHECK(series(tmp("l96.csv") + " --columns x0,x3 --column x6").status == 2);
     const auto bad = series(tmp("l96.csv") + " --columns x0,nope");
