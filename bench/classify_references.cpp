@@ -26,16 +26,18 @@ using Clock = std::chrono::steady_clock;
 struct Outcome {
     std::string label, method;
     double exponent = std::nan("");
+    double unresolved_factor = std::nan("");  ///< chaotic, but the divergence did not resolve an exponent: neighbours this much closer
 };
 
-Outcome scalar(const std::vector<double>& x, double dt) {
-    const Evidence e = classify_series(x, dt);
-    return {e.label, e.exponent_method, lyapunov_not_applicable(e).empty() ? e.exponent : std::nan("")};
+template <class Ev>
+Outcome outcome(const Ev& e) {
+    Outcome o{e.label, e.exponent_method, lyapunov_not_applicable(e).empty() ? e.exponent : std::nan("")};
+    if (e.label == "chaotic" && !exponent_unresolved(e.exponent_method, e.lyapunov).empty())
+        o.unresolved_factor = std::exp(e.lyapunov.range);
+    return o;
 }
-Outcome several(const Columns& x, double dt) {
-    const MultivariateEvidence e = classify_multivariate(x, dt);
-    return {e.label, e.exponent_method, lyapunov_not_applicable(e).empty() ? e.exponent : std::nan("")};
-}
+Outcome scalar(const std::vector<double>& x, double dt) { return outcome(classify_series(x, dt)); }
+Outcome several(const Columns& x, double dt) { return outcome(classify_multivariate(x, dt)); }
 
 double benettin(snake::TwinSystem& s, double transient, double interval, int intervals) {
     return snake::largest_lyapunov(s, transient, interval, intervals).exponent;
@@ -66,6 +68,8 @@ void row(const char* series, const char* observed, std::size_t points, const cha
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
     char exponent[64] = "-", ref[32] = "-", error[32] = "-";
     if (std::isfinite(o.exponent)) std::snprintf(exponent, sizeof exponent, "%.4g (%s)", o.exponent, o.method.c_str());
+    if (std::isfinite(o.unresolved_factor))
+        std::snprintf(exponent, sizeof exponent, "not resolved (neighbours %.2gx closer)", o.unresolved_factor);
     if (std::isfinite(reference)) std::snprintf(ref, sizeof ref, "%.4g", reference);
     bool ok = o.label == expected;
     if (std::isfinite(reference) && std::isfinite(o.exponent)) {
