@@ -85,6 +85,9 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     const std::string model_errors = ev.model_guard ? "; model error " + std::to_string(ev.model_error) + " vs >= " +
                                                           std::to_string(ev.model_surrogate_min)
                                                     : std::string();
+    // a chaotic label's exponent from the divergence: the same slope with two delays more?
+    if (ev.label == "chaotic" && ev.exponent_method == "divergence" && ev.lyapunov.resolved())
+        check_dimension(ev.lyapunov, nr.series, dt, lo);
     if (ev.label == "chaotic") {
         ev.reason = "broadband, deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
                     " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates" + model_errors +

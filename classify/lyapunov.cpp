@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numeric>
 
 namespace snake::cls {
@@ -124,12 +125,26 @@ LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const L
 std::string unresolved_reason(const LyapunovResult& r) {
     if (r.resolved()) return {};
     if (!r.ok) return "not resolved: " + (r.note.empty() ? std::string("no divergence curve") : r.note);
-    char b[200];
-    std::snprintf(b, sizeof b,
-                  "not resolved: the nearest neighbours are only %.3g times closer than unrelated points (at least 10 needed "
-                  "for a scaling region below saturation)",
-                  std::exp(r.range));
+    char b[240];
+    if (r.range < kMinDivergenceRange)
+        std::snprintf(b, sizeof b,
+                      "not resolved: the nearest neighbours are only %.3g times closer than unrelated points (at least 10 needed "
+                      "for a scaling region below saturation)",
+                      std::exp(r.range));
+    else
+        std::snprintf(b, sizeof b,
+                      "not resolved: the slope depends on the embedding (%.4g per time unit with %zu coordinates, %.4g with %zu)",
+                      r.exponent, r.dimension, r.check_exponent, r.check_dimension);
     return b;
+}
+
+void check_dimension(LyapunovResult& r, const std::vector<double>& x, double dt, LyapunovOptions opt) {
+    opt.lag = r.lag;
+    opt.dimension = r.dimension + 2;
+    opt.theiler = r.theiler;
+    const LyapunovResult more = largest_lyapunov(x, dt, opt);
+    r.check_dimension = opt.dimension;
+    r.check_exponent = more.ok ? more.exponent : std::numeric_limits<double>::quiet_NaN();
 }
 
 bool divergence_saturated(const DivergenceCurve& c) {

@@ -5,6 +5,8 @@
 
 #include "classify/embedding.hpp"
 
+#include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,13 @@ struct DivergenceCurve {
 /// the method's usual error (docs/classify.md, "Resolution").
 inline constexpr double kMinDivergenceRange = 2.302585092994046;  // ln 10
 
+/// Nor does a slope that depends on the embedding: with more coordinates (two more delays of
+/// a scalar, one more per column of a mixed embedding) it may differ by at most this fraction.
+/// Measured: Lorenz x 0-3 %, Mackey-Glass 2-11 %; one site of a logistic lattice 28-29 % and the
+/// last joint yaw of the chaotic robot 83 %, whose slopes fall on with every coordinate added
+/// (docs/classify.md, "Resolution").
+inline constexpr double kMaxDimensionDrift = 0.2;
+
 struct LyapunovResult {
     double exponent = 0;           ///< per time unit (slope / dt)
     double uncertainty = 0;        ///< per time unit: spread of the slope over the region's halves and its fit error
@@ -35,10 +44,17 @@ struct LyapunovResult {
     /// e-folds from the nearest neighbours' mean log distance up to unrelated pairs'
     /// (rosenstein.random_level - rosenstein.mean_log[0]); 0 without a curve
     double range = 0;
+    /// The same estimate in an embedding with more coordinates (check_dimension; NaN: not checked)
+    double check_exponent = std::numeric_limits<double>::quiet_NaN();
+    std::size_t check_dimension = 0;
     bool ok = false;
     std::string note;
-    /// True if the curve starts far enough below saturation to resolve an exponent.
-    bool resolved() const { return ok && range >= kMinDivergenceRange; }
+    /// True if the curve starts far enough below saturation to resolve an exponent and, where
+    /// it was checked, the slope does not depend on the embedding.
+    bool resolved() const {
+        return ok && range >= kMinDivergenceRange &&
+               !(std::fabs(check_exponent - exponent) > kMaxDimensionDrift * std::fabs(exponent));
+    }
 };
 
 struct LyapunovOptions {
@@ -54,6 +70,10 @@ struct LyapunovOptions {
 std::string unresolved_reason(const LyapunovResult& r);
 
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt = {});
+
+/// Sets r.check_exponent: largest_lyapunov of the same series (opt as for r) with r's lag and
+/// Theiler window and two delays more.
+void check_dimension(LyapunovResult& r, const std::vector<double>& x, double dt, LyapunovOptions opt = {});
 
 /// True once a divergence curve has come within a factor e of its saturation level (the mean
 /// log distance of unrelated pairs of delay vectors).

@@ -197,9 +197,7 @@ std::string lyapunov_not_applicable(const MultivariateEvidence& e) {
     scalar.spectrum.independent = e.independent;
     scalar.asymmetry = e.asymmetry;
     scalar.exponent_method = e.exponent_method;
-    scalar.lyapunov.ok = e.lyapunov.ok;
-    scalar.lyapunov.range = e.lyapunov.range;
-    scalar.lyapunov.note = e.lyapunov.note;
+    scalar.lyapunov = e.lyapunov;
     return lyapunov_not_applicable(scalar);
 }
 
@@ -350,6 +348,15 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
                   " samples ahead" + (ev.guard_short ? " in the short embedding" : "");
     }
     ev.label = broadband_label(deterministic, ev.exponent, ev.uncertainty);
+    // a chaotic label's exponent from the divergence: the same slope with one delay more per column?
+    if (ev.label == "chaotic" && ev.exponent_method == "divergence" && ev.lyapunov.resolved()) {
+        std::vector<std::size_t> more = ev.delays;
+        for (std::size_t& d : more) ++d;
+        const MixedEmbedding wider = mixed_embedding(x, ev.lags, more);
+        const LyapunovResult r = saturated_divergence_exponent(wider.e, dt, ev.theiler, steps);
+        ev.lyapunov.check_dimension = wider.e.m;
+        ev.lyapunov.check_exponent = r.ok ? r.exponent : std::nan("");
+    }
     if (ev.label == "chaotic") {
         ev.reason = "broadband, deterministic (" + errors + "), positive exponent";
         if (const std::string why = exponent_unresolved(ev.exponent_method, ev.lyapunov); !why.empty())

@@ -5,6 +5,7 @@
 #include "classify/zero_one.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <string>
 
@@ -90,10 +91,18 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
     }
     LyapunovOptions lo;
     lo.max_references = 5000;
-    const LyapunovResult ly = largest_lyapunov(lateral, dt, lo);
-    r.lyapunov = ly.exponent;
+    LyapunovResult ly = largest_lyapunov(lateral, dt, lo);
+    if (ly.resolved()) check_dimension(ly, lateral, dt, lo);
     r.label = "chaotic";
-    r.reason = "broadband lateral swing (K = " + std::to_string(z.K) + ", exponent " + std::to_string(ly.exponent) + ")";
+    r.reason = "broadband lateral swing (K = " + std::to_string(z.K);
+    if (ly.resolved()) {
+        r.lyapunov = ly.exponent;
+        r.reason += ", exponent " + std::to_string(ly.exponent) + ")";
+    } else {
+        // one coordinate of a many-body flow: the slope is no exponent (the model tests give it)
+        r.lyapunov = std::numeric_limits<double>::quiet_NaN();
+        r.reason += "; exponent " + unresolved_reason(ly) + ")";
+    }
     return r;
 }
 

@@ -6,7 +6,8 @@
 //   3. straight: the std of every car's left-right difference below sync_ratio x mean |omega|;
 //   4. meandering: the last car's left-right difference has >= swing_share of its power in
 //      spectral lines and the 0-1 test of the swing gives K < 0.5;
-//   5. otherwise chaotic, with the swing's largest Lyapunov exponent as evidence.
+//   5. otherwise chaotic, with the swing's largest Lyapunov exponent as evidence where the
+//      divergence resolves one (classify/lyapunov.hpp).
 // Robot-specific; the general classifier (classify/classify.hpp) knows nothing of wheels.
 #pragma once
 
@@ -28,7 +29,11 @@ struct RobotEvidence {
     double sync = 0;                 ///< std(left - right) / mean |omega|, averaged over cars
     double swing_freq = 0;           ///< dominant frequency of the left-right difference
     double swing_phase = 0;          ///< phase of the right wheel relative to the left at swing_freq (pi: anti-phase)
-    double lyapunov = 0, k01 = 0;
+    /// 1/s: the swing's largest exponent for a chaotic run, NaN where the divergence does not
+    /// resolve one (lyapunov.hpp: one coordinate of the train's many-body flow seldom does;
+    /// --model-tests measures it on the model); 0 for the other labels
+    double lyapunov = 0;
+    double k01 = 0;
     double dominant_freq = 0;        ///< of the head car's left wheel
     double spectral_entropy = 0;
     std::string reason;

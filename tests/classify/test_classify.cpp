@@ -51,7 +51,8 @@ TEST_CASE("Lorenz x(t) is chaotic with exponent 0.906 per time unit", "[classify
     CHECK(ev.exponent == ev.lyapunov.exponent);
     CHECK(ev.lyapunov.exponent == Approx(0.906).epsilon(0.15));
     CHECK(ev.lyapunov.uncertainty > 0);
-    CHECK(ev.lyapunov.resolved());  // its neighbours are ~130 times closer than unrelated points
+    CHECK(ev.lyapunov.resolved());  // its neighbours are ~130 times closer than unrelated points,
+    CHECK(ev.lyapunov.check_exponent == Approx(ev.lyapunov.exponent).epsilon(0.1));  // and two delays more change the slope by 2 %
     CHECK(snake::cls::lyapunov_not_applicable(ev).empty());
     CHECK(ev.lag > 1);  // an oversampled flow gets a lag from its mutual information
     CHECK(ev.dimension >= 3);
@@ -184,4 +185,11 @@ TEST_CASE("coupled logistic maps seen at one site are chaotic: an alternating ma
     CHECK(ev.lag == 1);
     CHECK(ev.label == "chaotic");
     CHECK(ev.lyapunov.exponent > 0.3);
+    // but one site's slope falls with every delay added (0.71 at m = 4, 0.50 at m = 6, the
+    // lattice's exponent is 0.45): it is the site's own stretching, not the lattice's
+    // exponent, and it is not shown
+    CHECK(ev.lyapunov.check_dimension == ev.lyapunov.dimension + 2);
+    CHECK(ev.lyapunov.check_exponent < 0.8 * ev.lyapunov.exponent);
+    CHECK_FALSE(ev.lyapunov.resolved());
+    CHECK_THAT(snake::cls::lyapunov_not_applicable(ev), Catch::Contains("the slope depends on the embedding"));
 }

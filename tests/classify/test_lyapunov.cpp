@@ -21,6 +21,21 @@ TEST_CASE("the range is how far below saturation the divergence curve starts, an
     CHECK(unresolved_reason(r).empty());
 }
 
+TEST_CASE("check_dimension recomputes the slope with two delays more, the same lag and Theiler window", "[classify]") {
+    const std::vector<double> x = reference::lorenz(5000, 0.01);
+    LyapunovResult r = largest_lyapunov(x, 0.01);
+    REQUIRE(r.ok);
+    check_dimension(r, x, 0.01);
+    LyapunovOptions opt;
+    opt.lag = r.lag;
+    opt.dimension = r.dimension + 2;
+    opt.theiler = r.theiler;
+    CHECK(r.check_dimension == r.dimension + 2);
+    CHECK(r.check_exponent == largest_lyapunov(x, 0.01, opt).exponent);
+    CHECK(r.check_exponent == Approx(r.exponent).epsilon(0.1));  // Lorenz: 1.19 and 1.15
+    CHECK(r.resolved());
+}
+
 TEST_CASE("points that fill a 10-dimensional space have no close neighbours: no exponent is resolved", "[classify]") {
     LyapunovOptions opt;
     opt.lag = 1;
@@ -40,6 +55,18 @@ TEST_CASE("an exponent is resolved from a factor of ten between the nearest neig
     CHECK_FALSE(r.resolved());
     CHECK_THAT(unresolved_reason(r), Catch::Contains("only 10 times closer"));
     r.range = std::log(10.0);
+    CHECK(r.resolved());
+    // a slope that depends on the embedding is not resolved either, however wide the range
+    r.range = 5;
+    r.exponent = 1.0;
+    r.dimension = 4;
+    r.check_dimension = 6;
+    r.check_exponent = 1.19;
+    CHECK(r.resolved());
+    r.check_exponent = 0.79;
+    CHECK_FALSE(r.resolved());
+    CHECK_THAT(unresolved_reason(r), Catch::Contains("the slope depends on the embedding (1 per time unit with 4 coordinates, 0.79 with 6)"));
+    r.check_exponent = std::nan("");  // not checked
     CHECK(r.resolved());
     r.ok = false;  // no curve at all
     r.note = "too few points for the embedding";

@@ -6,6 +6,9 @@
 #include <cmath>
 #include <random>
 
+#include "classify/reference_flows.hpp"
+#include "classify/reference_series.hpp"
+
 using snake::cls::classify_robot;
 
 namespace {
@@ -71,4 +74,38 @@ TEST_CASE("a broadband lateral swing is chaotic", "[classify][robot]") {
     const auto r = classify_robot(om, W, 0.01);
     INFO(r.reason);
     CHECK(r.label == "chaotic");
+}
+
+namespace {
+// T x W omega whose left and right wheels swing with a randomly wandering phase (not straight,
+// no line in their difference)
+std::vector<double> wandering(std::size_t T, double dt) {
+    const std::size_t W = 10;
+    std::vector<double> om(T * W);
+    std::mt19937 g(5);
+    std::normal_distribution<double> nd;
+    double phase = 0;
+    for (std::size_t t = 0; t < T; ++t) {
+        phase += 2 * M_PI * 0.8 * dt + 0.3 * nd(g);
+        for (std::size_t w = 0; w < W; ++w) om[t * W + w] = 40 + (w % 2 ? -1.0 : 1.0) * 10 * std::sin(phase + 0.3 * nd(g));
+    }
+    return om;
+}
+}  // namespace
+
+TEST_CASE("a chaotic run's exponent is the swing's where the divergence resolves it, else NaN with the reason", "[classify][robot]") {
+    // a swing that is a low-dimensional flow: Lorenz x, whose slope the divergence resolves
+    const std::vector<double> lorenz = snake::cls::reference::lorenz(20000, 0.01);
+    const auto r = classify_robot(wandering(20000, 0.01), 10, 0.01, {}, &lorenz);
+    INFO(r.reason);
+    REQUIRE(r.label == "chaotic");
+    CHECK(r.lyapunov == Approx(0.906).epsilon(0.15));
+    // one site of a coupled-map lattice: the slope falls as delays are added, no exponent
+    auto lattice = snake::coupled_map_lattice_twin(10, 0.1);
+    const std::vector<double> site = snake::sample_observable(*lattice, 1, 8000, {0}, 1000)[0];
+    const auto u = classify_robot(wandering(8000, 1), 10, 1, {}, &site);
+    INFO(u.reason);
+    REQUIRE(u.label == "chaotic");
+    CHECK(std::isnan(u.lyapunov));
+    CHECK_THAT(u.reason, Catch::Contains("not resolved: the slope depends on the embedding"));
 }
