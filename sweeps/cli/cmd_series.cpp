@@ -211,8 +211,11 @@ void print_exponent_json(const Ev& ev, const std::string& na) {
                     J(ev.lyapunov.uncertainty).c_str(), ev.model.accepted ? J(ev.model.exponent).c_str() : "null");
     }
     // e-folds from the nearest neighbours up to unrelated pairs (resolved from ln 10)
-    std::printf(" \"divergence_range\": %s, \"divergence_resolved\": %s,\n", ev.lyapunov.ok ? J(ev.lyapunov.range).c_str() : "null",
-                ev.lyapunov.resolved() ? "true" : "false");
+    std::printf(" \"divergence_range\": %s, \"divergence_resolved\": %s, \"divergence_check_exponent\": %s, "
+                "\"divergence_check_dimension\": %s,\n",
+                ev.lyapunov.ok ? J(ev.lyapunov.range).c_str() : "null", ev.lyapunov.resolved() ? "true" : "false",
+                J(ev.lyapunov.check_exponent).c_str(),
+                ev.lyapunov.check_dimension ? std::to_string(ev.lyapunov.check_dimension).c_str() : "null");
     const auto& m = ev.model;
     std::printf(" \"model\": {\"accepted\": %s, \"kind\": %s, \"degree\": %d, \"terms\": %zu, \"error\": %s, "
                 "\"linear_error\": %s, \"note\": %s, \"surrogate_test\": %s, \"data_error\": %s, \"surrogate_min\": %s},\n",
@@ -256,8 +259,9 @@ void print_exponent_text(const Ev& ev, const std::string& na, const char* diverg
             std::printf("lyapunov      %.6g +- %.3g per time unit (the model's Jacobians; divergence%s: Rosenstein %.4g, Kantz %.4g)\n",
                         ev.exponent, ev.uncertainty, divergence_where, ev.lyapunov.exponent, ev.lyapunov.kantz_exponent);
         else
-            std::printf("lyapunov      %.6g +- %.3g per time unit (Rosenstein%s; Kantz %.6g)\n", ev.exponent, ev.uncertainty,
-                        divergence_where, ev.lyapunov.kantz_exponent);
+            std::printf("lyapunov      %.6g +- %.3g per time unit (Rosenstein%s; Kantz %.6g; %zu coordinates, %.6g with %zu)\n",
+                        ev.exponent, ev.uncertainty, divergence_where, ev.lyapunov.kantz_exponent, ev.lyapunov.dimension,
+                        ev.lyapunov.check_exponent, ev.lyapunov.check_dimension);
     } else {
         std::printf("lyapunov      n/a (%s)\n", na.c_str());
         std::printf("diagnostic    divergence-curve fit %.4g +- %.3g per time unit", ev.lyapunov.exponent, ev.lyapunov.uncertainty);

@@ -60,6 +60,8 @@ TEST_CASE("series labels a CSV column and takes dt from the time column", "[cli]
     CHECK_THAT(nj.out, Catch::Contains("\"diagnostic_divergence_fit\": "));
     CHECK_THAT(j.out, Catch::Contains("\"lyapunov_note\": null"));  // chaotic: the exponent stands
     CHECK_THAT(j.out, Catch::Contains("\"divergence_resolved\": true") && Catch::Contains("\"divergence_range\": "));
+    // Henon's exponent is the model's: the divergence was not checked in a wider embedding
+    CHECK_THAT(j.out, Catch::Contains("\"divergence_check_exponent\": null"));
     // a map is not oversampled: no noise level is claimed, nothing is filtered
     CHECK_THAT(r.out, Catch::Contains("noise         not estimated (the series is not oversampled)"));
     CHECK_THAT(j.out, Catch::Contains("\"noise\": {\"estimated\": false, \"level\": null"));
@@ -79,6 +81,10 @@ TEST_CASE("series reports the measurement noise of a noisy flow and what it did 
     const auto j = series(f + " --json");
     CHECK_THAT(j.out, Catch::Contains("\"noise\": {\"estimated\": true, \"level\": "));
     CHECK_THAT(j.out, Catch::Contains("\"method\": \"simple nonlinear noise reduction"));
+    // chaotic from the divergence: its slope checked with two delays more
+    CHECK_THAT(r.out, Catch::Contains("label         chaotic"));
+    CHECK_THAT(r.out, Catch::Contains("; 5 coordinates, ") && Catch::Contains(" with 7)"));  // the noise keeps m = 5
+    CHECK_THAT(j.out, Catch::Contains("\"divergence_check_dimension\": 7,"));
 }
 
 TEST_CASE("series refuses bad input with a clear message and exit status 2", "[cli][classify]") {
