@@ -120,6 +120,25 @@ TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coo
     CHECK_THAT(ev.reason, Catch::Contains("not resolved"));
 }
 
+TEST_CASE("Lorenz seen in x and z: chaotic, the divergence's exponent resolved and checked with a delay more per column", "[classify][multivariate]") {
+    // two of three coordinates: no model (their derivatives need y), so the divergence in the
+    // mixed embedding, whose neighbours are close (a 2-dimensional attractor)
+    auto lorenz = snake::lorenz_twin(0.001);
+    const MultivariateEvidence ev = classify_multivariate(observe(*lorenz, 0.01, 5000, {0, 2}, 50), 0.01);
+    auto ref = snake::lorenz_twin();
+    const double want = benettin(*ref, 50, 0.5, 1000);
+    INFO(ev.reason << "; exponent " << ev.exponent << " +- " << ev.uncertainty << ", with a delay more "
+                   << ev.lyapunov.check_exponent << ", Benettin " << want);
+    CHECK(ev.label == "chaotic");
+    CHECK(ev.exponent_method == "divergence");
+    CHECK(ev.lyapunov.range > std::log(10.0));
+    CHECK(ev.lyapunov.check_dimension == ev.lyapunov.dimension + 2);  // one delay more in each of two columns
+    CHECK(ev.lyapunov.check_exponent == Approx(ev.exponent).epsilon(0.2));
+    CHECK(ev.lyapunov.resolved());
+    CHECK(lyapunov_not_applicable(ev).empty());
+    CHECK(ev.exponent == Approx(want).epsilon(0.15));
+}
+
 TEST_CASE("Lorenz-96 (N = 40) seen in one coordinate is not called noise: time-irreversible, undetermined", "[classify][multivariate]") {
     // Its prediction error does not beat the surrogates' (a 27-dimensional attractor seen in
     // one coordinate), but it rises and falls at different rates, which no transformed linear
