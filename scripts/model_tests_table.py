@@ -35,12 +35,12 @@ def run(binary, workdir, k, duration, cross):
 
 def row(k, duration, cross, tests, label, k01):
     ly = tests["lyapunov"]
-    exponent = f"{ly['exponent']:.3g} +- {ly['uncertainty']:.2g}"
+    exponent = f"{ly['exponent']:.3f} +- {ly['uncertainty']:.3f}"
     if not cross:
-        exponent += f" (half {ly['last_half']:.3g})"
+        exponent += f" (half {ly['last_half']:.3f})"
     cd = tests.get("cross_distance")
-    cross_text = f"nu {cd['nu']:.3g}, C {cd['correlation']:.2f} {cd['label'].replace('_', ' ')}" if cd else "-"
-    k01_text = f"{k01:.3g}" if label in ("meandering", "chaotic") else "-"
+    cross_text = f"nu {cd['nu']:.3f}, C {cd['correlation']:.2f} {cd['label'].replace('_', ' ')}" if cd else "-"
+    k01_text = f"{k01:.3f}" if label in ("meandering", "chaotic") else "-"
     return f"    {k:<3} {duration:<6} {label:<12} {k01_text:<9} {exponent:<31} {cross_text:<25} {ly['verdict']}"
 
 
