@@ -59,11 +59,21 @@ std::vector<double> with_noise(std::vector<double> x, double level) {
     return x;
 }
 
+/// "exponent 0.9084 (divergence)", or why none is shown ("exponent n/a: not resolved: ...")
+template <class Ev>
+std::string exponent_text(const Ev& ev) {
+    const std::string na = lyapunov_not_applicable(ev);
+    if (!na.empty()) return "exponent n/a (" + na.substr(0, na.find(';')) + ")";
+    char b[64];
+    std::snprintf(b, sizeof b, "exponent %.4g (%s)", ev.exponent, ev.exponent_method.c_str());
+    return b;
+}
+
 void multivariate_case(const char* name, const Columns& cols, double dt) {
     const auto t0 = std::chrono::steady_clock::now();
     const MultivariateEvidence ev = classify_multivariate(cols, dt);
-    std::printf("%s: %s, exponent %.4g (%s), %zu embedding coordinates, in %.2f s\n", name, ev.label.c_str(), ev.exponent,
-                ev.exponent_method.c_str(), ev.lyapunov.dimension, seconds_since(t0));
+    std::printf("%s: %s, %s, %zu embedding coordinates, in %.2f s\n", name, ev.label.c_str(), exponent_text(ev).c_str(),
+                ev.lyapunov.dimension, seconds_since(t0));
 }
 }  // namespace
 
@@ -82,7 +92,7 @@ int main(int argc, char** argv) {
             const auto x = reference::lorenz(n, 0.01);
             const auto t0 = std::chrono::steady_clock::now();
             const auto ev = classify_series(x, 0.01);
-            std::printf("        full classification: %s, exponent %.4f, in %.2f s\n", ev.label.c_str(), ev.exponent,
+            std::printf("        full classification: %s, %s, in %.2f s\n", ev.label.c_str(), exponent_text(ev).c_str(),
                         seconds_since(t0));
         });
         if (n > 100000) continue;
@@ -90,8 +100,8 @@ int main(int argc, char** argv) {
             const auto noisy = with_noise(reference::lorenz(n, 0.01), 0.05);
             const auto t0 = std::chrono::steady_clock::now();
             const auto en = classify_series(noisy, 0.01);
-            std::printf("        with 5 %% noise: %s, exponent %.4f, noise %.4f, in %.2f s (%s)\n", en.label.c_str(),
-                        en.exponent, en.noise.relative, seconds_since(t0), en.noise_method.c_str());
+            std::printf("        with 5 %% noise: %s, %s, noise %.4f, in %.2f s (%s)\n", en.label.c_str(),
+                        exponent_text(en).c_str(), en.noise.relative, seconds_since(t0), en.noise_method.c_str());
         });
     }
     for (const std::vector<int>& coords : {std::vector<int>{0, 3, 6}, std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9}}) {

@@ -26,14 +26,19 @@ using Clock = std::chrono::steady_clock;
 struct Outcome {
     std::string label, method;
     double exponent = std::nan("");
-    double unresolved_factor = std::nan("");  ///< chaotic, but the divergence did not resolve an exponent: neighbours this much closer
+    std::string unresolved;  ///< chaotic, but the divergence did not resolve an exponent: why, in short
 };
 
 template <class Ev>
 Outcome outcome(const Ev& e) {
-    Outcome o{e.label, e.exponent_method, lyapunov_not_applicable(e).empty() ? e.exponent : std::nan("")};
-    if (e.label == "chaotic" && !exponent_unresolved(e.exponent_method, e.lyapunov).empty())
-        o.unresolved_factor = std::exp(e.lyapunov.range);
+    Outcome o{e.label, e.exponent_method, lyapunov_not_applicable(e).empty() ? e.exponent : std::nan(""), {}};
+    if (e.label == "chaotic" && !exponent_unresolved(e.exponent_method, e.lyapunov).empty()) {
+        const LyapunovResult& l = e.lyapunov;
+        char b[96];
+        if (l.range < kMinDivergenceRange) std::snprintf(b, sizeof b, "not resolved (neighbours %.2gx closer)", std::exp(l.range));
+        else std::snprintf(b, sizeof b, "not resolved (%.3g at m = %zu, %.3g at m = %zu)", l.exponent, l.dimension, l.check_exponent, l.check_dimension);
+        o.unresolved = b;
+    }
     return o;
 }
 Outcome scalar(const std::vector<double>& x, double dt) { return outcome(classify_series(x, dt)); }
@@ -66,10 +71,9 @@ void row(const char* series, const char* observed, std::size_t points, const cha
     const auto t0 = Clock::now();
     const Outcome o = run();
     const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-    char exponent[64] = "-", ref[32] = "-", error[32] = "-";
+    char exponent[96] = "-", ref[32] = "-", error[32] = "-";
     if (std::isfinite(o.exponent)) std::snprintf(exponent, sizeof exponent, "%.4g (%s)", o.exponent, o.method.c_str());
-    if (std::isfinite(o.unresolved_factor))
-        std::snprintf(exponent, sizeof exponent, "not resolved (neighbours %.2gx closer)", o.unresolved_factor);
+    if (!o.unresolved.empty()) std::snprintf(exponent, sizeof exponent, "%s", o.unresolved.c_str());
     if (std::isfinite(reference)) std::snprintf(ref, sizeof ref, "%.4g", reference);
     bool ok = o.label == expected;
     if (std::isfinite(reference) && std::isfinite(o.exponent)) {

@@ -13,6 +13,7 @@ namespace snake::cls {
 namespace {
 
 constexpr std::size_t kMaxSteps = 2000;  // the longest divergence curve (samples)
+constexpr std::size_t kCheckReferences = 2000;  // reference points of check_dimension's curve
 constexpr std::size_t kKantzNeighbours = 64;  // neighbours per reference in Kantz's average, the closest
 
 struct Line {
@@ -142,6 +143,9 @@ void check_dimension(LyapunovResult& r, const std::vector<double>& x, double dt,
     opt.lag = r.lag;
     opt.dimension = r.dimension + 2;
     opt.theiler = r.theiler;
+    // 2000 references are enough for a slope to compare (Lorenz x, 10^5 points: 0.8791 against
+    // 0.8799 from 20,000) at a third of the time
+    opt.max_references = std::min<std::size_t>(opt.max_references, kCheckReferences);
     const LyapunovResult more = largest_lyapunov(x, dt, opt);
     r.check_dimension = opt.dimension;
     r.check_exponent = more.ok ? more.exponent : std::numeric_limits<double>::quiet_NaN();

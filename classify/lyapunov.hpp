@@ -72,7 +72,7 @@ std::string unresolved_reason(const LyapunovResult& r);
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt = {});
 
 /// Sets r.check_exponent: largest_lyapunov of the same series (opt as for r) with r's lag and
-/// Theiler window and two delays more.
+/// Theiler window, two delays more and at most 2000 reference points.
 void check_dimension(LyapunovResult& r, const std::vector<double>& x, double dt, LyapunovOptions opt = {});
 
 /// True once a divergence curve has come within a factor e of its saturation level (the mean

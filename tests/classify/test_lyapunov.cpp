@@ -21,7 +21,7 @@ TEST_CASE("the range is how far below saturation the divergence curve starts, an
     CHECK(unresolved_reason(r).empty());
 }
 
-TEST_CASE("check_dimension recomputes the slope with two delays more, the same lag and Theiler window", "[classify]") {
+TEST_CASE("check_dimension recomputes the slope with two delays more, the same lag and Theiler window, 2000 references", "[classify]") {
     const std::vector<double> x = reference::lorenz(5000, 0.01);
     LyapunovResult r = largest_lyapunov(x, 0.01);
     REQUIRE(r.ok);
@@ -30,6 +30,7 @@ TEST_CASE("check_dimension recomputes the slope with two delays more, the same l
     opt.lag = r.lag;
     opt.dimension = r.dimension + 2;
     opt.theiler = r.theiler;
+    opt.max_references = 2000;
     CHECK(r.check_dimension == r.dimension + 2);
     CHECK(r.check_exponent == largest_lyapunov(x, 0.01, opt).exponent);
     CHECK(r.check_exponent == Approx(r.exponent).epsilon(0.1));  // Lorenz: 1.19 and 1.15
