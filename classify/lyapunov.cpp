@@ -13,7 +13,6 @@ namespace snake::cls {
 namespace {
 
 constexpr std::size_t kMaxSteps = 2000;  // the longest divergence curve (samples)
-constexpr std::size_t kCheckReferences = 2000;  // reference points of check_dimension's curve
 constexpr std::size_t kKantzNeighbours = 64;  // neighbours per reference in Kantz's average, the closest
 
 struct Line {
@@ -116,8 +115,8 @@ LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const L
     std::size_t steps = opt.max_steps;
     if (!steps) steps = std::max<std::size_t>(3 * period, 10 * lag);
     const Embedding e = embed(x, dimension, lag);
-    LyapunovResult r = opt.max_steps ? divergence_exponent(e, dt, theiler, steps, opt.max_references)
-                                     : saturated_divergence_exponent(e, dt, theiler, steps, opt.max_references);
+    LyapunovResult r = opt.max_steps ? divergence_exponent(e, dt, theiler, steps, opt.max_references, opt.kantz)
+                                     : saturated_divergence_exponent(e, dt, theiler, steps, opt.max_references, opt.kantz);
     r.lag = lag;
     r.dimension = dimension;
     return r;
@@ -143,9 +142,8 @@ void check_dimension(LyapunovResult& r, const std::vector<double>& x, double dt,
     opt.lag = r.lag;
     opt.dimension = r.dimension + 2;
     opt.theiler = r.theiler;
-    // 2000 references are enough for a slope to compare (Lorenz x, 10^5 points: 0.8791 against
-    // 0.8799 from 20,000) at a third of the time
     opt.max_references = std::min<std::size_t>(opt.max_references, kCheckReferences);
+    opt.kantz = false;  // only Rosenstein's slope is compared
     const LyapunovResult more = largest_lyapunov(x, dt, opt);
     r.check_dimension = opt.dimension;
     r.check_exponent = more.ok ? more.exponent : std::numeric_limits<double>::quiet_NaN();
@@ -156,19 +154,19 @@ bool divergence_saturated(const DivergenceCurve& c) {
 }
 
 LyapunovResult saturated_divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
-                                             std::size_t max_references) {
+                                             std::size_t max_references, bool kantz) {
     const std::size_t cap = std::min<std::size_t>(kMaxSteps, e.n / 10);
     steps = std::min<std::size_t>(steps, 400);  // first at most 400 samples; longer only if it has not levelled off
-    LyapunovResult r = divergence_exponent(e, dt, theiler, steps, max_references);
+    LyapunovResult r = divergence_exponent(e, dt, theiler, steps, max_references, kantz);
     while (r.ok && !divergence_saturated(r.rosenstein) && steps < cap) {
         steps = std::min(cap, 2 * std::max<std::size_t>(steps, 12));
-        r = divergence_exponent(e, dt, theiler, steps, max_references);
+        r = divergence_exponent(e, dt, theiler, steps, max_references, kantz);
     }
     return r;
 }
 
 LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
-                                   std::size_t max_references) {
+                                   std::size_t max_references, bool kantz) {
     LyapunovResult r;
     r.lag = e.lag;
     r.dimension = e.m;
@@ -226,7 +224,7 @@ LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t th
     }
     // Kantz: the mean distance to all neighbours within eps of the reference (eps: a small
     // quantile of the nearest-neighbour distances), its log averaged over references.
-    if (!nn_dist.empty()) {
+    if (kantz && !nn_dist.empty()) {
         std::vector<double> sorted = nn_dist;
         std::sort(sorted.begin(), sorted.end());
         const double eps = sorted[sorted.size() / 2] * 2;

@@ -34,6 +34,9 @@ inline constexpr double kMinDivergenceRange = 2.302585092994046;  // ln 10
 /// last joint yaw of the chaotic robot 83 %, whose slopes fall on with every coordinate added
 /// (docs/classify.md, "Resolution").
 inline constexpr double kMaxDimensionDrift = 0.2;
+/// Reference points of that second curve (Rosenstein's only): enough for a slope to compare
+/// (Lorenz x, 10^5 points: 0.8791 against 0.8799 from 20,000) at a fraction of the time.
+inline constexpr std::size_t kCheckReferences = 2000;
 
 struct LyapunovResult {
     double exponent = 0;           ///< per time unit (slope / dt)
@@ -63,6 +66,7 @@ struct LyapunovOptions {
     std::size_t theiler = 0;       ///< 0: lag x dimension, at least the mean period estimate
     std::size_t max_steps = 0;     ///< divergence curve length; 0: automatic (3 mean periods, lengthened until it levels off)
     std::size_t max_references = 20000;  ///< reference points used (evenly spread)
+    bool kantz = true;                   ///< also Kantz's curve (the second estimate; most of the cost in a wide embedding)
 };
 
 /// "" if r resolves an exponent, else why not ("not resolved: the nearest neighbours are only
@@ -72,7 +76,7 @@ std::string unresolved_reason(const LyapunovResult& r);
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt = {});
 
 /// Sets r.check_exponent: largest_lyapunov of the same series (opt as for r) with r's lag and
-/// Theiler window, two delays more and at most 2000 reference points.
+/// Theiler window, two delays more, at most kCheckReferences reference points, without Kantz's curve.
 void check_dimension(LyapunovResult& r, const std::vector<double>& x, double dt, LyapunovOptions opt = {});
 
 /// True once a divergence curve has come within a factor e of its saturation level (the mean
@@ -83,14 +87,14 @@ bool divergence_saturated(const DivergenceCurve& c);
 /// to min(2000, n / 10) samples) until it has levelled off: a slow divergence (Mackey-Glass: one e-fold in 200 samples) is
 /// otherwise fitted on its early bend only and comes out several times too fast.
 LyapunovResult saturated_divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
-                                             std::size_t max_references = 20000);
+                                             std::size_t max_references = 20000, bool kantz = true);
 
 /// The exponent from the divergence of nearest neighbours in a given embedding (any delay
 /// vectors: a scalar's, or a mixed embedding of several series, classify/multivariate.hpp):
 /// Rosenstein's curve over `steps` samples (clamped to 12..min(2000, n/10)) with Kantz's as
 /// a second estimate; neighbours closer in time than `theiler` samples are not neighbours.
 LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
-                                   std::size_t max_references = 20000);
+                                   std::size_t max_references = 20000, bool kantz = true);
 
 /// The mean period in samples: twice the mean spacing of the series' crossings of its mean,
 /// counted with hysteresis (robust to measurement noise); the length of x if it never crosses.

@@ -353,7 +353,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         std::vector<std::size_t> more = ev.delays;
         for (std::size_t& d : more) ++d;
         const MixedEmbedding wider = mixed_embedding(x, ev.lags, more);
-        const LyapunovResult r = saturated_divergence_exponent(wider.e, dt, ev.theiler, steps);
+        const LyapunovResult r = saturated_divergence_exponent(wider.e, dt, ev.theiler, steps, kCheckReferences, false);
         ev.lyapunov.check_dimension = wider.e.m;
         ev.lyapunov.check_exponent = r.ok ? r.exponent : std::nan("");
     }
