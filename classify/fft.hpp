@@ -1,5 +1,7 @@
-// Real FFTs with FFTW. Planning is not thread-safe in FFTW, so plans are made under one
-// mutex; executing a plan on new arrays (fftw_execute_dft_r2c) is.
+// Real FFTs with FFTW. Each thread keeps the plans of the last lengths it used (planning is
+// not thread-safe in FFTW, so plans are made and destroyed under one mutex; executing is), on
+// buffers of its own with FFTW's alignment, so the results do not depend on the thread or on
+// where the caller's arrays lie.
 #pragma once
 
 #include <complex>
@@ -9,7 +11,8 @@ namespace snake::cls {
 
 /// Spectrum of a real series: n/2 + 1 complex coefficients (unnormalized).
 std::vector<std::complex<double>> rfft(const std::vector<double>& x);
-/// Inverse of rfft for a series of length n (normalized: irfft(rfft(x), n) == x).
+/// Inverse of rfft for a series of length n (normalized: irfft(rfft(x), n) == x); X needs at
+/// least n/2 + 1 coefficients (std::invalid_argument otherwise).
 std::vector<double> irfft(const std::vector<std::complex<double>>& X, std::size_t n);
 
 }  // namespace snake::cls

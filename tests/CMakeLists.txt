@@ -65,6 +65,7 @@ snake_test(test_classify_cross_distance snake_classify classify/test_cross_dista
 snake_test(test_classify_surrogates snake_classify classify/test_surrogates.cpp)
 snake_test(test_classify_ranks snake_classify classify/test_ranks.cpp)
 snake_test(test_classify_lyapunov snake_classify classify/test_lyapunov.cpp)
+snake_test(test_classify_fft snake_classify classify/test_fft.cpp)
 snake_test(test_output_h5_file snake_output output/test_h5_file.cpp)
 snake_test(test_output_atomic_file snake_output output/test_atomic_file.cpp)
 add_executable(atomic_file_victim output/atomic_file_victim.cpp)
