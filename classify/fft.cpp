@@ -69,6 +69,7 @@ SizedPlans& plans_for(std::size_t n) {
 }  // namespace
 
 std::vector<std::complex<double>> rfft(const std::vector<double>& x) {
+    if (x.empty()) throw std::invalid_argument("rfft: an empty series");
     SizedPlans& p = plans_for(x.size());
     std::copy(x.begin(), x.end(), p.real);
     fftw_execute(p.forward);
@@ -77,6 +78,7 @@ std::vector<std::complex<double>> rfft(const std::vector<double>& x) {
 }
 
 std::vector<double> irfft(const std::vector<std::complex<double>>& X, std::size_t n) {
+    if (n == 0) throw std::invalid_argument("irfft: an empty series");
     if (X.size() < n / 2 + 1)
         throw std::invalid_argument("irfft: " + std::to_string(X.size()) + " coefficients for " + std::to_string(n) + " samples");
     SizedPlans& p = plans_for(n);

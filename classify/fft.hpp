@@ -9,10 +9,11 @@
 
 namespace snake::cls {
 
-/// Spectrum of a real series: n/2 + 1 complex coefficients (unnormalized).
+/// Spectrum of a real series: n/2 + 1 complex coefficients (unnormalized); n >= 1
+/// (std::invalid_argument otherwise).
 std::vector<std::complex<double>> rfft(const std::vector<double>& x);
 /// Inverse of rfft for a series of length n (normalized: irfft(rfft(x), n) == x); X needs at
-/// least n/2 + 1 coefficients (std::invalid_argument otherwise).
+/// least n/2 + 1 coefficients and n >= 1 (std::invalid_argument otherwise).
 std::vector<double> irfft(const std::vector<std::complex<double>>& X, std::size_t n);
 
 }  // namespace snake::cls

@@ -63,6 +63,8 @@ TEST_CASE("cached plans: lengths in turn, more lengths than are kept, and every 
     CHECK(i1 == irfft(B, 1000));
 }
 
-TEST_CASE("irfft refuses a spectrum too short for the length", "[classify]") {
+TEST_CASE("irfft refuses a spectrum too short for the length, and both an empty series", "[classify]") {
     CHECK_THROWS_AS(irfft(std::vector<std::complex<double>>(3), 8), std::invalid_argument);
+    CHECK_THROWS_AS(irfft(std::vector<std::complex<double>>(1), 0), std::invalid_argument);
+    CHECK_THROWS_AS(rfft(std::vector<double>()), std::invalid_argument);
 }
