@@ -41,9 +41,11 @@ struct SweepResult {
     int interrupted = 0;        ///< the signal that stopped the sweep early (SIGINT, SIGTERM), else 0
     double wall_seconds = 0;
     // The writer's figures (run_sweep's; left 0 by the MPI driver, whose rank 0 writes)
-    double writer_seconds = 0;       ///< s, the writer thread's time in writing finished runs to the file
-    double writer_cpu_seconds = 0;   ///< s, the writer thread's CPU time (user + system) over the sweep
-    double writer_wait_seconds = 0;  ///< s, summed over the simulating threads: time blocked on a full hand-over
+    double writer_seconds = 0;       ///< s, the writer thread's (MPI: rank 0's) time in writing finished runs to the file
+    double writer_cpu_seconds = 0;   ///< s, the writer thread's (MPI: rank 0's) CPU time (user + system) over the sweep
+    /// s, summed over the simulating threads: time blocked on a full hand-over (MPI: rank 0's
+    /// time from receiving a run to handing that worker its next one; the write comes after)
+    double writer_wait_seconds = 0;
     std::vector<std::string> repaired;  ///< runs of a resumed file that failed their check (then run again)
 };
 

@@ -4,7 +4,8 @@
 // a message (empty at first, then its finished run) and gets back the next run id, or -1
 // when there is nothing left: ranks that finish early ask for more. Rank 0 writes every run
 // through the same SweepWriter as the threaded driver, so the file equals a one-process
-// sweep. Each worker simulates one run at a time. SIGINT / SIGTERM (which mpirun forwards to
+// sweep; it hands a worker its next run before it writes the one received, so that no worker
+// waits on the file. Each worker simulates one run at a time. SIGINT / SIGTERM (which mpirun forwards to
 // every rank) stop the sweep: rank 0 stops at once, abandoning the runs in flight (every run
 // written is committed), reports the interruption and ends the job; the workers ignore the
 // signal so that rank 0 can do so.
@@ -15,6 +16,7 @@
 #include "sweeps/sweep_writer.hpp"
 
 #include <mpi.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -55,24 +57,35 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
         int bytes = 0;
         MPI_Get_count(&st, MPI_CHAR, &bytes);
         std::vector<char> buf(static_cast<std::size_t>(bytes));
+        const auto received = std::chrono::steady_clock::now();
         MPI_Recv(buf.data(), bytes, MPI_CHAR, st.MPI_SOURCE, kTagResult, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (!buf.empty() && error.empty()) {
-            try {
-                const FinishedRun run = deserialize(buf);
-                writer.write(run);
-                progress.tick(run.failed);
-            } catch (const std::exception& e) {
-                error = e.what();  // stop handing out work; let every worker finish
-            }
-        }
+        // The worker gets its next run before this one is written: it does not wait on the
+        // file (a write failure stops the hand-out from the next request on; the run in
+        // flight then is not written, and --resume runs it).
         if (next < pending.size() && error.empty() && interrupt_signal() == 0) {
             send_work(st.MPI_SOURCE, static_cast<std::int64_t>(pending[next++]));
         } else {
             send_work(st.MPI_SOURCE, -1);
             --running;
         }
+        res.writer_wait_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - received).count();
+        if (!buf.empty() && error.empty()) {
+            try {
+                const FinishedRun run = deserialize(buf);
+                const auto tw = std::chrono::steady_clock::now();
+                writer.write(run);
+                res.writer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count();
+                progress.tick(run.failed);
+            } catch (const std::exception& e) {
+                error = e.what();  // stop handing out work; let every worker finish
+            }
+        }
     }
     progress.finish();
+    rusage use{};  // rank 0 does nothing but coordinate and write
+    if (getrusage(RUSAGE_THREAD, &use) == 0)
+        res.writer_cpu_seconds = static_cast<double>(use.ru_utime.tv_sec + use.ru_stime.tv_sec) +
+                                 1e-6 * static_cast<double>(use.ru_utime.tv_usec + use.ru_stime.tv_usec);
     return writer.conclude(error, t0);
 }
 

@@ -175,8 +175,11 @@ CommandRunner add_run_command(CLI::App& app) {
             }
             if (!args->no_classify) label_sweep_file(o.output, cls::RobotThresholds{}, config.multivariate_labels);
             if (!args->quiet)
-                std::fprintf(stderr, "snakesweep run: %zu runs done, %zu already there, %zu failed, %.1f s -> %s\n", r.done,
-                             r.skipped, r.failed, r.wall_seconds, o.output.c_str());
+                std::fprintf(stderr,
+                             "snakesweep run: %zu runs done, %zu already there, %zu failed, %.1f s -> %s (writing %.3f s, "
+                             "simulations waiting on the writer %.3f s)\n",
+                             r.done, r.skipped, r.failed, r.wall_seconds, o.output.c_str(), r.writer_seconds,
+                             r.writer_wait_seconds);
         } catch (const SweepError& e) {
             std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
             return e.status();

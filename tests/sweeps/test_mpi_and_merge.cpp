@@ -9,6 +9,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <string>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -53,6 +55,19 @@ TEST_CASE("the MPI path with two ranks writes the file of a one-process sweep", 
     CHECK(snake::out::H5File::open(two, false).read_summary().size() == 6);
     // rank 0 refuses an existing file without --force, and every rank stops
     CHECK(shell(mpirun + bin() + " run " + cfg + " -o " + two + " -q 2>/dev/null") != 0);
+    // rank 0 hands a worker its next run before it writes the one received: the workers'
+    // wait is the hand-over's, far below the writing time
+    const std::string log = tmp("mpi_run.log");
+    REQUIRE(shell(mpirun + bin() + " run " + cfg + " -o " + two + " --force 2>" + log) == 0);
+    std::ifstream in(log);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const auto w = text.find("(writing "), v = text.find("waiting on the writer ");
+    INFO(text);
+    REQUIRE(w != std::string::npos);
+    REQUIRE(v != std::string::npos);
+    const double writing = std::atof(text.c_str() + w + 9), waiting = std::atof(text.c_str() + v + 22);
+    CHECK(writing > 0);
+    CHECK(waiting < 0.5 * writing);
 #else
     // Built without MPI: under mpirun it refuses instead of writing one file from N processes.
     CHECK(shell(mpirun + bin() + " run " + cfg + " -o " + two + " --force -q 2>/dev/null") != 0);
