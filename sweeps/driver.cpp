@@ -12,7 +12,6 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
-#include <sys/resource.h>
 #include <thread>
 
 namespace snake {
@@ -98,24 +97,19 @@ SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
     Progress progress(res.planned, res.skipped, o.progress);
     std::string writer_error;
     std::atomic<bool> writer_failed{false};
-    double writing = 0, writer_cpu = 0;  // s, the writer thread's (read after the join)
+    double writer_cpu = 0;  // s, the writer thread's (read after the join)
     std::thread writer_thread([&] {
         Finished f;
         while (queue.pop(f)) {
             try {
-                const auto tw = std::chrono::steady_clock::now();
                 if (writer_error.empty()) writer.write(f);
-                writing += seconds_since(tw);
             } catch (const std::exception& e) {
                 writer_error = e.what();
                 writer_failed = true;
             }
             progress.tick(f.failed);
         }
-        rusage use{};
-        if (getrusage(RUSAGE_THREAD, &use) == 0)
-            writer_cpu = static_cast<double>(use.ru_utime.tv_sec + use.ru_stime.tv_sec) +
-                         1e-6 * static_cast<double>(use.ru_utime.tv_usec + use.ru_stime.tv_usec);
+        writer_cpu = SweepWriter::thread_cpu_seconds();
     });
 
     // A write error (a full disk) or a signal stops the sweep at once: no new run starts;
@@ -130,7 +124,6 @@ SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
     queue.close();
     writer_thread.join();
     progress.finish();
-    res.writer_seconds = writing;
     res.writer_cpu_seconds = writer_cpu;
     res.writer_wait_seconds = queue.waited();
     return writer.conclude(writer_error, t0);

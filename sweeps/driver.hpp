@@ -40,9 +40,9 @@ struct SweepResult {
     std::size_t failed = 0;     ///< diverged or error
     int interrupted = 0;        ///< the signal that stopped the sweep early (SIGINT, SIGTERM), else 0
     double wall_seconds = 0;
-    // The writer's figures (run_sweep's; left 0 by the MPI driver, whose rank 0 writes)
-    double writer_seconds = 0;       ///< s, the writer thread's (MPI: rank 0's) time in writing finished runs to the file
-    double writer_cpu_seconds = 0;   ///< s, the writer thread's (MPI: rank 0's) CPU time (user + system) over the sweep
+    // The writer's figures (the writer thread's; with MPI, rank 0's)
+    double writer_seconds = 0;       ///< s, time in writing finished runs to the file (SweepWriter::write)
+    double writer_cpu_seconds = 0;   ///< s, the writing thread's CPU time (user + system) over the sweep
     /// s, summed over the simulating threads: time blocked on a full hand-over (MPI: rank 0's
     /// time from receiving a run to handing that worker its next one; the write comes after)
     double writer_wait_seconds = 0;

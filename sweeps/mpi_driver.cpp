@@ -16,7 +16,6 @@
 #include "sweeps/sweep_writer.hpp"
 
 #include <mpi.h>
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
@@ -72,9 +71,7 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
         if (!buf.empty() && error.empty()) {
             try {
                 const FinishedRun run = deserialize(buf);
-                const auto tw = std::chrono::steady_clock::now();
                 writer.write(run);
-                res.writer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - tw).count();
                 progress.tick(run.failed);
             } catch (const std::exception& e) {
                 error = e.what();  // stop handing out work; let every worker finish
@@ -82,10 +79,7 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
         }
     }
     progress.finish();
-    rusage use{};  // rank 0 does nothing but coordinate and write
-    if (getrusage(RUSAGE_THREAD, &use) == 0)
-        res.writer_cpu_seconds = static_cast<double>(use.ru_utime.tv_sec + use.ru_stime.tv_sec) +
-                                 1e-6 * static_cast<double>(use.ru_utime.tv_usec + use.ru_stime.tv_usec);
+    res.writer_cpu_seconds = SweepWriter::thread_cpu_seconds();  // rank 0 does nothing but coordinate and write
     return writer.conclude(error, t0);
 }
 

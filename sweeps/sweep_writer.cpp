@@ -4,6 +4,8 @@
 #include "sweeps/run_to_h5.hpp"
 #include "sweeps/sweep_file.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <iterator>
 #include <set>
@@ -82,6 +84,7 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
 }
 
 void SweepWriter::write(const FinishedRun& run) {
+    const auto t0 = std::chrono::steady_clock::now();
     file_.write_run(run.data);
     file_.append_summary({run.row});
     // One atomic commit per run; deferred (not waited for) while a reader has the file open.
@@ -89,6 +92,14 @@ void SweepWriter::write(const FinishedRun& run) {
     rows_.push_back(run.row);
     ++result_.done;
     if (run.failed) ++result_.failed;
+    result_.writer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double SweepWriter::thread_cpu_seconds() {
+    rusage use{};
+    if (getrusage(RUSAGE_THREAD, &use) != 0) return 0;
+    return static_cast<double>(use.ru_utime.tv_sec + use.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(use.ru_utime.tv_usec + use.ru_stime.tv_usec);
 }
 
 void SweepWriter::finish() {

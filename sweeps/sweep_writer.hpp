@@ -19,6 +19,7 @@ public:
 
     /// Run ids of this shard not yet in the file, in run order.
     const std::vector<std::size_t>& pending() const { return pending_; }
+    /// Writes and commits one run; adds its wall time to result().writer_seconds.
     void write(const FinishedRun& run);
     /// Sorts /summary by run id and marks the file complete.
     void finish();
@@ -27,6 +28,10 @@ public:
     /// the result with its wall time since `started`.
     SweepResult conclude(const std::string& error, std::chrono::steady_clock::time_point started);
     SweepResult& result() { return result_; }
+
+    /// The calling thread's CPU time (user + system), s: the writer thread's (rank 0's) share
+    /// of a sweep, SweepResult::writer_cpu_seconds.
+    static double thread_cpu_seconds();
 
 private:
     WriterLock lock_;  ///< taken before the file is opened, held until the writer is gone
