@@ -74,6 +74,8 @@ const std::vector<ParamInfo> kTable = {
     SNAKE_REAL("dt", "s", "physics time step", 1e-5, 0.02, false, numerics.dt),
     SNAKE_INT("control_every", "", "controller runs every n-th physics step", 1, 1000, numerics.control_every),
     SNAKE_INT("solver_iterations", "", "constraint solver iterations per step", 1, 1000, numerics.solver_iterations),
+    SNAKE_REAL("warm_start", "", "fraction of its last step's impulse every solver row starts from; 0 = none", 0, 1,
+               false, numerics.warm_start),
     SNAKE_REAL("duration", "s", "simulated time", 0, 1e7, true, numerics.duration),
     SNAKE_REAL("record_rate", "Hz", "samples per second in the record", 0, 1e5, true, numerics.record_rate),
     SNAKE_REAL("transient", "s", "initial time left out of the run's statistics", 0, 1e7, false, numerics.transient),
@@ -149,8 +151,10 @@ const std::vector<ParamInfo>& parameter_table() { return kTable; }
 const std::vector<Preset>& presets() {
     static const std::vector<Preset> kPresets = {
         {"faithful", "the defaults: the converged settings of docs/convergence.md", {}},
-        {"fast", "dt = 2 ms with 15 solver iterations: about 2x faster, fidelity in docs/fidelity.md",
-         {{"dt", 0.002}, {"solver_iterations", 15}}},
+        {"fast", "dt = 2 ms with 5 solver iterations: about 2.5x faster, fidelity in docs/fidelity.md",
+         {{"dt", 0.002}, {"solver_iterations", 5}}},
+        {"fastest", "dt = 4 ms with 8 solver iterations: about 5x faster, fidelity in docs/fidelity.md",
+         {{"dt", 0.004}, {"solver_iterations", 8}}},
     };
     return kPresets;
 }

@@ -60,11 +60,11 @@ struct Preset {
     const char* help;
     std::vector<std::pair<const char*, double>> values;  ///< parameter name -> value
 };
-/// Every preset: "faithful" (the defaults, no values) and "fast".
+/// Every preset: "faithful" (the defaults, no values), "fast" and "fastest".
 const std::vector<Preset>& presets();
 /// The preset named `name`, or nullptr.
 const Preset* find_preset(const std::string& name);
-/// "faithful, fast": the names, for messages.
+/// "faithful, fast, fastest": the names, for messages.
 std::string preset_names();
 /// Sets every value of the preset in `spec`.
 void apply_preset(const Preset& preset, SimSpec& spec);

@@ -96,7 +96,9 @@ struct ArenaSpec {
 struct NumericsSpec {
     double dt = 0.001;             ///< s, physics step
     int control_every = 1;         ///< controller runs every n-th physics step
-    int solver_iterations = 15;    ///< sequential-impulse iterations per step (docs/convergence.md)
+    int solver_iterations = 10;    ///< sequential-impulse iterations per step (docs/convergence.md)
+    double warm_start = 1.0;       ///< fraction of its last step's impulse each solver row starts
+                                   ///< from (warm starting); 0: every row from zero
     double duration = 60.0;        ///< s, simulated time
     double record_rate = 100.0;    ///< Hz, samples per second written to the record
     double transient = 0.0;        ///< s, discarded from the run's summary statistics (0: none;

@@ -106,6 +106,9 @@ struct Simulation::Impl {
         info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
         info.m_linearSlop = spec.arena.contact_layer;
         world.solver.slip = spec.arena.contact_slip;
+        // Every row starts from its last step's impulse (contact_model.hpp, 6.).
+        info.m_warmstartingFactor = spec.numerics.warm_start;
+        world.solver.warm_start = spec.numerics.warm_start;
 
         world.substance = substance_of(spec.arena);  // every body of the world is made of it
         arena = build_arena(world, spec.arena);
@@ -357,6 +360,7 @@ SimulationState Simulation::Impl::save() const {
     // Bullet's const-incorrect API: reading the pairs does not change the world.
     auto& w = const_cast<btDiscreteDynamicsWorld&>(world.dynamics);
     st.contacts = std::make_shared<const detail::ContactCache>(detail::save_contacts(w));
+    st.joint_impulses = world.solver.joint_impulses;
     return st;
 }
 
@@ -376,6 +380,7 @@ void Simulation::Impl::restore(const SimulationState& st) {
     world.dynamics.performDiscreteCollisionDetection();
     // 2. Their points as saved.
     detail::restore_contacts(world.dynamics, st.contacts ? *st.contacts : detail::ContactCache{});
+    world.solver.joint_impulses = st.joint_impulses;
     // 3. Bodies as saved (setCenterOfMassTransform also refreshes the world inertia tensor,
     //    as the end of a step does).
     for (std::size_t i = 0; i < dynamic.size(); ++i) {

@@ -11,7 +11,9 @@
 // - the ground's grade, the step count, the run's status, the start point of the health
 //   check;
 // - the contact manifolds: every cached point with its warm-start impulses (normal, both
-//   friction rows), its features and its local positions on both bodies.
+//   friction rows), its features and its local positions on both bodies;
+// - every joint row's impulse of the last step, where the next step's solver starts
+//   (warm starting, engine/detail/contact_model.hpp, 6.).
 // The order in which Bullet solves contacts and constraints is not state: the solver sorts
 // them canonically every step (engine/detail/contact_model.hpp, 4.). Broadphase pairs and
 // trees are not state either: they decide only which pairs are tested, never a result.
@@ -72,6 +74,10 @@ struct SimulationState {
     std::string message;
     std::array<double, 3> start_com{};     ///< m, where the health check measures distance from
     std::shared_ptr<const detail::ContactCache> contacts;  ///< Bullet's manifolds; shared, immutable
+    /// The last step's solver rows of each constraint, by constraint in the order the world
+    /// was built: per row its impulse (N s, or N m s for an angular row) and its direction
+    /// (6 numbers); empty: no rows.
+    std::vector<std::vector<double>> joint_impulses;
 };
 
 }  // namespace snake

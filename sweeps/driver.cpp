@@ -78,9 +78,10 @@ std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int 
 }
 
 double estimated_core_seconds(const SimSpec& spec) {
-    // bench_engine, 15 iterations at 1 ms (docs/benchmarks.md): about (0.5 + 10.7 cars)
-    // microseconds per step, nearly all of it in Bullet's solver (so ~ iterations).
-    const double per_step = (0.5 + 10.7 * spec.cars) * 1e-6 * spec.numerics.solver_iterations / 15.0;
+    // bench_engine at 1 ms (docs/benchmarks.md): about (0.5 + 10.7 cars) microseconds per
+    // step at 15 solver iterations, of which about 60 % grow with the iterations.
+    const double per_step =
+        (0.5 + 10.7 * spec.cars) * 1e-6 * (0.4 + 0.6 * spec.numerics.solver_iterations / 15.0);
     return spec.numerics.duration / spec.numerics.dt * per_step;
 }
 

@@ -38,6 +38,18 @@ void regularize(btSolverConstraint& c, double s, double sor) {
     c.m_cfm = s * inv;
 }
 
+/// Whether the row acts along (nearly) the direction `last` (3 linear, 3 angular components
+/// on body A) it had in the last step: rows keep their meaning only while they do.
+bool same_direction(const btSolverConstraint& c, const double* last) {
+    double dot = 0, now = 0, before = 0;
+    for (int a = 0; a < 3; ++a) {
+        dot += c.m_contactNormal1[a] * last[a] + c.m_relpos1CrossNormal[a] * last[3 + a];
+        now += c.m_contactNormal1[a] * c.m_contactNormal1[a] + c.m_relpos1CrossNormal[a] * c.m_relpos1CrossNormal[a];
+        before += last[a] * last[a] + last[3 + a] * last[3 + a];
+    }
+    return dot > kSameDirection * std::sqrt(now * before);
+}
+
 }  // namespace
 
 btScalar SlipSolver::solveGroup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
@@ -82,7 +94,58 @@ btScalar SlipSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, in
             if (joint && joint->getUserConstraintType() == kSoftJointType)
                 regularize(c, joint_cfm / info.m_timeStep, info.m_sor);
         }
+    auto warm = [this](btSolverConstraint& c, double impulse) {
+        c.m_appliedImpulse = impulse;
+        btSolverBody& a = m_tmpSolverBodyPool[c.m_solverBodyIdA];
+        btSolverBody& b = m_tmpSolverBodyPool[c.m_solverBodyIdB];
+        a.internalApplyImpulse(c.m_contactNormal1 * a.internalGetInvMass(), c.m_angularComponentA, impulse);
+        b.internalApplyImpulse(c.m_contactNormal2 * b.internalGetInvMass(), c.m_angularComponentB, impulse);
+    };
+    if (warm_start > 0)
+        for (int i = 0; i < m_tmpSolverContactConstraintPool.size(); ++i) {
+            const btSolverConstraint& n = m_tmpSolverContactConstraintPool[i];
+            const auto* p = static_cast<const btManifoldPoint*>(n.m_originalContactPoint);
+            warm(m_tmpSolverContactFrictionConstraintPool[n.m_frictionIndex], warm_start * p->m_appliedImpulseLateral1);
+            if (info.m_solverMode & SOLVER_USE_2_FRICTION_DIRECTIONS)
+                warm(m_tmpSolverContactFrictionConstraintPool[n.m_frictionIndex + 1],
+                     warm_start * p->m_appliedImpulseLateral2);
+        }
+    solved_ids_.clear();
+    for (int j = 0; j < numConstraints; ++j) solved_ids_.push_back(constraints[j]->getUserConstraintId());
+    if (warm_start > 0) {
+        int row = 0;
+        for (int j = 0; j < numConstraints; ++j) {
+            const int rows = m_tmpConstraintSizesPool[j].m_numConstraintRows;
+            const int id = constraints[j]->getUserConstraintId();
+            if (id >= 0 && id < static_cast<int>(joint_impulses.size()) &&
+                static_cast<int>(joint_impulses[id].size()) == kJointRowValues * rows)
+                for (int k = 0; k < rows; ++k) {
+                    btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[row + k];
+                    const double* last = &joint_impulses[id][kJointRowValues * k];
+                    if (same_direction(c, last + 1)) warm(c, warm_start * last[0]);
+                }
+            row += rows;
+        }
+    }
     return r;
+}
+
+btScalar SlipSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies,
+                                                   const btContactSolverInfo& info) {
+    for (int id : solved_ids_)
+        if (id >= 0 && id < static_cast<int>(joint_impulses.size())) joint_impulses[id].clear();
+    for (int i = 0; i < m_tmpSolverNonContactConstraintPool.size(); ++i) {
+        const btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[i];
+        const auto* joint = static_cast<const btTypedConstraint*>(c.m_originalContactPoint);
+        const int id = joint->getUserConstraintId();
+        if (id < 0) continue;
+        if (id >= static_cast<int>(joint_impulses.size())) joint_impulses.resize(id + 1);
+        std::vector<double>& v = joint_impulses[id];
+        v.push_back(c.m_appliedImpulse);
+        for (int a = 0; a < 3; ++a) v.push_back(c.m_contactNormal1[a]);
+        for (int a = 0; a < 3; ++a) v.push_back(c.m_relpos1CrossNormal[a]);
+    }
+    return btSequentialImpulseConstraintSolver::solveGroupCacheFriendlyFinish(bodies, numBodies, info);
 }
 
 int cylinder_plane_points(const btTransform& cyl, int up, double radius, double half, const btVector3& n, double c,
@@ -154,9 +217,15 @@ void CylinderPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* w0
     // Fresh points every step (the rim's lowest points move around the wheel as it rolls);
     // each point keeps the warm-start impulse of the same slot from the last step.
     btScalar warm[kMaxCylinderPoints] = {0, 0, 0, 0, 0};
+    btScalar lateral1[kMaxCylinderPoints] = {0, 0, 0, 0, 0};
+    btScalar lateral2[kMaxCylinderPoints] = {0, 0, 0, 0, 0};
     for (int i = 0; i < manifold_->getNumContacts(); ++i) {
         const btManifoldPoint& p = manifold_->getContactPoint(i);
-        if (p.m_index0 >= 0 && p.m_index0 < kMaxCylinderPoints) warm[p.m_index0] = p.m_appliedImpulse;
+        if (p.m_index0 >= 0 && p.m_index0 < kMaxCylinderPoints) {
+            warm[p.m_index0] = p.m_appliedImpulse;
+            lateral1[p.m_index0] = p.m_appliedImpulseLateral1;
+            lateral2[p.m_index0] = p.m_appliedImpulseLateral2;
+        }
     }
     manifold_->clearManifold();
     result->setPersistentManifold(manifold_);
@@ -168,6 +237,8 @@ void CylinderPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* w0
         result->addContactPoint(n, points[i] - dist[i] * n, dist[i]);
         btManifoldPoint& added = manifold_->getContactPoint(manifold_->getNumContacts() - 1);
         added.m_appliedImpulse = warm[i];
+        added.m_appliedImpulseLateral1 = lateral1[i];
+        added.m_appliedImpulseLateral2 = lateral2[i];
     }
 }
 

@@ -32,6 +32,17 @@
 //    compliance joint_cfm / dt. Bullet's own joint-row CFM (cfm relative to the row, no
 //    rescaling of the row's diagonal) is the over-relaxed update of the same row, which
 //    diverges once the compliance exceeds about twice the row's J M^-1 J^T.
+// 6. Warm starting of every row (SlipSolver::warm_start). Bullet starts a contact's normal row
+//    from its last impulse (times m_warmstartingFactor) but its friction rows and every joint
+//    row from zero, so 15 Gauss-Seidel sweeps had to rebuild each step the wheels' traction
+//    and the hinges' load from nothing: the result still moved by 0.5 % from 8 to 15
+//    iterations at dt = 1 ms, and by 7 % at dt = 4 ms (docs/convergence.md). SlipSolver starts
+//    each friction row from its point's last impulse (the rim points carry theirs by slot,
+//    like the normal's) and each joint row from the same row's last impulse (kept by
+//    constraint id), as Box2D does; a joint row only while it keeps its direction (not when
+//    the constraint's row count changed, e.g. a stop engaged, nor when the row turned: the
+//    wheel hinges therefore use Bullet's world-axis rows, train_builder.cpp). The converged
+//    solution is the same; it is reached in fewer sweeps.
 #pragma once
 
 #include <btBulletCollisionCommon.h>
@@ -43,6 +54,12 @@ namespace snake {
 
 /// Contact points of a rolling wheel on the ground.
 constexpr int kRimContacts = 2;
+
+/// Numbers kept per joint row for its warm start: the impulse, then the row's direction on
+/// body A (linear, angular: the Jacobian's 6 entries).
+constexpr int kJointRowValues = 7;
+/// A joint row is warm-started only if its direction's cosine to last step's exceeds this.
+constexpr double kSameDirection = 0.99;
 
 /// User constraint type of the constraints whose rows get SlipSolver::joint_cfm.
 constexpr int kSoftJointType = 0x534a;
@@ -62,6 +79,12 @@ class SlipSolver : public btSequentialImpulseConstraintSolver {
 public:
     double slip = 0;       ///< m/(N s); 0: Bullet's rigid friction rows
     double joint_cfm = 0;  ///< (m/s)/N or (rad/s)/(N m), ODE's CFM of kSoftJointType rows; 0: rigid
+    /// Warm starting (see 6. above): each friction and joint row starts from this fraction of
+    /// its last step's impulse; 0: from zero (Bullet's own treatment of those rows).
+    double warm_start = 0;
+    /// The last step's solver rows of every constraint, by user constraint id: kJointRowValues
+    /// numbers per row (its impulse, N s or N m s, and its direction); empty: no rows.
+    std::vector<std::vector<double>> joint_impulses;
 
     /// Sorts manifolds, their points and the constraints (see 4. above), then solves.
     btScalar solveGroup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds, int numManifolds,
@@ -69,13 +92,19 @@ public:
                         btIDebugDraw* debugDrawer, btDispatcher* dispatcher) override;
 
 protected:
+    /// Bullet's setup, then the rows' slip, joint softness and warm start (2., 5., 6.).
     btScalar solveGroupCacheFriendlySetup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds,
                                           int numManifolds, btTypedConstraint** constraints, int numConstraints,
                                           const btContactSolverInfo& info, btIDebugDraw* debugDrawer) override;
+    /// Keeps every joint row's impulse for the next step's warm start, then Bullet's finish
+    /// (which keeps the contact rows' impulses in their manifold points).
+    btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies,
+                                           const btContactSolverInfo& info) override;
 
 private:
     std::vector<btPersistentManifold*> sorted_manifolds_;  // scratch of solveGroup
     std::vector<btTypedConstraint*> sorted_constraints_;
+    std::vector<int> solved_ids_;  // user ids of the constraints of the group being solved
 };
 
 /// Cylinder against a static plane: the lowest point of each rim edge (see above).

@@ -108,6 +108,10 @@ Train build_train(World& world, const SimSpec& spec, double x0, double y0, doubl
                                                 body_pose * local, kGroupTrain, mask);
             auto hinge = std::make_unique<btHingeConstraint>(*body, *wheel, btVector3(0, side * lateral, 0),
                                                              btVector3(0, 0, 0), btVector3(0, 1, 0), btVector3(0, 1, 0));
+            // Rows along the world axes: the frame-offset rows' directions come from the pivot's
+            // offset across the axle, which is zero here, so they turn at random from step to
+            // step and could not be warm-started (contact_model.hpp, 6.).
+            hinge->setUseFrameOffset(false);
             world.add_constraint(std::move(hinge));
             train.wheels.push_back(wheel);
             train.wheel_radius.push_back(c.wheel_radius);

@@ -13,7 +13,7 @@ using snake::SimSpec;
 
 // 5 cars, k = 2, 2 s, defaults. A change of the physics changes it: update it consciously with
 // the value this test prints (build/tests/test_engine_determinism "[golden]").
-#define GOLDEN_HASH "8c8900c7dbafac05"  // the original's contact model, 15 iterations, canonical solver order, friction rows that see the step's torques, ODE's joint softness on the car-car joints (9e12c02a4d44161f before)
+#define GOLDEN_HASH "ab2ca71644dd9e07"  // the original's contact model, 10 iterations, warm start of every row (world-axis wheel hinges), canonical solver order, friction rows that see the step's torques, ODE's joint softness on the car-car joints (8c8900c7dbafac05 before)
 
 namespace {
 using snake_test::spec_for;

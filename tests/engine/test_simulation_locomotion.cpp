@@ -67,9 +67,32 @@ TEST_CASE("below the critical k the train does not move and above it it does", "
     CHECK(ra.stats.mean_omega > 10.0);
 }
 
+TEST_CASE("warm-started solver rows reach the converged train in a few iterations", "[engine][physics]") {
+    // docs/convergence.md: every solver row starts from its last impulse (warm start), so 3
+    // sweeps give the snaking train at k = 1 within 1 % of 40 (measured 0.5 %, 20-30 s after
+    // the start); from zero (Bullet's treatment of friction and joint rows) 3 sweeps run it
+    // 3.7 % slow.
+    SimSpec s = five_cars(1, 1, false);
+    s.numerics.duration = 30;
+    s.numerics.transient = 20;
+    SimSpec many = s, cold = s;
+    s.numerics.solver_iterations = 3;
+    many.numerics.solver_iterations = 40;
+    cold.numerics.solver_iterations = 3;
+    cold.numerics.warm_start = 0;
+    const double w = snake::simulate(s).stats.mean_abs_omega, m = snake::simulate(many).stats.mean_abs_omega,
+                 c = snake::simulate(cold).stats.mean_abs_omega;
+    INFO("3 sweeps " << w << ", 40 sweeps " << m << ", 3 sweeps from zero " << c << " rad/s");
+    CHECK(m > 25);
+    CHECK(std::fabs(w - m) < 0.01 * m);
+    CHECK(std::fabs(c - m) > 0.02 * m);
+}
+
 TEST_CASE("regular modes are converged in the step and the solver iterations", "[engine][physics][slow]") {
     // docs/convergence.md: halving dt or doubling the iterations changes the steady mean
-    // |omega| of the regular (snaking) modes by under 2 %. 300 s runs, statistics over 200-300 s.
+    // |omega| of the regular (snaking) modes by under 2 %, and 40 iterations without warm
+    // start (the same solution, reached from zero) agree within 0.5 %. 300 s runs,
+    // statistics over 200-300 s.
     struct Mode {
         double a, k, phi0;
     };
@@ -79,13 +102,18 @@ TEST_CASE("regular modes are converged in the step and the solver iterations", "
         s.numerics.duration = 300;
         s.numerics.transient = 200;
         const double base = snake::simulate(s).stats.mean_abs_omega;
-        SimSpec half = s, more = s;
+        SimSpec half = s, more = s, cold = s;
         half.numerics.dt /= 2;
         more.numerics.solver_iterations *= 2;
-        const double h = snake::simulate(half).stats.mean_abs_omega, i = snake::simulate(more).stats.mean_abs_omega;
-        INFO("a = " << m.a << " k = " << m.k << ": " << base << " / dt/2 " << h << " / 2x iterations " << i);
+        cold.numerics.solver_iterations = 40;
+        cold.numerics.warm_start = 0;
+        const double h = snake::simulate(half).stats.mean_abs_omega, i = snake::simulate(more).stats.mean_abs_omega,
+                     c = snake::simulate(cold).stats.mean_abs_omega;
+        INFO("a = " << m.a << " k = " << m.k << ": " << base << " / dt/2 " << h << " / 2x iterations " << i
+                    << " / 40 iterations without warm start " << c);
         CHECK(base > 10);
         CHECK(std::fabs(h - base) < 0.02 * base);
         CHECK(std::fabs(i - base) < 0.02 * base);
+        CHECK(std::fabs(c - base) < 0.005 * base);
     }
 }

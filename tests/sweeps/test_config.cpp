@@ -152,7 +152,10 @@ TEST_CASE("a preset sets its values first and [fixed] and [vary] override them",
     CHECK(parse("preset = \"faithful\"\n").run_spec(0).numerics.dt == defaults.numerics.dt);
     const auto fast = parse("preset = \"fast\"\n");
     CHECK(fast.run_spec(0).numerics.dt == 0.002);
-    CHECK(fast.run_spec(0).numerics.solver_iterations == 15);
+    CHECK(fast.run_spec(0).numerics.solver_iterations == 5);
+    const auto fastest = parse("preset = \"fastest\"\n");
+    CHECK(fastest.run_spec(0).numerics.dt == 0.004);
+    CHECK(fastest.run_spec(0).numerics.solver_iterations == 8);
     CHECK(fast.hash != parse("").hash);  // a different run, a different config
     const auto mixed = parse("preset = \"fast\"\n[fixed]\nsolver_iterations = 12\n[vary]\ndt = [0.001, 0.0015]\n");
     CHECK(mixed.run_spec(0).numerics.solver_iterations == 12);
@@ -212,8 +215,8 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
         {"[fixed]\nduration = 100\ntransient = 200\n", "test.toml:3: key 'fixed.transient': must be shorter than duration"},
         {"[fixed]\ntransient = 100\n[vary]\nduration = [300, 50]\n", "key 'fixed.transient': run 1: must be shorter than duration"},
         {"[fixed]\nreverse = 3\n", "key 'fixed.reverse': expected true or false"},
-        {"preset = \"quick\"\n", "test.toml:1: key 'preset': unknown preset 'quick'; expected one of: faithful, fast"},
-        {"preset = 2\n", "test.toml:1: key 'preset': expected one of: faithful, fast (a string), got"},
+        {"preset = \"quick\"\n", "test.toml:1: key 'preset': unknown preset 'quick'; expected one of: faithful, fast, fastest"},
+        {"preset = 2\n", "test.toml:1: key 'preset': expected one of: faithful, fast, fastest (a string), got"},
     };
     for (const Case& c : cases) {
         const std::string e = error_of(c.text);

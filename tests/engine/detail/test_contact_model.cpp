@@ -1,14 +1,17 @@
 // The contact model of the original (engine/detail/contact_model.hpp) against analytic
 // values: a friction row with slip creeps at v = slip F; a cylinder touches a plane at the
 // lowest point of each rim edge; two rim contacts resist a wheel's spin about the normal; the
-// ground answers a drive torque in the step it is applied.
+// ground answers a drive torque in the step it is applied; warm-started friction and joint
+// rows reach the exact steady state at one solver iteration.
 #include "engine/detail/bullet_world.hpp"
 #include "engine/detail/contact_model.hpp"
 #include "engine/simulation.hpp"
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 
 using snake::World;
 
@@ -17,9 +20,11 @@ namespace {
 struct Bench {
     World w;
     btRigidBody* ground;
-    explicit Bench(double slip, double mu = 0.64) {
+    explicit Bench(double slip, double mu = 0.64, int iterations = 50, double warm = 1.0) {
         btContactSolverInfo& info = w.dynamics.getSolverInfo();
-        info.m_numIterations = 50;
+        info.m_numIterations = iterations;
+        info.m_warmstartingFactor = warm;
+        w.solver.warm_start = warm;
         info.m_solverMode |= SOLVER_USE_2_FRICTION_DIRECTIONS | SOLVER_DISABLE_VELOCITY_DEPENDENT_FRICTION_DIRECTION;
         info.m_solverMode &= ~SOLVER_RANDMIZE_ORDER;
         w.solver.slip = slip;
@@ -158,4 +163,65 @@ TEST_CASE("the ground answers a wheel's drive torque in the same step", "[engine
     CHECK(std::fabs(v) == Approx(P / m).epsilon(0.03));
     CHECK(v * omega > 0);                                                      // rolling, not spinning in place
     CHECK(std::fabs(omega) == Approx((tau * dt - R * P) / I).epsilon(0.03));
+}
+
+TEST_CASE("warm-started friction rows reach the steady creep at one iteration", "[engine][contact]") {
+    // The creep test above at ONE Gauss-Seidel sweep per step: warm-started, each step starts
+    // from the last step's friction impulses, so a steady push converges over the steps to the
+    // exact v = slip F / 4. From zero (Bullet's treatment of friction rows), one sweep per step
+    // leaves the four rows' coupling unsolved and the creep is far off.
+    auto creep = [](double warm) {
+        Bench b(0.02, 2.0, 1, warm);
+        btRigidBody* puck = b.cylinder(b.w.make_shape<btCylinderShapeZ>(btVector3(0.05, 0.05, 0.02)), 1.0,
+                                       snake::yaw_pose(0, 0, 0.02, 0.3));
+        b.step(300);
+        for (int i = 0; i < 600; ++i) {
+            puck->applyCentralForce(btVector3(2.0, 0, 0));
+            b.step(1);
+        }
+        CHECK(b.contacts() == 4);
+        return puck->getLinearVelocity().x();
+    };
+    const double exact = 0.02 * 2.0 / 4;
+    const double warm = creep(1.0), cold = creep(0.0);
+    INFO("warm " << warm << " m/s, cold " << cold << " m/s, exact " << exact);
+    CHECK(warm == Approx(exact).epsilon(0.005));
+    CHECK(std::fabs(cold - exact) > 0.05 * exact);  // measured: 8 % slow
+}
+
+TEST_CASE("warm-started joint rows hold a cantilever at two iterations", "[engine][contact]") {
+    // A 1 kg body on a 0.1 m arm, held at rest by a hinge whose axis lies along the arm (world-
+    // axis rows, as the wheel hinges): the rows carry the weight (m g dt per step in the
+    // vertical row) and its torque, coupled through the arm. From zero, two Gauss-Seidel sweeps
+    // per step leave part of the load to the position correction: the arm tilts and the body
+    // sags. Warm-started, each step starts from the last one's impulses and reaches the exact
+    // load: no sag. The solver keeps the impulses by constraint (SlipSolver::joint_impulses:
+    // 5 hinge rows of kJointRowValues numbers).
+    auto hold = [](double warm, double& vertical) {
+        Bench b(0.0, 0.64, 2, warm);
+        auto* box = b.w.make_shape<btBoxShape>(btVector3(0.02, 0.02, 0.02));
+        btVector3 inertia;
+        box->calculateLocalInertia(1.0, inertia);
+        btRigidBody* anchor = b.w.add_body(box, 0, btVector3(0, 0, 0), snake::yaw_pose(0, 0, 1.0, 0),
+                                           snake::kGroupStatic, 0);
+        btRigidBody* bob = b.w.add_body(box, 1.0, inertia, snake::yaw_pose(0.1, 0, 1.0, 0), snake::kGroupProps, 0);
+        auto hinge = std::make_unique<btHingeConstraint>(*anchor, *bob, btVector3(0.05, 0, 0), btVector3(-0.05, 0, 0),
+                                                         btVector3(1, 0, 0), btVector3(1, 0, 0));
+        hinge->setUseFrameOffset(false);
+        b.w.add_constraint(std::move(hinge));
+        b.step(3000);
+        REQUIRE(b.w.solver.joint_impulses.size() == 1);
+        REQUIRE(b.w.solver.joint_impulses[0].size() == 5 * snake::kJointRowValues);
+        vertical = 0;
+        for (std::size_t i = 0; i < b.w.solver.joint_impulses[0].size(); i += snake::kJointRowValues)
+            vertical = std::max(vertical, std::fabs(b.w.solver.joint_impulses[0][i]));
+        return 1.0 - bob->getCenterOfMassPosition().z();  // m, sag
+    };
+    double warm_load = 0, cold_load = 0;
+    const double warm_sag = hold(1.0, warm_load), cold_sag = hold(0.0, cold_load);
+    INFO("sag warm " << warm_sag << " m, cold " << cold_sag << " m; vertical impulse warm " << warm_load
+                     << ", cold " << cold_load << " N s");
+    CHECK(warm_load == Approx(9.8 * 0.001).epsilon(1e-6));  // the row carries m g dt
+    CHECK(std::fabs(warm_sag) < 1e-9);
+    CHECK(cold_sag > 1e-5);
 }
