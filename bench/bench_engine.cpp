@@ -1,6 +1,6 @@
 // Engine benchmark: simulated seconds per wall-clock second on one core, for trains of
 // 1, 2, 3, 4, 5 and 10 cars at the default (converged) settings, and Bullet's share.
-//   bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT] [--preset NAME] [--stages 1]
+//   bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT] [--warm-start W] [--preset NAME] [--stages 1]
 // --stages 1: also the share of each of Bullet's profile zones (engine/stage_profile.hpp).
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
@@ -17,12 +17,13 @@
 int main(int argc, char** argv) {
     double duration = 300, a = 1, k = 2, dt = -1;
     int iterations = -1;
+    double warm = -1;
     const snake::Preset* preset = nullptr;
     bool stages = false;
     std::vector<int> cars = {1, 2, 3, 4, 5, 10};
     for (int i = 1; i < argc; ++i)
         if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-            std::printf("bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT] [--preset NAME] [--stages 1]\n"
+            std::printf("bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT] [--warm-start W] [--preset NAME] [--stages 1]\n"
                         "simulated seconds per wall second on one core, per train length (docs/benchmarks.md)\n");
             return 0;
         }
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
         else if (key == "--k") k = std::atof(v);
         else if (key == "--dt") dt = std::atof(v);
         else if (key == "--iterations") iterations = std::atoi(v);
+        else if (key == "--warm-start") warm = std::atof(v);
         else if (key == "--stages") stages = std::atoi(v) != 0;
         else if (key == "--preset") {
             preset = snake::find_preset(v);
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
         if (preset) snake::apply_preset(*preset, spec);
         if (dt > 0) spec.numerics.dt = dt;
         if (iterations > 0) spec.numerics.solver_iterations = iterations;
+        if (warm >= 0) spec.numerics.warm_start = warm;
         if (stages) snake::enable_stage_profile(true);
         const snake::RunRecord r = snake::simulate(spec);
         const std::vector<snake::StageTime> zones = stages ? snake::stage_profile() : std::vector<snake::StageTime>{};

@@ -151,9 +151,9 @@ const std::vector<ParamInfo>& parameter_table() { return kTable; }
 const std::vector<Preset>& presets() {
     static const std::vector<Preset> kPresets = {
         {"faithful", "the defaults: the converged settings of docs/convergence.md", {}},
-        {"fast", "dt = 2 ms with 5 solver iterations: about 2.5x faster, fidelity in docs/fidelity.md",
-         {{"dt", 0.002}, {"solver_iterations", 5}}},
-        {"fastest", "dt = 4 ms with 8 solver iterations: about 5x faster, fidelity in docs/fidelity.md",
+        {"fast", "dt = 2 ms with 10 solver iterations: about 2x faster, fidelity in docs/fidelity.md",
+         {{"dt", 0.002}, {"solver_iterations", 10}}},
+        {"fastest", "dt = 4 ms with 8 solver iterations: about 5x faster, less faithful (docs/fidelity.md)",
          {{"dt", 0.004}, {"solver_iterations", 8}}},
     };
     return kPresets;

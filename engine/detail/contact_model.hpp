@@ -42,7 +42,12 @@
 //    constraint id), as Box2D does; a joint row only while it keeps its direction (not when
 //    the constraint's row count changed, e.g. a stop engaged, nor when the row turned: the
 //    wheel hinges therefore use Bullet's world-axis rows, train_builder.cpp). The converged
-//    solution is the same; it is reached in fewer sweeps.
+//    solution is the same; it is reached in fewer sweeps. A limit, measured: a chain of
+//    bodies on hinges along a lever arm (three 1 kg boxes in a row, each hinge's axis along
+//    the row), where Gauss-Seidel converges slowly, is unstable warm-started at factors of
+//    0.9 and above with 2-10 iterations (the warm impulse carries last step's position
+//    correction, which few sweeps cannot take back); the train (the wheels hinged at their
+//    centres) is stable at factor 1 down to 2 iterations (docs/convergence.md).
 #pragma once
 
 #include <btBulletCollisionCommon.h>

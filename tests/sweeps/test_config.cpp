@@ -152,7 +152,7 @@ TEST_CASE("a preset sets its values first and [fixed] and [vary] override them",
     CHECK(parse("preset = \"faithful\"\n").run_spec(0).numerics.dt == defaults.numerics.dt);
     const auto fast = parse("preset = \"fast\"\n");
     CHECK(fast.run_spec(0).numerics.dt == 0.002);
-    CHECK(fast.run_spec(0).numerics.solver_iterations == 5);
+    CHECK(fast.run_spec(0).numerics.solver_iterations == 10);
     const auto fastest = parse("preset = \"fastest\"\n");
     CHECK(fastest.run_spec(0).numerics.dt == 0.004);
     CHECK(fastest.run_spec(0).numerics.solver_iterations == 8);
