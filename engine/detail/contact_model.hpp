@@ -42,7 +42,11 @@
 //    constraint id), as Box2D does; a joint row only while it keeps its direction (not when
 //    the constraint's row count changed, e.g. a stop engaged, nor when the row turned: the
 //    wheel hinges therefore use Bullet's world-axis rows, train_builder.cpp). The converged
-//    solution is the same; it is reached in fewer sweeps. A limit, measured: a chain of
+//    solution is the same; it is reached in fewer sweeps. A friction row's two axes are ODE's
+//    fixed ones (btPlaneSpace1 of the normal, 2. above), so its last impulses still apply
+//    while the normal stays: always on the ground; a wall's or a box's contact normal turns
+//    slowly, and where btPlaneSpace1 switches branch (a normal 45 degrees from vertical) one
+//    step starts from wrong impulses, which costs sweeps, not the solution. A limit, measured: a chain of
 //    bodies on hinges along a lever arm (three 1 kg boxes in a row, each hinge's axis along
 //    the row), where Gauss-Seidel converges slowly, is unstable warm-started at factors of
 //    0.9 and above with 2-10 iterations (the warm impulse carries last step's position

@@ -43,6 +43,18 @@ struct Bench {
     void step(int n) {
         for (int i = 0; i < n; ++i) w.dynamics.stepSimulation(0.001, 0, 0.001);
     }
+    /// A 1 kg puck (a cylinder standing on its cap: four rim contacts), settled for `settle`
+    /// steps, then pushed along +x by `force` (N) for `push` steps.
+    btRigidBody* pushed_puck(double force, int settle, int push) {
+        btRigidBody* puck = cylinder(w.make_shape<btCylinderShapeZ>(btVector3(0.05, 0.05, 0.02)), 1.0,
+                                     snake::yaw_pose(0, 0, 0.02, 0.3));
+        step(settle);
+        for (int i = 0; i < push; ++i) {
+            puck->applyCentralForce(btVector3(force, 0, 0));
+            step(1);
+        }
+        return puck;
+    }
     int contacts() {
         int n = 0;
         for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) n += w.dispatcher.getManifoldByIndexInternal(i)->getNumContacts();
@@ -96,27 +108,15 @@ TEST_CASE("a friction row with slip creeps at v = slip F", "[engine][contact]") 
     // v = slip F / 4. Without slip it does not move.
     for (double slip : {0.02, 0.005}) {
         Bench b(slip, 2.0);
-        btTransform pose = snake::yaw_pose(0, 0, 0.02, 0.3);
-        btRigidBody* puck = b.cylinder(b.w.make_shape<btCylinderShapeZ>(btVector3(0.05, 0.05, 0.02)), 1.0, pose);
-        b.step(200);  // settle on the soft ground
         const double F = 2.0;  // N, against mu N = 19.6 N
-        for (int i = 0; i < 300; ++i) {
-            puck->applyCentralForce(btVector3(F, 0, 0));
-            b.step(1);
-        }
+        btRigidBody* puck = b.pushed_puck(F, 200, 300);  // settled on the soft ground, then pushed
         INFO("slip " << slip);
         CHECK(b.contacts() == 4);
         CHECK(puck->getLinearVelocity().x() == Approx(slip * F / 4).epsilon(0.02));
         CHECK(std::fabs(puck->getLinearVelocity().y()) < 1e-3 * slip * F / 4);
     }
     Bench rigid(0.0, 2.0);
-    btRigidBody* puck = rigid.cylinder(rigid.w.make_shape<btCylinderShapeZ>(btVector3(0.05, 0.05, 0.02)), 1.0,
-                                       snake::yaw_pose(0, 0, 0.02, 0.3));
-    rigid.step(200);
-    for (int i = 0; i < 300; ++i) {
-        puck->applyCentralForce(btVector3(2.0, 0, 0));
-        rigid.step(1);
-    }
+    btRigidBody* puck = rigid.pushed_puck(2.0, 200, 300);
     CHECK(std::fabs(puck->getLinearVelocity().x()) < 1e-4);
 }
 
@@ -172,13 +172,7 @@ TEST_CASE("warm-started friction rows reach the steady creep at one iteration", 
     // leaves the four rows' coupling unsolved and the creep is far off.
     auto creep = [](double warm) {
         Bench b(0.02, 2.0, 1, warm);
-        btRigidBody* puck = b.cylinder(b.w.make_shape<btCylinderShapeZ>(btVector3(0.05, 0.05, 0.02)), 1.0,
-                                       snake::yaw_pose(0, 0, 0.02, 0.3));
-        b.step(300);
-        for (int i = 0; i < 600; ++i) {
-            puck->applyCentralForce(btVector3(2.0, 0, 0));
-            b.step(1);
-        }
+        btRigidBody* puck = b.pushed_puck(2.0, 300, 600);
         CHECK(b.contacts() == 4);
         return puck->getLinearVelocity().x();
     };
