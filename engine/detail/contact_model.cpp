@@ -215,17 +215,15 @@ void CylinderPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* w0
     const int count = cylinder_plane_points(cw->getWorldTransform(), up, radius, half, n, c, points, dist);
 
     // Fresh points every step (the rim's lowest points move around the wheel as it rolls);
-    // each point keeps the warm-start impulse of the same slot from the last step.
-    btScalar warm[kMaxCylinderPoints] = {0, 0, 0, 0, 0};
-    btScalar lateral1[kMaxCylinderPoints] = {0, 0, 0, 0, 0};
-    btScalar lateral2[kMaxCylinderPoints] = {0, 0, 0, 0, 0};
+    // each point keeps the warm-start impulses (normal, both friction rows) of the same slot
+    // from the last step.
+    struct Impulses {
+        btScalar normal = 0, lateral1 = 0, lateral2 = 0;
+    } kept[kMaxCylinderPoints];
     for (int i = 0; i < manifold_->getNumContacts(); ++i) {
         const btManifoldPoint& p = manifold_->getContactPoint(i);
-        if (p.m_index0 >= 0 && p.m_index0 < kMaxCylinderPoints) {
-            warm[p.m_index0] = p.m_appliedImpulse;
-            lateral1[p.m_index0] = p.m_appliedImpulseLateral1;
-            lateral2[p.m_index0] = p.m_appliedImpulseLateral2;
-        }
+        if (p.m_index0 >= 0 && p.m_index0 < kMaxCylinderPoints)
+            kept[p.m_index0] = {p.m_appliedImpulse, p.m_appliedImpulseLateral1, p.m_appliedImpulseLateral2};
     }
     manifold_->clearManifold();
     result->setPersistentManifold(manifold_);
@@ -236,9 +234,9 @@ void CylinderPlaneAlgorithm::processCollision(const btCollisionObjectWrapper* w0
         result->setShapeIdentifiersB(-1, i);
         result->addContactPoint(n, points[i] - dist[i] * n, dist[i]);
         btManifoldPoint& added = manifold_->getContactPoint(manifold_->getNumContacts() - 1);
-        added.m_appliedImpulse = warm[i];
-        added.m_appliedImpulseLateral1 = lateral1[i];
-        added.m_appliedImpulseLateral2 = lateral2[i];
+        added.m_appliedImpulse = kept[i].normal;
+        added.m_appliedImpulseLateral1 = kept[i].lateral1;
+        added.m_appliedImpulseLateral2 = kept[i].lateral2;
     }
 }
 
