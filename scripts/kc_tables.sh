@@ -18,7 +18,7 @@ if [ "${2:-}" = "--quick" ] || [ "${1:-}" = "--quick" ]; then
 fi
 OUT=${OUT:-docs/kc}
 mkdir -p "$OUT"
-BIN=build/sweeps/snakesweep
+BIN=${SNAKESWEEP_BIN:-build/sweeps/snakesweep}
 table() {  # name, then the kc arguments
   local name=$1; shift
   echo "kc_tables: $name ($*)" >&2

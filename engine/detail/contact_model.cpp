@@ -1,6 +1,7 @@
 #include "engine/detail/contact_model.hpp"
 
 #include "engine/detail/canonical_order.hpp"
+#include "engine/detail/solver_rows.hpp"
 
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <new>
+#include <type_traits>
 
 namespace snake {
 
@@ -110,6 +112,7 @@ btScalar SlipSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, in
                 warm(m_tmpSolverContactFrictionConstraintPool[n.m_frictionIndex + 1],
                      warm_start * p->m_appliedImpulseLateral2);
         }
+    inlined_sweep_ = inline_rows && inlined_sweep_applies(info, constraints, numConstraints);
     solved_ids_.clear();
     for (int j = 0; j < numConstraints; ++j) solved_ids_.push_back(constraints[j]->getUserConstraintId());
     if (warm_start > 0) {
@@ -128,6 +131,58 @@ btScalar SlipSolver::solveGroupCacheFriendlySetup(btCollisionObject** bodies, in
         }
     }
     return r;
+}
+
+bool SlipSolver::inlined_sweep_applies(const btContactSolverInfo& info, btTypedConstraint** constraints,
+                                       int numConstraints) const {
+    if (info.m_solverMode & (SOLVER_RANDMIZE_ORDER | SOLVER_INTERLEAVE_CONTACT_AND_FRICTION_CONSTRAINTS)) return false;
+    if (m_tmpSolverContactRollingFrictionConstraintPool.size() > 0) return false;
+    for (int j = 0; j < numConstraints; ++j) {
+        const btTypedConstraintType t = constraints[j]->getConstraintType();
+        if (t != HINGE_CONSTRAINT_TYPE && t != D6_SPRING_2_CONSTRAINT_TYPE) return false;
+    }
+    const btVector3 one(1, 1, 1);
+    for (int i = 0; i < m_tmpSolverBodyPool.size(); ++i) {
+        const btSolverBody& b = m_tmpSolverBodyPool[i];
+        if (b.m_originalBody && !(b.m_linearFactor == one && b.m_angularFactor == one)) return false;
+    }
+    return true;
+}
+
+btScalar SlipSolver::solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                          btPersistentManifold** manifolds, int numManifolds,
+                                          btTypedConstraint** constraints, int numConstraints,
+                                          const btContactSolverInfo& info, btIDebugDraw* debugDrawer) {
+    if (!inlined_sweep_)
+        return btSequentialImpulseConstraintSolver::solveSingleIteration(
+            iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
+    btScalar residual = 0;  // the largest squared row residual, as Bullet's sweep returns it
+    auto row = [&](auto lower_only, btSolverConstraint& c) {
+        const double r = detail::solve_row<decltype(lower_only)::value>(m_tmpSolverBodyPool[c.m_solverBodyIdA],
+                                                                         m_tmpSolverBodyPool[c.m_solverBodyIdB], c);
+        residual = btMax(residual, r * r);
+    };
+    using Generic = std::false_type;
+    using LowerOnly = std::true_type;
+    for (int j = 0; j < m_tmpSolverNonContactConstraintPool.size(); ++j) {
+        btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[m_orderNonContactConstraintPool[j]];
+        if (iteration < c.m_overrideNumSolverIterations) row(Generic{}, c);
+    }
+    if (iteration < info.m_numIterations) {
+        // (Bullet calls each constraint's solveConstraintObsolete here: empty for both types.)
+        for (int j = 0; j < m_tmpSolverContactConstraintPool.size(); ++j)
+            row(LowerOnly{}, m_tmpSolverContactConstraintPool[m_orderTmpConstraintPool[j]]);
+        for (int j = 0; j < m_tmpSolverContactFrictionConstraintPool.size(); ++j) {
+            btSolverConstraint& c = m_tmpSolverContactFrictionConstraintPool[m_orderFrictionConstraintPool[j]];
+            const double normal = m_tmpSolverContactConstraintPool[c.m_frictionIndex].m_appliedImpulse;
+            if (normal > 0) {
+                c.m_lowerLimit = -(c.m_friction * normal);
+                c.m_upperLimit = c.m_friction * normal;
+                row(Generic{}, c);
+            }
+        }
+    }
+    return residual;
 }
 
 btScalar SlipSolver::solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies,

@@ -52,6 +52,12 @@
 //    0.9 and above with 2-10 iterations (the warm impulse carries last step's position
 //    correction, which few sweeps cannot take back); the train (the wheels hinged at their
 //    centres) is stable at factor 1 down to 2 iterations (docs/convergence.md).
+// 7. The sweeps (SlipSolver::solveSingleIteration): Bullet's order (joint rows, contact
+//    normals, friction rows with their bounds from the normal's impulse), each row updated by
+//    an inlined copy of Bullet's scalar row update (solver_rows.hpp), the same to the last
+//    bit. Used where that equivalence holds (fixed order, no interleaving, no rolling
+//    friction, unit linear and angular factors, only hinge and 6-dof-spring constraints,
+//    whose per-iteration callback is empty); otherwise Bullet's own sweep runs.
 #pragma once
 
 #include <btBulletCollisionCommon.h>
@@ -94,6 +100,11 @@ public:
     /// The last step's solver rows of every constraint, by user constraint id: kJointRowValues
     /// numbers per row (its impulse, N s or N m s, and its direction); empty: no rows.
     std::vector<std::vector<double>> joint_impulses;
+    /// Whether the sweeps use the inlined row update (see 7. above) where it applies; false:
+    /// always Bullet's own sweep (the same numbers, slower; for the test of that equivalence).
+    bool inline_rows = true;
+    /// Whether the last solved group's sweeps were the inlined ones.
+    bool sweeps_inlined() const { return inlined_sweep_; }
 
     /// Sorts manifolds, their points and the constraints (see 4. above), then solves.
     btScalar solveGroup(btCollisionObject** bodies, int numBodies, btPersistentManifold** manifolds, int numManifolds,
@@ -109,11 +120,20 @@ protected:
     /// (which keeps the contact rows' impulses in their manifold points).
     btScalar solveGroupCacheFriendlyFinish(btCollisionObject** bodies, int numBodies,
                                            const btContactSolverInfo& info) override;
+    /// One Gauss-Seidel sweep over every row (see 7. above).
+    btScalar solveSingleIteration(int iteration, btCollisionObject** bodies, int numBodies,
+                                  btPersistentManifold** manifolds, int numManifolds, btTypedConstraint** constraints,
+                                  int numConstraints, const btContactSolverInfo& info,
+                                  btIDebugDraw* debugDrawer) override;
 
 private:
+    bool inlined_sweep_applies(const btContactSolverInfo& info, btTypedConstraint** constraints,
+                               int numConstraints) const;
+
     std::vector<btPersistentManifold*> sorted_manifolds_;  // scratch of solveGroup
     std::vector<btTypedConstraint*> sorted_constraints_;
     std::vector<int> solved_ids_;  // user ids of the constraints of the group being solved
+    bool inlined_sweep_ = false;   // whether solveSingleIteration's own sweep applies (7.)
 };
 
 /// Cylinder against a static plane: the lowest point of each rim edge (see above).

@@ -2,16 +2,20 @@
 // values: a friction row with slip creeps at v = slip F; a cylinder touches a plane at the
 // lowest point of each rim edge; two rim contacts resist a wheel's spin about the normal; the
 // ground answers a drive torque in the step it is applied; warm-started friction and joint
-// rows reach the exact steady state at one solver iteration.
+// rows reach the exact steady state at one solver iteration; the inlined sweeps equal Bullet's.
 #include "engine/detail/bullet_world.hpp"
 #include "engine/detail/contact_model.hpp"
+#include "engine/detail/train_builder.hpp"
 #include "engine/simulation.hpp"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <memory>
+#include <utility>
+#include <vector>
 
 using snake::World;
 
@@ -218,4 +222,59 @@ TEST_CASE("warm-started joint rows hold a cantilever at two iterations", "[engin
     CHECK(warm_load == Approx(9.8 * 0.001).epsilon(1e-6));  // the row carries m g dt
     CHECK(std::fabs(warm_sag) < 1e-9);
     CHECK(cold_sag > 1e-5);
+}
+
+TEST_CASE("the inlined sweeps give the numbers of Bullet's own sweeps to the last bit", "[engine][contact]") {
+    // A 3-car train on the soft, slipping ground, its wheels driven at different torques (it
+    // turns, so the yaw stops engage) into a loose box: every kind of row (wheel hinges, the
+    // car joints' soft rows and stops, contact normals, slipping friction on the ground and
+    // on the box). Run once with SlipSolver's inlined row update and once with Bullet's own
+    // sweep; every body's pose and velocity must agree in every bit.
+    auto run = [](bool inline_rows, int& inlined_steps) {
+        Bench b(0.02, 0.64, 10, 1.0);
+        b.w.solver.inline_rows = inline_rows;
+        snake::SimSpec spec;
+        spec.cars = 3;
+        const snake::Train t = snake::build_train(b.w, spec, 0, 0, 0);
+        auto* box = b.w.make_shape<btBoxShape>(btVector3(0.05, 0.05, 0.05));
+        btVector3 inertia;
+        box->calculateLocalInertia(0.2, inertia);
+        b.w.add_body(box, 0.2, inertia, snake::yaw_pose(0.4, 0.02, 0.05, 0.3), snake::kGroupProps,
+                     snake::kGroupStatic | snake::kGroupTrain | snake::kGroupProps);
+        inlined_steps = 0;
+        for (int i = 0; i < 3000; ++i) {
+            for (std::size_t w = 0; w < t.wheels.size(); ++w) {
+                const btMatrix3x3& basis = t.bodies[w / 2]->getWorldTransform().getBasis();
+                const btVector3 axle(basis[0][1], basis[1][1], basis[2][1]);
+                const double torque = (w % 2 ? 0.004 : 0.010) * (1 + 0.5 * std::sin(0.01 * i + w));  // N m
+                t.wheels[w]->applyTorque(torque * axle);
+                t.bodies[w / 2]->applyTorque(-torque * axle);
+            }
+            b.step(1);
+            inlined_steps += b.w.solver.sweeps_inlined();
+        }
+        std::vector<double> state;
+        for (int i = 0; i < b.w.dynamics.getNumCollisionObjects(); ++i) {
+            const btRigidBody* body = btRigidBody::upcast(b.w.dynamics.getCollisionObjectArray()[i]);
+            const btTransform& x = body->getWorldTransform();
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 3; ++c) state.push_back(x.getBasis()[r][c]);
+            for (int a = 0; a < 3; ++a) {
+                state.push_back(x.getOrigin()[a]);
+                state.push_back(body->getLinearVelocity()[a]);
+                state.push_back(body->getAngularVelocity()[a]);
+            }
+        }
+        return std::make_pair(state, t.bodies[0]->getCenterOfMassPosition());
+    };
+    int inlined = 0, own = 0;
+    const auto [fast, head] = run(true, inlined);
+    const auto [reference, head_reference] = run(false, own);
+    INFO("head at " << head.x() << ", " << head.y() << " m");
+    CHECK(inlined == 3000);  // the inlined sweep applies to every step of this world
+    CHECK(own == 0);
+    CHECK(head.x() > 0.3);   // the train moved into the box and turned
+    CHECK(std::fabs(head.y()) > 0.01);
+    REQUIRE(fast.size() == reference.size());
+    CHECK(std::memcmp(fast.data(), reference.data(), fast.size() * sizeof(double)) == 0);
 }
