@@ -1,6 +1,9 @@
 #include "engine/detail/bullet_world.hpp"
 
 #include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
+#include <BulletCollision/CollisionShapes/btCylinderShape.h>
+
+#include <cmath>
 
 namespace snake {
 
@@ -11,6 +14,24 @@ namespace {
 /// would be dropped by the manifold's refresh): skip their narrowphase (convex-convex GJK),
 /// which took about a fifth of a step although such contacts are rare. Pairs closer than
 /// that get Bullet's default treatment, so a contact is found exactly as before.
+/// A sphere about `centre` (shape frame) that holds the shape with its margin, m. For a
+/// cylinder the tight one, sqrt(radius^2 + (height / 2)^2): Bullet's getBoundingSphere takes
+/// the corners of the shape's box, too wide by a factor up to sqrt(2) (a car body's 0.119 m
+/// for its 0.085 m), which let every wheel's pair with the next car's body through to GJK.
+double bounding_radius(const btCollisionShape* shape, btVector3& centre) {
+    if (shape->getShapeType() == CYLINDER_SHAPE_PROXYTYPE) {
+        const auto* cylinder = static_cast<const btCylinderShape*>(shape);
+        const btVector3 half = cylinder->getHalfExtentsWithMargin();  // the core plus its margin
+        const int up = cylinder->getUpAxis();
+        centre.setZero();
+        const double radial = half[(up + 1) % 3], axial = half[up];
+        return std::sqrt(radial * radial + axial * axial);
+    }
+    btScalar r;
+    shape->getBoundingSphere(centre, r);
+    return r;
+}
+
 void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, const btDispatcherInfo& info) {
     const btBroadphaseProxy* p0 = pair.m_pProxy0;
     const btBroadphaseProxy* p1 = pair.m_pProxy1;
@@ -18,9 +39,8 @@ void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, co
         const auto* a = static_cast<const btCollisionObject*>(p0->m_clientObject);
         const auto* b = static_cast<const btCollisionObject*>(p1->m_clientObject);
         btVector3 ca, cb;
-        btScalar ra, rb;
-        a->getCollisionShape()->getBoundingSphere(ca, ra);
-        b->getCollisionShape()->getBoundingSphere(cb, rb);
+        const double ra = bounding_radius(a->getCollisionShape(), ca);
+        const double rb = bounding_radius(b->getCollisionShape(), cb);
         const btVector3 d = a->getWorldTransform() * ca - b->getWorldTransform() * cb;
         const btScalar reach = ra + rb + 2 * gContactBreakingThreshold;
         if (d.length2() > reach * reach) {
