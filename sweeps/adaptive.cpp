@@ -49,10 +49,21 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
     SweepOptions lo = o;
     lo.final_pass = false;
     std::size_t ran = 0;  // runs asked for so far
+    auto add = [&r](const SweepResult& level) {
+        r.total.done += level.done;
+        r.total.failed += level.failed;
+        r.total.wall_seconds += level.wall_seconds;
+        r.total.writer_seconds += level.writer_seconds;
+        r.total.writer_cpu_seconds += level.writer_cpu_seconds;
+        r.total.writer_wait_seconds += level.writer_wait_seconds;
+        r.total.repaired.insert(r.total.repaired.end(), level.repaired.begin(), level.repaired.end());
+        r.total.interrupted = level.interrupted;
+    };
     while (true) {
         if (chosen.size() > ran) {
             lo.only.assign(chosen.begin(), chosen.end());
             r.last = run_sweep(c, lo);
+            add(r.last);
             r.runs_per_level.push_back(chosen.size());
             ran = chosen.size();
             lo.resume = true;  // the next levels add to the file
@@ -72,7 +83,12 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
     lo.only.assign(chosen.begin(), chosen.end());
     lo.final_pass = true;
     lo.progress = false;
+    const std::size_t done_by_levels = r.total.done;
     r.last = run_sweep(c, lo);
+    add(r.last);
+    r.total.planned = chosen.size();
+    // the final pass finds every chosen run: those there at the start and those done above
+    r.total.skipped = r.last.skipped >= done_by_levels ? r.last.skipped - done_by_levels : 0;
     {
         WriterLock lock(o.output);
         out::H5File f = out::H5File::open(o.output, true);

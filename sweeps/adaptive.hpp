@@ -24,6 +24,9 @@ namespace snake {
 struct AdaptiveResult {
     SweepResult last;                        ///< of the last level's sweep (its `interrupted`: the
                                              ///< signal that stopped it, then resumable)
+    /// Over every level: runs done and failed now, wall and writer seconds; `skipped` the chosen
+    /// runs already in the file when the adaptive sweep began (resumed), `planned` all chosen.
+    SweepResult total;
     std::vector<std::size_t> runs_per_level; ///< runs asked for at each level (cumulative)
     std::size_t full = 0;                    ///< runs of the full grid
 };

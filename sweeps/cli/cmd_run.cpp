@@ -152,7 +152,7 @@ CommandRunner add_run_command(CLI::App& app) {
             }
             AdaptiveResult adaptive;
             if (config.adaptive_levels > 0) adaptive = run_adaptive(config, o);
-            const SweepResult r = config.adaptive_levels > 0 ? adaptive.last
+            const SweepResult r = config.adaptive_levels > 0 ? adaptive.total
                                   : ranks                    ? run_sweep_mpi(config, o, *mpi)
                                                              : run_sweep(config, o);
             if (config.adaptive_levels > 0 && !args->quiet && !r.interrupted) {

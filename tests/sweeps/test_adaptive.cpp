@@ -64,6 +64,12 @@ TEST_CASE("an adaptive sweep runs a subset of the full grid whose runs equal the
     REQUIRE(r.last.interrupted == 0);
     REQUIRE_FALSE(r.runs_per_level.empty());
     CHECK(r.full == 15);
+    // the totals over every level (what `run` reports), not the final pass's (nothing to run)
+    CHECK(r.total.done == r.runs_per_level.back());
+    CHECK(r.total.skipped == 0);
+    CHECK(r.total.planned == r.runs_per_level.back());
+    CHECK(r.last.done == 0);
+    CHECK(r.total.wall_seconds > r.last.wall_seconds);
     o.output = snake_test::tmp("adaptive_full.h5");
     snake::run_sweep(full, o);
     std::vector<std::string> ids;
@@ -93,6 +99,8 @@ TEST_CASE("an adaptive sweep runs a subset of the full grid whose runs equal the
     o.resume = true;
     const auto again = snake::run_adaptive(ad, o);
     CHECK(again.last.done == 0);
+    CHECK(again.total.done == 0);
+    CHECK(again.total.skipped == ids.size());
     CHECK(snake::out::H5File::open(o.output, false).run_ids() == ids);
 }
 
