@@ -84,6 +84,8 @@ def main():
                    fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
     print(f"{WHO}: adaptive {na} runs, full {nf} runs ({100 * (1 - na / nf):.0f} % saved); "
           f"{int(wrong.sum())} of {wrong.size} cells filled wrong")
+    for r, c in np.argwhere(wrong):
+        print(f"{WHO}:   ({a.x}, {a.y}) = ({xs[c]:.3g}, {ys[r]:.3g}): filled {fa[r, c]}, full grid {gf[r, c]}")
     save_and_count(fig, a.output, WHO, dpi=110)
 
 
