@@ -78,10 +78,11 @@ std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int 
 }
 
 double estimated_core_seconds(const SimSpec& spec) {
-    // bench_engine at 1 ms (docs/benchmarks.md): about (0.5 + 10.7 cars) microseconds per
-    // step at 15 solver iterations, of which about 60 % grow with the iterations.
+    // bench_engine (docs/benchmarks.md, 2026-12-20): about (0.6 + 6.9 cars) microseconds per
+    // step at 10 solver iterations, at 1, 2 and 4 ms alike, of which about 45 % grow with the
+    // iterations.
     const double per_step =
-        (0.5 + 10.7 * spec.cars) * 1e-6 * (0.4 + 0.6 * spec.numerics.solver_iterations / 15.0);
+        (0.6 + 6.9 * spec.cars) * 1e-6 * (0.55 + 0.45 * spec.numerics.solver_iterations / 10.0);
     return spec.numerics.duration / spec.numerics.dt * per_step;
 }
 

@@ -28,7 +28,7 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
     // The summary lists finished runs; a group without a row is the trace of a writer
     // killed mid-run, and is removed.
     std::set<std::int64_t> done;
-    rows_ = file_.read_summary();
+    std::vector<out::Row> rows = file_.read_summary();
     // A labelled file (snakesweep classify) has label columns after the run's own: drop
     // them while runs are added; classify labels the completed file again.
     const std::vector<out::Column> own = summary_columns(), have = file_.summary_columns();
@@ -36,15 +36,15 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
         bool prefix = have.size() > own.size();
         for (std::size_t i = 0; prefix && i < own.size(); ++i) prefix = have[i].name == own[i].name;
         if (!prefix) throw SweepError(o.output + ": its /summary has other columns than this program writes");
-        for (out::Row& r : rows_) r.resize(own.size());
-        file_.rewrite_summary(own, rows_);
+        for (out::Row& r : rows) r.resize(own.size());
+        file_.rewrite_summary(own, rows);
     }
     // Every run is checked before it is trusted: its group exists, says it is this run of
     // this config, and its datasets read back to its data hash. A run that fails is removed
     // and simulated again.
     const std::string config_hash = c.hash_hex();
     std::vector<out::Row> trusted;
-    for (out::Row& r : rows_) {
+    for (out::Row& r : rows) {
         const std::int64_t id = std::get<std::int64_t>(r[0]);
         const std::string g = run_group_name(id);
         std::string why = file_.verify_run(g);
@@ -65,8 +65,7 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
         done.insert(id);
         trusted.push_back(std::move(r));
     }
-    if (trusted.size() != rows_.size()) file_.replace_summary(trusted);
-    rows_ = std::move(trusted);
+    if (trusted.size() != rows.size()) file_.replace_summary(trusted);
     for (const std::string& g : file_.run_ids())
         if (!done.count(std::stoll(g))) file_.delete_run(g);
     file_.flush();
@@ -89,7 +88,6 @@ void SweepWriter::write(const FinishedRun& run) {
     file_.append_summary({run.row});
     // One atomic commit per run; deferred (not waited for) while a reader has the file open.
     file_.flush(false);
-    rows_.push_back(run.row);
     ++result_.done;
     if (run.failed) ++result_.failed;
     result_.writer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -103,10 +101,13 @@ double SweepWriter::thread_cpu_seconds() {
 }
 
 void SweepWriter::finish() {
-    std::sort(rows_.begin(), rows_.end(), [](const out::Row& a, const out::Row& b) {
+    // The rows are read back from the file rather than kept: the writer's memory does not
+    // grow with the runs (a summary row is a few kB), only this last step's does.
+    std::vector<out::Row> rows = file_.read_summary();
+    std::sort(rows.begin(), rows.end(), [](const out::Row& a, const out::Row& b) {
         return std::get<std::int64_t>(a[0]) < std::get<std::int64_t>(b[0]);
     });
-    file_.replace_summary(rows_);
+    file_.replace_summary(rows);
     if (final_pass_) file_.set_attr("/", "complete", std::int64_t{1});
     file_.flush();
 }

@@ -36,7 +36,6 @@ public:
 private:
     WriterLock lock_;  ///< taken before the file is opened, held until the writer is gone
     out::H5File file_;
-    std::vector<out::Row> rows_;
     std::vector<std::size_t> pending_;
     SweepResult result_;
     bool final_pass_ = true;

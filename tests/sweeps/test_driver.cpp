@@ -235,19 +235,29 @@ TEST_CASE("the writer's memory stays bounded over many runs", "[sweep]") {
             if (l.rfind("VmRSS:", 0) == 0) return std::stol(l.substr(6));
         return 0L;
     };
-    // 300 tiny runs: neither HDF5's metadata cache (capped at 4 MB by the atomic driver's
-    // access list; 32 MB by default) nor the driver's pending commit may grow with them
-    const auto c = snake::parse_config("[fixed]\ncars = 1\nduration = 0.02\ntransient = 0.01\n[vary]\nseed = {from = 0, to = 299, step = 1}\n",
-                                       "many.toml");
-    REQUIRE(c.run_count() == 300);
-    snake::run_sweep(snake::parse_config("[fixed]\ncars = 1\nduration = 0.02\ntransient = 0.01\n", "warm.toml"),
-                     options(tmp("warm.h5"), 1));  // warm up the libraries' one-time allocations
+    // Tiny runs: neither HDF5's metadata cache (capped at 4 MB by the atomic driver's access
+    // list; 32 MB by default) nor the driver's pending commit nor the writer's list of summary
+    // rows (read back from the file at the end since 2026-12-20; it had kept every row, a few
+    // kB each) may grow with them. A first sweep of 300 pays the one-time costs (the
+    // libraries' allocations, both threads' malloc arenas: about 43 MB, the same after 300 or
+    // 900 runs); a second sweep of 1200 into another file then adds about 6 MB (its own HDF5
+    // caches), whatever its length (6.3 MB after 2400 runs; 11.6 MB with every row kept).
+    auto many = [](int n) {
+        return snake::parse_config("[fixed]\ncars = 1\nduration = 0.02\ntransient = 0.01\n[vary]\nseed = {from = 0, to = " +
+                                       std::to_string(n - 1) + ", step = 1}\n",
+                                   "many.toml");
+    };
+    const long start = rss_kb();
+    const auto first = snake::run_sweep(many(300), options(tmp("many300.h5"), 2));
     const long before = rss_kb();
-    const auto r = snake::run_sweep(c, options(tmp("many.h5"), 2));
+    const auto r = snake::run_sweep(many(1200), options(tmp("many1200.h5"), 2));
     const long grown = rss_kb() - before;
-    INFO("resident memory grew by " << grown << " kB over " << r.done << " runs");
-    CHECK(r.done == 300);
-    CHECK(grown < 40000);
+    INFO("resident memory grew by " << before - start << " kB over the first " << first.done << " runs, then by "
+                                    << grown << " kB over " << r.done << " more");
+    CHECK(first.done == 300);
+    CHECK(r.done == 1200);
+    CHECK(before - start < 80000);  // the one-time costs
+    CHECK(grown < 12000);           // a leak of 10 kB per run would show
 }
 
 TEST_CASE("SIGINT and SIGTERM stop a sweep cleanly: exit 130 or 143 and --resume completes it", "[sweep][kill]") {
