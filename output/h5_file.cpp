@@ -1,6 +1,7 @@
 #include "output/h5_file.hpp"
 
 #include "output/atomic_file.hpp"
+#include "output/chunk_pack.hpp"
 #include "output/h5_atomic_driver.hpp"
 
 #include <hdf5.h>
@@ -253,17 +254,28 @@ void H5File::write_run(const RunData& run) {
         Hid space(H5Screate_simple(rank, dims, nullptr), H5Sclose, "create dataspace");
         Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create property list");
         const bool empty = a.rows * a.cols == 0;
+        const hsize_t per = chunk_rows(a);
         if (!empty) {
-            hsize_t chunk[2] = {std::min<hsize_t>(a.rows, std::max<hsize_t>(1, 16384 / std::max<hsize_t>(1, a.cols))),
-                                a.cols};
+            hsize_t chunk[2] = {per, a.cols};
             check(H5Pset_chunk(dcpl, rank, chunk), "chunk " + a.name);
             check(H5Pset_shuffle(dcpl), "shuffle " + a.name);
-            check(H5Pset_deflate(dcpl, 4), "compress " + a.name);
+            check(H5Pset_deflate(dcpl, kDeflateLevel), "compress " + a.name);
         }
         const hid_t file_type = a.float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
         Hid ds(H5Dcreate2(g, a.name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
                "create dataset " + a.name);
-        if (!empty) check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()), "write " + a.name);
+        if (!empty && a.packed.empty()) {
+            check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()), "write " + a.name);
+        } else if (!empty) {  // compressed already (chunk_pack.hpp): placed as they are
+            if (a.packed.size() != (a.rows + per - 1) / per)
+                throw H5Error("run " + run.id + ": " + a.name + " has " + std::to_string(a.packed.size()) +
+                              " packed chunks for " + std::to_string(a.rows) + " rows");
+            for (std::size_t c = 0; c < a.packed.size(); ++c) {
+                const hsize_t offset[2] = {c * per, 0};
+                check(H5Dwrite_chunk(ds, H5P_DEFAULT, 0, offset, a.packed[c].size(), a.packed[c].data()),
+                      "write chunk of " + a.name);
+            }
+        }
         if (!a.units.empty()) write_attr(ds, "units", a.units);
         if (!a.description.empty()) write_attr(ds, "description", a.description);
         if (!a.column_names.empty()) {

@@ -22,6 +22,9 @@ struct Array {
     std::string units;         ///< written as attribute "units"
     std::string description;   ///< written as attribute "description"
     std::vector<std::string> column_names;  ///< optional, attribute "columns"
+    /// The dataset's chunks as stored (shuffled, deflated: output/chunk_pack.hpp), made by the
+    /// run's thread so that the writer only places them; empty: the writer compresses `data`.
+    std::vector<std::vector<unsigned char>> packed = {};
 };
 
 struct RunData {

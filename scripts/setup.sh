@@ -5,7 +5,7 @@ set -euo pipefail
 
 PACKAGES=(
   build-essential cmake pkg-config
-  libbullet-dev libeigen3-dev libhdf5-dev hdf5-tools libfftw3-dev
+  libbullet-dev libeigen3-dev libhdf5-dev hdf5-tools libfftw3-dev zlib1g-dev
   catch2 libtomlplusplus-dev libcli11-dev libnanoflann-dev libboost-dev
   libopenmpi-dev openmpi-bin
   python3 python3-numpy python3-h5py python3-matplotlib python3-pil python3-pandas python3-xarray

@@ -1,6 +1,7 @@
 #include "sweeps/finished_run.hpp"
 
 #include "engine/simulation.hpp"
+#include "output/chunk_pack.hpp"
 #include "sweeps/model_tests.hpp"
 #include "sweeps/run_to_h5.hpp"
 
@@ -31,6 +32,7 @@ FinishedRun simulate_run(const SweepConfig& c, std::size_t id) {
     }
     run.data.attrs["run_id"] = sid;  // what --resume checks a group against (sweep_writer.cpp)
     run.data.attrs["config_hash"] = c.hash_hex();
+    out::pack_arrays(run.data);  // the deflate here, in parallel, not in the one writer
     return run;
 }
 
@@ -74,6 +76,13 @@ public:
         pos_ += n;
         return s;
     }
+    std::vector<unsigned char> bytes(std::size_t n) {
+        need(n);
+        std::vector<unsigned char> v(b_.begin() + static_cast<std::ptrdiff_t>(pos_),
+                                     b_.begin() + static_cast<std::ptrdiff_t>(pos_ + n));
+        pos_ += n;
+        return v;
+    }
     out::AttrValue value() {
         switch (pod<std::uint8_t>()) {
             case 0: return pod<double>();
@@ -112,6 +121,11 @@ std::vector<char> serialize(const FinishedRun& r) {
         w.pod<std::uint64_t>(a.data.size());
         const char* p = reinterpret_cast<const char*>(a.data.data());
         w.buf.insert(w.buf.end(), p, p + a.data.size() * sizeof(double));
+        w.pod<std::uint64_t>(a.packed.size());
+        for (const auto& chunk : a.packed) {
+            w.pod<std::uint64_t>(chunk.size());
+            w.buf.insert(w.buf.end(), chunk.begin(), chunk.end());
+        }
     }
     w.pod<std::uint64_t>(r.data.attrs.size());
     for (const auto& [k, v] : r.data.attrs) {
@@ -143,6 +157,8 @@ FinishedRun deserialize(const std::vector<char>& bytes) {
         const auto nd = rd.pod<std::uint64_t>();
         a.data.resize(nd);
         for (std::uint64_t d = 0; d < nd; ++d) a.data[d] = rd.pod<double>();
+        const auto np = rd.pod<std::uint64_t>();
+        for (std::uint64_t c = 0; c < np; ++c) a.packed.push_back(rd.bytes(rd.pod<std::uint64_t>()));
         r.data.arrays.push_back(std::move(a));
     }
     const auto nattr = rd.pod<std::uint64_t>();
