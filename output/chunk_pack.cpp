@@ -11,22 +11,18 @@ namespace snake::out {
 
 namespace {
 
-/// The value v in the file's little-endian layout, `size` bytes (4: float32, 8: float64).
+/// The value v in the file's little-endian layout at `out` (4 bytes: float32, 8: float64).
 void put_value(double v, bool float32, unsigned char* out) {
-    unsigned char bytes[8];
-    std::size_t size = 8;
     if (float32) {
         const float f = static_cast<float>(v);
         std::uint32_t u;
         std::memcpy(&u, &f, 4);
-        for (int b = 0; b < 4; ++b) bytes[b] = static_cast<unsigned char>(u >> (8 * b));
-        size = 4;
+        for (int b = 0; b < 4; ++b) out[b] = static_cast<unsigned char>(u >> (8 * b));
     } else {
         std::uint64_t u;
         std::memcpy(&u, &v, 8);
-        for (int b = 0; b < 8; ++b) bytes[b] = static_cast<unsigned char>(u >> (8 * b));
+        for (int b = 0; b < 8; ++b) out[b] = static_cast<unsigned char>(u >> (8 * b));
     }
-    std::memcpy(out, bytes, size);
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 #include <algorithm>
 #include <cmath>
 #include <new>
-#include <type_traits>
 
 namespace snake {
 
@@ -157,28 +156,22 @@ btScalar SlipSolver::solveSingleIteration(int iteration, btCollisionObject** bod
         return btSequentialImpulseConstraintSolver::solveSingleIteration(
             iteration, bodies, numBodies, manifolds, numManifolds, constraints, numConstraints, info, debugDrawer);
     btScalar residual = 0;  // the largest squared row residual, as Bullet's sweep returns it
-    auto row = [&](auto lower_only, btSolverConstraint& c) {
-        const double r = detail::solve_row<decltype(lower_only)::value>(m_tmpSolverBodyPool[c.m_solverBodyIdA],
-                                                                         m_tmpSolverBodyPool[c.m_solverBodyIdB], c);
-        residual = btMax(residual, r * r);
-    };
-    using Generic = std::false_type;
-    using LowerOnly = std::true_type;
+    auto keep = [&residual](double r) { residual = btMax(residual, r * r); };
     for (int j = 0; j < m_tmpSolverNonContactConstraintPool.size(); ++j) {
         btSolverConstraint& c = m_tmpSolverNonContactConstraintPool[m_orderNonContactConstraintPool[j]];
-        if (iteration < c.m_overrideNumSolverIterations) row(Generic{}, c);
+        if (iteration < c.m_overrideNumSolverIterations) keep(detail::solve_row<false>(m_tmpSolverBodyPool, c));
     }
     if (iteration < info.m_numIterations) {
         // (Bullet calls each constraint's solveConstraintObsolete here: empty for both types.)
         for (int j = 0; j < m_tmpSolverContactConstraintPool.size(); ++j)
-            row(LowerOnly{}, m_tmpSolverContactConstraintPool[m_orderTmpConstraintPool[j]]);
+            keep(detail::solve_row<true>(m_tmpSolverBodyPool, m_tmpSolverContactConstraintPool[m_orderTmpConstraintPool[j]]));
         for (int j = 0; j < m_tmpSolverContactFrictionConstraintPool.size(); ++j) {
             btSolverConstraint& c = m_tmpSolverContactFrictionConstraintPool[m_orderFrictionConstraintPool[j]];
             const double normal = m_tmpSolverContactConstraintPool[c.m_frictionIndex].m_appliedImpulse;
             if (normal > 0) {
                 c.m_lowerLimit = -(c.m_friction * normal);
                 c.m_upperLimit = c.m_friction * normal;
-                row(Generic{}, c);
+                keep(detail::solve_row<false>(m_tmpSolverBodyPool, c));
             }
         }
     }

@@ -19,31 +19,29 @@
 
 #include <BulletDynamics/ConstraintSolver/btSolverBody.h>
 #include <BulletDynamics/ConstraintSolver/btSolverConstraint.h>
+#include <LinearMath/btAlignedObjectArray.h>
 
 namespace snake::detail {
-
-/// a . b over x, y, z, summed in that order (btVector3::dot's order).
-inline double dot3(const btVector3& a, const btVector3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
 /// Adds the row's impulse dp to a body's velocity changes (a static body has none).
 inline void apply_row_impulse(btSolverBody& body, const btVector3& normal, const btVector3& angular, double dp) {
     if (!body.m_originalBody) return;
-    btVector3& dv = body.internalGetDeltaLinearVelocity();
-    btVector3& dw = body.internalGetDeltaAngularVelocity();
-    const btVector3& inv_mass = body.internalGetInvMass();
-    for (int i = 0; i < 3; ++i) dv[i] += normal[i] * inv_mass[i] * dp;
-    for (int i = 0; i < 3; ++i) dw[i] += angular[i] * dp;
+    body.internalGetDeltaLinearVelocity() += normal * body.internalGetInvMass() * dp;
+    body.internalGetDeltaAngularVelocity() += angular * dp;
 }
 
-/// One update of row c between bodies a and b; kLowerOnly: a contact normal (no upper bound).
-/// Returns the impulse change over the row's inverse effective mass (Bullet's residual).
+/// One update of row c between its bodies in `bodies` (the solver's body pool); kLowerOnly:
+/// a contact normal (no upper bound). Returns the impulse change over the row's inverse
+/// effective mass (Bullet's residual).
 template <bool kLowerOnly>
-inline double solve_row(btSolverBody& a, btSolverBody& b, btSolverConstraint& c) {
+inline double solve_row(btAlignedObjectArray<btSolverBody>& bodies, btSolverConstraint& c) {
+    btSolverBody& a = bodies[c.m_solverBodyIdA];
+    btSolverBody& b = bodies[c.m_solverBodyIdB];
     double dp = c.m_rhs - c.m_appliedImpulse * c.m_cfm;
-    const double va = dot3(c.m_contactNormal1, a.internalGetDeltaLinearVelocity()) +
-                      dot3(c.m_relpos1CrossNormal, a.internalGetDeltaAngularVelocity());
-    const double vb = dot3(c.m_contactNormal2, b.internalGetDeltaLinearVelocity()) +
-                      dot3(c.m_relpos2CrossNormal, b.internalGetDeltaAngularVelocity());
+    const double va = c.m_contactNormal1.dot(a.internalGetDeltaLinearVelocity()) +
+                      c.m_relpos1CrossNormal.dot(a.internalGetDeltaAngularVelocity());
+    const double vb = c.m_contactNormal2.dot(b.internalGetDeltaLinearVelocity()) +
+                      c.m_relpos2CrossNormal.dot(b.internalGetDeltaAngularVelocity());
     dp -= va * c.m_jacDiagABInv;
     dp -= vb * c.m_jacDiagABInv;
     const double sum = c.m_appliedImpulse + dp;
