@@ -3,6 +3,7 @@ add_library(snake_output
   chunk_pack.cpp
   h5_atomic_driver.cpp
   h5_file.cpp
+  h5_inspect.cpp
   run_data.cpp
 )
 target_include_directories(snake_output PUBLIC ${PROJECT_SOURCE_DIR})

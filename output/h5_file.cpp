@@ -3,6 +3,7 @@
 #include "output/atomic_file.hpp"
 #include "output/chunk_pack.hpp"
 #include "output/h5_atomic_driver.hpp"
+#include "output/h5_inspect.hpp"
 
 #include <hdf5.h>
 #include <sys/stat.h>
@@ -106,38 +107,6 @@ void write_attr(hid_t obj, const std::string& name, const AttrValue& v) {
     }
 }
 
-AttrValue read_attr(hid_t attr) {
-    Hid type(H5Aget_type(attr), H5Tclose, "read attribute type");
-    const H5T_class_t cls = H5Tget_class(type);
-    if (cls == H5T_FLOAT) {
-        double d = 0;
-        check(H5Aread(attr, H5T_NATIVE_DOUBLE, &d), "read attribute");
-        return d;
-    }
-    if (cls == H5T_INTEGER) {
-        std::int64_t i = 0;
-        check(H5Aread(attr, H5T_NATIVE_INT64, &i), "read attribute");
-        return i;
-    }
-    if (cls == H5T_STRING && H5Tis_variable_str(type) > 0) {
-        char* cstr = nullptr;
-        Hid mem(H5Tcopy(H5T_C_S1), H5Tclose, "create string type");
-        check(H5Tset_size(mem, H5T_VARIABLE), "size string type");
-        check(H5Tset_cset(mem, H5Tget_cset(type)), "set string charset");
-        check(H5Aread(attr, mem, &cstr), "read attribute");
-        std::string s = cstr ? cstr : "";
-        H5free_memory(cstr);
-        return s;
-    }
-    if (cls == H5T_STRING) {
-        std::string s(H5Tget_size(type), '\0');
-        check(H5Aread(attr, type, s.data()), "read attribute");
-        s.resize(std::strlen(s.c_str()));
-        return s;
-    }
-    return std::string("<unsupported attribute type>");
-}
-
 struct Layout {
     std::vector<std::size_t> offsets;
     std::size_t size = 0;
@@ -178,16 +147,37 @@ void create_summary(hid_t f, const std::vector<Column>& columns) {
         if (!c.units.empty()) write_attr(ds, "units." + c.name, c.units);
 }
 
+// The names of a group's links, in name order; `at` names the group for messages.
+std::vector<std::string> link_names(hid_t g, const std::string& at) {
+    H5G_info_t info;
+    if (H5Gget_info(g, &info) < 0) throw H5Error(at + ": cannot list the group");
+    std::vector<std::string> names;
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+        const ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+        if (len < 0 || len > 4096) throw H5Error(at + ": cannot read the name of its link " + std::to_string(i));
+        std::string name(static_cast<std::size_t>(len) + 1, '\0');
+        if (H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT) < 0)
+            throw H5Error(at + ": cannot read the name of its link " + std::to_string(i));
+        name.resize(static_cast<std::size_t>(len));
+        names.push_back(std::move(name));
+    }
+    return names;
+}
+
 }  // namespace
 
-H5File::H5File(long long id, std::string path) : id_(id), path_(std::move(path)) {}
+H5File::H5File(long long id, std::string path, Schema schema)
+    : id_(id), path_(std::move(path)), schema_(std::make_shared<const Schema>(std::move(schema))) {}
 
-H5File::H5File(H5File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)) { o.id_ = -1; }
+H5File::H5File(H5File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)), schema_(std::move(o.schema_)) {
+    o.id_ = -1;
+}
 H5File& H5File::operator=(H5File&& o) noexcept {
     if (this != &o) {
         close();
         id_ = o.id_;
         path_ = std::move(o.path_);
+        schema_ = std::move(o.schema_);
         o.id_ = -1;
     }
     return *this;
@@ -214,7 +204,7 @@ H5File H5File::create(const std::string& path, const Attrs& root, const std::vec
     return file;
 }
 
-H5File H5File::open(const std::string& path, bool writable) {
+H5File H5File::open(const std::string& path, bool writable, const Schema& schema) {
     quiet_hdf5();
     if (!file_exists(path)) throw H5Error(path + ": no such file");
     // A hot journal (a writer killed inside a commit) is rolled back before the signature
@@ -231,9 +221,20 @@ H5File H5File::open(const std::string& path, bool writable) {
     Hid fapl(atomic_fapl(), H5Pclose, "create file access list");
     const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl);
     if (f < 0) throw H5Error(why("cannot open HDF5 file " + path) + (writable ? " for writing" : ""));
-    H5File file(f, path);
+    H5File file(f, path, schema);
     if (H5Aexists(f, "format_version") <= 0 || H5Lexists(f, "summary", H5P_DEFAULT) <= 0)
         throw H5Error(path + " is not a snakesweep file (no format_version or /summary)");
+    // The format's invariants before any caller relies on them: every root attribute,
+    // format_version an integer, /summary's type (and so its run_id column), /runs a group.
+    const Attrs root = file.root_attrs();
+    if (!std::holds_alternative<std::int64_t>(root.at("format_version")))
+        throw H5Error(file.where("/") + " attribute 'format_version': expected a scalar integer");
+    file.summary_columns();
+    if (H5Lexists(f, "runs", H5P_DEFAULT) > 0) {
+        H5O_info_t info;
+        if (H5Oget_info_by_name(f, "runs", &info, H5P_DEFAULT) < 0 || info.type != H5O_TYPE_GROUP)
+            throw H5Error(file.where("/runs") + ": expected a group");
+    }
     return file;
 }
 
@@ -290,26 +291,20 @@ std::string H5File::verify_run(const std::string& id) const {
     const hid_t f = static_cast<hid_t>(id_);
     const std::string gpath = "runs/" + id;
     if (H5Lexists(f, gpath.c_str(), H5P_DEFAULT) <= 0) return "no group " + gpath;
-    const std::string want = string_attr(attrs(gpath), "data_hash");
-    if (want.empty()) return {};
-    Hid g(H5Gopen2(f, gpath.c_str(), H5P_DEFAULT), H5Gclose, "open " + gpath);
-    H5G_info_t info;
-    check(H5Gget_info(g, &info), "inspect " + gpath);
+    std::string want;
     std::vector<Array> arrays;
-    for (hsize_t i = 0; i < info.nlinks; ++i) {
-        const ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-        if (len < 0) return "cannot list " + gpath;
-        std::string name(static_cast<std::size_t>(len) + 1, '\0');
-        H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
-        name.resize(static_cast<std::size_t>(len));
-        Array a;
-        a.name = name;
-        try {
+    try {  // a damaged group is a run to simulate again, not a reason to stop
+        want = string_attr(attrs(gpath), "data_hash");
+        if (want.empty()) return {};
+        Hid g(H5Gopen2(f, gpath.c_str(), H5P_DEFAULT), H5Gclose, "open " + gpath);
+        for (const std::string& name : link_names(g, where(gpath))) {
+            Array a;
+            a.name = name;
             a.data = read_array(gpath + "/" + name, &a.rows, &a.cols);
-        } catch (const H5Error& e) {
-            return e.what();
+            arrays.push_back(std::move(a));
         }
-        arrays.push_back(std::move(a));
+    } catch (const H5Error& e) {
+        return e.what();
     }
     const std::string got = stored_data_hash(arrays);
     return got == want ? std::string() : gpath + ": its data hash " + got + " is not the recorded " + want;
@@ -323,22 +318,78 @@ bool H5File::has_run_dataset(const std::string& id, const std::string& name) con
     return has_run(id) && H5Lexists(static_cast<hid_t>(id_), ("runs/" + id + "/" + name).c_str(), H5P_DEFAULT) > 0;
 }
 
+std::string H5File::where(const std::string& object_path) const {
+    std::string p = object_path.empty() || object_path[0] != '/' ? "/" + object_path : object_path;
+    return path_ + ": " + p;
+}
+
+void H5File::check_attr(const std::string& at, const std::string& name, const AttrValue& v) const {
+    const Schema::Kind* kind = nullptr;
+    for (const auto& [key, k] : schema_->attrs)
+        if (key == name || (!key.empty() && key.back() == '.' && name.compare(0, key.size(), key) == 0)) kind = &k;
+    if (kind) {
+        const bool ok = *kind == Schema::Kind::string    ? std::holds_alternative<std::string>(v)
+                        : *kind == Schema::Kind::integer ? std::holds_alternative<std::int64_t>(v)
+                                                         : !std::holds_alternative<std::string>(v);
+        const char* want = *kind == Schema::Kind::string ? "a scalar string" : *kind == Schema::Kind::integer
+                                                                                   ? "a scalar integer"
+                                                                                   : "a scalar number";
+        const char* found = std::holds_alternative<std::string>(v) ? "a string" : std::holds_alternative<double>(v)
+                                                                                     ? "a float"
+                                                                                     : "an integer";
+        if (!ok) throw H5Error(at + " attribute '" + name + "': expected " + want + ", found " + found);
+    }
+    const auto b = schema_->bounds.find(name);
+    if (b != schema_->bounds.end())
+        if (const std::int64_t* i = std::get_if<std::int64_t>(&v); i && (*i < b->second.first || *i > b->second.second))
+            throw H5Error(at + " attribute '" + name + "': expected an integer in " + std::to_string(b->second.first) +
+                          ".." + std::to_string(b->second.second) + ", found " + std::to_string(*i));
+}
+
 std::vector<Column> H5File::summary_columns() const {
+    const std::string at = where("/summary");
+    H5O_info_t info;
+    if (H5Oget_info_by_name(static_cast<hid_t>(id_), "summary", &info, H5P_DEFAULT) < 0 || info.type != H5O_TYPE_DATASET)
+        throw H5Error(at + ": expected a dataset (the summary table)");
     Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
     Hid type(H5Dget_type(ds), H5Tclose, "read summary type");
+    Hid space(H5Dget_space(ds), H5Sclose, "read summary space");
+    if (H5Tget_class(type) != H5T_COMPOUND || H5Sget_simple_extent_type(space) != H5S_SIMPLE ||
+        H5Sget_simple_extent_ndims(space) != 1)
+        throw H5Error(at + ": expected a 1-D compound table, found " + inspect::describe(type, space));
     std::vector<Column> cols;
     const int n = H5Tget_nmembers(type);
+    if (n < 1) throw H5Error(at + ": the table has no columns");
     for (int i = 0; i < n; ++i) {
         char* name = H5Tget_member_name(type, static_cast<unsigned>(i));
+        if (!name) throw H5Error(at + ": cannot read the name of column " + std::to_string(i));
         Column c;
         c.name = name;
         H5free_memory(name);
-        const H5T_class_t cls = H5Tget_member_class(type, static_cast<unsigned>(i));
-        c.type = cls == H5T_FLOAT ? Column::Type::f64 : cls == H5T_INTEGER ? Column::Type::i64 : Column::Type::str;
+        Hid mt(H5Tget_member_type(type, static_cast<unsigned>(i)), H5Tclose, "read summary column type");
+        const H5T_class_t cls = H5Tget_class(mt);
+        if (cls == H5T_FLOAT) c.type = Column::Type::f64;
+        else if (cls == H5T_INTEGER) c.type = Column::Type::i64;
+        else if (cls == H5T_STRING && H5Tis_variable_str(mt) <= 0) c.type = Column::Type::str;
+        else
+            throw H5Error(at + ": column '" + c.name + "': expected a float, integer or fixed string column, found a " +
+                          inspect::type_text(mt));
+        if (i == 0 && (c.name != "run_id" || c.type != Column::Type::i64))
+            throw H5Error(at + ": expected an integer run_id as the first column, found '" + c.name + "' (" +
+                          inspect::type_text(mt) + ")");
+        const auto want = schema_->columns.find(c.name);
+        if (want != schema_->columns.end() && want->second != c.type)
+            throw H5Error(at + ": column '" + c.name + "': expected " +
+                          (want->second == Column::Type::str ? "a string" : want->second == Column::Type::i64 ? "an integer"
+                                                                                                              : "a float") +
+                          " column, found a " + inspect::type_text(mt));
         const std::string an = "units." + c.name;
         if (H5Aexists(ds, an.c_str()) > 0) {
             Hid a(H5Aopen(ds, an.c_str(), H5P_DEFAULT), H5Aclose, "open attribute");
-            c.units = std::get<std::string>(read_attr(a));
+            const AttrValue u = inspect::read_attr(a, at + " attribute '" + an + "'");
+            if (!std::holds_alternative<std::string>(u))
+                throw H5Error(at + " attribute '" + an + "': expected a scalar string, found a number");
+            c.units = std::get<std::string>(u);
         }
         cols.push_back(c);
     }
@@ -416,17 +467,20 @@ void H5File::delete_run(const std::string& id) {
     check(H5Ldelete(static_cast<hid_t>(id_), ("runs/" + id).c_str(), H5P_DEFAULT), "delete run " + id);
 }
 
+
 std::vector<std::string> H5File::run_ids() const {
+    if (H5Lexists(static_cast<hid_t>(id_), "runs", H5P_DEFAULT) <= 0) return {};
     Hid g(H5Gopen2(static_cast<hid_t>(id_), "runs", H5P_DEFAULT), H5Gclose, "open /runs");
-    H5G_info_t info;
-    check(H5Gget_info(g, &info), "inspect /runs");
-    std::vector<std::string> ids;
-    for (hsize_t i = 0; i < info.nlinks; ++i) {
-        const ssize_t len = H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
-        std::string name(static_cast<std::size_t>(len) + 1, '\0');
-        H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
-        name.resize(static_cast<std::size_t>(len));
-        ids.push_back(name);
+    std::vector<std::string> ids = link_names(g, where("/runs"));
+    for (const std::string& name : ids) {
+        const bool digits = !name.empty() && name.size() <= 18 &&
+                            name.find_first_not_of("0123456789") == std::string::npos;
+        H5O_info_t info;
+        if (!digits)
+            throw H5Error(where("/runs/" + name) + ": expected a run group named by its run id (digits), found '" +
+                          name.substr(0, 80) + "'");
+        if (H5Oget_info_by_name(g, name.c_str(), &info, H5P_DEFAULT) < 0 || info.type != H5O_TYPE_GROUP)
+            throw H5Error(where("/runs/" + name) + ": expected a run group");
     }
     return ids;
 }
@@ -448,11 +502,17 @@ std::vector<Row> H5File::read_summary() const {
     const Layout l = layout_of(cols);
     Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
     Hid space(H5Dget_space(ds), H5Sclose, "read summary space");
+    Hid file_type(H5Dget_type(ds), H5Tclose, "read summary type");
     hsize_t n = 0;
     H5Sget_simple_extent_dims(space, &n, nullptr);
+    const std::uint64_t row_bytes = std::max<std::uint64_t>(1, H5Tget_size(file_type));
+    // A Row holds a variant and a string per cell: reading n rows takes about this much.
+    const std::uint64_t per_row = l.size + cols.size() * (sizeof(AttrValue) + 16);
+    inspect::check_read_size(ds, n, n > UINT64_MAX / per_row ? UINT64_MAX : n * per_row, row_bytes, where("/summary"));
     std::vector<unsigned char> buf(l.size * n);
     Hid type(compound_type(cols), H5Tclose, "create summary type");
-    if (n > 0) check(H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()), "read /summary");
+    if (n > 0 && H5Dread(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0)
+        throw H5Error(why(where("/summary") + ": cannot read the table"));
     std::vector<Row> rows(n);
     for (hsize_t r = 0; r < n; ++r)
         for (std::size_t c = 0; c < cols.size(); ++c) {
@@ -492,33 +552,57 @@ bool H5File::flush_deferred() const {
 Attrs H5File::root_attrs() const { return attrs("/"); }
 
 Attrs H5File::attrs(const std::string& object_path) const {
-    Hid obj(H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT), H5Oclose, "open " + object_path);
+    const std::string at = where(object_path);
+    if (H5Lexists(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT) <= 0 && object_path != "/")
+        throw H5Error(at + ": no such object");
+    const hid_t id = H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT);
+    if (id < 0) throw H5Error(why(at + ": cannot open it"));
+    Hid obj(id, H5Oclose, "open " + object_path);
     Attrs out;
     H5O_info_t info;
     check(H5Oget_info(obj, &info), "inspect " + object_path);
     for (hsize_t i = 0; i < info.num_attrs; ++i) {
-        Hid a(H5Aopen_by_idx(obj, ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT), H5Aclose,
-              "open attribute");
+        const hid_t aid = H5Aopen_by_idx(obj, ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT);
+        if (aid < 0) throw H5Error(why(at + ": cannot open its attribute " + std::to_string(i)));
+        Hid a(aid, H5Aclose, "open attribute");
         const ssize_t len = H5Aget_name(a, 0, nullptr);
+        if (len < 0 || len > 4096) throw H5Error(at + ": cannot read the name of its attribute " + std::to_string(i));
         std::string name(static_cast<std::size_t>(len) + 1, '\0');
         H5Aget_name(a, name.size(), name.data());
         name.resize(static_cast<std::size_t>(len));
-        out[name] = read_attr(a);
+        const std::string aw = at + " attribute '" + name + "'";
+        AttrValue v = inspect::read_attr(a, aw);
+        check_attr(at, name, v);
+        out[name] = std::move(v);
     }
     return out;
 }
 
-std::vector<double> H5File::read_array(const std::string& p, std::size_t* rows, std::size_t* cols) const {
+std::vector<double> H5File::read_array(const std::string& p, std::size_t* rows, std::size_t* cols,
+                                       const ArrayExpect& expect) const {
+    const std::string at = where(p);
+    H5O_info_t info;
+    if (H5Lexists(static_cast<hid_t>(id_), p.c_str(), H5P_DEFAULT) <= 0 ||
+        H5Oget_info_by_name(static_cast<hid_t>(id_), p.c_str(), &info, H5P_DEFAULT) < 0)
+        throw H5Error(at + ": no such dataset");
+    if (info.type != H5O_TYPE_DATASET) throw H5Error(at + ": expected a dataset, found a group or another object");
     Hid ds(H5Dopen2(static_cast<hid_t>(id_), p.c_str(), H5P_DEFAULT), H5Dclose, "open dataset " + p);
-    Hid space(H5Dget_space(ds), H5Sclose, "read dataspace");
-    const int rank = H5Sget_simple_extent_ndims(space);
-    if (rank < 1 || rank > 2) throw H5Error(p + " is not a 1-D or 2-D dataset");
-    hsize_t dims[2] = {0, 1};
-    H5Sget_simple_extent_dims(space, dims, nullptr);
-    std::vector<double> data(dims[0] * dims[1]);
-    if (!data.empty()) check(H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "read " + p);
-    if (rows) *rows = dims[0];
-    if (cols) *cols = dims[1];
+    const inspect::Shape sh = inspect::numeric_shape(ds, at);
+    const auto shape = [&] {
+        return sh.rank == 1 ? "a 1-D array of " + std::to_string(sh.rows)
+                            : "a 2-D array of " + std::to_string(sh.rows) + " x " + std::to_string(sh.cols);
+    };
+    if (expect.rank != 0 && expect.rank != sh.rank)
+        throw H5Error(at + ": expected a " + std::to_string(expect.rank) + "-D dataset, found " + shape());
+    if (expect.rows != static_cast<std::size_t>(-1) && expect.rows != sh.rows)
+        throw H5Error(at + ": expected " + std::to_string(expect.rows) + " rows (one per sample time), found " + shape());
+    if (sh.cols < expect.min_cols)
+        throw H5Error(at + ": expected at least " + std::to_string(expect.min_cols) + " column(s), found " + shape());
+    std::vector<double> data(sh.rows * sh.cols);
+    if (!data.empty() && H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+        throw H5Error(why(at + ": cannot read it"));
+    if (rows) *rows = sh.rows;
+    if (cols) *cols = sh.cols;
     return data;
 }
 

@@ -13,6 +13,8 @@
 
 #include "output/run_data.hpp"
 
+#include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -32,13 +34,38 @@ public:
 
 constexpr std::int64_t kFormatVersion = 1;
 
+/// What a reader expects of a file beyond the format's own rules, checked as each object is
+/// read (the format's own: every attribute a scalar number or string; /summary a 1-D
+/// compound of float, integer and fixed-string columns, the first an integer run_id, with
+/// string "units.<column>" attributes; /runs a group of groups named by run id; every
+/// dataset a 1-D or 2-D numeric array whose size fits in memory and is backed by the file).
+struct Schema {
+    enum class Kind { number, integer, string };
+    /// Attributes of a fixed kind, on any object, by name; a name ending in '.' is a prefix
+    /// ("units." matches "units.k"). A number is a float or an integer.
+    std::map<std::string, Kind> attrs;
+    /// Inclusive bounds of integer attributes by name (e.g. run_count).
+    std::map<std::string, std::pair<std::int64_t, std::int64_t>> bounds;
+    /// /summary columns of a fixed type, by name.
+    std::map<std::string, Column::Type> columns;
+};
+
+/// What read_array expects of a dataset's shape (0 / npos: anything).
+struct ArrayExpect {
+    int rank = 0;                         ///< 1 or 2; 0: either
+    std::size_t rows = static_cast<std::size_t>(-1);  ///< this many rows
+    std::size_t min_cols = 0;             ///< at least this many columns
+};
+
 class H5File {
 public:
     /// Creates a new file (truncating any file at `path`) with root attributes and an empty
     /// /summary table of the given columns.
     static H5File create(const std::string& path, const Attrs& root, const std::vector<Column>& summary);
-    /// Opens an existing snakesweep file.
-    static H5File open(const std::string& path, bool writable);
+    /// Opens an existing snakesweep file: checks its signature, its format_version, /summary
+    /// and /runs against the format (Schema) and the caller's `schema` before it is used.
+    /// Throws H5Error for a damaged or foreign file.
+    static H5File open(const std::string& path, bool writable, const Schema& schema = {});
 
     H5File(H5File&& other) noexcept;
     H5File& operator=(H5File&& other) noexcept;
@@ -79,15 +106,20 @@ public:
     Attrs attrs(const std::string& object_path) const;
     std::vector<Column> summary_columns() const;
     std::vector<Row> read_summary() const;
-    /// Reads a dataset as doubles; rows/cols receive its shape (cols = 1 for 1-D).
+    /// Reads a dataset as doubles; rows/cols receive its shape (cols = 1 for 1-D). The shape
+    /// is checked against `expect` (and the format) before anything is read.
     std::vector<double> read_array(const std::string& dataset_path, std::size_t* rows = nullptr,
-                                   std::size_t* cols = nullptr) const;
+                                   std::size_t* cols = nullptr, const ArrayExpect& expect = {}) const;
     const std::string& path() const { return path_; }
 
 private:
-    H5File(long long id, std::string path);
+    H5File(long long id, std::string path, Schema schema = {});
+    /// "FILE: /object" for messages.
+    std::string where(const std::string& object_path) const;
+    void check_attr(const std::string& where, const std::string& name, const AttrValue& v) const;
     long long id_ = -1;  // hid_t
     std::string path_;
+    std::shared_ptr<const Schema> schema_;
 };
 
 /// Writes to "<path>.partial" and renames it to <path> on commit(); removes the partial

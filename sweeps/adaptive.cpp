@@ -2,6 +2,7 @@
 
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
+#include "sweeps/sweep_file.hpp"
 #include "sweeps/label_sweep.hpp"
 #include "sweeps/writer_lock.hpp"
 
@@ -91,7 +92,7 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
     r.total.skipped = r.last.skipped >= done_by_levels ? r.last.skipped - done_by_levels : 0;
     {
         WriterLock lock(o.output);
-        out::H5File f = out::H5File::open(o.output, true);
+        out::H5File f = open_sweep_file(o.output, true);
         f.set_attr("/", "adaptive_levels", static_cast<std::int64_t>(c.adaptive_levels));
         f.set_attr("/", "adaptive_runs", static_cast<std::int64_t>(chosen.size()));
         for (const Axis& a : c.axes) {

@@ -5,6 +5,8 @@
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/writer_lock.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 
@@ -72,9 +74,36 @@ MultivariateLabel multivariate_label(const std::vector<double>& omega, std::size
     return m;
 }
 
+// Why a run's series cannot be labelled ("" if they can): non-finite values, or sample
+// times that do not increase.
+std::string unusable_series(const std::vector<double>& t, const std::vector<double>& omega,
+                            const std::vector<double>& yaw) {
+    for (std::size_t i = 0; i < t.size(); ++i)
+        if (!std::isfinite(t[i]) || (i > 0 && !(t[i] > t[i - 1])))
+            return "its sample times t are not finite and increasing (at sample " + std::to_string(i) + ")";
+    for (const auto* v : {&omega, &yaw})
+        for (std::size_t i = 0; i < v->size(); ++i)
+            if (!std::isfinite((*v)[i]))
+                return std::string(v == &omega ? "omega" : "joint_yaw") + " holds NaN or Inf (value " + std::to_string(i) +
+                       ")";
+    return {};
+}
+
+void append_label_row(out::Row& nr, const cls::RobotEvidence& ev, const ModelEvidence& model, const MultivariateLabel& mv) {
+    nr.emplace_back(std::in_place_type<std::string>, ev.label);
+    for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
+        nr.emplace_back(std::in_place_type<double>, v);
+    nr.emplace_back(std::in_place_type<double>, model.lyapunov);
+    nr.emplace_back(std::in_place_type<std::string>, model.cross);
+    nr.emplace_back(std::in_place_type<std::string>, model.evidence);
+    nr.emplace_back(std::in_place_type<std::string>, mv.label);
+    nr.emplace_back(std::in_place_type<double>, mv.lyapunov);
+    nr.emplace_back(std::in_place_type<std::int64_t>, mv.coordinates);
+}
+
 // Reads every run through a read-only handle (HDF5's evicting cache) and labels it.
 Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, bool multivariate) {
-    out::H5File f = out::H5File::open(path, false);
+    out::H5File f = open_sweep_file(path, false);
     std::vector<Column> cols = f.summary_columns();
     std::vector<out::Row> rows = f.read_summary();
     // drop earlier label columns (re-runnable)
@@ -86,9 +115,10 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
     }
     std::vector<Column> new_cols;
     for (std::size_t c : keep) new_cols.push_back(cols[c]);
-    std::size_t status_col = 0;
+    std::size_t status_col = new_cols.size();
     for (std::size_t c = 0; c < new_cols.size(); ++c)
         if (new_cols[c].name == "status") status_col = c;
+    if (status_col == new_cols.size()) throw out::H5Error(path + ": /summary: expected a status column, found none");
     new_cols.insert(new_cols.end(), label_columns().begin(), label_columns().end());
     for (out::Row& r : rows) {
         out::Row nr;
@@ -103,31 +133,31 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
             ev.label = status;  // diverged (a physical blow-up) or error (the run failed)
         } else {
             const out::Attrs at = f.attrs(g);
-            std::size_t T = 0, W = 0;
-            const auto omega = f.read_array(std::string(g) + "/omega", &T, &W);
-            const auto t = f.read_array(std::string(g) + "/t");
+            const auto t = f.read_array(g + "/t", nullptr, nullptr, {1});
+            const std::size_t T = t.size();
+            std::size_t W = 0, J = 0;
+            const auto omega = f.read_array(g + "/omega", nullptr, &W, {2, T, 1});
+            const auto yaw = f.read_array(g + "/joint_yaw", nullptr, &J, {2, T, 0});
+            const std::string bad = unusable_series(t, omega, yaw);
+            if (!bad.empty()) {  // never labelled from numbers that are not numbers
+                std::fprintf(stderr, "snakesweep classify: run %s: %s; labelled error\n", g.c_str(), bad.c_str());
+                ev.label = "error";
+                append_label_row(nr, ev, model, mv);
+                r = std::move(nr);
+                continue;
+            }
             const double transient = out::number_attr(at, "transient", 0);
             std::size_t first = 0;
             while (first < T && t[first] < transient) ++first;
             const double dt = T > 1 ? t[1] - t[0] : 1.0;
             const std::vector<double> tail(omega.begin() + static_cast<long>(first * W), omega.end());
-            std::size_t TJ = 0, J = 0;
-            const auto yaw = f.read_array(std::string(g) + "/joint_yaw", &TJ, &J);
             std::vector<double> swing;  // the last joint's yaw: the tail's sideways swing
-            for (std::size_t i = first; J > 0 && i < TJ; ++i) swing.push_back(yaw[i * J + J - 1]);
+            for (std::size_t i = first; J > 0 && i < T; ++i) swing.push_back(yaw[i * J + J - 1]);
             ev = cls::classify_robot(tail, W, dt, th, swing.empty() ? nullptr : &swing);
             model = model_evidence(at, ev.label);
             if (multivariate && ev.label != "stationary") mv = multivariate_label(omega, W, yaw, J, first, T, dt);
         }
-        nr.emplace_back(std::in_place_type<std::string>, ev.label);
-        for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
-            nr.emplace_back(std::in_place_type<double>, v);
-        nr.emplace_back(std::in_place_type<double>, model.lyapunov);
-        nr.emplace_back(std::in_place_type<std::string>, model.cross);
-        nr.emplace_back(std::in_place_type<std::string>, model.evidence);
-        nr.emplace_back(std::in_place_type<std::string>, mv.label);
-        nr.emplace_back(std::in_place_type<double>, mv.lyapunov);
-        nr.emplace_back(std::in_place_type<std::int64_t>, mv.coordinates);
+        append_label_row(nr, ev, model, mv);
         r = std::move(nr);
     }
     return {std::move(new_cols), std::move(rows)};
@@ -151,7 +181,7 @@ std::size_t label_sweep_file(const std::string& path) { return label_sweep_file(
 std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& th, bool multivariate) {
     const WriterLock lock(path);
     const Labelled l = label_runs(path, th, multivariate);
-    out::H5File w = out::H5File::open(path, true);
+    out::H5File w = open_sweep_file(path, true);
     w.rewrite_summary(l.columns, l.rows);
     w.flush();
     return l.rows.size();

@@ -81,7 +81,7 @@ ReportResult write_report(const std::string& h5_path, const std::string& out_dir
     const fs::path dir = fs::path(out_dir).lexically_normal();
     const fs::path final_dir = dir.filename().empty() ? dir.parent_path() : dir;  // "report/" -> "report"
     check_output(final_dir);
-    const out::H5File f = out::H5File::open(h5_path, false);
+    const out::H5File f = open_sweep_file(h5_path, false);
     const std::vector<out::Column> cols = f.summary_columns();
     const std::vector<out::Row> rows = f.read_summary();
     std::size_t id_col = cols.size();

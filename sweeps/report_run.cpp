@@ -30,9 +30,9 @@ struct Table {
     double at(std::size_t r, std::size_t c) const { return v[r * cols + c]; }
 };
 
-Table read(const out::H5File& f, const std::string& id, const std::string& name) {
+Table read(const out::H5File& f, const std::string& id, const std::string& name, const out::ArrayExpect& expect = {}) {
     Table t;
-    if (f.has_run_dataset(id, name)) t.v = f.read_array("runs/" + id + "/" + name, &t.rows, &t.cols);
+    if (f.has_run_dataset(id, name)) t.v = f.read_array("runs/" + id + "/" + name, &t.rows, &t.cols, expect);
     return t;
 }
 
@@ -80,7 +80,7 @@ std::string run_json(const out::H5File& f, const std::string& id, const ReportOp
         first = false;
     }
     s += "}";
-    const Table t = read(f, id, "t"), omega = read(f, id, "omega"), pose = read(f, id, "pose");
+    const Table t = read(f, id, "t", {1}), omega = read(f, id, "omega"), pose = read(f, id, "pose");
     const std::size_t stride = std::max<std::size_t>(1, (t.rows + max_points - 1) / max_points);
     if (t.rows == 0 || omega.rows != t.rows || omega.cols == 0) return s + ",\"samples\":0}";
     s += ",\"samples\":" + std::to_string(t.rows) + ",\"t\":" + column_json(t, 0, stride);

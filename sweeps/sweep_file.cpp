@@ -46,6 +46,36 @@ const std::vector<out::Column>& label_columns() {
     return cols;
 }
 
+const out::Schema& sweep_schema() {
+    static const out::Schema schema = [] {
+        using K = out::Schema::Kind;
+        out::Schema s;
+        for (const char* n : {"program", "program_version", "config", "created", "config_path", "config_hash",
+                              "config_name", "shard", "swept", "merged_from", "data_hash", "units.", "description",
+                              "columns", "units", "walls", "walls_format", "boxes", "boxes_format", "ramps",
+                              "ramps_format", "status", "message", "record_hash", "model_exponent_verdict"})
+            s.attrs[n] = K::string;
+        for (const char* n : {"format_version", "run_count", "complete", "adaptive_levels", "run_id"})
+            s.attrs[n] = K::integer;
+        for (const char* n : {"stats.", "wall_time", "model_lyapunov", "model_lyapunov_uncertainty", "model_norm"})
+            s.attrs[n] = K::number;
+        for (const ParamInfo& p : parameter_table()) s.attrs[p.name] = K::number;
+        for (const ParamInfo* f : car_fields()) s.attrs[car_list_key(*f)] = K::string;
+        // A sweep has at most a billion runs (a config's grid is far smaller).
+        s.bounds["run_count"] = {0, 1000000000};
+        s.bounds["format_version"] = {1, out::kFormatVersion};
+        s.bounds["run_id"] = {0, 1000000000};
+        for (const out::Column& c : summary_columns()) s.columns[c.name] = c.type;
+        for (const out::Column& c : label_columns()) s.columns[c.name] = c.type;
+        return s;
+    }();
+    return schema;
+}
+
+out::H5File open_sweep_file(const std::string& path, bool writable) {
+    return out::H5File::open(path, writable, sweep_schema());
+}
+
 out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shard_count) {
     out::Attrs root = root_attributes(c.text);
     root["config_path"] = c.path;
@@ -74,7 +104,7 @@ out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int sh
     if (!out::file_exists(path)) throw SweepError(path + ": no such file to resume");
     out::H5File f = [&] {
         try {
-            return out::H5File::open(path, true);
+            return open_sweep_file(path, true);
         } catch (const out::H5Error& e) {
             throw SweepError(path + ": not a sweep file to resume (" + e.what() + ")");
         }
@@ -90,7 +120,7 @@ out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int sh
 }
 
 SweepInfo read_sweep_info(const std::string& path) {
-    const out::H5File f = out::H5File::open(path, false);
+    const out::H5File f = open_sweep_file(path, false);
     const out::Attrs root = f.root_attrs();
     SweepInfo i;
     i.program = out::string_attr(root, "program");
@@ -162,7 +192,7 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
     const WriterLock lock(output);
     if (out::file_exists(output) && !force) throw SweepError(output + " exists (use --force to overwrite)");
     std::vector<out::H5File> files;
-    for (const std::string& p : inputs) files.push_back(out::H5File::open(p, false));
+    for (const std::string& p : inputs) files.push_back(open_sweep_file(p, false));
     const out::Attrs first = files.front().root_attrs();
     const std::string hash = out::string_attr(first, "config_hash");
     for (std::size_t i = 1; i < files.size(); ++i) {
@@ -186,14 +216,19 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
     });
     MergeResult m;
     const auto it = first.find("run_count");
-    m.total = it != first.end() ? std::get<std::int64_t>(it->second) : static_cast<std::int64_t>(rows.size());
-    for (std::int64_t id = 0; id < m.total; ++id)
+    const std::int64_t* total = it != first.end() ? std::get_if<std::int64_t>(&it->second) : nullptr;
+    m.total = total ? *total : static_cast<std::int64_t>(rows.size());
+    // Counted from the runs there are, not by walking every id up to the total.
+    std::int64_t present = 0;
+    for (const auto& [id, i] : owner) present += id >= 0 && id < m.total;
+    m.missing_count = m.total - present;
+    for (std::int64_t id = 0; id < m.total && static_cast<std::int64_t>(m.missing.size()) < std::min<std::int64_t>(20, m.missing_count); ++id)
         if (!owner.count(id)) m.missing.push_back(id);
 
     out::Attrs root = first;
     root.erase("format_version");
     root["shard"] = shard_text(0, 1);
-    root["complete"] = static_cast<std::int64_t>(m.missing.empty() ? 1 : 0);
+    root["complete"] = static_cast<std::int64_t>(m.missing_count == 0 ? 1 : 0);
     std::string from;
     for (const auto& p : inputs) from += (from.empty() ? "" : ",") + p;
     root["merged_from"] = from;

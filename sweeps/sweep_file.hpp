@@ -40,6 +40,14 @@ std::string shard_text(int shard_index, int shard_count);
 const std::vector<out::Column>& label_columns();
 
 /// Root attributes of a new sweep file (complete = 0).
+/// What a snakesweep file's readers expect of it (output/h5_file.hpp, Schema): the kind of
+/// every attribute this program writes (root, run groups, datasets), the bounds of the
+/// counts, and the type of every summary column (the run's own and the label columns).
+const out::Schema& sweep_schema();
+/// Opens a sweep file for reading (or writing) with sweep_schema(): what every command that
+/// reads one uses. Throws out::H5Error for a damaged or foreign file.
+out::H5File open_sweep_file(const std::string& path, bool writable);
+
 out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shard_count);
 
 /// True if `path` is an empty file (after rolling back an interrupted commit): a sweep
@@ -78,7 +86,8 @@ SweepInfo read_sweep_info(const std::string& path);
 struct MergeResult {
     std::size_t runs = 0;                ///< runs in the merged file
     std::int64_t total = 0;              ///< runs of the config
-    std::vector<std::int64_t> missing;   ///< run ids in no input
+    std::vector<std::int64_t> missing;   ///< the first (at most 20) run ids in no input
+    std::int64_t missing_count = 0;      ///< how many run ids of 0..total-1 are in no input
 };
 
 /// Joins shard files of one sweep into `output` (written to a temporary file and renamed).

@@ -1,6 +1,7 @@
 // snakesweep export OUT.h5 [--csv | --json] [-o FILE]: the summary table as CSV or JSON.
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
+#include "sweeps/sweep_file.hpp"
 #include "sweeps/cli/commands.hpp"
 
 #include <cmath>
@@ -39,7 +40,7 @@ CommandRunner add_export_command(CLI::App& app) {
     cmd->add_option("-o,--output", args->output, "write to FILE instead of standard output")->type_name("FILE");
     return [args]() -> int {
         try {
-            const out::H5File f = out::H5File::open(args->input, false);
+            const out::H5File f = open_sweep_file(args->input, false);
             const auto cols = f.summary_columns();
             const auto rows = f.read_summary();
             std::ofstream file;

@@ -27,11 +27,12 @@ int merge(const MergeArgs& a) {
     const MergeResult m = merge_sweep_files(a.inputs, a.output, a.force);
     std::fprintf(stderr, "snakesweep merge: %zu runs from %zu files -> %s\n", m.runs, a.inputs.size(), a.output.c_str());
     if (!m.missing.empty()) {
-        std::fprintf(stderr, "snakesweep merge: %zu of %lld runs missing:", m.missing.size(), static_cast<long long>(m.total));
+        std::fprintf(stderr, "snakesweep merge: %lld of %lld runs missing:", static_cast<long long>(m.missing_count),
+                     static_cast<long long>(m.total));
         for (std::size_t i = 0; i < m.missing.size() && i < 20; ++i)
             std::fprintf(stderr, " %lld", static_cast<long long>(m.missing[i]));
         std::fprintf(stderr, "%s\n  complete them with: snakesweep run CONFIG --resume -o %s\n",
-                     m.missing.size() > 20 ? " ..." : "", a.output.c_str());
+                     m.missing_count > static_cast<std::int64_t>(m.missing.size()) ? " ..." : "", a.output.c_str());
     }
     return 0;
 }

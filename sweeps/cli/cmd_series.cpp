@@ -4,6 +4,7 @@
 #include "classify/multivariate.hpp"
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
+#include "sweeps/sweep_file.hpp"
 #include "sweeps/cli/commands.hpp"
 
 #include <algorithm>
@@ -146,7 +147,7 @@ void read_h5(const std::string& spec, std::vector<double>& x, std::vector<double
              const std::string& column) {
     const auto colon = spec.find(".h5:");
     const std::string path = spec.substr(0, colon + 3), ds = spec.substr(colon + 4);
-    out::H5File f = out::H5File::open(path, false);
+    out::H5File f = open_sweep_file(path, false);
     std::size_t rows = 0, cols = 0;
     const auto data = f.read_array(ds, &rows, &cols);
     if (rows == 0 || cols == 0)

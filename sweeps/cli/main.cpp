@@ -1,4 +1,5 @@
 // The `snakesweep` command line.
+#include "output/h5_file.hpp"
 #include "sweeps/cli/cli_checks.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/mpi_driver.hpp"
@@ -55,6 +56,26 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "snakesweep: error: %s\nRun with --help for the flags.\n", e.what());
         return snake::kExitBadInput;
     }
-    for (CLI::App* sub : app.get_subcommands()) return commands.at(sub->get_name())();
+    // Whatever a command did not catch ends here with a message and the README's status,
+    // never as an abort: a damaged or foreign file is bad input (2), a failed write or an
+    // exhausted memory a failure while running (1).
+    for (CLI::App* sub : app.get_subcommands()) {
+        const std::string name = sub->get_name();
+        try {
+            return commands.at(name)();
+        } catch (const snake::out::H5WriteError& e) {
+            std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
+            return 1;
+        } catch (const snake::out::H5Error& e) {
+            std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
+            return snake::kExitBadInput;
+        } catch (const std::bad_alloc&) {
+            std::fprintf(stderr, "snakesweep %s: error: out of memory\n", name.c_str());
+            return 1;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
+            return 1;
+        }
+    }
     return snake::kExitBadInput;
 }

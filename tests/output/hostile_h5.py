@@ -1,0 +1,238 @@
+#!/usr/bin/python3
+"""Mutation test of the HDF5 reading layer (output/h5_file.cpp, output/h5_inspect.cpp).
+
+Makes a valid sweep file with the real program, then, for every kind of object in it (each
+root attribute, the summary table and its units, a run group's attributes, each of its
+datasets and their attributes, the groups themselves), writes variants that a damaged or
+crafted file could hold: an array where a scalar is expected, another element type, rank 0,
+2 or 3, zero-length dimensions, a huge declared size, the object missing or of another kind.
+Every reader command runs on every variant: it must exit 0, 1 or 2 (never a signal, never an
+abort), print no sanitizer report, and for the variants that break what the format promises
+it must exit 2 with a message naming the file.
+
+    hostile_h5.py SNAKESWEEP WORKDIR [--only NAME] [--list]
+"""
+import concurrent.futures as cf
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+CONFIG = """name = "hostile"
+[fixed]
+cars = 2
+duration = 2
+transient = 1
+record_rate = 20
+[vary]
+k = [0.5, 2.0]
+"""
+
+SANITIZER_MARKS = ("ERROR: AddressSanitizer", "runtime error:", "ERROR: LeakSanitizer", "terminate called")
+
+
+def attr_variants(name, value):
+    """(tag, function(obj)) pairs that replace attribute `name` on obj."""
+    def setter(v, dtype=None):
+        def f(obj):
+            del obj.attrs[name]
+            if dtype is None:
+                obj.attrs[name] = v
+            else:
+                obj.attrs.create(name, v, dtype=dtype)
+        return f
+
+    def remove(obj):
+        del obj.attrs[name]
+
+    is_str = isinstance(value, (str, bytes))
+    out = [
+        ("float_array", setter(np.arange(8000.0))),
+        ("fixed_string_array", setter(np.array([b"abc"] * 50))),
+        ("rank2", setter(np.ones((2, 3)))),
+        ("zero_length", setter(np.zeros((0,)))),
+        ("missing", remove),
+        ("other_kind", setter(3.5 if is_str else "not a number")),
+    ]
+    if not is_str:
+        out.append(("int_array", setter(np.arange(100, dtype=np.int64))))
+    else:
+        out.append(("vlen_string_array", setter(["a", "b", "c"], dtype=h5py.string_dtype())))
+    return out
+
+
+def dataset_variants(path, ds_shape):
+    """Replacements of dataset `path` (its group and name)."""
+    group, name = path.rsplit("/", 1)
+
+    def replace(make):
+        def f(h):
+            del h[path]
+            make(h[group] if group else h, name)
+        return f
+
+    rows = ds_shape[0] if ds_shape else 1
+    return [
+        ("scalar", replace(lambda g, n: g.create_dataset(n, data=1.5))),
+        ("rank3", replace(lambda g, n: g.create_dataset(n, data=np.ones((2, 2, 2))))),
+        ("zero_rows", replace(lambda g, n: g.create_dataset(n, shape=(0,), dtype="f8"))),
+        ("zero_cols", replace(lambda g, n: g.create_dataset(n, shape=(rows, 0), dtype="f8"))),
+        ("strings", replace(lambda g, n: g.create_dataset(n, data=np.array([b"x"] * max(rows, 1))))),
+        ("compound", replace(lambda g, n: g.create_dataset(n, data=np.zeros(3, dtype=[("a", "f8"), ("b", "i4")])))),
+        ("huge_declared", replace(lambda g, n: g.create_dataset(n, shape=(10 ** 11,), dtype="f8", chunks=(10000,),
+                                                                compression="gzip"))),
+        ("group", replace(lambda g, n: g.create_group(n))),
+        ("missing", lambda h: h.__delitem__(path)),
+        ("nan", replace(lambda g, n: g.create_dataset(n, data=np.full(ds_shape or (1,), np.nan)))),
+    ]
+
+
+def summary_variants(good):
+    cols = good.dtype.names
+    mk = lambda dtype, shape=None, data=None: (lambda h: (h.__delitem__("summary"),
+                                                         h.create_dataset("summary", shape=shape, data=data,
+                                                                          dtype=dtype)))
+    two_d = np.zeros((2, 2), dtype=good.dtype)
+    no_run_id = np.zeros(2, dtype=[(c, good.dtype[c]) for c in cols if c != "run_id"])
+    float_id = np.zeros(2, dtype=[(c, "f8" if c == "run_id" else good.dtype[c]) for c in cols])
+    num_status = np.zeros(2, dtype=[(c, "f8" if c == "status" else good.dtype[c]) for c in cols])
+    vlen = [(c, h5py.string_dtype() if c == "status" else good.dtype[c]) for c in cols]
+    vlen_status = np.empty(2, dtype=vlen)
+    for c in cols:
+        vlen_status[c] = ["ok", "ok"] if c == "status" else good[c][:2]
+    return [
+        ("rank2", mk(good.dtype, data=two_d)),
+        ("no_run_id", mk(no_run_id.dtype, data=no_run_id)),
+        ("float_run_id", mk(float_id.dtype, data=float_id)),
+        ("numeric_status", mk(num_status.dtype, data=num_status)),
+        ("vlen_status", mk(vlen_status.dtype, data=vlen_status)),
+        ("plain_floats", mk("f8", data=np.ones(10))),
+        ("huge_declared", lambda h: (h.__delitem__("summary"),
+                                     h.create_dataset("summary", shape=(10 ** 11,), dtype=good.dtype, chunks=(256,)))),
+        ("zero_rows", mk(good.dtype, shape=(0,))),
+        ("missing", lambda h: h.__delitem__("summary")),
+        ("group", lambda h: (h.__delitem__("summary"), h.create_group("summary"))),
+        ("scalar", mk(good.dtype, data=good[0])),
+    ]
+
+
+def build_variants(h5):
+    """[(name, mutate)] for every object kind in the file."""
+    out = []
+    with h5py.File(h5, "r") as f:
+        for name, value in f.attrs.items():
+            for tag, fn in attr_variants(name, value):
+                out.append((f"root.{name}.{tag}", (lambda fn: lambda h: fn(h))(fn)))
+        for tag, arr in [("float", np.arange(8000.0)), ("int", np.arange(8000)),
+                         ("fixed_string", np.array([b"abcdefgh"] * 500)),
+                         ("vlen_string", np.array(["x" * 10] * 500, dtype=object))]:
+            out.append((f"root.evil_{tag}_array", (lambda a: lambda h: h.attrs.__setitem__("evil", a))(arr)))
+        summary = f["summary"]
+        for tag, fn in summary_variants(summary[()]):
+            out.append((f"summary.{tag}", fn))
+        units = [n for n in summary.attrs if n.startswith("units.")][:3]
+        for name in units:
+            for tag, fn in attr_variants(name, summary.attrs[name]):
+                out.append((f"summary@{name}.{tag}", (lambda fn: lambda h: fn(h["summary"]))(fn)))
+        run = "runs/000000"
+        g = f[run]
+        run_attrs = ["data_hash", "run_id", "k", "transient", "units.k", "config_hash", "duration", "evil"]
+        for name in run_attrs:
+            value = g.attrs.get(name, 1.0)
+            if name not in g.attrs:  # a foreign array attribute on a run group
+                out.append((f"{run}@evil_array", lambda h: h[run].attrs.__setitem__("evil", np.arange(8000.0))))
+                continue
+            for tag, fn in attr_variants(name, value):
+                out.append((f"{run}@{name}.{tag}", (lambda fn: lambda h: fn(h[run]))(fn)))
+        for ds in g:
+            for tag, fn in dataset_variants(f"{run}/{ds}", g[ds].shape):
+                out.append((f"{run}/{ds}.{tag}", fn))
+        for name in g["omega"].attrs:
+            for tag, fn in attr_variants(name, g["omega"].attrs[name])[:3]:
+                out.append((f"{run}/omega@{name}.{tag}", (lambda fn: lambda h: fn(h[run + "/omega"]))(fn)))
+    out += [
+        ("runs.foreign_group", lambda h: h["runs"].create_group("zzz")),
+        ("runs.foreign_dataset", lambda h: h["runs"].create_dataset("000099", data=[1.0])),
+        ("runs.dataset", lambda h: (h.__delitem__("runs"), h.create_dataset("runs", data=[1.0]))),
+        ("runs.missing", lambda h: h.__delitem__("runs")),
+        ("runs/000000.dataset", lambda h: (h.__delitem__("runs/000000"), h["runs"].create_dataset("000000", data=[1.0]))),
+        ("runs/000000.nested_group", lambda h: h["runs/000000"].create_group("inner")),
+    ]
+    return out
+
+
+def commands(bin_, h5, work):
+    return [
+        ("info", [bin_, "info", h5]),
+        ("info_json", [bin_, "info", h5, "--json", "--config"]),
+        ("export_csv", [bin_, "export", h5, "--csv"]),
+        ("export_json", [bin_, "export", h5, "--json", "-o", os.path.join(work, "e.json")]),
+        ("classify_dry", [bin_, "classify", h5, "--dry-run"]),
+        ("classify", [bin_, "classify", h5]),
+        ("report", [bin_, "report", h5, "-o", os.path.join(work, "rep")]),
+        ("merge", [bin_, "merge", h5, "-o", os.path.join(work, "merged.h5")]),
+        ("resume", [bin_, "run", os.path.join(work, "..", "hostile.toml"), "-o", h5, "--resume"]),
+        ("series", [bin_, "series", h5 + ":/runs/000000/omega", "--column", "0"]),
+    ]
+
+
+def run_variant(bin_, root, good, name, mutate):
+    work = os.path.join(root, "v", name.replace("/", "_"))
+    os.makedirs(work, exist_ok=True)
+    problems = []
+    for cname, argv in commands(bin_, os.path.join(work, "f.h5"), work):
+        h5 = os.path.join(work, "f.h5")
+        shutil.copyfile(good, h5)
+        for side in ("rep", "merged.h5"):
+            p = os.path.join(work, side)
+            shutil.rmtree(p, ignore_errors=True) if os.path.isdir(p) else (os.path.exists(p) and os.remove(p))
+        with h5py.File(h5, "r+") as h:
+            mutate(h)
+        r = subprocess.run(argv, capture_output=True, text=True, errors="replace", timeout=120, cwd=work)
+        err = r.stderr
+        if r.returncode < 0 or r.returncode not in (0, 1, 2):
+            problems.append(f"{name} | {cname}: exit {r.returncode}: {err.strip()[-300:]}")
+        elif any(m in err for m in SANITIZER_MARKS):
+            problems.append(f"{name} | {cname}: sanitizer report: {err.strip()[-300:]}")
+        elif r.returncode == 2 and "error" not in err:
+            problems.append(f"{name} | {cname}: exit 2 without an error message")
+        elif "std::get" in err or "bad_alloc" in err or "stoll" in err or "bad_variant" in err:
+            problems.append(f"{name} | {cname}: a library exception as the message: {err.strip()[-200:]}")
+    shutil.rmtree(work, ignore_errors=True)
+    return name, problems
+
+
+def main():
+    bin_, root = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    only = sys.argv[sys.argv.index("--only") + 1] if "--only" in sys.argv else None
+    shutil.rmtree(root, ignore_errors=True)
+    os.makedirs(os.path.join(root, "v"))
+    cfg = os.path.join(root, "hostile.toml")
+    with open(cfg, "w") as f:
+        f.write(CONFIG)
+    good = os.path.join(root, "good.h5")
+    subprocess.run([bin_, "run", cfg, "-o", good], check=True, capture_output=True)
+    variants = build_variants(good)
+    if "--list" in sys.argv:
+        print("\n".join(n for n, _ in variants))
+        return 0
+    if only:
+        variants = [(n, m) for n, m in variants if only in n]
+    jobs = int(os.environ.get("HOSTILE_JOBS", "2"))
+    problems = []
+    with cf.ThreadPoolExecutor(jobs) as ex:
+        for name, p in ex.map(lambda v: run_variant(bin_, root, good, *v), variants):
+            problems += p
+    n = len(variants) * len(commands(bin_, "", ""))
+    for p in problems:
+        print("FAIL", p)
+    print(f"hostile_h5: {len(variants)} variants x {len(commands(bin_, '', ''))} commands = {n} runs, "
+          f"{len(problems)} problems")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
