@@ -4,6 +4,7 @@ add_library(snake_output
   h5_atomic_driver.cpp
   h5_file.cpp
   h5_inspect.cpp
+  output_file.cpp
   run_data.cpp
 )
 target_include_directories(snake_output PUBLIC ${PROJECT_SOURCE_DIR})

@@ -139,9 +139,13 @@ Journal parse_journal(const std::vector<unsigned char>& j) {
 // With the file's exclusive lock held: undoes an interrupted commit from its journal.
 bool roll_back_locked(int fd, const std::string& path) {
     const std::string jpath = journal_path(path);
-    const int jfd = ::open(jpath.c_str(), O_RDONLY | O_CLOEXEC);
+    const int jfd = ::open(jpath.c_str(), O_RDONLY | O_NOFOLLOW | O_CLOEXEC);
     if (jfd < 0) {
         if (errno == ENOENT) return false;
+        if (errno == ELOOP) {  // not a journal this program wrote: the link goes, its target stays
+            remove_journal(jpath);
+            return false;
+        }
         throw IoError(errno_text("open", jpath));
     }
     std::vector<unsigned char> bytes;
@@ -163,7 +167,10 @@ bool roll_back_locked(int fd, const std::string& path) {
     return true;
 }
 
-bool journal_exists(const std::string& path) { return ::access(journal_path(path).c_str(), F_OK) == 0; }
+bool journal_exists(const std::string& path) {
+    struct stat st;  // lstat: a dangling symlink is there too (and is removed, never followed)
+    return ::lstat(journal_path(path).c_str(), &st) == 0;
+}
 
 }  // namespace
 
@@ -317,7 +324,9 @@ std::vector<AtomicFile::Range> AtomicFile::regions_to_restore() const {
 
 void AtomicFile::write_journal(const std::vector<Range>& regions) {
     const std::string jpath = journal_path(path_);
-    const int jfd = ::open(jpath.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    // Created anew, never through a symlink nor over a file that is there (a journal left by
+    // a killed commit was rolled back or removed when the file was opened).
+    const int jfd = ::open(jpath.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
     if (jfd < 0) throw IoError(errno_text("create", jpath));
     try {
         unsigned char header[kHeaderBytes];

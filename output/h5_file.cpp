@@ -606,13 +606,4 @@ std::vector<double> H5File::read_array(const std::string& p, std::size_t* rows, 
     return data;
 }
 
-AtomicPath::AtomicPath(std::string final_path) : final_(std::move(final_path)), temp_(final_ + ".partial") {}
-AtomicPath::~AtomicPath() {
-    if (!committed_) std::remove(temp_.c_str());
-}
-void AtomicPath::commit() {
-    if (std::rename(temp_.c_str(), final_.c_str()) != 0) throw H5Error("cannot rename " + temp_ + " to " + final_);
-    committed_ = true;
-}
-
 }  // namespace snake::out

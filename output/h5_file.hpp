@@ -122,18 +122,4 @@ private:
     std::shared_ptr<const Schema> schema_;
 };
 
-/// Writes to "<path>.partial" and renames it to <path> on commit(); removes the partial
-/// file if destroyed uncommitted. Output is thus never half-written under its own name.
-class AtomicPath {
-public:
-    explicit AtomicPath(std::string final_path);
-    ~AtomicPath();
-    const std::string& temp() const { return temp_; }
-    void commit();
-
-private:
-    std::string final_, temp_;
-    bool committed_ = false;
-};
-
 }  // namespace snake::out

@@ -4,11 +4,11 @@
 
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/sweep_file.hpp"
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 
 namespace snake {
 
@@ -56,31 +56,12 @@ std::string summary_json(const std::string& h5_path, const out::H5File& f, const
     return s + "}}";
 }
 
-/// Writes `text` to dir/name; returns its size.
-std::size_t write_file(const fs::path& dir, const std::string& name, const std::string& text) {
-    const fs::path p = dir / name;
-    std::ofstream os(p, std::ios::binary);
-    os << text;
-    os.close();
-    if (!os) throw fs::filesystem_error("cannot write", p, std::make_error_code(std::errc::io_error));
-    return text.size();
-}
-
-/// Refuses an output that exists and is neither an empty directory nor an earlier report.
-void check_output(const fs::path& dir) {
-    if (!fs::exists(dir)) return;
-    if (!fs::is_directory(dir)) throw ReportError(dir.string() + " exists and is not a directory");
-    if (fs::is_empty(dir) || fs::exists(dir / kMarker)) return;
-    throw ReportError(dir.string() + " exists and is not a snakesweep report (no " + kMarker +
-                      "); give a new or empty directory");
-}
-
 }  // namespace
 
 ReportResult write_report(const std::string& h5_path, const std::string& out_dir, const ReportOptions& options) {
-    const fs::path dir = fs::path(out_dir).lexically_normal();
-    const fs::path final_dir = dir.filename().empty() ? dir.parent_path() : dir;  // "report/" -> "report"
-    check_output(final_dir);
+    // The output is checked (not the input nor a directory holding it or the working
+    // directory; new, empty or an earlier report) before anything is read or written.
+    out::OutputDir dir(out_dir, {h5_path}, kMarker);
     const out::H5File f = open_sweep_file(h5_path, false);
     const std::vector<out::Column> cols = f.summary_columns();
     const std::vector<out::Row> rows = f.read_summary();
@@ -93,30 +74,18 @@ ReportResult write_report(const std::string& h5_path, const std::string& out_dir
         if (const std::int64_t* id = std::get_if<std::int64_t>(&r[id_col]))
             if (f.has_run(group_name(*id))) ids.push_back(group_name(*id));
 
-    const fs::path partial = final_dir.string() + ".partial";
-    fs::remove_all(partial);
     ReportResult result;
-    result.directory = final_dir.string();
-    try {
-        fs::create_directories(partial / "data");
-        for (std::size_t a = 0; a < report_detail::kAssetCount; ++a)
-            result.bytes += write_file(partial, report_detail::kAssets[a].name, report_detail::kAssets[a].text);
-        result.bytes += write_file(partial, kMarker, "a snakesweep report of " + h5_path + "\n");
-        result.bytes += write_file(partial / "data", "summary.js",
-                                   "snakesweepSummary(" + summary_json(h5_path, f, cols, rows, ids) + ");\n");
-        for (const std::string& id : ids) {
-            result.bytes += write_file(partial / "data", "run_" + id + ".js",
-                                       "snakesweepRun(" + report_detail::run_json(f, id, options) + ");\n");
-            ++result.runs;
-        }
-        check_output(final_dir);  // still ours to replace
-        fs::remove_all(final_dir);
-        fs::rename(partial, final_dir);
-    } catch (...) {
-        std::error_code ignored;
-        fs::remove_all(partial, ignored);
-        throw;
+    result.directory = dir.path();
+    for (std::size_t a = 0; a < report_detail::kAssetCount; ++a)
+        result.bytes += dir.write(report_detail::kAssets[a].name, report_detail::kAssets[a].text);
+    result.bytes += dir.write(kMarker, "a snakesweep report of " + h5_path + "\n");
+    result.bytes += dir.write("data/summary.js", "snakesweepSummary(" + summary_json(h5_path, f, cols, rows, ids) + ");\n");
+    for (const std::string& id : ids) {
+        result.bytes +=
+            dir.write("data/run_" + id + ".js", "snakesweepRun(" + report_detail::run_json(f, id, options) + ");\n");
+        ++result.runs;
     }
+    dir.commit();
     return result;
 }
 

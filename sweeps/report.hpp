@@ -22,12 +22,6 @@
 
 namespace snake {
 
-/// Bad output directory (exit status 2).
-class ReportError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
 struct ReportOptions {
     std::size_t max_points = 2000;  ///< samples per drawn series at most (evenly strided), >= 10
 };
@@ -39,8 +33,9 @@ struct ReportResult {
 };
 
 /// Writes the report of the snakesweep file `h5_path` into the directory `out_dir`. Throws
-/// out::H5Error (not a snakesweep file), ReportError (output directory) or
-/// std::filesystem::filesystem_error (a write failed).
+/// out::OutputRefused (an output that is an input, holds one, or is not empty nor an earlier
+/// report), out::H5Error (not a snakesweep file, or a damaged one) or out::IoError (a write
+/// failed: the output directory is then as it was). Through out::OutputDir.
 ReportResult write_report(const std::string& h5_path, const std::string& out_dir, const ReportOptions& options = {});
 
 namespace out {

@@ -2,6 +2,7 @@
 
 #include "engine/parameters.hpp"
 #include "engine/base/format.hpp"
+#include "output/output_file.hpp"
 
 #include <cstdio>
 #include <ctime>
@@ -145,11 +146,11 @@ out::Attrs root_attributes(const std::string& config_text) {
 }
 
 void write_whole_file(const std::string& path, const std::string& command_text, const std::vector<out::RunData>& runs,
-                      const std::vector<out::Row>& rows) {
+                      const std::vector<out::Row>& rows, const std::vector<std::string>& inputs) {
     out::Attrs a = root_attributes(command_text);
     a["run_count"] = static_cast<std::int64_t>(runs.size());
     a["complete"] = std::int64_t{1};
-    out::AtomicPath file(path);
+    out::OutputFile file(path, inputs);
     {
         out::H5File f = out::H5File::create(file.temp(), a, summary_columns());
         for (const out::RunData& run : runs) f.write_run(run);

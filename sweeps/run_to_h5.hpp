@@ -22,11 +22,12 @@ out::Row to_summary_row(std::int64_t id, const SimSpec& spec, const RunRecord& r
 
 /// Root attributes: program, version, the config text (or command line), creation time.
 out::Attrs root_attributes(const std::string& config_text);
-/// Writes `path` whole, atomically (path.partial, renamed when complete), for a command that
-/// makes all its runs at once (simulate, continuation --record-h5): root_attributes with the
-/// run count and complete (nothing for --resume to do), every run and its summary row.
-/// Throws on an I/O error (nothing is left at `path`).
+/// Writes `path` whole, atomically (out::OutputFile: a fresh temporary, renamed when
+/// complete), for a command that makes all its runs at once (simulate, continuation
+/// --record-h5): root_attributes with the run count and complete (nothing for --resume to
+/// do), every run and its summary row. Throws out::OutputRefused if `path` is one of
+/// `inputs` (or no file to write), else on an I/O error (nothing is left at `path`).
 void write_whole_file(const std::string& path, const std::string& command_text, const std::vector<out::RunData>& runs,
-                      const std::vector<out::Row>& rows);
+                      const std::vector<out::Row>& rows, const std::vector<std::string>& inputs = {});
 
 }  // namespace snake

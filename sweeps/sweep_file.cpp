@@ -2,6 +2,7 @@
 
 #include "engine/parameters.hpp"
 #include "output/atomic_file.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/driver.hpp"
 #include "sweeps/run_to_h5.hpp"
 #include "sweeps/writer_lock.hpp"
@@ -57,7 +58,7 @@ const out::Schema& sweep_schema() {
             s.attrs[n] = K::string;
         for (const char* n : {"format_version", "run_count", "complete", "adaptive_levels", "run_id"})
             s.attrs[n] = K::integer;
-        for (const char* n : {"stats.", "wall_time", "model_lyapunov", "model_lyapunov_uncertainty", "model_norm"})
+        for (const char* n : {"stats.", "wall_time", "model_lyapunov", "model_lyapunov_uncertainty"})
             s.attrs[n] = K::number;
         for (const ParamInfo& p : parameter_table()) s.attrs[p.name] = K::number;
         for (const ParamInfo* f : car_fields()) s.attrs[car_list_key(*f)] = K::string;
@@ -232,7 +233,7 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
     std::string from;
     for (const auto& p : inputs) from += (from.empty() ? "" : ",") + p;
     root["merged_from"] = from;
-    out::AtomicPath path(output);
+    out::OutputFile path(output, inputs);
     {
         out::H5File dst = out::H5File::create(path.temp(), root, files.front().summary_columns());
         for (const auto& [id, i] : owner) {

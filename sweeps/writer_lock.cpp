@@ -6,14 +6,26 @@
 #include <cstring>
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace snake {
 
 WriterLock::WriterLock(const std::string& path) {
     const std::string lock = path + ".lock";
-    fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    // Never through a symlink, and never a file that is not a lock of ours: its pid is
+    // written over whatever it holds.
+    fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd_ < 0 && errno == ELOOP)
+        throw SweepError(lock + " is a symlink, not a lock file of snakesweep; refusing to follow it (remove it)");
     if (fd_ < 0) throw SweepError(lock + ": cannot create the lock file: " + std::strerror(errno));
+    struct stat st;
+    if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode) || st.st_nlink != 1 || st.st_size > 32) {
+        ::close(fd_);
+        fd_ = -1;
+        throw SweepError(lock + " is not a lock file of snakesweep (another kind of file, a hard link, or more than a "
+                                "pid); refusing to write over it (remove it)");
+    }
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
         char buf[32] = {0};
         const ssize_t n = ::pread(fd_, buf, sizeof buf - 1, 0);

@@ -6,6 +6,7 @@
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 #include "sweeps/cli/cli_checks.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/cli/spec_options.hpp"
 #include "sweeps/config_toml.hpp"
@@ -74,11 +75,11 @@ int run_continuation(const ContinuationArgs& args) {
             cases = varied_cases(base, args.vary, c.parameter);
         }
         if (!args.output.empty())
-            if (const std::string why = bad_output(args.output, {args.config}); !why.empty()) throw CLI::ValidationError("-o", why);
+            if (const std::string why = out::output_problem(args.output, {args.config}); !why.empty()) throw CLI::ValidationError("-o", why);
         if ((c.record > 0) != !args.record_h5.empty())
             throw CLI::ValidationError("--record", "--record S and --record-h5 FILE.h5 go together");
         if (!args.record_h5.empty()) {
-            if (const std::string why = bad_output(args.record_h5, {args.config, args.output}); !why.empty())
+            if (const std::string why = out::output_problem(args.record_h5, {args.config, args.output}); !why.empty())
                 throw CLI::ValidationError("--record-h5", why);
             if (out::file_exists(args.record_h5) && !args.force)
                 throw CLI::ValidationError("--record-h5", args.record_h5 + " exists (use --force to overwrite)");
@@ -115,7 +116,7 @@ int run_continuation(const ContinuationArgs& args) {
                                                     c.parameter + " = " + exact(results[i].back().value);
                 rows.push_back(to_summary_row(id, recorded[i].spec, recorded[i].record));
             }
-            write_whole_file(args.record_h5, cli, runs, rows);
+            write_whole_file(args.record_h5, cli, runs, rows, {args.config, args.output});
         } catch (const std::exception& e) {
             std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
             return 1;
@@ -134,7 +135,7 @@ int run_continuation(const ContinuationArgs& args) {
                 f << case_value(i) << "\t" << exact(p.value) << "\t" << (p.leg ? "back" : "out") << "\t" << exact(p.time)
                   << "\t" << exact(p.mean_abs_omega) << "\t" << exact(p.v_slope) << "\t" << exact(p.speed) << "\t"
                   << (p.diverged ? 1 : 0) << "\n";
-        if (const std::string why = write_text_atomically(args.output, f.str()); !why.empty()) {
+        if (const std::string why = out::write_text_file(args.output, f.str(), {args.config}); !why.empty()) {
             std::fprintf(stderr, "snakesweep continuation: error: %s\n", why.c_str());
             return 1;
         }

@@ -1,12 +1,12 @@
 // snakesweep export OUT.h5 [--csv | --json] [-o FILE]: the summary table as CSV or JSON.
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/cli/commands.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -40,18 +40,12 @@ CommandRunner add_export_command(CLI::App& app) {
     cmd->add_option("-o,--output", args->output, "write to FILE instead of standard output")->type_name("FILE");
     return [args]() -> int {
         try {
+            std::unique_ptr<out::OutputFile> file;  // checked (not an input, a file to write) before reading
+            if (!args->output.empty()) file = std::make_unique<out::OutputFile>(args->output, std::vector{args->input});
             const out::H5File f = open_sweep_file(args->input, false);
             const auto cols = f.summary_columns();
             const auto rows = f.read_summary();
-            std::ofstream file;
-            if (!args->output.empty()) {
-                file.open(args->output);
-                if (!file) {
-                    std::fprintf(stderr, "snakesweep export: error: cannot write %s\n", args->output.c_str());
-                    return kExitBadInput;
-                }
-            }
-            std::ostream& os = args->output.empty() ? std::cout : file;
+            std::ostream& os = file ? file->stream() : std::cout;
             if (args->json) {
                 os << "[";
                 for (std::size_t r = 0; r < rows.size(); ++r) {
@@ -61,14 +55,21 @@ CommandRunner add_export_command(CLI::App& app) {
                     os << "}";
                 }
                 os << "\n]\n";
-                return 0;
-            }
-            for (std::size_t c = 0; c < cols.size(); ++c) os << (c ? "," : "") << cols[c].name;
-            os << "\n";
-            for (const auto& r : rows) {
-                for (std::size_t c = 0; c < r.size(); ++c) os << (c ? "," : "") << csv_cell(r[c]);
+            } else {
+                for (std::size_t c = 0; c < cols.size(); ++c) os << (c ? "," : "") << csv_cell(cols[c].name);
                 os << "\n";
+                for (const auto& r : rows) {
+                    for (std::size_t c = 0; c < r.size(); ++c) os << (c ? "," : "") << csv_cell(r[c]);
+                    os << "\n";
+                }
             }
+            if (file) file->commit();  // standard output: checked in main (out::finish_stdout)
+        } catch (const out::OutputRefused& e) {
+            std::fprintf(stderr, "snakesweep export: error: %s\n", e.what());
+            return kExitBadInput;
+        } catch (const out::IoError& e) {
+            std::fprintf(stderr, "snakesweep export: error: %s\n", e.what());
+            return 1;
         } catch (const out::H5Error& e) {
             std::fprintf(stderr, "snakesweep export: error: %s\n", e.what());
             return kExitBadInput;

@@ -5,6 +5,7 @@
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 #include "sweeps/cli/cli_checks.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/cli/spec_options.hpp"
 #include "sweeps/critical_k.hpp"
@@ -57,7 +58,7 @@ int run_kc(const KcArgs& args) {
         return kExitBadInput;
     }
     if (!args.output.empty())
-        if (const std::string why = bad_output(args.output, {}); !why.empty()) {
+        if (const std::string why = out::output_problem(args.output, {}); !why.empty()) {
             std::fprintf(stderr, "snakesweep kc: error: %s\n", why.c_str());
             return kExitBadInput;
         }
@@ -88,7 +89,7 @@ int run_kc(const KcArgs& args) {
             f << cases.value_text(i) << "\t" << num(results[i].start.below) << "\t" << num(results[i].start.above) << "\t"
               << num(results[i].cycle.below) << "\t" << num(results[i].cycle.above) << "\t" << results[i].start.trials
               << "\t" << results[i].cycle.trials << "\n";
-        if (const std::string why = write_text_atomically(args.output, f.str()); !why.empty()) {
+        if (const std::string why = out::write_text_file(args.output, f.str(), {}); !why.empty()) {
             std::fprintf(stderr, "snakesweep kc: error: %s\n", why.c_str());
             return 1;
         }

@@ -3,6 +3,7 @@
 // merged file can then be completed with `snakesweep run CONFIG --resume -o OUT.h5`).
 #include "output/h5_file.hpp"
 #include "sweeps/cli/cli_checks.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/sweep_file.hpp"
 
@@ -20,7 +21,7 @@ struct MergeArgs {
 };
 
 int merge(const MergeArgs& a) {
-    if (const std::string why = bad_output(a.output, a.inputs); !why.empty()) {
+    if (const std::string why = out::output_problem(a.output, a.inputs); !why.empty()) {
         std::fprintf(stderr, "snakesweep merge: error: %s\n", why.c_str());
         return kExitBadInput;
     }

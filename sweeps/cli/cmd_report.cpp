@@ -1,10 +1,10 @@
 // snakesweep report OUT.h5 -o DIR: a static HTML page of a sweep file (sweeps/report.hpp).
 #include "output/h5_file.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/report.hpp"
 
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 
 namespace snake {
@@ -36,13 +36,13 @@ CommandRunner add_report_command(CLI::App& app) {
             std::printf("snakesweep report: %s/index.html: %zu runs, %.1f MB\n",
                         r.directory.c_str(), r.runs,
                         static_cast<double>(r.bytes) / 1e6);
+        } catch (const out::OutputRefused& e) {
+            std::fprintf(stderr, "snakesweep report: error: %s\n", e.what());
+            return kExitBadInput;
         } catch (const out::H5Error& e) {
             std::fprintf(stderr, "snakesweep report: error: %s\n", e.what());
             return kExitBadInput;
-        } catch (const ReportError& e) {
-            std::fprintf(stderr, "snakesweep report: error: %s\n", e.what());
-            return kExitBadInput;
-        } catch (const std::filesystem::filesystem_error& e) {
+        } catch (const out::IoError& e) {  // a write error (a full disk): the output is as it was
             std::fprintf(stderr, "snakesweep report: error: %s\n", e.what());
             return 1;
         }

@@ -1,6 +1,7 @@
 // snakesweep run CONFIG.toml -o OUT.h5: the sweep.
 #include "sweeps/adaptive.hpp"
 #include "sweeps/cli/cli_checks.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/config.hpp"
 #include "sweeps/config_toml.hpp"
@@ -135,7 +136,7 @@ CommandRunner add_run_command(CLI::App& app) {
             if (!mpi || mpi->rank() == 0) dry_run(config, o, threads);
             return 0;
         }
-        if (const std::string why = bad_output(o.output, {args->config}); !o.output.empty() && !why.empty()) {
+        if (const std::string why = out::output_problem(o.output, {args->config}); !o.output.empty() && !why.empty()) {
             std::fprintf(stderr, "snakesweep run: error: %s\n", why.c_str());
             return kExitBadInput;
         }

@@ -4,6 +4,7 @@
 #include "classify/multivariate.hpp"
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/cli/commands.hpp"
 
@@ -175,6 +176,12 @@ void read_h5(const std::string& spec, std::vector<double>& x, std::vector<double
     if (t.size() != x.size()) t.clear();
 }
 
+/// The file a series is read from: "data.csv", or "f.h5" of "f.h5:/runs/000000/omega".
+std::string input_file(const std::string& spec) {
+    const auto colon = spec.find(".h5:");
+    return colon == std::string::npos ? spec : spec.substr(0, colon + 3);
+}
+
 /// The sampling interval: `given` if set (> 0), else the median step of the time column, else 1.
 double time_step(const std::vector<double>& t, double given) {
     if (given > 0) return given;
@@ -276,6 +283,11 @@ void print_exponent_text(const Ev& ev, const std::string& na, const char* diverg
 }  // namespace
 
 int run_series(const SeriesArgs& a) {
+    if (!a.curve.empty())  // refused before anything is read or computed
+        if (const std::string why = out::output_problem(a.curve, {input_file(a.input)}); !why.empty()) {
+            std::fprintf(stderr, "snakesweep series: error: --curve: %s\n", why.c_str());
+            return kExitBadInput;
+        }
     std::vector<double> x, t;
     std::string name;
     double dt = a.dt;
@@ -298,11 +310,8 @@ int run_series(const SeriesArgs& a) {
         return kExitBadInput;
     }
     if (!a.curve.empty()) {
-        std::ofstream o(a.curve);
-        if (!o) {
-            std::fprintf(stderr, "snakesweep series: error: cannot write %s\n", a.curve.c_str());
-            return kExitBadInput;
-        }
+        out::OutputFile file(a.curve, {input_file(a.input)});
+        std::ostream& o = file.stream();
         // the divergence curves, for plotting: mean log distance against time
         o << "# divergence curves of " << name << "; fit region: in_fit = 1; slope / dt = exponent\n"
           << "step,time,rosenstein,in_fit,kantz\n";
@@ -314,6 +323,7 @@ int run_series(const SeriesArgs& a) {
             if (i < kz.mean_log.size()) o << kz.mean_log[i];
             o << "\n";
         }
+        file.commit();  // throws out::IoError: exit 1 (main)
     }
     std::string freqs;
     for (const auto& p : ev.spectrum.peaks) {

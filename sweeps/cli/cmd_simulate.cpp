@@ -3,6 +3,7 @@
 #include "engine/simulation.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/cli/cli_checks.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/model_tests.hpp"
 #include "sweeps/run_to_h5.hpp"
@@ -68,7 +69,7 @@ CommandRunner add_simulate_command(CLI::App& app) {
             std::fprintf(stderr, "snakesweep simulate: error: %s\n", e.what());
             return kExitBadInput;
         }
-        if (const std::string why = bad_output(args->output, {}); !why.empty()) {
+        if (const std::string why = out::output_problem(args->output, {}); !why.empty()) {
             std::fprintf(stderr, "snakesweep simulate: error: %s\n", why.c_str());
             return kExitBadInput;
         }

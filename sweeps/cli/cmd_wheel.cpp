@@ -1,6 +1,7 @@
 // snakesweep wheel fixpoints|bifurcations|cycles|portrait: the isolated wheel (paper Eq. 3).
 #include "engine/wheel/diagram.hpp"
 #include "engine/wheel/fixpoints.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
 
 #include <chrono>
@@ -75,14 +76,8 @@ int cmd_bifurcations(const WheelArgs& a) {
     std::printf("pitchfork        a_c = %g: %s\n", kPitchforkA,
                 p.a > kPitchforkA ? "a > a_c, three fixpoints around phi = +-pi/2"
                                   : "a <= a_c, one fixpoint (a saddle) at phi = +-pi/2");
-    std::ofstream o;
-    if (!a.output.empty()) {
-        o.open(a.output);
-        if (!o) {
-            std::fprintf(stderr, "snakesweep wheel: error: cannot write %s\n", a.output.c_str());
-            return kExitBadInput;
-        }
-    }
+    std::unique_ptr<out::OutputFile> file;  // refused (exit 2) before anything is computed
+    if (!a.output.empty()) file = std::make_unique<out::OutputFile>(a.output, std::vector<std::string>{});
     const Diagram d = bifurcation_diagram(p, a.d);
     if (p.a > 1) std::printf("HB               k_H = %.10g (Hopf of the x = 0 fixpoint, closed form)\n", d.k_hopf);
     for (const FoundConnection& f : d.connections) {
@@ -111,8 +106,9 @@ int cmd_bifurcations(const WheelArgs& a) {
                         d.k_hopf * 1.02, b.points.size(), b.points.back().k, b.end.c_str());
         }
     }
-    if (o.is_open()) {
-        write_diagram_csv(o, d);
+    if (file) {
+        write_diagram_csv(file->stream(), d);
+        file->commit();
         std::printf("diagram          %s\n", a.output.c_str());
     }
     std::printf("# %.2f s\n", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
@@ -124,12 +120,9 @@ int cmd_portrait(const WheelArgs& a) {
         std::fprintf(stderr, "snakesweep wheel portrait: error: -o FILE.csv is required\n");
         return kExitBadInput;
     }
-    std::ofstream o(a.output);
-    if (!o) {
-        std::fprintf(stderr, "snakesweep wheel: error: cannot write %s\n", a.output.c_str());
-        return kExitBadInput;
-    }
-    const int curves = write_portrait_csv(o, a.p, a.d.omega0);
+    out::OutputFile file(a.output, {});
+    const int curves = write_portrait_csv(file.stream(), a.p, a.d.omega0);
+    file.commit();
     std::printf("portrait: %d curves -> %s\n", curves, a.output.c_str());
     return 0;
 }

@@ -1,5 +1,6 @@
 // The `snakesweep` command line.
 #include "output/h5_file.hpp"
+#include "output/output_file.hpp"
 #include "sweeps/cli/cli_checks.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/mpi_driver.hpp"
@@ -61,21 +62,30 @@ int main(int argc, char** argv) {
     // exhausted memory a failure while running (1).
     for (CLI::App* sub : app.get_subcommands()) {
         const std::string name = sub->get_name();
+        int status = 1;
         try {
-            return commands.at(name)();
+            status = commands.at(name)();
+        } catch (const snake::out::OutputRefused& e) {
+            std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
+            status = snake::kExitBadInput;
         } catch (const snake::out::H5WriteError& e) {
             std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
-            return 1;
         } catch (const snake::out::H5Error& e) {
             std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
-            return snake::kExitBadInput;
+            status = snake::kExitBadInput;
         } catch (const std::bad_alloc&) {
             std::fprintf(stderr, "snakesweep %s: error: out of memory\n", name.c_str());
-            return 1;
-        } catch (const std::exception& e) {
+        } catch (const std::exception& e) {  // out::IoError (a write failed) and the rest
             std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
-            return 1;
         }
+        // Everything written to standard output arrived, or the command failed (a full disk
+        // behind a redirection, /dev/full); a reader that closed the pipe ends it quietly.
+        const std::string lost = snake::out::finish_stdout();
+        if (!lost.empty()) {
+            std::fprintf(stderr, "snakesweep %s: error: writing standard output: %s\n", name.c_str(), lost.c_str());
+            return status == 0 ? 1 : status;
+        }
+        return status;
     }
     return snake::kExitBadInput;
 }

@@ -90,25 +90,6 @@ TEST_CASE("the summary table appends rows and keeps its columns and units", "[ou
     CHECK(std::get<std::string>(rows[1][2]) == "diverged");
 }
 
-TEST_CASE("AtomicPath leaves nothing under the final name unless committed", "[output]") {
-    const std::string final_path = tmp("atomic.h5");
-    std::remove(final_path.c_str());
-    {
-        AtomicPath p(final_path);
-        H5File::create(p.temp(), {}, columns());
-        CHECK(exists(p.temp()));
-    }  // not committed: removed
-    CHECK(!exists(final_path));
-    CHECK(!exists(final_path + ".partial"));
-    {
-        AtomicPath p(final_path);
-        H5File::create(p.temp(), {}, columns());
-        p.commit();
-    }
-    CHECK(exists(final_path));
-    CHECK(!exists(final_path + ".partial"));
-}
-
 TEST_CASE("opening what is not a snakesweep file fails clearly", "[output]") {
     const std::string junk = tmp("junk.h5");
     std::ofstream(junk) << "not hdf5";
