@@ -226,11 +226,16 @@ std::string write_text_file(const std::string& path, const std::string& text, co
 }
 
 std::string finish_stdout() {
-    std::cout.flush();
     errno = 0;
-    const bool failed = std::fflush(stdout) != 0 || std::ferror(stdout) || !std::cout;
+    std::cout.flush();  // synchronized with stdio: this flushes stdout, and may fail first
+    int e = errno;
+    bool failed = !std::cout;
+    if (std::fflush(stdout) != 0) {
+        failed = true;
+        if (errno != 0) e = errno;
+    }
+    failed = failed || std::ferror(stdout);
     if (!failed) return {};
-    const int e = errno;
     if (e == EPIPE) return {};
     return std::strerror(e != 0 ? e : EIO);
 }

@@ -98,6 +98,7 @@ snake_test(test_sweeps_cmd_continuation snake_output sweeps/cli/test_cmd_continu
 snake_test(test_sweeps_cmd_report snake_output sweeps/cli/test_cmd_report.cpp BINARY)
 snake_test(test_sweeps_cmd_info snake_output sweeps/cli/test_cmd_info.cpp BINARY)
 snake_test(test_sweeps_cmd_classify snake_output sweeps/cli/test_cmd_classify.cpp BINARY)
+snake_test(test_sweeps_outputs snake_output sweeps/cli/test_outputs.cpp BINARY)
 snake_test(test_scripts_plots snake_output scripts/test_plot_scripts.cpp BINARY)
 snake_test(test_scripts_slurm_array snake_output scripts/test_slurm_array.cpp BINARY)
 snake_test(test_sweeps_crash_consistency snake_output sweeps/cli/test_crash_consistency.cpp BINARY)
@@ -106,3 +107,10 @@ target_compile_definitions(test_sweeps_crash_consistency PRIVATE FAULT_SHIM="$<T
 
 # The architecture's rules (docs/architecture.md), checked on the sources.
 add_test(NAME layout_check COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.cmake)
+
+# The HDF5 reading layer against damaged and crafted files: every reader command on ~200
+# mutations of a valid sweep file (tests/output/hostile_h5.py; about a minute on 2 cores).
+add_test(NAME test_output_hostile_h5
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output/hostile_h5.py $<TARGET_FILE:snakesweep>
+                 ${CMAKE_CURRENT_BINARY_DIR}/tmp/hostile_h5)
+set_tests_properties(test_output_hostile_h5 PROPERTIES LABELS default TIMEOUT 900)

@@ -1,6 +1,7 @@
 // snakesweep run CONFIG.toml -o OUT.h5: the sweep.
 #include "sweeps/adaptive.hpp"
 #include "sweeps/cli/cli_checks.hpp"
+#include "output/h5_file.hpp"
 #include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/config.hpp"
@@ -184,6 +185,13 @@ CommandRunner add_run_command(CLI::App& app) {
         } catch (const SweepError& e) {
             std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
             return e.status();
+        } catch (const out::H5WriteError& e) {
+            std::fprintf(stderr, "snakesweep run: error: %s; --resume completes %s once the cause is fixed\n", e.what(),
+                         o.output.c_str());
+            return 1;
+        } catch (const out::H5Error& e) {  // a damaged or foreign file: bad input
+            std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
+            return kExitBadInput;
         } catch (const std::exception& e) {
             std::fprintf(stderr, "snakesweep run: error: %s; --resume completes %s once the cause is fixed\n", e.what(),
                          o.output.c_str());

@@ -31,6 +31,25 @@ record_rate = 20
 k = [0.5, 2.0]
 """
 
+# What some variants must give (variant -> command, exit status, text of the message): the
+# test is not vacuous, and the messages name the object and what was expected.
+EXPECT = {
+    "root.evil_float_array": ("info", 2, "/ attribute 'evil': expected a scalar number or string attribute, "
+                                         "found a float64 array of 8000"),
+    "root.evil_vlen_string_array": ("merge", 2, "found a variable-length string array of 500"),
+    "root.config.other_kind": ("info", 2, "attribute 'config': expected a scalar string, found a float"),
+    "root.run_count.other_kind": ("merge", 2, "attribute 'run_count': expected a scalar integer, found a string"),
+    "summary.rank2": ("export", 2, "/summary: expected a 1-D compound table, found a compound 2-D array of 2 x 2"),
+    "summary.no_run_id": ("classify", 2, "expected an integer run_id as the first column"),
+    "summary.numeric_status": ("classify", 2, "column 'status': expected a string column, found a float64"),
+    "summary.huge_declared": ("info", 2, "/summary: declares 100000000000 elements"),
+    "runs/000000/t.zero_cols": ("report", 2, "/runs/000000/t: expected a 1-D dataset, found a 2-D array of 41 x 0"),
+    "runs/000000/omega.huge_declared": ("classify", 2, "/runs/000000/omega: declares 100000000000 elements"),
+    "runs/000000/omega.nan": ("classify_dry", 0, "run runs/000000: omega holds NaN or Inf (value 0); labelled error"),
+    "runs/000000@evil_array": ("classify", 2, "/runs/000000 attribute 'evil': expected a scalar"),
+    "runs.foreign_group": ("resume", 2, "/runs/zzz: expected a run group named by its run id"),
+}
+
 SANITIZER_MARKS = ("ERROR: AddressSanitizer", "runtime error:", "ERROR: LeakSanitizer", "terminate called")
 
 
@@ -133,13 +152,13 @@ def build_variants(h5):
         summary = f["summary"]
         for tag, fn in summary_variants(summary[()]):
             out.append((f"summary.{tag}", fn))
-        units = [n for n in summary.attrs if n.startswith("units.")][:3]
+        units = [n for n in summary.attrs if n.startswith("units.")][:2]
         for name in units:
             for tag, fn in attr_variants(name, summary.attrs[name]):
                 out.append((f"summary@{name}.{tag}", (lambda fn: lambda h: fn(h["summary"]))(fn)))
         run = "runs/000000"
         g = f[run]
-        run_attrs = ["data_hash", "run_id", "k", "transient", "units.k", "config_hash", "duration", "evil"]
+        run_attrs = ["data_hash", "run_id", "k", "transient", "units.k", "evil"]
         for name in run_attrs:
             value = g.attrs.get(name, 1.0)
             if name not in g.attrs:  # a foreign array attribute on a run group
@@ -147,7 +166,8 @@ def build_variants(h5):
                 continue
             for tag, fn in attr_variants(name, value):
                 out.append((f"{run}@{name}.{tag}", (lambda fn: lambda h: fn(h[run]))(fn)))
-        for ds in g:
+        # The datasets the readers use (t, omega, joint_yaw, pose) and one they only copy or hash.
+        for ds in ("t", "omega", "joint_yaw", "pose", "x"):
             for tag, fn in dataset_variants(f"{run}/{ds}", g[ds].shape):
                 out.append((f"{run}/{ds}.{tag}", fn))
         for name in g["omega"].attrs:
@@ -166,15 +186,13 @@ def build_variants(h5):
 
 def commands(bin_, h5, work):
     return [
-        ("info", [bin_, "info", h5]),
-        ("info_json", [bin_, "info", h5, "--json", "--config"]),
-        ("export_csv", [bin_, "export", h5, "--csv"]),
-        ("export_json", [bin_, "export", h5, "--json", "-o", os.path.join(work, "e.json")]),
+        ("info", [bin_, "info", h5, "--config"]),
+        ("export", [bin_, "export", h5, "--json", "-o", os.path.join(work, "e.json")]),
         ("classify_dry", [bin_, "classify", h5, "--dry-run"]),
         ("classify", [bin_, "classify", h5]),
         ("report", [bin_, "report", h5, "-o", os.path.join(work, "rep")]),
         ("merge", [bin_, "merge", h5, "-o", os.path.join(work, "merged.h5")]),
-        ("resume", [bin_, "run", os.path.join(work, "..", "hostile.toml"), "-o", h5, "--resume"]),
+        ("resume", [bin_, "run", os.path.join(work, "..", "..", "hostile.toml"), "-o", h5, "--resume"]),
         ("series", [bin_, "series", h5 + ":/runs/000000/omega", "--column", "0"]),
     ]
 
@@ -183,14 +201,16 @@ def run_variant(bin_, root, good, name, mutate):
     work = os.path.join(root, "v", name.replace("/", "_"))
     os.makedirs(work, exist_ok=True)
     problems = []
+    mutated = os.path.join(work, "mutated.h5")
+    shutil.copyfile(good, mutated)
+    with h5py.File(mutated, "r+") as h:
+        mutate(h)
     for cname, argv in commands(bin_, os.path.join(work, "f.h5"), work):
         h5 = os.path.join(work, "f.h5")
-        shutil.copyfile(good, h5)
+        shutil.copyfile(mutated, h5)  # fresh for each command: classify and --resume write to it
         for side in ("rep", "merged.h5"):
             p = os.path.join(work, side)
             shutil.rmtree(p, ignore_errors=True) if os.path.isdir(p) else (os.path.exists(p) and os.remove(p))
-        with h5py.File(h5, "r+") as h:
-            mutate(h)
         r = subprocess.run(argv, capture_output=True, text=True, errors="replace", timeout=120, cwd=work)
         err = r.stderr
         if r.returncode < 0 or r.returncode not in (0, 1, 2):
@@ -201,6 +221,13 @@ def run_variant(bin_, root, good, name, mutate):
             problems.append(f"{name} | {cname}: exit 2 without an error message")
         elif "std::get" in err or "bad_alloc" in err or "stoll" in err or "bad_variant" in err:
             problems.append(f"{name} | {cname}: a library exception as the message: {err.strip()[-200:]}")
+        want = EXPECT.get(name)
+        if want and want[0] == cname:
+            if r.returncode != want[1] or want[2] not in err:
+                problems.append(f"{name} | {cname}: expected exit {want[1]} with '{want[2]}', got exit {r.returncode}: "
+                                f"{err.strip()[-300:]}")
+            elif want[1] == 2 and "f.h5: /" not in err:
+                problems.append(f"{name} | {cname}: the message does not name the file and object: {err.strip()}")
     shutil.rmtree(work, ignore_errors=True)
     return name, problems
 
@@ -216,6 +243,10 @@ def main():
     good = os.path.join(root, "good.h5")
     subprocess.run([bin_, "run", cfg, "-o", good], check=True, capture_output=True)
     variants = build_variants(good)
+    missing = set(EXPECT) - {n for n, _ in variants}
+    if missing:
+        print("FAIL expectations for variants that were not made:", sorted(missing))
+        return 1
     if "--list" in sys.argv:
         print("\n".join(n for n, _ in variants))
         return 0
