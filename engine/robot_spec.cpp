@@ -2,7 +2,11 @@
 
 #include "engine/parameters.hpp"
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 namespace snake {
@@ -37,6 +41,12 @@ void check_objects(std::vector<SpecError>& out, const char* what, const std::vec
             const std::string why = check_range(f.range, objects[i].*(f.member));
             if (!why.empty()) out.push_back({std::string(what) + "[" + std::to_string(i) + "]." + f.name, why});
         }
+}
+
+// Half the machine's physical memory (bytes): what one run may take.
+double memory_limit_bytes() {
+    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && page > 0 ? 0.5 * static_cast<double>(pages) * static_cast<double>(page) : 4e9;
 }
 
 }  // namespace
@@ -80,7 +90,26 @@ std::vector<SpecError> SimSpec::validate() const {
     if (numerics.record_rate * numerics.dt > 1.001)
         errors.push_back({"record_rate", "must be <= 1/dt (one sample per physics step at most)"});
     if (numerics.transient >= numerics.duration) errors.push_back({"transient", "must be shorter than duration"});
+    const double limit = memory_limit_bytes();
+    if (record_bytes() > limit) {
+        char buf[320];
+        std::snprintf(buf, sizeof buf,
+                      "the run's record takes about %.3g GB (%.3g samples at record_rate, three copies while it is "
+                      "written), more than this machine's limit of %.3g GB (half its memory); shorten duration or "
+                      "lower record_rate",
+                      record_bytes() / 1e9, numerics.duration * numerics.record_rate, limit / 1e9);
+        errors.push_back({"duration", buf});
+    }
     return errors;
+}
+
+double SimSpec::record_bytes() const {
+    const double samples = std::floor(numerics.duration * numerics.record_rate) + 1;
+    const double n = cars, wheels = 2 * n, joints = std::max(0.0, n - 1);
+    // t, omega, phi, x, head and tail pose, centre of mass, joint yaw and pitch, v_slope,
+    // every car's pose and every box's (sweeps/run_to_h5.cpp)
+    const double columns = 1 + 3 * wheels + 4 + 4 + 3 + 2 * joints + 1 + 3 * n + 3 * static_cast<double>(arena.boxes.size());
+    return 3 * 8 * samples * columns;
 }
 
 }  // namespace snake

@@ -148,6 +148,9 @@ struct SimSpec {
     const CarList* car_list(const std::string& field) const;
     /// Empty if the spec is usable, else every problem.
     std::vector<SpecError> validate() const;
+    /// Bytes the run's record takes while it is written (bytes): samples x recorded columns
+    /// x 8, three times (the record, the arrays made of it, the writer's buffers).
+    double record_bytes() const;
 };
 
 }  // namespace snake

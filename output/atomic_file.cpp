@@ -151,6 +151,15 @@ bool roll_back_locked(int fd, const std::string& path) {
     std::vector<unsigned char> bytes;
     struct stat st;
     if (::fstat(jfd, &st) == 0) {
+        // Read whole into memory: one that is no regular file or larger than half the
+        // machine's memory is not a journal this program wrote (it holds one commit's bytes).
+        const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+        const double limit = pages > 0 && page > 0 ? 0.5 * static_cast<double>(pages) * static_cast<double>(page) : 4e9;
+        if (!S_ISREG(st.st_mode) || static_cast<double>(st.st_size) > limit) {
+            ::close(jfd);
+            throw IoError(jpath + ": not a journal of this program (" + std::to_string(st.st_size) +
+                          " bytes, or not a regular file); move it away to open the file");
+        }
         bytes.resize(static_cast<std::size_t>(st.st_size));
         bytes.resize(read_all(jfd, bytes.data(), bytes.size(), 0, jpath));
     }

@@ -1,4 +1,5 @@
 #include "sweeps/config_toml.hpp"
+#include "sweeps/toml_limits.hpp"
 
 #include "engine/base/format.hpp"
 #include "engine/parameters.hpp"
@@ -207,6 +208,7 @@ public:
 
     SweepConfig read() {
         toml::table root;
+        if (const TomlLimitProblem over = toml_limit_problem(c_.text); over.line > 0) r_.fail(over.line, "", over.message);
         try {
             root = toml::parse(c_.text, c_.path);
         } catch (const toml::parse_error& e) {
@@ -529,6 +531,9 @@ SweepConfig load_config(const std::string& path) {
     struct stat st;
     if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
         throw ConfigError(path + ": not a config file (a directory or a special file)");
+    if (::stat(path.c_str(), &st) == 0 && static_cast<std::uint64_t>(st.st_size) > kMaxConfigBytes)
+        throw ConfigError(path + ": " + std::to_string(st.st_size) + " bytes, more than the " +
+                          std::to_string(kMaxConfigBytes >> 20) + " MiB a config may have");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ConfigError(path + ": cannot read the config file");
     std::stringstream ss;

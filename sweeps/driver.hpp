@@ -38,6 +38,7 @@ struct SweepResult {
     std::size_t skipped = 0;    ///< already in the file (resume)
     std::size_t done = 0;       ///< run now
     std::size_t failed = 0;     ///< diverged or error
+    std::size_t out_of_memory = 0;  ///< of the failed: the simulation ran out of memory (the command then exits 1)
     int interrupted = 0;        ///< the signal that stopped the sweep early (SIGINT, SIGTERM), else 0
     double wall_seconds = 0;
     // The writer's figures (the writer thread's; with MPI, rank 0's)

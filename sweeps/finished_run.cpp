@@ -6,15 +6,22 @@
 #include "sweeps/run_to_h5.hpp"
 
 #include <cstring>
+#include <new>
 #include <stdexcept>
 
 namespace snake {
 
-FinishedRun simulate_run(const SweepConfig& c, std::size_t id) {
+namespace {
+
+FinishedRun simulate_run_unguarded(const SweepConfig& c, std::size_t id) {
     const SimSpec spec = c.run_spec(id);
     RunRecord rec;
     try {
         rec = simulate(spec);
+    } catch (const std::bad_alloc&) {
+        rec = RunRecord{};
+        rec.status = RunStatus::error;
+        rec.message = kOutOfMemoryMessage;
     } catch (const std::exception& e) {
         rec = RunRecord{};
         rec.status = RunStatus::error;
@@ -34,6 +41,24 @@ FinishedRun simulate_run(const SweepConfig& c, std::size_t id) {
     run.data.attrs["config_hash"] = c.hash_hex();
     out::pack_arrays(run.data);  // the deflate here, in parallel, not in the one writer
     return run;
+}
+
+}  // namespace
+
+FinishedRun simulate_run(const SweepConfig& c, std::size_t id) {
+    try {
+        return simulate_run_unguarded(c, id);
+    } catch (const std::bad_alloc&) {  // anywhere: the record, its arrays, the packing
+        const SimSpec spec = c.run_spec(id);
+        RunRecord rec;
+        rec.status = RunStatus::error;
+        rec.message = kOutOfMemoryMessage;
+        const auto sid = static_cast<std::int64_t>(id);
+        FinishedRun run{sid, to_run_data(sid, spec, rec), to_summary_row(sid, spec, rec), true};
+        run.data.attrs["run_id"] = sid;
+        run.data.attrs["config_hash"] = c.hash_hex();
+        return run;
+    }
 }
 
 namespace {

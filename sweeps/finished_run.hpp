@@ -10,6 +10,9 @@
 
 namespace snake {
 
+/// The message of a run whose simulation ran out of memory (status error).
+constexpr const char* kOutOfMemoryMessage = "out of memory";
+
 struct FinishedRun {
     std::int64_t id = -1;
     out::RunData data;

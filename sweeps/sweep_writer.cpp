@@ -90,6 +90,7 @@ void SweepWriter::write(const FinishedRun& run) {
     file_.flush(false);
     ++result_.done;
     if (run.failed) ++result_.failed;
+    if (run.failed && out::string_attr(run.data.attrs, "message") == kOutOfMemoryMessage) ++result_.out_of_memory;
     result_.writer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 

@@ -90,26 +90,30 @@ CommandRunner add_info_command(CLI::App& app) {
                         *config ? (", \"config\": " + json_string(i.config)).c_str() : "");
             return 0;
         }
-        std::printf("file      %s\n", path->c_str());
-        std::printf("program   %s %s, format %lld, created %s\n", i.program.c_str(), i.program_version.c_str(),
-                    static_cast<long long>(i.format_version), i.created.c_str());
+        // Text from the file (names, the config) is printed terminal-safe: a crafted name
+        // cannot send escape sequences to the terminal.
+        const auto T = [](const std::string& text) { return terminal_text(text); };
+        std::printf("file      %s\n", T(*path).c_str());
+        std::printf("program   %s %s, format %lld, created %s\n", T(i.program).c_str(), T(i.program_version).c_str(),
+                    static_cast<long long>(i.format_version), T(i.created).c_str());
         if (!i.config_hash.empty())
-            std::printf("config    %s%s%s, hash %s\n", i.config_name.c_str(), i.config_name.empty() ? "" : " ",
-                        (i.config_name.empty() ? i.config_path : "(" + i.config_path + ")").c_str(), i.config_hash.c_str());
-        if (!i.swept.empty()) std::printf("swept     %s\n", i.swept.c_str());
+            std::printf("config    %s%s%s, hash %s\n", T(i.config_name).c_str(), i.config_name.empty() ? "" : " ",
+                        T(i.config_name.empty() ? i.config_path : "(" + i.config_path + ")").c_str(),
+                        T(i.config_hash).c_str());
+        if (!i.swept.empty()) std::printf("swept     %s\n", T(i.swept).c_str());
         for (std::size_t r = 0; r < i.ranges.size(); ++r)
-            std::printf("%s%s\n", r == 0 ? "ranges    " : "          ", range_text(i.ranges[r]).c_str());
-        if (!i.shard.empty()) std::printf("shard     %s\n", i.shard.c_str());
-        if (!i.merged_from.empty()) std::printf("merged    from %s\n", i.merged_from.c_str());
+            std::printf("%s%s\n", r == 0 ? "ranges    " : "          ", T(range_text(i.ranges[r])).c_str());
+        if (!i.shard.empty()) std::printf("shard     %s\n", T(i.shard).c_str());
+        if (!i.merged_from.empty()) std::printf("merged    from %s\n", T(i.merged_from).c_str());
         std::printf("runs      %zu finished of %s%s%s\n", i.finished, of.c_str(),
                     i.adaptive_levels > 0 ? " (an adaptive sweep: it runs a part of the grid)" : "",
                     i.complete ? ", complete" : ", not complete (--resume continues)");
-        std::printf("status    %s\n", counts_text(i.statuses).c_str());
-        std::printf("labels    %s\n", i.labelled ? counts_text(i.labels).c_str() : "not labelled (snakesweep classify)");
+        std::printf("status    %s\n", T(counts_text(i.statuses)).c_str());
+        std::printf("labels    %s\n", i.labelled ? T(counts_text(i.labels)).c_str() : "not labelled (snakesweep classify)");
         const std::string resume = resume_text(i);
         if (!resume.empty()) std::printf("resume    %s\n", resume.c_str());
         std::printf("size      %s\n", size_text(i.file_bytes).c_str());
-        if (*config) std::printf("\n# config the file was made from\n%s%s", i.config.c_str(),
+        if (*config) std::printf("\n# config the file was made from\n%s%s", terminal_text(i.config, true).c_str(),
                                  i.config.empty() || i.config.back() == '\n' ? "" : "\n");
         return 0;
     };

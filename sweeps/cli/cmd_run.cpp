@@ -182,6 +182,12 @@ CommandRunner add_run_command(CLI::App& app) {
                              "simulations waiting on the writer %.3f s)\n",
                              r.done, r.skipped, r.failed, r.wall_seconds, o.output.c_str(), r.writer_seconds,
                              r.writer_wait_seconds);
+            if (r.out_of_memory > 0) {  // recorded as status error; the command did not do its job
+                std::fprintf(stderr,
+                             "snakesweep run: error: %zu run(s) ran out of memory (recorded with status error in %s)\n",
+                             r.out_of_memory, o.output.c_str());
+                return 1;
+            }
         } catch (const SweepError& e) {
             std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
             return e.status();

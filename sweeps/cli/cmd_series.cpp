@@ -52,6 +52,27 @@ std::vector<std::string> split_csv(const std::string& line) {
     return out;
 }
 
+/// A CSV line of at most this many bytes (a row of thousands of columns fits).
+constexpr std::size_t kMaxCsvLine = 1u << 20;
+
+/// std::getline that refuses a line longer than kMaxCsvLine (never holds more of one).
+bool read_line(std::istream& in, std::string& line, const std::string& path, std::size_t lineno) {
+    line.clear();
+    std::streambuf* sb = in.rdbuf();
+    for (;;) {
+        const int c = sb->sbumpc();
+        if (c == std::char_traits<char>::eof()) {
+            in.setstate(std::ios::eofbit);
+            return !line.empty();
+        }
+        if (c == '\n') return true;
+        if (line.size() >= kMaxCsvLine)
+            throw InputError(path + ":" + std::to_string(lineno) + ": a line of more than " +
+                             std::to_string(kMaxCsvLine >> 20) + " MiB (not a CSV table)");
+        line += static_cast<char>(c);
+    }
+}
+
 bool parse_number(const std::string& s, double& v) {
     if (s.empty()) return false;
     char* end = nullptr;
@@ -82,7 +103,7 @@ void read_csv(const std::string& path, const std::string& want, std::vector<doub
     std::string line;
     std::size_t lineno = 0;
     std::vector<std::string> header;
-    while (std::getline(in, line)) {
+    while (read_line(in, line, path, lineno + 1)) {
         ++lineno;
         if (line.empty() || line[0] == '#') continue;
         header = split_csv(line);
@@ -103,7 +124,7 @@ void read_csv(const std::string& path, const std::string& want, std::vector<doub
         if (xcol < 0) {
             std::string known;
             for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-            throw InputError(path + ": no column '" + want + "' (columns: " + known + ")");
+            throw InputError(path + ": no column '" + excerpt(want) + "' (columns: " + excerpt(known, 200) + ")");
         }
     } else {
         for (std::size_t i = 0; i < names.size() && xcol < 0; ++i)
@@ -118,25 +139,25 @@ void read_csv(const std::string& path, const std::string& want, std::vector<doub
                              std::to_string(cells.size()));
         double v;
         if (!parse_number(cells[static_cast<std::size_t>(xcol)], v))
-            throw InputError(path + ":" + std::to_string(ln) + ": column '" + name + "': '" +
-                             cells[static_cast<std::size_t>(xcol)] + "' is not a number");
+            throw InputError(path + ":" + std::to_string(ln) + ": column '" + excerpt(name) + "': '" +
+                             excerpt(cells[static_cast<std::size_t>(xcol)]) + "' is not a number");
         if (!std::isfinite(v))
-            throw InputError(path + ":" + std::to_string(ln) + ": column '" + name + "': " +
-                             cells[static_cast<std::size_t>(xcol)] + " (NaN or Inf) is not a usable value");
+            throw InputError(path + ":" + std::to_string(ln) + ": column '" + excerpt(name) + "': " +
+                             excerpt(cells[static_cast<std::size_t>(xcol)]) + " (NaN or Inf) is not a usable value");
         x.push_back(v);
         if (tcol >= 0) {
             double tv;
             if (!parse_number(cells[static_cast<std::size_t>(tcol)], tv) || !std::isfinite(tv))
                 throw InputError(path + ":" + std::to_string(ln) + ": time column: '" +
-                                 cells[static_cast<std::size_t>(tcol)] + "' is not a number");
+                                 excerpt(cells[static_cast<std::size_t>(tcol)]) + "' is not a number");
             if (!t.empty() && !(tv > t.back()))
                 throw InputError(path + ":" + std::to_string(ln) + ": the time column is not increasing (" +
-                                 cells[static_cast<std::size_t>(tcol)] + " after " + std::to_string(t.back()) + ")");
+                                 excerpt(cells[static_cast<std::size_t>(tcol)]) + " after " + std::to_string(t.back()) + ")");
             t.push_back(tv);
         }
     };
     if (!has_header) take(header, lineno);
-    while (std::getline(in, line)) {
+    while (read_line(in, line, path, lineno + 1)) {
         ++lineno;
         if (line.empty() || line[0] == '#') continue;
         take(split_csv(line), lineno);
@@ -363,7 +384,7 @@ int run_series(const SeriesArgs& a) {
         print_asymmetry_json(ev.asymmetry_run, ev.asymmetry, false);
         return 0;
     }
-    std::printf("series        %s (%zu points, dt = %g)\n", name.c_str(), ev.n, ev.dt);
+    std::printf("series        %s (%zu points, dt = %g)\n", terminal_text(name).c_str(), ev.n, ev.dt);
     std::printf("label         %s\n", ev.label.c_str());
     std::printf("because       %s\n", ev.reason.c_str());
     print_exponent_text(ev, cls::lyapunov_not_applicable(ev), "");
@@ -403,7 +424,8 @@ int run_series_columns(const SeriesArgs& a) {
             std::string name;
             if (a.input.find(".h5:") != std::string::npos) read_h5(a.input, x, tc, name, c);
             else read_csv(a.input, c, x, tc, name);
-            if (std::find(names.begin(), names.end(), name) != names.end()) throw InputError("--columns names " + name + " twice");
+            if (std::find(names.begin(), names.end(), name) != names.end())
+                throw InputError("--columns names " + excerpt(name) + " twice");
             cols.push_back(std::move(x));
             names.push_back(name);
             t = tc;
@@ -448,7 +470,7 @@ int run_series_columns(const SeriesArgs& a) {
         print_asymmetry_json(ev.asymmetry_run, ev.asymmetry, true);
         return 0;
     }
-    std::printf("series        %s (%zu columns, %zu points, dt = %g)\n", joined.c_str(), names.size(), ev.n, ev.dt);
+    std::printf("series        %s (%zu columns, %zu points, dt = %g)\n", terminal_text(joined).c_str(), names.size(), ev.n, ev.dt);
     std::printf("label         %s\n", ev.label.c_str());
     std::printf("because       %s\n", ev.reason.c_str());
     print_exponent_text(ev, na, " in the mixed embedding");

@@ -1,0 +1,144 @@
+// Input made to exhaust or confuse the program, through the command line: a dotted key deep
+// enough to overflow the TOML library, a run too long to record, a huge CSV cell, non-finite
+// run data, control characters and bytes that are not UTF-8 in names. Each is a clear error
+// (status 2, a short message) or is made harmless; none is a signal.
+#include <catch2/catch.hpp>
+
+#include "tests/command.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace {
+using snake_test::slurp;
+using snake_test::tmp;
+namespace fs = std::filesystem;
+
+using Result = snake_test::CommandResult;
+Result shell(const std::string& cmd) { return snake_test::run_command(cmd, "hostile"); }
+Result snakesweep(const std::string& args) { return shell(std::string(SNAKESWEEP_BIN) + " " + args); }
+
+std::string small_config(const std::string& path, const std::string& name = "hostile") {
+    std::ofstream(path) << "name = \"" << name << "\"\n[fixed]\ncars = 1\nduration = 1\ntransient = 0.5\n";
+    return path;
+}
+
+// Valid JSON text (python's json module is strict about UTF-8 when reading bytes).
+bool valid_json(const std::string& path) {
+    return shell("/usr/bin/python3 -c \"import json,sys; json.loads(open(sys.argv[1],'rb').read().decode('utf-8'))\" " +
+                 path)
+               .status == 0;
+}
+}  // namespace
+
+TEST_CASE("a dotted key 50,000 parts deep is refused before the TOML library sees it", "[hostile]") {
+    const std::string cfg = tmp("deep.toml");
+    {
+        std::ofstream o(cfg);
+        o << "name = \"deep\"\n";
+        for (int i = 0; i < 50000; ++i) o << (i ? ".a" : "a");
+        o << " = 1\n";
+    }
+    const Result r = snakesweep("run " + cfg + " --dry-run");
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains(cfg + ":2") && Catch::Contains("more than 64 parts"));
+}
+
+TEST_CASE("a run too long to record in memory is refused with the figure", "[hostile]") {
+    const Result r = snakesweep("simulate --cars 1 --duration 1e7 -o " + tmp("long.h5"));
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("GB") && Catch::Contains("more than this machine's limit"));
+    const std::string cfg = tmp("long.toml");
+    std::ofstream(cfg) << "name = \"long\"\n[fixed]\ncars = 1\nduration = 1e7\ntransient = 1\n";
+    const Result s = snakesweep("run " + cfg + " --dry-run");
+    CHECK(s.status == 2);
+    CHECK_THAT(s.err, Catch::Contains("duration") && Catch::Contains("GB"));
+}
+
+TEST_CASE("a huge CSV cell is quoted in at most 80 characters and a huge line refused", "[hostile]") {
+    const std::string csv = tmp("cell.csv");
+    {
+        std::ofstream o(csv);
+        o << "t,x\n0,1\n0.1," << std::string(500000, 'y') << "\n";
+    }
+    const Result r = snakesweep("series " + csv);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("... (500000 bytes)"));
+    CHECK(r.err.size() < 400);
+    const std::string line = tmp("line.csv");
+    {
+        std::ofstream o(line);
+        o << "t,x\n0," << std::string(3 << 20, '1') << "\n";
+    }
+    const Result l = snakesweep("series " + line);
+    CHECK(l.status == 2);
+    CHECK_THAT(l.err, Catch::Contains(line + ":2: a line of more than 1 MiB"));
+    CHECK(l.err.size() < 400);
+}
+
+TEST_CASE("classify never labels a run from data that is not finite", "[hostile]") {
+    const std::string cfg = small_config(tmp("nan.toml")), h5 = tmp("nan.h5");
+    std::remove(h5.c_str());
+    REQUIRE(snakesweep("run " + cfg + " -o " + h5 + " -q --no-classify").status == 0);
+    REQUIRE(shell("/usr/bin/python3 -c \"import h5py,numpy as np; f=h5py.File('" + h5 +
+                  "','r+'); d=f['runs/000000/omega']; d[...]=np.nan\"")
+                .status == 0);
+    const Result r = snakesweep("classify " + h5);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.err, Catch::Contains("omega holds NaN or Inf") && Catch::Contains("labelled error"));
+    const Result e = snakesweep("export " + h5 + " --json");
+    CHECK_THAT(e.out, Catch::Contains("\"label\": \"error\""));
+    CHECK_THAT(e.out, !Catch::Contains("\"label\": \"chaotic\""));
+}
+
+TEST_CASE("info prints no control characters from a file and JSON output is always UTF-8", "[hostile]") {
+    const std::string d = tmp("names");
+    fs::remove_all(d);
+    fs::create_directories(d);
+    // a config name that would set the terminal's title and ring its bell
+    const std::string cfg = d + "/esc.toml", h5 = d + "/esc.h5";
+    small_config(cfg, "\\u001b]0;owned\\u0007bell");
+    REQUIRE(snakesweep("run " + cfg + " -o " + h5 + " -q").status == 0);
+    const Result r = snakesweep("info " + h5 + " --config");
+    CHECK(r.status == 0);
+    CHECK(r.out.find('\x1b') == std::string::npos);
+    CHECK(r.out.find('\x07') == std::string::npos);
+    CHECK_THAT(r.out, Catch::Contains("\\x1b]0;owned\\x07bell"));
+    std::ofstream(d + "/info.json") << snakesweep("info " + h5 + " --json").out;
+    CHECK(valid_json(d + "/info.json"));
+    // a CSV header that is not UTF-8 (Latin-1 "Temp\xe9rature")
+    const std::string csv = d + "/latin1.csv";
+    {
+        std::ofstream o(csv, std::ios::binary);
+        o << "t,Temp\xe9rature\n";
+        for (int i = 0; i < 3000; ++i) o << i * 0.01 << "," << std::sin(0.21 * i) << "\n";
+    }
+    const Result s = snakesweep("series " + csv + " --json");
+    CHECK(s.status == 0);
+    std::ofstream(d + "/series.json") << s.out;
+    CHECK(valid_json(d + "/series.json"));
+    CHECK_THAT(s.out, Catch::Contains("Temp\\ufffdrature"));
+    const Result text = snakesweep("series " + csv);
+    CHECK_THAT(text.out, Catch::Contains("Temp\\xe9rature"));
+}
+
+TEST_CASE("a run that runs out of memory is recorded as an error and the sweep exits 1", "[hostile]") {
+    if (std::getenv("ASAN_OPTIONS")) {  // AddressSanitizer reserves terabytes of address space
+        WARN("skipped under the sanitizers: an address-space limit cannot be set");
+        return;
+    }
+    // 600 s at 1 kHz: 6e5 samples x 22 columns, about 320 MB while written; the process may
+    // have 150 MB of address space (it starts in about 60 MB).
+    const std::string cfg = tmp("oom.toml"), h5 = tmp("oom.h5");
+    std::ofstream(cfg) << "name = \"oom\"\n[fixed]\ncars = 1\nduration = 600\ntransient = 1\nrecord_rate = 1000\n";
+    std::remove(h5.c_str());
+    const Result r = shell("bash -c 'ulimit -v 150000; exec " + std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + h5 +
+                           " -q --threads 1'");
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("1 run(s) ran out of memory"));
+    const Result info = snakesweep("info " + h5);
+    CHECK_THAT(info.out, Catch::Contains("status    error 1"));
+}
