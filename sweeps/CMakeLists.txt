@@ -3,6 +3,7 @@
 add_library(snake_sweeps
   config.cpp
   config_toml.cpp
+  series_input.cpp
   toml_limits.cpp
   run_to_h5.cpp
   sweep_file.cpp

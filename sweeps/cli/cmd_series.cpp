@@ -5,6 +5,7 @@
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
 #include "output/output_file.hpp"
+#include "sweeps/series_input.hpp"
 #include "sweeps/sweep_file.hpp"
 #include "sweeps/cli/commands.hpp"
 
@@ -27,181 +28,6 @@ struct SeriesArgs {
     double from = -1e300;  // time of the first sample to use
     bool json = false;
 };
-
-class InputError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-std::vector<std::string> split_csv(const std::string& line) {
-    std::vector<std::string> out;
-    std::string cell;
-    bool quoted = false;
-    for (char c : line) {
-        if (c == '"') quoted = !quoted;
-        else if ((c == ',' || c == ';' || c == '\t') && !quoted) {
-            out.push_back(cell);
-            cell.clear();
-        } else if (c != '\r') cell += c;
-    }
-    out.push_back(cell);
-    for (auto& s : out) {
-        s.erase(0, s.find_first_not_of(" "));
-        s.erase(s.find_last_not_of(" ") + 1);
-    }
-    return out;
-}
-
-/// A CSV line of at most this many bytes (a row of thousands of columns fits).
-constexpr std::size_t kMaxCsvLine = 1u << 20;
-
-/// std::getline that refuses a line longer than kMaxCsvLine (never holds more of one).
-bool read_line(std::istream& in, std::string& line, const std::string& path, std::size_t lineno) {
-    line.clear();
-    std::streambuf* sb = in.rdbuf();
-    for (;;) {
-        const int c = sb->sbumpc();
-        if (c == std::char_traits<char>::eof()) {
-            in.setstate(std::ios::eofbit);
-            return !line.empty();
-        }
-        if (c == '\n') return true;
-        if (line.size() >= kMaxCsvLine)
-            throw InputError(path + ":" + std::to_string(lineno) + ": a line of more than " +
-                             std::to_string(kMaxCsvLine >> 20) + " MiB (not a CSV table)");
-        line += static_cast<char>(c);
-    }
-}
-
-bool parse_number(const std::string& s, double& v) {
-    if (s.empty()) return false;
-    char* end = nullptr;
-    v = std::strtod(s.c_str(), &end);
-    return end && *end == '\0';
-}
-
-bool is_time_name(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), ::tolower);
-    return s == "t" || s == "time" || s == "t [s]" || s == "time [s]" || s == "t_s";
-}
-
-// Reads the column (by name, else the first column that is not time) and the time column.
-void read_csv(const std::string& path, const std::string& want, std::vector<double>& x, std::vector<double>& t,
-              std::string& name) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path + ": cannot read the file");
-    {
-        char head[8] = {0};
-        in.read(head, 8);
-        if (std::string(head, 4) == "\x89HDF")
-            throw InputError(path + " is an HDF5 file: name the dataset, as " + path + ":/runs/000000/omega");
-        for (std::streamsize i = 0; i < in.gcount(); ++i)
-            if (head[i] == '\0') throw InputError(path + " is not a text (CSV) file");
-        in.clear();
-        in.seekg(0);
-    }
-    std::string line;
-    std::size_t lineno = 0;
-    std::vector<std::string> header;
-    while (read_line(in, line, path, lineno + 1)) {
-        ++lineno;
-        if (line.empty() || line[0] == '#') continue;
-        header = split_csv(line);
-        break;
-    }
-    if (header.empty()) throw InputError(path + ": the file is empty");
-    double probe;
-    const bool has_header = !parse_number(header[0], probe);
-    std::vector<std::string> names = header;
-    if (!has_header)
-        for (std::size_t i = 0; i < names.size(); ++i) names[i] = "column" + std::to_string(i + 1);
-    int tcol = -1, xcol = -1;
-    for (std::size_t i = 0; i < names.size(); ++i)
-        if (has_header && is_time_name(names[i])) tcol = static_cast<int>(i);
-    if (!want.empty()) {
-        for (std::size_t i = 0; i < names.size(); ++i)
-            if (names[i] == want) xcol = static_cast<int>(i);
-        if (xcol < 0) {
-            std::string known;
-            for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-            throw InputError(path + ": no column '" + excerpt(want) + "' (columns: " + excerpt(known, 200) + ")");
-        }
-    } else {
-        for (std::size_t i = 0; i < names.size() && xcol < 0; ++i)
-            if (static_cast<int>(i) != tcol) xcol = static_cast<int>(i);
-        if (xcol < 0) throw InputError(path + ": no data column besides the time column");
-    }
-    name = names[static_cast<std::size_t>(xcol)];
-    auto take = [&](const std::vector<std::string>& cells, std::size_t ln) {
-        const auto need = static_cast<std::size_t>(std::max(xcol, tcol)) + 1;
-        if (cells.size() < need)
-            throw InputError(path + ":" + std::to_string(ln) + ": expected at least " + std::to_string(need) + " cells, got " +
-                             std::to_string(cells.size()));
-        double v;
-        if (!parse_number(cells[static_cast<std::size_t>(xcol)], v))
-            throw InputError(path + ":" + std::to_string(ln) + ": column '" + excerpt(name) + "': '" +
-                             excerpt(cells[static_cast<std::size_t>(xcol)]) + "' is not a number");
-        if (!std::isfinite(v))
-            throw InputError(path + ":" + std::to_string(ln) + ": column '" + excerpt(name) + "': " +
-                             excerpt(cells[static_cast<std::size_t>(xcol)]) + " (NaN or Inf) is not a usable value");
-        x.push_back(v);
-        if (tcol >= 0) {
-            double tv;
-            if (!parse_number(cells[static_cast<std::size_t>(tcol)], tv) || !std::isfinite(tv))
-                throw InputError(path + ":" + std::to_string(ln) + ": time column: '" +
-                                 excerpt(cells[static_cast<std::size_t>(tcol)]) + "' is not a number");
-            if (!t.empty() && !(tv > t.back()))
-                throw InputError(path + ":" + std::to_string(ln) + ": the time column is not increasing (" +
-                                 excerpt(cells[static_cast<std::size_t>(tcol)]) + " after " + std::to_string(t.back()) + ")");
-            t.push_back(tv);
-        }
-    };
-    if (!has_header) take(header, lineno);
-    while (read_line(in, line, path, lineno + 1)) {
-        ++lineno;
-        if (line.empty() || line[0] == '#') continue;
-        take(split_csv(line), lineno);
-    }
-    if (x.empty()) throw InputError(path + ": no data rows");
-}
-
-void read_h5(const std::string& spec, std::vector<double>& x, std::vector<double>& t, std::string& name,
-             const std::string& column) {
-    const auto colon = spec.find(".h5:");
-    const std::string path = spec.substr(0, colon + 3), ds = spec.substr(colon + 4);
-    out::H5File f = open_sweep_file(path, false);
-    std::size_t rows = 0, cols = 0;
-    const auto data = f.read_array(ds, &rows, &cols);
-    if (rows == 0 || cols == 0)
-        throw InputError(spec + ": the dataset holds no values (" + std::to_string(rows) + " x " + std::to_string(cols) + ")");
-    std::size_t c = 0;
-    if (!column.empty()) {
-        char* end = nullptr;
-        c = std::strtoul(column.c_str(), &end, 10);
-        if (!end || *end || c >= cols) throw InputError(spec + ": --column must be a column index below " + std::to_string(cols));
-    }
-    for (std::size_t r = 0; r < rows; ++r) {
-        const double v = data[r * cols + c];
-        if (!std::isfinite(v)) throw InputError(spec + ": row " + std::to_string(r) + " is not finite (NaN or Inf)");
-        x.push_back(v);
-    }
-    name = ds + (cols > 1 ? "[" + std::to_string(c) + "]" : "");
-    // a sibling "t" dataset gives the time step
-    const auto slash = ds.rfind('/');
-    const std::string tpath = (slash == std::string::npos ? std::string() : ds.substr(0, slash + 1)) + "t";
-    try {
-        if (tpath != ds) t = f.read_array(tpath);
-    } catch (const out::H5Error&) {
-        t.clear();
-    }
-    if (t.size() != x.size()) t.clear();
-}
-
-/// The file a series is read from: "data.csv", or "f.h5" of "f.h5:/runs/000000/omega".
-std::string input_file(const std::string& spec) {
-    const auto colon = spec.find(".h5:");
-    return colon == std::string::npos ? spec : spec.substr(0, colon + 3);
-}
 
 /// The sampling interval: `given` if set (> 0), else the median step of the time column, else 1.
 double time_step(const std::vector<double>& t, double given) {
@@ -305,7 +131,7 @@ void print_exponent_text(const Ev& ev, const std::string& na, const char* diverg
 
 int run_series(const SeriesArgs& a) {
     if (!a.curve.empty())  // refused before anything is read or computed
-        if (const std::string why = out::output_problem(a.curve, {input_file(a.input)}); !why.empty()) {
+        if (const std::string why = out::output_problem(a.curve, {series_input_file(a.input)}); !why.empty()) {
             std::fprintf(stderr, "snakesweep series: error: --curve: %s\n", why.c_str());
             return kExitBadInput;
         }
@@ -313,8 +139,8 @@ int run_series(const SeriesArgs& a) {
     std::string name;
     double dt = a.dt;
     try {
-        if (a.input.find(".h5:") != std::string::npos) read_h5(a.input, x, t, name, a.column);
-        else read_csv(a.input, a.column, x, t, name);
+        if (a.input.find(".h5:") != std::string::npos) read_series_h5(a.input, x, t, name, a.column);
+        else read_series_csv(a.input, a.column, x, t, name);
         dt = time_step(t, dt);
         const std::size_t first = first_sample(t, x.size(), dt, a.from);
         x.erase(x.begin(), x.begin() + static_cast<long>(first));
@@ -331,7 +157,7 @@ int run_series(const SeriesArgs& a) {
         return kExitBadInput;
     }
     if (!a.curve.empty()) {
-        out::OutputFile file(a.curve, {input_file(a.input)});
+        out::OutputFile file(a.curve, {series_input_file(a.input)});
         std::ostream& o = file.stream();
         // the divergence curves, for plotting: mean log distance against time
         o << "# divergence curves of " << name << "; fit region: in_fit = 1; slope / dt = exponent\n"
@@ -417,15 +243,15 @@ int run_series_columns(const SeriesArgs& a) {
     std::vector<double> t;
     double dt = a.dt;
     try {
-        if (!a.column.empty()) throw InputError("give --column or --columns, not both");
-        if (a.columns.size() < 2) throw InputError("--columns needs at least two columns (one: --column)");
+        if (!a.column.empty()) throw SeriesInputError("give --column or --columns, not both");
+        if (a.columns.size() < 2) throw SeriesInputError("--columns needs at least two columns (one: --column)");
         for (const std::string& c : a.columns) {
             std::vector<double> x, tc;
             std::string name;
-            if (a.input.find(".h5:") != std::string::npos) read_h5(a.input, x, tc, name, c);
-            else read_csv(a.input, c, x, tc, name);
+            if (a.input.find(".h5:") != std::string::npos) read_series_h5(a.input, x, tc, name, c);
+            else read_series_csv(a.input, c, x, tc, name);
             if (std::find(names.begin(), names.end(), name) != names.end())
-                throw InputError("--columns names " + excerpt(name) + " twice");
+                throw SeriesInputError("--columns names " + excerpt(name) + " twice");
             cols.push_back(std::move(x));
             names.push_back(name);
             t = tc;
