@@ -18,6 +18,14 @@ if(SNAKESWEEP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets (clang only; scripts/fuzz.sh builds them in build-fuzz/): fuzz/. The
+# libraries get the fuzzer's coverage hooks and the sanitizers.
+option(SNAKESWEEP_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+if(SNAKESWEEP_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 # Debian ships Bullet twice; the double-precision build is the one we want for
 # long chaotic trajectories and exact state save/restore.
@@ -38,6 +46,10 @@ add_subdirectory(output)
 add_subdirectory(classify)
 add_subdirectory(sweeps)
 add_subdirectory(bench)
+
+if(SNAKESWEEP_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(SNAKESWEEP_TESTS)
   find_package(Catch2 2 REQUIRED)
