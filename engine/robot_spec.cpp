@@ -1,8 +1,7 @@
 #include "engine/robot_spec.hpp"
 
+#include "engine/base/memory_limit.hpp"
 #include "engine/parameters.hpp"
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -41,12 +40,6 @@ void check_objects(std::vector<SpecError>& out, const char* what, const std::vec
             const std::string why = check_range(f.range, objects[i].*(f.member));
             if (!why.empty()) out.push_back({std::string(what) + "[" + std::to_string(i) + "]." + f.name, why});
         }
-}
-
-// Half the machine's physical memory (bytes): what one run may take.
-double memory_limit_bytes() {
-    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-    return pages > 0 && page > 0 ? 0.5 * static_cast<double>(pages) * static_cast<double>(page) : 4e9;
 }
 
 }  // namespace
@@ -90,7 +83,7 @@ std::vector<SpecError> SimSpec::validate() const {
     if (numerics.record_rate * numerics.dt > 1.001)
         errors.push_back({"record_rate", "must be <= 1/dt (one sample per physics step at most)"});
     if (numerics.transient >= numerics.duration) errors.push_back({"transient", "must be shorter than duration"});
-    const double limit = memory_limit_bytes();
+    const double limit = static_cast<double>(memory_limit_bytes());
     if (record_bytes() > limit) {
         char buf[320];
         std::snprintf(buf, sizeof buf,

@@ -1,6 +1,7 @@
 #include "output/atomic_file.hpp"
 
 #include "engine/base/fnv1a.hpp"
+#include "engine/base/memory_limit.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -153,9 +154,7 @@ bool roll_back_locked(int fd, const std::string& path) {
     if (::fstat(jfd, &st) == 0) {
         // Read whole into memory: one that is no regular file or larger than half the
         // machine's memory is not a journal this program wrote (it holds one commit's bytes).
-        const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-        const double limit = pages > 0 && page > 0 ? 0.5 * static_cast<double>(pages) * static_cast<double>(page) : 4e9;
-        if (!S_ISREG(st.st_mode) || static_cast<double>(st.st_size) > limit) {
+        if (!S_ISREG(st.st_mode) || static_cast<std::uint64_t>(st.st_size) > memory_limit_bytes()) {
             ::close(jfd);
             throw IoError(jpath + ": not a journal of this program (" + std::to_string(st.st_size) +
                           " bytes, or not a regular file); move it away to open the file");

@@ -1,8 +1,7 @@
 #include "output/h5_inspect.hpp"
 
+#include "engine/base/memory_limit.hpp"
 #include "output/h5_file.hpp"
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstring>
@@ -75,11 +74,7 @@ std::string describe(hid_t type, hid_t space) {
     return std::string(vowel ? "an " : "a ") + t + " " + s;
 }
 
-std::uint64_t read_limit_bytes() {
-    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-    if (pages <= 0 || page <= 0) return std::uint64_t{4} << 30;
-    return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) / 2;
-}
+std::uint64_t read_limit_bytes() { return memory_limit_bytes(); }
 
 AttrValue read_attr(hid_t attr, const std::string& where) {
     const hid_t type = H5Aget_type(attr);
