@@ -4,6 +4,7 @@ add_library(snake_output
   h5_atomic_driver.cpp
   h5_file.cpp
   h5_inspect.cpp
+  h5_probe.cpp
   output_file.cpp
   run_data.cpp
 )

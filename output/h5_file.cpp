@@ -4,6 +4,7 @@
 #include "output/chunk_pack.hpp"
 #include "output/h5_atomic_driver.hpp"
 #include "output/h5_inspect.hpp"
+#include "output/h5_probe.hpp"
 
 #include <hdf5.h>
 #include <sys/stat.h>
@@ -218,6 +219,8 @@ H5File H5File::open(const std::string& path, bool writable, const Schema& schema
     if (::stat(path.c_str(), &st) == 0 && st.st_size == 0)
         throw H5Error(path + " is empty (its writer has committed nothing yet, or was killed before it did)");
     if (!has_hdf5_signature(path)) throw H5Error(path + " is not an HDF5 file (or cannot be read)");
+    // The library's own crashes on a damaged file stay in a child process (output/h5_probe.hpp).
+    if (const std::string crash = probe_metadata(path); !crash.empty()) throw H5Error(path + ": " + crash);
     Hid fapl(atomic_fapl(), H5Pclose, "create file access list");
     const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl);
     if (f < 0) throw H5Error(why("cannot open HDF5 file " + path) + (writable ? " for writing" : ""));

@@ -1,0 +1,109 @@
+#include "output/h5_probe.hpp"
+
+#include "output/h5_atomic_driver.hpp"
+#include "output/h5_inspect.hpp"
+
+#include <hdf5.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+namespace snake::out {
+
+namespace {
+
+// Seconds a probe may take before the file is taken as one that hangs the library (a large
+// sweep's metadata reads in a few seconds).
+constexpr int kProbeSeconds = 300;
+// Objects a probe reads at most: the root and /summary (what every command reads) first, then
+// the groups and datasets in name order up to this many (about 570 runs of a sweep, 0.6 s on
+// 2 cores; a larger file's later runs are read unprobed).
+constexpr long kProbeObjects = 8000;
+
+herr_t read_attr_cb(hid_t obj, const char* name, const H5A_info_t*, void*) {
+    const hid_t a = H5Aopen(obj, name, H5P_DEFAULT);
+    if (a < 0) return 0;
+    try {
+        (void)inspect::read_attr(a, name);
+    } catch (...) {  // the parent's checks say what is wrong; the probe only looks for crashes
+    }
+    H5Aclose(a);
+    return 0;
+}
+
+herr_t visit_cb(hid_t root, const char* name, const H5O_info_t* info, void* data) {
+    long& left = *static_cast<long*>(data);
+    if (--left < 0) return 1;  // enough: stop the walk
+    const hid_t obj = H5Oopen(root, name, H5P_DEFAULT);
+    if (obj < 0) return 0;
+    hsize_t n = 0;
+    H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_NATIVE, &n, read_attr_cb, nullptr);
+    if (info->type == H5O_TYPE_DATASET) {
+        const hid_t t = H5Dget_type(obj), s = H5Dget_space(obj);
+        if (t >= 0) {
+            if (H5Tget_class(t) == H5T_COMPOUND) {
+                const int members = H5Tget_nmembers(t);
+                for (int m = 0; m < members && m < 100000; ++m) {
+                    char* mn = H5Tget_member_name(t, static_cast<unsigned>(m));
+                    if (mn) H5free_memory(mn);
+                    const hid_t mt = H5Tget_member_type(t, static_cast<unsigned>(m));
+                    if (mt >= 0) H5Tclose(mt);
+                }
+            }
+            H5Tclose(t);
+        }
+        if (s >= 0) H5Sclose(s);
+    }
+    H5Oclose(obj);
+    return 0;
+}
+
+[[noreturn]] void probe_child(const std::string& path) {
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const hid_t fapl = static_cast<hid_t>(atomic_fapl());
+    const hid_t f = fapl < 0 ? -1 : H5Fopen(path.c_str(), H5F_ACC_RDONLY, fapl);
+    if (f >= 0) {
+        long left = kProbeObjects;
+        H5O_info_t info;
+        for (const char* first : {".", "summary"})
+            if (H5Oget_info_by_name(f, first, &info, H5P_DEFAULT) >= 0) visit_cb(f, first, &info, &left);
+        H5Ovisit(f, H5_INDEX_NAME, H5_ITER_INC, visit_cb, &left);
+    }
+    std::_Exit(0);  // no atexit handlers, no HDF5 shutdown: nothing of the parent's is touched
+}
+
+}  // namespace
+
+std::string probe_metadata(const std::string& path) {
+    if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("SNAKESWEEP_NO_PROBE")) return {};
+    const pid_t pid = ::fork();
+    if (pid < 0) return {};  // no process to spare: the parent reads as before
+    if (pid == 0) probe_child(path);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(kProbeSeconds);
+    int status = 0;
+    for (auto wait = std::chrono::microseconds(200);; wait = std::min(wait * 2, std::chrono::microseconds(50000))) {
+        const pid_t r = ::waitpid(pid, &status, WNOHANG);
+        if (r == pid) break;
+        if (r < 0) return {};
+        if (std::chrono::steady_clock::now() > until) {
+            ::kill(pid, SIGKILL);
+            ::waitpid(pid, &status, 0);
+            return "the HDF5 library did not finish reading its metadata in " + std::to_string(kProbeSeconds) +
+                   " s (a damaged file that makes it loop)";
+        }
+        std::this_thread::sleep_for(wait);
+    }
+    if (WIFSIGNALED(status))
+        return "the HDF5 library crashed reading its metadata (signal " + std::to_string(WTERMSIG(status)) +
+               "): the file is damaged";
+    if (WIFEXITED(status) && WEXITSTATUS(status) != 0)  // a sanitizer's report in the child
+        return "the HDF5 library failed reading its metadata (status " + std::to_string(WEXITSTATUS(status)) +
+               "): the file is damaged";
+    return {};
+}
+
+}  // namespace snake::out

@@ -1,0 +1,23 @@
+// Private to output/: a damaged file's metadata read first in a child process. The HDF5
+// library (Debian 12: 1.10.8) has bugs that crash it on some byte-damaged files, below
+// anything the reading layer can check (a fuzzer finds them: docs/fuzzing.md; e.g. a global
+// heap object whose length runs past its collection, read by H5HG_read when a
+// variable-length string attribute is read). The probe forks, opens the file read-only and
+// reads the attributes of the root and of /summary, then of every object in name order up to
+// 8,000 objects (about 570 runs of a sweep; 0.6 s), and every dataset's type and shape; a
+// crash (or a hang) is then the child's, and the file is refused as damaged instead of
+// killing the command. Data chunks are not read by the probe, nor a larger file's later runs.
+#pragma once
+
+#include <string>
+
+namespace snake::out {
+
+/// "" if a child process could read every attribute, type and shape of `path` (or could not
+/// open it at all: the parent's checks then speak), else what happened to it ("the HDF5
+/// library crashed reading its metadata (signal 11)"). Skipped ("") in a process started by
+/// mpirun (fork is not for MPI processes) and when SNAKESWEEP_NO_PROBE is set (to fuzz the
+/// reading layer itself).
+std::string probe_metadata(const std::string& path);
+
+}  // namespace snake::out
