@@ -39,6 +39,8 @@ EXPECT = {
     "root.evil_vlen_string_array": ("merge", 2, "found a variable-length string array of 500"),
     "root.config.other_kind": ("info", 2, "attribute 'config': expected a scalar string, found a float"),
     "root.run_count.other_kind": ("merge", 2, "attribute 'run_count': expected a scalar integer, found a string"),
+    "root.run_count.huge": ("merge", 2, "attribute 'run_count': expected an integer in 0..1000000000, found "
+                                        "4611686018427387904"),
     "summary.rank2": ("export", 2, "/summary: expected a 1-D compound table, found a compound 2-D array of 2 x 2"),
     "summary.no_run_id": ("classify", 2, "expected an integer run_id as the first column"),
     "summary.numeric_status": ("classify", 2, "column 'status': expected a string column, found a float64"),
@@ -173,6 +175,7 @@ def build_variants(h5):
         for name in g["omega"].attrs:
             for tag, fn in attr_variants(name, g["omega"].attrs[name])[:3]:
                 out.append((f"{run}/omega@{name}.{tag}", (lambda fn: lambda h: fn(h[run + "/omega"]))(fn)))
+    out.append(("root.run_count.huge", lambda h: h.attrs.__setitem__("run_count", np.int64(2 ** 62))))
     out += [
         ("runs.foreign_group", lambda h: h["runs"].create_group("zzz")),
         ("runs.foreign_dataset", lambda h: h["runs"].create_dataset("000099", data=[1.0])),

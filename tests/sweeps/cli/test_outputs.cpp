@@ -52,6 +52,15 @@ std::string copy_of_sweep(const std::string& dir, const std::string& name = "b.h
     return p;
 }
 
+// A CSV series long enough to classify (2000 samples of a sine), in `dir`.
+std::string sine_csv(const std::string& dir) {
+    const std::string p = dir + "/sine.csv";
+    std::ofstream o(p);
+    o << "t,x\n";
+    for (int i = 0; i < 2000; ++i) o << i * 0.01 << "," << std::sin(0.37 * i) << "\n";
+    return p;
+}
+
 // No hidden temporaries left in `dir`.
 bool no_temporaries(const std::string& dir) {
     for (const auto& e : fs::directory_iterator(dir))
@@ -165,7 +174,8 @@ TEST_CASE("a write error is status 1 with the reason and leaves no output behind
     const std::string d = fresh_dir("out_full"), b = copy_of_sweep(d);
     for (const std::string& args :
          {"export " + b + " --csv -o " + d + "/s.csv", "export " + b + " --json -o " + d + "/s.json",
-          "wheel portrait --a 1.5 --k 2 -o " + d + "/p.csv", "report " + b + " -o " + d + "/rep"}) {
+          "wheel portrait --a 1.5 --k 2 -o " + d + "/p.csv", "report " + b + " -o " + d + "/rep",
+          "series " + sine_csv(d) + " --curve " + d + "/curve.csv"}) {
         INFO(args);
         const Result r = snakesweep_small_disk(args);
         CHECK(r.status == 1);
@@ -175,13 +185,14 @@ TEST_CASE("a write error is status 1 with the reason and leaves no output behind
     CHECK(!exists(d + "/s.json"));
     CHECK(!exists(d + "/p.csv"));
     CHECK(!exists(d + "/rep"));
+    CHECK(!exists(d + "/curve.csv"));
     CHECK(no_temporaries(d));
 }
 
 TEST_CASE("a full standard output is status 1 and a closed pipe ends quietly", "[outputs]") {
     const std::string d = fresh_dir("out_stdout"), b = copy_of_sweep(d);
     for (const std::string& args : {"info " + b, "export " + b + " --csv", "export " + b + " --json",
-                                    std::string("keys"),
+                                    std::string("keys"), "series " + sine_csv(d),
                                     std::string("wheel fixpoints --a 1.5 --k 2")}) {
         INFO(args);
         const Result r = shell("{ " + std::string(SNAKESWEEP_BIN) + " " + args + " > /dev/full; }");
