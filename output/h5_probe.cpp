@@ -18,7 +18,7 @@ namespace {
 
 // Seconds a probe may take before the file is taken as one that hangs the library (a large
 // sweep's metadata reads in a few seconds).
-constexpr int kProbeSeconds = 300;
+constexpr int kProbeSeconds = 30;
 // Objects a probe reads at most: the root and /summary (what every command reads) first, then
 // the groups and datasets in name order up to this many (about 570 runs of a sweep, 0.6 s on
 // 2 cores; a larger file's later runs are read unprobed).
