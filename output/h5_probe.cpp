@@ -85,7 +85,7 @@ std::string probe_metadata(const std::string& path) {
     if (pid == 0) probe_child(path);
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(kProbeSeconds);
     int status = 0;
-    for (auto wait = std::chrono::microseconds(200);; wait = std::min(wait * 2, std::chrono::microseconds(50000))) {
+    for (auto wait = std::chrono::microseconds(20);; wait = std::min(wait * 2, std::chrono::microseconds(2000))) {
         const pid_t r = ::waitpid(pid, &status, WNOHANG);
         if (r == pid) break;
         if (r < 0) return {};

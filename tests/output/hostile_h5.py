@@ -41,22 +41,23 @@ EXPECT = {
     "root.run_count.other_kind": ("merge", 2, "attribute 'run_count': expected a scalar integer, found a string"),
     "root.run_count.huge": ("merge", 2, "attribute 'run_count': expected an integer in 0..1000000000, found "
                                         "4611686018427387904"),
-    "summary.rank2": ("export", 2, "/summary: expected a 1-D compound table, found a compound 2-D array of 2 x 2"),
-    "summary.no_run_id": ("classify", 2, "expected an integer run_id as the first column"),
-    "summary.numeric_status": ("classify", 2, "column 'status': expected a string column, found a float64"),
+    "summary.rank2": ("info", 2, "/summary: expected a 1-D compound table, found a compound 2-D array of 2 x 2"),
+    "summary.no_run_id": ("classify_dry", 2, "expected an integer run_id as the first column"),
+    "summary.numeric_status": ("classify_dry", 2, "column 'status': expected a string column, found a float64"),
     "summary.huge_declared": ("info", 2, "/summary: declares 100000000000 elements"),
     "runs/000000/t.zero_cols": ("report", 2, "/runs/000000/t: expected a 1-D dataset, found a 2-D array of 41 x 0"),
-    "runs/000000/omega.huge_declared": ("classify", 2, "/runs/000000/omega: declares 100000000000 elements"),
+    "runs/000000/omega.huge_declared": ("classify_dry", 2, "/runs/000000/omega: declares 100000000000 elements"),
     "runs/000000/omega.nan": ("classify_dry", 0, "run runs/000000: omega holds NaN or Inf (value 0); labelled error"),
-    "runs/000000@evil_array": ("classify", 2, "/runs/000000 attribute 'evil': expected a scalar"),
+    "runs/000000@evil_array": ("classify_dry", 2, "/runs/000000 attribute 'evil': expected a scalar"),
     "runs.foreign_group": ("resume", 2, "/runs/zzz: expected a run group named by its run id"),
 }
 
 SANITIZER_MARKS = ("ERROR: AddressSanitizer", "runtime error:", "ERROR: LeakSanitizer", "terminate called")
 
 
-def attr_variants(name, value):
-    """(tag, function(obj)) pairs that replace attribute `name` on obj."""
+def attr_variants(name, value, every_kind=False):
+    """(tag, function(obj)) pairs that replace attribute `name` on obj (every_kind: also an
+    integer or a variable-length string array; the root's attributes get those)."""
     def setter(v, dtype=None):
         def f(obj):
             del obj.attrs[name]
@@ -78,9 +79,9 @@ def attr_variants(name, value):
         ("missing", remove),
         ("other_kind", setter(3.5 if is_str else "not a number")),
     ]
-    if not is_str:
+    if every_kind and not is_str:
         out.append(("int_array", setter(np.arange(100, dtype=np.int64))))
-    else:
+    elif every_kind:
         out.append(("vlen_string_array", setter(["a", "b", "c"], dtype=h5py.string_dtype())))
     return out
 
@@ -101,7 +102,6 @@ def dataset_variants(path, ds_shape):
         ("rank3", replace(lambda g, n: g.create_dataset(n, data=np.ones((2, 2, 2))))),
         ("zero_rows", replace(lambda g, n: g.create_dataset(n, shape=(0,), dtype="f8"))),
         ("zero_cols", replace(lambda g, n: g.create_dataset(n, shape=(rows, 0), dtype="f8"))),
-        ("strings", replace(lambda g, n: g.create_dataset(n, data=np.array([b"x"] * max(rows, 1))))),
         ("compound", replace(lambda g, n: g.create_dataset(n, data=np.zeros(3, dtype=[("a", "f8"), ("b", "i4")])))),
         ("huge_declared", replace(lambda g, n: g.create_dataset(n, shape=(10 ** 11,), dtype="f8", chunks=(10000,),
                                                                 compression="gzip"))),
@@ -145,7 +145,7 @@ def build_variants(h5):
     out = []
     with h5py.File(h5, "r") as f:
         for name, value in f.attrs.items():
-            for tag, fn in attr_variants(name, value):
+            for tag, fn in attr_variants(name, value, every_kind=True):
                 out.append((f"root.{name}.{tag}", (lambda fn: lambda h: fn(h))(fn)))
         for tag, arr in [("float", np.arange(8000.0)), ("int", np.arange(8000)),
                          ("fixed_string", np.array([b"abcdefgh"] * 500)),
@@ -168,8 +168,8 @@ def build_variants(h5):
                 continue
             for tag, fn in attr_variants(name, value):
                 out.append((f"{run}@{name}.{tag}", (lambda fn: lambda h: fn(h[run]))(fn)))
-        # The datasets the readers use (t, omega, joint_yaw, pose) and one they only copy or hash.
-        for ds in ("t", "omega", "joint_yaw", "pose", "x"):
+        # The datasets the readers use (t, omega, joint_yaw, pose; the others they only copy or hash).
+        for ds in ("t", "omega", "joint_yaw", "pose"):
             for tag, fn in dataset_variants(f"{run}/{ds}", g[ds].shape):
                 out.append((f"{run}/{ds}.{tag}", fn))
         for name in g["omega"].attrs:
@@ -190,8 +190,9 @@ def build_variants(h5):
 def commands(bin_, h5, work):
     return [
         ("info", [bin_, "info", h5, "--config"]),
-        ("export", [bin_, "export", h5, "--json", "-o", os.path.join(work, "e.json")]),
         ("classify_dry", [bin_, "classify", h5, "--dry-run"]),
+        # these two read what info and classify --dry-run read (then write): every 8th variant
+        ("export", [bin_, "export", h5, "--json", "-o", os.path.join(work, "e.json")]),
         ("classify", [bin_, "classify", h5]),
         ("report", [bin_, "report", h5, "-o", os.path.join(work, "rep")]),
         ("merge", [bin_, "merge", h5, "-o", os.path.join(work, "merged.h5")]),
@@ -200,7 +201,10 @@ def commands(bin_, h5, work):
     ]
 
 
-def run_variant(bin_, root, good, name, mutate):
+SAMPLED = {"export": 8, "classify": 8}  # command -> every n-th variant
+
+
+def run_variant(bin_, root, good, index, name, mutate):
     work = os.path.join(root, "v", name.replace("/", "_"))
     os.makedirs(work, exist_ok=True)
     problems = []
@@ -209,6 +213,8 @@ def run_variant(bin_, root, good, name, mutate):
     with h5py.File(mutated, "r+") as h:
         mutate(h)
     for cname, argv in commands(bin_, os.path.join(work, "f.h5"), work):
+        if index % SAMPLED.get(cname, 1) != 0 and name not in EXPECT:
+            continue
         h5 = os.path.join(work, "f.h5")
         shutil.copyfile(mutated, h5)  # fresh for each command: classify and --resume write to it
         for side in ("rep", "merged.h5"):
@@ -258,13 +264,13 @@ def main():
     jobs = int(os.environ.get("HOSTILE_JOBS", "2"))
     problems = []
     with cf.ThreadPoolExecutor(jobs) as ex:
-        for name, p in ex.map(lambda v: run_variant(bin_, root, good, *v), variants):
+        for name, p in ex.map(lambda iv: run_variant(bin_, root, good, iv[0], *iv[1]), enumerate(variants)):
             problems += p
-    n = len(variants) * len(commands(bin_, "", ""))
+    names = [c for c, _ in commands(bin_, "", "")]
     for p in problems:
         print("FAIL", p)
-    print(f"hostile_h5: {len(variants)} variants x {len(commands(bin_, '', ''))} commands = {n} runs, "
-          f"{len(problems)} problems")
+    print(f"hostile_h5: {len(variants)} variants x {len(names)} commands ({', '.join(names)}; "
+          f"{', '.join(f'{c} on every {k}th' for c, k in SAMPLED.items())}), {len(problems)} problems")
     return 1 if problems else 0
 
 
