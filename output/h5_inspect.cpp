@@ -19,6 +19,26 @@ struct Closer {
     }
 };
 
+// The type and dataspace of an attribute or a dataset, both closed on scope exit; throws if
+// either cannot be read.
+struct TypeAndSpace {
+    hid_t type, space;
+    TypeAndSpace(hid_t t, hid_t s, const std::string& where) : type(t), space(s) {
+        if (type < 0 || space < 0) {
+            close();
+            throw H5Error(where + ": cannot read its type or shape");
+        }
+    }
+    ~TypeAndSpace() { close(); }
+    TypeAndSpace(const TypeAndSpace&) = delete;
+    TypeAndSpace& operator=(const TypeAndSpace&) = delete;
+    void close() {
+        if (type >= 0) H5Tclose(type);
+        if (space >= 0) H5Sclose(space);
+        type = space = -1;
+    }
+};
+
 // Deflate packs at most ~1032:1; a dataset that declares more than this many times its
 // stored bytes (plus a margin for small ones) is not one snakesweep wrote.
 constexpr std::uint64_t kMaxPackRatio = 2000;
@@ -77,11 +97,8 @@ std::string describe(hid_t type, hid_t space) {
 std::uint64_t read_limit_bytes() { return memory_limit_bytes(); }
 
 AttrValue read_attr(hid_t attr, const std::string& where) {
-    const hid_t type = H5Aget_type(attr);
-    Closer ct{type, H5Tclose};
-    const hid_t space = H5Aget_space(attr);
-    Closer cs{space, H5Sclose};
-    if (type < 0 || space < 0) throw H5Error(where + ": cannot read its type or shape");
+    const TypeAndSpace ts(H5Aget_type(attr), H5Aget_space(attr), where);
+    const hid_t type = ts.type, space = ts.space;
     const H5T_class_t cls = H5Tget_class(type);
     const bool scalar = H5Sget_simple_extent_type(space) == H5S_SCALAR;
     const bool known = cls == H5T_FLOAT || cls == H5T_INTEGER || cls == H5T_STRING;
@@ -141,11 +158,8 @@ void check_read_size(hid_t ds, std::uint64_t elements, std::uint64_t memory_byte
 }
 
 Shape numeric_shape(hid_t ds, const std::string& where) {
-    const hid_t type = H5Dget_type(ds);
-    Closer ct{type, H5Tclose};
-    const hid_t space = H5Dget_space(ds);
-    Closer cs{space, H5Sclose};
-    if (type < 0 || space < 0) throw H5Error(where + ": cannot read its type or shape");
+    const TypeAndSpace ts(H5Dget_type(ds), H5Dget_space(ds), where);
+    const hid_t type = ts.type, space = ts.space;
     const H5T_class_t cls = H5Tget_class(type);
     const int rank = H5Sget_simple_extent_type(space) == H5S_SIMPLE ? H5Sget_simple_extent_ndims(space) : -1;
     if ((cls != H5T_FLOAT && cls != H5T_INTEGER) || rank < 1 || rank > 2)
