@@ -327,9 +327,11 @@ std::string H5File::where(const std::string& object_path) const {
 }
 
 void H5File::check_attr(const std::string& at, const std::string& name, const AttrValue& v) const {
-    const Schema::Kind* kind = nullptr;
-    for (const auto& [key, k] : schema_->attrs)
-        if (key == name || (!key.empty() && key.back() == '.' && name.compare(0, key.size(), key) == 0)) kind = &k;
+    // The name itself, else its prefix up to the first '.' ("units." for "units.k").
+    auto it = schema_->attrs.find(name);
+    if (const std::size_t dot = name.find('.'); it == schema_->attrs.end() && dot != std::string::npos)
+        it = schema_->attrs.find(name.substr(0, dot + 1));
+    const Schema::Kind* kind = it == schema_->attrs.end() ? nullptr : &it->second;
     if (kind) {
         const bool ok = *kind == Schema::Kind::string    ? std::holds_alternative<std::string>(v)
                         : *kind == Schema::Kind::integer ? std::holds_alternative<std::int64_t>(v)

@@ -41,8 +41,9 @@ constexpr std::int64_t kFormatVersion = 1;
 /// dataset a 1-D or 2-D numeric array whose size fits in memory and is backed by the file).
 struct Schema {
     enum class Kind { number, integer, string };
-    /// Attributes of a fixed kind, on any object, by name; a name ending in '.' is a prefix
-    /// ("units." matches "units.k"). A number is a float or an integer.
+    /// Attributes of a fixed kind, on any object, by name; a name ending in '.' stands for every
+    /// name whose part up to its first '.' it is ("units." matches "units.k"). A number is a
+    /// float or an integer.
     std::map<std::string, Kind> attrs;
     /// Inclusive bounds of integer attributes by name (e.g. run_count).
     std::map<std::string, std::pair<std::int64_t, std::int64_t>> bounds;

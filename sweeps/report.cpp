@@ -27,7 +27,7 @@ std::string group_name(std::int64_t id) {
 
 std::string summary_json(const std::string& h5_path, const out::H5File& f, const std::vector<out::Column>& cols,
                          const std::vector<out::Row>& rows, const std::vector<std::string>& ids) {
-    const SweepInfo info = read_sweep_info(h5_path);
+    const SweepInfo info = read_sweep_info(f);
     std::string s = "{\"file\":" + json_string(fs::path(h5_path).filename().string());
     s += ",\"root\":{";
     bool first = true;

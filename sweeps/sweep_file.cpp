@@ -120,8 +120,9 @@ out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int sh
     return f;
 }
 
-SweepInfo read_sweep_info(const std::string& path) {
-    const out::H5File f = open_sweep_file(path, false);
+SweepInfo read_sweep_info(const std::string& path) { return read_sweep_info(open_sweep_file(path, false)); }
+
+SweepInfo read_sweep_info(const out::H5File& f) {
     const out::Attrs root = f.root_attrs();
     SweepInfo i;
     i.program = out::string_attr(root, "program");
@@ -157,7 +158,7 @@ SweepInfo read_sweep_info(const std::string& path) {
     i.statuses.assign(statuses.begin(), statuses.end());
     i.labels.assign(labels.begin(), labels.end());
     i.config = out::string_attr(root, "config");
-    i.file_bytes = std::filesystem::file_size(path);
+    i.file_bytes = std::filesystem::file_size(f.path());
     if (i.run_count > 0) {
         i.shard_runs = i.run_count;
         int index = 0, count = 1;

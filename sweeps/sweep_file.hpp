@@ -82,6 +82,8 @@ struct SweepInfo {
     std::vector<Range> ranges;
 };
 SweepInfo read_sweep_info(const std::string& path);
+/// The same of a file already open (what `report` reads once for the page and its summary).
+SweepInfo read_sweep_info(const out::H5File& f);
 
 struct MergeResult {
     std::size_t runs = 0;                ///< runs in the merged file
