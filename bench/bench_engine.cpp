@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     for (int i = 1; i < argc; ++i)
         if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
             std::printf("bench_engine [--duration S] [--cars 1,2,3,4,5,10] [--a A] [--k K] [--iterations N] [--dt DT] [--warm-start W] [--preset NAME] [--stages 1]\n"
-                        "simulated seconds per wall second on one core, per train length (docs/benchmarks.md)\n");
+                        "simulated seconds per wall second on one core, per train length (docs/validation/benchmarks.md)\n");
             return 0;
         }
     if (argc % 2 == 0) {

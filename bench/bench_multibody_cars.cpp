@@ -12,6 +12,7 @@
 // the mean wheel speed, for comparison with bench_engine on the same machine.
 // Usage: bench_multibody_cars [--cars N] [--duration S] [--iterations N] [--k K] [--a A]
 #include "engine/controller.hpp"
+#include "engine/detail/arena_builder.hpp"
 #include "engine/detail/contact_model.hpp"
 #include "engine/detail/train_builder.hpp"
 #include "engine/robot_spec.hpp"
@@ -109,7 +110,7 @@ int main(int argc, char** argv) {
 
     btDefaultCollisionConfiguration config;
     btCollisionDispatcher dispatcher(&config);
-    snake::CylinderPlaneAlgorithm::CreateFunc cylinder_plane, plane_cylinder;
+    snake::detail::CylinderPlaneAlgorithm::CreateFunc cylinder_plane, plane_cylinder;
     plane_cylinder.m_swapped = true;
     dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, STATIC_PLANE_PROXYTYPE, &cylinder_plane);
     dispatcher.registerCollisionCreateFunc(STATIC_PLANE_PROXYTYPE, CYLINDER_SHAPE_PROXYTYPE, &plane_cylinder);
@@ -125,11 +126,11 @@ int main(int argc, char** argv) {
     info.m_linearSlop = ar.contact_layer;
     info.m_frictionCFM = ar.contact_slip;  // times 1/dt in the rows: the engine's slip / dt
 
-    const snake::Substance substance{ar.friction, ar.contact_stiffness, ar.contact_damping};
+    const snake::detail::Substance substance = snake::detail::substance_of(ar);
     btStaticPlaneShape plane(btVector3(0, 0, 1), 0);
     btRigidBody::btRigidBodyConstructionInfo gi(0, nullptr, &plane);
     btRigidBody ground(gi);
-    snake::give_substance(&ground, substance);
+    snake::detail::give_substance(&ground, substance);
     world.addRigidBody(&ground, 1, 2);
 
     btCylinderShapeZ body_shape(btVector3(c.body_radius, c.body_radius, c.body_height / 2));
@@ -137,8 +138,8 @@ int main(int argc, char** argv) {
     btCylinderShape wheel_shape(btVector3(c.wheel_radius, c.wheel_width / 2, c.wheel_radius));
     wheel_shape.setMargin(0.001);
     // the engine's inertias (engine/detail/train_builder.hpp): body axis z, wheel axle y
-    const snake::CylinderInertia bi = snake::solid_cylinder_inertia(c.body_mass, c.body_radius, c.body_height);
-    const snake::CylinderInertia wi = snake::solid_cylinder_inertia(c.wheel_mass, c.wheel_radius, c.wheel_width);
+    const snake::detail::CylinderInertia bi = snake::detail::solid_cylinder_inertia(c.body_mass, c.body_radius, c.body_height);
+    const snake::detail::CylinderInertia wi = snake::detail::solid_cylinder_inertia(c.wheel_mass, c.wheel_radius, c.wheel_width);
     const btVector3 body_I(bi.transverse, bi.transverse, bi.axial), wheel_I(wi.transverse, wi.axial, wi.transverse);
     const double sink = 0.5 * (c.body_mass + 2 * c.wheel_mass) * ar.gravity / (2 * ar.contact_stiffness) + ar.contact_layer;
     const double spacing = 2.2 * c.body_radius, lateral = c.body_radius + c.wheel_width / 2;
@@ -166,7 +167,7 @@ int main(int argc, char** argv) {
         for (int link = -1; link < 2; ++link) {
             auto col = std::make_unique<btMultiBodyLinkCollider>(mb.get(), link);
             col->setCollisionShape(link < 0 ? static_cast<btCollisionShape*>(&body_shape) : &wheel_shape);
-            snake::give_substance(col.get(), substance);
+            snake::detail::give_substance(col.get(), substance);
             world.addCollisionObject(col.get(), 2, 1);
             if (link < 0) mb->setBaseCollider(col.get());
             else mb->getLink(link).m_collider = col.get();

@@ -1,5 +1,5 @@
 // State benchmark: the cost of save_state, restore_state and clone() against a step and
-// against replay_clone(), for trains of 1, 5 and 10 cars after 60 s (docs/benchmarks.md).
+// against replay_clone(), for trains of 1, 5 and 10 cars after 60 s (docs/validation/benchmarks.md).
 //   bench_state [--at S] [--repeat N]
 #include "engine/simulation.hpp"
 

@@ -6,10 +6,10 @@
 //   bench_sweep [CONFIG.toml] [--duration S] [--out DIR]
 // Defaults: sweeps/examples/paper_modes.toml with 60 s simulated per run.
 #include "engine/simulation.hpp"
-#include "sweeps/config.hpp"
-#include "sweeps/config_toml.hpp"
-#include "sweeps/driver.hpp"
-#include "sweeps/finished_run.hpp"
+#include "sweeps/config/config.hpp"
+#include "sweeps/config/config_toml.hpp"
+#include "sweeps/run/driver.hpp"
+#include "sweeps/run/finished_run.hpp"
 
 #include <atomic>
 #include <chrono>

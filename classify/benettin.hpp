@@ -1,6 +1,10 @@
 // The largest Lyapunov exponent from the equations (Benettin et al. 1980): a twin d0 away
 // from the reference, both advanced by T, the distance's growth logged and the twin put back
 // d0 away along the grown difference; the exponent is the mean log growth per unit time.
+//
+// Errors: throws nothing of its own (std::bad_alloc aside); what the TwinSystem throws
+// passes through (the robot's twin: InvalidSpec for a bad spec). A system that fails during the
+// estimate gives healthy = false.
 #pragma once
 
 #include "classify/twin_system.hpp"

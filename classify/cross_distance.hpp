@@ -14,6 +14,9 @@
 // stay correlated (C well above 0) are partially predictable, else strongly chaotic.
 // The horizon must exceed the time the smallest delta needs to grow, ~ ln(1/delta)/lambda:
 // horizon_for() derives it from the largest Lyapunov exponent.
+//
+// Errors: throws nothing of its own (std::bad_alloc aside); what the TwinSystem throws passes
+// through. A system that fails gives healthy = false.
 #pragma once
 
 #include "classify/twin_system.hpp"

@@ -1,6 +1,9 @@
 // Delay embedding with the lag and the dimension chosen from the data: the lag is the first
 // minimum of the auto mutual information (first 1/e decay of the autocorrelation when the
 // AMI has none), the dimension the smallest with under 1 % false nearest neighbours (Kennel).
+//
+// Errors: throws nothing but std::bad_alloc; the series are those classify_series has checked
+// (finite, long enough).
 #pragma once
 
 #include <cstddef>

@@ -21,6 +21,8 @@
 // the observed trajectory by the model's Jacobian (v <- J v for a map; dv/dt = J v by RK4
 // between samples for a flow), after a tenth of the rows to align it; its uncertainty the
 // standard error of 10 batch means.
+//
+// Errors: throws nothing but std::bad_alloc; a fit that fails is accepted = false with a note.
 #pragma once
 
 #include "classify/embedding.hpp"

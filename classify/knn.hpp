@@ -1,5 +1,7 @@
 // Nearest neighbours in a delay embedding with a kd-tree (nanoflann), never a dense
 // distance matrix: O(N log N) to build, O(log N) per query.
+//
+// Errors: throws nothing but std::bad_alloc.
 #pragma once
 
 #include <nanoflann.hpp>

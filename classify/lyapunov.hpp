@@ -1,6 +1,9 @@
 // The largest Lyapunov exponent of a scalar series from the divergence of nearby
 // trajectories in a delay embedding (Rosenstein et al. 1993; Kantz 1994), with a kd-tree
 // neighbour search, a Theiler window, and an automatic choice of the linear scaling region.
+//
+// Errors: throws nothing but std::bad_alloc; a series too short or too regular for the
+// divergence curve gives ok = false.
 #pragma once
 
 #include "classify/embedding.hpp"

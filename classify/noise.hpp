@@ -15,6 +15,9 @@
 // 2401): in a delay embedding of 7 coordinates spaced by a sixth of the lag, each sample's
 // middle coordinate is replaced by its mean over all delay vectors within eps = 2.5 sqrt(7) s
 // of its own; three passes, the level estimated again before each (so eps shrinks with it).
+//
+// Errors: throws nothing but std::bad_alloc; a series that is not oversampled gives
+// estimated = false.
 #pragma once
 
 #include <cstddef>

@@ -2,6 +2,8 @@
 // order a stable sort by value gives, -0 as +0), by a stable LSD radix sort on the values'
 // bits. Shared by the IAAFT surrogates (every round), the time-reversal asymmetry's ranks and
 // the mutual information's equal-probability bins.
+//
+// Errors: throws nothing but std::bad_alloc.
 #pragma once
 
 #include <cstddef>

@@ -6,6 +6,8 @@
 //   Lorenz-96 (N, F = 8)           high-dimensional chaos (its exponent: from Benettin here)
 //   coupled logistic maps          lambda = ln 2 per iteration without coupling
 //   Mackey-Glass (tau 17, 30)      a delay equation: chaos in an infinite-dimensional state
+//
+// Errors: throws nothing but std::bad_alloc; a flow that blows up reports healthy() = false.
 #pragma once
 
 #include "classify/twin_system.hpp"

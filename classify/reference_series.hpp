@@ -3,6 +3,8 @@
 // classifier, in tests and benchmarks, and for users who want to check it themselves
 // (bench/classify_references prints the table of docs/classify.md). The flows of
 // classify/reference_flows.hpp are sampled with sample_observable there.
+//
+// Errors: throws nothing but std::bad_alloc.
 #pragma once
 
 #include <cmath>

@@ -9,6 +9,9 @@
 //   5. otherwise chaotic, with the swing's largest Lyapunov exponent as evidence where the
 //      divergence resolves one (classify/lyapunov.hpp).
 // Robot-specific; the general classifier (classify/classify.hpp) knows nothing of wheels.
+//
+// Errors: throws nothing but std::bad_alloc; data that cannot be labelled gets a label that
+// says so (error, undetermined) with the reason.
 #pragma once
 
 #include <string>

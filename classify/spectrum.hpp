@@ -1,6 +1,8 @@
 // Spectra with FFTW: Welch power spectral density (Hann window, 50 % overlap, linear detrend
 // per segment), dominant frequencies with their harmonics, spectral entropy, the share of
 // power outside the spectral lines, and the cross-spectral phase of two series.
+//
+// Errors: throws nothing but std::bad_alloc (fft.hpp's errors cannot arise from a checked series).
 #pragma once
 
 #include <cstddef>

@@ -2,6 +2,8 @@
 // series' power spectrum and value distribution and destroy any deterministic nonlinear
 // structure. A series whose nonlinear prediction error is not clearly below that of every
 // surrogate is indistinguishable from a linear stochastic process: noise, not chaos.
+//
+// Errors: throws nothing but std::bad_alloc.
 #pragma once
 
 #include "classify/embedding.hpp"

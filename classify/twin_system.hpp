@@ -2,7 +2,10 @@
 // model-based chaos tests (benettin.hpp: the largest Lyapunov exponent; cross_distance.hpp:
 // the test of Wernecke, Sandor and Gros). The classifier knows nothing of what runs behind
 // it: an ODE (reference_flows.hpp), a map, the isolated wheel, the Bullet robot
-// (sweeps/robot_twin.hpp).
+// (sweeps/studies/robot_twin.hpp).
+//
+// Errors: an implementation may throw from its constructor (a bad model); step() and the
+// others report failure through healthy(), never by throwing.
 #pragma once
 
 #include <memory>

@@ -2,6 +2,8 @@
 // p_c, q_c of the series, the modified mean-square displacement D_c(n), K_c its correlation
 // with n; K = median over random c in (pi/5, 4 pi/5). K ~ 0 regular, K ~ 1 chaotic. Oversampled
 // flows are subsampled first (every `subsample`-th point; the authors' advice).
+//
+// Errors: throws nothing but std::bad_alloc.
 #pragma once
 
 #include <cstdint>

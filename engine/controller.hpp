@@ -8,6 +8,8 @@
 // phi is the measured wheel angle (rad), omega its rate (rad/s). Positive torque turns
 // the wheel in the +phi sense, which rolls the car forward. The start phi0 = -pi/3, x0 = 0
 // gives F = k sin(-pi/3)(0 - 1/2) = +0.433 k > 0: the first push is forward.
+//
+// Errors: pure functions of numbers; they throw nothing.
 #pragma once
 
 #include "engine/force_law.hpp"

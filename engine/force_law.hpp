@@ -3,6 +3,8 @@
 // (engine/wheel/model.cpp). Header-only, no dependencies.
 //
 //   F(x, phi) = k sin(phi) (tanh(a x) - cos(phi))      N (k in N; x, phi dimensionless / rad)
+//
+// Errors: pure functions of numbers; they throw nothing.
 #pragma once
 
 #include <cmath>

@@ -150,10 +150,10 @@ const std::vector<ParamInfo>& parameter_table() { return kTable; }
 
 const std::vector<Preset>& presets() {
     static const std::vector<Preset> kPresets = {
-        {"faithful", "the defaults: the converged settings of docs/convergence.md", {}},
-        {"fast", "dt = 2 ms with 10 solver iterations: about 2x faster, fidelity in docs/fidelity.md",
+        {"faithful", "the defaults: the converged settings of docs/validation/convergence.md", {}},
+        {"fast", "dt = 2 ms with 10 solver iterations: about 2x faster, fidelity in docs/validation/fidelity.md",
          {{"dt", 0.002}, {"solver_iterations", 10}}},
-        {"fastest", "dt = 4 ms with 8 solver iterations: about 4x faster, less faithful (docs/fidelity.md)",
+        {"fastest", "dt = 4 ms with 8 solver iterations: about 4x faster, less faithful (docs/validation/fidelity.md)",
          {{"dt", 0.004}, {"solver_iterations", 8}}},
     };
     return kPresets;

@@ -2,6 +2,9 @@
 // to read and write it. The command line, the sweep configs, validation, the HDF5
 // attributes, the summary and the config hash are all generated from these tables, so a
 // new parameter (or a new field of a wall or a box) is added here once.
+//
+// Errors: throws nothing but std::bad_alloc; a value out of range is reported by
+// check_parameter as text, a bad spec by SimSpec::validate.
 #pragma once
 
 #include "engine/robot_spec.hpp"
@@ -53,8 +56,8 @@ std::string check_parameter(const ParamInfo& p, double v);
 
 /// A named set of parameter values, applied before every value given explicitly (a config's
 /// [fixed] and [vary] keys, the command line's flags). The defaults are the converged,
-/// faithful settings (docs/convergence.md, docs/fidelity.md); a preset trades fidelity for
-/// speed, with its fidelity figures in docs/fidelity.md and its speed in docs/benchmarks.md.
+/// faithful settings (docs/validation/convergence.md, docs/validation/fidelity.md); a preset trades fidelity for
+/// speed, with its fidelity figures in docs/validation/fidelity.md and its speed in docs/validation/benchmarks.md.
 struct Preset {
     const char* name;
     const char* help;

@@ -100,7 +100,7 @@ double SimSpec::record_bytes() const {
     const double samples = std::floor(numerics.duration * numerics.record_rate) + 1;
     const double n = cars, wheels = 2 * n, joints = std::max(0.0, n - 1);
     // t, omega, phi, x, head and tail pose, centre of mass, joint yaw and pitch, v_slope,
-    // every car's pose and every box's (sweeps/run_to_h5.cpp)
+    // every car's pose and every box's (sweeps/file/run_to_h5.cpp)
     const double columns = 1 + 3 * wheels + 4 + 4 + 3 + 2 * joints + 1 + 3 * n + 3 * static_cast<double>(arena.boxes.size());
     return 3 * 8 * samples * columns;
 }

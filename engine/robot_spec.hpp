@@ -4,6 +4,9 @@
 // numbers of the authors' original LPZRobots/ODE simulation. All lengths in m, masses
 // in kg, times in s, angles in rad, torques in N m. A SimSpec is plain data: copy it,
 // change a field, hand it to Simulation. validate() says what is wrong with it.
+//
+// Errors: plain data; validate() returns the problems (never throws); Simulation refuses an
+// invalid spec with InvalidSpec (simulation.hpp).
 #pragma once
 
 #include <string>
@@ -31,7 +34,7 @@ struct JointSpec {
     /// stops, as ODE's world ERP and CFM of the original: a violated row is corrected by erp of
     /// its error per step and yields cfm of velocity per unit of constraint force. Where the
     /// train has coexisting snaking states (k = 1.5, 3) it changes which one a run settles in
-    /// (docs/fidelity.md). The wheel hinges stay rigid (docs/model.md).
+    /// (docs/validation/fidelity.md). The wheel hinges stay rigid (docs/model.md).
     double erp = 0.3;      ///< ODE's world ERP of the original (Bullet's 6-dof default: 0.2)
     double cfm = 1.0e-4;   ///< (m/s)/N on linear axes, (rad/s)/(N m) on the angular ones; 0: rigid
 };
@@ -96,7 +99,7 @@ struct ArenaSpec {
 struct NumericsSpec {
     double dt = 0.001;             ///< s, physics step
     int control_every = 1;         ///< controller runs every n-th physics step
-    int solver_iterations = 10;    ///< sequential-impulse iterations per step (docs/convergence.md)
+    int solver_iterations = 10;    ///< sequential-impulse iterations per step (docs/validation/convergence.md)
     double warm_start = 1.0;       ///< fraction of its last step's impulse each solver row starts
                                    ///< from (warm starting); 0: every row from zero
     double duration = 60.0;        ///< s, simulated time

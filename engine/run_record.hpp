@@ -1,5 +1,7 @@
 // What one simulation records: sampled time series and summary statistics.
 // Arrays are row-major, one row per sample; units in the comments.
+//
+// Errors: plain data and pure functions; they throw nothing but std::bad_alloc.
 #pragma once
 
 #include <cstdint>

@@ -17,6 +17,8 @@
 
 namespace snake {
 
+using namespace detail;  // the engine's own internals (engine/detail/)
+
 namespace {
 
 // Deterministic replica perturbation of wheel w's start: splitmix64 of (seed, w) and a
@@ -35,16 +37,15 @@ double replica_shift(unsigned long long seed, std::size_t w) {
     return 1e-3 * std::sqrt(-2.0 * std::log(u1)) * std::cos(2 * kPi * u2);
 }
 
+// One wheel's controller: its state (what save_state keeps, ControllerState), what is fixed for
+// the run (the neuron's time constant, the wheel's radius and friction) and its bodies.
 struct WheelState {
-    NeuronParams p;
-    btRigidBody* wheel;
-    btRigidBody* car;
-    double phi;        // unwrapped measured angle
-    double theta_prev; // last wrapped hinge angle
-    double omega;
-    double x;
-    double torque;
-    btVector3 axle;    // the car's +y in world, as of the last measurement
+    ControllerState s;
+    double tau = 0, radius = 0, friction = 0;
+    btRigidBody* wheel = nullptr;
+    btRigidBody* car = nullptr;
+    NeuronParams params() const { return NeuronParams{s.a, tau, s.k, radius, friction}; }
+    btVector3 axle() const { return btVector3(s.axle[0], s.axle[1], s.axle[2]); }
 };
 
 }  // namespace
@@ -119,15 +120,16 @@ struct Simulation::Impl {
         decay = membrane_decay(h, c.tau);
         const double phi0 = c.reverse ? -c.phi0 : c.phi0;
         for (size_t w = 0; w < train.wheels.size(); ++w) {
-            WheelState ws{};
-            ws.p = NeuronParams{c.a, c.tau, train.wheel_k[w], train.wheel_radius[w], c.wheel_friction};
+            WheelState ws;
+            ws.s.a = c.a;
+            ws.s.k = train.wheel_k[w];
+            ws.tau = c.tau;
+            ws.radius = train.wheel_radius[w];
+            ws.friction = c.wheel_friction;
             ws.wheel = train.wheels[w];
             ws.car = train.bodies[w / 2];
-            ws.phi = phi0 + replica_shift(spec.seed, w);
-            ws.theta_prev = 0;
-            ws.omega = 0;
-            ws.x = c.x0;
-            ws.torque = 0;
+            ws.s.phi = phi0 + replica_shift(spec.seed, w);
+            ws.s.x = c.x0;
             wheels.push_back(ws);
         }
         for (btRigidBody* b : train.bodies) train_parts.push_back(b);
@@ -171,10 +173,10 @@ struct Simulation::Impl {
         const btMatrix3x3& car_basis = ws.car->getWorldTransform().getBasis();
         const btQuaternion rel = ws.car->getOrientation().inverse() * ws.wheel->getOrientation();
         const double theta = wrap_pi(2.0 * std::atan2(rel.y(), rel.w()));
-        ws.phi += wrap_pi(theta - ws.theta_prev);
-        ws.theta_prev = theta;
-        ws.axle = btVector3(car_basis[0][1], car_basis[1][1], car_basis[2][1]);  // car's +y in world
-        ws.omega = (ws.wheel->getAngularVelocity() - ws.car->getAngularVelocity()).dot(ws.axle);
+        ws.s.phi += wrap_pi(theta - ws.s.theta_prev);
+        ws.s.theta_prev = theta;
+        ws.s.axle = {car_basis[0][1], car_basis[1][1], car_basis[2][1]};  // car's +y in world
+        ws.s.omega = (ws.wheel->getAngularVelocity() - ws.car->getAngularVelocity()).dot(ws.axle());
     }
 
     void apply_joint_springs() {
@@ -213,11 +215,11 @@ struct Simulation::Impl {
         for (WheelState& ws : wheels) {
             measure(ws);
             if (control) {
-                ws.x = advance_membrane(ws.x, ws.phi, decay);
-                ws.torque = wheel_torque(ws.p, ws.x, ws.phi, ws.omega);
+                ws.s.x = advance_membrane(ws.s.x, ws.s.phi, decay);
+                ws.s.torque = wheel_torque(ws.params(), ws.s.x, ws.s.phi, ws.s.omega);
             }
-            ws.wheel->applyTorque(ws.torque * ws.axle);
-            ws.car->applyTorque(-ws.torque * ws.axle);
+            ws.wheel->applyTorque(ws.s.torque * ws.axle());
+            ws.car->applyTorque(-ws.s.torque * ws.axle());
         }
         apply_joint_springs();
         for (std::size_t i = 0; i < dynamic.size(); ++i) collision_pose[i] = dynamic[i]->getWorldTransform();
@@ -241,8 +243,8 @@ struct Simulation::Impl {
         switch (c.kind) {
             case Change::drive:
                 for (WheelState& ws : wheels) {
-                    ws.p.k = c.a;
-                    ws.p.a = c.b;
+                    ws.s.k = c.a;
+                    ws.s.a = c.b;
                 }
                 break;
             case Change::slope:
@@ -250,8 +252,8 @@ struct Simulation::Impl {
                 break;
             case Change::perturb: {
                 WheelState& ws = wheels.at(static_cast<std::size_t>(c.wheel));
-                ws.x += c.a;
-                ws.phi += c.b;
+                ws.s.x += c.a;
+                ws.s.phi += c.b;
                 break;
             }
             case Change::restore:
@@ -279,7 +281,7 @@ struct Simulation::Impl {
                 if (!why.empty()) return fail(why);
             }
         for (const WheelState& ws : wheels)
-            if (!std::isfinite(ws.x) || !std::isfinite(ws.phi)) return fail("non-finite controller state");
+            if (!std::isfinite(ws.s.x) || !std::isfinite(ws.s.phi)) return fail("non-finite controller state");
         return true;
     }
 
@@ -288,9 +290,9 @@ struct Simulation::Impl {
         for (std::size_t w = 0; w < wheels.size(); ++w) {
             WheelState& ws = wheels[w];
             measure(ws);  // idempotent: refreshes phi/omega to the current state
-            o.omega[w] = ws.omega;
-            o.phi[w] = ws.phi;
-            o.x[w] = ws.x;
+            o.omega[w] = ws.s.omega;
+            o.phi[w] = ws.s.phi;
+            o.x[w] = ws.s.x;
         }
         const btRigidBody* head = train.bodies.front();
         const btRigidBody* tail = train.bodies.back();
@@ -340,18 +342,7 @@ SimulationState Simulation::Impl::save() const {
         bs.deactivation_time = b->getDeactivationTime();
         st.bodies.push_back(bs);
     }
-    for (const WheelState& ws : wheels) {
-        ControllerState c;
-        c.phi = ws.phi;
-        c.theta_prev = ws.theta_prev;
-        c.omega = ws.omega;
-        c.x = ws.x;
-        c.torque = ws.torque;
-        put(ws.axle, c.axle);
-        c.k = ws.p.k;
-        c.a = ws.p.a;
-        st.wheels.push_back(c);
-    }
+    for (const WheelState& ws : wheels) st.wheels.push_back(ws.s);
     st.slope = grade;
     st.steps = step_count;
     st.status = status;
@@ -395,18 +386,7 @@ void Simulation::Impl::restore(const SimulationState& st) {
         b->setDeactivationTime(bs.deactivation_time);
         b->clearForces();
     }
-    for (std::size_t w = 0; w < wheels.size(); ++w) {
-        const ControllerState& c = st.wheels[w];
-        WheelState& ws = wheels[w];
-        ws.phi = c.phi;
-        ws.theta_prev = c.theta_prev;
-        ws.omega = c.omega;
-        ws.x = c.x;
-        ws.torque = c.torque;
-        ws.axle = vec(c.axle);
-        ws.p.k = c.k;
-        ws.p.a = c.a;
-    }
+    for (std::size_t w = 0; w < wheels.size(); ++w) wheels[w].s = st.wheels[w];
     step_count = st.steps;
     status = st.status;
     message = st.message;
@@ -504,7 +484,7 @@ const SimSpec& Simulation::spec() const { return impl_->spec; }
 int Simulation::wheels() const { return static_cast<int>(impl_->wheels.size()); }
 WheelObservation Simulation::wheel(int i) const {
     const WheelState& ws = impl_->wheels.at(static_cast<size_t>(i));
-    return {ws.phi, ws.omega, ws.x, ws.torque};
+    return {ws.s.phi, ws.s.omega, ws.s.x, ws.s.torque};
 }
 void Simulation::centre_of_mass(double pos[3], double vel[3]) const {
     const btVector3 p = impl_->com_position(), v = impl_->com_velocity();

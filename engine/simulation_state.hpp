@@ -17,6 +17,8 @@
 // The order in which Bullet solves contacts and constraints is not state: the solver sorts
 // them canonically every step (engine/detail/contact_model.hpp, 4.). Broadphase pairs and
 // trees are not state either: they decide only which pairs are tested, never a result.
+//
+// Errors: plain data; restore_state (simulation.hpp) refuses a state of another world.
 #pragma once
 
 #include "engine/run_record.hpp"

@@ -11,6 +11,8 @@
 
 namespace snake {
 
+using namespace detail;  // the engine's own internals (engine/detail/)
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -49,7 +51,7 @@ void leave() {
 
 }  // namespace
 
-void install_profile_hooks() {
+void detail::install_profile_hooks() {
     // Bullet's built-in profiler keeps global per-thread trees and costs time; these hooks
     // replace it, and do nothing unless a benchmark turns the stage profile on.
     static std::once_flag once;

@@ -1,7 +1,9 @@
 // Where a step's time goes, by Bullet's own profile zones (BT_PROFILE: "solveConstraints",
 // "solveGroupCacheFriendlyIterations", "performDiscreteCollisionDetection", ...), for the
-// benchmarks (bench/bench_engine.cpp, docs/benchmarks.md). Off by default: every zone then
+// benchmarks (bench/bench_engine.cpp, docs/validation/benchmarks.md). Off by default: every zone then
 // costs one relaxed atomic load. Counts the calling thread's zones only.
+//
+// Errors: throws what Simulation throws (InvalidSpec for a bad spec).
 #pragma once
 
 #include <string>

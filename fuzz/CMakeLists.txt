@@ -1,7 +1,7 @@
 # libFuzzer targets for the three readers of untrusted files (scripts/fuzz.sh builds them with
 # clang in build-fuzz/ and runs each for a set time from the seed corpus in fuzz/corpus/):
-#   fuzz_toml  the config reader (sweeps/config_toml.cpp, sweeps/toml_limits.cpp)
-#   fuzz_csv   the series CSV reader (sweeps/series_input.cpp)
+#   fuzz_toml  the config reader (sweeps/config/config_toml.cpp, sweeps/config/toml_limits.cpp)
+#   fuzz_csv   the series CSV reader (sweeps/file/series_input.cpp)
 #   fuzz_h5    the HDF5 reading layer (output/h5_file.cpp, output/h5_inspect.cpp) with the sweep schema
 foreach(target fuzz_toml fuzz_csv fuzz_h5)
   add_executable(${target} ${target}.cpp)

@@ -1,6 +1,6 @@
 // libFuzzer: any bytes as the CSV of `snakesweep series`, by name of a column and without.
 // A SeriesInputError is the expected answer to bad input; anything else is a finding.
-#include "sweeps/series_input.hpp"
+#include "sweeps/file/series_input.hpp"
 
 #include <cstddef>
 #include <cstdint>

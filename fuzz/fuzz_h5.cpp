@@ -5,7 +5,7 @@
 // in the HDF5 library underneath: scripts/fuzz.sh says which from the stack).
 #include "output/atomic_file.hpp"
 #include "output/h5_file.hpp"
-#include "sweeps/sweep_file.hpp"
+#include "sweeps/file/sweep_file.hpp"
 
 #include <unistd.h>
 

@@ -1,7 +1,7 @@
 // libFuzzer: any bytes as a sweep config. A ConfigError is the expected answer to bad input;
 // anything else (a crash, a sanitizer report, another exception) is a finding.
-#include "sweeps/config.hpp"
-#include "sweeps/config_toml.hpp"
+#include "sweeps/config/config.hpp"
+#include "sweeps/config/config_toml.hpp"
 
 #include <cstddef>
 #include <cstdint>

@@ -14,7 +14,7 @@
 // Readers hold a shared flock on the file while open; a commit writes under an exclusive
 // one. A writer never waits for readers unless asked: commit(false) keeps its changes
 // pending (they go with the next commit) while a reader holds the file. One writer per
-// file is the caller's rule (sweeps/writer_lock.hpp).
+// file is the caller's rule (sweeps/file/writer_lock.hpp).
 #pragma once
 
 #include <cstdint>

@@ -8,7 +8,10 @@
 // shuffled (byte k of every value together, k = 0 .. size - 1) and deflated (zlib's
 // compress2 at level 4), which is what the two filters do, so H5Dwrite_chunk puts the same
 // bytes into the file as H5Dwrite would (tested: tests/output/test_chunk_pack.cpp). The
-// deflate, most of a write's time (docs/benchmarks.md), then runs in parallel.
+// deflate, most of a write's time (docs/validation/benchmarks.md), then runs in parallel.
+//
+// Errors: throws std::runtime_error for an array whose shape does not match its data (a
+// programming error, never the user's input), and std::bad_alloc.
 #pragma once
 
 #include "output/run_data.hpp"

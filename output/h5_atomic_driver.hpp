@@ -2,6 +2,9 @@
 // AtomicFile (output/atomic_file.hpp), so each H5Fflush is one atomic, durable commit, and
 // a file killed at any instant opens as it was at its last flush. The files are plain
 // HDF5 (no driver information in the superblock): h5py and h5dump read them as usual.
+//
+// Errors: reports through HDF5's error stack and atomic_driver_error(); throws nothing
+// across the C driver callbacks.
 #pragma once
 
 #include <string>

@@ -1,12 +1,15 @@
 // Private to output/: a damaged file's metadata read first in a child process. The HDF5
 // library (Debian 12: 1.10.8) has bugs that crash it on some byte-damaged files, below
-// anything the reading layer can check (a fuzzer finds them: docs/fuzzing.md; e.g. a global
+// anything the reading layer can check (a fuzzer finds them: docs/validation/fuzzing.md; e.g. a global
 // heap object whose length runs past its collection, read by H5HG_read when a
 // variable-length string attribute is read). The probe forks, opens the file read-only and
 // reads the attributes of the root and of /summary, then of every object in name order up to
 // 8,000 objects (about 570 runs of a sweep; 0.6 s), and every dataset's type and shape; a
 // crash (or a hang) is then the child's, and the file is refused as damaged instead of
 // killing the command. Data chunks are not read by the probe, nor a larger file's later runs.
+//
+// Errors: throws nothing: a file the probe cannot read is the returned reason; a probe that
+// cannot fork reads nothing and returns "".
 #pragma once
 
 #include <string>

@@ -1,5 +1,7 @@
 // Plain data handed to the HDF5 writer. The output library knows nothing of Bullet or
 // of the robot: a run is named arrays with units, and attributes; the summary is a table.
+//
+// Errors: plain data; throws nothing but std::bad_alloc.
 #pragma once
 
 #include <cstdint>

@@ -4,8 +4,8 @@
 # phase diagram out/demo_phase.png, and omega(t) of one run (as the paper's time-series
 # figure) out/demo_run.png, the ground trace of that run out/demo_trace.png, and the
 # browsable report out/demo_report/index.html. About half a minute on 2 cores after the
-# build. --readme: also copy the phase diagram and the trace to docs/readme/ (the README's
-# pictures are made this way).
+# build. --readme: also copy the phase diagram to docs/readme/ (the README's picture is made
+# this way).
 set -euo pipefail
 README=0
 for arg in "$@"; do
@@ -31,6 +31,5 @@ echo "      out/demo_report/index.html (open it in a browser)"
 if [ "$README" = 1 ]; then
   mkdir -p docs/readme
   cp out/demo_phase.png docs/readme/demo_phase.png
-  cp out/demo_trace.png docs/readme/demo_trace.png
-  echo "demo: copied the phase diagram and the trace to docs/readme/"
+  echo "demo: copied the phase diagram to docs/readme/"
 fi

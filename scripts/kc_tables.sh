@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # k_c(start) and k_c(cycle) against the number of cars (1..8, a = 1) and against a (0.75..2,
-# 5 cars): a table (TSV) and a figure each, in docs/kc/ (or the folder given by OUT=...). One
+# 5 cars): a table (TSV) and a figure each, in docs/validation/kc/ (or the folder given by OUT=...). One
 # `snakesweep kc --vary` per table; its cases and trials run in parallel on all cores.
 # Against the slope's grade (5 cars, a = 1) k_c is the continuation's (no train climbs from
 # rest): one `snakesweep continuation` up the slope per k, then scripts/kc_climb.py.
@@ -16,7 +16,7 @@ if [ "${2:-}" = "--quick" ] || [ "${1:-}" = "--quick" ]; then
   QUICK=(--no-cycle --tol 0.02)
   [ "${1:-}" = "--quick" ] && WHAT=all
 fi
-OUT=${OUT:-docs/kc}
+OUT=${OUT:-docs/validation/kc}
 mkdir -p "$OUT"
 BIN=${SNAKESWEEP_BIN:-build/sweeps/snakesweep}
 table() {  # name, then the kc arguments

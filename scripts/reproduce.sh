@@ -1,8 +1,8 @@
 #!/bin/bash
-# Remakes the figures of docs/REPRODUCTION.md into docs/reproduction/ (tables beside them).
+# Remakes the figures of docs/validation/reproduction.md into docs/validation/reproduction/ (tables beside them).
 #   scripts/reproduce.sh [--quick] [--only N] [--out DIR] [--oracle PATH/lpz_replica]   N = 1..5
 # (--oracle: also run the replica of the original, ../shared/oracle, where the report compares)
-# (DIR default docs/reproduction, with --quick docs/reproduction/quick; the binary is
+# (DIR default docs/validation/reproduction, with --quick docs/validation/reproduction/quick; the binary is
 # build/sweeps/snakesweep or $SNAKESWEEP_BIN)
 # --quick: shorter runs and coarser ramps (a few minutes on 2 cores); the figures then show the
 # same kinds of behaviour, not the report's numbers. Needs the build (README: the main job).
@@ -26,7 +26,7 @@ while [ $# -gt 0 ]; do
 done
 [ -x "$BIN" ] || { echo "reproduce.sh: $BIN missing: build first (README)" >&2; exit 2; }
 case "$ONLY" in [0-5]) ;; *) echo "reproduce.sh: --only takes 1..5, not '$ONLY'" >&2; exit 2 ;; esac
-[ -n "$OUT" ] || { OUT=docs/reproduction; [ "$QUICK" = 1 ] && OUT=docs/reproduction/quick; }
+[ -n "$OUT" ] || { OUT=docs/validation/reproduction; [ "$QUICK" = 1 ] && OUT=docs/validation/reproduction/quick; }
 mkdir -p "$OUT"
 want() { [ "$ONLY" = 0 ] || [ "$ONLY" = "$1" ]; }
 say() { echo "reproduce.sh: $*" >&2; }
@@ -85,7 +85,7 @@ if want 3; then
         cfg=sweeps/examples/phase_ka_adaptive.toml
     fi
     $BIN run "$cfg" -o "$OUT/phase_ka.h5" --force -q
-    $PY scripts/plot_phase_diagram.py "$OUT/phase_ka.h5" --x k --y a --kc docs/kc/kc_a.tsv -o "$OUT/phase_ka.png" > /dev/null
+    $PY scripts/plot_phase_diagram.py "$OUT/phase_ka.h5" --x k --y a --kc docs/validation/kc/kc_a.tsv -o "$OUT/phase_ka.png" > /dev/null
 fi
 
 if want 4; then

@@ -5,6 +5,9 @@
 #      never include Bullet or the Bullet engine's headers;
 #   3. engine/detail/ headers are included only from engine/ and tests/engine/ (and bench/);
 #   4. nothing includes sweeps/cli/ but sweeps/cli/ itself;
+#   4a. sweeps/ is in rooms, and a room includes only the rooms below it:
+#       studies < config < file < run < report < cli (studies/ knows no other room); no
+#       source lies directly in sweeps/;
 #   5. bench/ and the libraries include nothing from tests/;
 #   6. comments and docs cite no design document outside this repository.
 # Run: cmake -DROOT=<source dir> -P tests/layout_check.cmake
@@ -13,6 +16,10 @@ file(GLOB_RECURSE sources RELATIVE ${ROOT}
      ${ROOT}/engine/*.hpp ${ROOT}/engine/*.cpp ${ROOT}/classify/*.hpp ${ROOT}/classify/*.cpp
      ${ROOT}/output/*.hpp ${ROOT}/output/*.cpp ${ROOT}/sweeps/*.hpp ${ROOT}/sweeps/*.cpp
      ${ROOT}/tests/*.hpp ${ROOT}/tests/*.cpp ${ROOT}/bench/*.cpp)
+
+# The rooms of sweeps/, lowest first.
+set(rooms studies config file run report cli)
+string(REPLACE ";" " < " rooms_text "${rooms}")
 
 function(forbid file pattern why)
   file(STRINGS ${ROOT}/${file} hits REGEX "${pattern}")
@@ -37,6 +44,25 @@ foreach(f ${sources})
   endif()
   if(NOT f MATCHES "^sweeps/cli/")
     forbid(${f} "#include \"sweeps/cli/" "sweeps/cli/ is the executable only")
+  endif()
+  if(f MATCHES "^sweeps/[^/]+\\.(hpp|cpp)$")
+    set(errors "${errors}\n  ${f}: sweeps/ holds rooms (studies, config, file, run, report, cli), no sources of its own")
+  endif()
+  if(f MATCHES "^sweeps/([a-z_]+)/")
+    set(room ${CMAKE_MATCH_1})
+    list(FIND rooms ${room} rank)
+    if(rank LESS 0)
+      set(errors "${errors}\n  ${f}: ${room} is not one of the rooms of sweeps/ (${rooms_text})")
+    else()
+      # the rooms above this one may not be included
+      math(EXPR above "${rank} + 1")
+      list(LENGTH rooms n_rooms)
+      if(above LESS n_rooms)
+        list(SUBLIST rooms ${above} -1 higher)
+        string(REPLACE ";" "|" higher_re "${higher}")
+        forbid(${f} "#include \"sweeps/(${higher_re})/" "sweeps/${room}/ may include only the rooms below it (${rooms_text})")
+      endif()
+    endif()
   endif()
   if(NOT f MATCHES "^tests/")
     forbid(${f} "#include \"tests/" "only tests include tests/")

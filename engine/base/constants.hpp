@@ -1,5 +1,7 @@
 // Mathematical constants and the gravity of a slope: header-only, no dependencies, for
 // every library of the project.
+//
+// Errors: constants only.
 #pragma once
 
 #include <cmath>

@@ -1,4 +1,6 @@
 // FNV-1a, 64 bit: the one hash of the project (record hashes, config hashes).
+//
+// Errors: throws nothing.
 #pragma once
 
 #include <cstddef>

@@ -1,6 +1,8 @@
 // Number formatting, once for the project.
 //   exact(v):  the shortest text that reads back as the same double ("0.1", "1", "2.5e-07");
 //              for anything that is read again: command lines, attributes, config hashes.
+//   strprintf(fmt, ...): printf into a std::string.
+//   json_number(v): exact(v), or null where v is not finite (JSON has no NaN or Inf).
 //   hex16(h):  a 64-bit hash as 16 hex digits.
 //   json_counts(v): counts by name as a JSON object.
 //   json_string(s): s as a quoted JSON string (quotes, backslashes and control characters escaped:
@@ -10,9 +12,13 @@
 //              and bytes that are not UTF-8 as \xNN; newlines and tabs kept if `keep_lines`.
 //   excerpt(s): at most 80 characters of untrusted text, terminal-safe, for an error message
 //              ("... (209715200 bytes)" after a cut).
+//
+// Errors: throws nothing but std::bad_alloc.
 #pragma once
 
 #include <charconv>
+#include <cstdarg>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -26,6 +32,23 @@ inline std::string exact(double v) {
     const auto r = std::to_chars(buf, buf + sizeof buf, v);
     return std::string(buf, r.ptr);
 }
+
+/// printf into a std::string (any length).
+inline std::string strprintf(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+inline std::string strprintf(const char* fmt, ...) {
+    va_list args, again;
+    va_start(args, fmt);
+    va_copy(again, args);
+    const int n = std::vsnprintf(nullptr, 0, fmt, args);
+    va_end(args);
+    std::string s(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
+    if (n > 0) std::vsnprintf(s.data(), s.size() + 1, fmt, again);
+    va_end(again);
+    return s;
+}
+
+/// A number for JSON: exact(v), or null for NaN and infinities (JSON has neither).
+inline std::string json_number(double v) { return std::isfinite(v) ? exact(v) : std::string("null"); }
 
 inline std::string hex16(std::uint64_t h) {
     char buf[32];

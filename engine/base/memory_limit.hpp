@@ -2,6 +2,8 @@
 // physical memory (bytes). The HDF5 reading layer refuses a dataset larger than this, a run
 // whose record would be larger is refused before it starts (SimSpec::validate), and a journal
 // larger than this is not one snakesweep wrote.
+//
+// Errors: throws nothing; an unknown physical memory gives a conservative limit.
 #pragma once
 
 #include <unistd.h>

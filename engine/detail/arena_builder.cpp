@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-namespace snake {
+namespace snake::detail {
 
 Substance substance_of(const ArenaSpec& spec) { return {spec.friction, spec.contact_stiffness, spec.contact_damping}; }
 
@@ -46,4 +46,4 @@ Arena build_arena(World& world, const ArenaSpec& spec) {
     return arena;
 }
 
-}  // namespace snake
+}  // namespace snake::detail

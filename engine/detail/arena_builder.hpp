@@ -11,7 +11,7 @@
 
 #include <vector>
 
-namespace snake {
+namespace snake::detail {
 
 struct Arena {
     btRigidBody* ground = nullptr;
@@ -28,4 +28,4 @@ Arena build_arena(World& world, const ArenaSpec& spec);
 /// The one contact substance of the arena's spec (engine/detail/contact_model.hpp).
 Substance substance_of(const ArenaSpec& spec);
 
-}  // namespace snake
+}  // namespace snake::detail

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-namespace snake {
+namespace snake::detail {
 
 namespace {
 
@@ -96,4 +96,4 @@ btRigidBody* World::add_body(btCollisionShape* shape, double mass, const btVecto
     return raw;
 }
 
-}  // namespace snake
+}  // namespace snake::detail

@@ -9,7 +9,7 @@
 #include <memory>
 #include <vector>
 
-namespace snake {
+namespace snake::detail {
 
 /// Collision groups. As in the original, the train's parts collide with each other except
 /// jointed pairs (a wheel and its car body, neighbouring car bodies): World::add_constraint
@@ -69,4 +69,4 @@ struct World {
     }
 };
 
-}  // namespace snake
+}  // namespace snake::detail

@@ -4,7 +4,7 @@
 #include <array>
 #include <tuple>
 
-namespace snake {
+namespace snake::detail {
 
 namespace {
 
@@ -56,4 +56,4 @@ bool constraint_before(const btTypedConstraint* a, const btTypedConstraint* b) {
     return a->getUserConstraintId() < b->getUserConstraintId();
 }
 
-}  // namespace snake
+}  // namespace snake::detail

@@ -5,7 +5,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
-namespace snake {
+namespace snake::detail {
 
 /// Sorts the manifold's points by feature (part and index ids of both shapes), then by their
 /// local positions on A and B.
@@ -18,4 +18,4 @@ bool manifold_before(const btPersistentManifold* a, const btPersistentManifold* 
 /// Strict order of constraints: by the user constraint id World::add_constraint gives each.
 bool constraint_before(const btTypedConstraint* a, const btTypedConstraint* b);
 
-}  // namespace snake
+}  // namespace snake::detail

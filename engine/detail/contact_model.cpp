@@ -11,7 +11,7 @@
 #include <cmath>
 #include <new>
 
-namespace snake {
+namespace snake::detail {
 
 void give_substance(btCollisionObject* o, const Substance& s) {
     o->setFriction(std::sqrt(s.friction));
@@ -295,4 +295,4 @@ btCollisionAlgorithm* CylinderPlaneAlgorithm::CreateFunc::CreateCollisionAlgorit
     return new (mem) CylinderPlaneAlgorithm(ci, w0, w1, m_swapped);
 }
 
-}  // namespace snake
+}  // namespace snake::detail

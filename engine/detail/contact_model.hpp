@@ -36,7 +36,7 @@
 //    from its last impulse (times m_warmstartingFactor) but its friction rows and every joint
 //    row from zero, so 15 Gauss-Seidel sweeps had to rebuild each step the wheels' traction
 //    and the hinges' load from nothing: the result still moved by 0.5 % from 8 to 15
-//    iterations at dt = 1 ms, and by 7 % at dt = 4 ms (docs/convergence.md). SlipSolver starts
+//    iterations at dt = 1 ms, and by 7 % at dt = 4 ms (docs/validation/convergence.md). SlipSolver starts
 //    each friction row from its point's last impulse (the rim points carry theirs by slot,
 //    like the normal's) and each joint row from the same row's last impulse (kept by
 //    constraint id), as Box2D does; a joint row only while it keeps its direction (not when
@@ -51,7 +51,7 @@
 //    the row), where Gauss-Seidel converges slowly, is unstable warm-started at factors of
 //    0.9 and above with 2-10 iterations (the warm impulse carries last step's position
 //    correction, which few sweeps cannot take back); the train (the wheels hinged at their
-//    centres) is stable at factor 1 down to 2 iterations (docs/convergence.md).
+//    centres) is stable at factor 1 down to 2 iterations (docs/validation/convergence.md).
 // 7. The sweeps (SlipSolver::solveSingleIteration): Bullet's order (joint rows, contact
 //    normals, friction rows with their bounds from the normal's impulse), each row updated by
 //    an inlined copy of Bullet's scalar row update (solver_rows.hpp), the same to the last
@@ -61,12 +61,14 @@
 //    empty); otherwise Bullet's own sweep runs.
 #pragma once
 
+#include "engine/robot_spec.hpp"
+
 #include <btBulletCollisionCommon.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <vector>
 
-namespace snake {
+namespace snake::detail {
 
 /// Contact points of a rolling wheel on the ground.
 constexpr int kRimContacts = 2;
@@ -81,10 +83,12 @@ constexpr double kSameDirection = 0.99;
 constexpr int kSoftJointType = 0x534a;
 
 /// The contact substance of every object in a world.
+/// The one substance of every contact, from ArenaSpec (substance_of, arena_builder.hpp); the
+/// defaults are ArenaSpec's, not a copy of them.
 struct Substance {
-    double friction = 0.64;     ///< mu of every pair
-    double stiffness = 2000;    ///< N/m per contact point; <= 0: rigid contacts
-    double damping = 25;        ///< N s/m per contact point
+    double friction = ArenaSpec{}.friction;            ///< mu of every pair
+    double stiffness = ArenaSpec{}.contact_stiffness;  ///< N/m per contact point; <= 0: rigid contacts
+    double damping = ArenaSpec{}.contact_damping;      ///< N s/m per contact point
 };
 
 /// Gives `o` its share of the substance, so that any pair of such objects gets `s`.
@@ -176,4 +180,4 @@ int cylinder_plane_points(const btTransform& cylinder, int up_axis, double radiu
                           const btVector3& n, double c, btVector3 points[kMaxCylinderPoints],
                           double distance[kMaxCylinderPoints]);
 
-}  // namespace snake
+}  // namespace snake::detail

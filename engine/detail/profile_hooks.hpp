@@ -2,8 +2,8 @@
 // a benchmark turns the stage profile on. Installed once, before any world steps.
 #pragma once
 
-namespace snake {
+namespace snake::detail {
 
 void install_profile_hooks();
 
-}  // namespace snake
+}  // namespace snake::detail

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <tuple>
 
-namespace snake {
+namespace snake::detail {
 
 Recorder::Recorder(const NumericsSpec& n, double heading, const btVector3& uphill, int wheels, int joints,
                    long long steps_left)
@@ -101,4 +101,4 @@ std::string health_problem(const btRigidBody* b, const char* what, const HealthL
     return {};
 }
 
-}  // namespace snake
+}  // namespace snake::detail

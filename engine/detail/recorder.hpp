@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace snake {
+namespace snake::detail {
 
 /// One look at the train, filled in place by the simulation (no allocation per sample).
 struct Observation {
@@ -60,4 +60,4 @@ struct HealthLimits {
 /// "" if body b (a "wheel", "car body", "box") is finite, near and slow enough; else why not.
 std::string health_problem(const btRigidBody* b, const char* what, const HealthLimits& limits);
 
-}  // namespace snake
+}  // namespace snake::detail

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <mutex>
 
-namespace snake {
+namespace snake::detail {
 
 namespace {
 
@@ -142,4 +142,4 @@ Train build_train(World& world, const SimSpec& spec, double x0, double y0, doubl
     return train;
 }
 
-}  // namespace snake
+}  // namespace snake::detail

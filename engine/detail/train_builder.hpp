@@ -16,7 +16,7 @@
 
 #include <vector>
 
-namespace snake {
+namespace snake::detail {
 
 struct Train {
     std::vector<btRigidBody*> bodies;   ///< car bodies, head first
@@ -41,4 +41,4 @@ struct CylinderInertia {
 };
 CylinderInertia solid_cylinder_inertia(double m, double r, double h);
 
-}  // namespace snake
+}  // namespace snake::detail

@@ -8,6 +8,9 @@
 // Global: a heteroclinic connection, where a branch of a saddle's 1-D unstable manifold
 // reaches another saddle, found by bisection in k on the branch's fate (it turns back
 // before the target saddle, or passes it).
+//
+// Errors: throws nothing but std::bad_alloc; what is not found is reported in the result
+// (a note, an empty branch).
 #pragma once
 
 #include "engine/wheel/model.hpp"

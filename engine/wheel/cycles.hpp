@@ -6,6 +6,8 @@
 // phi = phi_s -> phi = phi_s + 2 pi (omega > 0); a librating cycle (forth-and-back, mean
 // omega = 0) around phi_c is a fixed point of the map from phi = phi_c with omega > 0 to
 // the next such crossing. The unknowns are (x, omega) on the section.
+//
+// Errors: throws nothing but std::bad_alloc; a cycle not found is reported in the result.
 #pragma once
 
 #include "engine/wheel/model.hpp"

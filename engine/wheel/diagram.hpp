@@ -1,6 +1,8 @@
 // Assembled results of the isolated-wheel theory, for the command line and for scripts:
 // the bifurcation diagram in k (critical values, continued cycle branches, fixpoint
 // branches) and the phase portrait (trajectories, unstable manifolds, cycles).
+//
+// Errors: throws nothing but std::bad_alloc.
 #pragma once
 
 #include "engine/wheel/bifurcations.hpp"

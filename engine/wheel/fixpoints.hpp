@@ -1,5 +1,7 @@
 // Fixpoints of the isolated wheel: omega = 0, x = cos(phi), and sin(phi) = 0 or
 // tanh(a x) = x. Their eigenvalues and type.
+//
+// Errors: throws nothing but std::bad_alloc.
 #pragma once
 
 #include "engine/wheel/model.hpp"

@@ -1,6 +1,8 @@
 // Accurate integration of the isolated wheel: Boost.Odeint's Dormand-Prince 5(4) with
 // error control and dense output, and event location on the dense output (Poincare
 // sections, phi crossing a value) to ~1e-13 in time.
+//
+// Errors: pure functions of numbers; they throw nothing.
 #pragma once
 
 #include "engine/wheel/model.hpp"

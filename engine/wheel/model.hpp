@@ -9,6 +9,8 @@
 // inertia I explicit; the paper's Jacobian (its Eq. 5) uses k/I and f/I ("k and f relative
 // to I"). With tau = 0.2, I = 0.25, f = 0.5 this convention gives the Hopf point
 // k_H = 70/38 for a = 1.5. No Bullet here: plain doubles and Eigen.
+//
+// Errors: pure functions of numbers; they throw nothing.
 #pragma once
 
 #include <Eigen/Dense>

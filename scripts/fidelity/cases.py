@@ -2,7 +2,7 @@
 
 One definition of every case (k, a, cars, grade) and of every statistic, used for the
 replica of the original (oracle_runs.sh) and for snakesweep (fidelity_table.py), so the two
-columns of docs/fidelity.md are measured the same way:
+columns of docs/validation/fidelity.md are measured the same way:
 
   mean_abs_omega  mean |omega| of all wheels over t in [T0, T]            rad/s
   v_up            head displacement along uphill (the start heading) / window   m/s

@@ -1,11 +1,11 @@
-"""snakesweep against the replica of the original, side by side: docs/fidelity.md's table.
+"""snakesweep against the replica of the original, side by side: docs/validation/fidelity.md's table.
 
 Runs every case of cases.py in one snakesweep sweep (all cores), measures both programs
 with the same statistics (cases.stats), and writes
 
   tests/data/fidelity_snakesweep.tsv            snakesweep's numbers (same columns as the replica's)
   tests/data/fidelity_snakesweep_ensemble.tsv   the members of the multistable rows (cases.ENSEMBLE)
-  docs/fidelity_table.md                        the side-by-side tables (included in docs/fidelity.md)
+  docs/validation/fidelity_table.md                        the side-by-side tables (included in docs/validation/fidelity.md)
 
 The replica's numbers come from tests/data/fidelity_oracle.tsv and
 tests/data/fidelity_oracle_ensemble.tsv (oracle_runs.sh [--ensemble]; the replica is a
@@ -141,7 +141,7 @@ def main():
     ap.add_argument("--preset", default="", help="snakesweep's preset (docs/config.md), e.g. fast")
     ap.add_argument("--out-tsv", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep.tsv"))
     ap.add_argument("--out-ensemble", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep_ensemble.tsv"))
-    ap.add_argument("--out-md", default=os.path.join(ROOT, "docs/fidelity_table.md"))
+    ap.add_argument("--out-md", default=os.path.join(ROOT, "docs/validation/fidelity_table.md"))
     ap.add_argument("--no-ensemble", action="store_true", help="leave out the ensemble members (for experiments)")
     ap.add_argument("--keep", default="", help="keep snakesweep's HDF5 file here")
     ap.add_argument("--reuse", action="store_true", help="measure the --keep file of an earlier run instead of running")

@@ -1,7 +1,7 @@
-"""Figures of the fidelity table (docs/fidelity.md): snakesweep against the replica of the
+"""Figures of the fidelity table (docs/validation/fidelity.md): snakesweep against the replica of the
 original, from the two committed tables.
 
-  /usr/bin/python3 scripts/fidelity/plot_fidelity.py [-o docs/fidelity.png]
+  /usr/bin/python3 scripts/fidelity/plot_fidelity.py [-o docs/validation/fidelity.png]
 
 Left: mean |omega| against k (a = 1, 5 cars, t = 240-300 s). Middle: the first 60 s at k = 1
 (mean |omega| in 4 s bins). Right: the snaking frequency and the last joint's yaw swing
@@ -25,7 +25,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs/fidelity.png"))
+    ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs/validation/fidelity.png"))
     ap.add_argument("--replica", default=os.path.join(ROOT, "tests/data/fidelity_oracle.tsv"))
     ap.add_argument("--snakesweep", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep.tsv"))
     a = ap.parse_args()

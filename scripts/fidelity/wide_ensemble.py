@@ -2,7 +2,7 @@
 """Wide ensembles of the multistable rows: which share of starts ends in which state.
 
 The fidelity table judges a multistable row by five members per program
-(docs/fidelity.md: "five draws do not tell the mixes apart"). This runs many more, for the
+(docs/validation/fidelity.md: "five draws do not tell the mixes apart"). This runs many more, for the
 rows and settings given, and compares the share of members in the upper state between the
 replica of the original and snakesweep; the upper state: mean |omega| above a border per case
 (UPPER), or for another case above the middle of the widest gap between the members' values.
@@ -22,7 +22,7 @@ opposite give mirror images (the same mean |omega| within MIRROR), they count as
   # the comparison:
   /usr/bin/python3 scripts/fidelity/wide_ensemble.py compare \
       --oracle-tsv tests/data/fidelity_oracle_wide_ensemble.tsv \
-      --snakesweep-tsv tests/data/fidelity_snakesweep_wide_ensemble.tsv --out-md docs/fidelity_wide_ensemble.md
+      --snakesweep-tsv tests/data/fidelity_snakesweep_wide_ensemble.tsv --out-md docs/validation/fidelity_wide_ensemble.md
 """
 import argparse
 import glob
@@ -42,7 +42,7 @@ import fidelity_table  # noqa: E402
 DEFAULT_CASES = "k1.5,a1.5_k2,k3,a0.75_k2"
 GAP = 5.0  # rad/s: two states are told apart only by a gap this wide between members
 # The border between the lower and the upper states where both programs' members show them
-# (rad/s; docs/fidelity.md): k = 1.5 settles at 27.6-28 or at 35-39 (a few members still
+# (rad/s; docs/validation/fidelity.md): k = 1.5 settles at 27.6-28 or at 35-39 (a few members still
 # between, 28.5-32.5, counted lower), a = 1.5 k = 2 at 25-33 or 43-51, k = 3 at 38-43 or 48-52.
 # a = 0.75 k = 2 has none: its members spread over 28.3-33 with a few at 35-37.5 (the means tell).
 UPPER = {"k1.5": 33.0, "a1.5_k2": 38.0, "k3": 45.0}

@@ -16,6 +16,8 @@ add_executable(snakesweep
   cmd_continuation.cpp
   cmd_report.cpp
   cli_checks.cpp
+  cli_errors.cpp
+  command_record.cpp
 )
 target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11)
 # Users (README, scripts) run it as build/sweeps/snakesweep.

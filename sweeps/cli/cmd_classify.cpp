@@ -3,8 +3,8 @@
 // label and evidence columns into /summary. Re-runnable: the columns are replaced.
 #include "output/h5_file.hpp"
 #include "sweeps/cli/commands.hpp"
-#include "sweeps/label_sweep.hpp"
-#include "sweeps/sweep_file.hpp"
+#include "sweeps/file/label_sweep.hpp"
+#include "sweeps/file/sweep_file.hpp"
 
 #include <cstdio>
 #include <map>
@@ -35,30 +35,19 @@ CommandRunner add_classify_command(CLI::App& app) {
                   "also label each moving run from all its wheel speeds and joint yaws together (a mixed embedding; "
                   "columns mv_label, mv_lyapunov, mv_coordinates; seconds per run)");
     return [path, th, dry, mv]() -> int {
-        try {
-            if (*dry) {
-                std::map<std::string, std::size_t> counts;
-                for (const auto& [id, label] : labels_of_sweep_file(*path, *th, *mv)) {
-                    std::printf("%lld %s\n", static_cast<long long>(id), label.c_str());
-                    ++counts[label];
-                }
-                std::string s;
-                for (const auto& [label, n] : counts) s += (s.empty() ? "" : ", ") + label + " " + std::to_string(n);
-                std::fprintf(stderr, "snakesweep classify: dry run, nothing written: %s\n", s.empty() ? "no runs" : s.c_str());
-                return 0;
+        if (*dry) {
+            std::map<std::string, std::size_t> counts;
+            for (const auto& [id, label] : labels_of_sweep_file(*path, *th, *mv)) {
+                std::printf("%lld %s\n", static_cast<long long>(id), label.c_str());
+                ++counts[label];
             }
-            const std::size_t n = label_sweep_file(*path, *th, *mv);
-            std::fprintf(stderr, "snakesweep classify: %zu runs labelled in %s\n", n, path->c_str());
-        } catch (const SweepError& e) {
-            std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());
-            return e.status();
-        } catch (const out::H5WriteError& e) {  // a write error (a full disk)
-            std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());
-            return 1;
-        } catch (const out::H5Error& e) {
-            std::fprintf(stderr, "snakesweep classify: error: %s\n", e.what());
-            return kExitBadInput;
+            std::string s;
+            for (const auto& [label, n] : counts) s += (s.empty() ? "" : ", ") + label + " " + std::to_string(n);
+            note("dry run, nothing written: " + (s.empty() ? std::string("no runs") : s));
+            return 0;
         }
+        const std::size_t n = label_sweep_file(*path, *th, *mv);
+        note(std::to_string(n) + " runs labelled in " + *path);
         return 0;
     };
 }

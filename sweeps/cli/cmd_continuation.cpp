@@ -1,5 +1,5 @@
 // snakesweep continuation: one parameter (slope, k or a) ramped slowly while the train runs,
-// there and back (sweeps/continuation.hpp), for one case or for every value of another
+// there and back (sweeps/studies/continuation.hpp), for one case or for every value of another
 // parameter (--vary): text, --json, or a table (-o FILE.tsv) that
 // scripts/plot_continuation.py draws.
 #include "engine/base/format.hpp"
@@ -7,14 +7,14 @@
 #include "engine/simulation.hpp"
 #include "sweeps/cli/cli_checks.hpp"
 #include "output/output_file.hpp"
+#include "sweeps/cli/command_record.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/cli/spec_options.hpp"
-#include "sweeps/config_toml.hpp"
-#include "sweeps/continuation.hpp"
-#include "sweeps/run_to_h5.hpp"
+#include "sweeps/config/config_toml.hpp"
+#include "sweeps/studies/continuation.hpp"
+#include "sweeps/file/run_to_h5.hpp"
 
 #include <cstdio>
-#include <sstream>
 #include <memory>
 
 namespace snake {
@@ -44,126 +44,95 @@ VariedCases config_cases(const SweepConfig& config) {
     return cases;
 }
 
-int run_continuation(const ContinuationArgs& args) {
+/// The cases and the ramp, from the config or the flags; the outputs checked.
+VariedCases prepare(const ContinuationArgs& args, ContinuationSpec& c) {
+    VariedCases cases;
+    if (!args.config.empty()) {
+        if (!args.spec.values.empty() || !args.spec.car_lists.empty() || !args.spec.walls.empty() ||
+            !args.spec.boxes.empty() || !args.spec.ramps.empty() || !args.vary.empty())
+            bad_input("config: a config gives the train and the cases; no spec flags or --vary with it");
+        const SweepConfig config = load_config(args.config);
+        if (!config.has_continuation) bad_input("config: " + args.config + " has no [continuation] table (a sweep: snakesweep run)");
+        c = config.continuation;
+        cases = config_cases(config);
+    } else {
+        for (const char* refused : {"duration", "transient"})
+            if (args.spec.values.count(refused))
+                bad_input("--" + std::string(refused) + ": the run's length is --warmup, --settle and the values");
+        if (args.spec.values.count(c.parameter))
+            bad_input("--" + c.parameter + ": " + c.parameter + " is what the continuation ramps (--from, --to)");
+        SimSpec base;
+        apply_spec_options(args.spec, base);
+        cases = varied_cases(base, args.vary, c.parameter);
+    }
+    if (!args.output.empty()) out::check_output(args.output, {args.config});
+    if ((c.record > 0) != !args.record_h5.empty()) bad_input("--record: --record S and --record-h5 FILE.h5 go together");
+    if (!args.record_h5.empty()) {
+        out::check_output(args.record_h5, {args.config, args.output});
+        if (out::file_exists(args.record_h5) && !args.force)
+            bad_input("--record-h5: " + args.record_h5 + " exists (use --force to overwrite)");
+    }
+    return cases;
+}
+
+/// One run per case: the recorded end, with the ramp that led there as an attribute.
+void write_recorded(const ContinuationArgs& args, const ContinuationSpec& c, const VariedCases& cases,
+                    const std::vector<std::vector<ContinuationPoint>>& results, const std::vector<ContinuationRun>& recorded,
+                    const std::string& command_line) {
+    std::vector<out::RunData> runs;
+    std::vector<out::Row> rows;
+    for (std::size_t i = 0; i < recorded.size(); ++i) {
+        const auto id = static_cast<std::int64_t>(i);
+        runs.push_back(to_run_data(id, recorded[i].spec, recorded[i].record));
+        runs.back().attrs["continuation"] = "reached by continuation: " + ramp_flags(c) + "; " + cases.name() + " = " +
+                                            cases.value_text(i) + "; recorded " + exact(c.record) + " s at " + c.parameter +
+                                            " = " + exact(results[i].back().value);
+        rows.push_back(to_summary_row(id, recorded[i].spec, recorded[i].record));
+    }
+    write_whole_file(args.record_h5, command_line, runs, rows, {args.config, args.output});
+}
+
+std::string tsv(const ContinuationSpec& c, const VariedCases& cases, const std::vector<std::vector<ContinuationPoint>>& results,
+                const std::string& command_line) {
+    std::string t = "# " + command_line + "\n# warm-up " + exact(c.warmup) + " s from rest at the first value, then " +
+                    exact(c.settle) + " s at each value; means over its last " + exact(c.window) + " s\n";
+    t += cases.name() + "\t" + c.parameter + "\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n";
+    for (std::size_t i = 0; i < results.size(); ++i)
+        for (const ContinuationPoint& p : results[i]) t += cases.value_text(i) + "\t" + tsv_columns(p) + "\n";
+    return t;
+}
+
+std::string json(const ContinuationSpec& c, const VariedCases& cases, const std::vector<std::vector<ContinuationPoint>>& results) {
+    std::string t = "[";
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        t += std::string(i ? "," : "") + "\n {" + json_string(cases.name()) + ": " + cases.value_text(i) +
+             ", \"parameter\": " + json_string(c.parameter) + ", \"points\": [";
+        for (std::size_t j = 0; j < results[i].size(); ++j) t += std::string(j ? "," : "") + "\n  " + to_json(results[i][j]);
+        t += "]}";
+    }
+    return t + "\n]\n";
+}
+
+int run_continuation(const ContinuationArgs& args, const std::string& command_line) {
     ContinuationSpec c = args.c;
     c.there_and_back = !args.one_way;
-    SimSpec base;
-    VariedCases cases;
-    try {
-        if (!args.config.empty()) {
-            if (!args.spec.values.empty() || !args.spec.car_lists.empty() || !args.spec.walls.empty() ||
-                !args.spec.boxes.empty() || !args.spec.ramps.empty() || !args.vary.empty())
-                throw CLI::ValidationError("config", "a config gives the train and the cases; no spec flags or --vary with it");
-            SweepConfig config;
-            try {
-                config = load_config(args.config);
-            } catch (const ConfigError& e) {
-                std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
-                return kExitBadInput;
-            }
-            if (!config.has_continuation)
-                throw CLI::ValidationError("config", args.config + " has no [continuation] table (a sweep: snakesweep run)");
-            c = config.continuation;
-            cases = config_cases(config);
-        } else {
-            for (const char* refused : {"duration", "transient"})
-                if (args.spec.values.count(refused))
-                    throw CLI::ValidationError("--" + std::string(refused), "the run's length is --warmup, --settle and the values");
-            if (args.spec.values.count(c.parameter))
-                throw CLI::ValidationError("--" + c.parameter, c.parameter + " is what the continuation ramps (--from, --to)");
-            apply_spec_options(args.spec, base);
-            cases = varied_cases(base, args.vary, c.parameter);
-        }
-        if (!args.output.empty())
-            if (const std::string why = out::output_problem(args.output, {args.config}); !why.empty()) throw CLI::ValidationError("-o", why);
-        if ((c.record > 0) != !args.record_h5.empty())
-            throw CLI::ValidationError("--record", "--record S and --record-h5 FILE.h5 go together");
-        if (!args.record_h5.empty()) {
-            if (const std::string why = out::output_problem(args.record_h5, {args.config, args.output}); !why.empty())
-                throw CLI::ValidationError("--record-h5", why);
-            if (out::file_exists(args.record_h5) && !args.force)
-                throw CLI::ValidationError("--record-h5", args.record_h5 + " exists (use --force to overwrite)");
-        }
-    } catch (const CLI::ValidationError& e) {
-        std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
-        return kExitBadInput;
-    }
-    std::vector<std::vector<ContinuationPoint>> results;
+    const VariedCases cases = prepare(args, c);
     std::vector<ContinuationRun> recorded;
-    try {
-        results = run_continuations(cases.specs, c, args.threads, &recorded);
-    } catch (const InvalidSpec& e) {
-        std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
-        return kExitBadInput;
-    }
-    const std::string case_name = cases.name();
-    auto case_value = [&](std::size_t i) { return cases.value_text(i); };
-    const std::string ramp_text = " --parameter " + c.parameter + " --from " + exact(c.start) + " --to " + exact(c.stop) +
-                                  " --step " + exact(c.step) + " --warmup " + exact(c.warmup) + " --settle " +
-                                  exact(c.settle) + " --window " + exact(c.window) + (c.there_and_back ? "" : " --one-way");
-    if (!recorded.empty()) {
-        // one run per case: the recorded end, with the ramp that led there as an attribute
-        try {
-            const std::string cli = command_line("snakesweep continuation", args.spec) + ramp_text + " --record " +
-                                    exact(c.record) + (args.vary.empty() ? "" : " --vary " + args.vary);
-            std::vector<out::RunData> runs;
-            std::vector<out::Row> rows;
-            for (std::size_t i = 0; i < recorded.size(); ++i) {
-                const auto id = static_cast<std::int64_t>(i);
-                runs.push_back(to_run_data(id, recorded[i].spec, recorded[i].record));
-                runs.back().attrs["continuation"] = "reached by continuation:" + ramp_text + "; " + case_name + " = " +
-                                                    case_value(i) + "; recorded " + exact(c.record) + " s at " +
-                                                    c.parameter + " = " + exact(results[i].back().value);
-                rows.push_back(to_summary_row(id, recorded[i].spec, recorded[i].record));
-            }
-            write_whole_file(args.record_h5, cli, runs, rows, {args.config, args.output});
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "snakesweep continuation: error: %s\n", e.what());
-            return 1;
-        }
-    }
+    const auto results = run_continuations(cases.specs, c, args.threads, &recorded);
+    if (!recorded.empty()) write_recorded(args, c, cases, results, recorded, command_line);
     if (!args.output.empty()) {
-        std::ostringstream f;
-        f << "# " << command_line("snakesweep continuation", args.spec) << ramp_text
-          << (args.vary.empty() ? "" : " --vary " + args.vary)
-          << (args.config.empty() ? "" : " (config " + args.config + ")") << "\n# warm-up "
-          << exact(c.warmup) << " s from rest at the first value, then " << exact(c.settle)
-          << " s at each value; means over its last " << exact(c.window) << " s\n";
-        f << case_name << "\t" << c.parameter << "\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n";
-        for (std::size_t i = 0; i < results.size(); ++i)
-            for (const ContinuationPoint& p : results[i])
-                f << case_value(i) << "\t" << exact(p.value) << "\t" << (p.leg ? "back" : "out") << "\t" << exact(p.time)
-                  << "\t" << exact(p.mean_abs_omega) << "\t" << exact(p.v_slope) << "\t" << exact(p.speed) << "\t"
-                  << (p.diverged ? 1 : 0) << "\n";
-        if (const std::string why = out::write_text_file(args.output, f.str(), {args.config}); !why.empty()) {
-            std::fprintf(stderr, "snakesweep continuation: error: %s\n", why.c_str());
-            return 1;
-        }
+        out::OutputFile file(args.output, {args.config});
+        file.stream() << tsv(c, cases, results, command_line);
+        file.commit();
     }
     if (args.json) {
-        std::printf("[");
-        for (std::size_t i = 0; i < results.size(); ++i) {
-            std::printf("%s\n {\"%s\": %s, \"parameter\": %s, \"points\": [", i ? "," : "", case_name.c_str(),
-                        case_value(i).c_str(), json_string(c.parameter).c_str());
-            for (std::size_t j = 0; j < results[i].size(); ++j) {
-                const ContinuationPoint& p = results[i][j];
-                std::printf("%s\n  {\"value\": %s, \"leg\": \"%s\", \"time\": %s, \"mean_abs_omega\": %s, \"v_slope\": %s, "
-                            "\"speed\": %s, \"diverged\": %s}",
-                            j ? "," : "", exact(p.value).c_str(), p.leg ? "back" : "out", exact(p.time).c_str(),
-                            exact(p.mean_abs_omega).c_str(), exact(p.v_slope).c_str(), exact(p.speed).c_str(),
-                            p.diverged ? "true" : "false");
-            }
-            std::printf("]}");
-        }
-        std::printf("\n]\n");
+        std::printf("%s", json(c, cases, results).c_str());
         return 0;
     }
     for (std::size_t i = 0; i < results.size(); ++i) {
-        if (cases.parameter) std::printf("%s = %s\n", case_name.c_str(), case_value(i).c_str());
-        std::printf("  %-8s %-5s %10s %12s %10s\n", c.parameter.c_str(), "leg", "t [s]", "|omega| r/s", "v_up m/s");
-        for (const ContinuationPoint& p : results[i])
-            std::printf("  %-8.4g %-5s %10.1f %12.3f %10.4f%s\n", p.value, p.leg ? "back" : "out", p.time, p.mean_abs_omega,
-                        p.v_slope, p.diverged ? "  diverged" : "");
+        if (cases.parameter) std::printf("%s = %s\n", cases.name().c_str(), cases.value_text(i).c_str());
+        std::printf("%s", continuation_text_header(c.parameter).c_str());
+        for (const ContinuationPoint& p : results[i]) std::printf("%s", to_text(p).c_str());
     }
     return 0;
 }
@@ -198,7 +167,7 @@ CommandRunner add_continuation_command(CLI::App& app) {
     cmd->add_option("--threads", args->threads, "threads (default: all cores)");
     cmd->add_flag("--json", args->json, "JSON: one object per case with its points");
     cmd->add_option("-o,--output", args->output, "also write a table (TSV)")->type_name("FILE.tsv");
-    return [args]() -> int { return run_continuation(*args); };
+    return [args, cmd]() { return run_continuation(*args, recorded_command_line(*cmd)); };
 }
 
 }  // namespace snake

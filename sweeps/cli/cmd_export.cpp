@@ -2,7 +2,7 @@
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
 #include "output/output_file.hpp"
-#include "sweeps/sweep_file.hpp"
+#include "sweeps/file/sweep_file.hpp"
 #include "sweeps/cli/commands.hpp"
 
 #include <cmath>
@@ -39,41 +39,30 @@ CommandRunner add_export_command(CLI::App& app) {
     cmd->add_flag("--json", args->json, "JSON: an array with one object per run");
     cmd->add_option("-o,--output", args->output, "write to FILE instead of standard output")->type_name("FILE");
     return [args]() -> int {
-        try {
-            std::unique_ptr<out::OutputFile> file;  // checked (not an input, a file to write) before reading
-            if (!args->output.empty()) file = std::make_unique<out::OutputFile>(args->output, std::vector{args->input});
-            const out::H5File f = open_sweep_file(args->input, false);
-            const auto cols = f.summary_columns();
-            const auto rows = f.read_summary();
-            std::ostream& os = file ? file->stream() : std::cout;
-            if (args->json) {
-                os << "[";
-                for (std::size_t r = 0; r < rows.size(); ++r) {
-                    os << (r ? ",\n " : "\n ") << "{";
-                    for (std::size_t c = 0; c < cols.size(); ++c)
-                        os << (c ? ", " : "") << out::attr_json(std::string(cols[c].name)) << ": " << out::attr_json(rows[r][c]);
-                    os << "}";
-                }
-                os << "\n]\n";
-            } else {
-                for (std::size_t c = 0; c < cols.size(); ++c) os << (c ? "," : "") << csv_cell(cols[c].name);
-                os << "\n";
-                for (const auto& r : rows) {
-                    for (std::size_t c = 0; c < r.size(); ++c) os << (c ? "," : "") << csv_cell(r[c]);
-                    os << "\n";
-                }
+        std::unique_ptr<out::OutputFile> file;  // checked (not an input, a file to write) before reading
+        if (!args->output.empty()) file = std::make_unique<out::OutputFile>(args->output, std::vector{args->input});
+        const out::H5File f = open_sweep_file(args->input, false);
+        const auto cols = f.summary_columns();
+        const auto rows = f.read_summary();
+        std::ostream& os = file ? file->stream() : std::cout;
+        if (args->json) {
+            os << "[";
+            for (std::size_t r = 0; r < rows.size(); ++r) {
+                os << (r ? ",\n " : "\n ") << "{";
+                for (std::size_t c = 0; c < cols.size(); ++c)
+                    os << (c ? ", " : "") << out::attr_json(std::string(cols[c].name)) << ": " << out::attr_json(rows[r][c]);
+                os << "}";
             }
-            if (file) file->commit();  // standard output: checked in main (out::finish_stdout)
-        } catch (const out::OutputRefused& e) {
-            std::fprintf(stderr, "snakesweep export: error: %s\n", e.what());
-            return kExitBadInput;
-        } catch (const out::IoError& e) {
-            std::fprintf(stderr, "snakesweep export: error: %s\n", e.what());
-            return 1;
-        } catch (const out::H5Error& e) {
-            std::fprintf(stderr, "snakesweep export: error: %s\n", e.what());
-            return kExitBadInput;
+            os << "\n]\n";
+        } else {
+            for (std::size_t c = 0; c < cols.size(); ++c) os << (c ? "," : "") << csv_cell(cols[c].name);
+            os << "\n";
+            for (const auto& r : rows) {
+                for (std::size_t c = 0; c < r.size(); ++c) os << (c ? "," : "") << csv_cell(r[c]);
+                os << "\n";
+            }
         }
+        if (file) file->commit();  // standard output: checked in main (out::finish_stdout)
         return 0;
     };
 }

@@ -3,7 +3,7 @@
 // per-car lists; the fields of [[walls]] and [[boxes]]. All from engine/parameters.hpp.
 #include "engine/parameters.hpp"
 #include "sweeps/cli/commands.hpp"
-#include "sweeps/config.hpp"
+#include "sweeps/config/config.hpp"
 
 #include <cstdio>
 #include <memory>

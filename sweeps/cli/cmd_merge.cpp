@@ -5,7 +5,7 @@
 #include "sweeps/cli/cli_checks.hpp"
 #include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
-#include "sweeps/sweep_file.hpp"
+#include "sweeps/file/sweep_file.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -21,10 +21,7 @@ struct MergeArgs {
 };
 
 int merge(const MergeArgs& a) {
-    if (const std::string why = out::output_problem(a.output, a.inputs); !why.empty()) {
-        std::fprintf(stderr, "snakesweep merge: error: %s\n", why.c_str());
-        return kExitBadInput;
-    }
+    out::check_output(a.output, a.inputs);
     const MergeResult m = merge_sweep_files(a.inputs, a.output, a.force);
     std::fprintf(stderr, "snakesweep merge: %zu runs from %zu files -> %s\n", m.runs, a.inputs.size(), a.output.c_str());
     if (!m.missing.empty()) {
@@ -47,23 +44,7 @@ CommandRunner add_merge_command(CLI::App& app) {
     cmd->add_option("inputs", args->inputs, "shard files")->required()->type_name("A.h5 B.h5 ...");
     cmd->add_option("-o,--output", args->output, "merged file")->required()->type_name("OUT.h5");
     cmd->add_flag("--force", args->force, "overwrite an existing output file");
-    return [args]() -> int {
-        try {
-            return merge(*args);
-        } catch (const SweepError& e) {
-            std::fprintf(stderr, "snakesweep merge: error: %s\n", e.what());
-            return kExitBadInput;
-        } catch (const out::H5WriteError& e) {  // a write error (a full disk)
-            std::fprintf(stderr, "snakesweep merge: error: %s\n", e.what());
-            return 1;
-        } catch (const out::H5Error& e) {
-            std::fprintf(stderr, "snakesweep merge: error: %s\n", e.what());
-            return kExitBadInput;
-        } catch (const std::exception& e) {  // a write error while merging
-            std::fprintf(stderr, "snakesweep merge: error: %s\n", e.what());
-            return 1;
-        }
-    };
+    return [args]() { return merge(*args); };
 }
 
 }  // namespace snake

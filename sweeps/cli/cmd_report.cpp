@@ -1,8 +1,8 @@
-// snakesweep report OUT.h5 -o DIR: a static HTML page of a sweep file (sweeps/report.hpp).
+// snakesweep report OUT.h5 -o DIR: a static HTML page of a sweep file (sweeps/report/report.hpp).
 #include "output/h5_file.hpp"
 #include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
-#include "sweeps/report.hpp"
+#include "sweeps/report/report.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -31,21 +31,9 @@ CommandRunner add_report_command(CLI::App& app) {
     cmd->footer("Example: snakesweep report pd.h5 -o pd_report && xdg-open pd_report/index.html\n"
                 "The page needs no server and no network: open index.html from disk.");
     return [args]() -> int {
-        try {
-            const ReportResult r = write_report(args->input, args->output, args->options);
-            std::printf("snakesweep report: %s/index.html: %zu runs, %.1f MB\n",
-                        r.directory.c_str(), r.runs,
-                        static_cast<double>(r.bytes) / 1e6);
-        } catch (const out::OutputRefused& e) {
-            std::fprintf(stderr, "snakesweep report: error: %s\n", e.what());
-            return kExitBadInput;
-        } catch (const out::H5Error& e) {
-            std::fprintf(stderr, "snakesweep report: error: %s\n", e.what());
-            return kExitBadInput;
-        } catch (const out::IoError& e) {  // a write error (a full disk): the output is as it was
-            std::fprintf(stderr, "snakesweep report: error: %s\n", e.what());
-            return 1;
-        }
+        const ReportResult r = write_report(args->input, args->output, args->options);
+        std::printf("snakesweep report: %s/index.html: %zu runs, %.1f MB\n", r.directory.c_str(), r.runs,
+                    static_cast<double>(r.bytes) / 1e6);
         return 0;
     };
 }

@@ -1,17 +1,13 @@
 // snakesweep run CONFIG.toml -o OUT.h5: the sweep.
-#include "sweeps/adaptive.hpp"
-#include "sweeps/cli/cli_checks.hpp"
 #include "output/h5_file.hpp"
 #include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
-#include "sweeps/config.hpp"
-#include "sweeps/config_toml.hpp"
-#include "sweeps/driver.hpp"
-#include "sweeps/mpi_driver.hpp"
-#include "sweeps/interrupt.hpp"
-#include "sweeps/label_sweep.hpp"
+#include "sweeps/config/config_toml.hpp"
+#include "sweeps/run/interrupt.hpp"
+#include "sweeps/run/mpi_driver.hpp"
+#include "sweeps/run/run_config.hpp"
 
-#include <omp.h>
+#include "engine/base/thread_count.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -32,51 +28,85 @@ void parse_shard(const std::string& s, SweepOptions& o) {
     int i = 0, n = 0;
     char tail = 0;
     if (std::sscanf(s.c_str(), "%d/%d%c", &i, &n, &tail) != 2 || n < 1 || i < 0 || i >= n)
-        throw CLI::ValidationError("--shard", "expected I/N with 0 <= I < N, got '" + s + "'");
+        bad_input("--shard: expected I/N with 0 <= I < N, got '" + s + "'");
     o.shard_index = i;
     o.shard_count = n;
 }
 
-void dry_run(const SweepConfig& c, const SweepOptions& o, int threads) {
-    const auto ids = shard_runs(c.run_count(), o.shard_index, o.shard_count);
-    std::printf("config        %s (hash %s)%s%s\n", c.path.c_str(), c.hash_hex().c_str(), c.name.empty() ? "" : ": ",
-                c.name.c_str());
-    std::printf("runs          %zu", c.run_count());
-    if (o.shard_count > 1) std::printf(" (shard %d/%d: %zu)", o.shard_index, o.shard_count, ids.size());
-    std::printf("\n");
-    std::string axes;
-    for (const Axis& a : c.axes) {
-        std::string n;
-        for (const auto& name : a.names) n += (n.empty() ? "" : "+") + name;
-        axes += (axes.empty() ? "" : " x ") + n + "(" + std::to_string(a.size()) + ")";
+SweepConfig load_runnable(const RunArgs& args) {
+    SweepConfig config = load_config(args.config);
+    if (config.has_continuation)
+        bad_input(args.config + " has a [continuation]: run it with snakesweep continuation " + args.config + " -o T.tsv");
+    for (const auto& w : config.warnings) warning(w);
+    if (config.run_count() > kManyRuns && !args.yes)
+        bad_input(args.config + ": " + std::to_string(config.run_count()) + " runs (more than a million); pass --yes to run them");
+    return config;
+}
+
+void report(const ConfigRun& r, const SweepOptions& o, bool quiet) {
+    if (r.adaptive && !quiet && !r.sweep.interrupted) {
+        std::string levels;
+        for (std::size_t n : r.levels.runs_per_level) levels += (levels.empty() ? "" : ", ") + std::to_string(n);
+        const std::size_t ran = r.levels.runs_per_level.empty() ? 0 : r.levels.runs_per_level.back();
+        char b[160];
+        std::snprintf(b, sizeof b, "adaptive: %zu of the grid's %zu runs (%.0f %%); runs after each level: ", ran,
+                      r.levels.full, 100.0 * ran / r.levels.full);
+        note(b + levels);
     }
-    std::printf("axes          %s\n", axes.empty() ? "(none: one run)" : axes.c_str());
-    double core_s = 0, sim_s = 0, model_s = 0;
-    for (std::size_t id : ids) {
-        const SimSpec s = c.run_spec(id);
-        const double run_core = estimated_core_seconds(s);
-        core_s += run_core;
-        sim_s += s.numerics.duration;
-        if (c.model_tests) {
-            const double m = model_tests_simulated(s, c.model_options);
-            model_s += m;
-            core_s += run_core * m / s.numerics.duration;  // the same train, m seconds more
+    for (const std::string& repaired : r.sweep.repaired) warning(repaired);
+    if (quiet || r.sweep.interrupted) return;
+    char b[320];
+    std::snprintf(b, sizeof b, "%zu runs done, %zu already there, %zu failed, %.1f s -> %s (writing %.3f s, "
+                  "simulations waiting on the writer %.3f s)", r.sweep.done, r.sweep.skipped, r.sweep.failed,
+                  r.sweep.wall_seconds, o.output.c_str(), r.sweep.writer_seconds, r.sweep.writer_wait_seconds);
+    note(b);
+}
+
+int run(const RunArgs& args) {
+    SweepOptions o;
+    o.output = args.output;
+    o.threads = args.threads;
+    o.resume = args.resume;
+    o.force = args.force;
+    o.progress = !args.quiet;
+    if (!args.shard.empty()) parse_shard(args.shard, o);
+    if (args.resume && args.force) bad_input("--resume and --force exclude each other");
+    const SweepConfig config = load_runnable(args);
+    MpiSession* mpi = current_mpi();
+    if (args.dry_run) {
+        if (!mpi || mpi->rank() == 0)
+            std::printf("%s", to_text(plan_sweep(config, o, thread_count(o.threads)), config, o).c_str());
+        return 0;
+    }
+    if (!o.output.empty()) out::check_output(o.output, {args.config});
+    else bad_input("-o OUT.h5 is required (or --dry-run)");
+    ConfigRun r;
+    try {
+        r = run_config(config, o, !args.no_classify);
+    } catch (const out::H5WriteError& e) {
+        failure(std::string(e.what()) + "; --resume completes " + o.output + " once the cause is fixed");
+    } catch (const SweepError&) {
+        throw;
+    } catch (const out::H5Error&) {  // a damaged or foreign file: bad input
+        throw;
+    } catch (const std::exception& e) {
+        failure(std::string(e.what()) + "; --resume completes " + o.output + " once the cause is fixed");
+    }
+    if (r.worker) return 0;
+    report(r, o, args.quiet);
+    if (r.sweep.interrupted) {
+        note("interrupted: " + std::to_string(r.sweep.done + r.sweep.skipped) + " runs kept in " + o.output +
+             "; --resume continues");
+        if (r.ranks) {  // the workers wait for work: end the job
+            std::fflush(stderr);
+            mpi->abort(interrupted_exit_status(r.sweep.interrupted));
         }
+        return interrupted_exit_status(r.sweep.interrupted);
     }
-    std::printf("simulated     %.0f s in all\n", sim_s);
-    if (c.model_tests) std::printf("model tests   at most %.0f s more ([classify] model_tests)\n", model_s);
-    std::printf("estimate      %.0f core-seconds, about %.1f min on %d thread%s\n", core_s, core_s / threads / 60,
-                threads, threads == 1 ? "" : "s");
-    const auto names = c.swept();
-    std::printf("\n%8s", "run_id");
-    for (const auto& n : names) std::printf(" %14s", n.c_str());
-    std::printf("\n");
-    for (std::size_t i = 0; i < ids.size() && i < 10; ++i) {
-        std::printf("%8zu", ids[i]);
-        for (double v : c.swept_values(ids[i])) std::printf(" %14.6g", v);
-        std::printf("\n");
-    }
-    if (ids.size() > 10) std::printf("     ... (%zu more)\n", ids.size() - 10);
+    if (r.sweep.out_of_memory > 0)  // recorded as status error; the command did not do its job
+        failure(std::to_string(r.sweep.out_of_memory) + " run(s) ran out of memory (recorded with status error in " +
+                o.output + ")");
+    return 0;
 }
 
 }  // namespace
@@ -96,115 +126,7 @@ CommandRunner add_run_command(CLI::App& app) {
     cmd->add_flag("--yes", args->yes, "allow more than a million runs");
     cmd->add_flag("-q,--quiet", args->quiet, "no progress");
     cmd->add_flag("--no-classify", args->no_classify, "do not label the runs (snakesweep classify OUT.h5 does it later)");
-    return [args]() -> int {
-        SweepOptions o;
-        o.output = args->output;
-        o.threads = args->threads;
-        o.resume = args->resume;
-        o.force = args->force;
-        o.progress = !args->quiet;
-        try {
-            if (!args->shard.empty()) parse_shard(args->shard, o);
-        } catch (const CLI::ValidationError& e) {
-            std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
-            return kExitBadInput;
-        }
-        if (args->resume && args->force) {
-            std::fprintf(stderr, "snakesweep run: error: --resume and --force exclude each other\n");
-            return kExitBadInput;
-        }
-        SweepConfig config;
-        try {
-            config = load_config(args->config);
-        } catch (const ConfigError& e) {
-            std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
-            return kExitBadInput;
-        }
-        if (config.has_continuation) {
-            std::fprintf(stderr, "snakesweep run: error: %s has a [continuation]: run it with snakesweep continuation %s -o T.tsv\n",
-                         args->config.c_str(), args->config.c_str());
-            return kExitBadInput;
-        }
-        for (const auto& w : config.warnings) std::fprintf(stderr, "snakesweep run: warning: %s\n", w.c_str());
-        if (config.run_count() > kManyRuns && !args->yes) {
-            std::fprintf(stderr, "snakesweep run: error: %s: %zu runs (more than a million); pass --yes to run them\n",
-                         args->config.c_str(), config.run_count());
-            return kExitBadInput;
-        }
-        const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
-        MpiSession* mpi = current_mpi();
-        if (args->dry_run) {
-            if (!mpi || mpi->rank() == 0) dry_run(config, o, threads);
-            return 0;
-        }
-        if (const std::string why = out::output_problem(o.output, {args->config}); !o.output.empty() && !why.empty()) {
-            std::fprintf(stderr, "snakesweep run: error: %s\n", why.c_str());
-            return kExitBadInput;
-        }
-        if (o.output.empty()) {
-            std::fprintf(stderr, "snakesweep run: error: -o OUT.h5 is required (or --dry-run)\n");
-            return kExitBadInput;
-        }
-        try {
-            const bool ranks = mpi && mpi->size() > 1;
-            if (ranks && config.adaptive_levels > 0) {
-                if (mpi->rank() == 0)
-                    std::fprintf(stderr, "snakesweep run: error: an [adaptive] sweep runs in one process (with threads)\n");
-                return kExitBadInput;
-            }
-            AdaptiveResult adaptive;
-            if (config.adaptive_levels > 0) adaptive = run_adaptive(config, o);
-            const SweepResult r = config.adaptive_levels > 0 ? adaptive.total
-                                  : ranks                    ? run_sweep_mpi(config, o, *mpi)
-                                                             : run_sweep(config, o);
-            if (config.adaptive_levels > 0 && !args->quiet && !r.interrupted) {
-                std::string levels;
-                for (std::size_t n : adaptive.runs_per_level) levels += (levels.empty() ? "" : ", ") + std::to_string(n);
-                const std::size_t ran = adaptive.runs_per_level.empty() ? 0 : adaptive.runs_per_level.back();
-                std::fprintf(stderr, "snakesweep run: adaptive: %zu of the grid's %zu runs (%.0f %%); runs after each level: %s\n",
-                             ran, adaptive.full, 100.0 * ran / adaptive.full, levels.c_str());
-            }
-            if (ranks && mpi->rank() != 0) return 0;
-            for (const std::string& note : r.repaired) std::fprintf(stderr, "snakesweep run: warning: %s\n", note.c_str());
-            if (r.interrupted) {
-                std::fprintf(stderr, "snakesweep run: interrupted: %zu runs kept in %s; --resume continues\n",
-                             r.done + r.skipped, o.output.c_str());
-                if (ranks) {  // the workers wait for work: end the job
-                    std::fflush(stderr);
-                    mpi->abort(interrupted_exit_status(r.interrupted));
-                }
-                return interrupted_exit_status(r.interrupted);
-            }
-            if (!args->no_classify) label_sweep_file(o.output, cls::RobotThresholds{}, config.multivariate_labels);
-            if (!args->quiet)
-                std::fprintf(stderr,
-                             "snakesweep run: %zu runs done, %zu already there, %zu failed, %.1f s -> %s (writing %.3f s, "
-                             "simulations waiting on the writer %.3f s)\n",
-                             r.done, r.skipped, r.failed, r.wall_seconds, o.output.c_str(), r.writer_seconds,
-                             r.writer_wait_seconds);
-            if (r.out_of_memory > 0) {  // recorded as status error; the command did not do its job
-                std::fprintf(stderr,
-                             "snakesweep run: error: %zu run(s) ran out of memory (recorded with status error in %s)\n",
-                             r.out_of_memory, o.output.c_str());
-                return 1;
-            }
-        } catch (const SweepError& e) {
-            std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
-            return e.status();
-        } catch (const out::H5WriteError& e) {
-            std::fprintf(stderr, "snakesweep run: error: %s; --resume completes %s once the cause is fixed\n", e.what(),
-                         o.output.c_str());
-            return 1;
-        } catch (const out::H5Error& e) {  // a damaged or foreign file: bad input
-            std::fprintf(stderr, "snakesweep run: error: %s\n", e.what());
-            return kExitBadInput;
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "snakesweep run: error: %s; --resume completes %s once the cause is fixed\n", e.what(),
-                         o.output.c_str());
-            return 1;
-        }
-        return 0;
-    };
+    return [args]() { return run(*args); };
 }
 
 }  // namespace snake

@@ -4,11 +4,13 @@
 #include "output/h5_file.hpp"
 #include "sweeps/cli/cli_checks.hpp"
 #include "output/output_file.hpp"
+#include "sweeps/cli/command_record.hpp"
 #include "sweeps/cli/commands.hpp"
-#include "sweeps/model_tests.hpp"
-#include "sweeps/run_to_h5.hpp"
+#include "sweeps/studies/model_chaos.hpp"
+#include "sweeps/file/run_to_h5.hpp"
 #include "sweeps/cli/spec_options.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
@@ -23,10 +25,63 @@ struct SimulateArgs {
     bool quiet = false;
     bool json = false;
     bool model = false;
-    ModelTestOptions model_options;
+    ModelChaosOptions model_options;
     bool no_cross = false;
-    std::string command_line;
 };
+
+void print_json(const SimulateArgs& args, const RunRecord& rec, const ModelChaosResult& model) {
+    std::printf("{\"status\": %s, \"message\": %s, \"samples\": %zu, \"mean_omega\": %s, "
+                "\"mean_speed\": %s, \"v_forward\": %s, \"v_slope\": %s, \"wall_seconds\": %s, "
+                "\"output\": %s, \"model_tests\": %s}\n",
+                json_string(to_string(rec.status)).c_str(), json_string(rec.message).c_str(), rec.samples(),
+                json_number(rec.stats.mean_omega).c_str(), json_number(rec.stats.mean_speed).c_str(),
+                json_number(rec.stats.mean_v_forward).c_str(), json_number(rec.stats.mean_v_slope).c_str(),
+                json_number(rec.wall_seconds).c_str(), json_string(args.output).c_str(),
+                args.model ? to_json(model).c_str() : "null");
+}
+
+void print_text(const SimulateArgs& args, const SimSpec& spec, const RunRecord& rec, const ModelChaosResult& model) {
+    std::printf("status        %s%s%s\n", to_string(rec.status), rec.message.empty() ? "" : ": ", rec.message.c_str());
+    std::printf("samples       %zu (%.0f Hz over %.3f s)\n", rec.samples(), spec.numerics.record_rate,
+                spec.numerics.duration);
+    std::printf("window        t >= %.3f s\n", spec.numerics.transient);
+    std::printf("mean_omega    %.6f rad/s\n", rec.stats.mean_omega);
+    std::printf("mean_speed    %.6f m/s\n", rec.stats.mean_speed);
+    std::printf("v_forward     %.6f m/s\n", rec.stats.mean_v_forward);
+    std::printf("v_slope       %.6f m/s\n", rec.stats.mean_v_slope);
+    std::printf("wall_time     %.3f s (%.1fx real time)\n", rec.wall_seconds, spec.numerics.duration / rec.wall_seconds);
+    std::printf("output        %s\n", args.output.c_str());
+    if (args.model) std::printf("%s", to_text(model).c_str());
+}
+
+int run_simulate(const SimulateArgs& args, const std::string& command_line) {
+    SimSpec spec;
+    SpecOptions opts = args.spec;
+    if (!opts.values.count("transient")) {
+        const double duration = opts.values.count("duration") ? opts.values.at("duration") : spec.numerics.duration;
+        opts.values["transient"] = default_transient(duration);
+    }
+    apply_spec_options(opts, spec);
+    ModelChaosOptions mo = args.model_options;
+    mo.cross_distance = !args.no_cross;
+    if (args.model)
+        for (const SpecError& e : mo.validate()) {
+            std::string flag = "--model-" + e.field;
+            std::replace(flag.begin(), flag.end(), '_', '-');
+            bad_input(flag + ": " + e.message);
+        }
+    out::check_output(args.output, {});
+    if (out::file_exists(args.output) && !args.force) bad_input(args.output + " exists (use --force to overwrite)");
+    const RunRecord rec = simulate(spec);
+    ModelChaosResult model;
+    if (args.model) model = model_chaos_tests(spec, mo);
+    out::RunData run = to_run_data(0, spec, rec);
+    if (args.model) add_model_chaos(model, run);
+    write_whole_file(args.output, command_line, {run}, {to_summary_row(0, spec, rec)});
+    if (args.json) print_json(args, rec, model);
+    else if (!args.quiet) print_text(args, spec, rec, model);
+    return 0;
+}
 
 }  // namespace
 
@@ -45,81 +100,16 @@ CommandRunner add_simulate_command(CLI::App& app) {
                   "also test the model for chaos: the largest Lyapunov exponent from a twin simulation "
                   "(Benettin) and the cross-distance test of Wernecke, Sandor and Gros (docs/classify.md); "
                   "stored as model_* attributes of the run");
+    // their rules: ModelChaosOptions::validate (the config's [classify] obeys the same)
     cmd->add_option("--model-interval", args->model_options.interval, "s, renormalization interval of the exponent")
-        ->check(CLI::PositiveNumber)
         ->capture_default_str();
-    cmd->add_option("--model-pairs", args->model_options.pairs, "pairs of the cross-distance test")
-        ->check(CLI::Range(3, 1000))
+    cmd->add_option("--model-pairs", args->model_options.pairs, "pairs of the cross-distance test (3 to 1000)")
         ->capture_default_str();
     cmd->add_option("--model-max-horizon", args->model_options.max_horizon,
                     "s, longest horizon of the cross-distance test")
-        ->check(CLI::PositiveNumber)
         ->capture_default_str();
     cmd->add_flag("--no-cross-distance", args->no_cross, "the exponent only");
-    return [args]() -> int {
-        SimSpec spec;
-        SpecOptions opts = args->spec;
-        if (!opts.values.count("transient")) {
-            const double duration = opts.values.count("duration") ? opts.values.at("duration") : spec.numerics.duration;
-            opts.values["transient"] = default_transient(duration);
-        }
-        try {
-            apply_spec_options(opts, spec);
-        } catch (const CLI::ValidationError& e) {
-            std::fprintf(stderr, "snakesweep simulate: error: %s\n", e.what());
-            return kExitBadInput;
-        }
-        if (const std::string why = out::output_problem(args->output, {}); !why.empty()) {
-            std::fprintf(stderr, "snakesweep simulate: error: %s\n", why.c_str());
-            return kExitBadInput;
-        }
-        if (out::file_exists(args->output) && !args->force) {
-            std::fprintf(stderr, "snakesweep simulate: error: %s exists (use --force to overwrite)\n",
-                         args->output.c_str());
-            return kExitBadInput;
-        }
-        const std::string cli = command_line("snakesweep simulate", args->spec);
-        const RunRecord rec = simulate(spec);
-        ModelTestResult model;
-        if (args->model) {
-            ModelTestOptions mo = args->model_options;
-            mo.cross_distance = !args->no_cross;
-            model = model_tests(spec, mo);
-        }
-        try {
-            out::RunData run = to_run_data(0, spec, rec);
-            if (args->model) add_model_tests(model, run);
-            write_whole_file(args->output, cli, {run}, {to_summary_row(0, spec, rec)});
-        } catch (const std::exception& e) {
-            std::fprintf(stderr, "snakesweep simulate: error: %s\n", e.what());
-            return 1;
-        }
-        if (args->json) {
-            std::printf("{\"status\": %s, \"message\": %s, \"samples\": %zu, \"mean_omega\": %s, "
-                        "\"mean_speed\": %s, \"v_forward\": %s, \"v_slope\": %s, \"wall_seconds\": %s, "
-                        "\"output\": %s, \"model_tests\": %s}\n",
-                        json_string(to_string(rec.status)).c_str(), json_string(rec.message).c_str(), rec.samples(),
-                        exact(rec.stats.mean_omega).c_str(), exact(rec.stats.mean_speed).c_str(),
-                        exact(rec.stats.mean_v_forward).c_str(), exact(rec.stats.mean_v_slope).c_str(),
-                        exact(rec.wall_seconds).c_str(), json_string(args->output).c_str(),
-                        args->model ? model_tests_json(model).c_str() : "null");
-        } else if (!args->quiet) {
-            std::printf("status        %s%s%s\n", to_string(rec.status), rec.message.empty() ? "" : ": ",
-                        rec.message.c_str());
-            std::printf("samples       %zu (%.0f Hz over %.3f s)\n", rec.samples(), spec.numerics.record_rate,
-                        spec.numerics.duration);
-            std::printf("window        t >= %.3f s\n", spec.numerics.transient);
-            std::printf("mean_omega    %.6f rad/s\n", rec.stats.mean_omega);
-            std::printf("mean_speed    %.6f m/s\n", rec.stats.mean_speed);
-            std::printf("v_forward     %.6f m/s\n", rec.stats.mean_v_forward);
-            std::printf("v_slope       %.6f m/s\n", rec.stats.mean_v_slope);
-            std::printf("wall_time     %.3f s (%.1fx real time)\n", rec.wall_seconds,
-                        spec.numerics.duration / rec.wall_seconds);
-            std::printf("output        %s\n", args->output.c_str());
-            if (args->model) std::printf("%s", model_tests_text(model).c_str());
-        }
-        return 0;
-    };
+    return [args, cmd]() { return run_simulate(*args, recorded_command_line(*cmd)); };
 }
 
 }  // namespace snake

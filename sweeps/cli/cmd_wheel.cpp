@@ -116,10 +116,7 @@ int cmd_bifurcations(const WheelArgs& a) {
 }
 
 int cmd_portrait(const WheelArgs& a) {
-    if (a.output.empty()) {
-        std::fprintf(stderr, "snakesweep wheel portrait: error: -o FILE.csv is required\n");
-        return kExitBadInput;
-    }
+    if (a.output.empty()) bad_input("portrait: -o FILE.csv is required");
     out::OutputFile file(a.output, {});
     const int curves = write_portrait_csv(file.stream(), a.p, a.d.omega0);
     file.commit();

@@ -1,6 +1,8 @@
 // Sub-commands of the `snakesweep` command line. Each adds itself to the app and returns
-// the function that runs it after parsing (exit status: 0 ok, 1 failure, 2 bad input).
+// the function that runs it after parsing: its exit status, or it throws (cli_errors.hpp).
 #pragma once
+
+#include "sweeps/cli/cli_errors.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -22,8 +24,5 @@ CommandRunner add_info_command(CLI::App& app);
 CommandRunner add_kc_command(CLI::App& app);
 CommandRunner add_continuation_command(CLI::App& app);
 CommandRunner add_report_command(CLI::App& app);
-
-/// Exit status for bad input (flags, configs, files).
-constexpr int kExitBadInput = 2;
 
 }  // namespace snake

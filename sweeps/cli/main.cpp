@@ -1,13 +1,34 @@
 // The `snakesweep` command line.
-#include "output/h5_file.hpp"
 #include "output/output_file.hpp"
 #include "sweeps/cli/cli_checks.hpp"
+#include "sweeps/cli/cli_errors.hpp"
 #include "sweeps/cli/commands.hpp"
-#include "sweeps/mpi_driver.hpp"
+#include "sweeps/run/mpi_driver.hpp"
 
 #include <cstdio>
 #include <map>
 #include <memory>
+
+namespace {
+
+std::map<std::string, snake::CommandRunner> add_commands(CLI::App& app) {
+    std::map<std::string, snake::CommandRunner> commands;
+    commands["simulate"] = snake::add_simulate_command(app);
+    commands["run"] = snake::add_run_command(app);
+    commands["export"] = snake::add_export_command(app);
+    commands["merge"] = snake::add_merge_command(app);
+    commands["keys"] = snake::add_keys_command(app);
+    commands["wheel"] = snake::add_wheel_command(app);
+    commands["series"] = snake::add_series_command(app);
+    commands["classify"] = snake::add_classify_command(app);
+    commands["info"] = snake::add_info_command(app);
+    commands["kc"] = snake::add_kc_command(app);
+    commands["continuation"] = snake::add_continuation_command(app);
+    commands["report"] = snake::add_report_command(app);
+    return commands;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     std::unique_ptr<snake::MpiSession> mpi;
@@ -27,19 +48,7 @@ int main(int argc, char** argv) {
     app.footer("Exit status: 0 done; 1 a failure while running (e.g. a write error: the file keeps what was\n"
                "written and --resume completes it); 2 bad input (flags, configs, files; nothing is written);\n"
                "130 / 143 a sweep stopped by SIGINT / SIGTERM (the finished runs are kept; --resume continues).");
-    std::map<std::string, snake::CommandRunner> commands;
-    commands["simulate"] = snake::add_simulate_command(app);
-    commands["run"] = snake::add_run_command(app);
-    commands["export"] = snake::add_export_command(app);
-    commands["merge"] = snake::add_merge_command(app);
-    commands["keys"] = snake::add_keys_command(app);
-    commands["wheel"] = snake::add_wheel_command(app);
-    commands["series"] = snake::add_series_command(app);
-    commands["classify"] = snake::add_classify_command(app);
-    commands["info"] = snake::add_info_command(app);
-    commands["kc"] = snake::add_kc_command(app);
-    commands["continuation"] = snake::add_continuation_command(app);
-    commands["report"] = snake::add_report_command(app);
+    const std::map<std::string, snake::CommandRunner> commands = add_commands(app);
     const std::string non_finite = snake::non_finite_argument(argc, argv);
     if (!non_finite.empty()) {
         std::fprintf(stderr, "snakesweep: error: %s\n", non_finite.c_str());
@@ -57,33 +66,17 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "snakesweep: error: %s\nRun with --help for the flags.\n", e.what());
         return snake::kExitBadInput;
     }
-    // Whatever a command did not catch ends here with a message and the README's status,
-    // never as an abort: a damaged or foreign file is bad input (2), a failed write or an
-    // exhausted memory a failure while running (1).
+    // What a command throws ends here with a message and the README's status, never as an
+    // abort (sweeps/cli/cli_errors.hpp).
     for (CLI::App* sub : app.get_subcommands()) {
         const std::string name = sub->get_name();
-        int status = 1;
-        try {
-            status = commands.at(name)();
-        } catch (const snake::out::OutputRefused& e) {
-            std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
-            status = snake::kExitBadInput;
-        } catch (const snake::out::H5WriteError& e) {
-            std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
-        } catch (const snake::out::H5Error& e) {
-            std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
-            status = snake::kExitBadInput;
-        } catch (const std::bad_alloc&) {
-            std::fprintf(stderr, "snakesweep %s: error: out of memory\n", name.c_str());
-        } catch (const std::exception& e) {  // out::IoError (a write failed) and the rest
-            std::fprintf(stderr, "snakesweep %s: error: %s\n", name.c_str(), e.what());
-        }
+        const int status = snake::run_command(name, commands.at(name));
         // Everything written to standard output arrived, or the command failed (a full disk
         // behind a redirection, /dev/full); a reader that closed the pipe ends it quietly.
         const std::string lost = snake::out::finish_stdout();
         if (!lost.empty()) {
             std::fprintf(stderr, "snakesweep %s: error: writing standard output: %s\n", name.c_str(), lost.c_str());
-            return status == 0 ? 1 : status;
+            return status == 0 ? snake::kExitFailure : status;
         }
         return status;
     }

@@ -48,8 +48,26 @@ std::string flag_name(const std::string& parameter) {
     return f;
 }
 
-void add_spec_options(CLI::App& app, SpecOptions& opts) {
-    const SimSpec defaults;
+namespace {
+
+/// The number a parameter flag accepts: finite and within the parameter's range.
+CLI::Validator parameter_range(const ParamInfo* info) {
+    return CLI::Validator(
+        [info](std::string& text) {
+            double v = 0;
+            std::size_t used = 0;
+            try {
+                v = std::stod(text, &used);
+            } catch (const std::exception&) {
+                return std::string("'" + text + "' is not a number");
+            }
+            if (used != text.size()) return std::string("'" + text + "' is not a number");
+            return check_parameter(*info, v);
+        },
+        "", "");
+}
+
+void add_preset_option(CLI::App& app, SpecOptions& opts) {
     std::string preset_help = "named settings applied before every other flag:";
     for (const Preset& p : presets()) preset_help += std::string(" ") + p.name + " (" + p.help + ");";
     preset_help.back() = '.';
@@ -61,6 +79,11 @@ void add_spec_options(CLI::App& app, SpecOptions& opts) {
             "", ""))
         ->type_name("NAME")
         ->group("Robot, controller, arena and numerics");
+}
+
+/// One flag per key of the parameter table, its help from the table (units, default, range).
+void add_parameter_options(CLI::App& app, SpecOptions& opts) {
+    const SimSpec defaults;
     for (const ParamInfo& p : parameter_table()) {
         std::string help = p.help;
         if (*p.units) help += " [" + std::string(p.units) + "]";
@@ -72,26 +95,16 @@ void add_spec_options(CLI::App& app, SpecOptions& opts) {
         }
         help += " (default " + fmt(p.get(defaults)) + "; " +
                 (p.lo_open ? "> " : ">= ") + fmt(p.lo) + ", <= " + fmt(p.hi) + ")";
-        const ParamInfo* info = &p;
-        CLI::Validator range(
-            [info](std::string& text) {
-                double v = 0;
-                std::size_t used = 0;
-                try {
-                    v = std::stod(text, &used);
-                } catch (const std::exception&) {
-                    return std::string("'" + text + "' is not a number");
-                }
-                if (used != text.size()) return std::string("'" + text + "' is not a number");
-                return check_parameter(*info, v);
-            },
-            "", "");
         app.add_option_function<std::string>(
                flag_name(name), [&opts, name](const std::string& s) { opts.values[name] = std::stod(s); }, help)
-            ->check(range)
+            ->check(parameter_range(&p))
             ->type_name(p.kind == ParamInfo::Kind::integer ? "INT" : "NUMBER")
             ->group("Robot, controller, arena and numerics");
     }
+}
+
+/// The per-car lists and the walls, boxes and ramps.
+void add_train_and_obstacle_options(CLI::App& app, SpecOptions& opts) {
     for (const ParamInfo* f : car_fields()) {
         const std::string field = f->name;
         app.add_option_function<std::vector<double>>(
@@ -123,6 +136,14 @@ void add_spec_options(CLI::App& app, SpecOptions& opts) {
     app.add_option("--ramp", opts.ramps, object_help(ramp_fields(), kRampRequired, "ramp (an inclined ground plane)"))
         ->type_name("SPEC")
         ->group("Heterogeneous trains and obstacles");
+}
+
+}  // namespace
+
+void add_spec_options(CLI::App& app, SpecOptions& opts) {
+    add_preset_option(app, opts);
+    add_parameter_options(app, opts);
+    add_train_and_obstacle_options(app, opts);
 }
 
 namespace {
@@ -170,27 +191,6 @@ void apply_spec_options(const SpecOptions& opts, SimSpec& spec) {
         else if (e.field.rfind("ramp", 0) == 0) flag = "--ramp (" + e.field + ")";
         throw CLI::ValidationError(flag, e.message);
     }
-}
-
-std::string command_line(const std::string& command, const SpecOptions& opts) {
-    std::string cli = command;
-    if (!opts.preset.empty()) cli += " --preset " + opts.preset;
-    for (const auto& [k, v] : opts.values) {
-        const ParamInfo* p = find_parameter(k);
-        if (p && p->kind == ParamInfo::Kind::flag) {
-            if (v != 0) cli += " " + flag_name(k);
-            continue;
-        }
-        cli += " " + flag_name(k) + " " + exact(v);
-    }
-    for (const auto& [field, vals] : opts.car_lists) {
-        cli += " " + flag_name("car_" + field) + " ";
-        for (std::size_t i = 0; i < vals.size(); ++i) cli += (i ? "," : "") + exact(vals[i]);
-    }
-    for (const std::string& w : opts.walls) cli += " --wall " + w;
-    for (const std::string& b : opts.boxes) cli += " --box " + b;
-    for (const std::string& r : opts.ramps) cli += " --ramp " + r;
-    return cli;
 }
 
 std::pair<const ParamInfo*, std::vector<double>> parse_vary(const std::string& text, const std::string& searched) {

@@ -31,10 +31,6 @@ void add_spec_options(CLI::App& app, SpecOptions& opts);
 /// for every car and per car, an invalid spec).
 void apply_spec_options(const SpecOptions& opts, SimSpec& spec);
 
-/// The command line that gives `opts` again, numbers at round-trip precision:
-/// "snakesweep simulate --cars 5 --k 2 --reverse --car-k 2,2,0.3 --wall 3,0,8,1.5708".
-std::string command_line(const std::string& command, const SpecOptions& opts);
-
 /// --vary NAME=V1,V2,...: the parameter and its values, each checked against the parameter's
 /// range. `searched`: the parameter the command changes itself (refused). Throws
 /// CLI::ValidationError.

@@ -12,7 +12,7 @@ SimSpec straight_train() {
     SimSpec s;
     s.cars = 5;
     s.controller.a = 1;
-    s.car.k = 1;  // snaking at about 31 rad/s (docs/fidelity.md)
+    s.car.k = 1;  // snaking at about 31 rad/s (docs/validation/fidelity.md)
     s.numerics.duration = 8;
     return s;
 }

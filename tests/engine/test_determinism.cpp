@@ -71,7 +71,7 @@ TEST_CASE("stepping through the API equals run(): a Simulation is restartable st
 
 TEST_CASE("golden hash of a short reference run", "[engine][determinism][golden]") {
     // Pins the engine's numerics on this platform (Debian 12, Bullet 3.24 double). A change
-    // of the physics must change this value consciously (see docs/convergence.md).
+    // of the physics must change this value consciously (see docs/validation/convergence.md).
     const auto r = snake::simulate(spec_for(2.0, 5, 2.0));
     INFO("hash " << hex(r.hash()));
     CHECK(hex(r.hash()) == GOLDEN_HASH);

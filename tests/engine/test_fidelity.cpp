@@ -1,4 +1,4 @@
-// The engine against the replica of the original simulation (docs/fidelity.md): 5 cars,
+// The engine against the replica of the original simulation (docs/validation/fidelity.md): 5 cars,
 // a = 1, flat ground, start from rest, 300 s, statistics over t = 240-300 s. The replica's
 // numbers are pinned here from tests/data/fidelity_oracle.tsv, made by
 //   bash scripts/fidelity/oracle_runs.sh build/oracle/lpz_replica tests/data/fidelity_oracle.tsv

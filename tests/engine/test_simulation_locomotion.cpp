@@ -54,7 +54,7 @@ TEST_CASE("5 cars with a = 1 and k = 2 on flat ground move and the mirrored star
 }
 
 TEST_CASE("below the critical k the train does not move and above it it does", "[engine][physics][locomotion]") {
-    // a = 1: locomotion from rest sets in between k = 0.33 and k = 0.34 (docs/fidelity.md;
+    // a = 1: locomotion from rest sets in between k = 0.33 and k = 0.34 (docs/validation/fidelity.md;
     // the replica of the original: between 0.34 and 0.35).
     SimSpec below = five_cars(1, 0.3, false), above = five_cars(1, 0.45, false);
     for (SimSpec* s : {&below, &above}) {
@@ -68,7 +68,7 @@ TEST_CASE("below the critical k the train does not move and above it it does", "
 }
 
 TEST_CASE("warm-started solver rows reach the converged train in a few iterations", "[engine][physics]") {
-    // docs/convergence.md: every solver row starts from its last impulse (warm start), so 3
+    // docs/validation/convergence.md: every solver row starts from its last impulse (warm start), so 3
     // sweeps give the snaking train at k = 1 within 1 % of 40 (measured 0.5 %, 20-30 s after
     // the start); from zero (Bullet's treatment of friction and joint rows) 3 sweeps run it
     // 3.7 % slow.
@@ -89,7 +89,7 @@ TEST_CASE("warm-started solver rows reach the converged train in a few iteration
 }
 
 TEST_CASE("regular modes are converged in the step and the solver iterations", "[engine][physics][slow]") {
-    // docs/convergence.md: halving dt or doubling the iterations changes the steady mean
+    // docs/validation/convergence.md: halving dt or doubling the iterations changes the steady mean
     // |omega| of the regular (snaking) modes by under 2 %, and 40 iterations without warm
     // start (the same solution, reached from zero) agree within 0.5 %. 300 s runs,
     // statistics over 200-300 s.

@@ -7,7 +7,7 @@
 #include <catch2/catch.hpp>
 
 namespace {
-int contacts(snake::World& w) {
+int contacts(snake::detail::World& w) {
     int n = 0;
     for (int i = 0; i < w.dispatcher.getNumManifolds(); ++i) n += w.dispatcher.getManifoldByIndexInternal(i)->getNumContacts();
     return n;
@@ -15,13 +15,13 @@ int contacts(snake::World& w) {
 }  // namespace
 
 TEST_CASE("train bodies far apart are skipped and train bodies that meet still touch", "[engine][contact]") {
-    snake::World w;
+    snake::detail::World w;
     w.dynamics.setGravity(btVector3(0, 0, 0));
     auto* shape = w.make_shape<btCylinderShapeZ>(btVector3(0.08, 0.08, 0.03));
     shape->setMargin(0.001);
-    const int train = snake::kGroupTrain;
-    btRigidBody* a = w.add_body(shape, 1, btVector3(0.01, 0.01, 0.01), snake::yaw_pose(0, 0, 0, 0), train, train);
-    btRigidBody* b = w.add_body(shape, 1, btVector3(0.01, 0.01, 0.01), snake::yaw_pose(0.5, 0, 0, 0), train, train);
+    const int train = snake::detail::kGroupTrain;
+    btRigidBody* a = w.add_body(shape, 1, btVector3(0.01, 0.01, 0.01), snake::detail::yaw_pose(0, 0, 0, 0), train, train);
+    btRigidBody* b = w.add_body(shape, 1, btVector3(0.01, 0.01, 0.01), snake::detail::yaw_pose(0.5, 0, 0, 0), train, train);
     b->setLinearVelocity(btVector3(-0.5, 0, 0));  // 0.34 m apart: they meet after about 0.68 s
     double first_contact = -1;
     for (int i = 0; i < 1000 && first_contact < 0; ++i) {
@@ -43,15 +43,15 @@ TEST_CASE("a wheel meets a car body when their shapes touch, not before and not 
     // A wheel (radius 0.04 m, width 0.01 m, axis y) moving along x onto a car body (radius
     // 0.08 m, height 0.06 m, axis z): the cull uses each cylinder's tight bounding sphere, and
     // the contact still appears when the gap closes (0.10 m at 0.5 m/s: after 0.2 s).
-    snake::World w;
+    snake::detail::World w;
     w.dynamics.setGravity(btVector3(0, 0, 0));
     auto* body_shape = w.make_shape<btCylinderShapeZ>(btVector3(0.08, 0.08, 0.03));
     auto* wheel_shape = w.make_shape<btCylinderShape>(btVector3(0.04, 0.005, 0.04));
     body_shape->setMargin(0.001);
     wheel_shape->setMargin(0.001);
-    const int train = snake::kGroupTrain;
-    w.add_body(body_shape, 1, btVector3(0.01, 0.01, 0.01), snake::yaw_pose(0, 0, 0, 0), train, train);
-    btRigidBody* wheel = w.add_body(wheel_shape, 0.1, btVector3(1e-4, 1e-4, 1e-4), snake::yaw_pose(0.22, 0, 0, 0),
+    const int train = snake::detail::kGroupTrain;
+    w.add_body(body_shape, 1, btVector3(0.01, 0.01, 0.01), snake::detail::yaw_pose(0, 0, 0, 0), train, train);
+    btRigidBody* wheel = w.add_body(wheel_shape, 0.1, btVector3(1e-4, 1e-4, 1e-4), snake::detail::yaw_pose(0.22, 0, 0, 0),
                                     train, train);
     wheel->setLinearVelocity(btVector3(-0.5, 0, 0));
     double first_contact = -1;

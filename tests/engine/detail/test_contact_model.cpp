@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-using snake::World;
+using snake::detail::World;
 
 namespace {
 
@@ -35,14 +35,14 @@ struct Bench {
         w.substance = {mu, 2000, 25};
         w.dynamics.setGravity(btVector3(0, 0, -9.8));
         auto* plane = w.make_shape<btStaticPlaneShape>(btVector3(0, 0, 1), 0);
-        ground = w.add_body(plane, 0, btVector3(0, 0, 0), snake::yaw_pose(0, 0, 0, 0), snake::kGroupStatic,
-                            snake::kGroupTrain | snake::kGroupProps);
+        ground = w.add_body(plane, 0, btVector3(0, 0, 0), snake::detail::yaw_pose(0, 0, 0, 0), snake::detail::kGroupStatic,
+                            snake::detail::kGroupTrain | snake::detail::kGroupProps);
     }
     btRigidBody* cylinder(btCylinderShape* shape, double mass, const btTransform& pose) {
         shape->setMargin(0.001);
         btVector3 inertia;
         shape->calculateLocalInertia(mass, inertia);
-        return w.add_body(shape, mass, inertia, pose, snake::kGroupTrain, snake::kGroupStatic);
+        return w.add_body(shape, mass, inertia, pose, snake::detail::kGroupTrain, snake::detail::kGroupStatic);
     }
     void step(int n) {
         for (int i = 0; i < n; ++i) w.dynamics.stepSimulation(0.001, 0, 0.001);
@@ -51,7 +51,7 @@ struct Bench {
     /// steps, then pushed along +x by `force` (N) for `push` steps.
     btRigidBody* pushed_puck(double force, int settle, int push) {
         btRigidBody* puck = cylinder(w.make_shape<btCylinderShapeZ>(btVector3(0.05, 0.05, 0.02)), 1.0,
-                                     snake::yaw_pose(0, 0, 0.02, 0.3));
+                                     snake::detail::yaw_pose(0, 0, 0.02, 0.3));
         step(settle);
         for (int i = 0; i < push; ++i) {
             puck->applyCentralForce(btVector3(force, 0, 0));
@@ -73,9 +73,9 @@ TEST_CASE("a cylinder touches a plane at the lowest point of each rim edge", "[e
     btTransform t;
     t.setIdentity();
     t.setOrigin(btVector3(1, 2, 0.039));
-    btVector3 p[snake::kMaxCylinderPoints];
-    double d[snake::kMaxCylinderPoints];
-    REQUIRE(snake::cylinder_plane_points(t, 1, 0.04, 0.005, btVector3(0, 0, 1), 0, p, d) == 5);
+    btVector3 p[snake::detail::kMaxCylinderPoints];
+    double d[snake::detail::kMaxCylinderPoints];
+    REQUIRE(snake::detail::cylinder_plane_points(t, 1, 0.04, 0.005, btVector3(0, 0, 1), 0, p, d) == 5);
     for (int i = 2; i < 5; ++i) CHECK(d[i] > 0.03);  // the other rim points stand off the plane
     for (int i = 0; i < 2; ++i) {
         CHECK(p[i].x() == Approx(1));
@@ -85,11 +85,11 @@ TEST_CASE("a cylinder touches a plane at the lowest point of each rim edge", "[e
     CHECK(std::fabs(p[0].y() - p[1].y()) == Approx(0.01));  // the two rim edges, a wheel width apart
     // tilted by 0.1 rad about x: the lower rim edge is deeper
     t.setRotation(btQuaternion(btVector3(1, 0, 0), 0.1));
-    snake::cylinder_plane_points(t, 1, 0.04, 0.005, btVector3(0, 0, 1), 0, p, d);
+    snake::detail::cylinder_plane_points(t, 1, 0.04, 0.005, btVector3(0, 0, 1), 0, p, d);
     CHECK(std::fabs(d[0] - d[1]) == Approx(0.01 * std::sin(0.1)).epsilon(1e-9));
     // standing on a cap: the lower cap's rim touches at four points a quarter turn apart
     t.setRotation(btQuaternion(btVector3(1, 0, 0), M_PI / 2));
-    snake::cylinder_plane_points(t, 1, 0.04, 0.005, btVector3(0, 0, 1), 0, p, d);
+    snake::detail::cylinder_plane_points(t, 1, 0.04, 0.005, btVector3(0, 0, 1), 0, p, d);
     int touching = 0;
     for (int i = 0; i < 5; ++i)
         if (std::fabs(p[i].z() - (0.039 - 0.005)) < 1e-12) ++touching;
@@ -103,7 +103,7 @@ TEST_CASE("every wheel of a train holds two ground contacts", "[engine][contact]
     s.numerics.duration = 0.05;
     snake::Simulation sim(s);
     sim.advance(0.05);
-    CHECK(sim.contact_points() == 3 * 2 * snake::kRimContacts);
+    CHECK(sim.contact_points() == 3 * 2 * snake::detail::kRimContacts);
 }
 
 TEST_CASE("a friction row with slip creeps at v = slip F", "[engine][contact]") {
@@ -131,7 +131,7 @@ TEST_CASE("two rim contacts resist a wheel's spin about the normal", "[engine][c
     const double slip = 0.02, w = 0.01, R = 0.04, m = 0.1;
     Bench b(slip);
     btRigidBody* wheel = b.cylinder(b.w.make_shape<btCylinderShape>(btVector3(R, w / 2, R)), m,
-                                    snake::yaw_pose(0, 0, R - 0.001 - m * 9.8 / 2 / 2000, 0));
+                                    snake::detail::yaw_pose(0, 0, R - 0.001 - m * 9.8 / 2 / 2000, 0));
     b.step(50);
     const double omega0 = 0.3;  // rad/s: the rim speed 1.5 mm/s asks 0.075 N of each contact, below mu N = 0.31 N
     wheel->setAngularVelocity(btVector3(0, 0, omega0));
@@ -153,7 +153,7 @@ TEST_CASE("the ground answers a wheel's drive torque in the same step", "[engine
     const double slip = 0.02, w = 0.1, R = 0.04, m = 0.1, dt = 0.001;  // a wide wheel: it stands
     Bench b(slip);
     btRigidBody* wheel = b.cylinder(b.w.make_shape<btCylinderShape>(btVector3(R, w / 2, R)), m,
-                                    snake::yaw_pose(0, 0, R - 0.001 - m * 9.8 / 2 / 2000, 0));
+                                    snake::detail::yaw_pose(0, 0, R - 0.001 - m * 9.8 / 2 / 2000, 0));
     b.step(200);  // settled
     wheel->setLinearVelocity(btVector3(0, 0, 0));
     wheel->setAngularVelocity(btVector3(0, 0, 0));
@@ -200,18 +200,18 @@ TEST_CASE("warm-started joint rows hold a cantilever at two iterations", "[engin
         auto* box = b.w.make_shape<btBoxShape>(btVector3(0.02, 0.02, 0.02));
         btVector3 inertia;
         box->calculateLocalInertia(1.0, inertia);
-        btRigidBody* anchor = b.w.add_body(box, 0, btVector3(0, 0, 0), snake::yaw_pose(0, 0, 1.0, 0),
-                                           snake::kGroupStatic, 0);
-        btRigidBody* bob = b.w.add_body(box, 1.0, inertia, snake::yaw_pose(0.1, 0, 1.0, 0), snake::kGroupProps, 0);
+        btRigidBody* anchor = b.w.add_body(box, 0, btVector3(0, 0, 0), snake::detail::yaw_pose(0, 0, 1.0, 0),
+                                           snake::detail::kGroupStatic, 0);
+        btRigidBody* bob = b.w.add_body(box, 1.0, inertia, snake::detail::yaw_pose(0.1, 0, 1.0, 0), snake::detail::kGroupProps, 0);
         auto hinge = std::make_unique<btHingeConstraint>(*anchor, *bob, btVector3(0.05, 0, 0), btVector3(-0.05, 0, 0),
                                                          btVector3(1, 0, 0), btVector3(1, 0, 0));
         hinge->setUseFrameOffset(false);
         b.w.add_constraint(std::move(hinge));
         b.step(3000);
         REQUIRE(b.w.solver.joint_impulses.size() == 1);
-        REQUIRE(b.w.solver.joint_impulses[0].size() == 5 * snake::kJointRowValues);
+        REQUIRE(b.w.solver.joint_impulses[0].size() == 5 * snake::detail::kJointRowValues);
         vertical = 0;
-        for (std::size_t i = 0; i < b.w.solver.joint_impulses[0].size(); i += snake::kJointRowValues)
+        for (std::size_t i = 0; i < b.w.solver.joint_impulses[0].size(); i += snake::detail::kJointRowValues)
             vertical = std::max(vertical, std::fabs(b.w.solver.joint_impulses[0][i]));
         return 1.0 - bob->getCenterOfMassPosition().z();  // m, sag
     };
@@ -235,12 +235,12 @@ TEST_CASE("the inlined sweeps give the numbers of Bullet's own sweeps to the las
         b.w.solver.inline_rows = inline_rows;
         snake::SimSpec spec;
         spec.cars = 3;
-        const snake::Train t = snake::build_train(b.w, spec, 0, 0, 0);
+        const snake::detail::Train t = snake::detail::build_train(b.w, spec, 0, 0, 0);
         auto* box = b.w.make_shape<btBoxShape>(btVector3(0.05, 0.05, 0.05));
         btVector3 inertia;
         box->calculateLocalInertia(0.2, inertia);
-        b.w.add_body(box, 0.2, inertia, snake::yaw_pose(0.4, 0.02, 0.05, 0.3), snake::kGroupProps,
-                     snake::kGroupStatic | snake::kGroupTrain | snake::kGroupProps);
+        b.w.add_body(box, 0.2, inertia, snake::detail::yaw_pose(0.4, 0.02, 0.05, 0.3), snake::detail::kGroupProps,
+                     snake::detail::kGroupStatic | snake::detail::kGroupTrain | snake::detail::kGroupProps);
         inlined_steps = 0;
         for (int i = 0; i < 3000; ++i) {
             for (std::size_t w = 0; w < t.wheels.size(); ++w) {

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-using snake::Observation;
-using snake::Recorder;
+using snake::detail::Observation;
+using snake::detail::Recorder;
 
 TEST_CASE("the recorder unwraps headings and averages only after the transient", "[engine][recorder]") {
     snake::NumericsSpec n;
@@ -47,16 +47,16 @@ TEST_CASE("health verdicts: non-finite, too far, too fast", "[engine][recorder]"
     btSphereShape shape(0.1);
     btRigidBody::btRigidBodyConstructionInfo info(1.0, nullptr, &shape, btVector3(1, 1, 1));
     btRigidBody b(info);
-    const snake::HealthLimits lim{btVector3(0, 0, 0), 10.0, 5.0};
-    CHECK(snake::health_problem(&b, "wheel", lim).empty());
+    const snake::detail::HealthLimits lim{btVector3(0, 0, 0), 10.0, 5.0};
+    CHECK(snake::detail::health_problem(&b, "wheel", lim).empty());
     b.setLinearVelocity(btVector3(6, 0, 0));
-    CHECK(snake::health_problem(&b, "wheel", lim) == "a wheel exceeded max_speed");
+    CHECK(snake::detail::health_problem(&b, "wheel", lim) == "a wheel exceeded max_speed");
     b.setLinearVelocity(btVector3(0, 0, 0));
     btTransform t;
     t.setIdentity();
     t.setOrigin(btVector3(11, 0, 0));
     b.setWorldTransform(t);
-    CHECK(snake::health_problem(&b, "box", lim) == "a box left the arena (max_distance)");
+    CHECK(snake::detail::health_problem(&b, "box", lim) == "a box left the arena (max_distance)");
     b.setAngularVelocity(btVector3(NAN, 0, 0));
-    CHECK(snake::health_problem(&b, "car body", lim) == "non-finite state of a car body");
+    CHECK(snake::detail::health_problem(&b, "car body", lim) == "non-finite state of a car body");
 }

@@ -11,12 +11,12 @@
 namespace {
 
 struct Pair {
-    snake::World world;
-    snake::Train train;
+    snake::detail::World world;
+    snake::detail::Train train;
     explicit Pair(const snake::SimSpec& spec) {
         world.dynamics.setGravity(btVector3(0, 0, 0));  // the two cars float: only the joint acts
         world.dynamics.getSolverInfo().m_numIterations = 50;
-        train = snake::build_train(world, spec, 0, 0, 0);
+        train = snake::detail::build_train(world, spec, 0, 0, 0);
     }
     // Equal and opposite loads on the two car bodies for n steps of dt.
     void load(const btVector3& torque, const btVector3& force, int n, double dt) {

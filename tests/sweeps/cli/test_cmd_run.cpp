@@ -141,7 +141,7 @@ TEST_CASE("the paper-modes sweep: labels of the converged engine", "[cli][physic
     REQUIRE(rows.size() == 6);
     // (0.5, 0.5) does not start from the original's start; (1, 1) meanders (snakes) both
     // ways, head first and tail first within 10 %; (1, 5) is chaotic both ways: the paper's
-    // modes, with the original's contact model (docs/fidelity.md, docs/classify.md)
+    // modes, with the original's contact model (docs/validation/fidelity.md, docs/classify.md)
     CHECK(std::get<std::string>(rows[0][label]) == "stationary");
     CHECK(std::get<std::string>(rows[1][label]) == "stationary");
     CHECK(std::get<std::string>(rows[2][label]) == "meandering");

@@ -146,7 +146,7 @@ TEST_CASE("a run that runs out of memory is recorded as an error and the sweep e
 TEST_CASE("a file that crashes the HDF5 library itself is refused as damaged, not a crash", "[hostile]") {
     // Found by scripts/fuzz.sh (fuzz_h5): a global heap object whose length runs past its
     // collection; HDF5 1.10.8's H5HG_read copies past the buffer when the root's
-    // variable-length string attributes are read (docs/fuzzing.md). The probe reads it in a
+    // variable-length string attributes are read (docs/validation/fuzzing.md). The probe reads it in a
     // child process (output/h5_probe.hpp).
     const std::string bad = std::string(SNAKESWEEP_SOURCE_DIR) + "/tests/data/hdf5_global_heap_crash.h5";
     for (const std::string& args : {"info " + bad, "export " + bad, "classify --dry-run " + bad,

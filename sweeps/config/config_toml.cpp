@@ -1,0 +1,564 @@
+#include "sweeps/config/config_toml.hpp"
+#include "sweeps/config/toml_limits.hpp"
+
+#include "engine/base/format.hpp"
+#include "engine/parameters.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace snake {
+
+namespace {
+
+class Reader {
+public:
+    Reader(const std::string& path) : path_(path) {}
+
+    [[noreturn]] void fail(int line, const std::string& key, const std::string& what) const {
+        std::string where = path_;
+        if (line > 0) where += ":" + std::to_string(line);
+        throw ConfigError(where + ": " + (key.empty() ? "" : "key '" + key + "': ") + what);
+    }
+
+    static int line_of(const toml::node& n) { return static_cast<int>(n.source().begin.line); }
+    static int line_of(const toml::key& k) { return static_cast<int>(k.source().begin.line); }
+
+    /// A number (integer, float, or for flags a boolean) for parameter p.
+    double number(const toml::node& n, const std::string& key, const ParamInfo* p) const {
+        double v;
+        if (n.is_boolean()) {
+            if (p && p->kind != ParamInfo::Kind::flag)
+                fail(line_of(n), key, "expected a number, got a boolean");
+            v = *n.value<bool>() ? 1.0 : 0.0;
+        } else if (n.is_integer()) {
+            v = static_cast<double>(*n.value<std::int64_t>());
+        } else if (n.is_floating_point()) {
+            v = *n.value<double>();
+        } else {
+            fail(line_of(n), key,
+                 std::string("expected ") + (p && p->kind == ParamInfo::Kind::flag ? "true or false" : "a number") +
+                     ", got " + type_name(n));
+        }
+        if (p && p->kind == ParamInfo::Kind::flag && !n.is_boolean() && v != 0 && v != 1)
+            fail(line_of(n), key, "expected true or false");
+        if (p) {
+            const std::string why = check_parameter(*p, v);
+            if (!why.empty()) fail(line_of(n), key, why);
+        }
+        return v;
+    }
+
+    /// A finite number (range ends and steps).
+    double finite(const toml::node& n, const std::string& key) const {
+        const double v = number(n, key, nullptr);
+        if (!std::isfinite(v)) fail(line_of(n), key, "expected a finite number, got " + exact(v));
+        return v;
+    }
+
+    static std::string type_name(const toml::node& n) {
+        switch (n.type()) {
+            case toml::node_type::string: return "a string";
+            case toml::node_type::integer: return "an integer";
+            case toml::node_type::floating_point: return "a float";
+            case toml::node_type::boolean: return "a boolean";
+            case toml::node_type::array: return "an array";
+            case toml::node_type::table: return "a table";
+            default: return "a date or time";
+        }
+    }
+
+    /// Values of a swept parameter: a list or a {from, to, step|num[, log]} table.
+    std::vector<double> values(const toml::node& n, const std::string& key, const ParamInfo* p) const {
+        std::vector<double> out;
+        if (const toml::array* arr = n.as_array()) {
+            for (const toml::node& e : *arr) out.push_back(number(e, key, p));
+            if (out.empty()) fail(line_of(n), key, "empty list: expected at least one value");
+            return out;
+        }
+        const toml::table* t = n.as_table();
+        if (!t) fail(line_of(n), key, "expected a list of values or a range {from, to, step} / {from, to, num}, got " + type_name(n));
+        for (auto&& [k, v] : *t) {
+            const std::string ks(k.str());
+            if (ks != "from" && ks != "to" && ks != "step" && ks != "num" && ks != "log")
+                fail(line_of(k), key + "." + ks, "unknown range key: expected from, to, step, num or log");
+            (void)v;
+        }
+        auto need = [&](const char* what) -> const toml::node& {
+            const toml::node* x = t->get(what);
+            if (!x) fail(line_of(n), key, std::string("range needs '") + what + "'");
+            return *x;
+        };
+        const double from = finite(need("from"), key + ".from");
+        const double to = finite(need("to"), key + ".to");
+        const bool has_step = t->contains("step"), has_num = t->contains("num");
+        if (has_step == has_num) fail(line_of(n), key, "range needs exactly one of 'step' and 'num'");
+        bool log = false;
+        if (const toml::node* l = t->get("log")) {
+            if (!l->is_boolean()) fail(line_of(*l), key + ".log", "expected true or false, got " + type_name(*l));
+            log = *l->value<bool>();
+        }
+        if (has_step) {
+            if (log) fail(line_of(n), key, "'log' goes with 'num', not with 'step'");
+            const double step = finite(*t->get("step"), key + ".step");
+            if (step == 0) fail(line_of(*t->get("step")), key + ".step", "must not be 0");
+            if ((to - from) * step < 0)
+                fail(line_of(*t->get("step")), key + ".step",
+                     "has the wrong sign: from " + exact(from) + " to " + exact(to) + " needs a step of sign " +
+                         (to > from ? "+" : "-") + ", got " + exact(step));
+            // count before expanding: a tiny step must be refused at once, not after it ran out of memory
+            const double count = std::floor((to - from) / step + 1e-9) + 1;
+            if (!(count <= static_cast<double>(kMaxAxisValues)))
+                fail(line_of(*t->get("step")), key + ".step",
+                     "gives " + exact(count) + " values; an axis holds at most " + std::to_string(kMaxAxisValues));
+            out = expand_step(from, to, step);
+        } else {
+            const toml::node& nn = *t->get("num");
+            if (!nn.is_integer()) fail(line_of(nn), key + ".num", "expected a whole number, got " + type_name(nn));
+            const std::int64_t count = *nn.value<std::int64_t>();
+            if (count < 1) fail(line_of(nn), key + ".num", "empty range: expected num >= 1, got " + std::to_string(count));
+            if (count > static_cast<std::int64_t>(kMaxAxisValues))
+                fail(line_of(nn), key + ".num", "expected num <= " + std::to_string(kMaxAxisValues) + ", got " + std::to_string(count));
+            if (log && !(from > 0 && to > 0)) fail(line_of(n), key, "a log range needs from > 0 and to > 0");
+            out = expand_num(from, to, count, log);
+        }
+        if (p)
+            for (double v : out) {
+                const std::string why = check_parameter(*p, v);
+                if (!why.empty()) fail(line_of(n), key, "range value " + exact(v) + ": " + why);
+            }
+        return out;
+    }
+
+private:
+    std::string path_;
+};
+
+// Entries of a table in file order (toml++ keeps tables sorted by key).
+std::vector<std::pair<const toml::key*, const toml::node*>> in_file_order(const toml::table& t) {
+    std::vector<std::pair<const toml::key*, const toml::node*>> v;
+    for (auto&& [k, n] : t) v.emplace_back(&k, &n);
+    std::stable_sort(v.begin(), v.end(), [](const auto& a, const auto& b) {
+        const auto& sa = a.first->source().begin;
+        const auto& sb = b.first->source().begin;
+        return sa.line != sb.line ? sa.line < sb.line : sa.column < sb.column;
+    });
+    return v;
+}
+
+const ParamInfo* parameter_or_fail(const Reader& r, const toml::key& k, const std::string& section) {
+    const std::string name(k.str());
+    const ParamInfo* p = find_parameter(name);
+    if (!p) {
+        std::string known;
+        for (const ParamInfo& q : parameter_table()) known += std::string(known.empty() ? "" : ", ") + q.name;
+        r.fail(Reader::line_of(k), section + name, "unknown parameter; expected one of: " + known);
+    }
+    return p;
+}
+
+template <class Object>
+std::vector<Object> objects(const Reader& r, const toml::node& n, const std::string& key,
+                            const std::vector<FieldInfo<Object>>& fields) {
+    const toml::array* arr = n.as_array();
+    if (!arr || !arr->is_array_of_tables())
+        r.fail(Reader::line_of(n), key, "expected an array of tables ([[" + key + "]])");
+    std::vector<Object> out;
+    for (const toml::node& e : *arr) {
+        Object s;
+        for (auto&& [k, v] : *e.as_table()) {
+            const std::string ks(k.str());
+            auto it = std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return ks == f.name; });
+            if (it == fields.end()) {
+                std::string known;
+                for (const auto& f : fields) known += std::string(known.empty() ? "" : ", ") + f.name;
+                r.fail(Reader::line_of(k), key + "." + ks, "unknown key; expected one of: " + known);
+            }
+            const double x = r.number(v, key + "." + ks, nullptr);
+            const std::string why = check_range(it->range, x);
+            if (!why.empty()) r.fail(Reader::line_of(v), key + "." + ks, why);
+            s.*(it->member) = x;
+        }
+        out.push_back(s);
+    }
+    return out;
+}
+
+/// Where each key was given, for messages about keys given twice.
+struct Places {
+    std::map<std::string, int> fixed;                         ///< parameter -> line
+    std::map<std::string, std::pair<std::string, int>> swept; ///< parameter -> (section.key, line)
+    std::map<std::string, int> per_car;                       ///< car field -> line of car_<field>
+};
+
+class ConfigReader {
+public:
+    ConfigReader(const std::string& text, const std::string& path) : r_(path) {
+        c_.path = path;
+        c_.text = text;
+        c_.base.numerics.duration = kSweepDuration;
+    }
+
+    SweepConfig read() {
+        toml::table root;
+        if (const TomlLimitProblem over = toml_limit_problem(c_.text); over.line > 0) r_.fail(over.line, "", over.message);
+        try {
+            root = toml::parse(c_.text, c_.path);
+        } catch (const toml::parse_error& e) {
+            r_.fail(static_cast<int>(e.source().begin.line), "", "TOML syntax error: " + std::string(e.description()));
+        }
+        for (auto [k, n] : in_file_order(root)) section(*k, *n);
+        check_given_once();
+        check_run_count();
+        c_.transient_given = places_.fixed.count("transient") || places_.swept.count("transient");
+        check_runs();
+        if (c_.adaptive_levels > 0 && c_.axes.size() != 2)
+            r_.fail(adaptive_line_, "adaptive",
+                    "refines a diagram over two axes ([vary] keys or [[zip]] groups); this config has " +
+                        std::to_string(c_.axes.size()));
+        if (c_.adaptive_levels > 0 && c_.has_continuation)
+            r_.fail(adaptive_line_, "adaptive", "a [continuation] config is not a grid to refine");
+        warn_short_window();
+        c_.hash = config_hash(c_);
+        return std::move(c_);
+    }
+
+private:
+    void section(const toml::key& k, const toml::node& n) {
+        const std::string key(k.str());
+        if (key == "name" || key == "description") {
+            if (!n.is_string()) r_.fail(Reader::line_of(k), key, "expected a string, got " + Reader::type_name(n));
+            if (key == "name") c_.name = *n.value<std::string>();
+        } else if (key == "preset") {
+            // a top-level key, so it precedes every table: [fixed] and [vary] override it
+            const std::string expected = "expected one of: " + preset_names();
+            if (!n.is_string()) r_.fail(Reader::line_of(k), key, expected + " (a string), got " + Reader::type_name(n));
+            const Preset* p = find_preset(*n.value<std::string>());
+            if (!p) r_.fail(Reader::line_of(k), key, "unknown preset '" + *n.value<std::string>() + "'; " + expected);
+            apply_preset(*p, c_.base);
+        } else if (key == "fixed") {
+            const toml::table* t = n.as_table();
+            if (!t) r_.fail(Reader::line_of(k), key, "expected a table [fixed]");
+            for (auto [fk, fn] : in_file_order(*t)) fixed(*fk, *fn);
+        } else if (key == "vary") {
+            const toml::table* t = n.as_table();
+            if (!t) r_.fail(Reader::line_of(k), key, "expected a table [vary]");
+            for (auto [vk, vn] : in_file_order(*t)) {
+                Axis a;
+                a.line = Reader::line_of(*vk);
+                add_to_axis(a, *vk, *vn, "vary.");
+                c_.axes.push_back(a);
+            }
+        } else if (key == "zip") {
+            zip(k, n);
+        } else if (key == "walls") {
+            c_.base.arena.walls = objects<WallSpec>(r_, n, "walls", wall_fields());
+        } else if (key == "boxes") {
+            c_.base.arena.boxes = objects<BoxSpec>(r_, n, "boxes", box_fields());
+        } else if (key == "ramps") {
+            c_.base.arena.ramps = objects<RampSpec>(r_, n, "ramps", ramp_fields());
+        } else if (key == "continuation") {
+            continuation(k, n);
+        } else if (key == "classify") {
+            classify(k, n);
+        } else if (key == "adaptive") {
+            adaptive(k, n);
+        } else {
+            r_.fail(Reader::line_of(k), key,
+                    "unknown key; expected name, description, preset, [fixed], [vary], [[zip]], [[walls]], [[boxes]], [[ramps]], "
+                    "[continuation], [classify] or [adaptive]");
+        }
+    }
+
+    // The keys of the small option tables ([adaptive], [classify]): each key's kind and where
+    // its value goes; the rules on the values are the options' own (validate()).
+    struct OptionKey {
+        const char* name;
+        enum Kind { boolean, number, integer } kind;
+        std::function<void(SweepConfig&, double)> set;
+    };
+
+    // Reads table `section` by `keys`: every key known and of its kind. Returns each key's line.
+    std::map<std::string, int> read_options(const toml::key& k, const toml::node& n, const std::string& section,
+                                            const std::vector<OptionKey>& keys) {
+        const toml::table* t = n.as_table();
+        if (!t) r_.fail(Reader::line_of(k), section, "expected a table [" + section + "]");
+        std::map<std::string, int> lines;
+        for (auto [ok, on] : in_file_order(*t)) {
+            const std::string name(ok->str()), key = section + "." + name;
+            const int line = lines[name] = Reader::line_of(*ok);
+            const auto it = std::find_if(keys.begin(), keys.end(), [&](const OptionKey& o) { return name == o.name; });
+            if (it == keys.end()) {
+                std::string known;
+                for (std::size_t i = 0; i < keys.size(); ++i)
+                    known += std::string(i == 0 ? "" : i + 1 == keys.size() ? " or " : ", ") + keys[i].name;
+                r_.fail(line, key, "unknown key; expected " + known);
+            }
+            if (it->kind == OptionKey::boolean) {
+                if (!on->is_boolean()) r_.fail(line, key, "expected true or false");
+                it->set(c_, *on->value<bool>() ? 1 : 0);
+            } else if (it->kind == OptionKey::integer) {
+                if (!on->is_integer()) r_.fail(line, key, "expected an integer");
+                const std::int64_t v = *on->value<std::int64_t>();
+                it->set(c_, v < -1000000 ? -1000000.0 : v > 1000000 ? 1000000.0 : static_cast<double>(v));
+            } else {
+                it->set(c_, r_.finite(*on, key));
+            }
+        }
+        return lines;
+    }
+
+    // [adaptive] levels = L (sweeps/run/adaptive.hpp, docs/adaptive.md).
+    void adaptive(const toml::key& k, const toml::node& n) {
+        const auto lines = read_options(k, n, "adaptive", {{"levels", OptionKey::integer, [](SweepConfig& c, double v) {
+                                                                 c.adaptive_levels = static_cast<int>(v);
+                                                             }}});
+        if (!lines.count("levels")) r_.fail(Reader::line_of(k), "adaptive.levels", "missing: levels = 1..10");
+        if (c_.adaptive_levels < 1 || c_.adaptive_levels > 10)
+            r_.fail(lines.at("levels"), "adaptive.levels",
+                    "expected an integer from 1 to 10 (the first level takes every 2^levels-th value)");
+        adaptive_line_ = Reader::line_of(k);
+    }
+
+    // [classify] model_tests = true, model_interval, model_pairs, model_max_horizon,
+    // cross_distance (docs/classify.md, "Chaos from the model"); multivariate = true (the
+    // labels of `run` also from all wheels and joints together).
+    void classify(const toml::key& k, const toml::node& n) {
+        using K = OptionKey;
+        const std::vector<OptionKey> keys = {
+            {"model_tests", K::boolean, [](SweepConfig& c, double v) { c.model_tests = v != 0; }},
+            {"model_interval", K::number, [](SweepConfig& c, double v) { c.model_options.interval = v; }},
+            {"model_pairs", K::integer, [](SweepConfig& c, double v) { c.model_options.pairs = static_cast<int>(v); }},
+            {"model_max_horizon", K::number, [](SweepConfig& c, double v) { c.model_options.max_horizon = v; }},
+            {"cross_distance", K::boolean, [](SweepConfig& c, double v) { c.model_options.cross_distance = v != 0; }},
+            {"multivariate", K::boolean, [](SweepConfig& c, double v) { c.multivariate_labels = v != 0; }},
+        };
+        const auto lines = read_options(k, n, "classify", keys);
+        for (const SpecError& e : c_.model_options.validate()) {  // the options' own rules (simulate checks the same)
+            const std::string key = "model_" + e.field;
+            r_.fail(lines.count(key) ? lines.at(key) : Reader::line_of(k), "classify." + key, e.message);
+        }
+    }
+
+    // [continuation] parameter = "slope", values = {from, to, step}, there_and_back, warmup,
+    // settle, window (docs/continuation.md).
+    void continuation(const toml::key& k, const toml::node& n) {
+        const toml::table* t = n.as_table();
+        if (!t) r_.fail(Reader::line_of(k), "continuation", "expected a table [continuation]");
+        ContinuationSpec c;
+        std::map<std::string, int> lines;  // the line of each field read, for the rules' messages
+        for (auto [ck, cn] : in_file_order(*t)) {
+            const std::string name(ck->str()), key = "continuation." + name;
+            const int line = lines[name] = Reader::line_of(*ck);
+            if (name == "parameter") {
+                if (!cn->is_string()) r_.fail(line, key, "expected \"slope\", \"k\" or \"a\" (what a running train can change)");
+                c.parameter = *cn->value<std::string>();
+            } else if (name == "values") {
+                continuation_values(*cn, key, line, c);
+                lines["step"] = line;
+            } else if (name == "there_and_back") {
+                if (!cn->is_boolean()) r_.fail(line, key, "expected true or false");
+                c.there_and_back = *cn->value<bool>();
+            } else if (name == "warmup" || name == "settle" || name == "window") {
+                (name == "warmup" ? c.warmup : name == "settle" ? c.settle : c.window) = r_.finite(*cn, key);
+            } else {
+                r_.fail(line, key, "unknown key; expected parameter, values, there_and_back, warmup, settle or window");
+            }
+        }
+        if (!lines.count("values")) r_.fail(Reader::line_of(k), "continuation.values", "missing: values = {from = ..., to = ..., step = ...}");
+        // the rules, in ContinuationSpec::validate (the command line checks the same)
+        for (const SpecError& e : c.validate())
+            r_.fail(lines.count(e.field) ? lines[e.field] : Reader::line_of(k),
+                    e.field == "step" ? "continuation.values.step" : "continuation." + e.field, e.message);
+        c_.has_continuation = true;
+        c_.continuation = c;
+        continuation_line_ = Reader::line_of(k);
+    }
+
+    // values = {from = ..., to = ..., step = ...}: each present, each a finite number.
+    void continuation_values(const toml::node& n, const std::string& key, int line, ContinuationSpec& c) {
+        const toml::table* vt = n.as_table();
+        if (!vt) r_.fail(line, key, "expected {from = ..., to = ..., step = ...}");
+        std::map<std::string, double> got;
+        for (auto [vk, vn] : in_file_order(*vt)) {
+            const std::string part(vk->str());
+            if (part != "from" && part != "to" && part != "step")
+                r_.fail(Reader::line_of(*vk), key + "." + part, "unknown key; expected from, to and step");
+            got[part] = r_.finite(*vn, key + "." + part);
+        }
+        for (const char* need : {"from", "to", "step"})
+            if (!got.count(need)) r_.fail(line, key, std::string("missing '") + need + "'");
+        c.start = got["from"];
+        c.stop = got["to"];
+        c.step = got["step"];
+    }
+
+    void fixed(const toml::key& k, const toml::node& n) {
+        const std::string name(k.str());
+        if (name.rfind("car_", 0) == 0) {
+            const ParamInfo* f = find_car_field(name.substr(4));
+            if (!f) {
+                std::string known;
+                for (const ParamInfo* q : car_fields()) known += (known.empty() ? "" : ", ") + car_list_key(*q);
+                r_.fail(Reader::line_of(k), "fixed." + name, "unknown per-car list; expected one of: " + known);
+            }
+            const toml::array* arr = n.as_array();
+            if (!arr) r_.fail(Reader::line_of(n), "fixed." + name, "expected a list of numbers, one per car, got " + Reader::type_name(n));
+            CarList l{f->name, {}};
+            for (const toml::node& e : *arr) l.values.push_back(r_.number(e, "fixed." + name, f));
+            places_.per_car[f->name] = Reader::line_of(k);
+            c_.base.per_car.push_back(std::move(l));
+            return;
+        }
+        const ParamInfo* p = parameter_or_fail(r_, k, "fixed.");
+        p->set(c_.base, r_.number(n, "fixed." + name, p));
+        places_.fixed[name] = Reader::line_of(k);
+    }
+
+    void add_to_axis(Axis& a, const toml::key& k, const toml::node& n, const std::string& section) {
+        const ParamInfo* p = parameter_or_fail(r_, k, section);
+        const std::string name(k.str());
+        a.names.push_back(name);
+        a.values.push_back(r_.values(n, section + name, p));
+        if (places_.swept.count(name))
+            r_.fail(Reader::line_of(k), section + name,
+                    "is swept twice (also " + places_.swept[name].first + " at line " +
+                        std::to_string(places_.swept[name].second) + ")");
+        places_.swept[name] = {section + name, Reader::line_of(k)};
+    }
+
+    void zip(const toml::key& k, const toml::node& n) {
+        const toml::array* arr = n.as_array();
+        if (!arr || !arr->is_array_of_tables()) r_.fail(Reader::line_of(k), "zip", "expected [[zip]] tables");
+        for (const toml::node& z : *arr) {
+            Axis a;
+            a.line = Reader::line_of(z);
+            for (auto [zk, zn] : in_file_order(*z.as_table())) {
+                add_to_axis(a, *zk, *zn, "zip.");
+                if (a.values.back().size() != a.values.front().size())
+                    r_.fail(Reader::line_of(*zk), "zip." + a.names.back(),
+                            "a zip group's lists must have equal lengths: " + std::to_string(a.values.back().size()) +
+                                " values here, " + std::to_string(a.values.front().size()) + " for '" + a.names[0] + "'");
+            }
+            if (a.names.empty()) r_.fail(a.line, "zip", "empty [[zip]] group");
+            c_.axes.push_back(a);
+        }
+    }
+
+    // A value has one source: fixed or swept, per car or for the whole train; the parameter
+    // that a [continuation] ramps is none of them.
+    void check_given_once() const {
+        if (c_.has_continuation) {
+            const std::string& p = c_.continuation.parameter;
+            if (places_.fixed.count(p) || places_.swept.count(p) || places_.per_car.count(p))
+                r_.fail(continuation_line_, "continuation.parameter",
+                        p + " is ramped by [continuation]; it cannot also be given in [fixed], [vary] or per car");
+        }
+        for (const auto& [name, line] : places_.fixed) {
+            const auto s = places_.swept.find(name);
+            if (s != places_.swept.end())
+                r_.fail(line, "fixed." + name,
+                        "is also swept (" + s->second.first + " at line " + std::to_string(s->second.second) +
+                            "); give it in one place");
+        }
+        for (const auto& [field, line] : places_.per_car) {
+            const std::string key = "fixed.car_" + field;
+            if (places_.fixed.count(field))
+                r_.fail(line, key,
+                        "gives " + field + " per car, and fixed." + field + " (line " +
+                            std::to_string(places_.fixed.at(field)) + ") gives it for every car; give one of them");
+            const auto s = places_.swept.find(field);
+            if (s != places_.swept.end())
+                r_.fail(line, key,
+                        "gives " + field + " per car, and " + s->second.first + " (line " +
+                            std::to_string(s->second.second) + ") sweeps it; a field is either per car or swept");
+            if (places_.swept.count("cars"))
+                r_.fail(line, key, "per-car lists cannot be combined with a swept 'cars' (" +
+                                       places_.swept.at("cars").first + ")");
+        }
+    }
+
+    // The grid's size, without overflow: a product beyond kMaxRuns is refused at once.
+    void check_run_count() const {
+        double runs = 1;
+        for (const Axis& a : c_.axes) {
+            runs *= static_cast<double>(a.size());
+            if (runs > static_cast<double>(kMaxRuns))
+                r_.fail(a.line, a.names.front(),
+                        "the grid has more than " + std::to_string(kMaxRuns) + " runs (the axes up to this one: " +
+                            exact(runs) + ")");
+        }
+    }
+
+    // Every run must be a valid spec (cross-field rules such as transient < duration).
+    void check_runs() const {
+        const std::size_t check = std::min<std::size_t>(c_.run_count(), 2000000);
+        for (std::size_t id = 0; id < check; ++id) {
+            const auto errors = c_.run_spec(id).validate();
+            if (errors.empty()) continue;
+            const SpecError& e = errors.front();
+            int line = 0;
+            std::string key = e.field;
+            if (places_.fixed.count(e.field)) {
+                line = places_.fixed.at(e.field);
+                key = "fixed." + e.field;
+            } else if (places_.swept.count(e.field)) {
+                line = places_.swept.at(e.field).second;
+                key = places_.swept.at(e.field).first;
+            } else if (e.field.rfind("car_", 0) == 0) {
+                const std::string field = e.field.substr(4, e.field.find('[') == std::string::npos ? std::string::npos
+                                                                                                   : e.field.find('[') - 4);
+                if (places_.per_car.count(field)) line = places_.per_car.at(field);
+                key = "fixed." + e.field;
+            }
+            r_.fail(line, key, (c_.run_count() > 1 ? "run " + std::to_string(id) + ": " : std::string()) + e.message);
+        }
+    }
+
+    void warn_short_window() {
+        if (!places_.fixed.count("duration") && !places_.fixed.count("transient")) return;
+        if (places_.swept.count("duration") || places_.swept.count("transient")) return;
+        const SimSpec s = c_.run_spec(0);
+        const double transient = s.numerics.transient, window = s.numerics.duration - transient;
+        if (transient < kMinTransient || window < kMinWindow)
+            c_.warnings.push_back(c_.path + ": statistics over t in [" + exact(transient) + ", " + exact(s.numerics.duration) +
+                                  "] s: the train needs 60-120 s to settle; steady-state statistics want about 300 s "
+                                  "runs with the first 200 s discarded (transient >= " + exact(kMinTransient) +
+                                  " s, window >= " + exact(kMinWindow) + " s)");
+    }
+
+    Reader r_;
+    SweepConfig c_;
+    Places places_;
+    int continuation_line_ = 0;
+    int adaptive_line_ = 0;
+};
+
+}  // namespace
+
+SweepConfig parse_config(const std::string& text, const std::string& path) { return ConfigReader(text, path).read(); }
+
+SweepConfig load_config(const std::string& path) {
+    struct stat st;
+    if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+        throw ConfigError(path + ": not a config file (a directory or a special file)");
+    if (::stat(path.c_str(), &st) == 0 && static_cast<std::uint64_t>(st.st_size) > kMaxConfigBytes)
+        throw ConfigError(path + ": " + std::to_string(st.st_size) + " bytes, more than the " +
+                          std::to_string(kMaxConfigBytes >> 20) + " MiB a config may have");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw ConfigError(path + ": cannot read the config file");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw ConfigError(path + ": cannot read the config file");
+    return parse_config(ss.str(), path);
+}
+
+}  // namespace snake

@@ -1,0 +1,16 @@
+// Reads a sweep config from TOML (the format of sweeps/config/config.hpp, keys in docs/config.md)
+// and checks it: every key known, every value in range, per-car lists of the right length,
+// no field given two ways (fixed and swept, per car and fixed or swept), every run valid.
+#pragma once
+
+#include "sweeps/config/config.hpp"
+
+#include <string>
+
+namespace snake {
+
+/// Reads and checks a config. Throws ConfigError ("FILE:LINE: key 'k': expected ...").
+SweepConfig load_config(const std::string& path);
+SweepConfig parse_config(const std::string& text, const std::string& path);
+
+}  // namespace snake

@@ -1,0 +1,190 @@
+#include "sweeps/file/label_sweep.hpp"
+
+#include "classify/multivariate.hpp"
+#include "output/h5_file.hpp"
+#include "sweeps/file/sweep_file.hpp"
+#include "sweeps/file/writer_lock.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+
+namespace snake {
+
+namespace {
+
+using out::Column;
+
+struct Labelled {
+    std::vector<Column> columns;
+    std::vector<out::Row> rows;
+};
+
+struct ModelEvidence {
+    double lyapunov = std::numeric_limits<double>::quiet_NaN();  // not computed
+    std::string cross;                                           // "" if not run
+    std::string evidence = "data";
+};
+
+// A run with model tests (sweeps/studies/model_chaos.hpp): "chaotic" needs a positive model exponent,
+// and a positive one makes a swinging train chaotic even if its swing looks regular. The data
+// alone decide stationary, oscillating and straight.
+ModelEvidence model_evidence(const out::Attrs& at, std::string& label) {
+    ModelEvidence m;
+    const std::string verdict = out::string_attr(at, "model_exponent_verdict");
+    if (verdict.empty()) return m;
+    m.lyapunov = out::number_attr(at, "model_lyapunov", m.lyapunov);
+    m.cross = out::string_attr(at, "model_cross_label");
+    if ((label == "chaotic" || label == "meandering") && (verdict == "chaotic" || verdict == "regular")) {
+        const std::string by_model = verdict == "chaotic" ? "chaotic" : "meandering";
+        m.evidence = by_model == label ? "data+model" : "model";
+        label = by_model;
+    }
+    return m;
+}
+
+struct MultivariateLabel {
+    std::string label;  // "" if not run
+    double lyapunov = std::numeric_limits<double>::quiet_NaN();
+    std::int64_t coordinates = 0;
+};
+
+// Every wheel's omega and every joint's yaw after the transient, labelled together.
+MultivariateLabel multivariate_label(const std::vector<double>& omega, std::size_t W, const std::vector<double>& yaw,
+                                     std::size_t J, std::size_t first, std::size_t T, double dt) {
+    MultivariateLabel m;
+    cls::Columns cols;
+    for (std::size_t w = 0; w < W; ++w) {
+        cols.emplace_back();
+        for (std::size_t i = first; i < T; ++i) cols.back().push_back(omega[i * W + w]);
+    }
+    for (std::size_t j = 0; j < J; ++j) {
+        cols.emplace_back();
+        for (std::size_t i = first; i < T; ++i) cols.back().push_back(yaw[i * J + j]);
+    }
+    try {
+        const cls::MultivariateEvidence ev = cls::classify_multivariate(cols, dt);
+        m.label = ev.label;
+        if (cls::lyapunov_not_applicable(ev).empty()) m.lyapunov = ev.exponent;
+        m.coordinates = static_cast<std::int64_t>(ev.lyapunov.dimension);
+    } catch (const std::invalid_argument& e) {
+        m.label = "";  // too short, or a column that does not move: not labelled this way
+    }
+    return m;
+}
+
+// Why a run's series cannot be labelled ("" if they can): non-finite values, or sample
+// times that do not increase.
+std::string unusable_series(const std::vector<double>& t, const std::vector<double>& omega,
+                            const std::vector<double>& yaw) {
+    for (std::size_t i = 0; i < t.size(); ++i)
+        if (!std::isfinite(t[i]) || (i > 0 && !(t[i] > t[i - 1])))
+            return "its sample times t are not finite and increasing (at sample " + std::to_string(i) + ")";
+    for (const auto* v : {&omega, &yaw})
+        for (std::size_t i = 0; i < v->size(); ++i)
+            if (!std::isfinite((*v)[i]))
+                return std::string(v == &omega ? "omega" : "joint_yaw") + " holds NaN or Inf (value " + std::to_string(i) +
+                       ")";
+    return {};
+}
+
+void append_label_row(out::Row& nr, const cls::RobotEvidence& ev, const ModelEvidence& model, const MultivariateLabel& mv) {
+    nr.emplace_back(std::in_place_type<std::string>, ev.label);
+    for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
+        nr.emplace_back(std::in_place_type<double>, v);
+    nr.emplace_back(std::in_place_type<double>, model.lyapunov);
+    nr.emplace_back(std::in_place_type<std::string>, model.cross);
+    nr.emplace_back(std::in_place_type<std::string>, model.evidence);
+    nr.emplace_back(std::in_place_type<std::string>, mv.label);
+    nr.emplace_back(std::in_place_type<double>, mv.lyapunov);
+    nr.emplace_back(std::in_place_type<std::int64_t>, mv.coordinates);
+}
+
+// Reads every run through a read-only handle (HDF5's evicting cache) and labels it.
+Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, bool multivariate) {
+    out::H5File f = open_sweep_file(path, false);
+    std::vector<Column> cols = f.summary_columns();
+    std::vector<out::Row> rows = f.read_summary();
+    // drop earlier label columns (re-runnable)
+    std::vector<std::size_t> keep;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+        bool is_label = false;
+        for (const Column& l : label_columns()) is_label |= l.name == cols[c].name;
+        if (!is_label) keep.push_back(c);
+    }
+    std::vector<Column> new_cols;
+    for (std::size_t c : keep) new_cols.push_back(cols[c]);
+    std::size_t status_col = new_cols.size();
+    for (std::size_t c = 0; c < new_cols.size(); ++c)
+        if (new_cols[c].name == "status") status_col = c;
+    if (status_col == new_cols.size()) throw out::H5Error(path + ": /summary: expected a status column, found none");
+    new_cols.insert(new_cols.end(), label_columns().begin(), label_columns().end());
+    for (out::Row& r : rows) {
+        out::Row nr;
+        for (std::size_t c : keep) nr.push_back(r[c]);
+        const std::int64_t id = std::get<std::int64_t>(nr[0]);
+        const std::string g = run_path(id);
+        cls::RobotEvidence ev;
+        ModelEvidence model;
+        MultivariateLabel mv;
+        const std::string& status = std::get<std::string>(nr[status_col]);
+        if (status != "ok") {
+            ev.label = status;  // diverged (a physical blow-up) or error (the run failed)
+        } else {
+            const out::Attrs at = f.attrs(g);
+            const auto t = f.read_array(g + "/t", nullptr, nullptr, {1});
+            const std::size_t T = t.size();
+            std::size_t W = 0, J = 0;
+            const auto omega = f.read_array(g + "/omega", nullptr, &W, {2, T, 1});
+            const auto yaw = f.read_array(g + "/joint_yaw", nullptr, &J, {2, T, 0});
+            const std::string bad = unusable_series(t, omega, yaw);
+            if (!bad.empty()) {  // never labelled from numbers that are not numbers
+                std::fprintf(stderr, "snakesweep classify: run %s: %s; labelled error\n", g.c_str(), bad.c_str());
+                ev.label = "error";
+                append_label_row(nr, ev, model, mv);
+                r = std::move(nr);
+                continue;
+            }
+            const double transient = out::number_attr(at, "transient", 0);
+            std::size_t first = 0;
+            while (first < T && t[first] < transient) ++first;
+            const double dt = T > 1 ? t[1] - t[0] : 1.0;
+            const std::vector<double> tail(omega.begin() + static_cast<long>(first * W), omega.end());
+            std::vector<double> swing;  // the last joint's yaw: the tail's sideways swing
+            for (std::size_t i = first; J > 0 && i < T; ++i) swing.push_back(yaw[i * J + J - 1]);
+            ev = cls::classify_robot(tail, W, dt, th, swing.empty() ? nullptr : &swing);
+            model = model_evidence(at, ev.label);
+            if (multivariate && ev.label != "stationary") mv = multivariate_label(omega, W, yaw, J, first, T, dt);
+        }
+        append_label_row(nr, ev, model, mv);
+        r = std::move(nr);
+    }
+    return {std::move(new_cols), std::move(rows)};
+}
+
+}  // namespace
+
+std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std::string& path,
+                                                                       const cls::RobotThresholds& th, bool multivariate) {
+    const Labelled l = label_runs(path, th, multivariate);
+    std::size_t label_col = 0;
+    for (std::size_t c = 0; c < l.columns.size(); ++c)
+        if (l.columns[c].name == "label") label_col = c;
+    std::vector<std::pair<std::int64_t, std::string>> out;
+    for (const out::Row& r : l.rows) out.emplace_back(std::get<std::int64_t>(r[0]), std::get<std::string>(r[label_col]));
+    return out;
+}
+
+std::size_t label_sweep_file(const std::string& path) { return label_sweep_file(path, cls::RobotThresholds{}); }
+
+std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& th, bool multivariate) {
+    const WriterLock lock(path);
+    const Labelled l = label_runs(path, th, multivariate);
+    out::H5File w = open_sweep_file(path, true);
+    w.rewrite_summary(l.columns, l.rows);
+    w.flush();
+    return l.rows.size();
+}
+
+}  // namespace snake

@@ -1,0 +1,235 @@
+#include "sweeps/file/series_input.hpp"
+
+#include "engine/base/format.hpp"
+#include "output/h5_file.hpp"
+#include "sweeps/file/sweep_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+
+namespace snake {
+
+namespace {
+
+
+std::vector<std::string> split_csv(const std::string& line) {
+    std::vector<std::string> out;
+    std::string cell;
+    bool quoted = false;
+    for (char c : line) {
+        if (c == '"') quoted = !quoted;
+        else if ((c == ',' || c == ';' || c == '\t') && !quoted) {
+            out.push_back(cell);
+            cell.clear();
+        } else if (c != '\r') cell += c;
+    }
+    out.push_back(cell);
+    for (auto& s : out) {
+        s.erase(0, s.find_first_not_of(" "));
+        s.erase(s.find_last_not_of(" ") + 1);
+    }
+    return out;
+}
+
+/// std::getline that refuses a line longer than kMaxCsvLine (never holds more of one).
+bool read_line(std::istream& in, std::string& line, const std::string& path, std::size_t lineno) {
+    line.clear();
+    std::streambuf* sb = in.rdbuf();
+    for (;;) {
+        const int c = sb->sbumpc();
+        if (c == std::char_traits<char>::eof()) {
+            in.setstate(std::ios::eofbit);
+            return !line.empty();
+        }
+        if (c == '\n') return true;
+        if (line.size() >= kMaxCsvLine)
+            throw SeriesInputError(path + ":" + std::to_string(lineno) + ": a line of more than " +
+                             std::to_string(kMaxCsvLine >> 20) + " MiB (not a CSV table)");
+        line += static_cast<char>(c);
+    }
+}
+
+bool parse_number(const std::string& s, double& v) {
+    if (s.empty()) return false;
+    char* end = nullptr;
+    v = std::strtod(s.c_str(), &end);
+    return end && *end == '\0';
+}
+
+bool is_time_name(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), ::tolower);
+    return s == "t" || s == "time" || s == "t [s]" || s == "time [s]" || s == "t_s";
+}
+
+}  // namespace
+
+// Reads the column (by name, else the first column that is not time) and the time column.
+void read_series_csv(std::istream& in, const std::string& path, const std::string& want, std::vector<double>& x,
+                     std::vector<double>& t, std::string& name) {
+    {
+        char head[8] = {0};
+        in.read(head, 8);
+        if (std::string(head, 4) == "\x89HDF")
+            throw SeriesInputError(path + " is an HDF5 file: name the dataset, as " + path + ":/runs/000000/omega");
+        for (std::streamsize i = 0; i < in.gcount(); ++i)
+            if (head[i] == '\0') throw SeriesInputError(path + " is not a text (CSV) file");
+        in.clear();
+        in.seekg(0);
+    }
+    std::string line;
+    std::size_t lineno = 0;
+    std::vector<std::string> header;
+    while (read_line(in, line, path, lineno + 1)) {
+        ++lineno;
+        if (line.empty() || line[0] == '#') continue;
+        header = split_csv(line);
+        break;
+    }
+    if (header.empty()) throw SeriesInputError(path + ": the file is empty");
+    double probe;
+    const bool has_header = !parse_number(header[0], probe);
+    std::vector<std::string> names = header;
+    if (!has_header)
+        for (std::size_t i = 0; i < names.size(); ++i) names[i] = "column" + std::to_string(i + 1);
+    int tcol = -1, xcol = -1;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (has_header && is_time_name(names[i])) tcol = static_cast<int>(i);
+    if (!want.empty()) {
+        for (std::size_t i = 0; i < names.size(); ++i)
+            if (names[i] == want) xcol = static_cast<int>(i);
+        if (xcol < 0) {
+            std::string known;
+            for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+            throw SeriesInputError(path + ": no column '" + excerpt(want) + "' (columns: " + excerpt(known, 200) + ")");
+        }
+    } else {
+        for (std::size_t i = 0; i < names.size() && xcol < 0; ++i)
+            if (static_cast<int>(i) != tcol) xcol = static_cast<int>(i);
+        if (xcol < 0) throw SeriesInputError(path + ": no data column besides the time column");
+    }
+    name = names[static_cast<std::size_t>(xcol)];
+    auto take = [&](const std::vector<std::string>& cells, std::size_t ln) {
+        const auto need = static_cast<std::size_t>(std::max(xcol, tcol)) + 1;
+        if (cells.size() < need)
+            throw SeriesInputError(path + ":" + std::to_string(ln) + ": expected at least " + std::to_string(need) + " cells, got " +
+                             std::to_string(cells.size()));
+        double v;
+        if (!parse_number(cells[static_cast<std::size_t>(xcol)], v))
+            throw SeriesInputError(path + ":" + std::to_string(ln) + ": column '" + excerpt(name) + "': '" +
+                             excerpt(cells[static_cast<std::size_t>(xcol)]) + "' is not a number");
+        if (!std::isfinite(v))
+            throw SeriesInputError(path + ":" + std::to_string(ln) + ": column '" + excerpt(name) + "': " +
+                             excerpt(cells[static_cast<std::size_t>(xcol)]) + " (NaN or Inf) is not a usable value");
+        x.push_back(v);
+        if (tcol >= 0) {
+            double tv;
+            if (!parse_number(cells[static_cast<std::size_t>(tcol)], tv) || !std::isfinite(tv))
+                throw SeriesInputError(path + ":" + std::to_string(ln) + ": time column: '" +
+                                 excerpt(cells[static_cast<std::size_t>(tcol)]) + "' is not a number");
+            if (!t.empty() && !(tv > t.back()))
+                throw SeriesInputError(path + ":" + std::to_string(ln) + ": the time column is not increasing (" +
+                                 excerpt(cells[static_cast<std::size_t>(tcol)]) + " after " + std::to_string(t.back()) + ")");
+            t.push_back(tv);
+        }
+    };
+    if (!has_header) take(header, lineno);
+    while (read_line(in, line, path, lineno + 1)) {
+        ++lineno;
+        if (line.empty() || line[0] == '#') continue;
+        take(split_csv(line), lineno);
+    }
+    if (x.empty()) throw SeriesInputError(path + ": no data rows");
+}
+
+void read_series_h5(const std::string& spec, std::vector<double>& x, std::vector<double>& t, std::string& name,
+             const std::string& column) {
+    const auto colon = spec.find(".h5:");
+    const std::string path = spec.substr(0, colon + 3), ds = spec.substr(colon + 4);
+    out::H5File f = open_sweep_file(path, false);
+    std::size_t rows = 0, cols = 0;
+    const auto data = f.read_array(ds, &rows, &cols);
+    if (rows == 0 || cols == 0)
+        throw SeriesInputError(spec + ": the dataset holds no values (" + std::to_string(rows) + " x " + std::to_string(cols) + ")");
+    std::size_t c = 0;
+    if (!column.empty()) {
+        char* end = nullptr;
+        c = std::strtoul(column.c_str(), &end, 10);
+        if (!end || *end || c >= cols) throw SeriesInputError(spec + ": --column must be a column index below " + std::to_string(cols));
+    }
+    for (std::size_t r = 0; r < rows; ++r) {
+        const double v = data[r * cols + c];
+        if (!std::isfinite(v)) throw SeriesInputError(spec + ": row " + std::to_string(r) + " is not finite (NaN or Inf)");
+        x.push_back(v);
+    }
+    name = ds + (cols > 1 ? "[" + std::to_string(c) + "]" : "");
+    // a sibling "t" dataset gives the time step
+    const auto slash = ds.rfind('/');
+    const std::string tpath = (slash == std::string::npos ? std::string() : ds.substr(0, slash + 1)) + "t";
+    try {
+        if (tpath != ds) t = f.read_array(tpath);
+    } catch (const out::H5Error&) {
+        t.clear();
+    }
+    if (t.size() != x.size()) t.clear();
+}
+
+/// The file a series is read from: "data.csv", or "f.h5" of "f.h5:/runs/000000/omega".
+std::string series_input_file(const std::string& spec) {
+    const auto colon = spec.find(".h5:");
+    return colon == std::string::npos ? spec : spec.substr(0, colon + 3);
+}
+
+
+void read_series_csv(const std::string& path, const std::string& want, std::vector<double>& x, std::vector<double>& t,
+                     std::string& name) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw SeriesInputError(path + ": cannot read the file");
+    read_series_csv(in, path, want, x, t, name);
+}
+
+namespace {
+
+/// The sampling interval: `given` if set (> 0), else the median step of the time column, else 1.
+double time_step(const std::vector<double>& t, double given) {
+    if (given > 0) return given;
+    if (t.size() < 2) return 1;
+    std::vector<double> d;
+    for (std::size_t i = 1; i < t.size(); ++i) d.push_back(t[i] - t[i - 1]);
+    std::nth_element(d.begin(), d.begin() + static_cast<long>(d.size() / 2), d.end());
+    return d[d.size() / 2] > 0 ? d[d.size() / 2] : 1;
+}
+
+/// The first of n samples at or after time `from` (--from: a transient left out); without a
+/// time column sample i is at i dt. 0 if --from was not given.
+std::size_t first_sample(const std::vector<double>& t, std::size_t n, double dt, double from) {
+    if (!(from > -1e299)) return 0;
+    std::size_t first = 0;
+    while (first < n && (t.empty() ? dt * static_cast<double>(first) : t[first]) < from) ++first;
+    return first;
+}
+
+}  // namespace
+
+SeriesInput read_series(const std::string& input, const std::vector<std::string>& columns, double dt, double from) {
+    SeriesInput in;
+    std::vector<double> t;
+    for (const std::string& c : columns.empty() ? std::vector<std::string>{""} : columns) {
+        std::vector<double> x, tc;
+        std::string name;
+        if (input.find(".h5:") != std::string::npos) read_series_h5(input, x, tc, name, c);
+        else read_series_csv(input, c, x, tc, name);
+        if (std::find(in.names.begin(), in.names.end(), name) != in.names.end())
+            throw SeriesInputError("--columns names " + excerpt(name) + " twice");
+        in.columns.push_back(std::move(x));
+        in.names.push_back(name);
+        t = tc;
+    }
+    in.dt = time_step(t, dt);
+    const std::size_t first = first_sample(t, in.columns[0].size(), in.dt, from);
+    for (auto& x : in.columns) x.erase(x.begin(), x.begin() + static_cast<long>(std::min(first, x.size())));
+    return in;
+}
+
+}  // namespace snake

@@ -1,0 +1,258 @@
+#include "sweeps/file/sweep_file.hpp"
+
+#include "engine/parameters.hpp"
+#include "output/atomic_file.hpp"
+#include "output/output_file.hpp"
+#include "sweeps/file/run_to_h5.hpp"
+#include "sweeps/file/writer_lock.hpp"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <set>
+
+namespace snake {
+
+std::string run_group_name(std::int64_t id) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%06lld", static_cast<long long>(id));
+    return buf;
+}
+
+std::string run_path(std::int64_t id) { return "runs/" + run_group_name(id); }
+
+std::string shard_text(int shard_index, int shard_count) {
+    return std::to_string(shard_index) + "/" + std::to_string(shard_count);
+}
+
+std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int shard_count) {
+    std::vector<std::size_t> ids;
+    for (std::size_t id = static_cast<std::size_t>(shard_index); id < run_count; id += static_cast<std::size_t>(shard_count))
+        ids.push_back(id);
+    return ids;
+}
+
+const std::vector<out::Column>& label_columns() {
+    using out::Column;
+    static const std::vector<Column> cols = {
+        {"label", Column::Type::str, ""},           {"lyapunov", Column::Type::f64, "1/s"},
+        {"k01", Column::Type::f64, ""},             {"dominant_freq", Column::Type::f64, "Hz"},
+        {"spectral_entropy", Column::Type::f64, ""}, {"lr_sync", Column::Type::f64, ""},
+        {"swing_freq", Column::Type::f64, "Hz"},     {"swing_phase", Column::Type::f64, "rad"},
+        // model tests (sweeps/studies/model_chaos.hpp), where a run has them: NaN and "" where not
+        {"model_lyapunov", Column::Type::f64, "1/s"}, {"model_cross", Column::Type::str, ""},
+        {"chaos_evidence", Column::Type::str, ""},  // data, model or data+model: what decided the label
+        // every wheel's omega and every joint's yaw together (classify --multivariate,
+        // classify/multivariate.hpp): "" and NaN where not run
+        {"mv_label", Column::Type::str, ""},        {"mv_lyapunov", Column::Type::f64, "1/s"},
+        {"mv_coordinates", Column::Type::i64, ""},
+    };
+    return cols;
+}
+
+const out::Schema& sweep_schema() {
+    static const out::Schema schema = [] {
+        using K = out::Schema::Kind;
+        out::Schema s;
+        for (const char* n : {"program", "program_version", "config", "created", "config_path", "config_hash",
+                              "config_name", "shard", "swept", "merged_from", "data_hash", "units.", "description",
+                              "columns", "units", "walls", "walls_format", "boxes", "boxes_format", "ramps",
+                              "ramps_format", "status", "message", "record_hash", "model_exponent_verdict"})
+            s.attrs[n] = K::string;
+        for (const char* n : {"format_version", "run_count", "complete", "adaptive_levels", "run_id"})
+            s.attrs[n] = K::integer;
+        for (const char* n : {"stats.", "wall_time", "model_lyapunov", "model_lyapunov_uncertainty"})
+            s.attrs[n] = K::number;
+        for (const ParamInfo& p : parameter_table()) s.attrs[p.name] = K::number;
+        for (const ParamInfo* f : car_fields()) s.attrs[car_list_key(*f)] = K::string;
+        // A sweep has at most a billion runs (a config's grid is far smaller).
+        s.bounds["run_count"] = {0, 1000000000};
+        s.bounds["format_version"] = {1, out::kFormatVersion};
+        s.bounds["run_id"] = {0, 1000000000};
+        for (const out::Column& c : summary_columns()) s.columns[c.name] = c.type;
+        for (const out::Column& c : label_columns()) s.columns[c.name] = c.type;
+        return s;
+    }();
+    return schema;
+}
+
+out::H5File open_sweep_file(const std::string& path, bool writable) {
+    return out::H5File::open(path, writable, sweep_schema());
+}
+
+out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shard_count) {
+    out::Attrs root = root_attributes(c.text);
+    root["config_path"] = c.path;
+    root["config_hash"] = c.hash_hex();
+    root["config_name"] = c.name;
+    root["run_count"] = static_cast<std::int64_t>(c.run_count());
+    root["shard"] = shard_text(shard_index, shard_count);
+    root["complete"] = std::int64_t{0};
+    std::string swept;
+    for (const auto& n : c.swept()) swept += (swept.empty() ? "" : ",") + n;
+    root["swept"] = swept;
+    return root;
+}
+
+bool empty_sweep_file(const std::string& path) {
+    try {
+        out::recover_journal(path);
+    } catch (const out::IoError& e) {
+        throw SweepError(e.what());
+    }
+    struct stat st;
+    return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode) && st.st_size == 0;
+}
+
+out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int shard_index, int shard_count) {
+    if (!out::file_exists(path)) throw SweepError(path + ": no such file to resume");
+    out::H5File f = [&] {
+        try {
+            return open_sweep_file(path, true);
+        } catch (const out::H5Error& e) {
+            throw SweepError(path + ": not a sweep file to resume (" + e.what() + ")");
+        }
+    }();
+    const out::Attrs root = f.root_attrs();
+    const std::string hash = out::string_attr(root, "config_hash");
+    if (hash != c.hash_hex())
+        throw SweepError(path + " was made by another config (config hash " + (hash.empty() ? "none" : hash) +
+                         ", this config " + c.hash_hex() + "); refusing to resume");
+    const std::string shard = out::string_attr(root, "shard"), mine = shard_text(shard_index, shard_count);
+    if (shard != mine) throw SweepError(path + " holds shard " + shard + ", not " + mine);
+    return f;
+}
+
+SweepInfo read_sweep_info(const std::string& path) { return read_sweep_info(open_sweep_file(path, false)); }
+
+SweepInfo read_sweep_info(const out::H5File& f) {
+    const out::Attrs root = f.root_attrs();
+    SweepInfo i;
+    i.program = out::string_attr(root, "program");
+    i.program_version = out::string_attr(root, "program_version");
+    i.created = out::string_attr(root, "created");
+    i.config_name = out::string_attr(root, "config_name");
+    i.config_path = out::string_attr(root, "config_path");
+    i.config_hash = out::string_attr(root, "config_hash");
+    i.shard = out::string_attr(root, "shard");
+    i.swept = out::string_attr(root, "swept");
+    i.merged_from = out::string_attr(root, "merged_from");
+    auto integer = [&](const char* key) {
+        const auto it = root.find(key);
+        const std::int64_t* v = it == root.end() ? nullptr : std::get_if<std::int64_t>(&it->second);
+        return v ? *v : std::int64_t{0};
+    };
+    i.format_version = integer("format_version");
+    i.run_count = integer("run_count");
+    i.complete = integer("complete") == 1;
+    i.adaptive_levels = integer("adaptive_levels");
+    const std::vector<out::Column> cols = f.summary_columns();
+    const std::vector<out::Row> rows = f.read_summary();
+    i.finished = rows.size();
+    std::map<std::string, std::size_t> statuses, labels;
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+        std::map<std::string, std::size_t>* counts =
+            cols[c].name == "status" ? &statuses : cols[c].name == "label" ? &labels : nullptr;
+        if (!counts) continue;
+        if (counts == &labels) i.labelled = true;
+        for (const out::Row& r : rows)
+            if (const std::string* v = std::get_if<std::string>(&r[c])) ++(*counts)[*v];
+    }
+    i.statuses.assign(statuses.begin(), statuses.end());
+    i.labels.assign(labels.begin(), labels.end());
+    i.config = out::string_attr(root, "config");
+    i.file_bytes = std::filesystem::file_size(f.path());
+    if (i.run_count > 0) {
+        i.shard_runs = i.run_count;
+        int index = 0, count = 1;
+        if (std::sscanf(i.shard.c_str(), "%d/%d", &index, &count) == 2 && count > 1 && index >= 0 && index < count)
+            i.shard_runs = static_cast<std::int64_t>(shard_runs(static_cast<std::size_t>(i.run_count), index, count).size());
+    }
+    // Ranges: the swept parameters (comma-separated), else every numeric parameter column that varies.
+    std::vector<std::string> names;
+    for (std::size_t at = 0; !i.swept.empty() && at != std::string::npos;) {
+        const std::size_t comma = i.swept.find(',', at);
+        names.push_back(i.swept.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+        at = comma == std::string::npos ? comma : comma + 1;
+    }
+    if (names.empty())
+        for (const ParamInfo& p : parameter_table()) names.push_back(p.name);
+    for (const std::string& name : names) {
+        const auto col = std::find_if(cols.begin(), cols.end(), [&](const out::Column& c) { return c.name == name; });
+        if (col == cols.end() || col->type == out::Column::Type::str) continue;
+        std::set<double> values;
+        for (const out::Row& r : rows) {
+            const out::AttrValue& v = r[static_cast<std::size_t>(col - cols.begin())];
+            if (const double* d = std::get_if<double>(&v)) values.insert(*d);
+            if (const std::int64_t* n = std::get_if<std::int64_t>(&v)) values.insert(static_cast<double>(*n));
+        }
+        if (values.empty() || (i.swept.empty() && values.size() < 2)) continue;
+        i.ranges.push_back({name, col->units, *values.begin(), *values.rbegin(), values.size()});
+    }
+    return i;
+}
+
+MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std::string& output, bool force) {
+    if (inputs.empty()) throw SweepError("merge: no input files");
+    const WriterLock lock(output);
+    if (out::file_exists(output) && !force) throw SweepError(output + " exists (use --force to overwrite)");
+    std::vector<out::H5File> files;
+    for (const std::string& p : inputs) files.push_back(open_sweep_file(p, false));
+    const out::Attrs first = files.front().root_attrs();
+    const std::string hash = out::string_attr(first, "config_hash");
+    for (std::size_t i = 1; i < files.size(); ++i) {
+        const std::string h = out::string_attr(files[i].root_attrs(), "config_hash");
+        if (h != hash)
+            throw SweepError(inputs[0] + " and " + inputs[i] + " were made by different configs (config hash " + hash +
+                             " vs " + h + ")");
+    }
+    std::map<std::int64_t, std::size_t> owner;  // run id -> input index
+    std::vector<out::Row> rows;
+    for (std::size_t i = 0; i < files.size(); ++i)
+        for (out::Row& r : files[i].read_summary()) {
+            const std::int64_t id = std::get<std::int64_t>(r[0]);
+            if (owner.count(id))
+                throw SweepError("run " + std::to_string(id) + " is in both " + inputs[owner[id]] + " and " + inputs[i]);
+            owner[id] = i;
+            rows.push_back(std::move(r));
+        }
+    std::sort(rows.begin(), rows.end(), [](const out::Row& x, const out::Row& y) {
+        return std::get<std::int64_t>(x[0]) < std::get<std::int64_t>(y[0]);
+    });
+    MergeResult m;
+    const auto it = first.find("run_count");
+    const std::int64_t* total = it != first.end() ? std::get_if<std::int64_t>(&it->second) : nullptr;
+    m.total = total ? *total : static_cast<std::int64_t>(rows.size());
+    // Counted from the runs there are, not by walking every id up to the total.
+    std::int64_t present = 0;
+    for (const auto& [id, i] : owner) present += id >= 0 && id < m.total;
+    m.missing_count = m.total - present;
+    for (std::int64_t id = 0; id < m.total && static_cast<std::int64_t>(m.missing.size()) < std::min<std::int64_t>(20, m.missing_count); ++id)
+        if (!owner.count(id)) m.missing.push_back(id);
+
+    out::Attrs root = first;
+    root.erase("format_version");
+    root["shard"] = shard_text(0, 1);
+    root["complete"] = static_cast<std::int64_t>(m.missing_count == 0 ? 1 : 0);
+    std::string from;
+    for (const auto& p : inputs) from += (from.empty() ? "" : ",") + p;
+    root["merged_from"] = from;
+    out::OutputFile path(output, inputs);
+    {
+        out::H5File dst = out::H5File::create(path.temp(), root, files.front().summary_columns());
+        for (const auto& [id, i] : owner) {
+            dst.copy_run_from(files[i], run_group_name(id));
+            dst.flush();  // bounds the memory of the pending commit
+        }
+        dst.append_summary(rows);
+        dst.flush();
+    }
+    path.commit();
+    m.runs = rows.size();
+    return m;
+}
+
+}  // namespace snake

@@ -1,0 +1,103 @@
+// The one owner of a sweep file's schema (the layout is documented in docs/output.md):
+//   root attributes   program, version, config text/path/name/hash, run_count, swept,
+//                     shard ("I/N"), complete (0/1), merged_from
+//   /runs/<id>/       one group per finished run, id = 6-digit run id ("000042")
+//   /summary          one row per finished run (run_to_h5.hpp's columns), then the label
+//                     columns that `classify` adds (label_columns())
+// plus the rules that keep it consistent: how a resumed file is checked, how shards are merged.
+#pragma once
+
+#include "output/h5_file.hpp"
+#include "sweeps/config/config.hpp"
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace snake {
+
+/// A sweep that cannot go on. status(): the exit status it calls for, 2 for bad input (a
+/// file that exists, another config, no file to resume), 1 for a failure while running (a
+/// write error such as a full disk).
+class SweepError : public std::runtime_error {
+public:
+    explicit SweepError(const std::string& what, int status = 2) : std::runtime_error(what), status_(status) {}
+    int status() const { return status_; }
+
+private:
+    int status_;
+};
+
+/// Group name of run `id` under /runs ("000042") and its path ("runs/000042").
+std::string run_group_name(std::int64_t id);
+std::string run_path(std::int64_t id);
+
+/// "I/N".
+std::string shard_text(int shard_index, int shard_count);
+
+/// Ids of the runs of one shard: shard_index, shard_index + shard_count, ... below run_count.
+std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int shard_count);
+
+/// The columns `classify` appends to /summary.
+const std::vector<out::Column>& label_columns();
+
+/// Root attributes of a new sweep file (complete = 0).
+/// What a snakesweep file's readers expect of it (output/h5_file.hpp, Schema): the kind of
+/// every attribute this program writes (root, run groups, datasets), the bounds of the
+/// counts, and the type of every summary column (the run's own and the label columns).
+const out::Schema& sweep_schema();
+/// Opens a sweep file for reading (or writing) with sweep_schema(): what every command that
+/// reads one uses. Throws out::H5Error for a damaged or foreign file.
+out::H5File open_sweep_file(const std::string& path, bool writable);
+
+out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shard_count);
+
+/// True if `path` is an empty file (after rolling back an interrupted commit): a sweep
+/// killed before its first commit, which --resume simply starts again.
+bool empty_sweep_file(const std::string& path);
+
+/// Opens `path` to complete it: it must exist and have been made by this config and shard.
+/// Throws SweepError saying what does not match.
+out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int shard_index, int shard_count);
+
+/// What `snakesweep info` shows: a sweep file's identity and progress, from its root
+/// attributes and /summary (readable while the sweep runs: the last commit).
+struct SweepInfo {
+    std::string program, program_version, created, config_name, config_path, config_hash, shard, swept, merged_from;
+    std::int64_t format_version = 0;
+    std::int64_t run_count = 0;  ///< runs of the config (all shards); 0 if unknown (simulate)
+    std::size_t finished = 0;    ///< rows of /summary
+    bool complete = false;
+    std::int64_t adaptive_levels = 0;  ///< > 0: an adaptive sweep (docs/adaptive.md), of run_count
+    bool labelled = false;                              ///< /summary has the label columns
+    std::vector<std::pair<std::string, std::size_t>> statuses, labels;  ///< counts, sorted by name
+    std::string config;                ///< the config text (root attribute "config")
+    std::int64_t shard_runs = 0;       ///< runs of this file's shard (run_count without shards); 0 if unknown
+    std::uintmax_t file_bytes = 0;     ///< size of the file on disk
+    /// The range of every swept parameter over the finished runs, in the config's order
+    /// (without a sweep config: every parameter column that varies).
+    struct Range {
+        std::string name, units;
+        double min = 0, max = 0;
+        std::size_t values = 0;        ///< distinct values
+    };
+    std::vector<Range> ranges;
+};
+SweepInfo read_sweep_info(const std::string& path);
+/// The same of a file already open (what `report` reads once for the page and its summary).
+SweepInfo read_sweep_info(const out::H5File& f);
+
+struct MergeResult {
+    std::size_t runs = 0;                ///< runs in the merged file
+    std::int64_t total = 0;              ///< runs of the config
+    std::vector<std::int64_t> missing;   ///< the first (at most 20) run ids in no input
+    std::int64_t missing_count = 0;      ///< how many run ids of 0..total-1 are in no input
+};
+
+/// Joins shard files of one sweep into `output` (written to a temporary file and renamed).
+/// Throws SweepError for inputs of different configs, a run in two inputs or an existing
+/// output without `force`; out::H5Error for unreadable files.
+MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std::string& output, bool force);
+
+}  // namespace snake

@@ -1,0 +1,61 @@
+// The sweep driver: runs the simulations of a SweepConfig on OpenMP threads and writes
+// them, from one writer thread, into one HDF5 file.
+//
+// - Runs are scheduled dynamically (they differ in cost). Each finished run goes through
+//   a bounded queue to the writer, so memory stays bounded however many runs there are.
+// - After every run the file is flushed: a killed sweep leaves a file holding every run
+//   that finished, and `resume` completes it (checked by the config hash).
+// - When the sweep completes, /summary is sorted by run id, so the file's content does not
+//   depend on the number of threads or the order the runs finished in.
+#pragma once
+
+#include "sweeps/config/config.hpp"
+#include "sweeps/file/sweep_file.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace snake {
+
+struct SweepOptions {
+    std::string output;
+    int threads = 0;            ///< 0: all cores (OpenMP's default)
+    bool resume = false;
+    bool force = false;
+    int shard_index = 0;        ///< run only ids with id % shard_count == shard_index
+    int shard_count = 1;
+    bool progress = true;       ///< progress on stderr
+    /// Not empty: run only these ids (of this shard), e.g. one level of an adaptive sweep.
+    std::vector<std::size_t> only;
+    /// false: the file is not marked complete at the end (more levels follow).
+    bool final_pass = true;
+};
+
+struct SweepResult {
+    std::size_t planned = 0;    ///< runs of this shard
+    std::size_t skipped = 0;    ///< already in the file (resume)
+    std::size_t done = 0;       ///< run now
+    std::size_t failed = 0;     ///< diverged or error
+    std::size_t out_of_memory = 0;  ///< of the failed: the simulation ran out of memory (the command then exits 1)
+    int interrupted = 0;        ///< the signal that stopped the sweep early (SIGINT, SIGTERM), else 0
+    double wall_seconds = 0;
+    // The writer's figures (the writer thread's; with MPI, rank 0's)
+    double writer_seconds = 0;       ///< s, time in writing finished runs to the file (SweepWriter::write)
+    double writer_cpu_seconds = 0;   ///< s, the writing thread's CPU time (user + system) over the sweep
+    /// s, summed over the simulating threads: time blocked on a full hand-over (MPI: rank 0's
+    /// time from receiving a run to handing that worker its next one; the write comes after)
+    double writer_wait_seconds = 0;
+    std::vector<std::string> repaired;  ///< runs of a resumed file that failed their check (then run again)
+};
+
+
+/// Runs the sweep. Throws SweepError on a file problem (exists without --force or
+/// --resume; resume of a file of another config; unreadable file).
+SweepResult run_sweep(const SweepConfig& config, const SweepOptions& options);
+
+/// Rough cost model of one run in core-seconds (calibrated by bench_engine, docs/validation/benchmarks.md).
+double estimated_core_seconds(const SimSpec& spec);
+
+}  // namespace snake

@@ -1,0 +1,28 @@
+// Progress of a sweep on stderr: runs done / total, runs per minute, ETA, failed count.
+// A live bar (rewritten in place) on a terminal; plain lines every 10 s otherwise.
+//
+// Errors: throws nothing but std::bad_alloc; a failed write to standard error is ignored.
+#pragma once
+
+#include <chrono>
+#include <cstddef>
+#include <cstdio>
+
+namespace snake {
+
+class Progress {
+public:
+    Progress(std::size_t total, std::size_t already_done, bool enabled);
+    /// One more run finished (failed: diverged or error).
+    void tick(bool failed);
+    /// Final line.
+    void finish();
+
+private:
+    void print(bool force);
+    std::size_t total_, base_, done_ = 0, failed_ = 0;
+    bool enabled_, tty_;
+    std::chrono::steady_clock::time_point start_, last_;
+};
+
+}  // namespace snake

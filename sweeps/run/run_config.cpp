@@ -1,0 +1,79 @@
+#include "sweeps/run/run_config.hpp"
+
+#include "engine/base/format.hpp"
+#include "sweeps/file/label_sweep.hpp"
+#include "sweeps/file/sweep_file.hpp"
+#include "sweeps/run/mpi_driver.hpp"
+#include "sweeps/studies/model_chaos.hpp"
+
+#include <cstdio>
+
+namespace snake {
+
+ConfigRun run_config(const SweepConfig& config, const SweepOptions& options, bool label) {
+    ConfigRun r;
+    MpiSession* mpi = current_mpi();
+    r.ranks = mpi && mpi->size() > 1;
+    r.worker = r.ranks && mpi->rank() != 0;
+    r.adaptive = config.adaptive_levels > 0;
+    if (r.ranks && r.adaptive) throw SweepError("an [adaptive] sweep runs in one process (with threads)");
+    if (r.adaptive) {
+        r.levels = run_adaptive(config, options);
+        r.sweep = r.levels.total;
+    } else {
+        r.sweep = r.ranks ? run_sweep_mpi(config, options, *mpi) : run_sweep(config, options);
+    }
+    if (label && !r.worker && !r.sweep.interrupted) {
+        label_sweep_file(options.output, cls::RobotThresholds{}, config.multivariate_labels);
+        r.labelled = true;
+    }
+    return r;
+}
+
+SweepPlan plan_sweep(const SweepConfig& c, const SweepOptions& o, int threads) {
+    SweepPlan p;
+    p.threads = threads;
+    p.ids = shard_runs(c.run_count(), o.shard_index, o.shard_count);
+    for (std::size_t id : p.ids) {
+        const SimSpec s = c.run_spec(id);
+        const double run_core = estimated_core_seconds(s);
+        p.core_seconds += run_core;
+        p.simulated += s.numerics.duration;
+        if (c.model_tests) {
+            const double m = model_chaos_simulated(s, c.model_options);
+            p.model_simulated += m;
+            p.core_seconds += run_core * m / s.numerics.duration;  // the same train, m seconds more
+        }
+    }
+    return p;
+}
+
+
+std::string to_text(const SweepPlan& p, const SweepConfig& c, const SweepOptions& o) {
+    std::string t = "config        " + c.path + " (hash " + c.hash_hex() + ")" + (c.name.empty() ? "" : ": ") + c.name + "\n";
+    t += strprintf("runs          %zu", c.run_count());
+    if (o.shard_count > 1) t += strprintf(" (shard %d/%d: %zu)", o.shard_index, o.shard_count, p.ids.size());
+    std::string axes;
+    for (const Axis& a : c.axes) {
+        std::string n;
+        for (const auto& name : a.names) n += (n.empty() ? "" : "+") + name;
+        axes += (axes.empty() ? "" : " x ") + n + "(" + std::to_string(a.size()) + ")";
+    }
+    t += "\naxes          " + (axes.empty() ? std::string("(none: one run)") : axes) + "\n";
+    t += strprintf("simulated     %.0f s in all\n", p.simulated);
+    if (c.model_tests) t += strprintf("model tests   at most %.0f s more ([classify] model_tests)\n", p.model_simulated);
+    t += strprintf("estimate      %.0f core-seconds, about %.1f min on %d thread%s\n", p.core_seconds,
+                p.core_seconds / p.threads / 60, p.threads, p.threads == 1 ? "" : "s");
+    t += strprintf("\n%8s", "run_id");
+    for (const auto& n : c.swept()) t += strprintf(" %14s", n.c_str());
+    t += "\n";
+    for (std::size_t i = 0; i < p.ids.size() && i < 10; ++i) {
+        t += strprintf("%8zu", p.ids[i]);
+        for (double v : c.swept_values(p.ids[i])) t += strprintf(" %14.6g", v);
+        t += "\n";
+    }
+    if (p.ids.size() > 10) t += strprintf("     ... (%zu more)\n", p.ids.size() - 10);
+    return t;
+}
+
+}  // namespace snake

@@ -1,0 +1,310 @@
+#include "sweeps/studies/critical_k.hpp"
+
+#include "engine/base/format.hpp"
+
+#include "engine/parameters.hpp"
+#include "engine/simulation.hpp"
+
+#include "engine/base/thread_count.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace snake {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kSampleEvery = 0.01;  // s, omega is averaged over samples this far apart
+
+double param(const SimSpec& s, const char* name) { return used_value(*find_parameter(name), s); }
+
+SimSpec with_k(const SimSpec& base, double k) {
+    SimSpec s = base;
+    find_parameter("k")->set(s, k);
+    return s;
+}
+
+
+// One bisection round's points in (lo, hi]: a fixed three, so results do not depend on threads.
+std::vector<double> interior_points(double lo, double hi) {
+    return {lo + 0.25 * (hi - lo), lo + 0.5 * (hi - lo), lo + 0.75 * (hi - lo)};
+}
+
+// Narrows (lo, hi] to the first moving point among the evaluated ones (sorted by k).
+void narrow(double& lo, double& hi, const std::vector<std::pair<double, bool>>& evaluated) {
+    double below = lo;
+    for (const auto& [k, moves] : evaluated) {
+        if (moves) {
+            hi = k;
+            lo = below;
+            return;
+        }
+        below = k;
+    }
+    lo = below;  // none moved: k_c lies above the last point
+}
+
+struct Trial {
+    std::size_t case_index;
+    double k;
+    OmegaWindows omega;
+};
+
+// The points of case i in this round's trials, with whether the train moved at each (a
+// start trial: started; a continuation trial: holds its cycle).
+std::vector<std::pair<double, bool>> evaluated(const std::vector<Trial>& trials, std::size_t i, const KcCriterion& c,
+                                               bool start) {
+    std::vector<std::pair<double, bool>> ev;
+    for (const Trial& t : trials)
+        if (t.case_index == i) ev.emplace_back(t.k, start ? t.omega.started(c) : t.omega.holds(c));
+    return ev;
+}
+
+template <class Run>
+void run_parallel(std::vector<Trial>& trials, int threads, Run run) {
+    const auto n = static_cast<long long>(trials.size());
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long long i = 0; i < n; ++i) trials[static_cast<std::size_t>(i)].omega = run(trials[static_cast<std::size_t>(i)]);
+}
+
+void check(const std::vector<SimSpec>& cases, const KcOptions& o) {
+    if (!(o.k_lo >= 0 && o.k_hi > o.k_lo)) throw InvalidSpec("kc: the search interval needs 0 <= k_lo < k_hi");
+    if (!(o.tol > 0) || !(o.cycle_step > 0)) throw InvalidSpec("kc: tol and the continuation step must be > 0");
+    const KcCriterion& c = o.criterion;
+    if (!(c.window > 0 && c.trial >= 2 * c.window && c.settle >= 2 * c.window))
+        throw InvalidSpec("kc: the window must be > 0 and at most half a trial and half a settle");
+    if (!(c.horizon >= 0 && std::isfinite(c.horizon))) throw InvalidSpec("kc: the horizon must be >= 0 s");
+    if (!(c.hold >= 0 && c.hold <= 1)) throw InvalidSpec("kc: hold must be in [0, 1]");
+    for (const SimSpec& s : cases) {
+        for (const CarList& l : s.per_car)
+            if (l.field == "k" || l.field == "a")
+                throw InvalidSpec("kc: car_" + l.field + " is not allowed (k is searched, a is one value for every wheel)");
+        const auto errors = with_k(s, o.k_hi).validate();
+        if (!errors.empty()) throw InvalidSpec("kc: " + errors.front().text());
+    }
+}
+
+// k_c(start) of every case, rounds of independent runs from rest.
+void find_start(const std::vector<SimSpec>& cases, const KcOptions& o, int threads, std::vector<KcResult>& out) {
+    const KcCriterion& c = o.criterion;
+    std::vector<double> lo(cases.size(), o.k_lo), hi(cases.size(), o.k_hi);
+    std::vector<bool> active(cases.size(), true);
+    auto run = [&](const Trial& t) {
+        Simulation sim(with_k(cases[t.case_index], t.k));
+        return mean_abs_omega_ahead(sim, c.trial, c.window);
+    };
+    for (int round = 0;; ++round) {
+        std::vector<Trial> trials;
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            if (!active[i]) continue;
+            std::vector<double> ks = interior_points(lo[i], hi[i]);
+            if (round == 0) {  // the ends too: is there a k_c in the interval at all?
+                ks.insert(ks.begin(), lo[i]);
+                ks.push_back(hi[i]);
+            }
+            for (double k : ks) trials.push_back({i, k, {}});
+        }
+        if (trials.empty()) break;
+        run_parallel(trials, threads, run);
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            if (!active[i]) continue;
+            std::vector<std::pair<double, bool>> ev = evaluated(trials, i, c, true);
+            KcBracket& b = out[i].start;
+            b.trials += static_cast<int>(ev.size());
+            b.simulated += c.trial * static_cast<double>(ev.size());
+            if (round == 0 && ev.front().second) {
+                b.note = "moving already at k_lo = " + std::to_string(o.k_lo);
+                active[i] = false;
+                continue;
+            }
+            if (round == 0 && !ev.back().second) {
+                b.note = "not moving up to k_hi = " + std::to_string(o.k_hi);
+                active[i] = false;
+                continue;
+            }
+            if (round == 0) ev.erase(ev.begin());  // lo is known not to move
+            narrow(lo[i], hi[i], ev);
+            if (hi[i] - lo[i] <= o.tol) active[i] = false;
+        }
+    }
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+        KcBracket& b = out[i].start;
+        b.below = b.found() ? lo[i] : kNaN;
+        b.above = b.found() ? hi[i] : kNaN;
+    }
+}
+
+// The continuation of one case: from a moving start at k0, down by `step` until the train
+// stops. Returns the ks at which it still moved, after k0 (the schedule to replay).
+std::vector<double> descend(const SimSpec& spec, double k0, const KcOptions& o, KcBracket& b) {
+    const KcCriterion& c = o.criterion;
+    const double a = param(spec, "a");
+    Simulation sim(with_k(spec, k0));
+    mean_abs_omega_ahead(sim, c.trial, c.window);  // moves: k0 is k_c(start)'s upper end
+    b.simulated += c.trial;
+    std::vector<double> schedule;
+    double k = k0;
+    for (int i = 1;; ++i) {
+        const double next = k0 - i * o.cycle_step;
+        if (next < o.k_lo) {
+            b.note = "still moving at k_lo = " + std::to_string(o.k_lo);
+            break;
+        }
+        sim.set_drive(next, a);
+        const OmegaWindows m = mean_abs_omega_ahead(sim, c.settle, c.window);
+        ++b.trials;
+        b.simulated += c.settle;
+        if (!m.holds(c)) {
+            b.below = next;
+            b.above = k;
+            break;
+        }
+        schedule.push_back(next);
+        k = next;
+    }
+    return schedule;
+}
+
+// The state at the end of the last moving value of the continuation (bit-identical replay).
+std::unique_ptr<Simulation> replay(const SimSpec& spec, double k0, const std::vector<double>& schedule,
+                                   const KcCriterion& c) {
+    auto sim = std::make_unique<Simulation>(with_k(spec, k0));
+    mean_abs_omega_ahead(*sim, c.trial, c.window);
+    for (double k : schedule) {
+        sim->set_drive(k, param(spec, "a"));
+        mean_abs_omega_ahead(*sim, c.settle, c.window);
+    }
+    return sim;
+}
+
+void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threads, std::vector<KcResult>& out) {
+    const KcCriterion& c = o.criterion;
+    const auto n = static_cast<long long>(cases.size());
+    std::vector<std::unique_ptr<Simulation>> base(cases.size());
+    std::vector<double> base_time(cases.size(), 0);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (long long ii = 0; ii < n; ++ii) {
+        const auto i = static_cast<std::size_t>(ii);
+        KcBracket& b = out[i].cycle;
+        if (!out[i].start.found()) {
+            b.note = "no k_c(start) to continue from";
+            continue;
+        }
+        const double k0 = out[i].start.above;
+        const std::vector<double> schedule = descend(cases[i], k0, o, b);
+        if (!b.found()) continue;
+        base[i] = replay(cases[i], k0, schedule, c);
+        base_time[i] = base[i]->time();
+        b.simulated += base_time[i];
+    }
+    std::vector<bool> active(cases.size());
+    for (std::size_t i = 0; i < cases.size(); ++i) active[i] = out[i].cycle.found() && out[i].cycle.above - out[i].cycle.below > o.tol;
+    auto run = [&](const Trial& t) {
+        std::unique_ptr<Simulation> sim = base[t.case_index]->clone();
+        sim->set_drive(t.k, param(cases[t.case_index], "a"));
+        return mean_abs_omega_ahead(*sim, c.settle, c.window);
+    };
+    for (;;) {
+        std::vector<Trial> trials;
+        for (std::size_t i = 0; i < cases.size(); ++i)
+            if (active[i])
+                for (double k : interior_points(out[i].cycle.below, out[i].cycle.above)) trials.push_back({i, k, {}});
+        if (trials.empty()) break;
+        run_parallel(trials, threads, run);
+        for (std::size_t i = 0; i < cases.size(); ++i) {
+            if (!active[i]) continue;
+            std::vector<std::pair<double, bool>> ev = evaluated(trials, i, c, false);
+            KcBracket& b = out[i].cycle;
+            b.trials += static_cast<int>(ev.size());
+            b.simulated += (base_time[i] + c.settle) * static_cast<double>(ev.size());
+            narrow(b.below, b.above, ev);
+            if (b.above - b.below <= o.tol) active[i] = false;
+        }
+    }
+    for (KcResult& r : out)
+        if (!r.cycle.found()) r.cycle.below = r.cycle.above = kNaN;
+}
+
+}  // namespace
+
+double OmegaWindows::extrapolated(double ahead, double window) const {
+    if (!(last > 0) || !(previous > 0) || last >= previous) return last;  // NaN stays NaN
+    return last * std::pow(last / previous, ahead / window);
+}
+
+OmegaWindows mean_abs_omega_ahead(Simulation& sim, double seconds, double window) {
+    const double dt = sim.spec().numerics.dt;
+    const long long total = std::llround(seconds / dt), w = std::min(total / 2, std::llround(window / dt));
+    const long long every = std::max(1LL, std::llround(kSampleEvery / dt));
+    for (long long i = 0; i < total - 2 * w; ++i) sim.step();
+    double sum[2] = {0, 0};
+    long long samples[2] = {0, 0};
+    for (long long i = 0; i < 2 * w; ++i) {
+        sim.step();
+        if ((i + 1) % every != 0) continue;
+        const int which = i < w ? 0 : 1;
+        for (int k = 0; k < sim.wheels(); ++k) sum[which] += std::fabs(sim.wheel(k).omega);
+        samples[which] += sim.wheels();
+    }
+    sim.advance(0);  // the health check that advance() does after its steps
+    if (sim.status() != RunStatus::ok) return {kNaN, kNaN};  // diverged: neither moving nor at rest
+    auto mean = [&](int j) { return samples[j] > 0 ? sum[j] / static_cast<double>(samples[j]) : 0.0; };
+    return {mean(0), mean(1)};
+}
+
+std::vector<KcResult> find_kc(const std::vector<SimSpec>& cases, const KcOptions& options) {
+    check(cases, options);
+    const int threads = thread_count(options.threads);
+    std::vector<KcResult> out(cases.size());
+    find_start(cases, options, threads, out);
+    if (options.cycle) {
+        find_cycle(cases, options, threads, out);
+    } else {
+        for (KcResult& r : out) r.cycle = KcBracket{kNaN, kNaN, 0, 0, "not searched"};
+    }
+    return out;
+}
+
+std::string to_json(const KcBracket& b) {
+    return "{\"value\": " + json_number(b.found() ? b.value() : NAN) + ", \"below\": " + json_number(b.below) +
+           ", \"above\": " + json_number(b.above) + ", \"trials\": " + std::to_string(b.trials) +
+           ", \"simulated_s\": " + json_number(b.simulated) +
+           ", \"note\": " + (b.found() ? std::string("null") : json_string(b.note)) + "}";
+}
+
+std::string to_text(const KcBracket& b) {
+    if (!b.found()) return "not found: " + b.note;
+    return strprintf("%.4f in (%s, %s]", b.value(), exact(b.below).c_str(), exact(b.above).c_str());
+}
+
+std::string criterion_json(const KcOptions& o) {
+    const KcCriterion& c = o.criterion;
+    return "{\"moving_omega\": " + exact(c.moving_omega) + ", \"horizon_s\": " + exact(c.horizon) + ", \"hold\": " +
+           exact(c.hold) + ", \"window_s\": " + exact(c.window) + ", \"trial_s\": " + exact(c.trial) +
+           ", \"settle_s\": " + exact(c.settle) + ", \"cycle_step\": " + exact(o.cycle_step) + ", \"tol\": " +
+           exact(o.tol) + "}";
+}
+
+std::string criterion_text(const KcOptions& o) {
+    const KcCriterion& c = o.criterion;
+    return "moving: mean |omega| of all wheels over the last " + exact(c.window) + " s above " + exact(c.moving_omega) +
+           " rad/s; from rest: still above it " + exact(c.horizon) + " s later at its trend from the " + exact(c.window) +
+           " s before; continuation: at least " + exact(c.hold) + " of the " + exact(c.window) + " s before";
+}
+
+std::string to_text(const KcResult& r, const KcOptions& o) {
+    return strprintf("  k_c(start)  %s   (runs from rest, %d trials of %s s)\n", to_text(r.start).c_str(), r.start.trials,
+                     exact(o.criterion.trial).c_str()) +
+           strprintf("  k_c(cycle)  %s   (continuation down in steps of %s N, %s s each, then bisection; %d trials)\n",
+                     to_text(r.cycle).c_str(), exact(o.cycle_step).c_str(), exact(o.criterion.settle).c_str(), r.cycle.trials);
+}
+
+std::string tsv_columns(const KcResult& r) {
+    return json_number(r.start.below) + "\t" + json_number(r.start.above) + "\t" + json_number(r.cycle.below) + "\t" +
+           json_number(r.cycle.above) + "\t" + std::to_string(r.start.trials) + "\t" + std::to_string(r.cycle.trials);
+}
+
+}  // namespace snake

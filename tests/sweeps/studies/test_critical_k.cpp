@@ -1,0 +1,147 @@
+// k_c(start) and k_c(cycle): brackets that the runs at their ends confirm, the same result on
+// any number of threads, and the slow-labelled regression of k_c for 5 cars on flat ground.
+#include "sweeps/studies/critical_k.hpp"
+
+#include "engine/parameters.hpp"
+#include "engine/simulation.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using namespace snake;
+
+namespace {
+
+SimSpec one_car() {
+    SimSpec s;
+    find_parameter("cars")->set(s, 1);
+    find_parameter("a")->set(s, 1);
+    return s;
+}
+
+KcOptions quick() {
+    KcOptions o;
+    o.k_lo = 0;
+    o.k_hi = 1;
+    o.tol = 0.02;
+    o.cycle_step = 0.05;
+    o.criterion.trial = 20;
+    o.criterion.settle = 16;
+    o.criterion.window = 8;
+    return o;
+}
+
+OmegaWindows from_rest(const SimSpec& base, double k, const KcCriterion& c) {
+    SimSpec s = base;
+    find_parameter("k")->set(s, k);
+    Simulation sim(s);
+    return mean_abs_omega_ahead(sim, c.trial, c.window);
+}
+
+}  // namespace
+
+TEST_CASE("moving from rest: above the threshold now and at its trend a horizon later and in a continuation held", "[kc]") {
+    const KcCriterion c;  // 2 rad/s, 20 s windows, 60 s horizon: three windows ahead, hold 0.9
+    // settling from a fast start onto a slower cycle (5 cars, a = 0.75, k = 2: 35.0 -> 31.2)
+    const OmegaWindows settling{35.0, 31.2};
+    CHECK(settling.extrapolated(60, 20) == Approx(31.2 * std::pow(31.2 / 35.0, 3)));
+    CHECK(settling.started(c));
+    CHECK_FALSE(settling.holds(c));                   // 0.89 of the window before
+    CHECK(OmegaWindows{20.0, 31.2}.extrapolated(60, 20) == 31.2);  // rising: taken as flat
+    CHECK(OmegaWindows{20.0, 31.2}.started(c));
+    CHECK(OmegaWindows{20.0, 31.2}.holds(c));
+    CHECK_FALSE(OmegaWindows{30.0, 6.0}.started(c));  // coasting to rest (a fifth per window)
+    CHECK_FALSE(OmegaWindows{3.0, 1.9}.started(c));   // below the threshold already
+    CHECK_FALSE(OmegaWindows{3.0, 1.9}.holds(c));
+    CHECK(OmegaWindows{2.25, 2.2}.started(c));        // 2.2 (2.2 / 2.25)^3 = 2.06
+    CHECK_FALSE(OmegaWindows{2.4, 2.2}.started(c));   // 1.69
+    CHECK(OmegaWindows{12.0, 11.0}.holds(c));         // a slow decay holds over one window
+    const double nan = std::nan("");
+    CHECK_FALSE(OmegaWindows{nan, nan}.started(c));   // diverged
+    CHECK_FALSE(OmegaWindows{nan, nan}.holds(c));
+    KcCriterion no_horizon = c;
+    no_horizon.horizon = 0;
+    CHECK(OmegaWindows{30.0, 6.0}.started(no_horizon));  // only the level counts
+}
+
+TEST_CASE("k_c(start) of one car is bracketed to the tolerance and confirmed by runs from rest at both ends", "[kc]") {
+    const KcOptions o = quick();
+    const auto r = find_kc({one_car()}, o);
+    REQUIRE(r.size() == 1);
+    const KcBracket& s = r[0].start;
+    INFO(s.note);
+    REQUIRE(s.found());
+    CHECK(s.below < s.above);
+    CHECK(s.above - s.below <= o.tol + 1e-12);
+    // Pinned (snakesweep kc --cars 1 --a 1 --k-hi 1 --tol 0.02 --trial 20 --settle 16 --window 8
+    // --step 0.05 gave start (0.34375, 0.359375], cycle (0.121875, 0.134375]): a change of the
+    // engine that moves k_c by more than the tolerance fails here.
+    CHECK(s.value() == Approx(0.3516).margin(0.02));
+    CHECK(from_rest(one_car(), s.above, o.criterion).started(o.criterion));
+    CHECK_FALSE(from_rest(one_car(), s.below, o.criterion).started(o.criterion));
+    // The moving train keeps its limit cycle below where it can start: hysteresis.
+    const KcBracket& c = r[0].cycle;
+    INFO(c.note);
+    REQUIRE(c.found());
+    CHECK(c.above - c.below <= o.tol + 1e-12);
+    CHECK(c.above <= s.above);
+    CHECK(c.value() == Approx(0.1281).margin(0.03));
+    CHECK(c.trials > 0);
+    CHECK(c.simulated > o.criterion.trial);
+}
+
+TEST_CASE("k_c does not depend on the number of threads and runs several cases at once", "[kc]") {
+    KcOptions o = quick();
+    o.cycle = false;
+    SimSpec two = one_car();
+    find_parameter("cars")->set(two, 2);
+    o.threads = 1;
+    const auto a = find_kc({one_car(), two}, o);
+    o.threads = 2;
+    const auto b = find_kc({one_car(), two}, o);
+    REQUIRE(a.size() == 2);
+    for (std::size_t i = 0; i < 2; ++i) {
+        INFO("case " << i);
+        CHECK(a[i].start.below == b[i].start.below);
+        CHECK(a[i].start.above == b[i].start.above);
+        CHECK(a[i].start.trials == b[i].start.trials);
+        CHECK_FALSE(a[i].cycle.found());
+    }
+}
+
+TEST_CASE("k_c refuses bad options and per-car k or a and says when the interval holds no k_c", "[kc]") {
+    KcOptions o = quick();
+    o.k_lo = 1;
+    o.k_hi = 0.5;
+    CHECK_THROWS_AS(find_kc({one_car()}, o), InvalidSpec);
+    o = quick();
+    o.criterion.window = 12;  // more than half the 20 s trial
+    CHECK_THROWS_WITH(find_kc({one_car()}, o), Catch::Contains("window"));
+    SimSpec per_car = one_car();
+    per_car.per_car.push_back({"k", {1.0}});
+    CHECK_THROWS_WITH(find_kc({per_car}, quick()), Catch::Contains("car_k"));
+    o = quick();
+    o.k_hi = 0.1;  // below k_c(start)
+    o.cycle = false;
+    const auto r = find_kc({one_car()}, o);
+    CHECK_FALSE(r[0].start.found());
+    CHECK_THAT(r[0].start.note, Catch::Contains("not moving up to k_hi"));
+    CHECK(std::isnan(r[0].start.below));
+}
+
+TEST_CASE("k_c of 5 cars on flat ground with a = 1 stays where snakesweep measured it", "[kc][slow]") {
+    // snakesweep kc --cars 5 --a 1 --json (the default criterion: 120 s trials from rest, a
+    // continuation in steps of 0.02 N of 60 s each, 20 s windows, 60 s horizon from rest, hold 0.9 in the continuation, tol 0.005) gave
+    // start (0.3359375, 0.337890625] and cycle (0.102890625, 0.107890625] (5 min on 2 cores;
+    // before the friction rows saw the step's torques: start 0.3896, cycle 0.1031).
+    SimSpec five;
+    find_parameter("cars")->set(five, 5);
+    find_parameter("a")->set(five, 1);
+    const auto r = find_kc({five}, KcOptions{});
+    INFO(r[0].start.note << " / " << r[0].cycle.note);
+    REQUIRE(r[0].start.found());
+    REQUIRE(r[0].cycle.found());
+    CHECK(r[0].start.value() == Approx(0.3369).margin(0.01));
+    CHECK(r[0].cycle.value() == Approx(0.1054).margin(0.01));
+}
