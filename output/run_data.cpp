@@ -41,7 +41,7 @@ std::string stored_data_hash(const std::vector<Array>& arrays) {
 }
 
 std::string attr_json(const AttrValue& v) {
-    if (const double* d = std::get_if<double>(&v)) return std::isfinite(*d) ? exact(*d) : "null";
+    if (const double* d = std::get_if<double>(&v)) return json_number(*d);
     if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
     return json_string(std::get<std::string>(v));
 }
@@ -62,6 +62,38 @@ std::string string_attr(const Attrs& attrs, const std::string& key) {
 bool file_exists(const std::string& path) {
     struct stat st;
     return ::stat(path.c_str(), &st) == 0;
+}
+
+std::string attr_csv(const AttrValue& v) {
+    if (const double* d = std::get_if<double>(&v)) return exact(*d);
+    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
+    const std::string& s = std::get<std::string>(v);
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
+std::string summary_csv(const std::vector<Column>& columns, const std::vector<Row>& rows) {
+    std::string t;
+    for (std::size_t c = 0; c < columns.size(); ++c) t += (c ? "," : "") + attr_csv(std::string(columns[c].name));
+    t += "\n";
+    for (const Row& r : rows) {
+        for (std::size_t c = 0; c < r.size(); ++c) t += (c ? "," : "") + attr_csv(r[c]);
+        t += "\n";
+    }
+    return t;
+}
+
+std::string summary_json(const std::vector<Column>& columns, const std::vector<Row>& rows) {
+    std::string t = "[";
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        t += r ? ",\n {" : "\n {";
+        for (std::size_t c = 0; c < columns.size() && c < rows[r].size(); ++c)
+            t += (c ? ", " : "") + attr_json(std::string(columns[c].name)) + ": " + attr_json(rows[r][c]);
+        t += "}";
+    }
+    return t + "\n]\n";
 }
 
 }  // namespace snake::out

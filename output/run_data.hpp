@@ -61,6 +61,13 @@ std::string string_attr(const Attrs& attrs, const std::string& key);
 /// An attribute or summary cell as JSON: a number (the shortest text that reads back the same;
 /// null for NaN and infinities, which JSON lacks), an integer, or a quoted string.
 std::string attr_json(const AttrValue& v);
+/// An attribute or summary cell as a CSV cell: a number as exact() writes it (nan, inf as
+/// such), an integer, or a string (quoted, its quotes doubled, when it holds , " or a newline).
+std::string attr_csv(const AttrValue& v);
+/// A summary table as CSV (a header of the column names, one line per row) and as JSON (an
+/// array with one object per row).
+std::string summary_csv(const std::vector<Column>& columns, const std::vector<Row>& rows);
+std::string summary_json(const std::vector<Column>& columns, const std::vector<Row>& rows);
 /// The number attribute `key` (a float or an integer), or `fallback` if it is missing or a string.
 double number_attr(const Attrs& attrs, const std::string& key, double fallback);
 

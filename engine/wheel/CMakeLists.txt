@@ -7,6 +7,7 @@ add_library(snake_wheel
   bifurcations.cpp
   cycles.cpp
   diagram.cpp
+  report.cpp
 )
 target_include_directories(snake_wheel PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snake_wheel PUBLIC snake_base Eigen3::Eigen Boost::headers)

@@ -1,11 +1,9 @@
 // snakesweep export OUT.h5 [--csv | --json] [-o FILE]: the summary table as CSV or JSON.
-#include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
 #include "output/output_file.hpp"
 #include "sweeps/file/sweep_file.hpp"
 #include "sweeps/cli/commands.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -18,15 +16,6 @@ struct ExportArgs {
     bool csv = false, json = false;
 };
 
-std::string csv_cell(const out::AttrValue& v) {
-    if (const double* d = std::get_if<double>(&v)) return exact(*d);
-    if (const std::int64_t* i = std::get_if<std::int64_t>(&v)) return std::to_string(*i);
-    const std::string& s = std::get<std::string>(v);
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
 }  // namespace
 
 CommandRunner add_export_command(CLI::App& app) {
@@ -44,24 +33,9 @@ CommandRunner add_export_command(CLI::App& app) {
         const out::H5File f = open_sweep_file(args->input, false);
         const auto cols = f.summary_columns();
         const auto rows = f.read_summary();
-        std::ostream& os = file ? file->stream() : std::cout;
-        if (args->json) {
-            os << "[";
-            for (std::size_t r = 0; r < rows.size(); ++r) {
-                os << (r ? ",\n " : "\n ") << "{";
-                for (std::size_t c = 0; c < cols.size(); ++c)
-                    os << (c ? ", " : "") << out::attr_json(std::string(cols[c].name)) << ": " << out::attr_json(rows[r][c]);
-                os << "}";
-            }
-            os << "\n]\n";
-        } else {
-            for (std::size_t c = 0; c < cols.size(); ++c) os << (c ? "," : "") << csv_cell(cols[c].name);
-            os << "\n";
-            for (const auto& r : rows) {
-                for (std::size_t c = 0; c < r.size(); ++c) os << (c ? "," : "") << csv_cell(r[c]);
-                os << "\n";
-            }
-        }
+        const std::string text = args->json ? out::summary_json(cols, rows) : out::summary_csv(cols, rows);
+        if (file) file->stream() << text;
+        else std::cout << text;
         if (file) file->commit();  // standard output: checked in main (out::finish_stdout)
         return 0;
     };

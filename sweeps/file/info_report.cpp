@@ -1,0 +1,101 @@
+#include "sweeps/file/info_report.hpp"
+
+#include "engine/base/format.hpp"
+
+namespace snake {
+
+namespace {
+
+std::string counts_text(const std::vector<std::pair<std::string, std::size_t>>& counts) {
+    std::string s;
+    for (const auto& [name, n] : counts) s += (s.empty() ? "" : ", ") + name + " " + std::to_string(n);
+    return s.empty() ? "none" : s;
+}
+
+std::string size_text(std::uintmax_t bytes) {
+    char buf[32];
+    if (bytes < 10000) std::snprintf(buf, sizeof buf, "%ju bytes", bytes);
+    else if (bytes < 10000000) std::snprintf(buf, sizeof buf, "%.1f kB", static_cast<double>(bytes) / 1e3);
+    else std::snprintf(buf, sizeof buf, "%.1f MB", static_cast<double>(bytes) / 1e6);
+    return buf;
+}
+
+std::string range_text(const SweepInfo::Range& r) {
+    std::string s = r.name + " " + exact(r.min);
+    if (r.values > 1) s += ".." + exact(r.max);
+    if (!r.units.empty()) s += " " + r.units;
+    return s + " (" + std::to_string(r.values) + (r.values == 1 ? " value)" : " values)");
+}
+
+/// What --resume would still do, or "" for a complete file.
+std::string resume_text(const SweepInfo& i) {
+    if (i.complete || i.shard_runs <= 0) return "";
+    if (i.adaptive_levels > 0)
+        return "--resume continues the adaptive refinement (" + std::to_string(i.finished) + " of at most " +
+               std::to_string(i.run_count) + " grid runs done)";
+    const std::int64_t left = i.shard_runs - static_cast<std::int64_t>(i.finished);
+    return "--resume would run the " + std::to_string(left > 0 ? left : 0) + " runs left of " +
+           std::to_string(i.shard_runs) + (i.shard_runs == i.run_count ? "" : " in this shard");
+}
+
+std::string ranges_json(const SweepInfo& i) {
+    std::string ranges = "[";
+    for (const SweepInfo::Range& r : i.ranges)
+        ranges += std::string(ranges.size() > 1 ? ", " : "") + "{\"name\": " + json_string(r.name) + ", \"units\": " +
+                  json_string(r.units) + ", \"min\": " + json_number(r.min) + ", \"max\": " + json_number(r.max) +
+                  ", \"values\": " + std::to_string(r.values) + "}";
+    return ranges + "]";
+}
+
+}  // namespace
+
+std::string to_json(const SweepInfo& i, const std::string& path, bool with_config) {
+    const std::string ranges = ranges_json(i);
+    return strprintf("{\"file\": %s, \"program\": %s, \"program_version\": %s, \"format_version\": %lld, "
+                "\"created\": %s, \"config_name\": %s, \"config_path\": %s, \"config_hash\": %s, "
+                "\"shard\": %s, \"swept\": %s, \"run_count\": %lld, \"finished\": %zu, \"complete\": %s, "
+                "\"adaptive_levels\": %lld, \"labelled\": %s, \"statuses\": %s, \"labels\": %s, "
+                "\"file_bytes\": %ju, \"shard_runs\": %lld, \"resume\": %s, \"ranges\": %s%s}\n",
+                json_string(path).c_str(), json_string(i.program).c_str(), json_string(i.program_version).c_str(),
+                static_cast<long long>(i.format_version), json_string(i.created).c_str(),
+                json_string(i.config_name).c_str(), json_string(i.config_path).c_str(), json_string(i.config_hash).c_str(),
+                json_string(i.shard).c_str(), json_string(i.swept).c_str(), static_cast<long long>(i.run_count),
+                i.finished, i.complete ? "true" : "false", static_cast<long long>(i.adaptive_levels),
+                i.labelled ? "true" : "false",
+                json_counts(i.statuses).c_str(), json_counts(i.labels).c_str(), i.file_bytes,
+                static_cast<long long>(i.shard_runs), json_string(resume_text(i)).c_str(), ranges.c_str(),
+                with_config ? (", \"config\": " + json_string(i.config)).c_str() : "");
+}
+
+std::string to_text(const SweepInfo& i, const std::string& path, bool with_config) {
+    std::string t;
+    const std::string of = i.run_count > 0 ? std::to_string(i.run_count) : std::string("?");
+    // Text from the file (names, the config) is printed terminal-safe: a crafted name
+    // cannot send escape sequences to the terminal.
+    const auto T = [](const std::string& text) { return terminal_text(text); };
+    t += strprintf("file      %s\n", T(path).c_str());
+    t += strprintf("program   %s %s, format %lld, created %s\n", T(i.program).c_str(), T(i.program_version).c_str(),
+                static_cast<long long>(i.format_version), T(i.created).c_str());
+    if (!i.config_hash.empty())
+        t += strprintf("config    %s%s%s, hash %s\n", T(i.config_name).c_str(), i.config_name.empty() ? "" : " ",
+                    T(i.config_name.empty() ? i.config_path : "(" + i.config_path + ")").c_str(),
+                    T(i.config_hash).c_str());
+    if (!i.swept.empty()) t += strprintf("swept     %s\n", T(i.swept).c_str());
+    for (std::size_t r = 0; r < i.ranges.size(); ++r)
+        t += strprintf("%s%s\n", r == 0 ? "ranges    " : "          ", T(range_text(i.ranges[r])).c_str());
+    if (!i.shard.empty()) t += strprintf("shard     %s\n", T(i.shard).c_str());
+    if (!i.merged_from.empty()) t += strprintf("merged    from %s\n", T(i.merged_from).c_str());
+    t += strprintf("runs      %zu finished of %s%s%s\n", i.finished, of.c_str(),
+                i.adaptive_levels > 0 ? " (an adaptive sweep: it runs a part of the grid)" : "",
+                i.complete ? ", complete" : ", not complete (--resume continues)");
+    t += strprintf("status    %s\n", T(counts_text(i.statuses)).c_str());
+    t += strprintf("labels    %s\n", i.labelled ? T(counts_text(i.labels)).c_str() : "not labelled (snakesweep classify)");
+    const std::string resume = resume_text(i);
+    if (!resume.empty()) t += strprintf("resume    %s\n", resume.c_str());
+    t += strprintf("size      %s\n", size_text(i.file_bytes).c_str());
+    if (with_config) t += strprintf("\n# config the file was made from\n%s%s", terminal_text(i.config, true).c_str(),
+                             i.config.empty() || i.config.back() == '\n' ? "" : "\n");
+    return t;
+}
+
+}  // namespace snake
