@@ -21,6 +21,10 @@
 // the 0-1 test and the surrogate test see the series as given.
 //
 // The labels of a robot run are classify/robot_labels.hpp.
+//
+// Errors: classify_series throws std::invalid_argument for a series it cannot classify (fewer
+// than 200 points, a value that is not finite, a constant series, dt not > 0, too few points
+// for the embedding chosen), with the reason; nothing else but std::bad_alloc.
 #pragma once
 
 #include "classify/global_model.hpp"

@@ -2,6 +2,9 @@
 // not thread-safe in FFTW, so plans are made and destroyed under one mutex; executing is), on
 // buffers of its own with FFTW's alignment, so the results do not depend on the thread or on
 // where the caller's arrays lie.
+//
+// Errors: std::invalid_argument for an empty series (or coefficients that do not fit the
+// samples asked for), std::bad_alloc when FFTW's buffers cannot be had.
 #pragma once
 
 #include <complex>

@@ -24,6 +24,10 @@
 // constant predictor above decides.
 // Exponent: the global model's where one is accepted, else classify/lyapunov.hpp's
 // divergence_exponent on the mixed embedding.
+//
+// Errors: classify_multivariate throws std::invalid_argument for columns it cannot use (none,
+// of different lengths, fewer than 200 points, a value not finite, a constant column, dt not
+// > 0, too few points for the embedding), with the reason; nothing else but std::bad_alloc.
 #pragma once
 
 #include "classify/classify.hpp"

@@ -10,6 +10,10 @@
 // The controller sees only its own wheel's angle and rate. A simulation owns its Bullet
 // world: simulations share nothing and run on any thread; the same spec gives bit-identical
 // results.
+//
+// Errors: the constructor throws InvalidSpec (below) listing every problem of the spec;
+// restore_state throws InvalidSpec for a state of another world; a simulation that diverges
+// does not throw: its status says so (run_record.hpp).
 #pragma once
 
 #include "engine/robot_spec.hpp"

@@ -1,7 +1,7 @@
 // The state of a running Simulation: everything its next step depends on, as plain numbers
 // (SI units, world frame) plus Bullet's contact caches (opaque). Simulation::save_state()
 // takes one; restore_state() puts it into any simulation built from the same spec, and that
-// simulation then continues bit for bit as the original would (tests/engine/test_state.cpp).
+// simulation then continues bit for bit as the original would (tests/engine/test_simulation_state.cpp).
 //
 // What "everything" is, and why it suffices:
 // - every dynamic body's pose and velocity, and the copies Bullet carries between steps

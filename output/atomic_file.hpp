@@ -15,6 +15,9 @@
 // one. A writer never waits for readers unless asked: commit(false) keeps its changes
 // pending (they go with the next commit) while a reader holds the file. One writer per
 // file is the caller's rule (sweeps/file/writer_lock.hpp).
+//
+// Errors: IoError (below) for every failed write, fsync or rename, naming the file and the
+// reason; the file is then as it was at the last commit.
 #pragma once
 
 #include <cstdint>

@@ -9,6 +9,11 @@
 // Every flush is one atomic, durable commit (output/h5_atomic_driver.hpp): a file killed at
 // any instant opens exactly as of its last flush. A run is written whole (its group, then its
 // summary row, then a flush); the summary is the list of finished runs.
+//
+// Errors: H5Error (below) for a file that is not what the caller's schema expects (damaged,
+// foreign, crafted: the object, what was expected and what was found), H5WriteError for a
+// failed write (a full disk); never a signal (the probe, h5_probe.hpp, reads a file's
+// metadata in a child first).
 #pragma once
 
 #include "output/run_data.hpp"

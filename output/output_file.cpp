@@ -214,17 +214,6 @@ void OutputDir::commit() {
     }
 }
 
-std::string write_text_file(const std::string& path, const std::string& text, const std::vector<std::string>& inputs) {
-    try {
-        OutputFile f(path, inputs);
-        f.stream() << text;
-        f.commit();
-    } catch (const std::exception& e) {  // OutputRefused, IoError
-        return e.what();
-    }
-    return {};
-}
-
 std::string finish_stdout() {
     errno = 0;
     std::cout.flush();  // synchronized with stdio: this flushes stdout, and may fail first

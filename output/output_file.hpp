@@ -14,7 +14,10 @@
 //   OutputDir      a directory likewise: a fresh private temporary directory (mkdtemp), which
 //                  replaces the output on commit; an existing output is replaced only if it
 //                  is empty or holds the writer's marker file (an earlier report).
-//   write_stdout_or_fail  standard output flushed and checked before exit.
+//   finish_stdout  standard output flushed and checked before exit.
+//
+// Errors: OutputRefused (an output that may not be written: bad input, nothing written) and
+// IoError (a write that failed: the output as it was before), as each function says.
 #pragma once
 
 #include "output/atomic_file.hpp"
@@ -90,9 +93,6 @@ private:
     bool committed_ = false;
 };
 
-/// An OutputFile in one call: `text` written whole to `path`, or nothing. Returns "" or why
-/// not (refused as an input or no file to write, or a write error).
-std::string write_text_file(const std::string& path, const std::string& text, const std::vector<std::string>& inputs);
 
 /// Writes all of `bytes` to `fd` (retrying short writes and EINTR); throws IoError naming `what`.
 void write_fully(int fd, const char* bytes, std::size_t n, const std::string& what);

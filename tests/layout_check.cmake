@@ -9,7 +9,9 @@
 #       studies < config < file < run < report < cli (studies/ knows no other room); no
 #       source lies directly in sweeps/;
 #   5. bench/ and the libraries include nothing from tests/;
-#   6. comments and docs cite no design document outside this repository.
+#   6. comments and docs cite no design document outside this repository;
+#   7. every public header says what its functions throw (a line "// Errors: ..." in its
+#      first comment; engine/detail/, output/h5_inspect.hpp and sweeps/cli/ are private).
 # Run: cmake -DROOT=<source dir> -P tests/layout_check.cmake
 set(errors "")
 file(GLOB_RECURSE sources RELATIVE ${ROOT}
@@ -66,6 +68,16 @@ foreach(f ${sources})
   endif()
   if(NOT f MATCHES "^tests/")
     forbid(${f} "#include \"tests/" "only tests include tests/")
+  endif()
+endforeach()
+
+foreach(f ${sources})
+  if(f MATCHES "\\.hpp$" AND f MATCHES "^(engine|classify|output|sweeps)/" AND
+     NOT f MATCHES "^(engine/detail/|sweeps/cli/|output/h5_inspect\\.hpp$)")
+    file(STRINGS ${ROOT}/${f} has_errors REGEX "^// Errors: ")
+    if(NOT has_errors)
+      set(errors "${errors}\n  ${f}: a public header without its '// Errors: ...' line (what its functions throw)")
+    endif()
   endif()
 endforeach()
 

@@ -1,6 +1,9 @@
 // Reads a sweep config from TOML (the format of sweeps/config/config.hpp, keys in docs/config.md)
 // and checks it: every key known, every value in range, per-car lists of the right length,
 // no field given two ways (fixed and swept, per car and fixed or swept), every run valid.
+//
+// Errors: ConfigError (config.hpp) for every problem of a config: the file, the line, the key
+// and what was expected; a text over the TOML limits (toml_limits.hpp) likewise.
 #pragma once
 
 #include "sweeps/config/config.hpp"

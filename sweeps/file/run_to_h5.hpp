@@ -1,5 +1,8 @@
 // Turns an engine run (SimSpec + RunRecord) into the output library's plain data:
 // the datasets of /runs/<id>/, their attributes, and the run's /summary row.
+//
+// Errors: out::H5WriteError / out::IoError for a failed write, OutputRefused for an output
+// that is an input; the conversions themselves throw nothing but std::bad_alloc.
 #pragma once
 
 #include "engine/robot_spec.hpp"

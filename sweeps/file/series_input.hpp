@@ -3,6 +3,9 @@
 // untrusted: a line is at most 1 MiB, a bad cell is quoted in at most 80 characters, values
 // must be finite and a time column increasing; an HDF5 dataset is read through the checked
 // reading layer (output/h5_file.hpp).
+//
+// Errors: SeriesInputError (below) for an input that is not a series (with the file, line or
+// column), out::H5Error for an HDF5 file or dataset that is not what is expected.
 #pragma once
 
 #include <istream>

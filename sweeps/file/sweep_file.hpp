@@ -5,6 +5,10 @@
 //   /summary          one row per finished run (run_to_h5.hpp's columns), then the label
 //                     columns that `classify` adds (label_columns())
 // plus the rules that keep it consistent: how a resumed file is checked, how shards are merged.
+//
+// Errors: SweepError (below; its status 2 for bad input, 1 for a failure while running) for a
+// file that cannot be resumed or merged, out::H5Error for a damaged or foreign file,
+// out::H5WriteError for a failed write.
 #pragma once
 
 #include "output/h5_file.hpp"

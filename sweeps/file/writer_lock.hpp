@@ -2,6 +2,9 @@
 // when the holder dies, so a killed writer leaves no stale lock), taken before the file is
 // touched and held for the writer's whole life. A second writer (run, --resume, --force,
 // classify, merge into it) is refused with the holder's pid.
+//
+// Errors: SweepError when the file is being written by another process, or the lock file is
+// not one of snakesweep's (a symlink, a hard link, another kind of file) or cannot be made.
 #pragma once
 
 #include <string>

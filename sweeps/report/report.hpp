@@ -14,6 +14,9 @@
 // Written to DIR.partial and renamed when complete: a failed report leaves no half page
 // under DIR. An existing DIR is replaced only if it is empty or an earlier report (it has
 // the marker file .snakesweep-report); anything else is refused.
+//
+// Errors: OutputRefused for an output directory that may not be replaced, out::H5Error for an
+// input that is not a sweep file, out::IoError for a failed write (the output as it was).
 #pragma once
 
 #include <cstddef>

@@ -11,6 +11,9 @@
 // the file is a subset of the full sweep (comparable run by run), `--resume` completes
 // it (the levels follow from the labels of finished runs), and plot_phase_diagram.py fills
 // the cells not run from their corners.
+//
+// Errors: SweepError for a config that cannot be refined (not two axes, sharded) and what
+// run_sweep throws (driver.hpp).
 #pragma once
 
 #include "sweeps/config/config.hpp"

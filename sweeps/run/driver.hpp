@@ -7,6 +7,11 @@
 //   that finished, and `resume` completes it (checked by the config hash).
 // - When the sweep completes, /summary is sorted by run id, so the file's content does not
 //   depend on the number of threads or the order the runs finished in.
+//
+// Errors: run_sweep throws SweepError (status 2: an output that exists without --force or
+// --resume, a file of another config, a bad shard; status 1: a write error, after which
+// --resume completes the file), out::H5Error for a damaged file to resume. A run that
+// fails is recorded with its status, never thrown.
 #pragma once
 
 #include "sweeps/config/config.hpp"

@@ -1,5 +1,8 @@
 // One finished run of a sweep, ready for the writer: the run's datasets and attributes,
 // its summary row. Also its wire format, for sending it between MPI ranks.
+//
+// Errors: the message decoder throws std::runtime_error for a malformed message (an MPI
+// transfer gone wrong); making a finished run throws what the simulation throws.
 #pragma once
 
 #include "output/run_data.hpp"

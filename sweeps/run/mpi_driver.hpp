@@ -2,6 +2,8 @@
 // coordinates and writes, ranks 1..N-1 simulate and ask for more when done; the file
 // equals a one-process sweep. Without OpenMPI at build time a stub reports that MPI is
 // missing (and refuses to run under mpirun, where N processes would write one file).
+//
+// Errors: as run_sweep (driver.hpp), thrown on rank 0; the workers end when rank 0 does.
 #pragma once
 
 #include "sweeps/run/driver.hpp"

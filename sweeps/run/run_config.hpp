@@ -1,6 +1,8 @@
 // A sweep config run as `snakesweep run` runs it: the driver chosen by the config and the
 // process (adaptive, MPI ranks or OpenMP threads), then the file labelled; and its plan
 // (`--dry-run`): the runs and the cost estimate.
+//
+// Errors: as run_config's comment says (SweepError, out::H5Error, write errors).
 #pragma once
 
 #include "sweeps/config/config.hpp"

@@ -1,5 +1,8 @@
 // The one writer of a sweep file: opens (or resumes) it, knows which runs are still to do,
 // writes each finished run whole (group, summary row, flush), and completes the file.
+//
+// Errors: SweepError (an output that exists, a summary of other columns; a write error with
+// status 1), out::H5WriteError for a failed write.
 #pragma once
 
 #include "output/h5_file.hpp"

@@ -2,6 +2,10 @@
 // from each value to the next (no restart), the steady motion measured at each value; there
 // and back, to show first-order transitions and their hysteresis (the paper's velocity
 // profile on slopes: a = 1, k = 2.0, 1.2, 0.2).
+//
+// Errors: run_continuations throws InvalidSpec for a spec or a ramp that does not validate
+// (ContinuationSpec::validate, SimSpec::validate, car_k or car_a lists); a case that
+// diverges is marked in its points, not thrown.
 #pragma once
 
 #include "engine/robot_spec.hpp"

@@ -71,13 +71,7 @@ void run_parallel(std::vector<Trial>& trials, int threads, Run run) {
 }
 
 void check(const std::vector<SimSpec>& cases, const KcOptions& o) {
-    if (!(o.k_lo >= 0 && o.k_hi > o.k_lo)) throw InvalidSpec("kc: the search interval needs 0 <= k_lo < k_hi");
-    if (!(o.tol > 0) || !(o.cycle_step > 0)) throw InvalidSpec("kc: tol and the continuation step must be > 0");
-    const KcCriterion& c = o.criterion;
-    if (!(c.window > 0 && c.trial >= 2 * c.window && c.settle >= 2 * c.window))
-        throw InvalidSpec("kc: the window must be > 0 and at most half a trial and half a settle");
-    if (!(c.horizon >= 0 && std::isfinite(c.horizon))) throw InvalidSpec("kc: the horizon must be >= 0 s");
-    if (!(c.hold >= 0 && c.hold <= 1)) throw InvalidSpec("kc: hold must be in [0, 1]");
+    if (const auto errors = o.validate(); !errors.empty()) throw InvalidSpec("kc: " + errors.front().text());
     for (const SimSpec& s : cases) {
         for (const CarList& l : s.per_car)
             if (l.field == "k" || l.field == "a")
@@ -266,6 +260,21 @@ std::vector<KcResult> find_kc(const std::vector<SimSpec>& cases, const KcOptions
         for (KcResult& r : out) r.cycle = KcBracket{kNaN, kNaN, 0, 0, "not searched"};
     }
     return out;
+}
+
+std::vector<SpecError> KcOptions::validate() const {
+    std::vector<SpecError> e;
+    if (!(k_lo >= 0 && k_hi > k_lo && std::isfinite(k_hi))) e.push_back({"k_lo", "the search interval needs 0 <= k_lo < k_hi"});
+    if (!(tol > 0) || !std::isfinite(tol)) e.push_back({"tol", "must be > 0"});
+    if (!(cycle_step > 0) || !std::isfinite(cycle_step)) e.push_back({"cycle_step", "must be > 0"});
+    const KcCriterion& c = criterion;
+    if (!(c.window > 0 && c.trial >= 2 * c.window && c.settle >= 2 * c.window && std::isfinite(c.trial) &&
+          std::isfinite(c.settle)))
+        e.push_back({"window", "must be > 0 and at most half a trial and half a settle"});
+    if (!(c.horizon >= 0 && std::isfinite(c.horizon))) e.push_back({"horizon", "must be >= 0 s"});
+    if (!(c.hold >= 0 && c.hold <= 1)) e.push_back({"hold", "must be in [0, 1]"});
+    if (!(c.moving_omega > 0) || !std::isfinite(c.moving_omega)) e.push_back({"moving_omega", "must be > 0 rad/s"});
+    return e;
 }
 
 std::string to_json(const KcBracket& b) {

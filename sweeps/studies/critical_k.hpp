@@ -21,6 +21,10 @@
 //   holds over whole windows counts as a limit cycle; a longer settle checks it.
 // Results do not depend on the number of threads: every round evaluates the same points (a
 // fixed three per interval), in parallel across cases and points.
+//
+// Errors: find_kc throws InvalidSpec for options that do not validate (KcOptions::validate)
+// or a case that does not (SimSpec::validate, car_k or car_a lists); a value not found is a
+// bracket with its note, not an error.
 #pragma once
 
 #include "engine/robot_spec.hpp"
@@ -61,6 +65,10 @@ struct KcOptions {
     bool cycle = true;          ///< also k_c(cycle) (the continuation)
     int threads = 0;            ///< 0: all cores
     KcCriterion criterion;
+
+    /// Every rule the options obey: each problem with the option it concerns ("k_lo", "tol",
+    /// "window", ...). find_kc refuses options with problems (InvalidSpec).
+    std::vector<SpecError> validate() const;
 };
 
 /// One critical value: k_c in (below, above]; NaN bounds when not found (see note).

@@ -8,6 +8,10 @@
 // cross-distance pairs then start from where the reference is, `spacing` apart, each
 // evolved over a horizon set by the exponent (horizon_for: 2 ln(1/delta_min)/lambda, within
 // [min_horizon, max_horizon]).
+//
+// Errors: model_chaos_tests throws InvalidSpec for options that do not validate
+// (ModelChaosOptions::validate) or a bad spec; a system that fails is the verdict
+// `undetermined`, not an error.
 #pragma once
 
 #include "classify/benettin.hpp"

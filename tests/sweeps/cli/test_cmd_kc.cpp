@@ -65,3 +65,20 @@ TEST_CASE("kc refuses --k and --duration and a bad --vary with status 2", "[cli]
         CHECK_THAT(r.err, Catch::Contains("error"));
     }
 }
+
+TEST_CASE("the table's first line is the whole command line and re-runs to the same table", "[cli][kc]") {
+    // Recorded from CLI11's own record of the parse: every option given and every default,
+    // so that no flag is left out (sweeps/cli/command_record.hpp).
+    const std::string a = tmp("kc_record_a.tsv"), b = tmp("kc_record_b.tsv");
+    std::remove(a.c_str());
+    std::remove(b.c_str());
+    REQUIRE(run("kc --cars 1" + kQuick + "--no-cycle --moving-omega 1.5 --threads 2 -o " + a).status == 0);
+    const std::string text = slurp(a);
+    const std::string line = text.substr(2, text.find('\n') - 2);
+    CHECK_THAT(line, Catch::StartsWith("snakesweep kc --cars 1 "));
+    CHECK_THAT(line, Catch::Contains(" --moving-omega 1.5") && Catch::Contains(" --no-cycle") &&
+                         Catch::Contains(" --horizon 60") && Catch::Contains(" --hold 0.9"));
+    CHECK_THAT(line, !Catch::Contains("--threads") && !Catch::Contains(" -o "));
+    REQUIRE(run(line.substr(std::string("snakesweep ").size()) + " -o " + b).status == 0);
+    CHECK(slurp(b) == text);
+}
