@@ -25,3 +25,8 @@ target_link_libraries(bench_state PRIVATE snake_engine)
 add_executable(classify_references classify_references.cpp)
 target_link_libraries(classify_references PRIVATE snake_classify)
 target_include_directories(classify_references PRIVATE ${PROJECT_SOURCE_DIR})
+
+# The classifier's exponent against sampling and length (docs/validation/classify.md).
+add_executable(classify_robustness classify_robustness.cpp)
+target_link_libraries(classify_robustness PRIVATE snake_classify)
+target_include_directories(classify_robustness PRIVATE ${PROJECT_SOURCE_DIR})

@@ -2,6 +2,7 @@
 add_library(snake_classify
   fft.cpp
   spectrum.cpp
+  spectral_lines.cpp
   embedding.cpp
   lyapunov.cpp
   noise.cpp

@@ -33,7 +33,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     ev.dt = dt;
     ev.tail_spread = value_range(x, 3 * x.size() / 4, x.size()) / total;
     ev.lag = choose_lag(x);
-    ev.spectrum = summarize(welch(x, dt));
+    ev.spectrum = line_spectrum(x, dt);
     ev.zero_one = zero_one_test(x, ev.lag);
     if (ev.tail_spread < th.fixedpoint_tail) {
         ev.label = "fixedpoint";
@@ -59,9 +59,11 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     else ev.model.note = "not tried: a flow seen in one coordinate (its delay vector is not a state to model)";
     choose_exponent(ev.model, ev.lyapunov, ev.exponent, ev.uncertainty, ev.exponent_method);
     // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
-    if (ev.spectrum.line_share >= th.line_share) {
+    // a line spectrum: the power in sharp lines (a broad line, narrow-band chaos such as
+    // Roessler's phase-coherent band, is no line at the series' full resolution)
+    if (ev.spectrum.sharp_share >= th.line_share) {
         ev.label = ev.spectrum.independent >= 2 ? "quasiperiodic" : "periodic";
-        ev.reason = std::to_string(static_cast<int>(100 * ev.spectrum.line_share)) + " % of the power in spectral lines, " +
+        ev.reason = std::to_string(static_cast<int>(100 * ev.spectrum.sharp_share)) + " % of the power in sharp spectral lines, " +
                     std::to_string(ev.spectrum.independent) + " independent frequenc" +
                     (ev.spectrum.independent == 1 ? "y" : "ies");
         return ev;

@@ -99,8 +99,9 @@ std::string exponent_text(const Ev& ev, const std::string& na, const char* diver
 std::string frequencies_text(const SpectralSummary& s) {
     std::string freqs;
     for (const auto& p : s.peaks) {
-        freqs += strprintf("%s%.6g%s", freqs.empty() ? "" : ", ", p.freq,
-                           p.harmonic_of >= 0 && p.harmonic > 1 ? ("(h" + std::to_string(p.harmonic) + ")").c_str() : "");
+        freqs += strprintf("%s%.6g%s%s", freqs.empty() ? "" : ", ", p.freq,
+                           p.harmonic_of >= 0 && p.harmonic > 1 ? ("(h" + std::to_string(p.harmonic) + ")").c_str() : "",
+                           p.broad ? "(broad)" : "");
         if (freqs.size() > 120) break;
     }
     return freqs;
@@ -127,7 +128,10 @@ std::string to_json(const Evidence& ev, const std::string& name) {
                    ev.spectrum.independent);
     t += " \"frequencies\": [";
     for (std::size_t i = 0; i < ev.spectrum.peaks.size(); ++i) t += (i ? ", " : "") + J(ev.spectrum.peaks[i].freq);
-    t += strprintf("],\n \"embedding\": {\"lag\": %zu, \"dimension\": %zu, \"theiler\": %zu},\n", ev.lag, ev.dimension,
+    t += "], \"frequency_uncertainties\": [";
+    for (std::size_t i = 0; i < ev.spectrum.peaks.size(); ++i) t += (i ? ", " : "") + J(ev.spectrum.peaks[i].uncertainty);
+    t += "], \"broad_lines\": " + std::to_string(ev.spectrum.broad);
+    t += strprintf(",\n \"embedding\": {\"lag\": %zu, \"dimension\": %zu, \"theiler\": %zu},\n", ev.lag, ev.dimension,
                    ev.theiler);
     t += strprintf(" \"noise\": {\"estimated\": %s, \"level\": %s, \"relative\": %s, \"difference_order\": %d, "
                    "\"method\": %s},\n",

@@ -224,8 +224,8 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         const std::size_t lag = choose_lag(col);
         ev.lags.push_back(lag);
         ks.push_back(zero_one_test(col, lag).K);
-        const SpectralSummary sp = summarize(welch(col, dt));
-        ev.line_share = std::min(ev.line_share, sp.line_share);
+        const SpectralSummary sp = line_spectrum(col, dt);
+        ev.line_share = std::min(ev.line_share, sp.sharp_share);
         ev.independent = std::max(ev.independent, sp.independent);
         period = std::max(period, std::min<std::size_t>(mean_period(col), n / 20));
     }

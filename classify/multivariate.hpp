@@ -86,7 +86,7 @@ struct MultivariateEvidence {
     double model_error = 0, model_surrogate_min = 0;
     bool predictor_run = false;         ///< the locally constant predictor was run (no model, or the model's error did not decide)
     double k01 = 0;                     ///< median over the columns of the 0-1 test's K
-    double line_share = 0;              ///< the smallest over the columns
+    double line_share = 0;              ///< the smallest over the columns of the power share in sharp lines (SpectralSummary::sharp_share)
     int independent = 0;                ///< the most over the columns
     bool surrogates_run = false;
     double data_error = 0, surrogate_min = 0;  ///< at the deciding horizon (NaN: the predictor was not run)

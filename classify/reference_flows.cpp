@@ -76,6 +76,25 @@ std::unique_ptr<OdeTwin> lorenz_twin(double h) {
     return std::make_unique<OdeTwin>(f, std::vector<double>{1, 1, 1}, h, "Lorenz (10, 28, 8/3)");
 }
 
+std::unique_ptr<OdeTwin> rossler_twin(double h) {
+    auto f = [](const std::vector<double>& s, std::vector<double>& ds) {
+        ds[0] = -s[1] - s[2];
+        ds[1] = s[0] + 0.2 * s[1];
+        ds[2] = 0.2 + s[2] * (s[0] - 5.7);
+    };
+    return std::make_unique<OdeTwin>(f, std::vector<double>{1, 1, 0}, h, "Roessler (0.2, 0.2, 5.7)");
+}
+
+std::unique_ptr<OdeTwin> thomas_twin(double h) {
+    auto f = [](const std::vector<double>& s, std::vector<double>& ds) {
+        const double b = 0.18;
+        ds[0] = std::sin(s[1]) - b * s[0];
+        ds[1] = std::sin(s[2]) - b * s[1];
+        ds[2] = std::sin(s[0]) - b * s[2];
+    };
+    return std::make_unique<OdeTwin>(f, std::vector<double>{0.1, 0, 0}, h, "Thomas (b = 0.18)");
+}
+
 std::vector<std::vector<double>> sample_observable(TwinSystem& s, double dt, std::size_t n, const std::vector<int>& coords,
                                                    double skip) {
     if (skip > 0) s.advance_reference(skip);

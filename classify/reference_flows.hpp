@@ -81,6 +81,12 @@ std::vector<std::vector<double>> sample_observable(TwinSystem& s, double dt, std
 
 /// Lorenz (sigma 10, rho 28, beta 8/3) from (1, 1, 1), RK4 step h.
 std::unique_ptr<OdeTwin> lorenz_twin(double h = 0.005);
+/// Roessler (a 0.2, b 0.2, c 5.7) from (1, 1, 0), RK4 step h: a slow exponent (about 0.071)
+/// against its main frequency (about 0.17: lambda / f about 0.4).
+std::unique_ptr<OdeTwin> rossler_twin(double h = 0.01);
+/// Thomas' cyclically symmetric flow dx/dt = sin y - b x (and cyclic), b = 0.18, from
+/// (0.1, 0, 0), RK4 step h.
+std::unique_ptr<OdeTwin> thomas_twin(double h = 0.02);
 /// Stuart-Landau: dz/dt = (1 + i w) z - |z|^2 z, a stable limit cycle |z| = 1 of period 2 pi / w.
 std::unique_ptr<OdeTwin> limit_cycle_twin(double w = 2.0, double h = 0.005);
 /// Henon (a 1.4, b 0.3) from (0.1, 0.1).

@@ -45,7 +45,7 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
     };
     const std::vector<double> head = column(0);
     const SpectralSummary hs = summarize(welch(head, dt));
-    r.dominant_freq = hs.dominant;
+    if (!hs.peaks.empty()) r.dominant_freq = hs.dominant;
     r.spectral_entropy = hs.entropy;
     if (r.mean_abs_omega < th.still_omega) {
         r.label = "stationary";
@@ -69,7 +69,7 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
     }
     r.sync = sync / static_cast<double>(wheels / 2);
     const SpectralSummary ds = summarize(welch(diff_last, dt));
-    r.swing_freq = ds.dominant;
+    if (!ds.peaks.empty()) r.swing_freq = ds.dominant;
     if (r.swing_freq > 0) {
         const auto l = column(wheels - 2), rr = column(wheels - 1);
         cross_phase(l, rr, dt, r.swing_freq, &r.swing_phase, nullptr);

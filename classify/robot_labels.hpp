@@ -14,6 +14,7 @@
 // says so (error, undetermined) with the reason.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -27,18 +28,22 @@ struct RobotThresholds {
 };
 
 struct RobotEvidence {
+    // Every number is NaN where it was not computed or does not apply (a stationary run has
+    // no swing, a meandering one no exponent, a run without a spectral line no dominant
+    // frequency): never a 0 that reads as a measurement.
+    static constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
     std::string label;
-    double mean_omega = 0, mean_abs_omega = 0;
-    double sync = 0;                 ///< std(left - right) / mean |omega|, averaged over cars
-    double swing_freq = 0;           ///< dominant frequency of the left-right difference
-    double swing_phase = 0;          ///< phase of the right wheel relative to the left at swing_freq (pi: anti-phase)
-    /// 1/s: the swing's largest exponent for a chaotic run, NaN where the divergence does not
-    /// resolve one (lyapunov.hpp: one coordinate of the train's many-body flow seldom does;
-    /// --model-tests measures it on the model); 0 for the other labels
-    double lyapunov = 0;
-    double k01 = 0;
-    double dominant_freq = 0;        ///< of the head car's left wheel
-    double spectral_entropy = 0;
+    double mean_omega = kNotComputed, mean_abs_omega = kNotComputed;
+    double sync = kNotComputed;          ///< std(left - right) / mean |omega|, averaged over cars (moving runs)
+    double swing_freq = kNotComputed;    ///< dominant frequency of the left-right difference (moving runs with a line)
+    double swing_phase = kNotComputed;   ///< phase of the right wheel relative to the left at swing_freq (pi: anti-phase)
+    /// 1/s: the swing's largest exponent for a chaotic run where the divergence resolves one
+    /// (lyapunov.hpp: one coordinate of the train's many-body flow seldom does; --model-tests
+    /// measures it on the model); NaN otherwise
+    double lyapunov = kNotComputed;
+    double k01 = kNotComputed;           ///< 0-1 test of the swing (runs that are neither still, oscillating nor straight)
+    double dominant_freq = kNotComputed; ///< of the head car's left wheel, if its spectrum has a line
+    double spectral_entropy = kNotComputed;
     std::string reason;
 };
 

@@ -120,34 +120,53 @@ SpectralSummary summarize(const Psd& p, std::size_t max_peaks) {
         s.peaks.push_back(pk);
     }
     s.line_share = in_lines / total;
-    // harmonics: a peak at an integer multiple (n >= 2) of a stronger peak, or at a sum /
-    // difference of two stronger peaks, within 1.5 bins, is not a new frequency
-    const double tol = 1.5 * p.df;
-    for (std::size_t i = 0; i < s.peaks.size(); ++i) {
-        for (std::size_t j = 0; j < i && s.peaks[i].harmonic_of < 0; ++j) {
-            const double r = s.peaks[i].freq / s.peaks[j].freq;
-            const double m = std::round(r);
-            if (m >= 2 && m <= 20 && std::fabs(s.peaks[i].freq - m * s.peaks[j].freq) < tol * m) {
-                s.peaks[i].harmonic_of = static_cast<int>(j);
-                s.peaks[i].harmonic = static_cast<int>(m);
-            }
-            // a sub-harmonic of a stronger peak (the stronger one is then its harmonic)
-            const double inv = s.peaks[j].freq / s.peaks[i].freq, mi = std::round(inv);
-            if (s.peaks[i].harmonic_of < 0 && mi >= 2 && mi <= 20 && std::fabs(s.peaks[j].freq - mi * s.peaks[i].freq) < tol * mi &&
-                s.peaks[j].harmonic_of < 0) {
-                // keep i as fundamental, re-label j
-                s.peaks[j].harmonic_of = static_cast<int>(i);
-                s.peaks[j].harmonic = static_cast<int>(mi);
-            }
-        }
-        for (std::size_t a = 0; a < i && s.peaks[i].harmonic_of < 0; ++a)
-            for (std::size_t b = a + 1; b < i && s.peaks[i].harmonic_of < 0; ++b)
-                for (double c : {s.peaks[a].freq + s.peaks[b].freq, std::fabs(s.peaks[a].freq - s.peaks[b].freq)})
-                    if (std::fabs(s.peaks[i].freq - c) < tol) s.peaks[i].harmonic_of = static_cast<int>(a), s.peaks[i].harmonic = 0;
-    }
-    for (const Peak& pk : s.peaks) s.independent += pk.harmonic_of < 0;
+    s.sharp_share = s.line_share;
+    for (Peak& pk : s.peaks) pk.uncertainty = 0.5 * p.df;
+    mark_harmonics(s);
     if (!s.peaks.empty()) s.dominant = s.peaks.front().freq;
     return s;
+}
+
+void mark_harmonics(SpectralSummary& s) {
+    auto& pk = s.peaks;
+    for (Peak& q : pk) {
+        q.harmonic_of = -1;
+        q.harmonic = 1;
+    }
+    const auto within = [](double d, double u2) { return std::fabs(d) <= 3 * std::sqrt(u2); };
+    for (std::size_t i = 0; i < pk.size(); ++i) {
+        const double ui2 = pk[i].uncertainty * pk[i].uncertainty;
+        for (std::size_t j = 0; j < i && pk[i].harmonic_of < 0; ++j) {
+            const double uj2 = pk[j].uncertainty * pk[j].uncertainty;
+            const double m = std::round(pk[i].freq / pk[j].freq);
+            if (m >= 2 && m <= 20 && within(pk[i].freq - m * pk[j].freq, ui2 + m * m * uj2)) {
+                pk[i].harmonic_of = static_cast<int>(j);
+                pk[i].harmonic = static_cast<int>(m);
+            }
+            // a sub-harmonic of a stronger peak (the stronger one is then its harmonic)
+            const double mi = std::round(pk[j].freq / pk[i].freq);
+            if (pk[i].harmonic_of < 0 && pk[j].harmonic_of < 0 && mi >= 2 && mi <= 20 &&
+                within(pk[j].freq - mi * pk[i].freq, uj2 + mi * mi * ui2)) {
+                pk[j].harmonic_of = static_cast<int>(i);
+                pk[j].harmonic = static_cast<int>(mi);
+            }
+        }
+        for (std::size_t a = 0; a < i && pk[i].harmonic_of < 0; ++a)
+            for (std::size_t b = a + 1; b < i && pk[i].harmonic_of < 0; ++b) {
+                const double u2 = ui2 + pk[a].uncertainty * pk[a].uncertainty + pk[b].uncertainty * pk[b].uncertainty;
+                for (double c : {pk[a].freq + pk[b].freq, std::fabs(pk[a].freq - pk[b].freq)})
+                    if (pk[i].harmonic_of < 0 && within(pk[i].freq - c, u2)) {
+                        pk[i].harmonic_of = static_cast<int>(a);
+                        pk[i].harmonic = 0;
+                    }
+            }
+    }
+    s.independent = 0;
+    s.broad = 0;
+    for (const Peak& q : pk) {
+        s.independent += q.harmonic_of < 0;
+        s.broad += q.broad;
+    }
 }
 
 void cross_phase(const std::vector<double>& a, const std::vector<double>& b, double dt, double f, double* phase,

@@ -5,6 +5,9 @@
 
 #include "classify/reference_series.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 using namespace snake::cls;
 
 TEST_CASE("Welch PSD integrates to the variance and finds a line and its harmonics", "[classify][spectrum]") {
@@ -38,4 +41,88 @@ TEST_CASE("the cross-spectral phase of anti-phase series is pi", "[classify][spe
     cross_phase(a, b, dt, 0.8, &phase, &coh);
     CHECK(std::fabs(std::fabs(phase) - M_PI) < 0.05);
     CHECK(coh > 0.95);
+}
+
+namespace {
+
+/// sum_i a_i sin(2 pi f_i t + i), t = 0, dt, ..., plus white noise of `noise` x its std.
+std::vector<double> sines(std::size_t n, double dt, const std::vector<double>& f, const std::vector<double>& a,
+                          double noise) {
+    auto x = snake::cls::reference::sampled(n, dt, [&](double t) {
+        double v = 0;
+        for (std::size_t i = 0; i < f.size(); ++i) v += a[i] * std::sin(2 * M_PI * f[i] * t + static_cast<double>(i));
+        return v;
+    });
+    if (noise > 0) {
+        double var = 0;
+        for (double v : x) var += v * v;
+        const double sd = std::sqrt(var / static_cast<double>(x.size()));
+        const auto w = snake::cls::reference::white(n, 7);
+        for (std::size_t i = 0; i < n; ++i) x[i] += noise * sd * w[i];
+    }
+    return x;
+}
+
+}  // namespace
+
+TEST_CASE("a ratio near a harmonic is two frequencies and an exact harmonic is one", "[classify][spectrum]") {
+    // The ratio of two lines against 2 and 3, from 2 % to 15 % off, with and without noise, at
+    // 5,000 to 40,000 points of about 63 per period: near is two independent frequencies,
+    // exact stays one (the harmonic test within the refined lines' own uncertainty).
+    const double f1 = 1 / (2 * M_PI), dt = 0.1;
+    for (std::size_t n : {5000, 10000, 40000})
+        for (double noise : {0.0, 0.01, 0.02})
+            for (double m : {2.0, 3.0})
+                for (double off : {0.0, 0.02, 0.05, 0.1, 0.15, std::sqrt(5.0) / 2 - 1, M_PI / 3 - 1}) {
+                    if ((off > 0.11 && m == 2) && off != std::sqrt(5.0) / 2 - 1) continue;
+                    const double f2 = m * f1 * (1 + off);
+                    const SpectralSummary s = line_spectrum(sines(n, dt, {f1, f2}, {1.0, 0.8}, noise), dt);
+                    INFO("n " << n << " noise " << noise << " ratio " << f2 / f1);
+                    REQUIRE(s.peaks.size() >= 2);
+                    CHECK(s.independent == (off == 0 ? 1 : 2));
+                    CHECK(s.peaks[0].freq == Approx(f1).epsilon(1e-4));
+                    CHECK(s.peaks[1].freq == Approx(f2).epsilon(1e-4));
+                    CHECK(s.peaks[1].uncertainty < 1e-4 * f2);
+                }
+}
+
+TEST_CASE("three close lines are resolved on the whole series, also where Welch merges two", "[classify][spectrum]") {
+    // 0.225 and 0.258 are 1.7 Welch bins apart at dt = 0.05 and 10,000 points (one line there).
+    for (std::size_t n : {5000, 10000, 40000})
+        for (double noise : {0.0, 0.02}) {
+            const double dt = 0.05;
+            const SpectralSummary s = line_spectrum(sines(n, dt, {0.159, 0.225, 0.258}, {1, 1, 1}, noise), dt);
+            INFO("n " << n << " noise " << noise);
+            REQUIRE(s.peaks.size() >= 3);
+            CHECK(s.independent == 3);
+            std::vector<double> f;
+            for (std::size_t i = 0; i < 3; ++i) f.push_back(s.peaks[i].freq);
+            std::sort(f.begin(), f.end());
+            CHECK(f[0] == Approx(0.159).epsilon(1e-3));
+            CHECK(f[1] == Approx(0.225).epsilon(1e-3));
+            CHECK(f[2] == Approx(0.258).epsilon(1e-3));
+        }
+}
+
+TEST_CASE("a harmonic series stays one fundamental at full resolution", "[classify][spectrum]") {
+    const double dt = 0.01;
+    for (double noise : {0.0, 0.02}) {
+        const SpectralSummary s = line_spectrum(sines(20000, dt, {2, 4, 6, 8}, {1, 0.5, 0.3, 0.1}, noise), dt);
+        CHECK(s.independent == 1);
+        CHECK(s.broad == 0);
+        for (const Peak& p : s.peaks) CHECK(p.freq == Approx(2.0 * std::round(p.freq / 2)).epsilon(1e-5));
+    }
+}
+
+TEST_CASE("the interpolation's bias is below its stated floor", "[classify][spectrum]") {
+    // Frequencies between the periodogram's samples: the refined line within 0.002 resolution
+    // bins of the truth (the uncertainty's floor is 0.01 bin).
+    const std::size_t n = 8192;
+    const double dt = 1.0, bin = 1.0 / (n * dt);
+    for (double frac : {0.0, 0.1, 0.25, 0.37, 0.5}) {
+        const double f = (600 + frac) * bin;
+        const SpectralSummary s = line_spectrum(sines(n, dt, {f}, {1}, 0), dt);
+        REQUIRE(!s.peaks.empty());
+        CHECK(std::fabs(s.peaks[0].freq - f) < 0.002 * bin);
+    }
 }

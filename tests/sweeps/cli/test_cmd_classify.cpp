@@ -73,3 +73,58 @@ TEST_CASE("[classify] multivariate = true makes run label from all wheels and jo
     CHECK_FALSE(mv[1].empty());    // the moving run got its multivariate label from run itself
     CHECK(column(h5, "mv_coordinates").number[1] >= 5);
 }
+
+TEST_CASE("what was not computed is NaN in /summary, null in export --json and n/a in the report", "[cli][classify]") {
+    // One run of each mode (5 cars, 80 s): stationary (k = 0.2), straight (a = 1.5, k = 0.2),
+    // meandering (k = 0.8), chaotic (k = 5). A 0 would read as a measured zero exponent or
+    // a 0 Hz line.
+    const std::string cfg = tmp("modes4.toml"), h5 = tmp("modes4.h5"), report = tmp("modes4_report");
+    std::ofstream(cfg) << "[fixed]\ncars = 5\nduration = 80\ntransient = 40\nrecord_rate = 100\n"
+                          "[[zip]]\nk = [0.2, 0.2, 0.8, 5.0]\na = [1.0, 1.5, 1.0, 1.0]\n";
+    std::remove(h5.c_str());
+    REQUIRE(snakesweep("run " + cfg + " -o " + h5 + " -q") == 0);
+    const auto label = column(h5, "label").text;
+    REQUIRE(label == std::vector<std::string>{"stationary", "straight", "meandering", "chaotic"});
+    const auto nan = [](double v) { return std::isnan(v); };
+    const auto ly = column(h5, "lyapunov").number, k01 = column(h5, "k01").number,
+               sync = column(h5, "lr_sync").number, swing = column(h5, "swing_freq").number,
+               phase = column(h5, "swing_phase").number, dom = column(h5, "dominant_freq").number,
+               entropy = column(h5, "spectral_entropy").number;
+    // stationary: no swing, no 0-1 test, no exponent
+    CHECK(nan(ly[0]));
+    CHECK(nan(k01[0]));
+    CHECK(nan(sync[0]));
+    CHECK(nan(swing[0]));
+    CHECK(nan(phase[0]));
+    CHECK(std::isfinite(entropy[0]));
+    // straight: synchronized wheels measured, no 0-1 test, no exponent, no swing line
+    CHECK(std::isfinite(sync[1]));
+    CHECK(nan(k01[1]));
+    CHECK(nan(ly[1]));
+    CHECK(nan(swing[1]));
+    CHECK(dom[1] > 0);
+    // meandering: a swing line, the 0-1 test, no exponent
+    CHECK(swing[2] > 0);
+    CHECK(std::isfinite(phase[2]));
+    CHECK(std::isfinite(k01[2]));
+    CHECK(nan(ly[2]));
+    // chaotic: the exponent a number only where resolved; no 0 Hz line
+    CHECK(std::isfinite(k01[3]));
+    CHECK((nan(ly[3]) || ly[3] > 0));
+    CHECK((nan(dom[3]) || dom[3] > 0));
+    for (const auto* col : {&ly, &k01, &sync, &swing, &phase, &dom})
+        for (double v : *col) CHECK(v != 0.0);
+    // export: null in JSON, nan in CSV
+    const auto json = snake_test::run_snakesweep("export " + h5 + " --json", "classify");
+    REQUIRE(json.status == 0);
+    CHECK_THAT(json.out, Catch::Contains("\"lyapunov\": null") && !Catch::Contains("\"lyapunov\": 0,"));
+    // the report's data: the stationary run's row holds null where the file holds NaN (the
+    // page shows null as n/a, report.js fmt)
+    REQUIRE(snakesweep("report " + h5 + " -o " + report) == 0);
+    const std::string js = slurp(report + "/data/summary.js");
+    const auto rows = js.find("\"rows\":[");
+    REQUIRE(rows != std::string::npos);
+    const std::string first_row = js.substr(rows, js.find(']', rows + 9) - rows);
+    CHECK_THAT(first_row, Catch::Contains("null"));
+    CHECK_THAT(first_row, !Catch::Contains("nan"));
+}
