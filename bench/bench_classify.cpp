@@ -72,7 +72,7 @@ std::string exponent_text(const Ev& ev) {
 void multivariate_case(const char* name, const Columns& cols, double dt) {
     const auto t0 = std::chrono::steady_clock::now();
     const MultivariateEvidence ev = classify_multivariate(cols, dt);
-    std::printf("%s: %s, %s, %zu embedding coordinates, in %.2f s\n", name, ev.label.c_str(), exponent_text(ev).c_str(),
+    std::printf("%s: %s, %s, %zu embedding coordinates, in %.2f s\n", name, to_string(ev.label), exponent_text(ev).c_str(),
                 ev.lyapunov.dimension, seconds_since(t0));
 }
 }  // namespace
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
             const auto x = reference::lorenz(n, 0.01);
             const auto t0 = std::chrono::steady_clock::now();
             const auto ev = classify_series(x, 0.01);
-            std::printf("        full classification: %s, %s, in %.2f s\n", ev.label.c_str(), exponent_text(ev).c_str(),
+            std::printf("        full classification: %s, %s, in %.2f s\n", to_string(ev.label), exponent_text(ev).c_str(),
                         seconds_since(t0));
         });
         if (n > 100000) continue;
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
             const auto noisy = with_noise(reference::lorenz(n, 0.01), 0.05);
             const auto t0 = std::chrono::steady_clock::now();
             const auto en = classify_series(noisy, 0.01);
-            std::printf("        with 5 %% noise: %s, %s, noise %.4f, in %.2f s (%s)\n", en.label.c_str(),
+            std::printf("        with 5 %% noise: %s, %s, noise %.4f, in %.2f s (%s)\n", to_string(en.label),
                         exponent_text(en).c_str(), en.noise.relative, seconds_since(t0), en.noise_method.c_str());
         });
     }
@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
         multivariate_case("        10 wheel speeds", cols, 0.01);
         const auto t0 = std::chrono::steady_clock::now();
         const Evidence ev = classify_series(cols[0], 0.01);
-        std::printf("        one wheel: %s, in %.2f s\n", ev.label.c_str(), seconds_since(t0));
+        std::printf("        one wheel: %s, in %.2f s\n", to_string(ev.label), seconds_since(t0));
     });
     return 0;
 }

@@ -54,8 +54,8 @@ std::string cell(const std::vector<double>& x, double dt, double reference, doub
     const Evidence ev = classify_series(x, dt);
     std::string c;
     bool ok = false;
-    if (ev.label != "chaotic") {
-        c = ev.label;
+    if (ev.label != Label::chaotic) {
+        c = to_string(ev.label);
     } else if (!lyapunov_not_applicable(ev).empty()) {
         c = "n/r";
     } else {

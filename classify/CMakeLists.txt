@@ -17,6 +17,7 @@ add_library(snake_classify
   cross_distance.cpp
   reference_flows.cpp
   evidence_report.cpp
+  label.cpp
 )
 target_include_directories(snake_classify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snake_classify PUBLIC snake_base PkgConfig::FFTW3 PRIVATE Eigen3::Eigen)

@@ -36,7 +36,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     ev.spectrum = line_spectrum(x, dt);
     ev.zero_one = zero_one_test(x, ev.lag);
     if (ev.tail_spread < th.fixedpoint_tail) {
-        ev.label = "fixedpoint";
+        ev.label = Label::fixedpoint;
         ev.reason = "the last quarter varies by " + std::to_string(ev.tail_spread) + " of the total spread";
         return ev;
     }
@@ -49,7 +49,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     ev.lyapunov = largest_lyapunov(nr.series, dt, lo);
     ev.dimension = ev.lyapunov.dimension;
     ev.theiler = ev.lyapunov.theiler;
-    if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)
+    if (ev.lyapunov.status == LyapunovResult::Status::too_few_points)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
     // The global model: tried for a map (lag 1), whose delay vector is its state; a flow seen
     // in one coordinate is not (its delay coordinates' derivatives are not functions of the
@@ -62,7 +62,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     // a line spectrum: the power in sharp lines (a broad line, narrow-band chaos such as
     // Roessler's phase-coherent band, is no line at the series' full resolution)
     if (ev.spectrum.sharp_share >= th.line_share) {
-        ev.label = ev.spectrum.independent >= 2 ? "quasiperiodic" : "periodic";
+        ev.label = ev.spectrum.independent >= 2 ? Label::quasiperiodic : Label::periodic;
         ev.reason = std::to_string(static_cast<int>(100 * ev.spectrum.sharp_share)) + " % of the power in sharp spectral lines, " +
                     std::to_string(ev.spectrum.independent) + " independent frequenc" +
                     (ev.spectrum.independent == 1 ? "y" : "ies");
@@ -88,15 +88,15 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
                                                           std::to_string(ev.model_surrogate_min)
                                                     : std::string();
     // a chaotic label's exponent from the divergence: the same slope with two delays more?
-    if (ev.label == "chaotic" && ev.exponent_method == "divergence" && ev.lyapunov.resolved())
+    if (ev.label == Label::chaotic && ev.exponent_method == "divergence" && ev.lyapunov.resolved())
         check_dimension(ev.lyapunov, nr.series, dt, lo);
-    if (ev.label == "chaotic") {
+    if (ev.label == Label::chaotic) {
         ev.reason = "broadband, deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
                     " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates" + model_errors +
                     "), positive exponent";
         if (const std::string why = exponent_unresolved(ev.exponent_method, ev.lyapunov); !why.empty())
             ev.reason += ", but its value is " + why;
-    } else if (ev.label == "undetermined") {
+    } else if (ev.label == Label::undetermined) {
         // Split evidence: broadband yet deterministic, but the exponent is not positive beyond
         // its error. Neither chaos nor a regular motion is shown: no label is forced.
         ev.reason = "split evidence: broadband (" + std::to_string(static_cast<int>(100 * ev.spectrum.line_share)) +
@@ -113,7 +113,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
             ev.weak = weak_determinism(set, ev.lag);
             ev.weak_run = true;
             if (ev.weak.below_all) {
-                ev.label = "undetermined";
+                ev.label = Label::undetermined;
                 ev.reason = "weak determinism: the prediction error is below every one of " +
                             std::to_string(ev.surrogates.surrogates) + " surrogates in all four short embeddings (ratio " +
                             std::to_string(ev.weak.ratio_min) + " to " + std::to_string(ev.weak.ratio_max) +
@@ -123,11 +123,11 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         }
         // Not predictable, but not time-reversible either: not a linear Gaussian process
         // however transformed, so not the noise the surrogates stand for.
-        if (ev.label == "noise") {
+        if (ev.label == Label::noise) {
             ev.asymmetry = time_asymmetry(set, ev.lag);
             ev.asymmetry_run = true;
             if (ev.asymmetry.significant) {
-                ev.label = "undetermined";
+                ev.label = Label::undetermined;
                 ev.reason = "time-irreversible: Q(" + std::to_string(ev.asymmetry.tau) + ") = " + std::to_string(ev.asymmetry.q) +
                             " of the ranks, " + std::to_string(ev.asymmetry.z) + " standard deviations from " +
                             std::to_string(ev.surrogates.surrogates) +
@@ -148,10 +148,10 @@ void choose_exponent(const ModelExponent& model, const LyapunovResult& divergenc
     method = model.accepted ? "model" : "divergence";
 }
 
-std::string broadband_label(bool deterministic, double exponent, double uncertainty) {
+Label broadband_label(bool deterministic, double exponent, double uncertainty) {
     const bool positive = exponent > 0 && exponent > 2 * uncertainty;
-    if (!deterministic) return "noise";
-    return positive ? "chaotic" : "undetermined";
+    if (!deterministic) return Label::noise;
+    return positive ? Label::chaotic : Label::undetermined;
 }
 
 std::string exponent_unresolved(const std::string& method, const LyapunovResult& divergence) {
@@ -161,17 +161,17 @@ std::string exponent_unresolved(const std::string& method, const LyapunovResult&
 }
 
 std::string lyapunov_not_applicable(const Evidence& e) {
-    if (e.label == "chaotic") return exponent_unresolved(e.exponent_method, e.lyapunov);
-    if (e.label == "fixedpoint") return "fixed point";
-    if (e.label == "periodic") return "line spectrum";
-    if (e.label == "quasiperiodic") return "line spectrum, " + std::to_string(e.spectrum.independent) + " independent frequencies";
-    if (e.label == "noise") return "noise: no deterministic divergence to measure";
-    if (e.label == "undetermined" && e.weak.below_all)
+    if (e.label == Label::chaotic) return exponent_unresolved(e.exponent_method, e.lyapunov);
+    if (e.label == Label::fixedpoint) return "fixed point";
+    if (e.label == Label::periodic) return "line spectrum";
+    if (e.label == Label::quasiperiodic) return "line spectrum, " + std::to_string(e.spectrum.independent) + " independent frequencies";
+    if (e.label == Label::noise) return "noise: no deterministic divergence to measure";
+    if (e.label == Label::undetermined && e.weak.below_all)
         return "undetermined: weakly deterministic, and no exponent is resolved in one coordinate";
-    if (e.label == "undetermined" && e.asymmetry.significant)
+    if (e.label == Label::undetermined && e.asymmetry.significant)
         return "undetermined: time-irreversible but not predictable, no exponent to measure";
-    if (e.label == "undetermined") return "undetermined: the exponent is not positive beyond its error";
-    return e.label;
+    if (e.label == Label::undetermined) return "undetermined: the exponent is not positive beyond its error";
+    return to_string(e.label);
 }
 
 }  // namespace snake::cls

@@ -27,6 +27,8 @@
 // for the embedding chosen), with the reason; nothing else but std::bad_alloc.
 #pragma once
 
+#include "classify/label.hpp"
+
 #include "classify/global_model.hpp"
 #include "classify/lyapunov.hpp"
 #include "classify/noise.hpp"
@@ -46,7 +48,7 @@ struct Thresholds {
 };
 
 struct Evidence {
-    std::string label;
+    Label label = Label::undetermined;
     std::size_t n = 0;
     double dt = 1;
     std::size_t lag = 0, dimension = 0, theiler = 0;
@@ -81,7 +83,7 @@ void choose_exponent(const ModelExponent& model, const LyapunovResult& divergenc
                      std::string& method);
 
 /// Step 3's label from the surrogate test and the exponent: chaotic, undetermined or noise.
-std::string broadband_label(bool deterministic, double exponent, double uncertainty);
+Label broadband_label(bool deterministic, double exponent, double uncertainty);
 
 /// "" if the exponent a chaotic label uses is resolved (the model's, or a divergence curve
 /// that starts far enough below saturation: LyapunovResult::resolved), else why not, with

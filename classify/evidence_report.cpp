@@ -118,7 +118,7 @@ std::string list(const std::vector<std::size_t>& v) {
 std::string to_json(const Evidence& ev, const std::string& name) {
     const auto J = json_number;
     std::string t = strprintf("{\"series\": %s, \"label\": %s, \"reason\": %s, \"n\": %zu, \"dt\": %s,\n",
-                              json_string(name).c_str(), json_string(ev.label).c_str(), json_string(ev.reason).c_str(),
+                              json_string(name).c_str(), json_string(to_string(ev.label)).c_str(), json_string(ev.reason).c_str(),
                               ev.n, J(ev.dt).c_str());
     // The exponent only where it means something (chaotic); else null with the reason, and
     // the computed values only under the diagnostic names.
@@ -150,7 +150,7 @@ std::string to_json(const Evidence& ev, const std::string& name) {
 std::string to_text(const Evidence& ev, const std::string& name) {
     const std::string freqs = frequencies_text(ev.spectrum);
     std::string t = strprintf("series        %s (%zu points, dt = %g)\n", terminal_text(name).c_str(), ev.n, ev.dt);
-    t += "label         " + ev.label + "\nbecause       " + ev.reason + "\n";
+    t += std::string("label         ") + to_string(ev.label) + "\nbecause       " + ev.reason + "\n";
     t += exponent_text(ev, lyapunov_not_applicable(ev), "");
     t += strprintf("0-1 test      K = %.3f (subsampled every %zu)\n", ev.zero_one.K, ev.zero_one.subsample);
     t += strprintf("spectrum      entropy %.3f, %.1f %% in lines; frequencies %s\n", ev.spectrum.entropy,
@@ -176,7 +176,7 @@ std::string to_json(const MultivariateEvidence& ev, const std::vector<std::strin
     std::string jn;
     for (const auto& n : names) jn += (jn.empty() ? "" : ", ") + json_string(n);
     std::string t = strprintf("{\"columns\": [%s], \"label\": %s, \"reason\": %s, \"n\": %zu, \"dt\": %s,\n", jn.c_str(),
-                              json_string(ev.label).c_str(), json_string(ev.reason).c_str(), ev.n, J(ev.dt).c_str());
+                              json_string(to_string(ev.label)).c_str(), json_string(ev.reason).c_str(), ev.n, J(ev.dt).c_str());
     t += exponent_json(ev, lyapunov_not_applicable(ev));
     t += strprintf(" \"k01_median\": %s, \"least_line_share\": %s, \"independent_frequencies\": %d,\n", J(ev.k01).c_str(),
                    J(ev.line_share).c_str(), ev.independent);
@@ -194,7 +194,7 @@ std::string to_text(const MultivariateEvidence& ev, const std::vector<std::strin
     for (const auto& n : names) joined += (joined.empty() ? "" : ", ") + n;
     std::string t = strprintf("series        %s (%zu columns, %zu points, dt = %g)\n", terminal_text(joined).c_str(),
                               names.size(), ev.n, ev.dt);
-    t += "label         " + ev.label + "\nbecause       " + ev.reason + "\n";
+    t += std::string("label         ") + to_string(ev.label) + "\nbecause       " + ev.reason + "\n";
     t += exponent_text(ev, lyapunov_not_applicable(ev), " in the mixed embedding");
     t += strprintf("0-1 test      K = %.3f (median over the columns)\n", ev.k01);
     t += strprintf("spectrum      least line share %.1f %%; up to %d independent frequencies in a column\n", 100 * ev.line_share,

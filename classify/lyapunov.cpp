@@ -172,6 +172,7 @@ LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t th
     r.dimension = e.m;
     r.theiler = theiler;
     if (e.n < 2 * theiler + 50) {
+        r.status = LyapunovResult::Status::too_few_points;
         r.note = "too few points for the embedding (" + std::to_string(e.n) + " delay vectors, Theiler window " +
                  std::to_string(theiler) + ")";
         return r;
@@ -269,6 +270,7 @@ LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t th
         }
     }
     if (r.rosenstein.steps.size() < 3) {
+        r.status = LyapunovResult::Status::no_neighbours;
         r.note = "no neighbours outside the Theiler window";
         return r;
     }
@@ -292,6 +294,7 @@ LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t th
     }
     r.uncertainty = spread / dt;
     r.ok = true;
+    r.status = LyapunovResult::Status::ok;
     return r;
 }
 

@@ -54,6 +54,8 @@ struct LyapunovResult {
     double check_exponent = std::numeric_limits<double>::quiet_NaN();
     std::size_t check_dimension = 0;
     bool ok = false;
+    /// Why not ok, as a code (control flow) beside `note` (the words for the reader).
+    enum class Status { ok, too_few_points, no_neighbours, not_run } status = Status::not_run;
     std::string note;
     /// True if the curve starts far enough below saturation to resolve an exponent and, where
     /// it was checked, the slope does not depend on the embedding.

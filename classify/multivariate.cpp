@@ -232,7 +232,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     std::sort(ks.begin(), ks.end());
     ev.k01 = ks[ks.size() / 2];
     if (settled) {
-        ev.label = "fixedpoint";
+        ev.label = Label::fixedpoint;
         ev.reason = "every column's last quarter varies by less than " + std::to_string(th.fixedpoint_tail) + " of its spread";
         return ev;
     }
@@ -267,11 +267,11 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     ev.lyapunov = ev.model.accepted ? divergence_exponent(me.e, dt, ev.theiler, std::min<std::size_t>(steps, 400))
                                     : saturated_divergence_exponent(me.e, dt, ev.theiler, steps);
     ev.lyapunov.lag = max_lag;  // (its dimension is the embedding's, me.e.m)
-    if (!ev.lyapunov.ok && ev.lyapunov.note.rfind("too few points", 0) == 0)
+    if (ev.lyapunov.status == LyapunovResult::Status::too_few_points)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
     choose_exponent(ev.model, ev.lyapunov, ev.exponent, ev.uncertainty, ev.exponent_method);
     if (ev.line_share >= th.line_share) {
-        ev.label = ev.independent >= 2 ? "quasiperiodic" : "periodic";
+        ev.label = ev.independent >= 2 ? Label::quasiperiodic : Label::periodic;
         ev.reason = "every column has >= " + std::to_string(static_cast<int>(100 * th.line_share)) +
                     " % of its power in spectral lines; " + std::to_string(ev.independent) + " independent frequenc" +
                     (ev.independent == 1 ? "y" : "ies");
@@ -349,7 +349,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     }
     ev.label = broadband_label(deterministic, ev.exponent, ev.uncertainty);
     // a chaotic label's exponent from the divergence: the same slope with one delay more per column?
-    if (ev.label == "chaotic" && ev.exponent_method == "divergence" && ev.lyapunov.resolved()) {
+    if (ev.label == Label::chaotic && ev.exponent_method == "divergence" && ev.lyapunov.resolved()) {
         std::vector<std::size_t> more = ev.delays;
         for (std::size_t& d : more) ++d;
         const MixedEmbedding wider = mixed_embedding(x, ev.lags, more);
@@ -357,14 +357,14 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         ev.lyapunov.check_dimension = wider.e.m;
         ev.lyapunov.check_exponent = r.ok ? r.exponent : std::nan("");
     }
-    if (ev.label == "chaotic") {
+    if (ev.label == Label::chaotic) {
         ev.reason = "broadband, deterministic (" + errors + "), positive exponent";
         if (const std::string why = exponent_unresolved(ev.exponent_method, ev.lyapunov); !why.empty())
             ev.reason += ", but its value is " + why;
-    } else if (ev.label == "undetermined")
+    } else if (ev.label == Label::undetermined)
         ev.reason = "split evidence: deterministic (" + errors + "), but the exponent is not positive beyond its error";
     else ev.reason = "not distinguishable from linear stochastic surrogates (" + errors + ")";
-    if (ev.label == "noise" && ev.predictor_run) {
+    if (ev.label == Label::noise && ev.predictor_run) {
         // Not predictable, but a column that is not time-reversible is not the noise the
         // surrogates stand for (classify.hpp, surrogates.hpp).
         ev.asymmetry_run = true;
@@ -374,7 +374,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
             if (c == 0 || more_telling(a, ev.asymmetry)) ev.asymmetry = a;
         }
         if (ev.asymmetry.significant) {
-            ev.label = "undetermined";
+            ev.label = Label::undetermined;
             ev.reason = "time-irreversible: column " + std::to_string(ev.asymmetry.column) + " has Q(" +
                         std::to_string(ev.asymmetry.tau) + ") = " + std::to_string(ev.asymmetry.q) + " of its ranks, " +
                         std::to_string(ev.asymmetry.z) + " standard deviations from " + std::to_string(kSurrogates) +

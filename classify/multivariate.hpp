@@ -69,7 +69,8 @@ double mixed_prediction_error(const Columns& columns, const MixedEmbedding& m, s
                               std::size_t theiler, std::size_t k = 4);
 
 struct MultivariateEvidence {
-    std::string label, reason;
+    Label label = Label::undetermined;
+    std::string reason;
     std::size_t n = 0;                  ///< samples per column
     double dt = 1;
     std::vector<std::size_t> lags, delays;

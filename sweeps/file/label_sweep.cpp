@@ -65,7 +65,7 @@ MultivariateLabel multivariate_label(const std::vector<double>& omega, std::size
     }
     try {
         const cls::MultivariateEvidence ev = cls::classify_multivariate(cols, dt);
-        m.label = ev.label;
+        m.label = cls::to_string(ev.label);
         if (cls::lyapunov_not_applicable(ev).empty()) m.lyapunov = ev.exponent;
         m.coordinates = static_cast<std::int64_t>(ev.lyapunov.dimension);
     } catch (const std::invalid_argument& e) {

@@ -10,12 +10,14 @@
 #include "classify/reference_flows.hpp"
 #include "classify/reference_series.hpp"
 
+using snake::cls::Label;
+
 using snake::cls::classify_series;
 
 TEST_CASE("logistic map r = 4 is chaotic with exponent ln 2", "[classify]") {
     const auto ev = classify_series(snake::cls::reference::logistic(4.0, 10000), 1.0);
     INFO(ev.reason);
-    CHECK(ev.label == "chaotic");
+    CHECK(ev.label == Label::chaotic);
     // a map whose delay vector is its state: the quadratic model's Jacobians (exact here)
     CHECK(ev.exponent_method == "model");
     CHECK(ev.model.fit.degree == 2);
@@ -27,7 +29,7 @@ TEST_CASE("logistic map r = 4 is chaotic with exponent ln 2", "[classify]") {
 TEST_CASE("logistic map r = 3.5 is periodic", "[classify]") {
     const auto ev = classify_series(snake::cls::reference::logistic(3.5, 10000), 1.0);
     INFO(ev.reason);
-    CHECK(ev.label == "periodic");
+    CHECK(ev.label == Label::periodic);
     CHECK(ev.zero_one.K < 0.2);
     CHECK(ev.spectrum.independent == 1);
 }
@@ -35,7 +37,7 @@ TEST_CASE("logistic map r = 3.5 is periodic", "[classify]") {
 TEST_CASE("Henon map (1.4 and 0.3) is chaotic with exponent 0.419", "[classify]") {
     const auto ev = classify_series(snake::cls::reference::henon(10000), 1.0);
     INFO(ev.reason);
-    CHECK(ev.label == "chaotic");
+    CHECK(ev.label == Label::chaotic);
     CHECK(ev.exponent_method == "model");
     CHECK(ev.exponent == Approx(0.419).epsilon(0.02));
     CHECK(ev.lyapunov.exponent == Approx(0.419).epsilon(0.15));
@@ -44,7 +46,7 @@ TEST_CASE("Henon map (1.4 and 0.3) is chaotic with exponent 0.419", "[classify]"
 TEST_CASE("Lorenz x(t) is chaotic with exponent 0.906 per time unit", "[classify]") {
     const auto ev = classify_series(snake::cls::reference::lorenz(20000, 0.01), 0.01);
     INFO(ev.reason << " lag " << ev.lag << " m " << ev.dimension);
-    CHECK(ev.label == "chaotic");
+    CHECK(ev.label == Label::chaotic);
     // one coordinate of a flow: no model, the divergence of neighbours
     CHECK(ev.exponent_method == "divergence");
     CHECK_FALSE(ev.model.accepted);
@@ -61,7 +63,7 @@ TEST_CASE("Lorenz x(t) is chaotic with exponent 0.906 per time unit", "[classify
 TEST_CASE("a sine is periodic and two incommensurate sines are quasiperiodic", "[classify]") {
     const double dt = 0.01;
     const auto sine = classify_series(snake::cls::reference::sampled(10000, dt, [](double t) { return std::sin(2 * M_PI * 1.3 * t); }), dt);
-    CHECK(sine.label == "periodic");
+    CHECK(sine.label == Label::periodic);
     CHECK(sine.spectrum.dominant == Approx(1.3).epsilon(0.05));
     const auto qp = classify_series(snake::cls::reference::sampled(10000, dt,
                                                  [](double t) {
@@ -69,7 +71,7 @@ TEST_CASE("a sine is periodic and two incommensurate sines are quasiperiodic", "
                                                  }),
                                     dt);
     INFO(qp.reason);
-    CHECK(qp.label == "quasiperiodic");
+    CHECK(qp.label == Label::quasiperiodic);
     CHECK(qp.spectrum.independent == 2);
     CHECK(qp.zero_one.K < 0.3);
 }
@@ -78,7 +80,7 @@ TEST_CASE("white noise and AR(1) noise are noise and not chaos", "[classify]") {
     for (const auto& x : {snake::cls::reference::white(10000), snake::cls::reference::ar1(10000, 0.9)}) {
         const auto ev = classify_series(x, 1.0);
         INFO(ev.reason);
-        CHECK(ev.label == "noise");
+        CHECK(ev.label == Label::noise);
         CHECK(ev.surrogates_run);
     }
 }
@@ -98,7 +100,7 @@ TEST_CASE("red and 1/f noise and noise through a static nonlinearity are noise a
     for (const auto* x : {&red, &pink, &cubed, &exponential}) {
         const auto ev = classify_series(*x, 1.0);
         INFO(ev.reason);
-        CHECK(ev.label == "noise");
+        CHECK(ev.label == Label::noise);
         CHECK(ev.surrogates_run);
     }
 }
@@ -107,7 +109,7 @@ TEST_CASE("a damped oscillation is a fixedpoint", "[classify]") {
     const double dt = 0.01;
     const auto ev =
         classify_series(snake::cls::reference::sampled(10000, dt, [](double t) { return std::exp(-0.5 * t) * std::sin(2 * M_PI * 2 * t); }), dt);
-    CHECK(ev.label == "fixedpoint");
+    CHECK(ev.label == Label::fixedpoint);
 }
 
 TEST_CASE("unusable series are refused with a reason", "[classify]") {
@@ -142,13 +144,13 @@ TEST_CASE("the label does not depend on the scale of the data", "[classify]") {
 
 TEST_CASE("split evidence gives undetermined instead of a forced label", "[classify]") {
     using snake::cls::broadband_label;
-    CHECK(broadband_label(true, 0.5, 0.1) == "chaotic");
-    CHECK(broadband_label(true, 0.01, 0.05) == "undetermined");  // deterministic, exponent within its error of 0
-    CHECK(broadband_label(true, -0.2, 0.05) == "undetermined");
-    CHECK(broadband_label(false, 0.5, 0.1) == "noise");  // Rosenstein's positive slope on noise
-    CHECK(broadband_label(false, -0.1, 0.05) == "noise");
+    CHECK(broadband_label(true, 0.5, 0.1) == Label::chaotic);
+    CHECK(broadband_label(true, 0.01, 0.05) == Label::undetermined);  // deterministic, exponent within its error of 0
+    CHECK(broadband_label(true, -0.2, 0.05) == Label::undetermined);
+    CHECK(broadband_label(false, 0.5, 0.1) == Label::noise);  // Rosenstein's positive slope on noise
+    CHECK(broadband_label(false, -0.1, 0.05) == Label::noise);
     snake::cls::Evidence e;
-    e.label = "undetermined";
+    e.label = Label::undetermined;
     CHECK_THAT(snake::cls::lyapunov_not_applicable(e), Catch::Contains("not positive beyond its error"));
 }
 
@@ -164,7 +166,7 @@ TEST_CASE("Mackey-Glass (tau 17 and 30, sampled every time unit) is chaotic with
         INFO("tau " << tau << ": Benettin " << reference << ", series " << ev.lyapunov.exponent << " +- " << ev.lyapunov.uncertainty
                     << " (m " << ev.dimension << ", curve of " << ev.lyapunov.rosenstein.steps.size() << " samples)");
         CHECK(reference > 0.003);
-        CHECK(ev.label == "chaotic");
+        CHECK(ev.label == Label::chaotic);
         CHECK(ev.lyapunov.resolved());  // neighbours 40-150 times closer than unrelated points
         CHECK(ev.lyapunov.exponent == Approx(reference).epsilon(0.15));
     }
@@ -183,7 +185,7 @@ TEST_CASE("coupled logistic maps seen at one site are chaotic: an alternating ma
     const auto ev = classify_series(x, 1.0);
     INFO(ev.reason << "; exponent " << ev.lyapunov.exponent);
     CHECK(ev.lag == 1);
-    CHECK(ev.label == "chaotic");
+    CHECK(ev.label == Label::chaotic);
     CHECK(ev.lyapunov.exponent > 0.3);
     // but one site's slope falls with every delay added (0.71 at m = 4, 0.50 at m = 6, the
     // lattice's exponent is 0.45): it is the site's own stretching, not the lattice's

@@ -77,7 +77,7 @@ TEST_CASE("an exponent is resolved from a factor of ten between the nearest neig
 
 TEST_CASE("a chaotic label shows no exponent from an unresolved divergence, and the model's regardless", "[classify]") {
     Evidence e;
-    e.label = "chaotic";
+    e.label = Label::chaotic;
     e.exponent_method = "divergence";
     e.lyapunov.ok = true;
     e.lyapunov.range = 1.5;  // a factor 4.5

@@ -99,13 +99,13 @@ TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coo
     // the scalar embedding's limit: weakly deterministic, no exponent (not "noise")
     const Evidence scalar = classify_series(single[0], 0.05);
     INFO(scalar.reason);
-    CHECK(scalar.label == "undetermined");
+    CHECK(scalar.label == Label::undetermined);
     CHECK(scalar.weak.below_all);
     CHECK_THAT(lyapunov_not_applicable(scalar), Catch::Contains("weakly deterministic"));
     auto three = snake::lorenz96_twin(10);
     const MultivariateEvidence ev = classify_multivariate(observe(*three, 0.05, 8000, {0, 3, 6}, 50), 0.05);
     INFO(ev.reason << "; exponent " << ev.lyapunov.exponent << ", dimension " << ev.lyapunov.dimension);
-    CHECK(ev.label == "chaotic");
+    CHECK(ev.label == Label::chaotic);
     CHECK(ev.data_error < 0.8 * ev.surrogate_min);
     CHECK(ev.lyapunov.exponent > 0);
     CHECK(ev.delays.size() == 3);
@@ -129,7 +129,7 @@ TEST_CASE("Lorenz seen in x and z: chaotic, the divergence's exponent resolved a
     const double want = benettin(*ref, 50, 0.5, 1000);
     INFO(ev.reason << "; exponent " << ev.exponent << " +- " << ev.uncertainty << ", with a delay more "
                    << ev.lyapunov.check_exponent << ", Benettin " << want);
-    CHECK(ev.label == "chaotic");
+    CHECK(ev.label == Label::chaotic);
     CHECK(ev.exponent_method == "divergence");
     CHECK(ev.lyapunov.range > std::log(10.0));
     CHECK(ev.lyapunov.check_dimension == ev.lyapunov.dimension + 2);  // one delay more in each of two columns
@@ -149,7 +149,7 @@ TEST_CASE("Lorenz-96 (N = 40) seen in one coordinate is not called noise: time-i
     const Columns single = observe(*l96, 0.05, 20000, {0}, 50);
     const Evidence ev = classify_series(single[0], 0.05);
     INFO(ev.reason);
-    CHECK(ev.label == "undetermined");
+    CHECK(ev.label == Label::undetermined);
     CHECK(ev.asymmetry_run);
     CHECK(ev.asymmetry.significant);
     CHECK(std::fabs(ev.asymmetry.z) > 10);
@@ -160,7 +160,7 @@ TEST_CASE("Lorenz-96 (N = 40) seen in three coordinates is not called noise: a c
     auto l96 = snake::lorenz96_twin(40);
     const MultivariateEvidence ev = classify_multivariate(observe(*l96, 0.05, 20000, {0, 13, 26}, 50), 0.05);
     INFO(ev.reason);
-    CHECK(ev.label == "undetermined");
+    CHECK(ev.label == Label::undetermined);
     CHECK(ev.asymmetry_run);
     CHECK(ev.asymmetry.significant);
     CHECK(ev.asymmetry.column < 3);
@@ -173,7 +173,7 @@ TEST_CASE("Lorenz-96 (N = 10) seen in every coordinate: chaotic and the model's 
     auto ref = snake::lorenz96_twin(10);
     const double want = benettin(*ref, 20, 0.2, 1500);
     INFO(ev.reason << "; " << ev.model.note << "; exponent " << ev.exponent << " +- " << ev.uncertainty << ", Benettin " << want);
-    CHECK(ev.label == "chaotic");
+    CHECK(ev.label == Label::chaotic);
     CHECK(ev.exponent_method == "model");
     CHECK(ev.model.flow);
     CHECK(ev.model_guard);
@@ -190,7 +190,7 @@ TEST_CASE("Lorenz-96 (N = 40) seen in every coordinate: chaotic and the model's 
     const double want = benettin(*ref, 20, 0.2, 1500);
     INFO(ev.reason << "; " << ev.model.note << "; exponent " << ev.exponent << " +- " << ev.uncertainty << ", Benettin " << want
                    << ", divergence " << ev.lyapunov.exponent);
-    CHECK(ev.label == "chaotic");
+    CHECK(ev.label == Label::chaotic);
     CHECK(ev.exponent_method == "model");
     CHECK(ev.model.fit.degree == 2);
     CHECK(ev.model_error < 0.1 * ev.model_surrogate_min);
@@ -205,7 +205,7 @@ TEST_CASE("a coupled-map lattice seen at every site: chaotic and the exponent of
         const double want = benettin(*ref, 1000, 1, 20000);
         INFO("eps " << eps << ": " << ev.reason << "; " << ev.model.note << "; exponent " << ev.exponent << " +- " << ev.uncertainty
                     << ", Benettin " << want);
-        CHECK(ev.label == "chaotic");
+        CHECK(ev.label == Label::chaotic);
         CHECK(ev.exponent_method == "model");
         CHECK_FALSE(ev.model.flow);
         CHECK(ev.exponent == Approx(want).epsilon(0.05));
@@ -216,14 +216,14 @@ TEST_CASE("linear noise in three columns, and passed through a static nonlineari
     const Columns red = linear_noise(8000, 1);
     MultivariateEvidence ev = classify_multivariate(red, 1.0);
     INFO(ev.reason);
-    CHECK(ev.label == "noise");
+    CHECK(ev.label == Label::noise);
     CHECK_THAT(lyapunov_not_applicable(ev), Catch::Contains("noise"));
     Columns cubed = red;
     for (auto& col : cubed)
         for (double& v : col) v = v * v * v;  // the classic false positive of surrogate tests without amplitude adjustment
     ev = classify_multivariate(cubed, 1.0);
     INFO(ev.reason);
-    CHECK(ev.label == "noise");
+    CHECK(ev.label == Label::noise);
 }
 
 TEST_CASE("two phase-shifted sines are periodic and bad input is refused", "[classify][multivariate]") {
@@ -233,7 +233,7 @@ TEST_CASE("two phase-shifted sines are periodic and bad input is refused", "[cla
         x[1].push_back(std::cos(0.05 * i) + 0.5 * std::sin(0.1 * i));
     }
     const MultivariateEvidence ev = classify_multivariate(x, 0.1);
-    CHECK(ev.label == "periodic");
+    CHECK(ev.label == Label::periodic);
     CHECK_FALSE(ev.surrogates_run);
     CHECK_THROWS_AS(classify_multivariate({x[0], std::vector<double>(100, 1.0)}, 0.1), std::invalid_argument);
     CHECK_THROWS_AS(classify_multivariate({x[0], std::vector<double>(4000, 1.0)}, 0.1), std::invalid_argument);

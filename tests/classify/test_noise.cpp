@@ -93,7 +93,7 @@ TEST_CASE("Lorenz x with 5 and 10 percent measurement noise: the exponent within
             INFO("noise " << level << " seed " << seed << ": " << ev.label << ", " << ev.lyapunov.exponent << " +- "
                           << ev.lyapunov.uncertainty << " (m " << ev.dimension << "), noise " << ev.noise.relative
                           << ", " << ev.noise_method);
-            CHECK(ev.label == "chaotic");
+            CHECK(ev.label == Label::chaotic);
             CHECK(ev.lyapunov.exponent == Approx(reference).epsilon(tolerance));
             CHECK(ev.noise.relative == Approx(level).epsilon(0.05));
             CHECK_THAT(ev.noise_method, Catch::Contains("Schreiber"));

@@ -1,0 +1,36 @@
+#include "classify/label.hpp"
+
+#include <array>
+#include <utility>
+
+namespace snake::cls {
+
+namespace {
+
+constexpr std::array<std::pair<Label, const char*>, 6> kSpellings = {{
+    {Label::fixedpoint, "fixedpoint"},
+    {Label::periodic, "periodic"},
+    {Label::quasiperiodic, "quasiperiodic"},
+    {Label::chaotic, "chaotic"},
+    {Label::noise, "noise"},
+    {Label::undetermined, "undetermined"},
+}};
+
+}  // namespace
+
+const char* to_string(Label label) {
+    for (const auto& [l, word] : kSpellings)
+        if (l == label) return word;
+    return "undetermined";
+}
+
+bool label_from_string(const std::string& word, Label& label) {
+    for (const auto& [l, w] : kSpellings)
+        if (word == w) {
+            label = l;
+            return true;
+        }
+    return false;
+}
+
+}  // namespace snake::cls
