@@ -137,6 +137,9 @@ void mark_harmonics(SpectralSummary& s) {
     for (std::size_t i = 0; i < pk.size(); ++i) {
         const double ui2 = pk[i].uncertainty * pk[i].uncertainty;
         for (std::size_t j = 0; j < i && pk[i].harmonic_of < 0; ++j) {
+            // a sharp line is no harmonic of a broad one (the harmonics of a broadened line
+            // are broader still), and the width of a broad line is no tolerance for a sharp one
+            if (pk[i].broad != pk[j].broad) continue;
             const double uj2 = pk[j].uncertainty * pk[j].uncertainty;
             const double m = std::round(pk[i].freq / pk[j].freq);
             if (m >= 2 && m <= 20 && within(pk[i].freq - m * pk[j].freq, ui2 + m * m * uj2)) {
@@ -153,6 +156,7 @@ void mark_harmonics(SpectralSummary& s) {
         }
         for (std::size_t a = 0; a < i && pk[i].harmonic_of < 0; ++a)
             for (std::size_t b = a + 1; b < i && pk[i].harmonic_of < 0; ++b) {
+                if (pk[a].broad != pk[i].broad || pk[b].broad != pk[i].broad) continue;
                 const double u2 = ui2 + pk[a].uncertainty * pk[a].uncertainty + pk[b].uncertainty * pk[b].uncertainty;
                 for (double c : {pk[a].freq + pk[b].freq, std::fabs(pk[a].freq - pk[b].freq)})
                     if (pk[i].harmonic_of < 0 && within(pk[i].freq - c, u2)) {

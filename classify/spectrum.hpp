@@ -59,7 +59,8 @@ SpectralSummary line_spectrum(const std::vector<double>& x, double dt, std::size
 /// Marks harmonics and recounts the fundamentals: peak i is the n-th harmonic (n = 2..20) of
 /// a stronger peak j when |f_i - n f_j| <= 3 sqrt(u_i^2 + n^2 u_j^2) (u the uncertainties), a
 /// stronger peak is i's harmonic the same way (i then stays the fundamental), and i is a
-/// sum or difference of two stronger peaks within 3 sqrt(u_i^2 + u_a^2 + u_b^2).
+/// sum or difference of two stronger peaks within 3 sqrt(u_i^2 + u_a^2 + u_b^2). Harmonics
+/// are sought only between lines of a kind (both sharp or both broad).
 void mark_harmonics(SpectralSummary& s);
 
 /// Cross-spectrum of two series at the frequency f: the phase of b relative to a (rad, in

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "classify/reference_flows.hpp"
 #include "classify/reference_series.hpp"
 
 #include <algorithm>
@@ -124,5 +125,21 @@ TEST_CASE("the interpolation's bias is below its stated floor", "[classify][spec
         const SpectralSummary s = line_spectrum(sines(n, dt, {f}, {1}, 0), dt);
         REQUIRE(!s.peaks.empty());
         CHECK(std::fabs(s.peaks[0].freq - f) < 0.002 * bin);
+    }
+}
+
+TEST_CASE("the main line of narrow-band chaos is no harmonic of a broad line below it", "[classify][spectrum]") {
+    // Roessler x (phase-coherent chaos): its band at 0.17 was marked the third harmonic of a
+    // broad hump at 0.062 (6 % off a third) within Welch's coarse tolerance.
+    for (const auto& [dt, n] : {std::pair{0.0976, std::size_t{20000}}, std::pair{0.0195, std::size_t{100000}}}) {
+        auto r = snake::rossler_twin(0.01);
+        const auto x = snake::sample_observable(*r, dt, n, {0}, 500)[0];
+        const SpectralSummary s = line_spectrum(x, dt);
+        INFO("dt " << dt << " n " << n);
+        REQUIRE(!s.peaks.empty());
+        CHECK(s.peaks[0].freq == Approx(0.174).epsilon(0.02));
+        CHECK(s.peaks[0].harmonic_of == -1);
+        for (const Peak& p : s.peaks)
+            if (p.harmonic_of >= 0) CHECK(p.broad == s.peaks[static_cast<std::size_t>(p.harmonic_of)].broad);
     }
 }
