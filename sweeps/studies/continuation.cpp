@@ -4,6 +4,7 @@
 
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
+#include "sweeps/studies/study_cases.hpp"
 
 #include "engine/base/thread_count.hpp"
 
@@ -16,14 +17,7 @@ namespace {
 constexpr double kSampleEvery = 0.01;  // s
 
 void check(const std::vector<SimSpec>& cases, const ContinuationSpec& c) {
-    if (const auto errors = c.validate(); !errors.empty()) throw InvalidSpec("continuation: " + errors.front().text());
-    for (const SimSpec& s : cases) {
-        for (const CarList& l : s.per_car)
-            if (l.field == "k" || l.field == "a")
-                throw InvalidSpec("continuation: car_" + l.field + " is not allowed (k and a are set for every wheel)");
-        const auto errors = s.validate();
-        if (!errors.empty()) throw InvalidSpec("continuation: " + errors.front().text());
-    }
+    check_study("continuation", c, cases, "k and a are set for every wheel", [](const SimSpec& s) { return s; });
 }
 
 void apply(Simulation& sim, const std::string& parameter, double value, const SimSpec& spec) {

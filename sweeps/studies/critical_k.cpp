@@ -4,6 +4,7 @@
 
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
+#include "sweeps/studies/study_cases.hpp"
 
 #include "engine/base/thread_count.hpp"
 
@@ -71,14 +72,8 @@ void run_parallel(std::vector<Trial>& trials, int threads, Run run) {
 }
 
 void check(const std::vector<SimSpec>& cases, const KcOptions& o) {
-    if (const auto errors = o.validate(); !errors.empty()) throw InvalidSpec("kc: " + errors.front().text());
-    for (const SimSpec& s : cases) {
-        for (const CarList& l : s.per_car)
-            if (l.field == "k" || l.field == "a")
-                throw InvalidSpec("kc: car_" + l.field + " is not allowed (k is searched, a is one value for every wheel)");
-        const auto errors = with_k(s, o.k_hi).validate();
-        if (!errors.empty()) throw InvalidSpec("kc: " + errors.front().text());
-    }
+    check_study("kc", o, cases, "k is searched, a is one value for every wheel",
+                [&](const SimSpec& s) { return with_k(s, o.k_hi); });
 }
 
 // k_c(start) of every case, rounds of independent runs from rest.
