@@ -1,5 +1,6 @@
-// The labels of a series (classify.hpp, multivariate.hpp) as a type, with one table of their
-// spellings: the same words in text, JSON and the HDF5 files as before.
+// The labels of a series (classify.hpp, multivariate.hpp) and of a robot run (robot_labels.hpp,
+// the sweep file's `label` column) as types, each with one table of their spellings: the
+// same words in text, JSON and the HDF5 files as before.
 //
 // Errors: throws nothing (label_from_string returns false for a word that is no label).
 #pragma once
@@ -17,5 +18,16 @@ const char* to_string(Label label);
 bool label_from_string(const std::string& word, Label& label);
 
 inline std::ostream& operator<<(std::ostream& o, Label label) { return o << to_string(label); }
+
+/// A robot run: its motion (robot_labels.hpp), or how the run ended when it did not end well
+/// (diverged: a physical blow-up; error: the run failed or its data are unusable).
+enum class RobotLabel { stationary, oscillating, straight, meandering, chaotic, diverged, error };
+
+/// "stationary", "oscillating", "straight", "meandering", "chaotic", "diverged", "error".
+const char* to_string(RobotLabel label);
+/// The robot label spelled `word`; false (and `label` untouched) if it is none.
+bool robot_label_from_string(const std::string& word, RobotLabel& label);
+
+inline std::ostream& operator<<(std::ostream& o, RobotLabel label) { return o << to_string(label); }
 
 }  // namespace snake::cls

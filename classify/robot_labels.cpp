@@ -26,7 +26,7 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
                              const std::vector<double>* swing) {
     RobotEvidence r;
     if (wheels == 0 || omega.size() < 100 * wheels) {
-        r.label = "stationary";
+        r.label = RobotLabel::stationary;
         r.reason = "too few samples";
         return r;
     }
@@ -48,12 +48,12 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
     if (!hs.peaks.empty()) r.dominant_freq = hs.dominant;
     r.spectral_entropy = hs.entropy;
     if (r.mean_abs_omega < th.still_omega) {
-        r.label = "stationary";
+        r.label = RobotLabel::stationary;
         r.reason = "mean |omega| below " + std::to_string(th.still_omega) + " rad/s";
         return r;
     }
     if (std::fabs(r.mean_omega) < th.oscillating_ratio * r.mean_abs_omega) {
-        r.label = "oscillating";
+        r.label = RobotLabel::oscillating;
         r.reason = "omega non-zero with mean near zero (forth-and-back)";
         return r;
     }
@@ -75,7 +75,7 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
         cross_phase(l, rr, dt, r.swing_freq, &r.swing_phase, nullptr);
     }
     if (r.sync < th.sync_ratio) {
-        r.label = "straight";
+        r.label = RobotLabel::straight;
         r.reason = "left and right wheels synchronized (std of their difference " + std::to_string(r.sync) +
                    " of mean |omega|)";
         return r;
@@ -84,7 +84,7 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
     const ZeroOneResult z = zero_one_test(lateral, choose_lag(lateral));
     r.k01 = z.K;
     if (ds.line_share >= th.swing_share && z.K < 0.5) {
-        r.label = "meandering";
+        r.label = RobotLabel::meandering;
         r.reason = "a regular lateral swing at " + std::to_string(r.swing_freq) + " Hz, left/right phase " +
                    std::to_string(r.swing_phase) + " rad";
         return r;
@@ -93,7 +93,7 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
     lo.max_references = 5000;
     LyapunovResult ly = largest_lyapunov(lateral, dt, lo);
     if (ly.resolved()) check_dimension(ly, lateral, dt, lo);
-    r.label = "chaotic";
+    r.label = RobotLabel::chaotic;
     r.reason = "broadband lateral swing (K = " + std::to_string(z.K);
     if (ly.resolved()) {
         r.lyapunov = ly.exponent;

@@ -14,6 +14,8 @@
 // says so (error, undetermined) with the reason.
 #pragma once
 
+#include "classify/label.hpp"
+
 #include <limits>
 #include <string>
 #include <vector>
@@ -32,7 +34,7 @@ struct RobotEvidence {
     // no swing, a meandering one no exponent, a run without a spectral line no dominant
     // frequency): never a 0 that reads as a measurement.
     static constexpr double kNotComputed = std::numeric_limits<double>::quiet_NaN();
-    std::string label;
+    RobotLabel label = RobotLabel::stationary;
     double mean_omega = kNotComputed, mean_abs_omega = kNotComputed;
     double sync = kNotComputed;          ///< std(left - right) / mean |omega|, averaged over cars (moving runs)
     double swing_freq = kNotComputed;    ///< dominant frequency of the left-right difference (moving runs with a line)

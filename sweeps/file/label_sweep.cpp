@@ -30,14 +30,15 @@ struct ModelEvidence {
 // A run with model tests (sweeps/studies/model_chaos.hpp): "chaotic" needs a positive model exponent,
 // and a positive one makes a swinging train chaotic even if its swing looks regular. The data
 // alone decide stationary, oscillating and straight.
-ModelEvidence model_evidence(const out::Attrs& at, std::string& label) {
+ModelEvidence model_evidence(const out::Attrs& at, cls::RobotLabel& label) {
     ModelEvidence m;
     const std::string verdict = out::string_attr(at, "model_exponent_verdict");
     if (verdict.empty()) return m;
     m.lyapunov = out::number_attr(at, "model_lyapunov", m.lyapunov);
     m.cross = out::string_attr(at, "model_cross_label");
-    if ((label == "chaotic" || label == "meandering") && (verdict == "chaotic" || verdict == "regular")) {
-        const std::string by_model = verdict == "chaotic" ? "chaotic" : "meandering";
+    using cls::RobotLabel;
+    if ((label == RobotLabel::chaotic || label == RobotLabel::meandering) && (verdict == "chaotic" || verdict == "regular")) {
+        const RobotLabel by_model = verdict == "chaotic" ? RobotLabel::chaotic : RobotLabel::meandering;
         m.evidence = by_model == label ? "data+model" : "model";
         label = by_model;
     }
@@ -90,7 +91,7 @@ std::string unusable_series(const std::vector<double>& t, const std::vector<doub
 }
 
 void append_label_row(out::Row& nr, const cls::RobotEvidence& ev, const ModelEvidence& model, const MultivariateLabel& mv) {
-    nr.emplace_back(std::in_place_type<std::string>, ev.label);
+    nr.emplace_back(std::in_place_type<std::string>, cls::to_string(ev.label));
     for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
         nr.emplace_back(std::in_place_type<double>, v);
     nr.emplace_back(std::in_place_type<double>, model.lyapunov);
@@ -130,7 +131,9 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
         MultivariateLabel mv;
         const std::string& status = std::get<std::string>(nr[status_col]);
         if (status != "ok") {
-            ev.label = status;  // diverged (a physical blow-up) or error (the run failed)
+            // diverged (a physical blow-up) or error (the run failed; also any other status)
+            if (!cls::robot_label_from_string(status, ev.label) || ev.label != cls::RobotLabel::diverged)
+                ev.label = cls::RobotLabel::error;
         } else {
             const out::Attrs at = f.attrs(g);
             const auto t = f.read_array(g + "/t", nullptr, nullptr, {1});
@@ -141,7 +144,7 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
             const std::string bad = unusable_series(t, omega, yaw);
             if (!bad.empty()) {  // never labelled from numbers that are not numbers
                 std::fprintf(stderr, "snakesweep classify: run %s: %s; labelled error\n", g.c_str(), bad.c_str());
-                ev.label = "error";
+                ev.label = cls::RobotLabel::error;
                 append_label_row(nr, ev, model, mv);
                 r = std::move(nr);
                 continue;
@@ -155,7 +158,7 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
             for (std::size_t i = first; J > 0 && i < T; ++i) swing.push_back(yaw[i * J + J - 1]);
             ev = cls::classify_robot(tail, W, dt, th, swing.empty() ? nullptr : &swing);
             model = model_evidence(at, ev.label);
-            if (multivariate && ev.label != "stationary") mv = multivariate_label(omega, W, yaw, J, first, T, dt);
+            if (multivariate && ev.label != cls::RobotLabel::stationary) mv = multivariate_label(omega, W, yaw, J, first, T, dt);
         }
         append_label_row(nr, ev, model, mv);
         r = std::move(nr);

@@ -38,7 +38,7 @@ std::vector<double> train(double w0, double f_mod, double swing, double f_swing,
 TEST_CASE("synchronized wheels with a small modulation are straight", "[classify][robot]") {
     const auto r = classify_robot(train(40, 13.0, 0.0, 0.5, 0.01, 6000), 10, 0.01);
     INFO(r.reason);
-    CHECK(r.label == "straight");
+    CHECK(r.label == snake::cls::RobotLabel::straight);
     CHECK(r.sync < 0.01);
     CHECK(r.dominant_freq == Approx(13.0).epsilon(0.05));
 }
@@ -46,17 +46,17 @@ TEST_CASE("synchronized wheels with a small modulation are straight", "[classify
 TEST_CASE("an added slow anti-phase swing is meandering", "[classify][robot]") {
     const auto r = classify_robot(train(40, 13.0, 8.0, 0.8, 0.01, 6000), 10, 0.01);
     INFO(r.reason);
-    CHECK(r.label == "meandering");
+    CHECK(r.label == snake::cls::RobotLabel::meandering);
     CHECK(r.swing_freq == Approx(0.8).epsilon(0.1));
     CHECK(std::fabs(std::fabs(r.swing_phase) - M_PI) < 0.3);  // left and right in anti-phase
 }
 
 TEST_CASE("at rest is stationary and forth-and-back is oscillating", "[classify][robot]") {
-    CHECK(classify_robot(std::vector<double>(6000 * 10, 0.01), 10, 0.01).label == "stationary");
+    CHECK(classify_robot(std::vector<double>(6000 * 10, 0.01), 10, 0.01).label == snake::cls::RobotLabel::stationary);
     std::vector<double> om(6000 * 10);
     for (std::size_t t = 0; t < 6000; ++t)
         for (std::size_t w = 0; w < 10; ++w) om[t * 10 + w] = 3.0 * std::sin(2 * M_PI * 0.7 * 0.01 * t);
-    CHECK(classify_robot(om, 10, 0.01).label == "oscillating");
+    CHECK(classify_robot(om, 10, 0.01).label == snake::cls::RobotLabel::oscillating);
 }
 
 TEST_CASE("a broadband lateral swing is chaotic", "[classify][robot]") {
@@ -73,7 +73,7 @@ TEST_CASE("a broadband lateral swing is chaotic", "[classify][robot]") {
     }
     const auto r = classify_robot(om, W, 0.01);
     INFO(r.reason);
-    CHECK(r.label == "chaotic");
+    CHECK(r.label == snake::cls::RobotLabel::chaotic);
 }
 
 namespace {
@@ -98,14 +98,14 @@ TEST_CASE("a chaotic run's exponent is the swing's where the divergence resolves
     const std::vector<double> lorenz = snake::cls::reference::lorenz(20000, 0.01);
     const auto r = classify_robot(wandering(20000, 0.01), 10, 0.01, {}, &lorenz);
     INFO(r.reason);
-    REQUIRE(r.label == "chaotic");
+    REQUIRE(r.label == snake::cls::RobotLabel::chaotic);
     CHECK(r.lyapunov == Approx(0.906).epsilon(0.15));
     // one site of a coupled-map lattice: the slope falls as delays are added, no exponent
     auto lattice = snake::coupled_map_lattice_twin(10, 0.1);
     const std::vector<double> site = snake::sample_observable(*lattice, 1, 8000, {0}, 1000)[0];
     const auto u = classify_robot(wandering(8000, 1), 10, 1, {}, &site);
     INFO(u.reason);
-    REQUIRE(u.label == "chaotic");
+    REQUIRE(u.label == snake::cls::RobotLabel::chaotic);
     CHECK(std::isnan(u.lyapunov));
     CHECK_THAT(u.reason, Catch::Contains("not resolved: the slope depends on the embedding"));
 }
