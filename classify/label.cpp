@@ -26,36 +26,28 @@ constexpr std::array<std::pair<RobotLabel, const char*>, 7> kRobotSpellings = {{
     {RobotLabel::error, "error"},
 }};
 
+template <class E, std::size_t N>
+const char* spelling(const std::array<std::pair<E, const char*>, N>& table, E label) {
+    for (const auto& [l, word] : table)
+        if (l == label) return word;
+    return table.back().second;  // unreachable for a valid enumerator
+}
+
+template <class E, std::size_t N>
+bool parse(const std::array<std::pair<E, const char*>, N>& table, const std::string& word, E& label) {
+    for (const auto& [l, w] : table)
+        if (word == w) {
+            label = l;
+            return true;
+        }
+    return false;
+}
+
 }  // namespace
 
-const char* to_string(Label label) {
-    for (const auto& [l, word] : kSpellings)
-        if (l == label) return word;
-    return "undetermined";
-}
-
-bool label_from_string(const std::string& word, Label& label) {
-    for (const auto& [l, w] : kSpellings)
-        if (word == w) {
-            label = l;
-            return true;
-        }
-    return false;
-}
-
-const char* to_string(RobotLabel label) {
-    for (const auto& [l, word] : kRobotSpellings)
-        if (l == label) return word;
-    return "error";
-}
-
-bool robot_label_from_string(const std::string& word, RobotLabel& label) {
-    for (const auto& [l, w] : kRobotSpellings)
-        if (word == w) {
-            label = l;
-            return true;
-        }
-    return false;
-}
+const char* to_string(Label label) { return spelling(kSpellings, label); }
+bool label_from_string(const std::string& word, Label& label) { return parse(kSpellings, word, label); }
+const char* to_string(RobotLabel label) { return spelling(kRobotSpellings, label); }
+bool robot_label_from_string(const std::string& word, RobotLabel& label) { return parse(kRobotSpellings, word, label); }
 
 }  // namespace snake::cls
