@@ -21,7 +21,6 @@
 #include "classify/spectrum.hpp"
 
 #include "classify/fft.hpp"
-#include "engine/base/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -47,21 +46,9 @@ Periodogram whole_series(const std::vector<double>& x, double dt) {
     const std::size_t n = x.size();
     std::size_t m = 1;
     while (m < kPad * n) m *= 2;
-    // linear detrend and Hann window over all n samples, then zeros
-    double st = 0, sx = 0, stt = 0, stx = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const double t = static_cast<double>(i);
-        st += t;
-        sx += x[i];
-        stt += t * t;
-        stx += t * x[i];
-    }
-    const double nn = static_cast<double>(n);
-    const double slope = (nn * stx - st * sx) / (nn * stt - st * st), icept = (sx - slope * st) / nn;
-    std::vector<double> y(m, 0.0);
-    for (std::size_t i = 0; i < n; ++i)
-        y[i] = (x[i] - icept - slope * static_cast<double>(i)) *
-               (0.5 - 0.5 * std::cos(2 * kPi * static_cast<double>(i) / nn));
+    // linearly detrended and Hann-windowed over all n samples (as Welch's segments), then zeros
+    std::vector<double> y = windowed_segment(x, 0, n);
+    y.resize(m, 0.0);
     const auto X = rfft(y);
     Periodogram p;
     p.power.resize(X.size());
@@ -93,7 +80,7 @@ double half_power_width(const std::vector<double>& P, std::size_t k) {
 }
 
 struct Line {
-    double freq, uncertainty, height, share;
+    double freq, uncertainty, share;
     bool broad;
 };
 
@@ -147,7 +134,7 @@ std::vector<Line> lines_in(const Periodogram& p, double lo, double hi, double n_
         const double snr = P[k] / p.median;
         const double u_bins = std::sqrt(kInterpolationBias * kInterpolationBias + kHannCrlb * kHannCrlb / snr +
                                         0.25 * excess * excess);
-        out.push_back({(static_cast<double>(k) + shift) * p.step, u_bins / (n_samples * dt), P[k], P[k] / total,
+        out.push_back({(static_cast<double>(k) + shift) * p.step, u_bins / (n_samples * dt), P[k] / total,
                        excess > kBroadExcess});
     }
     return out;

@@ -45,6 +45,10 @@ std::vector<double> hann(std::size_t len) {
 
 }  // namespace
 
+std::vector<double> windowed_segment(const std::vector<double>& x, std::size_t start, std::size_t len) {
+    return prepared(x, start, len, hann(len));
+}
+
 Psd welch(const std::vector<double>& x, double dt, std::size_t segment) {
     Psd p;
     const std::size_t len = segment_length(x.size(), segment), hop = std::max<std::size_t>(1, len / 2);

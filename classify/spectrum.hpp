@@ -46,6 +46,10 @@ struct SpectralSummary {
     double dominant = 0;       ///< frequency of the strongest peak (0 if none)
 };
 
+/// x[start, start + len) linearly detrended and Hann-windowed: a segment of welch(), or the
+/// whole series (line_spectrum).
+std::vector<double> windowed_segment(const std::vector<double>& x, std::size_t start, std::size_t len);
+
 /// The lines of a Welch spectrum (frequencies to about half a bin), harmonics marked.
 SpectralSummary summarize(const Psd& p, std::size_t max_peaks = 12);
 

@@ -175,8 +175,9 @@ struct Simulation::Impl {
         const double theta = wrap_pi(2.0 * std::atan2(rel.y(), rel.w()));
         ws.s.phi += wrap_pi(theta - ws.s.theta_prev);
         ws.s.theta_prev = theta;
-        ws.s.axle = {car_basis[0][1], car_basis[1][1], car_basis[2][1]};  // car's +y in world
-        ws.s.omega = (ws.wheel->getAngularVelocity() - ws.car->getAngularVelocity()).dot(ws.axle());
+        const btVector3 axle(car_basis[0][1], car_basis[1][1], car_basis[2][1]);  // car's +y in world
+        ws.s.axle = {axle.x(), axle.y(), axle.z()};
+        ws.s.omega = (ws.wheel->getAngularVelocity() - ws.car->getAngularVelocity()).dot(axle);
     }
 
     void apply_joint_springs() {
@@ -218,8 +219,9 @@ struct Simulation::Impl {
                 ws.s.x = advance_membrane(ws.s.x, ws.s.phi, decay);
                 ws.s.torque = wheel_torque(ws.params(), ws.s.x, ws.s.phi, ws.s.omega);
             }
-            ws.wheel->applyTorque(ws.s.torque * ws.axle());
-            ws.car->applyTorque(-ws.s.torque * ws.axle());
+            const btVector3 torque = ws.s.torque * ws.axle();
+            ws.wheel->applyTorque(torque);
+            ws.car->applyTorque(-torque);
         }
         apply_joint_springs();
         for (std::size_t i = 0; i < dynamic.size(); ++i) collision_pose[i] = dynamic[i]->getWorldTransform();

@@ -82,7 +82,6 @@ constexpr double kSameDirection = 0.99;
 /// User constraint type of the constraints whose rows get SlipSolver::joint_cfm.
 constexpr int kSoftJointType = 0x534a;
 
-/// The contact substance of every object in a world.
 /// The one substance of every contact, from ArenaSpec (substance_of, arena_builder.hpp); the
 /// defaults are ArenaSpec's, not a copy of them.
 struct Substance {

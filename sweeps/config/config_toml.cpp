@@ -308,6 +308,7 @@ private:
             } else if (it->kind == OptionKey::integer) {
                 if (!on->is_integer()) r_.fail(line, key, "expected an integer");
                 const std::int64_t v = *on->value<std::int64_t>();
+                // clamped so that the cast to int cannot overflow (the options' rules then refuse it)
                 it->set(c_, v < -1000000 ? -1000000.0 : v > 1000000 ? 1000000.0 : static_cast<double>(v));
             } else {
                 it->set(c_, r_.finite(*on, key));

@@ -131,9 +131,8 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
         MultivariateLabel mv;
         const std::string& status = std::get<std::string>(nr[status_col]);
         if (status != "ok") {
-            // diverged (a physical blow-up) or error (the run failed; also any other status)
-            if (!cls::robot_label_from_string(status, ev.label) || ev.label != cls::RobotLabel::diverged)
-                ev.label = cls::RobotLabel::error;
+            // diverged (a physical blow-up), else error (the run failed; also any other status)
+            ev.label = status == "diverged" ? cls::RobotLabel::diverged : cls::RobotLabel::error;
         } else {
             const out::Attrs at = f.attrs(g);
             const auto t = f.read_array(g + "/t", nullptr, nullptr, {1});
