@@ -68,17 +68,18 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
         if (car + 1 == wheels / 2) diff_last = d;
     }
     r.sync = sync / static_cast<double>(wheels / 2);
+    if (r.sync < th.sync_ratio) {
+        // no swing: the left-right difference is rounding (a line in it is no swing frequency)
+        r.label = RobotLabel::straight;
+        r.reason = "left and right wheels synchronized (std of their difference " + std::to_string(r.sync) +
+                   " of mean |omega|)";
+        return r;
+    }
     const SpectralSummary ds = summarize(welch(diff_last, dt));
     if (!ds.peaks.empty()) r.swing_freq = ds.dominant;
     if (r.swing_freq > 0) {
         const auto l = column(wheels - 2), rr = column(wheels - 1);
         cross_phase(l, rr, dt, r.swing_freq, &r.swing_phase, nullptr);
-    }
-    if (r.sync < th.sync_ratio) {
-        r.label = RobotLabel::straight;
-        r.reason = "left and right wheels synchronized (std of their difference " + std::to_string(r.sync) +
-                   " of mean |omega|)";
-        return r;
     }
     const std::vector<double>& lateral = swing && swing->size() >= 200 ? *swing : diff_last;
     const ZeroOneResult z = zero_one_test(lateral, choose_lag(lateral));

@@ -150,24 +150,28 @@ const std::vector<ParamInfo>& parameter_table() { return kTable; }
 
 const std::vector<Preset>& presets() {
     static const std::vector<Preset> kPresets = {
-        {"faithful", "the defaults: the converged settings of docs/validation/convergence.md", {}},
-        {"fast", "dt = 2 ms with 10 solver iterations: about 2x faster, fidelity in docs/validation/fidelity.md",
-         {{"dt", 0.002}, {"solver_iterations", 10}}},
-        {"fastest", "dt = 4 ms with 8 solver iterations: about 4x faster, less faithful (docs/validation/fidelity.md)",
-         {{"dt", 0.004}, {"solver_iterations", 8}}},
+        {"default", "the defaults: dt = 2 ms with 10 solver iterations, the faithful step of docs/validation/fidelity.md", {}, nullptr},
+        {"reference", "dt = 1 ms with 10 solver iterations: the reference step of docs/validation/convergence.md, about 2x slower",
+         {{"dt", 0.001}}, nullptr},
+        {"fastest", "dt = 4 ms with 8 solver iterations: about 2x faster, less faithful (docs/validation/fidelity.md)",
+         {{"dt", 0.004}, {"solver_iterations", 8}}, nullptr},
+        // the names of files written before the 2 ms step became the default, with their meaning then
+        {"fast", "", {}, "default"},
+        {"faithful", "", {}, "reference"},
     };
     return kPresets;
 }
 
 const Preset* find_preset(const std::string& name) {
     for (const Preset& p : presets())
-        if (name == p.name) return &p;
+        if (name == p.name) return p.same_as ? find_preset(p.same_as) : &p;
     return nullptr;
 }
 
 std::string preset_names() {
     std::string out;
-    for (const Preset& p : presets()) out += std::string(out.empty() ? "" : ", ") + p.name;
+    for (const Preset& p : presets())
+        if (!p.same_as) out += std::string(out.empty() ? "" : ", ") + p.name;
     return out;
 }
 

@@ -55,19 +55,23 @@ const ParamInfo* find_parameter(const std::string& name);
 std::string check_parameter(const ParamInfo& p, double v);
 
 /// A named set of parameter values, applied before every value given explicitly (a config's
-/// [fixed] and [vary] keys, the command line's flags). The defaults are the converged,
-/// faithful settings (docs/validation/convergence.md, docs/validation/fidelity.md); a preset trades fidelity for
-/// speed, with its fidelity figures in docs/validation/fidelity.md and its speed in docs/validation/benchmarks.md.
+/// [fixed] and [vary] keys, the command line's flags). The defaults are the faithful 2 ms step
+/// (docs/validation/fidelity.md); "reference" is the 1 ms step the convergence study converges
+/// to (docs/validation/convergence.md), "fastest" trades fidelity for speed; their fidelity
+/// figures are in docs/validation/fidelity.md, their speed in docs/validation/benchmarks.md.
 struct Preset {
     const char* name;
     const char* help;
     std::vector<std::pair<const char*, double>> values;  ///< parameter name -> value
+    const char* same_as;  ///< an older name: the preset it names (nullptr for a preset of its own)
 };
-/// Every preset: "faithful" (the defaults, no values), "fast" and "fastest".
+/// Every preset: "default" (no values), "reference" and "fastest"; and the older names "fast"
+/// (= default, the 2 ms step before it became the default) and "faithful" (= reference, the
+/// defaults before), so that a file written then runs as it did.
 const std::vector<Preset>& presets();
-/// The preset named `name`, or nullptr.
+/// The preset named `name` (an older name: the preset it stands for), or nullptr.
 const Preset* find_preset(const std::string& name);
-/// "faithful, fast, fastest": the names, for messages.
+/// "default, reference, fastest": the names, for messages (the older names are accepted, not listed).
 std::string preset_names();
 /// Sets every value of the preset in `spec`.
 void apply_preset(const Preset& preset, SimSpec& spec);

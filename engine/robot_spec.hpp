@@ -97,7 +97,7 @@ struct ArenaSpec {
 
 /// Numerics and recording.
 struct NumericsSpec {
-    double dt = 0.001;             ///< s, physics step
+    double dt = 0.002;             ///< s, physics step (the faithful step: docs/validation/fidelity.md)
     int control_every = 1;         ///< controller runs every n-th physics step
     int solver_iterations = 10;    ///< sequential-impulse iterations per step (docs/validation/convergence.md)
     double warm_start = 1.0;       ///< fraction of its last step's impulse each solver row starts

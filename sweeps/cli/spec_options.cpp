@@ -69,7 +69,8 @@ CLI::Validator parameter_range(const ParamInfo* info) {
 
 void add_preset_option(CLI::App& app, SpecOptions& opts) {
     std::string preset_help = "named settings applied before every other flag:";
-    for (const Preset& p : presets()) preset_help += std::string(" ") + p.name + " (" + p.help + ");";
+    for (const Preset& p : presets())
+        preset_help += std::string(" ") + p.name + " (" + (p.same_as ? std::string("an older name of ") + p.same_as : p.help) + ");";
     preset_help.back() = '.';
     app.add_option("--preset", opts.preset, preset_help)
         ->check(CLI::Validator(

@@ -13,7 +13,7 @@ using snake::SimSpec;
 
 // 5 cars, k = 2, 2 s, defaults. A change of the physics changes it: update it consciously with
 // the value this test prints (build/tests/test_engine_determinism "[golden]").
-#define GOLDEN_HASH "ab2ca71644dd9e07"  // the original's contact model, 10 iterations, warm start of every row (world-axis wheel hinges), canonical solver order, friction rows that see the step's torques, ODE's joint softness on the car-car joints (8c8900c7dbafac05 before)
+#define GOLDEN_HASH "1ef9300e5a77b7bb"  // the 2 ms default step (ab2ca71644dd9e07 at 1 ms before: the original's contact model, 10 iterations, warm start of every row, canonical solver order, friction rows that see the step's torques, ODE's joint softness on the car-car joints)
 
 namespace {
 using snake_test::spec_for;
@@ -61,7 +61,8 @@ TEST_CASE("stepping through the API equals run(): a Simulation is restartable st
     sim.advance(1.0);
     const auto w = sim.wheel(3);
     snake::Simulation again(s);
-    for (int i = 0; i < 1000; ++i) again.step();
+    const long steps = std::lround(1.0 / s.numerics.dt);
+    for (long i = 0; i < steps; ++i) again.step();
     const auto w2 = again.wheel(3);
     CHECK(w.phi == w2.phi);
     CHECK(w.omega == w2.omega);

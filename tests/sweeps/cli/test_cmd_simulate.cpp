@@ -76,7 +76,7 @@ TEST_CASE("bad input gets a clear message naming the flag and exit status 2 and 
         {"--cars 2 --car-body-mass 1,-1", "--car-body-mass"},
         {"--box 1,2", "--box"},
         {"--wall 1,2,-3,0", "--wall: length must be > 0"},
-        {"--preset quick", "--preset: unknown preset 'quick'; expected one of: faithful, fast, fastest"},
+        {"--preset quick", "--preset: unknown preset 'quick'; expected one of: default, reference, fastest"},
     };
     for (const Case& c : cases) {
         const std::string out = tmp("bad.h5");

@@ -133,7 +133,7 @@ TEST_CASE("a run that runs out of memory is recorded as an error and the sweep e
     // 600 s at 1 kHz: 6e5 samples x 22 columns, about 320 MB while written; the process may
     // have 150 MB of address space (it starts in about 60 MB).
     const std::string cfg = tmp("oom.toml"), h5 = tmp("oom.h5");
-    std::ofstream(cfg) << "name = \"oom\"\n[fixed]\ncars = 1\nduration = 600\ntransient = 1\nrecord_rate = 1000\n";
+    std::ofstream(cfg) << "name = \"oom\"\n[fixed]\ncars = 1\ndt = 0.001\nduration = 600\ntransient = 1\nrecord_rate = 1000\n";
     std::remove(h5.c_str());
     const Result r = shell("bash -c 'ulimit -v 150000; exec " + std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + h5 +
                            " -q --threads 1'");

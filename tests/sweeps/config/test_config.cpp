@@ -149,15 +149,19 @@ TEST_CASE("a short statistics window draws a warning", "[config]") {
 
 TEST_CASE("a preset sets its values first and [fixed] and [vary] override them", "[config]") {
     const snake::SimSpec defaults;
-    CHECK(parse("preset = \"faithful\"\n").run_spec(0).numerics.dt == defaults.numerics.dt);
-    const auto fast = parse("preset = \"fast\"\n");
-    CHECK(fast.run_spec(0).numerics.dt == 0.002);
-    CHECK(fast.run_spec(0).numerics.solver_iterations == 10);
+    CHECK(defaults.numerics.dt == 0.002);  // the default is the faithful 2 ms step
+    CHECK(parse("preset = \"default\"\n").run_spec(0).numerics.dt == defaults.numerics.dt);
+    const auto reference = parse("preset = \"reference\"\n");
+    CHECK(reference.run_spec(0).numerics.dt == 0.001);
+    CHECK(reference.run_spec(0).numerics.solver_iterations == 10);
+    CHECK(reference.hash != parse("").hash);  // a different run, a different config
+    // the older names run as they did: fast was the 2 ms step, faithful the 1 ms defaults
+    CHECK(parse("preset = \"fast\"\n").hash == parse("").hash);
+    CHECK(parse("preset = \"faithful\"\n").hash == reference.hash);
     const auto fastest = parse("preset = \"fastest\"\n");
     CHECK(fastest.run_spec(0).numerics.dt == 0.004);
     CHECK(fastest.run_spec(0).numerics.solver_iterations == 8);
-    CHECK(fast.hash != parse("").hash);  // a different run, a different config
-    const auto mixed = parse("preset = \"fast\"\n[fixed]\nsolver_iterations = 12\n[vary]\ndt = [0.001, 0.0015]\n");
+    const auto mixed = parse("preset = \"reference\"\n[fixed]\nsolver_iterations = 12\n[vary]\ndt = [0.001, 0.0015]\n");
     CHECK(mixed.run_spec(0).numerics.solver_iterations == 12);
     CHECK(mixed.run_spec(0).numerics.dt == 0.001);
     CHECK(mixed.run_spec(1).numerics.dt == 0.0015);
@@ -215,8 +219,8 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
         {"[fixed]\nduration = 100\ntransient = 200\n", "test.toml:3: key 'fixed.transient': must be shorter than duration"},
         {"[fixed]\ntransient = 100\n[vary]\nduration = [300, 50]\n", "key 'fixed.transient': run 1: must be shorter than duration"},
         {"[fixed]\nreverse = 3\n", "key 'fixed.reverse': expected true or false"},
-        {"preset = \"quick\"\n", "test.toml:1: key 'preset': unknown preset 'quick'; expected one of: faithful, fast, fastest"},
-        {"preset = 2\n", "test.toml:1: key 'preset': expected one of: faithful, fast, fastest (a string), got"},
+        {"preset = \"quick\"\n", "test.toml:1: key 'preset': unknown preset 'quick'; expected one of: default, reference, fastest"},
+        {"preset = 2\n", "test.toml:1: key 'preset': expected one of: default, reference, fastest (a string), got"},
     };
     for (const Case& c : cases) {
         const std::string e = error_of(c.text);

@@ -38,7 +38,7 @@ const std::map<std::string, double> kOther = {
     {"phi0", -0.7},       {"x0", 0.4},          {"reverse", 1},      {"body_radius", 0.07},  {"body_height", 0.05},
     {"body_mass", 2},     {"wheel_radius", 0.05}, {"wheel_width", 0.02}, {"wheel_mass", 0.3}, {"yaw_limit", 0.0},
     {"joint_stiffness", 5}, {"joint_damping", 0.5}, {"joint_erp", 0.1}, {"joint_cfm", 0.01}, {"gravity", 5},  {"slope", -0.1},        {"heading", 1},
-    {"friction", 0.05},   {"contact_stiffness", 500}, {"contact_damping", 5}, {"contact_slip", 0.002}, {"contact_layer", 0.003}, {"dt", 0.002}, {"control_every", 3},
+    {"friction", 0.05},   {"contact_stiffness", 500}, {"contact_damping", 5}, {"contact_slip", 0.002}, {"contact_layer", 0.003}, {"dt", 0.001}, {"control_every", 3},
     {"solver_iterations", 4}, {"warm_start", 0.5}, {"duration", 1.2}, {"record_rate", 50}, {"transient", 0.5}, {"max_distance", 50},
     {"max_speed", 50},    {"seed", 3},
 };

@@ -78,7 +78,7 @@ TEST_CASE("the MPI path with two ranks writes the file of a one-process sweep", 
 TEST_CASE("SIGTERM to mpirun stops an MPI sweep cleanly and --resume completes it", "[sweep][mpi][kill]") {
     const std::string cfg = tmp("mpi_term.toml"), ref = tmp("mpi_term_ref.h5"), out = tmp("mpi_term.h5"),
                       err = tmp("mpi_term.err");
-    std::ofstream(cfg) << "[fixed]\ncars = 3\nduration = 40\ntransient = 20\n[vary]\nk = [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4]\n";
+    std::ofstream(cfg) << "[fixed]\ncars = 3\nduration = 80\ntransient = 40\n[vary]\nk = [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4]\n";
     REQUIRE(shell(bin() + " run " + cfg + " -o " + ref + " --force -q 2>/dev/null") == 0);
     std::remove(out.c_str());
     const pid_t pid = fork();
