@@ -65,7 +65,7 @@ std::string exponent_text(const Ev& ev) {
     const std::string na = lyapunov_not_applicable(ev);
     if (!na.empty()) return "exponent n/a (" + na.substr(0, na.find(';')) + ")";
     char b[64];
-    std::snprintf(b, sizeof b, "exponent %.4g (%s)", ev.exponent, ev.exponent_method.c_str());
+    std::snprintf(b, sizeof b, "exponent %.4g (%s)", ev.exponent, to_string(ev.exponent_method));
     return b;
 }
 

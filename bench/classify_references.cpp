@@ -31,8 +31,9 @@ struct Outcome {
 
 template <class Ev>
 Outcome outcome(const Ev& e) {
-    Outcome o{to_string(e.label), e.exponent_method, lyapunov_not_applicable(e).empty() ? e.exponent : std::nan(""), {}};
-    if (e.label == Label::chaotic && !exponent_unresolved(e.exponent_method, e.lyapunov).empty()) {
+    const ExponentUse use = exponent_status(e).use;
+    Outcome o{to_string(e.label), to_string(e.exponent_method), use == ExponentUse::measured ? e.exponent : std::nan(""), {}};
+    if (use == ExponentUse::not_resolved) {
         const LyapunovResult& l = e.lyapunov;
         char b[96];
         if (l.range < kMinDivergenceRange) std::snprintf(b, sizeof b, "not resolved (neighbours %.2gx closer)", std::exp(l.range));

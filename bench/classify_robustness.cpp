@@ -56,7 +56,7 @@ std::string cell(const std::vector<double>& x, double dt, double reference, doub
     bool ok = false;
     if (ev.label != Label::chaotic) {
         c = to_string(ev.label);
-    } else if (!lyapunov_not_applicable(ev).empty()) {
+    } else if (exponent_status(ev).use != ExponentUse::measured) {
         c = "n/r";
     } else {
         const double err = ev.exponent / reference - 1;

@@ -12,6 +12,7 @@ add_library(snake_classify
   ranks.cpp
   surrogates.cpp
   classify.cpp
+  label_stages.cpp
   robot_labels.cpp
   benettin.cpp
   cross_distance.cpp

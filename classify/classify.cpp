@@ -7,6 +7,23 @@
 
 namespace snake::cls {
 
+namespace {
+
+Evidence& decided(Evidence& ev, const Verdict& v) {
+    ev.label = v.label;
+    ev.rule = v.rule;
+    ev.reason = v.reason;
+    return ev;
+}
+
+void set_exponent(Evidence& ev, const ExponentChoice& e) {
+    ev.exponent = e.value;
+    ev.uncertainty = e.uncertainty;
+    ev.exponent_method = e.method;
+}
+
+}  // namespace
+
 double value_range(const std::vector<double>& x, std::size_t from, std::size_t to) {
     const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
     return *hi - *lo;
@@ -35,11 +52,9 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     ev.lag = choose_lag(x);
     ev.spectrum = line_spectrum(x, dt);
     ev.zero_one = zero_one_test(x, ev.lag);
-    if (ev.tail_spread < th.fixedpoint_tail) {
-        ev.label = Label::fixedpoint;
-        ev.reason = "the last quarter varies by " + std::to_string(ev.tail_spread) + " of the total spread";
-        return ev;
-    }
+    if (auto v = settled_stage(ev.tail_spread < th.fixedpoint_tail,
+                               "the last quarter varies by " + std::to_string(ev.tail_spread) + " of the total spread"))
+        return decided(ev, *v);
     // embedding and exponent (evidence for every other label)
     LyapunovOptions lo;
     lo.lag = ev.lag;
@@ -57,21 +72,18 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     const std::size_t model_m = std::max<std::size_t>(ev.dimension, 1);
     if (ev.lag == 1) ev.model = model_exponent(states_of_embedding(embed(x, model_m, 1)), dt, false);
     else ev.model.note = "not tried: a flow seen in one coordinate (its delay vector is not a state to model)";
-    choose_exponent(ev.model, ev.lyapunov, ev.exponent, ev.uncertainty, ev.exponent_method);
+    set_exponent(ev, choose_exponent(ev.model, ev.lyapunov));
     // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
     // a line spectrum: the power in sharp lines (a broad line, narrow-band chaos such as
     // Roessler's phase-coherent band, is no line at the series' full resolution)
-    if (ev.spectrum.sharp_share >= th.line_share) {
-        ev.label = ev.spectrum.independent >= 2 ? Label::quasiperiodic : Label::periodic;
-        ev.reason = std::to_string(static_cast<int>(100 * ev.spectrum.sharp_share)) + " % of the power in sharp spectral lines, " +
-                    std::to_string(ev.spectrum.independent) + " independent frequenc" +
-                    (ev.spectrum.independent == 1 ? "y" : "ies");
-        return ev;
-    }
+    if (auto v = line_stage(ev.spectrum.sharp_share, ev.spectrum.independent, th, false)) return decided(ev, *v);
     const SurrogateSet set = surrogate_set(x);  // one set for every statistic below
     ev.surrogates = surrogate_test(set, std::max<std::size_t>(ev.dimension, 2), ev.lag, ev.lag, ev.theiler);
     ev.surrogates_run = true;
-    bool deterministic = ev.surrogates.data_error < th.surrogate_margin * ev.surrogates.surrogate_min;
+    Determinism d;
+    d.deterministic = ev.surrogates.data_error < th.surrogate_margin * ev.surrogates.surrogate_min;
+    d.errors = "prediction error " + std::to_string(ev.surrogates.data_error) + " vs >= " +
+               std::to_string(ev.surrogates.surrogate_min) + " for surrogates";
     if (ev.model.accepted) {
         // the model's error against the same surrogates'
         ev.model_guard = true;
@@ -81,97 +93,42 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         ev.model_error = error(set.head);
         ev.model_surrogate_min = 1e300;
         for (const std::vector<double>& s : set.series) ev.model_surrogate_min = std::min(ev.model_surrogate_min, error(s));
-        deterministic = deterministic || ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
+        d.deterministic = d.deterministic || ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
+        d.errors += "; model error " + std::to_string(ev.model_error) + " vs >= " + std::to_string(ev.model_surrogate_min);
     }
-    ev.label = broadband_label(deterministic, ev.exponent, ev.uncertainty);
-    const std::string model_errors = ev.model_guard ? "; model error " + std::to_string(ev.model_error) + " vs >= " +
-                                                          std::to_string(ev.model_surrogate_min)
-                                                    : std::string();
+    const ExponentChoice exponent = choose_exponent(ev.model, ev.lyapunov);
+    Verdict v = broadband_stage(d, ev.spectrum.line_share, exponent, ev.lyapunov);
     // a chaotic label's exponent from the divergence: the same slope with two delays more?
-    if (ev.label == Label::chaotic && ev.exponent_method == "divergence" && ev.lyapunov.resolved())
+    if (v.label == Label::chaotic && exponent.method == ExponentMethod::divergence && ev.lyapunov.resolved()) {
         check_dimension(ev.lyapunov, nr.series, dt, lo);
-    if (ev.label == Label::chaotic) {
-        ev.reason = "broadband, deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
-                    " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates" + model_errors +
-                    "), positive exponent";
-        if (const std::string why = exponent_unresolved(ev.exponent_method, ev.lyapunov); !why.empty())
-            ev.reason += ", but its value is " + why;
-    } else if (ev.label == Label::undetermined) {
-        // Split evidence: broadband yet deterministic, but the exponent is not positive beyond
-        // its error. Neither chaos nor a regular motion is shown: no label is forced.
-        ev.reason = "split evidence: broadband (" + std::to_string(static_cast<int>(100 * ev.spectrum.line_share)) +
-                    " % in lines) and deterministic (prediction error " + std::to_string(ev.surrogates.data_error) +
-                    " vs >= " + std::to_string(ev.surrogates.surrogate_min) + " for surrogates" + model_errors + "), but the exponent " +
-                    std::to_string(ev.exponent) + " +- " + std::to_string(ev.uncertainty) +
-                    " is not positive beyond its error";
-    } else {
-        ev.reason = "not distinguishable from linear stochastic surrogates (prediction error " +
-                    std::to_string(ev.surrogates.data_error) + " vs " + std::to_string(ev.surrogates.surrogate_min) + ")";
+        v = broadband_stage(d, ev.spectrum.line_share, exponent, ev.lyapunov);  // the check may unresolve it
+    }
+    if (v.label == Label::noise) {
         // One coordinate of a high-dimensional flow beats its surrogates only a little, but
-        // consistently: then say so instead of "noise".
+        // consistently (an oversampled flow); not predictable, but not time-reversible either.
+        NoiseRevisit checks;
+        checks.surrogates = ev.surrogates.surrogates;
+        checks.margin = th.surrogate_margin;
+        checks.errors = d.errors;
         if (ev.lag > 1) {
             ev.weak = weak_determinism(set, ev.lag);
             ev.weak_run = true;
-            if (ev.weak.below_all) {
-                ev.label = Label::undetermined;
-                ev.reason = "weak determinism: the prediction error is below every one of " +
-                            std::to_string(ev.surrogates.surrogates) + " surrogates in all four short embeddings (ratio " +
-                            std::to_string(ev.weak.ratio_min) + " to " + std::to_string(ev.weak.ratio_max) +
-                            "), but not by the margin " + std::to_string(th.surrogate_margin) +
-                            " in the chosen embedding: possibly high-dimensional chaos seen in one coordinate (observe several: --columns)";
-            }
+            checks.weak = &ev.weak;
         }
-        // Not predictable, but not time-reversible either: not a linear Gaussian process
-        // however transformed, so not the noise the surrogates stand for.
-        if (ev.label == Label::noise) {
+        if (!ev.weak.below_all) {
             ev.asymmetry = time_asymmetry(set, ev.lag);
             ev.asymmetry_run = true;
-            if (ev.asymmetry.significant) {
-                ev.label = Label::undetermined;
-                ev.reason = "time-irreversible: Q(" + std::to_string(ev.asymmetry.tau) + ") = " + std::to_string(ev.asymmetry.q) +
-                            " of the ranks, " + std::to_string(ev.asymmetry.z) + " standard deviations from " +
-                            std::to_string(ev.surrogates.surrogates) +
-                            " time-reversible surrogates, yet no better predicted than they are (prediction error " +
-                            std::to_string(ev.surrogates.data_error) + " vs " + std::to_string(ev.surrogates.surrogate_min) +
-                            "): high-dimensional chaos seen in one coordinate (observe several: --columns), or noise that is not "
-                            "Gaussian (a linear process driven by skewed noise)";
-            }
+            checks.asymmetry = &ev.asymmetry;
         }
+        v = revisit_noise(v, checks);
     }
-    return ev;
+    return decided(ev, v);
 }
 
-void choose_exponent(const ModelExponent& model, const LyapunovResult& divergence, double& exponent, double& uncertainty,
-                     std::string& method) {
-    exponent = model.accepted ? model.exponent : divergence.exponent;
-    uncertainty = model.accepted ? model.uncertainty : divergence.uncertainty;
-    method = model.accepted ? "model" : "divergence";
+ExponentStatus exponent_status(const Evidence& e) {
+    return exponent_status(e.rule, e.spectrum.independent, {e.exponent, e.uncertainty, e.exponent_method}, e.lyapunov);
 }
 
-Label broadband_label(bool deterministic, double exponent, double uncertainty) {
-    const bool positive = exponent > 0 && exponent > 2 * uncertainty;
-    if (!deterministic) return Label::noise;
-    return positive ? Label::chaotic : Label::undetermined;
-}
-
-std::string exponent_unresolved(const std::string& method, const LyapunovResult& divergence) {
-    if (method != "divergence") return {};
-    const std::string why = unresolved_reason(divergence);
-    return why.empty() ? why : why + "; observe more coordinates or a longer series";
-}
-
-std::string lyapunov_not_applicable(const Evidence& e) {
-    if (e.label == Label::chaotic) return exponent_unresolved(e.exponent_method, e.lyapunov);
-    if (e.label == Label::fixedpoint) return "fixed point";
-    if (e.label == Label::periodic) return "line spectrum";
-    if (e.label == Label::quasiperiodic) return "line spectrum, " + std::to_string(e.spectrum.independent) + " independent frequencies";
-    if (e.label == Label::noise) return "noise: no deterministic divergence to measure";
-    if (e.label == Label::undetermined && e.weak.below_all)
-        return "undetermined: weakly deterministic, and no exponent is resolved in one coordinate";
-    if (e.label == Label::undetermined && e.asymmetry.significant)
-        return "undetermined: time-irreversible but not predictable, no exponent to measure";
-    if (e.label == Label::undetermined) return "undetermined: the exponent is not positive beyond its error";
-    return to_string(e.label);
-}
+std::string lyapunov_not_applicable(const Evidence& e) { return exponent_status(e).why; }
 
 }  // namespace snake::cls

@@ -13,6 +13,7 @@
 //      (weak determinism: one coordinate of high-dimensional chaos), or if it is not
 //      predictable but time-irreversible against the surrogates (not a transformed linear
 //      Gaussian process: high-dimensional chaos, or non-Gaussian noise); else noise.
+// The steps are the stages of classify/label_stages.hpp, shared with the multivariate path.
 // The embedding, the 0-1 test K, the spectrum and the exponent are reported as evidence.
 // The exponent is the global model's (global_model.hpp) where one is accepted, else the
 // divergence of nearest neighbours.
@@ -28,6 +29,7 @@
 #pragma once
 
 #include "classify/label.hpp"
+#include "classify/label_stages.hpp"
 
 #include "classify/global_model.hpp"
 #include "classify/lyapunov.hpp"
@@ -41,14 +43,9 @@
 
 namespace snake::cls {
 
-struct Thresholds {
-    double fixedpoint_tail = 1e-3;   ///< tail spread / total spread below this: fixedpoint
-    double line_share = 0.90;        ///< power in spectral lines above this: regular
-    double surrogate_margin = 0.8;   ///< data prediction error < margin x best surrogate: deterministic
-};
-
 struct Evidence {
     Label label = Label::undetermined;
+    Rule rule = Rule::surrogates;    ///< the stage that decided the label (label_stages.hpp)
     std::size_t n = 0;
     double dt = 1;
     std::size_t lag = 0, dimension = 0, theiler = 0;
@@ -56,7 +53,7 @@ struct Evidence {
     /// "model" (the Jacobians of a fitted global model, global_model.hpp; tried for a map, whose
     /// delay vector is its state) or "divergence" (of nearest neighbours, `lyapunov`).
     double exponent = 0, uncertainty = 0;
-    std::string exponent_method;
+    ExponentMethod exponent_method = ExponentMethod::divergence;
     LyapunovResult lyapunov;         ///< the divergence estimate (always computed)
     ModelExponent model;             ///< the model's attempt: accepted, or why not
     bool model_guard = false;        ///< the model's error was also compared with the surrogates'
@@ -78,19 +75,10 @@ struct Evidence {
 /// max - min of x[from, to) (the fixedpoint test: the tail's range against the whole's).
 double value_range(const std::vector<double>& x, std::size_t from, std::size_t to);
 
-/// The exponent a label uses: the model's if it was accepted, else the divergence's.
-void choose_exponent(const ModelExponent& model, const LyapunovResult& divergence, double& exponent, double& uncertainty,
-                     std::string& method);
-
-/// Step 3's label from the surrogate test and the exponent: chaotic, undetermined or noise.
-Label broadband_label(bool deterministic, double exponent, double uncertainty);
-
-/// "" if the exponent a chaotic label uses is resolved (the model's, or a divergence curve
-/// that starts far enough below saturation: LyapunovResult::resolved), else why not, with
-/// what would resolve it.
-std::string exponent_unresolved(const std::string& method, const LyapunovResult& divergence);
-
-/// "" if the largest Lyapunov exponent means something for this label (chaotic, and resolved),
+/// What the exponent is for this label (label_stages.hpp): a measurement (chaotic, resolved),
+/// not resolved, or not applicable, with why not.
+ExponentStatus exponent_status(const Evidence& e);
+/// exponent_status(e).why: "" if the largest Lyapunov exponent means something for this label,
 /// else why it does not ("fixed point", "line spectrum", "noise: ...", "not resolved: ..."):
 /// the exponent is then shown as not applicable, its computed value only as a diagnostic.
 std::string lyapunov_not_applicable(const Evidence& e);

@@ -12,19 +12,19 @@ namespace {
 /// The exponent's JSON fields (chaotic: the value; else null with the reason and the
 /// computed values under diagnostic names) and the model's, for either kind of evidence.
 template <class Ev>
-std::string exponent_json(const Ev& ev, const std::string& na) {
+std::string exponent_json(const Ev& ev, const ExponentStatus& status) {
     const auto J = json_number;
     std::string t;
-    if (na.empty()) {
+    if (status.use == ExponentUse::measured) {
         t += strprintf(" \"lyapunov\": %s, \"lyapunov_uncertainty\": %s, \"lyapunov_method\": %s, \"lyapunov_divergence\": %s, "
                     "\"lyapunov_kantz\": %s, \"lyapunov_note\": null,\n",
-                    J(ev.exponent).c_str(), J(ev.uncertainty).c_str(), json_string(ev.exponent_method).c_str(),
+                    J(ev.exponent).c_str(), J(ev.uncertainty).c_str(), json_string(to_string(ev.exponent_method)).c_str(),
                     J(ev.lyapunov.exponent).c_str(), J(ev.lyapunov.kantz_exponent).c_str());
     } else {
         t += strprintf(" \"lyapunov\": null, \"lyapunov_uncertainty\": null, \"lyapunov_method\": null, \"lyapunov_divergence\": null, "
                     "\"lyapunov_kantz\": null, \"lyapunov_note\": %s,\n"
                     " \"diagnostic_divergence_fit\": %s, \"diagnostic_divergence_fit_uncertainty\": %s, \"diagnostic_model_exponent\": %s,\n",
-                    json_string(na.rfind("not resolved", 0) == 0 ? na : "not applicable: " + na).c_str(), J(ev.lyapunov.exponent).c_str(),
+                    json_string(status.use == ExponentUse::not_resolved ? status.why : "not applicable: " + status.why).c_str(), J(ev.lyapunov.exponent).c_str(),
                     J(ev.lyapunov.uncertainty).c_str(), ev.model.accepted ? J(ev.model.exponent).c_str() : "null");
     }
     // e-folds from the nearest neighbours up to unrelated pairs (resolved from ln 10)
@@ -75,10 +75,11 @@ std::string asymmetry_text(bool run, const TimeAsymmetry& a, bool columns) {
 
 /// The exponent's and the model's text lines.
 template <class Ev>
-std::string exponent_text(const Ev& ev, const std::string& na, const char* divergence_where) {
+std::string exponent_text(const Ev& ev, const ExponentStatus& status, const char* divergence_where) {
+    const std::string& na = status.why;
     std::string t;
-    if (na.empty()) {
-        if (ev.exponent_method == "model")
+    if (status.use == ExponentUse::measured) {
+        if (ev.exponent_method == ExponentMethod::model)
             t += strprintf("lyapunov      %.6g +- %.3g per time unit (the model's Jacobians; divergence%s: Rosenstein %.4g, Kantz %.4g)\n",
                         ev.exponent, ev.uncertainty, divergence_where, ev.lyapunov.exponent, ev.lyapunov.kantz_exponent);
         else
@@ -122,7 +123,7 @@ std::string to_json(const Evidence& ev, const std::string& name) {
                               ev.n, J(ev.dt).c_str());
     // The exponent only where it means something (chaotic); else null with the reason, and
     // the computed values only under the diagnostic names.
-    t += exponent_json(ev, lyapunov_not_applicable(ev));
+    t += exponent_json(ev, exponent_status(ev));
     t += strprintf(" \"k01\": %s, \"spectral_entropy\": %s, \"line_share\": %s, \"independent_frequencies\": %d,\n",
                    J(ev.zero_one.K).c_str(), J(ev.spectrum.entropy).c_str(), J(ev.spectrum.line_share).c_str(),
                    ev.spectrum.independent);
@@ -151,7 +152,7 @@ std::string to_text(const Evidence& ev, const std::string& name) {
     const std::string freqs = frequencies_text(ev.spectrum);
     std::string t = strprintf("series        %s (%zu points, dt = %g)\n", terminal_text(name).c_str(), ev.n, ev.dt);
     t += std::string("label         ") + to_string(ev.label) + "\nbecause       " + ev.reason + "\n";
-    t += exponent_text(ev, lyapunov_not_applicable(ev), "");
+    t += exponent_text(ev, exponent_status(ev), "");
     t += strprintf("0-1 test      K = %.3f (subsampled every %zu)\n", ev.zero_one.K, ev.zero_one.subsample);
     t += strprintf("spectrum      entropy %.3f, %.1f %% in lines; frequencies %s\n", ev.spectrum.entropy,
                    100 * ev.spectrum.line_share, freqs.empty() ? "(none)" : freqs.c_str());
@@ -177,7 +178,7 @@ std::string to_json(const MultivariateEvidence& ev, const std::vector<std::strin
     for (const auto& n : names) jn += (jn.empty() ? "" : ", ") + json_string(n);
     std::string t = strprintf("{\"columns\": [%s], \"label\": %s, \"reason\": %s, \"n\": %zu, \"dt\": %s,\n", jn.c_str(),
                               json_string(to_string(ev.label)).c_str(), json_string(ev.reason).c_str(), ev.n, J(ev.dt).c_str());
-    t += exponent_json(ev, lyapunov_not_applicable(ev));
+    t += exponent_json(ev, exponent_status(ev));
     t += strprintf(" \"k01_median\": %s, \"least_line_share\": %s, \"independent_frequencies\": %d,\n", J(ev.k01).c_str(),
                    J(ev.line_share).c_str(), ev.independent);
     t += strprintf(" \"embedding\": {\"kind\": \"mixed\", \"lags\": [%s], \"delays\": [%s], \"dimension\": %zu, \"theiler\": %zu},\n",
@@ -195,7 +196,7 @@ std::string to_text(const MultivariateEvidence& ev, const std::vector<std::strin
     std::string t = strprintf("series        %s (%zu columns, %zu points, dt = %g)\n", terminal_text(joined).c_str(),
                               names.size(), ev.n, ev.dt);
     t += std::string("label         ") + to_string(ev.label) + "\nbecause       " + ev.reason + "\n";
-    t += exponent_text(ev, lyapunov_not_applicable(ev), " in the mixed embedding");
+    t += exponent_text(ev, exponent_status(ev), " in the mixed embedding");
     t += strprintf("0-1 test      K = %.3f (median over the columns)\n", ev.k01);
     t += strprintf("spectrum      least line share %.1f %%; up to %d independent frequencies in a column\n", 100 * ev.line_share,
                    ev.independent);

@@ -191,15 +191,22 @@ double mixed_prediction_error(const Columns& columns, const MixedEmbedding& m, s
     return count ? err / static_cast<double>(count * columns.size()) : 1.0;
 }
 
-std::string lyapunov_not_applicable(const MultivariateEvidence& e) {
-    Evidence scalar;
-    scalar.label = e.label;
-    scalar.spectrum.independent = e.independent;
-    scalar.asymmetry = e.asymmetry;
-    scalar.exponent_method = e.exponent_method;
-    scalar.lyapunov = e.lyapunov;
-    return lyapunov_not_applicable(scalar);
+ExponentStatus exponent_status(const MultivariateEvidence& e) {
+    return exponent_status(e.rule, e.independent, {e.exponent, e.uncertainty, e.exponent_method}, e.lyapunov);
 }
+
+std::string lyapunov_not_applicable(const MultivariateEvidence& e) { return exponent_status(e).why; }
+
+namespace {
+
+MultivariateEvidence& decided(MultivariateEvidence& ev, const Verdict& v) {
+    ev.label = v.label;
+    ev.rule = v.rule;
+    ev.reason = v.reason;
+    return ev;
+}
+
+}  // namespace
 
 MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const Thresholds& th) {
     if (raw.empty()) throw std::invalid_argument("no columns");
@@ -231,11 +238,9 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     }
     std::sort(ks.begin(), ks.end());
     ev.k01 = ks[ks.size() / 2];
-    if (settled) {
-        ev.label = Label::fixedpoint;
-        ev.reason = "every column's last quarter varies by less than " + std::to_string(th.fixedpoint_tail) + " of its spread";
-        return ev;
-    }
+    if (auto v = settled_stage(settled, "every column's last quarter varies by less than " + std::to_string(th.fixedpoint_tail) +
+                                            " of its spread"))
+        return decided(ev, *v);
     std::size_t max_lag = 0;
     for (std::size_t lag : ev.lags) max_lag = std::max(max_lag, lag);
     const std::size_t fnn_theiler = std::max<std::size_t>(max_lag, 1);
@@ -269,14 +274,11 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     ev.lyapunov.lag = max_lag;  // (its dimension is the embedding's, me.e.m)
     if (ev.lyapunov.status == LyapunovResult::Status::too_few_points)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
-    choose_exponent(ev.model, ev.lyapunov, ev.exponent, ev.uncertainty, ev.exponent_method);
-    if (ev.line_share >= th.line_share) {
-        ev.label = ev.independent >= 2 ? Label::quasiperiodic : Label::periodic;
-        ev.reason = "every column has >= " + std::to_string(static_cast<int>(100 * th.line_share)) +
-                    " % of its power in spectral lines; " + std::to_string(ev.independent) + " independent frequenc" +
-                    (ev.independent == 1 ? "y" : "ies");
-        return ev;
-    }
+    const ExponentChoice exponent = choose_exponent(ev.model, ev.lyapunov);
+    ev.exponent = exponent.value;
+    ev.uncertainty = exponent.uncertainty;
+    ev.exponent_method = exponent.method;
+    if (auto v = line_stage(ev.line_share, ev.independent, th, true)) return decided(ev, *v);
     // The noise guard: the chosen embedding and a short one (a quarter of each lag, 3 delays
     // per column: a high-dimensional flow is predictable only over a short span), each at three
     // horizons; the combination where the data do best decides.
@@ -347,24 +349,19 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
                   std::to_string(ev.surrogate_min) + " for multivariate surrogates, " + std::to_string(ev.horizon) +
                   " samples ahead" + (ev.guard_short ? " in the short embedding" : "");
     }
-    ev.label = broadband_label(deterministic, ev.exponent, ev.uncertainty);
+    const Determinism d{deterministic, errors};
+    Verdict v = broadband_stage(d, ev.line_share, exponent, ev.lyapunov);
     // a chaotic label's exponent from the divergence: the same slope with one delay more per column?
-    if (ev.label == Label::chaotic && ev.exponent_method == "divergence" && ev.lyapunov.resolved()) {
+    if (v.label == Label::chaotic && exponent.method == ExponentMethod::divergence && ev.lyapunov.resolved()) {
         std::vector<std::size_t> more = ev.delays;
         for (std::size_t& d : more) ++d;
         const MixedEmbedding wider = mixed_embedding(x, ev.lags, more);
         const LyapunovResult r = saturated_divergence_exponent(wider.e, dt, ev.theiler, steps, kCheckReferences, false);
         ev.lyapunov.check_dimension = wider.e.m;
         ev.lyapunov.check_exponent = r.ok ? r.exponent : std::nan("");
+        v = broadband_stage(d, ev.line_share, exponent, ev.lyapunov);  // the check may unresolve it
     }
-    if (ev.label == Label::chaotic) {
-        ev.reason = "broadband, deterministic (" + errors + "), positive exponent";
-        if (const std::string why = exponent_unresolved(ev.exponent_method, ev.lyapunov); !why.empty())
-            ev.reason += ", but its value is " + why;
-    } else if (ev.label == Label::undetermined)
-        ev.reason = "split evidence: deterministic (" + errors + "), but the exponent is not positive beyond its error";
-    else ev.reason = "not distinguishable from linear stochastic surrogates (" + errors + ")";
-    if (ev.label == Label::noise && ev.predictor_run) {
+    if (v.label == Label::noise && ev.predictor_run) {
         // Not predictable, but a column that is not time-reversible is not the noise the
         // surrogates stand for (classify.hpp, surrogates.hpp).
         ev.asymmetry_run = true;
@@ -373,15 +370,15 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
             a.column = c;
             if (c == 0 || more_telling(a, ev.asymmetry)) ev.asymmetry = a;
         }
-        if (ev.asymmetry.significant) {
-            ev.label = Label::undetermined;
-            ev.reason = "time-irreversible: column " + std::to_string(ev.asymmetry.column) + " has Q(" +
-                        std::to_string(ev.asymmetry.tau) + ") = " + std::to_string(ev.asymmetry.q) + " of its ranks, " +
-                        std::to_string(ev.asymmetry.z) + " standard deviations from " + std::to_string(kSurrogates) +
-                        " time-reversible surrogates, yet it is no better predicted than they are (" + errors +
-                        "): high-dimensional chaos not fully observed (observe more coordinates), or noise that is not Gaussian";
-        }
+        NoiseRevisit checks;
+        checks.asymmetry = &ev.asymmetry;
+        checks.surrogates = kSurrogates;
+        checks.margin = th.surrogate_margin;
+        checks.errors = errors;
+        checks.whose = "column " + std::to_string(ev.asymmetry.column) + " has ";
+        v = revisit_noise(v, checks);
     }
+    decided(ev, v);
     return ev;
 }
 

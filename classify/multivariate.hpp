@@ -70,6 +70,7 @@ double mixed_prediction_error(const Columns& columns, const MixedEmbedding& m, s
 
 struct MultivariateEvidence {
     Label label = Label::undetermined;
+    Rule rule = Rule::surrogates;       ///< the stage that decided the label (label_stages.hpp)
     std::string reason;
     std::size_t n = 0;                  ///< samples per column
     double dt = 1;
@@ -80,7 +81,7 @@ struct MultivariateEvidence {
     /// themselves for a flow (every lag > 1: their time derivative), of the mixed embedding for
     /// a map (every lag 1: the next delay vector).
     double exponent = 0, uncertainty = 0;
-    std::string exponent_method;
+    ExponentMethod exponent_method = ExponentMethod::divergence;
     LyapunovResult lyapunov;
     ModelExponent model;
     bool model_guard = false;           ///< the guard's statistic was the model's error
@@ -98,7 +99,8 @@ struct MultivariateEvidence {
     bool asymmetry_run = false;
 };
 
-/// As lyapunov_not_applicable of classify.hpp: "" for chaotic, else why no exponent is shown.
+/// As exponent_status and lyapunov_not_applicable of classify.hpp.
+ExponentStatus exponent_status(const MultivariateEvidence& e);
 std::string lyapunov_not_applicable(const MultivariateEvidence& e);
 
 /// Labels several series of one system together (each at least 200 points, all of the same

@@ -4,6 +4,7 @@
 #include "output/h5_file.hpp"
 #include "sweeps/file/sweep_file.hpp"
 #include "sweeps/file/writer_lock.hpp"
+#include "sweeps/studies/model_chaos.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -32,13 +33,15 @@ struct ModelEvidence {
 // alone decide stationary, oscillating and straight.
 ModelEvidence model_evidence(const out::Attrs& at, cls::RobotLabel& label) {
     ModelEvidence m;
-    const std::string verdict = out::string_attr(at, "model_exponent_verdict");
-    if (verdict.empty()) return m;
+    const std::string word = out::string_attr(at, "model_exponent_verdict");
+    if (word.empty()) return m;
+    ModelVerdict verdict = ModelVerdict::undetermined;  // a word that is no verdict decides nothing
+    model_verdict_from_string(word, verdict);
     m.lyapunov = out::number_attr(at, "model_lyapunov", m.lyapunov);
     m.cross = out::string_attr(at, "model_cross_label");
     using cls::RobotLabel;
-    if ((label == RobotLabel::chaotic || label == RobotLabel::meandering) && (verdict == "chaotic" || verdict == "regular")) {
-        const RobotLabel by_model = verdict == "chaotic" ? RobotLabel::chaotic : RobotLabel::meandering;
+    if ((label == RobotLabel::chaotic || label == RobotLabel::meandering) && verdict != ModelVerdict::undetermined) {
+        const RobotLabel by_model = verdict == ModelVerdict::chaotic ? RobotLabel::chaotic : RobotLabel::meandering;
         m.evidence = by_model == label ? "data+model" : "model";
         label = by_model;
     }

@@ -33,7 +33,7 @@ FinishedRun simulate_run_unguarded(const SweepConfig& c, std::size_t id) {
         try {
             add_model_chaos(model_chaos_tests(spec, c.model_options), run.data);
         } catch (const std::exception& e) {
-            run.data.attrs["model_exponent_verdict"] = std::string("undetermined");
+            run.data.attrs["model_exponent_verdict"] = std::string(to_string(ModelVerdict::undetermined));
             run.data.attrs["model_lyapunov_note"] = std::string("model tests failed: ") + e.what();
         }
     }

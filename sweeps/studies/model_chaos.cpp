@@ -11,6 +11,21 @@
 
 namespace snake {
 
+namespace {
+constexpr const char* kVerdictWords[] = {"chaotic", "regular", "undetermined"};  // in ModelVerdict's order
+}  // namespace
+
+const char* to_string(ModelVerdict v) { return kVerdictWords[static_cast<int>(v)]; }
+
+bool model_verdict_from_string(const std::string& word, ModelVerdict& v) {
+    for (int i = 0; i < 3; ++i)
+        if (word == kVerdictWords[i]) {
+            v = static_cast<ModelVerdict>(i);
+            return true;
+        }
+    return false;
+}
+
 std::vector<SpecError> ModelChaosOptions::validate() const {
     std::vector<SpecError> e;
     const auto seconds = [&](const char* name, double v, bool zero_ok) {
@@ -50,9 +65,9 @@ ModelChaosResult model_chaos_tests(const SimSpec& spec, const ModelChaosOptions&
     r.simulated = b.transient + r.lyapunov.simulated;
     const BenettinResult& l = r.lyapunov;
     if (!l.healthy || l.intervals == 0)
-        r.exponent_verdict = "undetermined";
+        r.exponent_verdict = ModelVerdict::undetermined;
     else
-        r.exponent_verdict = l.exponent > o.positive && l.exponent > 2 * l.uncertainty ? "chaotic" : "regular";
+        r.exponent_verdict = l.exponent > o.positive && l.exponent > 2 * l.uncertainty ? ModelVerdict::chaotic : ModelVerdict::regular;
 
     if (o.cross_distance && l.healthy && l.intervals > 0) {
         CrossDistanceOptions c;
@@ -61,7 +76,7 @@ ModelChaosResult model_chaos_tests(const SimSpec& spec, const ModelChaosOptions&
         c.spacing = o.spacing;
         double dmin = o.deltas.empty() ? 1e-8 : o.deltas.front();
         for (double d : o.deltas) dmin = std::min(dmin, d);
-        c.horizon = horizon_for(r.exponent_verdict == "chaotic" ? l.exponent : 0.0, dmin,
+        c.horizon = horizon_for(r.exponent_verdict == ModelVerdict::chaotic ? l.exponent : 0.0, dmin,
                                 std::min(o.min_horizon, o.max_horizon), o.max_horizon);
         r.cross = cross_distance_test(twin, c);
         r.cross_run = true;
@@ -86,7 +101,7 @@ void add_model_chaos(const ModelChaosResult& r, out::RunData& run) {
     run.attrs["model_lyapunov_last_half"] = l.last_half;
     run.attrs["model_lyapunov_converged"] = static_cast<std::int64_t>(l.converged);
     run.attrs["model_lyapunov_intervals"] = static_cast<std::int64_t>(l.intervals);
-    run.attrs["model_exponent_verdict"] = r.exponent_verdict;
+    run.attrs["model_exponent_verdict"] = std::string(to_string(r.exponent_verdict));
     run.attrs["model_norm"] = r.norm;
     run.attrs["model_simulated_seconds"] = r.simulated;
     if (!l.note.empty()) run.attrs["model_lyapunov_note"] = l.note;
@@ -118,7 +133,7 @@ std::string to_text(const ModelChaosResult& r) {
     std::snprintf(buf, sizeof buf, "model_lyapunov  %.4f +- %.4f 1/s (last half %.4f, %s, %d intervals)\n",
                   l.exponent, l.uncertainty, l.last_half, l.converged ? "converged" : "NOT converged", l.intervals);
     s += buf;
-    s += "model_exponent  " + r.exponent_verdict + (l.note.empty() ? "" : " (" + l.note + ")") + "\n";
+    s += "model_exponent  " + std::string(to_string(r.exponent_verdict)) + (l.note.empty() ? "" : " (" + l.note + ")") + "\n";
     if (r.cross_run) {
         const CrossDistanceResult& c = r.cross;
         std::snprintf(buf, sizeof buf, "cross_distance  nu %.3f  C %.3f  (%d pairs, horizon %.1f s)\n", c.nu,
@@ -138,7 +153,7 @@ std::string to_json(const ModelChaosResult& r) {
     std::string s = "{\"lyapunov\": {\"exponent\": " + json_number(l.exponent) + ", \"uncertainty\": " + json_number(l.uncertainty) +
                     ", \"last_half\": " + json_number(l.last_half) + ", \"converged\": " + (l.converged ? "true" : "false") +
                     ", \"intervals\": " + std::to_string(l.intervals) + ", \"verdict\": " +
-                    json_string(r.exponent_verdict) + ", \"note\": " + json_string(l.note) + "}";
+                    json_string(to_string(r.exponent_verdict)) + ", \"note\": " + json_string(l.note) + "}";
     if (r.cross_run) {
         const CrossDistanceResult& c = r.cross;
         s += ", \"cross_distance\": {\"nu\": " + json_number(c.nu) + ", \"correlation\": " + json_number(c.correlation) +

@@ -45,13 +45,20 @@ struct ModelChaosOptions {
     std::vector<SpecError> validate() const;
 };
 
+/// The model exponent's verdict: chaotic if the exponent is positive (above
+/// ModelChaosOptions::positive and twice its uncertainty), regular if not, undetermined if the
+/// system failed. Spelled "chaotic", "regular", "undetermined" (the run's attribute
+/// model_exponent_verdict).
+enum class ModelVerdict { chaotic, regular, undetermined };
+const char* to_string(ModelVerdict v);
+/// The verdict spelled `word`; false (and `v` untouched) if it is none.
+bool model_verdict_from_string(const std::string& word, ModelVerdict& v);
+
 struct ModelChaosResult {
     BenettinResult lyapunov;
     CrossDistanceResult cross;  ///< empty label if not run
     bool cross_run = false;
-    /// "chaotic" if the exponent is positive (above `positive` and twice its uncertainty),
-    /// "regular" if not, "undetermined" if the system failed.
-    std::string exponent_verdict;
+    ModelVerdict exponent_verdict = ModelVerdict::undetermined;
     std::string norm;
     double run_seconds = 0;     ///< s, the run's own simulated time (spec duration)
     double simulated = 0;       ///< s, everything the tests simulated (reference and twins)

@@ -19,7 +19,7 @@ TEST_CASE("logistic map r = 4 is chaotic with exponent ln 2", "[classify]") {
     INFO(ev.reason);
     CHECK(ev.label == Label::chaotic);
     // a map whose delay vector is its state: the quadratic model's Jacobians (exact here)
-    CHECK(ev.exponent_method == "model");
+    CHECK(ev.exponent_method == snake::cls::ExponentMethod::model);
     CHECK(ev.model.fit.degree == 2);
     CHECK(ev.exponent == Approx(std::log(2.0)).epsilon(0.02));
     CHECK(ev.lyapunov.exponent == Approx(std::log(2.0)).epsilon(0.10));  // the divergence estimate agrees
@@ -38,7 +38,7 @@ TEST_CASE("Henon map (1.4 and 0.3) is chaotic with exponent 0.419", "[classify]"
     const auto ev = classify_series(snake::cls::reference::henon(10000), 1.0);
     INFO(ev.reason);
     CHECK(ev.label == Label::chaotic);
-    CHECK(ev.exponent_method == "model");
+    CHECK(ev.exponent_method == snake::cls::ExponentMethod::model);
     CHECK(ev.exponent == Approx(0.419).epsilon(0.02));
     CHECK(ev.lyapunov.exponent == Approx(0.419).epsilon(0.15));
 }
@@ -48,7 +48,7 @@ TEST_CASE("Lorenz x(t) is chaotic with exponent 0.906 per time unit", "[classify
     INFO(ev.reason << " lag " << ev.lag << " m " << ev.dimension);
     CHECK(ev.label == Label::chaotic);
     // one coordinate of a flow: no model, the divergence of neighbours
-    CHECK(ev.exponent_method == "divergence");
+    CHECK(ev.exponent_method == snake::cls::ExponentMethod::divergence);
     CHECK_FALSE(ev.model.accepted);
     CHECK(ev.exponent == ev.lyapunov.exponent);
     CHECK(ev.lyapunov.exponent == Approx(0.906).epsilon(0.15));
@@ -143,14 +143,23 @@ TEST_CASE("the label does not depend on the scale of the data", "[classify]") {
 }
 
 TEST_CASE("split evidence gives undetermined instead of a forced label", "[classify]") {
-    using snake::cls::broadband_label;
-    CHECK(broadband_label(true, 0.5, 0.1) == Label::chaotic);
-    CHECK(broadband_label(true, 0.01, 0.05) == Label::undetermined);  // deterministic, exponent within its error of 0
-    CHECK(broadband_label(true, -0.2, 0.05) == Label::undetermined);
-    CHECK(broadband_label(false, 0.5, 0.1) == Label::noise);  // Rosenstein's positive slope on noise
-    CHECK(broadband_label(false, -0.1, 0.05) == Label::noise);
+    using snake::cls::broadband_stage;
+    using snake::cls::Determinism;
+    using snake::cls::ExponentChoice;
+    const snake::cls::LyapunovResult divergence;
+    const auto label = [&](bool deterministic, double exponent, double uncertainty) {
+        return broadband_stage(Determinism{deterministic, "e"}, 0.5, ExponentChoice{exponent, uncertainty, snake::cls::ExponentMethod::model},
+                               divergence)
+            .label;
+    };
+    CHECK(label(true, 0.5, 0.1) == Label::chaotic);
+    CHECK(label(true, 0.01, 0.05) == Label::undetermined);  // deterministic, exponent within its error of 0
+    CHECK(label(true, -0.2, 0.05) == Label::undetermined);
+    CHECK(label(false, 0.5, 0.1) == Label::noise);  // Rosenstein's positive slope on noise
+    CHECK(label(false, -0.1, 0.05) == Label::noise);
     snake::cls::Evidence e;
     e.label = Label::undetermined;
+    e.rule = snake::cls::Rule::split;
     CHECK_THAT(snake::cls::lyapunov_not_applicable(e), Catch::Contains("not positive beyond its error"));
 }
 

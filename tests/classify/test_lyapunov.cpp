@@ -78,14 +78,15 @@ TEST_CASE("an exponent is resolved from a factor of ten between the nearest neig
 TEST_CASE("a chaotic label shows no exponent from an unresolved divergence, and the model's regardless", "[classify]") {
     Evidence e;
     e.label = Label::chaotic;
-    e.exponent_method = "divergence";
+    e.rule = snake::cls::Rule::chaotic;
+    e.exponent_method = snake::cls::ExponentMethod::divergence;
     e.lyapunov.ok = true;
     e.lyapunov.range = 1.5;  // a factor 4.5
     CHECK_THAT(lyapunov_not_applicable(e), Catch::Contains("only 4.48 times closer") && Catch::Contains("observe more coordinates"));
     e.lyapunov.range = 3.0;
     CHECK(lyapunov_not_applicable(e).empty());
     e.lyapunov.range = 1.5;
-    e.exponent_method = "model";  // the model needs no close neighbours
+    e.exponent_method = snake::cls::ExponentMethod::model;  // the model needs no close neighbours
     CHECK(lyapunov_not_applicable(e).empty());
-    CHECK(exponent_unresolved("model", e.lyapunov).empty());
+    CHECK(exponent_unresolved(snake::cls::ExponentMethod::model, e.lyapunov).empty());
 }

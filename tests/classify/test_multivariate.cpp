@@ -113,7 +113,7 @@ TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coo
     // but a 6-dimensional attractor in 8000 points: the nearest neighbours are a few times
     // closer than unrelated points (3.3-6.2 in docs/classify.md), and the curve's slope (here
     // about 5x the exponent) is no exponent: none is shown
-    CHECK(ev.exponent_method == "divergence");
+    CHECK(ev.exponent_method == snake::cls::ExponentMethod::divergence);
     CHECK(ev.lyapunov.range < std::log(10.0));
     CHECK_FALSE(ev.lyapunov.resolved());
     CHECK_THAT(lyapunov_not_applicable(ev), Catch::Contains("not resolved") && Catch::Contains("times closer"));
@@ -130,7 +130,7 @@ TEST_CASE("Lorenz seen in x and z: chaotic, the divergence's exponent resolved a
     INFO(ev.reason << "; exponent " << ev.exponent << " +- " << ev.uncertainty << ", with a delay more "
                    << ev.lyapunov.check_exponent << ", Benettin " << want);
     CHECK(ev.label == Label::chaotic);
-    CHECK(ev.exponent_method == "divergence");
+    CHECK(ev.exponent_method == snake::cls::ExponentMethod::divergence);
     CHECK(ev.lyapunov.range > std::log(10.0));
     CHECK(ev.lyapunov.check_dimension == ev.lyapunov.dimension + 2);  // one delay more in each of two columns
     CHECK(ev.lyapunov.check_exponent == Approx(ev.exponent).epsilon(0.2));
@@ -174,7 +174,7 @@ TEST_CASE("Lorenz-96 (N = 10) seen in every coordinate: chaotic and the model's 
     const double want = benettin(*ref, 20, 0.2, 1500);
     INFO(ev.reason << "; " << ev.model.note << "; exponent " << ev.exponent << " +- " << ev.uncertainty << ", Benettin " << want);
     CHECK(ev.label == Label::chaotic);
-    CHECK(ev.exponent_method == "model");
+    CHECK(ev.exponent_method == snake::cls::ExponentMethod::model);
     CHECK(ev.model.flow);
     CHECK(ev.model_guard);
     CHECK(ev.model_error < 0.1 * ev.model_surrogate_min);
@@ -191,7 +191,7 @@ TEST_CASE("Lorenz-96 (N = 40) seen in every coordinate: chaotic and the model's 
     INFO(ev.reason << "; " << ev.model.note << "; exponent " << ev.exponent << " +- " << ev.uncertainty << ", Benettin " << want
                    << ", divergence " << ev.lyapunov.exponent);
     CHECK(ev.label == Label::chaotic);
-    CHECK(ev.exponent_method == "model");
+    CHECK(ev.exponent_method == snake::cls::ExponentMethod::model);
     CHECK(ev.model.fit.degree == 2);
     CHECK(ev.model_error < 0.1 * ev.model_surrogate_min);
     CHECK(ev.exponent == Approx(want).epsilon(0.15));
@@ -206,7 +206,7 @@ TEST_CASE("a coupled-map lattice seen at every site: chaotic and the exponent of
         INFO("eps " << eps << ": " << ev.reason << "; " << ev.model.note << "; exponent " << ev.exponent << " +- " << ev.uncertainty
                     << ", Benettin " << want);
         CHECK(ev.label == Label::chaotic);
-        CHECK(ev.exponent_method == "model");
+        CHECK(ev.exponent_method == snake::cls::ExponentMethod::model);
         CHECK_FALSE(ev.model.flow);
         CHECK(ev.exponent == Approx(want).epsilon(0.05));
     }

@@ -37,7 +37,7 @@ TEST_CASE("model tests of a short run: intervals and cost add up and the results
     REQUIRE(r.cross_run);
     CHECK(r.cross.pairs == 3);
     CHECK(r.cross.horizon == 2);
-    CHECK_FALSE(r.exponent_verdict.empty());
+    CHECK(r.exponent_verdict != snake::ModelVerdict::undetermined);
     // transient 2 s, settle and span twice (reference and twin), cross-distance
     CHECK(r.simulated == Approx(2 + 2 * (1 + 4) + r.cross.simulated));
     snake::out::RunData run;
@@ -60,7 +60,7 @@ TEST_CASE("5 cars running straight (k = 1): exponent within its uncertainty of z
     INFO("lambda " << r.lyapunov.exponent << " +- " << r.lyapunov.uncertainty << ", nu " << r.cross.nu << ", C "
                    << r.cross.correlation);
     CHECK(r.lyapunov.exponent < 2.5 * r.lyapunov.uncertainty + 0.01);
-    CHECK(r.exponent_verdict == "regular");
+    CHECK(r.exponent_verdict == snake::ModelVerdict::regular);
     CHECK(r.cross.label == "regular");
     CHECK(r.cross.nu == Approx(1.0).margin(0.1));
 }
@@ -72,7 +72,7 @@ TEST_CASE("5 cars in the irregular mode (a = 1 and k = 5): a positive exponent a
     CHECK(r.lyapunov.exponent > 0.5);
     CHECK(r.lyapunov.exponent > 5 * r.lyapunov.uncertainty);
     CHECK(r.lyapunov.converged);
-    CHECK(r.exponent_verdict == "chaotic");
+    CHECK(r.exponent_verdict == snake::ModelVerdict::chaotic);
     CHECK(r.cross.nu < 0.3);
     CHECK(r.cross.label != "regular");
 }

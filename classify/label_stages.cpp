@@ -1,0 +1,96 @@
+#include "classify/label_stages.hpp"
+
+namespace snake::cls {
+
+namespace {
+std::string num(double v) { return std::to_string(v); }
+}  // namespace
+
+const char* to_string(ExponentMethod method) { return method == ExponentMethod::model ? "model" : "divergence"; }
+
+ExponentChoice choose_exponent(const ModelExponent& model, const LyapunovResult& divergence) {
+    if (model.accepted) return {model.exponent, model.uncertainty, ExponentMethod::model};
+    return {divergence.exponent, divergence.uncertainty, ExponentMethod::divergence};
+}
+
+std::optional<Verdict> settled_stage(bool settled, const std::string& evidence) {
+    if (!settled) return std::nullopt;
+    return Verdict{Label::fixedpoint, Rule::settled, evidence};
+}
+
+std::optional<Verdict> line_stage(double sharp_share, int independent, const Thresholds& th, bool columns) {
+    if (!(sharp_share >= th.line_share)) return std::nullopt;
+    const std::string percent = std::to_string(static_cast<int>(100 * sharp_share));
+    return Verdict{independent >= 2 ? Label::quasiperiodic : Label::periodic, Rule::lines,
+                   (columns ? "every column has at least " + percent + " % of its power" : percent + " % of the power") +
+                       " in sharp spectral lines, " + std::to_string(independent) + " independent frequenc" +
+                       (independent == 1 ? "y" : "ies")};
+}
+
+Verdict broadband_stage(const Determinism& d, double line_share, const ExponentChoice& e, const LyapunovResult& divergence) {
+    const bool positive = e.value > 0 && e.value > 2 * e.uncertainty;
+    if (!d.deterministic)
+        return {Label::noise, Rule::surrogates, "not distinguishable from linear stochastic surrogates (" + d.errors + ")"};
+    if (positive) {
+        Verdict v{Label::chaotic, Rule::chaotic, "broadband, deterministic (" + d.errors + "), positive exponent"};
+        if (const std::string why = exponent_unresolved(e.method, divergence); !why.empty()) v.reason += ", but its value is " + why;
+        return v;
+    }
+    // Split evidence: broadband yet deterministic, but the exponent is not positive beyond its
+    // error. Neither chaos nor a regular motion is shown: no label is forced.
+    return {Label::undetermined, Rule::split,
+            "split evidence: broadband (" + std::to_string(static_cast<int>(100 * line_share)) + " % in lines) and deterministic (" +
+                d.errors + "), but the exponent " + num(e.value) + " +- " + num(e.uncertainty) + " is not positive beyond its error"};
+}
+
+Verdict revisit_noise(Verdict v, const NoiseRevisit& c) {
+    if (v.label != Label::noise) return v;
+    const std::string surrogates = std::to_string(c.surrogates);
+    if (c.weak && c.weak->below_all)
+        // One coordinate of a high-dimensional flow beats its surrogates only a little, but
+        // consistently: then say so instead of "noise".
+        return {Label::undetermined, Rule::weak_determinism,
+                "weak determinism: the prediction error is below every one of " + surrogates +
+                    " surrogates in all four short embeddings (ratio " + num(c.weak->ratio_min) + " to " + num(c.weak->ratio_max) +
+                    "), but not by the margin " + num(c.margin) +
+                    " in the chosen embedding: possibly high-dimensional chaos seen in one coordinate (observe several: --columns)"};
+    if (c.asymmetry && c.asymmetry->significant) {
+        // Not predictable, but not time-reversible either: not a linear Gaussian process
+        // however transformed, so not the noise the surrogates stand for.
+        const TimeAsymmetry& a = *c.asymmetry;
+        return {Label::undetermined, Rule::time_irreversible,
+                "time-irreversible: " + c.whose + "Q(" + std::to_string(a.tau) + ") = " + num(a.q) + " of the ranks, " + num(a.z) +
+                    " standard deviations from " + surrogates + " time-reversible surrogates, yet no better predicted than they are (" +
+                    c.errors + "): high-dimensional chaos not fully observed (observe more coordinates: --columns), or noise that is "
+                               "not Gaussian (a linear process driven by skewed noise)"};
+    }
+    return v;
+}
+
+std::string exponent_unresolved(ExponentMethod method, const LyapunovResult& divergence) {
+    if (method != ExponentMethod::divergence) return {};
+    const std::string why = unresolved_reason(divergence);
+    return why.empty() ? why : why + "; observe more coordinates or a longer series";
+}
+
+ExponentStatus exponent_status(Rule rule, int independent, const ExponentChoice& e, const LyapunovResult& divergence) {
+    switch (rule) {
+        case Rule::chaotic: {
+            std::string why = exponent_unresolved(e.method, divergence);
+            return {why.empty() ? ExponentUse::measured : ExponentUse::not_resolved, why};
+        }
+        case Rule::settled: return {ExponentUse::not_applicable, "fixed point"};
+        case Rule::lines:
+            return {ExponentUse::not_applicable,
+                    independent >= 2 ? "line spectrum, " + std::to_string(independent) + " independent frequencies" : "line spectrum"};
+        case Rule::surrogates: return {ExponentUse::not_applicable, "noise: no deterministic divergence to measure"};
+        case Rule::weak_determinism:
+            return {ExponentUse::not_applicable, "undetermined: weakly deterministic, and no exponent is resolved in one coordinate"};
+        case Rule::time_irreversible:
+            return {ExponentUse::not_applicable, "undetermined: time-irreversible but not predictable, no exponent to measure"};
+        case Rule::split: return {ExponentUse::not_applicable, "undetermined: the exponent is not positive beyond its error"};
+    }
+    return {};
+}
+
+}  // namespace snake::cls

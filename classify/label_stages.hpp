@@ -1,0 +1,113 @@
+// The decision steps of a series' label, in order, shared by classify_series (one coordinate,
+// classify.hpp) and classify_multivariate (several columns, multivariate.hpp). Each stage
+// takes its evidence, already measured by the caller, and decides (a Verdict: the label, the
+// rule that gave it and the reason in words) or passes to the next:
+//   1. settled_stage: fixedpoint;
+//   2. line_stage: periodic or quasiperiodic where sharp lines hold the power;
+//   3. broadband_stage: chaotic, undetermined (split evidence) or noise, from the surrogate
+//      test's verdict and the exponent;
+//   4. revisit_noise: a noise verdict becomes undetermined where the series is weakly
+//      deterministic (one coordinate) or time-irreversible against the surrogates.
+// What the exponent means for a verdict (measured, not resolved, not applicable) follows from
+// the rule: exponent_status.
+//
+// Errors: throws nothing but std::bad_alloc.
+#pragma once
+
+#include "classify/label.hpp"
+
+#include "classify/global_model.hpp"
+#include "classify/lyapunov.hpp"
+#include "classify/surrogates.hpp"
+
+#include <optional>
+#include <string>
+
+namespace snake::cls {
+
+struct Thresholds {
+    double fixedpoint_tail = 1e-3;   ///< tail spread / total spread below this: fixedpoint
+    double line_share = 0.90;        ///< power in spectral lines above this: regular
+    double surrogate_margin = 0.8;   ///< data prediction error < margin x best surrogate: deterministic
+};
+
+/// Where the exponent a label uses comes from: the Jacobians of an accepted global model
+/// (global_model.hpp) or the divergence of nearest neighbours (lyapunov.hpp).
+enum class ExponentMethod { model, divergence };
+/// "model", "divergence" (the JSON spelling).
+const char* to_string(ExponentMethod method);
+
+struct ExponentChoice {
+    double value = 0, uncertainty = 0;  ///< per time unit
+    ExponentMethod method = ExponentMethod::divergence;
+};
+/// The model's exponent if the model was accepted, else the divergence's.
+ExponentChoice choose_exponent(const ModelExponent& model, const LyapunovResult& divergence);
+
+/// The rule that decided a label.
+enum class Rule {
+    settled,            ///< fixedpoint
+    lines,              ///< periodic, quasiperiodic
+    chaotic,            ///< broadband, deterministic, positive exponent
+    split,              ///< undetermined: deterministic, but the exponent is not positive beyond its error
+    weak_determinism,   ///< undetermined: below every surrogate in short embeddings, not by the margin
+    time_irreversible,  ///< undetermined: not predictable, but time-irreversible against the surrogates
+    surrogates,         ///< noise: not distinguishable from linear stochastic surrogates
+};
+
+struct Verdict {
+    Label label = Label::undetermined;
+    Rule rule = Rule::surrogates;
+    std::string reason;
+};
+
+/// 1. Settled: a fixedpoint verdict with `evidence` as its reason, else none.
+std::optional<Verdict> settled_stage(bool settled, const std::string& evidence);
+
+/// 2. Lines: where the power share in sharp lines (`sharp_share`, of the series or the least
+/// of the columns) reaches the threshold, periodic (one independent frequency) or
+/// quasiperiodic (two or more); `columns`: the share is the least of several columns'.
+std::optional<Verdict> line_stage(double sharp_share, int independent, const Thresholds& th, bool columns);
+
+/// The surrogate test's verdict as the broadband stage reads it: deterministic or not, and
+/// the errors it compared in words ("prediction error A vs >= B for surrogates; ...").
+struct Determinism {
+    bool deterministic = false;
+    std::string errors;
+};
+
+/// 3. Broadband: chaotic if deterministic and the exponent is positive beyond twice its
+/// uncertainty (the reason then says whether its value is resolved), undetermined if
+/// deterministic but not, else noise. `line_share`: the power share in lines, for the reason.
+Verdict broadband_stage(const Determinism& d, double line_share, const ExponentChoice& e, const LyapunovResult& divergence);
+
+/// The checks a noise verdict is revisited with (either may be not run).
+struct NoiseRevisit {
+    const WeakDeterminism* weak = nullptr;  ///< one coordinate of an oversampled series (lag > 1)
+    const TimeAsymmetry* asymmetry = nullptr;
+    int surrogates = 0;                     ///< how many surrogates both were judged against
+    double margin = 0.8;                    ///< the surrogate margin the chosen embedding missed
+    std::string errors;                     ///< the prediction errors compared, in words
+    std::string whose;                      ///< "" (one series) or "column 2 " (several)
+};
+
+/// 4. A noise verdict, revisited: undetermined (weak determinism first, then time
+/// irreversibility) where a check found it; any other verdict unchanged.
+Verdict revisit_noise(Verdict v, const NoiseRevisit& checks);
+
+/// What the exponent is for a verdict: a measurement (chaotic, its value resolved), not
+/// resolved (chaotic, but the divergence's slope is no exponent), or not applicable (every
+/// other label); `why` says why not ("" for a measurement).
+enum class ExponentUse { measured, not_resolved, not_applicable };
+struct ExponentStatus {
+    ExponentUse use = ExponentUse::not_applicable;
+    std::string why;
+};
+ExponentStatus exponent_status(Rule rule, int independent, const ExponentChoice& e, const LyapunovResult& divergence);
+
+/// "" if the chaotic label's exponent is resolved (the model's, or a divergence curve that
+/// starts far enough below saturation: LyapunovResult::resolved), else why not, with what would
+/// resolve it.
+std::string exponent_unresolved(ExponentMethod method, const LyapunovResult& divergence);
+
+}  // namespace snake::cls
