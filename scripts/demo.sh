@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Set-up + build + the main job on a small default: the (k, a) sweep of
-# sweeps/examples/demo.toml (12 runs of 60 s, 5 cars, flat ground) to out/demo.h5, its
+# sweeps/examples/demo.toml (12 runs of 200 s, 5 cars, flat ground, statistics over the last 50 s) to out/demo.h5, its
 # phase diagram out/demo_phase.png, and omega(t) of one run (as the paper's time-series
 # figure) out/demo_run.png, the ground trace of that run out/demo_trace.png, and the
-# browsable report out/demo_report/index.html. About half a minute on 2 cores after the
+# browsable report out/demo_report/index.html. About a minute on 2 cores after the
 # build. --readme: also copy the phase diagram to docs/readme/ (the README's picture is made
 # this way).
 set -euo pipefail

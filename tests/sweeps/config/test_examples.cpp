@@ -38,3 +38,13 @@ TEST_CASE("intersecting slopes: the train climbs into a flank and is turned roun
     CHECK(max_abs_y < 4.0);      // never over one (30 %: 0.6 m up at |y| = 4)
     CHECK(reversals >= 2);       // turned round (back down the slope) and turned again: up and down the channel
 }
+
+TEST_CASE("the demo, a newcomer's first sweep, runs at the defaults and does not warn about itself", "[sweeps][examples]") {
+    const snake::SweepConfig c = snake::load_config(SNAKESWEEP_SOURCE_DIR "/sweeps/examples/demo.toml");
+    INFO((c.warnings.empty() ? std::string() : c.warnings[0]));
+    CHECK(c.warnings.empty());
+    CHECK(c.run_count() == 12);
+    const snake::SimSpec defaults;
+    CHECK(c.run_spec(0).numerics.dt == defaults.numerics.dt);
+    CHECK(c.run_spec(0).numerics.duration - c.run_spec(0).numerics.transient >= 50);
+}

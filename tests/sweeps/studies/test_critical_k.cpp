@@ -133,7 +133,8 @@ TEST_CASE("k_c refuses bad options and per-car k or a and says when the interval
 TEST_CASE("k_c of 5 cars on flat ground with a = 1 stays where snakesweep measured it", "[kc][slow]") {
     // snakesweep kc --cars 5 --a 1 --json (the default criterion: 120 s trials from rest, a
     // continuation in steps of 0.02 N of 60 s each, 20 s windows, 60 s horizon from rest, hold 0.9 in the continuation, tol 0.005) gave
-    // start (0.3359375, 0.337890625] and cycle (0.102890625, 0.107890625] (5 min on 2 cores;
+    // at the 2 ms default step start (0.33984375, 0.341796875] and cycle (0.105546875,
+    // 0.106796875] (1 min on 2 cores; at the 1 ms step before: start 0.3369, cycle 0.1054;
     // before the friction rows saw the step's torques: start 0.3896, cycle 0.1031).
     SimSpec five;
     find_parameter("cars")->set(five, 5);
@@ -142,6 +143,6 @@ TEST_CASE("k_c of 5 cars on flat ground with a = 1 stays where snakesweep measur
     INFO(r[0].start.note << " / " << r[0].cycle.note);
     REQUIRE(r[0].start.found());
     REQUIRE(r[0].cycle.found());
-    CHECK(r[0].start.value() == Approx(0.3369).margin(0.01));
-    CHECK(r[0].cycle.value() == Approx(0.1054).margin(0.01));
+    CHECK(r[0].start.value() == Approx(0.3408).margin(0.01));
+    CHECK(r[0].cycle.value() == Approx(0.1062).margin(0.01));
 }
