@@ -2,6 +2,7 @@
 #include "output/h5_file.hpp"
 #include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
+#include "sweeps/cli/spec_options.hpp"
 #include "sweeps/config/config_toml.hpp"
 #include "sweeps/run/interrupt.hpp"
 #include "sweeps/run/mpi_driver.hpp"
@@ -17,7 +18,7 @@ namespace snake {
 namespace {
 
 struct RunArgs {
-    std::string config, output, shard;
+    std::string config, output, shard, preset;
     int threads = 0;
     bool resume = false, force = false, dry_run = false, yes = false, quiet = false, no_classify = false;
 };
@@ -34,7 +35,7 @@ void parse_shard(const std::string& s, SweepOptions& o) {
 }
 
 SweepConfig load_runnable(const RunArgs& args) {
-    SweepConfig config = load_config(args.config);
+    SweepConfig config = load_config(args.config, args.preset);
     if (config.has_continuation)
         bad_input(args.config + " has a [continuation]: run it with snakesweep continuation " + args.config + " -o T.tsv");
     for (const auto& w : config.warnings) warning(w);
@@ -119,6 +120,9 @@ CommandRunner add_run_command(CLI::App& app) {
     cmd->add_option("config", args->config, "sweep config (TOML), see docs/config.md")->required()->type_name("CONFIG.toml");
     cmd->add_option("-o,--output", args->output, "HDF5 file to write")->type_name("OUT.h5");
     cmd->add_option("--threads", args->threads, "threads (default: all cores)")->check(CLI::Range(1, 4096));
+    add_preset_check(cmd->add_option("--preset", args->preset,
+                                     "named settings applied before the config's [fixed] and [vary] (as a preset key in it; "
+                                     "refused if it names one too): " + preset_names() + " (docs/config.md)"));
     cmd->add_flag("--resume", args->resume, "complete a file made by the same config");
     cmd->add_option("--shard", args->shard, "run only shard I of N (runs with id % N == I)")->type_name("I/N");
     cmd->add_flag("--dry-run", args->dry_run, "print the runs and the cost estimate, write nothing");

@@ -48,6 +48,16 @@ std::string flag_name(const std::string& parameter) {
     return f;
 }
 
+CLI::Option* add_preset_check(CLI::Option* option) {
+    return option
+        ->check(CLI::Validator(
+            [](std::string& text) {
+                return find_preset(text) ? std::string() : "unknown preset '" + text + "'; expected one of: " + preset_names();
+            },
+            "", ""))
+        ->type_name("NAME");
+}
+
 namespace {
 
 /// The number a parameter flag accepts: finite and within the parameter's range.
@@ -72,15 +82,9 @@ void add_preset_option(CLI::App& app, SpecOptions& opts) {
     for (const Preset& p : presets())
         preset_help += std::string(" ") + p.name + " (" + (p.same_as ? std::string("an older name of ") + p.same_as : p.help) + ");";
     preset_help.back() = '.';
-    app.add_option("--preset", opts.preset, preset_help)
-        ->check(CLI::Validator(
-            [](std::string& text) {
-                return find_preset(text) ? std::string() : "unknown preset '" + text + "'; expected one of: " + preset_names();
-            },
-            "", ""))
-        ->type_name("NAME")
-        ->group("Robot, controller, arena and numerics");
+    add_preset_check(app.add_option("--preset", opts.preset, preset_help))->group("Robot, controller, arena and numerics");
 }
+
 
 /// One flag per key of the parameter table, its help from the table (units, default, range).
 void add_parameter_options(CLI::App& app, SpecOptions& opts) {

@@ -23,6 +23,9 @@ struct SpecOptions {
     std::vector<std::string> ramps;                          ///< --ramp texts
 };
 
+/// Checks a --preset option's value against the presets (engine/parameters.hpp); returns it.
+CLI::Option* add_preset_check(CLI::Option* option);
+
 /// Adds the flags to `app`; their values land in `opts` when parsed.
 void add_spec_options(CLI::App& app, SpecOptions& opts);
 

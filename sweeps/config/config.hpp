@@ -57,6 +57,7 @@ struct SweepConfig {
     std::string path;
     std::string text;               ///< the file as read
     std::string name;
+    std::string preset = "default"; ///< the preset applied first (the config's key or --preset; its own name, not an older one)
     SimSpec base;                   ///< defaults + [fixed] (+ per-car lists, walls, boxes)
     std::vector<Axis> axes;         ///< in file order
     bool transient_given = false;   ///< fixed or swept; else each run's is default_transient(duration)

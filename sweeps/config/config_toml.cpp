@@ -201,13 +201,20 @@ struct Places {
 
 class ConfigReader {
 public:
-    ConfigReader(const std::string& text, const std::string& path) : r_(path) {
+    ConfigReader(const std::string& text, const std::string& path, const std::string& preset)
+        : r_(path), command_line_preset_(preset) {
         c_.path = path;
         c_.text = text;
         c_.base.numerics.duration = kSweepDuration;
     }
 
     SweepConfig read() {
+        if (!command_line_preset_.empty()) {
+            const Preset* p = find_preset(command_line_preset_);
+            if (!p) throw ConfigError("--preset: unknown preset '" + command_line_preset_ + "'; expected one of: " + preset_names());
+            apply_preset(*p, c_.base);
+            c_.preset = p->name;
+        }
         toml::table root;
         if (const TomlLimitProblem over = toml_limit_problem(c_.text); over.line > 0) r_.fail(over.line, "", over.message);
         try {
@@ -243,7 +250,12 @@ private:
             if (!n.is_string()) r_.fail(Reader::line_of(k), key, expected + " (a string), got " + Reader::type_name(n));
             const Preset* p = find_preset(*n.value<std::string>());
             if (!p) r_.fail(Reader::line_of(k), key, "unknown preset '" + *n.value<std::string>() + "'; " + expected);
+            if (!command_line_preset_.empty())
+                r_.fail(Reader::line_of(k), key,
+                        "the config names preset '" + *n.value<std::string>() + "' and --preset names '" + command_line_preset_ +
+                            "': give one of them");
             apply_preset(*p, c_.base);
+            c_.preset = p->name;
         } else if (key == "fixed") {
             const toml::table* t = n.as_table();
             if (!t) r_.fail(Reader::line_of(k), key, "expected a table [fixed]");
@@ -537,6 +549,7 @@ private:
     }
 
     Reader r_;
+    std::string command_line_preset_;
     SweepConfig c_;
     Places places_;
     int continuation_line_ = 0;
@@ -545,9 +558,11 @@ private:
 
 }  // namespace
 
-SweepConfig parse_config(const std::string& text, const std::string& path) { return ConfigReader(text, path).read(); }
+SweepConfig parse_config(const std::string& text, const std::string& path, const std::string& preset) {
+    return ConfigReader(text, path, preset).read();
+}
 
-SweepConfig load_config(const std::string& path) {
+SweepConfig load_config(const std::string& path, const std::string& preset) {
     struct stat st;
     if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
         throw ConfigError(path + ": not a config file (a directory or a special file)");
@@ -559,7 +574,7 @@ SweepConfig load_config(const std::string& path) {
     std::stringstream ss;
     ss << in.rdbuf();
     if (in.bad()) throw ConfigError(path + ": cannot read the config file");
-    return parse_config(ss.str(), path);
+    return parse_config(ss.str(), path, preset);
 }
 
 }  // namespace snake

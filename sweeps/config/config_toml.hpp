@@ -13,7 +13,9 @@
 namespace snake {
 
 /// Reads and checks a config. Throws ConfigError ("FILE:LINE: key 'k': expected ...").
-SweepConfig load_config(const std::string& path);
-SweepConfig parse_config(const std::string& text, const std::string& path);
+/// `preset` (the command line's --preset, "" for none) is applied first, as a `preset` key
+/// would be; a config that names a preset too is refused.
+SweepConfig load_config(const std::string& path, const std::string& preset = "");
+SweepConfig parse_config(const std::string& text, const std::string& path, const std::string& preset = "");
 
 }  // namespace snake

@@ -52,14 +52,14 @@ std::string ranges_json(const SweepInfo& i) {
 std::string to_json(const SweepInfo& i, const std::string& path, bool with_config) {
     const std::string ranges = ranges_json(i);
     return strprintf("{\"file\": %s, \"program\": %s, \"program_version\": %s, \"format_version\": %lld, "
-                "\"created\": %s, \"config_name\": %s, \"config_path\": %s, \"config_hash\": %s, "
+                "\"created\": %s, \"config_name\": %s, \"config_path\": %s, \"config_hash\": %s, \"preset\": %s, "
                 "\"shard\": %s, \"swept\": %s, \"run_count\": %lld, \"finished\": %zu, \"complete\": %s, "
                 "\"adaptive_levels\": %lld, \"labelled\": %s, \"statuses\": %s, \"labels\": %s, "
                 "\"file_bytes\": %ju, \"shard_runs\": %lld, \"resume\": %s, \"ranges\": %s%s}\n",
                 json_string(path).c_str(), json_string(i.program).c_str(), json_string(i.program_version).c_str(),
                 static_cast<long long>(i.format_version), json_string(i.created).c_str(),
                 json_string(i.config_name).c_str(), json_string(i.config_path).c_str(), json_string(i.config_hash).c_str(),
-                json_string(i.shard).c_str(), json_string(i.swept).c_str(), static_cast<long long>(i.run_count),
+                i.preset.empty() ? "null" : json_string(i.preset).c_str(), json_string(i.shard).c_str(), json_string(i.swept).c_str(), static_cast<long long>(i.run_count),
                 i.finished, i.complete ? "true" : "false", static_cast<long long>(i.adaptive_levels),
                 i.labelled ? "true" : "false",
                 json_counts(i.statuses).c_str(), json_counts(i.labels).c_str(), i.file_bytes,
@@ -80,6 +80,7 @@ std::string to_text(const SweepInfo& i, const std::string& path, bool with_confi
         t += strprintf("config    %s%s%s, hash %s\n", T(i.config_name).c_str(), i.config_name.empty() ? "" : " ",
                     T(i.config_name.empty() ? i.config_path : "(" + i.config_path + ")").c_str(),
                     T(i.config_hash).c_str());
+    if (!i.preset.empty()) t += strprintf("preset    %s\n", T(i.preset).c_str());
     if (!i.swept.empty()) t += strprintf("swept     %s\n", T(i.swept).c_str());
     for (std::size_t r = 0; r < i.ranges.size(); ++r)
         t += strprintf("%s%s\n", r == 0 ? "ranges    " : "          ", T(range_text(i.ranges[r])).c_str());

@@ -58,7 +58,7 @@ const out::Schema& sweep_schema() {
         using K = out::Schema::Kind;
         out::Schema s;
         for (const char* n : {"program", "program_version", "config", "created", "config_path", "config_hash",
-                              "config_name", "shard", "swept", "merged_from", "data_hash", "units.", "description",
+                              "config_name", "preset", "shard", "swept", "merged_from", "data_hash", "units.", "description",
                               "columns", "units", "walls", "walls_format", "boxes", "boxes_format", "ramps",
                               "ramps_format", "status", "message", "record_hash", "model_exponent_verdict"})
             s.attrs[n] = K::string;
@@ -88,6 +88,7 @@ out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shar
     root["config_path"] = c.path;
     root["config_hash"] = c.hash_hex();
     root["config_name"] = c.name;
+    root["preset"] = c.preset;
     root["run_count"] = static_cast<std::int64_t>(c.run_count());
     root["shard"] = shard_text(shard_index, shard_count);
     root["complete"] = std::int64_t{0};
@@ -135,6 +136,7 @@ SweepInfo read_sweep_info(const out::H5File& f) {
     i.program_version = out::string_attr(root, "program_version");
     i.created = out::string_attr(root, "created");
     i.config_name = out::string_attr(root, "config_name");
+    i.preset = out::string_attr(root, "preset");
     i.config_path = out::string_attr(root, "config_path");
     i.config_hash = out::string_attr(root, "config_hash");
     i.shard = out::string_attr(root, "shard");

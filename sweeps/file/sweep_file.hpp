@@ -69,6 +69,7 @@ out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int sh
 /// attributes and /summary (readable while the sweep runs: the last commit).
 struct SweepInfo {
     std::string program, program_version, created, config_name, config_path, config_hash, shard, swept, merged_from;
+    std::string preset;  ///< the preset the config ran with ("" in files written before it was stored)
     std::int64_t format_version = 0;
     std::int64_t run_count = 0;  ///< runs of the config (all shards); 0 if unknown (simulate)
     std::size_t finished = 0;    ///< rows of /summary

@@ -59,6 +59,41 @@ TEST_CASE("run writes the sweep and export writes its summary as CSV", "[cli]") 
     CHECK(forced.status == 0);
 }
 
+TEST_CASE("run --preset applies a preset first, the file says which, and a config that names one too is refused", "[cli]") {
+    const std::string cfg = write("preset_run.toml", kTiny), out = tmp("preset_run.h5");
+    std::remove(out.c_str());
+    const auto r = run("run " + cfg + " -o " + out + " --preset reference -q");
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    {
+        const auto f = snake::out::H5File::open(out, false);
+        CHECK(std::get<double>(f.attrs("runs/000000").at("dt")) == 0.001);
+        CHECK(std::get<std::string>(f.root_attrs().at("preset")) == "reference");
+    }
+    CHECK_THAT(run("info " + out).out, Catch::Contains("preset    reference"));
+    // --resume without the preset is another config: refused, the file untouched
+    CHECK(run("run " + cfg + " -o " + out + " --resume -q").status == 2);
+    CHECK(run("run " + cfg + " -o " + out + " --preset reference --resume -q").status == 0);
+    // an older name stands for its preset, and the file stores the preset's own name
+    std::remove(out.c_str());
+    REQUIRE(run("run " + cfg + " -o " + out + " --preset faithful -q").status == 0);
+    CHECK(std::get<std::string>(snake::out::H5File::open(out, false).root_attrs().at("preset")) == "reference");
+    // without --preset: the defaults, named
+    std::remove(out.c_str());
+    REQUIRE(run("run " + cfg + " -o " + out + " -q").status == 0);
+    CHECK(std::get<std::string>(snake::out::H5File::open(out, false).root_attrs().at("preset")) == "default");
+    // both ways at once, or an unknown name: bad input, nothing written
+    const std::string both = write("preset_both.toml", std::string("preset = \"fastest\"\n") + kTiny), none = tmp("preset_none.h5");
+    std::remove(none.c_str());
+    const auto twice = run("run " + both + " -o " + none + " --preset reference -q");
+    CHECK(twice.status == 2);
+    CHECK_THAT(twice.err, Catch::Contains("preset_both.toml:1: key 'preset'") && Catch::Contains("give one of them"));
+    const auto unknown = run("run " + cfg + " -o " + none + " --preset quick -q");
+    CHECK(unknown.status == 2);
+    CHECK_THAT(unknown.err, Catch::Contains("unknown preset 'quick'; expected one of: default, reference, fastest"));
+    CHECK_FALSE(exists(none));
+}
+
 TEST_CASE("dry-run prints the plan and the cost and writes nothing", "[cli]") {
     const std::string cfg = write("dry.toml", "[vary]\nk = {from = 0, to = 1, step = 0.1}\na = [0.5, 1]\n"), out = tmp("dry.h5");
     std::remove(out.c_str());

@@ -108,15 +108,15 @@ TEST_CASE("--help lists the flags with units and defaults", "[cli]") {
     CHECK_THAT(help, Catch::Contains("--car-wheel-mass"));  // every car field has a per-car flag
 }
 
-TEST_CASE("the preset fast on the command line sets its values first, a flag overrides one, and the record says what ran", "[cli]") {
+TEST_CASE("the preset reference on the command line sets its values first, a flag overrides one, and the record says what ran", "[cli]") {
     const std::string out = tmp("preset.h5");
     std::remove(out.c_str());
-    REQUIRE(run("simulate --preset fast --solver-iterations 12 --duration 0.5 -q -o " + out).status == 0);
+    REQUIRE(run("simulate --preset reference --solver-iterations 12 --duration 0.5 -q -o " + out).status == 0);
     const auto f = snake::out::H5File::open(out, false);
     const auto a = f.attrs("runs/000000");
-    CHECK(std::get<double>(a.at("dt")) == 0.002);
+    CHECK(std::get<double>(a.at("dt")) == 0.001);
     CHECK(std::get<double>(a.at("solver_iterations")) == 12);
-    CHECK_THAT(std::get<std::string>(f.root_attrs().at("config")), Catch::Contains("--preset fast"));
+    CHECK_THAT(std::get<std::string>(f.root_attrs().at("config")), Catch::Contains("--preset reference"));
 }
 
 TEST_CASE("the recorded command line re-runs the same simulation", "[cli]") {
