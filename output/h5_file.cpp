@@ -136,7 +136,8 @@ hid_t compound_type(const std::vector<Column>& cols) {
     return t;
 }
 
-// An empty, extendable, chunked /summary table of the given columns, with their units.
+// An empty, extendable, chunked /summary table of the given columns, with their units and
+// descriptions (a number column without units is dimensionless: "1").
 void create_summary(hid_t f, const std::vector<Column>& columns) {
     Hid type(compound_type(columns), H5Tclose, "create summary type");
     hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {256};
@@ -144,8 +145,11 @@ void create_summary(hid_t f, const std::vector<Column>& columns) {
     Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create property list");
     check(H5Pset_chunk(dcpl, 1, chunk), "chunk summary");
     Hid ds(H5Dcreate2(f, "summary", type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose, "create /summary");
-    for (const Column& c : columns)
-        if (!c.units.empty()) write_attr(ds, "units." + c.name, c.units);
+    for (const Column& c : columns) {
+        const bool number = c.type != Column::Type::str;
+        if (!c.units.empty() || number) write_attr(ds, "units." + c.name, c.units.empty() ? std::string("1") : c.units);
+        if (!c.description.empty()) write_attr(ds, "description." + c.name, c.description);
+    }
 }
 
 // The names of a group's links, in name order; `at` names the group for messages.
@@ -388,13 +392,14 @@ std::vector<Column> H5File::summary_columns() const {
                           (want->second == Column::Type::str ? "a string" : want->second == Column::Type::i64 ? "an integer"
                                                                                                               : "a float") +
                           " column, found a " + inspect::type_text(mt));
-        const std::string an = "units." + c.name;
-        if (H5Aexists(ds, an.c_str()) > 0) {
+        for (auto [prefix, field] : {std::pair{"units.", &Column::units}, std::pair{"description.", &Column::description}}) {
+            const std::string an = prefix + c.name;
+            if (H5Aexists(ds, an.c_str()) <= 0) continue;
             Hid a(H5Aopen(ds, an.c_str(), H5P_DEFAULT), H5Aclose, "open attribute");
             const AttrValue u = inspect::read_attr(a, at + " attribute '" + an + "'");
             if (!std::holds_alternative<std::string>(u))
                 throw H5Error(at + " attribute '" + an + "': expected a scalar string, found a number");
-            c.units = std::get<std::string>(u);
+            c.*field = std::get<std::string>(u);
         }
         cols.push_back(c);
     }

@@ -40,7 +40,8 @@ struct Column {
     enum class Type { f64, i64, str };
     std::string name;
     Type type = Type::f64;
-    std::string units;         ///< "" for none; stored in the attribute "units" as name=units;...
+    std::string units;         ///< the attribute "units.<name>" ("1": a dimensionless number; "" for a string column)
+    std::string description;   ///< what the column holds: the attribute "description.<name>"
 };
 
 /// A summary row: one value per column, in column order.

@@ -89,7 +89,7 @@ def main():
             g = grid[iy[row[y]], ix[row[x]]]
             grid[iy[row[y]], ix[row[x]]] = v if np.isnan(g) else max(g, v)  # other axes: the largest
         im = ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid), shading="nearest", cmap="viridis")
-        fig.colorbar(im, ax=ax).set_label(f"{value} [{units.get(value, '')}]".replace(" []", ""))
+        fig.colorbar(im, ax=ax).set_label(f"{value} [{units.get(value, '')}]".replace(" [1]", "").replace(" []", ""))
     if a.contour and len(xs) > 1 and len(ys) > 1:
         cg = np.full((len(ys), len(xs)), np.nan)
         for row in s:
@@ -122,8 +122,8 @@ def main():
         ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1), facecolor="0.9")
     ax.set_xticks(np.arange(len(xs)), [f"{v:.3g}" for v in xs])
     ax.set_yticks(np.arange(len(ys)), [f"{v:.3g}" for v in ys])
-    ax.set_xlabel(f"{x} [{units.get(x, '')}]".replace(" []", ""))
-    ax.set_ylabel(f"{y} [{units.get(y, '')}]".replace(" []", ""))
+    ax.set_xlabel(f"{x} [{units.get(x, '')}]".replace(" [1]", "").replace(" []", ""))
+    ax.set_ylabel(f"{y} [{units.get(y, '')}]".replace(" [1]", "").replace(" []", ""))
     ax.set_title((name + ": " if name else "") + ("modes" if by_label else value) +
                  ("; x: diverged or failed" if any(st != "ok" for st in status) else "") +
                  ("; cells not run: nearest run" if adaptive else ""), fontsize=9)

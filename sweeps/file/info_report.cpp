@@ -23,7 +23,7 @@ std::string size_text(std::uintmax_t bytes) {
 std::string range_text(const SweepInfo::Range& r) {
     std::string s = r.name + " " + exact(r.min);
     if (r.values > 1) s += ".." + exact(r.max);
-    if (!r.units.empty()) s += " " + r.units;
+    if (!r.units.empty() && r.units != "1") s += " " + r.units;
     return s + " (" + std::to_string(r.values) + (r.values == 1 ? " value)" : " values)");
 }
 

@@ -49,25 +49,32 @@ Array array(const char* name, const std::vector<double>& data, std::size_t rows,
 struct StatField {
     const char* name;
     const char* units;
+    const char* description;
     double RunStats::*member;
 };
 const StatField kStats[] = {
-    {"mean_omega", "rad/s", &RunStats::mean_omega},       {"mean_abs_omega", "rad/s", &RunStats::mean_abs_omega},
-    {"mean_speed", "m/s", &RunStats::mean_speed},         {"mean_v_forward", "m/s", &RunStats::mean_v_forward},
-    {"v_slope", "m/s", &RunStats::mean_v_slope},          {"displacement", "m", &RunStats::displacement},
-    {"stat_window", "s", &RunStats::window},
+    {"mean_omega", "rad/s", "mean wheel rate over the statistics window (t >= transient), all wheels", &RunStats::mean_omega},
+    {"mean_abs_omega", "rad/s", "mean |wheel rate| over the statistics window, all wheels", &RunStats::mean_abs_omega},
+    {"mean_speed", "m/s", "mean planar speed of the train's centre of mass over the window", &RunStats::mean_speed},
+    {"mean_v_forward", "m/s", "mean centre-of-mass velocity along the initial heading (< 0: it went backwards)",
+     &RunStats::mean_v_forward},
+    {"v_slope", "m/s", "mean centre-of-mass velocity up the slope", &RunStats::mean_v_slope},
+    {"displacement", "m", "planar centre-of-mass displacement over the window", &RunStats::displacement},
+    {"stat_window", "s", "length of the statistics window (duration - transient)", &RunStats::window},
 };
 
 }  // namespace
 
 std::vector<Column> summary_columns() {
     std::vector<Column> c;
-    c.push_back({"run_id", Column::Type::i64, ""});
-    for (const ParamInfo& p : parameter_table()) c.push_back({p.name, Column::Type::f64, p.units});
-    for (const ParamInfo* f : car_fields()) c.push_back({car_list_key(*f), Column::Type::str, f->units});
-    c.push_back({"status", Column::Type::str, ""});
-    for (const StatField& f : kStats) c.push_back({f.name, Column::Type::f64, f.units});
-    c.push_back({"wall_time", Column::Type::f64, "s"});
+    c.push_back({"run_id", Column::Type::i64, "1", "the run's number in the config's grid (its group /runs/<id>)"});
+    for (const ParamInfo& p : parameter_table())
+        c.push_back({p.name, Column::Type::f64, p.units, std::string(p.help) + " (the value the physics used)"});
+    for (const ParamInfo* f : car_fields())
+        c.push_back({car_list_key(*f), Column::Type::str, f->units, std::string(f->help) + ", per car, head first"});
+    c.push_back({"status", Column::Type::str, "", "ok, diverged (a physical blow-up) or error (the run's message says why)"});
+    for (const StatField& f : kStats) c.push_back({f.name, Column::Type::f64, f.units, f.description});
+    c.push_back({"wall_time", Column::Type::f64, "s", "wall-clock time of the run"});
     return c;
 }
 

@@ -38,17 +38,23 @@ std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int 
 const std::vector<out::Column>& label_columns() {
     using out::Column;
     static const std::vector<Column> cols = {
-        {"label", Column::Type::str, ""},           {"lyapunov", Column::Type::f64, "1/s"},
-        {"k01", Column::Type::f64, ""},             {"dominant_freq", Column::Type::f64, "Hz"},
-        {"spectral_entropy", Column::Type::f64, ""}, {"lr_sync", Column::Type::f64, ""},
-        {"swing_freq", Column::Type::f64, "Hz"},     {"swing_phase", Column::Type::f64, "rad"},
+        {"label", Column::Type::str, "", "the run's mode: stationary, oscillating, straight, meandering, chaotic, diverged, error"},
+        {"lyapunov", Column::Type::f64, "1/s", "largest Lyapunov exponent of the lateral swing (chaotic runs whose divergence resolves one; else NaN)"},
+        {"k01", Column::Type::f64, "1", "0-1 test for chaos, K of the lateral swing (0 regular, 1 chaotic; NaN where not run)"},
+        {"dominant_freq", Column::Type::f64, "Hz", "strongest spectral line of the head car's left wheel rate (NaN without a line)"},
+        {"spectral_entropy", Column::Type::f64, "1", "normalized spectral entropy of the head car's left wheel rate (0 one line, 1 white)"},
+        {"lr_sync", Column::Type::f64, "1", "std of the left-right wheel-rate difference over mean |omega|, mean over the cars (NaN at rest)"},
+        {"swing_freq", Column::Type::f64, "Hz", "frequency of the lateral swing, the last car's left-right difference (NaN without a swing)"},
+        {"swing_phase", Column::Type::f64, "rad", "phase of the last car's right wheel against its left at the swing frequency"},
         // model tests (sweeps/studies/model_chaos.hpp), where a run has them: NaN and "" where not
-        {"model_lyapunov", Column::Type::f64, "1/s"}, {"model_cross", Column::Type::str, ""},
-        {"chaos_evidence", Column::Type::str, ""},  // data, model or data+model: what decided the label
+        {"model_lyapunov", Column::Type::f64, "1/s", "largest Lyapunov exponent of the model itself, by twins (NaN without model tests)"},
+        {"model_cross", Column::Type::str, "", "cross-distance verdict of the model tests: regular, partially_predictable, strongly_chaotic"},
+        {"chaos_evidence", Column::Type::str, "", "what decided the label: data, model or data+model"},
         // every wheel's omega and every joint's yaw together (classify --multivariate,
         // classify/multivariate.hpp): "" and NaN where not run
-        {"mv_label", Column::Type::str, ""},        {"mv_lyapunov", Column::Type::f64, "1/s"},
-        {"mv_coordinates", Column::Type::i64, ""},
+        {"mv_label", Column::Type::str, "", "the label from all wheel rates and joint yaws together (classify --multivariate)"},
+        {"mv_lyapunov", Column::Type::f64, "1/s", "largest Lyapunov exponent in the mixed embedding (NaN unless chaotic and resolved)"},
+        {"mv_coordinates", Column::Type::i64, "1", "coordinates of the mixed embedding (0 where not run)"},
     };
     return cols;
 }
@@ -58,7 +64,7 @@ const out::Schema& sweep_schema() {
         using K = out::Schema::Kind;
         out::Schema s;
         for (const char* n : {"program", "program_version", "config", "created", "config_path", "config_hash",
-                              "config_name", "preset", "shard", "swept", "merged_from", "data_hash", "units.", "description",
+                              "config_name", "preset", "shard", "swept", "merged_from", "data_hash", "units.", "description", "description.",
                               "columns", "units", "walls", "walls_format", "boxes", "boxes_format", "ramps",
                               "ramps_format", "status", "message", "record_hash", "model_exponent_verdict"})
             s.attrs[n] = K::string;

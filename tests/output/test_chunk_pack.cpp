@@ -66,7 +66,7 @@ std::vector<std::vector<unsigned char>> raw_chunks(const std::string& file, cons
 }  // namespace
 
 TEST_CASE("chunks packed ahead are what HDF5's filters store", "[output]") {
-    const std::vector<Column> columns = {{"run_id", Column::Type::i64, ""}};
+    const std::vector<Column> columns = {{"run_id", Column::Type::i64, "", "the run"}};
     const std::string plain = snake_test::tmp("chunks_plain.h5"), packed = snake_test::tmp("chunks_packed.h5");
     RunData run = sample_run();
     H5File::create(plain, {}, columns).write_run(run);
@@ -99,6 +99,6 @@ TEST_CASE("a packed array with the wrong number of chunks is refused", "[output]
     RunData run = sample_run();
     pack_arrays(run);
     run.arrays[1].packed.pop_back();
-    H5File f = H5File::create(snake_test::tmp("chunks_bad.h5"), {}, {{"run_id", Column::Type::i64, ""}});
+    H5File f = H5File::create(snake_test::tmp("chunks_bad.h5"), {}, {{"run_id", Column::Type::i64, "", "the run"}});
     CHECK_THROWS_WITH(f.write_run(run), Catch::Contains("omega has 2 packed chunks for 3500 rows"));
 }

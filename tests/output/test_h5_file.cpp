@@ -20,7 +20,7 @@ namespace {
 using snake_test::tmp;
 using snake_test::exists;
 std::vector<Column> columns() {
-    return {{"run_id", Column::Type::i64, ""}, {"k", Column::Type::f64, "N"}, {"status", Column::Type::str, ""}};
+    return {{"run_id", Column::Type::i64, "", "the run"}, {"k", Column::Type::f64, "N", "rod constant"}, {"status", Column::Type::str, "", "how it ended"}};
 }
 }  // namespace
 

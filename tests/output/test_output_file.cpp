@@ -126,7 +126,7 @@ TEST_CASE("a write error leaves the output as it was and says why", "[output]") 
 
 TEST_CASE("an HDF5 file written through its temporary appears only when committed", "[output]") {
     const std::string d = fresh_dir("of_h5"), out = d + "/run.h5";
-    const std::vector<Column> cols = {{"run_id", Column::Type::i64, ""}};
+    const std::vector<Column> cols = {{"run_id", Column::Type::i64, "", "the run"}};
     {
         OutputFile f(out, {});
         H5File::create(f.temp(), {}, cols);

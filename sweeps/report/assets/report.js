@@ -63,7 +63,8 @@
   function column(name) { return S.columns.findIndex((c) => c.name === name); }
   function units(name) {
     const i = column(name);
-    return i >= 0 ? S.columns[i].units : "";
+    const u = i >= 0 ? S.columns[i].units : "";
+    return u === "1" ? "" : u;  // "1": dimensionless, shown without units
   }
   function withUnits(name) { const u = units(name); return u ? name + " [" + u + "]" : name; }
   function value(row, name) { const i = column(name); return i >= 0 ? row[i] : undefined; }

@@ -42,6 +42,19 @@ TEST_CASE("run writes the sweep and export writes its summary as CSV", "[cli]") 
         const auto label = std::find_if(cols.begin(), cols.end(), [](const auto& c) { return c.name == "label"; });
         REQUIRE(label != cols.end());
         for (const auto& row : f.read_summary()) CHECK(std::get<std::string>(row[static_cast<std::size_t>(label - cols.begin())]) != "");
+        // every column says what it holds, and every number column its units ("1": dimensionless)
+        for (const auto& c : cols) {
+            INFO("column " << c.name);
+            CHECK_FALSE(c.description.empty());
+            if (c.type != snake::out::Column::Type::str) CHECK_FALSE(c.units.empty());
+        }
+        const auto units_of = [&](const char* name) {
+            return std::find_if(cols.begin(), cols.end(), [&](const auto& c) { return c.name == name; })->units;
+        };
+        CHECK(units_of("a") == "1");
+        CHECK(units_of("k") == "N");
+        CHECK(units_of("lr_sync") == "1");
+        CHECK(units_of("swing_freq") == "Hz");
     }
     REQUIRE(run("export " + out + " --csv -o " + csv).status == 0);
     const std::string text = slurp(csv);
