@@ -30,12 +30,12 @@ SETTINGS = [  # (label, dt, iterations, warm start); the first is the reference
     ("dt/2 = 0.5ms it=20", 0.0005, 20, 1),
     ("it x2 = 40", 0.001, 40, 1),
     ("dt/2 and it x2", 0.0005, 40, 1),
-    ("it=10", 0.001, 10, 1),
+    ("it=10 (preset reference)", 0.001, 10, 1),
     ("it=5", 0.001, 5, 1),
     ("it=15, no warm start", 0.001, 15, 0),
     ("it=40, no warm start", 0.001, 40, 0),
     ("dt=2ms it=5", 0.002, 5, 1),
-    ("dt=2ms it=10", 0.002, 10, 1),
+    ("dt=2ms it=10 (defaults)", 0.002, 10, 1),
     ("dt=3ms it=10", 0.003, 10, 1),
     ("dt=3ms it=12", 0.003, 12, 1),
     ("dt=3ms it=15", 0.003, 15, 1),
@@ -77,7 +77,7 @@ def main():
     with ThreadPoolExecutor(args.jobs) as ex:
         results = list(ex.map(lambda j: run(args.bin, args.out, j[1], j[2], j[3], j[5], j[6], j[7], args.reuse), jobs))
     base = {}
-    print(f"{'mode':26s} {'setting':22s} {'mean|omega|':>10s} {'d_omega':>8s} {'speed':>7s} {'d_speed':>8s} "
+    print(f"{'mode':26s} {'setting':25s} {'mean|omega|':>10s} {'d_omega':>8s} {'speed':>7s} {'d_speed':>8s} "
           f"{'yaw_std':>8s} {'L-R std':>8s} {'heading':>8s} {'x_real':>7s}")
     for j, r in zip(jobs, results):
         ml, sl = j[0], j[4]
@@ -86,7 +86,7 @@ def main():
         b = base[ml]
         dw = (r["mean_omega"] - b["mean_omega"]) / abs(b["mean_omega"]) * 100 if b["mean_omega"] else 0.0
         dv = (r["mean_speed"] - b["mean_speed"]) / abs(b["mean_speed"]) * 100 if b["mean_speed"] else 0.0
-        print(f"{ml:26s} {sl:22s} {r['mean_omega']:10.3f} {dw:7.2f}% {r['mean_speed']:7.3f} {dv:7.2f}% "
+        print(f"{ml:26s} {sl:25s} {r['mean_omega']:10.3f} {dw:7.2f}% {r['mean_speed']:7.3f} {dv:7.2f}% "
               f"{r['yaw_std']:8.3f} {r['lr']:8.2f} {r['heading']:8.2f} {300 / r['wall']:7.1f}")
 
 
