@@ -138,7 +138,7 @@ def main():
     ap.add_argument("--snakesweep", default=os.path.join(ROOT, "build/sweeps/snakesweep"))
     ap.add_argument("--threads", type=int, default=0)
     ap.add_argument("--set", action="append", default=[], help="extra [fixed] key=value for snakesweep")
-    ap.add_argument("--preset", default="", help="snakesweep's preset (docs/config.md), e.g. fast")
+    ap.add_argument("--preset", default="", help="snakesweep's preset (docs/config.md), e.g. reference")
     ap.add_argument("--out-tsv", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep.tsv"))
     ap.add_argument("--out-ensemble", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep_ensemble.tsv"))
     ap.add_argument("--out-md", default=os.path.join(ROOT, "docs/validation/fidelity_table.md"))
