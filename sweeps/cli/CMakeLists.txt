@@ -17,6 +17,7 @@ add_executable(snakesweep
   cmd_report.cpp
   cli_checks.cpp
   cli_errors.cpp
+  parse_errors.cpp
   command_record.cpp
 )
 target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11)

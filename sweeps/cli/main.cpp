@@ -3,6 +3,7 @@
 #include "sweeps/cli/cli_checks.hpp"
 #include "sweeps/cli/cli_errors.hpp"
 #include "sweeps/cli/commands.hpp"
+#include "sweeps/cli/parse_errors.hpp"
 #include "sweeps/run/mpi_driver.hpp"
 
 #include <cstdio>
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::fprintf(stderr, "snakesweep: error: %s\nRun with --help for the flags.\n", e.what());
+        std::fprintf(stderr, "%s", snake::parse_error_text(app, e).c_str());
         return snake::kExitBadInput;
     }
     // What a command throws ends here with a message and the README's status, never as an

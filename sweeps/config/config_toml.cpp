@@ -2,6 +2,7 @@
 #include "sweeps/config/toml_limits.hpp"
 
 #include "engine/base/format.hpp"
+#include "engine/base/suggest.hpp"
 #include "engine/parameters.hpp"
 
 #include <toml++/toml.h>
@@ -159,8 +160,13 @@ const ParamInfo* parameter_or_fail(const Reader& r, const toml::key& k, const st
     const ParamInfo* p = find_parameter(name);
     if (!p) {
         std::string known;
-        for (const ParamInfo& q : parameter_table()) known += std::string(known.empty() ? "" : ", ") + q.name;
-        r.fail(Reader::line_of(k), section + name, "unknown parameter; expected one of: " + known);
+        std::vector<std::string> names;
+        for (const ParamInfo& q : parameter_table()) {
+            known += std::string(known.empty() ? "" : ", ") + q.name;
+            names.push_back(q.name);
+        }
+        for (const ParamInfo* f : car_fields()) names.push_back(car_list_key(*f));
+        r.fail(Reader::line_of(k), section + name, "unknown parameter; " + did_you_mean(name, names) + "expected one of: " + known);
     }
     return p;
 }
@@ -179,8 +185,12 @@ std::vector<Object> objects(const Reader& r, const toml::node& n, const std::str
             auto it = std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return ks == f.name; });
             if (it == fields.end()) {
                 std::string known;
-                for (const auto& f : fields) known += std::string(known.empty() ? "" : ", ") + f.name;
-                r.fail(Reader::line_of(k), key + "." + ks, "unknown key; expected one of: " + known);
+                std::vector<std::string> names;
+                for (const auto& f : fields) {
+                    known += std::string(known.empty() ? "" : ", ") + f.name;
+                    names.push_back(f.name);
+                }
+                r.fail(Reader::line_of(k), key + "." + ks, "unknown key; " + did_you_mean(ks, names) + "expected one of: " + known);
             }
             const double x = r.number(v, key + "." + ks, nullptr);
             const std::string why = check_range(it->range, x);
@@ -284,9 +294,12 @@ private:
         } else if (key == "adaptive") {
             adaptive(k, n);
         } else {
+            const std::vector<std::string> top = {"name", "description", "preset", "fixed", "vary", "zip", "walls",
+                                                  "boxes", "ramps", "continuation", "classify", "adaptive"};
             r_.fail(Reader::line_of(k), key,
-                    "unknown key; expected name, description, preset, [fixed], [vary], [[zip]], [[walls]], [[boxes]], [[ramps]], "
-                    "[continuation], [classify] or [adaptive]");
+                    "unknown key; " + did_you_mean(key, top) +
+                        "expected name, description, preset, [fixed], [vary], [[zip]], [[walls]], [[boxes]], [[ramps]], "
+                        "[continuation], [classify] or [adaptive]");
         }
     }
 
@@ -310,9 +323,12 @@ private:
             const auto it = std::find_if(keys.begin(), keys.end(), [&](const OptionKey& o) { return name == o.name; });
             if (it == keys.end()) {
                 std::string known;
-                for (std::size_t i = 0; i < keys.size(); ++i)
+                std::vector<std::string> names;
+                for (std::size_t i = 0; i < keys.size(); ++i) {
                     known += std::string(i == 0 ? "" : i + 1 == keys.size() ? " or " : ", ") + keys[i].name;
-                r_.fail(line, key, "unknown key; expected " + known);
+                    names.push_back(keys[i].name);
+                }
+                r_.fail(line, key, "unknown key; " + did_you_mean(name, names) + "expected " + known);
             }
             if (it->kind == OptionKey::boolean) {
                 if (!on->is_boolean()) r_.fail(line, key, "expected true or false");

@@ -184,6 +184,12 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
         {"[fixed]\ncars = 5\nbogus = 1\n", "test.toml:3: key 'fixed.bogus': unknown parameter"},
         {"[vary]\nkk = [1]\n", "test.toml:2: key 'vary.kk': unknown parameter"},
         {"colour = 3\n", "test.toml:1: key 'colour': unknown key"},
+        // a misspelt key gets the closest one
+        {"[fixed]\nduraton = 60\n", "test.toml:2: key 'fixed.duraton': unknown parameter; did you mean 'duration'? expected one of:"},
+        {"[vary]\ncar_kk = [1]\n", "test.toml:2: key 'vary.car_kk': unknown parameter; did you mean 'car_k'?"},
+        {"[fxed]\ncars = 5\n", "test.toml:1: key 'fxed': unknown key; did you mean 'fixed'?"},
+        {"[[ramps]]\nx = 1\ngrdae = 0.1\n", "test.toml:3: key 'ramps.grdae': unknown key; did you mean 'grade'?"},
+        {"[adaptive]\nlevel = 2\n", "test.toml:2: key 'adaptive.level': unknown key; did you mean 'levels'?"},
         {"[fixed]\nk = \"two\"\n", "test.toml:2: key 'fixed.k': expected a number, got a string"},
         {"[vary]\nk = []\n", "test.toml:2: key 'vary.k': empty list"},
         {"[vary]\nk = {from = 1, to = 2, num = 0}\n", "key 'vary.k.num': empty range"},
