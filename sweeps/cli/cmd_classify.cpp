@@ -47,7 +47,10 @@ CommandRunner add_classify_command(CLI::App& app) {
             return 0;
         }
         const std::size_t n = label_sweep_file(*path, *th, *mv);
-        note(std::to_string(n) + " runs labelled in " + *path);
+        std::string counts;  // what the file now holds, as `info` counts it
+        for (const auto& [label, k] : read_sweep_info(*path).labels)
+            counts += (counts.empty() ? ": " : ", ") + label + " " + std::to_string(k);
+        note(std::to_string(n) + (n == 1 ? " run" : " runs") + " labelled in " + *path + counts);
         return 0;
     };
 }
