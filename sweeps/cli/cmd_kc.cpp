@@ -40,7 +40,8 @@ std::string tsv(const std::vector<KcResult>& results, const VariedCases& cases, 
                 const std::string& command_line) {
     const KcCriterion& c = o.criterion;
     std::string t = "# " + command_line + "\n# " + criterion_text(o) + "; start trials " + exact(c.trial) +
-                    " s from rest; continuation steps of " + exact(o.cycle_step) + " N, " + exact(c.settle) + " s each\n";
+                    " s from rest; continuation steps of " + exact(o.cycle_step) + " N, " + exact(c.settle) + " s each\n" +
+                    "# the brackets (below, above] of k_c in N, to the digits that resolve each bracket\n";
     t += cases.name() + "\tstart_below\tstart_above\tcycle_below\tcycle_above\tstart_trials\tcycle_trials\n";
     for (std::size_t i = 0; i < results.size(); ++i) t += cases.value_text(i) + "\t" + tsv_columns(results[i]) + "\n";
     return t;

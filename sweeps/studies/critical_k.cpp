@@ -279,9 +279,32 @@ std::string to_json(const KcBracket& b) {
            ", \"note\": " + (b.found() ? std::string("null") : json_string(b.note)) + "}";
 }
 
+namespace {
+
+/// v with the decimals that resolve a bracket `width` wide (`extra` more than its first
+/// significant digit), trailing zeros cut: 0.10375000000000001 in a bracket of 0.00125 is
+/// 0.10375. Not finite: "null" (JSON, TSV).
+std::string bracket_number(double v, double width, int extra) {
+    if (!std::isfinite(v)) return "null";
+    if (!(width > 0) || !std::isfinite(width)) return exact(v);
+    const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(width))) + extra, 0, 15);
+    std::string s = strprintf("%.*f", decimals, v);
+    if (s.find('.') != std::string::npos) {
+        while (s.back() == '0') s.pop_back();
+        if (s.back() == '.') s.pop_back();
+    }
+    return s;
+}
+
+double width(const KcBracket& b) { return b.above - b.below; }
+
+}  // namespace
+
 std::string to_text(const KcBracket& b) {
     if (!b.found()) return "not found: " + b.note;
-    return strprintf("%.4f in (%s, %s]", b.value(), exact(b.below).c_str(), exact(b.above).c_str());
+    const double w = width(b);
+    return bracket_number(b.value(), w, 1) + " N in (" + bracket_number(b.below, w, 2) + ", " + bracket_number(b.above, w, 2) +
+           "] N";
 }
 
 std::string criterion_json(const KcOptions& o) {
@@ -307,8 +330,10 @@ std::string to_text(const KcResult& r, const KcOptions& o) {
 }
 
 std::string tsv_columns(const KcResult& r) {
-    return json_number(r.start.below) + "\t" + json_number(r.start.above) + "\t" + json_number(r.cycle.below) + "\t" +
-           json_number(r.cycle.above) + "\t" + std::to_string(r.start.trials) + "\t" + std::to_string(r.cycle.trials);
+    const double ws = width(r.start), wc = width(r.cycle);
+    return bracket_number(r.start.below, ws, 2) + "\t" + bracket_number(r.start.above, ws, 2) + "\t" +
+           bracket_number(r.cycle.below, wc, 2) + "\t" + bracket_number(r.cycle.above, wc, 2) + "\t" +
+           std::to_string(r.start.trials) + "\t" + std::to_string(r.cycle.trials);
 }
 
 }  // namespace snake
