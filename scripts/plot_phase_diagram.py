@@ -34,6 +34,37 @@ def text(column):
     return [v.decode() if isinstance(v, bytes) else str(v) for v in column]
 
 
+def spacing(values):
+    """'linear' or 'log' where the values are evenly spaced on that scale, else 'uneven'. The
+    cells are drawn evenly, so an uneven axis is marked as such (its cells are not to scale)."""
+    v = np.asarray(values, dtype=float)
+    if len(v) < 3:
+        return "linear"
+    d = np.diff(v)
+    if np.allclose(d, d[0], rtol=1e-6, atol=1e-12 * max(1.0, abs(v).max())):
+        return "linear"
+    if (v > 0).all():
+        r = np.diff(np.log(v))
+        if np.allclose(r, r[0], rtol=1e-6):
+            return "log"
+    return "uneven"
+
+
+def axis_label(name, units, descriptions, values):
+    """'k [N]: spring constant k of the simulated rod', with the axis' spacing where it is not linear."""
+    u = units.get(name, "")
+    label = name + (f" [{u}]" if u and u != "1" else "")
+    d = descriptions.get(name, "").replace(" (the value the physics used)", "")
+    if d:
+        label += f": {d}"
+    s = spacing(values)
+    if s == "log":
+        label += " (log spacing)"
+    elif s == "uneven":
+        label += " (uneven values, cells not to scale)"
+    return label
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("file")
@@ -47,7 +78,9 @@ def main():
     with open_sweep(a.file, WHO) as f:
         s = f["summary"][:]
         swept = [v for v in str(f.attrs.get("swept", "")).split(",") if v]
-        units = {k[len("units."):]: v for k, v in f["summary"].attrs.items() if k.startswith("units.")}
+        units = {k[len("units."):]: str(v) for k, v in f["summary"].attrs.items() if k.startswith("units.")}
+        descriptions = {k[len("description."):]: str(v) for k, v in f["summary"].attrs.items()
+                        if k.startswith("description.")}
         name = str(f.attrs.get("config_name", ""))
         grids = {k[len("grid."):]: np.array([float(v) for v in str(f.attrs[k]).split(",")])
                  for k in f.attrs if k.startswith("grid.")}
@@ -122,8 +155,8 @@ def main():
         ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1), facecolor="0.9")
     ax.set_xticks(np.arange(len(xs)), [f"{v:.3g}" for v in xs])
     ax.set_yticks(np.arange(len(ys)), [f"{v:.3g}" for v in ys])
-    ax.set_xlabel(f"{x} [{units.get(x, '')}]".replace(" [1]", "").replace(" []", ""))
-    ax.set_ylabel(f"{y} [{units.get(y, '')}]".replace(" [1]", "").replace(" []", ""))
+    ax.set_xlabel(axis_label(x, units, descriptions, xs), fontsize=9)
+    ax.set_ylabel(axis_label(y, units, descriptions, ys), fontsize=9)
     ax.set_title((name + ": " if name else "") + ("modes" if by_label else value) +
                  ("; x: diverged or failed" if any(st != "ok" for st in status) else "") +
                  ("; cells not run: nearest run" if adaptive else ""), fontsize=9)

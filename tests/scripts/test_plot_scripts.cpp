@@ -331,3 +331,17 @@ TEST_CASE("the wide ensembles count the members in the upper state and test the 
     CHECK_THAT(text, Catch::Contains("| k5 | mine | ") && Catch::Contains("| > 56.0 | 0/20 (0.00-0.16) | 0.00 |"));
     CHECK(script("fidelity/wide_ensemble.py", "compare --cases nosuch --oracle-tsv " + oracle + " --snakesweep-tsv " + ours).status != 0);
 }
+
+TEST_CASE("the phase diagram's axes say their units, what they are, and when their cells are not to scale", "[scripts]") {
+    const std::string probe =
+        "import sys; sys.path.insert(0, '" SNAKESWEEP_SOURCE_DIR "/scripts'); import plot_phase_diagram as p; "
+        "print(p.spacing([0.5, 1, 1.5, 2]), p.spacing([0.2, 0.4, 0.8, 1.6]), p.spacing([0.3, 1, 3, 6])); "
+        "print(p.axis_label('k', {'k': 'N'}, {'k': 'spring constant k (the value the physics used)'}, [0.3, 1, 3, 6])); "
+        "print(p.axis_label('a', {'a': '1'}, {}, [0.5, 1, 1.5]))";
+    const auto r = shell("/usr/bin/python3 -c \"" + probe + "\"");
+    INFO(r.text());
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::StartsWith("linear log uneven\n"));
+    CHECK_THAT(r.out, Catch::Contains("k [N]: spring constant k (uneven values, cells not to scale)\n"));
+    CHECK_THAT(r.out, Catch::Contains("\na\n"));  // dimensionless: no [1]
+}
