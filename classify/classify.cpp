@@ -7,23 +7,6 @@
 
 namespace snake::cls {
 
-namespace {
-
-Evidence& decided(Evidence& ev, const Verdict& v) {
-    ev.label = v.label;
-    ev.rule = v.rule;
-    ev.reason = v.reason;
-    return ev;
-}
-
-void set_exponent(Evidence& ev, const ExponentChoice& e) {
-    ev.exponent = e.value;
-    ev.uncertainty = e.uncertainty;
-    ev.exponent_method = e.method;
-}
-
-}  // namespace
-
 double value_range(const std::vector<double>& x, std::size_t from, std::size_t to) {
     const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
     return *hi - *lo;
@@ -54,7 +37,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     ev.zero_one = zero_one_test(x, ev.lag);
     if (auto v = settled_stage(ev.tail_spread < th.fixedpoint_tail,
                                "the last quarter varies by " + std::to_string(ev.tail_spread) + " of the total spread"))
-        return decided(ev, *v);
+        return record(ev, *v);
     // embedding and exponent (evidence for every other label)
     LyapunovOptions lo;
     lo.lag = ev.lag;
@@ -72,11 +55,12 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     const std::size_t model_m = std::max<std::size_t>(ev.dimension, 1);
     if (ev.lag == 1) ev.model = model_exponent(states_of_embedding(embed(x, model_m, 1)), dt, false);
     else ev.model.note = "not tried: a flow seen in one coordinate (its delay vector is not a state to model)";
-    set_exponent(ev, choose_exponent(ev.model, ev.lyapunov));
+    const ExponentChoice exponent = choose_exponent(ev.model, ev.lyapunov);
+    record(ev, exponent);
     // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
     // a line spectrum: the power in sharp lines (a broad line, narrow-band chaos such as
     // Roessler's phase-coherent band, is no line at the series' full resolution)
-    if (auto v = line_stage(ev.spectrum.sharp_share, ev.spectrum.independent, th, false)) return decided(ev, *v);
+    if (auto v = line_stage(ev.spectrum.sharp_share, ev.spectrum.independent, th, false)) return record(ev, *v);
     const SurrogateSet set = surrogate_set(x);  // one set for every statistic below
     ev.surrogates = surrogate_test(set, std::max<std::size_t>(ev.dimension, 2), ev.lag, ev.lag, ev.theiler);
     ev.surrogates_run = true;
@@ -96,7 +80,6 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         d.deterministic = d.deterministic || ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
         d.errors += "; model error " + std::to_string(ev.model_error) + " vs >= " + std::to_string(ev.model_surrogate_min);
     }
-    const ExponentChoice exponent = choose_exponent(ev.model, ev.lyapunov);
     Verdict v = broadband_stage(d, ev.spectrum.line_share, exponent, ev.lyapunov);
     // a chaotic label's exponent from the divergence: the same slope with two delays more?
     if (v.label == Label::chaotic && exponent.method == ExponentMethod::divergence && ev.lyapunov.resolved()) {
@@ -122,11 +105,11 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         }
         v = revisit_noise(v, checks);
     }
-    return decided(ev, v);
+    return record(ev, v);
 }
 
 ExponentStatus exponent_status(const Evidence& e) {
-    return exponent_status(e.rule, e.spectrum.independent, {e.exponent, e.uncertainty, e.exponent_method}, e.lyapunov);
+    return exponent_status(e.rule, e.spectrum.independent, exponent_choice(e), e.lyapunov);
 }
 
 std::string lyapunov_not_applicable(const Evidence& e) { return exponent_status(e).why; }

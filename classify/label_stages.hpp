@@ -110,4 +110,24 @@ ExponentStatus exponent_status(Rule rule, int independent, const ExponentChoice&
 /// resolve it.
 std::string exponent_unresolved(ExponentMethod method, const LyapunovResult& divergence);
 
+/// For either kind of evidence (Evidence, MultivariateEvidence): the verdict and the exponent
+/// kept in its fields, and the exponent read back from them.
+template <class Ev>
+Ev& record(Ev& ev, const Verdict& v) {
+    ev.label = v.label;
+    ev.rule = v.rule;
+    ev.reason = v.reason;
+    return ev;
+}
+template <class Ev>
+void record(Ev& ev, const ExponentChoice& e) {
+    ev.exponent = e.value;
+    ev.uncertainty = e.uncertainty;
+    ev.exponent_method = e.method;
+}
+template <class Ev>
+ExponentChoice exponent_choice(const Ev& ev) {
+    return {ev.exponent, ev.uncertainty, ev.exponent_method};
+}
+
 }  // namespace snake::cls

@@ -192,21 +192,10 @@ double mixed_prediction_error(const Columns& columns, const MixedEmbedding& m, s
 }
 
 ExponentStatus exponent_status(const MultivariateEvidence& e) {
-    return exponent_status(e.rule, e.independent, {e.exponent, e.uncertainty, e.exponent_method}, e.lyapunov);
+    return exponent_status(e.rule, e.independent, exponent_choice(e), e.lyapunov);
 }
 
 std::string lyapunov_not_applicable(const MultivariateEvidence& e) { return exponent_status(e).why; }
-
-namespace {
-
-MultivariateEvidence& decided(MultivariateEvidence& ev, const Verdict& v) {
-    ev.label = v.label;
-    ev.rule = v.rule;
-    ev.reason = v.reason;
-    return ev;
-}
-
-}  // namespace
 
 MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const Thresholds& th) {
     if (raw.empty()) throw std::invalid_argument("no columns");
@@ -240,7 +229,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     ev.k01 = ks[ks.size() / 2];
     if (auto v = settled_stage(settled, "every column's last quarter varies by less than " + std::to_string(th.fixedpoint_tail) +
                                             " of its spread"))
-        return decided(ev, *v);
+        return record(ev, *v);
     std::size_t max_lag = 0;
     for (std::size_t lag : ev.lags) max_lag = std::max(max_lag, lag);
     const std::size_t fnn_theiler = std::max<std::size_t>(max_lag, 1);
@@ -275,10 +264,8 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     if (ev.lyapunov.status == LyapunovResult::Status::too_few_points)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
     const ExponentChoice exponent = choose_exponent(ev.model, ev.lyapunov);
-    ev.exponent = exponent.value;
-    ev.uncertainty = exponent.uncertainty;
-    ev.exponent_method = exponent.method;
-    if (auto v = line_stage(ev.line_share, ev.independent, th, true)) return decided(ev, *v);
+    record(ev, exponent);
+    if (auto v = line_stage(ev.line_share, ev.independent, th, true)) return record(ev, *v);
     // The noise guard: the chosen embedding and a short one (a quarter of each lag, 3 delays
     // per column: a high-dimensional flow is predictable only over a short span), each at three
     // horizons; the combination where the data do best decides.
@@ -378,7 +365,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         checks.whose = "column " + std::to_string(ev.asymmetry.column) + " has ";
         v = revisit_noise(v, checks);
     }
-    decided(ev, v);
+    record(ev, v);
     return ev;
 }
 

@@ -175,6 +175,10 @@ std::string preset_names() {
     return out;
 }
 
+std::string unknown_preset(const std::string& name) {
+    return "unknown preset '" + name + "'; expected one of: " + preset_names();
+}
+
 void apply_preset(const Preset& preset, SimSpec& spec) {
     for (const auto& [name, v] : preset.values) find_parameter(name)->set(spec, v);
 }

@@ -73,6 +73,8 @@ const std::vector<Preset>& presets();
 const Preset* find_preset(const std::string& name);
 /// "default, reference, fastest": the names, for messages (the older names are accepted, not listed).
 std::string preset_names();
+/// "unknown preset 'quick'; expected one of: default, reference, fastest".
+std::string unknown_preset(const std::string& name);
 /// Sets every value of the preset in `spec`.
 void apply_preset(const Preset& preset, SimSpec& spec);
 

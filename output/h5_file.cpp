@@ -146,8 +146,8 @@ void create_summary(hid_t f, const std::vector<Column>& columns) {
     check(H5Pset_chunk(dcpl, 1, chunk), "chunk summary");
     Hid ds(H5Dcreate2(f, "summary", type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose, "create /summary");
     for (const Column& c : columns) {
-        const bool number = c.type != Column::Type::str;
-        if (!c.units.empty() || number) write_attr(ds, "units." + c.name, c.units.empty() ? std::string("1") : c.units);
+        if (c.type != Column::Type::str || !c.units.empty())
+            write_attr(ds, "units." + c.name, c.units.empty() ? std::string("1") : c.units);
         if (!c.description.empty()) write_attr(ds, "description." + c.name, c.description);
     }
 }

@@ -40,7 +40,7 @@ struct Column {
     enum class Type { f64, i64, str };
     std::string name;
     Type type = Type::f64;
-    std::string units;         ///< the attribute "units.<name>" ("1": a dimensionless number; "" for a string column)
+    std::string units;         ///< the attribute "units.<name>"; "" for none (a number column is then written "1": dimensionless)
     std::string description;   ///< what the column holds: the attribute "description.<name>"
 };
 

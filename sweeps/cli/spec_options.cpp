@@ -52,7 +52,7 @@ CLI::Option* add_preset_check(CLI::Option* option) {
     return option
         ->check(CLI::Validator(
             [](std::string& text) {
-                return find_preset(text) ? std::string() : "unknown preset '" + text + "'; expected one of: " + preset_names();
+                return find_preset(text) ? std::string() : unknown_preset(text);
             },
             "", ""))
         ->type_name("NAME");

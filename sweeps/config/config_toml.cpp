@@ -155,18 +155,25 @@ std::vector<std::pair<const toml::key*, const toml::node*>> in_file_order(const 
     return v;
 }
 
+/// "unknown KIND; did you mean 'x'? expected one of: a, b, c" (`one_of` false: "expected a, b
+/// or c"); the suggestion from `names` and `also` (words a reader may have meant elsewhere).
+std::string unknown(const char* kind, const std::string& word, const std::vector<std::string>& names, bool one_of = true,
+                    std::vector<std::string> also = {}) {
+    std::string known;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        known += (i == 0 ? "" : !one_of && i + 1 == names.size() ? " or " : ", ") + names[i];
+    also.insert(also.begin(), names.begin(), names.end());
+    return std::string("unknown ") + kind + "; " + did_you_mean(word, also) + (one_of ? "expected one of: " : "expected ") + known;
+}
+
 const ParamInfo* parameter_or_fail(const Reader& r, const toml::key& k, const std::string& section) {
     const std::string name(k.str());
     const ParamInfo* p = find_parameter(name);
     if (!p) {
-        std::string known;
-        std::vector<std::string> names;
-        for (const ParamInfo& q : parameter_table()) {
-            known += std::string(known.empty() ? "" : ", ") + q.name;
-            names.push_back(q.name);
-        }
-        for (const ParamInfo* f : car_fields()) names.push_back(car_list_key(*f));
-        r.fail(Reader::line_of(k), section + name, "unknown parameter; " + did_you_mean(name, names) + "expected one of: " + known);
+        std::vector<std::string> names, lists;
+        for (const ParamInfo& q : parameter_table()) names.push_back(q.name);
+        for (const ParamInfo* f : car_fields()) lists.push_back(car_list_key(*f));
+        r.fail(Reader::line_of(k), section + name, unknown("parameter", name, names, true, lists));
     }
     return p;
 }
@@ -184,13 +191,9 @@ std::vector<Object> objects(const Reader& r, const toml::node& n, const std::str
             const std::string ks(k.str());
             auto it = std::find_if(fields.begin(), fields.end(), [&](const auto& f) { return ks == f.name; });
             if (it == fields.end()) {
-                std::string known;
                 std::vector<std::string> names;
-                for (const auto& f : fields) {
-                    known += std::string(known.empty() ? "" : ", ") + f.name;
-                    names.push_back(f.name);
-                }
-                r.fail(Reader::line_of(k), key + "." + ks, "unknown key; " + did_you_mean(ks, names) + "expected one of: " + known);
+                for (const auto& f : fields) names.push_back(f.name);
+                r.fail(Reader::line_of(k), key + "." + ks, unknown("key", ks, names));
             }
             const double x = r.number(v, key + "." + ks, nullptr);
             const std::string why = check_range(it->range, x);
@@ -221,7 +224,7 @@ public:
     SweepConfig read() {
         if (!command_line_preset_.empty()) {
             const Preset* p = find_preset(command_line_preset_);
-            if (!p) throw ConfigError("--preset: unknown preset '" + command_line_preset_ + "'; expected one of: " + preset_names());
+            if (!p) throw ConfigError("--preset: " + unknown_preset(command_line_preset_));
             apply_preset(*p, c_.base);
             c_.preset = p->name;
         }
@@ -256,10 +259,10 @@ private:
             if (key == "name") c_.name = *n.value<std::string>();
         } else if (key == "preset") {
             // a top-level key, so it precedes every table: [fixed] and [vary] override it
-            const std::string expected = "expected one of: " + preset_names();
-            if (!n.is_string()) r_.fail(Reader::line_of(k), key, expected + " (a string), got " + Reader::type_name(n));
+            if (!n.is_string())
+                r_.fail(Reader::line_of(k), key, "expected one of: " + preset_names() + " (a string), got " + Reader::type_name(n));
             const Preset* p = find_preset(*n.value<std::string>());
-            if (!p) r_.fail(Reader::line_of(k), key, "unknown preset '" + *n.value<std::string>() + "'; " + expected);
+            if (!p) r_.fail(Reader::line_of(k), key, unknown_preset(*n.value<std::string>()));
             if (!command_line_preset_.empty())
                 r_.fail(Reader::line_of(k), key,
                         "the config names preset '" + *n.value<std::string>() + "' and --preset names '" + command_line_preset_ +
@@ -322,13 +325,9 @@ private:
             const int line = lines[name] = Reader::line_of(*ok);
             const auto it = std::find_if(keys.begin(), keys.end(), [&](const OptionKey& o) { return name == o.name; });
             if (it == keys.end()) {
-                std::string known;
                 std::vector<std::string> names;
-                for (std::size_t i = 0; i < keys.size(); ++i) {
-                    known += std::string(i == 0 ? "" : i + 1 == keys.size() ? " or " : ", ") + keys[i].name;
-                    names.push_back(keys[i].name);
-                }
-                r_.fail(line, key, "unknown key; " + did_you_mean(name, names) + "expected " + known);
+                for (const OptionKey& o : keys) names.push_back(o.name);
+                r_.fail(line, key, unknown("key", name, names, false));
             }
             if (it->kind == OptionKey::boolean) {
                 if (!on->is_boolean()) r_.fail(line, key, "expected true or false");

@@ -67,7 +67,7 @@ const StatField kStats[] = {
 
 std::vector<Column> summary_columns() {
     std::vector<Column> c;
-    c.push_back({"run_id", Column::Type::i64, "1", "the run's number in the config's grid (its group /runs/<id>)"});
+    c.push_back({"run_id", Column::Type::i64, "", "the run's number in the config's grid (its group /runs/<id>)"});
     for (const ParamInfo& p : parameter_table())
         c.push_back({p.name, Column::Type::f64, p.units, std::string(p.help) + " (the value the physics used)"});
     for (const ParamInfo* f : car_fields())

@@ -40,10 +40,10 @@ const std::vector<out::Column>& label_columns() {
     static const std::vector<Column> cols = {
         {"label", Column::Type::str, "", "the run's mode: stationary, oscillating, straight, meandering, chaotic, diverged, error"},
         {"lyapunov", Column::Type::f64, "1/s", "largest Lyapunov exponent of the lateral swing (chaotic runs whose divergence resolves one; else NaN)"},
-        {"k01", Column::Type::f64, "1", "0-1 test for chaos, K of the lateral swing (0 regular, 1 chaotic; NaN where not run)"},
+        {"k01", Column::Type::f64, "", "0-1 test for chaos, K of the lateral swing (0 regular, 1 chaotic; NaN where not run)"},
         {"dominant_freq", Column::Type::f64, "Hz", "strongest spectral line of the head car's left wheel rate (NaN without a line)"},
-        {"spectral_entropy", Column::Type::f64, "1", "normalized spectral entropy of the head car's left wheel rate (0 one line, 1 white)"},
-        {"lr_sync", Column::Type::f64, "1", "std of the left-right wheel-rate difference over mean |omega|, mean over the cars (NaN at rest)"},
+        {"spectral_entropy", Column::Type::f64, "", "normalized spectral entropy of the head car's left wheel rate (0 one line, 1 white)"},
+        {"lr_sync", Column::Type::f64, "", "std of the left-right wheel-rate difference over mean |omega|, mean over the cars (NaN at rest)"},
         {"swing_freq", Column::Type::f64, "Hz", "frequency of the lateral swing, the last car's left-right difference (NaN without a swing)"},
         {"swing_phase", Column::Type::f64, "rad", "phase of the last car's right wheel against its left at the swing frequency"},
         // model tests (sweeps/studies/model_chaos.hpp), where a run has them: NaN and "" where not
@@ -54,7 +54,7 @@ const std::vector<out::Column>& label_columns() {
         // classify/multivariate.hpp): "" and NaN where not run
         {"mv_label", Column::Type::str, "", "the label from all wheel rates and joint yaws together (classify --multivariate)"},
         {"mv_lyapunov", Column::Type::f64, "1/s", "largest Lyapunov exponent in the mixed embedding (NaN unless chaotic and resolved)"},
-        {"mv_coordinates", Column::Type::i64, "1", "coordinates of the mixed embedding (0 where not run)"},
+        {"mv_coordinates", Column::Type::i64, "", "coordinates of the mixed embedding (0 where not run)"},
     };
     return cols;
 }

@@ -3,6 +3,7 @@
 #include "engine/simulation.hpp"
 
 #include "engine/base/format.hpp"
+#include "engine/base/spelling.hpp"
 #include "sweeps/studies/robot_twin.hpp"
 
 #include <chrono>
@@ -12,19 +13,15 @@
 namespace snake {
 
 namespace {
-constexpr const char* kVerdictWords[] = {"chaotic", "regular", "undetermined"};  // in ModelVerdict's order
+constexpr Spellings<ModelVerdict, 3> kVerdictWords = {{
+    {ModelVerdict::chaotic, "chaotic"},
+    {ModelVerdict::regular, "regular"},
+    {ModelVerdict::undetermined, "undetermined"},
+}};
 }  // namespace
 
-const char* to_string(ModelVerdict v) { return kVerdictWords[static_cast<int>(v)]; }
-
-bool model_verdict_from_string(const std::string& word, ModelVerdict& v) {
-    for (int i = 0; i < 3; ++i)
-        if (word == kVerdictWords[i]) {
-            v = static_cast<ModelVerdict>(i);
-            return true;
-        }
-    return false;
-}
+const char* to_string(ModelVerdict v) { return spelling(kVerdictWords, v); }
+bool model_verdict_from_string(const std::string& word, ModelVerdict& v) { return parse_spelling(kVerdictWords, word, v); }
 
 std::vector<SpecError> ModelChaosOptions::validate() const {
     std::vector<SpecError> e;
