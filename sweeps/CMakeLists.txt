@@ -17,6 +17,7 @@ add_library(snake_sweeps
   file/label_sweep.cpp
   file/series_input.cpp
   file/info_report.cpp
+  file/ensembles.cpp
   # run/: running a sweep (OpenMP, MPI, adaptive), its writer, progress and interrupts
   run/finished_run.cpp
   run/progress.cpp

@@ -2,6 +2,8 @@
 
 #include "engine/base/format.hpp"
 
+#include <algorithm>
+
 namespace snake {
 
 namespace {
@@ -47,6 +49,37 @@ std::string ranges_json(const SweepInfo& i) {
     return ranges + "]";
 }
 
+/// The ensembles, a line per cell (at most kCellLines), or "" for a file that is none.
+constexpr std::size_t kCellLines = 20;
+std::string ensembles_text(const Ensembles& e) {
+    if (!e.any()) return "";
+    std::size_t fewest = e.cells.front().members.size(), most = fewest;
+    for (const EnsembleCell& c : e.cells) {
+        fewest = std::min(fewest, c.members.size());
+        most = std::max(most, c.members.size());
+    }
+    std::string axes;
+    for (const std::string& a : e.axes) axes += (axes.empty() ? "" : ", ") + a;
+    std::string t = strprintf("ensembles %zu %s%s, %s seeds each%s\n", e.cells.size(), e.cells.size() == 1 ? "cell" : "cells",
+                              axes.empty() ? "" : (" of " + axes).c_str(),
+                              fewest == most ? std::to_string(most).c_str() : (std::to_string(fewest) + " to " + std::to_string(most)).c_str(),
+                              e.labelled ? "" : " (not labelled: statuses)");
+    for (std::size_t k = 0; k < e.cells.size() && k < kCellLines; ++k) {
+        const EnsembleCell& c = e.cells[k];
+        std::string shares;
+        for (std::size_t l = 0; l < e.labels.size(); ++l) {
+            const EnsembleCell::Share& s = c.labels[l];
+            if (s.count == 0) continue;
+            shares += strprintf("%s%s %zu (%.0f %%, 95 %% %.0f-%.0f %%)", shares.empty() ? "" : ", ", e.labels[l].c_str(),
+                                s.count, 100 * s.interval.share, 100 * s.interval.low, 100 * s.interval.high);
+        }
+        t += strprintf("          %s (%zu runs): %s\n", cell_text(e, c).c_str(), c.members.size(), shares.c_str());
+    }
+    if (e.cells.size() > kCellLines)
+        t += strprintf("          (%zu more cells: info --json or export --ensembles)\n", e.cells.size() - kCellLines);
+    return t;
+}
+
 }  // namespace
 
 std::string to_json(const SweepInfo& i, const std::string& path, bool with_config) {
@@ -55,7 +88,7 @@ std::string to_json(const SweepInfo& i, const std::string& path, bool with_confi
                 "\"created\": %s, \"config_name\": %s, \"config_path\": %s, \"config_hash\": %s, \"preset\": %s, "
                 "\"shard\": %s, \"swept\": %s, \"run_count\": %lld, \"finished\": %zu, \"complete\": %s, "
                 "\"adaptive_levels\": %lld, \"labelled\": %s, \"statuses\": %s, \"labels\": %s, "
-                "\"file_bytes\": %ju, \"shard_runs\": %lld, \"resume\": %s, \"ranges\": %s%s}\n",
+                "\"file_bytes\": %ju, \"shard_runs\": %lld, \"resume\": %s, \"ranges\": %s, \"ensembles\": %s%s}\n",
                 json_string(path).c_str(), json_string(i.program).c_str(), json_string(i.program_version).c_str(),
                 static_cast<long long>(i.format_version), json_string(i.created).c_str(),
                 json_string(i.config_name).c_str(), json_string(i.config_path).c_str(), json_string(i.config_hash).c_str(),
@@ -63,7 +96,7 @@ std::string to_json(const SweepInfo& i, const std::string& path, bool with_confi
                 i.finished, i.complete ? "true" : "false", static_cast<long long>(i.adaptive_levels),
                 i.labelled ? "true" : "false",
                 json_counts(i.statuses).c_str(), json_counts(i.labels).c_str(), i.file_bytes,
-                static_cast<long long>(i.shard_runs), json_string(resume_text(i)).c_str(), ranges.c_str(),
+                static_cast<long long>(i.shard_runs), json_string(resume_text(i)).c_str(), ranges.c_str(), ensembles_json(i.ensembles).c_str(),
                 with_config ? (", \"config\": " + json_string(i.config)).c_str() : "");
 }
 
@@ -91,6 +124,7 @@ std::string to_text(const SweepInfo& i, const std::string& path, bool with_confi
                 i.complete ? ", complete" : ", not complete (--resume continues)");
     t += strprintf("status    %s\n", T(counts_text(i.statuses)).c_str());
     t += strprintf("labels    %s\n", i.labelled ? T(counts_text(i.labels)).c_str() : "not labelled (snakesweep classify)");
+    t += terminal_text(ensembles_text(i.ensembles), true);
     const std::string resume = resume_text(i);
     if (!resume.empty()) t += strprintf("resume    %s\n", resume.c_str());
     t += strprintf("size      %s\n", size_text(i.file_bytes).c_str());

@@ -186,6 +186,7 @@ SweepInfo read_sweep_info(const out::H5File& f) {
         names.push_back(i.swept.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
         at = comma == std::string::npos ? comma : comma + 1;
     }
+    i.ensembles = find_ensembles(cols, rows, names);
     if (names.empty())
         for (const ParamInfo& p : parameter_table()) names.push_back(p.name);
     for (const std::string& name : names) {

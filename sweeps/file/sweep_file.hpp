@@ -13,6 +13,7 @@
 
 #include "output/h5_file.hpp"
 #include "sweeps/config/config.hpp"
+#include "sweeps/file/ensembles.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -88,6 +89,7 @@ struct SweepInfo {
         std::size_t values = 0;        ///< distinct values
     };
     std::vector<Range> ranges;
+    Ensembles ensembles;               ///< per cell of the other swept parameters, when seed is swept
 };
 SweepInfo read_sweep_info(const std::string& path);
 /// The same of a file already open (what `report` reads once for the page and its summary).

@@ -97,3 +97,61 @@ TEST_CASE("info refuses a file that is not a snakesweep file", "[cli]") {
     CHECK(r.status == 2);
     CHECK_THAT(r.err, Catch::StartsWith("snakesweep info: error:"));
 }
+
+TEST_CASE("info and export --ensembles count the labels of each cell of an ensemble", "[cli]") {
+    const std::string cfg = tmp("info_ens.toml"), out = tmp("info_ens.h5"), csv = tmp("info_ens.csv");
+    std::ofstream(cfg) << "name = \"ens\"\n[fixed]\ncars = 1\nduration = 1\ntransient = 0.5\n[vary]\nk = [1, 2]\n"
+                          "seed = [0, 1, 2, 3, 4]\n";
+    std::remove(out.c_str());
+    REQUIRE(snakesweep("run " + cfg + " -o " + out + " -q").status == 0);
+    {  // labels set by hand: k = 1 four meandering and one straight, k = 2 all chaotic
+        snake::out::H5File h = snake::out::H5File::open(out, true);
+        const auto cols = h.summary_columns();
+        auto rows = h.read_summary();
+        std::size_t label = 0, id = 0;
+        for (std::size_t c = 0; c < cols.size(); ++c) {
+            if (cols[c].name == "label") label = c;
+            if (cols[c].name == "run_id") id = c;
+        }
+        REQUIRE(label > 0);
+        for (auto& r : rows) {
+            const std::int64_t run = std::get<std::int64_t>(r[id]);
+            r[label] = std::string(run < 5 ? (run == 2 ? "straight" : "meandering") : "chaotic");
+        }
+        h.replace_summary(rows);
+        h.flush();
+    }
+    Result r = snakesweep("info " + out);
+    INFO(r.out << r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("ensembles 2 cells of k, 5 seeds each\n"
+                                      "          k 1 N (5 runs): straight 1 (20 %, 95 % 4-62 %), meandering 4 (80 %, 95 % 38-96 %)\n"
+                                      "          k 2 N (5 runs): chaotic 5 (100 %, 95 % 57-100 %)\n"));
+    r = snakesweep("info " + out + " --json");
+    CHECK_THAT(r.out, Catch::Contains("\"ensembles\": [{\"cell\": {\"k\": 1}, \"members\": 5, \"runs\": [0, 1, 2, 3, 4], "
+                                      "\"labels\": {\"straight\": 1, \"meandering\": 4, \"chaotic\": 0}"));
+    CHECK_THAT(r.out, Catch::Contains("{\"cell\": {\"k\": 2}, \"members\": 5, \"runs\": [5, 6, 7, 8, 9], "
+                                      "\"labels\": {\"straight\": 0, \"meandering\": 0, \"chaotic\": 5}"));
+    std::remove(csv.c_str());
+    r = snakesweep("export " + out + " --ensembles -o " + csv);
+    REQUIRE(r.status == 0);
+    const std::string table = slurp(csv);
+    CHECK_THAT(table, Catch::StartsWith("k,members,count_straight,share_straight,share_straight_low,share_straight_high,"
+                                        "count_meandering,"));
+    CHECK_THAT(table, Catch::Contains("\n1,5,1,0.2,0.0362"));
+    CHECK_THAT(table, Catch::Contains("\n2,5,0,0,0,0.434"));
+    r = snakesweep("export " + out + " --ensembles --json");
+    CHECK_THAT(r.out, Catch::Contains("\"k\": 1, \"members\": 5, \"count_straight\": 1, \"share_straight\": 0.2"));
+    // Not an ensemble: refused, nothing written.
+    const std::string plain = tmp("info_ens_plain.h5"), none = tmp("info_none.csv");
+    std::remove(none.c_str());
+    std::ofstream(tmp("info_ens_plain.toml")) << kConfig;
+    std::remove(plain.c_str());
+    REQUIRE(snakesweep("run " + tmp("info_ens_plain.toml") + " -o " + plain + " -q --no-classify").status == 0);
+    r = snakesweep("export " + plain + " --ensembles -o " + none);
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Catch::Contains("not an ensemble (seed is not a swept parameter"));
+    CHECK_FALSE(snake::out::file_exists(none));
+    CHECK_THAT(snakesweep("info " + plain + " --json").out, Catch::Contains("\"ensembles\": []"));
+    CHECK_THAT(snakesweep("info " + plain).out, !Catch::Contains("ensembles"));
+}
