@@ -27,7 +27,7 @@ import argparse
 import math
 import sys
 
-from plot_common import read_tsv
+from plot_common import add_figure_options, command_flags, read_tsv, train_text
 
 WHO = "kc_climb"
 
@@ -92,6 +92,16 @@ def kc_of_grade(per_k, grades):
     return rows
 
 
+def climb_title(comments):
+    """'5 cars, a = 1: up grades of 0 to 6 %, 60 s each' from the continuation's command line."""
+    runs = [c[len("from: "):] for c in comments if c.startswith("from: snakesweep continuation")]
+    if not runs:
+        return "climbing by k and grade"
+    f = command_flags(runs[0])
+    grades = f"grades 0 to {100 * abs(float(f.get('to', 'nan'))):g} %, up and down" if "to" in f else "grades"
+    return ", ".join(t for t in (train_text(f), grades) if t) + (f"; {f['settle']} s at each grade" if "settle" in f else "")
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("table")
@@ -99,7 +109,8 @@ def main():
     p.add_argument("--v-min", type=float, default=0.1)
     p.add_argument("--share", type=float, default=0.5)
     p.add_argument("-o", "--output", required=True)
-    p.add_argument("--figure")
+    p.add_argument("--figure", help="also draw the climbs (PNG, SVG or PDF)")
+    add_figure_options(p)
     a = p.parse_args()
     comments, header, body = read_table(a.table)
     table = climbs(header, body, a.v_min, a.share)
@@ -133,11 +144,10 @@ def main():
         import matplotlib
 
         matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
         import numpy as np
-        from plot_common import save_and_count
+        from plot_common import save_figure, subplots
 
-        fig, ax = plt.subplots(figsize=(8, 4))
+        fig, ax = subplots(a, (8, 4))
         ks = sorted(per_k)
         for k in ks:
             pts = table[k]
@@ -151,12 +161,10 @@ def main():
         if ok.any():
             ax.step(100 * g[ok], hi[ok], where="post", color="k", lw=1.2, label="$k_c$(grade): smallest k that climbs")
         ax.set_xlabel("grade (%)")
-        ax.set_ylabel("$k$ (N)")
+        ax.set_ylabel("$k$ [N]")
         ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-        fig.tight_layout()
-        if comments:
-            ax.set_title(comments[0][:140], fontsize=5)
-        save_and_count(fig, a.figure, WHO)
+        ax.set_title(climb_title(comments), fontsize="medium")
+        save_figure(fig, a, WHO, path=a.figure)
 
 
 if __name__ == "__main__":

@@ -13,11 +13,10 @@ import argparse
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
-from plot_common import fail, nearest_fill, open_sweep, save_and_count  # noqa: E402
+from plot_common import add_figure_options, fail, nearest_fill, open_sweep, save_figure, subplots  # noqa: E402
 from plot_phase_diagram import LABEL_COLOURS, text  # noqa: E402
 
 WHO = "plot_adaptive_vs_full"
@@ -52,6 +51,7 @@ def main():
     p.add_argument("--x", default="k")
     p.add_argument("--y", default="a")
     p.add_argument("-o", "--output", required=True)
+    add_figure_options(p)
     a = p.parse_args()
     xs, ys, ga, na = labels_on_grid(a.adaptive, a.x, a.y)
     xf, yf, gf, nf = labels_on_grid(a.full, a.x, a.y)
@@ -65,7 +65,7 @@ def main():
     present += sorted((set(gf.ravel()) | set(fa.ravel())) - set(present))
     code = {lab: i for i, lab in enumerate(present)}
     cmap = ListedColormap([LABEL_COLOURS.get(lab, "#999999") for lab in present])
-    fig, axes = plt.subplots(1, 2, figsize=(13, 5), sharey=True)
+    fig, axes = subplots(a, (13, 5), 1, 2, sharey=True)
     for ax, g, title in ((axes[0], fa, f"adaptive: {na} runs, cells not run from the nearest"),
                          (axes[1], gf, f"full grid: {nf} runs")):
         ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), np.vectorize(code.get)(g).astype(float),
@@ -86,7 +86,7 @@ def main():
           f"{int(wrong.sum())} of {wrong.size} cells filled wrong")
     for r, c in np.argwhere(wrong):
         print(f"{WHO}:   ({a.x}, {a.y}) = ({xs[c]:.3g}, {ys[r]:.3g}): filled {fa[r, c]}, full grid {gf[r, c]}")
-    save_and_count(fig, a.output, WHO, dpi=110)
+    save_figure(fig, a, WHO, dpi=110)
 
 
 if __name__ == "__main__":

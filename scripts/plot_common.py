@@ -1,9 +1,80 @@
 """Shared by the plotting scripts: read a table that a snakesweep command wrote, save a
 matplotlib figure and say how many distinct colours it has (the scripts' tests check that a
 picture is not blank)."""
+import os
 import sys
 
 import numpy as np
+
+# Figure widths for a paper, in inches: one column and the full page of a two-column journal
+# (APS, IEEE, Elsevier: 3.4 and 7.0 in); "screen" is the size each script draws for reading on
+# a screen. The height keeps the script's own aspect ratio.
+WIDTHS = {"one-column": 3.4, "two-column": 7.0}
+FORMATS = ("png", "svg", "pdf")
+
+
+def add_figure_options(p):
+    """--format and --size, the same for every figure script."""
+    p.add_argument("--format", choices=FORMATS, help="file format (default: the suffix of -o, else png)")
+    p.add_argument("--size", choices=["screen", *WIDTHS], default="screen",
+                   help="screen (default), or a paper's one-column (3.4 in) or two-column (7 in) width, "
+                        "with fonts for print and 300 dpi for PNG")
+
+
+def subplots(a, screen, *args, **kw):
+    """plt.subplots at the size --size asks for: `screen` (width, height in inches) as it is,
+    or scaled to a paper's column width with print fonts (8 pt, thinner lines)."""
+    import matplotlib.pyplot as plt
+
+    size = getattr(a, "size", "screen")
+    if size == "screen":
+        return plt.subplots(*args, figsize=screen, **kw)
+    w = WIDTHS[size]
+    plt.rcParams.update({"font.size": 8, "axes.titlesize": 8, "axes.labelsize": 8, "xtick.labelsize": 7,
+                         "ytick.labelsize": 7, "legend.fontsize": 7, "lines.linewidth": 1.0, "axes.linewidth": 0.6})
+    return plt.subplots(*args, figsize=(w, w * screen[1] / screen[0]), **kw)
+
+
+def figure_format(path, fmt, who):
+    """The format to write `path` in: --format if given, else the name's suffix (.png, .svg,
+    .pdf), else png for a name without one. A suffix of another format (.jpg) is refused, as is
+    one that --format contradicts."""
+    suffix = os.path.splitext(path)[1].lower().lstrip(".")
+    if suffix in FORMATS:
+        if fmt and fmt != suffix:
+            fail(who, f"{path}: the name says {suffix}, --format says {fmt}")
+        return suffix
+    if suffix and not fmt:
+        fail(who, f"{path}: the picture must be a .png, .svg or .pdf (or name its format with --format)")
+    return fmt or "png"
+
+
+def save_figure(fig, a, who, dpi=120, path=None):
+    """Saves `fig` to -o (or `path`) in the format and resolution --format and --size ask for;
+    prints and returns its number of distinct colours (save_and_count)."""
+    path = path or a.output
+    fmt = figure_format(path, getattr(a, "format", None), who)
+    if getattr(a, "size", "screen") != "screen":
+        dpi = 300
+    return save_and_count(fig, path, who, dpi=dpi, fmt=fmt)
+
+
+def command_flags(command_line):
+    """{flag: value} of a command line's "--flag value" pairs (a flag without a value: "")."""
+    words = command_line.split()
+    flags = {}
+    for i, w in enumerate(words):
+        if w.startswith("--"):
+            flags[w[2:]] = words[i + 1] if i + 1 < len(words) and not words[i + 1].startswith("--") else ""
+    return flags
+
+
+def train_text(flags):
+    """'5 cars, a = 1, k = 2 N' of a command line's flags (the parameters it names)."""
+    parts = [f"{flags['cars']} cars"] if "cars" in flags else []
+    parts += [f"a = {flags['a']}"] if "a" in flags else []
+    parts += [f"k = {flags['k']} N"] if "k" in flags else []
+    return ", ".join(parts)
 
 
 def read_tsv(path, who, looks_right, what):
@@ -26,10 +97,14 @@ def read_tsv(path, who, looks_right, what):
     return comments, rows[0], rows[1:]
 
 
-def save_and_count(fig, path, who, dpi=120):
-    """Saves `fig` to `path` (PNG or SVG by its suffix) and prints "who: path: N distinct colours"."""
+def save_and_count(fig, path, who, dpi=120, fmt=None):
+    """Saves `fig` to `path` (in `fmt`, else by its suffix) and prints "who: path: N distinct colours"."""
     fig.tight_layout()
-    fig.savefig(path, dpi=dpi)
+    try:
+        fig.savefig(path, dpi=dpi, format=fmt)
+    except OSError as e:  # a failed write: exit status 1, as the program's own
+        sys.stderr.write(f"{who}: cannot write {path}: {e.strerror or e}\n")
+        sys.exit(1)
     fig.canvas.draw()
     pixels = np.asarray(fig.canvas.buffer_rgba())[:, :, :3].reshape(-1, 3)
     n = len(np.unique(pixels, axis=0))

@@ -13,9 +13,8 @@ import argparse
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from plot_common import read_tsv, save_and_count  # noqa: E402
+from plot_common import add_figure_options, command_flags, read_tsv, save_figure, subplots, train_text  # noqa: E402
 
 COLUMNS = ["start_below", "start_above", "cycle_below", "cycle_above"]
 
@@ -35,10 +34,11 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("table")
     p.add_argument("-o", "--output", required=True)
+    add_figure_options(p)
     a = p.parse_args()
     name, d, comments = read_table(a.table)
     x = d[:, 0]
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, ax = subplots(a, (6, 4))
     for lo, hi, colour, label in ((1, 2, "tab:red", "$k_c$(start): from rest"),
                                   (3, 4, "tab:blue", "$k_c$(cycle): limit cycle lost")):
         found = np.isfinite(d[:, lo]) & np.isfinite(d[:, hi])  # not found / not searched: left out
@@ -51,11 +51,11 @@ def main():
     if ok.any():
         ax.fill_between(x[ok], d[ok, 3], d[ok, 2], color="0.85", label="rest and cycle coexist")
     ax.set_xlabel(name)
-    ax.set_ylabel("$k$ (N)")
-    ax.legend(fontsize=8)
-    if comments:
-        ax.set_title(comments[0][:140], fontsize=5)
-    save_and_count(fig, a.output, "plot_kc")
+    ax.set_ylabel("$k$ [N]")
+    ax.legend(fontsize="small")
+    flags = command_flags(comments[0]) if comments else {}
+    ax.set_title(f"$k_c$ against {name}" + (f" ({train_text(flags)})" if train_text(flags) else ""), fontsize="medium")
+    save_figure(fig, a, "plot_kc")
 
 
 if __name__ == "__main__":

@@ -4,23 +4,27 @@ HDF5 file: each run's label in a fixed colour per mode with a legend (or, with -
 summary column on a colour scale), optional contours of a column, k_c marked from a table of
 `snakesweep kc --vary`, diverged runs crossed. An adaptive sweep ([adaptive], docs/adaptive.md)
 is drawn on its full grid: a cell not run gets the label (or value) of the nearest run, and
-the runs are dotted.
+the runs are dotted. An ensemble (seed swept: several runs per cell) is drawn by each cell's
+majority label with its share written where it is below 100 % (--value: the cell's mean), or
+with --ensemble as stacked cells: a band per label as wide as its share.
 
     scripts/plot_phase_diagram.py OUT.h5 [--x k] [--y a] [--value COLUMN] [--contour mean_abs_omega]
-                                  [--kc kc_a.tsv] -o PICTURE.png   (or .svg)
+                                  [--kc kc_a.tsv] [--ensemble] -o PICTURE.png
+                                  [--format png|svg|pdf] [--size screen|one-column|two-column]
 
 Prints the picture's number of distinct colours. Exit status 2 for bad input.
 """
 import argparse
+import textwrap
+from collections import defaultdict
 
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
-from matplotlib.patches import Patch  # noqa: E402
-from plot_common import fail, nearest_fill, open_sweep, read_tsv, save_and_count  # noqa: E402
+from matplotlib.patches import Patch, Rectangle  # noqa: E402
+from plot_common import add_figure_options, fail, nearest_fill, open_sweep, read_tsv, save_figure, subplots  # noqa: E402
 
 WHO = "plot_phase_diagram"
 # One legible colour per label, the same in every diagram (colour-blind safe, Okabe-Ito).
@@ -50,19 +54,34 @@ def spacing(values):
     return "uneven"
 
 
-def axis_label(name, units, descriptions, values):
-    """'k [N]: spring constant k of the simulated rod', with the axis' spacing where it is not linear."""
+def axis_label(name, units, descriptions, values, paper=False):
+    """'k [N]: spring constant k of the simulated rod' (wrapped; for a paper's figure only
+    'k [N]'), with the axis' spacing where it is not linear."""
     u = units.get(name, "")
     label = name + (f" [{u}]" if u and u != "1" else "")
     d = descriptions.get(name, "").replace(" (the value the physics used)", "")
-    if d:
-        label += f": {d}"
+    if d and not paper:
+        label = textwrap.fill(f"{label}: {d}", 70)
     s = spacing(values)
     if s == "log":
         label += " (log spacing)"
     elif s == "uneven":
         label += " (uneven values, cells not to scale)"
     return label
+
+
+def draw_stacked(ax, cells, labels, present, colours, nx, ny):
+    """Each cell as bands side by side, one per label present in it, as wide as its share."""
+    for (cy, cx), members in cells.items():
+        left = cx - 0.5
+        for lab, colour in zip(present, colours):
+            share = sum(labels[n] == lab for n in members) / len(members)
+            if share > 0:
+                ax.add_patch(Rectangle((left, cy - 0.5), share, 1.0, facecolor=colour, edgecolor="none"))
+                left += share
+        ax.add_patch(Rectangle((cx - 0.5, cy - 0.5), 1.0, 1.0, facecolor="none", edgecolor="white", lw=1))
+    ax.set_xlim(-0.5, nx - 0.5)
+    ax.set_ylim(-0.5, ny - 0.5)
 
 
 def main():
@@ -73,7 +92,10 @@ def main():
     p.add_argument("--value", help="colour by this summary column instead of the label")
     p.add_argument("--contour", help="summary column drawn as contour lines (e.g. mean_abs_omega)")
     p.add_argument("--kc", help="table of snakesweep kc --vary Y=... : k_c(start) and k_c(cycle) marked (x must be k)")
+    p.add_argument("--ensemble", action="store_true",
+                   help="an ensemble's cells as stacked bands, one per label as wide as its share")
     p.add_argument("-o", "--output", required=True)
+    add_figure_options(p)
     a = p.parse_args()
     with open_sweep(a.file, WHO) as f:
         s = f["summary"][:]
@@ -86,8 +108,9 @@ def main():
                  for k in f.attrs if k.startswith("grid.")}
     if len(s) == 0:
         fail(WHO, f"{a.file}: the summary table is empty (no finished run)")
-    x = a.x or (swept[-1] if swept else "k")
-    y = a.y or (swept[-2] if len(swept) > 1 else "a")
+    axes = [v for v in swept if v != "seed"]  # an ensemble's seed makes up the cells, it is no axis
+    x = a.x or (axes[-1] if axes else "k")
+    y = a.y or (axes[-2] if len(axes) > 1 else "a")
     by_label = a.value is None and "label" in s.dtype.names
     value = a.value or ("mean_abs_omega" if not by_label else None)
     for col in [c for c in (x, y, value, a.contour) if c]:
@@ -101,34 +124,54 @@ def main():
     def filled(grid):  # an adaptive sweep: each cell not run takes its nearest run's value
         return nearest_fill(grid, ~np.isfinite(grid)) if adaptive else grid
 
-    fig, ax = plt.subplots(figsize=(7.5, 5))
+    # The runs of each cell: one, or an ensemble's members (seed swept) -- other swept axes
+    # not drawn are taken together too (the title says how many runs a cell holds).
+    cells = defaultdict(list)
+    for n, row in enumerate(s):
+        cells[(iy[row[y]], ix[row[x]])].append(n)
+    per_cell = max(len(m) for m in cells.values())
+    if a.ensemble and per_cell == 1:
+        fail(WHO, f"--ensemble: every cell of {a.file} has one run (an ensemble sweeps seed, and seed is no axis of the diagram)")
+    paper = a.size != "screen"
+    fig, ax = subplots(a, (7.5, 5) if not paper else (4, 4))
     handles = []
     status = text(s["status"])
     if by_label:
         labels = text(s["label"])
         present = [lab for lab in LABEL_COLOURS if lab in labels] + sorted(set(labels) - set(LABEL_COLOURS))
         code = {lab: i for i, lab in enumerate(present)}
-        grid = np.full((len(ys), len(xs)), np.nan)
-        for row, lab in zip(s, labels):
-            grid[iy[row[y]], ix[row[x]]] = code[lab]  # other swept axes: the last run wins
         colours = [LABEL_COLOURS.get(lab, "#999999") for lab in present]
-        ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid), shading="nearest",
-                      cmap=ListedColormap(colours), vmin=-0.5, vmax=len(present) - 0.5)
+        if a.ensemble:
+            draw_stacked(ax, cells, labels, present, colours, len(xs), len(ys))
+        else:
+            grid = np.full((len(ys), len(xs)), np.nan)
+            for (cy, cx), members in cells.items():  # the majority (ties: the label first in physical order)
+                counts = [sum(labels[n] == lab for n in members) for lab in present]
+                best = int(np.argmax(counts))
+                grid[cy, cx] = best
+                if counts[best] < len(members):
+                    ax.text(cx, cy, f"{100 * counts[best] / len(members):.0f}%", ha="center", va="center",
+                            fontsize="x-small", color="white" if present[best] in ("chaotic", "diverged") else "black")
+            ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid), shading="nearest",
+                          cmap=ListedColormap(colours), vmin=-0.5, vmax=len(present) - 0.5)
         handles += [Patch(color=c, label=lab) for lab, c in zip(present, colours)]
     else:
         grid = np.full((len(ys), len(xs)), np.nan)
-        for row in s:
-            v = row[value]
-            g = grid[iy[row[y]], ix[row[x]]]
-            grid[iy[row[y]], ix[row[x]]] = v if np.isnan(g) else max(g, v)  # other axes: the largest
+        for (cy, cx), members in cells.items():  # several runs: their mean (NaN left out)
+            v = np.array([s[value][n] for n in members], dtype=float)
+            grid[cy, cx] = np.nanmean(v) if np.isfinite(v).any() else np.nan
         im = ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid), shading="nearest", cmap="viridis")
-        fig.colorbar(im, ax=ax).set_label(f"{value} [{units.get(value, '')}]".replace(" [1]", "").replace(" []", ""))
+        fig.colorbar(im, ax=ax).set_label((f"{value} [{units.get(value, '')}]".replace(" [1]", "").replace(" []", "")) +
+                                          (" (mean over the cell's runs)" if per_cell > 1 else ""))
     if a.contour and len(xs) > 1 and len(ys) > 1:
         cg = np.full((len(ys), len(xs)), np.nan)
-        for row in s:
-            cg[iy[row[y]], ix[row[x]]] = row[a.contour]
+        for (cy, cx), members in cells.items():
+            v = np.array([s[a.contour][n] for n in members], dtype=float)
+            cg[cy, cx] = np.nanmean(v) if np.isfinite(v).any() else np.nan
         cs = ax.contour(np.arange(len(xs)), np.arange(len(ys)), cg, colors="k", linewidths=0.7)
-        ax.clabel(cs, fontsize=7)
+        ax.clabel(cs, fontsize="x-small")
+        u = units.get(a.contour, "")
+        handles.append(ax.plot([], [], "k-", lw=0.7, label=f"{a.contour}" + (f" [{u}]" if u and u != "1" else ""))[0])
     if adaptive:
         ax.plot([ix[r[x]] for r in s], [iy[r[y]] for r in s], "k.", ms=3)
         handles.append(ax.plot([], [], "k.", ms=3, label=f"run ({len(s)} of {len(xs) * len(ys)})")[0])
@@ -152,15 +195,23 @@ def main():
                            for r in body])
             handles += ax.plot([k_index(k) for k in kc], np.interp(yv, ys, np.arange(len(ys))), style, lw=2, label=label)
     if handles:
-        ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1), facecolor="0.9")
+        if paper:  # a column is narrow: the legend under the diagram
+            ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=min(4, len(handles)),
+                      facecolor="0.9", fontsize="small")
+        else:
+            ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1), facecolor="0.9")
     ax.set_xticks(np.arange(len(xs)), [f"{v:.3g}" for v in xs])
     ax.set_yticks(np.arange(len(ys)), [f"{v:.3g}" for v in ys])
-    ax.set_xlabel(axis_label(x, units, descriptions, xs), fontsize=9)
-    ax.set_ylabel(axis_label(y, units, descriptions, ys), fontsize=9)
-    ax.set_title((name + ": " if name else "") + ("modes" if by_label else value) +
-                 ("; x: diverged or failed" if any(st != "ok" for st in status) else "") +
-                 ("; cells not run: nearest run" if adaptive else ""), fontsize=9)
-    save_and_count(fig, a.output, WHO, dpi=110)
+    ax.set_xlabel(axis_label(x, units, descriptions, xs, paper), fontsize="medium" if paper else 9)
+    ax.set_ylabel(axis_label(y, units, descriptions, ys, paper), fontsize="medium" if paper else 9)
+    if per_cell > 1:
+        what = "label shares" if a.ensemble else "majority label (its share where below 100 %)" if by_label else value
+        runs = f"{per_cell} runs per cell" + (" (seeds)" if "seed" in swept else "")
+    title = ((name + ": " if name else "") + ((what + ", " + runs) if per_cell > 1 else "modes" if by_label else value) +
+             ("; x: diverged or failed" if any(st != "ok" for st in status) else "") +
+             ("; cells not run: nearest run" if adaptive else ""))
+    ax.set_title(textwrap.fill(title, 50 if paper else 90), fontsize="medium" if paper else 9)
+    save_figure(fig, a, WHO, dpi=110)
 
 
 if __name__ == "__main__":

@@ -12,9 +12,8 @@ import argparse
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from plot_common import fail, open_sweep, save_and_count  # noqa: E402
+from plot_common import add_figure_options, fail, open_sweep, save_figure, subplots  # noqa: E402
 
 
 def main():
@@ -23,6 +22,7 @@ def main():
     p.add_argument("--run", default=None, help="run id under /runs (default: the first)")
     p.add_argument("--last", type=float, default=10.0, help="seconds of the time series to show (end of the run)")
     p.add_argument("-o", "--output", required=True)
+    add_figure_options(p)
     a = p.parse_args()
     with open_sweep(a.file, "plot_run") as f:
         if not len(f["runs"]):
@@ -38,7 +38,7 @@ def main():
         tail = r["tail_pose"][:]
         attrs = dict(r.attrs)
     m = t >= t[-1] - a.last
-    fig, ax = plt.subplots(3, 1, figsize=(8, 9))
+    fig, ax = subplots(a, (8, 9), 3, 1)
     ax[0].plot(t[m], om[m, 0], label="first car, left wheel")
     ax[0].plot(t[m], om[m, -2], label="last car, left wheel")
     ax[0].set_xlabel("t [s]")
@@ -59,7 +59,7 @@ def main():
     ax[2].set_xlabel("x [m] (uphill)")
     ax[2].set_ylabel("y [m]")
     ax[2].legend(loc="best", fontsize=8)
-    save_and_count(fig, a.output, "plot_run", dpi=110)
+    save_figure(fig, a, "plot_run", dpi=110)
 
 
 if __name__ == "__main__":

@@ -14,9 +14,8 @@ import argparse
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from plot_common import fail, open_sweep, save_and_count  # noqa: E402
+from plot_common import add_figure_options, fail, open_sweep, save_figure, subplots  # noqa: E402
 
 WHO = "plot_series"
 
@@ -29,6 +28,7 @@ def main():
     p.add_argument("--dataset", default="omega", help="a 2-D dataset of the run (omega, phi, x, joint_yaw, ...)")
     p.add_argument("--last", type=float, default=10.0, help="seconds of the time series shown (end of the run)")
     p.add_argument("-o", "--output", required=True)
+    add_figure_options(p)
     a = p.parse_args()
     try:
         wheels = [int(w) for w in a.wheels.split(",")]
@@ -56,8 +56,8 @@ def main():
         for row in summary:
             lab = row["label"]
             labels["%06d" % row["run_id"]] = lab.decode() if isinstance(lab, bytes) else str(lab)
-    fig, ax = plt.subplots(len(data), 2, figsize=(10, 2.6 * len(data)), squeeze=False,
-                           gridspec_kw={"width_ratios": [2, 1]})
+    fig, ax = subplots(a, (10, 2.6 * len(data)), len(data), 2, squeeze=False,
+                       gridspec_kw={"width_ratios": [2, 1]})
     for row, (run, t, d, cols, transient, attrs) in enumerate(data):
         shown = t >= t[-1] - a.last
         steady = t >= transient
@@ -79,7 +79,7 @@ def main():
         ax[row, 1].set_xlabel("f [Hz]")
         ax[row, 1].set_ylabel("power")
         ax[row, 1].set_title("spectrum after the transient", fontsize=9)
-    save_and_count(fig, a.output, WHO)
+    save_figure(fig, a, WHO)
 
 
 if __name__ == "__main__":

@@ -18,7 +18,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
-from plot_common import draw_ramps, fail, objects, per_car, read_run_poses, rectangle, save_and_count  # noqa: E402
+from plot_common import add_figure_options, draw_ramps, fail, objects, per_car, read_run_poses, rectangle, save_figure, subplots  # noqa: E402
 
 WHO = "plot_trace"
 
@@ -29,6 +29,7 @@ def main():
     p.add_argument("--run", default=None, help="run id under /runs (default: the first)")
     p.add_argument("--at", default=None, help="comma-separated times (s) at which the train is drawn")
     p.add_argument("-o", "--output", required=True)
+    add_figure_options(p)
     a = p.parse_args()
     run_id, r = read_run_poses(a.file, a.run, WHO)
     t, pose, box_pose, attrs = r["t"], r["pose"], r["box_pose"], r["attrs"]
@@ -46,7 +47,7 @@ def main():
     # The figure's shape follows the path's (a long straight run is a wide, low picture).
     span_x = np.ptp(pose[:, 0::3]) + 4 * max(body_r)
     span_y = np.ptp(pose[:, 1::3]) + 4 * max(body_r)
-    fig, ax = plt.subplots(figsize=(9, float(np.clip(9 * span_y / span_x + 1.5, 3.5, 8.5))))
+    fig, ax = subplots(a, (9, float(np.clip(9 * span_y / span_x + 1.5, 3.5, 8.5))))
     ax.plot(pose[:, 0], pose[:, 1], color="#0072b2", lw=1, label="head")
     ax.plot(pose[:, 3 * (cars - 1)], pose[:, 3 * (cars - 1) + 1], color="#e69f00", lw=1, label="last car")
     shades = plt.cm.Greys(np.linspace(0.45, 0.95, len(times)))
@@ -81,7 +82,7 @@ def main():
     ax.set_ylabel("y [m]")
     ax.legend(fontsize=8, loc="best")
     ax.set_title(f"{a.file}: run {run_id}, cars drawn at the times marked", fontsize=9)
-    save_and_count(fig, a.output, WHO, dpi=110)
+    save_figure(fig, a, WHO, dpi=110)
 
 
 if __name__ == "__main__":

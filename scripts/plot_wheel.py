@@ -19,7 +19,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from plot_common import fail, save_and_count  # noqa: E402
+from plot_common import add_figure_options, fail, save_figure, subplots  # noqa: E402
 
 WHO = "plot_wheel"
 # The columns each table must have, and the command that writes it.
@@ -51,7 +51,7 @@ def read(path, what):
     return title, rows
 
 
-def portrait(rows, out, title):
+def portrait(rows, a, title):
     curves = defaultdict(list)
     kinds = {}
     for r in rows:
@@ -60,7 +60,7 @@ def portrait(rows, out, title):
         kinds[c] = r["kind"]
     style = {"trajectory": ("tab:purple", 0.6, 0.7), "unstable_manifold": ("tab:blue", 1.2, 1.0),
              "rotating_cycle": ("tab:red", 2.0, 1.0), "librating_cycle": ("tab:red", 2.0, 1.0)}
-    fig, ax = plt.subplots(figsize=(8, 5))
+    fig, ax = subplots(a, (8, 5))
     for c, pts in curves.items():
         kind = kinds[c]
         phi = [p[0] for p in pts]
@@ -77,11 +77,11 @@ def portrait(rows, out, title):
     ax.set_xlim(-7, 13)
     ax.set_ylim(-15, 15)
     ax.set_title(title, fontsize=9)
-    save_and_count(fig, out, WHO, dpi=110)
+    save_figure(fig, a, WHO, dpi=110)
 
 
-def diagram(rows, out, title):
-    fig, ax = plt.subplots(figsize=(8, 5))
+def diagram(rows, a, title):
+    fig, ax = subplots(a, (8, 5))
     branches = defaultdict(list)
     for r in rows:
         branches[r["branch"]].append(r)
@@ -106,7 +106,7 @@ def diagram(rows, out, title):
     ax.set_ylabel(r"$\omega$ (mean: thick; range: thin)")
     ax.legend(fontsize=7, loc="upper left")
     ax.set_title(title, fontsize=9)
-    save_and_count(fig, out, WHO, dpi=110)
+    save_figure(fig, a, WHO, dpi=110)
 
 
 def main():
@@ -114,11 +114,10 @@ def main():
     p.add_argument("what", choices=["portrait", "diagram"])
     p.add_argument("file")
     p.add_argument("-o", "--output", required=True)
+    add_figure_options(p)
     a = p.parse_args()
-    if not (a.output.endswith(".png") or a.output.endswith(".svg")):
-        fail(WHO, f"{a.output}: the picture must be a .png or an .svg")
     title, rows = read(a.file, a.what)
-    (portrait if a.what == "portrait" else diagram)(rows, a.output, title)
+    (portrait if a.what == "portrait" else diagram)(rows, a, title)
 
 
 if __name__ == "__main__":

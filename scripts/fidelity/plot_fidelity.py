@@ -1,7 +1,7 @@
 """Figures of the fidelity table (docs/validation/fidelity.md): snakesweep against the replica of the
 original, from the two committed tables.
 
-  /usr/bin/python3 scripts/fidelity/plot_fidelity.py [-o docs/validation/fidelity.png]
+  /usr/bin/python3 scripts/fidelity/plot_fidelity.py [-o docs/validation/fidelity.png] [--format F] [--size S]
 
 Left: mean |omega| against k (a = 1, 5 cars, t = 240-300 s). Middle: the first 60 s at k = 1
 (mean |omega| in 4 s bins). Right: the snaking frequency and the last joint's yaw swing
@@ -14,11 +14,12 @@ import sys
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 import cases  # noqa: E402
+from plot_common import add_figure_options, save_figure, subplots  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
@@ -28,12 +29,13 @@ def main():
     ap.add_argument("-o", "--output", default=os.path.join(ROOT, "docs/validation/fidelity.png"))
     ap.add_argument("--replica", default=os.path.join(ROOT, "tests/data/fidelity_oracle.tsv"))
     ap.add_argument("--snakesweep", default=os.path.join(ROOT, "tests/data/fidelity_snakesweep.tsv"))
+    add_figure_options(ap)
     a = ap.parse_args()
     tables = {"replica of the original (ODE)": cases.read_table(a.replica),
               "snakesweep (Bullet)": cases.read_table(a.snakesweep)}
     styles = {"replica of the original (ODE)": dict(color="k", marker="o", ls="-"),
               "snakesweep (Bullet)": dict(color="tab:red", marker="s", ls="--")}
-    fig, ax = plt.subplots(1, 3, figsize=(15, 4.2))
+    fig, ax = subplots(a, (15, 4.2), 1, 3)
     for label, t in tables.items():
         scan = sorted((float(r["k"]), r) for n, r in t.items() if n.startswith("k"))
         k = np.array([s[0] for s in scan])
@@ -56,9 +58,7 @@ def main():
         x.legend(fontsize=8)
         x.grid(alpha=0.3)
     ax[2].legend(fontsize=7, loc="lower left")
-    fig.tight_layout()
-    fig.savefig(a.output, dpi=110)
-    print(a.output)
+    save_figure(fig, a, "plot_fidelity", dpi=110)
 
 
 if __name__ == "__main__":

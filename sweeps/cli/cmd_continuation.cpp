@@ -96,6 +96,13 @@ std::string tsv(const ContinuationSpec& c, const VariedCases& cases, const std::
                 const std::string& command_line) {
     std::string t = "# " + command_line + "\n# warm-up " + exact(c.warmup) + " s from rest at the first value, then " +
                     exact(c.settle) + " s at each value; means over its last " + exact(c.window) + " s\n";
+    // The columns' units (from the parameter table; "1" dimensionless), for the figure script.
+    const auto units = [](const std::string& name) {
+        const ParamInfo* p = find_parameter(name);
+        return name + " " + (p == nullptr ? std::string("-") : *p->units ? std::string(p->units) : std::string("1"));
+    };
+    t += "# units: " + units(cases.name()) + ", " + units(c.parameter) +
+         ", time s, mean_abs_omega rad/s, v_slope m/s, speed m/s\n";
     t += cases.name() + "\t" + c.parameter + "\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n";
     for (std::size_t i = 0; i < results.size(); ++i)
         for (const ContinuationPoint& p : results[i]) t += cases.value_text(i) + "\t" + tsv_columns(p) + "\n";

@@ -39,6 +39,7 @@ std::string summary_json(const std::string& h5_path, const out::H5File& f, const
     s += ",\"complete\":" + std::string(info.complete ? "true" : "false");
     s += ",\"labelled\":" + std::string(info.labelled ? "true" : "false");
     s += ",\"statuses\":" + json_counts(info.statuses) + ",\"labels\":" + json_counts(info.labels);
+    s += ",\"ensembles\":" + ensembles_json(info.ensembles);
     s += ",\"columns\":[";
     for (std::size_t c = 0; c < cols.size(); ++c) {
         const char* type = cols[c].type == out::Column::Type::str ? "str" : "num";

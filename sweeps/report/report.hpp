@@ -1,10 +1,13 @@
 // snakesweep report: a static, self-contained HTML page of a sweep file, to open in any
 // browser from disk (no server, no network at view time, no third-party script).
 //
-//   DIR/index.html        the page: phase diagram (axes, slice and colour chosen on the page),
+//   DIR/index.html        the page: phase diagram (axes, slice and colour chosen on the page;
+//                         an ensemble's cell drawn as bands of its labels' shares, a click
+//                         lists its members),
 //                         counts by status and label, the config, the list of runs
 //   DIR/report.js, .css   the page's own code and style (sweeps/report/assets/)
-//   DIR/data/summary.js   /summary with units, the root attributes, counts by status and label
+//   DIR/data/summary.js   /summary with units, the root attributes, counts by status and label,
+//                         an ensemble's cells (sweeps/file/ensembles.hpp: shares, intervals)
 //   DIR/data/run_<id>.js  one run, loaded when its cell is clicked: every group attribute,
 //                         omega(t) of the head's and the last car's left wheel, their Welch
 //                         spectra after the transient, the ground trace (head and last car,

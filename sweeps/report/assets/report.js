@@ -73,6 +73,14 @@
     const set = Array.from(new Set(values.filter((v) => v !== null && v !== undefined)));
     return set.sort((a, b) => (typeof a === "number" && typeof b === "number" ? a - b : String(a).localeCompare(String(b))));
   }
+  // Label (or status) names in physical order, the others after them: the order of the
+  // legend and of an ensemble cell's bands, as in scripts/plot_phase_diagram.py.
+  function ordered(names, colours) {
+    const known = Object.keys(colours).filter((n) => names.includes(n));
+    return known.concat(names.filter((n) => !(n in colours)).sort());
+  }
+  function ensembleOf(id) { return (S.ensembles || []).find((c) => c.runs.includes(Number(id))); }
+  function percent(v) { return (100 * v).toFixed(0) + " %"; }
   function viridis(f) {
     const x = Math.min(1, Math.max(0, f)) * (VIRIDIS.length - 1), i = Math.min(VIRIDIS.length - 2, Math.floor(x));
     const mix = (a, b, t) => Math.round(a + (b - a) * t);
@@ -83,9 +91,11 @@
 
   // The parameters that vary: the config's swept ones, else every parameter column with
   // more than one value.
+  // In an ensemble (seed swept) seed is no axis: its runs make up each cell.
+  function isEnsemble() { return Array.isArray(S.ensembles) && S.ensembles.length > 0; }
   function sweptAxes() {
-    const named = String(S.root.swept || "").split(",").filter((n) => n && column(n) >= 0);
-    if (named.length) return named;
+    const named = String(S.root.swept || "").split(",").filter((n) => n && column(n) >= 0 && !(n === "seed" && isEnsemble()));
+    if (named.length || isEnsemble()) return named;
     return S.columns.filter((c) => c.type === "num" && !RESULTS.has(c.name) &&
       distinct(S.rows.map((r) => value(r, c.name))).length > 1).map((c) => c.name);
   }
@@ -142,6 +152,39 @@
     return viridis(range[1] > range[0] ? (v - range[0]) / (range[1] - range[0]) : 0.5);
   }
 
+  function cellTitle(r) {
+    return (state.x ? state.x + " = " + fmt(value(r, state.x)) + (units(state.x) ? " " + units(state.x) : "") : "") +
+      (state.y ? ", " + state.y + " = " + fmt(value(r, state.y)) + (units(state.y) ? " " + units(state.y) : "") : "");
+  }
+
+  // An ensemble's cell: a band per label (or status) as wide as its share, in physical order
+  // (a number to colour by: the members' mean); a click lists the members.
+  function drawEnsembleCell(svg, members, x0, y0, cw, ch, range) {
+    const m = state.colour, ids = members.map((r) => pad(value(r, "run_id")));
+    let counts = {};
+    if (m === "label" || m === "status") {
+      for (const r of members) counts[value(r, m)] = (counts[value(r, m)] || 0) + 1;
+      const colours = m === "label" ? LABEL_COLOURS : STATUS_COLOURS;
+      let x = x0;
+      for (const name of ordered(Object.keys(counts), colours)) {
+        const w = cw * counts[name] / members.length;
+        sv("rect", { x: x, y: y0, width: w, height: ch, fill: colours[name] || "#999999", class: "band" }, svg);
+        x += w;
+      }
+    } else {
+      const v = members.map((r) => value(r, m)).filter((v) => typeof v === "number");
+      const mean = v.length ? v.reduce((a, b) => a + b, 0) / v.length : null;
+      sv("rect", { x: x0, y: y0, width: cw, height: ch, class: "band",
+        fill: mean === null ? "#dddddd" : viridis(range[1] > range[0] ? (mean - range[0]) / (range[1] - range[0]) : 0.5) }, svg);
+    }
+    const cell = sv("rect", { x: x0, y: y0, width: cw, height: ch, fill: "transparent",
+      class: "cell ensemble" + (ids.includes(selected) ? " selected" : ""), "data-runs": ids.join(",") }, svg);
+    const title = sv("title", {}, cell);
+    title.textContent = cellTitle(members[0]) + ": " + members.length + " runs" +
+      (Object.keys(counts).length ? ": " + Object.entries(counts).map(([k, n]) => k + " " + n).join(", ") : "");
+    cell.addEventListener("click", () => showCell(members));
+  }
+
   function drawDiagram(axes) {
     const host = document.getElementById("diagram");
     host.textContent = "";
@@ -149,41 +192,49 @@
       !(a in state.slice) || value(r, a) === state.slice[a]));
     const xs = state.x ? distinct(rows.map((r) => value(r, state.x))) : [null];
     const ys = state.y ? distinct(rows.map((r) => value(r, state.y))) : [null];
-    // One run per cell: without axes the runs lie side by side in id order.
+    // One run per cell (an ensemble: its members); without axes the runs lie side by side in id order.
     const key = (r) => (state.x ? [xs.indexOf(value(r, state.x)), state.y ? ys.indexOf(value(r, state.y)) : 0]
       : [rows.indexOf(r), 0]);
     const nx = state.x ? xs.length : rows.length, ny = ys.length;
-    const cw = Math.max(14, Math.min(60, 560 / Math.max(1, nx))), ch = Math.max(14, Math.min(60, 360 / ny));
-    const left = state.y ? 64 : 16, bottom = 46, top = 8;
-    const svg = sv("svg", { width: Math.max(220, left + nx * cw + 16), height: top + ny * ch + bottom, id: "diagram-svg" });
+    const cw = Math.max(18, Math.min(80, 640 / Math.max(1, nx))), ch = Math.max(18, Math.min(80, 440 / ny));
+    const left = state.y ? 78 : 16, bottom = 54, top = 10;
+    const svg = sv("svg", { width: Math.max(240, left + nx * cw + 16), height: top + ny * ch + bottom, id: "diagram-svg",
+      class: "diagram" });
     const numeric = rows.map((r) => value(r, state.colour)).filter((v) => typeof v === "number");
     const range = numeric.length ? [Math.min(...numeric), Math.max(...numeric)] : [0, 1];
+    const cells = new Map();
     for (const r of rows) {
-      const [ix, iy] = key(r), id = pad(value(r, "run_id"));
-      const rect = sv("rect", { x: left + ix * cw, y: top + (ny - 1 - iy) * ch, width: cw, height: ch,
+      const k = key(r).join(",");
+      if (!cells.has(k)) cells.set(k, []);
+      cells.get(k).push(r);
+    }
+    for (const [k, members] of cells) {
+      const [ix, iy] = k.split(",").map(Number), x0 = left + ix * cw, y0 = top + (ny - 1 - iy) * ch;
+      if (members.length > 1) { drawEnsembleCell(svg, members, x0, y0, cw, ch, range); continue; }
+      const r = members[0], id = pad(value(r, "run_id"));
+      const rect = sv("rect", { x: x0, y: y0, width: cw, height: ch,
         fill: cellColour(r, range), class: "cell" + (id === selected ? " selected" : ""), "data-run": id }, svg);
       if (!S.run_files[id]) rect.setAttribute("fill-opacity", "0.35");
       const title = sv("title", {}, rect);
-      title.textContent = "run " + id + (state.x ? ": " + state.x + " = " + fmt(value(r, state.x)) : "") +
-        (state.y ? ", " + state.y + " = " + fmt(value(r, state.y)) : "") + ", " +
+      title.textContent = "run " + id + (state.x ? ": " + cellTitle(r) : "") + ", " +
         (S.labelled ? value(r, "label") : value(r, "status"));
       rect.addEventListener("click", () => showRun(id));
     }
     const every = (n) => Math.max(1, Math.ceil(n / 12));
     if (state.x) {
       xs.forEach((v, i) => {
-        if (i % every(xs.length) === 0) text(svg, left + (i + 0.5) * cw, top + ny * ch + 14, fmt(v), { "text-anchor": "middle" });
+        if (i % every(xs.length) === 0) text(svg, left + (i + 0.5) * cw, top + ny * ch + 17, fmt(v), { "text-anchor": "middle" });
       });
-      text(svg, left + nx * cw / 2, top + ny * ch + 36, withUnits(state.x), { "text-anchor": "middle" });
+      text(svg, left + nx * cw / 2, top + ny * ch + 42, withUnits(state.x), { "text-anchor": "middle", class: "axis-name" });
     } else {
-      text(svg, left, top + ny * ch + 14, "runs in id order");
+      text(svg, left, top + ny * ch + 17, "runs in id order");
     }
     if (state.y) {
       ys.forEach((v, i) => {
-        if (i % every(ys.length) === 0) text(svg, left - 4, top + (ny - 1 - i + 0.5) * ch + 4, fmt(v), { "text-anchor": "end" });
+        if (i % every(ys.length) === 0) text(svg, left - 6, top + (ny - 1 - i + 0.5) * ch + 5, fmt(v), { "text-anchor": "end" });
       });
-      const t = text(svg, 12, top + ny * ch / 2, withUnits(state.y), { "text-anchor": "middle" });
-      t.setAttribute("transform", "rotate(-90 12 " + (top + ny * ch / 2) + ")");
+      const t = text(svg, 16, top + ny * ch / 2, withUnits(state.y), { "text-anchor": "middle", class: "axis-name" });
+      t.setAttribute("transform", "rotate(-90 16 " + (top + ny * ch / 2) + ")");
     }
     host.append(svg);
     drawLegend(rows, range);
@@ -197,9 +248,9 @@
       const colours = m === "label" ? LABEL_COLOURS : STATUS_COLOURS;
       const counts = {};
       for (const r of rows) counts[value(r, m)] = (counts[value(r, m)] || 0) + 1;
-      for (const name of Object.keys(counts).sort()) {
-        box.append(el("span", { class: "swatch", style: "background:" + (colours[name] || "#999999") }),
-          name + " (" + counts[name] + ")");
+      for (const name of ordered(Object.keys(counts), colours)) {
+        box.append(el("span", { class: "entry" }, el("span", { class: "swatch", style: "background:" + (colours[name] || "#999999") }),
+          name + " (" + counts[name] + ")"), " ");
       }
       return;
     }
@@ -283,7 +334,7 @@
     const cp = sv("clipPath", { id: clip }, sv("defs", {}, svg));
     sv("rect", { x: L, y: T, width: W - L - R, height: H - T - B }, cp);
     const plot = sv("g", { "clip-path": "url(#" + clip + ")" }, svg);
-    if (o.extra) o.extra(plot, sx, sy);
+    if (o.extra) o.extra(plot, sx, sy, svg, T);
     let lx = L + 8;
     series.forEach((s, k) => {
       const colour = s.colour || SERIES_COLOURS[k % SERIES_COLOURS.length];
@@ -344,7 +395,7 @@
     if (cars > 1) series.push({ x: tr.tail[0], y: tr.tail[1], name: "last car", colour: "#e69f00" });
     return chart(series, {
       id: "trace-chart", width: 560, height: 420, equal: true, xlabel: "x [m]", ylabel: "y [m]", bounds: bounds,
-      extra: (g, sx, sy) => {
+      extra: (g, sx, sy, page, top) => {
         const k = sx(1) - sx(0);
         for (const w of walls) polygon(g, rectangle(w.x, w.y, w.angle, w.length, w.thickness), sx, sy, { fill: "#555555" });
         boxes.forEach((b, i) => {
@@ -365,7 +416,8 @@
             for (const side of [1, -1])
               polygon(g, rectangle(x - side * lateral * Math.sin(yaw), y + side * lateral * Math.cos(yaw), yaw, 2 * wheelR[c], wheelW[c]), sx, sy, { fill: "#000" });
           }
-          text(g, sx(s.pose[0]) + 6, sy(s.pose[1]) - 6, fmt(s.t) + " s");
+          // the time beside the head, on the unclipped layer and kept below the top edge
+          text(page, sx(s.pose[0]) + 6, Math.max(top + 12, sy(s.pose[1]) - 6), fmt(s.t) + " s");
         });
         const slope = Number(a.slope || 0);
         if (slope !== 0) {
@@ -426,14 +478,52 @@
     panel.append(el("details", { open: "" }, el("summary", {}, "Parameters and attributes"), params));
   }
 
+  // The members of an ensemble's cell: each label's share with its Wilson 95 % interval (from
+  // the file's ensembles, computed by snakesweep), and the runs, each a link to the run.
+  function showCell(members) {
+    const ids = members.map((r) => pad(value(r, "run_id")));
+    for (const c of document.querySelectorAll(".cell, .run-row"))
+      c.classList.toggle("selected", c.getAttribute("data-runs") === ids.join(","));
+    const panel = document.getElementById("run-panel");
+    panel.textContent = "";
+    panel.append(el("h2", { id: "cell-title" }, "Cell " + cellTitle(members[0]).replace(/^, /, "") + " (" + members.length + " runs)"));
+    const e = ensembleOf(ids[0]);
+    if (e) {
+      const shares = el("table", { id: "cell-shares" });
+      shares.append(el("tr", {}, el("th", {}, S.labelled ? "label" : "status"), el("th", {}, "runs"), el("th", {}, "share"),
+        el("th", {}, "95 % interval (Wilson)")));
+      const counts = e.labels || e.statuses || {};
+      for (const name of ordered(Object.keys(counts), S.labelled ? LABEL_COLOURS : STATUS_COLOURS)) {
+        if (!counts[name]) continue;
+        const sh = e.shares[name];
+        shares.append(el("tr", {}, el("td", {}, name), el("td", {}, String(counts[name])), el("td", {}, percent(sh.share)),
+          el("td", {}, percent(sh.low) + " - " + percent(sh.high))));
+      }
+      panel.append(shares);
+    }
+    panel.append(el("h3", {}, "Members (click one to see it)"));
+    const shown = ["run_id", "seed", "status"].concat(S.labelled ? ["label"] : [], ["mean_abs_omega"]);
+    const table = el("table", { id: "cell-members" });
+    table.append(el("tr", {}, ...shown.map((n) => el("th", {}, withUnits(n)))));
+    for (const r of members) {
+      const id = pad(value(r, "run_id"));
+      const tr = el("tr", { class: "run-row member", "data-run": id }, ...shown.map((n) => el("td", {}, n === "run_id" ? id : fmt(value(r, n)))));
+      tr.addEventListener("click", () => showRun(id));
+      table.append(tr);
+    }
+    panel.append(table);
+  }
+
   function showRun(id) {
     selected = id;
-    for (const c of document.querySelectorAll(".cell, .run-row")) c.classList.toggle("selected", c.getAttribute("data-run") === id);
+    for (const c of document.querySelectorAll(".cell, .run-row"))
+      c.classList.toggle("selected", c.getAttribute("data-run") === id || (c.getAttribute("data-runs") || "").split(",").includes(id));
     if (location.hash !== "#run=" + id) history.replaceState(null, "", "#run=" + id);
     const panel = document.getElementById("run-panel");
     if (!S.run_files[id]) {
       panel.textContent = "";
-      panel.append(el("h2", { id: "run-title" }, "Run " + id), el("p", { class: "error" }, "The file has no data of this run."));
+      const why = rowOf(id) ? "The file has no data of this run (only its summary row)." : "There is no run " + Number(id) + " in this file.";
+      panel.append(el("h2", { id: "run-title" }, "Run " + id), el("p", { class: "error", id: "run-missing" }, why));
       return;
     }
     if (loaded[id]) { drawRun(loaded[id]); return; }
@@ -470,8 +560,8 @@
     state.colour = S.labelled ? "label" : "status";
     refresh();
     drawRunTable(axes);
-    const m = /^#run=(\d+)$/.exec(location.hash);
-    if (m) showRun(m[1]);
+    const m = /^#run=(\d{1,15})$/.exec(location.hash);  // #run=6 and #run=000006 alike
+    if (m) showRun(pad(Number(m[1])));
     else if (S.rows.length === 1) showRun(pad(value(S.rows[0], "run_id")));
   }
 

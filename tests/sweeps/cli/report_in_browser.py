@@ -2,10 +2,15 @@
 chromium-driver, driven by python3-selenium) from disk, checks that it renders without a
 script error, clicks the diagram cell of one run and checks that the run panel then shows
 that run: its title, its label, its omega(t), spectrum and ground-trace charts with drawn
-lines. Saves a screenshot and prints its number of distinct colours. Exit status 0 if every
+lines. With --members M the diagram is an ensemble's: the cell holding the run is clicked
+first and must list M members and the shares with their intervals, then the member is
+clicked. The legend must list the labels in physical order; the address #run=N (no leading
+zeros) must open the run, and a run the file does not have must be said to be missing.
+Saves a screenshot and prints its number of distinct colours. Exit status 0 if every
 check passed, 1 if one failed (it says which), 2 for bad arguments."""
 import argparse
 import os
+import re
 import sys
 import tempfile
 
@@ -15,6 +20,9 @@ from selenium.webdriver.chrome.service import Service
 from selenium.webdriver.common.by import By
 from selenium.webdriver.support import expected_conditions as EC
 from selenium.webdriver.support.ui import WebDriverWait
+
+
+PHYSICAL = ["stationary", "oscillating", "straight", "meandering", "chaotic", "diverged", "error"]
 
 
 def browser(user_dir):
@@ -49,6 +57,7 @@ def main():
     p.add_argument("--run", required=True, help="run id whose cell is clicked")
     p.add_argument("--label", help="the label the run panel must show")
     p.add_argument("--cells", type=int, help="the number of cells the diagram must have")
+    p.add_argument("--members", type=int, help="an ensemble: the members the run's cell must list")
     p.add_argument("--screenshot", required=True, help="PNG to write")
     a = p.parse_args()
     index = os.path.abspath(os.path.join(a.dir, "index.html"))
@@ -63,9 +72,25 @@ def main():
             cells = d.find_elements(By.CSS_SELECTOR, "#diagram-svg rect.cell")
             check(len(cells) > 0 and (a.cells is None or len(cells) == a.cells),
                   f"the diagram has {len(cells)} cells" + (f" (want {a.cells})" if a.cells else ""))
-            check(d.find_element(By.ID, "legend").text.strip() != "", "the legend: " + d.find_element(By.ID, "legend").text)
-            cell = d.find_element(By.CSS_SELECTOR, f'#diagram-svg rect.cell[data-run="{a.run}"]')
-            cell.click()
+            legend = d.find_element(By.ID, "legend").text
+            check(legend.strip() != "", "the legend: " + legend)
+            named = [n for n in re.findall(r"[a-z]+", legend) if n in PHYSICAL]
+            check(named == sorted(named, key=PHYSICAL.index), "the legend in physical order: " + " ".join(named))
+            if a.members:
+                cell = next((c for c in d.find_elements(By.CSS_SELECTOR, "#diagram-svg rect.cell.ensemble")
+                             if a.run in (c.get_attribute("data-runs") or "").split(",")), None)
+                check(cell is not None, f"an ensemble cell holds run {a.run}")
+                cell.click()
+                wait_for(d, EC.presence_of_element_located((By.ID, "cell-members")), "the cell lists its members")
+                members = d.find_elements(By.CSS_SELECTOR, "#cell-members tr.member")
+                check(len(members) == a.members, f"the cell lists {len(members)} members (want {a.members})")
+                shares = d.execute_script("return document.getElementById('cell-shares').innerText;")
+                check("Wilson" in shares and "%" in shares, "the cell shows the shares: " + shares.replace("\n", " | "))
+                marked = cell  # the diagram's cell stays marked while its member is shown
+                d.find_element(By.CSS_SELECTOR, f'#cell-members tr.member[data-run="{a.run}"]').click()
+            else:
+                cell = marked = d.find_element(By.CSS_SELECTOR, f'#diagram-svg rect.cell[data-run="{a.run}"]')
+                cell.click()
             wait_for(d, EC.text_to_be_present_in_element((By.ID, "run-title"), a.run), f"the panel names run {a.run}")
             wait_for(d, EC.presence_of_element_located((By.ID, "parameters")), f"the panel shows run {a.run}")
             title = d.find_element(By.ID, "run-title").text
@@ -78,11 +103,20 @@ def main():
                 points = max([len(l.get_attribute("points").split()) for l in lines] or [0])
                 check(points > 10, f"{chart}: {len(lines)} lines, the longest of {points} points")
             check(len(d.find_elements(By.CSS_SELECTOR, "#trace-chart circle.car")) > 0, "the trace draws the cars")
-            check("selected" in cell.get_attribute("class"), "the clicked cell is marked")
+            check("selected" in marked.get_attribute("class"), "the clicked cell is marked")
             check(d.current_url.endswith("#run=" + a.run), "the address names the run: " + d.current_url)
             errors = [e["message"] for e in d.get_log("browser") if e["level"] == "SEVERE"]
             check(not errors, "no script error" + ("".join("\n      " + e for e in errors)))
             d.save_screenshot(a.screenshot)
+            d.get("file://" + index + "#run=" + str(int(a.run)))
+            d.refresh()
+            wait_for(d, EC.presence_of_element_located((By.ID, "parameters")), f"the address #run={int(a.run)} opens the run")
+            check(a.run in d.find_element(By.ID, "run-title").text, f"#run={int(a.run)} shows run {a.run}")
+            d.get("file://" + index + "#run=987654")
+            d.refresh()
+            wait_for(d, EC.presence_of_element_located((By.ID, "run-missing")), "a run not in the file is said to be missing")
+            check(d.find_element(By.ID, "run-missing").text == "There is no run 987654 in this file.",
+                  "#run=987654: " + d.find_element(By.ID, "run-missing").text)
         finally:
             d.quit()
     from PIL import Image

@@ -154,3 +154,21 @@ TEST_CASE("the browser check fails on a page that does not show the run", "[repo
     CHECK(r.status == 1);
     CHECK_THAT(r.text(), Catch::Contains("FAIL"));
 }
+
+TEST_CASE("the report of an ensemble draws each cell's label shares and lists its members", "[report]") {
+    const std::string cfg = tmp("rep_ens.toml"), h5 = tmp("rep_ens.h5"), dir = tmp("rep_ens");
+    std::ofstream(cfg) << "name = \"ens\"\n[fixed]\ncars = 2\nduration = 4\ntransient = 2\n"
+                          "[vary]\nk = [0.2, 2]\nseed = [0, 1, 2]\n";
+    std::remove(h5.c_str());
+    REQUIRE(snakesweep("run " + cfg + " -o " + h5 + " -q").status == 0);
+    REQUIRE(snakesweep("report " + h5 + " -o " + dir).status == 0);
+    const std::string summary = slurp(dir + "/data/summary.js");
+    CHECK_THAT(summary, Catch::Contains(",\"ensembles\":[{\"cell\": {\"k\": 0.2}, \"members\": 3, \"runs\": [0, 1, 2]"));
+    // seed is no axis of the diagram: 2 cells of 3 runs each; run 4 is a member of the second
+    const Result r = browser(dir + " --run 000004 --members 3 --cells 2 --screenshot " + tmp("rep_ens.png"));
+    INFO(r.text());
+    CHECK(r.status == 0);
+    CHECK_THAT(r.text(), Catch::Contains("the cell shows the shares"));
+    CHECK_THAT(r.text(), Catch::Contains("#run=4 shows run 000004"));
+    CHECK_THAT(r.text(), Catch::Contains("There is no run 987654 in this file."));
+}

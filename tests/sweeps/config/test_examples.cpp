@@ -48,3 +48,16 @@ TEST_CASE("the demo, a newcomer's first sweep, runs at the defaults and does not
     CHECK(c.run_spec(0).numerics.dt == defaults.numerics.dt);
     CHECK(c.run_spec(0).numerics.duration - c.run_spec(0).numerics.transient >= 50);
 }
+
+TEST_CASE("the ensemble example runs every (k, a) cell from 8 starts and does not warn about itself", "[sweeps][examples]") {
+    const snake::SweepConfig c = snake::load_config(SNAKESWEEP_SOURCE_DIR "/sweeps/examples/ensemble_ka.toml");
+    INFO((c.warnings.empty() ? std::string() : c.warnings[0]));
+    CHECK(c.warnings.empty());
+    CHECK(c.swept() == std::vector<std::string>{"a", "k", "seed"});
+    CHECK(c.run_count() == 3 * 5 * 8);
+    // the members of a cell differ in their seed only: the last axis varies fastest
+    for (std::size_t i = 1; i < 8; ++i) {
+        CHECK(c.run_spec(i).seed == i);
+        CHECK(c.run_spec(i).car.k == c.run_spec(0).car.k);
+    }
+}
