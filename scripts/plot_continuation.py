@@ -56,6 +56,12 @@ def title(comments, parameter, units):
     return (head + ": " if head else "") + ramp + ("" if "one-way" in flag else ", and back")
 
 
+def read_table(path):
+    comments, header, body = read_tsv(path, "plot_continuation", lambda h: h[2:4] == ["leg", "time"] and "v_slope" in h,
+                                      "a table of snakesweep continuation")
+    return header, body, comments
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("table")

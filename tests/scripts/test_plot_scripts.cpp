@@ -345,3 +345,66 @@ TEST_CASE("the phase diagram's axes say their units, what they are, and when the
     CHECK_THAT(r.out, Catch::Contains("k [N]: spring constant k (uneven values, cells not to scale)\n"));
     CHECK_THAT(r.out, Catch::Contains("\na\n"));  // dimensionless: no [1]
 }
+
+TEST_CASE("every figure script writes PNG, SVG or PDF at a paper's column width", "[scripts]") {
+    // PDF by the suffix or by --format; one column at 300 dpi: 3.4 in = 1020 pixels wide.
+    Result r = script("plot_phase_diagram.py", sweep() + " -o " + tmp("fmt.pdf"));
+    INFO(r.text());
+    REQUIRE(r.status == 0);
+    CHECK_THAT(slurp(tmp("fmt.pdf")), Catch::StartsWith("%PDF"));
+    r = script("plot_phase_diagram.py", sweep() + " --format svg -o " + tmp("fmt_noext"));
+    REQUIRE(r.status == 0);
+    CHECK_THAT(slurp(tmp("fmt_noext")), Catch::Contains("<svg"));
+    r = script("plot_phase_diagram.py", sweep() + " --size one-column -o " + tmp("fmt_col.png"));
+    REQUIRE(r.status == 0);
+    const std::string png = slurp(tmp("fmt_col.png"));
+    REQUIRE(png.size() > 24);
+    const auto u = [&](std::size_t i) { return static_cast<unsigned>(static_cast<unsigned char>(png[i])); };
+    const unsigned width = (u(16) << 24) | (u(17) << 16) | (u(18) << 8) | u(19);  // the IHDR chunk
+    CHECK(width == 1020);
+    // a name that says another format than --format, or a format no script writes: refused
+    r = script("plot_phase_diagram.py", sweep() + " --format pdf -o " + tmp("fmt_bad.png"));
+    CHECK(r.status == 2);
+    CHECK_THAT(r.text(), Catch::Contains("the name says png, --format says pdf"));
+    CHECK(script("plot_phase_diagram.py", sweep() + " -o " + tmp("fmt_bad.jpg")).status == 2);
+    // the same options on the other scripts
+    CHECK(script("plot_run.py", sweep() + " --run 000003 --last 3 --size two-column -o " + tmp("fmt_run.pdf")).status == 0);
+    CHECK_THAT(slurp(tmp("fmt_run.pdf")), Catch::StartsWith("%PDF"));
+    CHECK(script("plot_series.py", sweep() + " --run 000003 --format svg -o " + tmp("fmt_series.svg")).status == 0);
+    CHECK(script("plot_trace.py", sweep() + " --run 000003 --size one-column -o " + tmp("fmt_trace.png")).status == 0);
+}
+
+TEST_CASE("a continuation's figure is titled by its ramp with units in the legend", "[scripts]") {
+    const std::string t = tmp("fmt_cont.tsv"), svg = tmp("fmt_cont.svg");
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " continuation --cars 1 --a 1 --parameter slope --from 0 --to 0.02 "
+                  "--step 0.01 --warmup 4 --settle 2 --window 1 --record 0 --vary k=0.5,2 -o " + t).status == 0);
+    CHECK_THAT(slurp(t), Catch::Contains("\n# units: k N, slope 1, time s, mean_abs_omega rad/s, v_slope m/s, speed m/s\n"));
+    const Result r = script("plot_continuation.py", t + " -o " + svg);
+    INFO(r.text());
+    REQUIRE(r.status == 0);
+    const std::string picture = slurp(svg);
+    CHECK_THAT(picture, Catch::Contains("1 cars, a = 1: slope from 0 to 0.02 in steps of 0.01, 2 s each, and back"));
+    CHECK_THAT(picture, Catch::Contains("k = 0.5 N, out"));
+    CHECK_THAT(picture, Catch::Contains("velocity up the slope [m/s]"));
+}
+
+TEST_CASE("an ensemble's diagram draws the majority with its share, or the shares as bands", "[scripts]") {
+    const std::string cfg = tmp("fmt_ens.toml"), h5 = tmp("fmt_ens.h5");
+    std::ofstream(cfg) << "name = \"ens\"\n[fixed]\ncars = 1\nduration = 2\ntransient = 1\n[vary]\n"
+                          "a = [1, 1.5]\nk = [0.2, 2]\nseed = [0, 1, 2]\n";
+    std::remove(h5.c_str());
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + h5 + " -q").status == 0);
+    Result r = script("plot_phase_diagram.py", h5 + " --format svg -o " + tmp("fmt_ens.svg"));
+    INFO(r.text());
+    REQUIRE(r.status == 0);
+    std::string picture = slurp(tmp("fmt_ens.svg"));
+    CHECK_THAT(picture, Catch::Contains("majority label"));
+    CHECK_THAT(picture, Catch::Contains("3 runs per cell (seeds)"));
+    CHECK_THAT(picture, Catch::Contains("k [N]"));  // seed is no axis: k and a are
+    r = script("plot_phase_diagram.py", h5 + " --ensemble --format svg -o " + tmp("fmt_ens2.svg"));
+    REQUIRE(r.status == 0);
+    CHECK_THAT(slurp(tmp("fmt_ens2.svg")), Catch::Contains("label shares"));
+    r = script("plot_phase_diagram.py", sweep() + " --ensemble -o " + tmp("fmt_ens3.png"));
+    CHECK(r.status == 2);
+    CHECK_THAT(r.text(), Catch::Contains("--ensemble: every cell"));
+}
