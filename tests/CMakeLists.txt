@@ -126,3 +126,14 @@ set_tests_properties(test_output_hostile_h5 PROPERTIES LABELS default TIMEOUT 90
 # (tests/sweeps/cli/thin_cli.py; docs/architecture.md).
 add_test(NAME test_sweeps_thin_cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/cli/thin_cli.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_sweeps_thin_cli PROPERTIES LABELS default)
+
+# Every command line in the code blocks of README.md and docs/*.md runs (durations cut), and
+# the checker fails on a page whose example does not (tests/docs/docs_commands.py).
+add_test(NAME test_docs_commands
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(test_docs_commands PROPERTIES LABELS default TIMEOUT 900 DEPENDS snakesweep)
+add_test(NAME test_docs_commands_fail_on_a_broken_page
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/docs/broken_page.md)
+set_tests_properties(test_docs_commands_fail_on_a_broken_page PROPERTIES LABELS default
+                     PASS_REGULAR_EXPRESSION "1 commands run, 1 failed")

@@ -1,25 +1,47 @@
-// snakesweep keys [--markdown]: every parameter with units, default and allowed range,
-// as accepted by `simulate` flags and by sweep configs ([fixed], [vary], [[zip]]); the
-// per-car lists; the fields of [[walls]] and [[boxes]]. All from engine/parameters.hpp.
+// snakesweep keys [--markdown] [--only k,a,...]: every parameter with units, default and
+// allowed range, as accepted by `simulate` flags and by sweep configs ([fixed], [vary],
+// [[zip]]); the per-car lists; the fields of [[walls]] and [[boxes]]. All from
+// engine/parameters.hpp. --only: those parameters' rows only (the README's table).
 #include "engine/parameters.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/config/config.hpp"
 
+#include "engine/base/suggest.hpp"
+
+#include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 
 namespace snake {
 
 CommandRunner add_keys_command(CLI::App& app) {
     auto markdown = std::make_shared<bool>(false);
+    auto only = std::make_shared<std::string>();
     CLI::App* cmd = app.add_subcommand("keys", "list every parameter: units, default, allowed range");
-    cmd->footer("Example: snakesweep keys | grep contact");
+    cmd->footer("Example: snakesweep keys | grep contact\n"
+                "         snakesweep keys --only k,a --markdown");
     cmd->add_flag("--markdown", *markdown, "as a Markdown table");
-    return [markdown]() -> int {
+    cmd->add_option("--only", *only, "these parameters only, in this order (comma-separated)")->type_name("K1,K2");
+    return [markdown, only]() -> int {
         const SimSpec d;
         const bool md = *markdown;
+        std::vector<const ParamInfo*> shown;
+        if (only->empty()) {
+            for (const ParamInfo& p : parameter_table()) shown.push_back(&p);
+        } else {
+            std::vector<std::string> names;
+            for (const ParamInfo& p : parameter_table()) names.push_back(p.name);
+            std::stringstream list(*only);
+            for (std::string name; std::getline(list, name, ',');) {
+                const ParamInfo* p = find_parameter(name);
+                if (p == nullptr) bad_input("--only: no parameter '" + name + "'; " + did_you_mean(name, names) + "see snakesweep keys");
+                shown.push_back(p);
+            }
+        }
         if (md) std::printf("| key | units | default | allowed | meaning |\n|---|---|---|---|---|\n");
-        for (const ParamInfo& p : parameter_table()) {
+        for (const ParamInfo* pp : shown) {
+            const ParamInfo& p = *pp;
             char def[64], range[96];
             if (p.kind == ParamInfo::Kind::flag) {
                 std::snprintf(def, sizeof def, "%s", p.get(d) != 0 ? "true" : "false");
@@ -35,6 +57,7 @@ CommandRunner add_keys_command(CLI::App& app) {
             else
                 std::printf("%-18s %-10s %-10s %-28s %s\n", p.name, *p.units ? p.units : "-", def, range, help.c_str());
         }
+        if (!only->empty()) return 0;
         std::printf(md ? "\nPer-car lists in [fixed] (one value per car, head first; a field is given per car or for "
                          "every car, never both, and is never swept):\n\n| key | units | meaning |\n|---|---|---|\n"
                        : "\nper-car lists ([fixed], one value per car):\n");

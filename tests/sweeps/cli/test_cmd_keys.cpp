@@ -37,3 +37,20 @@ TEST_CASE("every sub-command's --help has an example line", "[cli]") {
         CHECK_THAT(text, Catch::Contains("Usage:") || Catch::Contains("Usage"));
     }
 }
+
+TEST_CASE("the README's table of the main parameters is the one the program prints", "[cli][docs]") {
+    // The README and docs/config.md describe a parameter in the program's words only, and
+    // no page gives k or a the other's meaning (k is the rod's spring constant, a the gain).
+    const std::string out = snake_test::tmp("keys_main.md");
+    const std::string command = std::string(SNAKESWEEP_BIN) + " keys --only cars,k,a,slope,tau,duration,transient,dt,seed --markdown";
+    REQUIRE(std::system((command + " > " + out).c_str()) == 0);
+    const std::string table = slurp(out);
+    CHECK_THAT(table, Catch::Contains("| `k` | N | 2 |"));
+    const std::string readme = slurp(std::string(SNAKESWEEP_SOURCE_DIR) + "/README.md");
+    INFO("regenerate with: " + command);
+    CHECK_THAT(readme, Catch::Contains(table));
+    // --only refuses a name that is no parameter, with the closest one
+    const int raw = std::system((std::string(SNAKESWEEP_BIN) + " keys --only kk > " + out + " 2>&1").c_str());
+    CHECK(WEXITSTATUS(raw) == 2);
+    CHECK_THAT(slurp(out), Catch::Contains("--only: no parameter 'kk'; did you mean 'k'?"));
+}
