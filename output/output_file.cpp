@@ -74,7 +74,9 @@ void write_fully(int fd, const char* bytes, std::size_t n, const std::string& wh
 
 std::string output_problem(const std::string& output, const std::vector<std::string>& inputs, OutputKind kind) {
     if (output.empty()) return "-o: an empty name; give a file name";
-    if (output == "-") return "-o -: writing to standard output is not supported; give a file name";
+    if (output == "-")
+        return "'-' (standard output) is no output this command writes to (only export -o - does: the same as no -o); "
+               "give a file name";
     const auto [dir, name] = split(output);
     if (kind == OutputKind::file && (name.empty() || name == "." || name == ".."))
         return "-o " + output + " is a directory (the name ends in /); give a file name";

@@ -30,10 +30,11 @@ CommandRunner add_export_command(CLI::App& app) {
     cmd->add_flag("--json", args->json, "JSON: an array with one object per run");
     cmd->add_flag("--ensembles", args->ensembles,
                   "one row per cell of an ensemble (seed swept): counts, shares with Wilson 95 % intervals, means +- standard errors");
-    cmd->add_option("-o,--output", args->output, "write to FILE instead of standard output")->type_name("FILE");
+    cmd->add_option("-o,--output", args->output, "write to FILE instead of standard output ('-': standard output)")
+        ->type_name("FILE");
     return [args]() -> int {
         std::unique_ptr<out::OutputFile> file;  // checked (not an input, a file to write) before reading
-        if (!args->output.empty()) file = std::make_unique<out::OutputFile>(args->output, std::vector{args->input});
+        if (!args->output.empty() && args->output != "-") file = std::make_unique<out::OutputFile>(args->output, std::vector{args->input});
         const out::H5File f = open_sweep_file(args->input, false);
         auto cols = f.summary_columns();
         auto rows = f.read_summary();

@@ -211,3 +211,19 @@ TEST_CASE("a full standard output is status 1 and a closed pipe ends quietly", "
     const Result pipe = shell("{ " + std::string(SNAKESWEEP_BIN) + " info " + h5 + " --config | head -c 1 > /dev/null; }");
     CHECK(pipe.err.empty());
 }
+
+TEST_CASE("'-' is standard output for export and refused, with one message, everywhere else", "[outputs]") {
+    const Result to_stdout = snakesweep("export " + sweep() + " -o -");
+    INFO(to_stdout.err);
+    REQUIRE(to_stdout.status == 0);
+    CHECK(to_stdout.out == snakesweep("export " + sweep()).out);
+    CHECK_FALSE(fs::exists("-"));
+    const std::vector<std::string> refused = {"simulate --duration 1 -o -", "merge " + sweep() + " -o -", "kc --cars 1 -o -",
+                                              "wheel portrait --a 1.5 --k 2 -o -", "report " + sweep() + " -o -"};
+    for (const std::string& args : refused) {
+        const Result r = snakesweep(args);
+        INFO(args << ": " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains("'-' (standard output) is no output this command writes to"));
+    }
+}
