@@ -94,7 +94,7 @@ def kc_of_grade(per_k, grades):
 
 def climb_title(comments):
     """'5 cars, a = 1: up grades of 0 to 6 %, 60 s each' from the continuation's command line."""
-    runs = [c[len("from: "):] for c in comments if c.startswith("from: snakesweep continuation")]
+    runs = [c.replace("from: ", "", 1) for c in comments if c.replace("from: ", "", 1).startswith("snakesweep continuation")]
     if not runs:
         return "climbing by k and grade"
     f = command_flags(runs[0])
