@@ -41,11 +41,14 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 # OpenMPI is optional: without it `snakesweep run` uses the cores of one machine.
 find_package(MPI COMPONENTS CXX)
 
+# The libraries go into the Python module (a shared object) too: position-independent code.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 add_subdirectory(engine)
 add_subdirectory(output)
 add_subdirectory(classify)
 add_subdirectory(sweeps)
 add_subdirectory(bench)
+add_subdirectory(python)
 
 if(SNAKESWEEP_FUZZ)
   add_subdirectory(fuzz)

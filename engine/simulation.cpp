@@ -322,7 +322,7 @@ struct Simulation::Impl {
         return std::atan2(m[1][0], m[0][0]);
     }
 
-    RunRecord run();
+    RunRecord run(const std::function<bool()>& stop);
 };
 
 SimulationState Simulation::Impl::save() const {
@@ -395,7 +395,7 @@ void Simulation::Impl::restore(const SimulationState& st) {
     start_pos = vec(st.start_com);
 }
 
-RunRecord Simulation::Impl::run() {
+RunRecord Simulation::Impl::run(const std::function<bool()>& stop) {
     const auto wall0 = std::chrono::steady_clock::now();
     const double bullet0 = bullet_seconds;
     const NumericsSpec& n = spec.numerics;
@@ -417,7 +417,10 @@ RunRecord Simulation::Impl::run() {
     bool healthy = step_count % every != 0 || sample();
     while (healthy && step_count < last) {
         step();
-        if (step_count % every == 0 || step_count == last) healthy = sample();
+        if (step_count % every == 0 || step_count == last) {
+            healthy = sample();
+            if (stop && stop()) throw RunStopped("stopped at t = " + std::to_string(time()) + " s");
+        }
     }
     RunRecord r = rec.finish();
     r.status = status;
@@ -447,7 +450,7 @@ void Simulation::advance(double seconds) {
     for (long long i = 0; i < n && impl_->status == RunStatus::ok; ++i) impl_->step();
     impl_->check_health();
 }
-RunRecord Simulation::run() { return impl_->run(); }
+RunRecord Simulation::run(const std::function<bool()>& stop) { return impl_->run(stop); }
 void Simulation::set_drive(double k, double a) { impl_->apply({Change::drive, impl_->step_count, -1, k, a}); }
 void Simulation::set_slope(double grade) {
     if (!(grade >= -1 && grade <= 1)) throw InvalidSpec("slope: must be >= -1 and <= 1");

@@ -20,6 +20,7 @@
 #include "engine/run_record.hpp"
 #include "engine/simulation_state.hpp"
 
+#include <functional>
 #include <memory>
 #include <stdexcept>
 
@@ -28,6 +29,13 @@ namespace snake {
 class InvalidSpec : public std::invalid_argument {
 public:
     using std::invalid_argument::invalid_argument;
+};
+
+/// A run stopped by its caller (Simulation::run's `stop`), at a step boundary: the
+/// simulation stays valid and can go on.
+class RunStopped : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
 };
 
 struct WheelObservation {
@@ -50,8 +58,10 @@ public:
     /// Steps until time() has advanced by `seconds` (rounded to whole steps) or divergence.
     void advance(double seconds);
     /// Runs from now to spec.numerics.duration, recording at the record rate, and
-    /// returns the record with statistics over t >= spec.numerics.transient.
-    RunRecord run();
+    /// returns the record with statistics over t >= spec.numerics.transient. `stop`, if
+    /// given, is asked at every recorded sample; true throws RunStopped (a caller's
+    /// interrupt: Ctrl-C in Python). It does not change the record otherwise.
+    RunRecord run(const std::function<bool()>& stop = {});
 
     /// Changes of a running simulation, for adiabatic continuation and twin runs. Each is
     /// logged with its step, so that replay_clone() replays it.

@@ -257,7 +257,7 @@ void H5File::write_run(const RunData& run) {
     for (const auto& [k, v] : run.attrs) write_attr(g, k, v);
     write_attr(g, "data_hash", stored_data_hash(run.arrays));
     for (const Array& a : run.arrays) {
-        const int rank = a.cols == 1 && a.column_names.empty() ? 1 : 2;  // a 2-D array may have 0 columns
+        const int rank = a.rank();  // a 2-D array may have 0 columns
         hsize_t dims[2] = {a.rows, a.cols};
         Hid space(H5Screate_simple(rank, dims, nullptr), H5Sclose, "create dataspace");
         Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create property list");

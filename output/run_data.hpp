@@ -27,6 +27,8 @@ struct Array {
     /// The dataset's chunks as stored (shuffled, deflated: output/chunk_pack.hpp), made by the
     /// run's thread so that the writer only places them; empty: the writer compresses `data`.
     std::vector<std::vector<unsigned char>> packed = {};
+    /// 1 for a series (one column, no column names: a 1-D dataset), else 2.
+    int rank() const { return cols == 1 && column_names.empty() ? 1 : 2; }
 };
 
 struct RunData {

@@ -137,3 +137,20 @@ add_test(NAME test_docs_commands_fail_on_a_broken_page
                  ${CMAKE_CURRENT_SOURCE_DIR}/docs/broken_page.md)
 set_tests_properties(test_docs_commands_fail_on_a_broken_page PROPERTIES LABELS default
                      PASS_REGULAR_EXPRESSION "1 commands run, 1 failed")
+
+# The Python module (python/, docs/python.md "Run from Python"), where the set-up built it:
+# unittest files mirroring python/, with the module on PYTHONPATH; and the walk-through of
+# docs/python.md as python/examples/quickstart.py.
+if(TARGET _snakesweep)
+  foreach(part simulate simulation series sweep)
+    add_test(NAME test_python_${part}
+             COMMAND /usr/bin/python3 -m unittest -v test_${part}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(test_python_${part} PROPERTIES LABELS default TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;SNAKESWEEP_BIN=$<TARGET_FILE:snakesweep>;SNAKESWEEP_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}/tmp;SNAKESWEEP_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+  add_test(NAME test_python_quickstart
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/python/examples/quickstart.py --out ${CMAKE_CURRENT_BINARY_DIR}/tmp/quickstart)
+  set_tests_properties(test_python_quickstart PROPERTIES LABELS default TIMEOUT 600
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

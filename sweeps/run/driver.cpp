@@ -89,7 +89,7 @@ SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
 
     const int threads = thread_count(o.threads);
     Queue queue(static_cast<std::size_t>(2 * threads));
-    Progress progress(res.planned, res.skipped, o.progress);
+    Progress progress(res.planned, res.skipped, o.progress, o.on_run);
     std::string writer_error;
     std::atomic<bool> writer_failed{false};
     double writer_cpu = 0;  // s, the writer thread's (read after the join)

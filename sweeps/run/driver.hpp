@@ -15,6 +15,7 @@
 #pragma once
 
 #include "sweeps/config/config.hpp"
+#include "sweeps/run/progress.hpp"
 #include "sweeps/file/sweep_file.hpp"
 
 #include <cstdint>
@@ -36,6 +37,9 @@ struct SweepOptions {
     std::vector<std::size_t> only;
     /// false: the file is not marked complete at the end (more levels follow).
     bool final_pass = true;
+    /// Called after every finished run (on the writer's thread): progress for a caller such
+    /// as the Python module, besides the line on stderr.
+    ProgressCallback on_run;
 };
 
 struct SweepResult {

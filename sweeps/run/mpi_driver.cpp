@@ -36,7 +36,7 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
     const auto t0 = std::chrono::steady_clock::now();
     const std::vector<std::size_t> pending = writer.pending();
     SweepResult& res = writer.result();
-    Progress progress(res.planned, res.skipped, o.progress);
+    Progress progress(res.planned, res.skipped, o.progress, o.on_run);
     InterruptGuard interrupts;
     std::size_t next = 0;
     int running = size - 1;

@@ -1,5 +1,7 @@
 #include "sweeps/run/progress.hpp"
 
+#include <utility>
+
 #include <string>
 #include <unistd.h>
 
@@ -18,8 +20,8 @@ std::string clock_text(double s) {
 }
 }  // namespace
 
-Progress::Progress(std::size_t total, std::size_t already_done, bool enabled)
-    : total_(total), base_(already_done), enabled_(enabled), tty_(::isatty(2) != 0),
+Progress::Progress(std::size_t total, std::size_t already_done, bool enabled, ProgressCallback callback)
+    : total_(total), base_(already_done), enabled_(enabled), tty_(::isatty(2) != 0), callback_(std::move(callback)),
       start_(std::chrono::steady_clock::now()), last_(start_) {
     print(true);
 }
@@ -28,6 +30,7 @@ void Progress::tick(bool failed) {
     ++done_;
     if (failed) ++failed_;
     print(false);
+    if (callback_) callback_(base_ + done_, total_, failed);
 }
 
 void Progress::print(bool force) {

@@ -7,12 +7,17 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdio>
+#include <functional>
 
 namespace snake {
 
+/// Called after every finished run: runs done (those of a resumed file included), of how
+/// many, and whether this one failed. On the writer's thread.
+using ProgressCallback = std::function<void(std::size_t done, std::size_t total, bool failed)>;
+
 class Progress {
 public:
-    Progress(std::size_t total, std::size_t already_done, bool enabled);
+    Progress(std::size_t total, std::size_t already_done, bool enabled, ProgressCallback callback = {});
     /// One more run finished (failed: diverged or error).
     void tick(bool failed);
     /// Final line.
@@ -22,6 +27,7 @@ private:
     void print(bool force);
     std::size_t total_, base_, done_ = 0, failed_ = 0;
     bool enabled_, tty_;
+    ProgressCallback callback_;
     std::chrono::steady_clock::time_point start_, last_;
 };
 

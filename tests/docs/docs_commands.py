@@ -90,7 +90,12 @@ def commands(block):
 
 
 def is_command(line):
-    first = line.split()[0]
+    words = line.split()
+    while words and re.match(r"^[A-Z_]+=\S*$", words[0]):  # VAR=value before the command
+        words = words[1:]
+    if not words:
+        return False
+    first = words[0]
     if re.match(r"^(build/sweeps/)?snakesweep \S+: ", line):  # a message shown, not a command
         return False
     return first in EXECUTABLES or first.endswith((".py", ".sh"))
@@ -102,6 +107,9 @@ def prepared(line, binary):
         if line.startswith(start):
             line = instead
     words = shlex.split(line)
+    env = []
+    while re.match(r"^[A-Z_]+=\S*$", words[0]):
+        env.append(words.pop(0))
     if words[0] in ("snakesweep", "build/sweeps/snakesweep"):
         words[0] = binary
         sub = words[1] if len(words) > 1 else ""
@@ -113,7 +121,7 @@ def prepared(line, binary):
     for n in range(len(words) - 1):
         if words[n] in SHORTEN:
             words[n + 1] = SHORTEN[words[n]]
-    return words
+    return env + words
 
 
 def run_page(page, source, build):
@@ -126,8 +134,11 @@ def run_page(page, source, build):
             with open(f) as src, open(os.path.join(work, "sweeps", "examples", os.path.basename(f)), "w") as dst:
                 dst.write(shorten_config(src.read()))
         os.symlink(os.path.join(source, "scripts"), os.path.join(work, "scripts"))
+        os.symlink(os.path.join(source, "python"), os.path.join(work, "python"))
         os.makedirs(os.path.join(work, "build", "sweeps"))
         os.symlink(binary, os.path.join(work, "build", "sweeps", "snakesweep"))
+        if os.path.isdir(os.path.join(build, "python")):  # the Python module, where it was built
+            os.symlink(os.path.join(build, "python"), os.path.join(work, "build", "python"))
         for d in ("out", "docs/validation/continuation", "docs/figures", "docs/readme"):
             os.makedirs(os.path.join(work, d), exist_ok=True)
         for block in blocks(page):

@@ -1,0 +1,95 @@
+// _run(...): a sweep as `snakesweep run` makes it (sweeps/run/run_config.hpp: the same file,
+// resumable, labelled); _keys(): the parameter table (engine/parameters.hpp).
+#include "python/bindings.hpp"
+
+#include "engine/parameters.hpp"
+#include "engine/simulation.hpp"
+#include "output/output_file.hpp"
+#include "sweeps/config/config_toml.hpp"
+#include "sweeps/run/run_config.hpp"
+
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+namespace snake::py {
+
+namespace {
+
+pyb::dict run_sweep_config(const std::string& text, const std::string& path, const std::string& output, int threads,
+                           bool resume, bool force, const std::string& preset, const pyb::object& progress,
+                           bool classify, const pyb::object& warn) {
+    if (resume && force) throw pyb::value_error("resume and force exclude each other");
+    const SweepConfig config = path.empty() ? parse_config(text, "snakesweep", preset) : load_config(path, preset);
+    if (config.has_continuation)
+        throw pyb::value_error("the config has a [continuation]: run it with snakesweep continuation");
+    pyb::list warnings;
+    for (const std::string& w : config.warnings) {  // said before the sweep runs, as the command line does
+        warnings.append(w);
+        if (!warn.is_none()) warn(w);
+    }
+    SweepOptions o;
+    o.output = output;
+    o.threads = threads;
+    o.resume = resume;
+    o.force = force;
+    o.progress = false;
+    out::check_output(output, path.empty() ? std::vector<std::string>{} : std::vector<std::string>{path});
+    if (!progress.is_none())
+        o.on_run = [progress](std::size_t done, std::size_t total, bool failed) {
+            pyb::gil_scoped_acquire held;
+            try {
+                progress(done, total, failed);
+            } catch (pyb::error_already_set& e) {  // a failing callback must not end the sweep
+                e.discard_as_unraisable("snakesweep.run progress callback");
+            }
+        };
+    ConfigRun r;
+    {
+        pyb::gil_scoped_release free;
+        Interrupts guard;
+        r = run_config(config, o, classify);
+    }
+    if (r.sweep.interrupted || Interrupts::requested())
+        throw RunStopped("interrupted: " + std::to_string(r.sweep.done + r.sweep.skipped) + " runs kept in " + output +
+                         "; resume=True continues");
+    pyb::dict d;
+    d["output"] = output;
+    d["planned"] = r.sweep.planned;
+    d["done"] = r.sweep.done;
+    d["skipped"] = r.sweep.skipped;
+    d["failed"] = r.sweep.failed;
+    d["wall_seconds"] = r.sweep.wall_seconds;
+    d["labelled"] = r.labelled;
+    d["warnings"] = warnings;
+    return d;
+}
+
+pyb::list keys() {
+    const SimSpec d;
+    pyb::list out;
+    for (const ParamInfo& p : parameter_table()) {
+        pyb::dict k;
+        k["name"] = p.name;
+        k["units"] = p.units;
+        k["default"] = p.get(d);
+        k["kind"] = p.kind == ParamInfo::Kind::flag ? "flag" : p.kind == ParamInfo::Kind::integer ? "integer" : "real";
+        k["low"] = p.lo;
+        k["high"] = p.hi;
+        k["low_open"] = p.lo_open;
+        k["description"] = p.help;
+        k["car_field"] = p.car_field != nullptr;
+        out.append(k);
+    }
+    return out;
+}
+
+}  // namespace
+
+void bind_sweep(pyb::module_& m) {
+    m.def("_run", &run_sweep_config, pyb::arg("text"), pyb::arg("path"), pyb::arg("output"), pyb::arg("threads"),
+          pyb::arg("resume"), pyb::arg("force"), pyb::arg("preset"), pyb::arg("progress"), pyb::arg("classify"), pyb::arg("warn"));
+    m.def("_keys", &keys, "the parameter table: name, units, default, kind, range, description");
+    m.def("_presets", [] { return preset_names(); }, "the presets' names");
+}
+
+}  // namespace snake::py

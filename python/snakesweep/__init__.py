@@ -1,0 +1,289 @@
+"""snakesweep from Python: the engine, the sweeps and the classifier of the C++ program, in a
+notebook (docs/python.md, "Run from Python").
+
+    import snakesweep
+    r = snakesweep.simulate(cars=5, k=2, a=1, duration=60)     # one run: r.t, r.omega, r.attrs, r.hash
+    sim = snakesweep.Simulation(cars=5, k=2)                    # a running one: advance, save_state, set_drive
+    snakesweep.series(x, dt=0.01)                               # is my series chaotic? (as `series --json`)
+    snakesweep.run("sweeps/examples/demo.toml", "demo.h5")      # a sweep (as `snakesweep run`)
+    snakesweep.keys()                                           # every parameter: units, default, range
+
+Every parameter is a keyword with the config's name, units and range (`snakesweep keys`):
+per-car lists as car_<field>=[...], walls, boxes and ramps as lists of dicts of their fields,
+preset="reference". Bad input raises ValueError with the config reader's message; Ctrl-C
+stops a long call (KeyboardInterrupt; a sweep keeps its finished runs). Long calls release
+the GIL: simulations in several Python threads run at once.
+"""
+import json as _json
+import os as _os
+import warnings as _warnings
+
+from . import _snakesweep
+from ._toml import config_text as _config_text
+from ._toml import simulation_text as _simulation_text
+
+__all__ = ["simulate", "Simulation", "SimulationState", "Record", "series", "run", "keys"]
+
+SimulationState = _snakesweep.SimulationState
+
+
+def keys():
+    """The parameter table: one dict per parameter (name, units, default, kind, low, high,
+    low_open, description, car_field), as `snakesweep keys` prints it."""
+    return _snakesweep._keys()
+
+
+def _with_default_transient(params):
+    """The defaults of `snakesweep simulate`: the transient is 2/3 of the duration unless given."""
+    params = dict(params)
+    if "transient" not in params:
+        duration = params.get("duration", next(k["default"] for k in keys() if k["name"] == "duration"))
+        try:
+            params["transient"] = _snakesweep._default_transient(float(duration))
+        except (TypeError, ValueError):
+            pass  # the reader names the bad duration
+    return params
+
+
+def _spec_text(params):
+    try:
+        return _simulation_text(_with_default_transient(params))
+    except TypeError as e:
+        raise ValueError(str(e)) from None
+
+
+class Record:
+    """One run's record, as `snakesweep simulate` writes it to /runs/000000 of its file.
+
+    arrays: every recorded dataset as a numpy array (t, omega, phi, x, joint_yaw, pose, ...):
+            the file's names, shapes and types (float32 where the file stores float32);
+            each is also an attribute (record.omega).
+    units, descriptions, columns: per array its units, what it holds and its column names.
+    attrs:  the run's attributes (every parameter, status, record_hash, ...).
+    summary: the run's row of /summary (parameters, status, mean_omega, mean_speed, ...).
+    hash:   the record hash the file stores (attrs["record_hash"]).
+    """
+
+    def __init__(self, d):
+        self.arrays = d["arrays"]
+        self.units = d["units"]
+        self.descriptions = d["descriptions"]
+        self.columns = d["columns"]
+        self.attrs = d["attrs"]
+        self.summary = d["summary"]
+
+    @property
+    def hash(self):
+        return self.attrs.get("record_hash", "")
+
+    @property
+    def status(self):
+        return self.attrs.get("status", "")
+
+    def __getattr__(self, name):
+        arrays = self.__dict__.get("arrays", {})
+        if name in arrays:
+            return arrays[name]
+        raise AttributeError(f"Record has no array or attribute '{name}' (arrays: {', '.join(arrays)})")
+
+    def __dir__(self):
+        return list(super().__dir__()) + list(self.arrays)
+
+    def __repr__(self):
+        t = self.arrays.get("t")
+        span = f", t = {t[0]:g}..{t[-1]:g} s" if t is not None and len(t) else ""
+        return f"<Record {self.status}{span}, {len(self.arrays)} arrays, hash {self.hash}>"
+
+
+def simulate(**params):
+    """One simulation, as `snakesweep simulate` runs it: the same defaults (the transient 2/3
+    of the duration), the same checks, the same record (bit for bit: Record.hash equals the
+    file's record_hash). Returns a Record.
+
+{keys}"""
+    return Record(_snakesweep._simulate(_spec_text(params)))
+
+
+class Simulation:
+    """A running simulation for interactive experiments: quench k, kick a wheel, go on.
+
+    step(n), advance(seconds), time, steps, dt, status, message; save_state() and
+    restore_state(state) (exact: the continuation is bit for bit the saved one's);
+    set_drive(k=, a=) (every wheel's rod constant k [N] and the neuron gain a),
+    set_slope(grade), perturb_wheel(wheel, dx=0, dphi=0); observe(): the current phi, omega,
+    x and torque of every wheel and the centre of mass as numpy arrays; clone().
+
+{keys}"""
+
+    def __init__(self, **params):
+        self._sim = _snakesweep._Simulation(_spec_text(params))
+
+    def step(self, n=1):
+        """n physics steps (Ctrl-C stops at a step boundary: KeyboardInterrupt)."""
+        self._sim.step(int(n))
+
+    def advance(self, seconds):
+        """Steps for `seconds` of simulated time (rounded to whole steps)."""
+        self._sim.advance(float(seconds))
+
+    time = property(lambda self: self._sim.time, doc="simulated time [s]")
+    steps = property(lambda self: self._sim.steps, doc="steps done")
+    dt = property(lambda self: self._sim.dt, doc="the step [s]")
+    status = property(lambda self: self._sim.status, doc="ok, diverged or error")
+    message = property(lambda self: self._sim.message, doc="why it diverged or failed")
+    wheels = property(lambda self: self._sim.wheels, doc="number of wheels (2 per car)")
+    k = property(lambda self: self._sim.k, doc="the drive's rod constant k now [N]")
+    a = property(lambda self: self._sim.a, doc="the neuron gain a now")
+
+    def save_state(self):
+        """Everything the next step depends on (a SimulationState)."""
+        return self._sim.save_state()
+
+    def restore_state(self, state):
+        """Puts a saved state back (a state of a simulation of the same spec)."""
+        self._sim.restore_state(state)
+
+    def set_drive(self, k=None, a=None):
+        """Every wheel's rod constant k [N] and the neuron gain a from now on (None: unchanged)."""
+        self._sim.set_drive(self.k if k is None else float(k), self.a if a is None else float(a))
+
+    def set_slope(self, grade):
+        """The ground's grade g = tan(angle), uphill along +x, from now on."""
+        self._sim.set_slope(float(grade))
+
+    def perturb_wheel(self, wheel, dx=0.0, dphi=0.0):
+        """Shifts wheel `wheel`'s membrane potential by dx and its measured angle by dphi [rad]."""
+        self._sim.perturb_wheel(int(wheel), float(dx), float(dphi))
+
+    def observe(self):
+        """Now: t [s]; phi [rad], omega [rad/s], x, torque [N m] of every wheel (car0_left,
+        car0_right, car1_left, ...); com [m] and com_velocity [m/s] of the train."""
+        return self._sim.observe()
+
+    def clone(self):
+        """An exact copy (its continuation is bit for bit this one's)."""
+        c = Simulation.__new__(Simulation)
+        c._sim = self._sim.clone()
+        return c
+
+    def __repr__(self):
+        return f"<Simulation t = {self.time:g} s, {self.status}, k = {self.k:g} N, a = {self.a:g}>"
+
+
+def series(x, dt, columns=None):
+    """Classifies a time series sampled every dt, exactly as `snakesweep series FILE --json`
+    does on the same numbers: a dict with the same keys and values (label, lyapunov,
+    lyapunov_note, k01, frequencies, noise, surrogates, ...). x: a 1-D array (one series) or
+    a 2-D array (samples x observables: the multivariate path). columns: the name (1-D) or
+    names (2-D) shown in the result (default "x", or "x0", "x1", ...)."""
+    import numpy as np
+
+    a = np.ascontiguousarray(np.asarray(x, dtype=float))
+    if a.ndim == 1:
+        names = [columns if isinstance(columns, str) else (columns[0] if columns else "x")]
+    elif a.ndim == 2:
+        names = list(columns) if columns is not None else [f"x{i}" for i in range(a.shape[1])]
+    else:
+        raise ValueError(f"series: expected a 1-D or 2-D array, got {a.ndim}-D")
+    return _json.loads(_snakesweep._series(a, float(dt), names))
+
+
+def run(config, output, threads=None, resume=False, force=False, preset=None, progress=None, classify=True):
+    """A sweep, as `snakesweep run CONFIG -o OUTPUT` makes it: the same file, resumable
+    (resume=True completes a stopped one), labelled unless classify=False. config: a path to
+    a TOML config or a dict of the same tables ({"fixed": {...}, "vary": {"k": [1, 2]}, ...}).
+    progress(done, total, failed) is called after every run. Ctrl-C stops the sweep cleanly
+    (KeyboardInterrupt; the finished runs stay in the file). Returns a dict: output, planned,
+    done, skipped, failed, wall_seconds, labelled, warnings."""
+    if isinstance(config, (str, _os.PathLike)):
+        text, path = "", _os.fspath(config)
+    else:
+        try:
+            text, path = _config_text(config), ""
+        except TypeError as e:
+            raise ValueError(str(e)) from None
+    return _snakesweep._run(text, path, _os.fspath(output), int(threads or 0), bool(resume), bool(force),
+                            preset or "", progress, bool(classify), lambda w: _warnings.warn(w, stacklevel=3))
+
+
+def _keys_doc():
+    """Every keyword: its units, default, range and meaning, from the parameter table."""
+    lines = ["Keywords (every key of the parameter table; `snakesweep keys`):", ""]
+    for k in keys():
+        units = f" [{k['units']}]" if k["units"] else ""
+        if k["kind"] == "flag":
+            default, allowed = ("True" if k["default"] else "False"), "True or False"
+        else:
+            default = f"{k['default']:g}"
+            allowed = f"{'>' if k['low_open'] else '>='} {k['low']:g}, <= {k['high']:g}" + \
+                (" (whole)" if k["kind"] == "integer" else "")
+        lines.append(f"    {k['name']}{units} = {default}: {k['description']} ({allowed})")
+        if k["car_field"]:
+            lines.append(f"    car_{k['name']}{units}: the same per car, a list head first")
+    lines += ["    walls, boxes, ramps: lists of dicts of their fields (`snakesweep keys`)",
+              "    preset: " + _snakesweep._presets() + " (set before every other key)"]
+    return "\n".join(lines)
+
+
+simulate.__doc__ = simulate.__doc__.replace("{keys}", _keys_doc())
+Simulation.__doc__ = Simulation.__doc__.replace("{keys}", _keys_doc())
+
+
+def _stubs():
+    """The package's type stubs (__init__.pyi), written at build time from the parameter table."""
+    params = []
+    for k in keys():
+        t = "bool" if k["kind"] == "flag" else "int" if k["kind"] == "integer" else "float"
+        params.append(f"{k['name']}: {t} = ...")
+        if k["car_field"]:
+            params.append(f"car_{k['name']}: Sequence[float] = ...")
+    params += ["walls: Sequence[Mapping[str, float]] = ...", "boxes: Sequence[Mapping[str, float]] = ...",
+               "ramps: Sequence[Mapping[str, float]] = ...", "preset: str = ..."]
+    kw = ", ".join(params)
+    return f'''# Written by the build from the parameter table (python/snakesweep/__init__.py, _stubs).
+from typing import Any, Callable, Mapping, Optional, Sequence, Union
+import os
+import numpy as np
+
+class SimulationState:
+    steps: int
+
+class Record:
+    arrays: dict[str, np.ndarray]
+    units: dict[str, str]
+    descriptions: dict[str, str]
+    columns: dict[str, list[str]]
+    attrs: dict[str, Union[float, int, str]]
+    summary: dict[str, Union[float, int, str]]
+    hash: str
+    status: str
+    def __getattr__(self, name: str) -> np.ndarray: ...
+
+def keys() -> list[dict[str, Any]]: ...
+def simulate(*, {kw}) -> Record: ...
+
+class Simulation:
+    def __init__(self, *, {kw}) -> None: ...
+    time: float
+    steps: int
+    dt: float
+    status: str
+    message: str
+    wheels: int
+    k: float
+    a: float
+    def step(self, n: int = 1) -> None: ...
+    def advance(self, seconds: float) -> None: ...
+    def save_state(self) -> SimulationState: ...
+    def restore_state(self, state: SimulationState) -> None: ...
+    def set_drive(self, k: Optional[float] = None, a: Optional[float] = None) -> None: ...
+    def set_slope(self, grade: float) -> None: ...
+    def perturb_wheel(self, wheel: int, dx: float = 0.0, dphi: float = 0.0) -> None: ...
+    def observe(self) -> dict[str, Any]: ...
+    def clone(self) -> "Simulation": ...
+
+def series(x: np.ndarray, dt: float, columns: Union[None, str, Sequence[str]] = None) -> dict[str, Any]: ...
+def run(config: Union[str, os.PathLike, Mapping[str, Any]], output: Union[str, os.PathLike], threads: Optional[int] = None,
+        resume: bool = False, force: bool = False, preset: Optional[str] = None,
+        progress: Optional[Callable[[int, int, bool], None]] = None, classify: bool = True) -> dict[str, Any]: ...
+'''
