@@ -15,6 +15,44 @@
 
 namespace snake {
 
+namespace {
+
+/// The parameters --only names, in its order (all of them without it); an unknown name is bad input.
+std::vector<const ParamInfo*> selected(const std::string& only) {
+    std::vector<const ParamInfo*> shown;
+    if (only.empty()) {
+        for (const ParamInfo& p : parameter_table()) shown.push_back(&p);
+        return shown;
+    }
+    std::vector<std::string> names;
+    for (const ParamInfo& p : parameter_table()) names.push_back(p.name);
+    std::stringstream list(only);
+    for (std::string name; std::getline(list, name, ',');) {
+        const ParamInfo* p = find_parameter(name);
+        if (p == nullptr) bad_input("--only: no parameter '" + name + "'; " + did_you_mean(name, names) + "see snakesweep keys");
+        shown.push_back(p);
+    }
+    return shown;
+}
+
+/// One parameter's row: name, units, default, allowed range, meaning.
+void print_parameter(const ParamInfo& p, const SimSpec& d, bool md) {
+    char def[64], range[96];
+    if (p.kind == ParamInfo::Kind::flag) {
+        std::snprintf(def, sizeof def, "%s", p.get(d) != 0 ? "true" : "false");
+        std::snprintf(range, sizeof range, "true, false");
+    } else {
+        std::snprintf(def, sizeof def, "%g", p.get(d));
+        std::snprintf(range, sizeof range, "%s %g, <= %g%s", p.lo_open ? ">" : ">=", p.lo, p.hi,
+                      p.kind == ParamInfo::Kind::integer ? " (whole)" : "");
+    }
+    const std::string help = std::string(p.help) + (p.affects_record ? "" : " (a limit: changes no healthy run)");
+    if (md) std::printf("| `%s` | %s | %s | %s | %s |\n", p.name, *p.units ? p.units : "-", def, range, help.c_str());
+    else std::printf("%-18s %-10s %-10s %-28s %s\n", p.name, *p.units ? p.units : "-", def, range, help.c_str());
+}
+
+}  // namespace
+
 CommandRunner add_keys_command(CLI::App& app) {
     auto markdown = std::make_shared<bool>(false);
     auto only = std::make_shared<std::string>();
@@ -26,37 +64,9 @@ CommandRunner add_keys_command(CLI::App& app) {
     return [markdown, only]() -> int {
         const SimSpec d;
         const bool md = *markdown;
-        std::vector<const ParamInfo*> shown;
-        if (only->empty()) {
-            for (const ParamInfo& p : parameter_table()) shown.push_back(&p);
-        } else {
-            std::vector<std::string> names;
-            for (const ParamInfo& p : parameter_table()) names.push_back(p.name);
-            std::stringstream list(*only);
-            for (std::string name; std::getline(list, name, ',');) {
-                const ParamInfo* p = find_parameter(name);
-                if (p == nullptr) bad_input("--only: no parameter '" + name + "'; " + did_you_mean(name, names) + "see snakesweep keys");
-                shown.push_back(p);
-            }
-        }
+        const std::vector<const ParamInfo*> shown = selected(*only);
         if (md) std::printf("| key | units | default | allowed | meaning |\n|---|---|---|---|---|\n");
-        for (const ParamInfo* pp : shown) {
-            const ParamInfo& p = *pp;
-            char def[64], range[96];
-            if (p.kind == ParamInfo::Kind::flag) {
-                std::snprintf(def, sizeof def, "%s", p.get(d) != 0 ? "true" : "false");
-                std::snprintf(range, sizeof range, "true, false");
-            } else {
-                std::snprintf(def, sizeof def, "%g", p.get(d));
-                std::snprintf(range, sizeof range, "%s %g, <= %g%s", p.lo_open ? ">" : ">=", p.lo, p.hi,
-                              p.kind == ParamInfo::Kind::integer ? " (whole)" : "");
-            }
-            const std::string help = std::string(p.help) + (p.affects_record ? "" : " (a limit: changes no healthy run)");
-            if (md)
-                std::printf("| `%s` | %s | %s | %s | %s |\n", p.name, *p.units ? p.units : "-", def, range, help.c_str());
-            else
-                std::printf("%-18s %-10s %-10s %-28s %s\n", p.name, *p.units ? p.units : "-", def, range, help.c_str());
-        }
+        for (const ParamInfo* p : shown) print_parameter(*p, d, md);
         if (!only->empty()) return 0;
         std::printf(md ? "\nPer-car lists in [fixed] (one value per car, head first; a field is given per car or for "
                          "every car, never both, and is never swept):\n\n| key | units | meaning |\n|---|---|---|\n"

@@ -30,7 +30,7 @@ TEST_CASE("continuation writes its table there and back and plot_continuation.py
     REQUIRE(r.status == 0);
     const std::string text = slurp(table);
     CHECK_THAT(text, Catch::Contains("\nk\tslope\tleg\ttime\tmean_abs_omega\tv_slope\tspeed\tdiverged\n"));
-    CHECK(std::count(text.begin(), text.end(), '\n') == 3 + 2 * 5);  // 2 comments + header, 5 rows per case
+    CHECK(std::count(text.begin(), text.end(), '\n') == 4 + 2 * 5);  // 3 comments (the units line too) + header, 5 rows per case
     CHECK_THAT(text, Catch::Contains("\n2\t0.04\tout\t") && Catch::Contains("\n2\t0\tback\t60\t"));
     const int raw = std::system(("/usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/scripts/plot_continuation.py " + table +
                                  " -o " + png + " > " + tmp("plot.txt") + " 2>&1").c_str());
