@@ -3,11 +3,15 @@
 
     scripts/plot_wheel.py portrait PORTRAIT.csv -o PICTURE.png     # from `snakesweep wheel portrait`
     scripts/plot_wheel.py diagram DIAGRAM.csv -o PICTURE.png       # from `snakesweep wheel bifurcations -o`
+    scripts/plot_wheel.py curves CURVES.csv -o PICTURE.png         # from `snakesweep wheel curves -o`
 
 Portrait: the (phi, omega) projection: sample trajectories (violet), unstable manifolds of the
 saddles (blue), stable cycles (red), saddles (black) and stable fixpoints (green).
 Diagram: mean omega and the omega range of the cycles against k, stable branches solid,
 unstable dashed; stationary states (omega = 0) stable in green, unstable in grey.
+Curves: the (a, k) plane with every curve, the codimension-two points, each phase region
+shaded and named (as the paper's boxes), and the paper's two routes (a = 0.95 and 1.5) as
+vertical lines.
 PNG or SVG by the output's suffix. Prints the picture's number of distinct colours. Exit
 status 2 for bad input (a file that is not the table of the command named).
 """
@@ -25,7 +29,8 @@ WHO = "plot_wheel"
 # The columns each table must have, and the command that writes it.
 NEEDS = {"portrait": ({"curve", "kind", "phi", "omega"}, "snakesweep wheel portrait -o"),
          "diagram": ({"branch", "kind", "k", "stable", "mean_omega", "omega_min", "omega_max"},
-                     "snakesweep wheel bifurcations -o")}
+                     "snakesweep wheel bifurcations -o"),
+         "curves": ({"kind", "name", "a", "k"}, "snakesweep wheel curves -o")}
 
 
 def read(path, what):
@@ -41,7 +46,7 @@ def read(path, what):
     columns, command = NEEDS[what]
     if not rows or not columns <= set(rows[0].keys()):
         fail(WHO, f"{path} is not a table of `{command}` (it needs the columns {', '.join(sorted(columns))})")
-    number = {"curve", "phi", "omega", "k", "mean_omega", "omega_min", "omega_max"} & columns
+    number = {"curve", "phi", "omega", "k", "mean_omega", "omega_min", "omega_max", "a"} & columns
     for n, r in enumerate(rows, 1):
         try:
             for c in number:
@@ -109,15 +114,79 @@ def diagram(rows, a, title):
     save_figure(fig, a, WHO, dpi=110)
 
 
+CURVE_STYLE = {"HB": ("tab:blue", "-"), "pitchfork": ("0.4", ":"), "het": ("tab:red", "-"), "SHE": ("tab:purple", "-"),
+               "HE": ("tab:red", "-"), "SNC": ("tab:orange", "--")}
+PHASE = {"rest": ("#dddddd", "rest: omega -> 0"), "back-and-forth": ("#c6dbef", "omega != 0, zero mean"),
+         "rotating": ("#fdd0a2", "omega != 0, non-zero mean"), "bistable rest/rotating": ("#e5c494", "rest or rotating")}
+
+
+def curves_plot(rows, a, title):
+    import numpy as np
+
+    curves = defaultdict(list)
+    for r in rows:
+        if r["kind"] == "curve":
+            curves[r["name"]].append((float(r["a"]), float(r["k"])))
+    fig, ax = subplots(a, (7, 5))
+    ax.set_yscale("log")
+    lo = min(p[0] for c in curves.values() for p in c)
+    hi = max(p[0] for c in curves.values() for p in c)
+    ks = [p[1] for n, c in curves.items() if n != "pitchfork" for p in c]
+    kmin, kmax = 0.5 * min(ks), 2 * max(ks)
+
+    def on(name, aa):  # the curve's k at each a (NaN outside it)
+        c = sorted(curves.get(name, []))
+        return np.interp(aa, [p[0] for p in c], [p[1] for p in c], left=np.nan, right=np.nan) if c else np.nan * aa
+
+    below, above = np.linspace(lo, 1, 200), np.linspace(1, hi, 200)
+    het, hb, she, he = on("het", below), on("HB", above), on("SHE", above), on("HE", above)
+    shade = [(below, kmin, het, "rest"), (below, het, kmax, "rotating"), (above, kmin, hb, "rest"),
+             (above, hb, she, "back-and-forth"), (above, she, he, "rest"), (above, he, kmax, "rotating")]
+    for x, y0, y1, phase in shade:
+        y0 = np.broadcast_to(y0, x.shape)
+        y1 = np.broadcast_to(y1, x.shape)
+        ok = np.isfinite(y0) & np.isfinite(y1)
+        ax.fill_between(x[ok], y0[ok], y1[ok], color=PHASE[phase][0], lw=0)
+    if "SNC" in curves:  # between the fold and the connection above it: both stable
+        c = sorted(curves["SNC"])
+        x = np.array([p[0] for p in c])
+        top = np.where(x < 1, on("het", x), on("HE", x))
+        ok = np.isfinite(top)
+        ax.fill_between(x[ok], [p[1] for p, g in zip(c, ok) if g], top[ok], color=PHASE["bistable rest/rotating"][0], lw=0)
+    for name, pts in curves.items():
+        colour, style = CURVE_STYLE.get(name, ("k", "-"))
+        pts = sorted(pts) if name != "pitchfork" else [(1, kmin), (1, kmax)]
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], style, color=colour, lw=1.6, label=name)
+    for r in rows:
+        if r["kind"] == "point":
+            ax.plot(float(r["a"]), float(r["k"]), "ko", ms=5)
+            ax.annotate(r["name"], (float(r["a"]), float(r["k"])), xytext=(5, 5), textcoords="offset points", fontsize="x-small")
+    for route in (0.95, 1.5):
+        if lo <= route <= hi:
+            ax.axvline(route, color="k", lw=0.8, ls="-.")
+            ax.text(route, kmax * 0.8, f" route at a = {route:g}", fontsize="x-small", rotation=90, va="top")
+    from matplotlib.patches import Patch
+
+    handles, labels = ax.get_legend_handles_labels()
+    handles += [Patch(color=c, label=t) for c, t in PHASE.values()]
+    ax.legend(handles=handles, fontsize="x-small", loc="upper left", bbox_to_anchor=(1.01, 1))
+    ax.set_xlim(lo, hi)
+    ax.set_ylim(kmin, kmax)
+    ax.set_xlabel("a (neuron gain)")
+    ax.set_ylabel("k (rod constant, log scale)")
+    ax.set_title(title, fontsize="small")
+    save_figure(fig, a, WHO, dpi=110)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("what", choices=["portrait", "diagram"])
+    p.add_argument("what", choices=["portrait", "diagram", "curves"])
     p.add_argument("file")
     p.add_argument("-o", "--output", required=True)
     add_figure_options(p)
     a = p.parse_args()
     title, rows = read(a.file, a.what)
-    (portrait if a.what == "portrait" else diagram)(rows, a, title)
+    {"portrait": portrait, "diagram": diagram, "curves": curves_plot}[a.what](rows, a, title)
 
 
 if __name__ == "__main__":

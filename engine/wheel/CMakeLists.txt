@@ -7,6 +7,7 @@ add_library(snake_wheel
   bifurcations.cpp
   cycles.cpp
   diagram.cpp
+  curves.cpp
   report.cpp
 )
 target_include_directories(snake_wheel PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,5 @@
-// snakesweep wheel fixpoints|bifurcations|cycles|portrait: the isolated wheel (paper Eq. 3).
+// snakesweep wheel fixpoints|bifurcations|cycles|portrait|curves: the isolated wheel (paper Eq. 3).
+#include "engine/wheel/curves.hpp"
 #include "engine/wheel/diagram.hpp"
 #include "engine/wheel/fixpoints.hpp"
 #include "engine/wheel/report.hpp"
@@ -19,6 +20,9 @@ struct WheelArgs {
     Params p;
     std::string output;
     DiagramOptions d;
+    CurveOptions c;
+    std::string a_range = "0.6:2";
+    bool json = false;
 };
 
 void add_params(CLI::App* c, WheelArgs& a) {
@@ -66,6 +70,24 @@ int cmd_portrait(const WheelArgs& a) {
     return 0;
 }
 
+int cmd_curves(WheelArgs& a) {
+    double from = 0, to = 0;
+    char tail = 0;
+    if (std::sscanf(a.a_range.c_str(), "%lf:%lf%c", &from, &to, &tail) != 2 || !(from > 0) || !(to > from) || to > 100)
+        bad_input("--a: expected FROM:TO with 0 < FROM < TO <= 100, got '" + a.a_range + "'");
+    a.c.a_from = from;
+    a.c.a_to = to;
+    std::unique_ptr<out::OutputFile> file;  // refused (exit 2) before anything is computed
+    if (!a.output.empty()) file = std::make_unique<out::OutputFile>(a.output, std::vector<std::string>{});
+    const CurveSet s = wheel_curves(a.p, a.c);
+    if (file) {
+        file->stream() << to_csv(s);
+        file->commit();
+    }
+    std::printf("%s", (a.json ? to_json(s) : to_text(s)).c_str());
+    return 0;
+}
+
 }  // namespace
 
 CommandRunner add_wheel_command(CLI::App& app) {
@@ -78,6 +100,16 @@ CommandRunner add_wheel_command(CLI::App& app) {
     CLI::App* bf = cmd->add_subcommand("bifurcations", "critical values in k and a bifurcation diagram");
     CLI::App* cy = cmd->add_subcommand("cycles", "stable limit cycles at one k: period, mean omega, Floquet multipliers");
     CLI::App* pt = cmd->add_subcommand("portrait", "trajectories, unstable manifolds and cycles, for the (phi, omega) plane");
+    CLI::App* cv = cmd->add_subcommand("curves", "the (a, k) plane: HB, pitchfork, het, SHE, HE and SNC curves by continuation in a");
+    cv->footer("Example: snakesweep wheel curves --a 0.6:2 --json   (then scripts/plot_wheel.py curves)");
+    cv->add_option("--a", args->a_range, "a range FROM:TO")->capture_default_str()->type_name("FROM:TO");
+    cv->add_option("--k-max", args->c.k_max, "upper end of k searched")->capture_default_str()->check(CLI::PositiveNumber);
+    cv->add_option("--da", args->c.da, "step in a")->capture_default_str()->check(CLI::Range(1e-4, 1.0));
+    cv->add_option("--tau", args->p.tau, "membrane time constant")->capture_default_str()->check(CLI::PositiveNumber);
+    cv->add_option("--I", args->p.I, "moment of inertia I")->capture_default_str()->check(CLI::PositiveNumber);
+    cv->add_option("--f", args->p.f, "friction f")->capture_default_str()->check(CLI::NonNegativeNumber);
+    cv->add_flag("--json", args->json, "one JSON object: curves, points, regions");
+    cv->add_option("-o,--output", args->output, "the curves as CSV (kind, name, a, k, note)")->type_name("FILE.csv");
     fx->footer("Example: snakesweep wheel fixpoints --a 1.5 --k 2");
     bf->footer("Example: snakesweep wheel bifurcations --a 1.5 -o diag.csv");
     cy->footer("Example: snakesweep wheel cycles --a 0.95 --k 15");
@@ -91,7 +123,8 @@ CommandRunner add_wheel_command(CLI::App& app) {
     bf->add_option("-o,--output", args->output, "bifurcation diagram (CSV)")->type_name("FILE.csv");
     pt->add_option("-o,--output", args->output, "portrait (CSV: curve, kind, t, x, phi, omega)")->type_name("FILE.csv");
     for (CLI::App* c : {bf, cy, pt}) c->add_option("--omega0", args->d.omega0, "initial omega of the rotating start")->capture_default_str();
-    return [args, fx, bf, cy, pt]() -> int {
+    return [args, fx, bf, cy, pt, cv]() -> int {
+        if (cv->parsed()) return cmd_curves(*args);
         if (fx->parsed()) return cmd_fixpoints(*args);
         if (bf->parsed()) return cmd_bifurcations(*args);
         if (cy->parsed()) return cmd_cycles(*args);

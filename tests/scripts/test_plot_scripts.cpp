@@ -408,3 +408,19 @@ TEST_CASE("an ensemble's diagram draws the majority with its share, or the share
     CHECK(r.status == 2);
     CHECK_THAT(r.text(), Catch::Contains("--ensemble: every cell"));
 }
+
+TEST_CASE("wheel curves writes the (a, k) curves as JSON and CSV and plot_wheel draws the plane", "[scripts]") {
+    const std::string csv = tmp("wheel_curves.csv");
+    Result r = shell(std::string(SNAKESWEEP_BIN) + " wheel curves --a 1.3:1.7 --da 0.1 --json -o " + csv);
+    INFO(r.text());
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("{\"name\": \"HE\", \"points\": [[1.7, "));
+    CHECK_THAT(r.out, Catch::Contains("\"regions\": [{\"phase\": \"rest\", \"sample\": [1.5, "));
+    CHECK_THAT(r.out, Catch::Contains("[1.6, "));  // a on its grid, no rounding residue
+    CHECK_THAT(slurp(csv), Catch::Contains("\nkind,name,a,k,note\ncurve,HB,1.3,"));
+    r = script("plot_wheel.py", "curves " + csv + " -o " + tmp("wheel_curves.png"));
+    REQUIRE(r.status == 0);
+    CHECK(colours(r) > 30);
+    CHECK(shell(std::string(SNAKESWEEP_BIN) + " wheel curves --a 2:1").status == 2);
+    CHECK(script("plot_wheel.py", "curves " + tmp("wheel_portrait_missing.csv") + " -o " + tmp("x.png")).status == 2);
+}

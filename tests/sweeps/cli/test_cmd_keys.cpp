@@ -26,7 +26,7 @@ TEST_CASE("the key reference in docs/config.md is the one the program prints", "
 
 TEST_CASE("every sub-command's --help has an example line", "[cli]") {
     for (const char* sub : {"simulate", "run", "export", "merge", "keys", "wheel", "wheel fixpoints", "wheel bifurcations",
-                            "wheel cycles", "wheel portrait", "series", "classify", "info", "kc", "continuation", "report"}) {
+                            "wheel cycles", "wheel portrait", "wheel curves", "series", "classify", "info", "kc", "continuation", "report"}) {
         INFO(sub);
         const std::string out = snake_test::tmp("help.txt");
         const int raw = std::system((std::string(SNAKESWEEP_BIN) + " " + sub + " --help > " + out + " 2>&1").c_str());
