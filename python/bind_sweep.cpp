@@ -2,6 +2,7 @@
 // resumable, labelled); _keys(): the parameter table (engine/parameters.hpp).
 #include "python/bindings.hpp"
 
+#include "engine/base/thread_count.hpp"
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 #include "output/output_file.hpp"
@@ -17,7 +18,7 @@ namespace {
 
 pyb::dict run_sweep_config(const std::string& text, const std::string& path, const std::string& output, int threads,
                            bool resume, bool force, const std::string& preset, const pyb::object& progress,
-                           bool classify, const pyb::object& warn) {
+                           bool classify, const pyb::object& warn, int shard_index, int shard_count, bool dry_run) {
     if (resume && force) throw pyb::value_error("resume and force exclude each other");
     const SweepConfig config = path.empty() ? parse_config(text, "snakesweep", preset) : load_config(path, preset);
     if (config.has_continuation)
@@ -33,6 +34,21 @@ pyb::dict run_sweep_config(const std::string& text, const std::string& path, con
     o.resume = resume;
     o.force = force;
     o.progress = false;
+    if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
+        throw pyb::value_error("shard: expected (I, N) with 0 <= I < N, got (" + std::to_string(shard_index) + ", " +
+                               std::to_string(shard_count) + ")");
+    o.shard_index = shard_index;
+    o.shard_count = shard_count;
+    if (dry_run) {  // the runs of this shard and their cost, as `run --dry-run` prints them
+        const SweepPlan plan = plan_sweep(config, o, thread_count(threads));
+        pyb::dict d;
+        d["runs"] = plan.ids;
+        d["simulated_seconds"] = plan.simulated + plan.model_simulated;
+        d["core_seconds"] = plan.core_seconds;
+        d["threads"] = plan.threads;
+        d["warnings"] = warnings;
+        return d;
+    }
     out::check_output(output, path.empty() ? std::vector<std::string>{} : std::vector<std::string>{path});
     if (!progress.is_none())
         o.on_run = [progress](std::size_t done, std::size_t total, bool failed) {
@@ -87,7 +103,8 @@ pyb::list keys() {
 
 void bind_sweep(pyb::module_& m) {
     m.def("_run", &run_sweep_config, pyb::arg("text"), pyb::arg("path"), pyb::arg("output"), pyb::arg("threads"),
-          pyb::arg("resume"), pyb::arg("force"), pyb::arg("preset"), pyb::arg("progress"), pyb::arg("classify"), pyb::arg("warn"));
+          pyb::arg("resume"), pyb::arg("force"), pyb::arg("preset"), pyb::arg("progress"), pyb::arg("classify"), pyb::arg("warn"), pyb::arg("shard_index"),
+          pyb::arg("shard_count"), pyb::arg("dry_run"));
     m.def("_keys", &keys, "the parameter table: name, units, default, kind, range, description");
     m.def("_presets", [] { return preset_names(); }, "the presets' names");
 }

@@ -188,13 +188,16 @@ def series(x, dt, columns=None):
     return _json.loads(_snakesweep._series(a, float(dt), names))
 
 
-def run(config, output, threads=None, resume=False, force=False, preset=None, progress=None, classify=True):
+def run(config, output, threads=None, resume=False, force=False, preset=None, progress=None, classify=True,
+        shard=None, dry_run=False):
     """A sweep, as `snakesweep run CONFIG -o OUTPUT` makes it: the same file, resumable
     (resume=True completes a stopped one), labelled unless classify=False. config: a path to
     a TOML config or a dict of the same tables ({"fixed": {...}, "vary": {"k": [1, 2]}, ...}).
-    progress(done, total, failed) is called after every run. Ctrl-C stops the sweep cleanly
-    (KeyboardInterrupt; the finished runs stay in the file). Returns a dict: output, planned,
-    done, skipped, failed, wall_seconds, labelled, warnings."""
+    progress(done, total, failed) is called after every run. shard=(I, N): only the runs with
+    id % N == I (snakesweep merge joins the shards' files). dry_run=True runs nothing and
+    returns the plan: runs (their ids), simulated_seconds, core_seconds, threads. Ctrl-C stops
+    the sweep cleanly (KeyboardInterrupt; the finished runs stay in the file). Returns a dict:
+    output, planned, done, skipped, failed, wall_seconds, labelled, warnings."""
     if isinstance(config, (str, _os.PathLike)):
         text, path = "", _os.fspath(config)
     else:
@@ -202,8 +205,10 @@ def run(config, output, threads=None, resume=False, force=False, preset=None, pr
             text, path = _config_text(config), ""
         except TypeError as e:
             raise ValueError(str(e)) from None
+    index, count = shard if shard is not None else (0, 1)
     return _snakesweep._run(text, path, _os.fspath(output), int(threads or 0), bool(resume), bool(force),
-                            preset or "", progress, bool(classify), lambda w: _warnings.warn(w, stacklevel=3))
+                            preset or "", progress, bool(classify), lambda w: _warnings.warn(w, stacklevel=3),
+                            int(index), int(count), bool(dry_run))
 
 
 def _keys_doc():
@@ -285,5 +290,6 @@ class Simulation:
 def series(x: np.ndarray, dt: float, columns: Union[None, str, Sequence[str]] = None) -> dict[str, Any]: ...
 def run(config: Union[str, os.PathLike, Mapping[str, Any]], output: Union[str, os.PathLike], threads: Optional[int] = None,
         resume: bool = False, force: bool = False, preset: Optional[str] = None,
-        progress: Optional[Callable[[int, int, bool], None]] = None, classify: bool = True) -> dict[str, Any]: ...
+        progress: Optional[Callable[[int, int, bool], None]] = None, classify: bool = True,
+        shard: Optional[tuple[int, int]] = None, dry_run: bool = False) -> dict[str, Any]: ...
 '''

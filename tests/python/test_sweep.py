@@ -70,6 +70,28 @@ class Sweep(unittest.TestCase):
         r = snakesweep.run(config, out, threads=1, resume=True)
         self.assertEqual((r["skipped"], r["done"]), (kept, 8 - kept))
 
+    def test_shards_and_a_dry_run(self):
+        d = scratch()
+        plan = snakesweep.run(CONFIG, os.path.join(d, "plan.h5"), dry_run=True, shard=(1, 2))
+        self.assertEqual(plan["runs"], [1, 3])
+        self.assertGreater(plan["core_seconds"], 0)
+        self.assertFalse(os.path.exists(os.path.join(d, "plan.h5")))  # nothing written
+        r = snakesweep.run(CONFIG, os.path.join(d, "s1.h5"), shard=(1, 2))
+        self.assertEqual(r["done"], 2)
+        snakesweep.run(CONFIG, os.path.join(d, "s0.h5"), shard=(0, 2))
+        cli("merge", os.path.join(d, "s0.h5"), os.path.join(d, "s1.h5"), "-o", os.path.join(d, "all.h5"))
+        cli("run", self._toml(d), "-o", os.path.join(d, "cli.h5"), "-q")
+        self.assertEqual(contents(os.path.join(d, "all.h5"))[1], contents(os.path.join(d, "cli.h5"))[1])
+        with self.assertRaises(ValueError):
+            snakesweep.run(CONFIG, os.path.join(d, "bad.h5"), shard=(2, 2))
+
+    @staticmethod
+    def _toml(d):
+        path = os.path.join(d, "py.toml")
+        with open(path, "w") as f:
+            f.write(TOML)
+        return path
+
     def test_keys_is_the_parameter_table(self):
         text = cli("keys").stdout
         keys = snakesweep.keys()
