@@ -189,6 +189,12 @@ const ParamInfo* find_parameter(const std::string& name) {
     return nullptr;
 }
 
+std::vector<std::string> parameter_names() {
+    std::vector<std::string> names;
+    for (const ParamInfo& p : parameter_table()) names.push_back(p.name);
+    return names;
+}
+
 std::string check_range(const Range& p, double v) {
     const bool ok_lo = p.lo_open ? v > p.lo : v >= p.lo;
     if (std::isfinite(v) && ok_lo && v <= p.hi && (p.kind == Range::Kind::real || v == std::round(v))) return {};

@@ -51,6 +51,8 @@ struct ParamInfo {
 const std::vector<ParamInfo>& parameter_table();
 /// The entry named `name`, or nullptr.
 const ParamInfo* find_parameter(const std::string& name);
+/// Every parameter's name, in table order (for messages: "did you mean", "expected one of").
+std::vector<std::string> parameter_names();
 /// "" if v is allowed for p, else what is expected.
 std::string check_parameter(const ParamInfo& p, double v);
 

@@ -130,6 +130,14 @@ def main():
     for n, row in enumerate(s):
         cells[(iy[row[y]], ix[row[x]])].append(n)
     per_cell = max(len(m) for m in cells.values())
+
+    def cell_means(column):  # per cell the mean of its runs' values (NaN left out; NaN if none)
+        grid = np.full((len(ys), len(xs)), np.nan)
+        for (cy, cx), members in cells.items():
+            v = np.array([s[column][n] for n in members], dtype=float)
+            grid[cy, cx] = np.nanmean(v) if np.isfinite(v).any() else np.nan
+        return grid
+
     if a.ensemble and per_cell == 1:
         fail(WHO, f"--ensemble: every cell of {a.file} has one run (an ensemble sweeps seed, and seed is no axis of the diagram)")
     paper = a.size != "screen"
@@ -156,19 +164,11 @@ def main():
                           cmap=ListedColormap(colours), vmin=-0.5, vmax=len(present) - 0.5)
         handles += [Patch(color=c, label=lab) for lab, c in zip(present, colours)]
     else:
-        grid = np.full((len(ys), len(xs)), np.nan)
-        for (cy, cx), members in cells.items():  # several runs: their mean (NaN left out)
-            v = np.array([s[value][n] for n in members], dtype=float)
-            grid[cy, cx] = np.nanmean(v) if np.isfinite(v).any() else np.nan
-        im = ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid), shading="nearest", cmap="viridis")
+        im = ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(cell_means(value)), shading="nearest", cmap="viridis")
         fig.colorbar(im, ax=ax).set_label((f"{value} [{units.get(value, '')}]".replace(" [1]", "").replace(" []", "")) +
                                           (" (mean over the cell's runs)" if per_cell > 1 else ""))
     if a.contour and len(xs) > 1 and len(ys) > 1:
-        cg = np.full((len(ys), len(xs)), np.nan)
-        for (cy, cx), members in cells.items():
-            v = np.array([s[a.contour][n] for n in members], dtype=float)
-            cg[cy, cx] = np.nanmean(v) if np.isfinite(v).any() else np.nan
-        cs = ax.contour(np.arange(len(xs)), np.arange(len(ys)), cg, colors="k", linewidths=0.7)
+        cs = ax.contour(np.arange(len(xs)), np.arange(len(ys)), cell_means(a.contour), colors="k", linewidths=0.7)
         ax.clabel(cs, fontsize="x-small")
         u = units.get(a.contour, "")
         handles.append(ax.plot([], [], "k-", lw=0.7, label=f"{a.contour}" + (f" [{u}]" if u and u != "1" else ""))[0])

@@ -54,6 +54,15 @@ int fate(const Params& p, const Connection& c, double t_max) {
     return verdict == 0 ? -1 : verdict;  // settling slowly onto a node counts as turning back
 }
 
+double bisect_fate(Params p, const Connection& c, double lo, double hi, int fate_lo, double rel_tol) {
+    while (hi - lo > rel_tol * std::fabs(hi)) {
+        const double m = 0.5 * (lo + hi);
+        p.k = m;
+        (fate(p, c) == fate_lo ? lo : hi) = m;
+    }
+    return 0.5 * (lo + hi);
+}
+
 Crossing connection_k(Params p, const Connection& c, double lo, double hi, double rel_tol) {
     Crossing out;
     p.k = lo;
@@ -87,12 +96,7 @@ Crossing connection_k(Params p, const Connection& c, double lo, double hi, doubl
             return out;
         }
     }
-    while (hi - lo > rel_tol * std::fabs(hi)) {
-        const double m = 0.5 * (lo + hi);
-        p.k = m;
-        (fate(p, c) == f_lo ? lo : hi) = m;
-    }
-    out.k = 0.5 * (lo + hi);
+    out.k = bisect_fate(p, c, lo, hi, f_lo, rel_tol);
     out.found = true;
     out.note = f_lo < 0 ? "turns back below, passes above" : "passes below, turns back above";
     return out;

@@ -51,6 +51,10 @@ struct Crossing {
     std::string note;
 };
 
+/// The k between lo and hi where the fate changes (it is `fate_lo` at lo and the other at
+/// hi), by bisection to the relative tolerance.
+double bisect_fate(Params p, const Connection& c, double lo, double hi, int fate_lo, double rel_tol);
+
 /// Bisection on the fate between k_lo (turns back) and k_hi (passes), to rel. tolerance.
 /// If the fates at the ends do not differ, scans k_lo..k_hi for a sign change first.
 Crossing connection_k(Params p, const Connection& c, double k_lo, double k_hi, double rel_tol = 1e-9);

@@ -21,16 +21,6 @@ Connection connection_named(double a, const std::string& name) {
     return {};
 }
 
-/// The root of the fate between lo and hi (fates differ there) to rel_tol, by bisection.
-double bisect(Params p, const Connection& c, double lo, double hi, int f_lo, double rel_tol) {
-    while (hi - lo > rel_tol * std::fabs(hi)) {
-        const double m = 0.5 * (lo + hi);
-        p.k = m;
-        (fate(p, c) == f_lo ? lo : hi) = m;
-    }
-    return 0.5 * (lo + hi);
-}
-
 /// One connection curve continued in a from a_start towards a_end.
 Curve continue_connection(Params p, const std::string& name, double a_start, double a_end, const CurveOptions& o) {
     Curve curve;
@@ -62,7 +52,7 @@ Curve continue_connection(Params p, const std::string& name, double a_start, dou
             const int f_lo = fate(p, c);
             p.k = hi;
             if (fate(p, c) == f_lo) continue;
-            curve.points.push_back({a, bisect(p, c, lo, hi, f_lo, o.rel_tol)});
+            curve.points.push_back({a, bisect_fate(p, c, lo, hi, f_lo, o.rel_tol)});
             found = true;
         }
         if (found) {
@@ -219,8 +209,6 @@ void add_points(CurveSet& s) {
         }
 }
 
-std::string escape(const std::string& s) { return json_string(s); }
-
 }  // namespace
 
 double curve_k(const Curve& c, double a) {
@@ -269,18 +257,18 @@ std::string to_json(const CurveSet& s) {
                     ", \"curves\": [";
     for (std::size_t i = 0; i < s.curves.size(); ++i) {
         const Curve& c = s.curves[i];
-        t += std::string(i ? ",\n  " : "\n  ") + "{\"name\": " + escape(c.name) + ", \"points\": [";
+        t += std::string(i ? ",\n  " : "\n  ") + "{\"name\": " + json_string(c.name) + ", \"points\": [";
         for (std::size_t j = 0; j < c.points.size(); ++j)
             t += std::string(j ? ", " : "") + "[" + json_number(c.points[j].a) + ", " + json_number(c.points[j].k) + "]";
-        t += "], \"end\": " + escape(c.end) + "}";
+        t += "], \"end\": " + json_string(c.end) + "}";
     }
     t += "],\n \"points\": [";
     for (std::size_t i = 0; i < s.points.size(); ++i)
-        t += std::string(i ? ", " : "") + "{\"name\": " + escape(s.points[i].name) + ", \"a\": " + json_number(s.points[i].a) +
-             ", \"k\": " + json_number(s.points[i].k) + ", \"note\": " + escape(s.points[i].note) + "}";
+        t += std::string(i ? ", " : "") + "{\"name\": " + json_string(s.points[i].name) + ", \"a\": " + json_number(s.points[i].a) +
+             ", \"k\": " + json_number(s.points[i].k) + ", \"note\": " + json_string(s.points[i].note) + "}";
     t += "],\n \"regions\": [";
     for (std::size_t i = 0; i < s.regions.size(); ++i)
-        t += std::string(i ? ", " : "") + "{\"phase\": " + escape(s.regions[i].phase) + ", \"sample\": [" +
+        t += std::string(i ? ", " : "") + "{\"phase\": " + json_string(s.regions[i].phase) + ", \"sample\": [" +
              json_number(s.regions[i].a) + ", " + json_number(s.regions[i].k) + "]}";
     return t + "],\n \"seconds\": " + json_number(s.seconds) + "}\n";
 }

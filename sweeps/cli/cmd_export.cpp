@@ -39,7 +39,7 @@ CommandRunner add_export_command(CLI::App& app) {
         auto cols = f.summary_columns();
         auto rows = f.read_summary();
         if (args->ensembles) {
-            const Ensembles e = read_sweep_info(f).ensembles;
+            const Ensembles e = find_ensembles(cols, rows, swept_parameters(f.root_attrs()));
             if (!e.any())
                 bad_input(args->input + ": not an ensemble (seed is not a swept parameter; docs/config.md, seed)");
             cols = ensemble_columns(e);

@@ -24,8 +24,7 @@ std::vector<const ParamInfo*> selected(const std::string& only) {
         for (const ParamInfo& p : parameter_table()) shown.push_back(&p);
         return shown;
     }
-    std::vector<std::string> names;
-    for (const ParamInfo& p : parameter_table()) names.push_back(p.name);
+    const std::vector<std::string> names = parameter_names();
     std::stringstream list(only);
     for (std::string name; std::getline(list, name, ',');) {
         const ParamInfo* p = find_parameter(name);

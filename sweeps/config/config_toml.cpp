@@ -170,8 +170,8 @@ const ParamInfo* parameter_or_fail(const Reader& r, const toml::key& k, const st
     const std::string name(k.str());
     const ParamInfo* p = find_parameter(name);
     if (!p) {
-        std::vector<std::string> names, lists;
-        for (const ParamInfo& q : parameter_table()) names.push_back(q.name);
+        const std::vector<std::string> names = parameter_names();
+        std::vector<std::string> lists;
         for (const ParamInfo* f : car_fields()) lists.push_back(car_list_key(*f));
         r.fail(Reader::line_of(k), section + name, unknown("parameter", name, names, true, lists));
     }

@@ -133,6 +133,17 @@ out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int sh
     return f;
 }
 
+std::vector<std::string> swept_parameters(const out::Attrs& root) {
+    const std::string swept = out::string_attr(root, "swept");
+    std::vector<std::string> names;
+    for (std::size_t at = 0; !swept.empty() && at != std::string::npos;) {
+        const std::size_t comma = swept.find(',', at);
+        names.push_back(swept.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+        at = comma == std::string::npos ? comma : comma + 1;
+    }
+    return names;
+}
+
 SweepInfo read_sweep_info(const std::string& path) { return read_sweep_info(open_sweep_file(path, false)); }
 
 SweepInfo read_sweep_info(const out::H5File& f) {
@@ -180,15 +191,10 @@ SweepInfo read_sweep_info(const out::H5File& f) {
             i.shard_runs = static_cast<std::int64_t>(shard_runs(static_cast<std::size_t>(i.run_count), index, count).size());
     }
     // Ranges: the swept parameters (comma-separated), else every numeric parameter column that varies.
-    std::vector<std::string> names;
-    for (std::size_t at = 0; !i.swept.empty() && at != std::string::npos;) {
-        const std::size_t comma = i.swept.find(',', at);
-        names.push_back(i.swept.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-        at = comma == std::string::npos ? comma : comma + 1;
-    }
+    std::vector<std::string> names = swept_parameters(root);
     i.ensembles = find_ensembles(cols, rows, names);
     if (names.empty())
-        for (const ParamInfo& p : parameter_table()) names.push_back(p.name);
+        names = parameter_names();
     for (const std::string& name : names) {
         const auto col = std::find_if(cols.begin(), cols.end(), [&](const out::Column& c) { return c.name == name; });
         if (col == cols.end() || col->type == out::Column::Type::str) continue;

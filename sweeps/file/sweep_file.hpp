@@ -92,6 +92,9 @@ struct SweepInfo {
     Ensembles ensembles;               ///< per cell of the other swept parameters, when seed is swept
 };
 SweepInfo read_sweep_info(const std::string& path);
+/// The swept parameters a file names (its root attribute "swept", comma-separated), in the
+/// config's order; none for a file of `simulate`.
+std::vector<std::string> swept_parameters(const out::Attrs& root);
 /// The same of a file already open (what `report` reads once for the page and its summary).
 SweepInfo read_sweep_info(const out::H5File& f);
 
