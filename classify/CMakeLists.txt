@@ -4,6 +4,7 @@ add_library(snake_classify
   spectrum.cpp
   spectral_lines.cpp
   embedding.cpp
+  jacobians.cpp
   lyapunov.cpp
   noise.cpp
   multivariate.cpp

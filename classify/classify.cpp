@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numeric>
 #include <stdexcept>
 
@@ -11,6 +12,47 @@ double value_range(const std::vector<double>& x, std::size_t from, std::size_t t
     const auto [lo, hi] = std::minmax_element(x.begin() + static_cast<long>(from), x.begin() + static_cast<long>(to));
     return *hi - *lo;
 }
+
+namespace {
+
+/// A noise reduction that leaves more than this share of the level it found: what it found
+/// was mostly the signal's own structure (Roessler at 10 and 20 samples per period: 0.86 and
+/// 0.99 of it left; Lorenz x with 5 % noise: 0.35).
+constexpr double kSignalNotNoise = 0.5;
+
+/// The local maps of a flow's series x (lag >= 2; dimension: the false-neighbour one of the
+/// series the divergence used). Never of a noisy series: the maps are fitted to the neighbours'
+/// offsets, and what the reduction leaves of the noise biases them (Lorenz x with 10 % noise,
+/// seed 4: 1.285 for 0.90 with a zero exponent that passed). Where the reduction found "noise"
+/// it could not take away (more than half of the level left), that was mostly the signal's own
+/// structure (Roessler at 10-20 samples per period reads 9 % and 1.7 %), and its reduced copy
+/// needs more delays, whose maps have spurious exponents: the series as given then, in its own
+/// false-neighbour dimension.
+JacobianExponent flow_local_maps(const std::vector<double>& x, const NoiseReduction& nr, double dt, std::size_t lag,
+                                 std::size_t dimension) {
+    char b[200];
+    if (nr.passes == 0) return local_maps_exponent(x, dt, lag, dimension);
+    if (nr.after.relative <= kSignalNotNoise * nr.before.relative) {
+        JacobianExponent r;
+        std::snprintf(b, sizeof b,
+                      "not tried: measurement noise (the reduction took it from %.3g to %.3g of the spread; the rest would bias "
+                      "the local fits)",
+                      nr.before.relative, nr.after.relative);
+        r.note = b;
+        return r;
+    }
+    const std::vector<double> given(x.begin(), x.begin() + static_cast<long>(nr.series.size()));
+    JacobianExponent r = local_maps_exponent(given, dt, lag, choose_dimension(given, lag, lag));
+    r.as_given = true;
+    std::snprintf(b, sizeof b,
+                  "; of the series as given (the noise reduction left %.0f %% of the level %.3g it found: mostly the signal's "
+                  "own structure)",
+                  100 * nr.after.relative / nr.before.relative, nr.before.relative);
+    r.note += b;
+    return r;
+}
+
+}  // namespace
 
 Evidence classify_series(const std::vector<double>& raw, double dt, const Thresholds& th) {
     // Scale-free: the series is centred and scaled to unit spread first (with the range
@@ -55,7 +97,11 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     const std::size_t model_m = std::max<std::size_t>(ev.dimension, 1);
     if (ev.lag == 1) ev.model = model_exponent(states_of_embedding(embed(x, model_m, 1)), dt, false);
     else ev.model.note = "not tried: a flow seen in one coordinate (its delay vector is not a state to model)";
-    const ExponentChoice exponent = choose_exponent(ev.model, ev.lyapunov);
+    // The local maps: for a flow seen in one coordinate (the divergence of its finite
+    // separations bends early where they grow slowly against the attractor's folds).
+    if (ev.lag > 1) ev.local_maps = flow_local_maps(x, nr, dt, ev.lag, ev.dimension);
+    else ev.local_maps.note = "not tried: lag 1 (the delay vector is modelled as a map's state: the model above)";
+    const ExponentChoice exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov);
     record(ev, exponent);
     // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
     // a line spectrum: the power in sharp lines (a broad line, narrow-band chaos such as

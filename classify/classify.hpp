@@ -51,11 +51,14 @@ struct Evidence {
     std::size_t lag = 0, dimension = 0, theiler = 0;
     /// The largest Lyapunov exponent the label uses (per time unit) and where it comes from:
     /// "model" (the Jacobians of a fitted global model, global_model.hpp; tried for a map, whose
-    /// delay vector is its state) or "divergence" (of nearest neighbours, `lyapunov`).
+    /// delay vector is its state), "local_maps" (local linear maps in the delay embedding of a
+    /// flow, where they pass the flow's checks: jacobians.hpp) or "divergence" (of nearest
+    /// neighbours, `lyapunov`).
     double exponent = 0, uncertainty = 0;
     ExponentMethod exponent_method = ExponentMethod::divergence;
     LyapunovResult lyapunov;         ///< the divergence estimate (always computed)
     ModelExponent model;             ///< the model's attempt: accepted, or why not
+    JacobianExponent local_maps;     ///< the local maps' attempt (a flow, lag >= 2): accepted, or why not
     bool model_guard = false;        ///< the model's error was also compared with the surrogates'
     double model_error = 0, model_surrogate_min = 0;
     NoiseEstimate noise;             ///< the series' measurement noise, as estimated

@@ -33,6 +33,17 @@ std::string exponent_json(const Ev& ev, const ExponentStatus& status) {
                 ev.lyapunov.ok ? J(ev.lyapunov.range).c_str() : "null", ev.lyapunov.resolved() ? "true" : "false",
                 J(ev.lyapunov.check_exponent).c_str(),
                 ev.lyapunov.check_dimension ? std::to_string(ev.lyapunov.check_dimension).c_str() : "null");
+    const JacobianExponent& lm = ev.local_maps;
+    const auto spectrum = [&](const JacobianSpectrum& s) {
+        std::string a = "[";
+        for (std::size_t i = 0; i < s.exponents.size(); ++i) a += (i ? ", " : "") + J(s.exponents[i]);
+        return a + "]";
+    };
+    t += strprintf(" \"local_maps\": {\"accepted\": %s, \"exponent\": %s, \"uncertainty\": %s, \"spectrum\": %s, "
+                   "\"spectrum_half_lag\": %s, \"dimension\": %zu, \"span\": %zu, \"maps\": %zu, \"neighbours\": %zu, \"as_given\": %s, \"note\": %s},\n",
+                   lm.accepted() ? "true" : "false", J(lm.exponent).c_str(), J(lm.uncertainty).c_str(), spectrum(lm.at_lag).c_str(),
+                   spectrum(lm.at_half_lag).c_str(), lm.dimension, lm.at_lag.span, lm.at_lag.maps, lm.at_lag.neighbours, lm.as_given ? "true" : "false",
+                   json_string(lm.note).c_str());
     const auto& m = ev.model;
     t += strprintf(" \"model\": {\"accepted\": %s, \"kind\": %s, \"degree\": %d, \"terms\": %zu, \"error\": %s, "
                 "\"linear_error\": %s, \"note\": %s, \"surrogate_test\": %s, \"data_error\": %s, \"surrogate_min\": %s},\n",
@@ -82,6 +93,11 @@ std::string exponent_text(const Ev& ev, const ExponentStatus& status, const char
         if (ev.exponent_method == ExponentMethod::model)
             t += strprintf("lyapunov      %.6g +- %.3g per time unit (the model's Jacobians; divergence%s: Rosenstein %.4g, Kantz %.4g)\n",
                         ev.exponent, ev.uncertainty, divergence_where, ev.lyapunov.exponent, ev.lyapunov.kantz_exponent);
+        else if (ev.exponent_method == ExponentMethod::local_maps)
+            t += strprintf("lyapunov      %.6g +- %.3g per time unit (local maps in %zu delay coordinates; divergence%s: Rosenstein %.4g, "
+                           "Kantz %.4g)\n",
+                           ev.exponent, ev.uncertainty, ev.local_maps.dimension, divergence_where, ev.lyapunov.exponent,
+                           ev.lyapunov.kantz_exponent);
         else
             t += strprintf("lyapunov      %.6g +- %.3g per time unit (Rosenstein%s; Kantz %.6g; %zu coordinates, %.6g with %zu)\n",
                         ev.exponent, ev.uncertainty, divergence_where, ev.lyapunov.kantz_exponent, ev.lyapunov.dimension,
@@ -91,9 +107,11 @@ std::string exponent_text(const Ev& ev, const ExponentStatus& status, const char
         t += strprintf("diagnostic    divergence-curve fit %.4g +- %.3g per time unit", ev.lyapunov.exponent, ev.lyapunov.uncertainty);
         if (ev.lyapunov.ok) t += strprintf(" (nearest neighbours %.3g times closer than unrelated points)", std::exp(ev.lyapunov.range));
         if (ev.model.accepted) t += strprintf(", model %.4g +- %.3g", ev.model.exponent, ev.model.uncertainty);
+        if (ev.local_maps.accepted()) t += strprintf(", local maps %.4g +- %.3g", ev.local_maps.exponent, ev.local_maps.uncertainty);
         t += strprintf(" (no exponent: see above)\n");
     }
     t += strprintf("model         %s%s\n", ev.model.accepted ? "" : "none: ", ev.model.note.c_str());
+    t += strprintf("local maps    %s\n", ev.local_maps.note.c_str());
     return t;
 }
 

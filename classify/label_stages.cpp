@@ -6,10 +6,18 @@ namespace {
 std::string num(double v) { return std::to_string(v); }
 }  // namespace
 
-const char* to_string(ExponentMethod method) { return method == ExponentMethod::model ? "model" : "divergence"; }
+const char* to_string(ExponentMethod method) {
+    switch (method) {
+        case ExponentMethod::model: return "model";
+        case ExponentMethod::local_maps: return "local_maps";
+        case ExponentMethod::divergence: return "divergence";
+    }
+    return "divergence";
+}
 
-ExponentChoice choose_exponent(const ModelExponent& model, const LyapunovResult& divergence) {
+ExponentChoice choose_exponent(const ModelExponent& model, const JacobianExponent& local_maps, const LyapunovResult& divergence) {
     if (model.accepted) return {model.exponent, model.uncertainty, ExponentMethod::model};
+    if (local_maps.accepted()) return {local_maps.exponent, local_maps.uncertainty, ExponentMethod::local_maps};
     return {divergence.exponent, divergence.uncertainty, ExponentMethod::divergence};
 }
 

@@ -17,6 +17,7 @@
 #include "classify/label.hpp"
 
 #include "classify/global_model.hpp"
+#include "classify/jacobians.hpp"
 #include "classify/lyapunov.hpp"
 #include "classify/surrogates.hpp"
 
@@ -32,17 +33,19 @@ struct Thresholds {
 };
 
 /// Where the exponent a label uses comes from: the Jacobians of an accepted global model
-/// (global_model.hpp) or the divergence of nearest neighbours (lyapunov.hpp).
-enum class ExponentMethod { model, divergence };
-/// "model", "divergence" (the JSON spelling).
+/// (global_model.hpp), the local maps of a flow in its delay embedding where they pass the
+/// flow's checks (jacobians.hpp), or the divergence of nearest neighbours (lyapunov.hpp).
+enum class ExponentMethod { model, local_maps, divergence };
+/// "model", "local_maps", "divergence" (the JSON spelling).
 const char* to_string(ExponentMethod method);
 
 struct ExponentChoice {
     double value = 0, uncertainty = 0;  ///< per time unit
     ExponentMethod method = ExponentMethod::divergence;
 };
-/// The model's exponent if the model was accepted, else the divergence's.
-ExponentChoice choose_exponent(const ModelExponent& model, const LyapunovResult& divergence);
+/// The model's exponent if the model was accepted, else the local maps' if accepted, else the
+/// divergence's.
+ExponentChoice choose_exponent(const ModelExponent& model, const JacobianExponent& local_maps, const LyapunovResult& divergence);
 
 /// The rule that decided a label.
 enum class Rule {

@@ -263,7 +263,8 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     ev.lyapunov.lag = max_lag;  // (its dimension is the embedding's, me.e.m)
     if (ev.lyapunov.status == LyapunovResult::Status::too_few_points)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
-    const ExponentChoice exponent = choose_exponent(ev.model, ev.lyapunov);
+    ev.local_maps.note = "not tried: several columns (the model above stands for them)";
+    const ExponentChoice exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov);
     record(ev, exponent);
     if (auto v = line_stage(ev.line_share, ev.independent, th, true)) return record(ev, *v);
     // The noise guard: the chosen embedding and a short one (a quarter of each lag, 3 delays

@@ -76,7 +76,8 @@ struct MultivariateEvidence {
     double dt = 1;
     std::vector<std::size_t> lags, delays;
     std::size_t theiler = 0;
-    /// As in Evidence: the exponent the label uses, "model" or "divergence", the divergence
+    /// As in Evidence: the exponent the label uses, "model" or "divergence" (local maps are not
+    /// tried for several columns), the divergence
     /// estimate in the mixed embedding, and the model's attempt. The model is of the columns
     /// themselves for a flow (every lag > 1: their time derivative), of the mixed embedding for
     /// a map (every lag 1: the next delay vector).
@@ -84,6 +85,7 @@ struct MultivariateEvidence {
     ExponentMethod exponent_method = ExponentMethod::divergence;
     LyapunovResult lyapunov;
     ModelExponent model;
+    JacobianExponent local_maps;  ///< not tried for several columns (note says so)
     bool model_guard = false;           ///< the guard's statistic was the model's error
     double model_error = 0, model_surrogate_min = 0;
     bool predictor_run = false;         ///< the locally constant predictor was run (no model, or the model's error did not decide)

@@ -67,6 +67,7 @@ snake_test(test_classify_cross_distance snake_classify classify/test_cross_dista
 snake_test(test_classify_surrogates snake_classify classify/test_surrogates.cpp)
 snake_test(test_classify_ranks snake_classify classify/test_ranks.cpp)
 snake_test(test_classify_lyapunov snake_classify classify/test_lyapunov.cpp)
+snake_test(test_classify_jacobians snake_classify classify/test_jacobians.cpp)
 snake_test(test_classify_fft snake_classify classify/test_fft.cpp)
 snake_test(test_classify_label snake_classify classify/test_label.cpp)
 snake_test(test_classify_label_stages snake_classify classify/test_label_stages.cpp)
