@@ -101,7 +101,8 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     // separations bends early where they grow slowly against the attractor's folds).
     if (ev.lag > 1) ev.local_maps = flow_local_maps(x, nr, dt, ev.lag, ev.dimension);
     else ev.local_maps.note = "not tried: lag 1 (the delay vector is modelled as a map's state: the model above)";
-    const ExponentChoice exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov);
+    const ExponentChoice exponent =
+        choose_exponent(ev.model, ev.local_maps, ev.lyapunov, static_cast<double>(x.size()) / static_cast<double>(mean_period(x)));
     record(ev, exponent);
     // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
     // a line spectrum: the power in sharp lines (a broad line, narrow-band chaos such as

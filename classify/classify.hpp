@@ -56,6 +56,7 @@ struct Evidence {
     /// neighbours, `lyapunov`).
     double exponent = 0, uncertainty = 0;
     ExponentMethod exponent_method = ExponentMethod::divergence;
+    double mean_periods = 0;         ///< the series' length in mean periods (an exponent needs kMinMeanPeriods)
     LyapunovResult lyapunov;         ///< the divergence estimate (always computed)
     ModelExponent model;             ///< the model's attempt: accepted, or why not
     JacobianExponent local_maps;     ///< the local maps' attempt (a flow, lag >= 2): accepted, or why not

@@ -28,6 +28,7 @@ std::string exponent_json(const Ev& ev, const ExponentStatus& status) {
                     J(ev.lyapunov.uncertainty).c_str(), ev.model.accepted ? J(ev.model.exponent).c_str() : "null");
     }
     // e-folds from the nearest neighbours up to unrelated pairs (resolved from ln 10)
+    t += strprintf(" \"mean_periods\": %s,", J(ev.mean_periods).c_str());
     t += strprintf(" \"divergence_range\": %s, \"divergence_resolved\": %s, \"divergence_check_exponent\": %s, "
                 "\"divergence_check_dimension\": %s,\n",
                 ev.lyapunov.ok ? J(ev.lyapunov.range).c_str() : "null", ev.lyapunov.resolved() ? "true" : "false",
@@ -174,7 +175,8 @@ std::string to_text(const Evidence& ev, const std::string& name) {
     t += strprintf("0-1 test      K = %.3f (subsampled every %zu)\n", ev.zero_one.K, ev.zero_one.subsample);
     t += strprintf("spectrum      entropy %.3f, %.1f %% in lines; frequencies %s\n", ev.spectrum.entropy,
                    100 * ev.spectrum.line_share, freqs.empty() ? "(none)" : freqs.c_str());
-    t += strprintf("embedding     lag %zu, dimension %zu, Theiler window %zu\n", ev.lag, ev.dimension, ev.theiler);
+    t += strprintf("embedding     lag %zu, dimension %zu, Theiler window %zu; the series holds %.4g mean periods\n", ev.lag,
+                   ev.dimension, ev.theiler, ev.mean_periods);
     if (ev.noise.estimated)
         t += strprintf("noise         %.3g %% of the standard deviation (differences of order %d)\n", 100 * ev.noise.relative,
                        ev.noise.order);
@@ -218,8 +220,9 @@ std::string to_text(const MultivariateEvidence& ev, const std::vector<std::strin
     t += strprintf("0-1 test      K = %.3f (median over the columns)\n", ev.k01);
     t += strprintf("spectrum      least line share %.1f %%; up to %d independent frequencies in a column\n", 100 * ev.line_share,
                    ev.independent);
-    t += strprintf("embedding     mixed: lags %s, delays %s (%zu coordinates), Theiler window %zu\n", list(ev.lags).c_str(),
-                   list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
+    t += strprintf("embedding     mixed: lags %s, delays %s (%zu coordinates), Theiler window %zu; the columns hold %.4g mean periods "
+                   "(median)\n",
+                   list(ev.lags).c_str(), list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler, ev.mean_periods);
     if (ev.surrogates_run && ev.model_guard)
         t += strprintf("surrogates    model error %.4g vs >= %.4g for %d multivariate IAAFT surrogates\n", ev.model_error,
                        ev.model_surrogate_min, ev.surrogates);

@@ -1,5 +1,7 @@
 #include "classify/label_stages.hpp"
 
+#include <cstdio>
+
 namespace snake::cls {
 
 namespace {
@@ -15,10 +17,11 @@ const char* to_string(ExponentMethod method) {
     return "divergence";
 }
 
-ExponentChoice choose_exponent(const ModelExponent& model, const JacobianExponent& local_maps, const LyapunovResult& divergence) {
-    if (model.accepted) return {model.exponent, model.uncertainty, ExponentMethod::model};
-    if (local_maps.accepted()) return {local_maps.exponent, local_maps.uncertainty, ExponentMethod::local_maps};
-    return {divergence.exponent, divergence.uncertainty, ExponentMethod::divergence};
+ExponentChoice choose_exponent(const ModelExponent& model, const JacobianExponent& local_maps, const LyapunovResult& divergence,
+                               double mean_periods) {
+    if (model.accepted) return {model.exponent, model.uncertainty, ExponentMethod::model, mean_periods};
+    if (local_maps.accepted()) return {local_maps.exponent, local_maps.uncertainty, ExponentMethod::local_maps, mean_periods};
+    return {divergence.exponent, divergence.uncertainty, ExponentMethod::divergence, mean_periods};
 }
 
 std::optional<Verdict> settled_stage(bool settled, const std::string& evidence) {
@@ -41,7 +44,7 @@ Verdict broadband_stage(const Determinism& d, double line_share, const ExponentC
         return {Label::noise, Rule::surrogates, "not distinguishable from linear stochastic surrogates (" + d.errors + ")"};
     if (positive) {
         Verdict v{Label::chaotic, Rule::chaotic, "broadband, deterministic (" + d.errors + "), positive exponent"};
-        if (const std::string why = exponent_unresolved(e.method, divergence); !why.empty()) v.reason += ", but its value is " + why;
+        if (const std::string why = exponent_unresolved(e, divergence); !why.empty()) v.reason += ", but its value is " + why;
         return v;
     }
     // Split evidence: broadband yet deterministic, but the exponent is not positive beyond its
@@ -75,8 +78,15 @@ Verdict revisit_noise(Verdict v, const NoiseRevisit& c) {
     return v;
 }
 
-std::string exponent_unresolved(ExponentMethod method, const LyapunovResult& divergence) {
-    if (method != ExponentMethod::divergence) return {};
+std::string exponent_unresolved(const ExponentChoice& e, const LyapunovResult& divergence) {
+    if (e.method == ExponentMethod::model) return {};
+    if (e.mean_periods < kMinMeanPeriods) {
+        char b[200];
+        std::snprintf(b, sizeof b, "not resolved: the series holds %.3g mean periods (at least %.0f needed); observe a longer series",
+                      e.mean_periods, kMinMeanPeriods);
+        return b;
+    }
+    if (e.method != ExponentMethod::divergence) return {};
     const std::string why = unresolved_reason(divergence);
     return why.empty() ? why : why + "; observe more coordinates or a longer series";
 }
@@ -84,7 +94,7 @@ std::string exponent_unresolved(ExponentMethod method, const LyapunovResult& div
 ExponentStatus exponent_status(Rule rule, int independent, const ExponentChoice& e, const LyapunovResult& divergence) {
     switch (rule) {
         case Rule::chaotic: {
-            std::string why = exponent_unresolved(e.method, divergence);
+            std::string why = exponent_unresolved(e, divergence);
             return {why.empty() ? ExponentUse::measured : ExponentUse::not_resolved, why};
         }
         case Rule::settled: return {ExponentUse::not_applicable, "fixed point"};

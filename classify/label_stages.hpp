@@ -39,13 +39,22 @@ enum class ExponentMethod { model, local_maps, divergence };
 /// "model", "local_maps", "divergence" (the JSON spelling).
 const char* to_string(ExponentMethod method);
 
+/// A flow seen in one coordinate (or several) resolves an exponent, by the divergence or by
+/// local maps, only from a series of at least this many mean periods (the goal of the
+/// robustness matrix, docs/validation/classify.md: at 25 periods Roessler's local maps were
+/// 40 % high and Mackey-Glass' divergence 145 %). A global model (a map's delay vector, every
+/// coordinate of a flow) is fitted to every sample and needs no such length.
+inline constexpr double kMinMeanPeriods = 50;
+
 struct ExponentChoice {
     double value = 0, uncertainty = 0;  ///< per time unit
     ExponentMethod method = ExponentMethod::divergence;
+    double mean_periods = 0;  ///< the series' length in mean periods (lyapunov.hpp's mean_period)
 };
 /// The model's exponent if the model was accepted, else the local maps' if accepted, else the
-/// divergence's.
-ExponentChoice choose_exponent(const ModelExponent& model, const JacobianExponent& local_maps, const LyapunovResult& divergence);
+/// divergence's; mean_periods: the series' length in mean periods.
+ExponentChoice choose_exponent(const ModelExponent& model, const JacobianExponent& local_maps, const LyapunovResult& divergence,
+                               double mean_periods);
 
 /// The rule that decided a label.
 enum class Rule {
@@ -108,10 +117,11 @@ struct ExponentStatus {
 };
 ExponentStatus exponent_status(Rule rule, int independent, const ExponentChoice& e, const LyapunovResult& divergence);
 
-/// "" if the chaotic label's exponent is resolved (the model's, or a divergence curve that
-/// starts far enough below saturation: LyapunovResult::resolved), else why not, with what would
+/// "" if the chaotic label's exponent is resolved (the model's; the local maps' or a divergence
+/// curve's from a series of at least kMinMeanPeriods, the divergence's also only where it starts
+/// far enough below saturation: LyapunovResult::resolved), else why not, with what would
 /// resolve it.
-std::string exponent_unresolved(ExponentMethod method, const LyapunovResult& divergence);
+std::string exponent_unresolved(const ExponentChoice& e, const LyapunovResult& divergence);
 
 /// For either kind of evidence (Evidence, MultivariateEvidence): the verdict and the exponent
 /// kept in its fields, and the exponent read back from them.
@@ -127,10 +137,11 @@ void record(Ev& ev, const ExponentChoice& e) {
     ev.exponent = e.value;
     ev.uncertainty = e.uncertainty;
     ev.exponent_method = e.method;
+    ev.mean_periods = e.mean_periods;
 }
 template <class Ev>
 ExponentChoice exponent_choice(const Ev& ev) {
-    return {ev.exponent, ev.uncertainty, ev.exponent_method};
+    return {ev.exponent, ev.uncertainty, ev.exponent_method, ev.mean_periods};
 }
 
 }  // namespace snake::cls

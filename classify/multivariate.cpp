@@ -215,6 +215,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     for (const auto& col : x) settled = settled && value_range(col, 3 * n / 4, n) / value_range(col, 0, n) < th.fixedpoint_tail;
     std::vector<double> ks;
     std::size_t period = 0;
+    std::vector<double> periods;  // each column's length in mean periods
     ev.line_share = 1;
     for (const auto& col : x) {
         const std::size_t lag = choose_lag(col);
@@ -223,8 +224,12 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         const SpectralSummary sp = line_spectrum(col, dt);
         ev.line_share = std::min(ev.line_share, sp.sharp_share);
         ev.independent = std::max(ev.independent, sp.independent);
-        period = std::max(period, std::min<std::size_t>(mean_period(col), n / 20));
+        const std::size_t p = mean_period(col);
+        period = std::max(period, std::min<std::size_t>(p, n / 20));
+        periods.push_back(static_cast<double>(n) / static_cast<double>(p));
     }
+    std::sort(periods.begin(), periods.end());
+    const double mean_periods = periods[periods.size() / 2];
     std::sort(ks.begin(), ks.end());
     ev.k01 = ks[ks.size() / 2];
     if (auto v = settled_stage(settled, "every column's last quarter varies by less than " + std::to_string(th.fixedpoint_tail) +
@@ -264,7 +269,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     if (ev.lyapunov.status == LyapunovResult::Status::too_few_points)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
     ev.local_maps.note = "not tried: several columns (the model above stands for them)";
-    const ExponentChoice exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov);
+    const ExponentChoice exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov, mean_periods);
     record(ev, exponent);
     if (auto v = line_stage(ev.line_share, ev.independent, th, true)) return record(ev, *v);
     // The noise guard: the chosen embedding and a short one (a quarter of each lag, 3 delays

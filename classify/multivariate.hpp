@@ -83,6 +83,7 @@ struct MultivariateEvidence {
     /// a map (every lag 1: the next delay vector).
     double exponent = 0, uncertainty = 0;
     ExponentMethod exponent_method = ExponentMethod::divergence;
+    double mean_periods = 0;  ///< the median over the columns of their length in mean periods
     LyapunovResult lyapunov;
     ModelExponent model;
     JacobianExponent local_maps;  ///< not tried for several columns (note says so)

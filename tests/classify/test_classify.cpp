@@ -148,7 +148,7 @@ TEST_CASE("split evidence gives undetermined instead of a forced label", "[class
     using snake::cls::ExponentChoice;
     const snake::cls::LyapunovResult divergence;
     const auto label = [&](bool deterministic, double exponent, double uncertainty) {
-        return broadband_stage(Determinism{deterministic, "e"}, 0.5, ExponentChoice{exponent, uncertainty, snake::cls::ExponentMethod::model},
+        return broadband_stage(Determinism{deterministic, "e"}, 0.5, ExponentChoice{exponent, uncertainty, snake::cls::ExponentMethod::model, 1000},
                                divergence)
             .label;
     };

@@ -143,3 +143,18 @@ TEST_CASE("Lorenz x with 10 % noise: no local maps of a noisy series (seed 4's p
     CHECK(ev.exponent_method == ExponentMethod::divergence);
     CHECK(ev.exponent == Approx(0.90).epsilon(0.15));  // the local maps had said 1.285
 }
+
+TEST_CASE("Roessler over 25 mean periods (200 samples each): not resolved, although the local maps pass their checks",
+          "[classify]") {
+    const double dt = 5.85 / 200;
+    const Evidence ev = classify_series(sampled(snake::rossler_twin(0.01), dt, 5000), dt);
+    INFO(ev.reason << "; " << ev.local_maps.note << "; exponent " << ev.exponent);
+    CHECK(ev.label == Label::chaotic);
+    CHECK(ev.mean_periods == Approx(25).margin(2));
+    CHECK(ev.mean_periods < kMinMeanPeriods);
+    const ExponentStatus s = exponent_status(ev);
+    CHECK(s.use == ExponentUse::not_resolved);
+    CHECK_THAT(s.why, Catch::Contains("mean periods (at least 50 needed)"));
+    CHECK(ev.exponent > 1.3 * 0.0695);  // what would have been shown: 40 % high
+    CHECK(to_json(ev, "x").find("\"lyapunov\": null") != std::string::npos);
+}

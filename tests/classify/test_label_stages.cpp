@@ -32,12 +32,12 @@ TEST_CASE("each stage decides its labels or passes to the next", "[classify][sta
     LyapunovResult unresolved;
     unresolved.ok = true;
     unresolved.range = 1.0;  // neighbours only e times closer than unrelated pairs
-    const ExponentChoice by_divergence{0.9, 0.05, ExponentMethod::divergence};
+    const ExponentChoice by_divergence{0.9, 0.05, ExponentMethod::divergence, 1000};
     const Verdict chaotic = broadband_stage({true, "errors E"}, 0.3, by_divergence, unresolved);
     CHECK(chaotic.label == Label::chaotic);
     CHECK(chaotic.rule == Rule::chaotic);
     CHECK_THAT(chaotic.reason, Catch::Contains("(errors E)") && Catch::Contains("but its value is not resolved"));
-    const Verdict split = broadband_stage({true, "E"}, 0.3, {0.01, 0.05, ExponentMethod::model}, unresolved);
+    const Verdict split = broadband_stage({true, "E"}, 0.3, {0.01, 0.05, ExponentMethod::model, 1000}, unresolved);
     CHECK(split.rule == Rule::split);
     CHECK_THAT(split.reason, Catch::Contains("30 % in lines"));
     const Verdict noise = broadband_stage({false, "E"}, 0.3, by_divergence, unresolved);
@@ -74,11 +74,20 @@ TEST_CASE("what the exponent is follows from the rule, not from the words of a m
     resolved.range = 5.0;
     LyapunovResult unresolved = resolved;
     unresolved.range = 1.0;
-    const ExponentChoice divergence{0.9, 0.05, ExponentMethod::divergence}, model{0.9, 0.05, ExponentMethod::model};
+    const ExponentChoice divergence{0.9, 0.05, ExponentMethod::divergence, 1000}, model{0.9, 0.05, ExponentMethod::model, 1000};
     CHECK(exponent_status(Rule::chaotic, 0, divergence, resolved).use == ExponentUse::measured);
     CHECK(exponent_status(Rule::chaotic, 0, divergence, resolved).why.empty());
     CHECK(exponent_status(Rule::chaotic, 0, divergence, unresolved).use == ExponentUse::not_resolved);
     CHECK(exponent_status(Rule::chaotic, 0, model, unresolved).use == ExponentUse::measured);  // the model needs no neighbours
+    // fewer than kMinMeanPeriods: the divergence and the local maps are not resolved, the model is
+    const ExponentChoice short_divergence{0.9, 0.05, ExponentMethod::divergence, 25}, short_maps{0.9, 0.05, ExponentMethod::local_maps, 25},
+        short_model{0.9, 0.05, ExponentMethod::model, 25}, long_maps{0.9, 0.05, ExponentMethod::local_maps, 50};
+    const ExponentStatus too_short = exponent_status(Rule::chaotic, 0, short_divergence, resolved);
+    CHECK(too_short.use == ExponentUse::not_resolved);
+    CHECK(too_short.why == "not resolved: the series holds 25 mean periods (at least 50 needed); observe a longer series");
+    CHECK(exponent_status(Rule::chaotic, 0, short_maps, unresolved).why == too_short.why);
+    CHECK(exponent_status(Rule::chaotic, 0, short_model, unresolved).use == ExponentUse::measured);
+    CHECK(exponent_status(Rule::chaotic, 0, long_maps, unresolved).use == ExponentUse::measured);  // its own checks, not the divergence's
     for (Rule r : {Rule::settled, Rule::lines, Rule::split, Rule::weak_determinism, Rule::time_irreversible, Rule::surrogates}) {
         const ExponentStatus s = exponent_status(r, 2, divergence, resolved);
         CHECK(s.use == ExponentUse::not_applicable);
@@ -87,6 +96,7 @@ TEST_CASE("what the exponent is follows from the rule, not from the words of a m
     CHECK(exponent_status(Rule::lines, 2, divergence, resolved).why == "line spectrum, 2 independent frequencies");
     CHECK(std::string(to_string(ExponentMethod::model)) == "model");
     CHECK(std::string(to_string(ExponentMethod::divergence)) == "divergence");
+    CHECK(std::string(to_string(ExponentMethod::local_maps)) == "local_maps");
 }
 
 TEST_CASE("the scalar and the multivariate path decide by the same stages", "[classify][stages]") {

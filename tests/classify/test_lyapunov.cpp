@@ -80,6 +80,7 @@ TEST_CASE("a chaotic label shows no exponent from an unresolved divergence, and 
     e.label = Label::chaotic;
     e.rule = snake::cls::Rule::chaotic;
     e.exponent_method = snake::cls::ExponentMethod::divergence;
+    e.mean_periods = 100;
     e.lyapunov.ok = true;
     e.lyapunov.range = 1.5;  // a factor 4.5
     CHECK_THAT(lyapunov_not_applicable(e), Catch::Contains("only 4.48 times closer") && Catch::Contains("observe more coordinates"));
@@ -88,5 +89,5 @@ TEST_CASE("a chaotic label shows no exponent from an unresolved divergence, and 
     e.lyapunov.range = 1.5;
     e.exponent_method = snake::cls::ExponentMethod::model;  // the model needs no close neighbours
     CHECK(lyapunov_not_applicable(e).empty());
-    CHECK(exponent_unresolved(snake::cls::ExponentMethod::model, e.lyapunov).empty());
+    CHECK(exponent_unresolved(snake::cls::exponent_choice(e), e.lyapunov).empty());
 }

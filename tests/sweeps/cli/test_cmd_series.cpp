@@ -68,7 +68,7 @@ TEST_CASE("series labels a CSV column and takes dt from the time column", "[cli]
 }
 
 TEST_CASE("series reports the measurement noise of a noisy flow and what it did about it", "[cli][classify]") {
-    std::vector<double> x = snake::cls::reference::lorenz(8000, 0.01);
+    std::vector<double> x = snake::cls::reference::lorenz(20000, 0.01);  // 58 mean periods: an exponent needs 50
     std::mt19937 g(3);
     std::normal_distribution<double> n(0, 1);
     for (double& v : x) v += 0.05 * 7.9 * n(g);  // about 5 % of x's standard deviation (7.9)
@@ -83,8 +83,11 @@ TEST_CASE("series reports the measurement noise of a noisy flow and what it did 
     CHECK_THAT(j.out, Catch::Contains("\"method\": \"simple nonlinear noise reduction"));
     // chaotic from the divergence: its slope checked with two delays more
     CHECK_THAT(r.out, Catch::Contains("label         chaotic"));
-    CHECK_THAT(r.out, Catch::Contains("; 5 coordinates, ") && Catch::Contains(" with 7)"));  // the noise keeps m = 5
-    CHECK_THAT(j.out, Catch::Contains("\"divergence_check_dimension\": 7,"));
+    CHECK_THAT(r.out, Catch::Contains("; 4 coordinates, ") && Catch::Contains(" with 6)"));  // the noise keeps m = 4 (clean: 3)
+    CHECK_THAT(j.out, Catch::Contains("\"divergence_check_dimension\": 6,"));
+    // no local maps of a noisy series
+    CHECK_THAT(r.out, Catch::Contains("local maps    not tried: measurement noise"));
+    CHECK_THAT(j.out, Catch::Contains("\"mean_periods\": 51."));  // the noisy crossings: 51.5 (at least 50 for an exponent)
 }
 
 TEST_CASE("series refuses bad input with a clear message and exit status 2", "[cli][classify]") {
