@@ -96,7 +96,7 @@ JacobianExponent flow_jacobian_exponent(const Embedding& e, double dt, std::size
         return r;
     }
     if (e.m < 3) {
-        r.status = Status::too_few_maps;
+        r.status = Status::too_few_coordinates;
         r.note = "not tried: " + std::to_string(e.m) + " delay coordinates (a chaotic flow needs at least 3)";
         return r;
     }

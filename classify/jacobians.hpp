@@ -55,11 +55,12 @@ JacobianSpectrum jacobian_spectrum(const Embedding& e, double dt, std::size_t sp
 struct JacobianExponent {
     enum class Status {
         accepted,
-        not_tried,        ///< a map (lag 1: the global model's case) or several columns
-        too_few_maps,     ///< fewer than 100 local maps, or fewer than 3 coordinates
-        not_positive,     ///< the largest exponent is not positive
-        no_zero_exponent, ///< the second exponent is not near zero at both spans
-        span_dependent,   ///< the largest differs between the two spans
+        not_tried,            ///< a map (lag 1: the global model's case), several columns, or a noisy series
+        too_few_coordinates,  ///< fewer than 3 delay coordinates (a chaotic flow needs 3)
+        too_few_maps,         ///< fewer than 100 local maps at either span
+        not_positive,         ///< the largest exponent is not positive
+        no_zero_exponent,     ///< the second exponent is not near zero at both spans
+        span_dependent,       ///< the largest differs between the two spans
     } status = Status::not_tried;
     bool accepted() const { return status == Status::accepted; }
     double exponent = std::numeric_limits<double>::quiet_NaN();     ///< per time unit (at one lag)

@@ -60,7 +60,7 @@ TEST_CASE("a map (lag 1) and fewer than three coordinates are not tried", "[clas
     CHECK_FALSE(map.accepted());
     CHECK(map.note.find("lag 1") != std::string::npos);
     const JacobianExponent two = flow_jacobian_exponent(states(xy, 3), 1, 0);
-    CHECK(two.status == JacobianExponent::Status::too_few_maps);
+    CHECK(two.status == JacobianExponent::Status::too_few_coordinates);
     CHECK(std::isnan(two.exponent));
 }
 
