@@ -15,19 +15,32 @@ namespace {
 constexpr std::size_t kBatches = 10;
 constexpr std::size_t kMinMaps = 100;
 constexpr double kRidge = 1e-7;  // Tikhonov term, a fraction of the offsets' mean square: a thin neighbourhood stays solvable
-}  // namespace
+/// A kd-tree of an embedding's points, built once for every span measured on it.
+struct EmbeddingTree {
+    explicit EmbeddingTree(const Embedding& e)
+        : cloud{e.points.data(), e.n, e.m}, tree(static_cast<int>(e.m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {
+        tree.buildIndex();
+    }
+    Cloud cloud;
+    KdTree tree;
+};
 
-JacobianSpectrum jacobian_spectrum(const Embedding& e, double dt, std::size_t span, std::size_t theiler, std::size_t neighbours,
-                                   std::size_t max_maps) {
+/// No maps yet: the span and the neighbour count of the fits.
+JacobianSpectrum no_maps(const Embedding& e, std::size_t span, std::size_t neighbours) {
     JacobianSpectrum s;
-    const std::size_t m = e.m;
     s.span = span;
-    s.neighbours = neighbours ? neighbours : 2 * m + 2;
-    if (m == 0 || span == 0 || e.n <= span + 1) return s;
+    s.neighbours = neighbours ? neighbours : 2 * e.m + 2;
+    return s;
+}
+
+bool measurable(const Embedding& e, std::size_t span) { return e.m > 0 && span > 0 && e.n > span + 1; }
+
+/// jacobian_spectrum with the embedding's tree given (measurable(e, span)).
+JacobianSpectrum spectrum_on(const Embedding& e, const KdTree& tree, double dt, std::size_t span, std::size_t theiler,
+                             std::size_t neighbours, std::size_t max_maps) {
+    JacobianSpectrum s = no_maps(e, span, neighbours);
+    const std::size_t m = e.m;
     const auto index = [](std::size_t v) { return static_cast<Eigen::Index>(v); };
-    Cloud cloud{e.points.data(), e.n, m};
-    KdTree tree(static_cast<int>(m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
-    tree.buildIndex();
     const std::size_t usable = e.n - span;  // points whose image exists
     Eigen::MatrixXd q = Eigen::MatrixXd::Identity(index(m), index(m));
     Eigen::VectorXd sum = Eigen::VectorXd::Zero(index(m));
@@ -86,6 +99,15 @@ JacobianSpectrum jacobian_spectrum(const Embedding& e, double dt, std::size_t sp
     return s;
 }
 
+}  // namespace
+
+JacobianSpectrum jacobian_spectrum(const Embedding& e, double dt, std::size_t span, std::size_t theiler, std::size_t neighbours,
+                                   std::size_t max_maps) {
+    if (!measurable(e, span)) return no_maps(e, span, neighbours);
+    const EmbeddingTree t(e);
+    return spectrum_on(e, t.tree, dt, span, theiler, neighbours, max_maps);
+}
+
 JacobianExponent flow_jacobian_exponent(const Embedding& e, double dt, std::size_t theiler) {
     using Status = JacobianExponent::Status;
     JacobianExponent r;
@@ -100,8 +122,15 @@ JacobianExponent flow_jacobian_exponent(const Embedding& e, double dt, std::size
         r.note = "not tried: " + std::to_string(e.m) + " delay coordinates (a chaotic flow needs at least 3)";
         return r;
     }
-    r.at_lag = jacobian_spectrum(e, dt, e.lag, theiler);
-    r.at_half_lag = jacobian_spectrum(e, dt, std::max<std::size_t>(1, e.lag / 2), theiler);
+    const std::size_t half = std::max<std::size_t>(1, e.lag / 2);
+    if (measurable(e, e.lag)) {  // one tree for both spans
+        const EmbeddingTree t(e);
+        r.at_lag = spectrum_on(e, t.tree, dt, e.lag, theiler, 0, kMaxJacobianMaps);
+        r.at_half_lag = spectrum_on(e, t.tree, dt, half, theiler, 0, kMaxJacobianMaps);
+    } else {
+        r.at_lag = no_maps(e, e.lag, 0);
+        r.at_half_lag = no_maps(e, half, 0);
+    }
     if (r.at_lag.maps < kMinMaps || r.at_half_lag.maps < kMinMaps) {
         r.status = Status::too_few_maps;
         std::snprintf(b, sizeof b, "not used: %zu and %zu local maps (at least %zu needed)", r.at_lag.maps, r.at_half_lag.maps,
@@ -137,9 +166,10 @@ JacobianExponent flow_jacobian_exponent(const Embedding& e, double dt, std::size
 
 JacobianExponent local_maps_exponent(const std::vector<double>& x, double dt, std::size_t lag, std::size_t dimension) {
     JacobianExponent first;
+    const std::size_t period = mean_period(x);
     for (std::size_t k = 0; k < kLocalMapDimensions; ++k) {
         const std::size_t m = dimension + k;
-        JacobianExponent r = flow_jacobian_exponent(embed(x, m, lag), dt, theiler_window(x, lag, m));
+        JacobianExponent r = flow_jacobian_exponent(embed(x, m, lag), dt, theiler_window(period, x.size(), lag, m));
         if (r.status == JacobianExponent::Status::not_tried) return r;
         if (k == 0) first = r;
         if (r.accepted()) {

@@ -106,15 +106,15 @@ double fit_scaling_region(DivergenceCurve& c, double* slope_error) {
     return best_slope;
 }
 
-std::size_t theiler_window(const std::vector<double>& x, std::size_t lag, std::size_t dimension) {
-    return std::max<std::size_t>(lag * dimension, std::min<std::size_t>(mean_period(x), x.size() / 20));
+std::size_t theiler_window(std::size_t period, std::size_t n, std::size_t lag, std::size_t dimension) {
+    return std::max<std::size_t>(lag * dimension, std::min<std::size_t>(period, n / 20));
 }
 
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt) {
     const std::size_t lag = opt.lag ? opt.lag : choose_lag(x);
     const std::size_t period = mean_period(x);
     const std::size_t dimension = opt.dimension ? opt.dimension : choose_dimension(x, lag, std::max<std::size_t>(lag, 1));
-    const std::size_t theiler = opt.theiler ? opt.theiler : theiler_window(x, lag, dimension);
+    const std::size_t theiler = opt.theiler ? opt.theiler : theiler_window(period, x.size(), lag, dimension);
     std::size_t steps = opt.max_steps;
     if (!steps) steps = std::max<std::size_t>(3 * period, 10 * lag);
     const Embedding e = embed(x, dimension, lag);

@@ -101,9 +101,9 @@ LyapunovResult saturated_divergence_exponent(const Embedding& e, double dt, std:
 LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
                                    std::size_t max_references = 20000, bool kantz = true);
 
-/// The Theiler window (samples) of an embedding of x: lag x dimension, at least the mean period
-/// (at most a twentieth of the series).
-std::size_t theiler_window(const std::vector<double>& x, std::size_t lag, std::size_t dimension);
+/// The Theiler window (samples) of an embedding of a series of n samples whose mean period is
+/// `period` samples (mean_period): lag x dimension, at least the period (at most n / 20).
+std::size_t theiler_window(std::size_t period, std::size_t n, std::size_t lag, std::size_t dimension);
 
 /// The mean period in samples: twice the mean spacing of the series' crossings of its mean,
 /// counted with hysteresis (robust to measurement noise); the length of x if it never crosses.
