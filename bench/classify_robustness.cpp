@@ -54,7 +54,9 @@ std::string cell(const std::vector<double>& x, double dt, double reference, doub
     const Evidence ev = classify_series(x, dt);
     std::string c;
     bool ok = false;
-    if (ev.label != Label::chaotic) {
+    if (ev.rule == snake::cls::Rule::unresolved) {
+        c = "n/r";  // undetermined: a positive exponent, its value not resolved (chaos not shown)
+    } else if (ev.label != Label::chaotic) {
         c = to_string(ev.label);
     } else if (exponent_status(ev).use != ExponentUse::measured) {
         c = "n/r";
@@ -86,7 +88,7 @@ int main(int argc, char** argv) {
         {"Thomas (b = 0.18), x", [] { return snake::thomas_twin(0.02); }, 0, 1.0, 500},
         {"Mackey-Glass tau = 17, x(t)", [] { return snake::mackey_glass_twin(17); }, -1, 10.0, 1000},
     };
-    std::printf("Cells: the exponent's error against Benettin's; n/r: chaotic, exponent not resolved; a label: not\n"
+    std::printf("Cells: the exponent's error against Benettin's; n/r: undetermined, a positive exponent whose value is not resolved (chaos not shown); a label: not\n"
                 "called chaotic. In bold: a cell of at least 50 mean periods that misses the 10 %% goal.\n\n");
     for (const Flow& f : flows) {
         auto s = f.make();

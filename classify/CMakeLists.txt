@@ -14,6 +14,7 @@ add_library(snake_classify
   surrogates.cpp
   classify.cpp
   label_stages.cpp
+  stationarity.cpp
   robot_labels.cpp
   benettin.cpp
   cross_distance.cpp

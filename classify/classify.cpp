@@ -101,13 +101,15 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     // separations bends early where they grow slowly against the attractor's folds).
     if (ev.lag > 1) ev.local_maps = flow_local_maps(x, nr, dt, ev.lag, ev.dimension);
     else ev.local_maps.note = "not tried: lag 1 (the delay vector is modelled as a map's state: the model above)";
+    const std::size_t period = mean_period(x);
     const ExponentChoice exponent =
-        choose_exponent(ev.model, ev.local_maps, ev.lyapunov, static_cast<double>(x.size()) / static_cast<double>(mean_period(x)));
+        choose_exponent(ev.model, ev.local_maps, ev.lyapunov, static_cast<double>(x.size()) / static_cast<double>(period));
     record(ev, exponent);
     // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
     // a line spectrum: the power in sharp lines (a broad line, narrow-band chaos such as
     // Roessler's phase-coherent band, is no line at the series' full resolution)
     if (auto v = line_stage(ev.spectrum.sharp_share, ev.spectrum.independent, th, false)) return record(ev, *v);
+    ev.stationarity = stationarity_test(x, period, dt);
     const SurrogateSet set = surrogate_set(x);  // one set for every statistic below
     ev.surrogates = surrogate_test(set, std::max<std::size_t>(ev.dimension, 2), ev.lag, ev.lag, ev.theiler);
     ev.surrogates_run = true;
@@ -133,6 +135,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         check_dimension(ev.lyapunov, nr.series, dt, lo);
         v = broadband_stage(d, ev.spectrum.line_share, exponent, ev.lyapunov);  // the check may unresolve it
     }
+    v = stationarity_stage(v, ev.stationarity);
     if (v.label == Label::noise) {
         // One coordinate of a high-dimensional flow beats its surrogates only a little, but
         // consistently (an oversampled flow); not predictable, but not time-reversible either.

@@ -6,9 +6,13 @@
 //      harmonics) or quasiperiodic (two or more independent frequencies);
 //   3. otherwise broadband: chaotic if the series beats all 19 IAAFT surrogates in
 //      nonlinear prediction (deterministic: by the locally constant predictor, or by the
-//      accepted global model's error) and its largest Lyapunov exponent is positive
-//      beyond its uncertainty; undetermined if it is deterministic but the exponent is not
-//      positive beyond its error (split evidence: no label is forced), or if an oversampled
+//      accepted global model's error), its largest Lyapunov exponent is positive beyond its
+//      uncertainty and that exponent is resolved (label_stages.hpp exponent_unresolved: long
+//      enough, neighbours close enough, independent of the embedding), and the series is
+//      stationary (stationarity.hpp); undetermined if it is deterministic but the exponent is
+//      not resolved or the series not stationary (chaos not shown: the reason says what is
+//      missing), or the exponent is not positive beyond its error (split evidence: no label
+//      is forced), or if an oversampled
 //      series fails the margin but beats every surrogate in four short embeddings at once
 //      (weak determinism: one coordinate of high-dimensional chaos), or if it is not
 //      predictable but time-irreversible against the surrogates (not a transformed linear
@@ -70,6 +74,7 @@ struct Evidence {
     bool surrogates_run = false;
     WeakDeterminism weak;            ///< for an oversampled series the surrogate test calls noise
     bool weak_run = false;
+    Stationarity stationarity;       ///< broadband series: do the statistics change along the record?
     TimeAsymmetry asymmetry;         ///< for a series still called noise: time-reversal asymmetry against the surrogates
     bool asymmetry_run = false;
     double tail_spread = 0;          ///< fixedpoint evidence

@@ -63,6 +63,24 @@ std::string model_guard_text(const Ev& ev) {
     return b;
 }
 
+/// The stationarity test (broadband series), a JSON field; `column` for several columns (or -1).
+std::string stationarity_json(const Stationarity& st, long column) {
+    const auto J = json_number;
+    std::string t = strprintf(" \"stationarity\": {\"tested\": %s, \"stationary\": %s, \"segments\": %d, \"statistic\": %s, "
+                              "\"f\": %s, \"threshold\": %s, \"first\": %s, \"last\": %s, \"note\": %s",
+                              st.tested ? "true" : "false", st.stationary ? "true" : "false", st.segments,
+                              st.tested ? json_string(st.statistic).c_str() : "null", st.tested ? J(st.f).c_str() : "null",
+                              st.tested ? J(st.threshold).c_str() : "null", st.tested ? J(st.first).c_str() : "null",
+                              st.tested ? J(st.last).c_str() : "null", json_string(st.note).c_str());
+    if (column >= 0) t += strprintf(", \"column\": %ld", column);
+    return t + "},\n";
+}
+
+std::string stationarity_text(const Stationarity& st, const std::string& whose) {
+    if (st.note.empty()) return {};  // not reached (a fixed point, a line spectrum)
+    return "stationarity  " + whose + st.note + "\n";
+}
+
 /// The time-reversal asymmetry check (run for a series the prediction test calls noise), the
 /// last JSON field.
 std::string asymmetry_json(bool run, const TimeAsymmetry& a, bool columns) {
@@ -164,6 +182,7 @@ std::string to_json(const Evidence& ev, const std::string& name) {
     t += strprintf(" \"weak_determinism\": {\"run\": %s, \"below_all\": %s, \"ratio_min\": %s, \"ratio_max\": %s},\n",
                    ev.weak_run ? "true" : "false", ev.weak.below_all ? "true" : "false",
                    ev.weak_run ? J(ev.weak.ratio_min).c_str() : "null", ev.weak_run ? J(ev.weak.ratio_max).c_str() : "null");
+    t += stationarity_json(ev.stationarity, -1);
     return t + asymmetry_json(ev.asymmetry_run, ev.asymmetry, false);
 }
 
@@ -189,6 +208,7 @@ std::string to_text(const Evidence& ev, const std::string& name) {
     if (ev.weak_run)
         t += strprintf("weak check    short embeddings: error / best surrogate's %.3f to %.3f%s\n", ev.weak.ratio_min,
                        ev.weak.ratio_max, ev.weak.below_all ? " (below every surrogate in all four)" : "");
+    t += stationarity_text(ev.stationarity, "");
     return t + asymmetry_text(ev.asymmetry_run, ev.asymmetry, false);
 }
 
@@ -207,6 +227,7 @@ std::string to_json(const MultivariateEvidence& ev, const std::vector<std::strin
                    "\"surrogate_min\": %s, \"horizon\": %zu, \"count\": %d},\n",
                    ev.surrogates_run ? "true" : "false", !ev.predictor_run ? "\"model error\"" : "\"prediction error\"",
                    J(ev.data_error).c_str(), J(ev.surrogate_min).c_str(), ev.horizon, ev.surrogates);
+    t += stationarity_json(ev.stationarity, static_cast<long>(ev.stationarity_column));
     return t + asymmetry_json(ev.asymmetry_run, ev.asymmetry, true);
 }
 
@@ -229,6 +250,7 @@ std::string to_text(const MultivariateEvidence& ev, const std::vector<std::strin
     if (ev.surrogates_run && ev.predictor_run)
         t += strprintf("surrogates    prediction error %.4g vs >= %.4g for %d multivariate IAAFT surrogates, %zu samples ahead\n",
                        ev.data_error, ev.surrogate_min, ev.surrogates, ev.horizon);
+    t += stationarity_text(ev.stationarity, "column " + std::to_string(ev.stationarity_column) + ": ");
     return t + asymmetry_text(ev.asymmetry_run, ev.asymmetry, true);
 }
 

@@ -15,11 +15,12 @@ constexpr Spellings<Label, 6> kSpellings = {{
     {Label::undetermined, "undetermined"},
 }};
 
-constexpr Spellings<RobotLabel, 7> kRobotSpellings = {{
+constexpr Spellings<RobotLabel, 8> kRobotSpellings = {{
     {RobotLabel::stationary, "stationary"},
     {RobotLabel::oscillating, "oscillating"},
     {RobotLabel::straight, "straight"},
     {RobotLabel::meandering, "meandering"},
+    {RobotLabel::irregular, "irregular"},
     {RobotLabel::chaotic, "chaotic"},
     {RobotLabel::diverged, "diverged"},
     {RobotLabel::error, "error"},

@@ -20,10 +20,13 @@ bool label_from_string(const std::string& word, Label& label);
 inline std::ostream& operator<<(std::ostream& o, Label label) { return o << to_string(label); }
 
 /// A robot run: its motion (robot_labels.hpp), or how the run ended when it did not end well
-/// (diverged: a physical blow-up; error: the run failed or its data are unusable).
-enum class RobotLabel { stationary, oscillating, straight, meandering, chaotic, diverged, error };
+/// (diverged: a physical blow-up; error: the run failed or its data are unusable). In physical
+/// order: at rest, forth and back, straight, a regular swing, an irregular one (moving, neither
+/// straight nor a regular swing, chaos not shown), chaotic (a positive exponent shown: the
+/// model's twin exponent or a resolved data exponent).
+enum class RobotLabel { stationary, oscillating, straight, meandering, irregular, chaotic, diverged, error };
 
-/// "stationary", "oscillating", "straight", "meandering", "chaotic", "diverged", "error".
+/// "stationary", "oscillating", "straight", "meandering", "irregular", "chaotic", "diverged", "error".
 const char* to_string(RobotLabel label);
 /// The robot label spelled `word`; false (and `label` untouched) if it is none.
 bool robot_label_from_string(const std::string& word, RobotLabel& label);

@@ -43,15 +43,27 @@ Verdict broadband_stage(const Determinism& d, double line_share, const ExponentC
     if (!d.deterministic)
         return {Label::noise, Rule::surrogates, "not distinguishable from linear stochastic surrogates (" + d.errors + ")"};
     if (positive) {
-        Verdict v{Label::chaotic, Rule::chaotic, "broadband, deterministic (" + d.errors + "), positive exponent"};
-        if (const std::string why = exponent_unresolved(e, divergence); !why.empty()) v.reason += ", but its value is " + why;
-        return v;
+        // Chaos is shown by a resolved positive exponent only: broadband, predictable and a
+        // positive slope are also what a short quasiperiodic or periodic record, or a chirp, give.
+        if (const std::string why = exponent_unresolved(e, divergence); !why.empty())
+            return {Label::undetermined, Rule::unresolved,
+                    "chaos not shown: broadband and deterministic (" + d.errors + ") with a positive exponent, but its value is " +
+                        why};
+        return {Label::chaotic, Rule::chaotic, "broadband, deterministic (" + d.errors + "), positive exponent, resolved"};
     }
     // Split evidence: broadband yet deterministic, but the exponent is not positive beyond its
     // error. Neither chaos nor a regular motion is shown: no label is forced.
     return {Label::undetermined, Rule::split,
             "split evidence: broadband (" + std::to_string(static_cast<int>(100 * line_share)) + " % in lines) and deterministic (" +
                 d.errors + "), but the exponent " + num(e.value) + " +- " + num(e.uncertainty) + " is not positive beyond its error"};
+}
+
+Verdict stationarity_stage(Verdict v, const Stationarity& s, const std::string& whose) {
+    const bool deterministic = v.rule == Rule::chaotic || v.rule == Rule::unresolved || v.rule == Rule::split;
+    if (!deterministic || !s.tested || s.stationary) return v;
+    return {Label::undetermined, Rule::non_stationary,
+            "chaos not shown: " + whose + s.note + " (a chirp, a drifting frequency or a changing amplitude is no attractor; " +
+                "observe a stationary stretch)"};
 }
 
 Verdict revisit_noise(Verdict v, const NoiseRevisit& c) {
@@ -93,10 +105,13 @@ std::string exponent_unresolved(const ExponentChoice& e, const LyapunovResult& d
 
 ExponentStatus exponent_status(Rule rule, int independent, const ExponentChoice& e, const LyapunovResult& divergence) {
     switch (rule) {
-        case Rule::chaotic: {
+        case Rule::chaotic:
+        case Rule::unresolved: {
             std::string why = exponent_unresolved(e, divergence);
             return {why.empty() ? ExponentUse::measured : ExponentUse::not_resolved, why};
         }
+        case Rule::non_stationary:
+            return {ExponentUse::not_applicable, "undetermined: the series is not stationary, no attractor's exponent to measure"};
         case Rule::settled: return {ExponentUse::not_applicable, "fixed point"};
         case Rule::lines:
             return {ExponentUse::not_applicable,

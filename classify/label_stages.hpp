@@ -4,9 +4,12 @@
 // rule that gave it and the reason in words) or passes to the next:
 //   1. settled_stage: fixedpoint;
 //   2. line_stage: periodic or quasiperiodic where sharp lines hold the power;
-//   3. broadband_stage: chaotic, undetermined (split evidence) or noise, from the surrogate
-//      test's verdict and the exponent;
-//   4. revisit_noise: a noise verdict becomes undetermined where the series is weakly
+//   3. broadband_stage: chaotic (a positive exponent, resolved), undetermined (split evidence,
+//      or a positive exponent whose value is not resolved: chaos not shown) or noise, from the
+//      surrogate test's verdict and the exponent;
+//   4. stationarity_stage: a chaotic or undetermined verdict becomes undetermined (not
+//      stationary) where the series' statistics change along the record (stationarity.hpp);
+//   5. revisit_noise: a noise verdict becomes undetermined where the series is weakly
 //      deterministic (one coordinate) or time-irreversible against the surrogates.
 // What the exponent means for a verdict (measured, not resolved, not applicable) follows from
 // the rule: exponent_status.
@@ -19,6 +22,7 @@
 #include "classify/global_model.hpp"
 #include "classify/jacobians.hpp"
 #include "classify/lyapunov.hpp"
+#include "classify/stationarity.hpp"
 #include "classify/surrogates.hpp"
 
 #include <optional>
@@ -60,7 +64,9 @@ ExponentChoice choose_exponent(const ModelExponent& model, const JacobianExponen
 enum class Rule {
     settled,            ///< fixedpoint
     lines,              ///< periodic, quasiperiodic
-    chaotic,            ///< broadband, deterministic, positive exponent
+    chaotic,            ///< broadband, deterministic, positive exponent, its value resolved
+    unresolved,         ///< undetermined: broadband, deterministic, a positive exponent whose value is not resolved
+    non_stationary,     ///< undetermined: broadband and deterministic, but the statistics change along the record
     split,              ///< undetermined: deterministic, but the exponent is not positive beyond its error
     weak_determinism,   ///< undetermined: below every surrogate in short embeddings, not by the margin
     time_irreversible,  ///< undetermined: not predictable, but time-irreversible against the surrogates
@@ -89,9 +95,17 @@ struct Determinism {
 };
 
 /// 3. Broadband: chaotic if deterministic and the exponent is positive beyond twice its
-/// uncertainty (the reason then says whether its value is resolved), undetermined if
-/// deterministic but not, else noise. `line_share`: the power share in lines, for the reason.
+/// uncertainty and its value is resolved (exponent_unresolved); undetermined if deterministic
+/// and positive but not resolved (Rule::unresolved: chaos is not shown, the reason says what is
+/// missing), or deterministic but not positive (Rule::split); else noise. `line_share`: the
+/// power share in lines, for the reason.
 Verdict broadband_stage(const Determinism& d, double line_share, const ExponentChoice& e, const LyapunovResult& divergence);
+
+/// 4. Stationarity: a chaotic, unresolved or split verdict becomes undetermined
+/// (Rule::non_stationary) where the test found the statistics changing along the record (a
+/// chirp, a drifting frequency, a growing amplitude are no attractor); `whose`: "" or
+/// "column 2: "; any other verdict, or a stationary or untested series, unchanged.
+Verdict stationarity_stage(Verdict v, const Stationarity& s, const std::string& whose = "");
 
 /// The checks a noise verdict is revisited with (either may be not run).
 struct NoiseRevisit {

@@ -272,6 +272,14 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     const ExponentChoice exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov, mean_periods);
     record(ev, exponent);
     if (auto v = line_stage(ev.line_share, ev.independent, th, true)) return record(ev, *v);
+    for (std::size_t c = 0; c < x.size(); ++c) {
+        const Stationarity st = stationarity_test(x[c], mean_period(x[c]), dt);
+        const auto weight = [](const Stationarity& s) { return s.tested ? s.f / s.threshold : -1.0; };
+        if (c == 0 || weight(st) > weight(ev.stationarity)) {
+            ev.stationarity = st;
+            ev.stationarity_column = c;
+        }
+    }
     // The noise guard: the chosen embedding and a short one (a quarter of each lag, 3 delays
     // per column: a high-dimensional flow is predictable only over a short span), each at three
     // horizons; the combination where the data do best decides.
@@ -354,6 +362,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         ev.lyapunov.check_exponent = r.ok ? r.exponent : std::nan("");
         v = broadband_stage(d, ev.line_share, exponent, ev.lyapunov);  // the check may unresolve it
     }
+    v = stationarity_stage(v, ev.stationarity, "column " + std::to_string(ev.stationarity_column) + ": ");
     if (v.label == Label::noise && ev.predictor_run) {
         // Not predictable, but a column that is not time-reversible is not the noise the
         // surrogates stand for (classify.hpp, surrogates.hpp).

@@ -1,5 +1,6 @@
 #include "classify/robot_labels.hpp"
 
+#include "classify/label_stages.hpp"
 #include "classify/lyapunov.hpp"
 #include "classify/spectrum.hpp"
 #include "classify/zero_one.hpp"
@@ -22,8 +23,17 @@ double stddev(const std::vector<double>& x) {
 
 }  // namespace
 
-RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const RobotThresholds& th,
-                             const std::vector<double>* swing) {
+namespace {
+
+/// The lateral signal the 0-1 test and the exponent see.
+const std::vector<double>& lateral_of(const std::vector<double>* swing, const std::vector<double>& diff_last) {
+    return swing && swing->size() >= 200 ? *swing : diff_last;
+}
+
+}  // namespace
+
+RobotEvidence classify_robot_motion(const std::vector<double>& omega, std::size_t wheels, double dt, const RobotThresholds& th,
+                                    const std::vector<double>* swing) {
     RobotEvidence r;
     if (wheels == 0 || omega.size() < 100 * wheels) {
         r.label = RobotLabel::stationary;
@@ -81,7 +91,7 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
         const auto l = column(wheels - 2), rr = column(wheels - 1);
         cross_phase(l, rr, dt, r.swing_freq, &r.swing_phase, nullptr);
     }
-    const std::vector<double>& lateral = swing && swing->size() >= 200 ? *swing : diff_last;
+    const std::vector<double>& lateral = lateral_of(swing, diff_last);
     const ZeroOneResult z = zero_one_test(lateral, choose_lag(lateral));
     r.k01 = z.K;
     if (ds.line_share >= th.swing_share && z.K < 0.5) {
@@ -90,19 +100,41 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
                    std::to_string(r.swing_phase) + " rad";
         return r;
     }
+    r.label = RobotLabel::irregular;
+    r.reason = "moving, neither straight nor a regular swing: a broadband lateral swing (K = " + std::to_string(z.K) + ")";
+    return r;
+}
+
+RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const RobotThresholds& th,
+                             const std::vector<double>* swing) {
+    RobotEvidence r = classify_robot_motion(omega, wheels, dt, th, swing);
+    if (r.label != RobotLabel::irregular) return r;
+    // the last car's left-right difference again (classify_robot_motion keeps no copy)
+    const std::size_t T = omega.size() / wheels;
+    std::vector<double> diff_last(T);
+    for (std::size_t t = 0; t < T; ++t) diff_last[t] = omega[t * wheels + wheels - 2] - omega[t * wheels + wheels - 1];
+    const std::vector<double>& lateral = lateral_of(swing, diff_last);
     LyapunovOptions lo;
     lo.max_references = 5000;
     LyapunovResult ly = largest_lyapunov(lateral, dt, lo);
     if (ly.resolved()) check_dimension(ly, lateral, dt, lo);
-    r.label = RobotLabel::chaotic;
-    r.reason = "broadband lateral swing (K = " + std::to_string(z.K);
-    if (ly.resolved()) {
+    // chaotic only where the data resolve a positive exponent (as a series' label: label_stages.hpp)
+    const ExponentChoice e{ly.exponent, ly.uncertainty, ExponentMethod::divergence,
+                           static_cast<double>(lateral.size()) / static_cast<double>(mean_period(lateral))};
+    const std::string why = exponent_unresolved(e, ly);
+    if (why.empty() && ly.exponent > 0 && ly.exponent > 2 * ly.uncertainty) {
+        r.label = RobotLabel::chaotic;
         r.lyapunov = ly.exponent;
-        r.reason += ", exponent " + std::to_string(ly.exponent) + ")";
+        r.reason = "broadband lateral swing (K = " + std::to_string(r.k01) + ") with a resolved positive exponent " +
+                   std::to_string(ly.exponent) + " +- " + std::to_string(ly.uncertainty) + " 1/s";
     } else {
         // one coordinate of a many-body flow: the slope is no exponent (the model tests give it)
         r.lyapunov = std::numeric_limits<double>::quiet_NaN();
-        r.reason += "; exponent " + unresolved_reason(ly) + ")";
+        r.reason += "; chaos not shown by the data: exponent " +
+                    (why.empty() ? "not positive beyond its error (" + std::to_string(ly.exponent) + " +- " +
+                                       std::to_string(ly.uncertainty) + ")"
+                                 : why) +
+                    "; the model tests decide";
     }
     return r;
 }

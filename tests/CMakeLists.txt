@@ -57,6 +57,8 @@ snake_test(test_engine_wheel_fixpoints snake_wheel engine/wheel/test_fixpoints.c
 snake_test(test_engine_wheel_bifurcations snake_wheel engine/wheel/test_bifurcations.cpp)
 snake_test(test_engine_wheel_curves snake_wheel engine/wheel/test_curves.cpp)
 snake_test(test_classify_series snake_classify classify/test_classify.cpp)
+snake_test(test_classify_false_positives snake_classify classify/test_false_positives.cpp)
+snake_test(test_classify_stationarity snake_classify classify/test_stationarity.cpp)
 snake_test(test_classify_robot_labels snake_classify classify/test_robot_labels.cpp)
 snake_test(test_classify_spectrum snake_classify classify/test_spectrum.cpp)
 snake_test(test_classify_benettin "snake_classify;snake_wheel" classify/test_benettin.cpp)

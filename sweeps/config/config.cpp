@@ -8,6 +8,15 @@
 
 namespace snake {
 
+const char* to_string(ModelTests m) {
+    switch (m) {
+        case ModelTests::off: return "off";
+        case ModelTests::residual: return "residual";
+        case ModelTests::all: return "all";
+    }
+    return "off";
+}
+
 std::vector<double> expand_step(double from, double to, double step) {
     const double n = std::floor((to - from) / step + 1e-9);
     std::vector<double> out;
@@ -89,10 +98,17 @@ std::uint64_t config_hash(const SweepConfig& c) {
                  ",window=" + exact(k.window) + ";";
     }
     if (c.adaptive_levels > 0) canon += "adaptive:levels=" + std::to_string(c.adaptive_levels) + ";";
-    if (c.model_tests) {
+    if (c.model_tests == ModelTests::all) {
         const ModelChaosOptions& m = c.model_options;
         canon += "model_tests:interval=" + exact(m.interval) + ",pairs=" + std::to_string(m.pairs) +
                  ",max_horizon=" + exact(m.max_horizon) + (m.cross_distance ? ",cross" : ",nocross") + ";";
+    } else if (c.model_tests == ModelTests::residual) {
+        // what the residual runs hold depends on these too (and on the label's thresholds,
+        // the program's: its version is in the file)
+        const ModelChaosOptions& m = c.model_options;
+        canon += "model_tests:residual,interval=" + exact(m.interval) + ",span=" + exact(kResidualModelSpan) + ",pairs=" +
+                 std::to_string(m.pairs) + ",max_horizon=" + exact(m.max_horizon) + (m.cross_distance ? ",cross" : ",nocross") +
+                 ";";
     }
     return fnv1a(canon);
 }

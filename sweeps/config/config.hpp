@@ -53,6 +53,15 @@ struct Axis {
     std::size_t size() const { return values.empty() ? 0 : values.front().size(); }
 };
 
+/// Which runs of a sweep get the model tests ([classify] model_tests).
+enum class ModelTests { off, residual, all };
+/// "off", "residual", "all".
+const char* to_string(ModelTests m);
+
+/// s: the model exponent's span for a residual run (from the run's end; at most the run's
+/// statistics window). An e-fold in 10 s (ModelChaosOptions::positive) shows 10 times over it.
+inline constexpr double kResidualModelSpan = 100;
+
 struct SweepConfig {
     std::string path;
     std::string text;               ///< the file as read
@@ -67,10 +76,22 @@ struct SweepConfig {
     /// (each run of the grid is one case that the continuation ramps), not by `run`.
     bool has_continuation = false;
     ContinuationSpec continuation;
-    /// [classify] model_tests = true: every run also gets the model-based chaos tests
+    /// [classify] model_tests: which runs get the model-based chaos tests
     /// (sweeps/studies/model_chaos.hpp; stored as model_* attributes, used by the labels).
-    bool model_tests = false;
-    ModelChaosOptions model_options;
+    /// "residual" (the default): every run whose motion is in the residual class
+    /// (robot_labels.hpp: not stationary, oscillating, straight or meandering), the exponent
+    /// from the run's end over kResidualModelSpan (the cross-distance test only with
+    /// cross_distance = true); "all" (or true): every run, from the start as `simulate
+    /// --model-tests` (with the cross-distance test unless cross_distance = false); "off" (or false).
+    ModelTests model_tests = ModelTests::residual;
+    ModelChaosOptions model_options = residual_defaults();
+    /// The model options' defaults of a sweep whose [classify] table does not set them: no
+    /// cross-distance test (model_tests = "all" turns it on unless cross_distance = false).
+    static ModelChaosOptions residual_defaults() {
+        ModelChaosOptions o;
+        o.cross_distance = false;
+        return o;
+    }
     /// [classify] multivariate = true: `run` labels every moving run also from all wheel speeds
     /// and joint yaws together (mv_* columns, as `classify --multivariate`). Labels only: not
     /// part of the config hash (labels can be redone at any time).

@@ -310,7 +310,7 @@ private:
     // its value goes; the rules on the values are the options' own (validate()).
     struct OptionKey {
         const char* name;
-        enum Kind { boolean, number, integer } kind;
+        enum Kind { boolean, number, integer, model_mode } kind;
         std::function<void(SweepConfig&, double)> set;
     };
 
@@ -329,7 +329,19 @@ private:
                 for (const OptionKey& o : keys) names.push_back(o.name);
                 r_.fail(line, key, unknown("key", name, names, false));
             }
-            if (it->kind == OptionKey::boolean) {
+            if (it->kind == OptionKey::model_mode) {
+                // "off", "residual", "all" (0, 1, 2); true and false as before: "all" and "off"
+                const char* expected = "expected \"residual\" (the default), \"all\" or \"off\" (true: \"all\", false: \"off\")";
+                if (on->is_boolean()) {
+                    it->set(c_, *on->value<bool>() ? 2 : 0);
+                } else if (on->is_string()) {
+                    const std::string w = *on->value<std::string>();
+                    if (w != "off" && w != "residual" && w != "all") r_.fail(line, key, expected + std::string(", found \"") + w + "\"");
+                    it->set(c_, w == "off" ? 0 : w == "residual" ? 1 : 2);
+                } else {
+                    r_.fail(line, key, expected);
+                }
+            } else if (it->kind == OptionKey::boolean) {
                 if (!on->is_boolean()) r_.fail(line, key, "expected true or false");
                 it->set(c_, *on->value<bool>() ? 1 : 0);
             } else if (it->kind == OptionKey::integer) {
@@ -356,13 +368,14 @@ private:
         adaptive_line_ = Reader::line_of(k);
     }
 
-    // [classify] model_tests = true, model_interval, model_pairs, model_max_horizon,
+    // [classify] model_tests = "residual" | "all" | "off" (or true / false), model_interval, model_pairs, model_max_horizon,
     // cross_distance (docs/classify.md, "Chaos from the model"); multivariate = true (the
     // labels of `run` also from all wheels and joints together).
     void classify(const toml::key& k, const toml::node& n) {
         using K = OptionKey;
         const std::vector<OptionKey> keys = {
-            {"model_tests", K::boolean, [](SweepConfig& c, double v) { c.model_tests = v != 0; }},
+            {"model_tests", K::model_mode,
+             [](SweepConfig& c, double v) { c.model_tests = v == 0 ? ModelTests::off : v == 1 ? ModelTests::residual : ModelTests::all; }},
             {"model_interval", K::number, [](SweepConfig& c, double v) { c.model_options.interval = v; }},
             {"model_pairs", K::integer, [](SweepConfig& c, double v) { c.model_options.pairs = static_cast<int>(v); }},
             {"model_max_horizon", K::number, [](SweepConfig& c, double v) { c.model_options.max_horizon = v; }},
@@ -370,6 +383,8 @@ private:
             {"multivariate", K::boolean, [](SweepConfig& c, double v) { c.multivariate_labels = v != 0; }},
         };
         const auto lines = read_options(k, n, "classify", keys);
+        // "all" runs the cross-distance test too unless told not to (as simulate --model-tests)
+        if (!lines.count("cross_distance")) c_.model_options.cross_distance = c_.model_tests == ModelTests::all;
         for (const SpecError& e : c_.model_options.validate()) {  // the options' own rules (simulate checks the same)
             const std::string key = "model_" + e.field;
             r_.fail(lines.count(key) ? lines.at(key) : Reader::line_of(k), "classify." + key, e.message);

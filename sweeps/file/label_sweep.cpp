@@ -28,9 +28,12 @@ struct ModelEvidence {
     std::string evidence = "data";
 };
 
-// A run with model tests (sweeps/studies/model_chaos.hpp): "chaotic" needs a positive model exponent,
-// and a positive one makes a swinging train chaotic even if its swing looks regular. The data
-// alone decide stationary, oscillating and straight.
+// A run with model tests (sweeps/studies/model_chaos.hpp): a positive model exponent makes a
+// swinging train chaotic (a residual run, or a meandering one whose swing only looks regular);
+// a model exponent that is not positive leaves chaos not shown: a residual run is irregular
+// (the data's slope of one coordinate does not outweigh the equations), a meandering one stays
+// meandering. The data alone decide stationary, oscillating and straight; an undetermined
+// model verdict (the twin failed) decides nothing.
 ModelEvidence model_evidence(const out::Attrs& at, cls::RobotLabel& label) {
     ModelEvidence m;
     const std::string word = out::string_attr(at, "model_exponent_verdict");
@@ -40,8 +43,11 @@ ModelEvidence model_evidence(const out::Attrs& at, cls::RobotLabel& label) {
     m.lyapunov = out::number_attr(at, "model_lyapunov", m.lyapunov);
     m.cross = out::string_attr(at, "model_cross_label");
     using cls::RobotLabel;
-    if ((label == RobotLabel::chaotic || label == RobotLabel::meandering) && verdict != ModelVerdict::undetermined) {
-        const RobotLabel by_model = verdict == ModelVerdict::chaotic ? RobotLabel::chaotic : RobotLabel::meandering;
+    const bool swinging = cls::residual(label) || label == RobotLabel::meandering;
+    if (swinging && verdict != ModelVerdict::undetermined) {
+        const RobotLabel by_model = verdict == ModelVerdict::chaotic ? RobotLabel::chaotic
+                                    : label == RobotLabel::meandering ? RobotLabel::meandering
+                                                                      : RobotLabel::irregular;
         m.evidence = by_model == label ? "data+model" : "model";
         label = by_model;
     }
@@ -91,6 +97,13 @@ std::string unusable_series(const std::vector<double>& t, const std::vector<doub
                 return std::string(v == &omega ? "omega" : "joint_yaw") + " holds NaN or Inf (value " + std::to_string(i) +
                        ")";
     return {};
+}
+
+/// The first sample at or after `transient`.
+std::size_t first_sample(const std::vector<double>& t, double transient) {
+    std::size_t first = 0;
+    while (first < t.size() && t[first] < transient) ++first;
+    return first;
 }
 
 void append_label_row(out::Row& nr, const cls::RobotEvidence& ev, const ModelEvidence& model, const MultivariateLabel& mv) {
@@ -152,15 +165,10 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
                 continue;
             }
             const double transient = out::number_attr(at, "transient", 0);
-            std::size_t first = 0;
-            while (first < T && t[first] < transient) ++first;
-            const double dt = T > 1 ? t[1] - t[0] : 1.0;
-            const std::vector<double> tail(omega.begin() + static_cast<long>(first * W), omega.end());
-            std::vector<double> swing;  // the last joint's yaw: the tail's sideways swing
-            for (std::size_t i = first; J > 0 && i < T; ++i) swing.push_back(yaw[i * J + J - 1]);
-            ev = cls::classify_robot(tail, W, dt, th, swing.empty() ? nullptr : &swing);
+            ev = robot_evidence(t, omega, W, yaw, J, transient, th);
             model = model_evidence(at, ev.label);
-            if (multivariate && ev.label != cls::RobotLabel::stationary) mv = multivariate_label(omega, W, yaw, J, first, T, dt);
+            if (multivariate && ev.label != cls::RobotLabel::stationary)
+                mv = multivariate_label(omega, W, yaw, J, first_sample(t, transient), T, T > 1 ? t[1] - t[0] : 1.0);
         }
         append_label_row(nr, ev, model, mv);
         r = std::move(nr);
@@ -169,6 +177,18 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
 }
 
 }  // namespace
+
+cls::RobotEvidence robot_evidence(const std::vector<double>& t, const std::vector<double>& omega, std::size_t W,
+                                  const std::vector<double>& yaw, std::size_t J, double transient,
+                                  const cls::RobotThresholds& th, bool motion_only) {
+    const std::size_t T = t.size(), first = first_sample(t, transient);
+    const double dt = T > 1 ? t[1] - t[0] : 1.0;
+    const std::vector<double> tail(omega.begin() + static_cast<long>(first * W), omega.end());
+    std::vector<double> swing;  // the last joint's yaw: the tail's sideways swing
+    for (std::size_t i = first; J > 0 && i < T; ++i) swing.push_back(yaw[i * J + J - 1]);
+    return motion_only ? cls::classify_robot_motion(tail, W, dt, th, swing.empty() ? nullptr : &swing)
+                       : cls::classify_robot(tail, W, dt, th, swing.empty() ? nullptr : &swing);
+}
 
 std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std::string& path,
                                                                        const cls::RobotThresholds& th, bool multivariate) {

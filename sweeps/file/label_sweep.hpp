@@ -26,6 +26,14 @@ std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std
                                                                        const cls::RobotThresholds& thresholds,
                                                                        bool multivariate = false);
 
+/// A run's robot label from its arrays as the file holds them (t: T sample times; omega: T x W;
+/// yaw: T x J joint yaws), the samples from `transient` (s) on, the last joint's yaw as the
+/// swing: classify_robot, or with `motion_only` classify_robot_motion (no exponent: what the
+/// sweep's worker asks to decide whether a run needs the model tests).
+cls::RobotEvidence robot_evidence(const std::vector<double>& t, const std::vector<double>& omega, std::size_t W,
+                                  const std::vector<double>& yaw, std::size_t J, double transient,
+                                  const cls::RobotThresholds& thresholds, bool motion_only = false);
+
 /// Returns the number of runs labelled; throws out::H5Error.
 std::size_t label_sweep_file(const std::string& path);
 std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& thresholds, bool multivariate = false);

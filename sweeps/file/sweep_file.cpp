@@ -38,8 +38,8 @@ std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int 
 const std::vector<out::Column>& label_columns() {
     using out::Column;
     static const std::vector<Column> cols = {
-        {"label", Column::Type::str, "", "the run's mode: stationary, oscillating, straight, meandering, chaotic, diverged, error"},
-        {"lyapunov", Column::Type::f64, "1/s", "largest Lyapunov exponent of the lateral swing (chaotic runs whose divergence resolves one; else NaN)"},
+        {"label", Column::Type::str, "", "the run's mode: stationary, oscillating, straight, meandering, irregular (moving, not regular, chaos not shown), chaotic (a positive exponent shown), diverged, error"},
+        {"lyapunov", Column::Type::f64, "1/s", "largest Lyapunov exponent of the lateral swing (residual runs whose divergence resolves one; else NaN)"},
         {"k01", Column::Type::f64, "", "0-1 test for chaos, K of the lateral swing (0 regular, 1 chaotic; NaN where not run)"},
         {"dominant_freq", Column::Type::f64, "Hz", "strongest spectral line of the head car's left wheel rate (NaN without a line)"},
         {"spectral_entropy", Column::Type::f64, "", "normalized spectral entropy of the head car's left wheel rate (0 one line, 1 white)"},

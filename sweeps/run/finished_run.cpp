@@ -3,9 +3,12 @@
 #include "engine/simulation.hpp"
 #include "output/chunk_pack.hpp"
 #include "sweeps/studies/model_chaos.hpp"
+#include "sweeps/file/label_sweep.hpp"
 #include "sweeps/file/run_to_h5.hpp"
 
+#include <algorithm>
 #include <cstring>
+#include <memory>
 #include <new>
 #include <stdexcept>
 
@@ -13,11 +16,32 @@ namespace snake {
 
 namespace {
 
+/// The values as the file keeps them (float32 datasets), so that the worker's label is the one
+/// `classify` reads back from the file.
+std::vector<double> as_stored(const std::vector<double>& v) {
+    std::vector<double> r(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) r[i] = static_cast<double>(static_cast<float>(v[i]));
+    return r;
+}
+
+/// A residual run (robot_labels.hpp) by its motion alone, from its arrays as the file keeps them.
+bool residual_run(const SimSpec& spec, const RunRecord& rec) {
+    if (rec.t.size() < 2) return false;
+    const cls::RobotEvidence ev =
+        robot_evidence(rec.t, as_stored(rec.omega), static_cast<std::size_t>(rec.wheels), as_stored(rec.joint_yaw),
+                       static_cast<std::size_t>(rec.joints), spec.numerics.transient, cls::RobotThresholds{}, true);
+    return cls::residual(ev.label);
+}
+
 FinishedRun simulate_run_unguarded(const SweepConfig& c, std::size_t id) {
     const SimSpec spec = c.run_spec(id);
     RunRecord rec;
+    std::unique_ptr<SimulationState> end;  // where a residual run's model tests start
     try {
-        rec = simulate(spec);
+        Simulation sim(spec);
+        rec = sim.run();
+        if (c.model_tests == ModelTests::residual && rec.status == RunStatus::ok)
+            end = std::make_unique<SimulationState>(sim.save_state());
     } catch (const std::bad_alloc&) {
         rec = RunRecord{};
         rec.status = RunStatus::error;
@@ -29,9 +53,13 @@ FinishedRun simulate_run_unguarded(const SweepConfig& c, std::size_t id) {
     }
     const auto sid = static_cast<std::int64_t>(id);
     FinishedRun run{sid, to_run_data(sid, spec, rec), to_summary_row(sid, spec, rec), rec.status != RunStatus::ok};
-    if (c.model_tests && rec.status == RunStatus::ok) {
+    const bool model = rec.status == RunStatus::ok &&
+                       (c.model_tests == ModelTests::all || (c.model_tests == ModelTests::residual && end && residual_run(spec, rec)));
+    if (model) {
         try {
-            add_model_chaos(model_chaos_tests(spec, c.model_options), run.data);
+            add_model_chaos(c.model_tests == ModelTests::all ? model_chaos_tests(spec, c.model_options)
+                                                             : model_chaos_tests(spec, residual_options(c, spec), end.get()),
+                            run.data);
         } catch (const std::exception& e) {
             run.data.attrs["model_exponent_verdict"] = std::string(to_string(ModelVerdict::undetermined));
             run.data.attrs["model_lyapunov_note"] = std::string("model tests failed: ") + e.what();
@@ -44,6 +72,13 @@ FinishedRun simulate_run_unguarded(const SweepConfig& c, std::size_t id) {
 }
 
 }  // namespace
+
+ModelChaosOptions residual_options(const SweepConfig& c, const SimSpec& spec) {
+    ModelChaosOptions o = c.model_options;
+    const double window = spec.numerics.duration - spec.numerics.transient;
+    o.span = std::min(kResidualModelSpan, window > 0 ? window : kResidualModelSpan);
+    return o;
+}
 
 FinishedRun simulate_run(const SweepConfig& c, std::size_t id) {
     try {

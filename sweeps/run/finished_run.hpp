@@ -27,6 +27,11 @@ struct FinishedRun {
 /// then recorded as diverged with the error as its message).
 FinishedRun simulate_run(const SweepConfig& config, std::size_t id);
 
+/// The model options of a residual run's tests ([classify] model_tests = "residual"): the
+/// config's, the exponent over kResidualModelSpan (at most the run's statistics window) from
+/// the run's end.
+ModelChaosOptions residual_options(const SweepConfig& config, const SimSpec& spec);
+
 std::vector<char> serialize(const FinishedRun& run);
 /// Throws std::runtime_error on a malformed buffer.
 FinishedRun deserialize(const std::vector<char>& bytes);

@@ -3,6 +3,7 @@
 #include "engine/base/format.hpp"
 #include "sweeps/file/label_sweep.hpp"
 #include "sweeps/file/sweep_file.hpp"
+#include "sweeps/run/finished_run.hpp"
 #include "sweeps/run/mpi_driver.hpp"
 #include "sweeps/studies/model_chaos.hpp"
 
@@ -39,10 +40,13 @@ SweepPlan plan_sweep(const SweepConfig& c, const SweepOptions& o, int threads) {
         const double run_core = estimated_core_seconds(s);
         p.core_seconds += run_core;
         p.simulated += s.numerics.duration;
-        if (c.model_tests) {
+        if (c.model_tests == ModelTests::all) {
             const double m = model_chaos_simulated(s, c.model_options);
             p.model_simulated += m;
             p.core_seconds += run_core * m / s.numerics.duration;  // the same train, m seconds more
+        } else if (c.model_tests == ModelTests::residual) {
+            // only the runs whose motion turns out residual: not known before they ran
+            p.model_simulated += model_chaos_simulated(s, residual_options(c, s), false);
         }
     }
     return p;
@@ -61,7 +65,12 @@ std::string to_text(const SweepPlan& p, const SweepConfig& c, const SweepOptions
     }
     t += "\naxes          " + (axes.empty() ? std::string("(none: one run)") : axes) + "\n";
     t += strprintf("simulated     %.0f s in all\n", p.simulated);
-    if (c.model_tests) t += strprintf("model tests   at most %.0f s more ([classify] model_tests)\n", p.model_simulated);
+    if (c.model_tests == ModelTests::all)
+        t += strprintf("model tests   at most %.0f s more ([classify] model_tests = \"all\")\n", p.model_simulated);
+    else if (c.model_tests == ModelTests::residual)
+        t += strprintf("model tests   on the residual runs only, at most %.0f s more if every run were one, not in the estimate "
+                       "([classify] model_tests = \"residual\", the default; \"off\" runs none)\n",
+                       p.model_simulated);
     t += strprintf("estimate      %.0f core-seconds, about %.1f min on %d thread%s\n", p.core_seconds,
                 p.core_seconds / p.threads / 60, p.threads, p.threads == 1 ? "" : "s");
     t += strprintf("\n%8s", "run_id");

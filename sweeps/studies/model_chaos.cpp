@@ -43,16 +43,16 @@ std::vector<SpecError> ModelChaosOptions::validate() const {
     return e;
 }
 
-ModelChaosResult model_chaos_tests(const SimSpec& spec, const ModelChaosOptions& o) {
+ModelChaosResult model_chaos_tests(const SimSpec& spec, const ModelChaosOptions& o, const SimulationState* start) {
     if (const auto errors = o.validate(); !errors.empty()) throw InvalidSpec("model tests: " + errors.front().text());
     const auto wall0 = std::chrono::steady_clock::now();
     ModelChaosResult r;
     r.run_seconds = spec.numerics.duration;
-    RobotTwin twin(spec);
+    RobotTwin twin(spec, start);
     r.norm = twin.norm();
 
     BenettinOptions b;
-    b.transient = spec.numerics.transient;
+    b.transient = start ? 0 : spec.numerics.transient;
     b.interval = o.interval;
     b.d0 = o.d0;
     const double span = o.span > 0 ? o.span : spec.numerics.duration - spec.numerics.transient;
@@ -83,9 +83,9 @@ ModelChaosResult model_chaos_tests(const SimSpec& spec, const ModelChaosOptions&
     return r;
 }
 
-double model_chaos_simulated(const SimSpec& spec, const ModelChaosOptions& o) {
+double model_chaos_simulated(const SimSpec& spec, const ModelChaosOptions& o, bool from_start) {
     const double span = o.span > 0 ? o.span : spec.numerics.duration - spec.numerics.transient;
-    double s = spec.numerics.transient + 2 * (o.settle + std::max(span, 4 * o.interval));
+    double s = (from_start ? spec.numerics.transient : 0) + 2 * (o.settle + std::max(span, 4 * o.interval));
     if (o.cross_distance)
         s += o.pairs * (static_cast<double>(o.deltas.size()) + 1) * o.max_horizon + (o.pairs - 1) * o.spacing;
     return s;

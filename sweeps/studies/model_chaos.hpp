@@ -17,6 +17,7 @@
 #include "classify/benettin.hpp"
 #include "classify/cross_distance.hpp"
 #include "engine/robot_spec.hpp"
+#include "engine/simulation_state.hpp"
 #include "output/run_data.hpp"
 
 #include <string>
@@ -66,12 +67,15 @@ struct ModelChaosResult {
 };
 
 /// Throws InvalidSpec for options that do not validate(). A max_horizon below min_horizon
-/// lowers the shortest horizon to it.
-ModelChaosResult model_chaos_tests(const SimSpec& spec, const ModelChaosOptions& options = {});
+/// lowers the shortest horizon to it. `start`: the reference starts from this state (saved
+/// from a simulation of `spec`, e.g. the end of the run: already on its attractor) and runs no
+/// transient; else from the spec's start through its transient.
+ModelChaosResult model_chaos_tests(const SimSpec& spec, const ModelChaosOptions& options = {},
+                                   const SimulationState* start = nullptr);
 
 /// At most the seconds model_chaos_tests(spec, options) simulates (the cross-distance test at its
 /// longest horizon), for cost estimates.
-double model_chaos_simulated(const SimSpec& spec, const ModelChaosOptions& options);
+double model_chaos_simulated(const SimSpec& spec, const ModelChaosOptions& options, bool from_start = true);
 
 /// The result as run-group attributes (model_*) and arrays (model_lyapunov_running,
 /// model_cross_distance) of the run's HDF5 group.

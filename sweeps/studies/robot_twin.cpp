@@ -38,12 +38,14 @@ Eigen::Matrix3d rotation_of(const Eigen::Vector3d& w) {
 
 }  // namespace
 
-RobotTwin::RobotTwin(const SimSpec& spec)
+RobotTwin::RobotTwin(const SimSpec& spec, const SimulationState* start)
     : reference_(spec),
       twin_(spec),
       length_(spec.car_at(0).wheel_radius),
       translate_(spec.arena.walls.empty() && spec.arena.boxes.empty() && spec.arena.ramps.empty()),
-      turn_(translate_ && spec.arena.slope == 0) {}
+      turn_(translate_ && spec.arena.slope == 0) {
+    if (start) reference_.restore_state(*start);
+}
 
 int RobotTwin::dimension() const {
     const SimulationState s = reference_.save_state();

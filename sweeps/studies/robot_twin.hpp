@@ -29,8 +29,9 @@ namespace snake {
 
 class RobotTwin : public TwinSystem {
 public:
-    /// The reference starts from the spec's start (t = 0).
-    explicit RobotTwin(const SimSpec& spec);
+    /// The reference starts from the spec's start (t = 0), or from `start` (a state saved from a
+    /// simulation of the same spec: the end of a run).
+    explicit RobotTwin(const SimSpec& spec, const SimulationState* start = nullptr);
 
     int dimension() const override;
     double time() const override { return reference_.time(); }

@@ -181,7 +181,7 @@ TEST_CASE("Mackey-Glass (tau 17 and 30, sampled every time unit) is chaotic with
     }
 }
 
-TEST_CASE("coupled logistic maps seen at one site are chaotic: an alternating map is not taken for a flow", "[classify]") {
+TEST_CASE("coupled logistic maps seen at one site: an alternating map is not taken for a flow, and chaos is not shown", "[classify]") {
     // Diffusive coupling makes successive values anticorrelated (rho_1 = -0.58 at eps = 0.1):
     // the lag must stay 1 (a map), else the guard predicts 12 steps ahead and sees noise.
     auto lattice = snake::coupled_map_lattice_twin(10, 0.1);
@@ -194,7 +194,10 @@ TEST_CASE("coupled logistic maps seen at one site are chaotic: an alternating ma
     const auto ev = classify_series(x, 1.0);
     INFO(ev.reason << "; exponent " << ev.lyapunov.exponent);
     CHECK(ev.lag == 1);
-    CHECK(ev.label == Label::chaotic);
+    // deterministic and a positive slope, but the exponent is not resolved (below): undetermined
+    CHECK(ev.label == Label::undetermined);
+    CHECK(ev.rule == snake::cls::Rule::unresolved);
+    CHECK_THAT(ev.reason, Catch::Contains("chaos not shown"));
     CHECK(ev.lyapunov.exponent > 0.3);
     // but one site's slope falls with every delay added (0.71 at m = 4, 0.50 at m = 6, the
     // lattice's exponent is 0.45): it is the site's own stretching, not the lattice's

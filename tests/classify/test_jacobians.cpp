@@ -149,7 +149,10 @@ TEST_CASE("Roessler over 25 mean periods (200 samples each): not resolved, altho
     const double dt = 5.85 / 200;
     const Evidence ev = classify_series(sampled(snake::rossler_twin(0.01), dt, 5000), dt);
     INFO(ev.reason << "; " << ev.local_maps.note << "; exponent " << ev.exponent);
-    CHECK(ev.label == Label::chaotic);
+    // chaos not shown: too short for the exponent, so the label is undetermined, saying why
+    CHECK(ev.label == Label::undetermined);
+    CHECK(ev.rule == snake::cls::Rule::unresolved);
+    CHECK_THAT(ev.reason, Catch::Contains("25.5 mean periods (at least 50 needed)"));
     CHECK(ev.mean_periods == Approx(25).margin(2));
     CHECK(ev.mean_periods < kMinMeanPeriods);
     const ExponentStatus s = exponent_status(ev);

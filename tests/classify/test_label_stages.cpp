@@ -33,16 +33,46 @@ TEST_CASE("each stage decides its labels or passes to the next", "[classify][sta
     unresolved.ok = true;
     unresolved.range = 1.0;  // neighbours only e times closer than unrelated pairs
     const ExponentChoice by_divergence{0.9, 0.05, ExponentMethod::divergence, 1000};
-    const Verdict chaotic = broadband_stage({true, "errors E"}, 0.3, by_divergence, unresolved);
+    // a positive exponent whose value is not resolved: chaos not shown, undetermined
+    const Verdict not_shown = broadband_stage({true, "errors E"}, 0.3, by_divergence, unresolved);
+    CHECK(not_shown.label == Label::undetermined);
+    CHECK(not_shown.rule == Rule::unresolved);
+    CHECK_THAT(not_shown.reason, Catch::Contains("chaos not shown") && Catch::Contains("(errors E)") &&
+                                     Catch::Contains("but its value is not resolved"));
+    CHECK(exponent_status(Rule::unresolved, 0, by_divergence, unresolved).use == ExponentUse::not_resolved);
+    // resolved: chaotic
+    LyapunovResult resolved = unresolved;
+    resolved.range = 5.0;
+    const Verdict chaotic = broadband_stage({true, "errors E"}, 0.3, by_divergence, resolved);
     CHECK(chaotic.label == Label::chaotic);
     CHECK(chaotic.rule == Rule::chaotic);
-    CHECK_THAT(chaotic.reason, Catch::Contains("(errors E)") && Catch::Contains("but its value is not resolved"));
+    // too short: undetermined, the periods counted
+    const Verdict short_one = broadband_stage({true, "E"}, 0.3, {0.9, 0.05, ExponentMethod::divergence, 10}, resolved);
+    CHECK(short_one.label == Label::undetermined);
+    CHECK_THAT(short_one.reason, Catch::Contains("10 mean periods (at least 50 needed)"));
+    // not stationary: a chaotic, unresolved or split verdict becomes undetermined; noise stays noise
+    Stationarity drifting;
+    drifting.tested = true;
+    drifting.stationary = false;
+    drifting.note = "not stationary: the RMS frequency varies";
+    const Verdict moved = stationarity_stage(chaotic, drifting);
+    CHECK(moved.label == Label::undetermined);
+    CHECK(moved.rule == Rule::non_stationary);
+    CHECK_THAT(moved.reason, Catch::Contains("chaos not shown: not stationary"));
+    CHECK(stationarity_stage(not_shown, drifting).rule == Rule::non_stationary);
+    CHECK(exponent_status(Rule::non_stationary, 0, by_divergence, resolved).use == ExponentUse::not_applicable);
+    Stationarity untested;
+    CHECK(stationarity_stage(chaotic, untested).rule == Rule::chaotic);
+    drifting.stationary = true;
+    CHECK(stationarity_stage(chaotic, drifting).rule == Rule::chaotic);
     const Verdict split = broadband_stage({true, "E"}, 0.3, {0.01, 0.05, ExponentMethod::model, 1000}, unresolved);
     CHECK(split.rule == Rule::split);
     CHECK_THAT(split.reason, Catch::Contains("30 % in lines"));
     const Verdict noise = broadband_stage({false, "E"}, 0.3, by_divergence, unresolved);
     CHECK(noise.label == Label::noise);
     CHECK(noise.rule == Rule::surrogates);
+    drifting.stationary = false;
+    CHECK(stationarity_stage(noise, drifting).rule == Rule::surrogates);
 }
 
 TEST_CASE("a noise verdict is revisited: weak determinism first, then time irreversibility", "[classify][stages]") {

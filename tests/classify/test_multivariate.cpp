@@ -93,7 +93,7 @@ TEST_CASE("multivariate surrogates keep each column's values and spectrum and th
     CHECK(correlation(shead, slagged) == Approx(correlation(head, lagged)).margin(0.05));
 }
 
-TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coordinate is only weakly deterministic, its exponent not resolved", "[classify][multivariate]") {
+TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is deterministic where one coordinate is only weakly deterministic, its exponent not resolved", "[classify][multivariate]") {
     auto one = snake::lorenz96_twin(10);
     const Columns single = observe(*one, 0.05, 8000, {0}, 50);
     // the scalar embedding's limit: weakly deterministic, no exponent (not "noise")
@@ -105,7 +105,9 @@ TEST_CASE("Lorenz-96 (N = 10) seen in three coordinates is chaotic where one coo
     auto three = snake::lorenz96_twin(10);
     const MultivariateEvidence ev = classify_multivariate(observe(*three, 0.05, 8000, {0, 3, 6}, 50), 0.05);
     INFO(ev.reason << "; exponent " << ev.lyapunov.exponent << ", dimension " << ev.lyapunov.dimension);
-    CHECK(ev.label == Label::chaotic);
+    // deterministic, a positive slope, but not resolved: chaos is not shown (undetermined)
+    CHECK(ev.label == Label::undetermined);
+    CHECK(ev.rule == snake::cls::Rule::unresolved);
     CHECK(ev.data_error < 0.8 * ev.surrogate_min);
     CHECK(ev.lyapunov.exponent > 0);
     CHECK(ev.delays.size() == 3);

@@ -59,8 +59,9 @@ TEST_CASE("at rest is stationary and forth-and-back is oscillating", "[classify]
     CHECK(classify_robot(om, 10, 0.01).label == snake::cls::RobotLabel::oscillating);
 }
 
-TEST_CASE("a broadband lateral swing is chaotic", "[classify][robot]") {
-    // the swing's phase wanders randomly: no line in the left-right difference
+TEST_CASE("a broadband lateral swing without a resolved exponent is irregular, not chaotic", "[classify][robot]") {
+    // the swing's phase wanders randomly: no line in the left-right difference, and no chaos
+    // (noise): the residual class, irregular
     const std::size_t T = 6000, W = 10;
     std::vector<double> om(T * W);
     std::mt19937 g(5);
@@ -73,7 +74,14 @@ TEST_CASE("a broadband lateral swing is chaotic", "[classify][robot]") {
     }
     const auto r = classify_robot(om, W, 0.01);
     INFO(r.reason);
-    CHECK(r.label == snake::cls::RobotLabel::chaotic);
+    CHECK(r.label == snake::cls::RobotLabel::irregular);
+    CHECK(std::isnan(r.lyapunov));
+    CHECK_THAT(r.reason, Catch::Contains("chaos not shown by the data") && Catch::Contains("the model tests decide"));
+    // the motion stages alone (what a sweep's worker asks) give the same class, without an exponent
+    const auto m = snake::cls::classify_robot_motion(om, W, 0.01);
+    CHECK(m.label == snake::cls::RobotLabel::irregular);
+    CHECK(snake::cls::residual(m.label));
+    CHECK_FALSE(snake::cls::residual(snake::cls::RobotLabel::meandering));
 }
 
 namespace {
@@ -93,7 +101,7 @@ std::vector<double> wandering(std::size_t T, double dt) {
 }
 }  // namespace
 
-TEST_CASE("a chaotic run's exponent is the swing's where the divergence resolves it, else NaN with the reason", "[classify][robot]") {
+TEST_CASE("a residual run is chaotic where the swing's exponent is resolved, else irregular with the reason", "[classify][robot]") {
     // a swing that is a low-dimensional flow: Lorenz x, whose slope the divergence resolves
     const std::vector<double> lorenz = snake::cls::reference::lorenz(20000, 0.01);
     const auto r = classify_robot(wandering(20000, 0.01), 10, 0.01, {}, &lorenz);
@@ -105,7 +113,7 @@ TEST_CASE("a chaotic run's exponent is the swing's where the divergence resolves
     const std::vector<double> site = snake::sample_observable(*lattice, 1, 8000, {0}, 1000)[0];
     const auto u = classify_robot(wandering(8000, 1), 10, 1, {}, &site);
     INFO(u.reason);
-    REQUIRE(u.label == snake::cls::RobotLabel::chaotic);
+    REQUIRE(u.label == snake::cls::RobotLabel::irregular);
     CHECK(std::isnan(u.lyapunov));
     CHECK_THAT(u.reason, Catch::Contains("not resolved: the slope depends on the embedding"));
 }

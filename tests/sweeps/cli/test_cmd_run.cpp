@@ -263,7 +263,7 @@ TEST_CASE("a sweep with [classify] model_tests stores the model evidence and the
             const auto a = f.attrs("runs/" + std::string(6 - std::to_string(std::get<std::int64_t>(row[0])).size(), '0') +
                                    std::to_string(std::get<std::int64_t>(row[0])));
             CHECK(std::get<double>(a.at("model_lyapunov")) == lambda);
-            if (label == "chaotic" || label == "meandering") {
+            if (label == "chaotic" || label == "meandering" || label == "irregular") {
                 CHECK(evidence != "data");
                 chaotic_run = "runs/" + std::string(6 - std::to_string(std::get<std::int64_t>(row[0])).size(), '0') +
                               std::to_string(std::get<std::int64_t>(row[0]));
@@ -287,7 +287,8 @@ TEST_CASE("a sweep with [classify] model_tests stores the model evidence and the
         bool seen = false;
         for (const auto& row : rows) {
             const std::string label = std::get<std::string>(row[lc]);
-            seen |= label == (std::string(verdict) == "regular" ? "meandering" : "chaotic");
+            // a regular model exponent leaves chaos not shown: irregular (or meandering where the swing is regular)
+            seen |= std::string(verdict) == "regular" ? label == "meandering" || label == "irregular" : label == "chaotic";
         }
         CHECK(seen);
     }

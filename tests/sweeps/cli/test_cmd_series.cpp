@@ -155,10 +155,11 @@ TEST_CASE("series --columns labels several columns together in a mixed embedding
     INFO(r.out << r.err);
     REQUIRE(r.status == 0);
     CHECK_THAT(r.out, Catch::Contains("series        x0, x3, x6 (3 columns, 8000 points, dt = 0.05)"));
-    CHECK_THAT(r.out, Catch::Contains("label         chaotic"));
+    CHECK_THAT(r.out, Catch::Contains("label         undetermined"));  // chaos not shown: the exponent is not resolved
+    CHECK_THAT(r.out, Catch::Contains("because       chaos not shown"));
     CHECK_THAT(r.out, Catch::Contains("embedding     mixed: lags "));
     CHECK_THAT(r.out, Catch::Contains("multivariate IAAFT surrogates"));
-    // chaotic, but 3 of 10 coordinates leave the neighbours too far apart for an exponent
+    // deterministic, but 3 of 10 coordinates leave the neighbours too far apart for an exponent
     CHECK_THAT(r.out, Catch::Contains("lyapunov      n/a (not resolved: the nearest neighbours are only"));
     CHECK_THAT(r.out, Catch::Contains("times closer than unrelated points)"));
     const auto j = series(tmp("l96.csv") + " --columns x0,x3,x6 --json");

@@ -277,23 +277,37 @@ TEST_CASE("a [continuation] table is read, hashed and checked with file:line:key
 }
 
 TEST_CASE("a [classify] table asks for model tests and is part of the config's identity", "[config]") {
+    using snake::ModelTests;
     const std::string base = "[vary]\nk = [1, 2]\n";
     const auto plain = parse(base);
-    CHECK_FALSE(plain.model_tests);
+    // the default: the model tests on the residual runs, without the cross-distance test
+    CHECK(plain.model_tests == ModelTests::residual);
+    CHECK_FALSE(plain.model_options.cross_distance);
     const auto c = parse(base + "[classify]\nmodel_tests = true\nmodel_pairs = 5\nmodel_interval = 0.25\n"
                                 "model_max_horizon = 8\ncross_distance = false\n");
-    CHECK(c.model_tests);
+    CHECK(c.model_tests == ModelTests::all);
     CHECK(c.model_options.pairs == 5);
     CHECK(c.model_options.interval == 0.25);
     CHECK(c.model_options.max_horizon == 8);
     CHECK_FALSE(c.model_options.cross_distance);
     CHECK(c.hash != plain.hash);
-    CHECK(parse(base + "[classify]\nmodel_tests = false\n").hash == plain.hash);
+    // "all" (or true) runs the cross-distance test unless told not to; "residual" only if told to
+    CHECK(parse(base + "[classify]\nmodel_tests = \"all\"\n").model_options.cross_distance);
+    CHECK(parse(base + "[classify]\nmodel_tests = true\n").hash == parse(base + "[classify]\nmodel_tests = \"all\"\n").hash);
+    CHECK_FALSE(parse(base + "[classify]\nmodel_tests = \"residual\"\n").model_options.cross_distance);
+    CHECK(parse(base + "[classify]\nmodel_tests = \"residual\"\n").hash == plain.hash);
+    CHECK(parse(base + "[classify]\ncross_distance = true\n").hash != plain.hash);
+    const auto off = parse(base + "[classify]\nmodel_tests = \"off\"\n");
+    CHECK(off.model_tests == ModelTests::off);
+    CHECK(parse(base + "[classify]\nmodel_tests = false\n").hash == off.hash);
+    CHECK(off.hash != plain.hash);  // the runs hold other things
     CHECK_THROWS_WITH(parse(base + "[classify]\nmodel_test = true\n"),
                       Catch::Contains("test.toml:4") && Catch::Contains("classify.model_test") &&
                           Catch::Contains("expected model_tests"));
     CHECK_THROWS_WITH(parse(base + "[classify]\nmodel_pairs = 2\n"), Catch::Contains("from 3 to 1000"));
-    CHECK_THROWS_WITH(parse(base + "[classify]\nmodel_tests = 1\n"), Catch::Contains("true or false"));
+    CHECK_THROWS_WITH(parse(base + "[classify]\nmodel_tests = 1\n"), Catch::Contains("\"residual\" (the default), \"all\" or \"off\""));
+    CHECK_THROWS_WITH(parse(base + "[classify]\nmodel_tests = \"some\"\n"),
+                      Catch::Contains("test.toml:4") && Catch::Contains("found \"some\""));
     // multivariate labels: a labelling choice, not part of the identity
     const auto mv = parse(base + "[classify]\nmultivariate = true\n");
     CHECK(mv.multivariate_labels);
