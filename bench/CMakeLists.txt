@@ -30,3 +30,7 @@ target_include_directories(classify_references PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(classify_robustness classify_robustness.cpp)
 target_link_libraries(classify_robustness PRIVATE snake_classify)
 target_include_directories(classify_robustness PRIVATE ${PROJECT_SOURCE_DIR})
+
+add_executable(classify_flows classify_flows.cpp)
+target_link_libraries(classify_flows PRIVATE snake_classify)
+target_include_directories(classify_flows PRIVATE ${PROJECT_SOURCE_DIR})

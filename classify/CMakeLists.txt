@@ -19,6 +19,7 @@ add_library(snake_classify
   benettin.cpp
   cross_distance.cpp
   reference_flows.cpp
+  published_flows.cpp
   evidence_report.cpp
   label.cpp
 )

@@ -40,7 +40,7 @@ def row(k, duration, cross, tests, label, k01):
         exponent += f" (half {ly['last_half']:.3f})"
     cd = tests.get("cross_distance")
     cross_text = f"nu {cd['nu']:.3f}, C {cd['correlation']:.2f} {cd['label'].replace('_', ' ')}" if cd else "-"
-    k01_text = f"{k01:.3f}" if label in ("meandering", "chaotic") else "-"
+    k01_text = f"{k01:.3f}" if label in ("meandering", "irregular", "chaotic") else "-"
     return f"    {k:<3} {duration:<6} {label:<12} {k01_text:<9} {exponent:<31} {cross_text:<25} {ly['verdict']}"
 
 

@@ -30,7 +30,7 @@ WHO = "plot_phase_diagram"
 # One legible colour per label, the same in every diagram (colour-blind safe, Okabe-Ito).
 LABEL_COLOURS = {
     "stationary": "#bbbbbb", "oscillating": "#56b4e9", "straight": "#009e73", "meandering": "#e69f00",
-    "chaotic": "#d55e00", "diverged": "#000000", "error": "#cc79a7",
+    "irregular": "#f0e442", "chaotic": "#d55e00", "diverged": "#000000", "error": "#cc79a7",
 }
 
 

@@ -30,9 +30,9 @@ TEST_CASE("every label is spelled once and reads back as itself", "[classify][la
 TEST_CASE("every robot label is spelled once and reads back as itself", "[classify][label]") {
     using snake::cls::RobotLabel;
     const RobotLabel all[] = {RobotLabel::stationary, RobotLabel::oscillating, RobotLabel::straight, RobotLabel::meandering,
-                              RobotLabel::chaotic,    RobotLabel::diverged,    RobotLabel::error};
-    const char* words[] = {"stationary", "oscillating", "straight", "meandering", "chaotic", "diverged", "error"};
-    for (int i = 0; i < 7; ++i) {
+                              RobotLabel::irregular,  RobotLabel::chaotic,     RobotLabel::diverged, RobotLabel::error};
+    const char* words[] = {"stationary", "oscillating", "straight", "meandering", "irregular", "chaotic", "diverged", "error"};
+    for (int i = 0; i < 8; ++i) {
         CHECK(std::string(snake::cls::to_string(all[i])) == words[i]);
         RobotLabel back = RobotLabel::error;
         REQUIRE(snake::cls::robot_label_from_string(words[i], back));

@@ -8,7 +8,7 @@
   // The same colours as scripts/plot_phase_diagram.py (Okabe-Ito, colour-blind safe).
   const LABEL_COLOURS = {
     stationary: "#bbbbbb", oscillating: "#56b4e9", straight: "#009e73", meandering: "#e69f00",
-    chaotic: "#d55e00", diverged: "#000000", error: "#cc79a7",
+    irregular: "#f0e442", chaotic: "#d55e00", diverged: "#000000", error: "#cc79a7",
   };
   const STATUS_COLOURS = { ok: "#009e73", diverged: "#000000", error: "#cc79a7" };
   const SERIES_COLOURS = ["#0072b2", "#e69f00", "#009e73", "#cc79a7"];

@@ -22,7 +22,7 @@ from selenium.webdriver.support import expected_conditions as EC
 from selenium.webdriver.support.ui import WebDriverWait
 
 
-PHYSICAL = ["stationary", "oscillating", "straight", "meandering", "chaotic", "diverged", "error"]
+PHYSICAL = ["stationary", "oscillating", "straight", "meandering", "irregular", "chaotic", "diverged", "error"]
 
 
 def browser(user_dir):
