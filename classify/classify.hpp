@@ -74,6 +74,7 @@ struct Evidence {
     bool surrogates_run = false;
     WeakDeterminism weak;            ///< for an oversampled series the surrogate test calls noise
     bool weak_run = false;
+    bool lines_overruled = false;    ///< sharp lines held the power, but a resolved positive exponent overruled them (label_stages.hpp)
     Stationarity stationarity;       ///< broadband series: do the statistics change along the record?
     TimeAsymmetry asymmetry;         ///< for a series still called noise: time-reversal asymmetry against the surrogates
     bool asymmetry_run = false;

@@ -169,6 +169,7 @@ std::string to_json(const Evidence& ev, const std::string& name) {
     t += "], \"frequency_uncertainties\": [";
     for (std::size_t i = 0; i < ev.spectrum.peaks.size(); ++i) t += (i ? ", " : "") + J(ev.spectrum.peaks[i].uncertainty);
     t += "], \"broad_lines\": " + std::to_string(ev.spectrum.broad);
+    t += std::string(", \"lines_overruled\": ") + (ev.lines_overruled ? "true" : "false");
     t += strprintf(",\n \"embedding\": {\"lag\": %zu, \"dimension\": %zu, \"theiler\": %zu},\n", ev.lag, ev.dimension,
                    ev.theiler);
     t += strprintf(" \"noise\": {\"estimated\": %s, \"level\": %s, \"relative\": %s, \"difference_order\": %d, "

@@ -38,6 +38,12 @@ std::optional<Verdict> line_stage(double sharp_share, int independent, const Thr
                        (independent == 1 ? "y" : "ies")};
 }
 
+bool lines_overruled(const ExponentChoice& e, const LyapunovResult& divergence, double period) {
+    if (e.method == ExponentMethod::divergence) return false;
+    const bool positive = e.value > 0 && e.value > 2 * e.uncertainty;
+    return positive && e.value * period >= kMinExponentPerPeriod && exponent_unresolved(e, divergence).empty();
+}
+
 Verdict broadband_stage(const Determinism& d, double line_share, const ExponentChoice& e, const LyapunovResult& divergence) {
     const bool positive = e.value > 0 && e.value > 2 * e.uncertainty;
     if (!d.deterministic)

@@ -87,6 +87,18 @@ std::optional<Verdict> settled_stage(bool settled, const std::string& evidence);
 /// quasiperiodic (two or more); `columns`: the share is the least of several columns'.
 std::optional<Verdict> line_stage(double sharp_share, int independent, const Thresholds& th, bool columns);
 
+/// An exponent this many e-folds per mean period, at least, counts against sharp lines
+/// (lines_overruled): slower growth is not told apart from a torus' neutral directions.
+inline constexpr double kMinExponentPerPeriod = 0.05;
+
+/// 2a. Sharp lines overruled: true where the exponent is a resolved positive one from a fitted
+/// model or from local maps that passed the flow's check (their zero exponent found), positive
+/// beyond twice its error and at least kMinExponentPerPeriod e-folds per mean period
+/// (`period`: time units). Phase-coherent chaos with a slow exponent (Sprott's K, L, O, I,
+/// Roessler at c = 10) holds 90 % of its power in lines sharp at 400 periods; a limit cycle's
+/// or a torus' largest exponent is zero. The divergence alone never overrules lines.
+bool lines_overruled(const ExponentChoice& e, const LyapunovResult& divergence, double period);
+
 /// The surrogate test's verdict as the broadband stage reads it: deterministic or not, and
 /// the errors it compared in words ("prediction error A vs >= B for surrogates; ...").
 struct Determinism {
