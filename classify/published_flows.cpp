@@ -18,8 +18,7 @@ std::vector<PublishedFlow> make() {
     // Sprott's simplest flows (case A, conservative, left out)
     v.push_back(flow3("Sprott B", sprott, [](const S& s, S& d) { d = {s[1] * s[2], s[0] - s[1], 1 - s[0] * s[1]}; }));
     v.push_back(flow3("Sprott C", sprott, [](const S& s, S& d) { d = {s[1] * s[2], s[0] - s[1], 1 - s[0] * s[0]}; }));
-    v.push_back(flow3("Sprott D", sprott, [](const S& s, S& d) { d = {-s[1], s[0] + s[2], s[0] * s[2] + 3 * s[1] * s[1]}; },
-                      {0, 0.8, 0}));
+    v.push_back(flow3("Sprott D", sprott, [](const S& s, S& d) { d = {-s[1], s[0] + s[2], s[0] * s[2] + 3 * s[1] * s[1]}; }));
     v.push_back(flow3("Sprott E", sprott, [](const S& s, S& d) { d = {s[1] * s[2], s[0] * s[0] - s[1], 1 - 4 * s[0]}; },
                       {0.1, 0, 0}));
     v.push_back(flow3("Sprott F", sprott, [](const S& s, S& d) { d = {s[1] + s[2], -s[0] + 0.5 * s[1], s[0] * s[0] - s[2]}; }));
@@ -113,7 +112,7 @@ std::vector<PublishedFlow> make() {
     }, {1, 1, 1}));
     v.push_back(flow3("Sprott-Linz jerk (A = 2.017)", "Sprott, Phys. Lett. A 228, 271 (1997)", [](const S& s, S& d) {
         d = {s[1], s[2], -2.017 * s[2] + s[1] * s[1] - s[0]};
-    }, {0, 0, 0.1}));
+    }, {0, 0, 1}));
     v.push_back(flow3("Rikitake (2, 5)", "Rikitake, Proc. Camb. Phil. Soc. 54, 89 (1958)", [](const S& s, S& d) {
         d = {-2 * s[0] + s[2] * s[1], -2 * s[1] + (s[2] - 5) * s[0], 1 - s[0] * s[1]};
     }, {1, 0, 0}));
@@ -138,9 +137,6 @@ std::vector<PublishedFlow> make() {
     }, {1, 1, 1, 1});
     hyper("hyperchaotic Chen", "Li, Tang, Chen, Int. J. Bifurc. Chaos 15, 3367 (2005)", [](const S& s, S& d) {
         d = {35 * (s[1] - s[0]) + s[3], 7 * s[0] - s[0] * s[2] + 12 * s[1], s[0] * s[1] - 3 * s[2], s[1] * s[2] + 0.5 * s[3]};
-    }, {1, 1, 1, 1});
-    hyper("hyperchaotic Lu", "Chen, Lu, Lu, Yu, Physica A 364, 103 (2006)", [](const S& s, S& d) {
-        d = {36 * (s[1] - s[0]) + s[3], -s[0] * s[2] + 20 * s[1], s[0] * s[1] - 3 * s[2], s[0] * s[2] + 1.3 * s[3]};
     }, {1, 1, 1, 1});
     return v;
 }

@@ -3,7 +3,7 @@
 // "Published flows"), whose reference exponents are computed from these equations by
 // Benettin's method (benettin.hpp). Three-dimensional flows (Sprott's 1994 cases B-S, Lorenz,
 // Roessler, Chen, Lu, Chua, Thomas, Halvorsen, Rabinovich-Fabrikant, ...) and four-dimensional
-// hyperchaotic ones (Roessler 1979, Lorenz, Chen, Lu); each with the start its author used or
+// hyperchaotic ones (Roessler 1979, Lorenz, Chen); each with the start its author used or
 // one on its attractor's basin.
 //
 // Errors: throws nothing but std::bad_alloc.
