@@ -102,7 +102,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     if (ev.lag > 1) ev.local_maps = flow_local_maps(x, nr, dt, ev.lag, ev.dimension);
     else ev.local_maps.note = "not tried: lag 1 (the delay vector is modelled as a map's state: the model above)";
     const std::size_t period = mean_period(x);
-    const ExponentChoice exponent =
+    ExponentChoice exponent =
         choose_exponent(ev.model, ev.local_maps, ev.lyapunov, static_cast<double>(x.size()) / static_cast<double>(period));
     record(ev, exponent);
     // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
@@ -136,6 +136,11 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     // a chaotic label's exponent from the divergence: the same slope with two delays more?
     if (v.label == Label::chaotic && exponent.method == ExponentMethod::divergence && ev.lyapunov.resolved()) {
         check_dimension(ev.lyapunov, nr.series, dt, lo);
+        // where it depends on the embedding: a plateau a few delays up, if there is one
+        if (!ev.lyapunov.resolved() && plateau_dimension(ev.lyapunov, nr.series, dt, lo)) {
+            exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov, exponent.mean_periods);
+            record(ev, exponent);
+        }
         v = broadband_stage(d, ev.spectrum.line_share, exponent, ev.lyapunov);  // the check may unresolve it
     }
     v = stationarity_stage(v, ev.stationarity);

@@ -30,10 +30,11 @@ std::string exponent_json(const Ev& ev, const ExponentStatus& status) {
     // e-folds from the nearest neighbours up to unrelated pairs (resolved from ln 10)
     t += strprintf(" \"mean_periods\": %s,", J(ev.mean_periods).c_str());
     t += strprintf(" \"divergence_range\": %s, \"divergence_resolved\": %s, \"divergence_check_exponent\": %s, "
-                "\"divergence_check_dimension\": %s,\n",
+                "\"divergence_check_dimension\": %s, \"divergence_plateau_from\": %s,\n",
                 ev.lyapunov.ok ? J(ev.lyapunov.range).c_str() : "null", ev.lyapunov.resolved() ? "true" : "false",
                 J(ev.lyapunov.check_exponent).c_str(),
-                ev.lyapunov.check_dimension ? std::to_string(ev.lyapunov.check_dimension).c_str() : "null");
+                ev.lyapunov.check_dimension ? std::to_string(ev.lyapunov.check_dimension).c_str() : "null",
+                ev.lyapunov.plateau_from ? std::to_string(ev.lyapunov.plateau_from).c_str() : "null");
     const JacobianExponent& lm = ev.local_maps;
     const auto spectrum = [&](const JacobianSpectrum& s) {
         std::string a = "[";
@@ -118,9 +119,12 @@ std::string exponent_text(const Ev& ev, const ExponentStatus& status, const char
                            ev.exponent, ev.uncertainty, ev.local_maps.dimension, divergence_where, ev.lyapunov.exponent,
                            ev.lyapunov.kantz_exponent);
         else
-            t += strprintf("lyapunov      %.6g +- %.3g per time unit (Rosenstein%s; Kantz %.6g; %zu coordinates, %.6g with %zu)\n",
+            t += strprintf("lyapunov      %.6g +- %.3g per time unit (Rosenstein%s; Kantz %.6g; %zu coordinates, %.6g with %zu%s)\n",
                         ev.exponent, ev.uncertainty, divergence_where, ev.lyapunov.kantz_exponent, ev.lyapunov.dimension,
-                        ev.lyapunov.check_exponent, ev.lyapunov.check_dimension);
+                        ev.lyapunov.check_exponent, ev.lyapunov.check_dimension,
+                        ev.lyapunov.plateau_from
+                            ? strprintf("; a plateau of three dimensions above the chosen %zu", ev.lyapunov.plateau_from).c_str()
+                            : "");
     } else {
         t += strprintf("lyapunov      n/a (%s)\n", na.c_str());
         t += strprintf("diagnostic    divergence-curve fit %.4g +- %.3g per time unit", ev.lyapunov.exponent, ev.lyapunov.uncertainty);

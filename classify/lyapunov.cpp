@@ -152,6 +152,46 @@ void check_dimension(LyapunovResult& r, const std::vector<double>& x, double dt,
     r.check_exponent = more.ok ? more.exponent : std::numeric_limits<double>::quiet_NaN();
 }
 
+bool plateau_dimension(LyapunovResult& r, const std::vector<double>& x, double dt, LyapunovOptions opt) {
+    if (!r.ok || r.resolved() || !std::isfinite(r.check_exponent)) return false;
+    opt.lag = r.lag;
+    opt.theiler = r.theiler;
+    opt.max_references = std::min<std::size_t>(opt.max_references, kCheckReferences);
+    opt.kantz = false;
+    std::vector<LyapunovResult> at;  // at[i]: r.dimension + 1 + i delays
+    for (std::size_t extra = 1; extra <= 4; ++extra) {
+        if (extra == 2) {  // check_dimension's own
+            LyapunovResult c;
+            c.ok = true;
+            c.exponent = r.check_exponent;
+            c.dimension = r.check_dimension;
+            at.push_back(c);
+            continue;
+        }
+        opt.dimension = r.dimension + extra;
+        at.push_back(largest_lyapunov(x, dt, opt));
+    }
+    for (std::size_t i = 0; i + 2 < at.size(); ++i) {
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        bool ok = true;
+        for (std::size_t j = i; j < i + 3; ++j) {
+            ok = ok && at[j].ok && at[j].exponent > 0;
+            lo = std::min(lo, at[j].exponent);
+            hi = std::max(hi, at[j].exponent);
+        }
+        if (!ok || hi > (1 + kPlateauSpread) * lo) continue;
+        const LyapunovResult& mid = at[i + 1];
+        r.plateau_from = r.dimension;
+        r.exponent = mid.exponent;
+        r.uncertainty = std::max(mid.uncertainty, (hi - lo) / 2);
+        r.dimension = r.plateau_from + 2 + i;
+        r.check_exponent = at[i + 2].exponent;
+        r.check_dimension = r.dimension + 1;
+        return true;
+    }
+    return false;
+}
+
 bool divergence_saturated(const DivergenceCurve& c) {
     return c.mean_log.empty() || c.mean_log.back() >= c.random_level - 1.0;
 }

@@ -37,6 +37,10 @@ inline constexpr double kMinDivergenceRange = 2.302585092994046;  // ln 10
 /// last joint yaw of the chaotic robot 83 %, whose slopes fall on with every coordinate added
 /// (docs/classify.md, "Resolution").
 inline constexpr double kMaxDimensionDrift = 0.2;
+/// Where the slope depends on the embedding at the chosen dimension, three consecutive
+/// dimensions above it whose slopes agree within this fraction (largest over smallest minus 1)
+/// are a plateau: the attractor unfolded only from a few delays more (plateau_dimension).
+inline constexpr double kPlateauSpread = 0.10;
 /// Reference points of that second curve (Rosenstein's only): enough for a slope to compare
 /// (Lorenz x, 10^5 points: 0.8791 against 0.8799 from 20,000) at a fraction of the time.
 inline constexpr std::size_t kCheckReferences = 2000;
@@ -53,6 +57,8 @@ struct LyapunovResult {
     /// The same estimate in an embedding with more coordinates (check_dimension; NaN: not checked)
     double check_exponent = std::numeric_limits<double>::quiet_NaN();
     std::size_t check_dimension = 0;
+    /// The chosen dimension where a plateau above it replaced the estimate (plateau_dimension; 0: none)
+    std::size_t plateau_from = 0;
     bool ok = false;
     /// Why not ok, as a code (control flow) beside `note` (the words for the reader).
     enum class Status { ok, too_few_points, no_neighbours, not_run } status = Status::not_run;
@@ -83,6 +89,15 @@ LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const L
 /// Sets r.check_exponent: largest_lyapunov of the same series (opt as for r) with r's lag and
 /// Theiler window, two delays more, at most kCheckReferences reference points, without Kantz's curve.
 void check_dimension(LyapunovResult& r, const std::vector<double>& x, double dt, LyapunovOptions opt = {});
+
+/// Where check_dimension found r's slope depending on the embedding: the slopes with one to four
+/// delays more than r.dimension (as check_dimension computes them); the first three consecutive
+/// dimensions whose slopes agree within kPlateauSpread replace r's estimate (the middle one's
+/// slope and dimension, the third's as the check, the uncertainty at least half the three's
+/// spread; plateau_from = the dimension first chosen). True if one was found (r is then
+/// resolved() if its range allows); else r is unchanged. A slope that falls on with every delay
+/// added (one site of a lattice, the robot's yaw, Thomas' flow) has no plateau.
+bool plateau_dimension(LyapunovResult& r, const std::vector<double>& x, double dt, LyapunovOptions opt = {});
 
 /// True once a divergence curve has come within a factor e of its saturation level (the mean
 /// log distance of unrelated pairs of delay vectors).

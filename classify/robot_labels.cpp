@@ -118,6 +118,7 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
     lo.max_references = 5000;
     LyapunovResult ly = largest_lyapunov(lateral, dt, lo);
     if (ly.resolved()) check_dimension(ly, lateral, dt, lo);
+    if (!ly.resolved()) plateau_dimension(ly, lateral, dt, lo);  // (as a series' divergence: classify.cpp)
     // chaotic only where the data resolve a positive exponent (as a series' label: label_stages.hpp)
     const ExponentChoice e{ly.exponent, ly.uncertainty, ExponentMethod::divergence,
                            static_cast<double>(lateral.size()) / static_cast<double>(mean_period(lateral))};

@@ -13,6 +13,7 @@
 
 #include "classify/benettin.hpp"
 #include "classify/classify.hpp"
+#include "classify/evidence_report.hpp"
 #include "classify/lyapunov.hpp"
 
 using namespace snake;
@@ -76,4 +77,26 @@ TEST_CASE("published flows: Benettin gives the authors' exponents, the classifie
         CHECK(ev.exponent == Approx(benettin).epsilon(0.25));
         if (name == "Sprott O") CHECK(ev.lines_overruled);  // its lines are sharp at 400 periods
     }
+}
+
+TEST_CASE("a slope that depends on the embedding at the chosen dimension, with a plateau above it: Chen-Lee",
+          "[classify][flows]") {
+    // the false-neighbour dimension (3) gives a slope ten times too steep; 4, 5 and 6 delays
+    // agree within 10 %, and Benettin's exponent is theirs
+    const PublishedFlow& f = flow("Chen-Lee (5, -10, -0.38)");
+    const std::vector<double> fine = first_coordinate(f, 0.01, 100000, 200, 0.002);
+    const double period = 0.01 * static_cast<double>(cls::mean_period(fine));
+    const double h = std::min(0.01, period / 400);
+    OdeTwin twin(f.field, f.start, h, f.name);
+    const double benettin = largest_lyapunov(twin, 200 + 100 * period, period / 2, 2000).exponent;
+    const double dt = period / 50;
+    const cls::Evidence ev = cls::classify_series(first_coordinate(f, dt, 20000, 200 + 100 * period, h), dt);
+    INFO(ev.reason << "; exponent " << ev.exponent << ", Benettin " << benettin);
+    CHECK(ev.label == cls::Label::chaotic);
+    CHECK(ev.exponent_method == cls::ExponentMethod::divergence);
+    CHECK(ev.lyapunov.plateau_from == ev.dimension);
+    CHECK(ev.lyapunov.dimension > ev.dimension);
+    CHECK(ev.lyapunov.resolved());
+    CHECK(ev.exponent == Approx(benettin).epsilon(0.10));
+    CHECK(to_json(ev, "x").find("\"divergence_plateau_from\": " + std::to_string(ev.dimension)) != std::string::npos);
 }
