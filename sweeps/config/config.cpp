@@ -2,20 +2,23 @@
 
 #include "engine/base/fnv1a.hpp"
 #include "engine/base/format.hpp"
+#include "engine/base/spelling.hpp"
 #include "engine/parameters.hpp"
 
 #include <cmath>
 
 namespace snake {
 
-const char* to_string(ModelTests m) {
-    switch (m) {
-        case ModelTests::off: return "off";
-        case ModelTests::residual: return "residual";
-        case ModelTests::all: return "all";
-    }
-    return "off";
-}
+namespace {
+constexpr Spellings<ModelTests, 3> kModelTestsWords = {{
+    {ModelTests::off, "off"},
+    {ModelTests::residual, "residual"},
+    {ModelTests::all, "all"},
+}};
+}  // namespace
+
+const char* to_string(ModelTests m) { return spelling(kModelTestsWords, m); }
+bool model_tests_from_string(const std::string& word, ModelTests& m) { return parse_spelling(kModelTestsWords, word, m); }
 
 std::vector<double> expand_step(double from, double to, double step) {
     const double n = std::floor((to - from) / step + 1e-9);

@@ -57,6 +57,8 @@ struct Axis {
 enum class ModelTests { off, residual, all };
 /// "off", "residual", "all".
 const char* to_string(ModelTests m);
+/// The mode spelled `word`; false (and `m` untouched) if it is none.
+bool model_tests_from_string(const std::string& word, ModelTests& m);
 
 /// s: the model exponent's span for a residual run (from the run's end; at most the run's
 /// statistics window). An e-fold in 10 s (ModelChaosOptions::positive) shows 10 times over it.

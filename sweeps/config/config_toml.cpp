@@ -330,14 +330,16 @@ private:
                 r_.fail(line, key, unknown("key", name, names, false));
             }
             if (it->kind == OptionKey::model_mode) {
-                // "off", "residual", "all" (0, 1, 2); true and false as before: "all" and "off"
+                // "off", "residual", "all" (config.hpp's words); true and false as before: "all" and "off"
                 const char* expected = "expected \"residual\" (the default), \"all\" or \"off\" (true: \"all\", false: \"off\")";
+                ModelTests mode = ModelTests::off;
                 if (on->is_boolean()) {
-                    it->set(c_, *on->value<bool>() ? 2 : 0);
+                    mode = *on->value<bool>() ? ModelTests::all : ModelTests::off;
+                    it->set(c_, static_cast<double>(mode));
                 } else if (on->is_string()) {
                     const std::string w = *on->value<std::string>();
-                    if (w != "off" && w != "residual" && w != "all") r_.fail(line, key, expected + std::string(", found \"") + w + "\"");
-                    it->set(c_, w == "off" ? 0 : w == "residual" ? 1 : 2);
+                    if (!model_tests_from_string(w, mode)) r_.fail(line, key, expected + std::string(", found \"") + w + "\"");
+                    it->set(c_, static_cast<double>(mode));
                 } else {
                     r_.fail(line, key, expected);
                 }
@@ -374,8 +376,7 @@ private:
     void classify(const toml::key& k, const toml::node& n) {
         using K = OptionKey;
         const std::vector<OptionKey> keys = {
-            {"model_tests", K::model_mode,
-             [](SweepConfig& c, double v) { c.model_tests = v == 0 ? ModelTests::off : v == 1 ? ModelTests::residual : ModelTests::all; }},
+            {"model_tests", K::model_mode, [](SweepConfig& c, double v) { c.model_tests = static_cast<ModelTests>(static_cast<int>(v)); }},
             {"model_interval", K::number, [](SweepConfig& c, double v) { c.model_options.interval = v; }},
             {"model_pairs", K::integer, [](SweepConfig& c, double v) { c.model_options.pairs = static_cast<int>(v); }},
             {"model_max_horizon", K::number, [](SweepConfig& c, double v) { c.model_options.max_horizon = v; }},
