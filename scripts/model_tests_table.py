@@ -52,7 +52,7 @@ def main():
     binary = os.path.abspath(a.snakesweep)
     with tempfile.TemporaryDirectory() as workdir, concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         futures = [pool.submit(run, binary, workdir, k, d, c) for k, d, c in ROWS]
-        print("    k   D (s)  data label   K (0-1)   model exponent (1/s)            cross-distance            verdict")
+        print("    k   D (s)  label        K (0-1)   model exponent (1/s)            cross-distance            verdict")
         for (k, d, c), fut in zip(ROWS, futures):
             print(row(k, d, c, *fut.result()), flush=True)
 
