@@ -224,8 +224,8 @@ std::string to_json(const MultivariateEvidence& ev, const std::vector<std::strin
     std::string t = strprintf("{\"columns\": [%s], \"label\": %s, \"reason\": %s, \"n\": %zu, \"dt\": %s,\n", jn.c_str(),
                               json_string(to_string(ev.label)).c_str(), json_string(ev.reason).c_str(), ev.n, J(ev.dt).c_str());
     t += exponent_json(ev, exponent_status(ev));
-    t += strprintf(" \"k01_median\": %s, \"least_line_share\": %s, \"independent_frequencies\": %d,\n", J(ev.k01).c_str(),
-                   J(ev.line_share).c_str(), ev.independent);
+    t += strprintf(" \"k01_median\": %s, \"least_line_share\": %s, \"independent_frequencies\": %d, \"lines_overruled\": %s,\n",
+                   J(ev.k01).c_str(), J(ev.line_share).c_str(), ev.independent, ev.lines_overruled ? "true" : "false");
     t += strprintf(" \"embedding\": {\"kind\": \"mixed\", \"lags\": [%s], \"delays\": [%s], \"dimension\": %zu, \"theiler\": %zu},\n",
                    list(ev.lags).c_str(), list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
     t += strprintf(" \"surrogates\": {\"run\": %s, \"kind\": \"multivariate IAAFT\", \"statistic\": %s, \"data_error\": %s, "

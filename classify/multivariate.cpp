@@ -271,7 +271,11 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     ev.local_maps.note = "not tried: several columns (the model above stands for them)";
     const ExponentChoice exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov, mean_periods);
     record(ev, exponent);
-    if (auto v = line_stage(ev.line_share, ev.independent, th, true)) return record(ev, *v);
+    // (as for one series, classify.cpp: a resolved positive exponent overrules sharp lines)
+    ev.lines_overruled = lines_overruled(exponent, ev.lyapunov, static_cast<double>(n) / mean_periods * dt) &&
+                         line_stage(ev.line_share, ev.independent, th, true);
+    if (!ev.lines_overruled)
+        if (auto v = line_stage(ev.line_share, ev.independent, th, true)) return record(ev, *v);
     for (std::size_t c = 0; c < x.size(); ++c) {
         const Stationarity st = stationarity_test(x[c], mean_period(x[c]), dt);
         const auto weight = [](const Stationarity& s) { return s.tested ? s.f / s.threshold : -1.0; };
@@ -363,6 +367,10 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         v = broadband_stage(d, ev.line_share, exponent, ev.lyapunov);  // the check may unresolve it
     }
     v = stationarity_stage(v, ev.stationarity, "column " + std::to_string(ev.stationarity_column) + ": ");
+    if (ev.lines_overruled)
+        v.reason += "; every column has at least " + std::to_string(static_cast<int>(100 * ev.line_share)) +
+                    " % of its power in sharp lines, overruled by the resolved positive exponent (" + to_string(exponent.method) +
+                    "): phase-coherent chaos";
     if (v.label == Label::noise && ev.predictor_run) {
         // Not predictable, but a column that is not time-reversible is not the noise the
         // surrogates stand for (classify.hpp, surrogates.hpp).

@@ -98,6 +98,7 @@ struct MultivariateEvidence {
     std::size_t horizon = 0;            ///< the deciding horizon (samples)
     bool guard_short = false;           ///< decided in the short embedding (lag / 4, 3 delays per column)
     int surrogates = 0;
+    bool lines_overruled = false;       ///< every column's lines held the power, but a resolved positive exponent overruled them
     Stationarity stationarity;          ///< the column whose statistics change most along the record (stationarity.hpp)
     std::size_t stationarity_column = 0;
     TimeAsymmetry asymmetry;            ///< for a label still noise: the most asymmetric column against the surrogates

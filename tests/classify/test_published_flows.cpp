@@ -15,6 +15,7 @@
 #include "classify/classify.hpp"
 #include "classify/evidence_report.hpp"
 #include "classify/lyapunov.hpp"
+#include "classify/multivariate.hpp"
 
 using namespace snake;
 
@@ -99,4 +100,29 @@ TEST_CASE("a slope that depends on the embedding at the chosen dimension, with a
     CHECK(ev.lyapunov.resolved());
     CHECK(ev.exponent == Approx(benettin).epsilon(0.10));
     CHECK(to_json(ev, "x").find("\"divergence_plateau_from\": " + std::to_string(ev.dimension)) != std::string::npos);
+}
+
+TEST_CASE("phase-coherent chaos observed in every coordinate: the model's exponent overrules the lines (Sprott O)",
+          "[classify][flows][multivariate]") {
+    const PublishedFlow& f = flow("Sprott O");
+    const std::vector<double> fine = first_coordinate(f, 0.01, 100000, 200, 0.002);
+    const double period = 0.01 * static_cast<double>(cls::mean_period(fine));
+    const double h = std::min(0.01, period / 400);
+    OdeTwin twin(f.field, f.start, h, f.name);
+    const double benettin = largest_lyapunov(twin, 200 + 100 * period, period / 2, 2000).exponent;
+    const double dt = period / 50;
+    OdeTwin s(f.field, f.start, dt / std::ceil(dt / h), f.name);
+    s.advance_reference(200 + 100 * period);
+    cls::Columns cols(3);
+    for (int i = 0; i < 10000; ++i) {
+        const auto o = s.observable(false);
+        for (int c = 0; c < 3; ++c) cols[c].push_back(o[c]);
+        s.advance_reference(dt);
+    }
+    const cls::MultivariateEvidence ev = cls::classify_multivariate(cols, dt);
+    INFO(to_string(ev.label) << " because " << ev.reason << "; exponent " << ev.exponent << ", Benettin " << benettin);
+    CHECK(ev.label == cls::Label::chaotic);
+    CHECK(ev.exponent_method == cls::ExponentMethod::model);
+    CHECK(ev.lines_overruled);
+    CHECK(ev.exponent == Approx(benettin).epsilon(0.15));
 }
