@@ -1,5 +1,5 @@
 // snakesweep classify OUT.h5: labels every run of a sweep (stationary, oscillating, straight,
-// meandering, chaotic, diverged) from the omega of all wheels after the transient, and writes
+// meandering, irregular, chaotic, diverged) from the omega of all wheels after the transient, and writes
 // label and evidence columns into /summary. Re-runnable: the columns are replaced.
 #include "output/h5_file.hpp"
 #include "sweeps/cli/commands.hpp"
@@ -22,12 +22,19 @@ CommandRunner add_classify_command(CLI::App& app) {
                 "         snakesweep classify pd.h5 --dry-run  (print the labels, write nothing)\n"
                 "         snakesweep classify pd.h5 --multivariate   (and from all wheels and joints together)");
     cmd->add_option("file", *path, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
-    cmd->add_option("--still-omega", th->still_omega, "mean |omega| below this: stationary [rad/s]")->capture_default_str();
-    cmd->add_option("--oscillating-ratio", th->oscillating_ratio, "|mean omega| / mean |omega| below this: oscillating")
+    // each threshold within what it can mean (a negative ratio would label every moving run irregular)
+    cmd->add_option("--still-omega", th->still_omega, "mean |omega| below this: stationary [rad/s], 0 to 1e6")
+        ->check(CLI::Range(0.0, 1e6))
         ->capture_default_str();
-    cmd->add_option("--sync-ratio", th->sync_ratio, "std(left - right) / mean |omega| below this: straight")
+    cmd->add_option("--oscillating-ratio", th->oscillating_ratio, "|mean omega| / mean |omega| below this: oscillating, 0 to 1")
+        ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
-    cmd->add_option("--swing-share", th->swing_share, "share of the left-right difference in spectral lines above this: meandering")
+    cmd->add_option("--sync-ratio", th->sync_ratio, "std(left - right) / mean |omega| below this: straight, 0 to 10")
+        ->check(CLI::Range(0.0, 10.0))
+        ->capture_default_str();
+    cmd->add_option("--swing-share", th->swing_share,
+                    "share of the left-right difference in spectral lines above this: meandering, 0 to 1")
+        ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
     cmd->add_flag("--dry-run", *dry,
                   "print each run's id and label, write nothing (works while the sweep is running)");

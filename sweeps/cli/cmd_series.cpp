@@ -67,12 +67,16 @@ CommandRunner add_series_command(CLI::App& app) {
     cmd->add_option("--dt", args->dt, "sampling interval (default: from the time column, else 1)")->check(CLI::PositiveNumber);
     cmd->add_flag("--json", args->json, "machine-readable output");
     cmd->add_option("--from", args->from, "leave out the samples before this time (a transient)");
-    cmd->add_option("--fixedpoint-tail", args->th.fixedpoint_tail, "last quarter's spread / total spread below this: fixedpoint")
+    // each threshold within what it can mean (a share of 5 never finds lines; 0 finds them everywhere)
+    cmd->add_option("--fixedpoint-tail", args->th.fixedpoint_tail, "last quarter's spread / total spread below this: fixedpoint, 0 to 1")
+        ->check(CLI::Range(0.0, 1.0))
         ->capture_default_str();
-    cmd->add_option("--line-share", args->th.line_share, "power share in spectral lines above this: (quasi)periodic")
+    cmd->add_option("--line-share", args->th.line_share, "power share in spectral lines above this: (quasi)periodic, over 0, at most 1")
+        ->check(CLI::PositiveNumber & CLI::Range(0.0, 1.0))
         ->capture_default_str();
     cmd->add_option("--surrogate-margin", args->th.surrogate_margin,
-                    "deterministic if the prediction error is below this x the best surrogate's")
+                    "deterministic if the prediction error is below this x the best surrogate's, over 0, at most 1")
+        ->check(CLI::PositiveNumber & CLI::Range(0.0, 1.0))
         ->capture_default_str();
     cmd->add_option("--curve", args->curve, "write the divergence curves (Rosenstein, Kantz) and the fit region as CSV")
         ->type_name("FILE.csv");

@@ -132,3 +132,14 @@ TEST_CASE("what was not computed is NaN in /summary, null in export --json and n
     CHECK_THAT(first_row, Catch::Contains("null"));
     CHECK_THAT(first_row, !Catch::Contains("nan"));
 }
+
+TEST_CASE("classify refuses thresholds outside what they can mean", "[cli][classify]") {
+    // a negative sync ratio would make every moving run irregular; a share above 1 never finds a swing
+    for (const char* bad : {"--sync-ratio -1", "--still-omega -1", "--swing-share 2", "--oscillating-ratio 1.5", "--sync-ratio nan",
+                            "--still-omega inf"}) {
+        const auto r = snake_test::run_snakesweep("classify " + tmp("none.h5") + " " + bad, "classify");
+        INFO(bad << ": " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(std::string(bad).substr(0, std::string(bad).find(' '))));
+    }
+}

@@ -173,3 +173,16 @@ TEST_CASE("series --columns labels several columns together in a mixed embedding
     CHECK_THAT(bad.err, Catch::Contains("no column 'nope'"));
     CHECK(series(tmp("l96.csv") + " --columns x0,x0").status == 2);
 }
+
+TEST_CASE("series refuses thresholds outside what they can mean", "[cli][series]") {
+    std::vector<double> x(500);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.1 * static_cast<double>(i));
+    const std::string f = write_csv("thresholds.csv", "t,x", x, 0.1);
+    for (const char* bad : {"--line-share 5", "--line-share 0", "--fixedpoint-tail -1", "--surrogate-margin 0", "--surrogate-margin 2"}) {
+        const auto r = series(f + " " + bad);
+        INFO(bad << ": " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(std::string(bad).substr(0, std::string(bad).find(' '))));
+    }
+    CHECK(series(f + " --line-share 1 --fixedpoint-tail 0 --surrogate-margin 1").status == 0);
+}
