@@ -30,6 +30,7 @@ int run_series(const SeriesArgs& a) {
     }
     const SeriesInput in =
         read_series(a.input, a.columns.empty() ? std::vector<std::string>{a.column} : a.columns, a.dt, a.from);
+    for (const std::string& w : in.warnings) note(w);
     try {
         if (!a.columns.empty()) {  // several columns of one system: the mixed embedding of multivariate.hpp
             const cls::MultivariateEvidence ev = cls::classify_multivariate(in.columns, in.dt, a.th);

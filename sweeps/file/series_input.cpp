@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 
@@ -88,6 +89,7 @@ void read_series_csv(std::istream& in, const std::string& path, const std::strin
         break;
     }
     if (header.empty()) throw SeriesInputError(path + ": the file is empty");
+    if (header[0].rfind("\xEF\xBB\xBF", 0) == 0) header[0].erase(0, 3);  // a UTF-8 byte-order mark (spreadsheets write one)
     double probe;
     const bool has_header = !parse_number(header[0], probe);
     std::vector<std::string> names = header;
@@ -95,7 +97,12 @@ void read_series_csv(std::istream& in, const std::string& path, const std::strin
         for (std::size_t i = 0; i < names.size(); ++i) names[i] = "column" + std::to_string(i + 1);
     int tcol = -1, xcol = -1;
     for (std::size_t i = 0; i < names.size(); ++i)
-        if (has_header && is_time_name(names[i])) tcol = static_cast<int>(i);
+        if (has_header && is_time_name(names[i])) {
+            if (tcol >= 0)
+                throw SeriesInputError(path + ": two time columns, '" + excerpt(names[static_cast<std::size_t>(tcol)]) + "' and '" +
+                                       excerpt(names[i]) + "': rename or remove one");
+            tcol = static_cast<int>(i);
+        }
     if (!want.empty()) {
         for (std::size_t i = 0; i < names.size(); ++i)
             if (names[i] == want) xcol = static_cast<int>(i);
@@ -170,9 +177,8 @@ void read_series_h5(const std::string& spec, std::vector<double>& x, std::vector
     try {
         if (tpath != ds) t = f.read_array(tpath);
     } catch (const out::H5Error&) {
-        t.clear();
+        t.clear();  // no time dataset beside it (or not a 1-D one): dt from --dt, else 1
     }
-    if (t.size() != x.size()) t.clear();
 }
 
 /// The file a series is read from: "data.csv", or "f.h5" of "f.h5:/runs/000000/omega".
@@ -190,6 +196,30 @@ void read_series_csv(const std::string& path, const std::string& want, std::vect
 }
 
 namespace {
+
+/// Why the time axis t of n samples cannot give their spacing ("" if it can): as long as the
+/// data, finite, increasing, evenly spaced.
+std::string time_axis_problem(const std::vector<double>& t, std::size_t n) {
+    if (t.size() != n) return "the time axis has " + std::to_string(t.size()) + " values for " + std::to_string(n) + " samples";
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        if (!std::isfinite(t[i])) return "the time axis is not finite at sample " + std::to_string(i);
+        if (i > 0 && !(t[i] > t[i - 1])) return "the time axis does not increase at sample " + std::to_string(i);
+    }
+    if (t.size() < 3) return {};
+    std::vector<double> d;
+    for (std::size_t i = 1; i < t.size(); ++i) d.push_back(t[i] - t[i - 1]);
+    std::vector<double> sorted = d;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(sorted.size() / 2), sorted.end());
+    const double median = sorted[sorted.size() / 2];
+    for (std::size_t i = 0; i < d.size(); ++i)
+        if (std::fabs(d[i] - median) > kMaxStepDeviation * median) {
+            char b[200];
+            std::snprintf(b, sizeof b, "the time axis is not evenly spaced: the step before sample %zu is %.6g, the median %.6g", i + 1,
+                          d[i], median);
+            return b;
+        }
+    return {};
+}
 
 /// The sampling interval: `given` if set (> 0), else the median step of the time column, else 1.
 double time_step(const std::vector<double>& t, double given) {
@@ -225,6 +255,14 @@ SeriesInput read_series(const std::string& input, const std::vector<std::string>
         in.columns.push_back(std::move(x));
         in.names.push_back(name);
         t = tc;
+    }
+    if (const std::string problem = t.empty() ? std::string() : time_axis_problem(t, in.columns[0].size()); !problem.empty()) {
+        if (!(dt > 0))
+            throw SeriesInputError(input + ": " + problem +
+                                   " (resample it to even steps, or give --dt to take the rows as evenly spaced)");
+        in.warnings.push_back(input + ": " + problem + "; the time axis is left out, the rows taken as evenly spaced at --dt " +
+                              std::to_string(dt));
+        t.clear();
     }
     in.dt = time_step(t, dt);
     const std::size_t first = first_sample(t, in.columns[0].size(), in.dt, from);

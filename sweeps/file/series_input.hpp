@@ -41,12 +41,21 @@ struct SeriesInput {
     std::vector<std::vector<double>> columns;  ///< the values, one vector per column
     std::vector<std::string> names;            ///< each column's name
     double dt = 1;                             ///< the sampling interval
+    std::vector<std::string> warnings;         ///< what was done with the input that the reader should know
 };
+
+/// Steps of a time axis that differ from its median step by more than this share: the axis
+/// is not uniform (a spectrum and a divergence curve need evenly spaced samples).
+constexpr double kMaxStepDeviation = 0.01;
 
 /// Reads `columns` of `input` (a CSV file or FILE.h5:/dataset; none: its first data column)
 /// from time `from` on (the samples before it left out; -inf: all). dt is `dt` if > 0, else
-/// the median step of the time column, else 1. Throws SeriesInputError (also for a column
-/// named twice) or out::H5Error.
+/// the median step of the time column, else 1. A time column (CSV: t, time, ...; HDF5: the
+/// sibling dataset t) must be finite, increasing, evenly spaced (kMaxStepDeviation) and as long
+/// as the data; one that is not is refused, unless `dt` is given: then it is left out with a
+/// warning (the rows taken as evenly spaced at dt). A CSV with two time columns is refused (which
+/// one is meant?); a UTF-8 byte-order mark before the header is skipped. Throws
+/// SeriesInputError (also for a column named twice) or out::H5Error.
 SeriesInput read_series(const std::string& input, const std::vector<std::string>& columns, double dt, double from);
 
 /// The file a series is read from: "data.csv", or "f.h5" of "f.h5:/runs/000000/omega".

@@ -186,3 +186,56 @@ TEST_CASE("series refuses thresholds outside what they can mean", "[cli][series]
     }
     CHECK(series(f + " --line-share 1 --fixedpoint-tail 0 --surrogate-margin 1").status == 0);
 }
+
+TEST_CASE("series checks the time axis of a CSV and of an HDF5 file alike", "[cli][series]") {
+    std::vector<double> x(2000);
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = std::sin(0.3 * static_cast<double>(i)) + 0.5 * std::sin(0.3 * 1.618 * i);
+    // a UTF-8 byte-order mark before the header: the time column is still found
+    {
+        std::ofstream o(tmp("bom.csv"));
+        o << "\xEF\xBB\xBFt,x\n";
+        for (std::size_t i = 0; i < x.size(); ++i) o << 0.05 * i << "," << x[i] << "\n";
+    }
+    const auto bom = series(tmp("bom.csv") + " --json");
+    INFO(bom.err);
+    CHECK(bom.status == 0);
+    CHECK_THAT(bom.out, Catch::Contains("\"dt\": 0.0"));  // the time column's 0.05 (to rounding), not 1
+    // two time columns: which one is meant?
+    {
+        std::ofstream o(tmp("two_times.csv"));
+        o << "t,time,x\n";
+        for (std::size_t i = 0; i < x.size(); ++i) o << 0.05 * i << "," << 0.1 * i << "," << x[i] << "\n";
+    }
+    const auto two = series(tmp("two_times.csv"));
+    CHECK(two.status == 2);
+    CHECK_THAT(two.err, Catch::Contains("two time columns, 't' and 'time'"));
+    // a time column that is not evenly spaced: refused, or taken as evenly spaced at --dt with a warning
+    {
+        std::ofstream o(tmp("uneven.csv"));
+        o << "t,x\n";
+        double t = 0;
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            o << t << "," << x[i] << "\n";
+            t += i % 2 ? 0.04 : 0.06;
+        }
+    }
+    const auto uneven = series(tmp("uneven.csv"));
+    CHECK(uneven.status == 2);
+    CHECK_THAT(uneven.err, Catch::Contains("not evenly spaced") && Catch::Contains("give --dt"));
+    const auto given = series(tmp("uneven.csv") + " --dt 0.05");
+    CHECK(given.status == 0);
+    CHECK_THAT(given.err, Catch::Contains("the rows taken as evenly spaced at --dt"));
+    // an HDF5 run whose t is NaN, decreasing or constant: refused, never dt = 1 without a word
+    REQUIRE(std::system((std::string(SNAKESWEEP_BIN) + " simulate --cars 2 --duration 4 -q --force -o " + tmp("t_axis.h5")).c_str()) == 0);
+    REQUIRE(series(tmp("t_axis.h5") + ":/runs/000000/omega --column 0").status == 0);
+    for (const char* edit : {"t[5] = float('nan')", "t[5] = t[4] - 1", "t[:] = 1.0"}) {
+        REQUIRE(std::system((std::string(SNAKESWEEP_BIN) + " simulate --cars 2 --duration 4 -q --force -o " + tmp("t_bad.h5")).c_str()) == 0);
+        const std::string py = std::string("/usr/bin/python3 -c \"import h5py; f = h5py.File('") + tmp("t_bad.h5") +
+                               "', 'r+'); t = f['runs/000000/t']; " + edit + "\"";
+        REQUIRE(std::system(py.c_str()) == 0);
+        const auto r = series(tmp("t_bad.h5") + ":/runs/000000/omega --column 0");
+        INFO(edit << ": " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains("the time axis"));
+    }
+}
