@@ -116,6 +116,21 @@ void check_output(const std::string& output, const std::vector<std::string>& inp
     if (!why.empty()) throw OutputRefused(why);
 }
 
+void check_new_output(const std::string& output, const std::vector<std::string>& inputs, bool force,
+                      const std::vector<std::string>& others) {
+    check_output(output, inputs, OutputKind::file);
+    std::error_code ec;
+    const fs::path mine = fs::absolute(output, ec).lexically_normal();
+    for (const std::string& other : others) {
+        if (other.empty() || other == "-") continue;
+        std::error_code e1, e2;
+        const bool same = fs::absolute(other, e1).lexically_normal() == mine || fs::equivalent(output, other, e2);
+        if (same) throw OutputRefused(output + " is named for two outputs of one command (" + other + "): two outputs are never one file");
+    }
+    struct stat st;
+    if (::lstat(output.c_str(), &st) == 0 && !force) throw OutputRefused(output + " exists (use --force to overwrite)");
+}
+
 OutputFile::OutputFile(std::string path, const std::vector<std::string>& inputs) : path_(std::move(path)) {
     check_output(path_, inputs, OutputKind::file);
     const auto [dir, name] = split(path_);

@@ -44,6 +44,13 @@ std::string output_problem(const std::string& output, const std::vector<std::str
 void check_output(const std::string& output, const std::vector<std::string>& inputs,
                   OutputKind kind = OutputKind::file);
 
+/// check_output, and the one rule of every command's outputs: an existing `output` needs
+/// `force` ("X exists (use --force to overwrite)"), and it is none of `others`, the command's
+/// other outputs (the same path, or the same file through a link): two outputs are never one
+/// file. Throws OutputRefused.
+void check_new_output(const std::string& output, const std::vector<std::string>& inputs, bool force,
+                      const std::vector<std::string>& others = {});
+
 class OutputFile {
 public:
     /// Checks `path` against `inputs` (throws OutputRefused) and creates its temporary

@@ -21,7 +21,7 @@ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$BUILD" -j2 --target snakesweep
 mkdir -p out
 "$BUILD"/sweeps/snakesweep run sweeps/examples/demo.toml -o out/demo.h5 --force
-"$BUILD"/sweeps/snakesweep export out/demo.h5 --csv -o out/demo_summary.csv
+"$BUILD"/sweeps/snakesweep export out/demo.h5 --csv --force -o out/demo_summary.csv
 /usr/bin/python3 scripts/plot_phase_diagram.py out/demo.h5 --x k --y a -o out/demo_phase.png
 /usr/bin/python3 scripts/plot_run.py out/demo.h5 --run 000007 --last 2 -o out/demo_run.png
 /usr/bin/python3 scripts/plot_trace.py out/demo.h5 --run 000007 -o out/demo_trace.png

@@ -22,7 +22,7 @@ BIN=${SNAKESWEEP_BIN:-build/sweeps/snakesweep}
 table() {  # name, then the kc arguments
   local name=$1; shift
   echo "kc_tables: $name ($*)" >&2
-  "$BIN" kc "$@" "${QUICK[@]}" -o "$OUT/kc_$name.tsv"
+  "$BIN" kc "$@" "${QUICK[@]}" --force -o "$OUT/kc_$name.tsv"
   /usr/bin/python3 scripts/plot_kc.py "$OUT/kc_$name.tsv" -o "$OUT/kc_$name.png"
 }
 case "$WHAT" in cars|all) table cars --a 1 --vary cars=1,2,3,4,5,6,7,8 ;; esac
@@ -34,7 +34,7 @@ case "$WHAT" in slope|all)
   for dir in up down; do
     to=$([ $dir = up ] && echo 0.06 || echo -0.06)
     "$BIN" continuation --cars 5 --a 1 --parameter slope --from 0 --to $to --step "$STEP" --one-way \
-      --vary k=0.4,0.5,0.75,1,1.2,1.5,2,3 -o "$OUT/climb_$dir.tsv" > /dev/null
+      --vary k=0.4,0.5,0.75,1,1.2,1.5,2,3 --force -o "$OUT/climb_$dir.tsv" > /dev/null
   done
   /usr/bin/python3 scripts/kc_climb.py "$OUT/climb_up.tsv" "$OUT/climb_down.tsv" -o "$OUT/kc_slope.tsv" \
     --figure "$OUT/kc_slope.png" ;;

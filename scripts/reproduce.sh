@@ -66,7 +66,7 @@ if want 2; then
     # (0.5, 0.5) does not start from rest: it is reached by lowering a from 1 at k = 0.5; its
     # omega(t) is the recorded end of that continuation (the last value kept, recorded)
     $BIN continuation --cars 5 --parameter a --from 1 --to 0.5 --step 0.1 --vary k=0.5 \
-        $([ "$QUICK" = 1 ] && echo "--warmup 60 --settle 20 --window 10") -o "$OUT/mode_a0.5_k0.5_continuation.tsv" > /dev/null
+        $([ "$QUICK" = 1 ] && echo "--warmup 60 --settle 20 --window 10") --force -o "$OUT/mode_a0.5_k0.5_continuation.tsv" > /dev/null
     $BIN continuation --cars 5 --parameter a --from 1 --to 0.5 --step 0.1 --one-way --vary k=0.5 \
         $([ "$QUICK" = 1 ] && echo "--warmup 60 --settle 20 --window 10") --record $((D - T)) \
         --record-h5 "$OUT/mode_a0.5_k0.5.h5" --force > /dev/null

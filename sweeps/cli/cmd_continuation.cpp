@@ -65,12 +65,14 @@ VariedCases prepare(const ContinuationArgs& args, ContinuationSpec& c) {
         apply_spec_options(args.spec, base);
         cases = varied_cases(base, args.vary, c.parameter);
     }
-    if (!args.output.empty()) out::check_output(args.output, {args.config});
+    if (!args.output.empty()) out::check_new_output(args.output, {args.config}, args.force, {args.record_h5});
     if ((c.record > 0) != !args.record_h5.empty()) bad_input("--record: --record S and --record-h5 FILE.h5 go together");
     if (!args.record_h5.empty()) {
-        out::check_output(args.record_h5, {args.config, args.output});
-        if (out::file_exists(args.record_h5) && !args.force)
-            bad_input("--record-h5: " + args.record_h5 + " exists (use --force to overwrite)");
+        try {
+            out::check_new_output(args.record_h5, {args.config}, args.force, {args.output});
+        } catch (const out::OutputRefused& e) {
+            bad_input(std::string("--record-h5: ") + e.what());
+        }
     }
     return cases;
 }
@@ -169,7 +171,7 @@ CommandRunner add_continuation_command(CLI::App& app) {
     cmd->add_option("--record-h5", args->record_h5,
                     "write the recorded end of every case as a run (omega(t), poses, ...; classify and plot it)")
         ->type_name("FILE.h5");
-    cmd->add_flag("--force", args->force, "overwrite an existing --record-h5 file");
+    cmd->add_flag("--force", args->force, "overwrite existing outputs (-o, --record-h5)");
     cmd->add_option("--vary", args->vary, "one continuation per value of another parameter")->type_name("NAME=V1,V2,...");
     cmd->add_option("--threads", args->threads, "threads (default: all cores)");
     cmd->add_flag("--json", args->json, "JSON: one object per case with its points");

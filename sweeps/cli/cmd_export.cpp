@@ -14,7 +14,7 @@ namespace snake {
 namespace {
 struct ExportArgs {
     std::string input, output;
-    bool csv = false, json = false, ensembles = false;
+    bool csv = false, json = false, ensembles = false, force = false;
 };
 
 }  // namespace
@@ -32,9 +32,13 @@ CommandRunner add_export_command(CLI::App& app) {
                   "one row per cell of an ensemble (seed swept): counts, shares with Wilson 95 % intervals, means +- standard errors");
     cmd->add_option("-o,--output", args->output, "write to FILE instead of standard output ('-': standard output)")
         ->type_name("FILE");
+    cmd->add_flag("--force", args->force, "overwrite an existing -o file");
     return [args]() -> int {
         std::unique_ptr<out::OutputFile> file;  // checked (not an input, a file to write) before reading
-        if (!args->output.empty() && args->output != "-") file = std::make_unique<out::OutputFile>(args->output, std::vector{args->input});
+        if (!args->output.empty() && args->output != "-") {
+            out::check_new_output(args->output, {args->input}, args->force);
+            file = std::make_unique<out::OutputFile>(args->output, std::vector{args->input});
+        }
         const out::H5File f = open_sweep_file(args->input, false);
         auto cols = f.summary_columns();
         auto rows = f.read_summary();

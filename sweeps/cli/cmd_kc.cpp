@@ -22,7 +22,7 @@ struct KcArgs {
     SpecOptions spec;
     KcOptions kc;
     std::string vary, output;
-    bool json = false, no_cycle = false;
+    bool json = false, no_cycle = false, force = false;
 };
 
 VariedCases kc_cases(const KcArgs& args) {
@@ -60,7 +60,7 @@ std::string json(const std::vector<KcResult>& results, const VariedCases& cases,
 
 int run_kc(const KcArgs& args, const std::string& command_line) {
     const VariedCases cases = kc_cases(args);
-    if (!args.output.empty()) out::check_output(args.output, {});
+    if (!args.output.empty()) out::check_new_output(args.output, {}, args.force);
     KcOptions o = args.kc;
     o.cycle = !args.no_cycle;
     const std::vector<KcResult> results = find_kc(cases.specs, o);
@@ -111,6 +111,7 @@ CommandRunner add_kc_command(CLI::App& app) {
     cmd->add_flag("--no-cycle", args->no_cycle, "k_c(start) only (no continuation)");
     cmd->add_flag("--json", args->json, "JSON: an array with one object per case");
     cmd->add_option("-o,--output", args->output, "also write a table (TSV)")->type_name("FILE.tsv");
+    cmd->add_flag("--force", args->force, "overwrite an existing -o file");
     return [args, cmd]() { return run_kc(*args, recorded_command_line(*cmd)); };
 }
 

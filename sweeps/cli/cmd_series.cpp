@@ -18,7 +18,7 @@ struct SeriesArgs {
     std::vector<std::string> columns;  // several: a mixed embedding
     double dt = 0;
     double from = -1e300;  // time of the first sample to use
-    bool json = false;
+    bool json = false, force = false;
 };
 
 int run_series(const SeriesArgs& a) {
@@ -26,7 +26,7 @@ int run_series(const SeriesArgs& a) {
     if (a.columns.size() == 1) bad_input("--columns needs at least two columns (one: --column)");
     if (!a.curve.empty()) {  // refused before anything is read or computed
         if (!a.columns.empty()) bad_input("--curve is for one column (--column)");
-        out::check_output(a.curve, {series_input_file(a.input)});
+        out::check_new_output(a.curve, {series_input_file(a.input)}, a.force);
     }
     const SeriesInput in =
         read_series(a.input, a.columns.empty() ? std::vector<std::string>{a.column} : a.columns, a.dt, a.from);
@@ -81,6 +81,7 @@ CommandRunner add_series_command(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--curve", args->curve, "write the divergence curves (Rosenstein, Kantz) and the fit region as CSV")
         ->type_name("FILE.csv");
+    cmd->add_flag("--force", args->force, "overwrite an existing --curve file");
     return [args]() { return run_series(*args); };
 }
 

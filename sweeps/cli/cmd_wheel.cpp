@@ -22,7 +22,7 @@ struct WheelArgs {
     DiagramOptions d;
     CurveOptions c;
     std::string a_range = "0.6:2";
-    bool json = false;
+    bool json = false, force = false;
 };
 
 void add_params(CLI::App* c, WheelArgs& a) {
@@ -49,6 +49,7 @@ int cmd_cycles(const WheelArgs& a) {
 int cmd_bifurcations(const WheelArgs& a) {
     const auto t0 = std::chrono::steady_clock::now();
     std::unique_ptr<out::OutputFile> file;  // refused (exit 2) before anything is computed
+    if (!a.output.empty()) out::check_new_output(a.output, {}, a.force);
     if (!a.output.empty()) file = std::make_unique<out::OutputFile>(a.output, std::vector<std::string>{});
     const Diagram d = bifurcation_diagram(a.p, a.d);
     std::printf("%s%s", params_text(a.p).c_str(), to_text(d, a.p).c_str());
@@ -63,6 +64,7 @@ int cmd_bifurcations(const WheelArgs& a) {
 
 int cmd_portrait(const WheelArgs& a) {
     if (a.output.empty()) bad_input("portrait: -o FILE.csv is required");
+    out::check_new_output(a.output, {}, a.force);
     out::OutputFile file(a.output, {});
     const int curves = write_portrait_csv(file.stream(), a.p, a.d.omega0);
     file.commit();
@@ -78,6 +80,7 @@ int cmd_curves(WheelArgs& a) {
     a.c.a_from = from;
     a.c.a_to = to;
     std::unique_ptr<out::OutputFile> file;  // refused (exit 2) before anything is computed
+    if (!a.output.empty()) out::check_new_output(a.output, {}, a.force);
     if (!a.output.empty()) file = std::make_unique<out::OutputFile>(a.output, std::vector<std::string>{});
     const CurveSet s = wheel_curves(a.p, a.c);
     if (file) {
@@ -110,6 +113,7 @@ CommandRunner add_wheel_command(CLI::App& app) {
     cv->add_option("--f", args->p.f, "friction f")->capture_default_str()->check(CLI::NonNegativeNumber);
     cv->add_flag("--json", args->json, "one JSON object: curves, points, regions");
     cv->add_option("-o,--output", args->output, "the curves as CSV (kind, name, a, k, note)")->type_name("FILE.csv");
+    cv->add_flag("--force", args->force, "overwrite an existing -o file");
     fx->footer("Example: snakesweep wheel fixpoints --a 1.5 --k 2");
     bf->footer("Example: snakesweep wheel bifurcations --a 1.5 -o diag.csv");
     cy->footer("Example: snakesweep wheel cycles --a 0.95 --k 15");
@@ -122,6 +126,7 @@ CommandRunner add_wheel_command(CLI::App& app) {
     bf->add_option("--max-points", args->d.max_points, "continuation points per branch")->capture_default_str();
     bf->add_option("-o,--output", args->output, "bifurcation diagram (CSV)")->type_name("FILE.csv");
     pt->add_option("-o,--output", args->output, "portrait (CSV: curve, kind, t, x, phi, omega)")->type_name("FILE.csv");
+    for (CLI::App* sub : {bf, pt}) sub->add_flag("--force", args->force, "overwrite an existing -o file");
     for (CLI::App* c : {bf, cy, pt}) c->add_option("--omega0", args->d.omega0, "initial omega of the rotating start")->capture_default_str();
     return [args, fx, bf, cy, pt, cv]() -> int {
         if (cv->parsed()) return cmd_curves(*args);

@@ -87,7 +87,7 @@ TEST_CASE("classify killed at every write of its commit leaves a file that class
         INFO("killed at call " << n);
         copy_file(plain, out);
         REQUIRE(snakesweep({"classify", out}, {"crash_classify.h5", n, false, ""}).killed);
-        REQUIRE(snakesweep({"export", out, "--csv", "-o", tmp("crash.csv")}).status == 0);  // it opens and reads
+        REQUIRE(snakesweep({"export", out, "--csv", "--force", "-o", tmp("crash.csv")}).status == 0);  // it opens and reads
         REQUIRE(snakesweep({"classify", out}).status == 0);
         snake_test::require_same_sweep(ref, out);
     }
@@ -175,7 +175,7 @@ TEST_CASE("info export and classify --dry-run read a sweep while it runs and the
         CHECK(finished >= last_finished);  // never goes back
         last_finished = finished;
         if (text.find("\"complete\": false") != std::string::npos) ++seen_partial;
-        CHECK(snakesweep({"export", out, "--csv", "-o", tmp("readers.csv")}).status == 0);
+        CHECK(snakesweep({"export", out, "--csv", "--force", "-o", tmp("readers.csv")}).status == 0);
         CHECK(snakesweep({"classify", "--dry-run", out}).status == 0);
         ++reads;
     }

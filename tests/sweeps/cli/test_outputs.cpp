@@ -227,3 +227,51 @@ TEST_CASE("'-' is standard output for export and refused, with one message, ever
         CHECK_THAT(r.err, Catch::Contains("'-' (standard output) is no output this command writes to"));
     }
 }
+
+TEST_CASE("one rule for every output: an existing file needs --force, two outputs are never one file", "[outputs]") {
+    const std::string d = fresh_dir("out_force"), b = copy_of_sweep(d);
+    {
+        std::ofstream o(d + "/good.csv");
+        o << "t,x\n";
+        for (int i = 0; i < 2000; ++i) o << i * 0.01 << "," << std::sin(0.37 * i) << "\n";
+    }
+    const std::string target = d + "/mine.txt";
+    // each command with an -o (or --curve): refused over a user's file without --force, the file kept
+    const std::vector<std::string> commands = {
+        "kc --cars 1 --k-lo 0.1 --k-hi 0.2 --trial 1 --settle 0.5 --window 0.5 --tol 0.05 -o " + target,
+        "wheel bifurcations --a 1.5 --k-max 3 -o " + target,
+        "wheel portrait --a 0.95 --k 15 -o " + target,
+        "wheel curves --a 1:1.1 -o " + target,
+        "export " + b + " --csv -o " + target,
+        "series " + d + "/good.csv --curve " + target,
+        "continuation --cars 1 --parameter k --from 1 --to 1.2 --step 0.1 --warmup 0.5 --settle 0.2 --window 0.2 -o " + target,
+    };
+    for (const std::string& c : commands) {
+        std::ofstream(target) << "a user's file\n";
+        const Result r = snakesweep(c);
+        INFO(c << ": " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains("exists (use --force to overwrite)"));
+        CHECK(slurp(target) == "a user's file\n");
+    }
+    CHECK(no_temporaries(d));
+    // with --force it is replaced (the cheapest two of them)
+    std::ofstream(target) << "a user's file\n";
+    CHECK(snakesweep("export " + b + " --csv --force -o " + target).status == 0);
+    CHECK(slurp(target) != "a user's file\n");
+    std::ofstream(target) << "a user's file\n";
+    CHECK(snakesweep("series " + d + "/good.csv --force --curve " + target).status == 0);
+    CHECK_THAT(slurp(target), Catch::StartsWith("# divergence curves"));
+    // two outputs of one command at one file, existing or not, even with --force
+    for (bool existing : {false, true}) {
+        const std::string both = d + "/both.h5";
+        fs::remove(both);
+        if (existing) std::ofstream(both) << "x";
+        const Result r = snakesweep("continuation --cars 1 --parameter k --from 1 --to 1.2 --step 0.1 --warmup 0.5 --settle 0.2 "
+                                    "--window 0.2 --record 0.2 --force -o " + both + " --record-h5 " + both);
+        INFO(r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains("two outputs are never one file"));
+        CHECK(exists(both) == existing);
+    }
+}
