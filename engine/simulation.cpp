@@ -2,6 +2,7 @@
 
 #include "engine/base/constants.hpp"
 #include "engine/base/fnv1a.hpp"
+#include "engine/base/format.hpp"
 #include "engine/controller.hpp"
 #include "engine/detail/arena_builder.hpp"
 #include "engine/detail/bullet_world.hpp"
@@ -446,6 +447,10 @@ Simulation::Simulation(const SimSpec& spec) : impl_(std::make_unique<Impl>(check
 Simulation::~Simulation() = default;
 void Simulation::step() { impl_->step(); }
 void Simulation::advance(double seconds) {
+    // as long as a run may be (the parameter table's longest duration): a span beyond it, or
+    // not finite, rounded to a step count that overflows and did nothing
+    if (!(seconds >= 0 && seconds <= kMaxAdvanceSeconds))
+        throw InvalidSpec("advance: the span must be >= 0 and <= 1e7 s, got " + exact(seconds));
     const long long n = std::llround(seconds / impl_->spec.numerics.dt);
     for (long long i = 0; i < n && impl_->status == RunStatus::ok; ++i) impl_->step();
     impl_->check_health();

@@ -12,7 +12,8 @@
 // results.
 //
 // Errors: the constructor throws InvalidSpec (below) listing every problem of the spec;
-// restore_state throws InvalidSpec for a state of another world; a simulation that diverges
+// restore_state throws InvalidSpec for a state of another world, advance for a span beyond
+// kMaxAdvanceSeconds; a simulation that diverges
 // does not throw: its status says so (run_record.hpp).
 #pragma once
 
@@ -45,6 +46,9 @@ struct WheelObservation {
     double torque; ///< N m, currently applied
 };
 
+/// s: the longest span one advance() may take (the parameter table's longest duration).
+inline constexpr double kMaxAdvanceSeconds = 1e7;
+
 class Simulation {
 public:
     /// Builds the world. Throws InvalidSpec listing every problem of the spec.
@@ -56,6 +60,7 @@ public:
     /// One physics step. No-op once diverged.
     void step();
     /// Steps until time() has advanced by `seconds` (rounded to whole steps) or divergence.
+    /// Throws InvalidSpec for a span that is not in [0, kMaxAdvanceSeconds].
     void advance(double seconds);
     /// Runs from now to spec.numerics.duration, recording at the record rate, and
     /// returns the record with statistics over t >= spec.numerics.transient. `stop`, if

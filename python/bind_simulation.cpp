@@ -2,6 +2,7 @@
 // on): engine/simulation.hpp's Simulation with its state saved and restored exactly.
 #include "python/bindings.hpp"
 
+#include "engine/base/format.hpp"
 #include "engine/simulation.hpp"
 
 #include <pybind11/numpy.h>
@@ -58,8 +59,8 @@ void bind_simulation(pyb::module_& m) {
             steps(s, n);
         }, pyb::arg("n") = 1)
         .def("advance", [](PySimulation& s, double seconds) {
-            if (!(seconds >= 0) || !std::isfinite(seconds))
-                throw pyb::value_error("advance(seconds): must be a finite number >= 0, got " + std::to_string(seconds));
+            if (!(seconds >= 0) || !(seconds <= kMaxAdvanceSeconds))  // as Simulation::advance: a run's longest duration
+                throw pyb::value_error("advance(seconds): must be >= 0 and <= 1e7 s, got " + exact(seconds));
             steps(s, std::llround(seconds / s.sim->spec().numerics.dt));
         }, pyb::arg("seconds"))
         .def_property_readonly("time", [](const PySimulation& s) { return s.sim->time(); })

@@ -77,7 +77,7 @@ std::vector<SpecError> ContinuationSpec::validate() const {
                 break;
             }
     for (const auto& [name, v] : {std::pair{"warmup", warmup}, {"settle", settle}, {"window", window}})
-        if (!(v > 0) || !std::isfinite(v)) e.push_back({name, "must be > 0 (seconds)"});
+        if (!(v > 0) || !(v <= 1e7)) e.push_back({name, "must be > 0 and <= 1e7 (seconds, as a run's duration)"});
     if (window > settle || window > warmup) e.push_back({"window", "must not be longer than settle and warmup"});
     if (!(record >= 0 && record <= 1e6)) e.push_back({"record", "must be >= 0 and <= 1e6 s"});
     return e;

@@ -263,6 +263,20 @@ std::vector<SpecError> KcOptions::validate() const {
     if (!(tol > 0) || !std::isfinite(tol)) e.push_back({"tol", "must be > 0"});
     if (!(cycle_step > 0) || !std::isfinite(cycle_step)) e.push_back({"cycle_step", "must be > 0"});
     const KcCriterion& c = criterion;
+    // Limits a double and the time limit can serve: a bisection of at most kMaxBisections steps
+    // (a bracket narrower than that is below the resolution of k in a double, or hours of
+    // trials), a continuation of at most kMaxCycleSteps steps, and every time as long as a
+    // run's duration may be.
+    const double width = k_hi - k_lo;
+    if (tol > 0 && std::isfinite(tol) && width > 0 && std::isfinite(width) && std::log2(width / tol) > kMaxBisections)
+        e.push_back({"tol", "must be at least (k_hi - k_lo) / 2^" + std::to_string(kMaxBisections) + " = " + exact(width / std::ldexp(1.0, kMaxBisections)) +
+                                " N (a finer bracket is beyond k's resolution)"});
+    if (cycle_step > 0 && std::isfinite(cycle_step) && width > 0 && std::isfinite(width) && width / cycle_step > kMaxCycleSteps)
+        e.push_back({"cycle_step", "must be at least (k_hi - k_lo) / " + exact(kMaxCycleSteps) + " = " +
+                                       exact(width / kMaxCycleSteps) + " N"});
+    for (const auto& [name, v] : {std::pair<const char*, double>{"trial", c.trial}, {"settle", c.settle}, {"window", c.window},
+                                  {"horizon", c.horizon}})
+        if (v > kMaxTrialSeconds) e.push_back({name, "must be at most " + exact(kMaxTrialSeconds) + " s (as a run's duration)"});
     if (!(c.window > 0 && c.trial >= 2 * c.window && c.settle >= 2 * c.window && std::isfinite(c.trial) &&
           std::isfinite(c.settle)))
         e.push_back({"window", "must be > 0 and at most half a trial and half a settle"});

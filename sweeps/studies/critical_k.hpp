@@ -57,6 +57,13 @@ struct OmegaWindows {
     bool holds(const KcCriterion& c) const { return last > c.moving_omega && last >= c.hold * previous; }
 };
 
+/// The most bisection steps a bracket may take (tol >= (k_hi - k_lo) / 2^kMaxBisections).
+inline constexpr int kMaxBisections = 40;
+/// The most steps of the continuation down in k (cycle_step >= (k_hi - k_lo) / kMaxCycleSteps).
+inline constexpr double kMaxCycleSteps = 100000;
+/// s: the longest trial, settle, window or horizon (the parameter table's longest duration).
+inline constexpr double kMaxTrialSeconds = 1e7;
+
 struct KcOptions {
     double k_lo = 0.0;          ///< N, the search interval
     double k_hi = 2.0;

@@ -52,6 +52,11 @@ class Simulation(unittest.TestCase):
             b.perturb_wheel(9)
         with self.assertRaises(ValueError):
             b.advance(-1)
+        t = b.time
+        for span in (1e300, float("inf"), float("nan")):  # 1e300 overflowed the step count and did nothing
+            with self.assertRaises(ValueError):
+                b.advance(span)
+        self.assertEqual(b.time, t)
         other = snakesweep.Simulation(cars=3)
         with self.assertRaises(ValueError):  # a state of another train
             other.restore_state(a.save_state())

@@ -81,6 +81,14 @@ TEST_CASE("a continuation refuses what a running train cannot change and bad ran
     c = quick();
     c.stop = 5;  // beyond the slope's range
     CHECK_THROWS_WITH(run_continuations({one_car(1)}, c), Catch::Contains("slope"));
+    // a warm-up of 1e300 s was finite, overflowed the step count and was skipped without a word
+    c = quick();
+    c.warmup = 1e300;
+    CHECK_THROWS_WITH(run_continuations({one_car(1)}, c), Catch::Contains("warmup") && Catch::Contains("<= 1e7"));
+    // and a running simulation refuses such a span itself
+    Simulation sim(one_car(1));
+    CHECK_THROWS_AS(sim.advance(1e300), InvalidSpec);
+    CHECK(sim.time() == 0);
 }
 
 TEST_CASE("5 cars with k = 0.2 cannot climb a 5 % grade and with k = 1.2 climb 2 % and are turned round at 4 %", "[continuation][slow]") {

@@ -130,6 +130,32 @@ TEST_CASE("k_c refuses bad options and per-car k or a and says when the interval
     CHECK(std::isnan(r[0].start.below));
 }
 
+TEST_CASE("k_c refuses tolerances, steps and times that a double and the time limit cannot serve", "[kc]") {
+    // each of these ran for hours (tol 1e-300: a bisection without end) or silently did
+    // nothing (trial 1e300: 'not moving' at once)
+    const auto refuses = [](KcOptions o, const char* field) {
+        INFO(field);
+        CHECK_THROWS_WITH(find_kc({one_car()}, o), Catch::Contains(field));
+        bool named = false;
+        for (const auto& e : o.validate()) named |= e.field == field;
+        CHECK(named);
+    };
+    KcOptions o = quick();
+    o.tol = 1e-300;
+    refuses(o, "tol");
+    o = quick();
+    o.tol = (o.k_hi - o.k_lo) / std::ldexp(1.0, snake::kMaxBisections) * 1.01;  // just inside
+    CHECK(o.validate().empty());
+    o = quick();
+    o.cycle_step = 1e-300;
+    refuses(o, "cycle_step");
+    for (double KcCriterion::*t : {&KcCriterion::trial, &KcCriterion::settle, &KcCriterion::horizon}) {
+        o = quick();
+        o.criterion.*t = 1e300;
+        refuses(o, t == &KcCriterion::trial ? "trial" : t == &KcCriterion::settle ? "settle" : "horizon");
+    }
+}
+
 TEST_CASE("k_c of 5 cars on flat ground with a = 1 stays where snakesweep measured it", "[kc][slow]") {
     // snakesweep kc --cars 5 --a 1 --json (the default criterion: 120 s trials from rest, a
     // continuation in steps of 0.02 N of 60 s each, 20 s windows, 60 s horizon from rest, hold 0.9 in the continuation, tol 0.005) gave
