@@ -39,6 +39,19 @@ std::vector<double> first_coordinate(const PublishedFlow& f, double dt, std::siz
     return x;
 }
 
+/// The bench's reference (bench/classify_flows.cpp): the mean period of the first coordinate,
+/// sampled every 0.01; the RK4 step P/400; Benettin's exponent over 2000 intervals of P/2.
+struct Reference {
+    double period, h, benettin;
+};
+Reference reference(const PublishedFlow& f) {
+    const std::vector<double> fine = first_coordinate(f, 0.01, 100000, 200, 0.002);
+    const double period = 0.01 * static_cast<double>(cls::mean_period(fine));
+    const double h = std::min(0.01, period / 400);
+    OdeTwin twin(f.field, f.start, h, f.name);
+    return {period, h, largest_lyapunov(twin, 200 + 100 * period, period / 2, 2000).exponent};
+}
+
 }  // namespace
 
 TEST_CASE("the catalogue holds at least 40 flows, each with a start of its dimension", "[classify][flows]") {
@@ -62,11 +75,7 @@ TEST_CASE("published flows: Benettin gives the authors' exponents, the classifie
         {"Sprott B", 0.210}, {"Sprott O", 0.049}, {"Sprott J", 0.076}, {"Lorenz (10, 28, 8/3)", 0.9056}};
     for (const auto& [name, lambda] : published) {
         const PublishedFlow& f = flow(name);
-        const std::vector<double> fine = first_coordinate(f, 0.01, 100000, 200, 0.002);
-        const double period = 0.01 * static_cast<double>(cls::mean_period(fine));
-        const double h = std::min(0.01, period / 400);
-        OdeTwin twin(f.field, f.start, h, f.name);
-        const double benettin = largest_lyapunov(twin, 200 + 100 * period, period / 2, 2000).exponent;
+        const auto [period, h, benettin] = reference(f);
         INFO(name << ": Benettin " << benettin << ", published " << lambda << ", mean period " << period);
         CHECK(benettin == Approx(lambda).epsilon(0.05));
         const double dt = period / 50;
@@ -85,11 +94,7 @@ TEST_CASE("a slope that depends on the embedding at the chosen dimension, with a
     // the false-neighbour dimension (3) gives a slope ten times too steep; 4, 5 and 6 delays
     // agree within 10 %, and Benettin's exponent is theirs
     const PublishedFlow& f = flow("Chen-Lee (5, -10, -0.38)");
-    const std::vector<double> fine = first_coordinate(f, 0.01, 100000, 200, 0.002);
-    const double period = 0.01 * static_cast<double>(cls::mean_period(fine));
-    const double h = std::min(0.01, period / 400);
-    OdeTwin twin(f.field, f.start, h, f.name);
-    const double benettin = largest_lyapunov(twin, 200 + 100 * period, period / 2, 2000).exponent;
+    const auto [period, h, benettin] = reference(f);
     const double dt = period / 50;
     const cls::Evidence ev = cls::classify_series(first_coordinate(f, dt, 20000, 200 + 100 * period, h), dt);
     INFO(ev.reason << "; exponent " << ev.exponent << ", Benettin " << benettin);
@@ -105,11 +110,7 @@ TEST_CASE("a slope that depends on the embedding at the chosen dimension, with a
 TEST_CASE("phase-coherent chaos observed in every coordinate: the model's exponent overrules the lines (Sprott O)",
           "[classify][flows][multivariate]") {
     const PublishedFlow& f = flow("Sprott O");
-    const std::vector<double> fine = first_coordinate(f, 0.01, 100000, 200, 0.002);
-    const double period = 0.01 * static_cast<double>(cls::mean_period(fine));
-    const double h = std::min(0.01, period / 400);
-    OdeTwin twin(f.field, f.start, h, f.name);
-    const double benettin = largest_lyapunov(twin, 200 + 100 * period, period / 2, 2000).exponent;
+    const auto [period, h, benettin] = reference(f);
     const double dt = period / 50;
     OdeTwin s(f.field, f.start, dt / std::ceil(dt / h), f.name);
     s.advance_reference(200 + 100 * period);
