@@ -1,5 +1,6 @@
 #include "sweeps/file/sweep_file.hpp"
 
+#include "classify/label.hpp"
 #include "engine/parameters.hpp"
 #include "output/atomic_file.hpp"
 #include "output/output_file.hpp"
@@ -182,6 +183,13 @@ SweepInfo read_sweep_info(const out::H5File& f) {
     }
     i.statuses.assign(statuses.begin(), statuses.end());
     i.labels.assign(labels.begin(), labels.end());
+    // in physical order (stationary, oscillating, ..., diverged, error), as the report and the
+    // ensembles show them; a word that is no label after them, by name
+    const auto rank = [](const std::string& w) {
+        cls::RobotLabel l{};
+        return cls::robot_label_from_string(w, l) ? static_cast<int>(l) : 100;
+    };
+    std::stable_sort(i.labels.begin(), i.labels.end(), [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
     i.config = out::string_attr(root, "config");
     i.file_bytes = std::filesystem::file_size(f.path());
     if (i.run_count > 0) {

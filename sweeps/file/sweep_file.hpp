@@ -77,7 +77,7 @@ struct SweepInfo {
     bool complete = false;
     std::int64_t adaptive_levels = 0;  ///< > 0: an adaptive sweep (docs/adaptive.md), of run_count
     bool labelled = false;                              ///< /summary has the label columns
-    std::vector<std::pair<std::string, std::size_t>> statuses, labels;  ///< counts, sorted by name
+    std::vector<std::pair<std::string, std::size_t>> statuses, labels;  ///< counts: statuses by name, labels in physical order
     std::string config;                ///< the config text (root attribute "config")
     std::int64_t shard_runs = 0;       ///< runs of this file's shard (run_count without shards); 0 if unknown
     std::uintmax_t file_bytes = 0;     ///< size of the file on disk

@@ -85,10 +85,10 @@ TEST_CASE("what was not computed is NaN in /summary, null in export --json and n
     REQUIRE(snakesweep("run " + cfg + " -o " + h5 + " -q") == 0);
     const auto label = column(h5, "label").text;
     REQUIRE(label == std::vector<std::string>{"stationary", "straight", "meandering", "chaotic"});
-    // labelling again says what it wrote, counted by label
+    // labelling again says what it wrote, counted by label in physical order
     const auto again = snake_test::run_snakesweep("classify " + h5, "classify_counts");
     CHECK(again.status == 0);
-    CHECK_THAT(again.err, Catch::Contains("4 runs labelled in " + h5 + ": chaotic 1, meandering 1, stationary 1, straight 1"));
+    CHECK_THAT(again.err, Catch::Contains("4 runs labelled in " + h5 + ": stationary 1, straight 1, meandering 1, chaotic 1"));  // physical order
     const auto nan = [](double v) { return std::isnan(v); };
     const auto ly = column(h5, "lyapunov").number, k01 = column(h5, "k01").number,
                sync = column(h5, "lr_sync").number, swing = column(h5, "swing_freq").number,
