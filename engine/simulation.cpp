@@ -4,6 +4,7 @@
 #include "engine/base/fnv1a.hpp"
 #include "engine/base/format.hpp"
 #include "engine/controller.hpp"
+#include "engine/parameters.hpp"
 #include "engine/detail/arena_builder.hpp"
 #include "engine/detail/bullet_world.hpp"
 #include "engine/detail/contact_cache.hpp"
@@ -456,13 +457,20 @@ void Simulation::advance(double seconds) {
     impl_->check_health();
 }
 RunRecord Simulation::run(const std::function<bool()>& stop) { return impl_->run(stop); }
-void Simulation::set_drive(double k, double a) { impl_->apply({Change::drive, impl_->step_count, -1, k, a}); }
+void Simulation::set_drive(double k, double a) {
+    // the parameter table's ranges, as a spec's (a NaN k ran on with omega NaN and status ok)
+    for (const auto& [name, v] : {std::pair<const char*, double>{"k", k}, {"a", a}})
+        if (const std::string why = check_parameter(*find_parameter(name), v); !why.empty())
+            throw InvalidSpec(std::string("set_drive: ") + name + ": " + why);
+    impl_->apply({Change::drive, impl_->step_count, -1, k, a});
+}
 void Simulation::set_slope(double grade) {
     if (!(grade >= -1 && grade <= 1)) throw InvalidSpec("slope: must be >= -1 and <= 1");
     impl_->apply({Change::slope, impl_->step_count, -1, grade, 0});
 }
 void Simulation::perturb_wheel(int i, double dx, double dphi) {
     if (i < 0 || i >= wheels()) throw InvalidSpec("perturb_wheel: no wheel " + std::to_string(i));
+    if (!std::isfinite(dx) || !std::isfinite(dphi)) throw InvalidSpec("perturb_wheel: dx and dphi must be finite");
     impl_->apply({Change::perturb, impl_->step_count, i, dx, dphi});
 }
 SimulationState Simulation::save_state() const { return impl_->save(); }

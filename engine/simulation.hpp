@@ -70,12 +70,14 @@ public:
 
     /// Changes of a running simulation, for adiabatic continuation and twin runs. Each is
     /// logged with its step, so that replay_clone() replays it.
-    /// Every wheel's rod constant k (N) and the neuron gain a.
+    /// Every wheel's rod constant k (N) and the neuron gain a; throws InvalidSpec outside the
+    /// parameter table's ranges.
     void set_drive(double k, double a);
     /// The ground's grade (tilts gravity; uphill stays +x).
     void set_slope(double grade);
     /// Shifts wheel i's membrane potential by dx and its measured angle by dphi (rad): a
-    /// perturbation of the controller's state, the physical wheel untouched.
+    /// perturbation of the controller's state, the physical wheel untouched. Throws InvalidSpec
+    /// for no such wheel or a shift that is not finite.
     void perturb_wheel(int i, double dx, double dphi);
     /// Everything the next step depends on (engine/simulation_state.hpp). Costs a copy of
     /// the bodies, controllers and contact points.

@@ -260,6 +260,8 @@ std::vector<KcResult> find_kc(const std::vector<SimSpec>& cases, const KcOptions
 std::vector<SpecError> KcOptions::validate() const {
     std::vector<SpecError> e;
     if (!(k_lo >= 0 && k_hi > k_lo && std::isfinite(k_hi))) e.push_back({"k_lo", "the search interval needs 0 <= k_lo < k_hi"});
+    else if (const std::string why = check_parameter(*find_parameter("k"), k_hi); !why.empty())
+        e.push_back({"k_hi", "k: " + why});
     if (!(tol > 0) || !std::isfinite(tol)) e.push_back({"tol", "must be > 0"});
     if (!(cycle_step > 0) || !std::isfinite(cycle_step)) e.push_back({"cycle_step", "must be > 0"});
     const KcCriterion& c = criterion;

@@ -57,6 +57,15 @@ class Simulation(unittest.TestCase):
             with self.assertRaises(ValueError):
                 b.advance(span)
         self.assertEqual(b.time, t)
+        # the parameter table's ranges: a NaN k ran on with omega NaN and status "ok"
+        for kwargs in ({"k": -1.0}, {"k": float("nan")}, {"a": float("inf")}):
+            with self.assertRaises(ValueError):
+                b.set_drive(**kwargs)
+        with self.assertRaises(ValueError):
+            b.perturb_wheel(0, dx=float("nan"))
+        b.advance(0.2)
+        self.assertEqual(b.status, "ok")
+        self.assertTrue(np.all(np.isfinite(b.observe()["omega"])))
         other = snakesweep.Simulation(cars=3)
         with self.assertRaises(ValueError):  # a state of another train
             other.restore_state(a.save_state())

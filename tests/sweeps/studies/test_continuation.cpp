@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using namespace snake;
 
 namespace {
@@ -89,6 +91,9 @@ TEST_CASE("a continuation refuses what a running train cannot change and bad ran
     Simulation sim(one_car(1));
     CHECK_THROWS_AS(sim.advance(1e300), InvalidSpec);
     CHECK(sim.time() == 0);
+    // nor a drive outside the parameter table (a continuation's values are checked the same way)
+    CHECK_THROWS_WITH(sim.set_drive(std::nan(""), 1), Catch::Contains("set_drive: k"));
+    CHECK_THROWS_WITH(sim.set_drive(1, -1), Catch::Contains("set_drive: a"));
 }
 
 TEST_CASE("5 cars with k = 0.2 cannot climb a 5 % grade and with k = 1.2 climb 2 % and are turned round at 4 %", "[continuation][slow]") {
