@@ -108,10 +108,9 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     // (an exactly repeating series has no neighbours at a non-zero distance: no exponent)
     // a line spectrum: the power in sharp lines (a broad line, narrow-band chaos such as
     // Roessler's phase-coherent band, is no line at the series' full resolution)
-    ev.lines_overruled = lines_overruled(exponent, ev.lyapunov, static_cast<double>(period) * dt) &&
-                         line_stage(ev.spectrum.sharp_share, ev.spectrum.independent, th, false);
-    if (!ev.lines_overruled)
-        if (auto v = line_stage(ev.spectrum.sharp_share, ev.spectrum.independent, th, false)) return record(ev, *v);
+    const std::optional<Verdict> lines = line_stage(ev.spectrum.sharp_share, ev.spectrum.independent, th, false);
+    ev.lines_overruled = lines && lines_overruled(exponent, ev.lyapunov, static_cast<double>(period) * dt);
+    if (lines && !ev.lines_overruled) return record(ev, *lines);
     ev.stationarity = stationarity_test(x, period, dt);
     const SurrogateSet set = surrogate_set(x);  // one set for every statistic below
     ev.surrogates = surrogate_test(set, std::max<std::size_t>(ev.dimension, 2), ev.lag, ev.lag, ev.theiler);
@@ -144,10 +143,7 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
         v = broadband_stage(d, ev.spectrum.line_share, exponent, ev.lyapunov);  // the check may unresolve it
     }
     v = stationarity_stage(v, ev.stationarity);
-    if (ev.lines_overruled)
-        v.reason += "; " + std::to_string(static_cast<int>(100 * ev.spectrum.sharp_share)) +
-                    " % of the power in sharp lines, overruled by the resolved positive exponent (" + to_string(exponent.method) +
-                    "): phase-coherent chaos";
+    if (ev.lines_overruled) v.reason += lines_overruled_reason(ev.spectrum.sharp_share, exponent.method, false);
     if (v.label == Label::noise) {
         // One coordinate of a high-dimensional flow beats its surrogates only a little, but
         // consistently (an oversampled flow); not predictable, but not time-reversible either.

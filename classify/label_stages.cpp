@@ -40,12 +40,18 @@ std::optional<Verdict> line_stage(double sharp_share, int independent, const Thr
 
 bool lines_overruled(const ExponentChoice& e, const LyapunovResult& divergence, double period) {
     if (e.method == ExponentMethod::divergence) return false;
-    const bool positive = e.value > 0 && e.value > 2 * e.uncertainty;
-    return positive && e.value * period >= kMinExponentPerPeriod && exponent_unresolved(e, divergence).empty();
+    return positive_beyond_error(e.value, e.uncertainty) && e.value * period >= kMinExponentPerPeriod &&
+           exponent_unresolved(e, divergence).empty();
+}
+
+std::string lines_overruled_reason(double sharp_share, ExponentMethod method, bool columns) {
+    return std::string(columns ? "; every column has at least " : "; ") + std::to_string(static_cast<int>(100 * sharp_share)) +
+           (columns ? " % of its power" : " % of the power") + " in sharp lines, overruled by the resolved positive exponent (" +
+           to_string(method) + "): phase-coherent chaos";
 }
 
 Verdict broadband_stage(const Determinism& d, double line_share, const ExponentChoice& e, const LyapunovResult& divergence) {
-    const bool positive = e.value > 0 && e.value > 2 * e.uncertainty;
+    const bool positive = positive_beyond_error(e.value, e.uncertainty);
     if (!d.deterministic)
         return {Label::noise, Rule::surrogates, "not distinguishable from linear stochastic surrogates (" + d.errors + ")"};
     if (positive) {

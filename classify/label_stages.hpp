@@ -87,6 +87,13 @@ std::optional<Verdict> settled_stage(bool settled, const std::string& evidence);
 /// quasiperiodic (two or more); `columns`: the share is the least of several columns'.
 std::optional<Verdict> line_stage(double sharp_share, int independent, const Thresholds& th, bool columns);
 
+/// The exponent is positive beyond twice its uncertainty (what every verdict of chaos asks first).
+inline bool positive_beyond_error(double value, double uncertainty) { return value > 0 && value > 2 * uncertainty; }
+
+/// The words a verdict's reason ends with where lines were overruled (lines_overruled):
+/// "; 95 % of the power in sharp lines, overruled by ..."; `columns`: the share is the least column's.
+std::string lines_overruled_reason(double sharp_share, ExponentMethod method, bool columns);
+
 /// An exponent this many e-folds per mean period, at least, counts against sharp lines
 /// (lines_overruled): slower growth is not told apart from a torus' neutral directions.
 inline constexpr double kMinExponentPerPeriod = 0.05;

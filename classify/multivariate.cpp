@@ -272,10 +272,9 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     const ExponentChoice exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov, mean_periods);
     record(ev, exponent);
     // (as for one series, classify.cpp: a resolved positive exponent overrules sharp lines)
-    ev.lines_overruled = lines_overruled(exponent, ev.lyapunov, static_cast<double>(n) / mean_periods * dt) &&
-                         line_stage(ev.line_share, ev.independent, th, true);
-    if (!ev.lines_overruled)
-        if (auto v = line_stage(ev.line_share, ev.independent, th, true)) return record(ev, *v);
+    const std::optional<Verdict> lines = line_stage(ev.line_share, ev.independent, th, true);
+    ev.lines_overruled = lines && lines_overruled(exponent, ev.lyapunov, static_cast<double>(n) / mean_periods * dt);
+    if (lines && !ev.lines_overruled) return record(ev, *lines);
     for (std::size_t c = 0; c < x.size(); ++c) {
         const Stationarity st = stationarity_test(x[c], mean_period(x[c]), dt);
         const auto weight = [](const Stationarity& s) { return s.tested ? s.f / s.threshold : -1.0; };
@@ -367,10 +366,7 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         v = broadband_stage(d, ev.line_share, exponent, ev.lyapunov);  // the check may unresolve it
     }
     v = stationarity_stage(v, ev.stationarity, "column " + std::to_string(ev.stationarity_column) + ": ");
-    if (ev.lines_overruled)
-        v.reason += "; every column has at least " + std::to_string(static_cast<int>(100 * ev.line_share)) +
-                    " % of its power in sharp lines, overruled by the resolved positive exponent (" + to_string(exponent.method) +
-                    "): phase-coherent chaos";
+    if (ev.lines_overruled) v.reason += lines_overruled_reason(ev.line_share, exponent.method, true);
     if (v.label == Label::noise && ev.predictor_run) {
         // Not predictable, but a column that is not time-reversible is not the noise the
         // surrogates stand for (classify.hpp, surrogates.hpp).

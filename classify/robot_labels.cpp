@@ -30,10 +30,10 @@ const std::vector<double>& lateral_of(const std::vector<double>* swing, const st
     return swing && swing->size() >= 200 ? *swing : diff_last;
 }
 
-}  // namespace
-
-RobotEvidence classify_robot_motion(const std::vector<double>& omega, std::size_t wheels, double dt, const RobotThresholds& th,
-                                    const std::vector<double>* swing) {
+/// Steps 1-4 (classify_robot_motion); for the residual class also the last car's left-right
+/// difference into *diff_out (what the exponent needs when no swing signal is given).
+RobotEvidence motion_stages(const std::vector<double>& omega, std::size_t wheels, double dt, const RobotThresholds& th,
+                            const std::vector<double>* swing, std::vector<double>* diff_out) {
     RobotEvidence r;
     if (wheels == 0 || omega.size() < 100 * wheels) {
         r.label = RobotLabel::stationary;
@@ -102,17 +102,22 @@ RobotEvidence classify_robot_motion(const std::vector<double>& omega, std::size_
     }
     r.label = RobotLabel::irregular;
     r.reason = "moving, neither straight nor a regular swing: a broadband lateral swing (K = " + std::to_string(z.K) + ")";
+    if (diff_out) *diff_out = std::move(diff_last);
     return r;
+}
+
+}  // namespace
+
+RobotEvidence classify_robot_motion(const std::vector<double>& omega, std::size_t wheels, double dt, const RobotThresholds& th,
+                                    const std::vector<double>* swing) {
+    return motion_stages(omega, wheels, dt, th, swing, nullptr);
 }
 
 RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheels, double dt, const RobotThresholds& th,
                              const std::vector<double>* swing) {
-    RobotEvidence r = classify_robot_motion(omega, wheels, dt, th, swing);
+    std::vector<double> diff_last;
+    RobotEvidence r = motion_stages(omega, wheels, dt, th, swing, &diff_last);
     if (r.label != RobotLabel::irregular) return r;
-    // the last car's left-right difference again (classify_robot_motion keeps no copy)
-    const std::size_t T = omega.size() / wheels;
-    std::vector<double> diff_last(T);
-    for (std::size_t t = 0; t < T; ++t) diff_last[t] = omega[t * wheels + wheels - 2] - omega[t * wheels + wheels - 1];
     const std::vector<double>& lateral = lateral_of(swing, diff_last);
     LyapunovOptions lo;
     lo.max_references = 5000;
@@ -123,7 +128,7 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
     const ExponentChoice e{ly.exponent, ly.uncertainty, ExponentMethod::divergence,
                            static_cast<double>(lateral.size()) / static_cast<double>(mean_period(lateral))};
     const std::string why = exponent_unresolved(e, ly);
-    if (why.empty() && ly.exponent > 0 && ly.exponent > 2 * ly.uncertainty) {
+    if (why.empty() && positive_beyond_error(ly.exponent, ly.uncertainty)) {
         r.label = RobotLabel::chaotic;
         r.lyapunov = ly.exponent;
         r.reason = "broadband lateral swing (K = " + std::to_string(r.k01) + ") with a resolved positive exponent " +
