@@ -18,9 +18,22 @@ namespace {
 
 pyb::dict run_sweep_config(const std::string& text, const std::string& path, const std::string& output, int threads,
                            bool resume, bool force, const std::string& preset, const pyb::object& progress,
-                           bool classify, const pyb::object& warn, int shard_index, int shard_count, bool dry_run) {
+                           bool classify, const pyb::object& warn, int shard_index, int shard_count, bool dry_run,
+                           std::int64_t max_runs) {
     if (resume && force) throw pyb::value_error("resume and force exclude each other");
-    const SweepConfig config = path.empty() ? parse_config(text, "snakesweep", preset) : load_config(path, preset);
+    if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
+        throw pyb::value_error("shard: expected (I, N) with 0 <= I < N, got (" + std::to_string(shard_index) + ", " +
+                               std::to_string(shard_count) + ")");
+    if (max_runs < 1 || static_cast<std::uint64_t>(max_runs) > kMaxFileRuns)
+        throw pyb::value_error("max_runs: expected 1 .. " + std::to_string(kMaxFileRuns) + " (one file), got " +
+                               std::to_string(max_runs));
+    RunLimit limit;  // checked from the axes' sizes before any run is expanded
+    limit.max_runs = static_cast<std::size_t>(max_runs);
+    limit.shard_index = shard_index;
+    limit.shard_count = shard_count;
+    limit.raise_hint = "max_runs=N (at most " + std::to_string(kMaxFileRuns) + " per file)";
+    const SweepConfig config =
+        path.empty() ? parse_config(text, "snakesweep", preset, limit) : load_config(path, preset, limit);
     if (config.has_continuation)
         throw pyb::value_error("the config has a [continuation]: run it with snakesweep continuation");
     pyb::list warnings;
@@ -34,15 +47,16 @@ pyb::dict run_sweep_config(const std::string& text, const std::string& path, con
     o.resume = resume;
     o.force = force;
     o.progress = false;
-    if (shard_count < 1 || shard_index < 0 || shard_index >= shard_count)
-        throw pyb::value_error("shard: expected (I, N) with 0 <= I < N, got (" + std::to_string(shard_index) + ", " +
-                               std::to_string(shard_count) + ")");
     o.shard_index = shard_index;
     o.shard_count = shard_count;
     if (dry_run) {  // the runs of this shard and their cost, as `run --dry-run` prints them
         const SweepPlan plan = plan_sweep(config, o, thread_count(threads));
         pyb::dict d;
-        d["runs"] = plan.ids;
+        // the ids as a range (index, index + count, ...): no list of a million numbers
+        d["runs"] = pyb::module_::import("builtins")
+                        .attr("range")(shard_index, shard_index + static_cast<std::int64_t>(plan.runs) * shard_count,
+                                       shard_count);
+        d["estimate_from"] = plan.visited;
         d["simulated_seconds"] = plan.simulated + plan.model_simulated;
         d["core_seconds"] = plan.core_seconds;
         d["threads"] = plan.threads;
@@ -104,7 +118,7 @@ pyb::list keys() {
 void bind_sweep(pyb::module_& m) {
     m.def("_run", &run_sweep_config, pyb::arg("text"), pyb::arg("path"), pyb::arg("output"), pyb::arg("threads"),
           pyb::arg("resume"), pyb::arg("force"), pyb::arg("preset"), pyb::arg("progress"), pyb::arg("classify"), pyb::arg("warn"), pyb::arg("shard_index"),
-          pyb::arg("shard_count"), pyb::arg("dry_run"));
+          pyb::arg("shard_count"), pyb::arg("dry_run"), pyb::arg("max_runs"));
     m.def("_keys", &keys, "the parameter table: name, units, default, kind, range, description");
     m.def("_presets", [] { return preset_names(); }, "the presets' names");
 }

@@ -10,6 +10,7 @@ add_library(snake_sweeps
   config/toml_limits.cpp
   config/config.cpp
   config/config_toml.cpp
+  config/sweep_size.cpp
   # file/: the sweep file (schema, runs, labels, the writer's lock) and series inputs
   file/run_to_h5.cpp
   file/sweep_file.cpp

@@ -13,9 +13,14 @@
 namespace snake {
 
 inline std::uint64_t memory_limit_bytes() {
-    const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-    if (pages <= 0 || page <= 0) return std::uint64_t{4} << 30;  // not known: 4 GiB
-    return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) / 2;
+    // asked once per process: sysconf(_SC_PHYS_PAGES) is a system call, and validating the runs
+    // of a large grid asked it a million times (more than half of the config check's time)
+    static const std::uint64_t limit = [] {
+        const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+        if (pages <= 0 || page <= 0) return std::uint64_t{4} << 30;  // not known: 4 GiB
+        return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) / 2;
+    }();
+    return limit;
 }
 
 }  // namespace snake

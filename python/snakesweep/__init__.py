@@ -189,13 +189,17 @@ def series(x, dt, columns=None):
 
 
 def run(config, output, threads=None, resume=False, force=False, preset=None, progress=None, classify=True,
-        shard=None, dry_run=False):
+        shard=None, dry_run=False, max_runs=1_000_000):
     """A sweep, as `snakesweep run CONFIG -o OUTPUT` makes it: the same file, resumable
     (resume=True completes a stopped one), labelled unless classify=False. config: a path to
     a TOML config or a dict of the same tables ({"fixed": {...}, "vary": {"k": [1, 2]}, ...}).
     progress(done, total, failed) is called after every run. shard=(I, N): only the runs with
     id % N == I (snakesweep merge joins the shards' files). dry_run=True runs nothing and
-    returns the plan: runs (their ids), simulated_seconds, core_seconds, threads. Ctrl-C stops
+    returns the plan: runs (their ids, a range), simulated_seconds, core_seconds (estimated
+    from estimate_from of the runs: all of them up to 100,000, an even sample beyond), threads.
+    A sweep (a shard) of more than max_runs runs is refused from the axes' sizes before anything
+    is expanded (ValueError, with the count and a cost estimate); max_runs is at most
+    10,000,000, what one file holds (a larger grid runs in shards). Ctrl-C stops
     the sweep cleanly (KeyboardInterrupt; the finished runs stay in the file). Returns a dict:
     output, planned, done, skipped, failed, wall_seconds, labelled, warnings."""
     if isinstance(config, (str, _os.PathLike)):
@@ -208,7 +212,7 @@ def run(config, output, threads=None, resume=False, force=False, preset=None, pr
     index, count = shard if shard is not None else (0, 1)
     return _snakesweep._run(text, path, _os.fspath(output), int(threads or 0), bool(resume), bool(force),
                             preset or "", progress, bool(classify), lambda w: _warnings.warn(w, stacklevel=3),
-                            int(index), int(count), bool(dry_run))
+                            int(index), int(count), bool(dry_run), int(max_runs))
 
 
 def _keys_doc():
@@ -291,5 +295,5 @@ def series(x: np.ndarray, dt: float, columns: Union[None, str, Sequence[str]] = 
 def run(config: Union[str, os.PathLike, Mapping[str, Any]], output: Union[str, os.PathLike], threads: Optional[int] = None,
         resume: bool = False, force: bool = False, preset: Optional[str] = None,
         progress: Optional[Callable[[int, int, bool], None]] = None, classify: bool = True,
-        shard: Optional[tuple[int, int]] = None, dry_run: bool = False) -> dict[str, Any]: ...
+        shard: Optional[tuple[int, int]] = None, dry_run: bool = False, max_runs: int = 1_000_000) -> dict[str, Any]: ...
 '''

@@ -20,10 +20,9 @@ namespace {
 struct RunArgs {
     std::string config, output, shard, preset;
     int threads = 0;
+    std::size_t max_runs = kDefaultMaxRuns;
     bool resume = false, force = false, dry_run = false, yes = false, quiet = false, no_classify = false;
 };
-
-constexpr std::size_t kManyRuns = 1000000;
 
 void parse_shard(const std::string& s, SweepOptions& o) {
     int i = 0, n = 0;
@@ -34,13 +33,16 @@ void parse_shard(const std::string& s, SweepOptions& o) {
     o.shard_count = n;
 }
 
-SweepConfig load_runnable(const RunArgs& args) {
-    SweepConfig config = load_config(args.config, args.preset);
+SweepConfig load_runnable(const RunArgs& args, const SweepOptions& o) {
+    RunLimit limit;
+    limit.max_runs = args.yes ? kMaxFileRuns : args.max_runs;
+    limit.shard_index = o.shard_index;
+    limit.shard_count = o.shard_count;
+    limit.raise_hint = "--max-runs N (at most " + std::to_string(kMaxFileRuns) + " per file; --yes: that many)";
+    SweepConfig config = load_config(args.config, args.preset, limit);
     if (config.has_continuation)
         bad_input(args.config + " has a [continuation]: run it with snakesweep continuation " + args.config + " -o T.tsv");
     for (const auto& w : config.warnings) warning(w);
-    if (config.run_count() > kManyRuns && !args.yes)
-        bad_input(args.config + ": " + std::to_string(config.run_count()) + " runs (more than a million); pass --yes to run them");
     return config;
 }
 
@@ -72,7 +74,7 @@ int run(const RunArgs& args) {
     o.progress = !args.quiet;
     if (!args.shard.empty()) parse_shard(args.shard, o);
     if (args.resume && args.force) bad_input("--resume and --force exclude each other");
-    const SweepConfig config = load_runnable(args);
+    const SweepConfig config = load_runnable(args, o);
     MpiSession* mpi = current_mpi();
     if (args.dry_run) {
         if (!mpi || mpi->rank() == 0)
@@ -127,7 +129,13 @@ CommandRunner add_run_command(CLI::App& app) {
     cmd->add_option("--shard", args->shard, "run only shard I of N (runs with id % N == I)")->type_name("I/N");
     cmd->add_flag("--dry-run", args->dry_run, "print the runs and the cost estimate, write nothing");
     cmd->add_flag("--force", args->force, "overwrite an existing output file");
-    cmd->add_flag("--yes", args->yes, "allow more than a million runs");
+    cmd->add_option("--max-runs", args->max_runs,
+                    "refuse a sweep of more runs (in this shard) than this; default " + std::to_string(kDefaultMaxRuns) +
+                        ", at most " + std::to_string(kMaxFileRuns) + " (one file)")
+        ->check(CLI::Range(std::size_t{1}, kMaxFileRuns))
+        ->type_name("N");
+    cmd->add_flag("--yes", args->yes, "allow up to " + std::to_string(kMaxFileRuns) + " runs (--max-runs " +
+                                          std::to_string(kMaxFileRuns) + ")");
     cmd->add_flag("-q,--quiet", args->quiet, "no progress");
     cmd->add_flag("--no-classify", args->no_classify, "do not label the runs (snakesweep classify OUT.h5 does it later)");
     return [args]() { return run(*args); };

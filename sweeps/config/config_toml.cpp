@@ -214,8 +214,8 @@ struct Places {
 
 class ConfigReader {
 public:
-    ConfigReader(const std::string& text, const std::string& path, const std::string& preset)
-        : r_(path), command_line_preset_(preset) {
+    ConfigReader(const std::string& text, const std::string& path, const std::string& preset, const RunLimit& limit)
+        : r_(path), limit_(limit), command_line_preset_(preset) {
         c_.path = path;
         c_.text = text;
         c_.base.numerics.duration = kSweepDuration;
@@ -238,6 +238,7 @@ public:
         for (auto [k, n] : in_file_order(root)) section(*k, *n);
         check_given_once();
         check_run_count();
+        check_run_limit();
         c_.transient_given = places_.fixed.count("transient") || places_.swept.count("transient");
         check_runs();
         if (c_.adaptive_levels > 0 && c_.axes.size() != 2)
@@ -542,10 +543,36 @@ private:
         }
     }
 
-    // Every run must be a valid spec (cross-field rules such as transient < duration).
+    // The runs of this shard (this process, this file) against the limit, from the axes' sizes:
+    // nothing is expanded or checked before.
+    void check_run_limit() const {
+        if (limit_.shard_count < 1 || limit_.shard_index < 0 || limit_.shard_index >= limit_.shard_count)
+            throw ConfigError(c_.path + ": bad shard " + std::to_string(limit_.shard_index) + "/" +
+                              std::to_string(limit_.shard_count));
+        const std::size_t all = c_.run_count();
+        const std::size_t mine = shard_run_count(all, limit_.shard_index, limit_.shard_count);
+        const std::size_t allowed = std::min(limit_.max_runs, kMaxFileRuns);
+        if (mine <= allowed) return;
+        const Axis& last = c_.axes.back();
+        const SweepCost cost = sweep_cost(c_, limit_.shard_index, limit_.shard_count);
+        std::string what = "the grid has " + std::to_string(all) + " runs";
+        if (limit_.shard_count > 1) what += ", " + std::to_string(mine) + " in this shard";
+        what += " (" + core_time_text(cost.core_seconds) +
+                (cost.visited < cost.runs ? ", estimated from " + std::to_string(cost.visited) + " of them" : "") + ")";
+        if (limit_.max_runs >= kMaxFileRuns)
+            r_.fail(last.line, last.names.front(),
+                    what + ", more than the " + std::to_string(kMaxFileRuns) +
+                        " one sweep file holds; run it in shards of at most that many (--shard I/N, Python shard=(I, N)) "
+                        "and merge them");
+        r_.fail(last.line, last.names.front(),
+                what + ", more than the " + std::to_string(limit_.max_runs) + " allowed; to run them: " + limit_.raise_hint);
+    }
+
+    // Every run of this shard must be a valid spec (cross-field rules such as transient < duration).
     void check_runs() const {
-        const std::size_t check = std::min<std::size_t>(c_.run_count(), 2000000);
-        for (std::size_t id = 0; id < check; ++id) {
+        const std::size_t mine = shard_run_count(c_.run_count(), limit_.shard_index, limit_.shard_count);
+        for (std::size_t i = 0; i < mine; ++i) {
+            const std::size_t id = static_cast<std::size_t>(limit_.shard_index) + i * static_cast<std::size_t>(limit_.shard_count);
             const auto errors = c_.run_spec(id).validate();
             if (errors.empty()) continue;
             const SpecError& e = errors.front();
@@ -580,6 +607,7 @@ private:
     }
 
     Reader r_;
+    RunLimit limit_;
     std::string command_line_preset_;
     SweepConfig c_;
     Places places_;
@@ -589,11 +617,12 @@ private:
 
 }  // namespace
 
-SweepConfig parse_config(const std::string& text, const std::string& path, const std::string& preset) {
-    return ConfigReader(text, path, preset).read();
+SweepConfig parse_config(const std::string& text, const std::string& path, const std::string& preset,
+                         const RunLimit& limit) {
+    return ConfigReader(text, path, preset, limit).read();
 }
 
-SweepConfig load_config(const std::string& path, const std::string& preset) {
+SweepConfig load_config(const std::string& path, const std::string& preset, const RunLimit& limit) {
     struct stat st;
     if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
         throw ConfigError(path + ": not a config file (a directory or a special file)");
@@ -605,7 +634,7 @@ SweepConfig load_config(const std::string& path, const std::string& preset) {
     std::stringstream ss;
     ss << in.rdbuf();
     if (in.bad()) throw ConfigError(path + ": cannot read the config file");
-    return parse_config(ss.str(), path, preset);
+    return parse_config(ss.str(), path, preset, limit);
 }
 
 }  // namespace snake

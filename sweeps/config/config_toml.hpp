@@ -7,6 +7,7 @@
 #pragma once
 
 #include "sweeps/config/config.hpp"
+#include "sweeps/config/sweep_size.hpp"
 
 #include <string>
 
@@ -14,8 +15,11 @@ namespace snake {
 
 /// Reads and checks a config. Throws ConfigError ("FILE:LINE: key 'k': expected ...").
 /// `preset` (the command line's --preset, "" for none) is applied first, as a `preset` key
-/// would be; a config that names a preset too is refused.
-SweepConfig load_config(const std::string& path, const std::string& preset = "");
-SweepConfig parse_config(const std::string& text, const std::string& path, const std::string& preset = "");
+/// would be; a config that names a preset too is refused. A grid whose shard has more runs
+/// than `limit` allows is refused from the axes' sizes, before a run is expanded or checked
+/// (the message gives the count, an estimate of the cost and limit.raise_hint).
+SweepConfig load_config(const std::string& path, const std::string& preset = "", const RunLimit& limit = {});
+SweepConfig parse_config(const std::string& text, const std::string& path, const std::string& preset = "",
+                         const RunLimit& limit = {});
 
 }  // namespace snake

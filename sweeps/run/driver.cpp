@@ -70,15 +70,6 @@ private:
 
 }  // namespace
 
-double estimated_core_seconds(const SimSpec& spec) {
-    // bench_engine (docs/validation/benchmarks.md, 2026-12-20): about (0.6 + 6.9 cars) microseconds per
-    // step at 10 solver iterations, at 1, 2 and 4 ms alike, of which about 45 % grow with the
-    // iterations.
-    const double per_step =
-        (0.6 + 6.9 * spec.cars) * 1e-6 * (0.55 + 0.45 * spec.numerics.solver_iterations / 10.0);
-    return spec.numerics.duration / spec.numerics.dt * per_step;
-}
-
 SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
     const auto t0 = std::chrono::steady_clock::now();
     if (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count)

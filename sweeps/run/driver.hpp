@@ -64,7 +64,4 @@ struct SweepResult {
 /// --resume; resume of a file of another config; unreadable file).
 SweepResult run_sweep(const SweepConfig& config, const SweepOptions& options);
 
-/// Rough cost model of one run in core-seconds (calibrated by bench_engine, docs/validation/benchmarks.md).
-double estimated_core_seconds(const SimSpec& spec);
-
 }  // namespace snake

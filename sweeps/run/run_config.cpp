@@ -1,6 +1,7 @@
 #include "sweeps/run/run_config.hpp"
 
 #include "engine/base/format.hpp"
+#include "sweeps/config/sweep_size.hpp"
 #include "sweeps/file/label_sweep.hpp"
 #include "sweeps/file/sweep_file.hpp"
 #include "sweeps/run/finished_run.hpp"
@@ -34,21 +35,23 @@ ConfigRun run_config(const SweepConfig& config, const SweepOptions& options, boo
 SweepPlan plan_sweep(const SweepConfig& c, const SweepOptions& o, int threads) {
     SweepPlan p;
     p.threads = threads;
-    p.ids = shard_runs(c.run_count(), o.shard_index, o.shard_count);
-    for (std::size_t id : p.ids) {
+    p.runs = shard_run_count(c.run_count(), o.shard_index, o.shard_count);
+    for (std::size_t i = 0; i < p.runs && i < 10; ++i)
+        p.first.push_back(static_cast<std::size_t>(o.shard_index) + i * static_cast<std::size_t>(o.shard_count));
+    p.visited = visit_cost_sample(c, o.shard_index, o.shard_count, [&](std::size_t id, double w) {
         const SimSpec s = c.run_spec(id);
         const double run_core = estimated_core_seconds(s);
-        p.core_seconds += run_core;
-        p.simulated += s.numerics.duration;
+        p.core_seconds += w * run_core;
+        p.simulated += w * s.numerics.duration;
         if (c.model_tests == ModelTests::all) {
             const double m = model_chaos_simulated(s, c.model_options);
-            p.model_simulated += m;
-            p.core_seconds += run_core * m / s.numerics.duration;  // the same train, m seconds more
+            p.model_simulated += w * m;
+            p.core_seconds += w * run_core * m / s.numerics.duration;  // the same train, m seconds more
         } else if (c.model_tests == ModelTests::residual) {
             // only the runs whose motion turns out residual: not known before they ran
-            p.model_simulated += model_chaos_simulated(s, residual_options(c, s), false);
+            p.model_simulated += w * model_chaos_simulated(s, residual_options(c, s), false);
         }
-    }
+    });
     return p;
 }
 
@@ -56,7 +59,7 @@ SweepPlan plan_sweep(const SweepConfig& c, const SweepOptions& o, int threads) {
 std::string to_text(const SweepPlan& p, const SweepConfig& c, const SweepOptions& o) {
     std::string t = "config        " + c.path + " (hash " + c.hash_hex() + ")" + (c.name.empty() ? "" : ": ") + c.name + "\n";
     t += strprintf("runs          %zu", c.run_count());
-    if (o.shard_count > 1) t += strprintf(" (shard %d/%d: %zu)", o.shard_index, o.shard_count, p.ids.size());
+    if (o.shard_count > 1) t += strprintf(" (shard %d/%d: %zu)", o.shard_index, o.shard_count, p.runs);
     std::string axes;
     for (const Axis& a : c.axes) {
         std::string n;
@@ -71,17 +74,19 @@ std::string to_text(const SweepPlan& p, const SweepConfig& c, const SweepOptions
         t += strprintf("model tests   on the residual runs only, at most %.0f s more if every run were one, not in the estimate "
                        "([classify] model_tests = \"residual\", the default; \"off\" runs none)\n",
                        p.model_simulated);
-    t += strprintf("estimate      %.0f core-seconds, about %.1f min on %d thread%s\n", p.core_seconds,
+    t += strprintf("estimate      %.0f core-seconds, about %.1f min on %d thread%s", p.core_seconds,
                 p.core_seconds / p.threads / 60, p.threads, p.threads == 1 ? "" : "s");
+    if (p.visited < p.runs) t += strprintf(" (from an even sample of %zu of the runs)", p.visited);
+    t += "\n";
     t += strprintf("\n%8s", "run_id");
     for (const auto& n : c.swept()) t += strprintf(" %14s", n.c_str());
     t += "\n";
-    for (std::size_t i = 0; i < p.ids.size() && i < 10; ++i) {
-        t += strprintf("%8zu", p.ids[i]);
-        for (double v : c.swept_values(p.ids[i])) t += strprintf(" %14.6g", v);
+    for (std::size_t id : p.first) {
+        t += strprintf("%8zu", id);
+        for (double v : c.swept_values(id)) t += strprintf(" %14.6g", v);
         t += "\n";
     }
-    if (p.ids.size() > 10) t += strprintf("     ... (%zu more)\n", p.ids.size() - 10);
+    if (p.runs > p.first.size()) t += strprintf("     ... (%zu more)\n", p.runs - p.first.size());
     return t;
 }
 

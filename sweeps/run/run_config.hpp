@@ -34,7 +34,9 @@ ConfigRun run_config(const SweepConfig& config, const SweepOptions& options, boo
 
 /// What `--dry-run` shows: the runs of this shard and what they will cost.
 struct SweepPlan {
-    std::vector<std::size_t> ids;   ///< the runs of this shard
+    std::size_t runs = 0;           ///< of this shard (ids shard_index, shard_index + shard_count, ...)
+    std::vector<std::size_t> first; ///< the first ten of them
+    std::size_t visited = 0;        ///< runs the figures come from (= runs: exact; else an even sample, sweep_size.hpp)
     double simulated = 0;           ///< s, simulated time of every run
     double model_simulated = 0;     ///< s, at most, of the model chaos tests ([classify] model_tests)
     double core_seconds = 0;        ///< s, estimated (estimated_core_seconds, the model tests included)

@@ -73,7 +73,8 @@ class Sweep(unittest.TestCase):
     def test_shards_and_a_dry_run(self):
         d = scratch()
         plan = snakesweep.run(CONFIG, os.path.join(d, "plan.h5"), dry_run=True, shard=(1, 2))
-        self.assertEqual(plan["runs"], [1, 3])
+        self.assertEqual(list(plan["runs"]), [1, 3])
+        self.assertEqual(plan["estimate_from"], 2)
         self.assertGreater(plan["core_seconds"], 0)
         self.assertFalse(os.path.exists(os.path.join(d, "plan.h5")))  # nothing written
         r = snakesweep.run(CONFIG, os.path.join(d, "s1.h5"), shard=(1, 2))
@@ -84,6 +85,28 @@ class Sweep(unittest.TestCase):
         self.assertEqual(contents(os.path.join(d, "all.h5"))[1], contents(os.path.join(d, "cli.h5"))[1])
         with self.assertRaises(ValueError):
             snakesweep.run(CONFIG, os.path.join(d, "bad.h5"), shard=(2, 2))
+
+    def test_a_huge_grid_is_refused_from_its_axes_sizes(self):
+        # 1e12 runs: refused at once with the count and a cost (it grew past 16 GB in 10 s)
+        d = scratch()
+        huge = {"fixed": {"duration": 20, "transient": 5},
+                "vary": {"k": {"from": 0, "to": 20, "num": 1000000}, "a": {"from": 0.1, "to": 1, "num": 1000000}}}
+        out = os.path.join(d, "huge.h5")
+        for kw in ({}, {"dry_run": True}, {"max_runs": 10_000_000}):
+            with self.assertRaisesRegex(ValueError, "the grid has 1000000000000 runs \\(about .* core-years"):
+                snakesweep.run(huge, out, **kw)
+        with self.assertRaisesRegex(ValueError, "to run them: max_runs=N"):
+            snakesweep.run(huge, out)
+        for bad in (0, 10_000_001):
+            with self.assertRaisesRegex(ValueError, "max_runs"):
+                snakesweep.run(CONFIG, out, max_runs=bad)
+        # a shard of a million runs of it plans from a sample; the ids are a range, not a list
+        plan = snakesweep.run(huge, out, dry_run=True, shard=(3, 1000000))
+        self.assertEqual(plan["runs"], range(3, 1000000000000, 1000000))
+        self.assertEqual(plan["estimate_from"], 10000)
+        self.assertFalse(os.path.exists(out))
+        with self.assertRaisesRegex(ValueError, "more than the 3 allowed"):
+            snakesweep.run(CONFIG, out, max_runs=3)
 
     @staticmethod
     def _toml(d):

@@ -118,6 +118,51 @@ TEST_CASE("dry-run prints the plan and the cost and writes nothing", "[cli]") {
     CHECK(!exists(out));
 }
 
+TEST_CASE("the run limit is checked from the axes' sizes, before any run is expanded", "[cli]") {
+    // 1e12 runs: refused at once, in a process that may not take more than 1 GB of address
+    // space (the grid expanded would take terabytes; the id list alone 8 TB)
+    const std::string big = write("big.toml", "[fixed]\nduration = 20\ntransient = 5\n[vary]\n"
+                                              "k = {from = 0, to = 20, num = 1000000}\n"
+                                              "a = {from = 0.1, to = 1, num = 1000000}\n");
+    const std::string out = tmp("big.h5");
+    std::remove(out.c_str());
+    auto bounded = [&](const std::string& args) {
+        return snake_test::run_command("ulimit -v 1000000; " + std::string(SNAKESWEEP_BIN) + " " + args, "limit");
+    };
+    for (const char* opts : {"", " --yes", " --dry-run --yes", " --max-runs 10000000 --dry-run"}) {
+        const auto r = bounded("run " + big + " -o " + out + opts);
+        INFO(opts << " -> " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains("big.toml:6: key 'a': the grid has 1000000000000 runs (about"));
+        CHECK_THAT(r.err, Catch::Contains("core-years, estimated from 10000 of them"));
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+        CHECK(!exists(out));
+    }
+    CHECK_THAT(bounded("run " + big + " -o " + out).err, Catch::Contains("more than the 1000000 allowed; to run them: --max-runs N"));
+    CHECK_THAT(bounded("run " + big + " -o " + out + " --yes").err, Catch::Contains("in shards"));
+    // a shard of a million runs of it is a sweep like another: planned from a sample, not expanded
+    const auto shard = bounded("run " + big + " -o " + out + " --shard 7/1000000 --dry-run");
+    INFO(shard.err);
+    CHECK(shard.status == 0);
+    CHECK_THAT(shard.out, Catch::Contains("runs          1000000000000 (shard 7/1000000: 1000000)"));
+    CHECK_THAT(shard.out, Catch::Contains("(from an even sample of 10000 of the runs)"));
+    CHECK_THAT(shard.out, Catch::Contains("       7 "));
+    CHECK_THAT(shard.out, Catch::Contains("1000007 "));
+    // 2,000,000 runs: refused by default, planned with --max-runs (the estimate from a sample
+    // within 1 % of the exact sum over a regular grid)
+    const std::string mid = write("mid.toml", "[fixed]\nduration = 20\ntransient = 5\n[vary]\n"
+                                              "k = {from = 0, to = 20, num = 1000}\ncars = [1, 2]\n"
+                                              "a = {from = 0.1, to = 1, num = 1000}\n");
+    CHECK(bounded("run " + mid + " -o " + out + " --dry-run").status == 2);
+    const auto planned = bounded("run " + mid + " -o " + out + " --dry-run --max-runs 2000000");
+    INFO(planned.err);
+    REQUIRE(planned.status == 0);
+    CHECK_THAT(planned.out, Catch::Contains("simulated     40000000 s in all"));
+    CHECK(bounded("run " + mid + " -o " + out + " --max-runs 0").status != 0);
+    CHECK(bounded("run " + mid + " -o " + out + " --max-runs 10000001").status != 0);
+    CHECK(!exists(out));
+}
+
 TEST_CASE("bad configs exit with status 2 and a message and create no output file", "[cli]") {
     struct Case {
         const char* text;
@@ -131,7 +176,8 @@ TEST_CASE("bad configs exit with status 2 and a message and create no output fil
         {"[fixed]\ncars = 0\n", "key 'fixed.cars'"},
         {"[fixed]\nk = -1\n", "key 'fixed.k': must be >= 0"},
         {"[fixed\nk = 1\n", "bad.toml:1: TOML syntax error"},
-        {"[vary]\nk = {from = 0, to = 1, num = 1001}\na = {from = 0, to = 1, num = 1001}\n", "more than a million"},
+        {"[vary]\nk = {from = 0, to = 1, num = 1001}\na = {from = 0, to = 1, num = 1001}\n",
+         "bad.toml:3: key 'a': the grid has 1002001 runs (about"},
     };
     for (const Case& c : cases) {
         const std::string cfg = write("bad.toml", c.text), out = tmp("bad_out.h5");
