@@ -152,7 +152,42 @@ void create_summary(hid_t f, const std::vector<Column>& columns) {
     }
 }
 
-// The names of a group's links, in name order; `at` names the group for messages.
+// The file's own objects only: a link that is not hard (a soft link, an external link into
+// another file, a user-defined one) is refused before anything follows it; an external link
+// in place of /runs made `run --resume` write into another file, without its lock or journal.
+// `at` names the link for messages.
+void require_hard_link(hid_t loc, const char* name, const std::string& at) {
+    H5L_info_t li;
+    if (H5Lget_info(loc, name, &li, H5P_DEFAULT) < 0) throw H5Error(at + ": cannot read the link");
+    if (li.type == H5L_TYPE_HARD) return;
+    std::string target;
+    if (li.type == H5L_TYPE_SOFT && li.u.val_size > 0 && li.u.val_size < 4096) {
+        std::string v(li.u.val_size, '\0');
+        if (H5Lget_val(loc, name, v.data(), v.size(), H5P_DEFAULT) >= 0) target = " to '" + std::string(v.c_str()) + "'";
+    }
+    const char* kind = li.type == H5L_TYPE_SOFT ? "a soft link" : li.type == H5L_TYPE_EXTERNAL ? "an external link (into another file)"
+                                                                                               : "a user-defined link";
+    throw H5Error(at + ": is " + kind + target + ", not an object of this file; snakesweep follows no links");
+}
+
+// True if every component of `path` exists, each a hard link (require_hard_link, checked one
+// component at a time so that no link is followed before it is checked).
+bool local_exists(hid_t f, const std::string& path, const std::string& file) {
+    std::string prefix;
+    std::size_t from = 0;
+    while (from <= path.size()) {
+        const std::size_t slash = std::min(path.find('/', from), path.size());
+        if (slash > from) {
+            prefix += (prefix.empty() ? "" : "/") + path.substr(from, slash - from);
+            if (H5Lexists(f, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+            require_hard_link(f, prefix.c_str(), file + ": /" + prefix);
+        }
+        from = slash + 1;
+    }
+    return true;
+}
+
+// The names of a group's links, in name order, each a hard link; `at` names the group for messages.
 std::vector<std::string> link_names(hid_t g, const std::string& at) {
     H5G_info_t info;
     if (H5Gget_info(g, &info) < 0) throw H5Error(at + ": cannot list the group");
@@ -164,6 +199,7 @@ std::vector<std::string> link_names(hid_t g, const std::string& at) {
         if (H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT) < 0)
             throw H5Error(at + ": cannot read the name of its link " + std::to_string(i));
         name.resize(static_cast<std::size_t>(len));
+        require_hard_link(g, name.c_str(), at + "/" + name.substr(0, 80));
         names.push_back(std::move(name));
     }
     return names;
@@ -229,7 +265,7 @@ H5File H5File::open(const std::string& path, bool writable, const Schema& schema
     const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl);
     if (f < 0) throw H5Error(why("cannot open HDF5 file " + path) + (writable ? " for writing" : ""));
     H5File file(f, path, schema);
-    if (H5Aexists(f, "format_version") <= 0 || H5Lexists(f, "summary", H5P_DEFAULT) <= 0)
+    if (H5Aexists(f, "format_version") <= 0 || !local_exists(f, "summary", path))
         throw H5Error(path + " is not a snakesweep file (no format_version or /summary)");
     // The format's invariants before any caller relies on them: every root attribute,
     // format_version an integer, /summary's type (and so its run_id column), /runs a group.
@@ -237,7 +273,7 @@ H5File H5File::open(const std::string& path, bool writable, const Schema& schema
     if (!std::holds_alternative<std::int64_t>(root.at("format_version")))
         throw H5Error(file.where("/") + " attribute 'format_version': expected a scalar integer");
     file.summary_columns();
-    if (H5Lexists(f, "runs", H5P_DEFAULT) > 0) {
+    if (local_exists(f, "runs", path)) {
         H5O_info_t info;
         if (H5Oget_info_by_name(f, "runs", &info, H5P_DEFAULT) < 0 || info.type != H5O_TYPE_GROUP)
             throw H5Error(file.where("/runs") + ": expected a group");
@@ -248,7 +284,7 @@ H5File H5File::open(const std::string& path, bool writable, const Schema& schema
 void H5File::write_run(const RunData& run) {
     const hid_t f = static_cast<hid_t>(id_);
     const std::string gpath = "runs/" + run.id;
-    if (H5Lexists(f, gpath.c_str(), H5P_DEFAULT) > 0) throw H5Error("run " + run.id + " exists already in " + path_);
+    if (local_exists(f, gpath, path_)) throw H5Error("run " + run.id + " exists already in " + path_);
     for (const Array& a : run.arrays) {
         const std::string why = check_array(a);
         if (!why.empty()) throw H5Error("run " + run.id + ": " + why);
@@ -297,10 +333,10 @@ void H5File::write_run(const RunData& run) {
 std::string H5File::verify_run(const std::string& id) const {
     const hid_t f = static_cast<hid_t>(id_);
     const std::string gpath = "runs/" + id;
-    if (H5Lexists(f, gpath.c_str(), H5P_DEFAULT) <= 0) return "no group " + gpath;
     std::string want;
     std::vector<Array> arrays;
     try {  // a damaged group is a run to simulate again, not a reason to stop
+        if (!local_exists(f, gpath, path_)) return "no group " + gpath;
         want = string_attr(attrs(gpath), "data_hash");
         if (want.empty()) return {};
         Hid g(H5Gopen2(f, gpath.c_str(), H5P_DEFAULT), H5Gclose, "open " + gpath);
@@ -318,11 +354,11 @@ std::string H5File::verify_run(const std::string& id) const {
 }
 
 bool H5File::has_run(const std::string& id) const {
-    return H5Lexists(static_cast<hid_t>(id_), ("runs/" + id).c_str(), H5P_DEFAULT) > 0;
+    return local_exists(static_cast<hid_t>(id_), "runs/" + id, path_);
 }
 
 bool H5File::has_run_dataset(const std::string& id, const std::string& name) const {
-    return has_run(id) && H5Lexists(static_cast<hid_t>(id_), ("runs/" + id + "/" + name).c_str(), H5P_DEFAULT) > 0;
+    return local_exists(static_cast<hid_t>(id_), "runs/" + id + "/" + name, path_);
 }
 
 std::string H5File::where(const std::string& object_path) const {
@@ -479,7 +515,7 @@ void H5File::delete_run(const std::string& id) {
 
 
 std::vector<std::string> H5File::run_ids() const {
-    if (H5Lexists(static_cast<hid_t>(id_), "runs", H5P_DEFAULT) <= 0) return {};
+    if (!local_exists(static_cast<hid_t>(id_), "runs", path_)) return {};
     Hid g(H5Gopen2(static_cast<hid_t>(id_), "runs", H5P_DEFAULT), H5Gclose, "open /runs");
     std::vector<std::string> ids = link_names(g, where("/runs"));
     for (const std::string& name : ids) {
@@ -496,6 +532,8 @@ std::vector<std::string> H5File::run_ids() const {
 }
 
 void H5File::set_attr(const std::string& object_path, const std::string& name, const AttrValue& value) {
+    if (object_path != "/" && !local_exists(static_cast<hid_t>(id_), object_path, path_))
+        throw H5Error(where(object_path) + ": no such object");
     Hid obj(H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT), H5Oclose, "open " + object_path);
     write_attr(obj, name, value);
 }
@@ -503,6 +541,11 @@ void H5File::set_attr(const std::string& object_path, const std::string& name, c
 void H5File::copy_run_from(const H5File& source, const std::string& id) {
     const std::string p = "runs/" + id;
     if (has_run(id)) throw H5Error("run " + id + " exists already in " + path_);
+    if (!source.has_run(id)) throw H5Error(source.where(p) + ": no such run");
+    {  // the group's own links only: H5Ocopy would copy a soft or external link as it is
+        Hid g(H5Gopen2(static_cast<hid_t>(source.id_), p.c_str(), H5P_DEFAULT), H5Gclose, "open " + p);
+        (void)link_names(g, source.where(p));
+    }
     check(H5Ocopy(static_cast<hid_t>(source.id_), p.c_str(), static_cast<hid_t>(id_), p.c_str(), H5P_DEFAULT, H5P_DEFAULT),
           "copy run " + id + " from " + source.path_);
 }
@@ -563,7 +606,7 @@ Attrs H5File::root_attrs() const { return attrs("/"); }
 
 Attrs H5File::attrs(const std::string& object_path) const {
     const std::string at = where(object_path);
-    if (H5Lexists(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT) <= 0 && object_path != "/")
+    if (object_path != "/" && !local_exists(static_cast<hid_t>(id_), object_path, path_))
         throw H5Error(at + ": no such object");
     const hid_t id = H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT);
     if (id < 0) throw H5Error(why(at + ": cannot open it"));
@@ -592,7 +635,7 @@ std::vector<double> H5File::read_array(const std::string& p, std::size_t* rows, 
                                        const ArrayExpect& expect) const {
     const std::string at = where(p);
     H5O_info_t info;
-    if (H5Lexists(static_cast<hid_t>(id_), p.c_str(), H5P_DEFAULT) <= 0 ||
+    if (!local_exists(static_cast<hid_t>(id_), p, path_) ||
         H5Oget_info_by_name(static_cast<hid_t>(id_), p.c_str(), &info, H5P_DEFAULT) < 0)
         throw H5Error(at + ": no such dataset");
     if (info.type != H5O_TYPE_DATASET) throw H5Error(at + ": expected a dataset, found a group or another object");

@@ -50,6 +50,11 @@ EXPECT = {
     "runs/000000/omega.nan": ("classify_dry", 0, "run runs/000000: omega holds NaN or Inf (value 0); labelled error"),
     "runs/000000@evil_array": ("classify_dry", 2, "/runs/000000 attribute 'evil': expected a scalar"),
     "runs.foreign_group": ("resume", 2, "/runs/zzz: expected a run group named by its run id"),
+    # links: the file's own objects only (an external /runs made --resume write into victim.h5)
+    "runs.external_link": ("resume", 2, "/runs: is an external link (into another file), not an object of this file"),
+    "runs/000000.soft_link": ("classify_dry", 2, "/runs/000000: is a soft link to '/runs/000001'"),
+    "runs/000000/omega.external_link": ("series", 2, "/runs/000000/omega: is an external link"),
+    "summary.soft_link": ("info", 2, "/summary: is a soft link to '/elsewhere'"),
 }
 
 SANITIZER_MARKS = ("ERROR: AddressSanitizer", "runtime error:", "ERROR: LeakSanitizer", "terminate called")
@@ -183,8 +188,33 @@ def build_variants(h5):
         ("runs.missing", lambda h: h.__delitem__("runs")),
         ("runs/000000.dataset", lambda h: (h.__delitem__("runs/000000"), h["runs"].create_dataset("000000", data=[1.0]))),
         ("runs/000000.nested_group", lambda h: h["runs/000000"].create_group("inner")),
+        ("runs.external_link", lambda h: (victim(h), h.__delitem__("runs"),
+                                          h.__setitem__("runs", h5py.ExternalLink(VICTIM, "/runs")))),
+        ("runs/000000.soft_link", lambda h: (h.__delitem__("runs/000000"),
+                                             h.__setitem__("runs/000000", h5py.SoftLink("/runs/000001")))),
+        ("runs/000000/omega.external_link", lambda h: (victim(h), h.__delitem__("runs/000000/omega"),
+                                                       h.__setitem__("runs/000000/omega",
+                                                                     h5py.ExternalLink(VICTIM, "/runs/000000/omega")))),
+        ("summary.soft_link", lambda h: (h.move("summary", "elsewhere"),
+                                         h.__setitem__("summary", h5py.SoftLink("/elsewhere")))),
     ]
     return out
+
+
+VICTIM = "victim.h5"  # another user's file beside the crafted one: no command may write into it
+
+
+def victim(h):
+    """victim.h5 beside the mutated file: a copy of it, with its own /runs."""
+    path = os.path.join(os.path.dirname(h.filename), VICTIM)
+    with h5py.File(path, "w") as v:
+        h.copy("runs", v)
+
+
+def digest(path):
+    import hashlib
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()
 
 
 def commands(bin_, h5, work):
@@ -212,6 +242,8 @@ def run_variant(bin_, root, good, index, name, mutate):
     shutil.copyfile(good, mutated)
     with h5py.File(mutated, "r+") as h:
         mutate(h)
+    victim_path = os.path.join(work, VICTIM)
+    victim_hash = digest(victim_path) if os.path.exists(victim_path) else None
     for cname, argv in commands(bin_, os.path.join(work, "f.h5"), work):
         if index % SAMPLED.get(cname, 1) != 0 and name not in EXPECT:
             continue
@@ -230,6 +262,9 @@ def run_variant(bin_, root, good, index, name, mutate):
             problems.append(f"{name} | {cname}: exit 2 without an error message")
         elif "std::get" in err or "bad_alloc" in err or "stoll" in err or "bad_variant" in err:
             problems.append(f"{name} | {cname}: a library exception as the message: {err.strip()[-200:]}")
+        if victim_hash is not None and digest(victim_path) != victim_hash:
+            problems.append(f"{name} | {cname}: wrote into {VICTIM}, a file it was not given")
+            victim_hash = digest(victim_path)
         want = EXPECT.get(name)
         if want and want[0] == cname:
             if r.returncode != want[1] or want[2] not in err:
