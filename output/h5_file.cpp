@@ -330,7 +330,8 @@ void H5File::write_run(const RunData& run) {
     }
 }
 
-std::string H5File::verify_run(const std::string& id) const {
+std::string H5File::verify_run(const std::string& id,
+                               const std::function<ArrayExpect(const std::string&)>& expect) const {
     const hid_t f = static_cast<hid_t>(id_);
     const std::string gpath = "runs/" + id;
     std::string want;
@@ -343,7 +344,7 @@ std::string H5File::verify_run(const std::string& id) const {
         for (const std::string& name : link_names(g, where(gpath))) {
             Array a;
             a.name = name;
-            a.data = read_array(gpath + "/" + name, &a.rows, &a.cols);
+            a.data = read_array(gpath + "/" + name, &a.rows, &a.cols, expect ? expect(name) : ArrayExpect{});
             arrays.push_back(std::move(a));
         }
     } catch (const H5Error& e) {
@@ -351,6 +352,10 @@ std::string H5File::verify_run(const std::string& id) const {
     }
     const std::string got = stored_data_hash(arrays);
     return got == want ? std::string() : gpath + ": its data hash " + got + " is not the recorded " + want;
+}
+
+bool H5File::has_object(const std::string& path) const {
+    return path.find_first_not_of('/') == std::string::npos || local_exists(static_cast<hid_t>(id_), path, path_);
 }
 
 bool H5File::has_run(const std::string& id) const {
@@ -647,8 +652,14 @@ std::vector<double> H5File::read_array(const std::string& p, std::size_t* rows, 
     };
     if (expect.rank != 0 && expect.rank != sh.rank)
         throw H5Error(at + ": expected a " + std::to_string(expect.rank) + "-D dataset, found " + shape());
+    const std::string because = expect.why_rows.empty() ? "one per sample time" : expect.why_rows;
     if (expect.rows != static_cast<std::size_t>(-1) && expect.rows != sh.rows)
-        throw H5Error(at + ": expected " + std::to_string(expect.rows) + " rows (one per sample time), found " + shape());
+        throw H5Error(at + ": expected " + std::to_string(expect.rows) + " rows (" + because + "), found " + shape());
+    if (expect.max_rows != static_cast<std::size_t>(-1) && sh.rows > expect.max_rows)
+        throw H5Error(at + ": expected at most " + std::to_string(expect.max_rows) + " rows (" + because + "), found " +
+                      shape());
+    if (expect.cols != static_cast<std::size_t>(-1) && sh.rank == 2 && sh.cols != expect.cols)
+        throw H5Error(at + ": expected " + std::to_string(expect.cols) + " columns, found " + shape());
     if (sh.cols < expect.min_cols)
         throw H5Error(at + ": expected at least " + std::to_string(expect.min_cols) + " column(s), found " + shape());
     std::vector<double> data(sh.rows * sh.cols);

@@ -18,6 +18,7 @@
 
 #include "output/run_data.hpp"
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -61,6 +62,9 @@ struct ArrayExpect {
     int rank = 0;                         ///< 1 or 2; 0: either
     std::size_t rows = static_cast<std::size_t>(-1);  ///< this many rows
     std::size_t min_cols = 0;             ///< at least this many columns
+    std::size_t max_rows = static_cast<std::size_t>(-1);  ///< at most this many rows
+    std::size_t cols = static_cast<std::size_t>(-1);      ///< exactly this many columns (a 2-D dataset)
+    std::string why_rows;                 ///< what fixes the rows, for the message ("t's length")
 };
 
 class H5File {
@@ -84,8 +88,13 @@ public:
     void write_run(const RunData& run);
     /// Checks /runs/<id> against its data_hash attribute by reading every dataset back.
     /// Returns "" if it matches (or the group predates data_hash), else what is wrong.
-    std::string verify_run(const std::string& id) const;
+    /// `expect(name)` gives each dataset's expected shape, checked before it is read (a crafted
+    /// dataset of 50,000,000 compressed rows is refused, not decompressed).
+    std::string verify_run(const std::string& id,
+                           const std::function<ArrayExpect(const std::string& dataset)>& expect = {}) const;
     bool has_run(const std::string& id) const;
+    /// True if the object at `path` exists (each link on the way a hard one, else H5Error).
+    bool has_object(const std::string& path) const;
     /// True if /runs/<id>/<name> exists.
     bool has_run_dataset(const std::string& id, const std::string& name) const;
     void append_summary(const std::vector<Row>& rows);

@@ -43,6 +43,10 @@ struct TypeAndSpace {
 // stored bytes (plus a margin for small ones) is not one snakesweep wrote.
 constexpr std::uint64_t kMaxPackRatio = 2000;
 constexpr std::uint64_t kUnbackedSlack = 1u << 20;
+// A chunk is decompressed whole, whatever part of it is read: a chunk larger than this is
+// refused before any read (snakesweep writes chunks of at most 16,384 values, 128 KiB; h5py's
+// automatic chunks are at most 1 MiB).
+constexpr std::uint64_t kMaxChunkBytes = std::uint64_t{64} << 20;
 // A fixed-length string attribute longer than this is refused (the config text, the
 // longest snakesweep writes, is a variable-length string).
 constexpr std::size_t kMaxFixedString = 16u << 20;
@@ -173,6 +177,17 @@ Shape numeric_shape(hid_t ds, const std::string& where) {
     const std::uint64_t elements = dims[1] == 0 ? 0 : (dims[0] > UINT64_MAX / dims[1] ? UINT64_MAX : dims[0] * dims[1]);
     const std::uint64_t esize = std::max<std::uint64_t>(1, H5Tget_size(type));
     check_read_size(ds, elements, elements > UINT64_MAX / 8 ? UINT64_MAX : elements * 8, esize, where);
+    const hid_t dcpl = H5Dget_create_plist(ds);
+    if (dcpl >= 0) {
+        hsize_t chunk[H5S_MAX_RANK] = {};
+        const int crank = H5Pget_layout(dcpl) == H5D_CHUNKED ? H5Pget_chunk(dcpl, H5S_MAX_RANK, chunk) : 0;
+        H5Pclose(dcpl);
+        std::uint64_t bytes = esize;
+        for (int i = 0; i < crank; ++i) bytes = chunk[i] != 0 && bytes > UINT64_MAX / chunk[i] ? UINT64_MAX : bytes * chunk[i];
+        if (crank > 0 && bytes > kMaxChunkBytes)
+            throw H5Error(where + ": stored in chunks of " + std::to_string(bytes) + " bytes each, more than " +
+                          std::to_string(kMaxChunkBytes >> 20) + " MiB (each is decompressed whole; not written by snakesweep)");
+    }
     return sh;
 }
 

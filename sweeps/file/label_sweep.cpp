@@ -151,11 +151,15 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
             ev.label = status == "diverged" ? cls::RobotLabel::diverged : cls::RobotLabel::error;
         } else {
             const out::Attrs at = f.attrs(g);
-            const auto t = f.read_array(g + "/t", nullptr, nullptr, {1});
+            // every shape checked against the run's record before it is read (sweep_file.hpp)
+            const auto t = f.read_array(g + "/t", nullptr, nullptr, run_array_expect(at, "t"));
             const std::size_t T = t.size();
             std::size_t W = 0, J = 0;
-            const auto omega = f.read_array(g + "/omega", nullptr, &W, {2, T, 1});
-            const auto yaw = f.read_array(g + "/joint_yaw", nullptr, &J, {2, T, 0});
+            out::ArrayExpect we = run_array_expect(at, "omega", T), ye = run_array_expect(at, "joint_yaw", T);
+            we.rank = ye.rank = 2;
+            we.min_cols = 1;
+            const auto omega = f.read_array(g + "/omega", nullptr, &W, we);
+            const auto yaw = f.read_array(g + "/joint_yaw", nullptr, &J, ye);
             const std::string bad = unusable_series(t, omega, yaw);
             if (!bad.empty()) {  // never labelled from numbers that are not numbers
                 std::fprintf(stderr, "snakesweep classify: run %s: %s; labelled error\n", g.c_str(), bad.c_str());

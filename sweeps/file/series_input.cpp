@@ -155,8 +155,25 @@ void read_series_h5(const std::string& spec, std::vector<double>& x, std::vector
     const auto colon = spec.find(".h5:");
     const std::string path = spec.substr(0, colon + 3), ds = spec.substr(colon + 4);
     out::H5File f = open_sweep_file(path, false);
+    // The time axis first (a sibling "t"), then the dataset with its shape checked against the
+    // run's record (sweep_file.hpp: t's length, the columns the train fixes) before it is read.
+    const auto slash = ds.rfind('/');
+    const std::string group = slash == std::string::npos ? std::string() : ds.substr(0, slash);
+    const std::string tpath = (group.empty() ? std::string() : group + "/") + "t";
+    const std::string leaf = slash == std::string::npos ? ds : ds.substr(slash + 1);
+    const out::Attrs run = group.find_first_not_of('/') != std::string::npos && f.has_object(group) ? f.attrs(group)
+                                                                                                     : out::Attrs{};
+    if (tpath != ds && f.has_object(tpath)) {
+        try {
+            t = f.read_array(tpath, nullptr, nullptr, run_array_expect(run, "t"));
+        } catch (const out::H5Error& e) {
+            if (std::string(e.what()).find("expected at most") != std::string::npos) throw;
+            t.clear();  // not a 1-D time axis: dt from --dt, else 1
+        }
+    }
     std::size_t rows = 0, cols = 0;
-    const auto data = f.read_array(ds, &rows, &cols);
+    const auto data = f.read_array(ds, &rows, &cols,
+                                   run_array_expect(run, leaf, t.empty() || tpath == ds ? static_cast<std::size_t>(-1) : t.size()));
     if (rows == 0 || cols == 0)
         throw SeriesInputError(spec + ": the dataset holds no values (" + std::to_string(rows) + " x " + std::to_string(cols) + ")");
     std::size_t c = 0;
@@ -171,14 +188,7 @@ void read_series_h5(const std::string& spec, std::vector<double>& x, std::vector
         x.push_back(v);
     }
     name = ds + (cols > 1 ? "[" + std::to_string(c) + "]" : "");
-    // a sibling "t" dataset gives the time step
-    const auto slash = ds.rfind('/');
-    const std::string tpath = (slash == std::string::npos ? std::string() : ds.substr(0, slash + 1)) + "t";
-    try {
-        if (tpath != ds) t = f.read_array(tpath);
-    } catch (const out::H5Error&) {
-        t.clear();  // no time dataset beside it (or not a 1-D one): dt from --dt, else 1
-    }
+    if (tpath == ds) t.clear();
 }
 
 /// The file a series is read from: "data.csv", or "f.h5" of "f.h5:/runs/000000/omega".

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -27,6 +28,46 @@ std::string run_path(std::int64_t id) { return "runs/" + run_group_name(id); }
 
 std::string shard_text(int shard_index, int shard_count) {
     return std::to_string(shard_index) + "/" + std::to_string(shard_count);
+}
+
+out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name, std::size_t samples) {
+    constexpr auto npos = static_cast<std::size_t>(-1);
+    out::ArrayExpect e;
+    const double duration = out::number_attr(run, "duration", -1), rate = out::number_attr(run, "record_rate", -1);
+    const double cars = out::number_attr(run, "cars", -1);
+    if (name == "t") {
+        e.rank = 1;
+        // the recorder's samples t = 0, 1/rate, ... <= duration, one more for rounding
+        if (std::isfinite(duration) && std::isfinite(rate) && duration >= 0 && rate > 0 && duration * rate < 1e15) {
+            e.max_rows = static_cast<std::size_t>(std::floor(duration * rate)) + 2;
+            e.why_rows = "the run's duration x record_rate";
+        }
+        return e;
+    }
+    e.rows = samples;
+    if (samples != npos) e.why_rows = "t's length";
+    if (!(cars >= 1 && cars <= 1e6 && cars == std::floor(cars))) return e;
+    const auto n = static_cast<std::size_t>(cars);
+    if (name == "omega" || name == "phi" || name == "x") e.cols = 2 * n;
+    else if (name == "joint_yaw" || name == "joint_pitch") e.cols = n - 1;
+    else if (name == "pose") e.cols = 3 * n;
+    else if (name == "head_pose" || name == "tail_pose") e.cols = 4;
+    else if (name == "com") e.cols = 3;
+    return e;
+}
+
+std::string verify_run_record(const out::H5File& f, std::int64_t id) {
+    const std::string g = run_group_name(id);
+    std::size_t samples = static_cast<std::size_t>(-1);
+    out::Attrs a;
+    try {
+        if (!f.has_run(g)) return "no group runs/" + g;
+        a = f.attrs(run_path(id));
+        if (f.has_run_dataset(g, "t")) samples = f.read_array(run_path(id) + "/t", nullptr, nullptr, run_array_expect(a, "t")).size();
+    } catch (const out::H5Error& e) {
+        return e.what();
+    }
+    return f.verify_run(g, [&](const std::string& name) { return run_array_expect(a, name, name == "t" ? static_cast<std::size_t>(-1) : samples); });
 }
 
 std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int shard_count) {

@@ -3,6 +3,7 @@
 #include "classify/spectrum.hpp"
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
+#include "sweeps/file/sweep_file.hpp"
 #include "sweeps/report/report.hpp"
 
 #include <algorithm>
@@ -80,7 +81,10 @@ std::string run_json(const out::H5File& f, const std::string& id, const ReportOp
         first = false;
     }
     s += "}";
-    const Table t = read(f, id, "t", {1}), omega = read(f, id, "omega"), pose = read(f, id, "pose");
+    // every shape checked against the run's record before it is read (sweep_file.hpp)
+    const Table t = read(f, id, "t", run_array_expect(attrs, "t"));
+    const Table omega = read(f, id, "omega", run_array_expect(attrs, "omega", t.rows)),
+                pose = read(f, id, "pose", run_array_expect(attrs, "pose", t.rows));
     const std::size_t stride = std::max<std::size_t>(1, (t.rows + max_points - 1) / max_points);
     if (t.rows == 0 || omega.rows != t.rows || omega.cols == 0) return s + ",\"samples\":0}";
     s += ",\"samples\":" + std::to_string(t.rows) + ",\"t\":" + column_json(t, 0, stride);
@@ -110,7 +114,7 @@ std::string run_json(const out::H5File& f, const std::string& id, const ReportOp
             s += "]}";
         }
         s += "]";
-        const Table boxes = read(f, id, "box_pose");
+        const Table boxes = read(f, id, "box_pose", run_array_expect(attrs, "box_pose", t.rows));
         if (boxes.rows == t.rows && boxes.cols >= 3) {
             s += ",\"box_pose\":[";
             for (std::size_t c = 0; c < boxes.cols; ++c) s += (c ? "," : "") + column_json(boxes, c, stride);

@@ -47,7 +47,7 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
     for (out::Row& r : rows) {
         const std::int64_t id = std::get<std::int64_t>(r[0]);
         const std::string g = run_group_name(id);
-        std::string why = file_.verify_run(g);
+        std::string why = verify_run_record(file_, id);
         if (why.empty()) {
             const out::Attrs a = file_.attrs(run_path(id));
             const auto it = a.find("run_id");

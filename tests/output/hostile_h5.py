@@ -55,6 +55,14 @@ EXPECT = {
     "runs/000000.soft_link": ("classify_dry", 2, "/runs/000000: is a soft link to '/runs/000001'"),
     "runs/000000/omega.external_link": ("series", 2, "/runs/000000/omega: is an external link"),
     "summary.soft_link": ("info", 2, "/summary: is a soft link to '/elsewhere'"),
+    # decompression bombs and shapes against the run's record (t: 41 samples of 2 s at 20 Hz)
+    "runs/000000/omega.one_chunk_bomb": ("series", 2, "/runs/000000/omega: stored in chunks of 800000000 bytes each, "
+                                                      "more than 64 MiB"),
+    "runs/000000/omega.long": ("series", 2, "/runs/000000/omega: expected 41 rows (t's length), found a 2-D array of "
+                                            "20000 x 4"),
+    "runs/000000/omega.wide": ("report", 2, "/runs/000000/omega: expected 4 columns, found a 2-D array of 41 x 7"),
+    "runs/000000/t.long": ("report", 2, "/runs/000000/t: expected at most 42 rows (the run's duration x record_rate), "
+                                        "found a 1-D array of 20000"),
 }
 
 SANITIZER_MARKS = ("ERROR: AddressSanitizer", "runtime error:", "ERROR: LeakSanitizer", "terminate called")
@@ -195,10 +203,34 @@ def build_variants(h5):
         ("runs/000000/omega.external_link", lambda h: (victim(h), h.__delitem__("runs/000000/omega"),
                                                        h.__setitem__("runs/000000/omega",
                                                                      h5py.ExternalLink(VICTIM, "/runs/000000/omega")))),
+        ("runs/000000/omega.one_chunk_bomb", one_chunk_bomb),
+        ("runs/000000/omega.long", lambda h: (h.__delitem__("runs/000000/omega"),
+                                              h["runs/000000"].create_dataset("omega", data=np.random.default_rng(1)
+                                                                              .normal(size=(20000, 4)).astype("f4")))),
+        ("runs/000000/omega.wide", lambda h: (h.__delitem__("runs/000000/omega"),
+                                              h["runs/000000"].create_dataset("omega", data=np.ones((41, 7), "f4")))),
+        ("runs/000000/t.long", lambda h: (h.__delitem__("runs/000000/t"),
+                                          h["runs/000000"].create_dataset("t", data=np.arange(20000) * 0.05))),
         ("summary.soft_link", lambda h: (h.move("summary", "elsewhere"),
                                          h.__setitem__("summary", h5py.SoftLink("/elsewhere")))),
     ]
     return out
+
+
+def one_chunk_bomb(h):
+    """omega as one gzip chunk of 50,000,000 x 4 zeros (800 MB; about 0.8 MB in the file)."""
+    import zlib
+    rows = 50_000_000
+    del h["runs/000000/omega"]
+    ds = h["runs/000000"].create_dataset("omega", shape=(rows, 4), dtype="f4", chunks=(rows, 4), compression="gzip")
+    z, block, parts = zlib.compressobj(1), bytes(1 << 20), []
+    left = rows * 4 * 4
+    while left > 0:
+        n = min(left, len(block))
+        parts.append(z.compress(block[:n]))
+        left -= n
+    parts.append(z.flush())
+    ds.id.write_direct_chunk((0, 0), b"".join(parts), 0)
 
 
 VICTIM = "victim.h5"  # another user's file beside the crafted one: no command may write into it
