@@ -339,7 +339,7 @@ std::string H5File::verify_run(const std::string& id,
     try {  // a damaged group is a run to simulate again, not a reason to stop
         if (!local_exists(f, gpath, path_)) return "no group " + gpath;
         want = string_attr(attrs(gpath), "data_hash");
-        if (want.empty()) return {};
+        if (want.empty()) return gpath + ": no data hash (not a run snakesweep finished)";
         Hid g(H5Gopen2(f, gpath.c_str(), H5P_DEFAULT), H5Gclose, "open " + gpath);
         for (const std::string& name : link_names(g, where(gpath))) {
             Array a;
@@ -553,6 +553,15 @@ void H5File::copy_run_from(const H5File& source, const std::string& id) {
     }
     check(H5Ocopy(static_cast<hid_t>(source.id_), p.c_str(), static_cast<hid_t>(id_), p.c_str(), H5P_DEFAULT, H5P_DEFAULT),
           "copy run " + id + " from " + source.path_);
+}
+
+std::size_t H5File::summary_rows() const {
+    (void)summary_columns();  // its type and rank checked
+    Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
+    Hid space(H5Dget_space(ds), H5Sclose, "read summary space");
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space, &n, nullptr);
+    return static_cast<std::size_t>(n);
 }
 
 std::vector<Row> H5File::read_summary() const {

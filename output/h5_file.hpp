@@ -121,6 +121,8 @@ public:
     Attrs attrs(const std::string& object_path) const;
     std::vector<Column> summary_columns() const;
     std::vector<Row> read_summary() const;
+    /// The rows /summary declares (its extent), without reading them.
+    std::size_t summary_rows() const;
     /// Reads a dataset as doubles; rows/cols receive its shape (cols = 1 for 1-D). The shape
     /// is checked against `expect` (and the format) before anything is read.
     std::vector<double> read_array(const std::string& dataset_path, std::size_t* rows = nullptr,

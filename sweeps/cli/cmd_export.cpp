@@ -41,7 +41,7 @@ CommandRunner add_export_command(CLI::App& app) {
         }
         const out::H5File f = open_sweep_file(args->input, false);
         auto cols = f.summary_columns();
-        auto rows = f.read_summary();
+        auto rows = read_sweep_summary(f);
         if (args->ensembles) {
             const Ensembles e = find_ensembles(cols, rows, swept_parameters(f.root_attrs()));
             if (!e.any())

@@ -122,7 +122,7 @@ void append_label_row(out::Row& nr, const cls::RobotEvidence& ev, const ModelEvi
 Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, bool multivariate) {
     out::H5File f = open_sweep_file(path, false);
     std::vector<Column> cols = f.summary_columns();
-    std::vector<out::Row> rows = f.read_summary();
+    std::vector<out::Row> rows = read_sweep_summary(f);
     // drop earlier label columns (re-runnable)
     std::vector<std::size_t> keep;
     for (std::size_t c = 0; c < cols.size(); ++c) {

@@ -70,6 +70,62 @@ std::string verify_run_record(const out::H5File& f, std::int64_t id) {
     return f.verify_run(g, [&](const std::string& name) { return run_array_expect(a, name, name == "t" ? static_cast<std::size_t>(-1) : samples); });
 }
 
+SummaryBounds summary_bounds(const out::Attrs& root) {
+    SummaryBounds b;
+    const auto it = root.find("run_count");
+    if (const std::int64_t* n = it == root.end() ? nullptr : std::get_if<std::int64_t>(&it->second); n && *n > 0)
+        b.run_count = *n;
+    int index = 0, count = 1;
+    char tail = 0;
+    const std::string shard = out::string_attr(root, "shard");
+    if (std::sscanf(shard.c_str(), "%d/%d%c", &index, &count, &tail) == 2 && count >= 1 && index >= 0 && index < count) {
+        b.shard_index = index;
+        b.shard_count = count;
+    }
+    return b;
+}
+
+std::size_t SummaryBounds::shard_runs() const {
+    if (run_count <= 0) return static_cast<std::size_t>(-1);
+    const auto n = static_cast<std::size_t>(run_count), i = static_cast<std::size_t>(shard_index),
+               k = static_cast<std::size_t>(shard_count);
+    return i >= n ? 0 : (n - i - 1) / k + 1;
+}
+
+std::string summary_id_problem(const std::vector<out::Row>& rows, const SummaryBounds& b) {
+    std::map<std::int64_t, std::size_t> seen;  // id -> row
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        const std::int64_t id = std::get<std::int64_t>(rows[r][0]);
+        if (b.run_count > 0 && (id < 0 || id >= b.run_count))
+            return "row " + std::to_string(r) + " lists run " + std::to_string(id) + ", outside the sweep's runs 0.." +
+                   std::to_string(b.run_count - 1);
+        if (id < 0) return "row " + std::to_string(r) + " lists run " + std::to_string(id) + " (a run id is not negative)";
+        if (b.shard_count > 1 && id % b.shard_count != b.shard_index)
+            return "row " + std::to_string(r) + " lists run " + std::to_string(id) + ", not of the file's shard " +
+                   shard_text(b.shard_index, b.shard_count);
+        const auto [it, fresh] = seen.emplace(id, r);
+        if (!fresh)
+            return "run " + std::to_string(id) + " is listed twice (rows " + std::to_string(it->second) + " and " +
+                   std::to_string(r) + ")";
+    }
+    return {};
+}
+
+std::vector<out::Row> read_sweep_summary(const out::H5File& f, bool check_ids) {
+    const SummaryBounds b = summary_bounds(f.root_attrs());
+    const std::size_t declared = f.summary_rows(), most = b.shard_runs();
+    if (declared > most)
+        throw out::H5Error((f.path() + ": /summary") + ": declares " + std::to_string(declared) + " rows, more than the " +
+                           std::to_string(most) + " runs of the sweep" +
+                           (b.shard_count > 1 ? "'s shard " + shard_text(b.shard_index, b.shard_count) : std::string()) +
+                           " (damaged or not written by snakesweep)");
+    std::vector<out::Row> rows = f.read_summary();
+    if (check_ids)
+        if (const std::string why = summary_id_problem(rows, b); !why.empty())
+            throw out::H5Error((f.path() + ": /summary") + ": " + why + " (damaged or not written by snakesweep)");
+    return rows;
+}
+
 std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int shard_count) {
     std::vector<std::size_t> ids;
     for (std::size_t id = static_cast<std::size_t>(shard_index); id < run_count; id += static_cast<std::size_t>(shard_count))
@@ -211,7 +267,7 @@ SweepInfo read_sweep_info(const out::H5File& f) {
     i.complete = integer("complete") == 1;
     i.adaptive_levels = integer("adaptive_levels");
     const std::vector<out::Column> cols = f.summary_columns();
-    const std::vector<out::Row> rows = f.read_summary();
+    const std::vector<out::Row> rows = read_sweep_summary(f);
     i.finished = rows.size();
     std::map<std::string, std::size_t> statuses, labels;
     for (std::size_t c = 0; c < cols.size(); ++c) {
@@ -276,7 +332,7 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
     std::map<std::int64_t, std::size_t> owner;  // run id -> input index
     std::vector<out::Row> rows;
     for (std::size_t i = 0; i < files.size(); ++i)
-        for (out::Row& r : files[i].read_summary()) {
+        for (out::Row& r : read_sweep_summary(files[i])) {
             const std::int64_t id = std::get<std::int64_t>(r[0]);
             if (owner.count(id))
                 throw SweepError("run " + std::to_string(id) + " is in both " + inputs[owner[id]] + " and " + inputs[i]);
@@ -296,6 +352,24 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
     m.missing_count = m.total - present;
     for (std::int64_t id = 0; id < m.total && static_cast<std::int64_t>(m.missing.size()) < std::min<std::int64_t>(20, m.missing_count); ++id)
         if (!owner.count(id)) m.missing.push_back(id);
+
+    // Every run is checked as --resume checks it before it is copied: its group of this run
+    // and config, its datasets of the run's shapes, reading back to its data hash; a run that
+    // does not is refused (its sweep's --resume simulates it again), nothing written.
+    for (const auto& [id, i] : owner) {
+        std::string why = verify_run_record(files[i], id);
+        if (why.empty()) {
+            const out::Attrs a = files[i].attrs(run_path(id));
+            const auto rid = a.find("run_id");
+            const std::int64_t* gid = rid != a.end() ? std::get_if<std::int64_t>(&rid->second) : nullptr;
+            if (!gid || *gid != id) why = "its group holds run " + (gid ? std::to_string(*gid) : std::string("?"));
+            const std::string h = out::string_attr(a, "config_hash");
+            if (!h.empty() && h != hash) why = "its group was made by config " + h;
+        }
+        if (!why.empty())
+            throw SweepError(inputs[i] + ": run " + run_group_name(id) + " cannot be trusted (" + why +
+                             "); run its config with --resume -o " + inputs[i] + " to simulate it again");
+    }
 
     out::Attrs root = first;
     root.erase("format_version");

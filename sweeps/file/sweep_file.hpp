@@ -57,6 +57,27 @@ out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name
 /// with every dataset's shape checked against the run's record (run_array_expect) first.
 std::string verify_run_record(const out::H5File& f, std::int64_t id);
 
+/// The runs a sweep file may list, from its root attributes: run_count (0: not known, a
+/// `simulate` file) and its shard ("I/N").
+struct SummaryBounds {
+    std::int64_t run_count = 0;
+    int shard_index = 0, shard_count = 1;
+    std::size_t shard_runs() const;  ///< the most rows /summary may have (npos: not known)
+};
+SummaryBounds summary_bounds(const out::Attrs& root);
+
+/// /summary, with its row count checked against the file's runs before a row is read (a
+/// /summary of 300,000 compressed rows in a sweep of 4 is refused, not read) and, with
+/// check_ids, every run id unique, in 0 .. run_count - 1 and of the file's shard. What every
+/// reader of a sweep file uses (info, classify, report, export, merge); --resume reads with
+/// check_ids = false and repairs (a row listed twice or outside its shard is dropped).
+/// Throws out::H5Error naming the file and the row.
+std::vector<out::Row> read_sweep_summary(const out::H5File& f, bool check_ids = true);
+
+/// Why the run ids of `rows` are not those of a sweep file of `bounds` ("" if they are):
+/// the first id listed twice, outside the grid or outside the shard.
+std::string summary_id_problem(const std::vector<out::Row>& rows, const SummaryBounds& bounds);
+
 /// The columns `classify` appends to /summary.
 const std::vector<out::Column>& label_columns();
 

@@ -65,7 +65,7 @@ ReportResult write_report(const std::string& h5_path, const std::string& out_dir
     out::OutputDir dir(out_dir, {h5_path}, kMarker);
     const out::H5File f = open_sweep_file(h5_path, false);
     const std::vector<out::Column> cols = f.summary_columns();
-    const std::vector<out::Row> rows = f.read_summary();
+    const std::vector<out::Row> rows = read_sweep_summary(f);
     std::size_t id_col = cols.size();
     for (std::size_t c = 0; c < cols.size(); ++c)
         if (cols[c].name == "run_id") id_col = c;

@@ -28,7 +28,7 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
     // The summary lists finished runs; a group without a row is the trace of a writer
     // killed mid-run, and is removed.
     std::set<std::int64_t> done;
-    std::vector<out::Row> rows = file_.read_summary();
+    std::vector<out::Row> rows = read_sweep_summary(file_, false);  // its row count checked; ids below
     // A labelled file (snakesweep classify) has label columns after the run's own: drop
     // them while runs are added; classify labels the completed file again.
     const std::vector<out::Column> own = summary_columns(), have = file_.summary_columns();
@@ -44,8 +44,16 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
     // and simulated again.
     const std::string config_hash = c.hash_hex();
     std::vector<out::Row> trusted;
+    const std::int64_t runs = static_cast<std::int64_t>(c.run_count());
     for (out::Row& r : rows) {
         const std::int64_t id = std::get<std::int64_t>(r[0]);
+        if (id < 0 || id >= runs || id % o.shard_count != o.shard_index || done.count(id)) {
+            // a row no finished run of this shard leaves: listed twice, or not one of its runs
+            result_.repaired.push_back("/summary row of run " + std::to_string(id) +
+                                       (done.count(id) ? ": the run is listed twice; the extra row removed"
+                                                       : ": not a run of this sweep's shard; the row removed"));
+            continue;
+        }
         const std::string g = run_group_name(id);
         std::string why = verify_run_record(file_, id);
         if (why.empty()) {

@@ -44,7 +44,7 @@ EXPECT = {
     "summary.rank2": ("info", 2, "/summary: expected a 1-D compound table, found a compound 2-D array of 2 x 2"),
     "summary.no_run_id": ("classify_dry", 2, "expected an integer run_id as the first column"),
     "summary.numeric_status": ("classify_dry", 2, "column 'status': expected a string column, found a float64"),
-    "summary.huge_declared": ("info", 2, "/summary: declares 100000000000 elements"),
+    "summary.huge_declared": ("info", 2, "/summary: declares 100000000000 rows, more than the 2 runs of the sweep"),
     "runs/000000/t.zero_cols": ("report", 2, "/runs/000000/t: expected a 1-D dataset, found a 2-D array of 41 x 0"),
     "runs/000000/omega.huge_declared": ("classify_dry", 2, "/runs/000000/omega: declares 100000000000 elements"),
     "runs/000000/omega.nan": ("classify_dry", 0, "run runs/000000: omega holds NaN or Inf (value 0); labelled error"),
@@ -61,6 +61,19 @@ EXPECT = {
     "runs/000000/omega.long": ("series", 2, "/runs/000000/omega: expected 41 rows (t's length), found a 2-D array of "
                                             "20000 x 4"),
     "runs/000000/omega.wide": ("report", 2, "/runs/000000/omega: expected 4 columns, found a 2-D array of 41 x 7"),
+    # run ids and merges: the checks of --resume in every reader (the file has runs 0 and 1)
+    "summary.duplicate_ids": [("info", 2, "/summary: run 0 is listed twice (rows 0 and 1)"),
+                              ("report", 2, "/summary: run 0 is listed twice"),
+                              ("resume", 0, "/summary row of run 0: the run is listed twice; the extra row removed")],
+    "summary.claims_many_rows": [("info", 2, "/summary: declares 300000 rows, more than the 2 runs of the sweep"),
+                                 ("resume", 2, "/summary: declares 300000 rows")],
+    "summary.foreign_id": [("classify_dry", 2, "/summary: row 1 lists run 7, outside the sweep's runs 0..1"),
+                           ("resume", 0, "/summary row of run 7: not a run of this sweep's shard; the row removed")],
+    "runs/000000.empty_group": [("merge", 2, "f.h5: run 000000 cannot be trusted (runs/000000: no data hash"),
+                                ("resume", 0, "run 000000: runs/000000: no data hash (not a run snakesweep finished); "
+                                              "simulating it again")],
+    "runs/000000/phi.changed": ("merge", 2, "f.h5: run 000000 cannot be trusted (runs/000000: its data hash"),
+    "runs/000000/omega.strings": ("merge", 2, "/runs/000000/omega: expected a 1-D or 2-D float dataset, found a fixed string"),
     "runs/000000/t.long": ("report", 2, "/runs/000000/t: expected at most 42 rows (the run's duration x record_rate), "
                                         "found a 1-D array of 20000"),
 }
@@ -150,7 +163,18 @@ def summary_variants(good):
         ("missing", lambda h: h.__delitem__("summary")),
         ("group", lambda h: (h.__delitem__("summary"), h.create_group("summary"))),
         ("scalar", mk(good.dtype, data=good[0])),
+        ("duplicate_ids", mk(good.dtype, data=np.concatenate([good[:1], good[:1]]))),
+        ("claims_many_rows", lambda h: (h.__delitem__("summary"),
+                                        h.create_dataset("summary", data=np.zeros(300000, dtype=good.dtype),
+                                                         chunks=(10000,), compression="gzip", maxshape=(None,)))),
+        ("foreign_id", mk(good.dtype, data=np.concatenate([good[:1], with_id(good[1:2], 7)]))),
     ]
+
+
+def with_id(rows, run_id):
+    rows = rows.copy()
+    rows["run_id"] = run_id
+    return rows
 
 
 def build_variants(h5):
@@ -204,6 +228,10 @@ def build_variants(h5):
                                                        h.__setitem__("runs/000000/omega",
                                                                      h5py.ExternalLink(VICTIM, "/runs/000000/omega")))),
         ("runs/000000/omega.one_chunk_bomb", one_chunk_bomb),
+        ("runs/000000.empty_group", lambda h: (h.__delitem__("runs/000000"), h["runs"].create_group("000000"))),
+        ("runs/000000/phi.changed", lambda h: h["runs/000000/phi"].__setitem__((5, 0), h["runs/000000/phi"][5, 0] + 1)),
+        ("runs/000000/omega.strings", lambda h: (h.__delitem__("runs/000000/omega"),
+                                                 h["runs/000000"].create_dataset("omega", data=np.array([b"a"] * 41)))),
         ("runs/000000/omega.long", lambda h: (h.__delitem__("runs/000000/omega"),
                                               h["runs/000000"].create_dataset("omega", data=np.random.default_rng(1)
                                                                               .normal(size=(20000, 4)).astype("f4")))),
@@ -297,12 +325,14 @@ def run_variant(bin_, root, good, index, name, mutate):
         if victim_hash is not None and digest(victim_path) != victim_hash:
             problems.append(f"{name} | {cname}: wrote into {VICTIM}, a file it was not given")
             victim_hash = digest(victim_path)
-        want = EXPECT.get(name)
-        if want and want[0] == cname:
+        wants = EXPECT.get(name, [])
+        for want in [wants] if isinstance(wants, tuple) else wants:
+            if want[0] != cname:
+                continue
             if r.returncode != want[1] or want[2] not in err:
                 problems.append(f"{name} | {cname}: expected exit {want[1]} with '{want[2]}', got exit {r.returncode}: "
                                 f"{err.strip()[-300:]}")
-            elif want[1] == 2 and "f.h5: /" not in err:
+            elif want[1] == 2 and "f.h5: /" not in err and "f.h5: run " not in err:
                 problems.append(f"{name} | {cname}: the message does not name the file and object: {err.strip()}")
     shutil.rmtree(work, ignore_errors=True)
     return name, problems
