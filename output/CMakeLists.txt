@@ -5,6 +5,7 @@ add_library(snake_output
   h5_file.cpp
   h5_inspect.cpp
   h5_probe.cpp
+  input_file.cpp
   output_file.cpp
   run_data.cpp
 )

@@ -5,6 +5,7 @@
 #include "output/h5_atomic_driver.hpp"
 #include "output/h5_inspect.hpp"
 #include "output/h5_probe.hpp"
+#include "output/input_file.hpp"
 
 #include <hdf5.h>
 #include <sys/stat.h>
@@ -51,9 +52,15 @@ std::string why(const std::string& fallback) {
     return r.empty() ? fallback : fallback + " (" + r + ")";
 }
 
+// No HDF5 diagnostic stack on a user's terminal: the library's automatic error printing is
+// turned off in every thread that calls it (a thread-safe build keeps the setting per thread:
+// the writer thread of a sweep printed the whole stack of a full disk). Called first in every
+// H5File member; every failure is reported through H5Error with why()'s reason instead.
 void quiet_hdf5() {
-    static std::once_flag once;
-    std::call_once(once, [] { H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr); });
+    thread_local bool quiet = false;
+    if (quiet) return;
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    quiet = true;
 }
 
 // RAII for any hid_t with its close function.
@@ -226,6 +233,7 @@ H5File& H5File::operator=(H5File&& o) noexcept {
 H5File::~H5File() { close(); }
 
 void H5File::close() {
+    quiet_hdf5();
     if (id_ >= 0) H5Fclose(static_cast<hid_t>(id_));
     id_ = -1;
 }
@@ -247,7 +255,8 @@ H5File H5File::create(const std::string& path, const Attrs& root, const std::vec
 
 H5File H5File::open(const std::string& path, bool writable, const Schema& schema) {
     quiet_hdf5();
-    if (!file_exists(path)) throw H5Error(path + ": no such file");
+    // a FIFO would block the journal check and the signature read; /dev/null read as empty
+    if (const std::string why = input_file_problem(path); !why.empty()) throw H5Error(why);
     // A hot journal (a writer killed inside a commit) is rolled back before the signature
     // is looked at: a file killed in its first commit has none yet.
     try {
@@ -282,6 +291,7 @@ H5File H5File::open(const std::string& path, bool writable, const Schema& schema
 }
 
 void H5File::write_run(const RunData& run) {
+    quiet_hdf5();
     const hid_t f = static_cast<hid_t>(id_);
     const std::string gpath = "runs/" + run.id;
     if (local_exists(f, gpath, path_)) throw H5Error("run " + run.id + " exists already in " + path_);
@@ -332,6 +342,7 @@ void H5File::write_run(const RunData& run) {
 
 std::string H5File::verify_run(const std::string& id,
                                const std::function<ArrayExpect(const std::string&)>& expect) const {
+    quiet_hdf5();
     const hid_t f = static_cast<hid_t>(id_);
     const std::string gpath = "runs/" + id;
     std::string want;
@@ -355,23 +366,28 @@ std::string H5File::verify_run(const std::string& id,
 }
 
 bool H5File::has_object(const std::string& path) const {
+    quiet_hdf5();
     return path.find_first_not_of('/') == std::string::npos || local_exists(static_cast<hid_t>(id_), path, path_);
 }
 
 bool H5File::has_run(const std::string& id) const {
+    quiet_hdf5();
     return local_exists(static_cast<hid_t>(id_), "runs/" + id, path_);
 }
 
 bool H5File::has_run_dataset(const std::string& id, const std::string& name) const {
+    quiet_hdf5();
     return local_exists(static_cast<hid_t>(id_), "runs/" + id + "/" + name, path_);
 }
 
 std::string H5File::where(const std::string& object_path) const {
+    quiet_hdf5();
     std::string p = object_path.empty() || object_path[0] != '/' ? "/" + object_path : object_path;
     return path_ + ": " + p;
 }
 
 void H5File::check_attr(const std::string& at, const std::string& name, const AttrValue& v) const {
+    quiet_hdf5();
     // The name itself, else its prefix up to the first '.' ("units." for "units.k").
     auto it = schema_->attrs.find(name);
     if (const std::size_t dot = name.find('.'); it == schema_->attrs.end() && dot != std::string::npos)
@@ -397,6 +413,7 @@ void H5File::check_attr(const std::string& at, const std::string& name, const At
 }
 
 std::vector<Column> H5File::summary_columns() const {
+    quiet_hdf5();
     const std::string at = where("/summary");
     H5O_info_t info;
     if (H5Oget_info_by_name(static_cast<hid_t>(id_), "summary", &info, H5P_DEFAULT) < 0 || info.type != H5O_TYPE_DATASET)
@@ -448,6 +465,7 @@ std::vector<Column> H5File::summary_columns() const {
 }
 
 void H5File::append_summary(const std::vector<Row>& rows) {
+    quiet_hdf5();
     if (rows.empty()) return;
     const std::vector<Column> cols = summary_columns();
     const Layout l = layout_of(cols);
@@ -499,6 +517,7 @@ void H5File::append_summary(const std::vector<Row>& rows) {
 }
 
 void H5File::replace_summary(const std::vector<Row>& rows) {
+    quiet_hdf5();
     {
         Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
         hsize_t zero[1] = {0};
@@ -508,6 +527,7 @@ void H5File::replace_summary(const std::vector<Row>& rows) {
 }
 
 void H5File::rewrite_summary(const std::vector<Column>& columns, const std::vector<Row>& rows) {
+    quiet_hdf5();
     const hid_t f = static_cast<hid_t>(id_);
     check(H5Ldelete(f, "summary", H5P_DEFAULT), "remove /summary");
     create_summary(f, columns);
@@ -515,11 +535,13 @@ void H5File::rewrite_summary(const std::vector<Column>& columns, const std::vect
 }
 
 void H5File::delete_run(const std::string& id) {
+    quiet_hdf5();
     check(H5Ldelete(static_cast<hid_t>(id_), ("runs/" + id).c_str(), H5P_DEFAULT), "delete run " + id);
 }
 
 
 std::vector<std::string> H5File::run_ids() const {
+    quiet_hdf5();
     if (!local_exists(static_cast<hid_t>(id_), "runs", path_)) return {};
     Hid g(H5Gopen2(static_cast<hid_t>(id_), "runs", H5P_DEFAULT), H5Gclose, "open /runs");
     std::vector<std::string> ids = link_names(g, where("/runs"));
@@ -537,6 +559,7 @@ std::vector<std::string> H5File::run_ids() const {
 }
 
 void H5File::set_attr(const std::string& object_path, const std::string& name, const AttrValue& value) {
+    quiet_hdf5();
     if (object_path != "/" && !local_exists(static_cast<hid_t>(id_), object_path, path_))
         throw H5Error(where(object_path) + ": no such object");
     Hid obj(H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT), H5Oclose, "open " + object_path);
@@ -544,6 +567,7 @@ void H5File::set_attr(const std::string& object_path, const std::string& name, c
 }
 
 void H5File::copy_run_from(const H5File& source, const std::string& id) {
+    quiet_hdf5();
     const std::string p = "runs/" + id;
     if (has_run(id)) throw H5Error("run " + id + " exists already in " + path_);
     if (!source.has_run(id)) throw H5Error(source.where(p) + ": no such run");
@@ -556,6 +580,7 @@ void H5File::copy_run_from(const H5File& source, const std::string& id) {
 }
 
 std::size_t H5File::summary_rows() const {
+    quiet_hdf5();
     (void)summary_columns();  // its type and rank checked
     Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
     Hid space(H5Dget_space(ds), H5Sclose, "read summary space");
@@ -565,6 +590,7 @@ std::size_t H5File::summary_rows() const {
 }
 
 std::vector<Row> H5File::read_summary() const {
+    quiet_hdf5();
     const std::vector<Column> cols = summary_columns();
     const Layout l = layout_of(cols);
     Hid ds(H5Dopen2(static_cast<hid_t>(id_), "summary", H5P_DEFAULT), H5Dclose, "open /summary");
@@ -601,6 +627,7 @@ std::vector<Row> H5File::read_summary() const {
 }
 
 void H5File::flush(bool wait_for_readers) {
+    quiet_hdf5();
     const hid_t f = static_cast<hid_t>(id_);
     AtomicHandle* h = atomic_handle_of(f);
     if (h) h->wait_for_readers = wait_for_readers;
@@ -612,6 +639,7 @@ void H5File::flush(bool wait_for_readers) {
 }
 
 bool H5File::flush_deferred() const {
+    quiet_hdf5();
     const AtomicHandle* h = atomic_handle_of(static_cast<hid_t>(id_));
     return h && h->deferred;
 }
@@ -619,6 +647,7 @@ bool H5File::flush_deferred() const {
 Attrs H5File::root_attrs() const { return attrs("/"); }
 
 Attrs H5File::attrs(const std::string& object_path) const {
+    quiet_hdf5();
     const std::string at = where(object_path);
     if (object_path != "/" && !local_exists(static_cast<hid_t>(id_), object_path, path_))
         throw H5Error(at + ": no such object");
@@ -647,6 +676,7 @@ Attrs H5File::attrs(const std::string& object_path) const {
 
 std::vector<double> H5File::read_array(const std::string& p, std::size_t* rows, std::size_t* cols,
                                        const ArrayExpect& expect) const {
+    quiet_hdf5();
     const std::string at = where(p);
     H5O_info_t info;
     if (!local_exists(static_cast<hid_t>(id_), p, path_) ||

@@ -6,6 +6,7 @@
 #include "sweeps/cli/parse_errors.hpp"
 #include "sweeps/run/mpi_driver.hpp"
 
+#include <csignal>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -32,6 +33,9 @@ std::map<std::string, snake::CommandRunner> add_commands(CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // A file-size limit (ulimit -f) makes a write fail with EFBIG, reported like a full disk
+    // (exit 1, the file as of its last commit, --resume completes it), not a kill by SIGXFSZ.
+    std::signal(SIGXFSZ, SIG_IGN);
     std::unique_ptr<snake::MpiSession> mpi;
     if (snake::launched_by_mpirun()) {
         if (!snake::mpi_available()) {

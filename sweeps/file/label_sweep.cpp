@@ -1,6 +1,7 @@
 #include "sweeps/file/label_sweep.hpp"
 
 #include "classify/multivariate.hpp"
+#include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/file/sweep_file.hpp"
 #include "sweeps/file/writer_lock.hpp"
@@ -85,17 +86,22 @@ MultivariateLabel multivariate_label(const std::vector<double>& omega, std::size
 }
 
 // Why a run's series cannot be labelled ("" if they can): non-finite values, or sample
-// times that do not increase.
-std::string unusable_series(const std::vector<double>& t, const std::vector<double>& omega,
-                            const std::vector<double>& yaw) {
+// times that do not increase; the dataset, the first bad sample (its time) and its column.
+std::string unusable_series(const std::vector<double>& t, const std::vector<double>& omega, std::size_t W,
+                            const std::vector<double>& yaw, std::size_t J) {
     for (std::size_t i = 0; i < t.size(); ++i)
         if (!std::isfinite(t[i]) || (i > 0 && !(t[i] > t[i - 1])))
-            return "its sample times t are not finite and increasing (at sample " + std::to_string(i) + ")";
-    for (const auto* v : {&omega, &yaw})
+            return "t: sample " + std::to_string(i) + " of " + std::to_string(t.size()) + " is " +
+                   (std::isfinite(t[i]) ? exact(t[i]) : std::isnan(t[i]) ? "NaN" : "infinite") +
+                   (std::isfinite(t[i]) ? ", not after the one before (" + exact(t[i - 1]) + ")" : std::string());
+    for (const auto& [v, cols, name] : {std::tuple{&omega, W, "omega"}, std::tuple{&yaw, J, "joint_yaw"}})
         for (std::size_t i = 0; i < v->size(); ++i)
-            if (!std::isfinite((*v)[i]))
-                return std::string(v == &omega ? "omega" : "joint_yaw") + " holds NaN or Inf (value " + std::to_string(i) +
-                       ")";
+            if (!std::isfinite((*v)[i])) {
+                const std::size_t row = cols ? i / cols : i, col = cols ? i % cols : 0;
+                return std::string(name) + ": sample " + std::to_string(row) + " of " + std::to_string(t.size()) +
+                       (row < t.size() ? " (t = " + exact(t[row]) + " s)" : std::string()) + ", column " +
+                       std::to_string(col) + ", is " + (std::isnan((*v)[i]) ? "NaN" : (*v)[i] > 0 ? "+Inf" : "-Inf");
+            }
     return {};
 }
 
@@ -160,9 +166,9 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
             we.min_cols = 1;
             const auto omega = f.read_array(g + "/omega", nullptr, &W, we);
             const auto yaw = f.read_array(g + "/joint_yaw", nullptr, &J, ye);
-            const std::string bad = unusable_series(t, omega, yaw);
+            const std::string bad = unusable_series(t, omega, W, yaw, J);
             if (!bad.empty()) {  // never labelled from numbers that are not numbers
-                std::fprintf(stderr, "snakesweep classify: run %s: %s; labelled error\n", g.c_str(), bad.c_str());
+                std::fprintf(stderr, "snakesweep classify: %s: /%s/%s; labelled error\n", path.c_str(), g.c_str(), bad.c_str());
                 ev.label = cls::RobotLabel::error;
                 append_label_row(nr, ev, model, mv);
                 r = std::move(nr);

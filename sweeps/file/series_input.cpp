@@ -2,6 +2,7 @@
 
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
+#include "output/input_file.hpp"
 #include "sweeps/file/sweep_file.hpp"
 
 #include <algorithm>
@@ -200,6 +201,7 @@ std::string series_input_file(const std::string& spec) {
 
 void read_series_csv(const std::string& path, const std::string& want, std::vector<double>& x, std::vector<double>& t,
                      std::string& name) {
+    if (const std::string why = out::input_file_problem(path); !why.empty()) throw SeriesInputError(why);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw SeriesInputError(path + ": cannot read the file");
     read_series_csv(in, path, want, x, t, name);

@@ -47,7 +47,7 @@ EXPECT = {
     "summary.huge_declared": ("info", 2, "/summary: declares 100000000000 rows, more than the 2 runs of the sweep"),
     "runs/000000/t.zero_cols": ("report", 2, "/runs/000000/t: expected a 1-D dataset, found a 2-D array of 41 x 0"),
     "runs/000000/omega.huge_declared": ("classify_dry", 2, "/runs/000000/omega: declares 100000000000 elements"),
-    "runs/000000/omega.nan": ("classify_dry", 0, "run runs/000000: omega holds NaN or Inf (value 0); labelled error"),
+    "runs/000000/omega.nan": ("classify_dry", 0, "f.h5: /runs/000000/omega: sample 0 of 41 (t = 0 s), column 0, is NaN; labelled error"),
     "runs/000000@evil_array": ("classify_dry", 2, "/runs/000000 attribute 'evil': expected a scalar"),
     "runs.foreign_group": ("resume", 2, "/runs/zzz: expected a run group named by its run id"),
     # links: the file's own objects only (an external /runs made --resume write into victim.h5)

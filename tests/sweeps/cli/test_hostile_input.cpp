@@ -6,6 +6,7 @@
 
 #include "tests/command.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -88,7 +89,9 @@ TEST_CASE("classify never labels a run from data that is not finite", "[hostile]
                 .status == 0);
     const Result r = snakesweep("classify " + h5);
     CHECK(r.status == 0);
-    CHECK_THAT(r.err, Catch::Contains("omega holds NaN or Inf") && Catch::Contains("labelled error"));
+    // the dataset, the first bad sample, its time and column
+    CHECK_THAT(r.err, Catch::Contains(h5 + ": /runs/000000/omega: sample 0 of ") &&
+                          Catch::Contains(" (t = 0 s), column 0, is NaN; labelled error"));
     const Result e = snakesweep("export " + h5 + " --json");
     CHECK_THAT(e.out, Catch::Contains("\"label\": \"error\""));
     CHECK_THAT(e.out, !Catch::Contains("\"label\": \"chaotic\""));
@@ -156,4 +159,47 @@ TEST_CASE("a file that crashes the HDF5 library itself is refused as damaged, no
         CHECK(r.status == 2);
         CHECK_THAT(r.err, Catch::Contains("the HDF5 library") && Catch::Contains("the file is damaged"));
     }
+}
+
+TEST_CASE("a FIFO, a device or a directory given as an input file is refused, not read", "[hostile]") {
+    // series of a FIFO blocked until someone wrote to it; info called /dev/null an empty sweep
+    const std::string fifo = tmp("input.fifo");
+    std::remove(fifo.c_str());
+    REQUIRE(shell("mkfifo " + fifo).status == 0);
+    const struct {
+        std::string args, says;
+    } cases[] = {
+        {"series " + fifo, fifo + " is a FIFO (a named pipe), not a file"},
+        {"info " + fifo, fifo + " is a FIFO (a named pipe), not a file"},
+        {"classify " + fifo, fifo + " is a FIFO (a named pipe), not a file"},
+        {"report " + fifo + " -o " + tmp("fifo_report"), fifo + " is a FIFO (a named pipe), not a file"},
+        {"info /dev/null", "/dev/null is a character device, not a file"},
+        {"series /dev/zero", "/dev/zero is a character device, not a file"},
+        {"series " + tmp(""), " is a directory, not a file"},
+    };
+    for (const auto& c : cases) {
+        const Result r = shell("timeout 20 " + std::string(SNAKESWEEP_BIN) + " " + c.args);
+        INFO(c.args << " -> " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(c.says));
+        CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    }
+}
+
+TEST_CASE("a file-size limit ends a sweep with one line, no HDF5 stack and no SIGXFSZ", "[hostile]") {
+    // the writer thread printed HDF5's whole diagnostic stack of a full disk (the library
+    // keeps its error settings per thread), and ulimit -f killed the process with SIGXFSZ
+    const std::string cfg = tmp("fsize.toml"), h5 = tmp("fsize.h5");
+    std::ofstream(cfg) << "[fixed]\ncars = 2\nduration = 2\ntransient = 1\n[vary]\nk = [0.5, 1, 1.5, 2]\n";
+    std::remove(h5.c_str());
+    const Result r = shell("bash -c \"ulimit -f 20; exec " + std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + h5 +
+                           " -q\"");
+    INFO(r.err);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.err, Catch::Contains("File too large") && Catch::Contains("--resume completes"));
+    CHECK_THAT(r.err, !Catch::Contains("HDF5-DIAG") && !Catch::Contains("#000"));
+    // the file keeps its last commit, which --resume completes without the limit
+    const Result done = snakesweep("run " + cfg + " -o " + h5 + " --resume -q");
+    INFO(done.err);
+    CHECK(done.status == 0);
 }
