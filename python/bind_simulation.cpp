@@ -56,6 +56,11 @@ void bind_simulation(pyb::module_& m) {
              pyb::arg("text"))
         .def("step", [](PySimulation& s, long long n) {
             if (n < 0) throw pyb::value_error("step(n): n must be >= 0, got " + std::to_string(n));
+            // the same time limit as advance() and a run's duration: step(10**12) ran for hours
+            const double dt = s.sim->spec().numerics.dt;
+            if (static_cast<double>(n) * dt > kMaxAdvanceSeconds)
+                throw pyb::value_error("step(n): n x dt must be <= 1e7 s, got " + std::to_string(n) + " steps of " + exact(dt) +
+                                       " s");
             steps(s, n);
         }, pyb::arg("n") = 1)
         .def("advance", [](PySimulation& s, double seconds) {

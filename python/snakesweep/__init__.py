@@ -15,6 +15,7 @@ stops a long call (KeyboardInterrupt; a sweep keeps its finished runs). Long cal
 the GIL: simulations in several Python threads run at once.
 """
 import json as _json
+import operator as _operator
 import os as _os
 import warnings as _warnings
 
@@ -119,8 +120,11 @@ class Simulation:
         self._sim = _snakesweep._Simulation(_spec_text(params))
 
     def step(self, n=1):
-        """n physics steps (Ctrl-C stops at a step boundary: KeyboardInterrupt)."""
-        self._sim.step(int(n))
+        """n physics steps, a whole number with n x dt <= 1e7 s (Ctrl-C stops at a step
+        boundary: KeyboardInterrupt)."""
+        if isinstance(n, bool):
+            raise TypeError("step(n): n is a number of steps, not a bool")
+        self._sim.step(_operator.index(n))  # 1.5 is refused, not rounded
 
     def advance(self, seconds):
         """Steps for `seconds` of simulated time (rounded to whole steps)."""
@@ -178,13 +182,27 @@ def series(x, dt, columns=None):
     names (2-D) shown in the result (default "x", or "x0", "x1", ...)."""
     import numpy as np
 
-    a = np.ascontiguousarray(np.asarray(x, dtype=float))
+    raw = np.asarray(x)
+    # real numbers only: a complex array lost its imaginary part, strings were parsed
+    if raw.dtype.kind not in "iuf":
+        raise ValueError(f"series: expected an array of real numbers, got dtype {raw.dtype}"
+                         + (" (complex: give the real part, the modulus or both as columns)" if raw.dtype.kind == "c" else ""))
+    a = np.ascontiguousarray(raw, dtype=float)
     if a.ndim == 1:
         names = [columns if isinstance(columns, str) else (columns[0] if columns else "x")]
+        if columns is not None and not isinstance(columns, str) and len(columns) != 1:
+            raise ValueError(f"series: a 1-D array has one column, got {len(columns)} names")
     elif a.ndim == 2:
-        names = list(columns) if columns is not None else [f"x{i}" for i in range(a.shape[1])]
+        names = [columns] if isinstance(columns, str) else list(columns) if columns is not None else [f"x{i}" for i in range(a.shape[1])]
+        if len(names) != a.shape[1]:
+            raise ValueError(f"series: {a.shape[1]} columns, but {len(names)} names")
     else:
         raise ValueError(f"series: expected a 1-D or 2-D array, got {a.ndim}-D")
+    if not all(isinstance(n, str) for n in names):
+        raise ValueError("series: column names must be strings")
+    if len(set(names)) != len(names):
+        twice = sorted({n for n in names if names.count(n) > 1})
+        raise ValueError(f"series: column names must differ, {twice[0]!r} is given twice")
     return _json.loads(_snakesweep._series(a, float(dt), names))
 
 

@@ -26,8 +26,8 @@ CommandRunner add_export_command(CLI::App& app) {
                 "         snakesweep export pd.h5 --json | python3 -m json.tool\n"
                 "         snakesweep export ensemble.h5 --ensembles -o shares.csv");
     cmd->add_option("file", args->input, "snakesweep HDF5 file")->required()->type_name("OUT.h5");
-    cmd->add_flag("--csv", args->csv, "CSV (the default)");
-    cmd->add_flag("--json", args->json, "JSON: an array with one object per run");
+    CLI::Option* csv = cmd->add_flag("--csv", args->csv, "CSV (the default)");
+    cmd->add_flag("--json", args->json, "JSON: an array with one object per run")->excludes(csv);
     cmd->add_flag("--ensembles", args->ensembles,
                   "one row per cell of an ensemble (seed swept): counts, shares with Wilson 95 % intervals, means +- standard errors");
     cmd->add_option("-o,--output", args->output, "write to FILE instead of standard output ('-': standard output)")

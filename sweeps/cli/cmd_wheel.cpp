@@ -28,7 +28,7 @@ struct WheelArgs {
 void add_params(CLI::App* c, WheelArgs& a) {
     c->add_option("--a", a.p.a, "neuron gain a")->capture_default_str()->check(CLI::Range(0.0, 100.0));
     c->add_option("--k", a.p.k, "rod spring constant k")->capture_default_str()->check(CLI::Range(0.0, 1e6));
-    c->add_option("--tau", a.p.tau, "membrane time constant")->capture_default_str()->check(CLI::PositiveNumber);
+    c->add_option("--tau", a.p.tau, "membrane time constant")->capture_default_str()->check(CLI::Range(1e-9, 1e3));
     c->add_option("--I", a.p.I, "moment of inertia I")->capture_default_str()->check(CLI::PositiveNumber);
     c->add_option("--f", a.p.f, "friction f")->capture_default_str()->check(CLI::NonNegativeNumber);
 }
@@ -106,9 +106,13 @@ CommandRunner add_wheel_command(CLI::App& app) {
     CLI::App* cv = cmd->add_subcommand("curves", "the (a, k) plane: HB, pitchfork, het, SHE, HE and SNC curves by continuation in a");
     cv->footer("Example: snakesweep wheel curves --a 0.6:2 --json   (then scripts/plot_wheel.py curves)");
     cv->add_option("--a", args->a_range, "a range FROM:TO")->capture_default_str()->type_name("FROM:TO");
-    cv->add_option("--k-max", args->c.k_max, "upper end of k searched")->capture_default_str()->check(CLI::PositiveNumber);
+    // k within the parameter table's range (engine/parameters.cpp): --k-max 1e308 overflowed the
+    // search and never ended
+    cv->add_option("--k-max", args->c.k_max, "upper end of k searched (at most 1e6, k's range)")
+        ->capture_default_str()
+        ->check(CLI::Range(1e-6, 1e6));
     cv->add_option("--da", args->c.da, "step in a")->capture_default_str()->check(CLI::Range(1e-4, 1.0));
-    cv->add_option("--tau", args->p.tau, "membrane time constant")->capture_default_str()->check(CLI::PositiveNumber);
+    cv->add_option("--tau", args->p.tau, "membrane time constant")->capture_default_str()->check(CLI::Range(1e-9, 1e3));
     cv->add_option("--I", args->p.I, "moment of inertia I")->capture_default_str()->check(CLI::PositiveNumber);
     cv->add_option("--f", args->p.f, "friction f")->capture_default_str()->check(CLI::NonNegativeNumber);
     cv->add_flag("--json", args->json, "one JSON object: curves, points, regions");
@@ -119,10 +123,13 @@ CommandRunner add_wheel_command(CLI::App& app) {
     cy->footer("Example: snakesweep wheel cycles --a 0.95 --k 15");
     pt->footer("Example: snakesweep wheel portrait --a 0.95 --k 15 -o portrait.csv   (then scripts/plot_wheel.py portrait)");
     for (CLI::App* c : {fx, bf, cy, pt}) add_params(c, *args);
-    bf->add_option("--k-min", args->d.k_lo, "lower end of k searched")->capture_default_str();
-    bf->add_option("--k-max", args->d.k_hi, "upper end of k searched")->capture_default_str();
+    bf->add_option("--k-min", args->d.k_lo, "lower end of k searched")->capture_default_str()->check(CLI::Range(0.0, 1e6));
+    bf->add_option("--k-max", args->d.k_hi, "upper end of k searched (at most 1e6, k's range)")
+        ->capture_default_str()
+        ->check(CLI::Range(0.0, 1e6));
     bf->add_option("--k-start", args->d.k_start, "k of the rotating cycle the continuation starts from (default: 1.3 x the "
-                                               "largest critical k)");
+                                               "largest critical k)")
+        ->check(CLI::Range(0.0, 1e6));
     bf->add_option("--max-points", args->d.max_points, "continuation points per branch")->capture_default_str();
     bf->add_option("-o,--output", args->output, "bifurcation diagram (CSV)")->type_name("FILE.csv");
     pt->add_option("-o,--output", args->output, "portrait (CSV: curve, kind, t, x, phi, omega)")->type_name("FILE.csv");

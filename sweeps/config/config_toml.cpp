@@ -41,7 +41,13 @@ public:
                 fail(line_of(n), key, "expected a number, got a boolean");
             v = *n.value<bool>() ? 1.0 : 0.0;
         } else if (n.is_integer()) {
-            v = static_cast<double>(*n.value<std::int64_t>());
+            // beyond 2^53 a double no longer holds every whole number: 9007199254740993 would
+            // be read as ...992 and pass a check it fails
+            const std::int64_t i = *n.value<std::int64_t>();
+            if (i > (std::int64_t{1} << 53) || i < -(std::int64_t{1} << 53))
+                fail(line_of(n), key, "expected a whole number of at most 2^53 = 9007199254740992 in magnitude, got " +
+                                          std::to_string(i));
+            v = static_cast<double>(i);
         } else if (n.is_floating_point()) {
             v = *n.value<double>();
         } else {
@@ -81,6 +87,12 @@ public:
     std::vector<double> values(const toml::node& n, const std::string& key, const ParamInfo* p) const {
         std::vector<double> out;
         if (const toml::array* arr = n.as_array()) {
+            // one kind of value per list: [false, true, 1] is a slip, not three flags
+            const toml::node* first = arr->empty() ? nullptr : arr->get(0);
+            for (const toml::node& e : *arr)
+                if (first && e.is_boolean() != first->is_boolean())
+                    fail(line_of(e), key, "a list of one kind of value: " + type_name(e) + " among " +
+                                              (first->is_boolean() ? "booleans" : "numbers"));
             for (const toml::node& e : *arr) out.push_back(number(e, key, p));
             if (out.empty()) fail(line_of(n), key, "empty list: expected at least one value");
             return out;
@@ -236,6 +248,9 @@ public:
             r_.fail(static_cast<int>(e.source().begin.line), "", "TOML syntax error: " + std::string(e.description()));
         }
         for (auto [k, n] : in_file_order(root)) section(*k, *n);
+        if (!sets_something_ && command_line_preset_.empty())
+            c_.warnings.push_back(c_.path + ": sets no parameter (no [fixed] or [vary] key, no [[zip]], no preset): one run "
+                                            "of the defaults (snakesweep keys lists them)");
         check_given_once();
         check_run_count();
         check_run_limit();
@@ -255,6 +270,11 @@ public:
 private:
     void section(const toml::key& k, const toml::node& n) {
         const std::string key(k.str());
+        const toml::table* table = n.as_table();
+        const toml::array* tables = n.as_array();
+        if (key != "name" && key != "description" && key != "classify" &&
+            !(table && table->empty()) && !(tables && tables->empty()))
+            sets_something_ = true;
         if (key == "name" || key == "description") {
             if (!n.is_string()) r_.fail(Reader::line_of(k), key, "expected a string, got " + Reader::type_name(n));
             if (key == "name") c_.name = *n.value<std::string>();
@@ -612,6 +632,7 @@ private:
     SweepConfig c_;
     Places places_;
     int continuation_line_ = 0;
+    bool sets_something_ = false;  ///< a key beyond name, description and [classify]
     int adaptive_line_ = 0;
 };
 

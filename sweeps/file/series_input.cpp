@@ -53,8 +53,10 @@ bool read_line(std::istream& in, std::string& line, const std::string& path, std
     }
 }
 
+// A decimal number ("1.5", "-2e-3"; "inf" and "nan" parse and are refused as not finite
+// later); strtod's hexadecimal floats ("0x10" = 16, "0x1p-3") are no CSV numbers.
 bool parse_number(const std::string& s, double& v) {
-    if (s.empty()) return false;
+    if (s.empty() || s.find_first_of("xX") != std::string::npos) return false;
     char* end = nullptr;
     v = std::strtod(s.c_str(), &end);
     return end && *end == '\0';

@@ -45,6 +45,22 @@ class Series(unittest.TestCase):
             snakesweep.series(np.sin(np.arange(1000)), 0)
         with self.assertRaises(ValueError):
             snakesweep.series(np.ones(5), 0.1)  # too short
+        x = np.sin(np.arange(2000) * 0.1)
+        # real numbers only: a complex array lost its imaginary part, strings were parsed
+        with self.assertRaisesRegex(ValueError, "expected an array of real numbers, got dtype complex128"):
+            snakesweep.series(x + 1j * x, 0.1)
+        with self.assertRaisesRegex(ValueError, "got dtype <U"):
+            snakesweep.series(np.array(["1", "2"] * 500), 0.1)
+        with self.assertRaisesRegex(ValueError, "got dtype object"):
+            snakesweep.series(x.astype(object), 0.1)
+        # names: one per column, each once
+        with self.assertRaisesRegex(ValueError, "'a' is given twice"):
+            snakesweep.series(np.c_[x, np.cos(x)], 0.1, columns=["a", "a"])
+        with self.assertRaisesRegex(ValueError, "2 columns, but 1 names"):
+            snakesweep.series(np.c_[x, np.cos(x)], 0.1, columns=["a"])
+        with self.assertRaisesRegex(ValueError, "one column, got 2 names"):
+            snakesweep.series(x, 0.1, columns=["a", "b"])
+        self.assertEqual(snakesweep.series([float(v) for v in x], 0.1)["label"], snakesweep.series(x, 0.1)["label"])
 
 
 if __name__ == "__main__":

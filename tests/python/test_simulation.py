@@ -63,6 +63,16 @@ class Simulation(unittest.TestCase):
                 b.set_drive(**kwargs)
         with self.assertRaises(ValueError):
             b.perturb_wheel(0, dx=float("nan"))
+        # step(n): a whole number of steps, within the time limit (step(10**12) ran for hours)
+        steps = b.steps
+        for bad in (1.5, True, "3"):
+            with self.assertRaises(TypeError):
+                b.step(bad)
+        with self.assertRaisesRegex(ValueError, "n x dt must be <= 1e7 s"):
+            b.step(10 ** 12)
+        self.assertEqual(b.steps, steps)
+        b.step(np.int64(2))
+        self.assertEqual(b.steps, steps + 2)
         b.advance(0.2)
         self.assertEqual(b.status, "ok")
         self.assertTrue(np.all(np.isfinite(b.observe()["omega"])))

@@ -94,6 +94,7 @@ TEST_CASE("series refuses bad input with a clear message and exit status 2", "[c
     std::ofstream(tmp("empty.csv")) << "";
     std::ofstream(tmp("text.csv")) << "t,x\n0,1\n1,abc\n";
     std::ofstream(tmp("nan.csv")) << "t,x\n0,1\n1,nan\n";
+    std::ofstream(tmp("hex.csv")) << "t,x\n0,1\n1,0x10\n";
     std::ofstream(tmp("inf.csv")) << "t,x\n0,1\n1,inf\n";
     std::ofstream(tmp("backwards.csv")) << "t,x\n0,1\n2,2\n1,3\n";
     write_csv("constant.csv", "t,x", std::vector<double>(1000, 3.0), 1.0);
@@ -102,10 +103,12 @@ TEST_CASE("series refuses bad input with a clear message and exit status 2", "[c
         std::string args, says;
     };
     const Case cases[] = {
-        {tmp("no_such_file.csv"), "cannot read"},
+        {tmp("no_such_file.csv"), "no_such_file.csv: no such file"},
         {tmp("empty.csv"), "empty"},
         {tmp("henon.csv") + " --column nope", "no column 'nope'"},
         {tmp("text.csv"), "text.csv:3: column 'x': 'abc' is not a number"},
+        // strtod's hexadecimal floats are no CSV numbers (0x10 was read as 16)
+        {tmp("hex.csv"), "hex.csv:3: column 'x': '0x10' is not a number"},
         {tmp("nan.csv"), "NaN or Inf"},
         {tmp("inf.csv"), "NaN or Inf"},
         {tmp("constant.csv"), "constant"},

@@ -203,3 +203,23 @@ TEST_CASE("a file-size limit ends a sweep with one line, no HDF5 stack and no SI
     INFO(done.err);
     CHECK(done.status == 0);
 }
+
+TEST_CASE("options that cannot be served are refused at once", "[hostile]") {
+    const struct {
+        std::string args, says;
+    } cases[] = {
+        // --k-max 1e308 overflowed the search of wheel curves, which never ended
+        {"wheel curves --k-max 1e308", "--k-max: Value 1e308 not in range"},
+        {"wheel bifurcations --k-max 1e308", "--k-max: Value 1e308 not in range"},
+        {"wheel bifurcations --k-start 1e300", "--k-start: Value 1e300 not in range"},
+        {"wheel curves --tau 1e300", "--tau: Value 1e300 not in range"},
+        // two formats asked for: one was silently dropped
+        {"export " + tmp("any.h5") + " --csv --json", "--csv excludes --json"},
+    };
+    for (const auto& c : cases) {
+        const Result r = shell("timeout 20 " + std::string(SNAKESWEEP_BIN) + " " + c.args);
+        INFO(c.args << " -> " << r.err);
+        CHECK(r.status == 2);
+        CHECK_THAT(r.err, Catch::Contains(c.says));
+    }
+}

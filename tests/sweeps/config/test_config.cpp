@@ -147,6 +147,19 @@ TEST_CASE("a short statistics window draws a warning", "[config]") {
     CHECK_THAT(c.warnings[0], Catch::Contains("settle"));
 }
 
+TEST_CASE("a config that sets nothing says it is one run of the defaults", "[config]") {
+    for (const char* text : {"", "# nothing\n", "name = \"x\"\n", "[classify]\nmodel_tests = \"off\"\n", "[fixed]\n"}) {
+        const auto c = parse(text);
+        INFO(text);
+        CHECK(c.run_count() == 1);
+        REQUIRE(c.warnings.size() == 1);
+        CHECK_THAT(c.warnings[0], Catch::Contains("test.toml: sets no parameter") && Catch::Contains("one run of the defaults"));
+    }
+    CHECK(parse("[fixed]\ncars = 1\n").warnings.empty());
+    CHECK(parse("preset = \"reference\"\n").warnings.empty());
+    CHECK(parse_config("", "test.toml", "reference").warnings.empty());
+}
+
 TEST_CASE("a preset sets its values first and [fixed] and [vary] override them", "[config]") {
     const snake::SimSpec defaults;
     CHECK(defaults.numerics.dt == 0.002);  // the default is the faithful 2 ms step
@@ -182,6 +195,12 @@ TEST_CASE("bad configs name the file and the line and the key and what was expec
     };
     const Case cases[] = {
         {"[fixed]\ncars = 5\nbogus = 1\n", "test.toml:3: key 'fixed.bogus': unknown parameter"},
+        // a whole number beyond 2^53 is refused, not rounded into the range (seed's maximum is 2^53)
+        {"[fixed]\nseed = 9007199254740993\n", "test.toml:2: key 'fixed.seed': expected a whole number of at most 2^53"},
+        {"[vary]\nseed = [1, -9223372036854775807]\n", "key 'vary.seed': expected a whole number of at most 2^53"},
+        // a list of one kind: [false, true, 1] is a slip
+        {"[vary]\nreverse = [false, true, 1]\n", "test.toml:2: key 'vary.reverse': a list of one kind of value: an integer among booleans"},
+        {"[vary]\nk = [1, true]\n", "key 'vary.k': a list of one kind of value: a boolean among numbers"},
         {"[vary]\nkk = [1]\n", "test.toml:2: key 'vary.kk': unknown parameter"},
         {"colour = 3\n", "test.toml:1: key 'colour': unknown key"},
         // a misspelt key gets the closest one
