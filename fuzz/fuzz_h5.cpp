@@ -1,6 +1,6 @@
 // libFuzzer: any bytes as a sweep file, read as every reader command does through the
 // checked reading layer with the sweep schema: the root attributes, the summary, every run's
-// attributes and datasets (verify_run reads them all). out::H5Error and out::IoError are the
+// attributes and datasets (verify_run_record reads them all, their shapes checked first). out::H5Error and out::IoError are the
 // expected answers to a damaged file; anything else is a finding (in snakesweep's layer or
 // in the HDF5 library underneath: scripts/fuzz.sh says which from the stack).
 #include "output/atomic_file.hpp"
@@ -23,10 +23,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     try {
         const snake::out::H5File h = snake::open_sweep_file(path, false);
         (void)h.root_attrs();
-        (void)h.read_summary();
+        (void)snake::read_sweep_summary(h);  // the row count against the runs, the ids
         for (const std::string& id : h.run_ids()) {
             (void)h.attrs("runs/" + id);
-            (void)h.verify_run(id);
+            (void)snake::verify_run_record(h, std::stoll(id));  // shapes against the record, then the hash
         }
     } catch (const snake::out::H5Error&) {
     } catch (const snake::out::IoError&) {

@@ -340,8 +340,8 @@ void H5File::write_run(const RunData& run) {
     }
 }
 
-std::string H5File::verify_run(const std::string& id,
-                               const std::function<ArrayExpect(const std::string&)>& expect) const {
+std::string H5File::verify_run(const std::string& id, const std::function<ArrayExpect(const std::string&)>& expect,
+                               const Attrs* known) const {
     quiet_hdf5();
     const hid_t f = static_cast<hid_t>(id_);
     const std::string gpath = "runs/" + id;
@@ -349,7 +349,7 @@ std::string H5File::verify_run(const std::string& id,
     std::vector<Array> arrays;
     try {  // a damaged group is a run to simulate again, not a reason to stop
         if (!local_exists(f, gpath, path_)) return "no group " + gpath;
-        want = string_attr(attrs(gpath), "data_hash");
+        want = string_attr(known ? *known : attrs(gpath, {"data_hash"}), "data_hash");
         if (want.empty()) return gpath + ": no data hash (not a run snakesweep finished)";
         Hid g(H5Gopen2(f, gpath.c_str(), H5P_DEFAULT), H5Gclose, "open " + gpath);
         for (const std::string& name : link_names(g, where(gpath))) {
@@ -654,20 +654,44 @@ Attrs H5File::attrs(const std::string& object_path) const {
     const hid_t id = H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT);
     if (id < 0) throw H5Error(why(at + ": cannot open it"));
     Hid obj(id, H5Oclose, "open " + object_path);
+    // The names in the library's own order (H5Aiterate2, native order): opening them by index
+    // on the name index sorted the attributes again for every one, most of the cost of reading
+    // a run's 80 attributes. Their values are read after the walk, outside the callback.
+    std::vector<std::string> names;
+    hsize_t next = 0;
+    const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+        auto& v = *static_cast<std::vector<std::string>*>(data);
+        if (v.size() >= 100000) return 1;  // enough: no object of this program has so many
+        v.emplace_back(name);
+        return 0;
+    };
+    if (H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_NATIVE, &next, collect, &names) < 0)
+        throw H5Error(why(at + ": cannot list its attributes"));
     Attrs out;
-    H5O_info_t info;
-    check(H5Oget_info(obj, &info), "inspect " + object_path);
-    for (hsize_t i = 0; i < info.num_attrs; ++i) {
-        const hid_t aid = H5Aopen_by_idx(obj, ".", H5_INDEX_NAME, H5_ITER_INC, i, H5P_DEFAULT, H5P_DEFAULT);
-        if (aid < 0) throw H5Error(why(at + ": cannot open its attribute " + std::to_string(i)));
-        Hid a(aid, H5Aclose, "open attribute");
-        const ssize_t len = H5Aget_name(a, 0, nullptr);
-        if (len < 0 || len > 4096) throw H5Error(at + ": cannot read the name of its attribute " + std::to_string(i));
-        std::string name(static_cast<std::size_t>(len) + 1, '\0');
-        H5Aget_name(a, name.size(), name.data());
-        name.resize(static_cast<std::size_t>(len));
+    for (const std::string& name : names) {
+        if (name.size() > 4096) throw H5Error(at + ": an attribute name of " + std::to_string(name.size()) + " bytes");
+        Hid a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute");
         const std::string aw = at + " attribute '" + name + "'";
         AttrValue v = inspect::read_attr(a, aw);
+        check_attr(at, name, v);
+        out[name] = std::move(v);
+    }
+    return out;
+}
+
+Attrs H5File::attrs(const std::string& object_path, const std::vector<std::string>& only) const {
+    quiet_hdf5();
+    const std::string at = where(object_path);
+    if (object_path != "/" && !local_exists(static_cast<hid_t>(id_), object_path, path_))
+        throw H5Error(at + ": no such object");
+    const hid_t id = H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT);
+    if (id < 0) throw H5Error(why(at + ": cannot open it"));
+    Hid obj(id, H5Oclose, "open " + object_path);
+    Attrs out;
+    for (const std::string& name : only) {
+        if (H5Aexists(obj, name.c_str()) <= 0) continue;
+        Hid a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
+        AttrValue v = inspect::read_attr(a, at + " attribute '" + name + "'");
         check_attr(at, name, v);
         out[name] = std::move(v);
     }

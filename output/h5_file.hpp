@@ -90,8 +90,10 @@ public:
     /// Returns "" if it matches (or the group predates data_hash), else what is wrong.
     /// `expect(name)` gives each dataset's expected shape, checked before it is read (a crafted
     /// dataset of 50,000,000 compressed rows is refused, not decompressed).
+    /// `attrs`, if given, holds the group's data_hash (read once by the caller).
     std::string verify_run(const std::string& id,
-                           const std::function<ArrayExpect(const std::string& dataset)>& expect = {}) const;
+                           const std::function<ArrayExpect(const std::string& dataset)>& expect = {},
+                           const Attrs* attrs = nullptr) const;
     bool has_run(const std::string& id) const;
     /// True if the object at `path` exists (each link on the way a hard one, else H5Error).
     bool has_object(const std::string& path) const;
@@ -119,6 +121,9 @@ public:
 
     Attrs root_attrs() const;
     Attrs attrs(const std::string& object_path) const;
+    /// Only the attributes named in `only` that the object has (each checked as attrs() checks
+    /// it): a run's 80 attributes are not read to find its data hash.
+    Attrs attrs(const std::string& object_path, const std::vector<std::string>& only) const;
     std::vector<Column> summary_columns() const;
     std::vector<Row> read_summary() const;
     /// The rows /summary declares (its extent), without reading them.

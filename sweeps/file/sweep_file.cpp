@@ -44,6 +44,11 @@ out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name
         }
         return e;
     }
+    // the record's datasets, one row per sample; the model tests' (model_lyapunov_running,
+    // model_cross_distance) have rows of their own, bounded by the reading layer's limits
+    static const std::set<std::string> per_sample = {"omega", "phi", "x", "head_pose", "tail_pose", "com",
+                                                     "joint_yaw", "joint_pitch", "v_slope", "pose", "box_pose"};
+    if (!per_sample.count(name)) return e;
     e.rows = samples;
     if (samples != npos) e.why_rows = "t's length";
     if (!(cars >= 1 && cars <= 1e6 && cars == std::floor(cars))) return e;
@@ -56,18 +61,22 @@ out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name
     return e;
 }
 
-std::string verify_run_record(const out::H5File& f, std::int64_t id) {
+std::string verify_run_record(const out::H5File& f, std::int64_t id, out::Attrs* attrs) {
     const std::string g = run_group_name(id);
     std::size_t samples = static_cast<std::size_t>(-1);
     out::Attrs a;
     try {
         if (!f.has_run(g)) return "no group runs/" + g;
+        // every attribute, each checked against the schema (a damaged one makes the run one to
+        // simulate again, not a file that readers refuse later), read once for every check
         a = f.attrs(run_path(id));
+        if (attrs) *attrs = a;
         if (f.has_run_dataset(g, "t")) samples = f.read_array(run_path(id) + "/t", nullptr, nullptr, run_array_expect(a, "t")).size();
     } catch (const out::H5Error& e) {
         return e.what();
     }
-    return f.verify_run(g, [&](const std::string& name) { return run_array_expect(a, name, name == "t" ? static_cast<std::size_t>(-1) : samples); });
+    return f.verify_run(g, [&](const std::string& name) { return run_array_expect(a, name, name == "t" ? static_cast<std::size_t>(-1) : samples); },
+                        &a);
 }
 
 SummaryBounds summary_bounds(const out::Attrs& root) {
@@ -315,6 +324,10 @@ SweepInfo read_sweep_info(const out::H5File& f) {
     return i;
 }
 
+namespace {
+constexpr std::size_t kMergeCommitRuns = 64;
+}  // namespace
+
 MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std::string& output, bool force) {
     if (inputs.empty()) throw SweepError("merge: no input files");
     const WriterLock lock(output);
@@ -357,9 +370,9 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
     // and config, its datasets of the run's shapes, reading back to its data hash; a run that
     // does not is refused (its sweep's --resume simulates it again), nothing written.
     for (const auto& [id, i] : owner) {
-        std::string why = verify_run_record(files[i], id);
+        out::Attrs a;
+        std::string why = verify_run_record(files[i], id, &a);
         if (why.empty()) {
-            const out::Attrs a = files[i].attrs(run_path(id));
             const auto rid = a.find("run_id");
             const std::int64_t* gid = rid != a.end() ? std::get_if<std::int64_t>(&rid->second) : nullptr;
             if (!gid || *gid != id) why = "its group holds run " + (gid ? std::to_string(*gid) : std::string("?"));
@@ -381,9 +394,14 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
     out::OutputFile path(output, inputs);
     {
         out::H5File dst = out::H5File::create(path.temp(), root, files.front().summary_columns());
+        // A commit bounds the memory of the pending one (the file's changed pages are held until
+        // it); one per run was 10,000 fsyncs for 10,000 runs, most of merge's time. The output is
+        // a temporary until it is whole, so the commits are only for memory: one per
+        // kMergeCommitRuns runs (a few MB of a sweep's runs).
+        std::size_t copied = 0;
         for (const auto& [id, i] : owner) {
             dst.copy_run_from(files[i], run_group_name(id));
-            dst.flush();  // bounds the memory of the pending commit
+            if (++copied % kMergeCommitRuns == 0) dst.flush();
         }
         dst.append_summary(rows);
         dst.flush();

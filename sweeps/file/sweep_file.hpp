@@ -45,8 +45,9 @@ std::string shard_text(int shard_index, int shard_count);
 std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int shard_count);
 
 /// The shape dataset `name` of a run group must have, from the run's attributes: 1-D `t` of
-/// at most floor(duration x record_rate) + 2 samples, every other dataset `samples` rows (t's
-/// length; npos: not known yet) and, for the datasets whose width the train fixes (omega, phi,
+/// at most floor(duration x record_rate) + 2 samples, every other dataset of the record
+/// `samples` rows (t's length; npos: not known yet; the model tests' datasets have rows of
+/// their own) and, for the datasets whose width the train fixes (omega, phi,
 /// x: 2 x cars; joint_yaw, joint_pitch: cars - 1; pose: 3 x cars; head_pose, tail_pose: 4;
 /// com: 3), that many columns. Checked before a dataset is read: a t of 501 samples beside an
 /// omega of 50,000,000 compressed rows is refused, not decompressed.
@@ -55,7 +56,9 @@ out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name
 
 /// Why run `id`'s group cannot be trusted ("" if it can): H5File::verify_run (its data hash)
 /// with every dataset's shape checked against the run's record (run_array_expect) first.
-std::string verify_run_record(const out::H5File& f, std::int64_t id);
+/// `attrs`, if given, receives the group's attributes (all of them, each checked), for the
+/// caller's own checks.
+std::string verify_run_record(const out::H5File& f, std::int64_t id, out::Attrs* attrs = nullptr);
 
 /// The runs a sweep file may list, from its root attributes: run_count (0: not known, a
 /// `simulate` file) and its shard ("I/N").

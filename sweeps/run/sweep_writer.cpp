@@ -27,18 +27,21 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
     : lock_(o.output), file_(open_output(c, o)), final_pass_(o.final_pass) {
     // The summary lists finished runs; a group without a row is the trace of a writer
     // killed mid-run, and is removed.
+    // Everything is checked before anything changes: a file refused half-way (a foreign group
+    // under /runs, a link) is left as it was.
     std::set<std::int64_t> done;
     std::vector<out::Row> rows = read_sweep_summary(file_, false);  // its row count checked; ids below
     // A labelled file (snakesweep classify) has label columns after the run's own: drop
     // them while runs are added; classify labels the completed file again.
     const std::vector<out::Column> own = summary_columns(), have = file_.summary_columns();
-    if (have.size() != own.size()) {
+    const bool labelled = have.size() != own.size();
+    if (labelled) {
         bool prefix = have.size() > own.size();
         for (std::size_t i = 0; prefix && i < own.size(); ++i) prefix = have[i].name == own[i].name;
         if (!prefix) throw SweepError(o.output + ": its /summary has other columns than this program writes");
         for (out::Row& r : rows) r.resize(own.size());
-        file_.rewrite_summary(own, rows);
     }
+    const std::vector<std::string> groups = file_.run_ids();  // every one a run group of this file
     // Every run is checked before it is trusted: its group exists, says it is this run of
     // this config, and its datasets read back to its data hash. A run that fails is removed
     // and simulated again.
@@ -55,9 +58,9 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
             continue;
         }
         const std::string g = run_group_name(id);
-        std::string why = verify_run_record(file_, id);
+        out::Attrs a;
+        std::string why = verify_run_record(file_, id, &a);
         if (why.empty()) {
-            const out::Attrs a = file_.attrs(run_path(id));
             const auto it = a.find("run_id");
             const std::int64_t* gid = it != a.end() ? std::get_if<std::int64_t>(&it->second) : nullptr;
             if (it != a.end() && (!gid || *gid != id))
@@ -65,16 +68,17 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
             const std::string h = out::string_attr(a, "config_hash");
             if (!h.empty() && h != config_hash) why = "its group was made by config " + h;
         }
-        if (!why.empty()) {
+        if (!why.empty()) {  // its group (if any) goes with the untrusted ones below
             result_.repaired.push_back("run " + g + ": " + why + "; simulating it again");
-            if (file_.has_run(g)) file_.delete_run(g);
             continue;
         }
         done.insert(id);
         trusted.push_back(std::move(r));
     }
-    if (trusted.size() != rows.size()) file_.replace_summary(trusted);
-    for (const std::string& g : file_.run_ids())
+    // Then the changes: the summary of the trusted runs, and every other group removed.
+    if (labelled) file_.rewrite_summary(own, trusted);
+    else if (trusted.size() != rows.size()) file_.replace_summary(trusted);
+    for (const std::string& g : groups)
         if (!done.count(std::stoll(g))) file_.delete_run(g);
     file_.flush();
     std::vector<std::size_t> mine = shard_runs(c.run_count(), o.shard_index, o.shard_count);

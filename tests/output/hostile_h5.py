@@ -7,8 +7,10 @@ datasets and their attributes, the groups themselves), writes variants that a da
 crafted file could hold: an array where a scalar is expected, another element type, rank 0,
 2 or 3, zero-length dimensions, a huge declared size, the object missing or of another kind.
 Every reader command runs on every variant: it must exit 0, 1 or 2 (never a signal, never an
-abort), print no sanitizer report, and for the variants that break what the format promises
-it must exit 2 with a message naming the file.
+abort), print no sanitizer report, leave the file byte for byte as it was when it refuses
+(exit 2) and never write into another file (victim.h5, the target of a crafted link), and
+for the variants that break what the format promises it must exit 2 with a message naming
+the file.
 
     hostile_h5.py SNAKESWEEP WORKDIR [--only NAME] [--list]
 """
@@ -312,8 +314,11 @@ def run_variant(bin_, root, good, index, name, mutate):
         for side in ("rep", "merged.h5"):
             p = os.path.join(work, side)
             shutil.rmtree(p, ignore_errors=True) if os.path.isdir(p) else (os.path.exists(p) and os.remove(p))
+        before = digest(h5)
         r = subprocess.run(argv, capture_output=True, text=True, errors="replace", timeout=120, cwd=work)
         err = r.stderr
+        if r.returncode == 2 and digest(h5) != before:
+            problems.append(f"{name} | {cname}: refused (exit 2) but changed the file it was given")
         if r.returncode < 0 or r.returncode not in (0, 1, 2):
             problems.append(f"{name} | {cname}: exit {r.returncode}: {err.strip()[-300:]}")
         elif any(m in err for m in SANITIZER_MARKS):
