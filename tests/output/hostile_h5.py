@@ -263,6 +263,37 @@ def one_chunk_bomb(h):
     ds.id.write_direct_chunk((0, 0), b"".join(parts), 0)
 
 
+REFUSAL_SECONDS, REFUSAL_MB = 5.0, 300.0  # issue 43: a refusal in under 5 s, within a few hundred MB
+STATS = {"refusals": 0, "slowest": 0.0, "largest": 0.0}  # of this process's variants
+
+
+class Finished:
+    def __init__(self, returncode, stderr):
+        self.returncode, self.stderr = returncode, stderr
+
+
+def run_measured(argv, cwd):
+    """(result, wall seconds, peak resident MB) of one command. The peak is GNU time's (%M):
+    a child forked from this Python process would count the parent's pages as its own."""
+    import tempfile
+    import time
+    with tempfile.NamedTemporaryFile(mode="r") as peak:
+        t0 = time.monotonic()
+        try:
+            r = subprocess.run(["/usr/bin/time", "-q", "-f", "%M", "-o", peak.name] + argv, capture_output=True,
+                               text=True, errors="replace", timeout=120, cwd=cwd)
+            code, err = r.returncode, r.stderr
+        except subprocess.TimeoutExpired as e:  # a hang is a finding, not a stuck suite
+            code, err = -9, (e.stderr or b"").decode("utf-8", "replace") + "\n(killed after 120 s)"
+        seconds = time.monotonic() - t0
+        text = peak.read().split()
+    # GNU time reports a child killed by a signal as "Command terminated by signal N"
+    if code >= 0 and any(t == "signal" for t in text):
+        code = -1
+    kb = float(text[-1]) if text and text[-1].isdigit() else 0.0
+    return Finished(code, err), seconds, kb / 1024.0
+
+
 VICTIM = "victim.h5"  # another user's file beside the crafted one: no command may write into it
 
 
@@ -315,10 +346,22 @@ def run_variant(bin_, root, good, index, name, mutate):
             p = os.path.join(work, side)
             shutil.rmtree(p, ignore_errors=True) if os.path.isdir(p) else (os.path.exists(p) and os.remove(p))
         before = digest(h5)
-        r = subprocess.run(argv, capture_output=True, text=True, errors="replace", timeout=120, cwd=work)
+        r, seconds, peak_mb = run_measured(argv, work)
         err = r.stderr
-        if r.returncode == 2 and digest(h5) != before:
-            problems.append(f"{name} | {cname}: refused (exit 2) but changed the file it was given")
+        if r.returncode == 2:
+            # a refusal: the file as it was, one line, at once, in little memory
+            if digest(h5) != before:
+                problems.append(f"{name} | {cname}: refused (exit 2) but changed the file it was given")
+            said = [l for l in err.splitlines() if l.strip() and " warning: " not in l]
+            if len(said) != 1:
+                problems.append(f"{name} | {cname}: a refusal of {len(said)} lines: {err.strip()[-300:]}")
+            if seconds > REFUSAL_SECONDS or peak_mb > REFUSAL_MB:
+                problems.append(f"{name} | {cname}: a refusal after {seconds:.1f} s in {peak_mb:.0f} MB")
+            STATS["refusals"] += 1
+            STATS["slowest"] = max(STATS["slowest"], seconds)
+            STATS["largest"] = max(STATS["largest"], peak_mb)
+            if os.environ.get("HOSTILE_VERBOSE") and peak_mb > 100:
+                print(f"large refusal: {name} {cname} {peak_mb:.0f} MB", flush=True)
         if r.returncode < 0 or r.returncode not in (0, 1, 2):
             problems.append(f"{name} | {cname}: exit {r.returncode}: {err.strip()[-300:]}")
         elif any(m in err for m in SANITIZER_MARKS):
@@ -372,7 +415,8 @@ def main():
     for p in problems:
         print("FAIL", p)
     print(f"hostile_h5: {len(variants)} variants x {len(names)} commands ({', '.join(names)}; "
-          f"{', '.join(f'{c} on every {k}th' for c, k in SAMPLED.items())}), {len(problems)} problems")
+          f"{', '.join(f'{c} on every {k}th' for c, k in SAMPLED.items())}), {len(problems)} problems; "
+          f"{STATS['refusals']} refusals, the slowest {STATS['slowest']:.2f} s, the largest {STATS['largest']:.0f} MB")
     return 1 if problems else 0
 
 
