@@ -68,6 +68,18 @@ TEST_CASE("the MPI path with two ranks writes the file of a one-process sweep", 
     const double writing = std::atof(text.c_str() + w + 9), waiting = std::atof(text.c_str() + v + 22);
     CHECK(writing > 0);
     CHECK(waiting < 0.5 * writing);
+    // the run limit on every rank, from the axes' sizes: a 10^12-run grid is refused at once
+    // (each rank under a 1 GB address-space limit), no file written
+    const std::string huge = tmp("mpi_huge.toml"), huge_out = tmp("mpi_huge.h5");
+    std::ofstream(huge) << "[vary]\nk = {from = 0, to = 20, num = 1000000}\na = {from = 0.1, to = 1, num = 1000000}\n";
+    std::remove(huge_out.c_str());
+    const std::string huge_log = tmp("mpi_huge.log");
+    CHECK(shell("ulimit -v 1000000; " + mpirun + bin() + " run " + huge + " -o " + huge_out + " --yes 2>" + huge_log) != 0);
+    std::ifstream hin(huge_log);
+    const std::string said((std::istreambuf_iterator<char>(hin)), std::istreambuf_iterator<char>());
+    INFO(said);
+    CHECK(said.find("the grid has 1000000000000 runs") != std::string::npos);
+    CHECK(!snake_test::exists(huge_out));
 #else
     // Built without MPI: under mpirun it refuses instead of writing one file from N processes.
     CHECK(shell(mpirun + bin() + " run " + cfg + " -o " + two + " --force -q 2>/dev/null") != 0);
