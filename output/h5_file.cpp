@@ -646,7 +646,13 @@ bool H5File::flush_deferred() const {
 
 Attrs H5File::root_attrs() const { return attrs("/"); }
 
-Attrs H5File::attrs(const std::string& object_path) const {
+Attrs H5File::attrs(const std::string& object_path) const { return read_attrs(object_path, nullptr); }
+
+Attrs H5File::attrs(const std::string& object_path, const std::vector<std::string>& only) const {
+    return read_attrs(object_path, &only);
+}
+
+Attrs H5File::read_attrs(const std::string& object_path, const std::vector<std::string>* only) const {
     quiet_hdf5();
     const std::string at = where(object_path);
     if (object_path != "/" && !local_exists(static_cast<hid_t>(id_), object_path, path_))
@@ -654,43 +660,28 @@ Attrs H5File::attrs(const std::string& object_path) const {
     const hid_t id = H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT);
     if (id < 0) throw H5Error(why(at + ": cannot open it"));
     Hid obj(id, H5Oclose, "open " + object_path);
-    // The names in the library's own order (H5Aiterate2, native order): opening them by index
-    // on the name index sorted the attributes again for every one, most of the cost of reading
-    // a run's 80 attributes. Their values are read after the walk, outside the callback.
     std::vector<std::string> names;
-    hsize_t next = 0;
-    const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
-        auto& v = *static_cast<std::vector<std::string>*>(data);
-        if (v.size() >= 100000) return 1;  // enough: no object of this program has so many
-        v.emplace_back(name);
-        return 0;
-    };
-    if (H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_NATIVE, &next, collect, &names) < 0)
-        throw H5Error(why(at + ": cannot list its attributes"));
+    if (only) {
+        for (const std::string& name : *only)
+            if (H5Aexists(obj, name.c_str()) > 0) names.push_back(name);
+    } else {
+        // The names in the library's own order (H5Aiterate2, native order): opening them by
+        // index on the name index sorted the attributes again for every one, most of the cost
+        // of reading a run's 80 attributes. Their values are read after the walk.
+        hsize_t next = 0;
+        const auto collect = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+            auto& v = *static_cast<std::vector<std::string>*>(data);
+            if (v.size() >= 100000) return 1;  // enough: no object of this program has so many
+            v.emplace_back(name);
+            return 0;
+        };
+        if (H5Aiterate2(obj, H5_INDEX_NAME, H5_ITER_NATIVE, &next, collect, &names) < 0)
+            throw H5Error(why(at + ": cannot list its attributes"));
+    }
     Attrs out;
     for (const std::string& name : names) {
         if (name.size() > 4096) throw H5Error(at + ": an attribute name of " + std::to_string(name.size()) + " bytes");
         Hid a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute");
-        const std::string aw = at + " attribute '" + name + "'";
-        AttrValue v = inspect::read_attr(a, aw);
-        check_attr(at, name, v);
-        out[name] = std::move(v);
-    }
-    return out;
-}
-
-Attrs H5File::attrs(const std::string& object_path, const std::vector<std::string>& only) const {
-    quiet_hdf5();
-    const std::string at = where(object_path);
-    if (object_path != "/" && !local_exists(static_cast<hid_t>(id_), object_path, path_))
-        throw H5Error(at + ": no such object");
-    const hid_t id = H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT);
-    if (id < 0) throw H5Error(why(at + ": cannot open it"));
-    Hid obj(id, H5Oclose, "open " + object_path);
-    Attrs out;
-    for (const std::string& name : only) {
-        if (H5Aexists(obj, name.c_str()) <= 0) continue;
-        Hid a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), H5Aclose, "open attribute " + name);
         AttrValue v = inspect::read_attr(a, at + " attribute '" + name + "'");
         check_attr(at, name, v);
         out[name] = std::move(v);

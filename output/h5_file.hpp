@@ -136,6 +136,8 @@ public:
 
 private:
     H5File(long long id, std::string path, Schema schema = {});
+    /// attrs(): every attribute (only == nullptr) or those of `only` the object has.
+    Attrs read_attrs(const std::string& object_path, const std::vector<std::string>* only) const;
     /// "FILE: /object" for messages.
     std::string where(const std::string& object_path) const;
     void check_attr(const std::string& where, const std::string& name, const AttrValue& v) const;
