@@ -59,9 +59,10 @@ void report(const ConfigRun& r, const SweepOptions& o, bool quiet) {
     for (const std::string& repaired : r.sweep.repaired) warning(repaired);
     if (quiet || r.sweep.interrupted) return;
     char b[320];
-    std::snprintf(b, sizeof b, "%zu runs done, %zu already there, %zu failed, %.1f s -> %s (writing %.3f s, "
-                  "simulations waiting on the writer %.3f s)", r.sweep.done, r.sweep.skipped, r.sweep.failed,
-                  r.sweep.wall_seconds, o.output.c_str(), r.sweep.writer_seconds, r.sweep.writer_wait_seconds);
+    std::snprintf(b, sizeof b, "%zu runs done, %zu already there, %zu failed, %.1f s -> %s (writing %.3f s in %zu "
+                  "commits, simulations waiting on the writer %.3f s)", r.sweep.done, r.sweep.skipped, r.sweep.failed,
+                  r.sweep.wall_seconds, o.output.c_str(), r.sweep.writer_seconds, r.sweep.commits,
+                  r.sweep.writer_wait_seconds);
     note(b);
 }
 

@@ -57,6 +57,7 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
         r.total.writer_seconds += level.writer_seconds;
         r.total.writer_cpu_seconds += level.writer_cpu_seconds;
         r.total.writer_wait_seconds += level.writer_wait_seconds;
+        r.total.commits += level.commits;
         r.total.repaired.insert(r.total.repaired.end(), level.repaired.begin(), level.repaired.end());
         r.total.interrupted = level.interrupted;
     };

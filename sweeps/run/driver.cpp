@@ -44,6 +44,15 @@ public:
         std::lock_guard<std::mutex> lock(m_);
         return waited_;
     }
+    /// The next run if one is waiting (false at once otherwise).
+    bool try_pop(Finished& f) {
+        std::lock_guard<std::mutex> lock(m_);
+        if (q_.empty()) return false;
+        f = std::move(q_.front());
+        q_.pop_front();
+        not_full_.notify_one();
+        return true;
+    }
     bool pop(Finished& f) {
         std::unique_lock<std::mutex> lock(m_);
         not_empty_.wait(lock, [&] { return !q_.empty() || closed_; });
@@ -85,14 +94,31 @@ SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
     std::atomic<bool> writer_failed{false};
     double writer_cpu = 0;  // s, the writer thread's (read after the join)
     std::thread writer_thread([&] {
-        Finished f;
-        while (queue.pop(f)) {
+        // Group commit: the runs written are committed whenever no finished run waits (so a
+        // slow sweep commits every run at once), and at the latest every kCommitRuns runs or
+        // kCommitSeconds (so a fast one does not fsync per run).
+        const auto guarded = [&](auto&& step) {
             try {
-                if (writer_error.empty()) writer.write(f);
+                if (writer_error.empty()) step();
             } catch (const std::exception& e) {
                 writer_error = e.what();
                 writer_failed = true;
             }
+        };
+        Finished f;
+        for (;;) {
+            if (writer.uncommitted() > 0 && writer_error.empty()) {
+                if (!queue.try_pop(f)) {
+                    guarded([&] { writer.commit(); });
+                    continue;
+                }
+            } else if (!queue.pop(f)) {
+                break;
+            }
+            guarded([&] {
+                writer.write(f);
+                if (writer.commit_due()) writer.commit();
+            });
             progress.tick(f.failed);
         }
         writer_cpu = SweepWriter::thread_cpu_seconds();

@@ -51,7 +51,8 @@ struct SweepResult {
     int interrupted = 0;        ///< the signal that stopped the sweep early (SIGINT, SIGTERM), else 0
     double wall_seconds = 0;
     // The writer's figures (the writer thread's; with MPI, rank 0's)
-    double writer_seconds = 0;       ///< s, time in writing finished runs to the file (SweepWriter::write)
+    double writer_seconds = 0;       ///< s, time in writing finished runs to the file and committing them
+    std::size_t commits = 0;         ///< durable commits of runs (group commit: SweepWriter::commit)
     double writer_cpu_seconds = 0;   ///< s, the writing thread's CPU time (user + system) over the sweep
     /// s, summed over the simulating threads: time blocked on a full hand-over (MPI: rank 0's
     /// time from receiving a run to handing that worker its next one; the write comes after)

@@ -50,6 +50,14 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
         MPI_Iprobe(MPI_ANY_SOURCE, kTagResult, MPI_COMM_WORLD, &ready, &st);
         if (interrupt_signal() != 0) break;
         if (!ready) {
+            if (writer.uncommitted() > 0 && error.empty()) {  // group commit: nothing waits, commit now
+                try {
+                    writer.commit();
+                } catch (const std::exception& e) {
+                    error = e.what();
+                }
+                continue;
+            }
             std::this_thread::sleep_for(std::chrono::milliseconds(2));
             continue;
         }
@@ -72,6 +80,7 @@ SweepResult coordinate(SweepWriter& writer, const SweepOptions& o, int size) {
             try {
                 const FinishedRun run = deserialize(buf);
                 writer.write(run);
+                if (writer.commit_due()) writer.commit();
                 progress.tick(run.failed);
             } catch (const std::exception& e) {
                 error = e.what();  // stop handing out work; let every worker finish

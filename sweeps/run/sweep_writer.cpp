@@ -98,12 +98,27 @@ void SweepWriter::write(const FinishedRun& run) {
     const auto t0 = std::chrono::steady_clock::now();
     file_.write_run(run.data);
     file_.append_summary({run.row});
-    // One atomic commit per run; deferred (not waited for) while a reader has the file open.
-    file_.flush(false);
+    if (uncommitted_++ == 0) first_uncommitted_ = t0;
     ++result_.done;
     if (run.failed) ++result_.failed;
     if (run.failed && out::string_attr(run.data.attrs, "message") == kOutOfMemoryMessage) ++result_.out_of_memory;
     result_.writer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void SweepWriter::commit() {
+    if (uncommitted_ == 0) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    // One atomic commit for the group; deferred (not waited for) while a reader has the file open.
+    file_.flush(false);
+    uncommitted_ = 0;
+    ++result_.commits;
+    result_.writer_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool SweepWriter::commit_due() const {
+    return uncommitted_ >= kCommitRuns ||
+           (uncommitted_ > 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - first_uncommitted_).count() >= kCommitSeconds);
 }
 
 double SweepWriter::thread_cpu_seconds() {
@@ -128,6 +143,7 @@ void SweepWriter::finish() {
 SweepResult SweepWriter::conclude(const std::string& error, std::chrono::steady_clock::time_point started) {
     if (!error.empty()) throw SweepError(error + "; --resume completes it once the cause is fixed", 1);
     if (interrupt_signal() != 0) {
+        commit();  // every run written is kept
         result_.interrupted = interrupt_signal();  // not complete: --resume continues
     } else {
         finish();  // the summary in run order: the file does not depend on who finished first

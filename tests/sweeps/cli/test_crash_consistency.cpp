@@ -61,16 +61,23 @@ TEST_CASE("run killed at every write of its file then --resume gives the uninter
     const long calls = count_calls(args, "crash_run.h5");
     INFO(calls << " counted calls in an uninterrupted run");
     REQUIRE(calls > 20);
+    // Group commits follow the timing (the writer commits whenever no run waits), so a run
+    // may write a few times fewer than the counted one: past its last write it is not
+    // killed and must have finished; most of the calls must have been kill points.
+    long killed = 0;
     for (long n = 1; n <= calls; ++n) {
         INFO("killed at call " << n);
         remove_output(out);
-        REQUIRE(snakesweep(args, {"crash_run.h5", n, false, ""}).killed);
+        const auto first = snakesweep(args, {"crash_run.h5", n, false, ""});
+        if (first.killed) ++killed;
+        else REQUIRE(first.status == 0);
         const auto resumed = snakesweep({"run", cfg, "-o", out, "--threads", "1", "-q", "--resume"});
         INFO(log_text());
         REQUIRE(resumed.status == 0);
         snake_test::require_same_sweep(ref, out);
         REQUIRE_FALSE(snake_test::exists(out + "-journal"));
     }
+    CHECK(killed >= calls * 3 / 4);
 }
 
 TEST_CASE("classify killed at every write of its commit leaves a file that classify completes", "[kill]") {
