@@ -64,6 +64,9 @@ void report(const ConfigRun& r, const SweepOptions& o, bool quiet) {
                   r.sweep.wall_seconds, o.output.c_str(), r.sweep.writer_seconds, r.sweep.commits,
                   r.sweep.writer_wait_seconds);
     note(b);
+    if (r.ranks) note(std::to_string(r.sweep.rank0_runs) + " of the " + std::to_string(r.sweep.done) +
+                      " runs simulated by rank 0 beside writing, the others by ranks 1.." +
+                      std::to_string(current_mpi() ? current_mpi()->size() - 1 : 1));
 }
 
 int run(const RunArgs& args) {

@@ -53,6 +53,7 @@ struct SweepResult {
     // The writer's figures (the writer thread's; with MPI, rank 0's)
     double writer_seconds = 0;       ///< s, time in writing finished runs to the file and committing them
     std::size_t commits = 0;         ///< durable commits of runs (group commit: SweepWriter::commit)
+    std::size_t rank0_runs = 0;      ///< with MPI: the runs rank 0 simulated itself (beside writing)
     double writer_cpu_seconds = 0;   ///< s, the writing thread's CPU time (user + system) over the sweep
     /// s, summed over the simulating threads: time blocked on a full hand-over (MPI: rank 0's
     /// time from receiving a run to handing that worker its next one; the write comes after)

@@ -68,6 +68,11 @@ TEST_CASE("the MPI path with two ranks writes the file of a one-process sweep", 
     const double writing = std::atof(text.c_str() + w + 9), waiting = std::atof(text.c_str() + v + 22);
     CHECK(writing > 0);
     CHECK(waiting < 0.5 * writing);
+    // every rank simulates: rank 0 too, beside writing (it only wrote before)
+    const auto own = text.find(" runs simulated by rank 0");
+    REQUIRE(own != std::string::npos);
+    const auto from = text.rfind(' ', text.rfind(" of the ", own) - 1);
+    CHECK(std::atoi(text.c_str() + from + 1) > 0);
     // the run limit on every rank, from the axes' sizes: a 10^12-run grid is refused at once
     // (each rank under a 1 GB address-space limit), no file written
     const std::string huge = tmp("mpi_huge.toml"), huge_out = tmp("mpi_huge.h5");
