@@ -3,8 +3,10 @@
 //
 // - Runs are scheduled dynamically (they differ in cost). Each finished run goes through
 //   a bounded queue to the writer, so memory stays bounded however many runs there are.
-// - After every run the file is flushed: a killed sweep leaves a file holding every run
-//   that finished, and `resume` completes it (checked by the config hash).
+// - The runs written are committed in groups (SweepWriter::commit): whenever no finished run
+//   waits, at the latest every kCommitRuns runs or kCommitSeconds. A killed sweep leaves a
+//   file holding every run committed (all but at most the last group), and `resume`
+//   completes it (checked by the config hash).
 // - When the sweep completes, /summary is sorted by run id, so the file's content does not
 //   depend on the number of threads or the order the runs finished in.
 //
