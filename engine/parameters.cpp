@@ -79,6 +79,10 @@ const std::vector<ParamInfo> kTable = {
     SNAKE_REAL("duration", "s", "simulated time", 0, 1e7, true, numerics.duration),
     SNAKE_REAL("record_rate", "Hz", "samples per second in the record", 0, 1e5, true, numerics.record_rate),
     SNAKE_REAL("transient", "s", "initial time left out of the run's statistics", 0, 1e7, false, numerics.transient),
+    ParamInfo{"early_stop", "", "end a run once it has provably settled (at rest or in a steady regular motion); "
+              "sweeps default to true", K::flag, 0, 1, false,
+              [](const SimSpec& s) { return s.numerics.early_stop ? 1.0 : 0.0; },
+              [](SimSpec& s, double v) { s.numerics.early_stop = v != 0; }},
     limit(SNAKE_REAL("max_distance", "m", "a body further than this from the start: diverged", 0, 1e12, true,
                      numerics.max_distance)),
     limit(SNAKE_REAL("max_speed", "m/s", "a body faster than this: diverged", 0, 1e12, true, numerics.max_speed)),

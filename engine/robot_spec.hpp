@@ -108,6 +108,10 @@ struct NumericsSpec {
                                    ///< the front ends default to default_transient(duration))
     double max_distance = 1.0e4;   ///< m, a body further than this from the start: diverged
     double max_speed = 100.0;      ///< m/s, a body faster than this: diverged
+    /// Ends a run before its duration once it has provably settled (Simulation::run's
+    /// RunControl decides how; sweeps/run/early_stop.hpp). False here (simulate, Python, kc);
+    /// a sweep's configs default to true.
+    bool early_stop = false;
 };
 
 /// Per-car values of one car field: a heterogeneous train. The field is a car field of the

@@ -25,6 +25,7 @@ struct RunStats {
     double mean_v_slope = 0;    ///< m/s, mean COM velocity up the slope (+x), < 0 downhill
     double displacement = 0;    ///< m, planar COM displacement over the statistics window
     double window = 0;          ///< s, length of the statistics window
+    double from = 0;            ///< s, its first sample's time (the transient, or later for a run stopped early)
 };
 
 struct RunRecord {
@@ -45,6 +46,10 @@ struct RunRecord {
     RunStatus status = RunStatus::ok;
     std::string message;            ///< why it diverged or failed, empty if ok
     RunStats stats;
+    double stopped_at = 0;          ///< s, the time the run ended (its duration unless it diverged or stopped early)
+    /// Why it ended there: "duration", "diverged", or "settled: <label>" for a run stopped
+    /// early (RunControl); empty for a record no run made.
+    std::string stop_reason;
     double wall_seconds = 0;        ///< s of wall-clock time the run took
     double bullet_seconds = 0;      ///< s of that spent in Bullet's stepSimulation (if profiled)
 

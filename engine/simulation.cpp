@@ -324,7 +324,7 @@ struct Simulation::Impl {
         return std::atan2(m[1][0], m[0][0]);
     }
 
-    RunRecord run(const std::function<bool()>& stop);
+    RunRecord run(const RunControl& control);
 };
 
 SimulationState Simulation::Impl::save() const {
@@ -397,7 +397,7 @@ void Simulation::Impl::restore(const SimulationState& st) {
     start_pos = vec(st.start_com);
 }
 
-RunRecord Simulation::Impl::run(const std::function<bool()>& stop) {
+RunRecord Simulation::Impl::run(const RunControl& control) {
     const auto wall0 = std::chrono::steady_clock::now();
     const double bullet0 = bullet_seconds;
     const NumericsSpec& n = spec.numerics;
@@ -415,18 +415,29 @@ RunRecord Simulation::Impl::run(const std::function<bool()>& stop) {
         rec.add(o);
         return true;
     };
+    const bool checks = control.settled && control.check_every > 0;
+    double next_check = checks ? (std::floor(time() / control.check_every) + 1) * control.check_every : 0;
+    SettleVerdict verdict;
     const long long every = rec.every();
     bool healthy = step_count % every != 0 || sample();
     while (healthy && step_count < last) {
         step();
         if (step_count % every == 0 || step_count == last) {
             healthy = sample();
-            if (stop && stop()) throw RunStopped("stopped at t = " + std::to_string(time()) + " s");
+            if (control.interrupt && control.interrupt())
+                throw RunStopped("stopped at t = " + std::to_string(time()) + " s");
+            if (healthy && checks && time() >= next_check - 1e-9 && step_count < last) {
+                next_check += control.check_every;
+                verdict = control.settled(RunSoFar{rec.so_far()});
+                if (verdict.settled) break;
+            }
         }
     }
-    RunRecord r = rec.finish();
+    RunRecord r = rec.finish(verdict.settled ? verdict.from : n.transient);
     r.status = status;
     r.message = message;
+    r.stopped_at = time();
+    r.stop_reason = verdict.settled ? verdict.reason : status == RunStatus::ok ? "duration" : to_string(status);
     r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     r.bullet_seconds = bullet_seconds - bullet0;
     return r;
@@ -456,7 +467,12 @@ void Simulation::advance(double seconds) {
     for (long long i = 0; i < n && impl_->status == RunStatus::ok; ++i) impl_->step();
     impl_->check_health();
 }
-RunRecord Simulation::run(const std::function<bool()>& stop) { return impl_->run(stop); }
+RunRecord Simulation::run(const std::function<bool()>& stop) {
+    RunControl c;
+    c.interrupt = stop;
+    return impl_->run(c);
+}
+RunRecord Simulation::run(const RunControl& control) { return impl_->run(control); }
 void Simulation::set_drive(double k, double a) {
     // the parameter table's ranges, as a spec's (a NaN k ran on with omega NaN and status ok)
     for (const auto& [name, v] : {std::pair<const char*, double>{"k", k}, {"a", a}})

@@ -46,6 +46,29 @@ struct WheelObservation {
     double torque; ///< N m, currently applied
 };
 
+/// What a settle check (RunControl::settled) is shown: the record so far (its statistics not
+/// yet filled).
+struct RunSoFar {
+    const RunRecord& record;
+};
+
+/// A settle check's answer: go on, or end the run now with its statistics over t >= from.
+struct SettleVerdict {
+    bool settled = false;
+    double from = 0;     ///< s, the start of the settled statistics window
+    std::string reason;  ///< becomes RunRecord::stop_reason ("settled: meandering")
+};
+
+/// What Simulation::run asks while it runs.
+struct RunControl {
+    /// Asked at every recorded sample; true throws RunStopped (a caller's interrupt).
+    std::function<bool()> interrupt;
+    /// s of simulated time between settle checks (0 or no `settled`: none). A check comes at
+    /// the first recorded sample at or after each multiple of it.
+    double check_every = 0;
+    std::function<SettleVerdict(const RunSoFar&)> settled;
+};
+
 /// s: the longest span one advance() may take (the parameter table's longest duration).
 inline constexpr double kMaxAdvanceSeconds = 1e7;
 
@@ -67,6 +90,10 @@ public:
     /// given, is asked at every recorded sample; true throws RunStopped (a caller's
     /// interrupt: Ctrl-C in Python). It does not change the record otherwise.
     RunRecord run(const std::function<bool()>& stop = {});
+    /// The same with an early stop: every control.check_every s control.settled is asked,
+    /// and a settled verdict ends the run there, with its statistics over t >= verdict.from
+    /// (stop_reason says why). Without a `settled` this is run(control.interrupt).
+    RunRecord run(const RunControl& control);
 
     /// Changes of a running simulation, for adiabatic continuation and twin runs. Each is
     /// logged with its step, so that replay_clone() replays it.

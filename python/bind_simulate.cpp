@@ -1,5 +1,6 @@
 // _simulate(text): one run as `snakesweep simulate` makes it (the record of
 // sweeps/file/run_to_h5.hpp: the same arrays, attributes and record hash as the file's run).
+#include "sweeps/run/early_stop.hpp"
 #include "python/bindings.hpp"
 
 #include "engine/simulation.hpp"
@@ -63,7 +64,9 @@ void bind_simulate(pyb::module_& m) {
                 pyb::gil_scoped_release free;
                 Interrupts guard;
                 Simulation sim(spec);
-                rec = sim.run([] { return Interrupts::requested(); });
+                RunControl control = early_stop_control(spec);  // early_stop = True: as a sweep's run
+                control.interrupt = [] { return Interrupts::requested(); };
+                rec = sim.run(control);
             }
             pyb::dict d = record_dict(to_run_data(0, spec, rec));
             pyb::dict summary;  // the run's row of /summary: parameters, status, statistics

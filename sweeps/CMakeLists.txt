@@ -21,6 +21,7 @@ add_library(snake_sweeps
   file/ensembles.cpp
   # run/: running a sweep (OpenMP, MPI, adaptive), its writer, progress and interrupts
   run/finished_run.cpp
+  run/early_stop.cpp
   run/progress.cpp
   run/interrupt.cpp
   run/sweep_writer.cpp

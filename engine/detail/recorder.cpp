@@ -23,6 +23,8 @@ Recorder::Recorder(const NumericsSpec& n, double heading, const btVector3& uphil
     r_.joint_yaw.reserve(expected * J);
     r_.joint_pitch.reserve(expected * J);
     r_.v_slope.reserve(expected);
+    speed_.reserve(expected);
+    forward_.reserve(expected);
     r_.pose.reserve(expected * 3 * (W / 2));
 }
 
@@ -53,39 +55,47 @@ void Recorder::add(const Observation& o) {
     r_.pose.insert(r_.pose.end(), o.car_pose.begin(), o.car_pose.end());
     r_.box_pose.insert(r_.box_pose.end(), o.box_pose.begin(), o.box_pose.end());
     const btVector3& v = o.com_velocity;
-    const double vs = v.dot(uphill_);
-    r_.v_slope.push_back(vs);
-    if (o.t >= n_.transient - 1e-12) {
-        if (nstat_ == 0) {
-            stat_start_ = o.com;
-            t_stat0_ = o.t;
-        }
-        stat_end_ = o.com;
-        t_stat1_ = o.t;
-        for (double w : o.omega) {
-            sum_omega_ += w;
-            sum_abs_ += std::fabs(w);
-        }
-        sum_speed_ += std::hypot(v.x(), v.y());
-        sum_fwd_ += v.dot(fwd0_);
-        sum_slope_ += vs;
-        ++nstat_;
-    }
+    r_.v_slope.push_back(v.dot(uphill_));
+    speed_.push_back(std::hypot(v.x(), v.y()));
+    forward_.push_back(v.dot(fwd0_));
 }
 
-RunRecord Recorder::finish() {
-    if (nstat_ > 0) {
-        const double ns = static_cast<double>(nstat_);
-        const double nw = ns * static_cast<double>(r_.wheels);
-        r_.stats.mean_omega = sum_omega_ / nw;
-        r_.stats.mean_abs_omega = sum_abs_ / nw;
-        r_.stats.mean_speed = sum_speed_ / ns;
-        r_.stats.mean_v_forward = sum_fwd_ / ns;
-        r_.stats.mean_v_slope = sum_slope_ / ns;
-        const btVector3 d = stat_end_ - stat_start_;
-        r_.stats.displacement = std::hypot(d.x(), d.y());
-        r_.stats.window = t_stat1_ - t_stat0_;
+RunStats Recorder::stats(double from, double to) const {
+    // Sums in sample order, wheels within a sample in order: a run's statistics do not depend
+    // on whether they are asked for during the run or at its end.
+    RunStats s;
+    s.from = from;  // where a window without samples would have begun
+    std::size_t i = 0;
+    const std::size_t T = r_.t.size(), W = static_cast<std::size_t>(r_.wheels);
+    while (i < T && r_.t[i] < from - 1e-12) ++i;
+    double sum_omega = 0, sum_abs = 0, sum_speed = 0, sum_fwd = 0, sum_slope = 0;
+    long long n = 0;
+    const std::size_t first = i;
+    for (; i < T && r_.t[i] <= to + 1e-12; ++i, ++n) {
+        for (std::size_t w = 0; w < W; ++w) {
+            sum_omega += r_.omega[i * W + w];
+            sum_abs += std::fabs(r_.omega[i * W + w]);
+        }
+        sum_speed += speed_[i];
+        sum_fwd += forward_[i];
+        sum_slope += r_.v_slope[i];
     }
+    if (n == 0) return s;
+    const std::size_t lastI = i - 1;
+    const double ns = static_cast<double>(n), nw = ns * static_cast<double>(W);
+    s.mean_omega = sum_omega / nw;
+    s.mean_abs_omega = sum_abs / nw;
+    s.mean_speed = sum_speed / ns;
+    s.mean_v_forward = sum_fwd / ns;
+    s.mean_v_slope = sum_slope / ns;
+    s.displacement = std::hypot(r_.com[3 * lastI] - r_.com[3 * first], r_.com[3 * lastI + 1] - r_.com[3 * first + 1]);
+    s.window = r_.t[lastI] - r_.t[first];
+    s.from = r_.t[first];
+    return s;
+}
+
+RunRecord Recorder::finish(double from) {
+    r_.stats = stats(from, r_.t.empty() ? from : r_.t.back());
     return std::move(r_);
 }
 

@@ -1,6 +1,6 @@
 // The recording stage of a run: stores samples at the record rate, unwraps the head's and
-// the tail's headings, accumulates the statistics over t >= transient, and checks the
-// health of every body (the "diverged" verdict). No stepping here: the simulation hands
+// the tail's headings, computes the statistics over any stretch of samples (the run's over
+// t >= transient, or over its settled end when it stops early), and checks the health of every body (the "diverged" verdict). No stepping here: the simulation hands
 // it one Observation per sample.
 #pragma once
 
@@ -34,8 +34,13 @@ public:
     /// Physics steps between samples (>= 1).
     long long every() const { return every_; }
     void add(const Observation& o);
-    /// Hands over the record with its statistics; status, message and timings are the caller's.
-    RunRecord finish();
+    /// The samples so far (statistics not filled).
+    const RunRecord& so_far() const { return r_; }
+    /// Statistics over the samples with from <= t <= to (s); zeros where there is none.
+    RunStats stats(double from, double to) const;
+    /// Hands over the record with its statistics over t >= from; status, message, the stop and
+    /// timings are the caller's.
+    RunRecord finish(double from);
 
 private:
     NumericsSpec n_;
@@ -44,10 +49,7 @@ private:
     RunRecord r_;
     bool first_ = true;
     double head_unwrapped_ = 0, tail_unwrapped_ = 0, head_prev_ = 0, tail_prev_ = 0;
-    double sum_omega_ = 0, sum_abs_ = 0, sum_speed_ = 0, sum_fwd_ = 0, sum_slope_ = 0;
-    long long nstat_ = 0;
-    btVector3 stat_start_{0, 0, 0}, stat_end_{0, 0, 0};
-    double t_stat0_ = 0, t_stat1_ = 0;
+    std::vector<double> speed_, forward_;  ///< m/s per sample: planar speed, velocity along the start heading
 };
 
 /// Limits of a healthy body.

@@ -35,8 +35,10 @@ def keys():
 
 
 def _with_default_transient(params):
-    """The defaults of `snakesweep simulate`: the transient is 2/3 of the duration unless given."""
+    """The defaults of `snakesweep simulate`: the transient is 2/3 of the duration unless
+    given, and the run goes to its duration unless early_stop = True (a sweep's default)."""
     params = dict(params)
+    params.setdefault("early_stop", False)
     if "transient" not in params:
         duration = params.get("duration", next(k["default"] for k in keys() if k["name"] == "duration"))
         try:

@@ -1,6 +1,7 @@
 // snakesweep simulate: one simulation, written to HDF5 as run 000000 with a one-row summary.
 #include "engine/base/format.hpp"
 #include "engine/simulation.hpp"
+#include "sweeps/run/early_stop.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/cli/cli_checks.hpp"
 #include "output/output_file.hpp"
@@ -30,11 +31,11 @@ struct SimulateArgs {
 };
 
 void print_json(const SimulateArgs& args, const RunRecord& rec, const ModelChaosResult& model) {
-    std::printf("{\"status\": %s, \"message\": %s, \"samples\": %zu, \"mean_omega\": %s, "
+    std::printf("{\"status\": %s, \"message\": %s, \"samples\": %zu, \"stopped_at\": %s, \"stop_reason\": %s, \"mean_omega\": %s, "
                 "\"mean_speed\": %s, \"v_forward\": %s, \"v_slope\": %s, \"wall_seconds\": %s, "
                 "\"output\": %s, \"model_tests\": %s}\n",
                 json_string(to_string(rec.status)).c_str(), json_string(rec.message).c_str(), rec.samples(),
-                json_number(rec.stats.mean_omega).c_str(), json_number(rec.stats.mean_speed).c_str(),
+                json_number(rec.stopped_at).c_str(), json_string(rec.stop_reason).c_str(), json_number(rec.stats.mean_omega).c_str(), json_number(rec.stats.mean_speed).c_str(),
                 json_number(rec.stats.mean_v_forward).c_str(), json_number(rec.stats.mean_v_slope).c_str(),
                 json_number(rec.wall_seconds).c_str(), json_string(args.output).c_str(),
                 args.model ? to_json(model).c_str() : "null");
@@ -42,14 +43,14 @@ void print_json(const SimulateArgs& args, const RunRecord& rec, const ModelChaos
 
 void print_text(const SimulateArgs& args, const SimSpec& spec, const RunRecord& rec, const ModelChaosResult& model) {
     std::printf("status        %s%s%s\n", to_string(rec.status), rec.message.empty() ? "" : ": ", rec.message.c_str());
-    std::printf("samples       %zu (%.0f Hz over %.3f s)\n", rec.samples(), spec.numerics.record_rate,
-                spec.numerics.duration);
-    std::printf("window        t >= %.3f s\n", spec.numerics.transient);
+    std::printf("samples       %zu (%.0f Hz over %.3f s)\n", rec.samples(), spec.numerics.record_rate, rec.stopped_at);
+    std::printf("stopped       at %.3f s: %s\n", rec.stopped_at, rec.stop_reason.c_str());
+    std::printf("window        t >= %.3f s\n", rec.stats.from);
     std::printf("mean_omega    %.6f rad/s\n", rec.stats.mean_omega);
     std::printf("mean_speed    %.6f m/s\n", rec.stats.mean_speed);
     std::printf("v_forward     %.6f m/s\n", rec.stats.mean_v_forward);
     std::printf("v_slope       %.6f m/s\n", rec.stats.mean_v_slope);
-    std::printf("wall_time     %.3f s (%.1fx real time)\n", rec.wall_seconds, spec.numerics.duration / rec.wall_seconds);
+    std::printf("wall_time     %.3f s (%.1fx real time)\n", rec.wall_seconds, rec.stopped_at / rec.wall_seconds);
     std::printf("output        %s\n", args.output.c_str());
     if (args.model) std::printf("%s", to_text(model).c_str());
 }
@@ -72,7 +73,8 @@ int run_simulate(const SimulateArgs& args, const std::string& command_line) {
         }
     out::check_output(args.output, {});
     if (out::file_exists(args.output) && !args.force) bad_input(args.output + " exists (use --force to overwrite)");
-    const RunRecord rec = simulate(spec);
+    Simulation sim(spec);
+    const RunRecord rec = sim.run(early_stop_control(spec));  // --early-stop: as a sweep's run
     ModelChaosResult model;
     if (args.model) model = model_chaos_tests(spec, mo);
     out::RunData run = to_run_data(0, spec, rec);

@@ -77,7 +77,11 @@ std::string SweepConfig::hash_hex() const { return hex16(hash); }
 
 std::uint64_t config_hash(const SweepConfig& c) {
     std::string canon;
-    for (const ParamInfo& p : parameter_table()) canon += std::string(p.name) + "=" + exact(p.get(c.base)) + ";";
+    for (const ParamInfo& p : parameter_table())
+        if (std::string(p.name) != "early_stop") canon += std::string(p.name) + "=" + exact(p.get(c.base)) + ";";
+    // a swept early_stop is in its axis; the fixed one only where it is on (older hashes of
+    // full-length sweeps kept)
+    if (c.base.numerics.early_stop) canon += "early_stop:on;";
     canon += c.transient_given ? "transient:given;" : "transient:default;";
     for (const CarList& l : c.base.per_car) {
         canon += "car_" + l.field + "=";

@@ -231,6 +231,7 @@ public:
         c_.path = path;
         c_.text = text;
         c_.base.numerics.duration = kSweepDuration;
+        c_.base.numerics.early_stop = true;  // a sweep's default (engine/robot_spec.hpp)
     }
 
     SweepConfig read() {

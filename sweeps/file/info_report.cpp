@@ -82,13 +82,26 @@ std::string ensembles_text(const Ensembles& e) {
 
 }  // namespace
 
+/// The runs' ends: how many settled early and the simulated time against the durations.
+std::string stops_text(const SweepInfo::Stops& s) {
+    if (!s.recorded || s.full <= 0) return "";
+    return strprintf("stops     %s; simulated %.0f s of %.0f s (%.0f %%)\n", counts_text(s.reasons).c_str(), s.simulated, s.full,
+                     100 * s.simulated / s.full);
+}
+
+std::string stops_json(const SweepInfo::Stops& s) {
+    if (!s.recorded) return "null";
+    return strprintf("{\"reasons\": %s, \"settled\": %zu, \"simulated_seconds\": %s, \"duration_seconds\": %s}",
+                     json_counts(s.reasons).c_str(), s.settled, json_number(s.simulated).c_str(), json_number(s.full).c_str());
+}
+
 std::string to_json(const SweepInfo& i, const std::string& path, bool with_config) {
     const std::string ranges = ranges_json(i);
     return strprintf("{\"file\": %s, \"program\": %s, \"program_version\": %s, \"format_version\": %lld, "
                 "\"created\": %s, \"config_name\": %s, \"config_path\": %s, \"config_hash\": %s, \"preset\": %s, "
                 "\"shard\": %s, \"swept\": %s, \"run_count\": %lld, \"finished\": %zu, \"complete\": %s, "
                 "\"adaptive_levels\": %lld, \"labelled\": %s, \"statuses\": %s, \"labels\": %s, "
-                "\"file_bytes\": %ju, \"shard_runs\": %lld, \"resume\": %s, \"ranges\": %s, \"ensembles\": %s%s}\n",
+                "\"file_bytes\": %ju, \"shard_runs\": %lld, \"resume\": %s, \"ranges\": %s, \"ensembles\": %s, \"stops\": %s%s}\n",
                 json_string(path).c_str(), json_string(i.program).c_str(), json_string(i.program_version).c_str(),
                 static_cast<long long>(i.format_version), json_string(i.created).c_str(),
                 json_string(i.config_name).c_str(), json_string(i.config_path).c_str(), json_string(i.config_hash).c_str(),
@@ -97,7 +110,7 @@ std::string to_json(const SweepInfo& i, const std::string& path, bool with_confi
                 i.labelled ? "true" : "false",
                 json_counts(i.statuses).c_str(), json_counts(i.labels).c_str(), i.file_bytes,
                 static_cast<long long>(i.shard_runs), json_string(resume_text(i)).c_str(), ranges.c_str(), ensembles_json(i.ensembles).c_str(),
-                with_config ? (", \"config\": " + json_string(i.config)).c_str() : "");
+                stops_json(i.stops).c_str(), with_config ? (", \"config\": " + json_string(i.config)).c_str() : "");
 }
 
 std::string to_text(const SweepInfo& i, const std::string& path, bool with_config) {
@@ -125,6 +138,7 @@ std::string to_text(const SweepInfo& i, const std::string& path, bool with_confi
     t += strprintf("status    %s\n", T(counts_text(i.statuses)).c_str());
     t += strprintf("labels    %s\n", i.labelled ? T(counts_text(i.labels)).c_str() : "not labelled (snakesweep classify)");
     t += terminal_text(ensembles_text(i.ensembles), true);
+    t += terminal_text(stops_text(i.stops), true);
     const std::string resume = resume_text(i);
     if (!resume.empty()) t += strprintf("resume    %s\n", resume.c_str());
     t += strprintf("size      %s\n", size_text(i.file_bytes).c_str());

@@ -174,7 +174,7 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
                 r = std::move(nr);
                 continue;
             }
-            const double transient = out::number_attr(at, "transient", 0);
+            const double transient = statistics_start(at);  // the run's statistics window
             ev = robot_evidence(t, omega, W, yaw, J, transient, th);
             model = model_evidence(at, ev.label);
             if (multivariate && ev.label != cls::RobotLabel::stationary)

@@ -60,8 +60,16 @@ const StatField kStats[] = {
      &RunStats::mean_v_forward},
     {"v_slope", "m/s", "mean centre-of-mass velocity up the slope", &RunStats::mean_v_slope},
     {"displacement", "m", "planar centre-of-mass displacement over the window", &RunStats::displacement},
-    {"stat_window", "s", "length of the statistics window (duration - transient)", &RunStats::window},
+    {"stat_window", "s", "length of the statistics window (duration - transient, shorter for a run stopped early)",
+     &RunStats::window},
+    {"stat_from", "s", "time of the statistics window's first sample (the transient, later for a run stopped early)",
+     &RunStats::from},
 };
+
+/// A record's stop reason; "error" for a run that could not be carried out (no run made it).
+std::string stop_reason_of(const RunRecord& rec) {
+    return rec.status == RunStatus::error ? std::string("error") : rec.stop_reason;
+}
 
 }  // namespace
 
@@ -74,6 +82,9 @@ std::vector<Column> summary_columns() {
         c.push_back({car_list_key(*f), Column::Type::str, f->units, std::string(f->help) + ", per car, head first"});
     c.push_back({"status", Column::Type::str, "", "ok, diverged (a physical blow-up) or error (the run's message says why)"});
     for (const StatField& f : kStats) c.push_back({f.name, Column::Type::f64, f.units, f.description});
+    c.push_back({"stopped_at", Column::Type::f64, "s", "time the run ended: its duration, or earlier (diverged, settled)"});
+    c.push_back({"stop_reason", Column::Type::str, "",
+                 "why it ended there: duration, diverged, error, or settled: <label> (early_stop)"});
     c.push_back({"wall_time", Column::Type::f64, "s", "wall-clock time of the run"});
     return c;
 }
@@ -85,6 +96,8 @@ out::Row to_summary_row(std::int64_t id, const SimSpec& spec, const RunRecord& r
     for (const ParamInfo* f : car_fields()) r.emplace_back(std::in_place_type<std::string>, car_values_text(spec, *f));
     r.emplace_back(std::in_place_type<std::string>, to_string(rec.status));
     for (const StatField& f : kStats) r.emplace_back(std::in_place_type<double>, rec.stats.*(f.member));
+    r.emplace_back(std::in_place_type<double>, rec.stopped_at);
+    r.emplace_back(std::in_place_type<std::string>, stop_reason_of(rec));
     r.emplace_back(std::in_place_type<double>, rec.wall_seconds);
     return r;
 }
@@ -135,6 +148,8 @@ out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& 
     d.attrs["status"] = std::string(to_string(rec.status));
     d.attrs["message"] = rec.message;
     for (const StatField& f : kStats) d.attrs[std::string("stats.") + f.name] = rec.stats.*(f.member);
+    d.attrs["stopped_at"] = rec.stopped_at;
+    d.attrs["stop_reason"] = stop_reason_of(rec);
     d.attrs["wall_time"] = rec.wall_seconds;
     d.attrs["record_hash"] = hex16(rec.hash());
     return d;

@@ -30,6 +30,12 @@ std::string shard_text(int shard_index, int shard_count) {
     return std::to_string(shard_index) + "/" + std::to_string(shard_count);
 }
 
+double statistics_start(const out::Attrs& run) {
+    const double transient = out::number_attr(run, "transient", 0);
+    const double from = out::number_attr(run, "stats.stat_from", transient);
+    return std::isfinite(from) && from >= 0 ? from : transient;
+}
+
 out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name, std::size_t samples) {
     constexpr auto npos = static_cast<std::size_t>(-1);
     out::ArrayExpect e;
@@ -173,11 +179,11 @@ const out::Schema& sweep_schema() {
         for (const char* n : {"program", "program_version", "config", "created", "config_path", "config_hash",
                               "config_name", "preset", "shard", "swept", "merged_from", "data_hash", "units.", "description", "description.",
                               "columns", "units", "walls", "walls_format", "boxes", "boxes_format", "ramps",
-                              "ramps_format", "status", "message", "record_hash", "model_exponent_verdict"})
+                              "ramps_format", "status", "message", "record_hash", "model_exponent_verdict", "stop_reason"})
             s.attrs[n] = K::string;
         for (const char* n : {"format_version", "run_count", "complete", "adaptive_levels", "run_id"})
             s.attrs[n] = K::integer;
-        for (const char* n : {"stats.", "wall_time", "model_lyapunov", "model_lyapunov_uncertainty"})
+        for (const char* n : {"stats.", "wall_time", "stopped_at", "model_lyapunov", "model_lyapunov_uncertainty"})
             s.attrs[n] = K::number;
         for (const ParamInfo& p : parameter_table()) s.attrs[p.name] = K::number;
         for (const ParamInfo* f : car_fields()) s.attrs[car_list_key(*f)] = K::string;
@@ -253,6 +259,38 @@ std::vector<std::string> swept_parameters(const out::Attrs& root) {
 
 SweepInfo read_sweep_info(const std::string& path) { return read_sweep_info(open_sweep_file(path, false)); }
 
+namespace {
+
+/// Where the finished runs ended: counts of stop_reason, their simulated time against their durations.
+SweepInfo::Stops stops_of(const std::vector<out::Column>& cols, const std::vector<out::Row>& rows) {
+    SweepInfo::Stops s;
+    const auto at = [&](const char* name) {
+        for (std::size_t c = 0; c < cols.size(); ++c)
+            if (cols[c].name == name) return c;
+        return cols.size();
+    };
+    const std::size_t reason = at("stop_reason"), stopped = at("stopped_at"), duration = at("duration");
+    if (reason == cols.size() || stopped == cols.size() || duration == cols.size()) return s;
+    s.recorded = true;
+    std::map<std::string, std::size_t> counts;
+    for (const out::Row& r : rows) {
+        const std::string* why = std::get_if<std::string>(&r[reason]);
+        const double* at_s = std::get_if<double>(&r[stopped]);
+        const double* d = std::get_if<double>(&r[duration]);
+        if (!why || !at_s || !d) continue;
+        ++counts[*why];
+        if (why->rfind("settled", 0) == 0) ++s.settled;
+        if (std::isfinite(*at_s) && std::isfinite(*d)) {
+            s.simulated += *at_s;
+            s.full += *d;
+        }
+    }
+    s.reasons.assign(counts.begin(), counts.end());
+    return s;
+}
+
+}  // namespace
+
 SweepInfo read_sweep_info(const out::H5File& f) {
     const out::Attrs root = f.root_attrs();
     SweepInfo i;
@@ -297,6 +335,7 @@ SweepInfo read_sweep_info(const out::H5File& f) {
     };
     std::stable_sort(i.labels.begin(), i.labels.end(), [&](const auto& a, const auto& b) { return rank(a.first) < rank(b.first); });
     i.config = out::string_attr(root, "config");
+    i.stops = stops_of(cols, rows);
     i.file_bytes = std::filesystem::file_size(f.path());
     if (i.run_count > 0) {
         i.shard_runs = i.run_count;

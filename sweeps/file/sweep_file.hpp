@@ -54,6 +54,11 @@ std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int 
 out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name,
                                   std::size_t samples = static_cast<std::size_t>(-1));
 
+/// s: where a run's statistics (and its label) begin: its stats.stat_from (later than the
+/// transient for a run stopped early, sweeps/run/early_stop.hpp), or, in a file from before it
+/// was recorded, the transient.
+double statistics_start(const out::Attrs& run);
+
 /// Why run `id`'s group cannot be trusted ("" if it can): H5File::verify_run (its data hash)
 /// with every dataset's shape checked against the run's record (run_array_expect) first.
 /// `attrs`, if given, receives the group's attributes (all of them, each checked), for the
@@ -127,6 +132,14 @@ struct SweepInfo {
     };
     std::vector<Range> ranges;
     Ensembles ensembles;               ///< per cell of the other swept parameters, when seed is swept
+    /// Where the runs ended (columns stopped_at, stop_reason; absent in files from before them).
+    struct Stops {
+        bool recorded = false;
+        std::vector<std::pair<std::string, std::size_t>> reasons;  ///< counts by stop_reason
+        std::size_t settled = 0;         ///< runs stopped early ("settled: ...")
+        double simulated = 0;            ///< s, the runs' simulated time (sum of stopped_at)
+        double full = 0;                 ///< s, the same runs' durations
+    } stops;
 };
 SweepInfo read_sweep_info(const std::string& path);
 /// The swept parameters a file names (its root attribute "swept", comma-separated), in the

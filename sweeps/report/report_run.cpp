@@ -91,7 +91,7 @@ std::string run_json(const out::H5File& f, const std::string& id, const ReportOp
     // The head's left wheel and the last car's left wheel (a single car: its two wheels).
     const std::size_t last = omega.cols >= 4 ? omega.cols - 2 : omega.cols - 1;
     const std::vector<std::size_t> wheels = last == 0 ? std::vector<std::size_t>{0} : std::vector<std::size_t>{0, last};
-    const double transient = out::number_attr(attrs, "transient", 0.0);
+    const double transient = statistics_start(attrs);  // the run's statistics window
     std::string names, values, spectra;
     for (std::size_t w : wheels) {
         const std::size_t car = w / 2;

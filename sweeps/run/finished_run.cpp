@@ -2,6 +2,7 @@
 
 #include "engine/simulation.hpp"
 #include "output/chunk_pack.hpp"
+#include "sweeps/run/early_stop.hpp"
 #include "sweeps/studies/model_chaos.hpp"
 #include "sweeps/file/label_sweep.hpp"
 #include "sweeps/file/run_to_h5.hpp"
@@ -25,11 +26,11 @@ std::vector<double> as_stored(const std::vector<double>& v) {
 }
 
 /// A residual run (robot_labels.hpp) by its motion alone, from its arrays as the file keeps them.
-bool residual_run(const SimSpec& spec, const RunRecord& rec) {
+bool residual_run(const RunRecord& rec) {
     if (rec.t.size() < 2) return false;
     const cls::RobotEvidence ev =
         robot_evidence(rec.t, as_stored(rec.omega), static_cast<std::size_t>(rec.wheels), as_stored(rec.joint_yaw),
-                       static_cast<std::size_t>(rec.joints), spec.numerics.transient, cls::RobotThresholds{}, true);
+                       static_cast<std::size_t>(rec.joints), rec.stats.from, cls::RobotThresholds{}, true);
     return cls::residual(ev.label);
 }
 
@@ -39,7 +40,7 @@ FinishedRun simulate_run_unguarded(const SweepConfig& c, std::size_t id) {
     std::unique_ptr<SimulationState> end;  // where a residual run's model tests start
     try {
         Simulation sim(spec);
-        rec = sim.run();
+        rec = sim.run(early_stop_control(spec));
         if (c.model_tests == ModelTests::residual && rec.status == RunStatus::ok)
             end = std::make_unique<SimulationState>(sim.save_state());
     } catch (const std::bad_alloc&) {
@@ -54,7 +55,7 @@ FinishedRun simulate_run_unguarded(const SweepConfig& c, std::size_t id) {
     const auto sid = static_cast<std::int64_t>(id);
     FinishedRun run{sid, to_run_data(sid, spec, rec), to_summary_row(sid, spec, rec), rec.status != RunStatus::ok};
     const bool model = rec.status == RunStatus::ok &&
-                       (c.model_tests == ModelTests::all || (c.model_tests == ModelTests::residual && end && residual_run(spec, rec)));
+                       (c.model_tests == ModelTests::all || (c.model_tests == ModelTests::residual && end && residual_run(rec)));
     if (model) {
         try {
             add_model_chaos(c.model_tests == ModelTests::all ? model_chaos_tests(spec, c.model_options)

@@ -33,8 +33,16 @@ TEST_CASE("the recorder unwraps headings and averages only after the transient",
         o.com_velocity = btVector3(2.0, 0, 0);
         rec.add(o);
     }
-    const snake::RunRecord r = rec.finish();
+    // a stretch's statistics, asked during the run: the same arithmetic as the end's
+    const snake::RunStats late = rec.stats(0.8, 0.9);
+    CHECK(late.from == Approx(0.8));
+    CHECK(late.window == Approx(0.1));
+    CHECK(late.mean_abs_omega == Approx((6 * 1.0 + 5 * 3.0) / 11));  // t = 0.80 ... 0.90
+    CHECK(rec.stats(2.0, 3.0).window == 0);  // no samples there
+    CHECK(rec.stats(2.0, 3.0).from == 2.0);
+    const snake::RunRecord r = rec.finish(0.5);
     REQUIRE(r.samples() == 101);
+    CHECK(r.stats.from == Approx(0.5));
     CHECK(r.head_pose[4 * 100 + 3] == Approx(10.0).margin(1e-9));  // unwrapped: 10 rad after 1 s
     CHECK(r.stats.window == Approx(0.5));
     CHECK(r.stats.mean_abs_omega == Approx((26 * 1.0 + 25 * 3.0) / 51));  // t = 0.50 ... 1.00

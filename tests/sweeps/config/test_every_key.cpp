@@ -40,7 +40,7 @@ const std::map<std::string, double> kOther = {
     {"joint_stiffness", 5}, {"joint_damping", 0.5}, {"joint_erp", 0.1}, {"joint_cfm", 0.01}, {"gravity", 5},  {"slope", -0.1},        {"heading", 1},
     {"friction", 0.05},   {"contact_stiffness", 500}, {"contact_damping", 5}, {"contact_slip", 0.002}, {"contact_layer", 0.003}, {"dt", 0.001}, {"control_every", 3},
     {"solver_iterations", 4}, {"warm_start", 0.5}, {"duration", 1.2}, {"record_rate", 50}, {"transient", 0.5}, {"max_distance", 50},
-    {"max_speed", 50},    {"seed", 3},
+    {"max_speed", 50},    {"seed", 3},          {"early_stop", 0},
 };
 
 double summary_number(const FinishedRun& r, std::size_t column) { return std::get<double>(r.row.at(column)); }
@@ -72,7 +72,9 @@ TEST_CASE("every key of the parameter table changes the run it is swept in", "[s
         // the record says what was simulated: summary column 1 + i is parameter i
         CHECK(summary_number(b, 1 + i) == kOther.at(p.name));
         CHECK(std::get<double>(b.data.attrs.at(p.name)) == kOther.at(p.name));
-        if (p.affects_record) CHECK_FALSE(same_record(a, b));
+        // early_stop changes only a run that settles before its end, which a run of 1.2 s
+        // cannot (its blocks are 10 s): test_early_stop.cpp shows it shortening one
+        if (p.affects_record && std::string(p.name) != "early_stop") CHECK_FALSE(same_record(a, b));
         else CHECK(same_record(a, b));
     }
 }
