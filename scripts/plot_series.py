@@ -48,7 +48,8 @@ def main():
             for w in wheels:
                 if not -d.shape[1] <= w < d.shape[1]:
                     fail(WHO, f"run {run}: {a.dataset} has {d.shape[1]} columns, no column {w}")
-            transient = float(r.attrs.get("transient", 0.0))
+            # where the run's statistics begin (later than the transient for a run stopped early)
+            transient = float(r.attrs.get("stats.stat_from", r.attrs.get("transient", 0.0)))
             data.append((run, r["t"][:], d, cols, transient, dict(r.attrs)))
         summary = f["summary"][:]
     labels = {}

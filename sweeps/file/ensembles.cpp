@@ -38,11 +38,13 @@ int rank(const std::string& word, bool labelled) {
 }
 
 /// A number column that is a result of a run worth averaging over an ensemble: not a
-/// parameter, not a setting of the run (its window), its wall time or an angle (a phase's
+/// parameter, not a setting of the run (its window, where it stopped), its wall time or an angle (a phase's
 /// mean needs a circular mean).
 bool averaged(const out::Column& c) {
     if (c.type != out::Column::Type::f64) return false;
-    if (c.name == "stat_window" || c.name == "wall_time" || c.name == "swing_phase") return false;
+    if (c.name == "stat_window" || c.name == "stat_from" || c.name == "stopped_at" || c.name == "wall_time" ||
+        c.name == "swing_phase")
+        return false;
     for (const ParamInfo& p : parameter_table())
         if (c.name == p.name) return false;
     return true;

@@ -94,18 +94,12 @@ SettleVerdict settle_check(const RunSoFar& so_far, const EarlyStopRule& rule, co
     if (rule.block <= 0 || r.t.empty()) return v;
     const double end = r.t.back(), from = end - rule.blocks * rule.block;
     if (end < rule.earliest - 1e-9 || from < r.t.front() - 1e-9) return v;
-    const cls::RobotEvidence whole = block_evidence(r, from, end, th);
-    if (!regular(whole.label)) return v;
+    // the means first (a pass over the samples); the labels (spectra, the 0-1 test) only for
+    // a run whose means agree: the same verdict, a fraction of the cost on runs that move on
     const std::vector<std::pair<double, double>> reference = tapered_means(r, from, end, rule);
     std::vector<std::vector<std::pair<double, double>>> stats;
-    std::vector<double> freqs;
-    for (int b = 0; b < rule.blocks; ++b) {
-        const double b0 = from + b * rule.block, b1 = b0 + rule.block;
-        const cls::RobotEvidence e = block_evidence(r, b0, b1, th);
-        if (e.label != whole.label) return v;
-        freqs.push_back(e.swing_freq);
-        stats.push_back(tapered_means(r, b0, b1, rule));
-    }
+    for (int b = 0; b < rule.blocks; ++b)
+        stats.push_back(tapered_means(r, from + b * rule.block, from + (b + 1) * rule.block, rule));
     for (std::size_t k = 0; k < reference.size(); ++k) {
         const double scale = std::max(std::fabs(reference[k].first), reference[k].second);
         double lo = stats[0][k].first, hi = lo;
@@ -114,6 +108,14 @@ SettleVerdict settle_check(const RunSoFar& so_far, const EarlyStopRule& rule, co
             hi = std::max(hi, s[k].first);
         }
         if (!(hi - lo <= rule.tolerance * scale)) return v;
+    }
+    const cls::RobotEvidence whole = block_evidence(r, from, end, th);
+    if (!regular(whole.label)) return v;
+    std::vector<double> freqs;
+    for (int b = 0; b < rule.blocks; ++b) {
+        const cls::RobotEvidence e = block_evidence(r, from + b * rule.block, from + (b + 1) * rule.block, th);
+        if (e.label != whole.label) return v;
+        freqs.push_back(e.swing_freq);
     }
     if (whole.label == cls::RobotLabel::meandering) {
         const auto [lo, hi] = std::minmax_element(freqs.begin(), freqs.end());

@@ -26,7 +26,7 @@
 //
 // Why four blocks, 0.25 % and not before half the transient: the 5-car train has plateaus
 // that hold within 0.5 % for 60-100 s and then move on (another meandering state, or from
-// straight to meandering). Three blocks at 0.5 % stopped 7 of the phase-diagram example's 56
+// straight to meandering). Three blocks at 0.5 % stopped 5 of the phase-diagram example's 56
 // runs on such a plateau (statistics 1-37 % off the full-length run's, one label wrong); this
 // rule stops none of them (docs/validation/early_stop.md, made by
 // scripts/early_stop_validation.py, with the labels and statistics against full-length runs;

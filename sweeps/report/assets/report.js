@@ -15,11 +15,12 @@
   const VIRIDIS = ["#440154", "#414487", "#2a788e", "#22a884", "#7ad151", "#fde725"];
   // Summary columns that are results of a run, not its parameters.
   const RESULTS = new Set(["run_id", "status", "mean_omega", "mean_abs_omega", "mean_speed", "mean_v_forward",
-    "v_slope", "displacement", "stat_window", "wall_time", "label", "lyapunov", "k01", "dominant_freq",
+    "v_slope", "displacement", "stat_window", "stat_from", "stopped_at", "stop_reason", "wall_time", "label", "lyapunov", "k01", "dominant_freq",
     "spectral_entropy", "lr_sync", "swing_freq", "swing_phase", "model_lyapunov", "model_cross", "chaos_evidence"]);
   const EVIDENCE = ["status", "label", "chaos_evidence", "lyapunov", "model_lyapunov", "model_cross", "k01",
     "dominant_freq", "spectral_entropy", "lr_sync", "swing_freq", "swing_phase", "mean_abs_omega", "mean_omega",
-    "mean_speed", "mean_v_forward", "v_slope", "displacement", "stat_window", "wall_time"];
+    "mean_speed", "mean_v_forward", "v_slope", "displacement", "stat_window", "stat_from", "stopped_at", "stop_reason",
+    "wall_time"];
 
   let S = null;                 // the summary (data/summary.js)
   const loaded = {};            // runs loaded so far, by id

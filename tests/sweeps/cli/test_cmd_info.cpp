@@ -155,3 +155,24 @@ TEST_CASE("info and export --ensembles count the labels of each cell of an ensem
     CHECK_THAT(snakesweep("info " + plain + " --json").out, Catch::Contains("\"ensembles\": []"));
     CHECK_THAT(snakesweep("info " + plain).out, !Catch::Contains("ensembles"));
 }
+
+TEST_CASE("a run stopped early: info counts the stops and the time saved, export and classify read its window", "[cli][early_stop]") {
+    // one car drives straight and settles by about 50 s (the rule's earliest: half the transient)
+    const std::string cfg = tmp("info_stop.toml"), out = tmp("info_stop.h5");
+    std::ofstream(cfg) << "[fixed]\ncars = 1\nduration = 150\ntransient = 100\nrecord_rate = 50\n"
+                          "[vary]\nearly_stop = [true, false]\n";
+    std::remove(out.c_str());
+    REQUIRE(snakesweep("run " + cfg + " -o " + out + " -q").status == 0);
+    Result r = snakesweep("info " + out);
+    INFO(r.out << r.err);
+    REQUIRE(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("stops     duration 1, settled: straight 1; simulated "));
+    CHECK_THAT(r.out, Catch::Contains(" s of 300 s ("));
+    CHECK_THAT(r.out, Catch::Contains("labels    straight 2"));
+    r = snakesweep("info " + out + " --json");
+    CHECK_THAT(r.out, Catch::Contains("\"stops\": {\"reasons\": {\"duration\": 1, \"settled: straight\": 1}, \"settled\": 1, "));
+    r = snakesweep("export " + out);
+    CHECK_THAT(r.out, Catch::Contains(",stat_from,stopped_at,stop_reason,"));
+    CHECK_THAT(r.out, Catch::Contains(",settled: straight,"));
+    CHECK_THAT(r.out, Catch::Contains(",150,duration,"));
+}

@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -44,7 +45,7 @@ snake::EarlyStopRule rule_of(double duration, double transient) {
 
 }  // namespace
 
-TEST_CASE("the rule's blocks: a sixth of the statistics window, at least 10 s and 256 samples, from half the transient on; none when off or too short",
+TEST_CASE("the rule's blocks: a sixth of the statistics window (at least 10 s and 256 samples) from half the transient on and none when off or too short",
           "[sweeps][early_stop]") {
     const snake::EarlyStopRule r = rule_of(300, 200);
     CHECK(r.block == Approx(100.0 / 6));
@@ -60,7 +61,7 @@ TEST_CASE("the rule's blocks: a sixth of the statistics window, at least 10 s an
     CHECK(!snake::early_stop_control(off).settled);
 }
 
-TEST_CASE("a steady straight run settles; the same run drifting by 2 % over its blocks does not",
+TEST_CASE("a steady straight run settles but the same run drifting by 2 % per 100 s does not",
           "[sweeps][early_stop]") {
     const snake::EarlyStopRule rule = rule_of(300, 200);
     const RunRecord steady = hand_record(120, [](double) { return 5.0; }, [](double) { return 5.0; });
@@ -76,7 +77,7 @@ TEST_CASE("a steady straight run settles; the same run drifting by 2 % over its 
     CHECK_FALSE(check(hand_record(90, [](double) { return 5.0; }, [](double) { return 5.0; }), rule).settled);
 }
 
-TEST_CASE("a run at rest settles as stationary; forth and back settles over whole periods", "[sweeps][early_stop]") {
+TEST_CASE("a run at rest settles as stationary and forth and back settles despite a block's share of a period", "[sweeps][early_stop]") {
     const snake::EarlyStopRule rule = rule_of(300, 200);
     const RunRecord rest = hand_record(120, [](double t) { return 1e-4 * std::sin(t); }, [](double) { return 0.0; });
     CHECK(check(rest, rule).reason == "settled: stationary");
@@ -98,4 +99,69 @@ TEST_CASE("an irregular run never settles, however steady its statistics", "[swe
     const RunRecord r = hand_record(120, [&](double t) { return 5.0 + at(t); }, [&](double t) { return 5.0 - at(t); });
     const snake::SettleVerdict v = check(r, rule);
     CHECK_FALSE(v.settled);
+}
+
+TEST_CASE("no early stop in an arena with objects and on a slope the direction is compared", "[sweeps][early_stop]") {
+    snake::SimSpec s;
+    s.numerics.duration = 300;
+    s.numerics.transient = 200;
+    s.numerics.early_stop = true;
+    CHECK(snake::early_stop_rule(s).block > 0);
+    CHECK(snake::early_stop_rule(s).heading_free);
+    s.arena.slope = 0.02;
+    CHECK_FALSE(snake::early_stop_rule(s).heading_free);
+    s.arena.slope = 0;
+    s.arena.walls.push_back(snake::WallSpec{});
+    CHECK(snake::early_stop_rule(s).block == 0);
+    s.arena.walls.clear();
+    s.arena.boxes.push_back(snake::BoxSpec{});
+    CHECK(snake::early_stop_rule(s).block == 0);
+}
+
+namespace {
+std::vector<double> as_stored(const std::vector<double>& v) {
+    std::vector<double> r;
+    for (double x : v) r.push_back(static_cast<double>(static_cast<float>(x)));
+    return r;
+}
+snake::cls::RobotEvidence label_of(const RunRecord& r) {
+    return snake::robot_evidence(r.t, as_stored(r.omega), static_cast<std::size_t>(r.wheels), as_stored(r.joint_yaw),
+                                 static_cast<std::size_t>(r.joints), r.stats.from, {});
+}
+}  // namespace
+
+TEST_CASE("a meandering train stopped early has the label and statistics of its full-length run and the same samples up to the stop",
+          "[sweeps][early_stop][physics]") {
+    snake::SimSpec s;
+    s.cars = 3;
+    s.car.k = 1;
+    s.controller.a = 1.5;
+    s.numerics.duration = 300;
+    s.numerics.transient = 200;
+    s.numerics.record_rate = 50;
+    const RunRecord full = snake::Simulation(s).run();
+    s.numerics.early_stop = true;
+    const RunRecord early = snake::Simulation(s).run(snake::early_stop_control(s));
+    CHECK(full.stop_reason == "duration");
+    CHECK(full.stopped_at == Approx(300));
+    REQUIRE(early.stop_reason == "settled: meandering");
+    CHECK(early.stopped_at < 150);
+    CHECK(early.stats.from == Approx(early.stopped_at - 4 * snake::early_stop_rule(s).block).margin(0.03));
+    CHECK(early.stats.window == Approx(4 * snake::early_stop_rule(s).block).margin(0.03));
+    // the same physics up to the stop, bit for bit
+    REQUIRE(early.t.size() < full.t.size());
+    CHECK(std::equal(early.omega.begin(), early.omega.end(), full.omega.begin()));
+    CHECK(std::equal(early.com.begin(), early.com.end(), full.com.begin()));
+    CHECK(label_of(early).label == label_of(full).label);
+    CHECK(label_of(full).label == snake::cls::RobotLabel::meandering);
+    for (auto [a, b] : {std::pair{early.stats.mean_omega, full.stats.mean_omega},
+                        {early.stats.mean_abs_omega, full.stats.mean_abs_omega},
+                        {early.stats.mean_speed, full.stats.mean_speed}})
+        CHECK(a == Approx(b).epsilon(0.01));
+    // early_stop off: run(control) is run(), bit for bit
+    s.numerics.early_stop = false;
+    snake::SimSpec shorter = s;
+    shorter.numerics.duration = 20;
+    shorter.numerics.transient = 10;
+    CHECK(snake::Simulation(shorter).run(snake::early_stop_control(shorter)).hash() == snake::Simulation(shorter).run().hash());
 }
