@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """An adaptive phase diagram beside the full grid it samples (docs/adaptive.md): both drawn
-with the same colours, the adaptive one filled from its nearest runs, the cells where the two
-disagree outlined.
+with the same colours, the adaptive one filled from the cells it kept (a point not run takes
+its cell's corners' label; a file from before the cells were stored: its nearest run's), the
+cells where the two disagree outlined.
 
     scripts/plot_adaptive_vs_full.py ADAPTIVE.h5 FULL.h5 [--x k] [--y a] -o PICTURE.png
 
@@ -16,7 +17,7 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
-from plot_common import add_figure_options, fail, nearest_fill, open_sweep, save_figure, subplots  # noqa: E402
+from plot_common import add_figure_options, adaptive_cells, cell_fill, fail, nearest_fill, open_sweep, save_figure, subplots  # noqa: E402
 from plot_phase_diagram import LABEL_COLOURS, text  # noqa: E402
 
 WHO = "plot_adaptive_vs_full"
@@ -27,6 +28,7 @@ def labels_on_grid(path, x, y):
         s = f["summary"][:]
         grids = {k[len("grid."):]: np.array([float(v) for v in str(f.attrs[k]).split(",")])
                  for k in f.attrs if k.startswith("grid.")}
+        kept = adaptive_cells(dict(f.attrs), x, y)
     if "label" not in s.dtype.names:
         fail(WHO, f"{path} is not labelled (snakesweep classify {path})")
     for col in (x, y):
@@ -41,7 +43,7 @@ def labels_on_grid(path, x, y):
         if row[x] not in ix or row[y] not in iy:
             fail(WHO, f"{path}: run at {x} = {row[x]}, {y} = {row[y]} is off the grid")
         grid[iy[row[y]], ix[row[x]]] = lab
-    return xs, ys, grid, len(s)
+    return xs, ys, grid, len(s), kept
 
 
 def main():
@@ -53,20 +55,26 @@ def main():
     p.add_argument("-o", "--output", required=True)
     add_figure_options(p)
     a = p.parse_args()
-    xs, ys, ga, na = labels_on_grid(a.adaptive, a.x, a.y)
-    xf, yf, gf, nf = labels_on_grid(a.full, a.x, a.y)
+    xs, ys, ga, na, kept = labels_on_grid(a.adaptive, a.x, a.y)
+    xf, yf, gf, nf, _ = labels_on_grid(a.full, a.x, a.y)
     if not (np.array_equal(xs, xf) and np.array_equal(ys, yf)):
         fail(WHO, "the two files do not sample the same grid")
     if (gf == "").any():
         fail(WHO, f"{a.full} does not cover its grid (is it the full sweep?)")
-    fa = nearest_fill(ga, ga == "")
+    if kept is None:
+        fa = nearest_fill(ga, ga == "")
+    else:  # the cells' corners' labels, as codes
+        names = sorted(set(ga.ravel()) - {""})
+        codes = np.vectorize(lambda v: float(names.index(v)) if v else np.nan)(ga)
+        filled = cell_fill(codes, ga == "", kept, True)
+        fa = np.vectorize(lambda v: names[int(v)] if np.isfinite(v) else "undetermined")(filled).astype(object)
     wrong = fa != gf
     present = [lab for lab in LABEL_COLOURS if lab in set(gf.ravel()) | set(fa.ravel())]
     present += sorted((set(gf.ravel()) | set(fa.ravel())) - set(present))
     code = {lab: i for i, lab in enumerate(present)}
     cmap = ListedColormap([LABEL_COLOURS.get(lab, "#999999") for lab in present])
     fig, axes = subplots(a, (13, 5), 1, 2, sharey=True)
-    for ax, g, title in ((axes[0], fa, f"adaptive: {na} runs, cells not run from the nearest"),
+    for ax, g, title in ((axes[0], fa, f"adaptive: {na} runs, cells not run from " + ("the nearest" if kept is None else "their cell's corners")),
                          (axes[1], gf, f"full grid: {nf} runs")):
         ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), np.vectorize(code.get)(g).astype(float),
                       shading="nearest", cmap=cmap, vmin=-0.5, vmax=len(present) - 0.5)

@@ -147,6 +147,44 @@ def nearest_fill(grid, missing):
     return out
 
 
+def adaptive_cells(attrs, x, y):
+    """The cells an adaptive sweep kept (root attribute adaptive_cells, sweeps/run/adaptive.hpp)
+    as (row0, row1, col0, col1) over the diagram's grid (rows: y's grid.<y>, columns: x's), or
+    None for a file without them (written before 2026-12-24) or drawn over other axes."""
+    cells, axes = str(attrs.get("adaptive_cells", "")), str(attrs.get("adaptive_cells_axes", "")).split(",")
+    if not cells or len(axes) != 2 or set(axes) != {x, y}:
+        return None
+    out = []
+    for c in cells.split(";"):
+        i0, i1, j0, j1 = (int(v) for v in c.split(","))
+        out.append((i0, i1, j0, j1) if axes[0] == y else (j0, j1, i0, i1))
+    return out
+
+
+def cell_fill(grid, missing, cells, labels):
+    """A copy of `grid` in which every point where `missing` is true takes the value of the
+    adaptive cell that holds it (adaptive_cells): with `labels` (a grid of label codes) the
+    code its four corners share, NaN where they do not (the file labelled anew since); else
+    (a number) its nearest corner's. A point outside every cell stays NaN."""
+    out = grid.copy()
+    for r, c in np.argwhere(missing):
+        out[r, c] = np.nan
+        for r0, r1, c0, c1 in cells:
+            if not (r0 <= r <= r1 and c0 <= c <= c1):
+                continue
+            corners = [grid[rr, cc] for rr in (r0, r1) for cc in (c0, c1)]
+            if labels:
+                if all(np.isfinite(v) and v == corners[0] for v in corners):
+                    out[r, c] = corners[0]
+                    break
+            else:
+                rr = r0 if r - r0 <= r1 - r else r1
+                cc = c0 if c - c0 <= c1 - c else c1
+                out[r, c] = grid[rr, cc]
+                break
+    return out
+
+
 def read_run_poses(path, run, who):
     """One run with the poses of its cars: (run id, dict with t, pose (T x 3 cars), box_pose
     (T x 3 boxes, or None), omega0 (the head car's left wheel), attrs, label ("" unless the

@@ -24,7 +24,8 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
-from plot_common import add_figure_options, fail, nearest_fill, open_sweep, read_tsv, save_figure, subplots  # noqa: E402
+from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, nearest_fill, open_sweep, read_tsv,  # noqa: E402
+                         save_figure, subplots)
 
 WHO = "plot_phase_diagram"
 # One legible colour per label, the same in every diagram (colour-blind safe, Okabe-Ito).
@@ -106,6 +107,7 @@ def main():
         name = str(f.attrs.get("config_name", ""))
         grids = {k[len("grid."):]: np.array([float(v) for v in str(f.attrs[k]).split(",")])
                  for k in f.attrs if k.startswith("grid.")}
+        root = dict(f.attrs)
     if len(s) == 0:
         fail(WHO, f"{a.file}: the summary table is empty (no finished run)")
     axes = [v for v in swept if v != "seed"]  # an ensemble's seed makes up the cells, it is no axis
@@ -121,8 +123,16 @@ def main():
     ix = {v: i for i, v in enumerate(xs)}
     iy = {v: i for i, v in enumerate(ys)}
 
-    def filled(grid):  # an adaptive sweep: each cell not run takes its nearest run's value
-        return nearest_fill(grid, ~np.isfinite(grid)) if adaptive else grid
+    kept = adaptive_cells(root, x, y) if adaptive else None
+
+    def filled(grid, labels=False):
+        # an adaptive sweep: a point not run takes the value of the cell that holds it (its
+        # corners' label); a file from before the cells were stored: its nearest run's value
+        if not adaptive:
+            return grid
+        if kept is not None:
+            return cell_fill(grid, ~np.isfinite(grid), kept, labels)
+        return nearest_fill(grid, ~np.isfinite(grid))
 
     # The runs of each cell: one, or an ensemble's members (seed swept) -- other swept axes
     # not drawn are taken together too (the title says how many runs a cell holds).
@@ -160,7 +170,7 @@ def main():
                 if counts[best] < len(members):
                     ax.text(cx, cy, f"{100 * counts[best] / len(members):.0f}%", ha="center", va="center",
                             fontsize="x-small", color="white" if present[best] in ("chaotic", "diverged") else "black")
-            ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid), shading="nearest",
+            ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid, labels=True), shading="nearest",
                           cmap=ListedColormap(colours), vmin=-0.5, vmax=len(present) - 0.5)
         handles += [Patch(color=c, label=lab) for lab, c in zip(present, colours)]
     else:
@@ -209,7 +219,8 @@ def main():
         runs = f"{per_cell} runs per cell" + (" (seeds)" if "seed" in swept else "")
     title = ((name + ": " if name else "") + ((what + ", " + runs) if per_cell > 1 else "modes" if by_label else value) +
              ("; x: diverged or failed" if any(st != "ok" for st in status) else "") +
-             ("; cells not run: nearest run" if adaptive else ""))
+             (("; cells not run: their cell's corners" if kept is not None else "; cells not run: nearest run")
+              if adaptive else ""))
     ax.set_title(textwrap.fill(title, 50 if paper else 90), fontsize="medium" if paper else 9)
     save_figure(fig, a, WHO, dpi=110)
 

@@ -130,6 +130,9 @@ set_tests_properties(test_output_hostile_h5 PROPERTIES LABELS default TIMEOUT 90
 
 # The command line stays thin: no file in sweeps/cli over 250 lines, no function over 60
 # (tests/sweeps/cli/thin_cli.py; docs/architecture.md).
+add_test(NAME test_scripts_plot_common COMMAND /usr/bin/python3 -m unittest -v test_plot_common
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+set_tests_properties(test_scripts_plot_common PROPERTIES LABELS default)
 add_test(NAME test_sweeps_thin_cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/cli/thin_cli.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_sweeps_thin_cli PROPERTIES LABELS default)
 

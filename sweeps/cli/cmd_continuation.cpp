@@ -56,9 +56,9 @@ VariedCases prepare(const ContinuationArgs& args, ContinuationSpec& c) {
         c = config.continuation;
         cases = config_cases(config);
     } else {
-        for (const char* refused : {"duration", "transient"})
+        for (const char* refused : {"duration", "transient", "early_stop"})
             if (args.spec.values.count(refused))
-                bad_input("--" + std::string(refused) + ": the run's length is --warmup, --settle and the values");
+                bad_input(flag_name(refused) + ": the run's length is --warmup, --settle and the values (no early stop)");
         if (args.spec.values.count(c.parameter))
             bad_input("--" + c.parameter + ": " + c.parameter + " is what the continuation ramps (--from, --to)");
         SimSpec base;

@@ -26,11 +26,11 @@ struct KcArgs {
 };
 
 VariedCases kc_cases(const KcArgs& args) {
-    for (const char* refused : {"k", "duration", "transient"})
+    for (const char* refused : {"k", "duration", "transient", "early_stop"})
         if (args.spec.values.count(refused))
-            bad_input("--" + std::string(refused) + ": " +
+            bad_input(flag_name(refused) + ": " +
                       (std::string(refused) == "k" ? "k is what kc searches (use --k-lo and --k-hi)"
-                                                   : "a kc trial's length is --trial, --settle and --window"));
+                                                   : "a kc trial's length is --trial, --settle and --window (no early stop)"));
     SimSpec base;
     apply_spec_options(args.spec, base);
     return varied_cases(base, args.vary, "k");

@@ -179,9 +179,10 @@ const out::Schema& sweep_schema() {
         for (const char* n : {"program", "program_version", "config", "created", "config_path", "config_hash",
                               "config_name", "preset", "shard", "swept", "merged_from", "data_hash", "units.", "description", "description.",
                               "columns", "units", "walls", "walls_format", "boxes", "boxes_format", "ramps",
-                              "ramps_format", "status", "message", "record_hash", "model_exponent_verdict", "stop_reason"})
+                              "ramps_format", "status", "message", "record_hash", "model_exponent_verdict", "stop_reason",
+                              "adaptive_cells", "adaptive_cells_axes", "grid."})
             s.attrs[n] = K::string;
-        for (const char* n : {"format_version", "run_count", "complete", "adaptive_levels", "run_id"})
+        for (const char* n : {"format_version", "run_count", "complete", "adaptive_levels", "adaptive_runs", "run_id"})
             s.attrs[n] = K::integer;
         for (const char* n : {"stats.", "wall_time", "stopped_at", "model_lyapunov", "model_lyapunov_uncertainty"})
             s.attrs[n] = K::number;

@@ -38,6 +38,7 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
     auto id = [nb](std::size_t i, std::size_t j) { return i * nb + j; };
     std::vector<Cell> cells = first_cells(na, nb, c.adaptive_levels);
     std::set<std::size_t> chosen;
+    std::vector<Cell> kept;  // the cells not split: they tile the grid at the end
     auto add_corners = [&](const std::vector<Cell>& cs) {
         for (const Cell& k : cs)
             for (std::size_t i : {k.i0, k.i1})
@@ -75,10 +76,13 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
         if (cells.empty()) break;
         std::map<std::int64_t, std::string> label;
         for (auto& [run, lab] : labels_of_sweep_file(o.output, cls::RobotThresholds{})) label[run] = lab;
-        cells = refine(cells, [&](std::size_t i, std::size_t j) {
-            const auto it = label.find(static_cast<std::int64_t>(id(i, j)));
-            return it == label.end() ? std::string("?") : it->second;
-        });
+        cells = refine(
+            cells,
+            [&](std::size_t i, std::size_t j) {
+                const auto it = label.find(static_cast<std::int64_t>(id(i, j)));
+                return it == label.end() ? std::string("?") : it->second;
+            },
+            &kept);
         add_corners(cells);
     }
     // The end: the file marked complete, with the grid it samples (for the diagram).
@@ -96,6 +100,12 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
         out::H5File f = open_sweep_file(o.output, true);
         f.set_attr("/", "adaptive_levels", static_cast<std::int64_t>(c.adaptive_levels));
         f.set_attr("/", "adaptive_runs", static_cast<std::int64_t>(chosen.size()));
+        std::string tiles;
+        for (const Cell& k : kept)
+            tiles += (tiles.empty() ? "" : ";") + std::to_string(k.i0) + "," + std::to_string(k.i1) + "," +
+                     std::to_string(k.j0) + "," + std::to_string(k.j1);
+        f.set_attr("/", "adaptive_cells", tiles);
+        f.set_attr("/", "adaptive_cells_axes", c.axes[0].names.front() + "," + c.axes[1].names.front());
         for (const Axis& a : c.axes) {
             std::string values;
             for (double v : a.values.front()) values += (values.empty() ? "" : ",") + exact(v);

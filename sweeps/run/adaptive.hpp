@@ -9,8 +9,10 @@
 // their label throughout (what the adaptive diagram cannot see: an island of another mode
 // smaller than the cell that holds it, docs/adaptive.md). Run ids are the full grid's, so
 // the file is a subset of the full sweep (comparable run by run), `--resume` completes
-// it (the levels follow from the labels of finished runs), and plot_phase_diagram.py fills
-// the cells not run from their corners.
+// it (the levels follow from the labels of finished runs). The cells kept are stored (root
+// attribute adaptive_cells: "i0,i1,j0,j1;..." over grid.<axis> of adaptive_cells_axes), and
+// plot_phase_diagram.py gives a point not run the label of the kept cell that holds it, where
+// that cell's corners still agree (a nearest run may lie across a boundary in a split cell).
 //
 // Errors: SweepError for a config that cannot be refined (not two axes, sharded) and what
 // run_sweep throws (driver.hpp).
@@ -43,14 +45,19 @@ struct Cell {
     std::size_t i0, i1, j0, j1;
 };
 /// Splits every cell whose corners' labels differ (label_of(i, j)); returns the new cells
-/// (cells one step wide in both directions are not split).
+/// (cells one step wide in both directions are not split). `kept`, if given, receives the
+/// cells not split: those whose corners agree (the diagram gives their points not run their
+/// corners' label) and those one step wide.
 template <class LabelOf>
-std::vector<Cell> refine(const std::vector<Cell>& cells, LabelOf label_of) {
+std::vector<Cell> refine(const std::vector<Cell>& cells, LabelOf label_of, std::vector<Cell>* kept = nullptr) {
     std::vector<Cell> out;
     for (const Cell& c : cells) {
-        if (c.i1 - c.i0 <= 1 && c.j1 - c.j0 <= 1) continue;
         const auto l = label_of(c.i0, c.j0);
-        if (l == label_of(c.i1, c.j0) && l == label_of(c.i0, c.j1) && l == label_of(c.i1, c.j1)) continue;
+        if ((c.i1 - c.i0 <= 1 && c.j1 - c.j0 <= 1) ||
+            (l == label_of(c.i1, c.j0) && l == label_of(c.i0, c.j1) && l == label_of(c.i1, c.j1))) {
+            if (kept) kept->push_back(c);
+            continue;
+        }
         auto halves = [](std::size_t lo, std::size_t hi) {
             std::vector<std::pair<std::size_t, std::size_t>> h;
             if (hi - lo > 1) {

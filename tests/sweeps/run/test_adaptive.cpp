@@ -5,11 +5,13 @@
 #include "engine/base/format.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/config/config_toml.hpp"
+#include "sweeps/file/sweep_file.hpp"
 
 #include <catch2/catch.hpp>
 
 #include "tests/test_tmp.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -46,6 +48,14 @@ TEST_CASE("a straight boundary: every cell it crosses is run at all four corners
     CHECK(plan.size() < na * nb / 2);
     // uniform labels: only the first level
     CHECK(adaptive_plan(na, nb, 3, [](std::size_t, std::size_t) { return 0; }).size() == 5 * 3);
+    // refine keeps what it does not split: cells whose corners agree, and cells one step wide
+    std::vector<snake::Cell> kept;
+    const auto split = snake::refine({{0, 4, 0, 4}, {0, 1, 0, 1}, {4, 8, 0, 4}},
+                                     [](std::size_t i, std::size_t) { return i >= 6 ? 1 : 0; }, &kept);
+    CHECK(split.size() == 4);
+    REQUIRE(kept.size() == 2);
+    CHECK((kept[0].i0 == 0 && kept[0].i1 == 4));
+    CHECK((kept[1].i0 == 0 && kept[1].i1 == 1));
 }
 
 TEST_CASE("an adaptive sweep runs a subset of the full grid whose runs equal the full sweep's", "[sweeps][adaptive]") {
@@ -92,6 +102,24 @@ TEST_CASE("an adaptive sweep runs a subset of the full grid whose runs equal the
             INFO("run " << id);
             CHECK(fa.read_array("runs/" + id + "/omega") == ff.read_array("runs/" + id + "/omega"));
         }
+        // the cells kept tile the 3 x 5 grid, every corner a run: what the diagram fills from
+        CHECK(std::get<std::string>(root.at("adaptive_cells_axes")) == "a,k");
+        const std::string cells = std::get<std::string>(root.at("adaptive_cells"));
+        const std::set<std::string> run_set(ids.begin(), ids.end());
+        std::vector<int> covered(15, 0);
+        std::size_t pos = 0;
+        while (pos < cells.size()) {
+            std::size_t i0, i1, j0, j1;
+            int used = 0;
+            REQUIRE(std::sscanf(cells.c_str() + pos, "%zu,%zu,%zu,%zu%n", &i0, &i1, &j0, &j1, &used) == 4);
+            pos += static_cast<std::size_t>(used) + 1;
+            REQUIRE((i1 < 3 && j1 < 5 && i0 <= i1 && j0 <= j1));
+            for (std::size_t i : {i0, i1})
+                for (std::size_t j : {j0, j1}) CHECK(run_set.count(snake::run_group_name(static_cast<std::int64_t>(i * 5 + j))));
+            for (std::size_t i = i0; i <= i1; ++i)
+                for (std::size_t j = j0; j <= j1; ++j) covered[i * 5 + j] = 1;
+        }
+        CHECK(std::count(covered.begin(), covered.end(), 1) == 15);
     }
     // done again with --resume: nothing to run
     o.output = snake_test::tmp("adaptive.h5");
