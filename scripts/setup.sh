@@ -8,7 +8,7 @@ PACKAGES=(
   libbullet-dev libeigen3-dev libhdf5-dev hdf5-tools libfftw3-dev zlib1g-dev
   catch2 libtomlplusplus-dev libcli11-dev libnanoflann-dev libboost-dev
   libopenmpi-dev openmpi-bin
-  python3 python3-numpy python3-h5py python3-matplotlib python3-pil python3-pandas python3-xarray
+  python3 python3-numpy python3-h5py python3-matplotlib python3-pil python3-pandas python3-xarray python3-junitparser
   python3-dev pybind11-dev
   chromium chromium-driver python3-selenium ffmpeg
 )

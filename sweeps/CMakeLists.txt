@@ -5,12 +5,14 @@ add_library(snake_sweeps
   studies/robot_twin.cpp
   studies/model_chaos.cpp
   studies/critical_k.cpp
+  studies/kc_check.cpp
   studies/continuation.cpp
   # config/: a sweep config from TOML, its grid and hash
   config/toml_limits.cpp
   config/config.cpp
   config/config_toml.cpp
   config/sweep_size.cpp
+  config/kc_expect.cpp
   # file/: the sweep file (schema, runs, labels, the writer's lock) and series inputs
   file/run_to_h5.cpp
   file/sweep_file.cpp

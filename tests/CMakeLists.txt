@@ -87,6 +87,7 @@ add_dependencies(test_output_atomic_file atomic_file_victim fault_shim)
 target_compile_definitions(test_output_atomic_file PRIVATE VICTIM_BIN="$<TARGET_FILE:atomic_file_victim>"
                                                            FAULT_SHIM="$<TARGET_FILE:fault_shim>")
 snake_test(test_sweeps_config snake_sweeps sweeps/config/test_config.cpp)
+snake_test(test_sweeps_kc_expect snake_sweeps sweeps/config/test_kc_expect.cpp)
 snake_test(test_sweeps_toml_limits snake_sweeps sweeps/config/test_toml_limits.cpp)
 snake_test(test_sweeps_every_key snake_sweeps sweeps/config/test_every_key.cpp)
 snake_test(test_sweeps_finished_run snake_sweeps sweeps/run/test_finished_run.cpp)

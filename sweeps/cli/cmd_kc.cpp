@@ -1,7 +1,9 @@
 // snakesweep kc: the critical rod constant k_c(start) and k_c(cycle) of a train (see
 // sweeps/studies/critical_k.hpp), for one case or for every value of one parameter (--vary):
-// text, --json, or a table (-o FILE.tsv) that scripts/plot_kc.py draws.
+// text, --json, or a table (-o FILE.tsv) that scripts/plot_kc.py draws; --check FILE judges
+// the cases of an expectations file (sweeps/studies/kc_check.hpp), --write-expect writes one.
 #include "engine/base/format.hpp"
+#include "engine/base/suggest.hpp"
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 #include "sweeps/cli/cli_checks.hpp"
@@ -9,7 +11,9 @@
 #include "sweeps/cli/command_record.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/cli/spec_options.hpp"
+#include "sweeps/config/config.hpp"
 #include "sweeps/studies/critical_k.hpp"
+#include "sweeps/studies/kc_check.hpp"
 
 #include <cstdio>
 #include <memory>
@@ -23,6 +27,8 @@ struct KcArgs {
     KcOptions kc;
     std::string vary, output;
     bool json = false, no_cycle = false, force = false;
+    std::string check, only, junit, write_expect;
+    double margin = 0.02;
 };
 
 VariedCases kc_cases(const KcArgs& args) {
@@ -58,12 +64,84 @@ std::string json(const std::vector<KcResult>& results, const VariedCases& cases,
     return t + "\n]\n";
 }
 
+/// kc --check FILE: every case (or --only's), one line each; 0 all hold, 1 a case fails.
+int run_check(const KcArgs& args) {
+    std::vector<KcExpectCase> cases;
+    try {
+        cases = load_kc_expectations(args.check);
+    } catch (const ConfigError& e) {
+        bad_input(e.what());
+    }
+    if (!args.only.empty()) {
+        std::vector<KcExpectCase> one;
+        std::vector<std::string> names;
+        for (KcExpectCase& c : cases) {
+            names.push_back(c.name);
+            if (c.name == args.only) one.push_back(std::move(c));
+        }
+        if (one.empty()) bad_input("--only: " + args.check + " has no case '" + args.only + "'; " + did_you_mean(args.only, names));
+        cases = std::move(one);
+    }
+    if (!args.junit.empty()) out::check_new_output(args.junit, {args.check}, args.force);
+    const KcCheckReport report = run_kc_check(cases, args.kc.threads, args.check);
+    if (!args.junit.empty()) {
+        out::OutputFile file(args.junit, {args.check});
+        file.stream() << to_junit(report);
+        file.commit();
+    }
+    if (args.json) {
+        std::printf("%s", to_json(report).c_str());
+    } else {
+        for (const KcCaseCheck& c : report.cases) std::printf("%s\n", to_text(c).c_str());
+        std::printf("kc --check: %zu of %zu cases hold (%s, %.1f s)\n", report.cases.size() - report.failed(), report.cases.size(),
+                    terminal_text(args.check).c_str(), report.seconds);
+    }
+    return report.failed() ? 1 : 0;
+}
+
+/// The cases of --write-expect: the flags given, and the varied value.
+std::vector<KcExpectWrite> to_write(const KcArgs& args, const VariedCases& cases, const KcOptions& o,
+                                    const std::vector<KcResult>& results) {
+    if (!args.spec.walls.empty() || !args.spec.boxes.empty() || !args.spec.ramps.empty())
+        bad_input("--write-expect: an expectations file holds no walls, boxes or ramps");
+    std::vector<KcExpectWrite> out;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        KcExpectWrite w;
+        w.preset = args.spec.preset;
+        for (const auto& [k, v] : args.spec.values) w.keys.emplace_back(k, v);
+        if (cases.parameter) {
+            w.keys.emplace_back(cases.parameter->name, cases.values[i]);
+            w.name = std::string(cases.parameter->name) + " = " + cases.value_text(i);
+        } else {
+            w.name = "kc";
+        }
+        for (const auto& [field, values] : args.spec.car_lists) w.car_lists.push_back(CarList{field, values});
+        w.options = o;
+        w.result = results[i];
+        out.push_back(std::move(w));
+    }
+    return out;
+}
+
 int run_kc(const KcArgs& args, const std::string& command_line) {
+    if (!args.check.empty()) return run_check(args);
+    for (const auto& [flag, given] : {std::pair{"--only", !args.only.empty()}, {"--junit", !args.junit.empty()}})
+        if (given) bad_input(std::string(flag) + " goes with --check FILE");
     const VariedCases cases = kc_cases(args);
     if (!args.output.empty()) out::check_new_output(args.output, {}, args.force);
+    if (!args.write_expect.empty()) {
+        if (!(args.margin >= 0 && args.margin < 1)) bad_input("--margin: expected a fraction >= 0 and < 1, got " + exact(args.margin));
+        out::check_new_output(args.write_expect, {}, args.force);
+        if (args.write_expect == args.output) bad_input("--write-expect and -o name one file: " + args.output);
+    }
     KcOptions o = args.kc;
     o.cycle = !args.no_cycle;
     const std::vector<KcResult> results = find_kc(cases.specs, o);
+    if (!args.write_expect.empty()) {
+        out::OutputFile file(args.write_expect, {});
+        file.stream() << expectations_text(to_write(args, cases, o, results), args.margin, command_line);
+        file.commit();
+    }
     if (!args.output.empty()) {
         out::OutputFile file(args.output, {});
         file.stream() << tsv(results, cases, args.kc, command_line);
@@ -87,6 +165,7 @@ CommandRunner add_kc_command(CLI::App& app) {
     auto args = std::make_shared<KcArgs>();
     CLI::App* cmd = app.add_subcommand("kc", "the critical rod constant k_c(start) and k_c(cycle) of a train");
     cmd->footer("Example: snakesweep kc --cars 5 --a 1 --tol 0.005 --json\n"
+                "         snakesweep kc --check sweeps/examples/kc_expect.toml --junit kc.xml   (a regression test)\n"
                 "         snakesweep kc --a 1 --vary cars=1,2,3,4,5,6,7,8 -o kc_cars.tsv   (then scripts/plot_kc.py)");
     add_spec_options(*cmd, args->spec);
     KcOptions& o = args->kc;
@@ -111,7 +190,18 @@ CommandRunner add_kc_command(CLI::App& app) {
     cmd->add_flag("--no-cycle", args->no_cycle, "k_c(start) only (no continuation)");
     cmd->add_flag("--json", args->json, "JSON: an array with one object per case");
     cmd->add_option("-o,--output", args->output, "also write a table (TSV)")->type_name("FILE.tsv");
-    cmd->add_flag("--force", args->force, "overwrite an existing -o file");
+    cmd->add_flag("--force", args->force, "overwrite an existing -o, --junit or --write-expect file");
+    cmd->add_option("--check", args->check,
+                    "run every case of an expectations file and judge it (docs/kc.md, \"k_c as a regression test\"); "
+                    "exit 0 when all hold, 1 when a case fails, 2 for bad input")
+        ->type_name("FILE.toml");
+    cmd->add_option("--only", args->only, "with --check: only the case of this name")->type_name("NAME");
+    cmd->add_option("--junit", args->junit, "with --check: also write a JUnit XML report")->type_name("FILE.xml");
+    cmd->add_option("--write-expect", args->write_expect,
+                    "write today's results as an expectations file for --check (brackets widened by --margin)")
+        ->type_name("FILE.toml");
+    cmd->add_option("--margin", args->margin, "--write-expect: widen each bracket by this fraction of its value")
+        ->capture_default_str();
     return [args, cmd]() { return run_kc(*args, recorded_command_line(*cmd)); };
 }
 

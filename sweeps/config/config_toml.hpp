@@ -18,6 +18,8 @@ namespace snake {
 /// would be; a config that names a preset too is refused. A grid whose shard has more runs
 /// than `limit` allows is refused from the axes' sizes, before a run is expanded or checked
 /// (the message gives the count, an estimate of the cost and limit.raise_hint).
+/// A config file's text: a regular file of at most kMaxConfigBytes (else ConfigError).
+std::string read_config_text(const std::string& path);
 SweepConfig load_config(const std::string& path, const std::string& preset = "", const RunLimit& limit = {});
 SweepConfig parse_config(const std::string& text, const std::string& path, const std::string& preset = "",
                          const RunLimit& limit = {});

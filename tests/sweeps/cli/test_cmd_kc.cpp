@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -81,4 +82,72 @@ TEST_CASE("the table's first line is the whole command line and re-runs to the s
     CHECK_THAT(line, !Catch::Contains("--threads") && !Catch::Contains(" -o "));
     REQUIRE(run(line.substr(std::string("snakesweep ").size()) + " -o " + b).status == 0);
     CHECK(slurp(b) == text);
+}
+
+TEST_CASE("kc --write-expect then --check passes at once and the JUnit report is one a consumer reads", "[cli][kc][kc_check]") {
+    const std::string expect = tmp("kc_expect.toml"), xml = tmp("kc_check.xml");
+    std::remove(expect.c_str());
+    std::remove(xml.c_str());
+    const auto w = run("kc --cars 1" + kQuick + "--write-expect " + expect);
+    INFO(w.out << w.err);
+    REQUIRE(w.status == 0);
+    const std::string text = slurp(expect);
+    CHECK_THAT(text, Catch::StartsWith("# k_c expectations written by snakesweep ") && Catch::Contains("\n[[case]]\nname = \"kc\"\n"));
+    CHECK_THAT(text, Catch::Contains("\ncars = 1\n") && Catch::Contains("\ntol = 0.02\n") && Catch::Contains("\nstart = [0."));
+    CHECK(run("kc --cars 1" + kQuick + "--write-expect " + expect).status == 2);  // exists: --force
+    const auto c = run("kc --check " + expect + " --junit " + xml);
+    INFO(c.out << c.err);
+    CHECK(c.status == 0);
+    CHECK_THAT(c.out, Catch::StartsWith("PASS  kc  start 0.") && Catch::Contains("kc --check: 1 of 1 cases hold"));
+    // the report as a consumer reads it (junitparser, Debian's python3-junitparser) and as XML
+    const std::string py = tmp("junit_check.py");
+    std::ofstream(py) << "import sys, xml.etree.ElementTree as ET\nfrom junitparser import JUnitXml\n"
+                         "ET.parse(sys.argv[1])\nx = JUnitXml.fromfile(sys.argv[1])\n"
+                         "cases = [c for s in x for c in s]\n"
+                         "fails = sum(1 for c in cases if not c.is_passed)\n"
+                         "props = {p.name: p.value for s in x for p in s.properties()}\n"
+                         "print(len(cases), fails, x.failures, props['program'], len(props['config_hash']))\n";
+    const auto p = snake_test::run_command("/usr/bin/python3 " + py + " " + xml);
+    INFO(p.out << p.err);
+    CHECK(p.out == "1 0 0 snakesweep 16\n");
+    // the same brackets whatever the threads (only the timings differ)
+    const std::regex timing("\"seconds\": [0-9.e+-]+");
+    const std::string one = std::regex_replace(run("kc --check " + expect + " --json --threads 1").out, timing, "");
+    const std::string two = std::regex_replace(run("kc --check " + expect + " --json --threads 2").out, timing, "");
+    CHECK_THAT(one, Catch::Contains("\"below\": 0."));
+    CHECK(one == two);
+}
+
+TEST_CASE("kc --check: a case out of its interval exits 1 naming it with the measured and expected values", "[cli][kc][kc_check]") {
+    const std::string expect = tmp("kc_fail.toml"), xml = tmp("kc_fail.xml");
+    std::remove(xml.c_str());
+    std::ofstream(expect) << "[[case]]\nname = \"one car\"\ncars = 1\na = 1\nk_hi = 1\ntol = 0.02\ntrial = 20\nwindow = 8\n"
+                             "start = [0.6, 0.7]\n\n[[case]]\nname = \"wide\"\ncars = 1\na = 1\nk_hi = 1\ntol = 0.02\n"
+                             "trial = 20\nwindow = 8\nstart = [0, 1]\n";
+    const auto r = run("kc --check " + expect + " --junit " + xml);
+    INFO(r.out << r.err);
+    CHECK(r.status == 1);
+    CHECK_THAT(r.out, Catch::Contains("FAIL  one car  start 0.") && Catch::Contains("expected in [0.6, 0.7] N"));
+    CHECK_THAT(r.out, Catch::Contains("PASS  wide  ") && Catch::Contains("kc --check: 1 of 2 cases hold"));
+    CHECK_THAT(slurp(xml), Catch::Contains("failures=\"1\"") && Catch::Contains("<failure message=\"k_c(start) 0."));
+    const auto only = run("kc --check " + expect + " --only wide --json");
+    CHECK(only.status == 0);
+    CHECK_THAT(only.out, Catch::Contains("\"cases\": 1, \"failed\": 0") && Catch::Contains("\"name\": \"wide\""));
+    // bad input: status 2, file:line
+    CHECK(run("kc --check " + expect + " --only wid").status == 2);
+    CHECK_THAT(run("kc --check " + expect + " --only wid").err, Catch::Contains("did you mean 'wide'?"));
+    const std::string bad = tmp("kc_bad.toml");
+    std::ofstream(bad) << "[[case]]\nname = \"x\"\ncars = 1\nstrat = [0.1, 0.2]\n";
+    const auto b = run("kc --check " + bad);
+    CHECK(b.status == 2);
+    CHECK_THAT(b.err, Catch::Contains(bad + ":4: key 'case[0].strat': unknown key; did you mean 'start'?"));
+    CHECK(run("kc --check " + tmp("no_such_file.toml")).status == 2);
+    CHECK(run("kc --cars 1 --junit " + xml).status == 2);  // --junit goes with --check
+}
+
+TEST_CASE("the example expectations hold: the paper's k_c of the reference train", "[cli][kc][kc_check][slow]") {
+    const auto r = run("kc --check " + std::string(SNAKESWEEP_SOURCE_DIR) + "/sweeps/examples/kc_expect.toml");
+    INFO(r.out << r.err);
+    CHECK(r.status == 0);
+    CHECK_THAT(r.out, Catch::Contains("kc --check: 3 of 3 cases hold"));
 }
