@@ -34,8 +34,11 @@ def main():
         t = r["t"][:]
         om = r["omega"][:]
         yaw = r["joint_yaw"][:]
-        head = r["head_pose"][:]
-        tail = r["tail_pose"][:]
+        if "head_pose" in r:
+            head, tail = r["head_pose"][:], r["tail_pose"][:]
+        else:  # a sweep's default record: the first and the last car's x, y from pose
+            pose = r["pose"][:]
+            head, tail = pose[:, 0:2], pose[:, -3:-1]
         attrs = dict(r.attrs)
     m = t >= t[-1] - a.last
     fig, ax = subplots(a, (8, 9), 3, 1)

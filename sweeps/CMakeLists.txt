@@ -5,7 +5,6 @@ add_library(snake_sweeps
   studies/robot_twin.cpp
   studies/model_chaos.cpp
   studies/critical_k.cpp
-  studies/kc_check.cpp
   studies/continuation.cpp
   # config/: a sweep config from TOML, its grid and hash
   config/toml_limits.cpp
@@ -24,6 +23,7 @@ add_library(snake_sweeps
   # run/: running a sweep (OpenMP, MPI, adaptive), its writer, progress and interrupts
   run/finished_run.cpp
   run/early_stop.cpp
+  run/kc_check.cpp
   run/progress.cpp
   run/interrupt.cpp
   run/sweep_writer.cpp

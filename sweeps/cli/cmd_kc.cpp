@@ -1,7 +1,7 @@
 // snakesweep kc: the critical rod constant k_c(start) and k_c(cycle) of a train (see
 // sweeps/studies/critical_k.hpp), for one case or for every value of one parameter (--vary):
 // text, --json, or a table (-o FILE.tsv) that scripts/plot_kc.py draws; --check FILE judges
-// the cases of an expectations file (sweeps/studies/kc_check.hpp), --write-expect writes one.
+// the cases of an expectations file (sweeps/run/kc_check.hpp), --write-expect writes one.
 #include "engine/base/format.hpp"
 #include "engine/base/suggest.hpp"
 #include "engine/parameters.hpp"
@@ -13,7 +13,7 @@
 #include "sweeps/cli/spec_options.hpp"
 #include "sweeps/config/config.hpp"
 #include "sweeps/studies/critical_k.hpp"
-#include "sweeps/studies/kc_check.hpp"
+#include "sweeps/run/kc_check.hpp"
 
 #include <cstdio>
 #include <memory>

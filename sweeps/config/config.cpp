@@ -104,6 +104,11 @@ std::uint64_t config_hash(const SweepConfig& c) {
                  (k.there_and_back ? ",back" : ",oneway") + ",warmup=" + exact(k.warmup) + ",settle=" + exact(k.settle) +
                  ",window=" + exact(k.window) + ";";
     }
+    if (c.record != record_dataset_names()) {  // what each run's group holds (all: older hashes kept)
+        canon += "record:";
+        for (const std::string& d : c.record) canon += d + ",";
+        canon += ";";
+    }
     if (c.adaptive_levels > 0) canon += "adaptive:levels=" + std::to_string(c.adaptive_levels) + ";";
     if (c.model_tests == ModelTests::all) {
         const ModelChaosOptions& m = c.model_options;

@@ -30,6 +30,7 @@
 #pragma once
 
 #include "engine/robot_spec.hpp"
+#include "sweeps/config/record_datasets.hpp"
 #include "sweeps/studies/continuation.hpp"
 #include "sweeps/studies/model_chaos.hpp"
 
@@ -98,6 +99,10 @@ struct SweepConfig {
     /// and joint yaws together (mv_* columns, as `classify --multivariate`). Labels only: not
     /// part of the config hash (labels can be redone at any time).
     bool multivariate_labels = false;
+    /// record = [...]: the datasets each run of the sweep keeps in its group (names of
+    /// record_dataset_names(), in that order); t, omega and joint_yaw always (the labels are
+    /// made from them). Default: default_record() (what the labels, the report and the plots read).
+    std::vector<std::string> record = default_record();
     /// [adaptive] levels = L (> 0): an adaptive phase diagram over the two axes, starting on
     /// every 2^L-th value (sweeps/run/adaptive.hpp); 0: the full grid.
     int adaptive_levels = 0;

@@ -124,13 +124,15 @@ private:
             classify(k, n);
         } else if (key == "adaptive") {
             adaptive(k, n);
+        } else if (key == "record") {
+            record(k, n);
         } else {
-            const std::vector<std::string> top = {"name", "description", "preset", "fixed", "vary", "zip", "walls",
+            const std::vector<std::string> top = {"name", "description", "preset", "record", "fixed", "vary", "zip", "walls",
                                                   "boxes", "ramps", "continuation", "classify", "adaptive"};
             r_.fail(Reader::line_of(k), key,
                     "unknown key; " + did_you_mean(key, top) +
-                        "expected name, description, preset, [fixed], [vary], [[zip]], [[walls]], [[boxes]], [[ramps]], "
-                        "[continuation], [classify] or [adaptive]");
+                        "expected name, description, preset, record, [fixed], [vary], [[zip]], [[walls]], [[boxes]], "
+                        "[[ramps]], [continuation], [classify] or [adaptive]");
         }
     }
 
@@ -271,6 +273,30 @@ private:
         c.start = got["from"];
         c.stop = got["to"];
         c.step = got["step"];
+    }
+
+    /// record = ["pose", "phi", ...] or "all": the datasets each run keeps (the labels' t,
+    /// omega and joint_yaw always).
+    void record(const toml::key& k, const toml::node& n) {
+        const std::vector<std::string>& known = record_dataset_names();
+        if (n.is_string() && *n.value<std::string>() == "all") {
+            c_.record = known;
+            return;
+        }
+        const toml::array* arr = n.as_array();
+        if (!arr) r_.fail(Reader::line_of(k), "record", "expected a list of dataset names or \"all\", got " + Reader::type_name(n));
+        std::vector<std::string> names;
+        for (const toml::node& e : *arr) {
+            if (!e.is_string()) r_.fail(Reader::line_of(e), "record", "expected a dataset name (a string), got " + Reader::type_name(e));
+            const std::string name = *e.value<std::string>();
+            if (std::find(known.begin(), known.end(), name) == known.end())
+                r_.fail(Reader::line_of(e), "record", unknown(("dataset '" + name + "'").c_str(), name, known) + " (or \"all\")");
+            names.push_back(name);
+        }
+        c_.record.clear();
+        for (const std::string& d : known)  // in the record's order, the labels' datasets always
+            if (std::find(names.begin(), names.end(), d) != names.end() || d == "t" || d == "omega" || d == "joint_yaw")
+                c_.record.push_back(d);
     }
 
     void fixed(const toml::key& k, const toml::node& n) {

@@ -4,6 +4,7 @@
 #include "engine/base/format.hpp"
 #include "output/output_file.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <sstream>
@@ -102,7 +103,7 @@ out::Row to_summary_row(std::int64_t id, const SimSpec& spec, const RunRecord& r
     return r;
 }
 
-out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& rec) {
+out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& rec, const std::vector<std::string>* keep) {
     out::RunData d;
     d.id = run_group_name(id);
     const auto W = static_cast<std::size_t>(rec.wheels), J = static_cast<std::size_t>(rec.joints);
@@ -135,6 +136,10 @@ out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& 
         d.arrays.push_back(array("box_pose", rec.box_pose, T, 3 * boxes, true, "m,m,rad",
                                  "every movable box: x, y, yaw (wrapped)", pose_names("box", boxes)));
 
+    if (keep)  // a sweep's `record`: the datasets it keeps
+        d.arrays.erase(std::remove_if(d.arrays.begin(), d.arrays.end(),
+                                      [&](const Array& a) { return std::find(keep->begin(), keep->end(), a.name) == keep->end(); }),
+                       d.arrays.end());
     for (const ParamInfo& p : parameter_table()) d.attrs[p.name] = used_value(p, spec);
     for (const ParamInfo& p : parameter_table())
         if (*p.units) d.attrs[std::string("units.") + p.name] = std::string(p.units);

@@ -20,7 +20,10 @@ namespace snake {
 /// values, head first), status, statistics, wall time.
 std::vector<out::Column> summary_columns();
 
-out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& rec);
+/// The run's group: its datasets (those named in `keep`, sweeps/config/record_datasets.hpp;
+/// every one where `keep` is null: simulate, continuation) and attributes.
+out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& rec,
+                         const std::vector<std::string>* keep = nullptr);
 out::Row to_summary_row(std::int64_t id, const SimSpec& spec, const RunRecord& rec);
 
 /// Root attributes: program, version, the config text (or command line), creation time.

@@ -53,7 +53,7 @@ FinishedRun simulate_run_unguarded(const SweepConfig& c, std::size_t id) {
         rec.message = e.what();
     }
     const auto sid = static_cast<std::int64_t>(id);
-    FinishedRun run{sid, to_run_data(sid, spec, rec), to_summary_row(sid, spec, rec), rec.status != RunStatus::ok};
+    FinishedRun run{sid, to_run_data(sid, spec, rec, &c.record), to_summary_row(sid, spec, rec), rec.status != RunStatus::ok};
     const bool model = rec.status == RunStatus::ok &&
                        (c.model_tests == ModelTests::all || (c.model_tests == ModelTests::residual && end && residual_run(rec)));
     if (model) {
@@ -90,7 +90,7 @@ FinishedRun simulate_run(const SweepConfig& c, std::size_t id) {
         rec.status = RunStatus::error;
         rec.message = kOutOfMemoryMessage;
         const auto sid = static_cast<std::int64_t>(id);
-        FinishedRun run{sid, to_run_data(sid, spec, rec), to_summary_row(sid, spec, rec), true};
+        FinishedRun run{sid, to_run_data(sid, spec, rec, &c.record), to_summary_row(sid, spec, rec), true};
         run.data.attrs["run_id"] = sid;
         run.data.attrs["config_hash"] = c.hash_hex();
         return run;

@@ -175,4 +175,10 @@ TEST_CASE("a run stopped early: info counts the stops and the time saved, export
     CHECK_THAT(r.out, Catch::Contains(",stat_from,stopped_at,stop_reason,"));
     CHECK_THAT(r.out, Catch::Contains(",settled: straight,"));
     CHECK_THAT(r.out, Catch::Contains(",150,duration,"));
+    // the default record: what the labels, the report and the plots read
+    snake::out::H5File h = snake::out::H5File::open(out, false);
+    CHECK(h.has_run_dataset("000000", "pose"));
+    CHECK(h.has_run_dataset("000000", "joint_yaw"));
+    CHECK_FALSE(h.has_run_dataset("000000", "phi"));
+    CHECK_FALSE(h.has_run_dataset("000000", "head_pose"));
 }

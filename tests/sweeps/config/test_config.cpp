@@ -6,6 +6,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <cmath>
 
 using snake::ConfigError;
@@ -334,4 +336,28 @@ TEST_CASE("a [classify] table asks for model tests and is part of the config's i
     CHECK(mv.hash == plain.hash);
     CHECK_THROWS_WITH(parse(base + "[classify]\nmultivariate = \"yes\"\n"),
                       Catch::Contains("classify.multivariate") && Catch::Contains("true or false"));
+}
+
+TEST_CASE("record: the datasets each run keeps (the labels' always) or all and a name not known refused", "[config][record]") {
+    const auto plain = snake::parse_config("[fixed]\ncars = 2\n", "r.toml");
+    CHECK(plain.record == snake::default_record());
+    CHECK(std::find(plain.record.begin(), plain.record.end(), "phi") == plain.record.end());
+    const auto some = snake::parse_config("record = [\"phi\", \"pose\"]\n[fixed]\ncars = 2\n", "r.toml");
+    CHECK(some.record == std::vector<std::string>{"t", "omega", "phi", "joint_yaw", "pose"});  // the record's order
+    const auto all = snake::parse_config("record = \"all\"\n[fixed]\ncars = 2\n", "r.toml");
+    CHECK(all.record == snake::record_dataset_names());
+    CHECK(some.hash != plain.hash);
+    CHECK(all.hash != plain.hash);
+    try {
+        snake::parse_config("record = [\"pase\"]\n", "r.toml");
+        FAIL("no error");
+    } catch (const snake::ConfigError& e) {
+        CHECK_THAT(e.what(), Catch::Contains("r.toml:1: key 'record': unknown dataset 'pase'; did you mean 'pose'?"));
+    }
+    try {
+        snake::parse_config("record = 3\n", "r.toml");
+        FAIL("no error");
+    } catch (const snake::ConfigError& e) {
+        CHECK_THAT(e.what(), Catch::Contains("r.toml:1: key 'record': expected a list of dataset names or \"all\""));
+    }
 }

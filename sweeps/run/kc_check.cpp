@@ -1,4 +1,4 @@
-#include "sweeps/studies/kc_check.hpp"
+#include "sweeps/run/kc_check.hpp"
 
 #include "engine/base/format.hpp"
 #include "engine/parameters.hpp"
