@@ -74,7 +74,7 @@ EXPECT = {
     "runs/000000.empty_group": [("merge", 2, "f.h5: run 000000 cannot be trusted (runs/000000: no data hash"),
                                 ("resume", 0, "run 000000: runs/000000: no data hash (not a run snakesweep finished); "
                                               "simulating it again")],
-    "runs/000000/phi.changed": ("merge", 2, "f.h5: run 000000 cannot be trusted (runs/000000: its data hash"),
+    "runs/000000/com.changed": ("merge", 2, "f.h5: run 000000 cannot be trusted (runs/000000: its data hash"),
     "runs/000000/omega.strings": ("merge", 2, "/runs/000000/omega: expected a 1-D or 2-D float dataset, found a fixed string"),
     "runs/000000/t.long": ("report", 2, "/runs/000000/t: expected at most 42 rows (the run's duration x record_rate), "
                                         "found a 1-D array of 20000"),
@@ -231,7 +231,7 @@ def build_variants(h5):
                                                                      h5py.ExternalLink(VICTIM, "/runs/000000/omega")))),
         ("runs/000000/omega.one_chunk_bomb", one_chunk_bomb),
         ("runs/000000.empty_group", lambda h: (h.__delitem__("runs/000000"), h["runs"].create_group("000000"))),
-        ("runs/000000/phi.changed", lambda h: h["runs/000000/phi"].__setitem__((5, 0), h["runs/000000/phi"][5, 0] + 1)),
+        ("runs/000000/com.changed", lambda h: h["runs/000000/com"].__setitem__((5, 0), h["runs/000000/com"][5, 0] + 1)),
         ("runs/000000/omega.strings", lambda h: (h.__delitem__("runs/000000/omega"),
                                                  h["runs/000000"].create_dataset("omega", data=np.array([b"a"] * 41)))),
         ("runs/000000/omega.long", lambda h: (h.__delitem__("runs/000000/omega"),

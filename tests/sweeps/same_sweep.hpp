@@ -3,6 +3,7 @@
 #pragma once
 
 #include "output/h5_file.hpp"
+#include "sweeps/config/record_datasets.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -30,9 +31,11 @@ inline void require_same_sweep(const std::string& a, const std::string& b) {
     CHECK(ra == rb);
     REQUIRE(fa.run_ids() == fb.run_ids());
     for (const std::string& id : fa.run_ids())
-        for (const char* ds : {"t", "omega", "phi", "x", "head_pose", "tail_pose", "com", "joint_yaw", "joint_pitch", "v_slope"}) {
+        for (const std::string& ds : snake::record_dataset_names()) {  // those the runs keep (the config's record)
             INFO("run " << id << " dataset " << ds);
-            CHECK(fa.read_array("runs/" + id + "/" + ds) == fb.read_array("runs/" + id + "/" + ds));
+            REQUIRE(fa.has_run_dataset(id, ds) == fb.has_run_dataset(id, ds));
+            if (fa.has_run_dataset(id, ds))
+                CHECK(fa.read_array("runs/" + id + "/" + ds) == fb.read_array("runs/" + id + "/" + ds));
         }
     CHECK(snake::out::string_attr(fa.root_attrs(), "config_hash") == snake::out::string_attr(fb.root_attrs(), "config_hash"));
 }
