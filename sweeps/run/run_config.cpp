@@ -67,7 +67,8 @@ std::string to_text(const SweepPlan& p, const SweepConfig& c, const SweepOptions
         axes += (axes.empty() ? "" : " x ") + n + "(" + std::to_string(a.size()) + ")";
     }
     t += "\naxes          " + (axes.empty() ? std::string("(none: one run)") : axes) + "\n";
-    t += strprintf("simulated     %.0f s in all\n", p.simulated);
+    t += strprintf("simulated     %.0f s in all%s\n", p.simulated,
+                   c.base.numerics.early_stop ? " at most (runs that settle stop early: early_stop, the default)" : "");
     if (c.model_tests == ModelTests::all)
         t += strprintf("model tests   at most %.0f s more ([classify] model_tests = \"all\")\n", p.model_simulated);
     else if (c.model_tests == ModelTests::residual)
