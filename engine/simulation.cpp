@@ -428,7 +428,7 @@ RunRecord Simulation::Impl::run(const RunControl& control) {
                 throw RunStopped("stopped at t = " + std::to_string(time()) + " s");
             if (healthy && checks && time() >= next_check - 1e-9 && step_count < last) {
                 next_check += control.check_every;
-                verdict = control.settled(RunSoFar{rec.so_far()});
+                verdict = control.settled(rec.so_far());
                 if (verdict.settled) break;
             }
         }

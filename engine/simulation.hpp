@@ -46,12 +46,6 @@ struct WheelObservation {
     double torque; ///< N m, currently applied
 };
 
-/// What a settle check (RunControl::settled) is shown: the record so far (its statistics not
-/// yet filled).
-struct RunSoFar {
-    const RunRecord& record;
-};
-
 /// A settle check's answer: go on, or end the run now with its statistics over t >= from.
 struct SettleVerdict {
     bool settled = false;
@@ -66,7 +60,8 @@ struct RunControl {
     /// s of simulated time between settle checks (0 or no `settled`: none). A check comes at
     /// the first recorded sample at or after each multiple of it.
     double check_every = 0;
-    std::function<SettleVerdict(const RunSoFar&)> settled;
+    /// Shown the record so far (its statistics not yet filled).
+    std::function<SettleVerdict(const RunRecord& so_far)> settled;
 };
 
 /// s: the longest span one advance() may take (the parameter table's longest duration).

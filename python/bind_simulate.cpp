@@ -1,9 +1,9 @@
 // _simulate(text): one run as `snakesweep simulate` makes it (the record of
 // sweeps/file/run_to_h5.hpp: the same arrays, attributes and record hash as the file's run).
-#include "sweeps/run/early_stop.hpp"
 #include "python/bindings.hpp"
 
 #include "engine/simulation.hpp"
+#include "sweeps/run/early_stop.hpp"
 #include "sweeps/file/run_to_h5.hpp"
 
 #include <pybind11/numpy.h>

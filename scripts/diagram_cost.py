@@ -26,6 +26,9 @@ import sys
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from early_stop_validation import full_length  # noqa: E402
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 WHO = "diagram_cost"
 
@@ -42,17 +45,6 @@ def timed(cmd):
         fail("failed: " + " ".join(cmd) + "\n" + p.stderr[-2000:])
     user, sys_, wall = re.findall(r"TIME ([0-9.]+) ([0-9.]+) ([0-9.]+)", p.stderr)[-1]
     return float(user) + float(sys_), float(wall), p.stdout
-
-
-def full_length(config, path):
-    text = open(config).read()
-    if re.search(r"^\[fixed\]\s*$", text, re.M):
-        text = re.sub(r"^\[fixed\]\s*$", "[fixed]\nearly_stop = false", text, count=1, flags=re.M)
-    else:
-        text = "[fixed]\nearly_stop = false\n" + text
-    with open(path, "w") as f:
-        f.write(text)
-    return path
 
 
 def oracle_binary(given, work):

@@ -1,7 +1,8 @@
 // The recording stage of a run: stores samples at the record rate, unwraps the head's and
 // the tail's headings, computes the statistics over any stretch of samples (the run's over
-// t >= transient, or over its settled end when it stops early), and checks the health of every body (the "diverged" verdict). No stepping here: the simulation hands
-// it one Observation per sample.
+// t >= transient, or over its settled end when it stops early), and checks the health of
+// every body (the "diverged" verdict). No stepping here: the simulation hands it one
+// Observation per sample.
 #pragma once
 
 #include "engine/robot_spec.hpp"

@@ -34,7 +34,7 @@ def keys():
     return _snakesweep._keys()
 
 
-def _with_default_transient(params):
+def _with_simulate_defaults(params):
     """The defaults of `snakesweep simulate`: the transient is 2/3 of the duration unless
     given, and the run goes to its duration unless early_stop = True (a sweep's default)."""
     params = dict(params)
@@ -50,7 +50,7 @@ def _with_default_transient(params):
 
 def _spec_text(params):
     try:
-        return _simulation_text(_with_default_transient(params))
+        return _simulation_text(_with_simulate_defaults(params))
     except TypeError as e:
         raise ValueError(str(e)) from None
 

@@ -42,9 +42,10 @@ def config_text(extra, runs, preset=""):
     col = lambda i: ", ".join(f"{cases.CASES[n][i]:g}" for n, _ in runs)
     seeds = ", ".join(str(m) for _, m in runs)
     fixed = "\n".join(f"{k} = {v}" for k, v in extra)
+    # the original's runs: every run to its full length (no early stop), every dataset kept
     return (f'name = "fidelity: snakesweep against the replica of the original"\n'
-            + (f'preset = "{preset}"\n' if preset else "") +
-            f"[fixed]\nduration = {cases.T:g}\ntransient = {cases.T0:g}\nrecord_rate = 100\n{fixed}\n"
+            + (f'preset = "{preset}"\n' if preset else "") + 'record = "all"\n' +
+            f"[fixed]\nduration = {cases.T:g}\ntransient = {cases.T0:g}\nrecord_rate = 100\nearly_stop = false\n{fixed}\n"
             f"[[zip]]\nk = [{col(0)}]\na = [{col(1)}]\ncars = [{col(2)}]\nslope = [{col(3)}]\nseed = [{seeds}]\n")
 
 

@@ -3,6 +3,7 @@
 #include "classify/label.hpp"
 #include "engine/base/format.hpp"
 #include "engine/parameters.hpp"
+#include "sweeps/file/sweep_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,12 +16,6 @@ namespace snake {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::size_t column_index(const std::vector<out::Column>& cols, const std::string& name) {
-    for (std::size_t c = 0; c < cols.size(); ++c)
-        if (cols[c].name == name) return c;
-    return cols.size();
-}
 
 double number(const out::AttrValue& v) {
     if (const double* d = std::get_if<double>(&v)) return *d;

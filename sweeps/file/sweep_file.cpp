@@ -30,6 +30,12 @@ std::string shard_text(int shard_index, int shard_count) {
     return std::to_string(shard_index) + "/" + std::to_string(shard_count);
 }
 
+std::size_t column_index(const std::vector<out::Column>& cols, const std::string& name) {
+    for (std::size_t c = 0; c < cols.size(); ++c)
+        if (cols[c].name == name) return c;
+    return cols.size();
+}
+
 double statistics_start(const out::Attrs& run) {
     const double transient = out::number_attr(run, "transient", 0);
     const double from = out::number_attr(run, "stats.stat_from", transient);
@@ -265,12 +271,8 @@ namespace {
 /// Where the finished runs ended: counts of stop_reason, their simulated time against their durations.
 SweepInfo::Stops stops_of(const std::vector<out::Column>& cols, const std::vector<out::Row>& rows) {
     SweepInfo::Stops s;
-    const auto at = [&](const char* name) {
-        for (std::size_t c = 0; c < cols.size(); ++c)
-            if (cols[c].name == name) return c;
-        return cols.size();
-    };
-    const std::size_t reason = at("stop_reason"), stopped = at("stopped_at"), duration = at("duration");
+    const std::size_t reason = column_index(cols, "stop_reason"), stopped = column_index(cols, "stopped_at"),
+                      duration = column_index(cols, "duration");
     if (reason == cols.size() || stopped == cols.size() || duration == cols.size()) return s;
     s.recorded = true;
     std::map<std::string, std::size_t> counts;

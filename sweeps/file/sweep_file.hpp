@@ -54,6 +54,9 @@ std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int 
 out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name,
                                   std::size_t samples = static_cast<std::size_t>(-1));
 
+/// The index of the column `name` in `cols`, or cols.size() where it has none.
+std::size_t column_index(const std::vector<out::Column>& cols, const std::string& name);
+
 /// s: where a run's statistics (and its label) begin: its stats.stat_from (later than the
 /// transient for a run stopped early, sweeps/run/early_stop.hpp), or, in a file from before it
 /// was recorded, the transient.

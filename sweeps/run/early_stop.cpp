@@ -13,13 +13,17 @@ namespace {
 /// The values as the file keeps them (float32), so that the check sees what `classify` will.
 double stored(double v) { return static_cast<double>(static_cast<float>(v)); }
 
+/// The samples [i0, i1) with from <= t <= to.
+std::pair<std::size_t, std::size_t> samples_between(const std::vector<double>& t, double from, double to) {
+    const auto i0 = static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), from - 1e-12) - t.begin());
+    const auto i1 = static_cast<std::size_t>(std::upper_bound(t.begin() + static_cast<long>(i0), t.end(), to + 1e-12) - t.begin());
+    return {i0, i1};
+}
+
 /// Motion evidence of the samples with from <= t <= to.
 cls::RobotEvidence block_evidence(const RunRecord& r, double from, double to, const cls::RobotThresholds& th) {
-    const std::size_t W = static_cast<std::size_t>(r.wheels), J = static_cast<std::size_t>(r.joints), T = r.t.size();
-    std::size_t i0 = 0;
-    while (i0 < T && r.t[i0] < from - 1e-12) ++i0;
-    std::size_t i1 = i0;
-    while (i1 < T && r.t[i1] <= to + 1e-12) ++i1;
+    const std::size_t W = static_cast<std::size_t>(r.wheels), J = static_cast<std::size_t>(r.joints);
+    const auto [i0, i1] = samples_between(r.t, from, to);
     std::vector<double> t(r.t.begin() + static_cast<long>(i0), r.t.begin() + static_cast<long>(i1));
     std::vector<double> omega, yaw;
     omega.reserve((i1 - i0) * W);
@@ -39,11 +43,9 @@ bool regular(cls::RobotLabel l) {
 /// (|mean velocity|) of the centre of mass (m/s, from its differences); on a slope also the
 /// velocity up the slope and along x and y.
 std::vector<std::pair<double, double>> tapered_means(const RunRecord& r, double from, double to, const EarlyStopRule& rule) {
-    const std::size_t W = static_cast<std::size_t>(r.wheels), T = r.t.size();
-    std::size_t i0 = 0;
-    while (i0 < T && r.t[i0] < from - 1e-12) ++i0;
-    std::size_t i1 = i0;
-    while (i1 + 1 < T && r.t[i1 + 1] <= to + 1e-12) ++i1;  // the last sample of the block
+    const std::size_t W = static_cast<std::size_t>(r.wheels);
+    const auto [i0, end] = samples_between(r.t, from, to);
+    const std::size_t i1 = end > i0 ? end - 1 : i0;  // the last sample of the block
     double sw = 0, om = 0, ab = 0, vs = 0, sp = 0, vx = 0, vy = 0;
     const double n = static_cast<double>(i1 - i0);
     for (std::size_t i = i0; i < i1; ++i) {  // sample i and the centre of mass's step to i + 1
@@ -88,9 +90,8 @@ EarlyStopRule early_stop_rule(const SimSpec& spec) {
     return rule;
 }
 
-SettleVerdict settle_check(const RunSoFar& so_far, const EarlyStopRule& rule, const cls::RobotThresholds& th) {
+SettleVerdict settle_check(const RunRecord& r, const EarlyStopRule& rule, const cls::RobotThresholds& th) {
     SettleVerdict v;
-    const RunRecord& r = so_far.record;
     if (rule.block <= 0 || r.t.empty()) return v;
     const double end = r.t.back(), from = end - rule.blocks * rule.block;
     if (end < rule.earliest - 1e-9 || from < r.t.front() - 1e-9) return v;
@@ -132,7 +133,7 @@ RunControl early_stop_control(const SimSpec& spec) {
     const EarlyStopRule rule = early_stop_rule(spec);
     if (rule.block <= 0) return c;
     c.check_every = rule.check_every;
-    c.settled = [rule](const RunSoFar& s) { return settle_check(s, rule); };
+    c.settled = [rule](const RunRecord& so_far) { return settle_check(so_far, rule); };
     return c;
 }
 

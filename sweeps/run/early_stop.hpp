@@ -64,7 +64,7 @@ inline constexpr double kMinSettleSamples = 256;
 EarlyStopRule early_stop_rule(const SimSpec& spec);
 
 /// The settle check at the record's last sample.
-SettleVerdict settle_check(const RunSoFar& so_far, const EarlyStopRule& rule, const cls::RobotThresholds& th = {});
+SettleVerdict settle_check(const RunRecord& so_far, const EarlyStopRule& rule, const cls::RobotThresholds& th = {});
 
 /// Simulation::run's control for a run of `spec`: the rule's checks, or none.
 RunControl early_stop_control(const SimSpec& spec);

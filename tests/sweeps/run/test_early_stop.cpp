@@ -31,7 +31,7 @@ RunRecord hand_record(double seconds, const std::function<double(double)>& left,
 }
 
 snake::SettleVerdict check(const RunRecord& r, const snake::EarlyStopRule& rule) {
-    return snake::settle_check(snake::RunSoFar{r}, rule);
+    return snake::settle_check(r, rule);
 }
 
 snake::EarlyStopRule rule_of(double duration, double transient) {
