@@ -2,11 +2,12 @@
 // the sweep file's `label` column) as types, each with one table of their spellings: the
 // same words in text, JSON and the HDF5 files as before.
 //
-// Errors: throws nothing (label_from_string returns false for a word that is no label).
+// Errors: throws nothing but std::bad_alloc (label_from_string returns false for a word that is no label).
 #pragma once
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace snake::cls {
 
@@ -32,5 +33,20 @@ const char* to_string(RobotLabel label);
 bool robot_label_from_string(const std::string& word, RobotLabel& label);
 
 inline std::ostream& operator<<(std::ostream& o, RobotLabel label) { return o << to_string(label); }
+
+/// One robot label as every reader shows it: the one label table (`snakesweep keys --labels
+/// [--json]`, Python's snakesweep.labels(), the report's legend, the figure scripts).
+struct RobotLabelInfo {
+    RobotLabel label;
+    const char* name;     ///< to_string(label)
+    const char* colour;   ///< "#rrggbb"; the table's colours stay apart for colour-blind readers
+                          ///< and in greyscale (tests/classify/label_colours.py)
+    const char* hatch;    ///< a matplotlib hatch pattern ("" none): irregular, chaos not shown, is hatched
+    const char* meaning;  ///< what the label claims, in one line
+};
+/// Every robot label in physical order (the enum's).
+const std::vector<RobotLabelInfo>& robot_label_table();
+/// The table as JSON: an array of objects {name, colour, hatch, meaning}, in physical order.
+std::string robot_label_table_json();
 
 }  // namespace snake::cls

@@ -36,8 +36,10 @@ RobotEvidence motion_stages(const std::vector<double>& omega, std::size_t wheels
                             const std::vector<double>* swing, std::vector<double>* diff_out) {
     RobotEvidence r;
     if (wheels == 0 || omega.size() < 100 * wheels) {
-        r.label = RobotLabel::stationary;
-        r.reason = "too few samples";
+        // never "stationary" for want of data: a train that moves at 40 rad/s over 11 samples is
+        // not at rest; the label says the data cannot be labelled
+        r.label = RobotLabel::error;
+        r.reason = "too few samples: " + std::to_string(wheels ? omega.size() / wheels : 0) + " after the transient, 100 needed";
         return r;
     }
     const std::size_t T = omega.size() / wheels;

@@ -238,6 +238,45 @@ void H5File::close() {
     id_ = -1;
 }
 
+/// Writes `a` as a dataset of group `g` (its chunks compressed, or placed as packed), with its
+/// units, description and column names as attributes. `who` names the group in messages.
+void write_dataset(hid_t g, const Array& a, const std::string& who) {
+    const int rank = a.rank();  // a 2-D array may have 0 columns
+    hsize_t dims[2] = {a.rows, a.cols};
+    Hid space(H5Screate_simple(rank, dims, nullptr), H5Sclose, "create dataspace");
+    Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create property list");
+    const bool empty = a.rows * a.cols == 0;
+    const hsize_t per = chunk_rows(a);
+    if (!empty) {
+        hsize_t chunk[2] = {per, a.cols};
+        check(H5Pset_chunk(dcpl, rank, chunk), "chunk " + a.name);
+        check(H5Pset_shuffle(dcpl), "shuffle " + a.name);
+        check(H5Pset_deflate(dcpl, kDeflateLevel), "compress " + a.name);
+    }
+    const hid_t file_type = a.float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
+    Hid ds(H5Dcreate2(g, a.name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
+           "create dataset " + a.name);
+    if (!empty && a.packed.empty()) {
+        check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()), "write " + a.name);
+    } else if (!empty) {  // compressed already (chunk_pack.hpp): placed as they are
+        if (a.packed.size() != (a.rows + per - 1) / per)
+            throw H5Error(who + ": " + a.name + " has " + std::to_string(a.packed.size()) +
+                          " packed chunks for " + std::to_string(a.rows) + " rows");
+        for (std::size_t c = 0; c < a.packed.size(); ++c) {
+            const hsize_t offset[2] = {c * per, 0};
+            check(H5Dwrite_chunk(ds, H5P_DEFAULT, 0, offset, a.packed[c].size(), a.packed[c].data()),
+                  "write chunk of " + a.name);
+        }
+    }
+    if (!a.units.empty()) write_attr(ds, "units", a.units);
+    if (!a.description.empty()) write_attr(ds, "description", a.description);
+    if (!a.column_names.empty()) {
+        std::string joined;
+        for (const auto& c : a.column_names) joined += (joined.empty() ? "" : ",") + c;
+        write_attr(ds, "columns", joined);
+    }
+}
+
 H5File H5File::create(const std::string& path, const Attrs& root, const std::vector<Column>& summary) {
     quiet_hdf5();
     Hid fapl(atomic_fapl(), H5Pclose, "create file access list");
@@ -302,42 +341,7 @@ void H5File::write_run(const RunData& run) {
     Hid g(H5Gcreate2(f, gpath.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group " + gpath);
     for (const auto& [k, v] : run.attrs) write_attr(g, k, v);
     write_attr(g, "data_hash", stored_data_hash(run.arrays));
-    for (const Array& a : run.arrays) {
-        const int rank = a.rank();  // a 2-D array may have 0 columns
-        hsize_t dims[2] = {a.rows, a.cols};
-        Hid space(H5Screate_simple(rank, dims, nullptr), H5Sclose, "create dataspace");
-        Hid dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose, "create property list");
-        const bool empty = a.rows * a.cols == 0;
-        const hsize_t per = chunk_rows(a);
-        if (!empty) {
-            hsize_t chunk[2] = {per, a.cols};
-            check(H5Pset_chunk(dcpl, rank, chunk), "chunk " + a.name);
-            check(H5Pset_shuffle(dcpl), "shuffle " + a.name);
-            check(H5Pset_deflate(dcpl, kDeflateLevel), "compress " + a.name);
-        }
-        const hid_t file_type = a.float32 ? H5T_IEEE_F32LE : H5T_IEEE_F64LE;
-        Hid ds(H5Dcreate2(g, a.name.c_str(), file_type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose,
-               "create dataset " + a.name);
-        if (!empty && a.packed.empty()) {
-            check(H5Dwrite(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, a.data.data()), "write " + a.name);
-        } else if (!empty) {  // compressed already (chunk_pack.hpp): placed as they are
-            if (a.packed.size() != (a.rows + per - 1) / per)
-                throw H5Error("run " + run.id + ": " + a.name + " has " + std::to_string(a.packed.size()) +
-                              " packed chunks for " + std::to_string(a.rows) + " rows");
-            for (std::size_t c = 0; c < a.packed.size(); ++c) {
-                const hsize_t offset[2] = {c * per, 0};
-                check(H5Dwrite_chunk(ds, H5P_DEFAULT, 0, offset, a.packed[c].size(), a.packed[c].data()),
-                      "write chunk of " + a.name);
-            }
-        }
-        if (!a.units.empty()) write_attr(ds, "units", a.units);
-        if (!a.description.empty()) write_attr(ds, "description", a.description);
-        if (!a.column_names.empty()) {
-            std::string joined;
-            for (const auto& c : a.column_names) joined += (joined.empty() ? "" : ",") + c;
-            write_attr(ds, "columns", joined);
-        }
-    }
+    for (const Array& a : run.arrays) write_dataset(g, a, "run " + run.id);
 }
 
 std::string H5File::verify_run(const std::string& id, const std::function<ArrayExpect(const std::string&)>& expect,
@@ -373,6 +377,14 @@ bool H5File::has_object(const std::string& path) const {
 bool H5File::has_run(const std::string& id) const {
     quiet_hdf5();
     return local_exists(static_cast<hid_t>(id_), "runs/" + id, path_);
+}
+
+std::vector<std::string> H5File::run_datasets(const std::string& id) const {
+    quiet_hdf5();
+    const std::string gpath = "runs/" + id;
+    if (!local_exists(static_cast<hid_t>(id_), gpath, path_)) throw H5Error(where(gpath) + ": no such run");
+    Hid g(H5Gopen2(static_cast<hid_t>(id_), gpath.c_str(), H5P_DEFAULT), H5Gclose, "open " + gpath);
+    return link_names(g, where(gpath));
 }
 
 bool H5File::has_run_dataset(const std::string& id, const std::string& name) const {
@@ -564,6 +576,32 @@ void H5File::set_attr(const std::string& object_path, const std::string& name, c
         throw H5Error(where(object_path) + ": no such object");
     Hid obj(H5Oopen(static_cast<hid_t>(id_), object_path.c_str(), H5P_DEFAULT), H5Oclose, "open " + object_path);
     write_attr(obj, name, value);
+}
+
+void H5File::write_group(const std::string& name, const std::vector<Array>& arrays, const Attrs& attrs) {
+    quiet_hdf5();
+    const hid_t f = static_cast<hid_t>(id_);
+    if (name.empty() || name == "runs" || name == "summary" || name.find('/') != std::string::npos)
+        throw H5Error(where("/" + name) + ": not a name for a group of the root");
+    for (const Array& a : arrays)
+        if (const std::string why = check_array(a); !why.empty()) throw H5Error(where("/" + name) + ": " + why);
+    if (local_exists(f, name, path_)) check(H5Ldelete(f, name.c_str(), H5P_DEFAULT), "replace /" + name);
+    Hid g(H5Gcreate2(f, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create group /" + name);
+    for (const auto& [k, v] : attrs) write_attr(g, k, v);
+    for (const Array& a : arrays) write_dataset(g, a, "/" + name);
+}
+
+void H5File::copy_group_from(const H5File& source, const std::string& name) {
+    quiet_hdf5();
+    if (!source.has_object(name)) throw H5Error(source.where("/" + name) + ": no such object");
+    {  // the group's own links only: H5Ocopy would copy a soft or external link as it is
+        Hid g(H5Gopen2(static_cast<hid_t>(source.id_), name.c_str(), H5P_DEFAULT), H5Gclose, "open /" + name);
+        (void)link_names(g, source.where("/" + name));
+    }
+    const hid_t f = static_cast<hid_t>(id_);
+    if (local_exists(f, name, path_)) check(H5Ldelete(f, name.c_str(), H5P_DEFAULT), "replace /" + name);
+    check(H5Ocopy(static_cast<hid_t>(source.id_), name.c_str(), f, name.c_str(), H5P_DEFAULT, H5P_DEFAULT),
+          "copy /" + name + " from " + source.path_);
 }
 
 void H5File::copy_run_from(const H5File& source, const std::string& id) {

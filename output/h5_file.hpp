@@ -1,4 +1,4 @@
-// The HDF5 file of snakesweep (C API underneath). Layout, format version 1:
+// The HDF5 file of snakesweep (C API underneath). Layout (format versions: kFormatVersion below):
 //
 //   /                     attrs: format_version, program, program_version, config, created
 //   /summary              1-D extendable compound table, one row per run (h5py: structured
@@ -38,7 +38,12 @@ public:
     using H5Error::H5Error;
 };
 
-constexpr std::int64_t kFormatVersion = 1;
+/// The format this program writes; it reads every format from 1 on (docs/output.md, "Formats"):
+///   1  arrays of the run's arena and cars as text attributes ("x,y,...;..."), the grid of an
+///      adaptive sweep as root attributes grid.<axis> and adaptive_cells
+///   2  those as datasets: /runs/<id>/walls, boxes, ramps, cars; /grid/<axis> for every swept
+///      axis and /grid/adaptive_cells
+constexpr std::int64_t kFormatVersion = 2;
 
 /// What a reader expects of a file beyond the format's own rules, checked as each object is
 /// read (the format's own: every attribute a scalar number or string; /summary a 1-D
@@ -97,6 +102,9 @@ public:
     bool has_run(const std::string& id) const;
     /// True if the object at `path` exists (each link on the way a hard one, else H5Error).
     bool has_object(const std::string& path) const;
+    /// The names of /runs/<id>'s datasets, in name order (each a hard link; throws H5Error
+    /// for a missing run).
+    std::vector<std::string> run_datasets(const std::string& id) const;
     /// True if /runs/<id>/<name> exists.
     bool has_run_dataset(const std::string& id, const std::string& name) const;
     void append_summary(const std::vector<Row>& rows);
@@ -108,6 +116,11 @@ public:
     void delete_run(const std::string& id);
     std::vector<std::string> run_ids() const;
     void set_attr(const std::string& object_path, const std::string& name, const AttrValue& value);
+    /// Writes the group /<name> of the root (not runs or summary; replacing one there) with the
+    /// datasets `arrays` and the attributes `attrs`: a sweep's /grid.
+    void write_group(const std::string& name, const std::vector<Array>& arrays, const Attrs& attrs = {});
+    /// Copies the group /<name> of the root with everything below it from another file (replacing one here).
+    void copy_group_from(const H5File& source, const std::string& name);
     /// Copies /runs/<id> with everything below it from another file.
     void copy_run_from(const H5File& source, const std::string& id);
     /// Commits every change since the last flush, atomically and durably (the file then

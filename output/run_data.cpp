@@ -96,4 +96,15 @@ std::string summary_json(const std::vector<Column>& columns, const std::vector<R
     return t + "\n]\n";
 }
 
+std::vector<std::string> column_names(const Attrs& dataset_attrs) {
+    const std::string joined = string_attr(dataset_attrs, "columns");
+    std::vector<std::string> names;
+    for (std::size_t at = 0; !joined.empty() && at <= joined.size();) {
+        const std::size_t comma = std::min(joined.find(',', at), joined.size());
+        names.push_back(joined.substr(at, comma - at));
+        at = comma + 1;
+    }
+    return names;
+}
+
 }  // namespace snake::out

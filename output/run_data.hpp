@@ -59,6 +59,9 @@ std::string stored_data_hash(const std::vector<Array>& arrays);
 /// Checks an Array's shape; returns an empty string or what is wrong.
 std::string check_array(const Array& a);
 
+/// A dataset's column names: its attribute "columns" (the names joined by ',', as the writer
+/// stores them: h5_file.hpp), or none.
+std::vector<std::string> column_names(const Attrs& dataset_attrs);
 /// The string attribute `key`, or "" if it is missing or not a string.
 std::string string_attr(const Attrs& attrs, const std::string& key);
 /// An attribute or summary cell as JSON: a number (the shortest text that reads back the same;

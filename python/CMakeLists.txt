@@ -13,27 +13,28 @@ if(NOT pybind11_FOUND OR NOT Python_FOUND)
 endif()
 
 set(SNAKE_PY_PACKAGE ${PROJECT_BINARY_DIR}/python/snakesweep)
-pybind11_add_module(_snakesweep NO_EXTRAS module.cpp bind_simulate.cpp bind_simulation.cpp bind_series.cpp bind_sweep.cpp)
+pybind11_add_module(_snakesweep NO_EXTRAS module.cpp bind_simulate.cpp bind_simulation.cpp bind_series.cpp bind_sweep.cpp bind_read.cpp)
 target_include_directories(_snakesweep PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(_snakesweep PRIVATE snake_sweeps)
 set_target_properties(_snakesweep PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SNAKE_PY_PACKAGE})
 
+# The package's Python files (python/snakesweep/).
+set(SNAKE_PY_SOURCES __init__.py _toml.py _sweep.py)
+list(TRANSFORM SNAKE_PY_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/snakesweep/ OUTPUT_VARIABLE SNAKE_PY_SOURCE_PATHS)
 # The package: its Python part copied beside the module, then its type stubs written from the
 # parameter table (snakesweep._stubs(): one source for the keys, their units and help).
 add_custom_command(TARGET _snakesweep POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/snakesweep/__init__.py ${SNAKE_PY_PACKAGE}/__init__.py
-  COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/snakesweep/_toml.py ${SNAKE_PY_PACKAGE}/_toml.py
+  COMMAND ${CMAKE_COMMAND} -E copy ${SNAKE_PY_SOURCE_PATHS} ${SNAKE_PY_PACKAGE}/
   COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python ${Python_EXECUTABLE} -c
           "import snakesweep; open('${SNAKE_PY_PACKAGE}/__init__.pyi', 'w').write(snakesweep._stubs())"
   COMMAND ${CMAKE_COMMAND} -E touch ${SNAKE_PY_PACKAGE}/py.typed
   COMMENT "The Python package snakesweep in ${SNAKE_PY_PACKAGE}"
   VERBATIM)
 # Rebuilt when the package's Python changes.
-set_property(TARGET _snakesweep APPEND PROPERTY LINK_DEPENDS
-             ${CMAKE_CURRENT_SOURCE_DIR}/snakesweep/__init__.py ${CMAKE_CURRENT_SOURCE_DIR}/snakesweep/_toml.py)
+set_property(TARGET _snakesweep APPEND PROPERTY LINK_DEPENDS ${SNAKE_PY_SOURCE_PATHS})
 
 # cmake --install: where Debian's /usr/bin/python3 finds it (its site directory).
 install(TARGETS _snakesweep LIBRARY DESTINATION ${Python_SITEARCH}/snakesweep)
-install(FILES ${SNAKE_PY_PACKAGE}/__init__.py ${SNAKE_PY_PACKAGE}/_toml.py ${SNAKE_PY_PACKAGE}/__init__.pyi
+install(FILES ${SNAKE_PY_PACKAGE}/__init__.py ${SNAKE_PY_PACKAGE}/_toml.py ${SNAKE_PY_PACKAGE}/_sweep.py ${SNAKE_PY_PACKAGE}/__init__.pyi
               ${SNAKE_PY_PACKAGE}/py.typed DESTINATION ${Python_SITEARCH}/snakesweep)
 set(SNAKESWEEP_PYTHON_MODULE ON PARENT_SCOPE)

@@ -28,7 +28,9 @@ pyb::array to_numpy(const out::Array& a) {
     return std::move(out);
 }
 
-pyb::object attr_value(const out::AttrValue& v) {  // a float, an int or a str
+}  // namespace
+
+pyb::object attr_value(const out::AttrValue& v) {
     if (const double* d = std::get_if<double>(&v)) return pyb::float_(*d);
     if (const std::int64_t* n = std::get_if<std::int64_t>(&v)) return pyb::int_(*n);
     return pyb::str(std::get<std::string>(v));
@@ -51,8 +53,6 @@ pyb::dict record_dict(const out::RunData& run) {
     d["attrs"] = attrs;
     return d;
 }
-
-}  // namespace
 
 void bind_simulate(pyb::module_& m) {
     m.def(

@@ -7,6 +7,7 @@
 //   bind_simulation.cpp  Simulation: step, advance, save/restore, drive, slope, kicks
 //   bind_series.cpp      _series(x, dt, names): the classifier on arrays, as `series --json`
 //   bind_sweep.cpp       _run(...): a sweep as `snakesweep run`; _keys(): the parameter table
+//   bind_read.cpp        _open, _read_run, _classify, _labels: a sweep file read as every command reads it
 //
 // Every long call releases the GIL and can be stopped by Ctrl-C (KeyboardInterrupt): the
 // sweep's own interrupt handling (sweeps/run/interrupt.hpp), installed while the call runs.
@@ -15,6 +16,7 @@
 // that cannot be written or read raises OSError; an interrupt raises KeyboardInterrupt.
 #pragma once
 
+#include "output/run_data.hpp"
 #include "sweeps/config/config.hpp"
 
 #include <pybind11/pybind11.h>
@@ -43,7 +45,14 @@ public:
     static bool requested();
 };
 
+/// An attribute as Python's float, int or str.
+pyb::object attr_value(const out::AttrValue& v);
+/// A run's record as the package's Record reads it: {"arrays", "units", "descriptions",
+/// "columns", "attrs"} (numpy arrays: float32 where the array is stored as float32).
+pyb::dict record_dict(const out::RunData& run);
+
 void bind_simulate(pyb::module_& m);
+void bind_read(pyb::module_& m);
 void bind_simulation(pyb::module_& m);
 void bind_series(pyb::module_& m);
 void bind_sweep(pyb::module_& m);

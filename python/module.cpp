@@ -67,6 +67,7 @@ PYBIND11_MODULE(_snakesweep, m) {
     namespace pyb = pybind11;
     using namespace snake;
     m.doc() = "snakesweep's libraries for Python: use the package `snakesweep` (docs/python.md).";
+    m.attr("__version__") = SNAKESWEEP_VERSION;  // the CMake project's version, as --version and the files say
     pyb::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
@@ -92,4 +93,5 @@ PYBIND11_MODULE(_snakesweep, m) {
     py::bind_simulation(m);
     py::bind_series(m);
     py::bind_sweep(m);
+    py::bind_read(m);
 }

@@ -50,18 +50,18 @@ def main():
     frames = np.arange(t0, t1 + 1e-9, a.speed / a.fps)
     index = np.clip(np.searchsorted(t, frames), 0, len(t) - 1)
     cars = pose.shape[1] // 3
-    body_r = per_car(attrs, "body_radius", cars)
-    wheel_r = per_car(attrs, "wheel_radius", cars)
-    wheel_w = per_car(attrs, "wheel_width", cars)
+    body_r = per_car(r, "body_radius", cars)
+    wheel_r = per_car(r, "wheel_radius", cars)
+    wheel_w = per_car(r, "wheel_width", cars)
     span = 0.6 + 0.25 * cars  # m, half width of the view
     fig, ax = plt.subplots(figsize=(5, 5))
     ax.set_aspect("equal")
     ax.set_xlim(pose[:, 0::3].min() - span, pose[:, 0::3].max() + span)  # the ground under the whole path
     ax.set_ylim(pose[:, 1::3].min() - span, pose[:, 1::3].max() + span)
-    draw_ramps(ax, attrs)
-    for w in objects(attrs, "walls"):
+    draw_ramps(ax, r)
+    for w in objects(r, "walls"):
         ax.add_patch(Polygon(rectangle(w[0], w[1], w[3], w[2], w[4]), color="#555555"))
-    box_specs = objects(attrs, "boxes")
+    box_specs = objects(r, "boxes")
     boxes = [ax.add_patch(Polygon(rectangle(b[0], b[1], b[2], b[3], b[4]), color="#d55e00")) for b in box_specs]
     path, = ax.plot([], [], color="#0072b2", lw=1)
     bodies = [ax.add_patch(Circle((0, 0), body_r[c], color="0.35")) for c in range(cars)]

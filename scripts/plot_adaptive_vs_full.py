@@ -17,25 +17,25 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
-from plot_common import add_figure_options, adaptive_cells, cell_fill, fail, nearest_fill, open_sweep, save_figure, subplots  # noqa: E402
-from plot_phase_diagram import LABEL_COLOURS, text  # noqa: E402
+from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, label_colours, nearest_fill, open_sweep,  # noqa: E402
+                         save_figure, subplots, summary_records)
+from plot_phase_diagram import text  # noqa: E402
 
 WHO = "plot_adaptive_vs_full"
 
 
 def labels_on_grid(path, x, y):
-    with open_sweep(path, WHO) as f:
-        s = f["summary"][:]
-        grids = {k[len("grid."):]: np.array([float(v) for v in str(f.attrs[k]).split(",")])
-                 for k in f.attrs if k.startswith("grid.")}
-        kept = adaptive_cells(dict(f.attrs), x, y)
+    sweep = open_sweep(path, WHO)  # snakesweep.open: the program's reader, either format
+    s = summary_records(sweep)
+    grids = sweep.grid if "adaptive_levels" in sweep.attrs else {}
+    kept = adaptive_cells(sweep, x, y)
     if "label" not in s.dtype.names:
         fail(WHO, f"{path} is not labelled (snakesweep classify {path})")
     for col in (x, y):
         if col not in s.dtype.names:
             fail(WHO, f"no column '{col}' in /summary of {path}")
-    xs = grids.get(x, np.unique(s[x]))
-    ys = grids.get(y, np.unique(s[y]))
+    xs = np.asarray(grids[x]) if x in grids else np.unique(s[x])
+    ys = np.asarray(grids[y]) if y in grids else np.unique(s[y])
     grid = np.full((len(ys), len(xs)), "", dtype=object)
     ix = {v: i for i, v in enumerate(xs)}
     iy = {v: i for i, v in enumerate(ys)}
@@ -69,10 +69,11 @@ def main():
         filled = cell_fill(codes, ga == "", kept, True)
         fa = np.vectorize(lambda v: names[int(v)] if np.isfinite(v) else "undetermined")(filled).astype(object)
     wrong = fa != gf
-    present = [lab for lab in LABEL_COLOURS if lab in set(gf.ravel()) | set(fa.ravel())]
+    colour = label_colours(WHO)  # the program's label table (snakesweep keys --labels)
+    present = [lab for lab in colour if lab in set(gf.ravel()) | set(fa.ravel())]
     present += sorted((set(gf.ravel()) | set(fa.ravel())) - set(present))
     code = {lab: i for i, lab in enumerate(present)}
-    cmap = ListedColormap([LABEL_COLOURS.get(lab, "#999999") for lab in present])
+    cmap = ListedColormap([colour.get(lab, "#999999") for lab in present])
     fig, axes = subplots(a, (13, 5), 1, 2, sharey=True)
     for ax, g, title in ((axes[0], fa, f"adaptive: {na} runs, cells not run from " + ("the nearest" if kept is None else "their cell's corners")),
                          (axes[1], gf, f"full grid: {nf} runs")):

@@ -112,20 +112,56 @@ def save_and_count(fig, path, who, dpi=120, fmt=None):
     return n
 
 
-def open_sweep(path, who):
-    """A snakesweep HDF5 file opened with h5py; exits with status 2 and one line if it is
-    missing, not HDF5, or not a snakesweep file (no /summary)."""
-    import h5py
-
+def import_snakesweep(who):
+    """The snakesweep Python module (the program's own reader of sweep files): from PYTHONPATH,
+    else from the build directory beside the scripts ($BUILD_DIR or build/, as scripts/test.sh
+    and scripts/demo.sh build it). Exits with status 2 and one line if it is not built."""
     try:
-        f = h5py.File(path, "r")
-    except OSError as e:
-        sys.stderr.write(f"{who}: cannot open {path} as HDF5 ({e})\n")
-        sys.exit(2)
-    if "summary" not in f or "format_version" not in f.attrs:
-        sys.stderr.write(f"{who}: {path} is not a snakesweep file (no /summary or format_version)\n")
-        sys.exit(2)
-    return f
+        import snakesweep
+        return snakesweep
+    except ImportError:
+        pass
+    repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    for build in filter(None, [os.environ.get("BUILD_DIR"), "build"]):
+        path = os.path.join(build if os.path.isabs(build) else os.path.join(repo, build), "python")
+        if os.path.isdir(os.path.join(path, "snakesweep")):
+            sys.path.insert(0, path)
+            try:
+                import snakesweep
+                return snakesweep
+            except ImportError:
+                sys.path.remove(path)
+    fail(who, "the snakesweep Python module is not built (bash scripts/test.sh or scripts/demo.sh builds it; "
+              "or set PYTHONPATH=BUILD/python)")
+
+
+def open_sweep(path, who):
+    """A snakesweep file opened with the program's reader (snakesweep.open: either format,
+    every object checked); exits with status 2 and one line if it is missing or not a
+    snakesweep file."""
+    snakesweep = import_snakesweep(who)
+    try:
+        return snakesweep.open(path)
+    except (OSError, ValueError) as e:
+        fail(who, f"cannot read {path}: {e}")
+
+
+def summary_records(sweep):
+    """The sweep's /summary as a numpy record array (text columns as str)."""
+    return sweep.summary.to_records(index=False)
+
+
+def label_colours(who):
+    """{label: colour} of the program's label table (snakesweep keys --labels), in physical order."""
+    return {lab["name"]: lab["colour"] for lab in import_snakesweep(who).labels()}
+
+
+def run_id_of(text, who):
+    """A run id as --run gives it ("000007" or "7") as an int."""
+    try:
+        return int(text)
+    except (TypeError, ValueError):
+        fail(who, f"--run: expected a run id (e.g. 000007), got {text!r}")
 
 
 def fail(who, message):
@@ -147,18 +183,16 @@ def nearest_fill(grid, missing):
     return out
 
 
-def adaptive_cells(attrs, x, y):
-    """The cells an adaptive sweep kept (root attribute adaptive_cells, sweeps/run/adaptive.hpp)
-    as (row0, row1, col0, col1) over the diagram's grid (rows: y's grid.<y>, columns: x's), or
-    None for a file without them (written before 2026-12-24) or drawn over other axes."""
-    cells, axes = str(attrs.get("adaptive_cells", "")), str(attrs.get("adaptive_cells_axes", "")).split(",")
-    if not cells or len(axes) != 2 or set(axes) != {x, y}:
+def adaptive_cells(sweep, x, y):
+    """The cells an adaptive sweep kept (/grid/adaptive_cells, sweeps/run/adaptive.hpp: read by
+    snakesweep.open from either format) as (row0, row1, col0, col1) over the diagram's grid
+    (rows: y's grid, columns: x's), or None for a file without them (written before
+    2026-12-24) or drawn over other axes."""
+    cells, axes = sweep.adaptive_cells, list(sweep.cell_axes)
+    if cells is None or len(axes) != 2 or set(axes) != {x, y}:
         return None
-    out = []
-    for c in cells.split(";"):
-        i0, i1, j0, j1 = (int(v) for v in c.split(","))
-        out.append((i0, i1, j0, j1) if axes[0] == y else (j0, j1, i0, i1))
-    return out
+    return [(int(i0), int(i1), int(j0), int(j1)) if axes[0] == y else (int(j0), int(j1), int(i0), int(i1))
+            for i0, i1, j0, j1 in cells]
 
 
 def cell_fill(grid, missing, cells, labels):
@@ -186,69 +220,65 @@ def cell_fill(grid, missing, cells, labels):
 
 
 def read_run_poses(path, run, who):
-    """One run with the poses of its cars: (run id, dict with t, pose (T x 3 cars), box_pose
-    (T x 3 boxes, or None), omega0 (the head car's left wheel), attrs, label ("" unless the
-    file is labelled)). Exits with status 2 and one line if the file has no such run, or the
-    run no pose dataset or no samples."""
-    with open_sweep(path, who) as f:
-        if "runs" not in f or not len(f["runs"]):
-            fail(who, f"{path} has no runs")
-        run_id = run or sorted(f["runs"].keys())[0]
-        if run_id not in f["runs"]:
-            fail(who, f"{path} has no run {run_id}")
-        g = f["runs"][run_id]
-        if "pose" not in g:
-            fail(who, f"{path}: run {run_id} has no pose dataset (written by an older snakesweep: simulate it again)")
-        r = {"t": g["t"][:], "pose": g["pose"][:].astype(float), "omega0": g["omega"][:, 0].astype(float),
-             "box_pose": g["box_pose"][:].astype(float) if "box_pose" in g else None, "attrs": dict(g.attrs), "label": ""}
-        if "label" in f["summary"].dtype.names:
-            rows = f["summary"][:]
-            hit = rows[rows["run_id"] == int(run_id)]
-            if len(hit):
-                r["label"] = hit["label"][0].decode()
+    """One run with the poses of its cars: (run id as "000007", dict with t, pose (T x 3 cars),
+    box_pose (T x 3 boxes, or None), omega0 (the head car's left wheel), attrs, tables (walls,
+    boxes, ramps, cars: numpy arrays, their field names in columns), label ("" unless the file
+    is labelled)). Exits with status 2 and one line if the file has no such run, or the run no
+    pose dataset or no samples."""
+    sweep = open_sweep(path, who)
+    if not len(sweep.runs):
+        fail(who, f"{path} has no runs")
+    rid = run_id_of(run, who) if run else sorted(sweep.runs)[0]
+    if rid not in sweep.runs:
+        fail(who, f"{path} has no run {rid:06d}")
+    rec = sweep.runs[rid]
+    g = rec.arrays
+    if "pose" not in g:
+        fail(who, f"{path}: run {rid:06d} has no pose dataset (a sweep's record key leaves it out, or an older "
+                  "snakesweep wrote it: simulate it again)")
+    r = {"t": g["t"], "pose": g["pose"].astype(float), "omega0": g["omega"][:, 0].astype(float),
+         "box_pose": g["box_pose"].astype(float) if "box_pose" in g else None, "attrs": dict(rec.attrs),
+         "tables": {n: (g[n], rec.columns[n]) for n in ("walls", "boxes", "ramps", "cars") if n in g},
+         "label": str(rec.labels.get("label", ""))}
     if len(r["t"]) == 0 or r["pose"].shape[1] == 0:
-        fail(who, f"{path}: run {run_id} has no samples")
-    return run_id, r
+        fail(who, f"{path}: run {rid:06d} has no samples")
+    return f"{rid:06d}", r
 
 
-def per_car(attrs, field, cars):
-    """A car field of a run's attributes, one value per car (its per-car list, else the shared value)."""
-    text = attrs.get("car_" + field)
-    if isinstance(text, bytes):
-        text = text.decode()
-    if text:
-        return [float(v) for v in str(text).split(",")]
-    return [float(attrs[field])] * cars
+def per_car(r, field, cars):
+    """A car field of a run, one value per car (its cars table; a file without one: the shared value)."""
+    table = r.get("tables", {}).get("cars")
+    if table is not None and field in table[1] and len(table[0]) == cars:
+        return [float(v) for v in table[0][:, table[1].index(field)]]
+    return [float(r["attrs"][field])] * cars
 
 
-def objects(attrs, key):
-    """The walls, boxes or ramps of a run's attributes ("walls", "boxes", "ramps"): one list of
-    numbers each, in the order of their *_format attribute (missing in files of older versions: none)."""
-    text = attrs.get(key, "")
-    if isinstance(text, bytes):
-        text = text.decode()
-    return [[float(v) for v in item.split(",")] for item in str(text).split(";") if item.strip()]
+def objects(r, key):
+    """The walls, boxes or ramps of a run ("walls", "boxes", "ramps"): one list of numbers each,
+    in the order of their fields (the table's columns; snakesweep keys lists them)."""
+    table = r.get("tables", {}).get(key)
+    return [] if table is None else [[float(v) for v in row] for row in table[0]]
 
 
-def ground_height(attrs, x, y):
+def ground_height(r, x, y):
     """Height of the ground above the plane z = 0 at (x, y) (arrays): the highest of 0 and every
     ramp's plane (x, y, angle, grade: z = grade ((x, y) - foot) . (cos angle, sin angle))."""
     h = np.zeros(np.broadcast(x, y).shape)
-    for rx, ry, angle, grade in objects(attrs, "ramps"):
+    for rx, ry, angle, grade in objects(r, "ramps"):
         h = np.maximum(h, grade * ((x - rx) * np.cos(angle) + (y - ry) * np.sin(angle)))
     return h
 
 
-def draw_ramps(ax, attrs):
+def draw_ramps(ax, r):
     """Shades the ground's height over the axes' current extent (ramps; nothing without) and
     draws each ramp's foot line dashed. Call after the extent is set."""
-    ramps = objects(attrs, "ramps")
+    ramps = objects(r, "ramps")
     if not ramps:
         return
     (x0, x1), (y0, y1) = ax.get_xlim(), ax.get_ylim()
     mx, my = 0.5 * (x1 - x0), 0.5 * (y1 - y0)  # beyond the extent: the colour bar may widen it
     gx, gy = np.meshgrid(np.linspace(x0 - mx, x1 + mx, 300), np.linspace(y0 - my, y1 + my, 300))
-    h = ground_height(attrs, gx, gy)
+    h = ground_height(r, gx, gy)
     inside = (gx >= x0) & (gx <= x1) & (gy >= y0) & (gy <= y1)
     top = h[inside].max() if inside.any() else 0.0  # the colours span the heights in view
     if top > 0:

@@ -24,15 +24,18 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
-from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, nearest_fill, open_sweep, read_tsv,  # noqa: E402
-                         save_figure, subplots)
+from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, label_colours, nearest_fill, open_sweep, read_tsv,  # noqa: E402
+                         save_figure, subplots, summary_records)
 
 WHO = "plot_phase_diagram"
-# One legible colour per label, the same in every diagram (colour-blind safe, Okabe-Ito).
-LABEL_COLOURS = {
-    "stationary": "#bbbbbb", "oscillating": "#56b4e9", "straight": "#009e73", "meandering": "#e69f00",
-    "irregular": "#f0e442", "chaotic": "#d55e00", "diverged": "#000000", "error": "#cc79a7",
-}
+
+
+def dark(colour):
+    """True for a colour on which black text is hard to read (relative luminance below 0.3)."""
+    from matplotlib.colors import to_rgb
+
+    r, g, b = (c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4 for c in to_rgb(colour))
+    return 0.2126 * r + 0.7152 * g + 0.0722 * b < 0.3
 
 
 def text(column):
@@ -98,16 +101,12 @@ def main():
     p.add_argument("-o", "--output", required=True)
     add_figure_options(p)
     a = p.parse_args()
-    with open_sweep(a.file, WHO) as f:
-        s = f["summary"][:]
-        swept = [v for v in str(f.attrs.get("swept", "")).split(",") if v]
-        units = {k[len("units."):]: str(v) for k, v in f["summary"].attrs.items() if k.startswith("units.")}
-        descriptions = {k[len("description."):]: str(v) for k, v in f["summary"].attrs.items()
-                        if k.startswith("description.")}
-        name = str(f.attrs.get("config_name", ""))
-        grids = {k[len("grid."):]: np.array([float(v) for v in str(f.attrs[k]).split(",")])
-                 for k in f.attrs if k.startswith("grid.")}
-        root = dict(f.attrs)
+    sweep = open_sweep(a.file, WHO)  # snakesweep.open: the program's reader, either format
+    s = summary_records(sweep)
+    swept = sweep.swept
+    units = sweep.summary.attrs["units"]
+    descriptions = sweep.summary.attrs["descriptions"]
+    name = str(sweep.attrs.get("config_name", ""))
     if len(s) == 0:
         fail(WHO, f"{a.file}: the summary table is empty (no finished run)")
     axes = [v for v in swept if v != "seed"]  # an ensemble's seed makes up the cells, it is no axis
@@ -118,12 +117,13 @@ def main():
     for col in [c for c in (x, y, value, a.contour) if c]:
         if col not in s.dtype.names:
             fail(WHO, f"no column '{col}' in /summary of {a.file}")
-    adaptive = x in grids and y in grids
-    xs, ys = (grids[x], grids[y]) if adaptive else (np.unique(s[x]), np.unique(s[y]))
+    # an adaptive sweep is drawn on its whole grid (its values: /grid), any other on its runs' values
+    adaptive = "adaptive_levels" in sweep.attrs and x in sweep.grid and y in sweep.grid
+    xs, ys = (np.asarray(sweep.grid[x]), np.asarray(sweep.grid[y])) if adaptive else (np.unique(s[x]), np.unique(s[y]))
     ix = {v: i for i, v in enumerate(xs)}
     iy = {v: i for i, v in enumerate(ys)}
 
-    kept = adaptive_cells(root, x, y) if adaptive else None
+    kept = adaptive_cells(sweep, x, y) if adaptive else None
 
     def filled(grid, labels=False):
         # an adaptive sweep: a point not run takes the value of the cell that holds it (its
@@ -155,10 +155,11 @@ def main():
     handles = []
     status = text(s["status"])
     if by_label:
+        label_colour = label_colours(WHO)  # the program's label table (snakesweep keys --labels)
         labels = text(s["label"])
-        present = [lab for lab in LABEL_COLOURS if lab in labels] + sorted(set(labels) - set(LABEL_COLOURS))
+        present = [lab for lab in label_colour if lab in labels] + sorted(set(labels) - set(label_colour))
         code = {lab: i for i, lab in enumerate(present)}
-        colours = [LABEL_COLOURS.get(lab, "#999999") for lab in present]
+        colours = [label_colour.get(lab, "#999999") for lab in present]
         if a.ensemble:
             draw_stacked(ax, cells, labels, present, colours, len(xs), len(ys))
         else:
@@ -169,7 +170,7 @@ def main():
                 grid[cy, cx] = best
                 if counts[best] < len(members):
                     ax.text(cx, cy, f"{100 * counts[best] / len(members):.0f}%", ha="center", va="center",
-                            fontsize="x-small", color="white" if present[best] in ("chaotic", "diverged") else "black")
+                            fontsize="x-small", color="white" if dark(colours[best]) else "black")
             ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid, labels=True), shading="nearest",
                           cmap=ListedColormap(colours), vmin=-0.5, vmax=len(present) - 0.5)
         handles += [Patch(color=c, label=lab) for lab, c in zip(present, colours)]

@@ -13,7 +13,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import numpy as np  # noqa: E402
-from plot_common import add_figure_options, fail, open_sweep, save_figure, subplots  # noqa: E402
+from plot_common import add_figure_options, fail, open_sweep, run_id_of, save_figure, subplots  # noqa: E402
 
 
 def main():
@@ -24,22 +24,24 @@ def main():
     p.add_argument("-o", "--output", required=True)
     add_figure_options(p)
     a = p.parse_args()
-    with open_sweep(a.file, "plot_run") as f:
-        if not len(f["runs"]):
-            fail("plot_run", f"{a.file} has no runs")
-        run_id = a.run or sorted(f["runs"].keys())[0]
-        if run_id not in f["runs"]:
-            fail("plot_run", f"{a.file} has no run {run_id}")
-        r = f["runs"][run_id]
-        t = r["t"][:]
-        om = r["omega"][:]
-        yaw = r["joint_yaw"][:]
-        if "head_pose" in r:
-            head, tail = r["head_pose"][:], r["tail_pose"][:]
-        else:  # a sweep's default record: the first and the last car's x, y from pose
-            pose = r["pose"][:]
-            head, tail = pose[:, 0:2], pose[:, -3:-1]
-        attrs = dict(r.attrs)
+    sweep = open_sweep(a.file, "plot_run")
+    if not len(sweep.runs):
+        fail("plot_run", f"{a.file} has no runs")
+    run_id = run_id_of(a.run, "plot_run") if a.run else sorted(sweep.runs)[0]
+    if run_id not in sweep.runs:
+        fail("plot_run", f"{a.file} has no run {run_id:06d}")
+    r = sweep.runs[run_id].arrays
+    for need in ("t", "omega", "joint_yaw"):
+        if need not in r:
+            fail("plot_run", f"{a.file}: run {run_id:06d} has no {need} dataset (the sweep's record key left it out)")
+    t, om, yaw = r["t"], r["omega"], r["joint_yaw"]
+    if "head_pose" in r:
+        head, tail = r["head_pose"], r["tail_pose"]
+    elif "pose" in r:  # a sweep's default record: the first and the last car's x, y from pose
+        head, tail = r["pose"][:, 0:2], r["pose"][:, -3:-1]
+    else:
+        fail("plot_run", f"{a.file}: run {run_id:06d} has no pose dataset (the sweep's record key left it out)")
+    attrs = sweep.runs[run_id].attrs
     m = t >= t[-1] - a.last
     fig, ax = subplots(a, (8, 9), 3, 1)
     ax[0].plot(t[m], om[m, 0], label="first car, left wheel")

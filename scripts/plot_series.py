@@ -15,7 +15,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import numpy as np  # noqa: E402
-from plot_common import add_figure_options, fail, open_sweep, save_figure, subplots  # noqa: E402
+from plot_common import add_figure_options, fail, open_sweep, run_id_of, save_figure, subplots  # noqa: E402
 
 WHO = "plot_series"
 
@@ -34,29 +34,26 @@ def main():
         wheels = [int(w) for w in a.wheels.split(",")]
     except ValueError:
         fail(WHO, f"--wheels {a.wheels}: expected comma-separated integers")
-    with open_sweep(a.file, WHO) as f:
-        runs = a.run or sorted(f["runs"].keys())[:1]
-        data = []
-        for run in runs:
-            if run not in f["runs"]:
-                fail(WHO, f"{a.file} has no run {run} (runs: {', '.join(sorted(f['runs'].keys())[:8])} ...)")
-            r = f["runs"][run]
-            if a.dataset not in r or r[a.dataset].ndim != 2:
-                fail(WHO, f"run {run} has no 2-D dataset {a.dataset}")
-            d = r[a.dataset][:]
-            cols = str(r[a.dataset].attrs.get("columns", "")).split(",")
-            for w in wheels:
-                if not -d.shape[1] <= w < d.shape[1]:
-                    fail(WHO, f"run {run}: {a.dataset} has {d.shape[1]} columns, no column {w}")
-            # where the run's statistics begin (later than the transient for a run stopped early)
-            transient = float(r.attrs.get("stats.stat_from", r.attrs.get("transient", 0.0)))
-            data.append((run, r["t"][:], d, cols, transient, dict(r.attrs)))
-        summary = f["summary"][:]
-    labels = {}
-    if "label" in summary.dtype.names:
-        for row in summary:
-            lab = row["label"]
-            labels["%06d" % row["run_id"]] = lab.decode() if isinstance(lab, bytes) else str(lab)
+    sweep = open_sweep(a.file, WHO)
+    ids = [run_id_of(r, WHO) for r in a.run] if a.run else sorted(sweep.runs)[:1]
+    data, labels = [], {}
+    for rid in ids:
+        run = f"{rid:06d}"
+        if rid not in sweep.runs:
+            fail(WHO, f"{a.file} has no run {run} (runs: {', '.join(f'{i:06d}' for i in sorted(sweep.runs)[:8])} ...)")
+        rec = sweep.runs[rid]
+        d = rec.arrays.get(a.dataset)
+        if d is None or d.ndim != 2:
+            fail(WHO, f"run {run} has no 2-D dataset {a.dataset}")
+        cols = rec.columns.get(a.dataset, [])
+        for w in wheels:
+            if not -d.shape[1] <= w < d.shape[1]:
+                fail(WHO, f"run {run}: {a.dataset} has {d.shape[1]} columns, no column {w}")
+        # where the run's statistics begin (later than the transient for a run stopped early)
+        transient = float(rec.attrs.get("stats.stat_from", rec.attrs.get("transient", 0.0)))
+        data.append((run, rec.arrays["t"], d, cols, transient, dict(rec.attrs)))
+        if rec.labels.get("label"):
+            labels[run] = rec.labels["label"]
     fig, ax = subplots(a, (10, 2.6 * len(data)), len(data), 2, squeeze=False,
                        gridspec_kw={"width_ratios": [2, 1]})
     for row, (run, t, d, cols, transient, attrs) in enumerate(data):

@@ -34,9 +34,9 @@ def main():
     run_id, r = read_run_poses(a.file, a.run, WHO)
     t, pose, box_pose, attrs = r["t"], r["pose"], r["box_pose"], r["attrs"]
     cars = pose.shape[1] // 3
-    body_r = per_car(attrs, "body_radius", cars)
-    wheel_r = per_car(attrs, "wheel_radius", cars)
-    wheel_w = per_car(attrs, "wheel_width", cars)
+    body_r = per_car(r, "body_radius", cars)
+    wheel_r = per_car(r, "wheel_radius", cars)
+    wheel_w = per_car(r, "wheel_width", cars)
     if a.at:
         try:
             times = [float(v) for v in a.at.split(",")]
@@ -61,9 +61,9 @@ def main():
                 wx, wy = x - side * lateral * np.sin(yaw), y + side * lateral * np.cos(yaw)
                 ax.add_patch(Polygon(rectangle(wx, wy, yaw, 2 * wheel_r[c], wheel_w[c]), color="k"))
         ax.annotate(f"{t[i]:.0f} s", (pose[i, 0], pose[i, 1]), xytext=(6, 6), textcoords="offset points", fontsize=8)
-    for w in objects(attrs, "walls"):  # x, y, length, angle, thickness, height
+    for w in objects(r, "walls"):  # x, y, length, angle, thickness, height
         ax.add_patch(Polygon(rectangle(w[0], w[1], w[3], w[2], w[4]), color="#555555"))
-    for b, box in enumerate(objects(attrs, "boxes")):  # x, y, angle, size_x, size_y, size_z, mass
+    for b, box in enumerate(objects(r, "boxes")):  # x, y, angle, size_x, size_y, size_z, mass
         ax.add_patch(Polygon(rectangle(box[0], box[1], box[2], box[3], box[4]), fill=False, ls="--", ec="#d55e00"))
         if box_pose is not None and box_pose.shape[1] >= 3 * (b + 1):
             bx, by, byaw = box_pose[-1, 3 * b:3 * b + 3]
@@ -77,7 +77,7 @@ def main():
     ax.set_aspect("equal", adjustable="datalim")
     ax.autoscale_view()
     ax.apply_aspect()
-    draw_ramps(ax, attrs)  # ground height and foot lines, over the extent just set
+    draw_ramps(ax, r)  # ground height and foot lines, over the extent just set
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
     ax.legend(fontsize=8, loc="best")

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""How to read a snakesweep file from Python with pandas and xarray (docs/python.md).
+"""How to read a snakesweep file from Python with pandas and xarray (docs/python.md): through
+snakesweep.open, the program's own reader (files of either format).
 
     /usr/bin/python3 scripts/read_sweep_example.py OUT.h5 [--run ID]
 
@@ -10,36 +11,25 @@ xarray DataArray with its time and wheel coordinates (mean and standard deviatio
 after the transient). Exit status 2 if the file is not a snakesweep file.
 """
 import argparse
+import os
 import sys
 
-import h5py
 import numpy as np
 import pandas as pd
 import xarray as xr
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_common import fail, open_sweep, run_id_of  # noqa: E402
 
-def summary_frame(f):
-    """/summary as a DataFrame: one row per run, string columns decoded, indexed by run_id."""
-    df = pd.DataFrame(f["summary"][:])
-    for name in df.columns:
-        if df[name].dtype == object:
-            df[name] = df[name].str.decode("utf-8")
-    return df.set_index("run_id")
+WHO = "read_sweep_example"
 
 
-def units_of(f):
-    """The summary's units, column name -> unit (attributes "units.<column>")."""
-    return {k[len("units."):]: v for k, v in f["summary"].attrs.items() if k.startswith("units.")}
-
-
-def run_omega(f, run_id):
+def run_omega(sweep, run_id):
     """omega(t) of one run as an xarray DataArray with dimensions (t, wheel)."""
-    g = f["runs"][run_id]
-    omega = g["omega"]
-    wheels = omega.attrs["columns"].split(",")
-    return xr.DataArray(omega[:], dims=("t", "wheel"), coords={"t": g["t"][:], "wheel": wheels},
-                        name="omega", attrs={"units": omega.attrs["units"], "run": run_id,
-                                             "k": g.attrs["k"], "a": g.attrs["a"]})
+    r = sweep.runs[run_id]
+    return xr.DataArray(r.omega, dims=("t", "wheel"), coords={"t": r.t, "wheel": r.columns["omega"]},
+                        name="omega", attrs={"units": r.units["omega"], "run": f"{run_id:06d}",
+                                             "k": r.attrs["k"], "a": r.attrs["a"]})
 
 
 def main():
@@ -47,46 +37,37 @@ def main():
     p.add_argument("file")
     p.add_argument("--run", help="run id for the omega(t) example (default: the first run)")
     a = p.parse_args()
-    try:
-        f = h5py.File(a.file, "r")
-    except OSError as e:
-        sys.stderr.write(f"read_sweep_example: cannot open {a.file} as HDF5 ({e})\n")
-        sys.exit(2)
-    if "summary" not in f:
-        sys.stderr.write(f"read_sweep_example: {a.file} is not a snakesweep file (no /summary)\n")
-        sys.exit(2)
-    with f:
-        df = summary_frame(f)
-        units = units_of(f)
-        swept = [s for s in f.attrs.get("swept", "").split(",") if s]
-        print(f"summary: {df.shape[0]} runs x {df.shape[1]} columns; swept: {', '.join(swept) or 'nothing'}")
-        print(df[swept + ["status", "mean_abs_omega", "mean_speed"]].head().to_string())
+    sweep = open_sweep(a.file, WHO)  # snakesweep.open: the program's reader, either format
+    df = sweep.summary.set_index("run_id")
+    units = sweep.summary.attrs["units"]
+    swept = sweep.swept
+    print(f"summary: {df.shape[0]} runs x {df.shape[1]} columns; swept: {', '.join(swept) or 'nothing'}; "
+          f"format {sweep.format_version}")
+    print(df[swept + ["status", "mean_abs_omega", "mean_speed"]].head().to_string())
 
-        if "label" in df.columns:
-            by_label = df.groupby("label")["mean_abs_omega"].agg(["count", "mean"])
-            print(f"\nruns per label, mean |omega| [{units.get('mean_abs_omega', '')}]:")
-            print(by_label.to_string())
-            if len(swept) >= 2:
-                print(f"\nlabel of every ({swept[0]}, {swept[1]}) point:")
-                print(df.pivot_table(index=swept[1], columns=swept[0], values="label", aggfunc="first").to_string())
+    if "label" in df.columns:
+        by_label = df.groupby("label")["mean_abs_omega"].agg(["count", "mean"])
+        print(f"\nruns per label, mean |omega| [{units.get('mean_abs_omega', '')}]:")
+        print(by_label.to_string())
+        if len(swept) >= 2:
+            print(f"\nlabel of every ({swept[0]}, {swept[1]}) point:")
+            print(df.pivot_table(index=swept[1], columns=swept[0], values="label", aggfunc="first").to_string())
 
-        if swept:
-            grid = df.set_index(swept)["mean_abs_omega"].to_xarray()
-            grid.attrs["units"] = units.get("mean_abs_omega", "")
-            print(f"\nmean |omega| as xarray: dims {dict(grid.sizes)}, max {float(grid.max()):.3f} at "
-                  + ", ".join(f"{d} = {float(grid[d][i]):g}" for d, i in
-                              zip(grid.dims, np.unravel_index(int(np.nanargmax(grid.values)), grid.shape))))
+    if swept:
+        grid = sweep.to_xarray("mean_abs_omega")["mean_abs_omega"]
+        print(f"\nmean |omega| as xarray: dims {dict(grid.sizes)}, max {float(grid.max()):.3f} at "
+              + ", ".join(f"{d} = {float(grid[d][i]):g}" for d, i in
+                          zip(grid.dims, np.unravel_index(int(np.nanargmax(grid.values)), grid.shape))))
 
-        run_id = a.run or sorted(f["runs"].keys())[0]
-        if run_id not in f["runs"]:
-            sys.stderr.write(f"read_sweep_example: {a.file} has no run {run_id}\n")
-            sys.exit(2)
-        om = run_omega(f, run_id)
-        g = f["runs"][run_id]  # the statistics window: stat_from (later than the transient if stopped early)
-        steady = om.sel(t=slice(float(g.attrs.get("stats.stat_from", g.attrs["transient"])), None))
-        print(f"\nrun {run_id} (k = {om.attrs['k']:g}, a = {om.attrs['a']:g}): omega {dict(om.sizes)} [{om.attrs['units']}]")
-        stats = pd.DataFrame({"mean": steady.mean("t").values, "std": steady.std("t").values}, index=om.wheel.values)
-        print(stats.to_string(float_format=lambda v: f"{v:.3f}"))
+    run_id = run_id_of(a.run, WHO) if a.run else sorted(sweep.runs)[0]
+    if run_id not in sweep.runs:
+        fail(WHO, f"{a.file} has no run {run_id:06d}")
+    om = run_omega(sweep, run_id)
+    attrs = sweep.runs[run_id].attrs  # the statistics window: stat_from (later than the transient if stopped early)
+    steady = om.sel(t=slice(float(attrs.get("stats.stat_from", attrs["transient"])), None))
+    print(f"\nrun {run_id:06d} (k = {om.attrs['k']:g}, a = {om.attrs['a']:g}): omega {dict(om.sizes)} [{om.attrs['units']}]")
+    stats = pd.DataFrame({"mean": steady.mean("t").values, "std": steady.std("t").values}, index=om.wheel.values)
+    print(stats.to_string(float_format=lambda v: f"{v:.3f}"))
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@ add_library(snake_sweeps
   config/kc_expect.cpp
   # file/: the sweep file (schema, runs, labels, the writer's lock) and series inputs
   file/run_to_h5.cpp
+  file/sweep_schema.cpp
   file/sweep_file.cpp
   file/writer_lock.cpp
   file/label_sweep.cpp

@@ -13,7 +13,8 @@ function(snake_test name library)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SNAKESWEEP_BIN="$<TARGET_FILE:snakesweep>"
                                              SNAKESWEEP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
-                                             SNAKESWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+                                             SNAKESWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             SNAKESWEEP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   if("BINARY" IN_LIST ARGN)
     add_dependencies(${name} snakesweep)
   endif()

@@ -23,7 +23,10 @@ from . import _snakesweep
 from ._toml import config_text as _config_text
 from ._toml import simulation_text as _simulation_text
 
-__all__ = ["simulate", "Simulation", "SimulationState", "Record", "series", "run", "keys"]
+__all__ = ["simulate", "Simulation", "SimulationState", "Record", "series", "run", "keys", "open", "Sweep",
+           "classify", "labels", "__version__"]
+
+__version__ = _snakesweep.__version__  # the program's (snakesweep --version, the files' program_version)
 
 SimulationState = _snakesweep.SimulationState
 
@@ -65,15 +68,18 @@ class Record:
     attrs:  the run's attributes (every parameter, status, record_hash, ...).
     summary: the run's row of /summary (parameters, status, mean_omega, mean_speed, ...).
     hash:   the record hash the file stores (attrs["record_hash"]).
+    labels: the label columns `classify` wrote for the run (a run of snakesweep.open's sweep;
+            {} elsewhere: snakesweep.classify(record) labels any record).
     """
 
     def __init__(self, d):
+        self.labels = {}
         self.arrays = d["arrays"]
         self.units = d["units"]
         self.descriptions = d["descriptions"]
         self.columns = d["columns"]
         self.attrs = d["attrs"]
-        self.summary = d["summary"]
+        self.summary = d.get("summary", {})
 
     @property
     def hash(self):
@@ -176,13 +182,27 @@ class Simulation:
         return f"<Simulation t = {self.time:g} s, {self.status}, k = {self.k:g} N, a = {self.a:g}>"
 
 
-def series(x, dt, columns=None):
+_SERIES_OPTIONS = {  # the CLI's controls: name -> (low, high, low open), as `snakesweep series` checks them
+    "fixedpoint_tail": (0.0, 1.0, False), "line_share": (0.0, 1.0, True), "surrogate_margin": (0.0, 1.0, True),
+}
+
+
+def series(x, dt, columns=None, *, from_=None, fixedpoint_tail=0.001, line_share=0.9, surrogate_margin=0.8):
     """Classifies a time series sampled every dt, exactly as `snakesweep series FILE --json`
     does on the same numbers: a dict with the same keys and values (label, lyapunov,
     lyapunov_note, k01, frequencies, noise, surrogates, ...). x: a 1-D array (one series) or
     a 2-D array (samples x observables: the multivariate path). columns: the name (1-D) or
-    names (2-D) shown in the result (default "x", or "x0", "x1", ...)."""
+    names (2-D) shown in the result (default "x", or "x0", "x1", ...). The CLI's controls:
+    from_ (--from: leave out the samples before this time, t = i dt), fixedpoint_tail,
+    line_share, surrogate_margin (--fixedpoint-tail, --line-share, --surrogate-margin; their
+    defaults and ranges)."""
     import numpy as np
+
+    for name, value in (("fixedpoint_tail", fixedpoint_tail), ("line_share", line_share),
+                        ("surrogate_margin", surrogate_margin)):
+        lo, hi, lo_open = _SERIES_OPTIONS[name]
+        if not isinstance(value, (int, float)) or not ((value > lo) if lo_open else (value >= lo)) or not value <= hi:
+            raise ValueError(f"series: {name} must be {'>' if lo_open else '>='} {lo:g} and <= {hi:g}, got {value!r}")
 
     raw = np.asarray(x)
     # real numbers only: a complex array lost its imaginary part, strings were parsed
@@ -205,7 +225,13 @@ def series(x, dt, columns=None):
     if len(set(names)) != len(names):
         twice = sorted({n for n in names if names.count(n) > 1})
         raise ValueError(f"series: column names must differ, {twice[0]!r} is given twice")
-    return _json.loads(_snakesweep._series(a, float(dt), names))
+    if from_ is not None:
+        if not isinstance(from_, (int, float)) or from_ != from_:
+            raise ValueError(f"series: from_ must be a time in the units of dt, got {from_!r}")
+        first = max(0, int(np.ceil(float(from_) / float(dt) - 1e-9))) if float(dt) > 0 else 0
+        a = np.ascontiguousarray(a[first:])
+    return _json.loads(_snakesweep._series(a, float(dt), names, float(fixedpoint_tail), float(line_share),
+                                           float(surrogate_margin)))
 
 
 def run(config, output, threads=None, resume=False, force=False, preset=None, progress=None, classify=True,
@@ -234,6 +260,8 @@ def run(config, output, threads=None, resume=False, force=False, preset=None, pr
                             preset or "", progress, bool(classify), lambda w: _warnings.warn(w, stacklevel=3),
                             int(index), int(count), bool(dry_run), int(max_runs))
 
+
+from ._sweep import Runs, Sweep, classify, labels, open  # noqa: E402 (they use Record above)
 
 def _keys_doc():
     """Every keyword: its units, default, range and meaning, from the parameter table."""

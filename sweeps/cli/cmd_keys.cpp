@@ -2,6 +2,9 @@
 // allowed range, as accepted by `simulate` flags and by sweep configs ([fixed], [vary],
 // [[zip]]); the per-car lists; the fields of [[walls]] and [[boxes]]. All from
 // engine/parameters.hpp. --only: those parameters' rows only (the README's table).
+// snakesweep keys --labels [--json]: the label table (classify/label.hpp): every robot label in
+// physical order with its colour, hatch and meaning, what the report and the figure scripts draw.
+#include "classify/label.hpp"
 #include "engine/parameters.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/config/config.hpp"
@@ -50,17 +53,37 @@ void print_parameter(const ParamInfo& p, const SimSpec& d, bool md) {
     else std::printf("%-18s %-10s %-10s %-28s %s\n", p.name, *p.units ? p.units : "-", def, range, help.c_str());
 }
 
+/// The label table: one line per label (name, colour, hatch, meaning), or its JSON.
+int print_labels(bool json, bool md) {
+    if (json) {
+        std::printf("%s\n", cls::robot_label_table_json().c_str());
+        return 0;
+    }
+    if (md) std::printf("| label | colour | hatch | meaning |\n|---|---|---|---|\n");
+    for (const cls::RobotLabelInfo& l : cls::robot_label_table()) {
+        if (md) std::printf("| `%s` | %s | %s | %s |\n", l.name, l.colour, *l.hatch ? l.hatch : "-", l.meaning);
+        else std::printf("%-12s %-8s %-3s %s\n", l.name, l.colour, *l.hatch ? l.hatch : "-", l.meaning);
+    }
+    return 0;
+}
+
 }  // namespace
 
 CommandRunner add_keys_command(CLI::App& app) {
     auto markdown = std::make_shared<bool>(false);
     auto only = std::make_shared<std::string>();
+    auto labels = std::make_shared<bool>(false), json = std::make_shared<bool>(false);
     CLI::App* cmd = app.add_subcommand("keys", "list every parameter: units, default, allowed range");
     cmd->footer("Example: snakesweep keys | grep contact\n"
-                "         snakesweep keys --only k,a --markdown");
+                "         snakesweep keys --only k,a --markdown\n"
+                "         snakesweep keys --labels --json");
     cmd->add_flag("--markdown", *markdown, "as a Markdown table");
     cmd->add_option("--only", *only, "these parameters only, in this order (comma-separated)")->type_name("K1,K2");
-    return [markdown, only]() -> int {
+    CLI::Option* by_label = cmd->add_flag("--labels", *labels, "the label table: every label with its colour and meaning");
+    cmd->add_flag("--json", *json, "the label table as JSON (with --labels)")->needs(by_label);
+    by_label->excludes("--only");
+    return [markdown, only, labels, json]() -> int {
+        if (*labels) return print_labels(*json, *markdown);
         const SimSpec d;
         const bool md = *markdown;
         const std::vector<const ParamInfo*> shown = selected(*only);

@@ -112,75 +112,95 @@ std::size_t first_sample(const std::vector<double>& t, double transient) {
     return first;
 }
 
-void append_label_row(out::Row& nr, const cls::RobotEvidence& ev, const ModelEvidence& model, const MultivariateLabel& mv) {
-    nr.emplace_back(std::in_place_type<std::string>, cls::to_string(ev.label));
-    for (double v : {ev.lyapunov, ev.k01, ev.dominant_freq, ev.spectral_entropy, ev.sync, ev.swing_freq, ev.swing_phase})
-        nr.emplace_back(std::in_place_type<double>, v);
-    nr.emplace_back(std::in_place_type<double>, model.lyapunov);
-    nr.emplace_back(std::in_place_type<std::string>, model.cross);
-    nr.emplace_back(std::in_place_type<std::string>, model.evidence);
-    nr.emplace_back(std::in_place_type<std::string>, mv.label);
-    nr.emplace_back(std::in_place_type<double>, mv.lyapunov);
-    nr.emplace_back(std::in_place_type<std::int64_t>, mv.coordinates);
+LabelValues label_values(const cls::RobotEvidence& ev, const ModelEvidence& model, const MultivariateLabel& mv) {
+    LabelValues v;
+    v.label = cls::to_string(ev.label);
+    v.lyapunov = ev.lyapunov;
+    v.k01 = ev.k01;
+    v.dominant_freq = ev.dominant_freq;
+    v.spectral_entropy = ev.spectral_entropy;
+    v.lr_sync = ev.sync;
+    v.swing_freq = ev.swing_freq;
+    v.swing_phase = ev.swing_phase;
+    v.model_lyapunov = model.lyapunov;
+    v.model_cross = model.cross;
+    v.chaos_evidence = model.evidence;
+    v.mv_label = mv.label;
+    v.mv_lyapunov = mv.lyapunov;
+    v.mv_coordinates = mv.coordinates;
+    return v;
 }
+
+}  // namespace
+
+LabelValues label_run(const std::vector<double>& t, const std::vector<double>& omega, std::size_t W,
+                      const std::vector<double>& yaw, std::size_t J, const out::Attrs& attrs,
+                      const cls::RobotThresholds& th, bool multivariate, std::string* unusable) {
+    cls::RobotEvidence ev;
+    ModelEvidence model;
+    MultivariateLabel mv;
+    const std::string status = out::string_attr(attrs, "status");
+    if (status != "ok") {
+        // diverged (a physical blow-up), else error (the run failed; also any other status)
+        ev.label = status == "diverged" ? cls::RobotLabel::diverged : cls::RobotLabel::error;
+        return label_values(ev, model, mv);
+    }
+    const std::string bad = unusable_series(t, omega, W, yaw, J);
+    if (!bad.empty()) {  // never labelled from numbers that are not numbers
+        if (unusable) *unusable = bad;
+        ev.label = cls::RobotLabel::error;
+        return label_values(ev, model, mv);
+    }
+    const std::size_t T = t.size();
+    const double transient = statistics_start(attrs);  // the run's statistics window
+    ev = robot_evidence(t, omega, W, yaw, J, transient, th);
+    model = model_evidence(attrs, ev.label);
+    if (multivariate && ev.label != cls::RobotLabel::stationary)
+        mv = multivariate_label(omega, W, yaw, J, first_sample(t, transient), T, T > 1 ? t[1] - t[0] : 1.0);
+    return label_values(ev, model, mv);
+}
+
+namespace {
 
 // Reads every run through a read-only handle (HDF5's evicting cache) and labels it.
 Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, bool multivariate) {
     out::H5File f = open_sweep_file(path, false);
-    std::vector<Column> cols = f.summary_columns();
-    std::vector<out::Row> rows = read_sweep_summary(f);
+    SummaryTable table = SummaryTable::read(f);
+    const std::vector<Column>& cols = table.columns();
     // drop earlier label columns (re-runnable)
     std::vector<std::size_t> keep;
-    for (std::size_t c = 0; c < cols.size(); ++c) {
-        bool is_label = false;
-        for (const Column& l : label_columns()) is_label |= l.name == cols[c].name;
-        if (!is_label) keep.push_back(c);
-    }
+    for (std::size_t c = 0; c < cols.size(); ++c)
+        if (!is_label_column(cols[c].name)) keep.push_back(c);
     std::vector<Column> new_cols;
     for (std::size_t c : keep) new_cols.push_back(cols[c]);
-    std::size_t status_col = new_cols.size();
-    for (std::size_t c = 0; c < new_cols.size(); ++c)
-        if (new_cols[c].name == "status") status_col = c;
-    if (status_col == new_cols.size()) throw out::H5Error(path + ": /summary: expected a status column, found none");
+    const std::size_t status_col = table.column("status");
     new_cols.insert(new_cols.end(), label_columns().begin(), label_columns().end());
-    for (out::Row& r : rows) {
+    std::vector<out::Row>& rows = table.rows();
+    for (std::size_t ri = 0; ri < rows.size(); ++ri) {
+        out::Row& r = rows[ri];
         out::Row nr;
         for (std::size_t c : keep) nr.push_back(r[c]);
-        const std::int64_t id = std::get<std::int64_t>(nr[0]);
+        const std::int64_t id = table.run_id(ri);
         const std::string g = run_path(id);
-        cls::RobotEvidence ev;
-        ModelEvidence model;
-        MultivariateLabel mv;
-        const std::string& status = std::get<std::string>(nr[status_col]);
-        if (status != "ok") {
-            // diverged (a physical blow-up), else error (the run failed; also any other status)
-            ev.label = status == "diverged" ? cls::RobotLabel::diverged : cls::RobotLabel::error;
-        } else {
-            const out::Attrs at = f.attrs(g);
+        out::Attrs at;
+        std::vector<double> t, omega, yaw;
+        std::size_t W = 0, J = 0;
+        at["status"] = table.text(ri, status_col);
+        if (table.text(ri, status_col) == "ok") {
+            at = f.attrs(g);
+            at["status"] = table.text(ri, status_col);  // the summary's word decides, as it always has
             // every shape checked against the run's record before it is read (sweep_file.hpp)
-            const auto t = f.read_array(g + "/t", nullptr, nullptr, run_array_expect(at, "t"));
-            const std::size_t T = t.size();
-            std::size_t W = 0, J = 0;
-            out::ArrayExpect we = run_array_expect(at, "omega", T), ye = run_array_expect(at, "joint_yaw", T);
+            t = f.read_array(g + "/t", nullptr, nullptr, run_array_expect(at, "t"));
+            out::ArrayExpect we = run_array_expect(at, "omega", t.size()), ye = run_array_expect(at, "joint_yaw", t.size());
             we.rank = ye.rank = 2;
             we.min_cols = 1;
-            const auto omega = f.read_array(g + "/omega", nullptr, &W, we);
-            const auto yaw = f.read_array(g + "/joint_yaw", nullptr, &J, ye);
-            const std::string bad = unusable_series(t, omega, W, yaw, J);
-            if (!bad.empty()) {  // never labelled from numbers that are not numbers
-                std::fprintf(stderr, "snakesweep classify: %s: /%s/%s; labelled error\n", path.c_str(), g.c_str(), bad.c_str());
-                ev.label = cls::RobotLabel::error;
-                append_label_row(nr, ev, model, mv);
-                r = std::move(nr);
-                continue;
-            }
-            const double transient = statistics_start(at);  // the run's statistics window
-            ev = robot_evidence(t, omega, W, yaw, J, transient, th);
-            model = model_evidence(at, ev.label);
-            if (multivariate && ev.label != cls::RobotLabel::stationary)
-                mv = multivariate_label(omega, W, yaw, J, first_sample(t, transient), T, T > 1 ? t[1] - t[0] : 1.0);
+            omega = f.read_array(g + "/omega", nullptr, &W, we);
+            yaw = f.read_array(g + "/joint_yaw", nullptr, &J, ye);
         }
-        append_label_row(nr, ev, model, mv);
+        std::string bad;
+        append_label_values(nr, label_run(t, omega, W, yaw, J, at, th, multivariate, &bad));
+        if (!bad.empty())
+            std::fprintf(stderr, "snakesweep classify: %s: /%s/%s; labelled error\n", path.c_str(), g.c_str(), bad.c_str());
         r = std::move(nr);
     }
     return {std::move(new_cols), std::move(rows)};
@@ -203,11 +223,10 @@ cls::RobotEvidence robot_evidence(const std::vector<double>& t, const std::vecto
 std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std::string& path,
                                                                        const cls::RobotThresholds& th, bool multivariate) {
     const Labelled l = label_runs(path, th, multivariate);
-    std::size_t label_col = 0;
-    for (std::size_t c = 0; c < l.columns.size(); ++c)
-        if (l.columns[c].name == "label") label_col = c;
+    const SummaryTable t(path, l.columns, l.rows);
+    const std::size_t label_col = t.column("label");
     std::vector<std::pair<std::int64_t, std::string>> out;
-    for (const out::Row& r : l.rows) out.emplace_back(std::get<std::int64_t>(r[0]), std::get<std::string>(r[label_col]));
+    for (std::size_t r = 0; r < t.size(); ++r) out.emplace_back(t.run_id(r), t.text(r, label_col));
     return out;
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include "classify/robot_labels.hpp"
+#include "sweeps/file/sweep_schema.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -33,6 +34,14 @@ std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std
 cls::RobotEvidence robot_evidence(const std::vector<double>& t, const std::vector<double>& omega, std::size_t W,
                                   const std::vector<double>& yaw, std::size_t J, double transient,
                                   const cls::RobotThresholds& thresholds, bool motion_only = false);
+
+/// What `classify` writes for one run (its label columns, sweep_schema.hpp) from its arrays
+/// (as robot_evidence) and its attributes: status (not "ok": diverged or error), the statistics
+/// window (statistics_start) and the model tests' verdict where the run has one. Data that are
+/// not numbers (NaN, times that do not increase) give the label error and, in `unusable`, why.
+LabelValues label_run(const std::vector<double>& t, const std::vector<double>& omega, std::size_t W,
+                      const std::vector<double>& yaw, std::size_t J, const out::Attrs& attrs,
+                      const cls::RobotThresholds& thresholds, bool multivariate = false, std::string* unusable = nullptr);
 
 /// Returns the number of runs labelled; throws out::H5Error.
 std::size_t label_sweep_file(const std::string& path);

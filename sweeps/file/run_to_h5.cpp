@@ -140,16 +140,11 @@ out::RunData to_run_data(std::int64_t id, const SimSpec& spec, const RunRecord& 
         d.arrays.erase(std::remove_if(d.arrays.begin(), d.arrays.end(),
                                       [&](const Array& a) { return std::find(keep->begin(), keep->end(), a.name) == keep->end(); }),
                        d.arrays.end());
+    // the run's arena and cars (format 2: datasets, sweep_schema.hpp), whatever `record` keeps
+    for (out::Array& t : run_tables(spec)) d.arrays.push_back(std::move(t));
     for (const ParamInfo& p : parameter_table()) d.attrs[p.name] = used_value(p, spec);
     for (const ParamInfo& p : parameter_table())
         if (*p.units) d.attrs[std::string("units.") + p.name] = std::string(p.units);
-    for (const ParamInfo* f : car_fields()) d.attrs[car_list_key(*f)] = car_values_text(spec, *f);
-    d.attrs["walls"] = objects_text(spec.arena.walls);
-    d.attrs["walls_format"] = objects_format(wall_fields());
-    d.attrs["boxes"] = objects_text(spec.arena.boxes);
-    d.attrs["boxes_format"] = objects_format(box_fields());
-    d.attrs["ramps"] = objects_text(spec.arena.ramps);
-    d.attrs["ramps_format"] = objects_format(ramp_fields());
     d.attrs["status"] = std::string(to_string(rec.status));
     d.attrs["message"] = rec.message;
     for (const StatField& f : kStats) d.attrs[std::string("stats.") + f.name] = rec.stats.*(f.member);

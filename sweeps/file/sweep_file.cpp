@@ -18,22 +18,8 @@
 
 namespace snake {
 
-std::string run_group_name(std::int64_t id) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%06lld", static_cast<long long>(id));
-    return buf;
-}
-
-std::string run_path(std::int64_t id) { return "runs/" + run_group_name(id); }
-
 std::string shard_text(int shard_index, int shard_count) {
     return std::to_string(shard_index) + "/" + std::to_string(shard_count);
-}
-
-std::size_t column_index(const std::vector<out::Column>& cols, const std::string& name) {
-    for (std::size_t c = 0; c < cols.size(); ++c)
-        if (cols[c].name == name) return c;
-    return cols.size();
 }
 
 double statistics_start(const out::Attrs& run) {
@@ -60,6 +46,17 @@ out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name
     // model_cross_distance) have rows of their own, bounded by the reading layer's limits
     static const std::set<std::string> per_sample = {"omega", "phi", "x", "head_pose", "tail_pose", "com",
                                                      "joint_yaw", "joint_pitch", "v_slope", "pose", "box_pose"};
+    if (name == "walls" || name == "boxes" || name == "ramps" || name == "cars") {  // the run's tables (sweep_schema.hpp)
+        e.rank = 2;
+        e.cols = name == "walls" ? wall_fields().size() : name == "boxes" ? box_fields().size()
+                 : name == "ramps" ? ramp_fields().size() : car_fields().size();
+        e.max_rows = 1000000;
+        if (name == "cars" && cars >= 1 && cars <= 1e6 && cars == std::floor(cars)) {
+            e.rows = static_cast<std::size_t>(cars);
+            e.why_rows = "the run's cars";
+        }
+        return e;
+    }
     if (!per_sample.count(name)) return e;
     e.rows = samples;
     if (samples != npos) e.why_rows = "t's length";
@@ -93,9 +90,7 @@ std::string verify_run_record(const out::H5File& f, std::int64_t id, out::Attrs*
 
 SummaryBounds summary_bounds(const out::Attrs& root) {
     SummaryBounds b;
-    const auto it = root.find("run_count");
-    if (const std::int64_t* n = it == root.end() ? nullptr : std::get_if<std::int64_t>(&it->second); n && *n > 0)
-        b.run_count = *n;
+    if (const std::int64_t n = integer_attr(root, "run_count"); n > 0) b.run_count = n;
     int index = 0, count = 1;
     char tail = 0;
     const std::string shard = out::string_attr(root, "shard");
@@ -154,30 +149,6 @@ std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int 
     return ids;
 }
 
-const std::vector<out::Column>& label_columns() {
-    using out::Column;
-    static const std::vector<Column> cols = {
-        {"label", Column::Type::str, "", "the run's mode: stationary, oscillating, straight, meandering, irregular (moving, not regular, chaos not shown), chaotic (a positive exponent shown), diverged, error"},
-        {"lyapunov", Column::Type::f64, "1/s", "largest Lyapunov exponent of the lateral swing (residual runs whose divergence resolves one; else NaN)"},
-        {"k01", Column::Type::f64, "", "0-1 test for chaos, K of the lateral swing (0 regular, 1 chaotic; NaN where not run)"},
-        {"dominant_freq", Column::Type::f64, "Hz", "strongest spectral line of the head car's left wheel rate (NaN without a line)"},
-        {"spectral_entropy", Column::Type::f64, "", "normalized spectral entropy of the head car's left wheel rate (0 one line, 1 white)"},
-        {"lr_sync", Column::Type::f64, "", "std of the left-right wheel-rate difference over mean |omega|, mean over the cars (NaN at rest)"},
-        {"swing_freq", Column::Type::f64, "Hz", "frequency of the lateral swing, the last car's left-right difference (NaN without a swing)"},
-        {"swing_phase", Column::Type::f64, "rad", "phase of the last car's right wheel against its left at the swing frequency"},
-        // model tests (sweeps/studies/model_chaos.hpp), where a run has them: NaN and "" where not
-        {"model_lyapunov", Column::Type::f64, "1/s", "largest Lyapunov exponent of the model itself, by twins (NaN without model tests)"},
-        {"model_cross", Column::Type::str, "", "cross-distance verdict of the model tests: regular, partially_predictable, strongly_chaotic"},
-        {"chaos_evidence", Column::Type::str, "", "what decided the label: data, model or data+model"},
-        // every wheel's omega and every joint's yaw together (classify --multivariate,
-        // classify/multivariate.hpp): "" and NaN where not run
-        {"mv_label", Column::Type::str, "", "the label from all wheel rates and joint yaws together (classify --multivariate)"},
-        {"mv_lyapunov", Column::Type::f64, "1/s", "largest Lyapunov exponent in the mixed embedding (NaN unless chaotic and resolved)"},
-        {"mv_coordinates", Column::Type::i64, "", "coordinates of the mixed embedding (0 where not run)"},
-    };
-    return cols;
-}
-
 const out::Schema& sweep_schema() {
     static const out::Schema schema = [] {
         using K = out::Schema::Kind;
@@ -224,6 +195,13 @@ out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shar
     return root;
 }
 
+SweepGrid sweep_grid_of(const SweepConfig& c) {
+    SweepGrid g;
+    for (const Axis& a : c.axes)
+        for (std::size_t p = 0; p < a.names.size() && p < a.values.size(); ++p) g.axes.emplace_back(a.names[p], a.values[p]);
+    return g;
+}
+
 bool empty_sweep_file(const std::string& path) {
     try {
         out::recover_journal(path);
@@ -244,6 +222,10 @@ out::H5File open_to_resume(const std::string& path, const SweepConfig& c, int sh
         }
     }();
     const out::Attrs root = f.root_attrs();
+    if (const std::int64_t v = integer_attr(root, "format_version", 0); v != out::kFormatVersion)
+        throw SweepError(path + " is a file of format " + std::to_string(v) + "; this program adds runs only to files of format " +
+                         std::to_string(out::kFormatVersion) + " (it reads both: run the config again into a new file, "
+                         "or finish this one with the version that began it, " + out::string_attr(root, "program_version") + ")");
     const std::string hash = out::string_attr(root, "config_hash");
     if (hash != c.hash_hex())
         throw SweepError(path + " was made by another config (config hash " + (hash.empty() ? "none" : hash) +
@@ -307,15 +289,10 @@ SweepInfo read_sweep_info(const out::H5File& f) {
     i.shard = out::string_attr(root, "shard");
     i.swept = out::string_attr(root, "swept");
     i.merged_from = out::string_attr(root, "merged_from");
-    auto integer = [&](const char* key) {
-        const auto it = root.find(key);
-        const std::int64_t* v = it == root.end() ? nullptr : std::get_if<std::int64_t>(&it->second);
-        return v ? *v : std::int64_t{0};
-    };
-    i.format_version = integer("format_version");
-    i.run_count = integer("run_count");
-    i.complete = integer("complete") == 1;
-    i.adaptive_levels = integer("adaptive_levels");
+    i.format_version = integer_attr(root, "format_version");
+    i.run_count = integer_attr(root, "run_count");
+    i.complete = integer_attr(root, "complete") == 1;
+    i.adaptive_levels = integer_attr(root, "adaptive_levels");
     const std::vector<out::Column> cols = f.summary_columns();
     const std::vector<out::Row> rows = read_sweep_summary(f);
     i.finished = rows.size();
@@ -384,6 +361,11 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
             throw SweepError(inputs[0] + " and " + inputs[i] + " were made by different configs (config hash " + hash +
                              " vs " + h + ")");
     }
+    const std::int64_t format = integer_attr(first, "format_version", 1);
+    for (std::size_t i = 1; i < files.size(); ++i)
+        if (const std::int64_t v = integer_attr(files[i].root_attrs(), "format_version", 1); v != format)
+            throw SweepError(inputs[0] + " and " + inputs[i] + " are files of different formats (" + std::to_string(format) +
+                             " and " + std::to_string(v) + ")");
     std::map<std::int64_t, std::size_t> owner;  // run id -> input index
     std::vector<out::Row> rows;
     for (std::size_t i = 0; i < files.size(); ++i)
@@ -398,9 +380,7 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
         return std::get<std::int64_t>(x[0]) < std::get<std::int64_t>(y[0]);
     });
     MergeResult m;
-    const auto it = first.find("run_count");
-    const std::int64_t* total = it != first.end() ? std::get_if<std::int64_t>(&it->second) : nullptr;
-    m.total = total ? *total : static_cast<std::int64_t>(rows.size());
+    m.total = integer_attr(first, "run_count", static_cast<std::int64_t>(rows.size()));
     // Counted from the runs there are, not by walking every id up to the total.
     std::int64_t present = 0;
     for (const auto& [id, i] : owner) present += id >= 0 && id < m.total;
@@ -415,9 +395,8 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
         out::Attrs a;
         std::string why = verify_run_record(files[i], id, &a);
         if (why.empty()) {
-            const auto rid = a.find("run_id");
-            const std::int64_t* gid = rid != a.end() ? std::get_if<std::int64_t>(&rid->second) : nullptr;
-            if (!gid || *gid != id) why = "its group holds run " + (gid ? std::to_string(*gid) : std::string("?"));
+            const std::int64_t gid = integer_attr(a, "run_id", -1);
+            if (gid != id) why = "its group holds run " + (gid >= 0 ? std::to_string(gid) : std::string("?"));
             const std::string h = out::string_attr(a, "config_hash");
             if (!h.empty() && h != hash) why = "its group was made by config " + h;
         }
@@ -426,8 +405,7 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
                              "); run its config with --resume -o " + inputs[i] + " to simulate it again");
     }
 
-    out::Attrs root = first;
-    root.erase("format_version");
+    out::Attrs root = first;  // its format_version with it: the runs are copied as they are
     root["shard"] = shard_text(0, 1);
     root["complete"] = static_cast<std::int64_t>(m.missing_count == 0 ? 1 : 0);
     std::string from;
@@ -440,6 +418,7 @@ MergeResult merge_sweep_files(const std::vector<std::string>& inputs, const std:
         // it); one per run was 10,000 fsyncs for 10,000 runs, most of merge's time. The output is
         // a temporary until it is whole, so the commits are only for memory: one per
         // kMergeCommitRuns runs (a few MB of a sweep's runs).
+        if (files.front().has_object("grid")) dst.copy_group_from(files.front(), "grid");
         std::size_t copied = 0;
         for (const auto& [id, i] : owner) {
             dst.copy_run_from(files[i], run_group_name(id));

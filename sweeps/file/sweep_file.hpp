@@ -1,4 +1,4 @@
-// The one owner of a sweep file's schema (the layout is documented in docs/output.md):
+// A sweep file as a whole (its schema: sweep_schema.hpp; the layout: docs/output.md):
 //   root attributes   program, version, config text/path/name/hash, run_count, swept,
 //                     shard ("I/N"), complete (0/1), merged_from
 //   /runs/<id>/       one group per finished run, id = 6-digit run id ("000042")
@@ -14,6 +14,7 @@
 #include "output/h5_file.hpp"
 #include "sweeps/config/config.hpp"
 #include "sweeps/file/ensembles.hpp"
+#include "sweeps/file/sweep_schema.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -34,10 +35,6 @@ private:
     int status_;
 };
 
-/// Group name of run `id` under /runs ("000042") and its path ("runs/000042").
-std::string run_group_name(std::int64_t id);
-std::string run_path(std::int64_t id);
-
 /// "I/N".
 std::string shard_text(int shard_index, int shard_count);
 
@@ -53,9 +50,6 @@ std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int 
 /// omega of 50,000,000 compressed rows is refused, not decompressed.
 out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name,
                                   std::size_t samples = static_cast<std::size_t>(-1));
-
-/// The index of the column `name` in `cols`, or cols.size() where it has none.
-std::size_t column_index(const std::vector<out::Column>& cols, const std::string& name);
 
 /// s: where a run's statistics (and its label) begin: its stats.stat_from (later than the
 /// transient for a run stopped early, sweeps/run/early_stop.hpp), or, in a file from before it
@@ -89,9 +83,6 @@ std::vector<out::Row> read_sweep_summary(const out::H5File& f, bool check_ids = 
 /// the first id listed twice, outside the grid or outside the shard.
 std::string summary_id_problem(const std::vector<out::Row>& rows, const SummaryBounds& bounds);
 
-/// The columns `classify` appends to /summary.
-const std::vector<out::Column>& label_columns();
-
 /// Root attributes of a new sweep file (complete = 0).
 /// What a snakesweep file's readers expect of it (output/h5_file.hpp, Schema): the kind of
 /// every attribute this program writes (root, run groups, datasets), the bounds of the
@@ -102,6 +93,8 @@ const out::Schema& sweep_schema();
 out::H5File open_sweep_file(const std::string& path, bool writable);
 
 out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shard_count);
+/// The grid of a config (every swept parameter and its values; no cells), for /grid.
+SweepGrid sweep_grid_of(const SweepConfig& c);
 
 /// True if `path` is an empty file (after rolling back an interrupted commit): a sweep
 /// killed before its first commit, which --resume simply starts again.

@@ -100,17 +100,12 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
         out::H5File f = open_sweep_file(o.output, true);
         f.set_attr("/", "adaptive_levels", static_cast<std::int64_t>(c.adaptive_levels));
         f.set_attr("/", "adaptive_runs", static_cast<std::int64_t>(chosen.size()));
-        std::string tiles;
+        SweepGrid grid = sweep_grid_of(c);
         for (const Cell& k : kept)
-            tiles += (tiles.empty() ? "" : ";") + std::to_string(k.i0) + "," + std::to_string(k.i1) + "," +
-                     std::to_string(k.j0) + "," + std::to_string(k.j1);
-        f.set_attr("/", "adaptive_cells", tiles);
-        f.set_attr("/", "adaptive_cells_axes", c.axes[0].names.front() + "," + c.axes[1].names.front());
-        for (const Axis& a : c.axes) {
-            std::string values;
-            for (double v : a.values.front()) values += (values.empty() ? "" : ",") + exact(v);
-            f.set_attr("/", "grid." + a.names.front(), values);
-        }
+            grid.cells.push_back({static_cast<std::int64_t>(k.i0), static_cast<std::int64_t>(k.i1), static_cast<std::int64_t>(k.j0),
+                                  static_cast<std::int64_t>(k.j1)});
+        grid.cell_axes = {c.axes[0].names.front(), c.axes[1].names.front()};
+        write_sweep_grid(f, grid);
         f.flush();
     }
     return r;

@@ -10,7 +10,7 @@
 // smaller than the cell that holds it, docs/adaptive.md). Run ids are the full grid's, so
 // the file is a subset of the full sweep (comparable run by run), `--resume` completes
 // it (the levels follow from the labels of finished runs). The cells kept are stored (root
-// attribute adaptive_cells: "i0,i1,j0,j1;..." over grid.<axis> of adaptive_cells_axes), and
+// dataset /grid/adaptive_cells: i0, i1, j0, j1 per cell over /grid/<axis> of adaptive_cells_axes), and
 // plot_phase_diagram.py gives a point not run the label of the kept cell that holds it, where
 // that cell's corners still agree (a nearest run may lie across a boundary in a split cell).
 //

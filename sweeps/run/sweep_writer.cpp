@@ -18,7 +18,9 @@ out::H5File open_output(const SweepConfig& c, const SweepOptions& o) {
     if (o.resume && !empty_sweep_file(o.output)) return open_to_resume(o.output, c, o.shard_index, o.shard_count);
     if (out::file_exists(o.output) && !o.force && !o.resume)
         throw SweepError(o.output + " exists (use --force to overwrite or --resume to complete it)");
-    return out::H5File::create(o.output, sweep_root_attributes(c, o.shard_index, o.shard_count), summary_columns());
+    out::H5File f = out::H5File::create(o.output, sweep_root_attributes(c, o.shard_index, o.shard_count), summary_columns());
+    write_sweep_grid(f, sweep_grid_of(c));  // committed with the first run
+    return f;
 }
 
 }  // namespace

@@ -34,12 +34,19 @@ class CellFill(unittest.TestCase):
         v = np.array([[2.0, NAN, NAN, 5.0]])
         self.assertEqual(list(cell_fill(v, ~np.isfinite(v), [(0, 0, 0, 3)], False)[0]), [2.0, 2.0, 5.0, 5.0])
 
-    def test_the_cells_attribute_is_read_in_the_diagrams_orientation(self):
-        attrs = {"adaptive_cells": "0,2,0,4;2,4,0,4", "adaptive_cells_axes": "a,k"}
-        self.assertEqual(adaptive_cells(attrs, "k", "a"), [(0, 2, 0, 4), (2, 4, 0, 4)])  # rows a, columns k
-        self.assertEqual(adaptive_cells(attrs, "a", "k"), [(0, 4, 0, 2), (0, 4, 2, 4)])  # rows k
-        self.assertIsNone(adaptive_cells(attrs, "k", "slope"))
-        self.assertIsNone(adaptive_cells({}, "k", "a"))
+    def test_the_cells_are_read_in_the_diagrams_orientation(self):
+        class Sweep:  # what snakesweep.open gives: the cells as an array over the grids of cell_axes
+            adaptive_cells = np.array([[0, 2, 0, 4], [2, 4, 0, 4]])
+            cell_axes = ["a", "k"]
+
+        class Plain:
+            adaptive_cells = None
+            cell_axes = []
+
+        self.assertEqual(adaptive_cells(Sweep, "k", "a"), [(0, 2, 0, 4), (2, 4, 0, 4)])  # rows a, columns k
+        self.assertEqual(adaptive_cells(Sweep, "a", "k"), [(0, 4, 0, 2), (0, 4, 2, 4)])  # rows k
+        self.assertIsNone(adaptive_cells(Sweep, "k", "slope"))
+        self.assertIsNone(adaptive_cells(Plain, "k", "a"))
 
 
 if __name__ == "__main__":

@@ -21,7 +21,8 @@ using Result = snake_test::CommandResult;
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }
 Result shell(const std::string& cmd) { return snake_test::run_command(cmd, "script"); }
 Result script(const std::string& name, const std::string& args) {
-    return shell("/usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/scripts/" + name + " " + args);
+    // the scripts read sweep files with the module this build made (plot_common.import_snakesweep)
+    return shell("BUILD_DIR=" SNAKESWEEP_BINARY_DIR " /usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/scripts/" + name + " " + args);
 }
 // The count the script printed for its picture.
 int colours(const Result& r) {

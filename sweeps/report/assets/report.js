@@ -5,12 +5,10 @@
 "use strict";
 (function () {
   const SVGNS = "http://www.w3.org/2000/svg";
-  // The same colours as scripts/plot_phase_diagram.py (Okabe-Ito, colour-blind safe).
-  const LABEL_COLOURS = {
-    stationary: "#bbbbbb", oscillating: "#56b4e9", straight: "#009e73", meandering: "#e69f00",
-    irregular: "#f0e442", chaotic: "#d55e00", diverged: "#000000", error: "#cc79a7",
-  };
-  const STATUS_COLOURS = { ok: "#009e73", diverged: "#000000", error: "#cc79a7" };
+  // The labels' colours and meanings come with the data: the program's one label table
+  // (S.label_table, `snakesweep keys --labels --json`), filled in when the summary arrives.
+  const LABEL_COLOURS = {}, LABEL_MEANINGS = {};
+  const STATUS_COLOURS = { ok: "#4477aa" };
   const SERIES_COLOURS = ["#0072b2", "#e69f00", "#009e73", "#cc79a7"];
   const VIRIDIS = ["#440154", "#414487", "#2a788e", "#22a884", "#7ad151", "#fde725"];
   // Summary columns that are results of a run, not its parameters.
@@ -28,7 +26,14 @@
   let selected = null;          // id of the run shown
   const state = { x: null, y: null, colour: null, slice: {} };
 
-  window.snakesweepSummary = function (s) { S = s; };
+  window.snakesweepSummary = function (s) {
+    S = s;
+    for (const l of s.label_table || []) {
+      LABEL_COLOURS[l.name] = l.colour;
+      LABEL_MEANINGS[l.name] = l.meaning;
+      if (l.name === "diverged" || l.name === "error") STATUS_COLOURS[l.name] = l.colour;
+    }
+  };
   window.snakesweepRun = function (r) {
     loaded[r.id] = r;
     (waiting[r.id] || []).forEach((f) => f(r));
@@ -95,7 +100,7 @@
   // In an ensemble (seed swept) seed is no axis: its runs make up each cell.
   function isEnsemble() { return Array.isArray(S.ensembles) && S.ensembles.length > 0; }
   function sweptAxes() {
-    const named = String(S.root.swept || "").split(",").filter((n) => n && column(n) >= 0 && !(n === "seed" && isEnsemble()));
+    const named = (S.swept || []).filter((n) => n && column(n) >= 0 && !(n === "seed" && isEnsemble()));
     if (named.length || isEnsemble()) return named;
     return S.columns.filter((c) => c.type === "num" && !RESULTS.has(c.name) &&
       distinct(S.rows.map((r) => value(r, c.name))).length > 1).map((c) => c.name);
@@ -250,7 +255,9 @@
       const counts = {};
       for (const r of rows) counts[value(r, m)] = (counts[value(r, m)] || 0) + 1;
       for (const name of ordered(Object.keys(counts), colours)) {
-        box.append(el("span", { class: "entry" }, el("span", { class: "swatch", style: "background:" + (colours[name] || "#999999") }),
+        const meaning = m === "label" && LABEL_MEANINGS[name] ? { title: LABEL_MEANINGS[name] } : {};
+        box.append(el("span", Object.assign({ class: "entry" }, meaning),
+          el("span", { class: "swatch", style: "background:" + (colours[name] || "#999999") }),
           name + " (" + counts[name] + ")"), " ");
       }
       return;
@@ -360,18 +367,13 @@
   }
 
   // ---- one run ----------------------------------------------------------------------
-  function perCar(attrs, field, cars) {
-    const list = attrs["car_" + field];
-    if (typeof list === "string" && list) return list.split(",").map(Number);
-    return new Array(cars).fill(Number(attrs[field]));
+  function perCar(r, field, cars) {  // every car's value of a car field (r.tables.cars, the program's table)
+    const rows = (r.tables && r.tables.cars) || [];
+    if (rows.length === cars) return rows.map((c) => Number(c[field]));
+    return new Array(cars).fill(Number(r.attrs[field]));
   }
-  function objects(attrs, key) {  // walls / boxes: one object per ';', fields named by *_format
-    const names = String(attrs[key + "_format"] || "").split(";")[0].split(",");
-    return String(attrs[key] || "").split(";").filter((s) => s.trim()).map((item) => {
-      const o = {};
-      item.split(",").forEach((v, i) => { o[names[i] || "f" + i] = Number(v); });
-      return o;
-    });
+  function objects(r, key) {  // walls / boxes: one object per row, by field name (r.tables)
+    return (r.tables && r.tables[key]) || [];
   }
   function rectangle(x, y, angle, length, width) {
     const c = Math.cos(angle), s = Math.sin(angle);
@@ -384,8 +386,8 @@
 
   function traceChart(r) {
     const tr = r.trace, a = r.attrs, cars = tr.cars;
-    const bodyR = perCar(a, "body_radius", cars), wheelR = perCar(a, "wheel_radius", cars), wheelW = perCar(a, "wheel_width", cars);
-    const walls = objects(a, "walls"), boxes = objects(a, "boxes");
+    const bodyR = perCar(r, "body_radius", cars), wheelR = perCar(r, "wheel_radius", cars), wheelW = perCar(r, "wheel_width", cars);
+    const walls = objects(r, "walls"), boxes = objects(r, "boxes");
     const xsAll = [], ysAll = [];
     for (const s of tr.snapshots) for (let c = 0; c < cars; ++c) { xsAll.push(s.pose[3 * c]); ysAll.push(s.pose[3 * c + 1]); }
     for (const w of walls) for (const [x, y] of rectangle(w.x, w.y, w.angle, w.length, w.thickness)) { xsAll.push(x); ysAll.push(y); }

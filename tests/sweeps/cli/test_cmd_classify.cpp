@@ -126,9 +126,9 @@ TEST_CASE("what was not computed is NaN in /summary, null in export --json and n
     // page shows null as n/a, report.js fmt)
     REQUIRE(snakesweep("report " + h5 + " -o " + report) == 0);
     const std::string js = slurp(report + "/data/summary.js");
-    const auto rows = js.find("\"rows\":[");
+    const auto rows = js.find("\"rows\": [");
     REQUIRE(rows != std::string::npos);
-    const std::string first_row = js.substr(rows, js.find(']', rows + 9) - rows);
+    const std::string first_row = js.substr(rows, js.find(']', rows + 12) - rows);
     CHECK_THAT(first_row, Catch::Contains("null"));
     CHECK_THAT(first_row, !Catch::Contains("nan"));
 }

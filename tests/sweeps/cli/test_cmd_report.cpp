@@ -57,15 +57,15 @@ TEST_CASE("report writes the page, the summary and one data file per run", "[rep
         CHECK(exists(dir + "/" + f));
     const std::string summary = slurp(dir + "/data/summary.js");
     CHECK_THAT(summary, Catch::StartsWith("snakesweepSummary({"));
-    CHECK_THAT(summary, Catch::Contains("\"swept\":\"k,a\""));
-    CHECK_THAT(summary, Catch::Contains("\"labelled\":true"));
+    CHECK_THAT(summary, Catch::Contains("\"swept\": \"k,a\""));
+    CHECK_THAT(summary, Catch::Contains("\"labelled\": true"));
     for (const char* id : {"000000", "000001", "000002", "000003"}) {
         const std::string run = slurp(dir + "/data/run_" + std::string(id) + ".js");
         INFO(id);
-        CHECK_THAT(run, Catch::StartsWith("snakesweepRun({\"id\":\"" + std::string(id) + "\""));
-        CHECK_THAT(run, Catch::Contains("\"omega\":{\"wheels\":[\"car0_left\",\"car1_left\"]"));
-        CHECK_THAT(run, Catch::Contains("\"trace\":{\"cars\":2"));
-        CHECK_THAT(run, Catch::Contains("\"spectrum\":{\"from\":2"));
+        CHECK_THAT(run, Catch::StartsWith("snakesweepRun({\"id\": \"" + std::string(id) + "\""));
+        CHECK_THAT(run, Catch::Contains("\"omega\": {\"wheels\": [\"car0_left\", \"car1_left\"]"));
+        CHECK_THAT(run, Catch::Contains("\"trace\": {\"cars\": 2"));
+        CHECK_THAT(run, Catch::Contains("\"spectrum\": {\"from\": 2"));
     }
     CHECK_FALSE(exists(dir + ".partial"));
     CHECK_THAT(slurp(dir + "/index.html"), Catch::Contains("<script src=\"data/summary.js\">"));
@@ -75,7 +75,7 @@ TEST_CASE("report strides long series down to --max-points", "[report]") {
     const std::string dir = tmp("rep_points");
     REQUIRE(snakesweep("report " + sweep() + " -o " + dir + " --max-points 50").status == 0);
     const std::string run = slurp(dir + "/data/run_000000.js");
-    const auto t = run.find("\"t\":[");
+    const auto t = run.find("\"t\": [");
     REQUIRE(t != std::string::npos);
     const std::string ts = run.substr(t, run.find(']', t) - t);
     const auto samples = static_cast<long>(std::count(ts.begin(), ts.end(), ',')) + 1;
@@ -137,8 +137,8 @@ TEST_CASE("the report of one simulation with a wall and a box draws its trace in
                        "--box 1,0.5,0 -o " + h5).status == 0);
     REQUIRE(snakesweep("report " + h5 + " -o " + dir).status == 0);
     const std::string run = slurp(dir + "/data/run_000000.js");
-    CHECK_THAT(run, Catch::Contains("\"box_pose\":[["));
-    CHECK_THAT(run, Catch::Contains("\"walls\":\"-1.2,0,2,1.5708"));
+    CHECK_THAT(run, Catch::Contains("\"box_pose\": [["));
+    CHECK_THAT(run, Catch::Contains("\"walls\": [{\"x\": -1.2, \"y\": 0, \"length\": 2, \"angle\": 1.5708"));
     const Result r = browser(dir + " --run 000000 --cells 1 --screenshot " + tmp("rep_sim.png"));
     INFO(r.text());
     CHECK(r.status == 0);
@@ -163,7 +163,7 @@ TEST_CASE("the report of an ensemble draws each cell's label shares and lists it
     REQUIRE(snakesweep("run " + cfg + " -o " + h5 + " -q").status == 0);
     REQUIRE(snakesweep("report " + h5 + " -o " + dir).status == 0);
     const std::string summary = slurp(dir + "/data/summary.js");
-    CHECK_THAT(summary, Catch::Contains(",\"ensembles\":[{\"cell\": {\"k\": 0.2}, \"members\": 3, \"runs\": [0, 1, 2]"));
+    CHECK_THAT(summary, Catch::Contains(", \"ensembles\": [{\"cell\": {\"k\": 0.2}, \"members\": 3, \"runs\": [0, 1, 2]"));
     // seed is no axis of the diagram: 2 cells of 3 runs each; run 4 is a member of the second
     const Result r = browser(dir + " --run 000004 --members 3 --cells 2 --screenshot " + tmp("rep_ens.png"));
     INFO(r.text());

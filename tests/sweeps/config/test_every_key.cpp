@@ -20,6 +20,32 @@ using snake::ParamInfo;
 
 namespace {
 
+/// The run's table `name` (walls, boxes, ramps, cars: sweeps/file/sweep_schema.hpp) as one
+/// text line of its values, rows by ';' (empty where the run has none).
+std::string table_text(const FinishedRun& r, const std::string& name) {
+    for (const snake::out::Array& a : r.data.arrays)
+        if (a.name == name) {
+            std::string s;
+            for (std::size_t i = 0; i < a.data.size(); ++i)
+                s += (i == 0 ? "" : i % a.cols == 0 ? ";" : ",") + snake::exact(a.data[i]);
+            return s;
+        }
+    return {};
+}
+
+/// Column `field` of the run's cars table, head first, as "v0,v1,...".
+std::string car_column(const FinishedRun& r, const std::string& field) {
+    for (const snake::out::Array& a : r.data.arrays)
+        if (a.name == "cars")
+            for (std::size_t c = 0; c < a.column_names.size(); ++c)
+                if (a.column_names[c] == field) {
+                    std::string s;
+                    for (std::size_t i = 0; i < a.rows; ++i) s += (i ? "," : "") + snake::exact(a.data[i * a.cols + c]);
+                    return s;
+                }
+    return "(no cars table)";
+}
+
 // A short run in which every parameter shows: 2 cars driving, 1.5 s, a slope, stats from 1 s.
 const std::map<std::string, double> kFixed = {{"cars", 2}, {"k", 3}, {"duration", 1.5}, {"transient", 1}, {"slope", 0.05}};
 
@@ -92,7 +118,7 @@ TEST_CASE("every per-car list reaches the physics and the record", "[sweeps][eve
         const FinishedRun u = snake::simulate_run(uniform, 0), m = snake::simulate_run(mixed, 0), p = snake::simulate_run(plain, 0);
         CHECK(same_record(u, p));   // a list of the shared value is the shared value
         CHECK_FALSE(same_record(m, p));
-        CHECK(std::get<std::string>(m.data.attrs.at(key)) == snake::exact(base) + "," + snake::exact(other));
+        CHECK(car_column(m, f->name) == snake::exact(base) + "," + snake::exact(other));
         CHECK(std::isnan(std::get<double>(m.data.attrs.at(f->name))));  // the cars differ: no single value
         CHECK(std::get<double>(u.data.attrs.at(f->name)) == base);
     }
@@ -113,8 +139,8 @@ k = [0.0, 2.0]
     CHECK(std::get<double>(still.data.attrs.at("stats.mean_abs_omega")) < 0.5);
     CHECK(std::get<double>(moving.data.attrs.at("stats.mean_abs_omega")) > 5.0);
     CHECK(std::get<double>(still.data.attrs.at("k")) == 0.0);
-    CHECK(std::get<std::string>(still.data.attrs.at("car_k")) == "0,0,0");
-    CHECK(std::get<std::string>(moving.data.attrs.at("car_k")) == "2,2,2");
+    CHECK(car_column(still, "k") == "0,0,0");
+    CHECK(car_column(moving, "k") == "2,2,2");
 }
 
 TEST_CASE("every field of a wall and of a box and of a ramp reaches the physics and the record", "[sweeps][every_key][arena]") {
@@ -126,9 +152,9 @@ TEST_CASE("every field of a wall and of a box and of a ramp reaches the physics 
     const FinishedRun ref_wall = snake::simulate_run(snake::parse_config(base + wall, "w0.toml"), 0);
     const FinishedRun ref_box = snake::simulate_run(snake::parse_config(base + box, "b0.toml"), 0);
     const FinishedRun both = snake::simulate_run(snake::parse_config(base + wall + box, "wb.toml"), 0);
-    CHECK(std::get<std::string>(both.data.attrs.at("walls")) == "1.2,0,2,1.5707963267948966,0.3,1");
-    CHECK(std::get<std::string>(both.data.attrs.at("boxes")) == "0.35,0.05,0.3,0.2,0.4,0.2,0.3");
-    CHECK(std::get<std::string>(ref_wall.data.attrs.at("boxes")).empty());
+    CHECK(table_text(both, "walls") == "1.2,0,2,1.5707963267948966,0.3,1");
+    CHECK(table_text(both, "boxes") == "0.35,0.05,0.3,0.2,0.4,0.2,0.3");
+    CHECK(table_text(ref_wall, "boxes").empty());
     // Each field in turn: its line of the object's table replaced by another value.
     auto each_field = [&](const auto& fields, const std::string& object, const std::map<std::string, std::string>& changes,
                           const FinishedRun& ref, const char* what) {
@@ -151,9 +177,13 @@ TEST_CASE("every field of a wall and of a box and of a ramp reaches the physics 
     // A ramp rising ahead of the train, its foot line turned (so that x and y both move it).
     const std::string ramp = "[[ramps]]\nx = 0.2\ny = 0\nangle = 0.3\ngrade = 0.3\n";
     const FinishedRun ref_ramp = snake::simulate_run(snake::parse_config(base + ramp, "r0.toml"), 0);
-    CHECK(std::get<std::string>(ref_ramp.data.attrs.at("ramps")) == "0.2,0,0.3,0.3");
-    CHECK(std::get<std::string>(ref_ramp.data.attrs.at("ramps_format")) == "x,y,angle,grade;... (m, rad)");
-    CHECK(std::get<std::string>(both.data.attrs.at("ramps")).empty());
+    CHECK(table_text(ref_ramp, "ramps") == "0.2,0,0.3,0.3");
+    for (const snake::out::Array& t : ref_ramp.data.arrays)  // the table's fields and units (format 2)
+        if (t.name == "ramps") {
+            CHECK(t.column_names == std::vector<std::string>{"x", "y", "angle", "grade"});
+            CHECK(t.units == "m,m,rad,1");
+        }
+    CHECK(table_text(both, "ramps").empty());
     each_field(snake::ramp_fields(), ramp, {{"x", "x = 0.3"}, {"y", "y = 1"}, {"angle", "angle = 0.6"}, {"grade", "grade = 0.1"}},
                ref_ramp, "ramp");
 }

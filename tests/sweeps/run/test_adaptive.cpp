@@ -89,11 +89,13 @@ TEST_CASE("an adaptive sweep runs a subset of the full grid whose runs equal the
         const auto root = fa.root_attrs();
         CHECK(std::get<std::int64_t>(root.at("complete")) == 1);
         CHECK(std::get<std::int64_t>(root.at("adaptive_levels")) == 1);
-        // the grid's values as the config expands them (0.1 + 3 x 0.3 is 0.9999999999999999)
-        std::string k;
-        for (double v : ad.axes[1].values.front()) k += (k.empty() ? "" : ",") + snake::exact(v);
-        CHECK(std::get<std::string>(root.at("grid.k")) == k);
-        CHECK(std::get<std::string>(root.at("grid.a")) == "0.6,1,1.4");
+        // the grid's values as the config expands them (0.1 + 3 x 0.3 is 0.9999999999999999),
+        // stored as arrays in /grid (sweeps/file/sweep_schema.hpp)
+        const snake::SweepGrid grid = snake::read_sweep_grid(fa);
+        REQUIRE(grid.values("k"));
+        REQUIRE(grid.values("a"));
+        CHECK(*grid.values("k") == ad.axes[1].values.front());
+        CHECK(*grid.values("a") == std::vector<double>{0.6, 1.0, 1.4});
         ids = fa.run_ids();
         CHECK(static_cast<std::int64_t>(ids.size()) == std::get<std::int64_t>(root.at("adaptive_runs")));
         CHECK(ids.size() == r.runs_per_level.back());
@@ -103,21 +105,16 @@ TEST_CASE("an adaptive sweep runs a subset of the full grid whose runs equal the
             CHECK(fa.read_array("runs/" + id + "/omega") == ff.read_array("runs/" + id + "/omega"));
         }
         // the cells kept tile the 3 x 5 grid, every corner a run: what the diagram fills from
-        CHECK(std::get<std::string>(root.at("adaptive_cells_axes")) == "a,k");
-        const std::string cells = std::get<std::string>(root.at("adaptive_cells"));
+        CHECK(grid.cell_axes == std::vector<std::string>{"a", "k"});
         const std::set<std::string> run_set(ids.begin(), ids.end());
         std::vector<int> covered(15, 0);
-        std::size_t pos = 0;
-        while (pos < cells.size()) {
-            std::size_t i0, i1, j0, j1;
-            int used = 0;
-            REQUIRE(std::sscanf(cells.c_str() + pos, "%zu,%zu,%zu,%zu%n", &i0, &i1, &j0, &j1, &used) == 4);
-            pos += static_cast<std::size_t>(used) + 1;
+        REQUIRE(!grid.cells.empty());
+        for (const auto& [i0, i1, j0, j1] : grid.cells) {
             REQUIRE((i1 < 3 && j1 < 5 && i0 <= i1 && j0 <= j1));
-            for (std::size_t i : {i0, i1})
-                for (std::size_t j : {j0, j1}) CHECK(run_set.count(snake::run_group_name(static_cast<std::int64_t>(i * 5 + j))));
-            for (std::size_t i = i0; i <= i1; ++i)
-                for (std::size_t j = j0; j <= j1; ++j) covered[i * 5 + j] = 1;
+            for (std::int64_t i : {i0, i1})
+                for (std::int64_t j : {j0, j1}) CHECK(run_set.count(snake::run_group_name(i * 5 + j)));
+            for (std::int64_t i = i0; i <= i1; ++i)
+                for (std::int64_t j = j0; j <= j1; ++j) covered[static_cast<std::size_t>(i * 5 + j)] = 1;
         }
         CHECK(std::count(covered.begin(), covered.end(), 1) == 15);
     }
