@@ -94,6 +94,7 @@ snake_test(test_sweeps_every_key snake_sweeps sweeps/config/test_every_key.cpp)
 snake_test(test_sweeps_finished_run snake_sweeps sweeps/run/test_finished_run.cpp)
 snake_test(test_sweeps_early_stop snake_sweeps sweeps/run/test_early_stop.cpp)
 snake_test(test_sweeps_ensembles snake_sweeps sweeps/file/test_ensembles.cpp)
+snake_test(test_sweeps_sweep_schema snake_sweeps sweeps/file/test_sweep_schema.cpp)
 snake_test(test_sweeps_driver snake_sweeps sweeps/run/test_driver.cpp BINARY)
 snake_test(test_sweeps_critical_k snake_sweeps sweeps/studies/test_critical_k.cpp)
 snake_test(test_sweeps_continuation snake_sweeps sweeps/studies/test_continuation.cpp)
@@ -135,6 +136,15 @@ set_tests_properties(test_output_hostile_h5 PROPERTIES LABELS default TIMEOUT 90
 add_test(NAME test_scripts_plot_common COMMAND /usr/bin/python3 -m unittest -v test_plot_common
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
 set_tests_properties(test_scripts_plot_common PROPERTIES LABELS default)
+# No reader outside the sweep file's schema parses a separator-joined attribute (the scripts,
+# the package, the report's page, the docs); the label table's colours stay apart for
+# colour-blind readers and in greyscale.
+add_test(NAME test_sweeps_no_attribute_parsing
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/file/no_attribute_parsing.py ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_sweeps_no_attribute_parsing PROPERTIES LABELS default)
+add_test(NAME test_classify_label_colours
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/classify/label_colours.py $<TARGET_FILE:snakesweep>)
+set_tests_properties(test_classify_label_colours PROPERTIES LABELS default)
 add_test(NAME test_sweeps_thin_cli COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/sweeps/cli/thin_cli.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_sweeps_thin_cli PROPERTIES LABELS default)
 
@@ -153,7 +163,7 @@ set_tests_properties(test_docs_commands_fail_on_a_broken_page PROPERTIES LABELS 
 # unittest files mirroring python/, with the module on PYTHONPATH; and the walk-through of
 # docs/python.md as python/examples/quickstart.py.
 if(TARGET _snakesweep)
-  foreach(part simulate simulation series sweep)
+  foreach(part simulate simulation series sweep read)
     add_test(NAME test_python_${part}
              COMMAND /usr/bin/python3 -m unittest -v test_${part}
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
