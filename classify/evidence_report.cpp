@@ -1,6 +1,7 @@
 #include "classify/evidence_report.hpp"
 
 #include "engine/base/format.hpp"
+#include "engine/base/json.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -12,47 +13,51 @@ namespace {
 /// The exponent's JSON fields (chaotic: the value; else null with the reason and the
 /// computed values under diagnostic names) and the model's, for either kind of evidence.
 template <class Ev>
-std::string exponent_json(const Ev& ev, const ExponentStatus& status) {
-    const auto J = json_number;
-    std::string t;
+void exponent_json(JsonObject& t, const Ev& ev, const ExponentStatus& status) {
     if (status.use == ExponentUse::measured) {
-        t += strprintf(" \"lyapunov\": %s, \"lyapunov_uncertainty\": %s, \"lyapunov_method\": %s, \"lyapunov_divergence\": %s, "
-                    "\"lyapunov_kantz\": %s, \"lyapunov_note\": null,\n",
-                    J(ev.exponent).c_str(), J(ev.uncertainty).c_str(), json_string(to_string(ev.exponent_method)).c_str(),
-                    J(ev.lyapunov.exponent).c_str(), J(ev.lyapunov.kantz_exponent).c_str());
+        t.add("lyapunov", ev.exponent).add("lyapunov_uncertainty", ev.uncertainty)
+            .add("lyapunov_method", to_string(ev.exponent_method)).add("lyapunov_divergence", ev.lyapunov.exponent)
+            .add("lyapunov_kantz", ev.lyapunov.kantz_exponent).add("lyapunov_note", Json::null());
     } else {
-        t += strprintf(" \"lyapunov\": null, \"lyapunov_uncertainty\": null, \"lyapunov_method\": null, \"lyapunov_divergence\": null, "
-                    "\"lyapunov_kantz\": null, \"lyapunov_note\": %s,\n"
-                    " \"diagnostic_divergence_fit\": %s, \"diagnostic_divergence_fit_uncertainty\": %s, \"diagnostic_model_exponent\": %s,\n",
-                    json_string(status.use == ExponentUse::not_resolved ? status.why : "not applicable: " + status.why).c_str(), J(ev.lyapunov.exponent).c_str(),
-                    J(ev.lyapunov.uncertainty).c_str(), ev.model.accepted ? J(ev.model.exponent).c_str() : "null");
+        t.add("lyapunov", Json::null()).add("lyapunov_uncertainty", Json::null()).add("lyapunov_method", Json::null())
+            .add("lyapunov_divergence", Json::null()).add("lyapunov_kantz", Json::null())
+            .add("lyapunov_note", status.use == ExponentUse::not_resolved ? status.why : "not applicable: " + status.why)
+            .add("diagnostic_divergence_fit", ev.lyapunov.exponent)
+            .add("diagnostic_divergence_fit_uncertainty", ev.lyapunov.uncertainty)
+            .add("diagnostic_model_exponent", json_if(ev.model.accepted, ev.model.exponent));
     }
     // e-folds from the nearest neighbours up to unrelated pairs (resolved from ln 10)
-    t += strprintf(" \"mean_periods\": %s,", J(ev.mean_periods).c_str());
-    t += strprintf(" \"divergence_range\": %s, \"divergence_resolved\": %s, \"divergence_check_exponent\": %s, "
-                "\"divergence_check_dimension\": %s, \"divergence_plateau_from\": %s,\n",
-                ev.lyapunov.ok ? J(ev.lyapunov.range).c_str() : "null", ev.lyapunov.resolved() ? "true" : "false",
-                J(ev.lyapunov.check_exponent).c_str(),
-                ev.lyapunov.check_dimension ? std::to_string(ev.lyapunov.check_dimension).c_str() : "null",
-                ev.lyapunov.plateau_from ? std::to_string(ev.lyapunov.plateau_from).c_str() : "null");
+    t.add("mean_periods", ev.mean_periods)
+        .add("divergence_range", json_if(ev.lyapunov.ok, ev.lyapunov.range))
+        .add("divergence_resolved", ev.lyapunov.resolved())
+        .add("divergence_check_exponent", ev.lyapunov.check_exponent)
+        .add("divergence_check_dimension", json_if(ev.lyapunov.check_dimension != 0, ev.lyapunov.check_dimension))
+        .add("divergence_plateau_from", json_if(ev.lyapunov.plateau_from != 0, ev.lyapunov.plateau_from));
     const JacobianExponent& lm = ev.local_maps;
-    const auto spectrum = [&](const JacobianSpectrum& s) {
-        std::string a = "[";
-        for (std::size_t i = 0; i < s.exponents.size(); ++i) a += (i ? ", " : "") + J(s.exponents[i]);
-        return a + "]";
-    };
-    t += strprintf(" \"local_maps\": {\"accepted\": %s, \"exponent\": %s, \"uncertainty\": %s, \"spectrum\": %s, "
-                   "\"spectrum_half_lag\": %s, \"dimension\": %zu, \"span\": %zu, \"maps\": %zu, \"neighbours\": %zu, \"as_given\": %s, \"note\": %s},\n",
-                   lm.accepted() ? "true" : "false", J(lm.exponent).c_str(), J(lm.uncertainty).c_str(), spectrum(lm.at_lag).c_str(),
-                   spectrum(lm.at_half_lag).c_str(), lm.dimension, lm.at_lag.span, lm.at_lag.maps, lm.at_lag.neighbours, lm.as_given ? "true" : "false",
-                   json_string(lm.note).c_str());
+    t.add("local_maps", JsonObject()
+                            .add("accepted", lm.accepted())
+                            .add("exponent", lm.exponent)
+                            .add("uncertainty", lm.uncertainty)
+                            .add("spectrum", lm.at_lag.exponents)
+                            .add("spectrum_half_lag", lm.at_half_lag.exponents)
+                            .add("dimension", lm.dimension)
+                            .add("span", lm.at_lag.span)
+                            .add("maps", lm.at_lag.maps)
+                            .add("neighbours", lm.at_lag.neighbours)
+                            .add("as_given", lm.as_given)
+                            .add("note", lm.note));
     const auto& m = ev.model;
-    t += strprintf(" \"model\": {\"accepted\": %s, \"kind\": %s, \"degree\": %d, \"terms\": %zu, \"error\": %s, "
-                "\"linear_error\": %s, \"note\": %s, \"surrogate_test\": %s, \"data_error\": %s, \"surrogate_min\": %s},\n",
-                m.accepted ? "true" : "false", json_string(m.flow ? "flow" : "map").c_str(), m.fit.degree, m.fit.terms,
-                J(m.fit.error).c_str(), J(m.linear_error).c_str(), json_string(m.note).c_str(), ev.model_guard ? "true" : "false",
-                ev.model_guard ? J(ev.model_error).c_str() : "null", ev.model_guard ? J(ev.model_surrogate_min).c_str() : "null");
-    return t;
+    t.add("model", JsonObject()
+                       .add("accepted", m.accepted)
+                       .add("kind", m.flow ? "flow" : "map")
+                       .add("degree", m.fit.degree)
+                       .add("terms", m.fit.terms)
+                       .add("error", m.fit.error)
+                       .add("linear_error", m.linear_error)
+                       .add("note", m.note)
+                       .add("surrogate_test", ev.model_guard)
+                       .add("data_error", json_if(ev.model_guard, ev.model_error))
+                       .add("surrogate_min", json_if(ev.model_guard, ev.model_surrogate_min)));
 }
 
 /// "; model error A vs >= B" where the model's error was compared with the surrogates'.
@@ -64,17 +69,15 @@ std::string model_guard_text(const Ev& ev) {
     return b;
 }
 
-/// The stationarity test (broadband series), a JSON field; `column` for several columns (or -1).
-std::string stationarity_json(const Stationarity& st, long column) {
-    const auto J = json_number;
-    std::string t = strprintf(" \"stationarity\": {\"tested\": %s, \"stationary\": %s, \"segments\": %d, \"statistic\": %s, "
-                              "\"f\": %s, \"threshold\": %s, \"first\": %s, \"last\": %s, \"note\": %s",
-                              st.tested ? "true" : "false", st.stationary ? "true" : "false", st.segments,
-                              st.tested ? json_string(st.statistic).c_str() : "null", st.tested ? J(st.f).c_str() : "null",
-                              st.tested ? J(st.threshold).c_str() : "null", st.tested ? J(st.first).c_str() : "null",
-                              st.tested ? J(st.last).c_str() : "null", json_string(st.note).c_str());
-    if (column >= 0) t += strprintf(", \"column\": %ld", column);
-    return t + "},\n";
+/// The stationarity test (broadband series); `column` for several columns (or -1).
+JsonObject stationarity_json(const Stationarity& st, long column) {
+    JsonObject o;
+    o.add("tested", st.tested).add("stationary", st.stationary).add("segments", st.segments)
+        .add("statistic", json_if(st.tested, st.statistic)).add("f", json_if(st.tested, st.f))
+        .add("threshold", json_if(st.tested, st.threshold)).add("first", json_if(st.tested, st.first))
+        .add("last", json_if(st.tested, st.last)).add("note", st.note);
+    if (column >= 0) o.add("column", column);
+    return o;
 }
 
 std::string stationarity_text(const Stationarity& st, const std::string& whose) {
@@ -82,17 +85,13 @@ std::string stationarity_text(const Stationarity& st, const std::string& whose) 
     return "stationarity  " + whose + st.note + "\n";
 }
 
-/// The time-reversal asymmetry check (run for a series the prediction test calls noise), the
-/// last JSON field.
-std::string asymmetry_json(bool run, const TimeAsymmetry& a, bool columns) {
-    const auto J = json_number;
-    std::string t;
-    t += strprintf(" \"time_asymmetry\": {\"run\": %s, \"significant\": %s, \"q\": %s, \"z\": %s, \"tau\": %s",
-                run ? "true" : "false", a.significant ? "true" : "false", run ? J(a.q).c_str() : "null",
-                run ? J(a.z).c_str() : "null", run ? std::to_string(a.tau).c_str() : "null");
-    if (columns) t += strprintf(", \"column\": %s", run ? std::to_string(a.column).c_str() : "null");
-    t += strprintf("}}\n");
-    return t;
+/// The time-reversal asymmetry check (run for a series the prediction test calls noise).
+JsonObject asymmetry_json(bool run, const TimeAsymmetry& a, bool columns) {
+    JsonObject o;
+    o.add("run", run).add("significant", a.significant).add("q", json_if(run, a.q)).add("z", json_if(run, a.z))
+        .add("tau", json_if(run, a.tau));
+    if (columns) o.add("column", json_if(run, a.column));
+    return o;
 }
 
 std::string asymmetry_text(bool run, const TimeAsymmetry& a, bool columns) {
@@ -158,37 +157,44 @@ std::string list(const std::vector<std::size_t>& v) {
 }  // namespace
 
 std::string to_json(const Evidence& ev, const std::string& name) {
-    const auto J = json_number;
-    std::string t = strprintf("{\"series\": %s, \"label\": %s, \"reason\": %s, \"n\": %zu, \"dt\": %s,\n",
-                              json_string(name).c_str(), json_string(to_string(ev.label)).c_str(), json_string(ev.reason).c_str(),
-                              ev.n, J(ev.dt).c_str());
+    // The keys every series report has, one column or several: series, columns, label, reason,
+    // n, dt, the exponent's, k01, line_share, independent_frequencies, lines_overruled,
+    // embedding, surrogates, stationarity, time_asymmetry (docs/classify.md).
+    JsonObject t;
+    t.add("series", name).add("columns", std::vector<std::string>{name}).add("label", to_string(ev.label))
+        .add("reason", ev.reason).add("n", ev.n).add("dt", ev.dt);
     // The exponent only where it means something (chaotic); else null with the reason, and
     // the computed values only under the diagnostic names.
-    t += exponent_json(ev, exponent_status(ev));
-    t += strprintf(" \"k01\": %s, \"spectral_entropy\": %s, \"line_share\": %s, \"independent_frequencies\": %d,\n",
-                   J(ev.zero_one.K).c_str(), J(ev.spectrum.entropy).c_str(), J(ev.spectrum.line_share).c_str(),
-                   ev.spectrum.independent);
-    t += " \"frequencies\": [";
-    for (std::size_t i = 0; i < ev.spectrum.peaks.size(); ++i) t += (i ? ", " : "") + J(ev.spectrum.peaks[i].freq);
-    t += "], \"frequency_uncertainties\": [";
-    for (std::size_t i = 0; i < ev.spectrum.peaks.size(); ++i) t += (i ? ", " : "") + J(ev.spectrum.peaks[i].uncertainty);
-    t += "], \"broad_lines\": " + std::to_string(ev.spectrum.broad);
-    t += std::string(", \"lines_overruled\": ") + (ev.lines_overruled ? "true" : "false");
-    t += strprintf(",\n \"embedding\": {\"lag\": %zu, \"dimension\": %zu, \"theiler\": %zu},\n", ev.lag, ev.dimension,
-                   ev.theiler);
-    t += strprintf(" \"noise\": {\"estimated\": %s, \"level\": %s, \"relative\": %s, \"difference_order\": %d, "
-                   "\"method\": %s},\n",
-                   ev.noise.estimated ? "true" : "false", ev.noise.estimated ? J(ev.noise.level).c_str() : "null",
-                   ev.noise.estimated ? J(ev.noise.relative).c_str() : "null", ev.noise.order,
-                   json_string(ev.noise_method).c_str());
-    t += strprintf(" \"surrogates\": {\"run\": %s, \"data_error\": %s, \"surrogate_min\": %s, \"count\": %d},\n",
-                   ev.surrogates_run ? "true" : "false", J(ev.surrogates.data_error).c_str(),
-                   J(ev.surrogates.surrogate_min).c_str(), ev.surrogates.surrogates);
-    t += strprintf(" \"weak_determinism\": {\"run\": %s, \"below_all\": %s, \"ratio_min\": %s, \"ratio_max\": %s},\n",
-                   ev.weak_run ? "true" : "false", ev.weak.below_all ? "true" : "false",
-                   ev.weak_run ? J(ev.weak.ratio_min).c_str() : "null", ev.weak_run ? J(ev.weak.ratio_max).c_str() : "null");
-    t += stationarity_json(ev.stationarity, -1);
-    return t + asymmetry_json(ev.asymmetry_run, ev.asymmetry, false);
+    exponent_json(t, ev, exponent_status(ev));
+    std::vector<double> freqs, uncertainties;
+    for (const auto& p : ev.spectrum.peaks) {
+        freqs.push_back(p.freq);
+        uncertainties.push_back(p.uncertainty);
+    }
+    t.add("k01", ev.zero_one.K).add("spectral_entropy", ev.spectrum.entropy).add("line_share", ev.spectrum.line_share)
+        .add("independent_frequencies", ev.spectrum.independent).add("frequencies", freqs)
+        .add("frequency_uncertainties", uncertainties).add("broad_lines", ev.spectrum.broad)
+        .add("lines_overruled", ev.lines_overruled)
+        .add("embedding", JsonObject().add("lag", ev.lag).add("dimension", ev.dimension).add("theiler", ev.theiler))
+        .add("noise", JsonObject()
+                          .add("estimated", ev.noise.estimated)
+                          .add("level", json_if(ev.noise.estimated, ev.noise.level))
+                          .add("relative", json_if(ev.noise.estimated, ev.noise.relative))
+                          .add("difference_order", ev.noise.order)
+                          .add("method", ev.noise_method))
+        .add("surrogates", JsonObject()
+                               .add("run", ev.surrogates_run)
+                               .add("data_error", ev.surrogates.data_error)
+                               .add("surrogate_min", ev.surrogates.surrogate_min)
+                               .add("count", ev.surrogates.surrogates))
+        .add("weak_determinism", JsonObject()
+                                     .add("run", ev.weak_run)
+                                     .add("below_all", ev.weak.below_all)
+                                     .add("ratio_min", json_if(ev.weak_run, ev.weak.ratio_min))
+                                     .add("ratio_max", json_if(ev.weak_run, ev.weak.ratio_max)))
+        .add("stationarity", stationarity_json(ev.stationarity, -1))
+        .add("time_asymmetry", asymmetry_json(ev.asymmetry_run, ev.asymmetry, false));
+    return t.str() + "\n";
 }
 
 std::string to_text(const Evidence& ev, const std::string& name) {
@@ -218,22 +224,32 @@ std::string to_text(const Evidence& ev, const std::string& name) {
 }
 
 std::string to_json(const MultivariateEvidence& ev, const std::vector<std::string>& names) {
-    const auto J = json_number;
-    std::string jn;
-    for (const auto& n : names) jn += (jn.empty() ? "" : ", ") + json_string(n);
-    std::string t = strprintf("{\"columns\": [%s], \"label\": %s, \"reason\": %s, \"n\": %zu, \"dt\": %s,\n", jn.c_str(),
-                              json_string(to_string(ev.label)).c_str(), json_string(ev.reason).c_str(), ev.n, J(ev.dt).c_str());
-    t += exponent_json(ev, exponent_status(ev));
-    t += strprintf(" \"k01_median\": %s, \"least_line_share\": %s, \"independent_frequencies\": %d, \"lines_overruled\": %s,\n",
-                   J(ev.k01).c_str(), J(ev.line_share).c_str(), ev.independent, ev.lines_overruled ? "true" : "false");
-    t += strprintf(" \"embedding\": {\"kind\": \"mixed\", \"lags\": [%s], \"delays\": [%s], \"dimension\": %zu, \"theiler\": %zu},\n",
-                   list(ev.lags).c_str(), list(ev.delays).c_str(), ev.lyapunov.dimension, ev.theiler);
-    t += strprintf(" \"surrogates\": {\"run\": %s, \"kind\": \"multivariate IAAFT\", \"statistic\": %s, \"data_error\": %s, "
-                   "\"surrogate_min\": %s, \"horizon\": %zu, \"count\": %d},\n",
-                   ev.surrogates_run ? "true" : "false", !ev.predictor_run ? "\"model error\"" : "\"prediction error\"",
-                   J(ev.data_error).c_str(), J(ev.surrogate_min).c_str(), ev.horizon, ev.surrogates);
-    t += stationarity_json(ev.stationarity, static_cast<long>(ev.stationarity_column));
-    return t + asymmetry_json(ev.asymmetry_run, ev.asymmetry, true);
+    std::string joined;
+    for (const auto& n : names) joined += (joined.empty() ? "" : ", ") + n;
+    JsonObject t;
+    t.add("series", joined).add("columns", names).add("label", to_string(ev.label)).add("reason", ev.reason).add("n", ev.n)
+        .add("dt", ev.dt);
+    exponent_json(t, ev, exponent_status(ev));
+    // k01 and line_share as one column's report has them: the median K, the least line share
+    t.add("k01", ev.k01).add("k01_median", ev.k01).add("line_share", ev.line_share).add("least_line_share", ev.line_share)
+        .add("independent_frequencies", ev.independent).add("lines_overruled", ev.lines_overruled)
+        .add("embedding", JsonObject()
+                              .add("kind", "mixed")
+                              .add("lags", ev.lags)
+                              .add("delays", ev.delays)
+                              .add("dimension", ev.lyapunov.dimension)
+                              .add("theiler", ev.theiler))
+        .add("surrogates", JsonObject()
+                               .add("run", ev.surrogates_run)
+                               .add("kind", "multivariate IAAFT")
+                               .add("statistic", !ev.predictor_run ? "model error" : "prediction error")
+                               .add("data_error", ev.data_error)
+                               .add("surrogate_min", ev.surrogate_min)
+                               .add("horizon", ev.horizon)
+                               .add("count", ev.surrogates))
+        .add("stationarity", stationarity_json(ev.stationarity, static_cast<long>(ev.stationarity_column)))
+        .add("time_asymmetry", asymmetry_json(ev.asymmetry_run, ev.asymmetry, true));
+    return t.str() + "\n";
 }
 
 std::string to_text(const MultivariateEvidence& ev, const std::vector<std::string>& names) {

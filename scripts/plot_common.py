@@ -97,6 +97,12 @@ def read_tsv(path, who, looks_right, what):
     return comments, rows[0], rows[1:]
 
 
+def table_number(text):
+    """A number cell of a snakesweep table (kc's TSV): "nan" or "" where there is none (the
+    tables of 2026-12-24 and before wrote "null")."""
+    return float("nan") if text in ("", "null") else float(text)
+
+
 def save_and_count(fig, path, who, dpi=120, fmt=None):
     """Saves `fig` to `path` (in `fmt`, else by its suffix) and prints "who: path: N distinct colours"."""
     fig.tight_layout()

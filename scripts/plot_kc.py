@@ -14,7 +14,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import numpy as np  # noqa: E402
-from plot_common import add_figure_options, command_flags, read_tsv, save_figure, subplots, train_text  # noqa: E402
+from plot_common import table_number, add_figure_options, command_flags, read_tsv, save_figure, subplots, train_text  # noqa: E402
 
 COLUMNS = ["start_below", "start_above", "cycle_below", "cycle_above"]
 
@@ -23,8 +23,7 @@ def read_table(path):
     comments, header, body = read_tsv(path, "plot_kc", lambda h: h[1:5] == COLUMNS,
                                       "a table of snakesweep kc (header NAME, " + ", ".join(COLUMNS) + ")")
 
-    def value(text):
-        return float("nan") if text == "null" else float(text)
+    value = table_number
 
     data = np.array([[value(c) for c in r[:5]] for r in body], dtype=float).reshape(-1, 5)
     return header[0], data, comments

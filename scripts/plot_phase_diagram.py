@@ -25,7 +25,7 @@ import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
 from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, label_colours, nearest_fill, open_sweep, read_tsv,  # noqa: E402
-                         save_figure, subplots, summary_records)
+                         save_figure, subplots, summary_records, table_number)
 
 WHO = "plot_phase_diagram"
 
@@ -202,7 +202,7 @@ def main():
 
         yv = np.array([float(r[0]) for r in body])
         for cols, style, label in (((1, 2), "w-", "$k_c$(start)"), ((3, 4), "w--", "$k_c$(cycle)")):
-            kc = np.array([0.5 * (float(r[cols[0]].replace("null", "nan")) + float(r[cols[1]].replace("null", "nan")))
+            kc = np.array([0.5 * (table_number(r[cols[0]]) + table_number(r[cols[1]]))
                            for r in body])
             handles += ax.plot([k_index(k) for k in kc], np.interp(yv, ys, np.arange(len(ys))), style, lw=2, label=label)
     if handles:

@@ -1,5 +1,7 @@
 #include "sweeps/file/info_report.hpp"
 
+#include "engine/base/json.hpp"
+
 #include "engine/base/format.hpp"
 
 #include <algorithm>
@@ -40,13 +42,11 @@ std::string resume_text(const SweepInfo& i) {
            std::to_string(i.shard_runs) + (i.shard_runs == i.run_count ? "" : " in this shard");
 }
 
-std::string ranges_json(const SweepInfo& i) {
-    std::string ranges = "[";
+JsonArray ranges_json(const SweepInfo& i) {
+    JsonArray a;
     for (const SweepInfo::Range& r : i.ranges)
-        ranges += std::string(ranges.size() > 1 ? ", " : "") + "{\"name\": " + json_string(r.name) + ", \"units\": " +
-                  json_string(r.units) + ", \"min\": " + json_number(r.min) + ", \"max\": " + json_number(r.max) +
-                  ", \"values\": " + std::to_string(r.values) + "}";
-    return ranges + "]";
+        a.add(JsonObject().add("name", r.name).add("units", r.units).add("min", r.min).add("max", r.max).add("values", r.values));
+    return a;
 }
 
 /// The ensembles, a line per cell (at most kCellLines), or "" for a file that is none.
@@ -89,28 +89,28 @@ std::string stops_text(const SweepInfo::Stops& s) {
                      100 * s.simulated / s.full);
 }
 
-std::string stops_json(const SweepInfo::Stops& s) {
-    if (!s.recorded) return "null";
-    return strprintf("{\"reasons\": %s, \"settled\": %zu, \"simulated_seconds\": %s, \"duration_seconds\": %s}",
-                     json_counts(s.reasons).c_str(), s.settled, json_number(s.simulated).c_str(), json_number(s.full).c_str());
+Json stops_json(const SweepInfo::Stops& s) {
+    if (!s.recorded) return Json::null();
+    return JsonObject()
+        .add("reasons", Json::raw(json_counts(s.reasons)))
+        .add("settled", s.settled)
+        .add("simulated_seconds", s.simulated)
+        .add("duration_seconds", s.full);
 }
 
 std::string to_json(const SweepInfo& i, const std::string& path, bool with_config) {
-    const std::string ranges = ranges_json(i);
-    return strprintf("{\"file\": %s, \"program\": %s, \"program_version\": %s, \"format_version\": %lld, "
-                "\"created\": %s, \"config_name\": %s, \"config_path\": %s, \"config_hash\": %s, \"preset\": %s, "
-                "\"shard\": %s, \"swept\": %s, \"run_count\": %lld, \"finished\": %zu, \"complete\": %s, "
-                "\"adaptive_levels\": %lld, \"labelled\": %s, \"statuses\": %s, \"labels\": %s, "
-                "\"file_bytes\": %ju, \"shard_runs\": %lld, \"resume\": %s, \"ranges\": %s, \"ensembles\": %s, \"stops\": %s%s}\n",
-                json_string(path).c_str(), json_string(i.program).c_str(), json_string(i.program_version).c_str(),
-                static_cast<long long>(i.format_version), json_string(i.created).c_str(),
-                json_string(i.config_name).c_str(), json_string(i.config_path).c_str(), json_string(i.config_hash).c_str(),
-                i.preset.empty() ? "null" : json_string(i.preset).c_str(), json_string(i.shard).c_str(), json_string(i.swept).c_str(), static_cast<long long>(i.run_count),
-                i.finished, i.complete ? "true" : "false", static_cast<long long>(i.adaptive_levels),
-                i.labelled ? "true" : "false",
-                json_counts(i.statuses).c_str(), json_counts(i.labels).c_str(), i.file_bytes,
-                static_cast<long long>(i.shard_runs), json_string(resume_text(i)).c_str(), ranges.c_str(), ensembles_json(i.ensembles).c_str(),
-                stops_json(i.stops).c_str(), with_config ? (", \"config\": " + json_string(i.config)).c_str() : "");
+    JsonObject o;
+    o.add("file", path).add("program", i.program).add("program_version", i.program_version)
+        .add("format_version", i.format_version).add("created", i.created).add("config_name", i.config_name)
+        .add("config_path", i.config_path).add("config_hash", i.config_hash).add("preset", json_if(!i.preset.empty(), i.preset))
+        .add("shard", i.shard).add("swept", i.swept).add("run_count", i.run_count).add("finished", i.finished)
+        .add("complete", i.complete).add("adaptive_levels", i.adaptive_levels).add("labelled", i.labelled)
+        .add("statuses", Json::raw(json_counts(i.statuses))).add("labels", Json::raw(json_counts(i.labels)))
+        .add("file_bytes", static_cast<unsigned long long>(i.file_bytes)).add("shard_runs", i.shard_runs)
+        .add("resume", resume_text(i)).add("ranges", ranges_json(i)).add("ensembles", Json::raw(ensembles_json(i.ensembles)))
+        .add("stops", stops_json(i.stops));
+    if (with_config) o.add("config", i.config);
+    return o.str() + "\n";
 }
 
 std::string to_text(const SweepInfo& i, const std::string& path, bool with_config) {

@@ -1,5 +1,6 @@
 #include "sweeps/run/kc_check.hpp"
 
+#include "engine/base/json.hpp"
 #include "engine/base/format.hpp"
 #include "engine/parameters.hpp"
 
@@ -125,25 +126,34 @@ std::string to_text(const KcCaseCheck& c) {
 }
 
 std::string to_json(const KcCheckReport& r) {
-    std::string t = "{\"file\": " + json_string(r.file) + ", \"program_version\": " + json_string(SNAKESWEEP_VERSION) +
-                    ", \"cases\": " + std::to_string(r.cases.size()) + ", \"failed\": " + std::to_string(r.failed()) +
-                    ", \"seconds\": " + json_number(r.seconds) + ", \"results\": [";
-    for (std::size_t i = 0; i < r.cases.size(); ++i) {
-        const KcCaseCheck& c = r.cases[i];
+    auto expected = [](const std::optional<KcInterval>& v) {
+        return v ? Json(JsonArray().add(v->lo).add(v->hi)) : Json::null();
+    };
+    JsonArray results;
+    for (const KcCaseCheck& c : r.cases) {
         const KcExpectCase& e = *c.expect;
-        auto expected = [](const std::optional<KcInterval>& v) {
-            return v ? "[" + json_number(v->lo) + ", " + json_number(v->hi) + "]" : std::string("null");
-        };
-        std::string failures;
-        for (const std::string& f : c.failures) failures += (failures.empty() ? "" : ", ") + json_string(f);
-        t += std::string(i ? "," : "") + "\n {\"name\": " + json_string(e.name) + ", \"line\": " + std::to_string(e.line) +
-             ", \"pass\": " + (c.pass() ? "true" : "false") + ", \"config_hash\": " + json_string(e.hash_hex()) +
-             ",\n  \"start\": " + (e.start ? to_json(c.result.start) : "null") + ", \"expected_start\": " + expected(e.start) +
-             ",\n  \"cycle\": " + (e.cycle ? to_json(c.result.cycle) : "null") + ", \"expected_cycle\": " + expected(e.cycle) +
-             ",\n  \"failures\": [" + failures + "], \"seconds\": " + json_number(c.seconds) +
-             ", \"criterion\": " + criterion_json(e.options) + "}";
+        results.add(JsonObject()
+                        .add("name", e.name)
+                        .add("line", e.line)
+                        .add("pass", c.pass())
+                        .add("config_hash", e.hash_hex())
+                        .add("start", e.start ? Json::raw(to_json(c.result.start)) : Json::null())
+                        .add("expected_start", expected(e.start))
+                        .add("cycle", e.cycle ? Json::raw(to_json(c.result.cycle)) : Json::null())
+                        .add("expected_cycle", expected(e.cycle))
+                        .add("failures", c.failures)
+                        .add("seconds", c.seconds)
+                        .add("criterion", Json::raw(criterion_json(e.options))));
     }
-    return t + "\n]}\n";
+    return JsonObject()
+               .add("file", r.file)
+               .add("program_version", SNAKESWEEP_VERSION)
+               .add("cases", r.cases.size())
+               .add("failed", r.failed())
+               .add("seconds", r.seconds)
+               .add("results", Json::raw(results.str(1)))
+               .str() +
+           "\n";
 }
 
 std::string to_junit(const KcCheckReport& r) {

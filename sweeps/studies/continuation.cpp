@@ -1,5 +1,6 @@
 #include "sweeps/studies/continuation.hpp"
 
+#include "engine/base/json.hpp"
 #include "engine/base/format.hpp"
 
 #include "engine/parameters.hpp"
@@ -137,10 +138,15 @@ std::vector<std::vector<ContinuationPoint>> run_continuations(const std::vector<
 }
 
 std::string to_json(const ContinuationPoint& p) {
-    return "{\"value\": " + json_number(p.value) + ", \"leg\": \"" + (p.leg ? "back" : "out") + "\", \"time\": " +
-           json_number(p.time) + ", \"mean_abs_omega\": " + json_number(p.mean_abs_omega) + ", \"v_slope\": " +
-           json_number(p.v_slope) + ", \"speed\": " + json_number(p.speed) + ", \"diverged\": " +
-           (p.diverged ? "true" : "false") + "}";
+    return JsonObject()
+        .add("value", p.value)
+        .add("leg", p.leg ? "back" : "out")
+        .add("time", p.time)
+        .add("mean_abs_omega", p.mean_abs_omega)
+        .add("v_slope", p.v_slope)
+        .add("speed", p.speed)
+        .add("diverged", p.diverged)
+        .str();
 }
 
 std::string tsv_columns(const ContinuationPoint& p) {

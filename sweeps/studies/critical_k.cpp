@@ -1,6 +1,7 @@
 #include "sweeps/studies/critical_k.hpp"
 
 #include "engine/base/format.hpp"
+#include "engine/base/json.hpp"
 
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
@@ -289,19 +290,23 @@ std::vector<SpecError> KcOptions::validate() const {
 }
 
 std::string to_json(const KcBracket& b) {
-    return "{\"value\": " + json_number(b.found() ? b.value() : NAN) + ", \"below\": " + json_number(b.below) +
-           ", \"above\": " + json_number(b.above) + ", \"trials\": " + std::to_string(b.trials) +
-           ", \"simulated_s\": " + json_number(b.simulated) +
-           ", \"note\": " + (b.found() ? std::string("null") : json_string(b.note)) + "}";
+    return JsonObject()
+        .add("value", b.found() ? b.value() : NAN)
+        .add("below", b.below)
+        .add("above", b.above)
+        .add("trials", b.trials)
+        .add("simulated_s", b.simulated)
+        .add("note", json_if(!b.found(), b.note))
+        .str();
 }
 
 namespace {
 
 /// v with the decimals that resolve a bracket `width` wide (`extra` more than its first
 /// significant digit), trailing zeros cut: 0.10375000000000001 in a bracket of 0.00125 is
-/// 0.10375. Not finite: "null" (JSON, TSV).
+/// 0.10375. Not finite: "nan" (the TSV's missing value, as pandas and numpy read it).
 std::string bracket_number(double v, double width, int extra) {
-    if (!std::isfinite(v)) return "null";
+    if (!std::isfinite(v)) return "nan";
     if (!(width > 0) || !std::isfinite(width)) return exact(v);
     const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(width))) + extra, 0, 15);
     std::string s = strprintf("%.*f", decimals, v);

@@ -1,5 +1,6 @@
 #include "sweeps/studies/model_chaos.hpp"
 
+#include "engine/base/json.hpp"
 #include "engine/simulation.hpp"
 
 #include "engine/base/format.hpp"
@@ -147,25 +148,34 @@ std::string to_text(const ModelChaosResult& r) {
 
 std::string to_json(const ModelChaosResult& r) {
     const BenettinResult& l = r.lyapunov;
-    std::string s = "{\"lyapunov\": {\"exponent\": " + json_number(l.exponent) + ", \"uncertainty\": " + json_number(l.uncertainty) +
-                    ", \"last_half\": " + json_number(l.last_half) + ", \"converged\": " + (l.converged ? "true" : "false") +
-                    ", \"intervals\": " + std::to_string(l.intervals) + ", \"verdict\": " +
-                    json_string(to_string(r.exponent_verdict)) + ", \"note\": " + json_string(l.note) + "}";
+    JsonObject o;
+    o.add("lyapunov", JsonObject()
+                          .add("exponent", l.exponent)
+                          .add("uncertainty", l.uncertainty)
+                          .add("last_half", l.last_half)
+                          .add("converged", l.converged)
+                          .add("intervals", l.intervals)
+                          .add("verdict", to_string(r.exponent_verdict))
+                          .add("note", l.note));
     if (r.cross_run) {
         const CrossDistanceResult& c = r.cross;
-        s += ", \"cross_distance\": {\"nu\": " + json_number(c.nu) + ", \"correlation\": " + json_number(c.correlation) +
-             ", \"horizon\": " + json_number(c.horizon) + ", \"pairs\": " + std::to_string(c.pairs) +
-             ", \"label\": " + (c.label.empty() ? std::string("null") : json_string(c.label)) + ", \"deltas\": [";
-        for (std::size_t i = 0; i < c.deltas.size(); ++i) s += (i ? ", " : "") + json_number(c.deltas[i]);
-        s += "], \"distance\": [";
-        for (std::size_t i = 0; i < c.distance.size(); ++i) s += (i ? ", " : "") + json_number(c.distance[i]);
-        s += "], \"note\": " + json_string(c.note) + "}";
+        o.add("cross_distance", JsonObject()
+                                    .add("nu", c.nu)
+                                    .add("correlation", c.correlation)
+                                    .add("horizon", c.horizon)
+                                    .add("pairs", c.pairs)
+                                    .add("label", json_if(!c.label.empty(), c.label))
+                                    .add("deltas", c.deltas)
+                                    .add("distance", c.distance)
+                                    .add("note", c.note));
     } else {
-        s += ", \"cross_distance\": null";
+        o.add("cross_distance", Json::null());
     }
-    s += ", \"norm\": " + json_string(r.norm) + ", \"run_seconds\": " + json_number(r.run_seconds) +
-         ", \"simulated_seconds\": " + json_number(r.simulated) + ", \"wall_seconds\": " + json_number(r.wall_seconds) + "}";
-    return s;
+    return o.add("norm", r.norm)
+        .add("run_seconds", r.run_seconds)
+        .add("simulated_seconds", r.simulated)
+        .add("wall_seconds", r.wall_seconds)
+        .str();
 }
 
 }  // namespace snake
