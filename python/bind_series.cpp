@@ -15,7 +15,8 @@ void bind_series(pyb::module_& m) {
     m.def(
         "_series",
         [](pyb::array_t<double, pyb::array::c_style | pyb::array::forcecast> x, double dt,
-           const std::vector<std::string>& names, double fixedpoint_tail, double line_share, double surrogate_margin) {
+           const std::vector<std::string>& names, double fixedpoint_tail, double line_share, double surrogate_margin,
+           bool curve) {
             cls::Thresholds th;  // the CLI's --fixedpoint-tail, --line-share, --surrogate-margin (checked by the package)
             th.fixedpoint_tail = fixedpoint_tail;
             th.line_share = line_share;
@@ -34,11 +35,13 @@ void bind_series(pyb::module_& m) {
             for (std::size_t r = 0; r < rows; ++r)
                 for (std::size_t c = 0; c < cols; ++c) columns[c][r] = p[r * cols + c];
             pyb::gil_scoped_release free;
-            if (x.ndim() == 2 && cols > 1) return cls::to_json(cls::classify_multivariate(columns, dt, th), names);
-            return cls::to_json(cls::classify_series(columns[0], dt, th), names[0]);
+            if (x.ndim() == 2 && cols > 1) return std::make_pair(cls::to_json(cls::classify_multivariate(columns, dt, th), names), std::string());
+            const cls::Evidence ev = cls::classify_series(columns[0], dt, th);
+            // --curve: the divergence curves and the fit region (one column, as the CLI writes them)
+            return std::make_pair(cls::to_json(ev, names[0]), curve ? cls::divergence_curves_csv(ev, names[0]) : std::string());
         },
         pyb::arg("x"), pyb::arg("dt"), pyb::arg("names"), pyb::arg("fixedpoint_tail") = cls::Thresholds{}.fixedpoint_tail,
-        pyb::arg("line_share") = cls::Thresholds{}.line_share, pyb::arg("surrogate_margin") = cls::Thresholds{}.surrogate_margin, "the classifier's evidence as `series --json` prints it");
+        pyb::arg("line_share") = cls::Thresholds{}.line_share, pyb::arg("surrogate_margin") = cls::Thresholds{}.surrogate_margin, pyb::arg("curve") = false, "the classifier's evidence as `series --json` prints it");
 }
 
 }  // namespace snake::py

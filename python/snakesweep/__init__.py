@@ -187,7 +187,7 @@ _SERIES_OPTIONS = {  # the CLI's controls: name -> (low, high, low open), as `sn
 }
 
 
-def series(x, dt, columns=None, *, from_=None, fixedpoint_tail=0.001, line_share=0.9, surrogate_margin=0.8):
+def series(x, dt, columns=None, *, from_=None, fixedpoint_tail=0.001, line_share=0.9, surrogate_margin=0.8, curve=False):
     """Classifies a time series sampled every dt, exactly as `snakesweep series FILE --json`
     does on the same numbers: a dict with the same keys and values (label, lyapunov,
     lyapunov_note, k01, frequencies, noise, surrogates, ...). x: a 1-D array (one series) or
@@ -195,7 +195,13 @@ def series(x, dt, columns=None, *, from_=None, fixedpoint_tail=0.001, line_share
     names (2-D) shown in the result (default "x", or "x0", "x1", ...). The CLI's controls:
     from_ (--from: leave out the samples before this time, t = i dt), fixedpoint_tail,
     line_share, surrogate_margin (--fixedpoint-tail, --line-share, --surrogate-margin; their
-    defaults and ranges)."""
+    defaults and ranges); curve=True (--curve, one column): result["curve"] holds the divergence
+    curves as numpy arrays (step, time, rosenstein, in_fit, kantz: what --curve writes as CSV).
+    One shape for one column or several: the keys series, columns, label, reason, n, dt, the
+    exponent's (lyapunov, lyapunov_uncertainty, lyapunov_note, ...), k01, line_share,
+    independent_frequencies, lines_overruled, embedding, surrogates, stationarity and
+    time_asymmetry are always there; one column adds its spectrum (frequencies, ...), noise and
+    weak_determinism."""
     import numpy as np
 
     for name, value in (("fixedpoint_tail", fixedpoint_tail), ("line_share", line_share),
@@ -230,8 +236,19 @@ def series(x, dt, columns=None, *, from_=None, fixedpoint_tail=0.001, line_share
             raise ValueError(f"series: from_ must be a time in the units of dt, got {from_!r}")
         first = max(0, int(np.ceil(float(from_) / float(dt) - 1e-9))) if float(dt) > 0 else 0
         a = np.ascontiguousarray(a[first:])
-    return _json.loads(_snakesweep._series(a, float(dt), names, float(fixedpoint_tail), float(line_share),
-                                           float(surrogate_margin)))
+    if curve and a.ndim == 2 and a.shape[1] > 1:
+        raise ValueError("series: curve=True is for one column (as the command line's --curve)")
+    text, curves = _snakesweep._series(a, float(dt), names, float(fixedpoint_tail), float(line_share),
+                                       float(surrogate_margin), bool(curve))
+    result = _json.loads(text)
+    if curve:
+        lines = [line for line in curves.splitlines() if line and not line.startswith("#")]
+        header = lines[0].split(",")
+        values = [[float(v) if v else float("nan") for v in line.split(",")] for line in lines[1:]]
+        table = np.array(values, dtype=float).reshape(len(values), len(header))
+        result["curve"] = {name: table[:, i] for i, name in enumerate(header)}
+        result["curve"]["in_fit"] = result["curve"]["in_fit"].astype(bool)
+    return result
 
 
 def run(config, output, threads=None, resume=False, force=False, preset=None, progress=None, classify=True,

@@ -170,6 +170,16 @@ class Tables(unittest.TestCase):
         self.assertEqual(snakesweep.series(x, 0.01)["label"], "periodic")
         self.assertEqual(snakesweep.series(x, 0.01)["n"], len(x))
         self.assertEqual(snakesweep.series(x, 0.01, from_=10)["n"], len(x) - 1000)  # t = i dt >= 10
+        c = snakesweep.series(x, 0.01, curve=True)["curve"]
+        self.assertEqual(sorted(c), ["in_fit", "kantz", "rosenstein", "step", "time"])
+        self.assertEqual(len(c["time"]), len(c["rosenstein"]))
+        two = snakesweep.series(np.c_[x, np.cos(2 * np.pi * t)], 0.01)
+        one = snakesweep.series(x, 0.01)
+        for key in ("series", "columns", "label", "n", "dt", "lyapunov", "k01", "line_share", "embedding", "stationarity"):
+            self.assertIn(key, one)
+            self.assertIn(key, two)
+        self.assertEqual(two["columns"], ["x0", "x1"])
+        self.assertEqual(one["columns"], ["x"])
         for bad in ({"line_share": 0}, {"line_share": 1.5}, {"surrogate_margin": -1}, {"fixedpoint_tail": 2}):
             with self.assertRaises(ValueError):
                 snakesweep.series(x, 0.01, **bad)

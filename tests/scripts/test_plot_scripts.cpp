@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
@@ -132,6 +133,36 @@ TEST_CASE("an adaptive diagram is drawn on its full grid and beside the full swe
     const Result swapped = script("plot_adaptive_vs_full.py", hf + " " + ha + " -o " + tmp("x.png"));
     CHECK(swapped.status == 2);
     CHECK_THAT(swapped.text(), Catch::Contains("does not cover its grid"));
+}
+
+TEST_CASE("the figure scripts, the report, info and export read a file of format 1 as one of today", "[scripts][format1]") {
+    // tests/data/sweep_format1.h5 (snakesweep 0.1.0): an adaptive (a, k) grid with a wall, a box
+    // and a per-car list, its arrays as text attributes; copied, as classify rewrites it
+    const std::string old = tmp("format1_copy.h5");
+    std::filesystem::remove_all(tmp("format1_report"));
+    REQUIRE(shell("cp " SNAKESWEEP_SOURCE_DIR "/tests/data/sweep_format1.h5 " + old).status == 0);
+    const Result diagram = script("plot_phase_diagram.py", old + " --x k --y a -o " + tmp("format1_phase.png"));
+    INFO(diagram.text());
+    CHECK(diagram.status == 0);
+    CHECK(colours(diagram) > 3);
+    const Result series = script("plot_series.py", old + " --run 000000 -o " + tmp("format1_series.png"));
+    INFO(series.text());
+    CHECK(series.status == 0);
+    const Result example = script("read_sweep_example.py", old + " --run 000000");
+    INFO(example.text());
+    CHECK(example.status == 0);
+    CHECK_THAT(example.text(), Catch::Contains("format 1"));
+    const Result info = shell(std::string(SNAKESWEEP_BIN) + " info " + old);
+    CHECK_THAT(info.text(), Catch::Contains("format 1"));
+    CHECK(shell(std::string(SNAKESWEEP_BIN) + " export " + old + " --csv").status == 0);
+    CHECK(shell(std::string(SNAKESWEEP_BIN) + " classify " + old).status == 0);
+    const Result report = shell(std::string(SNAKESWEEP_BIN) + " report " + old + " -o " + tmp("format1_report"));
+    INFO(report.text());
+    CHECK(report.status == 0);
+    // the report's data carries the run's wall and box as tables, from the text attributes
+    const std::string run = slurp(tmp("format1_report") + "/data/run_000000.js");
+    CHECK_THAT(run, Catch::Contains("\"walls\": [{\"x\": 2, \"y\": 0, \"length\": 1"));
+    CHECK_THAT(run, Catch::Contains("\"boxes\": [{\"x\": -1, \"y\": 0.5"));
 }
 
 TEST_CASE("plot_trace draws the ground trace with the cars and a box and a ramp and refuses a run without poses", "[scripts]") {
