@@ -162,6 +162,11 @@ def label_colours(who):
     return {lab["name"]: lab["colour"] for lab in import_snakesweep(who).labels()}
 
 
+def label_hatches(who):
+    """{label: matplotlib hatch} of the labels the table hatches (irregular: chaos not shown)."""
+    return {lab["name"]: lab["hatch"] for lab in import_snakesweep(who).labels() if lab["hatch"]}
+
+
 def run_id_of(text, who):
     """A run id as --run gives it ("000007" or "7") as an int."""
     try:

@@ -24,7 +24,7 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
-from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, label_colours, nearest_fill, open_sweep, read_tsv,  # noqa: E402
+from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, label_colours, label_hatches, nearest_fill, open_sweep, read_tsv,  # noqa: E402
                          save_figure, subplots, summary_records, table_number)
 
 WHO = "plot_phase_diagram"
@@ -156,6 +156,7 @@ def main():
     status = text(s["status"])
     if by_label:
         label_colour = label_colours(WHO)  # the program's label table (snakesweep keys --labels)
+        hatches = label_hatches(WHO)
         labels = text(s["label"])
         present = [lab for lab in label_colour if lab in labels] + sorted(set(labels) - set(label_colour))
         code = {lab: i for i, lab in enumerate(present)}
@@ -171,9 +172,15 @@ def main():
                 if counts[best] < len(members):
                     ax.text(cx, cy, f"{100 * counts[best] / len(members):.0f}%", ha="center", va="center",
                             fontsize="x-small", color="white" if dark(colours[best]) else "black")
-            ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(grid, labels=True), shading="nearest",
+            shown = filled(grid, labels=True)
+            ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), shown, shading="nearest",
                           cmap=ListedColormap(colours), vmin=-0.5, vmax=len(present) - 0.5)
-        handles += [Patch(color=c, label=lab) for lab, c in zip(present, colours)]
+            for cy, cx in np.argwhere(np.isfinite(shown)):  # the hatched labels (irregular) hatched too
+                hatch = hatches.get(present[int(shown[cy, cx])])
+                if hatch:
+                    ax.add_patch(Rectangle((cx - 0.5, cy - 0.5), 1, 1, fill=False, hatch=hatch, lw=0, color="0.3"))
+        handles += [Patch(facecolor=c, edgecolor="0.3" if hatches.get(lab) else c, hatch=hatches.get(lab), label=lab)
+                    for lab, c in zip(present, colours)]
     else:
         im = ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(cell_means(value)), shading="nearest", cmap="viridis")
         fig.colorbar(im, ax=ax).set_label((f"{value} [{units.get(value, '')}]".replace(" [1]", "").replace(" []", "")) +

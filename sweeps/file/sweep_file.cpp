@@ -28,48 +28,6 @@ double statistics_start(const out::Attrs& run) {
     return std::isfinite(from) && from >= 0 ? from : transient;
 }
 
-out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name, std::size_t samples) {
-    constexpr auto npos = static_cast<std::size_t>(-1);
-    out::ArrayExpect e;
-    const double duration = out::number_attr(run, "duration", -1), rate = out::number_attr(run, "record_rate", -1);
-    const double cars = out::number_attr(run, "cars", -1);
-    if (name == "t") {
-        e.rank = 1;
-        // the recorder's samples t = 0, 1/rate, ... <= duration, one more for rounding
-        if (std::isfinite(duration) && std::isfinite(rate) && duration >= 0 && rate > 0 && duration * rate < 1e15) {
-            e.max_rows = static_cast<std::size_t>(std::floor(duration * rate)) + 2;
-            e.why_rows = "the run's duration x record_rate";
-        }
-        return e;
-    }
-    // the record's datasets, one row per sample; the model tests' (model_lyapunov_running,
-    // model_cross_distance) have rows of their own, bounded by the reading layer's limits
-    static const std::set<std::string> per_sample = {"omega", "phi", "x", "head_pose", "tail_pose", "com",
-                                                     "joint_yaw", "joint_pitch", "v_slope", "pose", "box_pose"};
-    if (name == "walls" || name == "boxes" || name == "ramps" || name == "cars") {  // the run's tables (sweep_schema.hpp)
-        e.rank = 2;
-        e.cols = name == "walls" ? wall_fields().size() : name == "boxes" ? box_fields().size()
-                 : name == "ramps" ? ramp_fields().size() : car_fields().size();
-        e.max_rows = 1000000;
-        if (name == "cars" && cars >= 1 && cars <= 1e6 && cars == std::floor(cars)) {
-            e.rows = static_cast<std::size_t>(cars);
-            e.why_rows = "the run's cars";
-        }
-        return e;
-    }
-    if (!per_sample.count(name)) return e;
-    e.rows = samples;
-    if (samples != npos) e.why_rows = "t's length";
-    if (!(cars >= 1 && cars <= 1e6 && cars == std::floor(cars))) return e;
-    const auto n = static_cast<std::size_t>(cars);
-    if (name == "omega" || name == "phi" || name == "x") e.cols = 2 * n;
-    else if (name == "joint_yaw" || name == "joint_pitch") e.cols = n - 1;
-    else if (name == "pose") e.cols = 3 * n;
-    else if (name == "head_pose" || name == "tail_pose") e.cols = 4;
-    else if (name == "com") e.cols = 3;
-    return e;
-}
-
 std::string verify_run_record(const out::H5File& f, std::int64_t id, out::Attrs* attrs) {
     const std::string g = run_group_name(id);
     std::size_t samples = static_cast<std::size_t>(-1);
@@ -147,33 +105,6 @@ std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int 
     for (std::size_t id = static_cast<std::size_t>(shard_index); id < run_count; id += static_cast<std::size_t>(shard_count))
         ids.push_back(id);
     return ids;
-}
-
-const out::Schema& sweep_schema() {
-    static const out::Schema schema = [] {
-        using K = out::Schema::Kind;
-        out::Schema s;
-        for (const char* n : {"program", "program_version", "config", "created", "config_path", "config_hash",
-                              "config_name", "preset", "shard", "swept", "merged_from", "data_hash", "units.", "description", "description.",
-                              "columns", "units", "walls", "walls_format", "boxes", "boxes_format", "ramps",
-                              "ramps_format", "status", "message", "record_hash", "model_exponent_verdict", "stop_reason",
-                              "adaptive_cells", "adaptive_cells_axes", "grid."})
-            s.attrs[n] = K::string;
-        for (const char* n : {"format_version", "run_count", "complete", "adaptive_levels", "adaptive_runs", "run_id"})
-            s.attrs[n] = K::integer;
-        for (const char* n : {"stats.", "wall_time", "stopped_at", "model_lyapunov", "model_lyapunov_uncertainty"})
-            s.attrs[n] = K::number;
-        for (const ParamInfo& p : parameter_table()) s.attrs[p.name] = K::number;
-        for (const ParamInfo* f : car_fields()) s.attrs[car_list_key(*f)] = K::string;
-        // A sweep has at most a billion runs (a config's grid is far smaller).
-        s.bounds["run_count"] = {0, 1000000000};
-        s.bounds["format_version"] = {1, out::kFormatVersion};
-        s.bounds["run_id"] = {0, 1000000000};
-        for (const out::Column& c : summary_columns()) s.columns[c.name] = c.type;
-        for (const out::Column& c : label_columns()) s.columns[c.name] = c.type;
-        return s;
-    }();
-    return schema;
 }
 
 out::H5File open_sweep_file(const std::string& path, bool writable) {

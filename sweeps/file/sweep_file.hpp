@@ -41,16 +41,6 @@ std::string shard_text(int shard_index, int shard_count);
 /// Ids of the runs of one shard: shard_index, shard_index + shard_count, ... below run_count.
 std::vector<std::size_t> shard_runs(std::size_t run_count, int shard_index, int shard_count);
 
-/// The shape dataset `name` of a run group must have, from the run's attributes: 1-D `t` of
-/// at most floor(duration x record_rate) + 2 samples, every other dataset of the record
-/// `samples` rows (t's length; npos: not known yet; the model tests' datasets have rows of
-/// their own) and, for the datasets whose width the train fixes (omega, phi,
-/// x: 2 x cars; joint_yaw, joint_pitch: cars - 1; pose: 3 x cars; head_pose, tail_pose: 4;
-/// com: 3), that many columns. Checked before a dataset is read: a t of 501 samples beside an
-/// omega of 50,000,000 compressed rows is refused, not decompressed.
-out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name,
-                                  std::size_t samples = static_cast<std::size_t>(-1));
-
 /// s: where a run's statistics (and its label) begin: its stats.stat_from (later than the
 /// transient for a run stopped early, sweeps/run/early_stop.hpp), or, in a file from before it
 /// was recorded, the transient.
@@ -83,15 +73,11 @@ std::vector<out::Row> read_sweep_summary(const out::H5File& f, bool check_ids = 
 /// the first id listed twice, outside the grid or outside the shard.
 std::string summary_id_problem(const std::vector<out::Row>& rows, const SummaryBounds& bounds);
 
-/// Root attributes of a new sweep file (complete = 0).
-/// What a snakesweep file's readers expect of it (output/h5_file.hpp, Schema): the kind of
-/// every attribute this program writes (root, run groups, datasets), the bounds of the
-/// counts, and the type of every summary column (the run's own and the label columns).
-const out::Schema& sweep_schema();
 /// Opens a sweep file for reading (or writing) with sweep_schema(): what every command that
 /// reads one uses. Throws out::H5Error for a damaged or foreign file.
 out::H5File open_sweep_file(const std::string& path, bool writable);
 
+/// Root attributes of a new sweep file (complete = 0).
 out::Attrs sweep_root_attributes(const SweepConfig& c, int shard_index, int shard_count);
 /// The grid of a config (every swept parameter and its values; no cells), for /grid.
 SweepGrid sweep_grid_of(const SweepConfig& c);

@@ -34,6 +34,20 @@ namespace snake {
 std::string run_group_name(std::int64_t id);
 std::string run_path(std::int64_t id);
 
+/// What a snakesweep file's readers expect of it (output/h5_file.hpp, Schema): the kind of
+/// every attribute this program writes (root, run groups, datasets), the bounds of the
+/// counts, and the type of every summary column (the run's own and the label columns).
+const out::Schema& sweep_schema();
+/// The shape dataset `name` of a run group must have, from the run's attributes: 1-D `t` of
+/// at most floor(duration x record_rate) + 2 samples, every other dataset of the record
+/// `samples` rows (t's length; npos: not known yet; the model tests' datasets have rows of
+/// their own) and, for the datasets whose width the train fixes (omega, phi,
+/// x: 2 x cars; joint_yaw, joint_pitch: cars - 1; pose: 3 x cars; head_pose, tail_pose: 4;
+/// com: 3), that many columns. Checked before a dataset is read: a t of 501 samples beside an
+/// omega of 50,000,000 compressed rows is refused, not decompressed.
+out::ArrayExpect run_array_expect(const out::Attrs& run, const std::string& name,
+                                  std::size_t samples = static_cast<std::size_t>(-1));
+
 /// One column of /summary and who writes it: "run" (every sweep, sweeps/file/run_to_h5.hpp)
 /// or "classify" (the label columns).
 struct SummaryField {
