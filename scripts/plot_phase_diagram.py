@@ -179,7 +179,8 @@ def main():
                 hatch = hatches.get(present[int(shown[cy, cx])])
                 if hatch:
                     ax.add_patch(Rectangle((cx - 0.5, cy - 0.5), 1, 1, fill=False, hatch=hatch, lw=0, color="0.3"))
-        handles += [Patch(facecolor=c, edgecolor="0.3" if hatches.get(lab) else c, hatch=hatches.get(lab), label=lab)
+        # an edge on every patch: the lightest label (stationary) stays visible on the legend's white
+        handles += [Patch(facecolor=c, edgecolor="0.35", linewidth=0.5, hatch=hatches.get(lab), label=lab)
                     for lab, c in zip(present, colours)]
     else:
         im = ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(cell_means(value)), shading="nearest", cmap="viridis")
