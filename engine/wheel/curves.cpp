@@ -1,6 +1,7 @@
 #include "engine/wheel/curves.hpp"
 
 #include "engine/base/format.hpp"
+#include "engine/base/json.hpp"
 #include "engine/wheel/bifurcations.hpp"
 #include "engine/wheel/cycles.hpp"
 
@@ -253,24 +254,24 @@ CurveSet wheel_curves(const Params& p, const CurveOptions& o) {
 }
 
 std::string to_json(const CurveSet& s) {
-    std::string t = "{\"tau\": " + json_number(s.p.tau) + ", \"I\": " + json_number(s.p.I) + ", \"f\": " + json_number(s.p.f) +
-                    ", \"curves\": [";
-    for (std::size_t i = 0; i < s.curves.size(); ++i) {
-        const Curve& c = s.curves[i];
-        t += std::string(i ? ",\n  " : "\n  ") + "{\"name\": " + json_string(c.name) + ", \"points\": [";
-        for (std::size_t j = 0; j < c.points.size(); ++j)
-            t += std::string(j ? ", " : "") + "[" + json_number(c.points[j].a) + ", " + json_number(c.points[j].k) + "]";
-        t += "], \"end\": " + json_string(c.end) + "}";
+    JsonArray curves, points, regions;
+    for (const Curve& c : s.curves) {
+        JsonArray ak;
+        for (const auto& p : c.points) ak.add(JsonArray().add(p.a).add(p.k));
+        curves.add(JsonObject().add("name", c.name).add("points", ak).add("end", c.end));
     }
-    t += "],\n \"points\": [";
-    for (std::size_t i = 0; i < s.points.size(); ++i)
-        t += std::string(i ? ", " : "") + "{\"name\": " + json_string(s.points[i].name) + ", \"a\": " + json_number(s.points[i].a) +
-             ", \"k\": " + json_number(s.points[i].k) + ", \"note\": " + json_string(s.points[i].note) + "}";
-    t += "],\n \"regions\": [";
-    for (std::size_t i = 0; i < s.regions.size(); ++i)
-        t += std::string(i ? ", " : "") + "{\"phase\": " + json_string(s.regions[i].phase) + ", \"sample\": [" +
-             json_number(s.regions[i].a) + ", " + json_number(s.regions[i].k) + "]}";
-    return t + "],\n \"seconds\": " + json_number(s.seconds) + "}\n";
+    for (const auto& p : s.points) points.add(JsonObject().add("name", p.name).add("a", p.a).add("k", p.k).add("note", p.note));
+    for (const auto& r : s.regions) regions.add(JsonObject().add("phase", r.phase).add("sample", JsonArray().add(r.a).add(r.k)));
+    return JsonObject()
+               .add("tau", s.p.tau)
+               .add("I", s.p.I)
+               .add("f", s.p.f)
+               .add("curves", Json::raw(curves.str(2)))
+               .add("points", points)
+               .add("regions", regions)
+               .add("seconds", s.seconds)
+               .str() +
+           "\n";
 }
 
 std::string to_csv(const CurveSet& s) {

@@ -3,6 +3,7 @@
 // parameter (--vary): text, --json, or a table (-o FILE.tsv) that
 // scripts/plot_continuation.py draws.
 #include "engine/base/format.hpp"
+#include "engine/base/json.hpp"
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 #include "sweeps/cli/cli_checks.hpp"
@@ -112,14 +113,16 @@ std::string tsv(const ContinuationSpec& c, const VariedCases& cases, const std::
 }
 
 std::string json(const ContinuationSpec& c, const VariedCases& cases, const std::vector<std::vector<ContinuationPoint>>& results) {
-    std::string t = "[";
+    JsonArray a;
     for (std::size_t i = 0; i < results.size(); ++i) {
-        t += std::string(i ? "," : "") + "\n {" + json_string(cases.name()) + ": " + cases.value_text(i) +
-             ", \"parameter\": " + json_string(c.parameter) + ", \"points\": [";
-        for (std::size_t j = 0; j < results[i].size(); ++j) t += std::string(j ? "," : "") + "\n  " + to_json(results[i][j]);
-        t += "]}";
+        JsonArray points;
+        for (const ContinuationPoint& p : results[i]) points.add(Json::raw(to_json(p)));
+        a.add(JsonObject()
+                  .add(cases.name(), Json::raw(cases.value_text(i)))
+                  .add("parameter", c.parameter)
+                  .add("points", Json::raw(points.str(2))));
     }
-    return t + "\n]\n";
+    return a.str(1) + "\n";
 }
 
 int run_continuation(const ContinuationArgs& args, const std::string& command_line) {

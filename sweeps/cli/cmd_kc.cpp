@@ -3,6 +3,7 @@
 // text, --json, or a table (-o FILE.tsv) that scripts/plot_kc.py draws; --check FILE judges
 // the cases of an expectations file (sweeps/run/kc_check.hpp), --write-expect writes one.
 #include "engine/base/format.hpp"
+#include "engine/base/json.hpp"
 #include "engine/base/suggest.hpp"
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
@@ -54,14 +55,15 @@ std::string tsv(const std::vector<KcResult>& results, const VariedCases& cases, 
 }
 
 std::string json(const std::vector<KcResult>& results, const VariedCases& cases, const KcOptions& o) {
-    std::string t = "[";
+    JsonArray a;
     for (std::size_t i = 0; i < results.size(); ++i) {
-        t += i ? ",\n {" : "\n {";
-        if (cases.parameter) t += json_string(cases.parameter->name) + ": " + cases.value_text(i) + ", ";
-        t += "\"start\": " + to_json(results[i].start) + ",\n  \"cycle\": " + to_json(results[i].cycle) +
-             ",\n  \"criterion\": " + criterion_json(o) + "}";
+        JsonObject row;
+        if (cases.parameter) row.add(cases.parameter->name, Json::raw(cases.value_text(i)));
+        a.add(row.add("start", Json::raw(to_json(results[i].start)))
+                  .add("cycle", Json::raw(to_json(results[i].cycle)))
+                  .add("criterion", Json::raw(criterion_json(o))));
     }
-    return t + "\n]\n";
+    return a.str(1) + "\n";
 }
 
 /// kc --check FILE: every case (or --only's), one line each; 0 all hold, 1 a case fails.

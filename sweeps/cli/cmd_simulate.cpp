@@ -1,5 +1,6 @@
 // snakesweep simulate: one simulation, written to HDF5 as run 000000 with a one-row summary.
 #include "engine/base/format.hpp"
+#include "engine/base/json.hpp"
 #include "engine/simulation.hpp"
 #include "sweeps/run/early_stop.hpp"
 #include "output/h5_file.hpp"
@@ -31,14 +32,21 @@ struct SimulateArgs {
 };
 
 void print_json(const SimulateArgs& args, const RunRecord& rec, const ModelChaosResult& model) {
-    std::printf("{\"status\": %s, \"message\": %s, \"samples\": %zu, \"stopped_at\": %s, \"stop_reason\": %s, \"mean_omega\": %s, "
-                "\"mean_speed\": %s, \"v_forward\": %s, \"v_slope\": %s, \"wall_seconds\": %s, "
-                "\"output\": %s, \"model_tests\": %s}\n",
-                json_string(to_string(rec.status)).c_str(), json_string(rec.message).c_str(), rec.samples(),
-                json_number(rec.stopped_at).c_str(), json_string(rec.stop_reason).c_str(), json_number(rec.stats.mean_omega).c_str(), json_number(rec.stats.mean_speed).c_str(),
-                json_number(rec.stats.mean_v_forward).c_str(), json_number(rec.stats.mean_v_slope).c_str(),
-                json_number(rec.wall_seconds).c_str(), json_string(args.output).c_str(),
-                args.model ? to_json(model).c_str() : "null");
+    const std::string text = JsonObject()
+                                 .add("status", to_string(rec.status))
+                                 .add("message", rec.message)
+                                 .add("samples", rec.samples())
+                                 .add("stopped_at", rec.stopped_at)
+                                 .add("stop_reason", rec.stop_reason)
+                                 .add("mean_omega", rec.stats.mean_omega)
+                                 .add("mean_speed", rec.stats.mean_speed)
+                                 .add("v_forward", rec.stats.mean_v_forward)
+                                 .add("v_slope", rec.stats.mean_v_slope)
+                                 .add("wall_seconds", rec.wall_seconds)
+                                 .add("output", args.output)
+                                 .add("model_tests", args.model ? Json::raw(to_json(model)) : Json::null())
+                                 .str();
+    std::printf("%s\n", text.c_str());
 }
 
 void print_text(const SimulateArgs& args, const SimSpec& spec, const RunRecord& rec, const ModelChaosResult& model) {

@@ -330,10 +330,16 @@ std::string to_text(const KcBracket& b) {
 
 std::string criterion_json(const KcOptions& o) {
     const KcCriterion& c = o.criterion;
-    return "{\"moving_omega\": " + exact(c.moving_omega) + ", \"horizon_s\": " + exact(c.horizon) + ", \"hold\": " +
-           exact(c.hold) + ", \"window_s\": " + exact(c.window) + ", \"trial_s\": " + exact(c.trial) +
-           ", \"settle_s\": " + exact(c.settle) + ", \"cycle_step\": " + exact(o.cycle_step) + ", \"tol\": " +
-           exact(o.tol) + "}";
+    return JsonObject()
+        .add("moving_omega", c.moving_omega)
+        .add("horizon_s", c.horizon)
+        .add("hold", c.hold)
+        .add("window_s", c.window)
+        .add("trial_s", c.trial)
+        .add("settle_s", c.settle)
+        .add("cycle_step", o.cycle_step)
+        .add("tol", o.tol)
+        .str();
 }
 
 std::string criterion_text(const KcOptions& o) {
