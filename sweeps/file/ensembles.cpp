@@ -1,5 +1,6 @@
 #include "sweeps/file/ensembles.hpp"
 
+#include "engine/base/json.hpp"
 #include "classify/label.hpp"
 #include "engine/base/format.hpp"
 #include "engine/parameters.hpp"
@@ -163,31 +164,30 @@ std::string cell_text(const Ensembles& e, const EnsembleCell& c) {
 }
 
 std::string ensembles_json(const Ensembles& e) {
-    std::string s = "[";
-    for (std::size_t k = 0; k < e.cells.size(); ++k) {
-        const EnsembleCell& c = e.cells[k];
-        s += k ? ", {\"cell\": {" : "{\"cell\": {";
-        for (std::size_t a = 0; a < e.axes.size(); ++a)
-            s += (a ? ", " : "") + json_string(e.axes[a]) + ": " + json_number(c.cell[a]);
-        s += "}, \"members\": " + std::to_string(c.members.size()) + ", \"runs\": [";
-        for (std::size_t m = 0; m < c.members.size(); ++m) s += (m ? ", " : "") + std::to_string(c.members[m]);
-        std::string counts, shares;
+    JsonArray cells;
+    for (const EnsembleCell& c : e.cells) {
+        JsonObject cell, counts, shares, results;
+        for (std::size_t a = 0; a < e.axes.size(); ++a) cell.add(e.axes[a], c.cell[a]);
         for (std::size_t l = 0; l < e.labels.size(); ++l) {
             const EnsembleCell::Share& sh = c.labels[l];
-            counts += (l ? ", " : "") + json_string(e.labels[l]) + ": " + std::to_string(sh.count);
-            shares += (l ? ", " : "") + json_string(e.labels[l]) + ": {\"share\": " + json_number(sh.interval.share) +
-                      ", \"low\": " + json_number(sh.interval.low) + ", \"high\": " + json_number(sh.interval.high) + "}";
+            counts.add(e.labels[l], sh.count);
+            shares.add(e.labels[l],
+                       JsonObject().add("share", sh.interval.share).add("low", sh.interval.low).add("high", sh.interval.high));
         }
-        s += "], \"" + std::string(e.labelled ? "labels" : "statuses") + "\": {" + counts + "}, \"shares\": {" + shares +
-             "}, \"results\": {";
         for (std::size_t r = 0; r < e.results.size(); ++r) {
             const EnsembleCell::Mean& m = c.results[r];
-            s += (r ? ", " : "") + json_string(e.results[r]) + ": {\"mean\": " + json_number(m.mean) +
-                 ", \"error\": " + json_number(m.error) + ", \"n\": " + std::to_string(m.n) + "}";
+            results.add(e.results[r], JsonObject().add("mean", m.mean).add("error", m.error).add("n", m.n));
         }
-        s += "}}";
+        std::vector<long long> runs(c.members.begin(), c.members.end());
+        cells.add(JsonObject()
+                      .add("cell", cell)
+                      .add("members", c.members.size())
+                      .add("runs", runs)
+                      .add(e.labelled ? "labels" : "statuses", counts)
+                      .add("shares", shares)
+                      .add("results", results));
     }
-    return s + "]";
+    return cells.str();
 }
 
 std::vector<out::Column> ensemble_columns(const Ensembles& e) {
