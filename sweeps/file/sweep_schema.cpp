@@ -16,6 +16,38 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+/// "v,v,..." of format 1's text attributes as numbers; throws for anything else.
+std::vector<double> parse_numbers(const std::string& text, const std::string& where) {
+    std::vector<double> v;
+    std::size_t p = 0;
+    while (p <= text.size() && !text.empty()) {
+        std::size_t comma = text.find(',', p);
+        if (comma == std::string::npos) comma = text.size();
+        const std::string cell = text.substr(p, comma - p);
+        char* stop = nullptr;
+        const double d = std::strtod(cell.c_str(), &stop);
+        if (cell.empty() || stop == cell.c_str() || *stop != '\0')
+            throw out::H5Error(where + ": expected numbers, found '" + excerpt(cell) + "'");
+        v.push_back(d);
+        if (v.size() > 10000000) throw out::H5Error(where + ": more than 10,000,000 values");
+        p = comma + 1;
+    }
+    return v;
+}
+
+std::vector<std::string> split_names(const std::string& text) {
+    std::vector<std::string> names;
+    std::size_t p = 0;
+    while (!text.empty() && p <= text.size()) {
+        std::size_t comma = text.find(',', p);
+        if (comma == std::string::npos) comma = text.size();
+        names.push_back(text.substr(p, comma - p));
+        p = comma + 1;
+    }
+    return names;
+}
+
+
 }  // namespace
 
 std::string run_group_name(std::int64_t id) {
@@ -245,19 +277,9 @@ out::Array parse_objects(const out::H5File& f, std::int64_t id, const out::Attrs
         const std::string item = text.substr(at, end - at);
         at = end + 1;
         if (item.find_first_not_of(" \t") == std::string::npos) continue;
-        std::size_t fields = 0, p = 0;
-        while (p <= item.size()) {
-            std::size_t comma = item.find(',', p);
-            if (comma == std::string::npos) comma = item.size();
-            const std::string cell = item.substr(p, comma - p);
-            char* stop = nullptr;
-            const double v = std::strtod(cell.c_str(), &stop);
-            if (cell.empty() || stop == cell.c_str() || *stop != '\0')
-                throw out::H5Error(where + ": expected numbers, found '" + excerpt(cell) + "'");
-            a.data.push_back(v);
-            ++fields;
-            p = comma + 1;
-        }
+        const std::vector<double> v = parse_numbers(item, where);
+        const std::size_t fields = v.size();
+        a.data.insert(a.data.end(), v.begin(), v.end());
         if (fields != a.cols)
             throw out::H5Error(where + ": an object of " + std::to_string(fields) + " fields, expected " + std::to_string(a.cols));
         if (++a.rows > 1000000) throw out::H5Error(where + ": more than 1,000,000 objects");
@@ -393,41 +415,6 @@ void write_sweep_grid(out::H5File& f, const SweepGrid& grid) {
     }
     f.write_group("grid", arrays, attrs);
 }
-
-namespace {
-
-/// "v,v,..." of format 1's grid.<axis> as numbers; throws for anything else.
-std::vector<double> parse_numbers(const std::string& text, const std::string& where) {
-    std::vector<double> v;
-    std::size_t p = 0;
-    while (p <= text.size() && !text.empty()) {
-        std::size_t comma = text.find(',', p);
-        if (comma == std::string::npos) comma = text.size();
-        const std::string cell = text.substr(p, comma - p);
-        char* stop = nullptr;
-        const double d = std::strtod(cell.c_str(), &stop);
-        if (cell.empty() || stop == cell.c_str() || *stop != '\0')
-            throw out::H5Error(where + ": expected numbers, found '" + excerpt(cell) + "'");
-        v.push_back(d);
-        if (v.size() > 10000000) throw out::H5Error(where + ": more than 10,000,000 values");
-        p = comma + 1;
-    }
-    return v;
-}
-
-std::vector<std::string> split_names(const std::string& text) {
-    std::vector<std::string> names;
-    std::size_t p = 0;
-    while (!text.empty() && p <= text.size()) {
-        std::size_t comma = text.find(',', p);
-        if (comma == std::string::npos) comma = text.size();
-        names.push_back(text.substr(p, comma - p));
-        p = comma + 1;
-    }
-    return names;
-}
-
-}  // namespace
 
 SweepGrid read_sweep_grid(const out::H5File& f) {
     SweepGrid g;
