@@ -181,16 +181,30 @@ void read_series_h5(const std::string& spec, std::vector<double>& x, std::vector
         throw SeriesInputError(spec + ": the dataset holds no values (" + std::to_string(rows) + " x " + std::to_string(cols) + ")");
     std::size_t c = 0;
     if (!column.empty()) {
+        // a name the dataset stores (its attribute columns: "car0_left"), else an index
+        const std::vector<std::string> names = out::column_names(f.attrs(ds));
+        const auto named = std::find(names.begin(), names.end(), column);
         char* end = nullptr;
-        c = std::strtoul(column.c_str(), &end, 10);
-        if (!end || *end || c >= cols) throw SeriesInputError(spec + ": --column must be a column index below " + std::to_string(cols));
+        if (named != names.end() && static_cast<std::size_t>(named - names.begin()) < cols) {
+            c = static_cast<std::size_t>(named - names.begin());
+        } else {
+            c = std::strtoul(column.c_str(), &end, 10);
+            if (column.find_first_not_of("0123456789") != std::string::npos || !end || *end || c >= cols) {
+                std::string known;
+                for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+                throw SeriesInputError(spec + ": --column must be one of the dataset's columns" +
+                                       (known.empty() ? std::string() : " (" + excerpt(known, 200) + ")") +
+                                       " or an index below " + std::to_string(cols) + ", got '" + excerpt(column) + "'");
+            }
+        }
     }
     for (std::size_t r = 0; r < rows; ++r) {
         const double v = data[r * cols + c];
         if (!std::isfinite(v)) throw SeriesInputError(spec + ": row " + std::to_string(r) + " is not finite (NaN or Inf)");
         x.push_back(v);
     }
-    name = ds + (cols > 1 ? "[" + std::to_string(c) + "]" : "");
+    const std::vector<std::string> names = cols > 1 ? out::column_names(f.attrs(ds)) : std::vector<std::string>{};
+    name = ds + (cols > 1 ? "[" + (c < names.size() && !names[c].empty() ? names[c] : std::to_string(c)) + "]" : "");
     if (tpath == ds) t.clear();
 }
 

@@ -231,6 +231,15 @@ TEST_CASE("series checks the time axis of a CSV and of an HDF5 file alike", "[cl
     // an HDF5 run whose t is NaN, decreasing or constant: refused, never dt = 1 without a word
     REQUIRE(std::system((std::string(SNAKESWEEP_BIN) + " simulate --cars 2 --duration 4 -q --force -o " + tmp("t_axis.h5")).c_str()) == 0);
     REQUIRE(series(tmp("t_axis.h5") + ":/runs/000000/omega --column 0").status == 0);
+    // a column by the name the dataset stores (its attribute columns), or by index: the same series
+    const auto by_name = series(tmp("t_axis.h5") + ":/runs/000000/omega --column car1_left --json");
+    const auto by_index = series(tmp("t_axis.h5") + ":/runs/000000/omega --column 2 --json");
+    REQUIRE(by_name.status == 0);
+    CHECK_THAT(by_name.out, Catch::Contains("\"series\": \"/runs/000000/omega[car1_left]\""));
+    CHECK(by_name.out == by_index.out);
+    const auto unknown = series(tmp("t_axis.h5") + ":/runs/000000/omega --column car9_left");
+    CHECK(unknown.status == 2);
+    CHECK_THAT(unknown.err, Catch::Contains("car0_left, car0_right, car1_left, car1_right") && Catch::Contains("car9_left"));
     for (const char* edit : {"t[5] = float('nan')", "t[5] = t[4] - 1", "t[:] = 1.0"}) {
         REQUIRE(std::system((std::string(SNAKESWEEP_BIN) + " simulate --cars 2 --duration 4 -q --force -o " + tmp("t_bad.h5")).c_str()) == 0);
         const std::string py = std::string("/usr/bin/python3 -c \"import h5py; f = h5py.File('") + tmp("t_bad.h5") +
