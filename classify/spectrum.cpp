@@ -111,7 +111,7 @@ SpectralSummary summarize(const Psd& p, std::size_t max_peaks) {
         if (used[k]) continue;
         Peak pk;
         double sw = 0, swf = 0;
-        for (std::size_t j = (k >= 2 ? k - 2 : 1); j <= std::min(n - 1, k + 2); ++j) {
+        for (std::size_t j = (k >= 3 ? k - 2 : 1); j <= std::min(n - 1, k + 2); ++j) {  // never bin 0, the mean
             if (!used[j]) {
                 pk.power += p.power[j];
                 used[j] = 1;

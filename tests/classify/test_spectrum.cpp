@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 using namespace snake::cls;
 
@@ -141,5 +142,20 @@ TEST_CASE("the main line of narrow-band chaos is no harmonic of a broad line bel
         CHECK(s.peaks[0].harmonic_of == -1);
         for (const Peak& p : s.peaks)
             if (p.harmonic_of >= 0) CHECK(p.broad == s.peaks[static_cast<std::size_t>(p.harmonic_of)].broad);
+    }
+}
+
+TEST_CASE("the share of power in lines is a share: at most 1 for lines at the lowest bins", "[spectrum]") {
+    // two sines whose slower line falls on Welch bin 2: its window reached bin 0 (the mean,
+    // left out of the total), and the share was 1.12 (issue 47)
+    for (const auto& [n, dt, f2] : {std::tuple{4000, 0.01, 0.37}, std::tuple{2000, 0.01, 1.618}, std::tuple{1000, 0.01, 3.7},
+                                    std::tuple{4000, 0.01, 0.618}}) {
+        std::vector<double> x(static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i) x[static_cast<std::size_t>(i)] = std::sin(2 * M_PI * i * dt) + std::sin(2 * M_PI * f2 * i * dt);
+        const snake::cls::SpectralSummary s = snake::cls::line_spectrum(x, dt);
+        INFO("n " << n << ", f2 " << f2);
+        CHECK(s.line_share <= 1.0);
+        CHECK(s.line_share > 0.9);
+        CHECK(s.sharp_share <= s.line_share * (1 + 1e-12));
     }
 }

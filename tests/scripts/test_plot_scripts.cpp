@@ -148,6 +148,14 @@ TEST_CASE("the figure scripts, the report, info and export read a file of format
     const Result series = script("plot_series.py", old + " --run 000000 -o " + tmp("format1_series.png"));
     INFO(series.text());
     CHECK(series.status == 0);
+    for (const auto& [name, args] : std::vector<std::pair<std::string, std::string>>{
+             {"plot_run.py", " --run 000000 -o " + tmp("format1_run.png")},
+             {"plot_trace.py", " --run 000000 -o " + tmp("format1_trace.png")},  // its wall and box from the text attributes
+             {"animate.py", " --run 000000 --fps 5 -o " + tmp("format1_anim.gif")}}) {
+        const Result r = script(name, old + args);
+        INFO(name << ": " << r.text());
+        CHECK(r.status == 0);
+    }
     const Result example = script("read_sweep_example.py", old + " --run 000000");
     INFO(example.text());
     CHECK(example.status == 0);
