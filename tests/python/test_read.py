@@ -113,6 +113,30 @@ class Open(unittest.TestCase):
             self.sweep.to_xarray("no_such_column")
 
 
+class Ensemble(unittest.TestCase):
+    def test_an_ensembles_seed_is_a_dimension_and_its_shares_have_intervals(self):
+        d = scratch()
+        cfg = os.path.join(d, "ens.toml")
+        with open(cfg, "w") as f:
+            f.write('name = "ens"\n\n[fixed]\ncars = 1\nduration = 3\ntransient = 1\n\n[vary]\n'
+                    'k = [0.2, 2]\nseed = [1, 2, 3]\n')
+        out = os.path.join(d, "ens.h5")
+        cli("run", cfg, "-o", out, "-q")
+        sw = snakesweep.open(out)
+        ds = sw.to_xarray("mean_abs_omega")
+        self.assertEqual(ds["mean_abs_omega"].dims, ("k", "seed"))
+        self.assertEqual(ds["mean_abs_omega"].shape, (2, 3))
+        e = sw.ensembles()
+        self.assertEqual(len(e), 2)
+        self.assertEqual(list(e["members"]), [3, 3])
+        share = [c for c in e.columns if c.endswith("_share")]
+        self.assertTrue(share)
+        for c in share:
+            lo, hi = e[c[:-len("_share")] + "_lo"], e[c[:-len("_share")] + "_hi"]
+            self.assertTrue(((lo <= e[c]) & (e[c] <= hi)).all(), c)
+        self.assertAlmostEqual(float(e[share].sum(axis=1).iloc[0]), 1.0)
+
+
 class Docs(unittest.TestCase):
     def test_the_walk_through_of_docs_python_md_runs(self):
         with open(os.path.join(SOURCE, "docs", "python.md"), encoding="utf-8") as f:
