@@ -222,6 +222,13 @@ const ParamInfo* find_car_field(const std::string& name) {
     return p && p->car_field ? p : nullptr;
 }
 
+std::string default_text(const ParamInfo& p) {
+    if (std::string(p.name) == "transient") return "2/3 of duration";  // default_transient(duration)
+    const SimSpec d;
+    if (p.kind == ParamInfo::Kind::flag) return p.get(d) != 0 ? "true" : "false";
+    return strprintf("%g", p.get(d));  // for reading: 6 significant digits
+}
+
 std::string car_list_key(const ParamInfo& field) { return std::string("car_") + field.name; }
 
 double used_value(const ParamInfo& p, const SimSpec& s) {

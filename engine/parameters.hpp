@@ -84,6 +84,10 @@ void apply_preset(const Preset& preset, SimSpec& spec);
 std::vector<const ParamInfo*> car_fields();
 /// The car field named `name` ("k"), or nullptr.
 const ParamInfo* find_car_field(const std::string& name);
+/// The default of p as the front ends apply it, for people: "2/3 of duration" for transient
+/// (default_transient: simulate, run and Python use it where none is given), "true"/"false"
+/// for a flag, else the value of a default SimSpec (6 significant digits).
+std::string default_text(const ParamInfo& p);
 /// Key of a per-car list in configs, attributes and the summary: "car_" + field.
 std::string car_list_key(const ParamInfo& field);
 

@@ -102,6 +102,7 @@ pyb::list keys() {
         k["name"] = p.name;
         k["units"] = p.units;
         k["default"] = p.get(d);
+        k["default_text"] = default_text(p);  // "2/3 of duration" for transient, as simulate and run apply it
         k["kind"] = p.kind == ParamInfo::Kind::flag ? "flag" : p.kind == ParamInfo::Kind::integer ? "integer" : "real";
         k["low"] = p.lo;
         k["high"] = p.hi;

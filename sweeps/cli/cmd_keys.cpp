@@ -38,19 +38,18 @@ std::vector<const ParamInfo*> selected(const std::string& only) {
 }
 
 /// One parameter's row: name, units, default, allowed range, meaning.
-void print_parameter(const ParamInfo& p, const SimSpec& d, bool md) {
-    char def[64], range[96];
+void print_parameter(const ParamInfo& p, bool md) {
+    char range[96];
+    const std::string def = default_text(p);  // transient: 2/3 of duration, as simulate and run apply it
     if (p.kind == ParamInfo::Kind::flag) {
-        std::snprintf(def, sizeof def, "%s", p.get(d) != 0 ? "true" : "false");
         std::snprintf(range, sizeof range, "true, false");
     } else {
-        std::snprintf(def, sizeof def, "%g", p.get(d));
         std::snprintf(range, sizeof range, "%s %g, <= %g%s", p.lo_open ? ">" : ">=", p.lo, p.hi,
                       p.kind == ParamInfo::Kind::integer ? " (whole)" : "");
     }
     const std::string help = std::string(p.help) + (p.affects_record ? "" : " (a limit: changes no healthy run)");
-    if (md) std::printf("| `%s` | %s | %s | %s | %s |\n", p.name, *p.units ? p.units : "-", def, range, help.c_str());
-    else std::printf("%-18s %-10s %-10s %-28s %s\n", p.name, *p.units ? p.units : "-", def, range, help.c_str());
+    if (md) std::printf("| `%s` | %s | %s | %s | %s |\n", p.name, *p.units ? p.units : "-", def.c_str(), range, help.c_str());
+    else std::printf("%-18s %-10s %-10s %-28s %s\n", p.name, *p.units ? p.units : "-", def.c_str(), range, help.c_str());
 }
 
 /// The label table: one line per label (name, colour, hatch, meaning), or its JSON.
@@ -84,11 +83,10 @@ CommandRunner add_keys_command(CLI::App& app) {
     by_label->excludes("--only");
     return [markdown, only, labels, json]() -> int {
         if (*labels) return print_labels(*json, *markdown);
-        const SimSpec d;
         const bool md = *markdown;
         const std::vector<const ParamInfo*> shown = selected(*only);
         if (md) std::printf("| key | units | default | allowed | meaning |\n|---|---|---|---|---|\n");
-        for (const ParamInfo* p : shown) print_parameter(*p, d, md);
+        for (const ParamInfo* p : shown) print_parameter(*p, md);
         if (!only->empty()) return 0;
         std::printf(md ? "\nPer-car lists in [fixed] (one value per car, head first; a field is given per car or for "
                          "every car, never both, and is never swept):\n\n| key | units | meaning |\n|---|---|---|\n"

@@ -444,7 +444,8 @@ private:
         const SimSpec s = c_.run_spec(0);
         const double transient = s.numerics.transient, window = s.numerics.duration - transient;
         if (transient < kMinTransient || window < kMinWindow)
-            c_.warnings.push_back(c_.path + ": statistics over t in [" + exact(transient) + ", " + exact(s.numerics.duration) +
+            c_.warnings.push_back(c_.path + ": statistics over t in [" + strprintf("%.4g", transient) + ", " +
+                                  strprintf("%.4g", s.numerics.duration) +
                                   "] s: the train needs 60-120 s to settle; steady-state statistics want about 300 s "
                                   "runs with the first 200 s discarded (transient >= " + exact(kMinTransient) +
                                   " s, window >= " + exact(kMinWindow) + " s)");

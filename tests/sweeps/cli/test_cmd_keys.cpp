@@ -54,3 +54,27 @@ TEST_CASE("the README's table of the main parameters is the one the program prin
     CHECK(WEXITSTATUS(raw) == 2);
     CHECK_THAT(slurp(out), Catch::Contains("--only: no parameter 'kk'; did you mean 'k'?"));
 }
+
+TEST_CASE("keys says the defaults the program applies and lists the label table", "[cli]") {
+    const std::string out = snake_test::tmp("keys_defaults.txt");
+    REQUIRE(std::system((std::string(SNAKESWEEP_BIN) + " keys --only transient > " + out).c_str()) == 0);
+    CHECK_THAT(slurp(out), Catch::Contains("2/3 of duration"));  // what simulate and run use where none is given
+    REQUIRE(std::system((std::string(SNAKESWEEP_BIN) + " keys --labels > " + out).c_str()) == 0);
+    const std::string text = slurp(out);
+    // every label in physical order, with its colour and what it claims
+    std::size_t at = 0;
+    for (const char* l : {"stationary", "oscillating", "straight", "meandering", "irregular", "chaotic", "diverged", "error"}) {
+        const std::size_t here = text.find(std::string(l) + " ", at);
+        INFO(l);
+        REQUIRE(here != std::string::npos);
+        at = here + 1;
+    }
+    CHECK_THAT(text, Catch::Contains("#") && Catch::Contains("chaos not shown"));
+    REQUIRE(std::system((std::string(SNAKESWEEP_BIN) + " keys --labels --json > " + out).c_str()) == 0);
+    CHECK_THAT(slurp(out), Catch::StartsWith("[") && Catch::Contains("{\"name\": \"irregular\", \"colour\": \"#") &&
+                               Catch::Contains("\"hatch\": \"//\""));
+    // --json is the label table's (with --labels)
+    const int raw = std::system((std::string(SNAKESWEEP_BIN) + " keys --json > " + out + " 2>&1").c_str());
+    CHECK(WEXITSTATUS(raw) == 2);
+    CHECK_THAT(slurp(out), Catch::Contains("--labels"));
+}
