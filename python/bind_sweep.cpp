@@ -12,9 +12,20 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <memory>
+
 namespace snake::py {
 
 namespace {
+
+/// A message of the sweep's in Python's words: "(use --force to overwrite or --resume to
+/// complete it)" says force=True and resume=True, the keywords of snakesweep.run.
+std::string python_words(std::string m) {
+    for (const auto& [flag, keyword] : {std::pair<std::string, std::string>{"--force", "force=True"}, {"--resume", "resume=True"}})
+        for (std::size_t at = m.find(flag); at != std::string::npos; at = m.find(flag, at + keyword.size()))
+            m.replace(at, flag.size(), keyword);
+    return m;
+}
 
 pyb::dict run_sweep_config(const std::string& text, const std::string& path, const std::string& output, int threads,
                            bool resume, bool force, const std::string& preset, const pyb::object& progress,
@@ -63,21 +74,31 @@ pyb::dict run_sweep_config(const std::string& text, const std::string& path, con
         d["warnings"] = warnings;
         return d;
     }
-    out::check_output(output, path.empty() ? std::vector<std::string>{} : std::vector<std::string>{path});
+    try {
+        out::check_output(output, path.empty() ? std::vector<std::string>{} : std::vector<std::string>{path});
+    } catch (const out::OutputRefused& e) {
+        throw pyb::value_error(python_words(e.what()));
+    }
     if (!progress.is_none())
-        o.on_run = [progress](std::size_t done, std::size_t total, bool failed) {
+        // progress(done, total, failed): failed counts the failed runs so far, as the command
+        // line's progress line does (the calls come one at a time, under the GIL)
+        o.on_run = [progress, failures = std::make_shared<std::size_t>(0)](std::size_t done, std::size_t total, bool failed) {
             pyb::gil_scoped_acquire held;
+            *failures += failed ? 1 : 0;
             try {
-                progress(done, total, failed);
+                progress(done, total, *failures);
             } catch (pyb::error_already_set& e) {  // a failing callback must not end the sweep
                 e.discard_as_unraisable("snakesweep.run progress callback");
             }
         };
     ConfigRun r;
-    {
+    try {
         pyb::gil_scoped_release free;
         Interrupts guard;
         r = run_config(config, o, classify);
+    } catch (const SweepError& e) {
+        if (e.status() == 2) throw pyb::value_error(python_words(e.what()));
+        throw;
     }
     if (r.sweep.interrupted || Interrupts::requested())
         throw RunStopped("interrupted: " + std::to_string(r.sweep.done + r.sweep.skipped) + " runs kept in " + output +

@@ -257,7 +257,8 @@ def run(config, output, threads=None, resume=False, force=False, preset=None, pr
     """A sweep, as `snakesweep run CONFIG -o OUTPUT` makes it: the same file, resumable
     (resume=True completes a stopped one), labelled unless classify=False. config: a path to
     a TOML config or a dict of the same tables ({"fixed": {...}, "vary": {"k": [1, 2]}, ...}).
-    progress(done, total, failed) is called after every run. shard=(I, N): only the runs with
+    progress(done, total, failed) is called after every run (failed: the failed runs so far, as the
+    command line counts them). shard=(I, N): only the runs with
     id % N == I (snakesweep merge joins the shards' files). dry_run=True runs nothing and
     returns the plan: runs (their ids, a range), simulated_seconds, core_seconds (estimated
     from estimate_from of the runs: all of them up to 100,000, an even sample beyond), threads.

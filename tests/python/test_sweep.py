@@ -37,6 +37,14 @@ class Sweep(unittest.TestCase):
         self.assertEqual((r["planned"], r["done"], r["failed"], r["labelled"]), (4, 4, 0, True))
         self.assertEqual(sorted(n for n, _, _ in seen), [1, 2, 3, 4])
         self.assertTrue(all(total == 4 for _, total, _ in seen))
+        # failed counts the failed runs so far (an int, as the command line's progress line)
+        self.assertTrue(all(type(f) is int and f == 0 for _, _, f in seen))
+        # an existing output: the message names Python's keywords, not the command line's flags
+        with self.assertRaises(ValueError) as e:
+            snakesweep.run(CONFIG, os.path.join(d, "dict.h5"))
+        self.assertIn("force=True", str(e.exception))
+        self.assertIn("resume=True", str(e.exception))
+        self.assertNotIn("--force", str(e.exception))
         snakesweep.run(cfg, os.path.join(d, "path.h5"), threads=1)
         rows, hashes, _ = contents(os.path.join(d, "cli.h5"))
         for other in ("dict.h5", "path.h5"):
