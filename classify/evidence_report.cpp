@@ -10,6 +10,23 @@ namespace snake::cls {
 
 namespace {
 
+/// A text line "name          words..." wrapped at word boundaries to `width` columns, the
+/// continuation lines indented under the words (the 14 columns of the names): the local maps'
+/// and the stationarity test's notes run to 400 characters (their JSON has them whole).
+std::string wrapped(const std::string& line, std::size_t width = 100) {
+    constexpr std::size_t kIndent = 14;
+    if (line.size() <= width) return line + "\n";
+    std::string out, rest = line;
+    while (rest.size() > width) {
+        std::size_t cut = rest.rfind(' ', width);
+        if (cut == std::string::npos || cut <= kIndent) cut = rest.find(' ', width);
+        if (cut == std::string::npos) break;
+        out += rest.substr(0, cut) + "\n";
+        rest = std::string(kIndent, ' ') + rest.substr(cut + 1);
+    }
+    return out + rest + "\n";
+}
+
 /// The exponent's JSON fields (chaotic: the value; else null with the reason and the
 /// computed values under diagnostic names) and the model's, for either kind of evidence.
 template <class Ev>
@@ -82,7 +99,7 @@ JsonObject stationarity_json(const Stationarity& st, long column) {
 
 std::string stationarity_text(const Stationarity& st, const std::string& whose) {
     if (st.note.empty()) return {};  // not reached (a fixed point, a line spectrum)
-    return "stationarity  " + whose + st.note + "\n";
+    return wrapped("stationarity  " + whose + st.note);
 }
 
 /// The time-reversal asymmetry check (run for a series the prediction test calls noise).
@@ -133,7 +150,7 @@ std::string exponent_text(const Ev& ev, const ExponentStatus& status, const char
         t += strprintf(" (no exponent: see above)\n");
     }
     t += strprintf("model         %s%s\n", ev.model.accepted ? "" : "none: ", ev.model.note.c_str());
-    t += strprintf("local maps    %s\n", ev.local_maps.note.c_str());
+    t += wrapped("local maps    " + ev.local_maps.note);
     return t;
 }
 
