@@ -4,6 +4,7 @@
 #include "engine/base/format.hpp"
 
 #include <cmath>
+#include <map>
 #include <sstream>
 
 namespace snake {
@@ -220,6 +221,20 @@ std::vector<const ParamInfo*> car_fields() {
 const ParamInfo* find_car_field(const std::string& name) {
     const ParamInfo* p = find_parameter(name);
     return p && p->car_field ? p : nullptr;
+}
+
+std::string short_label(const ParamInfo& p) {
+    // what an axis says (units are added from the table); the physics' words, as in help
+    static const std::map<std::string, const char*> kShort = {
+        {"k", "rod constant k"}, {"a", "neuron gain a"}, {"tau", "membrane time constant tau"},
+        {"wheel_friction", "wheel friction"}, {"phi0", "initial wheel angle"}, {"x0", "initial potential x0"},
+        {"body_radius", "body radius"}, {"body_height", "body height"}, {"body_mass", "body mass"},
+        {"wheel_radius", "wheel radius"}, {"wheel_width", "wheel width"}, {"wheel_mass", "wheel mass"},
+        {"yaw_limit", "yaw limit"}, {"joint_stiffness", "joint stiffness"}, {"joint_damping", "joint damping"},
+        {"slope", "grade"}, {"heading", "initial heading"}, {"friction", "ground friction"},
+        {"dt", "time step"}, {"record_rate", "record rate"}};
+    const auto it = kShort.find(p.name);
+    return it == kShort.end() ? std::string(p.name) : std::string(it->second);
 }
 
 std::string default_text(const ParamInfo& p) {

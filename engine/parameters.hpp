@@ -88,6 +88,9 @@ const ParamInfo* find_car_field(const std::string& name);
 /// (default_transient: simulate, run and Python use it where none is given), "true"/"false"
 /// for a flag, else the value of a default SimSpec (6 significant digits).
 std::string default_text(const ParamInfo& p);
+/// A figure's axis name of p, without units: "rod constant k", "neuron gain a", "grade" (the
+/// name itself where the table has no shorter words: "cars", "seed").
+std::string short_label(const ParamInfo& p);
 /// Key of a per-car list in configs, attributes and the summary: "car_" + field.
 std::string car_list_key(const ParamInfo& field);
 

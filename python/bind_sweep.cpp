@@ -123,7 +123,8 @@ pyb::list keys() {
         k["name"] = p.name;
         k["units"] = p.units;
         k["default"] = p.get(d);
-        k["default_text"] = default_text(p);  // "2/3 of duration" for transient, as simulate and run apply it
+        k["default_text"] = default_text(p);
+        k["label"] = short_label(p);  // a figure's axis name (scripts/plot_phase_diagram.py)  // "2/3 of duration" for transient, as simulate and run apply it
         k["kind"] = p.kind == ParamInfo::Kind::flag ? "flag" : p.kind == ParamInfo::Kind::integer ? "integer" : "real";
         k["low"] = p.lo;
         k["high"] = p.hi;

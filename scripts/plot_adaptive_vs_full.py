@@ -95,7 +95,7 @@ def main():
           f"{int(wrong.sum())} of {wrong.size} cells filled wrong")
     for r, c in np.argwhere(wrong):
         print(f"{WHO}:   ({a.x}, {a.y}) = ({xs[c]:.3g}, {ys[r]:.3g}): filled {fa[r, c]}, full grid {gf[r, c]}")
-    save_figure(fig, a, WHO, dpi=110)
+    save_figure(fig, a, WHO)
 
 
 if __name__ == "__main__":

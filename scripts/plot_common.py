@@ -6,6 +6,12 @@ import sys
 
 import numpy as np
 
+# Print-ready defaults of every figure: TrueType (Type 42) fonts in PDF and PostScript, not Type 3.
+import matplotlib  # noqa: E402
+
+matplotlib.rcParams["pdf.fonttype"] = 42
+matplotlib.rcParams["ps.fonttype"] = 42
+
 # Figure widths for a paper, in inches: one column and the full page of a two-column journal
 # (APS, IEEE, Elsevier: 3.4 and 7.0 in); "screen" is the size each script draws for reading on
 # a screen. The height keeps the script's own aspect ratio.
@@ -17,8 +23,8 @@ def add_figure_options(p):
     """--format and --size, the same for every figure script."""
     p.add_argument("--format", choices=FORMATS, help="file format (default: the suffix of -o, else png)")
     p.add_argument("--size", choices=["screen", *WIDTHS], default="screen",
-                   help="screen (default), or a paper's one-column (3.4 in) or two-column (7 in) width, "
-                        "with fonts for print and 300 dpi for PNG")
+                   help="screen (default), or a paper's one-column (3.4 in) or two-column (7 in) width "
+                        "with fonts for print (PNG is 300 dpi at every size)")
 
 
 def subplots(a, screen, *args, **kw):
@@ -49,13 +55,11 @@ def figure_format(path, fmt, who):
     return fmt or "png"
 
 
-def save_figure(fig, a, who, dpi=120, path=None):
-    """Saves `fig` to -o (or `path`) in the format and resolution --format and --size ask for;
-    prints and returns its number of distinct colours (save_and_count)."""
+def save_figure(fig, a, who, dpi=300, path=None):
+    """Saves `fig` to -o (or `path`) in the format --format asks for, PNG at 300 dpi (print); prints
+    and returns its number of distinct colours (save_and_count)."""
     path = path or a.output
     fmt = figure_format(path, getattr(a, "format", None), who)
-    if getattr(a, "size", "screen") != "screen":
-        dpi = 300
     return save_and_count(fig, path, who, dpi=dpi, fmt=fmt)
 
 

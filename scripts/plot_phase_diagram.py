@@ -6,10 +6,12 @@ summary column on a colour scale), optional contours of a column, k_c marked fro
 is drawn on its full grid: a cell not run gets the label (or value) of the nearest run, and
 the runs are dotted. An ensemble (seed swept: several runs per cell) is drawn by each cell's
 majority label with its share written where it is below 100 % (--value: the cell's mean), or
-with --ensemble as stacked cells: a band per label as wide as its share.
+with --ensemble as stacked cells: a band per label as wide as its share. The axes are true
+ones: each cell between the midpoints of its neighbours' values, a log axis (geometric
+midpoints) where the values are log-spaced; labelled by the parameters' short names and units.
 
     scripts/plot_phase_diagram.py OUT.h5 [--x k] [--y a] [--value COLUMN] [--contour mean_abs_omega]
-                                  [--kc kc_a.tsv] [--ensemble] -o PICTURE.png
+                                  [--kc kc_a.tsv] [--ensemble] [--title T] [--xlabel X] [--ylabel Y] -o PICTURE.png
                                   [--format png|svg|pdf] [--size screen|one-column|two-column]
 
 Prints the picture's number of distinct colours. Exit status 2 for bad input.
@@ -24,7 +26,7 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
-from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, label_colours, label_hatches, nearest_fill, open_sweep, read_tsv,  # noqa: E402
+from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, import_snakesweep, label_colours, label_hatches, nearest_fill, open_sweep, read_tsv,  # noqa: E402
                          save_figure, subplots, summary_records, table_number)
 
 WHO = "plot_phase_diagram"
@@ -43,8 +45,8 @@ def text(column):
 
 
 def spacing(values):
-    """'linear' or 'log' where the values are evenly spaced on that scale, else 'uneven'. The
-    cells are drawn evenly, so an uneven axis is marked as such (its cells are not to scale)."""
+    """'linear' or 'log' where the values are evenly spaced on that scale, else 'uneven' (drawn on
+    a linear axis, its cells as wide as the gaps between the values)."""
     v = np.asarray(values, dtype=float)
     if len(v) < 3:
         return "linear"
@@ -58,34 +60,41 @@ def spacing(values):
     return "uneven"
 
 
-def axis_label(name, units, descriptions, values, paper=False):
-    """'k [N]: spring constant k of the simulated rod' (wrapped; for a paper's figure only
-    'k [N]'), with the axis' spacing where it is not linear."""
+def axis_label(name, units, labels):
+    """'rod constant k [N]': the parameter's short name from the program's table (snakesweep
+    keys: label) with its units (none for a dimensionless one)."""
     u = units.get(name, "")
-    label = name + (f" [{u}]" if u and u != "1" else "")
-    d = descriptions.get(name, "").replace(" (the value the physics used)", "")
-    if d and not paper:
-        label = textwrap.fill(f"{label}: {d}", 70)
-    s = spacing(values)
-    if s == "log":
-        label += " (log spacing)"
-    elif s == "uneven":
-        label += " (uneven values, cells not to scale)"
-    return label
+    return labels.get(name, name) + (f" [{u}]" if u and u != "1" else "")
 
 
-def draw_stacked(ax, cells, labels, present, colours, nx, ny):
-    """Each cell as bands side by side, one per label present in it, as wide as its share."""
+def edges(values):
+    """The cell edges of an axis whose cells are centred on `values` (increasing): midpoints on a
+    log scale where the values are log-spaced (geometric midpoints), else arithmetic ones; the
+    outer edges half a step beyond the first and last value."""
+    v = np.asarray(values, dtype=float)
+    if len(v) == 1:
+        return np.array([v[0] * 0.9, v[0] * 1.1]) if spacing(v) == "log" and v[0] > 0 else np.array([v[0] - 0.5, v[0] + 0.5])
+    if spacing(v) == "log":
+        lv = np.log(v)
+        mid = 0.5 * (lv[1:] + lv[:-1])
+        return np.exp(np.concatenate([[lv[0] - (mid[0] - lv[0])], mid, [lv[-1] + (lv[-1] - mid[-1])]]))
+    mid = 0.5 * (v[1:] + v[:-1])
+    return np.concatenate([[v[0] - (mid[0] - v[0])], mid, [v[-1] + (v[-1] - mid[-1])]])
+
+
+def draw_stacked(ax, cells, labels, present, colours, xe, ye):
+    """Each cell as bands side by side, one per label present in it, as wide as its share of the
+    cell (cells between the edges xe, ye)."""
     for (cy, cx), members in cells.items():
-        left = cx - 0.5
+        left, width = xe[cx], xe[cx + 1] - xe[cx]
         for lab, colour in zip(present, colours):
             share = sum(labels[n] == lab for n in members) / len(members)
             if share > 0:
-                ax.add_patch(Rectangle((left, cy - 0.5), share, 1.0, facecolor=colour, edgecolor="none"))
-                left += share
-        ax.add_patch(Rectangle((cx - 0.5, cy - 0.5), 1.0, 1.0, facecolor="none", edgecolor="white", lw=1))
-    ax.set_xlim(-0.5, nx - 0.5)
-    ax.set_ylim(-0.5, ny - 0.5)
+                ax.add_patch(Rectangle((left, ye[cy]), share * width, ye[cy + 1] - ye[cy], facecolor=colour, edgecolor="none"))
+                left += share * width
+        ax.add_patch(Rectangle((xe[cx], ye[cy]), width, ye[cy + 1] - ye[cy], facecolor="none", edgecolor="white", lw=1))
+    ax.set_xlim(xe[0], xe[-1])
+    ax.set_ylim(ye[0], ye[-1])
 
 
 def main():
@@ -98,6 +107,9 @@ def main():
     p.add_argument("--kc", help="table of snakesweep kc --vary Y=... : k_c(start) and k_c(cycle) marked (x must be k)")
     p.add_argument("--ensemble", action="store_true",
                    help="an ensemble's cells as stacked bands, one per label as wide as its share")
+    p.add_argument("--title", help="the figure's title (default: the config's name and what is drawn)")
+    p.add_argument("--xlabel", help="the x axis' label (default: the parameter's short name and units)")
+    p.add_argument("--ylabel", help="the y axis' label")
     p.add_argument("-o", "--output", required=True)
     add_figure_options(p)
     a = p.parse_args()
@@ -105,7 +117,7 @@ def main():
     s = summary_records(sweep)
     swept = sweep.swept
     units = sweep.summary.attrs["units"]
-    descriptions = sweep.summary.attrs["descriptions"]
+    short = {k["name"]: k["label"] for k in import_snakesweep(WHO).keys()}  # the program's short names
     name = str(sweep.attrs.get("config_name", ""))
     if len(s) == 0:
         fail(WHO, f"{a.file}: the summary table is empty (no finished run)")
@@ -122,6 +134,9 @@ def main():
     xs, ys = (np.asarray(sweep.grid[x]), np.asarray(sweep.grid[y])) if adaptive else (np.unique(s[x]), np.unique(s[y]))
     ix = {v: i for i, v in enumerate(xs)}
     iy = {v: i for i, v in enumerate(ys)}
+    if not (np.all(np.diff(xs) > 0) and np.all(np.diff(ys) > 0)):
+        fail(WHO, f"{a.file}: the grid of {x} or {y} is not increasing: no axis to draw it on")
+    xe, ye = edges(xs), edges(ys)  # a true axis: cells between midpoints (geometric where log-spaced)
 
     kept = adaptive_cells(sweep, x, y) if adaptive else None
 
@@ -162,7 +177,7 @@ def main():
         code = {lab: i for i, lab in enumerate(present)}
         colours = [label_colour.get(lab, "#999999") for lab in present]
         if a.ensemble:
-            draw_stacked(ax, cells, labels, present, colours, len(xs), len(ys))
+            draw_stacked(ax, cells, labels, present, colours, xe, ye)
         else:
             grid = np.full((len(ys), len(xs)), np.nan)
             for (cy, cx), members in cells.items():  # the majority (ties: the label first in physical order)
@@ -170,33 +185,33 @@ def main():
                 best = int(np.argmax(counts))
                 grid[cy, cx] = best
                 if counts[best] < len(members):
-                    ax.text(cx, cy, f"{100 * counts[best] / len(members):.0f}%", ha="center", va="center",
+                    ax.text(xs[cx], ys[cy], f"{100 * counts[best] / len(members):.0f}%", ha="center", va="center",
                             fontsize="x-small", color="white" if dark(colours[best]) else "black")
             shown = filled(grid, labels=True)
-            ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), shown, shading="nearest",
-                          cmap=ListedColormap(colours), vmin=-0.5, vmax=len(present) - 0.5)
+            ax.pcolormesh(xe, ye, shown, shading="flat", cmap=ListedColormap(colours), vmin=-0.5, vmax=len(present) - 0.5)
             for cy, cx in np.argwhere(np.isfinite(shown)):  # the hatched labels (irregular) hatched too
                 hatch = hatches.get(present[int(shown[cy, cx])])
                 if hatch:
-                    ax.add_patch(Rectangle((cx - 0.5, cy - 0.5), 1, 1, fill=False, hatch=hatch, lw=0, color="0.3"))
+                    ax.add_patch(Rectangle((xe[cx], ye[cy]), xe[cx + 1] - xe[cx], ye[cy + 1] - ye[cy], fill=False,
+                                           hatch=hatch, lw=0, color="0.3"))
         # an edge on every patch: the lightest label (stationary) stays visible on the legend's white
         handles += [Patch(facecolor=c, edgecolor="0.35", linewidth=0.5, hatch=hatches.get(lab), label=lab)
                     for lab, c in zip(present, colours)]
     else:
-        im = ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), filled(cell_means(value)), shading="nearest", cmap="viridis")
+        im = ax.pcolormesh(xe, ye, filled(cell_means(value)), shading="flat", cmap="viridis")
         fig.colorbar(im, ax=ax).set_label((f"{value} [{units.get(value, '')}]".replace(" [1]", "").replace(" []", "")) +
                                           (" (mean over the cell's runs)" if per_cell > 1 else ""))
     if a.contour and len(xs) > 1 and len(ys) > 1:
-        cs = ax.contour(np.arange(len(xs)), np.arange(len(ys)), cell_means(a.contour), colors="k", linewidths=0.7)
+        cs = ax.contour(xs, ys, cell_means(a.contour), colors="k", linewidths=0.7)
         ax.clabel(cs, fontsize="x-small")
         u = units.get(a.contour, "")
         handles.append(ax.plot([], [], "k-", lw=0.7, label=f"{a.contour}" + (f" [{u}]" if u and u != "1" else ""))[0])
     if adaptive:
-        ax.plot([ix[r[x]] for r in s], [iy[r[y]] for r in s], "k.", ms=3)
+        ax.plot([r[x] for r in s], [r[y] for r in s], "k.", ms=3)
         handles.append(ax.plot([], [], "k.", ms=3, label=f"run ({len(s)} of {len(xs) * len(ys)})")[0])
     for row, st in zip(s, status):
         if st != "ok":
-            ax.plot(ix[row[x]], iy[row[y]], "rx", ms=10)
+            ax.plot(row[x], row[y], "rx", ms=10)
     if a.kc:
         if x != "k":
             fail(WHO, "--kc needs k on the x axis")
@@ -205,24 +220,30 @@ def main():
         if header[0] != y:
             fail(WHO, f"--kc: the table varies {header[0]}, the diagram's y axis is {y}")
 
-        def k_index(k):  # k in units of the x axis' cells
-            return np.interp(k, xs, np.arange(len(xs))) if np.isfinite(k) else np.nan
-
         yv = np.array([float(r[0]) for r in body])
         for cols, style, label in (((1, 2), "w-", "$k_c$(start)"), ((3, 4), "w--", "$k_c$(cycle)")):
             kc = np.array([0.5 * (table_number(r[cols[0]]) + table_number(r[cols[1]]))
                            for r in body])
-            handles += ax.plot([k_index(k) for k in kc], np.interp(yv, ys, np.arange(len(ys))), style, lw=2, label=label)
+            handles += ax.plot(kc, yv, style, lw=2, label=label)
     if handles:
         if paper:  # a column is narrow: the legend under the diagram
             ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=min(4, len(handles)),
                       facecolor="0.9", fontsize="small")
         else:
             ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1), facecolor="0.9")
-    ax.set_xticks(np.arange(len(xs)), [f"{v:.3g}" for v in xs])
-    ax.set_yticks(np.arange(len(ys)), [f"{v:.3g}" for v in ys])
-    ax.set_xlabel(axis_label(x, units, descriptions, xs, paper), fontsize="medium" if paper else 9)
-    ax.set_ylabel(axis_label(y, units, descriptions, ys, paper), fontsize="medium" if paper else 9)
+    # true axes: log where the values are log-spaced, matplotlib's round ticks
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    for values, set_scale, axis in ((xs, ax.set_xscale, ax.xaxis), (ys, ax.set_yscale, ax.yaxis)):
+        if spacing(values) == "log":
+            set_scale("log")
+            axis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))  # 0.2, 0.5, 1, 2: round ticks within a decade
+            axis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            axis.set_minor_formatter(NullFormatter())
+    ax.set_xlim(xe[0], xe[-1])
+    ax.set_ylim(ye[0], ye[-1])
+    ax.set_xlabel(a.xlabel or axis_label(x, units, short), fontsize="medium" if paper else 9)
+    ax.set_ylabel(a.ylabel or axis_label(y, units, short), fontsize="medium" if paper else 9)
     if per_cell > 1:
         what = "label shares" if a.ensemble else "majority label (its share where below 100 %)" if by_label else value
         runs = f"{per_cell} runs per cell" + (" (seeds)" if "seed" in swept else "")
@@ -230,8 +251,9 @@ def main():
              ("; x: diverged or failed" if any(st != "ok" for st in status) else "") +
              (("; cells not run: their cell's corners" if kept is not None else "; cells not run: nearest run")
               if adaptive else ""))
-    ax.set_title(textwrap.fill(title, 50 if paper else 90), fontsize="medium" if paper else 9)
-    save_figure(fig, a, WHO, dpi=110)
+    ax.set_title(a.title if a.title is not None else textwrap.fill(title, 50 if paper else 90),
+                 fontsize="medium" if paper else 9)
+    save_figure(fig, a, WHO)
 
 
 if __name__ == "__main__":

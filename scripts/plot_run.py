@@ -64,7 +64,7 @@ def main():
     ax[2].set_xlabel("x [m] (uphill)")
     ax[2].set_ylabel("y [m]")
     ax[2].legend(loc="best", fontsize=8)
-    save_figure(fig, a, "plot_run", dpi=110)
+    save_figure(fig, a, "plot_run")
 
 
 if __name__ == "__main__":

@@ -82,7 +82,7 @@ def main():
     ax.set_ylabel("y [m]")
     ax.legend(fontsize=8, loc="best")
     ax.set_title(f"{a.file}: run {run_id}, cars drawn at the times marked", fontsize=9)
-    save_figure(fig, a, WHO, dpi=110)
+    save_figure(fig, a, WHO)
 
 
 if __name__ == "__main__":

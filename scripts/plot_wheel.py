@@ -82,7 +82,7 @@ def portrait(rows, a, title):
     ax.set_xlim(-7, 13)
     ax.set_ylim(-15, 15)
     ax.set_title(title, fontsize=9)
-    save_figure(fig, a, WHO, dpi=110)
+    save_figure(fig, a, WHO)
 
 
 def diagram(rows, a, title):
@@ -111,7 +111,7 @@ def diagram(rows, a, title):
     ax.set_ylabel(r"$\omega$ (mean: thick; range: thin)")
     ax.legend(fontsize=7, loc="upper left")
     ax.set_title(title, fontsize=9)
-    save_figure(fig, a, WHO, dpi=110)
+    save_figure(fig, a, WHO)
 
 
 CURVE_STYLE = {"HB": ("tab:blue", "-"), "pitchfork": ("0.4", ":"), "het": ("tab:red", "-"), "SHE": ("tab:purple", "-"),
@@ -175,7 +175,7 @@ def curves_plot(rows, a, title):
     ax.set_xlabel("a (neuron gain)")
     ax.set_ylabel("k (rod constant, log scale)")
     ax.set_title(title, fontsize="small")
-    save_figure(fig, a, WHO, dpi=110)
+    save_figure(fig, a, WHO)
 
 
 def main():

@@ -33,8 +33,9 @@ SimulationState = _snakesweep.SimulationState
 
 def keys():
     """The parameter table: one dict per parameter (name, units, default, default_text, kind,
-    low, high, low_open, description, car_field), as `snakesweep keys` prints it (default_text:
-    the default as the front ends apply it, "2/3 of duration" for transient)."""
+    low, high, low_open, description, car_field, label), as `snakesweep keys` prints it
+    (default_text: the default as the front ends apply it, "2/3 of duration" for transient;
+    label: a figure's axis name, "rod constant k")."""
     return _snakesweep._keys()
 
 

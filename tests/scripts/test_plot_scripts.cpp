@@ -372,18 +372,32 @@ TEST_CASE("the wide ensembles count the members in the upper state and test the 
     CHECK(script("fidelity/wide_ensemble.py", "compare --cases nosuch --oracle-tsv " + oracle + " --snakesweep-tsv " + ours).status != 0);
 }
 
-TEST_CASE("the phase diagram's axes say their units, what they are, and when their cells are not to scale", "[scripts]") {
+TEST_CASE("the phase diagram's axes are true ones with short labels and units", "[scripts]") {
     const std::string probe =
         "import sys; sys.path.insert(0, '" SNAKESWEEP_SOURCE_DIR "/scripts'); import plot_phase_diagram as p; "
         "print(p.spacing([0.5, 1, 1.5, 2]), p.spacing([0.2, 0.4, 0.8, 1.6]), p.spacing([0.3, 1, 3, 6])); "
-        "print(p.axis_label('k', {'k': 'N'}, {'k': 'spring constant k (the value the physics used)'}, [0.3, 1, 3, 6])); "
-        "print(p.axis_label('a', {'a': '1'}, {}, [0.5, 1, 1.5]))";
+        "print(p.axis_label('k', {'k': 'N'}, {'k': 'rod constant k'}), '|', p.axis_label('a', {'a': '1'}, {'a': 'neuron gain a'})); "
+        "print(' '.join('%.4g' % e for e in p.edges([0.2, 0.4, 0.8, 1.6]))); "
+        "print(' '.join('%.4g' % e for e in p.edges([0.5, 1, 1.5])))";
     const auto r = shell("/usr/bin/python3 -c \"" + probe + "\"");
     INFO(r.text());
     REQUIRE(r.status == 0);
     CHECK_THAT(r.out, Catch::StartsWith("linear log uneven\n"));
-    CHECK_THAT(r.out, Catch::Contains("k [N]: spring constant k (uneven values, cells not to scale)\n"));
-    CHECK_THAT(r.out, Catch::Contains("\na\n"));  // dimensionless: no [1]
+    CHECK_THAT(r.out, Catch::Contains("rod constant k [N] | neuron gain a\n"));  // dimensionless: no [1]
+    CHECK_THAT(r.out, Catch::Contains("0.1414 0.2828 0.5657 1.131 2.263\n"));    // geometric midpoints
+    CHECK_THAT(r.out, Catch::Contains("0.25 0.75 1.25 1.75\n"));
+    // the drawn figure: a log x axis for log-spaced k, the short labels, --title and --xlabel
+    const std::string cfg = tmp("axes.toml"), h5 = tmp("axes.h5"), svg = tmp("axes.svg");
+    std::ofstream(cfg) << "[fixed]\ncars = 1\nduration = 2\ntransient = 1\n[vary]\na = [1, 1.5]\nk = [0.2, 0.4, 0.8, 1.6]\n";
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " run " + cfg + " -o " + h5 + " -q --force").status == 0);
+    const std::string log_probe = "import sys; sys.argv = ['x', '" + h5 + "', '-o', '" + svg + "', '--title', 'My title', '--ylabel', 'gain']; "
+        "sys.path.insert(0, '" SNAKESWEEP_SOURCE_DIR "/scripts'); import matplotlib.pyplot as plt; import plot_phase_diagram as p; "
+        "saved = []; p.save_figure = lambda fig, a, who: saved.append(fig); p.main(); ax = saved[0].axes[0]; "
+        "print(ax.get_xscale(), ax.get_yscale(), '|', ax.get_xlabel(), '|', ax.get_ylabel(), '|', ax.get_title())";
+    const auto d = shell("BUILD_DIR=" SNAKESWEEP_BINARY_DIR " /usr/bin/python3 -c \"" + log_probe + "\"");
+    INFO(d.text());
+    REQUIRE(d.status == 0);
+    CHECK_THAT(d.out, Catch::Contains("log linear | rod constant k [N] | gain | My title"));
 }
 
 TEST_CASE("every figure script writes PNG, SVG or PDF at a paper's column width", "[scripts]") {
