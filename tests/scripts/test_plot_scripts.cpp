@@ -406,6 +406,14 @@ TEST_CASE("every figure script writes PNG, SVG or PDF at a paper's column width"
     INFO(r.text());
     REQUIRE(r.status == 0);
     CHECK_THAT(slurp(tmp("fmt.pdf")), Catch::StartsWith("%PDF"));
+    // TrueType (Type 42) fonts embedded, no Type 3 (journals refuse those)
+    CHECK_THAT(slurp(tmp("fmt.pdf")), (Catch::Contains("/TrueType") || Catch::Contains("/CIDFontType2")) && !Catch::Contains("/Type3"));
+    // PNG at 300 dpi at the screen size too (the pHYs chunk: 11811 pixels per metre)
+    r = script("plot_phase_diagram.py", sweep() + " -o " + tmp("fmt_screen.png"));
+    REQUIRE(r.status == 0);
+    const auto dpi = shell("/usr/bin/python3 -c \"from PIL import Image; print(round(Image.open('" + tmp("fmt_screen.png") +
+                           "').info['dpi'][0]))\"");
+    CHECK(dpi.out == "300\n");
     r = script("plot_phase_diagram.py", sweep() + " --format svg -o " + tmp("fmt_noext"));
     REQUIRE(r.status == 0);
     CHECK_THAT(slurp(tmp("fmt_noext")), Catch::Contains("<svg"));
