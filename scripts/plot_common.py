@@ -41,6 +41,20 @@ def subplots(a, screen, *args, **kw):
     return plt.subplots(*args, figsize=(w, w * screen[1] / screen[0]), **kw)
 
 
+def legend_beside(ax, a=None, **kw):
+    """A legend outside the axes, never over the data (the layout test checks it): to their right,
+    or under them in a paper's narrow column (--size one-column)."""
+    if getattr(a, "size", "screen") == "one-column":
+        kw.setdefault("ncol", 2)
+        return ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.32), borderaxespad=0, **kw)
+    return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1), borderaxespad=0, **kw)
+
+
+def title_width(a):
+    """Characters per line of a title at the figure's size (one column is narrow)."""
+    return {"one-column": 38, "two-column": 80}.get(getattr(a, "size", "screen"), 100)
+
+
 def figure_format(path, fmt, who):
     """The format to write `path` in: --format if given, else the name's suffix (.png, .svg,
     .pdf), else png for a name without one. A suffix of another format (.jpg) is refused, as is
@@ -119,7 +133,47 @@ def save_and_count(fig, path, who, dpi=120, fmt=None):
     pixels = np.asarray(fig.canvas.buffer_rgba())[:, :, :3].reshape(-1, 3)
     n = len(np.unique(pixels, axis=0))
     print(f"{who}: {path}: {n} distinct colours")
+    problems = layout_problems(fig)
+    for p in problems:
+        print(f"{who}: {path}: layout: {p}")
+    if problems and os.environ.get("SNAKESWEEP_FIGURE_CHECK"):
+        sys.exit(3)  # the layout test (tests/scripts/test_plot_scripts.cpp) asks for a clean figure
     return n
+
+
+def layout_problems(fig):
+    """What a reader would see cut or covered (empty list if nothing), from matplotlib's own
+    extents after drawing: an axes' drawn texts (title, labels, tick labels, its legend)
+    reaching outside the figure, or a legend inside an axes covering plotted data (its lines'
+    points)."""
+    from matplotlib.legend import Legend
+
+    renderer = fig.canvas.get_renderer()
+    box = fig.bbox
+    out = []
+    for n, ax in enumerate(fig.axes):
+        tb = ax.get_tightbbox(renderer)
+        if tb is None:
+            continue
+        over = max(box.x0 - tb.x0, box.y0 - tb.y0, tb.x1 - box.x1, tb.y1 - box.y1)
+        if over > 1:
+            what = ax.get_title() or ax.get_xlabel() or ax.get_ylabel() or f"axes {n}"
+            out.append(f"axes {n} ({what[:40]!r}): its texts reach {over:.0f} px outside the figure")
+        for leg in [c for c in ax.get_children() if isinstance(c, Legend)]:
+            lb = leg.get_window_extent(renderer)
+            if not ax.bbox.overlaps(lb):
+                continue  # beside, above or under the axes
+            for line in ax.get_lines():
+                if not line.get_visible() or not len(line.get_xdata()):
+                    continue
+                xy = ax.transData.transform(np.column_stack([np.asarray(line.get_xdata(), float),
+                                                             np.asarray(line.get_ydata(), float)]))
+                xy = xy[np.isfinite(xy).all(axis=1)]
+                inside = int(((xy[:, 0] > lb.x0) & (xy[:, 0] < lb.x1) & (xy[:, 1] > lb.y0) & (xy[:, 1] < lb.y1)).sum())
+                if inside > 0:
+                    out.append(f"axes {n}: the legend covers {inside} points of {line.get_label()[:30]!r}")
+                    break
+    return out
 
 
 def import_snakesweep(who):

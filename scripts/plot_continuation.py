@@ -13,13 +13,15 @@ Prints the picture's number of distinct colours (a check that it is not blank).
 Exit status 2 for a file that is not such a table.
 """
 import argparse
+import textwrap
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from plot_common import add_figure_options, command_flags, read_tsv, save_figure, subplots, train_text  # noqa: E402
+from plot_common import (add_figure_options, command_flags, legend_beside, read_tsv, save_figure, subplots,  # noqa: E402
+                         title_width, train_text)
 
 NAMES = {"v_slope": "velocity up the slope", "mean_abs_omega": "mean |omega|", "speed": "planar speed"}
 UNITS = {"v_slope": "m/s", "mean_abs_omega": "rad/s", "speed": "m/s", "time": "s"}  # tables without a units line
@@ -87,8 +89,8 @@ def main():
     ax.axhline(0, color="0.6", lw=0.8)
     ax.set_xlabel(with_units(header[1], units))
     ax.set_ylabel(f"{NAMES[a.value]} [{units[a.value]}]")
-    ax.legend(fontsize="small")
-    ax.set_title(title(comments, header[1], units), fontsize="medium")
+    legend_beside(ax, a, fontsize="small")
+    ax.set_title(textwrap.fill(title(comments, header[1], units), title_width(a)), fontsize="medium")
     save_figure(fig, a, "plot_continuation")
 
 

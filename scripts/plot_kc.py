@@ -9,12 +9,14 @@ Prints the picture's number of distinct colours (a check that it is not blank).
 Exit status 2 for a file that is not such a table.
 """
 import argparse
+import textwrap
 
 import matplotlib
 
 matplotlib.use("Agg")
 import numpy as np  # noqa: E402
-from plot_common import table_number, add_figure_options, command_flags, read_tsv, save_figure, subplots, train_text  # noqa: E402
+from plot_common import (add_figure_options, command_flags, legend_beside, read_tsv, save_figure, subplots, table_number,  # noqa: E402
+                         title_width, train_text)
 
 COLUMNS = ["start_below", "start_above", "cycle_below", "cycle_above"]
 
@@ -51,9 +53,10 @@ def main():
         ax.fill_between(x[ok], d[ok, 3], d[ok, 2], color="0.85", label="rest and cycle coexist")
     ax.set_xlabel(name)
     ax.set_ylabel("$k$ [N]")
-    ax.legend(fontsize="small")
+    legend_beside(ax, a, fontsize="small")
     flags = command_flags(comments[0]) if comments else {}
-    ax.set_title(f"$k_c$ against {name}" + (f" ({train_text(flags)})" if train_text(flags) else ""), fontsize="medium")
+    ax.set_title(textwrap.fill(f"$k_c$ against {name}" + (f" ({train_text(flags)})" if train_text(flags) else ""), title_width(a)),
+                 fontsize="medium")
     save_figure(fig, a, "plot_kc")
 
 

@@ -8,12 +8,13 @@ ground track of the head and the tail (bottom).
 Prints the picture's number of distinct colours. Exit status 2 for bad input.
 """
 import argparse
+import textwrap
 
 import matplotlib
 
 matplotlib.use("Agg")
 import numpy as np  # noqa: E402
-from plot_common import add_figure_options, fail, open_sweep, run_id_of, save_figure, subplots  # noqa: E402
+from plot_common import add_figure_options, fail, legend_beside, open_sweep, run_id_of, save_figure, subplots, title_width  # noqa: E402
 
 
 def main():
@@ -48,22 +49,22 @@ def main():
     ax[0].plot(t[m], om[m, -2], label="last car, left wheel")
     ax[0].set_xlabel("t [s]")
     ax[0].set_ylabel(r"$\omega$ [rad/s]")
-    ax[0].legend(loc="upper right")
+    legend_beside(ax[0], a, fontsize="small")
     title = f"cars={int(attrs['cars'])}  a={attrs['a']:g}  k={attrs['k']:g}  slope={attrs['slope']:g}"
-    ax[0].set_title(title)
+    ax[0].set_title(textwrap.fill(title, title_width(a)))
     for j in range(yaw.shape[1]):
         ax[1].plot(t[m], yaw[m, j], lw=0.8, label=f"joint {j}")
     ax[1].set_xlabel("t [s]")
     ax[1].set_ylabel("joint yaw [rad]")
     if yaw.shape[1]:
-        ax[1].legend(loc="upper right", fontsize=7, ncol=4)
+        legend_beside(ax[1], a, fontsize=7, ncol=1 if yaw.shape[1] <= 8 else 2)
     ax[2].plot(head[:, 0], head[:, 1], lw=0.8, label="head")
     ax[2].plot(tail[:, 0], tail[:, 1], lw=0.8, label="tail")
     ax[2].plot(head[0, 0], head[0, 1], "ko", ms=4, label="start")
     ax[2].set_aspect("equal", adjustable="datalim")
     ax[2].set_xlabel("x [m] (uphill)")
     ax[2].set_ylabel("y [m]")
-    ax[2].legend(loc="best", fontsize=8)
+    legend_beside(ax[2], a, fontsize=8)
     save_figure(fig, a, "plot_run")
 
 

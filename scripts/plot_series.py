@@ -10,12 +10,13 @@ its power spectrum beside it, from a snakesweep HDF5 file.
 Prints the picture's number of distinct colours. Exit status 2 for bad input.
 """
 import argparse
+import textwrap
 
 import matplotlib
 
 matplotlib.use("Agg")
 import numpy as np  # noqa: E402
-from plot_common import add_figure_options, fail, open_sweep, run_id_of, save_figure, subplots  # noqa: E402
+from plot_common import add_figure_options, fail, legend_beside, open_sweep, run_id_of, save_figure, subplots, title_width  # noqa: E402
 
 WHO = "plot_series"
 
@@ -54,7 +55,8 @@ def main():
         data.append((run, rec.arrays["t"], d, cols, transient, dict(rec.attrs)))
         if rec.labels.get("label"):
             labels[run] = rec.labels["label"]
-    fig, ax = subplots(a, (10, 2.6 * len(data)), len(data), 2, squeeze=False,
+    # a paper's column is narrow: taller rows there, so that the titles and labels fit
+    fig, ax = subplots(a, (10, 2.6 * len(data)) if a.size == "screen" else (6, 4.2 * len(data)), len(data), 2, squeeze=False,
                        gridspec_kw={"width_ratios": [2, 1]})
     for row, (run, t, d, cols, transient, attrs) in enumerate(data):
         shown = t >= t[-1] - a.last
@@ -70,13 +72,13 @@ def main():
                 ax[row, 1].semilogy(freq[1:], power[1:] + 1e-30, lw=0.8, label=name)
         k, aa = attrs.get("k", float("nan")), attrs.get("a", float("nan"))
         title = f"run {run}: k = {k:.3g}, a = {aa:.3g}" + (f", {labels[run]}" if run in labels else "")
-        ax[row, 0].set_title(title, fontsize=9)
+        ax[row, 0].set_title(textwrap.fill(title, title_width(a) // 2 + 8), fontsize=9)
         ax[row, 0].set_xlabel("t [s]")
         ax[row, 0].set_ylabel(a.dataset)
-        ax[row, 0].legend(fontsize=7, loc="upper right")
+        legend_beside(ax[row, 0], a, fontsize=7)
         ax[row, 1].set_xlabel("f [Hz]")
         ax[row, 1].set_ylabel("power")
-        ax[row, 1].set_title("spectrum after the transient", fontsize=9)
+        ax[row, 1].set_title("spectrum after the transient" if a.size != "one-column" else "spectrum", fontsize=9)
     save_figure(fig, a, WHO)
 
 

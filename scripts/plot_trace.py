@@ -11,6 +11,8 @@ Needs the run's `pose` dataset (recorded since format version 1 with poses). Pri
 picture's number of distinct colours. Exit status 2 for bad input.
 """
 import argparse
+import os
+import textwrap
 
 import matplotlib
 
@@ -18,7 +20,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Circle, Polygon  # noqa: E402
-from plot_common import add_figure_options, draw_ramps, fail, objects, per_car, read_run_poses, rectangle, save_figure, subplots  # noqa: E402
+from plot_common import (add_figure_options, draw_ramps, fail, objects, per_car, read_run_poses, rectangle, save_figure,  # noqa: E402
+                         legend_beside, subplots, title_width)
 
 WHO = "plot_trace"
 
@@ -47,7 +50,8 @@ def main():
     # The figure's shape follows the path's (a long straight run is a wide, low picture).
     span_x = np.ptp(pose[:, 0::3]) + 4 * max(body_r)
     span_y = np.ptp(pose[:, 1::3]) + 4 * max(body_r)
-    fig, ax = subplots(a, (9, float(np.clip(9 * span_y / span_x + 1.5, 3.5, 8.5))))
+    low = 3.5 if a.size != "one-column" else 6.5  # a column is narrow: room for the title and the legend under it
+    fig, ax = subplots(a, (9, float(np.clip(9 * span_y / span_x + 1.5, low, 8.5))))
     ax.plot(pose[:, 0], pose[:, 1], color="#0072b2", lw=1, label="head")
     ax.plot(pose[:, 3 * (cars - 1)], pose[:, 3 * (cars - 1) + 1], color="#e69f00", lw=1, label="last car")
     shades = plt.cm.Greys(np.linspace(0.45, 0.95, len(times)))
@@ -80,8 +84,9 @@ def main():
     draw_ramps(ax, r)  # ground height and foot lines, over the extent just set
     ax.set_xlabel("x [m]")
     ax.set_ylabel("y [m]")
-    ax.legend(fontsize=8, loc="best")
-    ax.set_title(f"{a.file}: run {run_id}, cars drawn at the times marked", fontsize=9)
+    legend_beside(ax, a, fontsize=8)
+    ax.set_title(textwrap.fill(f"{os.path.basename(a.file)}: run {run_id}, cars drawn at the times marked", title_width(a)),
+                 fontsize=9)
     save_figure(fig, a, WHO)
 
 

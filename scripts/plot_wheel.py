@@ -16,6 +16,7 @@ PNG or SVG by the output's suffix. Prints the picture's number of distinct colou
 status 2 for bad input (a file that is not the table of the command named).
 """
 import argparse
+import textwrap
 import csv
 from collections import defaultdict
 
@@ -23,7 +24,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from plot_common import add_figure_options, fail, save_figure, subplots  # noqa: E402
+from plot_common import add_figure_options, fail, legend_beside, save_figure, subplots, title_width  # noqa: E402
 
 WHO = "plot_wheel"
 # The columns each table must have, and the command that writes it.
@@ -81,7 +82,7 @@ def portrait(rows, a, title):
     ax.set_ylabel(r"$\omega$")
     ax.set_xlim(-7, 13)
     ax.set_ylim(-15, 15)
-    ax.set_title(title, fontsize=9)
+    ax.set_title(textwrap.fill(title, title_width(a)), fontsize=9)
     save_figure(fig, a, WHO)
 
 
@@ -109,8 +110,8 @@ def diagram(rows, a, title):
             ax.plot(k, [float(r["omega_min"]) for r in seg], ls, color=col, lw=0.7, alpha=0.6)
     ax.set_xlabel("k")
     ax.set_ylabel(r"$\omega$ (mean: thick; range: thin)")
-    ax.legend(fontsize=7, loc="upper left")
-    ax.set_title(title, fontsize=9)
+    legend_beside(ax, a, fontsize=7)
+    ax.set_title(textwrap.fill(title, title_width(a)), fontsize=9)
     save_figure(fig, a, WHO)
 
 
@@ -174,7 +175,7 @@ def curves_plot(rows, a, title):
     ax.set_ylim(kmin, kmax)
     ax.set_xlabel("a (neuron gain)")
     ax.set_ylabel("k (rod constant, log scale)")
-    ax.set_title(title, fontsize="small")
+    ax.set_title(textwrap.fill(title, title_width(a)), fontsize="small")
     save_figure(fig, a, WHO)
 
 

@@ -486,3 +486,34 @@ TEST_CASE("wheel curves writes the (a, k) curves as JSON and CSV and plot_wheel 
     CHECK(shell(std::string(SNAKESWEEP_BIN) + " wheel curves --a 2:1").status == 2);
     CHECK(script("plot_wheel.py", "curves " + tmp("wheel_portrait_missing.csv") + " -o " + tmp("x.png")).status == 2);
 }
+
+TEST_CASE("no figure script cuts a text or lays a legend over its data, on screen and in one column", "[scripts]") {
+    // plot_common.layout_problems from matplotlib's extents; SNAKESWEEP_FIGURE_CHECK=1 makes a
+    // problem exit status 3. First the check itself: a title too long and a legend on the data.
+    const std::string probe =
+        "import sys; sys.path.insert(0, '" SNAKESWEEP_SOURCE_DIR "/scripts'); import plot_common as c; "
+        "import matplotlib.pyplot as plt; fig, ax = plt.subplots(figsize=(3, 2)); "
+        "ax.plot(range(50), range(50), label='data'); ax.legend(loc='center'); ax.set_title('x' * 200); "
+        "fig.canvas.draw(); print(len(c.layout_problems(fig)))";
+    const auto self = shell("/usr/bin/python3 -c \"" + probe + "\"");
+    INFO(self.text());
+    CHECK(self.out == "2\n");
+    const std::string src = SNAKESWEEP_SOURCE_DIR;
+    const std::vector<std::pair<std::string, std::string>> figures = {
+        {"plot_phase_diagram.py", sweep()},
+        {"plot_run.py", sweep() + " --run 000003 --last 3"},
+        {"plot_series.py", sweep() + " --run 000003 --run 000001"},
+        {"plot_trace.py", sweep() + " --run 000003"},
+        {"plot_continuation.py", src + "/docs/validation/continuation/profile_slope.tsv"},
+        {"plot_kc.py", src + "/docs/validation/kc/kc_a.tsv"},
+        {"plot_wheel.py", "curves " + src + "/docs/figures/wheel_curves.csv"}};
+    for (const auto& [name, args] : figures)
+        for (const char* size : {"screen", "one-column"}) {
+            const Result r = shell("SNAKESWEEP_FIGURE_CHECK=1 BUILD_DIR=" SNAKESWEEP_BINARY_DIR " /usr/bin/python3 " +
+                                   src + "/scripts/" + name + " " + args + " --size " + size + " -o " +
+                                   tmp("layout_" + name + "_" + size + ".png"));
+            INFO(name << " at " << size << ": " << r.text());
+            CHECK(r.status == 0);
+            CHECK_THAT(r.text(), !Catch::Contains("layout:"));
+        }
+}
