@@ -51,6 +51,10 @@ def main():
     ok = np.isfinite(d[:, 2]) & np.isfinite(d[:, 3])
     if ok.any():
         ax.fill_between(x[ok], d[ok, 3], d[ok, 2], color="0.85", label="rest and cycle coexist")
+    if np.all(x == np.round(x)):  # a count (cars): whole-number ticks only
+        from matplotlib.ticker import MaxNLocator
+
+        ax.xaxis.set_major_locator(MaxNLocator(integer=True))
     ax.set_xlabel(name)
     ax.set_ylabel("$k$ [N]")
     legend_beside(ax, a, fontsize="small")

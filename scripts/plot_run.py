@@ -50,7 +50,9 @@ def main():
     ax[0].set_xlabel("t [s]")
     ax[0].set_ylabel(r"$\omega$ [rad/s]")
     legend_beside(ax[0], a, fontsize="small")
-    title = f"cars={int(attrs['cars'])}  a={attrs['a']:g}  k={attrs['k']:g}  slope={attrs['slope']:g}"
+    # the parameters to 4 significant digits (a swept k of 3.259183 reads 3.259)
+    title = (f"{int(attrs['cars'])} cars, a = {attrs['a']:.4g}, k = {attrs['k']:.4g} N" +
+             (f", grade {attrs['slope']:.4g}" if attrs.get("slope", 0) else ""))
     ax[0].set_title(textwrap.fill(title, title_width(a)))
     for j in range(yaw.shape[1]):
         ax[1].plot(t[m], yaw[m, j], lw=0.8, label=f"joint {j}")
@@ -58,11 +60,13 @@ def main():
     ax[1].set_ylabel("joint yaw [rad]")
     if yaw.shape[1]:
         legend_beside(ax[1], a, fontsize=7, ncol=1 if yaw.shape[1] <= 8 else 2)
-    ax[2].plot(head[:, 0], head[:, 1], lw=0.8, label="head")
-    ax[2].plot(tail[:, 0], tail[:, 1], lw=0.8, label="tail")
+    # head and tail in styles of their own (their tracks often coincide), start and end marked
+    ax[2].plot(head[:, 0], head[:, 1], "-", lw=1.2, label="head")
+    ax[2].plot(tail[:, 0], tail[:, 1], "--", lw=0.8, label="tail")
     ax[2].plot(head[0, 0], head[0, 1], "ko", ms=4, label="start")
+    ax[2].plot(head[-1, 0], head[-1, 1], "ks", ms=4, mfc="white", label="end")
     ax[2].set_aspect("equal", adjustable="datalim")
-    ax[2].set_xlabel("x [m] (uphill)")
+    ax[2].set_xlabel("x [m] (uphill)" if attrs.get("slope", 0) else "x [m]")
     ax[2].set_ylabel("y [m]")
     legend_beside(ax[2], a, fontsize=8)
     save_figure(fig, a, "plot_run")
