@@ -53,6 +53,11 @@ def main():
         # where the run's statistics begin (later than the transient for a run stopped early)
         transient = float(rec.attrs.get("stats.stat_from", rec.attrs.get("transient", 0.0)))
         data.append((run, rec.arrays["t"], d, cols, transient, dict(rec.attrs)))
+        # the dataset's units: one for all columns ("rad/s") or one per column ("m,m,rad"); the
+        # axis says them where the columns shown share one
+        per = (rec.units.get(a.dataset, "") or "").split(",")
+        shown_units = {per[w] if len(per) == d.shape[1] else per[0] for w in wheels}
+        unit = shown_units.pop() if len(shown_units) == 1 else ""
         if rec.labels.get("label"):
             labels[run] = rec.labels["label"]
     # a paper's column is narrow: taller rows there, so that the titles and labels fit
@@ -74,10 +79,11 @@ def main():
         title = f"run {run}: k = {k:.3g}, a = {aa:.3g}" + (f", {labels[run]}" if run in labels else "")
         ax[row, 0].set_title(textwrap.fill(title, title_width(a) // 2 + 8), fontsize=9)
         ax[row, 0].set_xlabel("t [s]")
-        ax[row, 0].set_ylabel(a.dataset)
+        ax[row, 0].set_ylabel(a.dataset + (f" [{unit}]" if unit and unit != "1" else ""))
         legend_beside(ax[row, 0], a, fontsize=7)
         ax[row, 1].set_xlabel("f [Hz]")
-        ax[row, 1].set_ylabel("power")
+        # |FFT|^2 of the Hann-windowed series (not a density): the units of the data squared
+        ax[row, 1].set_ylabel("|FFT|$^2$ [(" + unit + ")$^2$]" if unit and unit != "1" else "|FFT|$^2$")
         ax[row, 1].set_title("spectrum after the transient" if a.size != "one-column" else "spectrum", fontsize=9)
     save_figure(fig, a, WHO)
 
