@@ -4,7 +4,8 @@
 // read, the arrays of either format (1: text attributes, 2: datasets) as the same arrays.
 //
 //   _open(path)            root attributes, format, /summary column by column (numpy), its
-//                          columns' types, units, descriptions and writers, /grid, info's JSON
+//                          columns' types, units, descriptions and writers, /grid
+//   _info(path)            `info --json` (read when asked for: it reads /summary again)
 //   _read_run(path, id)    one run's record (as _simulate's) with its tables (walls, boxes, ramps, cars)
 //   _classify(t, omega, joint_yaw, attrs, ...)  what `classify` writes for one run
 //   _labels()              the label table (classify/label.hpp)
@@ -94,7 +95,6 @@ pyb::dict open_file(const std::string& path) {
     g["cells"] = cells;
     g["cell_axes"] = grid.cell_axes;
     d["grid"] = g;
-    d["info"] = to_json(read_sweep_info(f), path, true);
     return d;
 }
 
@@ -106,15 +106,21 @@ pyb::dict read_run(const std::string& path, std::int64_t id) {
     out::RunData run;
     run.id = g;
     run.attrs = attrs;
+    // t first (its length fixes every other dataset's rows), each dataset read once
+    const std::vector<std::string> names = f.run_datasets(g);
+    std::vector<std::string> order;
+    if (std::find(names.begin(), names.end(), "t") != names.end()) order.push_back("t");
+    for (const std::string& name : names)
+        if (name != "t") order.push_back(name);
     std::size_t samples = static_cast<std::size_t>(-1);
-    if (f.has_run_dataset(g, "t")) samples = f.read_array(run_path(id) + "/t", nullptr, nullptr, run_array_expect(attrs, "t")).size();
     const std::vector<std::string>& tables = run_table_names();
-    for (const std::string& name : f.run_datasets(g)) {
+    for (const std::string& name : order) {
         if (std::find(tables.begin(), tables.end(), name) != tables.end()) continue;  // below, of either format
         out::Array a;
         a.name = name;
         const std::string p = run_path(id) + "/" + name;
         a.data = f.read_array(p, &a.rows, &a.cols, run_array_expect(attrs, name, name == "t" ? static_cast<std::size_t>(-1) : samples));
+        if (name == "t") samples = a.rows;
         const out::Attrs da = f.attrs(p);
         a.units = out::string_attr(da, "units");
         a.description = out::string_attr(da, "description");
@@ -141,6 +147,8 @@ std::vector<double> flat(const pyb::array_t<double, pyb::array::c_style | pyb::a
 void bind_read(pyb::module_& m) {
     m.def("_open", [](const std::string& path) { return reading([&] { return open_file(path); }); }, pyb::arg("path"),
           "a sweep file's root attributes, summary columns, grid and info");
+    m.def("_info", [](const std::string& path) { return reading([&] { return to_json(read_sweep_info(path), path, true); }); },
+          pyb::arg("path"), "what `snakesweep info --json` says of the file");
     m.def("_read_run", [](const std::string& path, std::int64_t id) { return reading([&] { return read_run(path, id); }); },
           pyb::arg("path"), pyb::arg("run_id"), "one run's record: arrays, units, descriptions, columns, attributes");
     m.def(

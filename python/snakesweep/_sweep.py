@@ -137,7 +137,6 @@ class Sweep:
         self._swept = d["swept"]
         self.columns = d["columns"]
         self._data = d["data"]
-        self._info = d["info"]
         self.format_version = int(self.attrs.get("format_version", 1))
         self.grid = {name: values for name, values in d["grid"]["axes"]}
         cells = d["grid"]["cells"]
@@ -182,7 +181,7 @@ class Sweep:
         return self._summary
 
     def info(self):
-        return _json.loads(self._info)
+        return _json.loads(_snakesweep._info(self.path))
 
     def ensembles(self):
         """One row per cell of the other swept parameters of an ensemble (seed swept): the cell's

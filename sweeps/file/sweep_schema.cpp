@@ -328,7 +328,9 @@ std::vector<out::Array> read_run_tables(const out::H5File& f, std::int64_t id, c
     const SimSpec none;
     const double cars_attr = out::number_attr(attrs, "cars", 0);
     const auto cars = static_cast<std::size_t>(cars_attr >= 1 && cars_attr <= 1e6 ? cars_attr : 0);
-    if (integer_attr(f.root_attrs(), "format_version", 1) >= 2) {
+    // format 2 writes a cars table for every run; format 1 none (its text attributes instead):
+    // no read of the root's attributes for every run a report or a script reads
+    if (f.has_run_dataset(g, "cars")) {
         for (const std::string& name : run_table_names()) {
             if (!f.has_run_dataset(g, name)) continue;
             out::Array a = name == "cars" ? car_table(0)

@@ -132,8 +132,8 @@ std::int64_t integer_attr(const out::Attrs& attrs, const std::string& key, std::
 std::vector<out::Array> run_tables(const SimSpec& spec);
 /// Names of those datasets: walls, boxes, ramps, cars.
 const std::vector<std::string>& run_table_names();
-/// Reads the tables of run `id` of `f` (format 2: its datasets, shapes checked; format 1: its
-/// text attributes `attrs`, parsed). Throws out::H5Error naming the run for a damaged one.
+/// Reads the tables of run `id` of `f` (format 2, a run with a cars dataset: its datasets,
+/// shapes checked; format 1: its text attributes `attrs`, parsed). Throws out::H5Error naming the run for a damaged one.
 std::vector<out::Array> read_run_tables(const out::H5File& f, std::int64_t id, const out::Attrs& attrs);
 
 /// The swept axes of a sweep file and an adaptive sweep's kept cells (/grid; format 1: the root
