@@ -95,7 +95,8 @@ TEST_CASE("the MPI path with two ranks writes the file of a one-process sweep", 
 TEST_CASE("SIGTERM to mpirun stops an MPI sweep cleanly and --resume completes it", "[sweep][mpi][kill]") {
     const std::string cfg = tmp("mpi_term.toml"), ref = tmp("mpi_term_ref.h5"), out = tmp("mpi_term.h5"),
                       err = tmp("mpi_term.err");
-    std::ofstream(cfg) << "[fixed]\ncars = 3\nduration = 80\ntransient = 40\n[vary]\nk = [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4]\n";
+    std::ofstream(cfg) << "[fixed]\ncars = 3\nduration = 80\ntransient = 40\nearly_stop = false\n"
+                          "[vary]\nk = [0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4]\n";
     REQUIRE(shell(bin() + " run " + cfg + " -o " + ref + " --force -q 2>/dev/null") == 0);
     std::remove(out.c_str());
     const pid_t pid = fork();
@@ -109,7 +110,14 @@ TEST_CASE("SIGTERM to mpirun stops an MPI sweep cleanly and --resume completes i
                static_cast<char*>(nullptr));
         _exit(127);
     }
-    usleep(2500000);  // MPI start-up, then a few of the 8 runs (each about 1.3 s of one core)
+    // The signal goes in once the sweep is under way: rank 0 has created the file (its
+    // handler is installed just after), then a few of the 8 runs (each about 1.3 s of one
+    // core, full length) finish. Polled, not a fixed delay: MPI start-up under a loaded test
+    // run can take seconds, and a signal during start-up kills the ranks before any handler.
+    for (int i = 0; i < 600 && !snake_test::exists(out); ++i) usleep(50000);
+    REQUIRE(snake_test::exists(out));
+    usleep(1500000);
+    REQUIRE(waitpid(pid, nullptr, WNOHANG) == 0);  // still running: the signal interrupts it
     ::kill(pid, SIGTERM);
     int st = 0;
     waitpid(pid, &st, 0);
