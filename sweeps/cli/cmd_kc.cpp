@@ -16,6 +16,7 @@
 #include "sweeps/studies/critical_k.hpp"
 #include "sweeps/run/kc_check.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <memory>
 
@@ -27,7 +28,7 @@ struct KcArgs {
     SpecOptions spec;
     KcOptions kc;
     std::string vary, output;
-    bool json = false, no_cycle = false, force = false;
+    bool json = false, no_cycle = false, force = false, quiet = false;
     std::string check, only, junit, write_expect;
     double margin = 0.02;
 };
@@ -54,6 +55,16 @@ std::string tsv(const std::vector<KcResult>& results, const VariedCases& cases, 
     return t;
 }
 
+/// The units of a case's numbers, by key: the brackets' (start, cycle), the criterion's,
+/// the varied parameter's ("1": a pure number).
+std::string units_json(const VariedCases& cases) {
+    JsonObject u;
+    if (cases.parameter) u.add(cases.parameter->name, *cases.parameter->units ? cases.parameter->units : "1");
+    return u.add("value", "N").add("below", "N").add("above", "N").add("simulated_s", "s")
+        .add("moving_omega", "rad/s").add("horizon_s", "s").add("hold", "1").add("window_s", "s").add("trial_s", "s")
+        .add("settle_s", "s").add("cycle_step", "N").add("tol", "N").str();
+}
+
 std::string json(const std::vector<KcResult>& results, const VariedCases& cases, const KcOptions& o) {
     JsonArray a;
     for (std::size_t i = 0; i < results.size(); ++i) {
@@ -61,7 +72,8 @@ std::string json(const std::vector<KcResult>& results, const VariedCases& cases,
         if (cases.parameter) row.add(cases.parameter->name, Json::raw(cases.value_text(i)));
         a.add(row.add("start", Json::raw(to_json(results[i].start)))
                   .add("cycle", Json::raw(to_json(results[i].cycle)))
-                  .add("criterion", Json::raw(criterion_json(o))));
+                  .add("criterion", Json::raw(criterion_json(o)))
+                  .add("units", Json::raw(units_json(cases))));
     }
     return a.str(1) + "\n";
 }
@@ -138,7 +150,18 @@ int run_kc(const KcArgs& args, const std::string& command_line) {
     }
     KcOptions o = args.kc;
     o.cycle = !args.no_cycle;
-    const std::vector<KcResult> results = find_kc(cases.specs, o);
+    const auto t0 = std::chrono::steady_clock::now();
+    KcProgressCallback progress;
+    double last = -1e9;  // s: when the last line was printed
+    if (!args.quiet)  // as run does: where it stands on standard error (a failed write is ignored)
+        progress = [&](const KcProgress& p) {
+            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            // every bisection round; the continuation's many short steps at most every 5 s
+            if (p.phase == KcProgress::Phase::continuation && p.round > 1 && s - last < 5) return;
+            last = s;
+            std::fprintf(stderr, "snakesweep kc: %s (%.0f s)\n", to_text(p, o).c_str(), s);
+        };
+    const std::vector<KcResult> results = find_kc(cases.specs, o, progress);
     if (!args.write_expect.empty()) {
         out::OutputFile file(args.write_expect, {});
         file.stream() << expectations_text(to_write(args, cases, o, results), args.margin, command_line);
@@ -190,7 +213,8 @@ CommandRunner add_kc_command(CLI::App& app) {
     cmd->add_option("--threads", o.threads, "threads (default: all cores)");
     cmd->add_option("--vary", args->vary, "one k_c per value of a parameter")->type_name("NAME=V1,V2,...");
     cmd->add_flag("--no-cycle", args->no_cycle, "k_c(start) only (no continuation)");
-    cmd->add_flag("--json", args->json, "JSON: an array with one object per case");
+    cmd->add_flag("--json", args->json, "JSON: an array with one object per case, with the units of its numbers");
+    cmd->add_flag("-q,--quiet", args->quiet, "no progress on standard error");
     cmd->add_option("-o,--output", args->output, "also write a table (TSV)")->type_name("FILE.tsv");
     cmd->add_flag("--force", args->force, "overwrite an existing -o, --junit or --write-expect file");
     cmd->add_option("--check", args->check,

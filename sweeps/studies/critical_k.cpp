@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <mutex>
 
 namespace snake {
 
@@ -72,13 +73,49 @@ void run_parallel(std::vector<Trial>& trials, int threads, Run run) {
     for (long long i = 0; i < n; ++i) trials[static_cast<std::size_t>(i)].omega = run(trials[static_cast<std::size_t>(i)]);
 }
 
+// Tells the caller's callback where the search stands, one call at a time (the
+// continuation's steps come from the threads that run its cases), with the totals so far.
+class Reporter {
+public:
+    Reporter(const KcProgressCallback& callback, std::size_t cases) : callback_(callback), cases_(cases) {}
+    void operator()(KcProgress::Phase phase, int round, std::size_t searching, double widest, double k, long long trials,
+                    double simulated) {
+        std::lock_guard<std::mutex> lock(m_);
+        trials_ += trials;
+        simulated_ += simulated;
+        if (!callback_) return;
+        callback_(KcProgress{phase, round, searching, cases_, widest, k, trials_, simulated_});
+    }
+    void count(long long trials, double simulated) {
+        std::lock_guard<std::mutex> lock(m_);
+        trials_ += trials;
+        simulated_ += simulated;
+    }
+
+private:
+    const KcProgressCallback& callback_;
+    std::size_t cases_;
+    std::mutex m_;
+    long long trials_ = 0;
+    double simulated_ = 0;
+};
+
+// The widest bracket among the cases still narrowing (NaN: none).
+double widest_of(const std::vector<bool>& active, const std::vector<double>& lo, const std::vector<double>& hi) {
+    double w = kNaN;
+    for (std::size_t i = 0; i < active.size(); ++i)
+        if (active[i] && !(hi[i] - lo[i] <= w)) w = hi[i] - lo[i];
+    return w;
+}
+
 void check(const std::vector<SimSpec>& cases, const KcOptions& o) {
     check_study("kc", o, cases, "k is searched, a is one value for every wheel",
                 [&](const SimSpec& s) { return with_k(s, o.k_hi); });
 }
 
 // k_c(start) of every case, rounds of independent runs from rest.
-void find_start(const std::vector<SimSpec>& cases, const KcOptions& o, int threads, std::vector<KcResult>& out) {
+void find_start(const std::vector<SimSpec>& cases, const KcOptions& o, int threads, std::vector<KcResult>& out,
+                Reporter& report) {
     const KcCriterion& c = o.criterion;
     std::vector<double> lo(cases.size(), o.k_lo), hi(cases.size(), o.k_hi);
     std::vector<bool> active(cases.size(), true);
@@ -119,6 +156,9 @@ void find_start(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
             narrow(lo[i], hi[i], ev);
             if (hi[i] - lo[i] <= o.tol) active[i] = false;
         }
+        report(KcProgress::Phase::start, round + 1, static_cast<std::size_t>(std::count(active.begin(), active.end(), true)),
+               widest_of(active, lo, hi), kNaN, static_cast<long long>(trials.size()),
+               c.trial * static_cast<double>(trials.size()));
     }
     for (std::size_t i = 0; i < cases.size(); ++i) {
         KcBracket& b = out[i].start;
@@ -129,7 +169,8 @@ void find_start(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
 
 // The continuation of one case: from a moving start at k0, down by `step` until the train
 // stops. Returns the ks at which it still moved, after k0 (the schedule to replay).
-std::vector<double> descend(const SimSpec& spec, double k0, const KcOptions& o, KcBracket& b) {
+std::vector<double> descend(const SimSpec& spec, double k0, const KcOptions& o, KcBracket& b, Reporter& report,
+                            std::size_t descending) {
     const KcCriterion& c = o.criterion;
     const double a = param(spec, "a");
     Simulation sim(with_k(spec, k0));
@@ -147,6 +188,7 @@ std::vector<double> descend(const SimSpec& spec, double k0, const KcOptions& o, 
         const OmegaWindows m = mean_abs_omega_ahead(sim, c.settle, c.window);
         ++b.trials;
         b.simulated += c.settle;
+        report(KcProgress::Phase::continuation, i, descending, kNaN, next, 1, c.settle + (i == 1 ? c.trial : 0.0));
         if (!m.holds(c)) {
             b.below = next;
             b.above = k;
@@ -170,9 +212,12 @@ std::unique_ptr<Simulation> replay(const SimSpec& spec, double k0, const std::ve
     return sim;
 }
 
-void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threads, std::vector<KcResult>& out) {
+void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threads, std::vector<KcResult>& out,
+                Reporter& report) {
     const KcCriterion& c = o.criterion;
     const auto n = static_cast<long long>(cases.size());
+    const auto descending = static_cast<std::size_t>(
+        std::count_if(out.begin(), out.end(), [](const KcResult& r) { return r.start.found(); }));
     std::vector<std::unique_ptr<Simulation>> base(cases.size());
     std::vector<double> base_time(cases.size(), 0);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
@@ -184,11 +229,12 @@ void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
             continue;
         }
         const double k0 = out[i].start.above;
-        const std::vector<double> schedule = descend(cases[i], k0, o, b);
+        const std::vector<double> schedule = descend(cases[i], k0, o, b, report, descending);
         if (!b.found()) continue;
         base[i] = replay(cases[i], k0, schedule, c);
         base_time[i] = base[i]->time();
         b.simulated += base_time[i];
+        report.count(0, base_time[i]);  // the replay: no step of its own
     }
     std::vector<bool> active(cases.size());
     for (std::size_t i = 0; i < cases.size(); ++i) active[i] = out[i].cycle.found() && out[i].cycle.above - out[i].cycle.below > o.tol;
@@ -197,7 +243,7 @@ void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
         sim->set_drive(t.k, param(cases[t.case_index], "a"));
         return mean_abs_omega_ahead(*sim, c.settle, c.window);
     };
-    for (;;) {
+    for (int round = 1;; ++round) {
         std::vector<Trial> trials;
         for (std::size_t i = 0; i < cases.size(); ++i)
             if (active[i])
@@ -213,6 +259,15 @@ void find_cycle(const std::vector<SimSpec>& cases, const KcOptions& o, int threa
             narrow(b.below, b.above, ev);
             if (b.above - b.below <= o.tol) active[i] = false;
         }
+        std::vector<double> lo, hi;
+        for (const KcResult& r : out) {
+            lo.push_back(r.cycle.below);
+            hi.push_back(r.cycle.above);
+        }
+        double simulated = 0;
+        for (const Trial& t : trials) simulated += base_time[t.case_index] + c.settle;
+        report(KcProgress::Phase::cycle, round, static_cast<std::size_t>(std::count(active.begin(), active.end(), true)),
+               widest_of(active, lo, hi), kNaN, static_cast<long long>(trials.size()), simulated);
     }
     for (KcResult& r : out)
         if (!r.cycle.found()) r.cycle.below = r.cycle.above = kNaN;
@@ -245,13 +300,15 @@ OmegaWindows mean_abs_omega_ahead(Simulation& sim, double seconds, double window
     return {mean(0), mean(1)};
 }
 
-std::vector<KcResult> find_kc(const std::vector<SimSpec>& cases, const KcOptions& options) {
+std::vector<KcResult> find_kc(const std::vector<SimSpec>& cases, const KcOptions& options,
+                              const KcProgressCallback& progress) {
     check(cases, options);
     const int threads = thread_count(options.threads);
     std::vector<KcResult> out(cases.size());
-    find_start(cases, options, threads, out);
+    Reporter report(progress, cases.size());
+    find_start(cases, options, threads, out, report);
     if (options.cycle) {
-        find_cycle(cases, options, threads, out);
+        find_cycle(cases, options, threads, out, report);
     } else {
         for (KcResult& r : out) r.cycle = KcBracket{kNaN, kNaN, 0, 0, "not searched"};
     }
@@ -354,6 +411,25 @@ std::string to_text(const KcResult& r, const KcOptions& o) {
                      exact(o.criterion.trial).c_str()) +
            strprintf("  k_c(cycle)  %s   (continuation down in steps of %s N, %s s each, then bisection; %d trials)\n",
                      to_text(r.cycle).c_str(), exact(o.cycle_step).c_str(), exact(o.criterion.settle).c_str(), r.cycle.trials);
+}
+
+std::string to_text(const KcProgress& p, const KcOptions& o) {
+    const std::string totals = strprintf("; %lld trials, %s s simulated", p.trials, exact(std::round(p.simulated)).c_str());
+    const std::string of = strprintf("%zu of %zu case%s", p.searching, p.cases, p.cases == 1 ? "" : "s");
+    const auto bracket = [&] {
+        return p.searching == 0 ? std::string("all brackets within tol ") + exact(o.tol) + " N"
+                                : of + " narrowing, widest bracket " + bracket_number(p.widest, p.widest, 1) + " N (tol " + exact(o.tol) + " N)";
+    };
+    switch (p.phase) {
+        case KcProgress::Phase::start:
+            return strprintf("k_c(start), round %d: ", p.round) + bracket() + totals;
+        case KcProgress::Phase::continuation:
+            return strprintf("k_c(cycle), continuation step %d: ", p.round) + of + " descending, at k = " +
+                   bracket_number(p.k, o.cycle_step, 1) + " N" + totals;
+        case KcProgress::Phase::cycle:
+            return strprintf("k_c(cycle), round %d: ", p.round) + bracket() + totals;
+    }
+    return totals;
 }
 
 std::string tsv_columns(const KcResult& r) {

@@ -29,6 +29,7 @@
 
 #include "engine/robot_spec.hpp"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -96,9 +97,29 @@ struct KcResult {
 /// next `seconds` (sampled every 10 ms). Advances the simulation by `seconds` (>= 2 windows).
 OmegaWindows mean_abs_omega_ahead(class Simulation& sim, double seconds, double window);
 
+/// Where a search stands, after each of its steps (for progress on standard error).
+struct KcProgress {
+    enum class Phase { start, continuation, cycle } phase = Phase::start;
+    int round = 0;                ///< bisection round (start, cycle) from 1; continuation steps taken
+    std::size_t searching = 0;    ///< cases still being narrowed (continuation: still descending)
+    std::size_t cases = 0;        ///< all cases
+    double widest = 0;            ///< N, the widest bracket still being narrowed (NaN: none yet)
+    double k = 0;                 ///< N, continuation: the lowest k at which a case still moves
+    long long trials = 0;         ///< simulations (or continuation steps) so far, all cases
+    double simulated = 0;         ///< s of simulated time so far, all cases
+};
+/// Called on the calling thread of find_kc (never from two threads at once).
+using KcProgressCallback = std::function<void(const KcProgress&)>;
+
 /// k_c of each case (the spec's k is ignored; its a, cars, slope, ... are used). Cases and
-/// trials run in parallel. Throws InvalidSpec for a bad case or options.
-std::vector<KcResult> find_kc(const std::vector<SimSpec>& cases, const KcOptions& options);
+/// trials run in parallel. Throws InvalidSpec for a bad case or options. `progress`, if
+/// given, is told after every bisection round and every continuation step.
+std::vector<KcResult> find_kc(const std::vector<SimSpec>& cases, const KcOptions& options,
+                              const KcProgressCallback& progress = {});
+
+/// One line for a progress report: "k_c(start), round 3: 2 of 2 cases narrowing, widest
+/// bracket 0.0625 N (tol 0.005 N); 14 trials, 1680 s simulated".
+std::string to_text(const KcProgress& p, const KcOptions& o);
 
 /// {"value": ..., "below": ..., "above": ..., "trials": ..., "simulated_s": ..., "note": ...}
 /// (value null and the note when not found).

@@ -27,8 +27,19 @@ TEST_CASE("kc --json gives both critical values with their criterion", "[cli][kc
     CHECK_THAT(r.out, Catch::StartsWith("[") && Catch::Contains("\"start\": {\"value\": 0."));
     CHECK_THAT(r.out, Catch::Contains("\"cycle\": {\"value\": null") && Catch::Contains("\"note\": \"not searched\""));
     CHECK_THAT(r.out, Catch::Contains("\"criterion\": {\"moving_omega\": 2, \"horizon_s\": 60, \"hold\": 0.9, \"window_s\": 8, \"trial_s\": 20"));
-    const std::string plain = run("kc --cars 1" + kQuick + "--no-cycle").out;
-    CHECK_THAT(plain, Catch::Contains("k_c(start)  0.") && Catch::Contains("runs from rest"));
+    CHECK_THAT(r.out, Catch::Contains("\"units\": {\"value\": \"N\", \"below\": \"N\", \"above\": \"N\", \"simulated_s\": \"s\", "
+                                      "\"moving_omega\": \"rad/s\""));
+    // where the search stands, on standard error as run's progress is: each bisection round
+    CHECK_THAT(r.err, Catch::Contains("snakesweep kc: k_c(start), round 1: 1 of 1 case narrowing, widest bracket 0.25 N") &&
+                          Catch::Contains("all brackets within tol 0.02 N; "));
+    const auto plain = run("kc --cars 1" + kQuick + "--no-cycle -q");
+    CHECK_THAT(plain.out, Catch::Contains("k_c(start)  0.") && Catch::Contains("runs from rest"));
+    CHECK(plain.err.find("snakesweep kc:") == std::string::npos);  // -q: no progress
+    // the varied parameter's unit too; the continuation's steps are reported
+    const auto varied = run("kc" + kQuick + "--vary cars=1 --json");
+    CHECK_THAT(varied.out, Catch::Contains("\"units\": {\"cars\": \"1\", \"value\": \"N\""));
+    CHECK_THAT(varied.err, Catch::Contains("k_c(cycle), continuation step 1: 1 of 1 case descending, at k = ") &&
+                               Catch::Contains("k_c(cycle), round 1: "));
 }
 
 TEST_CASE("kc --vary writes one row per value and plot_kc.py draws it", "[cli][kc]") {

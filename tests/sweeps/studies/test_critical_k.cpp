@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <vector>
 
 using namespace snake;
 
@@ -67,7 +68,8 @@ TEST_CASE("moving from rest: above the threshold now and at its trend a horizon 
 
 TEST_CASE("k_c(start) of one car is bracketed to the tolerance and confirmed by runs from rest at both ends", "[kc]") {
     const KcOptions o = quick();
-    const auto r = find_kc({one_car()}, o);
+    std::vector<KcProgress> told;
+    const auto r = find_kc({one_car()}, o, [&](const KcProgress& p) { told.push_back(p); });
     REQUIRE(r.size() == 1);
     const KcBracket& s = r[0].start;
     INFO(s.note);
@@ -89,6 +91,25 @@ TEST_CASE("k_c(start) of one car is bracketed to the tolerance and confirmed by 
     CHECK(c.value() == Approx(0.1281).margin(0.03));
     CHECK(c.trials > 0);
     CHECK(c.simulated > o.criterion.trial);
+    // The progress: bisection rounds from rest, the continuation's steps, then the cycle's
+    // rounds, each bracket narrowing; the last report's totals are the results' own.
+    REQUIRE(told.size() >= 3);
+    CHECK(told.front().phase == KcProgress::Phase::start);
+    CHECK(told.front().round == 1);
+    CHECK(told.front().widest == Approx(0.25));  // (0, 1] quartered
+    CHECK(told.back().phase == KcProgress::Phase::cycle);
+    CHECK(told.back().searching == 0);
+    CHECK(told.back().trials == s.trials + c.trials);
+    CHECK(told.back().simulated == Approx(s.simulated + c.simulated));
+    int steps = 0;
+    for (std::size_t i = 1; i < told.size(); ++i) {
+        CHECK(told[i].trials > told[i - 1].trials);
+        CHECK(static_cast<int>(told[i].phase) >= static_cast<int>(told[i - 1].phase));
+        if (told[i].phase == KcProgress::Phase::continuation) CHECK(told[i].k == Approx(s.above - o.cycle_step * ++steps));
+    }
+    CHECK(steps > 0);
+    CHECK_THAT(to_text(told.front(), o), Catch::Equals("k_c(start), round 1: 1 of 1 case narrowing, widest bracket 0.25 N (tol "
+                                                       "0.02 N); 5 trials, 100 s simulated"));
 }
 
 TEST_CASE("k_c does not depend on the number of threads and runs several cases at once", "[kc]") {
