@@ -3,8 +3,9 @@
 # sweeps/examples/demo.toml (12 runs of 200 s, 5 cars, flat ground, statistics over the last 50 s) to out/demo.h5, its
 # phase diagram out/demo_phase.png, and omega(t) of one run (as the paper's time-series
 # figure) out/demo_run.png, the ground trace of that run out/demo_trace.png, and the
-# browsable report out/demo_report/index.html. About a minute on 2 cores after the
-# build. --readme: also copy the phase diagram to docs/readme/ (the README's picture is made
+# browsable report out/demo_report/index.html. About 25 s on 2 cores after the build
+# (measured: the sweep 15 s, its figures and report 6 s, the set-up check 4 s).
+# --readme: also copy the phase diagram to docs/readme/ (the README's picture is made
 # this way).
 set -euo pipefail
 README=0

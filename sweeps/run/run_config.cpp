@@ -77,8 +77,12 @@ std::string to_text(const SweepPlan& p, const SweepConfig& c, const SweepOptions
                        p.model_simulated);
     t += strprintf("estimate      %.0f core-seconds, about %.1f min on %d thread%s", p.core_seconds,
                 p.core_seconds / p.threads / 60, p.threads, p.threads == 1 ? "" : "s");
-    if (p.visited < p.runs) t += strprintf(" (from an even sample of %zu of the runs)", p.visited);
-    t += "\n";
+    // what the figure assumes: this machine's speed per run (the model of sweep_size.cpp),
+    // cores of its own, every run to its duration
+    t += strprintf(" (assumes %s idle core%s; runs that stop early take less", p.threads == 1 ? "an" : "as many",
+                   p.threads == 1 ? "" : "s");
+    if (p.visited < p.runs) t += strprintf("; from an even sample of %zu of the runs", p.visited);
+    t += ")\n";
     t += strprintf("\n%8s", "run_id");
     for (const auto& n : c.swept()) t += strprintf(" %14s", n.c_str());
     t += "\n";

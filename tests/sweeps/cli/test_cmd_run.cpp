@@ -145,7 +145,7 @@ TEST_CASE("the run limit is checked from the axes' sizes, before any run is expa
     INFO(shard.err);
     CHECK(shard.status == 0);
     CHECK_THAT(shard.out, Catch::Contains("runs          1000000000000 (shard 7/1000000: 1000000)"));
-    CHECK_THAT(shard.out, Catch::Contains("(from an even sample of 10000 of the runs)"));
+    CHECK_THAT(shard.out, Catch::Contains("idle core") && Catch::Contains("; runs that stop early take less; from an even sample of 10000 of the runs)"));
     CHECK_THAT(shard.out, Catch::Contains("       7 "));
     CHECK_THAT(shard.out, Catch::Contains("1000007 "));
     // 2,000,000 runs: refused by default, planned with --max-runs (the estimate from a sample
