@@ -46,8 +46,37 @@ def legend_beside(ax, a=None, **kw):
     or under them in a paper's narrow column (--size one-column)."""
     if getattr(a, "size", "screen") == "one-column":
         kw.setdefault("ncol", 2)
-        return ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.32), borderaxespad=0, **kw)
+        leg = ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.32), borderaxespad=0, **kw)
+        leg._snakesweep_under = True  # put under the x label and ticks once the layout is known
+        return leg
     return ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1), borderaxespad=0, **kw)
+
+
+def place_legends_under(fig):
+    """Moves each legend that legend_beside put under its axes to just below the axes' x label
+    and tick labels, as they lie now (a short axes has them lower in its own coordinates than
+    a tall one)."""
+    from matplotlib.legend import Legend
+
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        for leg in [c for c in ax.get_children() if isinstance(c, Legend) and getattr(c, "_snakesweep_under", False)]:
+            leg.set_in_layout(False)
+            tb = ax.get_tightbbox(renderer)
+            leg.set_in_layout(True)
+            below = (tb.y0 - ax.bbox.y0) / ax.bbox.height
+            leg.set_bbox_to_anchor((0.5, min(below, 0.0) - 6.0 / ax.bbox.height), transform=ax.transAxes)
+
+
+def tight_layout(fig):
+    """fig.tight_layout(), with the legends under their axes placed below the x labels (twice:
+    the layout makes room for a legend where it is, then the legend moves to the room)."""
+    fig.tight_layout()
+    for _ in range(2):
+        place_legends_under(fig)
+        fig.tight_layout()
+    place_legends_under(fig)
 
 
 def title_width(a):
@@ -123,7 +152,7 @@ def table_number(text):
 
 def save_and_count(fig, path, who, dpi=120, fmt=None):
     """Saves `fig` to `path` (in `fmt`, else by its suffix) and prints "who: path: N distinct colours"."""
-    fig.tight_layout()
+    tight_layout(fig)
     try:
         fig.savefig(path, dpi=dpi, format=fmt)
     except OSError as e:  # a failed write: exit status 1, as the program's own
@@ -161,6 +190,13 @@ def layout_problems(fig):
             out.append(f"axes {n} ({what[:40]!r}): its texts reach {over:.0f} px outside the figure")
         for leg in [c for c in ax.get_children() if isinstance(c, Legend)]:
             lb = leg.get_window_extent(renderer)
+            for other in fig.axes:  # a legend over a label, a title or tick labels
+                texts = [other.xaxis.label, other.yaxis.label, other.title]
+                texts += [t for t in other.get_xticklabels() + other.get_yticklabels() if t.get_visible()]
+                hit = [t for t in texts if t.get_text() and t.get_visible() and lb.overlaps(t.get_window_extent(renderer))]
+                if hit:
+                    out.append(f"axes {n}: the legend covers the text {hit[0].get_text()[:30]!r}")
+                    break
             if not ax.bbox.overlaps(lb):
                 continue  # beside, above or under the axes
             for line in ax.get_lines():

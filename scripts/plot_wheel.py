@@ -8,7 +8,8 @@
 Portrait: the (phi, omega) projection: sample trajectories (violet), unstable manifolds of the
 saddles (blue), stable cycles (red), saddles (black) and stable fixpoints (green).
 Diagram: mean omega and the omega range of the cycles against k, stable branches solid,
-unstable dashed; stationary states (omega = 0) stable in green, unstable in grey.
+unstable dashed, over the k range of the cycles found (with a margin); the rest line
+(omega = 0) in green where a stable fixpoint exists.
 Curves: the (a, k) plane with every curve, the codimension-two points, each phase region
 shaded and named (as the paper's boxes), and the paper's two routes (a = 0.95 and 1.5) as
 vertical lines.
@@ -86,16 +87,31 @@ def portrait(rows, a, title):
     save_figure(fig, a, WHO)
 
 
+def k_range(branches):
+    """The k axis of a diagram: the cycle branches found and the critical values where they
+    end, with a margin (the rest line runs over the whole search, 0.01 .. 100 by default, which
+    would push the cycles into a few per cent of the axis); the whole search if there is no cycle."""
+    ks = [float(r["k"]) for name, rs in branches.items() if not name.startswith("fixpoint") for r in rs]
+    if not ks:
+        ks = [float(r["k"]) for rs in branches.values() for r in rs]
+        return min(ks), max(ks), "the search"
+    lo, hi = min(ks), max(ks)
+    pad = 0.15 * (hi - lo) if hi > lo else 0.1 * hi
+    return max(lo - pad, 0.0), hi + pad, "the cycles found"
+
+
 def diagram(rows, a, title):
-    fig, ax = subplots(a, (8, 5))
+    fig, ax = subplots(a, (8, 6))
     branches = defaultdict(list)
     for r in rows:
         branches[r["branch"]].append(r)
+    lo, hi, source = k_range(branches)
+    rest = {True: [], False: []}
     for name, rs in branches.items():
         if name.startswith("fixpoint"):
-            ks = [float(r["k"]) for r in rs]
-            st = [r["stable"] == "1" for r in rs]
-            ax.scatter(ks, [0.0] * len(ks), s=4, c=["tab:green" if s else "lightgrey" for s in st])
+            for r in rs:
+                if lo <= float(r["k"]) <= hi:
+                    rest[r["stable"] == "1"].append(float(r["k"]))
             continue
         for stable in (True, False):
             seg = [r for r in rs if (r["stable"] == "1") == stable]
@@ -108,9 +124,17 @@ def diagram(rows, a, title):
                     label=f"{rs[0]['kind']} cycle, {'stable' if stable else 'unstable'}: mean omega")
             ax.plot(k, [float(r["omega_max"]) for r in seg], ls, color=col, lw=0.7, alpha=0.6)
             ax.plot(k, [float(r["omega_min"]) for r in seg], ls, color=col, lw=0.7, alpha=0.6)
-    ax.set_xlabel("k")
-    ax.set_ylabel(r"$\omega$ (mean: thick; range: thin)")
-    legend_beside(ax, a, fontsize=7)
+    # the rest states (omega = 0): a line where some fixpoint is stable (phi = 0 and pi are at
+    # every k); the unstable ones lie on the same line and are not drawn apart
+    if rest[True]:
+        ks = sorted(set(rest[True]))
+        ax.plot(ks, [0.0] * len(ks), color="tab:green", lw=3, alpha=0.5, zorder=1, solid_capstyle="butt",
+                label="rest (omega = 0), stable")
+    ax.set_xlim(lo, hi)
+    print(f"{WHO}: k axis {lo:.3g} .. {hi:.3g} ({source})")
+    ax.set_xlabel("k (model units, docs/wheel_theory.md)")
+    ax.set_ylabel(r"$\omega$ (mean thick, range thin)")
+    legend_beside(ax, a, fontsize=7, ncol=1)
     ax.set_title(textwrap.fill(title, title_width(a)), fontsize=9)
     save_figure(fig, a, WHO)
 

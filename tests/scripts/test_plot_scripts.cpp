@@ -261,6 +261,10 @@ TEST_CASE("plot_wheel draws a portrait and a bifurcation diagram and refuses the
     CHECK(colours(r) > 30);
     r = script("plot_wheel.py", "diagram " + diagram + " -o " + tmp("wheel_diagram.svg"));
     REQUIRE(r.status == 0);
+    // the k axis from the branches (librating from k_H = 1.84, rotating 4.68 .. 6.08), not the
+    // search's 0.01 .. 100, and the rest line in the legend
+    CHECK_THAT(r.text(), Catch::Contains("k axis 1.25 .. 6.71 (the cycles found)"));
+    CHECK_THAT(slurp(tmp("wheel_diagram.svg")), Catch::Contains("rest (omega = 0), stable"));
     CHECK_THAT(slurp(tmp("wheel_diagram.svg")), Catch::Contains("<svg"));
     r = script("plot_wheel.py", "diagram " + portrait + " -o " + tmp("x.png"));
     CHECK(r.status == 2);
@@ -498,6 +502,15 @@ TEST_CASE("no figure script cuts a text or lays a legend over its data, on scree
     const auto self = shell("/usr/bin/python3 -c \"" + probe + "\"");
     INFO(self.text());
     CHECK(self.out == "2\n");
+    // a legend under the axes but over their x label and tick labels
+    const std::string under =
+        "import sys; sys.path.insert(0, '" SNAKESWEEP_SOURCE_DIR "/scripts'); import plot_common as c; "
+        "import matplotlib.pyplot as plt; fig, ax = plt.subplots(figsize=(3, 3)); ax.plot(range(5), label='data'); "
+        "ax.set_xlabel('the x label'); ax.legend(loc='upper center', bbox_to_anchor=(0.5, -0.02)); "
+        "fig.tight_layout(); fig.canvas.draw(); print(c.layout_problems(fig))";
+    const auto covered = shell("/usr/bin/python3 -c \"" + under + "\"");
+    INFO(covered.text());
+    CHECK_THAT(covered.out, Catch::Contains("the legend covers the text"));
     const std::string src = SNAKESWEEP_SOURCE_DIR;
     const std::vector<std::pair<std::string, std::string>> figures = {
         {"plot_phase_diagram.py", sweep()},
@@ -506,7 +519,11 @@ TEST_CASE("no figure script cuts a text or lays a legend over its data, on scree
         {"plot_trace.py", sweep() + " --run 000003"},
         {"plot_continuation.py", src + "/docs/validation/continuation/profile_slope.tsv"},
         {"plot_kc.py", src + "/docs/validation/kc/kc_a.tsv"},
-        {"plot_wheel.py", "curves " + src + "/docs/figures/wheel_curves.csv"}};
+        {"plot_wheel.py", "curves " + src + "/docs/figures/wheel_curves.csv"},
+        {"plot_wheel.py", "diagram " + tmp("layout_diagram.csv")},
+        {"plot_wheel.py", "portrait " + tmp("layout_portrait.csv")}};
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " wheel bifurcations --a 1.5 --force -o " + tmp("layout_diagram.csv")).status == 0);
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " wheel portrait --a 0.95 --k 15 --force -o " + tmp("layout_portrait.csv")).status == 0);
     for (const auto& [name, args] : figures)
         for (const char* size : {"screen", "one-column"}) {
             const Result r = shell("SNAKESWEEP_FIGURE_CHECK=1 BUILD_DIR=" SNAKESWEEP_BINARY_DIR " /usr/bin/python3 " +
