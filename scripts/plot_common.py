@@ -27,15 +27,18 @@ def add_figure_options(p):
                         "with fonts for print (PNG is 300 dpi at every size)")
 
 
-def subplots(a, screen, *args, **kw):
+def subplots(a, screen, *args, paper_aspect=None, **kw):
     """plt.subplots at the size --size asks for: `screen` (width, height in inches) as it is,
-    or scaled to a paper's column width with print fonts (8 pt, thinner lines)."""
+    or scaled to a paper's column width with print fonts (8 pt, thinner lines), `paper_aspect`
+    (height / width) if given (room for a legend under the axes), else the screen's."""
     import matplotlib.pyplot as plt
 
     size = getattr(a, "size", "screen")
     if size == "screen":
         return plt.subplots(*args, figsize=screen, **kw)
     w = WIDTHS[size]
+    if paper_aspect is not None:
+        screen = (1.0, paper_aspect)
     plt.rcParams.update({"font.size": 8, "axes.titlesize": 8, "axes.labelsize": 8, "xtick.labelsize": 7,
                          "ytick.labelsize": 7, "legend.fontsize": 7, "lines.linewidth": 1.0, "axes.linewidth": 0.6})
     return plt.subplots(*args, figsize=(w, w * screen[1] / screen[0]), **kw)
@@ -192,7 +195,10 @@ def layout_problems(fig):
             lb = leg.get_window_extent(renderer)
             for other in fig.axes:  # a legend over a label, a title or tick labels
                 texts = [other.xaxis.label, other.yaxis.label, other.title]
-                texts += [t for t in other.get_xticklabels() + other.get_yticklabels() if t.get_visible()]
+                for axis in (other.xaxis, other.yaxis):  # the tick labels drawn: ticks within the view
+                    lo, hi = sorted(axis.get_view_interval())
+                    texts += [lab for tick in axis.get_major_ticks() if lo <= tick.get_loc() <= hi
+                              for lab in (tick.label1, tick.label2) if lab.get_visible()]
                 hit = [t for t in texts if t.get_text() and t.get_visible() and lb.overlaps(t.get_window_extent(renderer))]
                 if hit:
                     out.append(f"axes {n}: the legend covers the text {hit[0].get_text()[:30]!r}")

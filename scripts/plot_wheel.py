@@ -87,6 +87,10 @@ def portrait(rows, a, title):
     save_figure(fig, a, WHO)
 
 
+# The caption's line on units: the model's time unit and k are not the robot's seconds and newtons.
+MODEL_UNITS = "Model units: time in units of tau/0.2 (0.25 s for the robot's tau = 0.05 s), k per model inertia (docs/wheel_theory.md)"
+
+
 def k_range(branches):
     """The k axis of a diagram: the cycle branches found and the critical values where they
     end, with a margin (the rest line runs over the whole search, 0.01 .. 100 by default, which
@@ -139,8 +143,15 @@ def diagram(rows, a, title):
     save_figure(fig, a, WHO)
 
 
-CURVE_STYLE = {"HB": ("tab:blue", "-"), "pitchfork": ("0.4", ":"), "het": ("tab:red", "-"), "SHE": ("tab:purple", "-"),
-               "HE": ("tab:red", "-"), "SNC": ("tab:orange", "--")}
+# Each curve: colour, line style and its plain name (the legend says what HB, SHE, ... are).
+# het (a < 1) and HE (a > 1) are one connection across the pitchfork (docs/wheel_theory.md),
+# drawn in one colour with their own styles.
+CURVE_STYLE = {"HB": ("tab:blue", "-", "HB: Hopf of the x = 0 rest point"),
+               "pitchfork": ("0.4", ":", "pitchfork a = 1: one rest point splits in three"),
+               "het": ("tab:red", "-", "het: one-step heteroclinic, saddle pi/2 -> 3 pi/2 (a < 1)"),
+               "SHE": ("tab:purple", "-.", "SHE: symmetric heteroclinic, saddle p1 -> pi - p1 (ends the swing)"),
+               "HE": ("tab:red", (0, (5, 2)), "HE: heteroclinic, saddle p1 -> pi + p1 (a > 1)"),
+               "SNC": ("tab:orange", (0, (1.5, 1.5)), "SNC: saddle-node (fold) of rotating cycles")}
 PHASE = {"rest": ("#dddddd", "rest: omega -> 0"), "back-and-forth": ("#c6dbef", "omega != 0, zero mean"),
          "rotating": ("#fdd0a2", "omega != 0, non-zero mean"), "bistable rest/rotating": ("#e5c494", "rest or rotating")}
 
@@ -152,7 +163,7 @@ def curves_plot(rows, a, title):
     for r in rows:
         if r["kind"] == "curve":
             curves[r["name"]].append((float(r["a"]), float(r["k"])))
-    fig, ax = subplots(a, (7, 5))
+    fig, ax = subplots(a, (10, 5.5), paper_aspect=1.45)
     ax.set_yscale("log")
     lo = min(p[0] for c in curves.values() for p in c)
     hi = max(p[0] for c in curves.values() for p in c)
@@ -179,9 +190,9 @@ def curves_plot(rows, a, title):
         ok = np.isfinite(top)
         ax.fill_between(x[ok], [p[1] for p, g in zip(c, ok) if g], top[ok], color=PHASE["bistable rest/rotating"][0], lw=0)
     for name, pts in curves.items():
-        colour, style = CURVE_STYLE.get(name, ("k", "-"))
+        colour, style, label = CURVE_STYLE.get(name, ("k", "-", name))
         pts = sorted(pts) if name != "pitchfork" else [(1, kmin), (1, kmax)]
-        ax.plot([p[0] for p in pts], [p[1] for p in pts], style, color=colour, lw=1.6, label=name)
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], linestyle=style, color=colour, lw=1.6, label=label)
     for r in rows:
         if r["kind"] == "point":
             ax.plot(float(r["a"]), float(r["k"]), "ko", ms=5)
@@ -194,12 +205,12 @@ def curves_plot(rows, a, title):
 
     handles, labels = ax.get_legend_handles_labels()
     handles += [Patch(color=c, label=t) for c, t in PHASE.values()]
-    ax.legend(handles=handles, fontsize="x-small", loc="upper left", bbox_to_anchor=(1.01, 1))
+    legend_beside(ax, a, handles=handles, fontsize="x-small", ncol=1)
     ax.set_xlim(lo, hi)
     ax.set_ylim(kmin, kmax)
     ax.set_xlabel("a (neuron gain)")
-    ax.set_ylabel("k (rod constant, log scale)")
-    ax.set_title(textwrap.fill(title, title_width(a)), fontsize="small")
+    ax.set_ylabel("k (rod constant, model units, log scale)")
+    ax.set_title(textwrap.fill(title + ". " + MODEL_UNITS, title_width(a)), fontsize="small")
     save_figure(fig, a, WHO)
 
 

@@ -4,6 +4,7 @@
 
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
+#include "engine/wheel/cycles.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -192,4 +193,43 @@ TEST_CASE("k_c of 5 cars on flat ground with a = 1 stays where snakesweep measur
     REQUIRE(r[0].cycle.found());
     CHECK(r[0].start.value() == Approx(0.3408).margin(0.01));
     CHECK(r[0].cycle.value() == Approx(0.1062).margin(0.01));
+}
+
+TEST_CASE("the one-car k_c(cycle) is the isolated wheel's fold of rotating cycles at the robot's inertia and friction",
+          "[kc][slow]") {
+    // docs/wheel_theory.md, "The wheel model and the robot": time in units of tau / 0.2, the
+    // torque on the wheel's own inertia plus its half of the car rolled at R, scaled to the
+    // model's I = 0.25. Every number from the parameter table (the reference car).
+    const SimSpec car = one_car();
+    const auto value = [&](const char* name) { return used_value(*find_parameter(name), car); };
+    const double R = value("wheel_radius"), m_w = value("wheel_mass"), m_b = value("body_mass");
+    const double T = value("tau") / 0.2;                                  // s per model time unit
+    const double I_eff = 0.5 * m_w * R * R + 0.5 * (m_b + 2 * m_w) * R * R;  // kg m^2
+    const double k_per_N = 0.25 * R * T * T / I_eff;
+    wheel::Params p;
+    p.a = value("a");
+    p.tau = 0.2;
+    p.I = 0.25;
+    p.f = 0.25 * R * value("wheel_friction") * T / I_eff;
+    CHECK(k_per_N == Approx(0.601).epsilon(1e-3));
+    CHECK(p.f == Approx(0.0048).epsilon(1e-2));
+    p.k = 1;
+    const wheel::Cycle c = wheel::settle_rotating(p, 10);
+    REQUIRE(c.converged);
+    REQUIRE(c.stable);
+    wheel::ContinuationOptions opt;
+    opt.k_min = 0.01;
+    opt.k_max = 2;
+    const wheel::Branch b = wheel::continue_cycle(p, c, -1, opt);
+    REQUIRE(b.folds.size() == 1);
+    const double predicted = b.folds[0] / k_per_N;  // N
+    // the robot (snakesweep kc --cars 1 --a 1 --tol 0.01 --k-hi 1: (0.10156, 0.10656] N)
+    KcOptions o;
+    o.k_hi = 1;
+    o.tol = 0.01;
+    const auto r = find_kc({car}, o);
+    REQUIRE(r[0].cycle.found());
+    INFO("the wheel model predicts " << predicted << " N, the robot's k_c(cycle) " << r[0].cycle.value() << " N");
+    CHECK(predicted == Approx(0.101).epsilon(0.02));
+    CHECK(predicted == Approx(r[0].cycle.value()).epsilon(0.1));
 }
