@@ -195,6 +195,17 @@ TEST_CASE("plot_trace draws the ground trace with the cars and a box and a ramp 
     INFO(shaded.text());
     CHECK(shaded.status == 0);
     CHECK(colours(shaded) > colours(r));
+    // a path long against the train (one car, 30 s: about 90 m): the cars drawn to scale in
+    // panels under the trace, not as dots on it; a short path keeps them on it
+    const std::string long_run = tmp("trace_long.h5");
+    std::remove(long_run.c_str());
+    REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " simulate --cars 1 --k 2 --duration 30 -q -o " + long_run).status == 0);
+    const Result panels = script("plot_trace.py", long_run + " -o " + tmp("trace_long.png"));
+    INFO(panels.text());
+    CHECK(panels.status == 0);
+    CHECK_THAT(panels.text(), Catch::Contains("the train drawn in 5 panels"));
+    CHECK_THAT(r.text(), !Catch::Contains("panels"));
+    CHECK_THAT(script("plot_trace.py", long_run + " --snapshots off -o " + tmp("trace_long.png")).text(), !Catch::Contains("panels"));
 }
 
 TEST_CASE("animate writes a GIF of a run seen from above and refuses bad input", "[scripts]") {
@@ -517,6 +528,7 @@ TEST_CASE("no figure script cuts a text or lays a legend over its data, on scree
         {"plot_run.py", sweep() + " --run 000003 --last 3"},
         {"plot_series.py", sweep() + " --run 000003 --run 000001"},
         {"plot_trace.py", sweep() + " --run 000003"},
+        {"plot_trace.py", sweep() + " --run 000003 --snapshots on"},
         {"plot_continuation.py", src + "/docs/validation/continuation/profile_slope.tsv"},
         {"plot_kc.py", src + "/docs/validation/kc/kc_a.tsv"},
         {"plot_wheel.py", "curves " + src + "/docs/figures/wheel_curves.csv"},
