@@ -26,7 +26,7 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
-from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, import_snakesweep, label_colours, label_hatches, nearest_fill, open_sweep, read_tsv,  # noqa: E402
+from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, import_snakesweep, label_colours, label_hatches, legend_beside, nearest_fill, open_sweep, read_tsv,  # noqa: E402
                          save_figure, subplots, summary_records, table_number)
 
 WHO = "plot_phase_diagram"
@@ -80,6 +80,72 @@ def edges(values):
         return np.exp(np.concatenate([[lv[0] - (mid[0] - lv[0])], mid, [lv[-1] + (lv[-1] - mid[-1])]]))
     mid = 0.5 * (v[1:] + v[:-1])
     return np.concatenate([[v[0] - (mid[0] - v[0])], mid, [v[-1] + (v[-1] - mid[-1])]])
+
+
+def connected(segments):
+    """The segments grouped into pieces that touch end to end (in their order within a piece)."""
+    parent = list(range(len(segments)))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    first = {}
+    for i, seg in enumerate(segments):
+        for end in seg:
+            j = first.setdefault(tuple(end), i)
+            parent[root(i)] = root(j)
+    pieces = defaultdict(list)
+    for i, seg in enumerate(segments):
+        pieces[root(i)].append(seg)
+    return list(pieces.values())
+
+
+def cell_contours(ax, xe, ye, grid, levels=None):
+    """Contour lines of a per-cell quantity along the cells' edges: for each level, the edges
+    between two neighbouring cells of which one is below it and the other not (matplotlib's
+    contour interpolates between the cells' centres and cuts diagonally through cells that hold
+    one value each). Levels on the same edges are drawn once; each piece of a line is labelled
+    at its middle edge. Returns the levels drawn."""
+    from matplotlib.collections import LineCollection
+    from matplotlib.ticker import MaxNLocator
+
+    finite = grid[np.isfinite(grid)]
+    if finite.size == 0 or finite.min() == finite.max():
+        return []
+    if levels is None:
+        levels = [v for v in MaxNLocator(nbins=5).tick_values(finite.min(), finite.max()) if finite.min() < v <= finite.max()]
+    lines = []  # (levels, segments): levels whose lines fall on the same edges drawn once
+    for level in levels:
+        segments = []
+        below = grid < level
+        both = np.isfinite(grid)
+        for cy in range(grid.shape[0]):
+            for cx in range(grid.shape[1]):
+                if not both[cy, cx]:
+                    continue
+                if cx + 1 < grid.shape[1] and both[cy, cx + 1] and below[cy, cx] != below[cy, cx + 1]:
+                    segments.append([(xe[cx + 1], ye[cy]), (xe[cx + 1], ye[cy + 1])])
+                if cy + 1 < grid.shape[0] and both[cy + 1, cx] and below[cy, cx] != below[cy + 1, cx]:
+                    segments.append([(xe[cx], ye[cy + 1]), (xe[cx + 1], ye[cy + 1])])
+        if not segments:
+            continue
+        if lines and lines[-1][1] == segments:  # a jump between cells that crosses several levels
+            lines[-1][0].append(level)
+        else:
+            lines.append(([level], segments))
+    for group, segments in lines:
+        ax.add_collection(LineCollection(segments, colors="k", linewidths=1.2, zorder=3))
+        for piece in connected(segments):  # each separate piece of a line labelled
+            (x0, y0), (x1, y1) = piece[len(piece) // 2]
+            # the middle of the edge (a geometric mean on a log axis lands it visibly mid-edge too)
+            mid = (np.sqrt(x0 * x1) if ax.get_xscale() == "log" else 0.5 * (x0 + x1),
+                   np.sqrt(y0 * y1) if ax.get_yscale() == "log" else 0.5 * (y0 + y1))
+            ax.text(mid[0], mid[1], ", ".join(f"{v:g}" for v in group), fontsize="x-small", ha="center", va="center",
+                    zorder=4, bbox=dict(boxstyle="round,pad=0.15", fc="white", ec="none", alpha=0.85))
+    return [v for group, _ in lines for v in group]
 
 
 def draw_stacked(ax, cells, labels, present, colours, xe, ye):
@@ -201,11 +267,7 @@ def main():
         im = ax.pcolormesh(xe, ye, filled(cell_means(value)), shading="flat", cmap="viridis")
         fig.colorbar(im, ax=ax).set_label((f"{value} [{units.get(value, '')}]".replace(" [1]", "").replace(" []", "")) +
                                           (" (mean over the cell's runs)" if per_cell > 1 else ""))
-    if a.contour and len(xs) > 1 and len(ys) > 1:
-        cs = ax.contour(xs, ys, cell_means(a.contour), colors="k", linewidths=0.7)
-        ax.clabel(cs, fontsize="x-small")
-        u = units.get(a.contour, "")
-        handles.append(ax.plot([], [], "k-", lw=0.7, label=f"{a.contour}" + (f" [{u}]" if u and u != "1" else ""))[0])
+    contour_grid = filled(cell_means(a.contour)) if a.contour and len(xs) > 1 and len(ys) > 1 else None
     if adaptive:
         ax.plot([r[x] for r in s], [r[y] for r in s], "k.", ms=3)
         handles.append(ax.plot([], [], "k.", ms=3, label=f"run ({len(s)} of {len(xs) * len(ys)})")[0])
@@ -225,12 +287,6 @@ def main():
             kc = np.array([0.5 * (table_number(r[cols[0]]) + table_number(r[cols[1]]))
                            for r in body])
             handles += ax.plot(kc, yv, style, lw=2, label=label)
-    if handles:
-        if paper:  # a column is narrow: the legend under the diagram
-            ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=min(4, len(handles)),
-                      facecolor="0.9", fontsize="small")
-        else:
-            ax.legend(handles=handles, fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1), facecolor="0.9")
     # true axes: log where the values are log-spaced, matplotlib's round ticks
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
@@ -242,6 +298,17 @@ def main():
             axis.set_minor_formatter(NullFormatter())
     ax.set_xlim(xe[0], xe[-1])
     ax.set_ylim(ye[0], ye[-1])
+    if contour_grid is not None:  # along the cells' edges, labelled at each level
+        levels = cell_contours(ax, xe, ye, contour_grid)
+        u = units.get(a.contour, "")
+        handles.append(ax.plot([], [], "k-", lw=1.2, label=f"{a.contour}" + (f" [{u}]" if u and u != "1" else "") +
+                               (f": {', '.join(f'{v:g}' for v in levels)}" if levels else ": constant, no line"))[0])
+    # The legend: beside the axes on screen, unless a colour bar is there (then under them, where
+    # it cannot cover the bar); under them in a paper's column.
+    if handles:
+        a_size = argparse.Namespace(size="one-column" if paper or not by_label else "screen")
+        legend_beside(ax, a_size, handles=handles, ncol=min(2, len(handles)) if a_size.size != "screen" else 1,
+                      facecolor="0.9", fontsize="small" if paper else 8)
     ax.set_xlabel(a.xlabel or axis_label(x, units, short), fontsize="medium" if paper else 9)
     ax.set_ylabel(a.ylabel or axis_label(y, units, short), fontsize="medium" if paper else 9)
     if per_cell > 1:

@@ -54,6 +54,20 @@ TEST_CASE("the phase diagram draws labels with a legend or a value with contours
     }
     CHECK(snake_test::exists(tmp("pd.svg")));
     CHECK_THAT(slurp(tmp("pd.svg")), Catch::Contains("<svg"));
+    // contours along the cells' edges, not cutting diagonally through cells: a 2 x 2 grid whose
+    // right column is above the level has one vertical line at the middle edge (x = 1); a jump
+    // across two levels is one line labelled with both
+    const std::string probe =
+        "import sys; sys.path.insert(0, '" SNAKESWEEP_SOURCE_DIR "/scripts'); import numpy as np; "
+        "import matplotlib; matplotlib.use('Agg'); import matplotlib.pyplot as plt; import plot_phase_diagram as p; "
+        "fig, ax = plt.subplots(); e = np.array([0.0, 1.0, 2.0]); "
+        "print(p.cell_contours(ax, e, e, np.array([[0.0, 1.0], [0.0, 1.0]]), [0.5]), "
+        "sorted({tuple(map(tuple, s)) for s in ax.collections[0].get_segments()})); "
+        "fig, ax = plt.subplots(); print(p.cell_contours(ax, e, e[:2], np.array([[0.0, 3.0]]), [1, 2]), "
+        "len(ax.collections), [t.get_text() for t in ax.texts])";
+    const auto lines_on_edges = shell("/usr/bin/python3 -c \"" + probe + "\"");
+    INFO(lines_on_edges.text());
+    CHECK(lines_on_edges.out == "[0.5] [((1.0, 0.0), (1.0, 1.0)), ((1.0, 1.0), (1.0, 2.0))]\n[1, 2] 1 ['1, 2']\n");
 }
 
 TEST_CASE("the phase diagram marks k_c from a table of snakesweep kc", "[scripts]") {
@@ -525,6 +539,8 @@ TEST_CASE("no figure script cuts a text or lays a legend over its data, on scree
     const std::string src = SNAKESWEEP_SOURCE_DIR;
     const std::vector<std::pair<std::string, std::string>> figures = {
         {"plot_phase_diagram.py", sweep()},
+        {"plot_phase_diagram.py", sweep() + " --x k --y a --contour mean_speed"},
+        {"plot_phase_diagram.py", sweep() + " --x k --y a --value mean_abs_omega --contour mean_speed"},
         {"plot_run.py", sweep() + " --run 000003 --last 3"},
         {"plot_series.py", sweep() + " --run 000003 --run 000001"},
         {"plot_trace.py", sweep() + " --run 000003"},
