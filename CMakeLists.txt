@@ -1,5 +1,8 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.20)
+# The one version (set here only): the CLI's --version, a file's program_version, Python's
+# __version__ and the installed package config (snakesweepConfigVersion.cmake).
 project(snakesweep VERSION 0.2.0 LANGUAGES C CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -8,9 +11,18 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 # No -ffast-math: results must be bit-reproducible across runs and thread counts.
-add_compile_options(-Wall -Wextra -Wpedantic)
+# The warnings, through an INTERFACE target that every target of the project links privately
+# (not a global flag: a project that adds snakesweep as a subdirectory keeps its own).
+add_library(snake_warnings INTERFACE)
+target_compile_options(snake_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-option(SNAKESWEEP_TESTS "Build the Catch2 tests" ON)
+option(SNAKESWEEP_BUILD_TESTS "Build the Catch2 tests" ON)
+if(DEFINED SNAKESWEEP_TESTS)  # the option's former name, taken once
+  set(SNAKESWEEP_BUILD_TESTS ${SNAKESWEEP_TESTS} CACHE BOOL "Build the Catch2 tests" FORCE)
+  unset(SNAKESWEEP_TESTS CACHE)
+endif()
+option(SNAKESWEEP_BUILD_BENCH "Build the benchmarks and the classifier's measuring programs (bench/)" ON)
+option(SNAKESWEEP_BUILD_PYTHON "Build the Python module where pybind11 is found" ON)
 # AddressSanitizer + UndefinedBehaviorSanitizer for the project's code (scripts/test.sh --sanitize).
 option(SNAKESWEEP_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 if(SNAKESWEEP_SANITIZE)
@@ -31,7 +43,7 @@ find_package(PkgConfig REQUIRED)
 # long chaotic trajectories and exact state save/restore.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(HDF5 REQUIRED COMPONENTS C)  # HDF5::HDF5
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(CLI11 REQUIRED)
 pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
@@ -47,14 +59,20 @@ add_subdirectory(engine)
 add_subdirectory(output)
 add_subdirectory(classify)
 add_subdirectory(sweeps)
-add_subdirectory(bench)
-add_subdirectory(python)
+if(SNAKESWEEP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(SNAKESWEEP_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+# cmake --install: libraries, public headers, the executable, the package config (cmake/).
+include(cmake/install.cmake)
 
 if(SNAKESWEEP_FUZZ)
   add_subdirectory(fuzz)
 endif()
 
-if(SNAKESWEEP_TESTS)
+if(SNAKESWEEP_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   include(CTest)
   include(Catch)

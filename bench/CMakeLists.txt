@@ -34,3 +34,8 @@ target_include_directories(classify_robustness PRIVATE ${PROJECT_SOURCE_DIR})
 add_executable(classify_flows classify_flows.cpp)
 target_link_libraries(classify_flows PRIVATE snake_classify)
 target_include_directories(classify_flows PRIVATE ${PROJECT_SOURCE_DIR})
+
+# warnings, and the libraries' private dependencies (the benchmarks reach behind the public headers)
+foreach(target bench_engine bench_sweep bench_wheel bench_classify bench_multibody bench_multibody_cars bench_state classify_references classify_robustness classify_flows)
+  target_link_libraries(${target} PRIVATE snake_warnings PkgConfig::BULLET Eigen3::Eigen PkgConfig::FFTW3)
+endforeach()

@@ -23,5 +23,6 @@ add_library(snake_classify
   evidence_report.cpp
   label.cpp
 )
-target_include_directories(snake_classify PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snake_classify PUBLIC snake_base PkgConfig::FFTW3 PRIVATE Eigen3::Eigen)
+add_library(snakesweep::classify ALIAS snake_classify)
+# FFTW and Eigen only inside: no public header includes them
+target_link_libraries(snake_classify PUBLIC snake_base PRIVATE PkgConfig::FFTW3 Eigen3::Eigen $<BUILD_INTERFACE:snake_warnings>)

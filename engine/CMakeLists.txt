@@ -1,6 +1,7 @@
 # snake_base: header-only basics (constants, hash, number formatting) for every library.
 add_library(snake_base INTERFACE)
-target_include_directories(snake_base INTERFACE ${PROJECT_SOURCE_DIR})
+add_library(snakesweep::base ALIAS snake_base)
+target_include_directories(snake_base INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 
 # snake_engine: the Bullet train. Public headers in engine/, the Bullet builders and the
 # recorder in engine/detail/ (included only by engine/ and its tests; tests/layout_check).
@@ -18,7 +19,8 @@ add_library(snake_engine
   detail/canonical_order.cpp
   detail/contact_cache.cpp
 )
-target_include_directories(snake_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snake_engine PUBLIC snake_base PkgConfig::BULLET Eigen3::Eigen)
+add_library(snakesweep::engine ALIAS snake_engine)
+# Bullet only behind engine/detail/: no public header includes it
+target_link_libraries(snake_engine PUBLIC snake_base PRIVATE PkgConfig::BULLET Eigen3::Eigen $<BUILD_INTERFACE:snake_warnings>)
 
 add_subdirectory(wheel)

@@ -5,7 +5,7 @@
 #   fuzz_h5    the HDF5 reading layer (output/h5_file.cpp, output/h5_inspect.cpp) with the sweep schema
 foreach(target fuzz_toml fuzz_csv fuzz_h5)
   add_executable(${target} ${target}.cpp)
-  target_link_libraries(${target} PRIVATE snake_sweeps)
+  target_link_libraries(${target} PRIVATE snake_sweeps snake_warnings HDF5::HDF5 PkgConfig::TOMLPP)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

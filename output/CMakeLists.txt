@@ -9,8 +9,7 @@ add_library(snake_output
   output_file.cpp
   run_data.cpp
 )
-target_include_directories(snake_output PUBLIC ${PROJECT_SOURCE_DIR})
-target_include_directories(snake_output PRIVATE ${HDF5_INCLUDE_DIRS})
+add_library(snakesweep::output ALIAS snake_output)
 find_package(ZLIB REQUIRED)
-target_link_libraries(snake_output PUBLIC snake_base ${HDF5_C_LIBRARIES} PRIVATE ZLIB::ZLIB)
-target_compile_definitions(snake_output PRIVATE ${HDF5_DEFINITIONS})
+# HDF5 only inside (output/h5_inspect.hpp, the one header that includes it, is private)
+target_link_libraries(snake_output PUBLIC snake_base PRIVATE HDF5::HDF5 ZLIB::ZLIB $<BUILD_INTERFACE:snake_warnings>)

@@ -15,7 +15,7 @@ endif()
 set(SNAKE_PY_PACKAGE ${PROJECT_BINARY_DIR}/python/snakesweep)
 pybind11_add_module(_snakesweep NO_EXTRAS module.cpp bind_simulate.cpp bind_simulation.cpp bind_series.cpp bind_sweep.cpp bind_read.cpp)
 target_include_directories(_snakesweep PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(_snakesweep PRIVATE snake_sweeps)
+target_link_libraries(_snakesweep PRIVATE snake_sweeps snake_wheel snake_warnings)
 set_target_properties(_snakesweep PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SNAKE_PY_PACKAGE})
 
 # The package's Python files (python/snakesweep/).
@@ -33,8 +33,11 @@ add_custom_command(TARGET _snakesweep POST_BUILD
 # Rebuilt when the package's Python changes.
 set_property(TARGET _snakesweep APPEND PROPERTY LINK_DEPENDS ${SNAKE_PY_SOURCE_PATHS})
 
-# cmake --install: where Debian's /usr/bin/python3 finds it (its site directory).
-install(TARGETS _snakesweep LIBRARY DESTINATION ${Python_SITEARCH}/snakesweep)
+# cmake --install --prefix P: under P, as a virtual environment at P would have it
+# (P/lib/python3.X/site-packages/snakesweep; PYTHONPATH=P/lib/python3.X/site-packages elsewhere).
+set(SNAKESWEEP_PYTHON_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages/snakesweep
+    CACHE STRING "Where cmake --install puts the Python package, under the prefix")
+install(TARGETS _snakesweep LIBRARY DESTINATION ${SNAKESWEEP_PYTHON_DIR})
 install(FILES ${SNAKE_PY_PACKAGE}/__init__.py ${SNAKE_PY_PACKAGE}/_toml.py ${SNAKE_PY_PACKAGE}/_sweep.py ${SNAKE_PY_PACKAGE}/__init__.pyi
-              ${SNAKE_PY_PACKAGE}/py.typed DESTINATION ${Python_SITEARCH}/snakesweep)
+              ${SNAKE_PY_PACKAGE}/py.typed DESTINATION ${SNAKESWEEP_PYTHON_DIR})
 set(SNAKESWEEP_PYTHON_MODULE ON PARENT_SCOPE)

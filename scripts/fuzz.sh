@@ -23,7 +23,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 BUILD=build-fuzz
-CC=clang CXX=clang++ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSNAKESWEEP_TESTS=OFF \
+CC=clang CXX=clang++ cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSNAKESWEEP_BUILD_TESTS=OFF \
   -DSNAKESWEEP_FUZZ=ON > "$BUILD.configure.log"
 cmake --build "$BUILD" -j2 --target "${TARGETS[@]}"
 export ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=1

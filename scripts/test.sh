@@ -16,7 +16,7 @@ if [ "${1:-}" = "--sanitize" ]; then
   export ASAN_OPTIONS=detect_leaks=0:verify_asan_link_order=0:abort_on_error=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 fi
-cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DSNAKESWEEP_TESTS=ON "${EXTRA[@]}"
+cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=Release -DSNAKESWEEP_BUILD_TESTS=ON "${EXTRA[@]}"
 cmake --build "$BUILD" -j2
 cd "$BUILD"
 case "${1:-}" in

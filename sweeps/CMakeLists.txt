@@ -50,13 +50,15 @@ add_custom_command(
   COMMENT "Embedding the report page's files"
   VERBATIM)
 
-target_include_directories(snake_sweeps PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snake_sweeps PUBLIC snake_engine snake_classify snake_output OpenMP::OpenMP_CXX PkgConfig::TOMLPP Threads::Threads)
+add_library(snakesweep::sweeps ALIAS snake_sweeps)
+# toml++ only behind the private sweeps/config/toml_reader.hpp
+target_link_libraries(snake_sweeps PUBLIC snake_engine snake_classify snake_output OpenMP::OpenMP_CXX Threads::Threads
+                                   PRIVATE PkgConfig::TOMLPP Eigen3::Eigen $<BUILD_INTERFACE:snake_warnings>)
 target_compile_definitions(snake_sweeps PUBLIC SNAKESWEEP_VERSION="${PROJECT_VERSION}")
 
 if(MPI_CXX_FOUND)
   target_sources(snake_sweeps PRIVATE run/mpi_driver.cpp)
-  target_link_libraries(snake_sweeps PUBLIC MPI::MPI_CXX)
+  target_link_libraries(snake_sweeps PRIVATE MPI::MPI_CXX)  # behind sweeps/run/mpi_driver.cpp
   target_compile_definitions(snake_sweeps PUBLIC SNAKESWEEP_WITH_MPI=1)
 else()
   target_sources(snake_sweeps PRIVATE run/mpi_stub.cpp)

@@ -2,14 +2,16 @@
 # [slow] get the CTest label "slow" and are left out of the default run (scripts/test.sh
 # runs ctest -LE slow). Each test links the narrowest library it needs.
 add_library(snake_catch_main OBJECT catch_main.cpp)
-target_link_libraries(snake_catch_main PUBLIC Catch2::Catch2)
+target_link_libraries(snake_catch_main PUBLIC Catch2::Catch2 PRIVATE snake_warnings)
 
 # snake_test(NAME LIBRARY SOURCES... [BINARY]): BINARY when it runs the snakesweep executable.
 function(snake_test name library)
   set(sources ${ARGN})
   list(REMOVE_ITEM sources BINARY)
   add_executable(${name} ${sources} $<TARGET_OBJECTS:snake_catch_main>)
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${library})
+  # the libraries' private dependencies too: tests reach behind the public headers (engine/detail/, ...)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${library} snake_warnings PkgConfig::BULLET Eigen3::Eigen HDF5::HDF5
+                                        PkgConfig::FFTW3 PkgConfig::TOMLPP)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE SNAKESWEEP_BIN="$<TARGET_FILE:snakesweep>"
                                              SNAKESWEEP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
@@ -37,6 +39,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 # The fault injector (LD_PRELOAD) of the crash-consistency tests: support/fault_shim.c.
 add_library(fault_shim SHARED support/fault_shim.c)
 target_link_libraries(fault_shim PRIVATE ${CMAKE_DL_LIBS})
+target_compile_options(fault_shim PRIVATE -Wall -Wextra)  # not snake_warnings: its -Wpedantic would come after -Wno-pedantic
 target_compile_options(fault_shim PRIVATE -Wno-pedantic)  # dlsym's object-to-function pointer casts
 
 snake_test(test_engine_controller snake_wheel engine/test_controller.cpp)
@@ -79,10 +82,8 @@ snake_test(test_output_h5_file snake_output output/test_h5_file.cpp)
 snake_test(test_output_output_file snake_output output/test_output_file.cpp)
 snake_test(test_output_atomic_file snake_output output/test_atomic_file.cpp)
 snake_test(test_output_chunk_pack snake_output output/test_chunk_pack.cpp)
-target_include_directories(test_output_chunk_pack PRIVATE ${HDF5_INCLUDE_DIRS})
-target_compile_definitions(test_output_chunk_pack PRIVATE ${HDF5_DEFINITIONS})
 add_executable(atomic_file_victim output/atomic_file_victim.cpp)
-target_link_libraries(atomic_file_victim PRIVATE snake_output)
+target_link_libraries(atomic_file_victim PRIVATE snake_output snake_warnings)
 target_include_directories(atomic_file_victim PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(test_output_atomic_file atomic_file_victim fault_shim)
 target_compile_definitions(test_output_atomic_file PRIVATE VICTIM_BIN="$<TARGET_FILE:atomic_file_victim>"
@@ -175,3 +176,10 @@ if(TARGET _snakesweep)
   set_tests_properties(test_python_quickstart PROPERTIES LABELS default TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
 endif()
+
+# cmake --install and a user's project against the installed package (tests/package/).
+add_test(NAME test_package_install
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/tmp/package -DVERSION=${PROJECT_VERSION}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/package/install_test.cmake)
+set_tests_properties(test_package_install PROPERTIES LABELS default TIMEOUT 600)

@@ -10,5 +10,5 @@ add_library(snake_wheel
   curves.cpp
   report.cpp
 )
-target_include_directories(snake_wheel PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(snake_wheel PUBLIC snake_base Eigen3::Eigen Boost::headers)
+add_library(snakesweep::wheel ALIAS snake_wheel)
+target_link_libraries(snake_wheel PUBLIC snake_base Eigen3::Eigen Boost::headers PRIVATE $<BUILD_INTERFACE:snake_warnings>)

@@ -20,6 +20,6 @@ add_executable(snakesweep
   parse_errors.cpp
   command_record.cpp
 )
-target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11)
+target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11 PkgConfig::TOMLPP snake_warnings)
 # Users (README, scripts) run it as build/sweeps/snakesweep.
 set_target_properties(snakesweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/sweeps)
