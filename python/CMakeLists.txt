@@ -19,7 +19,7 @@ target_link_libraries(_snakesweep PRIVATE snake_sweeps snake_wheel snake_warning
 set_target_properties(_snakesweep PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${SNAKE_PY_PACKAGE})
 
 # The package's Python files (python/snakesweep/).
-set(SNAKE_PY_SOURCES __init__.py _toml.py _sweep.py)
+set(SNAKE_PY_SOURCES __init__.py _toml.py _sweep.py _cli.py)
 list(TRANSFORM SNAKE_PY_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/snakesweep/ OUTPUT_VARIABLE SNAKE_PY_SOURCE_PATHS)
 # The package: its Python part copied beside the module, then its type stubs written from the
 # parameter table (snakesweep._stubs(): one source for the keys, their units and help).
@@ -38,6 +38,6 @@ set_property(TARGET _snakesweep APPEND PROPERTY LINK_DEPENDS ${SNAKE_PY_SOURCE_P
 set(SNAKESWEEP_PYTHON_DIR lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages/snakesweep
     CACHE STRING "Where cmake --install puts the Python package, under the prefix")
 install(TARGETS _snakesweep LIBRARY DESTINATION ${SNAKESWEEP_PYTHON_DIR})
-install(FILES ${SNAKE_PY_PACKAGE}/__init__.py ${SNAKE_PY_PACKAGE}/_toml.py ${SNAKE_PY_PACKAGE}/_sweep.py ${SNAKE_PY_PACKAGE}/__init__.pyi
+install(FILES ${SNAKE_PY_PACKAGE}/__init__.py ${SNAKE_PY_PACKAGE}/_toml.py ${SNAKE_PY_PACKAGE}/_sweep.py ${SNAKE_PY_PACKAGE}/_cli.py ${SNAKE_PY_PACKAGE}/__init__.pyi
               ${SNAKE_PY_PACKAGE}/py.typed DESTINATION ${SNAKESWEEP_PYTHON_DIR})
 set(SNAKESWEEP_PYTHON_MODULE ON PARENT_SCOPE)

@@ -9,7 +9,7 @@ PACKAGES=(
   catch2 libtomlplusplus-dev libcli11-dev libnanoflann-dev libboost-dev
   libopenmpi-dev openmpi-bin
   python3 python3-numpy python3-h5py python3-matplotlib python3-pil python3-pandas python3-xarray python3-junitparser
-  python3-dev pybind11-dev
+  python3-dev pybind11-dev python3-setuptools python3-wheel python3-pip python3-venv
   chromium chromium-driver python3-selenium ffmpeg
 )
 

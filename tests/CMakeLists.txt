@@ -175,6 +175,11 @@ if(TARGET _snakesweep)
            COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/python/examples/quickstart.py --out ${CMAKE_CURRENT_BINARY_DIR}/tmp/quickstart)
   set_tests_properties(test_python_quickstart PROPERTIES LABELS default TIMEOUT 600
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+  # pip install . and pip wheel . offline in throw-away environments (tests/package/pip_test.sh)
+  add_test(NAME test_package_pip
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/pip_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/tmp/pip)
+  set_tests_properties(test_package_pip PROPERTIES LABELS default TIMEOUT 900)
 endif()
 
 # cmake --install and a user's project against the installed package (tests/package/).

@@ -30,6 +30,8 @@ SKIP = {
     "cd build && ctest": "the README's test command: CI runs it",
     "bash scripts/kc_tables.sh": "regenerates the validation tables (minutes); tested by tests/scripts",
     "sbatch ": "needs a Slurm cluster",
+    "pip ": "installs into an environment: tests/package/pip_test.sh does, in throw-away ones",
+    "SNAKESWEEP_PREBUILT=": "installs into an environment: tests/package/pip_test.sh does, in throw-away ones",
 }
 # Stand-ins: a command that sets up a machine is replaced by the part later lines need.
 INSTEAD = {
