@@ -10,6 +10,7 @@ Prints how many runs each took, how many cells the filled diagram gets wrong, an
 picture's number of distinct colours. Exit status 2 for bad input.
 """
 import argparse
+import textwrap
 
 import matplotlib
 
@@ -17,9 +18,9 @@ matplotlib.use("Agg")
 import numpy as np  # noqa: E402
 from matplotlib.colors import ListedColormap  # noqa: E402
 from matplotlib.patches import Patch, Rectangle  # noqa: E402
-from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, label_colours, nearest_fill, open_sweep,  # noqa: E402
-                         save_figure, subplots, summary_records)
-from plot_phase_diagram import text  # noqa: E402
+from plot_common import (add_figure_options, adaptive_cells, cell_fill, fail, import_snakesweep, label_colours,  # noqa: E402
+                         label_hatches, legend_beside, nearest_fill, open_sweep, save_figure, subplots, summary_records)
+from plot_phase_diagram import axis_label, text  # noqa: E402
 
 WHO = "plot_adaptive_vs_full"
 
@@ -70,27 +71,36 @@ def main():
         fa = np.vectorize(lambda v: names[int(v)] if np.isfinite(v) else "undetermined")(filled).astype(object)
     wrong = fa != gf
     colour = label_colours(WHO)  # the program's label table (snakesweep keys --labels)
+    hatches = label_hatches(WHO)
+    table = import_snakesweep(WHO).keys()  # the parameters' short names and units
+    short = {k["name"]: k["label"] for k in table}
+    units = {k["name"]: k["units"] for k in table}
     present = [lab for lab in colour if lab in set(gf.ravel()) | set(fa.ravel())]
     present += sorted((set(gf.ravel()) | set(fa.ravel())) - set(present))
     code = {lab: i for i, lab in enumerate(present)}
     cmap = ListedColormap([colour.get(lab, "#999999") for lab in present])
-    fig, axes = subplots(a, (13, 5), 1, 2, sharey=True)
+    fig, axes = subplots(a, (13, 5), 1, 2, sharey=True, paper_aspect=1.1)
     for ax, g, title in ((axes[0], fa, f"adaptive: {na} runs, cells not run from " + ("the nearest" if kept is None else "their cell's corners")),
                          (axes[1], gf, f"full grid: {nf} runs")):
         ax.pcolormesh(np.arange(len(xs)), np.arange(len(ys)), np.vectorize(code.get)(g).astype(float),
                       shading="nearest", cmap=cmap, vmin=-0.5, vmax=len(present) - 0.5)
-        ax.set_title(title, fontsize=9)
-        ax.set_xticks(np.arange(len(xs)), [f"{v:.3g}" for v in xs], fontsize=7)
-        ax.set_xlabel(a.x)
+        for r, c in np.argwhere(np.vectorize(lambda v: bool(hatches.get(v)))(g)):  # the hatched labels hatched
+            ax.add_patch(Rectangle((c - 0.5, r - 0.5), 1, 1, fill=False, hatch=hatches[g[r, c]], lw=0, color="0.3"))
+        narrow = a.size == "one-column"  # two panels in a column: wrapped titles, every third tick
+        ax.set_title(textwrap.fill(title, 26) if narrow else title, fontsize=9)
+        every = 3 if narrow else 1
+        ax.set_xticks(np.arange(len(xs))[::every], [f"{v:.3g}" for v in xs][::every], fontsize=7)
+        ax.set_xlabel(axis_label(a.x, units, short))
     axes[0].set_yticks(np.arange(len(ys)), [f"{v:.3g}" for v in ys])
-    axes[0].set_ylabel(a.y)
+    axes[0].set_ylabel(axis_label(a.y, units, short))
     run = np.argwhere(ga != "")
     axes[0].plot(run[:, 1], run[:, 0], "k.", ms=3)
     for r, c in np.argwhere(wrong):
         axes[0].add_patch(Rectangle((c - 0.5, r - 0.5), 1, 1, fill=False, ec="k", lw=1.5))
-    axes[1].legend(handles=[Patch(color=cmap(code[lab]), label=lab) for lab in present] +
+    legend_beside(axes[1], a, handles=[Patch(facecolor=cmap(code[lab]), edgecolor="0.35", linewidth=0.5, hatch=hatches.get(lab), label=lab)
+                            for lab in present] +
                    [Rectangle((0, 0), 1, 1, fill=False, ec="k", lw=1.5, label="filled wrong")],
-                   fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
+                   fontsize=8, ncol=1)
     print(f"{WHO}: adaptive {na} runs, full {nf} runs ({100 * (1 - na / nf):.0f} % saved); "
           f"{int(wrong.sum())} of {wrong.size} cells filled wrong")
     for r, c in np.argwhere(wrong):

@@ -143,6 +143,15 @@ TEST_CASE("an adaptive diagram is drawn on its full grid and beside the full swe
     CHECK(both.status == 0);
     CHECK_THAT(both.text(), Catch::Contains("full 15 runs") && Catch::Contains("cells filled wrong"));
     CHECK(colours(both) > 3);
+    // on screen and in one column, nothing cut or covered; the axes named with units
+    for (const char* size : {"screen", "one-column"}) {
+        const Result laid = shell("SNAKESWEEP_FIGURE_CHECK=1 BUILD_DIR=" SNAKESWEEP_BINARY_DIR " /usr/bin/python3 "
+                                  SNAKESWEEP_SOURCE_DIR "/scripts/plot_adaptive_vs_full.py " + ha + " " + hf +
+                                  " --size " + size + " --format svg -o " + tmp("ad_vs_full.svg"));
+        INFO(size << ": " << laid.text());
+        CHECK(laid.status == 0);
+        CHECK_THAT(slurp(tmp("ad_vs_full.svg")), Catch::Contains("rod constant k [N]"));
+    }
     // the two the wrong way round: the "full" one has holes
     const Result swapped = script("plot_adaptive_vs_full.py", hf + " " + ha + " -o " + tmp("x.png"));
     CHECK(swapped.status == 2);
