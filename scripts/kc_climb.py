@@ -145,9 +145,11 @@ def main():
 
         matplotlib.use("Agg")
         import numpy as np
-        from plot_common import save_figure, subplots
+        import textwrap
 
-        fig, ax = subplots(a, (8, 4))
+        from plot_common import legend_beside, save_figure, subplots, title_width
+
+        fig, ax = subplots(a, (8, 4), paper_aspect=1.1)
         ks = sorted(per_k)
         for k in ks:
             pts = table[k]
@@ -162,8 +164,8 @@ def main():
             ax.step(100 * g[ok], hi[ok], where="post", color="k", lw=1.2, label="$k_c$(grade): smallest k that climbs")
         ax.set_xlabel("grade (%)")
         ax.set_ylabel("$k$ [N]")
-        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-        ax.set_title(climb_title(comments), fontsize="medium")
+        legend_beside(ax, a, fontsize=8, ncol=1)
+        ax.set_title(textwrap.fill(climb_title(comments), title_width(a)), fontsize="medium")
         save_figure(fig, a, WHO, path=a.figure)
 
 

@@ -35,7 +35,9 @@ def main():
               "snakesweep (Bullet)": cases.read_table(a.snakesweep)}
     styles = {"replica of the original (ODE)": dict(color="k", marker="o", ls="-"),
               "snakesweep (Bullet)": dict(color="tab:red", marker="s", ls="--")}
-    fig, ax = subplots(a, (15, 4.2), 1, 3)
+    # three panels side by side; stacked in a paper's column
+    column = a.size == "one-column"
+    fig, ax = subplots(a, (15, 4.2), *((3, 1) if column else (1, 3)), paper_aspect=2.4 if column else None)
     for label, t in tables.items():
         scan = sorted((float(r["k"]), r) for n, r in t.items() if n.startswith("k"))
         k = np.array([s[0] for s in scan])
@@ -52,13 +54,19 @@ def main():
     ax[0].set(xscale="log", xlabel="k (N)", ylabel="mean |omega| (rad/s), t = 240-300 s",
               title="5 cars, a = 1, flat, from rest")
     ax[1].set(xlabel="t (s)", ylabel="mean |omega| (rad/s), 4 s bins", title="k = 1: the first 60 s")
-    ax[2].set(xscale="log", xlabel="k (N)", ylabel="snaking frequency (Hz)", title="the snaking (last joint's yaw)")
-    ax2.set_ylabel("yaw swing of the last joint (rad, triangles)")
-    for x in ax[:2]:
-        x.legend(fontsize=8)
+    ax[2].set(xscale="log", xlabel="k (N)", ylabel="snaking frequency (Hz)",
+              title="the snaking (last joint's yaw): frequency, swing (triangles)")
+    ax2.set_ylabel("yaw swing of the last joint (rad)")
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
+    for x in (ax[0], ax[2]):  # round ticks on the log k axes: 0.2, 0.5, 1, 2, 5
+        x.xaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+        x.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+        x.xaxis.set_minor_formatter(NullFormatter())
+    ax[0].legend(fontsize=8)  # the two sources' styles, the same in every panel
+    for x in ax:
         x.grid(alpha=0.3)
-    ax[2].legend(fontsize=7, loc="lower left")
-    save_figure(fig, a, "plot_fidelity", dpi=110)
+    save_figure(fig, a, "plot_fidelity")
 
 
 if __name__ == "__main__":

@@ -561,6 +561,19 @@ TEST_CASE("no figure script cuts a text or lays a legend over its data, on scree
         {"plot_wheel.py", "portrait " + tmp("layout_portrait.csv")}};
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " wheel bifurcations --a 1.5 --force -o " + tmp("layout_diagram.csv")).status == 0);
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " wheel portrait --a 0.95 --k 15 --force -o " + tmp("layout_portrait.csv")).status == 0);
+    // the two figure scripts whose -o is not the picture: the fidelity figure (the committed
+    // tables) and the climb figure (its table to -o, the picture to --figure)
+    for (const char* size : {"screen", "one-column"}) {
+        const std::string env = "SNAKESWEEP_FIGURE_CHECK=1 BUILD_DIR=" SNAKESWEEP_BINARY_DIR " /usr/bin/python3 " + src;
+        const Result fidelity = shell(env + "/scripts/fidelity/plot_fidelity.py --size " + size + " -o " + tmp("layout_fidelity.png"));
+        INFO("plot_fidelity at " << size << ": " << fidelity.text());
+        CHECK(fidelity.status == 0);
+        const Result climb = shell(env + "/scripts/kc_climb.py " + src + "/docs/validation/kc/climb_up.tsv " + src +
+                                   "/docs/validation/kc/climb_down.tsv -o " + tmp("layout_climb.tsv") + " --figure " +
+                                   tmp("layout_climb.png") + " --size " + size);
+        INFO("kc_climb at " << size << ": " << climb.text());
+        CHECK(climb.status == 0);
+    }
     for (const auto& [name, args] : figures)
         for (const char* size : {"screen", "one-column"}) {
             const Result r = shell("SNAKESWEEP_FIGURE_CHECK=1 BUILD_DIR=" SNAKESWEEP_BINARY_DIR " /usr/bin/python3 " +
