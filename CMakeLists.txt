@@ -55,6 +55,7 @@ find_package(MPI COMPONENTS CXX)
 
 # The libraries go into the Python module (a shared object) too: position-independent code.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+add_subdirectory(base)
 add_subdirectory(engine)
 add_subdirectory(output)
 add_subdirectory(classify)

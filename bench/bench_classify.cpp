@@ -7,10 +7,10 @@
 //   - a robot run: the 5-car train (a = 1, k = 5, the paper's irregular mode) for 300 s at
 //     100 Hz, its 10 wheel speeds together and one wheel alone.
 //   bench_classify [--skip-slow]   (--skip-slow: without the 1e6-point classification)
-#include "classify/classify.hpp"
-#include "classify/multivariate.hpp"
-#include "classify/reference_flows.hpp"
-#include "classify/reference_series.hpp"
+#include "classify/labels/classify.hpp"
+#include "classify/labels/multivariate.hpp"
+#include "classify/model_tests/reference_flows.hpp"
+#include "classify/testing/reference_series.hpp"
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 

@@ -1,4 +1,4 @@
-// The classifier on published chaotic flows (classify/published_flows.hpp), as a markdown table
+// The classifier on published chaotic flows (classify/testing/published_flows.hpp), as a markdown table
 // for docs/validation/classify.md ("Published flows"):
 //   build/bench/classify_flows [--only NAME] [--periods P]
 // For each flow: its mean period P (crossings of the mean of its first coordinate, finely
@@ -9,10 +9,10 @@
 // resolved. The summary counts, at 50 points per period, the goals: chaotic labels,
 // exponents within 25 % and 10 %, and exponents more than 25 % off yet reported as resolved.
 // About 5 minutes on one core.
-#include "classify/benettin.hpp"
-#include "classify/classify.hpp"
-#include "classify/lyapunov.hpp"
-#include "classify/published_flows.hpp"
+#include "classify/model_tests/benettin.hpp"
+#include "classify/labels/classify.hpp"
+#include "classify/exponents/lyapunov.hpp"
+#include "classify/testing/published_flows.hpp"
 
 #include <algorithm>
 #include <chrono>

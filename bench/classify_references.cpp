@@ -1,15 +1,15 @@
 // The classifier on every reference series, as a markdown table (docs/classify.md):
 //   build/bench/classify_references [--skip-slow]
 // Each series is generated here from its equations; each reference exponent is Benettin's
-// method on the same equations (classify/benettin.hpp), computed here too, never copied. A row
+// method on the same equations (classify/model_tests/benettin.hpp), computed here too, never copied. A row
 // is "ok" when the label is the expected one and, for chaos, the exponent is within 15 % of
 // the reference. About 6 minutes on one core (--skip-slow: without the 20,000-point Lorenz-96
 // N = 40 rows, about 4 minutes).
-#include "classify/benettin.hpp"
-#include "classify/classify.hpp"
-#include "classify/multivariate.hpp"
-#include "classify/reference_flows.hpp"
-#include "classify/reference_series.hpp"
+#include "classify/model_tests/benettin.hpp"
+#include "classify/labels/classify.hpp"
+#include "classify/labels/multivariate.hpp"
+#include "classify/model_tests/reference_flows.hpp"
+#include "classify/testing/reference_series.hpp"
 
 #include <chrono>
 #include <cmath>

@@ -4,16 +4,16 @@
 // For each chaotic flow of the reference set (Roessler, Lorenz, Thomas, Mackey-Glass tau = 17)
 // one coordinate is sampled at 10 to 200 points per mean period and 5,000 to 100,000 points,
 // classified without parameters, and its exponent compared with Benettin's on the same
-// equations (classify/benettin.hpp, computed here); the maps (logistic r = 4, Henon) against
+// equations (classify/model_tests/benettin.hpp, computed here); the maps (logistic r = 4, Henon) against
 // length only. A cell: the exponent's error, "n/r" where the label is chaotic but the
 // exponent is not resolved (the reason in the legend), or the label where it is not chaotic.
 // The goal: within 10 % wherever the series holds at least 50 mean periods. About 10 minutes
 // on one core (--quick: 3 sampling rates and 2 lengths, about 2 minutes).
-#include "classify/benettin.hpp"
-#include "classify/classify.hpp"
-#include "classify/lyapunov.hpp"
-#include "classify/reference_flows.hpp"
-#include "classify/reference_series.hpp"
+#include "classify/model_tests/benettin.hpp"
+#include "classify/labels/classify.hpp"
+#include "classify/exponents/lyapunov.hpp"
+#include "classify/model_tests/reference_flows.hpp"
+#include "classify/testing/reference_series.hpp"
 
 #include <cmath>
 #include <cstdio>

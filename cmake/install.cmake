@@ -1,12 +1,13 @@
 # cmake --install BUILD --prefix P: the libraries with their public headers, the `snakesweep`
 # executable, the Python package (where it is built) and a CMake package config, everything
 # under P:
-#   P/lib/libsnake_*.a, P/include/{engine,classify,output,sweeps}/..., P/bin/snakesweep,
+#   P/lib/libsnake_*.a, P/include/{base,engine,classify,output,sweeps}/..., P/bin/snakesweep,
 #   P/lib/cmake/snakesweep/ (find_package(snakesweep): snakesweep::engine, ::wheel, ::classify,
 #   ::output, ::sweeps, ::base), P/lib/python3.X/site-packages/snakesweep/.
 # Private headers are not installed: engine/detail/ (Bullet behind the engine), output's
 # h5_inspect.hpp (HDF5), the config reader's toml_reader.hpp (toml++), classify's kd-tree
-# (knn.hpp) and its test fixtures (reference_series.hpp), and the command line (sweeps/cli/).
+# (classify/embedding/knn.hpp) and its testing room (fixtures, the benchmark flows), and the
+# command line (sweeps/cli/).
 include(CMakePackageConfigHelpers)
 
 set(SNAKESWEEP_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/snakesweep)
@@ -21,7 +22,7 @@ install(TARGETS snake_base snake_engine snake_wheel snake_classify snake_output 
 install(TARGETS snakesweep RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The public headers: every .hpp of the libraries' folders but the private ones.
-foreach(dir engine classify output sweeps)
+foreach(dir base engine classify output sweeps)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/${dir}
           FILES_MATCHING PATTERN "*.hpp"
           PATTERN "detail" EXCLUDE
@@ -31,7 +32,7 @@ foreach(dir engine classify output sweeps)
           PATTERN "h5_inspect.hpp" EXCLUDE
           PATTERN "toml_reader.hpp" EXCLUDE
           PATTERN "knn.hpp" EXCLUDE
-          PATTERN "reference_series.hpp" EXCLUDE)
+          PATTERN "testing" EXCLUDE)
 endforeach()
 
 install(EXPORT snakesweepTargets NAMESPACE snakesweep:: DESTINATION ${SNAKESWEEP_CMAKE_DIR})

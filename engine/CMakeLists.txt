@@ -1,8 +1,3 @@
-# snake_base: header-only basics (constants, hash, number formatting) for every library.
-add_library(snake_base INTERFACE)
-add_library(snakesweep::base ALIAS snake_base)
-target_include_directories(snake_base INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-
 # snake_engine: the Bullet train. Public headers in engine/, the Bullet builders and the
 # recorder in engine/detail/ (included only by engine/ and its tests; tests/layout_check).
 add_library(snake_engine

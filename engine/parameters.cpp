@@ -1,7 +1,7 @@
 #include "engine/parameters.hpp"
 
-#include "engine/base/constants.hpp"
-#include "engine/base/format.hpp"
+#include "base/constants.hpp"
+#include "base/format.hpp"
 
 #include <cmath>
 #include <map>

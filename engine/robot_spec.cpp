@@ -1,6 +1,6 @@
 #include "engine/robot_spec.hpp"
 
-#include "engine/base/memory_limit.hpp"
+#include "base/memory_limit.hpp"
 #include "engine/parameters.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "engine/run_record.hpp"
 
-#include "engine/base/fnv1a.hpp"
+#include "base/fnv1a.hpp"
 
 namespace snake {
 

@@ -1,8 +1,8 @@
 #include "engine/simulation.hpp"
 
-#include "engine/base/constants.hpp"
-#include "engine/base/fnv1a.hpp"
-#include "engine/base/format.hpp"
+#include "base/constants.hpp"
+#include "base/fnv1a.hpp"
+#include "base/format.hpp"
 #include "engine/controller.hpp"
 #include "engine/parameters.hpp"
 #include "engine/detail/arena_builder.hpp"

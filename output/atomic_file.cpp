@@ -1,7 +1,7 @@
 #include "output/atomic_file.hpp"
 
-#include "engine/base/fnv1a.hpp"
-#include "engine/base/memory_limit.hpp"
+#include "base/fnv1a.hpp"
+#include "base/memory_limit.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

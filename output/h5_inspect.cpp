@@ -1,6 +1,6 @@
 #include "output/h5_inspect.hpp"
 
-#include "engine/base/memory_limit.hpp"
+#include "base/memory_limit.hpp"
 #include "output/h5_file.hpp"
 
 #include <algorithm>

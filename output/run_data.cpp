@@ -1,7 +1,7 @@
 #include "output/run_data.hpp"
 
-#include "engine/base/fnv1a.hpp"
-#include "engine/base/format.hpp"
+#include "base/fnv1a.hpp"
+#include "base/format.hpp"
 
 #include <sys/stat.h>
 

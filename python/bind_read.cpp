@@ -8,10 +8,10 @@
 //   _info(path)            `info --json` (read when asked for: it reads /summary again)
 //   _read_run(path, id)    one run's record (as _simulate's) with its tables (walls, boxes, ramps, cars)
 //   _classify(t, omega, joint_yaw, attrs, ...)  what `classify` writes for one run
-//   _labels()              the label table (classify/label.hpp)
+//   _labels()              the label table (classify/labels/label.hpp)
 #include "python/bindings.hpp"
 
-#include "classify/label.hpp"
+#include "classify/labels/label.hpp"
 #include "sweeps/file/info_report.hpp"
 #include "sweeps/file/label_sweep.hpp"
 #include "sweeps/file/sweep_file.hpp"

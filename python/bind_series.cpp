@@ -3,8 +3,8 @@
 // classify_multivariate); the JSON text, which the package reads into a dict.
 #include "python/bindings.hpp"
 
-#include "classify/evidence_report.hpp"
-#include "classify/multivariate.hpp"
+#include "classify/labels/evidence_report.hpp"
+#include "classify/labels/multivariate.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>

@@ -2,7 +2,7 @@
 // on): engine/simulation.hpp's Simulation with its state saved and restored exactly.
 #include "python/bindings.hpp"
 
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 #include "engine/simulation.hpp"
 
 #include <pybind11/numpy.h>

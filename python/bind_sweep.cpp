@@ -2,7 +2,7 @@
 // resumable, labelled); _keys(): the parameter table (engine/parameters.hpp).
 #include "python/bindings.hpp"
 
-#include "engine/base/thread_count.hpp"
+#include "base/thread_count.hpp"
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 #include "output/output_file.hpp"

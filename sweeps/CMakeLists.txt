@@ -2,6 +2,7 @@
 # labelling of a sweep file. The command line is sweeps/cli/.
 add_library(snake_sweeps
   # studies/: what one robot or one series is measured with (engine, classify, output only)
+  studies/robot_labels.cpp
   studies/robot_twin.cpp
   studies/model_chaos.cpp
   studies/critical_k.cpp

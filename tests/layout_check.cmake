@@ -1,27 +1,35 @@
+cmake_minimum_required(VERSION 3.20)  # the policies of today (GLOB_RECURSE does not follow symlinks)
 # The architecture's rules (docs/architecture.md), checked on the sources:
-#   1. classify/ and output/ know neither Bullet nor the engine nor sweeps (engine/base/,
-#      header-only basics, is for every library);
-#   2. engine/ never includes sweeps/, classify/ or output/; engine/wheel/ and engine/base/
+#   1. classify/ and output/ know neither Bullet nor the engine nor sweeps (base/,
+#      header-only basics, is for every library); base/ includes nothing of the project but base/;
+#   2. engine/ never includes sweeps/, classify/ or output/; engine/wheel/ and base/
 #      never include Bullet or the Bullet engine's headers;
 #   3. engine/detail/ headers are included only from engine/ and tests/engine/ (and bench/);
 #   4. nothing includes sweeps/cli/ but sweeps/cli/ itself;
 #   4a. sweeps/ is in rooms, and a room includes only the rooms below it:
 #       studies < config < file < run < report < cli (studies/ knows no other room); no
 #       source lies directly in sweeps/;
+#   4b. classify/ likewise: signal < embedding < exponents < model_tests < labels < testing;
+#       its kd-tree (embedding/knn.hpp) is included only inside classify/ (and by its tests);
+#       testing/ (fixtures and the benchmark's flows) only by testing/, tests/ and bench/;
 #   5. bench/ and the libraries include nothing from tests/;
 #   6. comments and docs cite no design document outside this repository;
 #   7. every public header says what its functions throw (a line "// Errors: ..." in its
-#      first comment; engine/detail/, output/h5_inspect.hpp and sweeps/cli/ are private).
+#      first comment; engine/detail/, output/h5_inspect.hpp and sweeps/cli/ are private);
+#   8. the tests mirror the sources: tests/X/test_Y.cpp tests X/Y.{hpp,cpp} where those exist,
+#      and no test lies in a folder the sources do not have.
 # Run: cmake -DROOT=<source dir> -P tests/layout_check.cmake
 set(errors "")
 file(GLOB_RECURSE sources RELATIVE ${ROOT}
-     ${ROOT}/engine/*.hpp ${ROOT}/engine/*.cpp ${ROOT}/classify/*.hpp ${ROOT}/classify/*.cpp
+     ${ROOT}/base/*.hpp ${ROOT}/engine/*.hpp ${ROOT}/engine/*.cpp ${ROOT}/classify/*.hpp ${ROOT}/classify/*.cpp
      ${ROOT}/output/*.hpp ${ROOT}/output/*.cpp ${ROOT}/sweeps/*.hpp ${ROOT}/sweeps/*.cpp
      ${ROOT}/tests/*.hpp ${ROOT}/tests/*.cpp ${ROOT}/bench/*.cpp)
 
-# The rooms of sweeps/, lowest first.
+# The rooms of sweeps/ and of classify/, lowest first.
 set(rooms studies config file run report cli)
 string(REPLACE ";" " < " rooms_text "${rooms}")
+set(classify_rooms signal embedding exponents model_tests labels testing)
+string(REPLACE ";" " < " classify_rooms_text "${classify_rooms}")
 
 function(forbid file pattern why)
   file(STRINGS ${ROOT}/${file} hits REGEX "${pattern}")
@@ -33,12 +41,39 @@ endfunction()
 
 foreach(f ${sources})
   if(f MATCHES "^(classify|output)/")
-    forbid(${f} "#include [<\"](bt[A-Z]|btBullet|engine/[a-z_]+\\.hpp|engine/(detail|wheel)/|sweeps/)" "classify/ and output/ must not know Bullet, the engine or sweeps (engine/base/ is for everyone)")
+    forbid(${f} "#include [<\"](bt[A-Z]|btBullet|engine/|sweeps/)" "classify/ and output/ must not know Bullet, the engine or sweeps (base/ is for everyone)")
+  endif()
+  if(f MATCHES "^base/")
+    forbid(${f} "#include \"(engine|classify|output|sweeps)/" "base/ is below every library: it includes only base/")
+  endif()
+  if(f MATCHES "^classify/[^/]+\\.(hpp|cpp)$")
+    set(errors "${errors}\n  ${f}: classify/ holds rooms (${classify_rooms_text}), no sources of its own")
+  endif()
+  if(f MATCHES "^classify/([a-z_]+)/")
+    set(room ${CMAKE_MATCH_1})
+    list(FIND classify_rooms ${room} rank)
+    if(rank LESS 0)
+      set(errors "${errors}\n  ${f}: ${room} is not one of the rooms of classify/ (${classify_rooms_text})")
+    else()
+      math(EXPR above "${rank} + 1")
+      list(LENGTH classify_rooms n_rooms)
+      if(above LESS n_rooms)
+        list(SUBLIST classify_rooms ${above} -1 higher)
+        string(REPLACE ";" "|" higher_re "${higher}")
+        forbid(${f} "#include \"classify/(${higher_re})/" "classify/${room}/ may include only the rooms below it (${classify_rooms_text})")
+      endif()
+    endif()
+  endif()
+  if(NOT f MATCHES "^(classify|tests/classify)/")
+    forbid(${f} "#include \"classify/embedding/knn\\.hpp" "the kd-tree is private to classify/")
+  endif()
+  if(NOT f MATCHES "^(classify/testing|tests|bench)/")
+    forbid(${f} "#include \"classify/testing/" "classify/testing/ holds fixtures and the benchmark's flows: for tests and bench only")
   endif()
   if(f MATCHES "^engine/")
     forbid(${f} "#include \"(sweeps|classify|output)/" "engine/ must not include the libraries built on it")
   endif()
-  if(f MATCHES "^engine/(wheel|base)/" OR f MATCHES "^engine/force_law.hpp$")
+  if(f MATCHES "^(engine/wheel|base)/" OR f MATCHES "^engine/force_law.hpp$")
     forbid(${f} "#include [<\"](bt[A-Z]|btBullet|engine/detail/|engine/simulation)" "the wheel theory and the basics must not know Bullet")
   endif()
   if(NOT f MATCHES "^(engine|tests/engine|bench)/")
@@ -72,7 +107,7 @@ foreach(f ${sources})
 endforeach()
 
 foreach(f ${sources})
-  if(f MATCHES "\\.hpp$" AND f MATCHES "^(engine|classify|output|sweeps)/" AND
+  if(f MATCHES "\\.hpp$" AND f MATCHES "^(base|engine|classify|output|sweeps)/" AND
      NOT f MATCHES "^(engine/detail/|sweeps/cli/|output/h5_inspect\\.hpp$)")
     file(STRINGS ${ROOT}/${f} has_errors REGEX "^// Errors: ")
     if(NOT has_errors)
@@ -81,7 +116,17 @@ foreach(f ${sources})
   endif()
 endforeach()
 
-file(GLOB_RECURSE texts RELATIVE ${ROOT} ${ROOT}/*.md ${ROOT}/engine/* ${ROOT}/classify/* ${ROOT}/output/*
+# 8. the tests mirror the sources
+foreach(f ${sources})
+  if(f MATCHES "^tests/(.+)/test_([a-z0-9_]+)\\.cpp$")
+    set(dir ${CMAKE_MATCH_1})
+    if(NOT IS_DIRECTORY ${ROOT}/${dir} AND NOT dir MATCHES "^(scripts|python|docs|package)")
+      set(errors "${errors}\n  ${f}: tests/${dir}/ mirrors no source folder ${dir}/")
+    endif()
+  endif()
+endforeach()
+
+file(GLOB_RECURSE texts RELATIVE ${ROOT} ${ROOT}/*.md ${ROOT}/base/* ${ROOT}/engine/* ${ROOT}/classify/* ${ROOT}/output/*
      ${ROOT}/sweeps/* ${ROOT}/scripts/* ${ROOT}/tests/*.cpp ${ROOT}/bench/*)
 foreach(f ${texts})
   if(f MATCHES "^build" OR f MATCHES "layout_check.cmake$")

@@ -1,6 +1,6 @@
 #include "engine/detail/arena_builder.hpp"
 
-#include "engine/base/constants.hpp"
+#include "base/constants.hpp"
 
 #include <cmath>
 

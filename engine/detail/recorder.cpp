@@ -1,6 +1,6 @@
 #include "engine/detail/recorder.hpp"
 
-#include "engine/base/constants.hpp"
+#include "base/constants.hpp"
 
 #include <cmath>
 #include <tuple>

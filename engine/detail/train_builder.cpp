@@ -1,6 +1,6 @@
 #include "engine/detail/train_builder.hpp"
 
-#include "engine/base/constants.hpp"
+#include "base/constants.hpp"
 
 #include <cmath>
 #include <mutex>

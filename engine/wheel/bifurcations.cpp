@@ -3,7 +3,7 @@
 #include "engine/wheel/fixpoints.hpp"
 #include "engine/wheel/flow.hpp"
 
-#include "engine/base/constants.hpp"
+#include "base/constants.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,7 +1,7 @@
 #include "engine/wheel/curves.hpp"
 
-#include "engine/base/format.hpp"
-#include "engine/base/json.hpp"
+#include "base/format.hpp"
+#include "base/json.hpp"
 #include "engine/wheel/bifurcations.hpp"
 #include "engine/wheel/cycles.hpp"
 

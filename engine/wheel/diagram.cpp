@@ -1,6 +1,6 @@
 #include "engine/wheel/diagram.hpp"
 
-#include "engine/base/constants.hpp"
+#include "base/constants.hpp"
 #include "engine/wheel/fixpoints.hpp"
 #include "engine/wheel/flow.hpp"
 

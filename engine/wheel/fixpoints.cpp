@@ -3,7 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
-#include "engine/base/constants.hpp"
+#include "base/constants.hpp"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
 #include "engine/wheel/report.hpp"
 
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 
 #include <algorithm>
 #include <cmath>

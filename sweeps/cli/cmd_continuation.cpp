@@ -2,8 +2,8 @@
 // there and back (sweeps/studies/continuation.hpp), for one case or for every value of another
 // parameter (--vary): text, --json, or a table (-o FILE.tsv) that
 // scripts/plot_continuation.py draws.
-#include "engine/base/format.hpp"
-#include "engine/base/json.hpp"
+#include "base/format.hpp"
+#include "base/json.hpp"
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 #include "sweeps/cli/cli_checks.hpp"

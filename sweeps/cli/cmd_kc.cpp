@@ -2,9 +2,9 @@
 // sweeps/studies/critical_k.hpp), for one case or for every value of one parameter (--vary):
 // text, --json, or a table (-o FILE.tsv) that scripts/plot_kc.py draws; --check FILE judges
 // the cases of an expectations file (sweeps/run/kc_check.hpp), --write-expect writes one.
-#include "engine/base/format.hpp"
-#include "engine/base/json.hpp"
-#include "engine/base/suggest.hpp"
+#include "base/format.hpp"
+#include "base/json.hpp"
+#include "base/suggest.hpp"
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 #include "sweeps/cli/cli_checks.hpp"

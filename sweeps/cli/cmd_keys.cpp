@@ -2,14 +2,14 @@
 // allowed range, as accepted by `simulate` flags and by sweep configs ([fixed], [vary],
 // [[zip]]); the per-car lists; the fields of [[walls]] and [[boxes]]. All from
 // engine/parameters.hpp. --only: those parameters' rows only (the README's table).
-// snakesweep keys --labels [--json]: the label table (classify/label.hpp): every robot label in
+// snakesweep keys --labels [--json]: the label table (classify/labels/label.hpp): every robot label in
 // physical order with its colour, hatch and meaning, what the report and the figure scripts draw.
-#include "classify/label.hpp"
+#include "classify/labels/label.hpp"
 #include "engine/parameters.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/config/config.hpp"
 
-#include "engine/base/suggest.hpp"
+#include "base/suggest.hpp"
 
 #include <algorithm>
 #include <cstdio>

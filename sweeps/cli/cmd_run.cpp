@@ -8,7 +8,7 @@
 #include "sweeps/run/mpi_driver.hpp"
 #include "sweeps/run/run_config.hpp"
 
-#include "engine/base/thread_count.hpp"
+#include "base/thread_count.hpp"
 
 #include <cstdio>
 #include <memory>

@@ -1,6 +1,6 @@
 // snakesweep series FILE.csv [--column NAME] [--dt DT] [--json]; also FILE.h5:/path/to/dataset.
 // "Is this chaotic?" for anyone's time series: the label and its evidence.
-#include "classify/evidence_report.hpp"
+#include "classify/labels/evidence_report.hpp"
 #include "output/output_file.hpp"
 #include "sweeps/cli/commands.hpp"
 #include "sweeps/file/series_input.hpp"

@@ -1,6 +1,6 @@
 // snakesweep simulate: one simulation, written to HDF5 as run 000000 with a one-row summary.
-#include "engine/base/format.hpp"
-#include "engine/base/json.hpp"
+#include "base/format.hpp"
+#include "base/json.hpp"
 #include "engine/simulation.hpp"
 #include "sweeps/run/early_stop.hpp"
 #include "output/h5_file.hpp"

@@ -1,6 +1,6 @@
 #include "sweeps/cli/parse_errors.hpp"
 
-#include "engine/base/suggest.hpp"
+#include "base/suggest.hpp"
 
 #include <vector>
 

@@ -1,6 +1,6 @@
 #include "sweeps/cli/spec_options.hpp"
 
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 #include "engine/parameters.hpp"
 
 #include <sstream>

@@ -1,8 +1,8 @@
 #include "sweeps/config/config.hpp"
 
-#include "engine/base/fnv1a.hpp"
-#include "engine/base/format.hpp"
-#include "engine/base/spelling.hpp"
+#include "base/fnv1a.hpp"
+#include "base/format.hpp"
+#include "base/spelling.hpp"
 #include "engine/parameters.hpp"
 
 #include <cmath>

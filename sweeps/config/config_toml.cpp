@@ -2,8 +2,8 @@
 #include "sweeps/config/toml_limits.hpp"
 #include "sweeps/config/toml_reader.hpp"
 
-#include "engine/base/format.hpp"
-#include "engine/base/suggest.hpp"
+#include "base/format.hpp"
+#include "base/suggest.hpp"
 #include "engine/parameters.hpp"
 
 #include <toml++/toml.h>

@@ -1,6 +1,6 @@
 #include "sweeps/config/kc_expect.hpp"
 
-#include "engine/base/fnv1a.hpp"
+#include "base/fnv1a.hpp"
 #include "sweeps/config/config_toml.hpp"
 #include "sweeps/config/toml_limits.hpp"
 #include "sweeps/config/toml_reader.hpp"

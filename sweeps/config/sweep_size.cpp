@@ -1,6 +1,6 @@
 #include "sweeps/config/sweep_size.hpp"
 
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 
 #include <algorithm>
 #include <cmath>

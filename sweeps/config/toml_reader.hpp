@@ -8,8 +8,8 @@
 
 #include "sweeps/config/config.hpp"
 
-#include "engine/base/format.hpp"
-#include "engine/base/suggest.hpp"
+#include "base/format.hpp"
+#include "base/suggest.hpp"
 #include "engine/parameters.hpp"
 
 #include <toml++/toml.h>

@@ -1,8 +1,8 @@
 #include "sweeps/file/ensembles.hpp"
 
-#include "engine/base/json.hpp"
-#include "classify/label.hpp"
-#include "engine/base/format.hpp"
+#include "base/json.hpp"
+#include "classify/labels/label.hpp"
+#include "base/format.hpp"
 #include "engine/parameters.hpp"
 #include "sweeps/file/sweep_file.hpp"
 

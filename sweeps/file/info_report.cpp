@@ -1,8 +1,8 @@
 #include "sweeps/file/info_report.hpp"
 
-#include "engine/base/json.hpp"
+#include "base/json.hpp"
 
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 
 #include <algorithm>
 

@@ -1,7 +1,7 @@
 #include "sweeps/file/label_sweep.hpp"
 
-#include "classify/multivariate.hpp"
-#include "engine/base/format.hpp"
+#include "classify/labels/multivariate.hpp"
+#include "base/format.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/file/sweep_file.hpp"
 #include "sweeps/file/writer_lock.hpp"

@@ -3,14 +3,14 @@
 // joint's yaw, and writes the label and evidence columns (sweep_file.hpp's label_columns())
 // into /summary. Re-runnable: earlier label columns are replaced. With `multivariate`, every
 // moving run is also labelled from all its wheel speeds and joint yaws together (a mixed
-// embedding, classify/multivariate.hpp; columns mv_label, mv_lyapunov, mv_coordinates).
+// embedding, classify/labels/multivariate.hpp; columns mv_label, mv_lyapunov, mv_coordinates).
 //
 // Errors: SweepError and out::H5Error for a file that is not a sweep file or lacks its status
 // column; out::H5WriteError / out::IoError for a failed write (the file keeps its last
 // commit). A run whose data cannot be labelled gets the label `error` with the reason.
 #pragma once
 
-#include "classify/robot_labels.hpp"
+#include "sweeps/studies/robot_labels.hpp"
 #include "sweeps/file/sweep_schema.hpp"
 
 #include <cstddef>

@@ -1,7 +1,7 @@
 #include "sweeps/file/run_to_h5.hpp"
 
 #include "engine/parameters.hpp"
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 #include "output/output_file.hpp"
 
 #include <algorithm>

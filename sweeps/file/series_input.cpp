@@ -1,6 +1,6 @@
 #include "sweeps/file/series_input.hpp"
 
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 #include "output/h5_file.hpp"
 #include "output/input_file.hpp"
 #include "sweeps/file/sweep_file.hpp"

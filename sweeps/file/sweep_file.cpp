@@ -1,6 +1,6 @@
 #include "sweeps/file/sweep_file.hpp"
 
-#include "classify/label.hpp"
+#include "classify/labels/label.hpp"
 #include "engine/parameters.hpp"
 #include "output/atomic_file.hpp"
 #include "output/output_file.hpp"

@@ -1,6 +1,6 @@
 #include "sweeps/file/sweep_schema.hpp"
 
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 #include "engine/parameters.hpp"
 #include "sweeps/file/run_to_h5.hpp"
 #include "sweeps/file/sweep_file.hpp"
@@ -152,7 +152,7 @@ const std::vector<LabelField>& label_fields() {
         {"model_cross", T::str, "", "cross-distance verdict of the model tests: regular, partially_predictable, strongly_chaotic", &V::model_cross},
         {"chaos_evidence", T::str, "", "what decided the label: data, model or data+model", &V::chaos_evidence},
         // every wheel's omega and every joint's yaw together (classify --multivariate,
-        // classify/multivariate.hpp): "" and NaN where not run
+        // classify/labels/multivariate.hpp): "" and NaN where not run
         {"mv_label", T::str, "", "the label from all wheel rates and joint yaws together (classify --multivariate)", &V::mv_label},
         {"mv_lyapunov", T::f64, "1/s", "largest Lyapunov exponent in the mixed embedding (NaN unless chaotic and resolved)", nullptr, &V::mv_lyapunov},
         {"mv_coordinates", T::i64, "", "coordinates of the mixed embedding (0 where not run)", nullptr, nullptr, &V::mv_coordinates},

@@ -2,8 +2,8 @@
 // (sweeps/report/report.hpp). One run's data: report_run.cpp.
 #include "sweeps/report/report.hpp"
 
-#include "classify/label.hpp"
-#include "engine/base/json.hpp"
+#include "classify/labels/label.hpp"
+#include "base/json.hpp"
 #include "output/h5_file.hpp"
 #include "output/output_file.hpp"
 #include "sweeps/file/sweep_file.hpp"
@@ -45,7 +45,7 @@ std::string summary_json(const std::string& h5_path, const out::H5File& f, const
         .add("labelled", info.labelled)
         .add("statuses", Json::raw(json_counts(info.statuses)))
         .add("labels", Json::raw(json_counts(info.labels)))
-        .add("label_table", Json::raw(cls::robot_label_table_json()))  // the colours and meanings (classify/label.hpp)
+        .add("label_table", Json::raw(cls::robot_label_table_json()))  // the colours and meanings (classify/labels/label.hpp)
         .add("ensembles", Json::raw(ensembles_json(info.ensembles)))
         .add("columns", columns)
         .add("rows", rows)

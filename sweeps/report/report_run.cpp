@@ -1,7 +1,7 @@
 // One run of a report: its attributes, omega(t) of two wheels with their spectra, and its
 // ground trace, as one JSON object (sweeps/report/report.hpp).
-#include "classify/spectrum.hpp"
-#include "engine/base/json.hpp"
+#include "classify/signal/spectrum.hpp"
+#include "base/json.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/file/sweep_file.hpp"
 #include "sweeps/report/report.hpp"

@@ -1,6 +1,6 @@
 #include "sweeps/run/adaptive.hpp"
 
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/file/sweep_file.hpp"
 #include "sweeps/file/label_sweep.hpp"

@@ -5,7 +5,7 @@
 #include "sweeps/run/progress.hpp"
 #include "sweeps/run/sweep_writer.hpp"
 
-#include "engine/base/thread_count.hpp"
+#include "base/thread_count.hpp"
 
 #include <atomic>
 #include <chrono>

@@ -36,7 +36,7 @@
 // Errors: throws nothing but std::bad_alloc.
 #pragma once
 
-#include "classify/robot_labels.hpp"
+#include "sweeps/studies/robot_labels.hpp"
 #include "engine/simulation.hpp"
 
 namespace snake {

@@ -1,7 +1,7 @@
 #include "sweeps/run/kc_check.hpp"
 
-#include "engine/base/json.hpp"
-#include "engine/base/format.hpp"
+#include "base/json.hpp"
+#include "base/format.hpp"
 #include "engine/parameters.hpp"
 
 #include <chrono>

@@ -1,6 +1,6 @@
 #include "sweeps/run/run_config.hpp"
 
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 #include "sweeps/config/sweep_size.hpp"
 #include "sweeps/file/label_sweep.hpp"
 #include "sweeps/file/sweep_file.hpp"

@@ -1,13 +1,13 @@
 #include "sweeps/studies/critical_k.hpp"
 
-#include "engine/base/format.hpp"
-#include "engine/base/json.hpp"
+#include "base/format.hpp"
+#include "base/json.hpp"
 
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 #include "sweeps/studies/study_cases.hpp"
 
-#include "engine/base/thread_count.hpp"
+#include "base/thread_count.hpp"
 
 #include <algorithm>
 #include <cmath>

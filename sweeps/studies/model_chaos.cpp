@@ -1,10 +1,10 @@
 #include "sweeps/studies/model_chaos.hpp"
 
-#include "engine/base/json.hpp"
+#include "base/json.hpp"
 #include "engine/simulation.hpp"
 
-#include "engine/base/format.hpp"
-#include "engine/base/spelling.hpp"
+#include "base/format.hpp"
+#include "base/spelling.hpp"
 #include "sweeps/studies/robot_twin.hpp"
 
 #include <chrono>

@@ -1,5 +1,5 @@
 // Chaos from the model itself, for one run: the largest Lyapunov exponent of the equations
-// (classify/benettin.hpp) and the cross-distance test (classify/cross_distance.hpp) on the
+// (classify/model_tests/benettin.hpp) and the cross-distance test (classify/model_tests/cross_distance.hpp) on the
 // Bullet robot (sweeps/studies/robot_twin.hpp). `snakesweep simulate --model-tests` and the sweep
 // option `[classify] model_tests = true` run it.
 //
@@ -14,8 +14,8 @@
 // `undetermined`, not an error.
 #pragma once
 
-#include "classify/benettin.hpp"
-#include "classify/cross_distance.hpp"
+#include "classify/model_tests/benettin.hpp"
+#include "classify/model_tests/cross_distance.hpp"
 #include "engine/robot_spec.hpp"
 #include "engine/simulation_state.hpp"
 #include "output/run_data.hpp"

@@ -1,4 +1,4 @@
-// The Bullet robot as a TwinSystem (classify/twin_system.hpp): a reference Simulation and a
+// The Bullet robot as a TwinSystem (classify/model_tests/twin_system.hpp): a reference Simulation and a
 // twin of the same spec, moved apart through exact state restores (engine/simulation_state.hpp).
 //
 // Tangent coordinates and norm: per dynamic body (car bodies, wheels, boxes)
@@ -20,7 +20,7 @@
 // diverges reports healthy() = false.
 #pragma once
 
-#include "classify/twin_system.hpp"
+#include "classify/model_tests/twin_system.hpp"
 #include "engine/simulation.hpp"
 
 #include <memory>

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The label table's colours (classify/label.hpp, `snakesweep keys --labels --json`) stay apart
+"""The label table's colours (classify/labels/label.hpp, `snakesweep keys --labels --json`) stay apart
 for every reader: CIELAB distance >= 20 between any two labels for normal vision and under
 protanopia, deuteranopia and tritanopia (Machado, Oliveira and Fernandes 2009, severity 1), and
 lightness L* steps >= 9 between any two (greyscale print). Also checks itself: the palette the

@@ -96,7 +96,7 @@ TEST_CASE("the curves meet where the theory puts them: HB, SHE and the pitchfork
     CHECK_THAT(json, Catch::Contains("{\"name\": \"SHE\", \"points\": [[1.6, "));
 }
 
-#include "engine/base/constants.hpp"
+#include "base/constants.hpp"
 #include "engine/wheel/fixpoints.hpp"
 #include "engine/wheel/flow.hpp"
 

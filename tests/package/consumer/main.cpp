@@ -1,6 +1,6 @@
 // A user's program against the installed snakesweep: simulate one run of the reference robot,
 // then classify a series (a sine, and the run's own omega of its first wheel).
-#include "classify/classify.hpp"
+#include "classify/labels/classify.hpp"
 #include "engine/parameters.hpp"
 #include "engine/simulation.hpp"
 

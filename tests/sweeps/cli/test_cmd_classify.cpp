@@ -1,5 +1,5 @@
 // snakesweep classify: labels written into /summary; with --multivariate also the label from
-// all wheel speeds and joint yaws together (classify/multivariate.hpp).
+// all wheel speeds and joint yaws together (classify/labels/multivariate.hpp).
 #include "output/h5_file.hpp"
 
 #include <catch2/catch.hpp>

@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "classify/reference_flows.hpp"
-#include "classify/reference_series.hpp"
+#include "classify/model_tests/reference_flows.hpp"
+#include "classify/testing/reference_series.hpp"
 #include "tests/test_tmp.hpp"
 
 #include <algorithm>

@@ -3,7 +3,7 @@
 // value must differ in their records (or in their statistics, for the statistics window),
 // and /summary and the run's attributes must hold the value the physics used. Keys that
 // cannot change a healthy run are marked affects_record = false in the table.
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 #include "engine/parameters.hpp"
 #include "sweeps/config/config.hpp"
 #include "sweeps/config/config_toml.hpp"

@@ -2,7 +2,7 @@
 // adaptive sweep end to end against the full grid.
 #include "sweeps/run/adaptive.hpp"
 
-#include "engine/base/format.hpp"
+#include "base/format.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/config/config_toml.hpp"
 #include "sweeps/file/sweep_file.hpp"

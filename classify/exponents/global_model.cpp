@@ -1,0 +1,259 @@
+#include "classify/exponents/global_model.hpp"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace snake::cls {
+namespace {
+
+void add_monomials(std::vector<std::vector<std::size_t>>& out, std::vector<std::size_t>& cur, std::size_t first,
+                   std::size_t d, int left) {
+    if (left == 0) {
+        out.push_back(cur);
+        return;
+    }
+    for (std::size_t i = first; i < d; ++i) {
+        cur.push_back(i);
+        add_monomials(out, cur, i, d, left - 1);
+        cur.pop_back();
+    }
+}
+
+std::size_t count_monomials(std::size_t d, int degree) {
+    // C(d + degree, degree)
+    double c = 1;
+    for (int k = 1; k <= degree; ++k) c = c * static_cast<double>(d + static_cast<std::size_t>(k)) / k;
+    return static_cast<std::size_t>(std::llround(c));
+}
+
+void features(const std::vector<std::vector<std::size_t>>& mono, const double* z, double* out) {
+    for (std::size_t t = 0; t < mono.size(); ++t) {
+        double v = 1;
+        for (std::size_t i : mono[t]) v *= z[i];
+        out[t] = v;
+    }
+}
+
+/// The rows a model of this kind can use: a map's inputs 0..n-2 (target: the next row), a
+/// flow's 3..n-4 (target: the sixth-order central difference).
+std::size_t first_row(bool flow) { return flow ? 3 : 0; }
+std::size_t usable_rows(const StateSeries& s, bool flow) {
+    if (flow) return s.n >= 7 ? s.n - 6 : 0;
+    return s.n >= 1 ? s.n - 1 : 0;
+}
+
+void target(const StateSeries& s, double dt, bool flow, std::size_t i, double* out) {
+    for (std::size_t c = 0; c < s.d; ++c) {
+        if (!flow) {
+            out[c] = s.row(i + 1)[c];
+            continue;
+        }
+        const auto x = [&](long k) { return s.row(static_cast<std::size_t>(static_cast<long>(i) + k))[c]; };
+        out[c] = (x(3) - 9 * x(2) + 45 * x(1) - 45 * x(-1) + 9 * x(-2) - x(-3)) / (60 * dt);
+    }
+}
+
+/// out = J(z) v for the model (terms x d coefficients).
+void jacobian_times(const ModelFit& f, std::size_t d, const double* z, const double* v, std::vector<double>& dphi,
+                    double* out) {
+    const std::size_t p = f.monomials.size();
+    dphi.resize(p);  // every entry is set below
+    for (std::size_t t = 0; t < p; ++t) {
+        const auto& m = f.monomials[t];
+        double sum = 0;
+        for (std::size_t a = 0; a < m.size(); ++a) {
+            double prod = v[m[a]];
+            for (std::size_t b = 0; b < m.size(); ++b)
+                if (b != a) prod *= z[m[b]];
+            sum += prod;
+        }
+        dphi[t] = sum;
+    }
+    for (std::size_t c = 0; c < d; ++c) out[c] = 0;
+    for (std::size_t t = 0; t < p; ++t) {
+        if (dphi[t] == 0) continue;
+        const double* coef = f.coefficients.data() + t * d;
+        for (std::size_t c = 0; c < d; ++c) out[c] += coef[c] * dphi[t];
+    }
+}
+
+}  // namespace
+
+StateSeries states_of_columns(const std::vector<std::vector<double>>& columns) {
+    StateSeries s;
+    s.d = columns.size();
+    s.n = columns.empty() ? 0 : columns[0].size();
+    s.values.resize(s.n * s.d);
+    for (std::size_t c = 0; c < s.d; ++c)
+        for (std::size_t i = 0; i < s.n; ++i) s.values[i * s.d + c] = columns[c][i];
+    return s;
+}
+
+StateSeries states_of_embedding(const Embedding& e) {
+    StateSeries s;
+    s.n = e.n;
+    s.d = e.m;
+    s.values = e.points;
+    return s;
+}
+
+std::vector<std::vector<std::size_t>> monomials(std::size_t d, int degree) {
+    std::vector<std::vector<std::size_t>> out;
+    std::vector<std::size_t> cur;
+    for (int k = 0; k <= degree; ++k) add_monomials(out, cur, 0, d, k);
+    return out;
+}
+
+ModelFit fit_model(const StateSeries& s, double dt, bool flow, int degree, const ModelOptions& opt) {
+    ModelFit f;
+    f.degree = degree;
+    f.monomials = monomials(s.d, degree);
+    f.terms = f.monomials.size();
+    const std::size_t usable = std::min(usable_rows(s, flow), opt.max_rows);
+    f.fit_rows = 3 * usable / 4;
+    f.test_rows = usable - f.fit_rows;
+    if (f.fit_rows < 3 * f.terms || f.test_rows < 10) {
+        f.fit_rows = f.test_rows = 0;
+        return f;  // too few rows for this many terms: error stays 1
+    }
+    const std::size_t p = f.terms, d = s.d, r0 = first_row(flow);
+    Eigen::MatrixXd a(static_cast<Eigen::Index>(f.fit_rows), static_cast<Eigen::Index>(p));
+    Eigen::MatrixXd y(static_cast<Eigen::Index>(f.fit_rows), static_cast<Eigen::Index>(d));
+    std::vector<double> phi(p), tgt(d);
+    for (std::size_t r = 0; r < f.fit_rows; ++r) {
+        features(f.monomials, s.row(r0 + r), phi.data());
+        target(s, dt, flow, r0 + r, tgt.data());
+        for (std::size_t t = 0; t < p; ++t) a(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = phi[t];
+        for (std::size_t c = 0; c < d; ++c) y(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = tgt[c];
+    }
+    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p));
+    g.selfadjointView<Eigen::Lower>().rankUpdate(a.transpose());
+    g = g.selfadjointView<Eigen::Lower>();
+    const double ridge = 1e-10 * g.trace() / static_cast<double>(p);
+    g.diagonal().array() += ridge;
+    const Eigen::MatrixXd coef = g.ldlt().solve(a.transpose() * y);
+    f.coefficients.resize(p * d);
+    for (std::size_t t = 0; t < p; ++t)
+        for (std::size_t c = 0; c < d; ++c)
+            f.coefficients[t * d + c] = coef(static_cast<Eigen::Index>(t), static_cast<Eigen::Index>(c));
+    // out of sample: the last quarter
+    std::vector<double> sum(d, 0), sum2(d, 0), res2(d, 0);
+    for (std::size_t r = f.fit_rows; r < f.fit_rows + f.test_rows; ++r) {
+        features(f.monomials, s.row(r0 + r), phi.data());
+        target(s, dt, flow, r0 + r, tgt.data());
+        for (std::size_t c = 0; c < d; ++c) {
+            double pred = 0;
+            for (std::size_t t = 0; t < p; ++t) pred += f.coefficients[t * d + c] * phi[t];
+            res2[c] += (pred - tgt[c]) * (pred - tgt[c]);
+            sum[c] += tgt[c];
+            sum2[c] += tgt[c] * tgt[c];
+        }
+    }
+    const double m = static_cast<double>(f.test_rows);
+    double worst = 0;
+    for (std::size_t c = 0; c < d; ++c) {
+        const double var = sum2[c] / m - (sum[c] / m) * (sum[c] / m);
+        if (!(var > 1e-300)) continue;  // a coordinate that does not vary in the test rows
+        worst = std::max(worst, std::sqrt(res2[c] / m / var));
+    }
+    f.error = std::isfinite(worst) ? worst : 1.0;
+    return f;
+}
+
+ModelExponent model_exponent(const StateSeries& s, double dt, bool flow, const ModelOptions& opt) {
+    ModelExponent out;
+    out.flow = flow;
+    for (int degree = 1; degree <= opt.max_degree; ++degree) {
+        if (count_monomials(s.d, degree) > opt.max_terms) break;
+        ModelFit f = fit_model(s, dt, flow, degree, opt);
+        if (f.fit_rows == 0) break;
+        if (degree == 1) out.linear_error = f.error;
+        // a higher degree is kept only where it halves the error (not for the last digits of
+        // the finite differences)
+        if (out.fit.terms == 0 || f.error < 0.5 * out.fit.error) out.fit = std::move(f);
+    }
+    if (out.fit.terms == 0) {
+        out.note = "too few samples for a model of " + std::to_string(s.d) + " coordinates";
+        return out;
+    }
+    if (!(out.fit.error < opt.accept_error)) {
+        out.note = "no polynomial model predicts the " + std::string(flow ? "derivative" : "next state") +
+                   " (best: degree " + std::to_string(out.fit.degree) + ", error " + std::to_string(out.fit.error) + ")";
+        return out;
+    }
+    if (!(out.fit.error * opt.accept_gain < out.linear_error)) {
+        out.note = "the best model is (nearly) linear (error " + std::to_string(out.fit.error) + ", linear " +
+                   std::to_string(out.linear_error) + "): no nonlinear dynamics to model";
+        return out;
+    }
+    // The tangent vector along the observed trajectory.
+    const std::size_t d = s.d;
+    std::vector<double> v(d), k1(d), k2(d), k3(d), k4(d), tmp(d), mid(d), dphi;
+    std::mt19937_64 rng(1);
+    std::normal_distribution<double> nd;
+    double norm = 0;
+    for (double& x : v) x = nd(rng), norm += x * x;
+    for (double& x : v) x /= std::sqrt(norm);
+    std::vector<double> logs;
+    logs.reserve(s.n);
+    for (std::size_t i = 0; i + 1 < s.n; ++i) {
+        const double* z0 = s.row(i);
+        const double* z1 = s.row(i + 1);
+        if (!flow) {
+            jacobian_times(out.fit, d, z0, v.data(), dphi, tmp.data());
+            v = tmp;
+        } else {
+            for (std::size_t c = 0; c < d; ++c) mid[c] = 0.5 * (z0[c] + z1[c]);
+            jacobian_times(out.fit, d, z0, v.data(), dphi, k1.data());
+            for (std::size_t c = 0; c < d; ++c) tmp[c] = v[c] + 0.5 * dt * k1[c];
+            jacobian_times(out.fit, d, mid.data(), tmp.data(), dphi, k2.data());
+            for (std::size_t c = 0; c < d; ++c) tmp[c] = v[c] + 0.5 * dt * k2[c];
+            jacobian_times(out.fit, d, mid.data(), tmp.data(), dphi, k3.data());
+            for (std::size_t c = 0; c < d; ++c) tmp[c] = v[c] + dt * k3[c];
+            jacobian_times(out.fit, d, z1, tmp.data(), dphi, k4.data());
+            for (std::size_t c = 0; c < d; ++c) v[c] += dt / 6 * (k1[c] + 2 * k2[c] + 2 * k3[c] + k4[c]);
+        }
+        double g = 0;
+        for (double x : v) g += x * x;
+        g = std::sqrt(g);
+        if (!(g > 0) || !std::isfinite(g)) {
+            out.note = "the tangent vector vanished or overflowed at row " + std::to_string(i);
+            return out;
+        }
+        for (double& x : v) x /= g;
+        logs.push_back(std::log(g));
+    }
+    const std::size_t skip = logs.size() / 10;
+    const std::size_t rest = logs.size() - skip;
+    constexpr int kBatches = 10;
+    if (rest < 10 * kBatches) {
+        out.note = "too few rows for the exponent";
+        return out;
+    }
+    std::vector<double> batch(kBatches, 0);
+    std::vector<std::size_t> count(kBatches, 0);
+    double total = 0;
+    for (std::size_t j = 0; j < rest; ++j) {
+        const std::size_t b = std::min<std::size_t>(kBatches - 1, j * kBatches / rest);
+        batch[b] += logs[skip + j];
+        ++count[b];
+        total += logs[skip + j];
+    }
+    out.exponent = total / static_cast<double>(rest) / dt;
+    double var = 0;
+    for (int b = 0; b < kBatches; ++b) {
+        const double m = batch[b] / static_cast<double>(count[b]) / dt;
+        var += (m - out.exponent) * (m - out.exponent);
+    }
+    out.uncertainty = std::sqrt(var / (kBatches - 1) / kBatches);
+    out.accepted = true;
+    out.note = "Jacobians of a degree-" + std::to_string(out.fit.degree) + " polynomial model of the " +
+               (flow ? "time derivative" : "next state") + " (" + std::to_string(out.fit.terms) + " terms, out-of-sample error " +
+               std::to_string(out.fit.error) + ", linear " + std::to_string(out.linear_error) + ")";
+    return out;
+}
+
+}  // namespace snake::cls

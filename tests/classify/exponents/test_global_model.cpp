@@ -1,0 +1,119 @@
+// The exponent from a fitted global model (classify/exponents/global_model.hpp): exact for a map that is
+// a polynomial of its delay vector, close for a lattice flow observed in every coordinate
+// (where nearest neighbours are too far apart for the divergence method), zero for a limit
+// cycle, and refused for linear stochastic processes. Every reference is Benettin's method on
+// the same equations, computed here.
+#include "classify/model_tests/benettin.hpp"
+#include "classify/exponents/global_model.hpp"
+#include "classify/model_tests/reference_flows.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+namespace {
+using namespace snake::cls;
+
+/// n samples of the system's full state, dt apart, after `skip` time units.
+StateSeries observe(snake::TwinSystem& s, double dt, std::size_t n, double skip) {
+    return states_of_columns(snake::sample_observable(s, dt, n, {}, skip));
+}
+
+double benettin(snake::TwinSystem& s, double transient, double interval, int intervals) {
+    return snake::largest_lyapunov(s, transient, interval, intervals).exponent;
+}
+}  // namespace
+
+TEST_CASE("monomials of degree <= 2 in 2 variables: the constant first", "[classify][model]") {
+    const auto m = monomials(2, 2);
+    const std::vector<std::vector<std::size_t>> want = {{}, {0}, {1}, {0, 0}, {0, 1}, {1, 1}};
+    CHECK(m == want);
+    CHECK(monomials(40, 2).size() == 861);
+    CHECK(monomials(10, 3).size() == 286);
+}
+
+TEST_CASE("the Henon map from its state: an exact quadratic model and the exponent of Benettin's method", "[classify][model]") {
+    auto h = snake::henon_twin();
+    const StateSeries s = observe(*h, 1, 5000, 100);
+    const ModelExponent r = model_exponent(s, 1, false);
+    INFO(r.note << ": " << r.exponent << " +- " << r.uncertainty);
+    REQUIRE(r.accepted);
+    CHECK(r.fit.degree == 2);
+    CHECK(r.fit.error < 1e-8);
+    CHECK(r.linear_error > 0.1);
+    auto ref = snake::henon_twin();
+    const double want = benettin(*ref, 100, 1, 20000);
+    CHECK(r.exponent == Approx(want).epsilon(0.03));
+    CHECK(r.uncertainty < 0.02);
+}
+
+TEST_CASE("Lorenz-96 (N = 10) observed in every coordinate: the exponent within 5 % of Benettin's", "[classify][model]") {
+    auto l96 = snake::lorenz96_twin(10);
+    const StateSeries s = observe(*l96, 0.05, 20000, 50);
+    const ModelExponent r = model_exponent(s, 0.05, true);
+    INFO(r.note << ": " << r.exponent << " +- " << r.uncertainty);
+    REQUIRE(r.accepted);
+    CHECK(r.fit.degree == 2);  // the equations are quadratic
+    CHECK(r.fit.error < 0.01);
+    auto ref = snake::lorenz96_twin(10);
+    const double want = benettin(*ref, 20, 0.2, 1500);
+    INFO("Benettin " << want);
+    CHECK(r.exponent == Approx(want).epsilon(0.05));
+}
+
+TEST_CASE("a limit cycle: a cubic model from its approach and an exponent near zero - on the cycle alone no model", "[classify][model]") {
+    // Stuart-Landau from r = 0.5: the approach to the cycle shows the cubic term
+    auto cycle = snake::limit_cycle_twin();
+    const StateSeries s = observe(*cycle, 0.05, 8000, 0);
+    const ModelExponent r = model_exponent(s, 0.05, true);
+    INFO(r.note << ": " << r.exponent << " +- " << r.uncertainty);
+    REQUIRE(r.accepted);
+    CHECK(r.fit.degree == 3);
+    CHECK(std::fabs(r.exponent) < 0.02);
+    // on the cycle itself the motion is a linear rotation: refused as linear
+    auto on = snake::limit_cycle_twin();
+    const ModelExponent l = model_exponent(observe(*on, 0.05, 8000, 50), 0.05, true);
+    INFO(l.note);
+    CHECK_FALSE(l.accepted);
+    CHECK(l.linear_error < 1e-3);
+}
+
+TEST_CASE("linear stochastic processes get no model", "[classify][model]") {
+    std::mt19937 g(3);
+    std::normal_distribution<double> e(0, 1);
+    SECTION("three cross-coupled AR processes, as a map") {
+        StateSeries s;
+        s.n = 8000;
+        s.d = 3;
+        double a = 0, b = 0, c = 0;
+        for (std::size_t i = 0; i < s.n; ++i) {
+            const double common = e(g);
+            a = 0.95 * a + common;
+            b = 0.9 * b + 0.5 * common + e(g);
+            c = 0.8 * c + 0.3 * a + e(g);
+            s.values.insert(s.values.end(), {a, b, c});
+        }
+        const ModelExponent r = model_exponent(s, 1, false);
+        INFO(r.note);
+        CHECK_FALSE(r.accepted);
+        CHECK(r.fit.error > 0.2);
+    }
+    SECTION("a noisy damped oscillator sampled finely, position and velocity, as a flow") {
+        StateSeries s;
+        s.n = 8000;
+        s.d = 2;
+        double x = 0, v = 0;
+        const double h = 0.001;
+        for (std::size_t i = 0; i < s.n; ++i) {
+            for (int k = 0; k < 50; ++k) {
+                v += h * (-4 * x - 0.2 * v) + std::sqrt(h) * e(g);
+                x += h * v;
+            }
+            s.values.insert(s.values.end(), {x, v});
+        }
+        const ModelExponent r = model_exponent(s, 0.05, true);
+        INFO(r.note);
+        CHECK_FALSE(r.accepted);
+    }
+}
