@@ -197,7 +197,12 @@ ExponentStatus exponent_status(const MultivariateEvidence& e) {
 
 std::string lyapunov_not_applicable(const MultivariateEvidence& e) { return exponent_status(e).why; }
 
-MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const Thresholds& th) {
+namespace {
+
+// The stages of classify_multivariate, in its order; each fills its part of the evidence.
+
+/// The columns checked (as classify_multivariate's contract says) and scaled.
+Columns checked_columns(const Columns& raw, double dt) {
     if (raw.empty()) throw std::invalid_argument("no columns");
     const std::size_t n = raw[0].size();
     if (n < 200) throw std::invalid_argument("too few points: " + std::to_string(n) + " (need at least 200)");
@@ -206,15 +211,22 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
     if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("the time step must be > 0");
     Columns x(raw.size());
     for (std::size_t c = 0; c < raw.size(); ++c) x[c] = scaled(raw[c], c);
+    return x;
+}
 
-    MultivariateEvidence ev;
-    ev.n = n;
-    ev.dt = dt;
-    // fixed point: every column settles
+/// What the columns show one by one: whether every one settles, the longest mean period (at
+/// most n / 20), the median length in mean periods; the lags, the median 0-1 K, the smallest
+/// line share and the most independent lines into `ev`.
+struct ColumnSummary {
     bool settled = true;
-    for (const auto& col : x) settled = settled && value_range(col, 3 * n / 4, n) / value_range(col, 0, n) < th.fixedpoint_tail;
-    std::vector<double> ks;
     std::size_t period = 0;
+    double mean_periods = 0;
+};
+ColumnSummary summarize_columns(const Columns& x, double dt, const Thresholds& th, MultivariateEvidence& ev) {
+    const std::size_t n = ev.n;
+    ColumnSummary sum;
+    for (const auto& col : x) sum.settled = sum.settled && value_range(col, 3 * n / 4, n) / value_range(col, 0, n) < th.fixedpoint_tail;
+    std::vector<double> ks;
     std::vector<double> periods;  // each column's length in mean periods
     ev.line_share = 1;
     for (const auto& col : x) {
@@ -225,56 +237,65 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
         ev.line_share = std::min(ev.line_share, sp.sharp_share);
         ev.independent = std::max(ev.independent, sp.independent);
         const std::size_t p = mean_period(col);
-        period = std::max(period, std::min<std::size_t>(p, n / 20));
+        sum.period = std::max(sum.period, std::min<std::size_t>(p, n / 20));
         periods.push_back(static_cast<double>(n) / static_cast<double>(p));
     }
     std::sort(periods.begin(), periods.end());
-    const double mean_periods = periods[periods.size() / 2];
+    sum.mean_periods = periods[periods.size() / 2];
     std::sort(ks.begin(), ks.end());
     ev.k01 = ks[ks.size() / 2];
-    if (auto v = settled_stage(settled, "every column's last quarter varies by less than " + std::to_string(th.fixedpoint_tail) +
-                                            " of its spread"))
-        return record(ev, *v);
+    return sum;
+}
+
+/// The states the global model is fitted to: the columns themselves for a flow, the mixed delay
+/// vectors (the evidence's lags and delays) for a map.
+StateSeries model_states(const Columns& cols, bool flow, const MultivariateEvidence& ev) {
+    return flow ? states_of_columns(cols) : states_of_embedding(mixed_embedding(cols, ev.lags, ev.delays).e);
+}
+
+/// The embedding and the exponent: the delays (from at most 8192 samples, `head`), the Theiler
+/// window, the global model (of the columns' derivative for a flow, every lag > 1; of the next
+/// mixed delay vector for a map, every lag 1), the divergence of neighbours.
+struct Exponents {
+    bool flow = true;             ///< every lag > 1
+    std::size_t steps = 0;        ///< the divergence curve's length
+    ExponentChoice exponent;
+};
+Exponents estimate_exponents(const Columns& x, const Columns& head, double dt, const ColumnSummary& sum,
+                             MultivariateEvidence& ev) {
     std::size_t max_lag = 0;
     for (std::size_t lag : ev.lags) max_lag = std::max(max_lag, lag);
     const std::size_t fnn_theiler = std::max<std::size_t>(max_lag, 1);
-    // The delays and the noise guard from at most 8192 samples.
-    Columns head(x.size());
-    for (std::size_t c = 0; c < x.size(); ++c) head[c].assign(x[c].begin(), x[c].begin() + static_cast<long>(std::min<std::size_t>(n, 8192)));
     ev.delays = choose_mixed_delays(head, ev.lags, fnn_theiler);
     std::size_t reach = 0;
     for (std::size_t c = 0; c < x.size(); ++c) reach = std::max(reach, ev.delays[c] * ev.lags[c]);
-    ev.theiler = std::max(reach, period);
+    ev.theiler = std::max(reach, sum.period);
     const MixedEmbedding me = mixed_embedding(x, ev.lags, ev.delays);
-    // The global model first: of the columns' time derivative for a flow (every lag > 1), of
-    // the next mixed delay vector for a map (every lag 1).
-    bool map = true, flow = true;
+    Exponents out;
+    bool map = true;
     for (std::size_t l : ev.lags) {
         map = map && l == 1;
-        flow = flow && l > 1;
+        out.flow = out.flow && l > 1;
     }
-    const auto model_states = [&](const Columns& cols) {
-        return flow ? states_of_columns(cols) : states_of_embedding(mixed_embedding(cols, ev.lags, ev.delays).e);
-    };
-    if (map || flow) ev.model = model_exponent(model_states(x), dt, flow);
+    if (map || out.flow) ev.model = model_exponent(model_states(x, out.flow, ev), dt, out.flow);
     else ev.model.note = "not tried: some columns are sampled as a map (lag 1), others as a flow";
     // The divergence of neighbours: the exponent where no model is accepted; beside an accepted
     // model only a second estimate, over the first curve length (not lengthened until it
     // saturates: in a high-dimensional embedding it never comes close, and each doubling costs
     // a full pass).
-    const std::size_t steps = std::max<std::size_t>(3 * period, 10 * max_lag);
-    ev.lyapunov = ev.model.accepted ? divergence_exponent(me.e, dt, ev.theiler, std::min<std::size_t>(steps, 400))
-                                    : saturated_divergence_exponent(me.e, dt, ev.theiler, steps);
+    out.steps = std::max<std::size_t>(3 * sum.period, 10 * max_lag);
+    ev.lyapunov = ev.model.accepted ? divergence_exponent(me.e, dt, ev.theiler, std::min<std::size_t>(out.steps, 400))
+                                    : saturated_divergence_exponent(me.e, dt, ev.theiler, out.steps);
     ev.lyapunov.lag = max_lag;  // (its dimension is the embedding's, me.e.m)
     if (ev.lyapunov.status == LyapunovResult::Status::too_few_points)
         throw std::invalid_argument("too few points for the chosen embedding: " + ev.lyapunov.note);
     ev.local_maps.note = "not tried: several columns (the model above stands for them)";
-    const ExponentChoice exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov, mean_periods);
-    record(ev, exponent);
-    // (as for one series, classify.cpp: a resolved positive exponent overrules sharp lines)
-    const std::optional<Verdict> lines = line_stage(ev.line_share, ev.independent, th, true);
-    ev.lines_overruled = lines && lines_overruled(exponent, ev.lyapunov, static_cast<double>(n) / mean_periods * dt);
-    if (lines && !ev.lines_overruled) return record(ev, *lines);
+    out.exponent = choose_exponent(ev.model, ev.local_maps, ev.lyapunov, sum.mean_periods);
+    return out;
+}
+
+/// The column whose statistics change most along the record.
+void pick_stationarity(const Columns& x, double dt, MultivariateEvidence& ev) {
     for (std::size_t c = 0; c < x.size(); ++c) {
         const Stationarity st = stationarity_test(x[c], mean_period(x[c]), dt);
         const auto weight = [](const Stationarity& s) { return s.tested ? s.f / s.threshold : -1.0; };
@@ -283,63 +304,77 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
             ev.stationarity_column = c;
         }
     }
-    // The noise guard: the chosen embedding and a short one (a quarter of each lag, 3 delays
-    // per column: a high-dimensional flow is predictable only over a short span), each at three
-    // horizons; the combination where the data do best decides.
-    std::vector<std::size_t> lags_sorted = ev.lags;
-    std::sort(lags_sorted.begin(), lags_sorted.end());
-    const std::size_t lag = lags_sorted[lags_sorted.size() / 2];
-    struct Guard {
-        std::vector<std::size_t> lags, delays;
-        std::size_t horizon;
-        double data = 0, best = 1e300;
-    };
-    std::vector<Guard> guards;
-    std::vector<std::size_t> short_lags(x.size()), short_delays(x.size(), std::clamp<std::size_t>(kMaxCoordinates / x.size(), 1, 3));
-    for (std::size_t c = 0; c < x.size(); ++c) short_lags[c] = std::max<std::size_t>(1, ev.lags[c] / 4);
-    // With an accepted model the statistic is the model's out-of-sample error (a global
-    // predictor: it needs no close neighbours, which a high-dimensional embedding lacks, and a
-    // locally constant predictor in 40 dimensions costs a brute-force search per sample).
-    constexpr int kSurrogates = 19;
+}
+
+constexpr int kSurrogates = 19;
+
+/// Each column's time-reversal asymmetry, of the data and of the guard's surrogates (judged
+/// only if the label is still noise).
+struct AsymmetryData {
+    std::vector<std::vector<std::size_t>> taus;
+    std::vector<std::vector<double>> data;
+    std::vector<std::vector<std::vector<double>>> surrogates;
+};
+
+/// The noise guard: with an accepted model, its out-of-sample error against multivariate
+/// surrogates' (a global predictor needs no close neighbours, which a high-dimensional
+/// embedding lacks); where no model is accepted or it does not beat them, the locally
+/// constant predictor in the chosen embedding and in a short one (a quarter of each lag, 3
+/// delays per column), each at three horizons: the combination where the data do best decides.
+Determinism noise_guard(const Columns& head, double dt, const Thresholds& th, bool flow, MultivariateEvidence& ev,
+                        AsymmetryData& q) {
+    const std::size_t n_columns = head.size();
     ev.surrogates_run = true;
     ev.surrogates = kSurrogates;
     bool deterministic = false;
     std::string errors;
     ev.model_guard = ev.model.accepted;
     if (ev.model_guard) {
-        ev.model_error = fit_model(model_states(head), dt, flow, ev.model.fit.degree).error;
+        ev.model_error = fit_model(model_states(head, flow, ev), dt, flow, ev.model.fit.degree).error;
         ev.model_surrogate_min = 1e300;
         for (int s = 0; s < kSurrogates; ++s)
-            ev.model_surrogate_min = std::min(
-                ev.model_surrogate_min,
-                fit_model(model_states(multivariate_iaaft(head, 7 + static_cast<std::uint64_t>(s))), dt, flow, ev.model.fit.degree).error);
+            ev.model_surrogate_min =
+                std::min(ev.model_surrogate_min,
+                         fit_model(model_states(multivariate_iaaft(head, 7 + static_cast<std::uint64_t>(s)), flow, ev), dt, flow,
+                                   ev.model.fit.degree)
+                             .error);
         deterministic = ev.model_error < th.surrogate_margin * ev.model_surrogate_min;
         errors = "model error " + std::to_string(ev.model_error) + " vs >= " + std::to_string(ev.model_surrogate_min) +
                  " for multivariate surrogates";
     }
-    // The locally constant predictor where no model is accepted, or where the model's error
-    // does not beat the surrogates' (the same surrogates: the same seeds).
+    // The locally constant predictor (the same surrogates: the same seeds).
     ev.predictor_run = !deterministic;
     ev.data_error = ev.surrogate_min = std::nan("");
-    // each column's time-reversal asymmetry against the same surrogates (used if it is noise)
-    std::vector<std::vector<std::size_t>> taus(x.size());
-    std::vector<std::vector<double>> data_q(x.size());
-    std::vector<std::vector<std::vector<double>>> surrogate_q(x.size());
+    q.taus.assign(n_columns, {});
+    q.data.assign(n_columns, {});
+    q.surrogates.assign(n_columns, {});
     if (ev.predictor_run) {
+        std::vector<std::size_t> lags_sorted = ev.lags;
+        std::sort(lags_sorted.begin(), lags_sorted.end());
+        const std::size_t lag = lags_sorted[lags_sorted.size() / 2];
+        struct Guard {
+            std::vector<std::size_t> lags, delays;
+            std::size_t horizon;
+            double data = 0, best = 1e300;
+        };
+        std::vector<Guard> guards;
+        std::vector<std::size_t> short_lags(n_columns),
+            short_delays(n_columns, std::clamp<std::size_t>(kMaxCoordinates / n_columns, 1, 3));
+        for (std::size_t c = 0; c < n_columns; ++c) short_lags[c] = std::max<std::size_t>(1, ev.lags[c] / 4);
         for (std::size_t h : {std::size_t{1}, std::max<std::size_t>(1, lag / 4), lag}) {
             guards.push_back({ev.lags, ev.delays, h});
             guards.push_back({short_lags, short_delays, h});
         }
         for (Guard& g : guards) g.data = mixed_prediction_error(head, mixed_embedding(head, g.lags, g.delays), g.horizon, ev.theiler);
-        for (std::size_t c = 0; c < x.size(); ++c) {
-            taus[c] = asymmetry_delays(ev.lags[c]);
-            data_q[c] = rank_asymmetry(head[c], taus[c]);
+        for (std::size_t c = 0; c < n_columns; ++c) {
+            q.taus[c] = asymmetry_delays(ev.lags[c]);
+            q.data[c] = rank_asymmetry(head[c], q.taus[c]);
         }
         for (int s = 0; s < kSurrogates; ++s) {
             const Columns sur = multivariate_iaaft(head, 7 + static_cast<std::uint64_t>(s));
             for (Guard& g : guards)
                 g.best = std::min(g.best, mixed_prediction_error(sur, mixed_embedding(sur, g.lags, g.delays), g.horizon, ev.theiler));
-            for (std::size_t c = 0; c < x.size(); ++c) surrogate_q[c].push_back(rank_asymmetry(sur[c], taus[c]));
+            for (std::size_t c = 0; c < n_columns; ++c) q.surrogates[c].push_back(rank_asymmetry(sur[c], q.taus[c]));
         }
         std::size_t pick = 0;
         for (std::size_t i = 0; i < guards.size(); ++i)
@@ -353,37 +388,71 @@ MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const 
                   std::to_string(ev.surrogate_min) + " for multivariate surrogates, " + std::to_string(ev.horizon) +
                   " samples ahead" + (ev.guard_short ? " in the short embedding" : "");
     }
-    const Determinism d{deterministic, errors};
-    Verdict v = broadband_stage(d, ev.line_share, exponent, ev.lyapunov);
-    // a chaotic label's exponent from the divergence: the same slope with one delay more per column?
-    if (v.label == Label::chaotic && exponent.method == ExponentMethod::divergence && ev.lyapunov.resolved()) {
-        std::vector<std::size_t> more = ev.delays;
-        for (std::size_t& d : more) ++d;
-        const MixedEmbedding wider = mixed_embedding(x, ev.lags, more);
-        const LyapunovResult r = saturated_divergence_exponent(wider.e, dt, ev.theiler, steps, kCheckReferences, false);
-        ev.lyapunov.check_dimension = wider.e.m;
-        ev.lyapunov.check_exponent = r.ok ? r.exponent : std::nan("");
-        v = broadband_stage(d, ev.line_share, exponent, ev.lyapunov);  // the check may unresolve it
+    return Determinism{deterministic, errors};
+}
+
+/// A chaotic label's exponent from the divergence: the same slope with one delay more per
+/// column? (The check may unresolve it.)
+void check_dimension(const Columns& x, double dt, std::size_t steps, MultivariateEvidence& ev) {
+    std::vector<std::size_t> more = ev.delays;
+    for (std::size_t& d : more) ++d;
+    const MixedEmbedding wider = mixed_embedding(x, ev.lags, more);
+    const LyapunovResult r = saturated_divergence_exponent(wider.e, dt, ev.theiler, steps, kCheckReferences, false);
+    ev.lyapunov.check_dimension = wider.e.m;
+    ev.lyapunov.check_exponent = r.ok ? r.exponent : std::nan("");
+}
+
+/// Not predictable, but a column that is not time-reversible is not the noise the surrogates
+/// stand for (classify.hpp, surrogates.hpp).
+Verdict revisit_noise_by_asymmetry(const Verdict& v, const AsymmetryData& q, const Thresholds& th, const std::string& errors,
+                                   MultivariateEvidence& ev) {
+    ev.asymmetry_run = true;
+    for (std::size_t c = 0; c < q.taus.size(); ++c) {
+        TimeAsymmetry a = judge_asymmetry(q.data[c], q.surrogates[c], q.taus[c]);
+        a.column = c;
+        if (c == 0 || more_telling(a, ev.asymmetry)) ev.asymmetry = a;
+    }
+    NoiseRevisit checks;
+    checks.asymmetry = &ev.asymmetry;
+    checks.surrogates = kSurrogates;
+    checks.margin = th.surrogate_margin;
+    checks.errors = errors;
+    checks.whose = "column " + std::to_string(ev.asymmetry.column) + " has ";
+    return revisit_noise(v, checks);
+}
+
+}  // namespace
+
+MultivariateEvidence classify_multivariate(const Columns& raw, double dt, const Thresholds& th) {
+    const Columns x = checked_columns(raw, dt);
+    MultivariateEvidence ev;
+    ev.n = x[0].size();
+    ev.dt = dt;
+    const ColumnSummary sum = summarize_columns(x, dt, th, ev);
+    if (auto v = settled_stage(sum.settled, "every column's last quarter varies by less than " + std::to_string(th.fixedpoint_tail) +
+                                                " of its spread"))
+        return record(ev, *v);
+    Columns head(x.size());  // the delays and the noise guard from at most 8192 samples
+    for (std::size_t c = 0; c < x.size(); ++c)
+        head[c].assign(x[c].begin(), x[c].begin() + static_cast<long>(std::min<std::size_t>(ev.n, 8192)));
+    const Exponents ex = estimate_exponents(x, head, dt, sum, ev);
+    record(ev, ex.exponent);
+    // (as for one series, classify.cpp: a resolved positive exponent overrules sharp lines)
+    const std::optional<Verdict> lines = line_stage(ev.line_share, ev.independent, th, true);
+    ev.lines_overruled =
+        lines && lines_overruled(ex.exponent, ev.lyapunov, static_cast<double>(ev.n) / sum.mean_periods * dt);
+    if (lines && !ev.lines_overruled) return record(ev, *lines);
+    pick_stationarity(x, dt, ev);
+    AsymmetryData q;
+    const Determinism d = noise_guard(head, dt, th, ex.flow, ev, q);
+    Verdict v = broadband_stage(d, ev.line_share, ex.exponent, ev.lyapunov);
+    if (v.label == Label::chaotic && ex.exponent.method == ExponentMethod::divergence && ev.lyapunov.resolved()) {
+        check_dimension(x, dt, ex.steps, ev);
+        v = broadband_stage(d, ev.line_share, ex.exponent, ev.lyapunov);
     }
     v = stationarity_stage(v, ev.stationarity, "column " + std::to_string(ev.stationarity_column) + ": ");
-    if (ev.lines_overruled) v.reason += lines_overruled_reason(ev.line_share, exponent.method, true);
-    if (v.label == Label::noise && ev.predictor_run) {
-        // Not predictable, but a column that is not time-reversible is not the noise the
-        // surrogates stand for (classify.hpp, surrogates.hpp).
-        ev.asymmetry_run = true;
-        for (std::size_t c = 0; c < x.size(); ++c) {
-            TimeAsymmetry a = judge_asymmetry(data_q[c], surrogate_q[c], taus[c]);
-            a.column = c;
-            if (c == 0 || more_telling(a, ev.asymmetry)) ev.asymmetry = a;
-        }
-        NoiseRevisit checks;
-        checks.asymmetry = &ev.asymmetry;
-        checks.surrogates = kSurrogates;
-        checks.margin = th.surrogate_margin;
-        checks.errors = errors;
-        checks.whose = "column " + std::to_string(ev.asymmetry.column) + " has ";
-        v = revisit_noise(v, checks);
-    }
+    if (ev.lines_overruled) v.reason += lines_overruled_reason(ev.line_share, ex.exponent.method, true);
+    if (v.label == Label::noise && ev.predictor_run) v = revisit_noise_by_asymmetry(v, q, th, d.errors, ev);
     record(ev, v);
     return ev;
 }
