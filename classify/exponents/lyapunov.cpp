@@ -208,6 +208,136 @@ LyapunovResult saturated_divergence_exponent(const Embedding& e, double dt, std:
     return r;
 }
 
+namespace {
+
+// The parts of divergence_exponent: the saturation level, the two divergence curves (sums of
+// log distances per step), their means, the fit with its uncertainty.
+
+/// Euclidean distance of delay vectors i and j.
+double vector_distance(const Embedding& e, std::size_t i, std::size_t j) {
+    double d = 0;
+    for (std::size_t k = 0; k < e.m; ++k) {
+        const double v = e.points[i * e.m + k] - e.points[j * e.m + k];
+        d += v * v;
+    }
+    return std::sqrt(d);
+}
+
+/// The saturation level: the mean log distance of pairs half the series apart.
+double random_level(const Embedding& e) {
+    double s = 0;
+    std::size_t m = 0;
+    const std::size_t half = e.n / 2, pstride = std::max<std::size_t>(1, half / 2000);
+    for (std::size_t i = 0; i + half < e.n; i += pstride) {
+        const double d = vector_distance(e, i, i + half);
+        if (d > 0) {
+            s += std::log(d);
+            ++m;
+        }
+    }
+    return m ? s / static_cast<double>(m) : 0;
+}
+
+/// Per step k, the sum of log distances and their count over references.
+struct CurveSums {
+    std::vector<double> sum;
+    std::vector<std::size_t> count;
+    explicit CurveSums(std::size_t steps) : sum(steps + 1, 0.0), count(steps + 1, 0) {}
+};
+
+/// Rosenstein: each reference (every `stride`-th of the first `usable`) with its nearest
+/// neighbour outside the Theiler window; returns the nearest-neighbour distances.
+std::vector<double> rosenstein_sums(const Embedding& e, KdTree& tree, std::size_t theiler, std::size_t steps,
+                                    std::size_t usable, std::size_t stride, CurveSums& out) {
+    std::vector<double> nn_dist;
+    for (std::size_t i = 0; i < usable; i += stride) {
+        TheilerNearest nn(i, theiler);
+        tree.findNeighbors(nn, &e.points[i * e.m], nanoflann::SearchParams());
+        if (!nn.size() || nn.index() >= usable || nn.dist2() <= 0) continue;
+        nn_dist.push_back(std::sqrt(nn.dist2()));
+        const std::size_t j = nn.index();
+        for (std::size_t k = 0; k <= steps; ++k) {
+            const double d = vector_distance(e, i + k, j + k);
+            if (d > 0) {
+                out.sum[k] += std::log(d);
+                ++out.count[k];
+            }
+        }
+    }
+    return nn_dist;
+}
+
+/// Kantz: the mean distance to all neighbours within eps of the reference (eps: twice the
+/// median nearest-neighbour distance; at most the closest kKantzNeighbours: in a
+/// high-dimensional embedding the ball holds a good part of the series, and every member
+/// costs a pass over the curve), its log averaged over references.
+void kantz_sums(const Embedding& e, KdTree& tree, std::size_t theiler, std::size_t steps, std::size_t usable,
+                std::size_t stride, std::vector<double> nn_dist, CurveSums& out) {
+    std::sort(nn_dist.begin(), nn_dist.end());
+    const double eps = nn_dist[nn_dist.size() / 2] * 2;
+    std::vector<std::pair<std::size_t, double>> found;
+    const std::size_t kstride = std::max<std::size_t>(stride, usable / 4000);
+    for (std::size_t i = 0; i < usable; i += kstride) {
+        found.clear();
+        tree.radiusSearch(&e.points[i * e.m], eps * eps, found, nanoflann::SearchParams(32, 0, false));
+        std::vector<std::pair<double, std::size_t>> within;
+        for (const auto& [j, d2] : found) {
+            const std::size_t gap = j > i ? j - i : i - j;
+            if (gap > theiler && j < usable) within.emplace_back(d2, j);
+        }
+        if (within.empty()) continue;
+        if (within.size() > kKantzNeighbours) {
+            std::nth_element(within.begin(), within.begin() + kKantzNeighbours, within.end());
+            within.resize(kKantzNeighbours);
+        }
+        std::vector<std::size_t> nbrs;
+        for (const auto& w : within) nbrs.push_back(w.second);
+        for (std::size_t k = 0; k <= steps; ++k) {
+            double s = 0;
+            for (std::size_t j : nbrs) s += vector_distance(e, i + k, j + k);
+            s /= static_cast<double>(nbrs.size());
+            if (s > 0) {
+                out.sum[k] += std::log(s);
+                ++out.count[k];
+            }
+        }
+    }
+}
+
+/// The curve's mean log distance at the steps that have one.
+void mean_curve(const CurveSums& sums, DivergenceCurve& c) {
+    for (std::size_t k = 0; k < sums.sum.size(); ++k)
+        if (sums.count[k]) {
+            c.steps.push_back(static_cast<double>(k));
+            c.mean_log.push_back(sums.sum[k] / sums.count[k]);
+        }
+}
+
+/// The exponent from the Rosenstein curve's scaling region; its uncertainty: the fit's
+/// standard error, and how far the slopes of the region's two halves are from it. The Kantz
+/// curve's own exponent beside it.
+void fit_exponent(double dt, LyapunovResult& r) {
+    r.range = r.rosenstein.random_level - r.rosenstein.mean_log.front();
+    double se = 0;
+    const double slope = fit_scaling_region(r.rosenstein, &se);
+    r.exponent = slope / dt;
+    double spread = se;
+    const std::size_t a = r.rosenstein.fit_first, b = r.rosenstein.fit_last, m = (a + b) / 2;
+    if (m - a >= 2 && b - m >= 2) {
+        const DivergenceCurve& c = r.rosenstein;
+        const Line l1 = fit(c.steps, c.mean_log, a, m), l2 = fit(c.steps, c.mean_log, m, b);
+        spread = std::max({spread, std::fabs(l1.slope - slope), std::fabs(l2.slope - slope)});
+    }
+    if (r.kantz.steps.size() >= 3) {
+        DivergenceCurve kc = r.kantz;
+        r.kantz_exponent = fit_scaling_region(kc, nullptr) / dt;
+        r.kantz = kc;
+    }
+    r.uncertainty = spread / dt;
+}
+
+}  // namespace
+
 LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t theiler, std::size_t steps,
                                    std::size_t max_references, bool kantz) {
     LyapunovResult r;
@@ -224,118 +354,21 @@ LyapunovResult divergence_exponent(const Embedding& e, double dt, std::size_t th
     Cloud cloud{e.points.data(), e.n, e.m};
     KdTree tree(static_cast<int>(e.m), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(10));
     tree.buildIndex();
-
     const std::size_t usable = e.n - steps;
     const std::size_t stride = std::max<std::size_t>(1, usable / std::max<std::size_t>(1, max_references));
-    std::vector<double> sum(steps + 1, 0.0), kantz_sum(steps + 1, 0.0);
-    std::vector<std::size_t> count(steps + 1, 0), kantz_count(steps + 1, 0);
-    std::vector<double> nn_dist;
-    auto dist = [&](std::size_t i, std::size_t j) {
-        double d = 0;
-        for (std::size_t k = 0; k < e.m; ++k) {
-            const double v = e.points[i * e.m + k] - e.points[j * e.m + k];
-            d += v * v;
-        }
-        return std::sqrt(d);
-    };
-    {  // the saturation level: pairs half the series apart
-        double s = 0;
-        std::size_t m = 0;
-        const std::size_t half = e.n / 2, pstride = std::max<std::size_t>(1, half / 2000);
-        for (std::size_t i = 0; i + half < e.n; i += pstride) {
-            const double d = dist(i, i + half);
-            if (d > 0) {
-                s += std::log(d);
-                ++m;
-            }
-        }
-        r.rosenstein.random_level = m ? s / static_cast<double>(m) : 0;
-        r.kantz.random_level = r.rosenstein.random_level;
-    }
-    for (std::size_t i = 0; i < usable; i += stride) {
-        TheilerNearest nn(i, theiler);
-        tree.findNeighbors(nn, &e.points[i * e.m], nanoflann::SearchParams());
-        if (!nn.size() || nn.index() >= usable || nn.dist2() <= 0) continue;
-        nn_dist.push_back(std::sqrt(nn.dist2()));
-        const std::size_t j = nn.index();
-        for (std::size_t k = 0; k <= steps; ++k) {
-            const double d = dist(i + k, j + k);
-            if (d > 0) {
-                sum[k] += std::log(d);
-                ++count[k];
-            }
-        }
-    }
-    // Kantz: the mean distance to all neighbours within eps of the reference (eps: a small
-    // quantile of the nearest-neighbour distances), its log averaged over references.
-    if (kantz && !nn_dist.empty()) {
-        std::vector<double> sorted = nn_dist;
-        std::sort(sorted.begin(), sorted.end());
-        const double eps = sorted[sorted.size() / 2] * 2;
-        std::vector<std::pair<std::size_t, double>> found;
-        const std::size_t kstride = std::max<std::size_t>(stride, usable / 4000);
-        for (std::size_t i = 0; i < usable; i += kstride) {
-            found.clear();
-            tree.radiusSearch(&e.points[i * e.m], eps * eps, found, nanoflann::SearchParams(32, 0, false));
-            std::vector<std::pair<double, std::size_t>> within;
-            for (const auto& [j, d2] : found) {
-                const std::size_t gap = j > i ? j - i : i - j;
-                if (gap > theiler && j < usable) within.emplace_back(d2, j);
-            }
-            if (within.empty()) continue;
-            // at most the closest kKantzNeighbours: in a high-dimensional embedding the ball
-            // holds a good part of the series, and every member costs a pass over the curve
-            if (within.size() > kKantzNeighbours) {
-                std::nth_element(within.begin(), within.begin() + kKantzNeighbours, within.end());
-                within.resize(kKantzNeighbours);
-            }
-            std::vector<std::size_t> nbrs;
-            for (const auto& w : within) nbrs.push_back(w.second);
-            for (std::size_t k = 0; k <= steps; ++k) {
-                double s = 0;
-                for (std::size_t j : nbrs) s += dist(i + k, j + k);
-                s /= static_cast<double>(nbrs.size());
-                if (s > 0) {
-                    kantz_sum[k] += std::log(s);
-                    ++kantz_count[k];
-                }
-            }
-        }
-    }
-    for (std::size_t k = 0; k <= steps; ++k) {
-        if (count[k]) {
-            r.rosenstein.steps.push_back(static_cast<double>(k));
-            r.rosenstein.mean_log.push_back(sum[k] / count[k]);
-        }
-        if (kantz_count[k]) {
-            r.kantz.steps.push_back(static_cast<double>(k));
-            r.kantz.mean_log.push_back(kantz_sum[k] / kantz_count[k]);
-        }
-    }
+    r.rosenstein.random_level = random_level(e);
+    r.kantz.random_level = r.rosenstein.random_level;
+    CurveSums rosenstein(steps), kantz_curve(steps);
+    const std::vector<double> nn_dist = rosenstein_sums(e, tree, theiler, steps, usable, stride, rosenstein);
+    if (kantz && !nn_dist.empty()) kantz_sums(e, tree, theiler, steps, usable, stride, nn_dist, kantz_curve);
+    mean_curve(rosenstein, r.rosenstein);
+    mean_curve(kantz_curve, r.kantz);
     if (r.rosenstein.steps.size() < 3) {
         r.status = LyapunovResult::Status::no_neighbours;
         r.note = "no neighbours outside the Theiler window";
         return r;
     }
-    r.range = r.rosenstein.random_level - r.rosenstein.mean_log.front();
-    double se = 0;
-    const double slope = fit_scaling_region(r.rosenstein, &se);
-    r.exponent = slope / dt;
-    // Uncertainty: the fit's standard error, and how far the slopes of the two halves of
-    // the region and the Kantz estimate are from it.
-    double spread = se;
-    const std::size_t a = r.rosenstein.fit_first, b = r.rosenstein.fit_last, m = (a + b) / 2;
-    if (m - a >= 2 && b - m >= 2) {
-        const DivergenceCurve& c = r.rosenstein;
-        const Line l1 = fit(c.steps, c.mean_log, a, m), l2 = fit(c.steps, c.mean_log, m, b);
-        spread = std::max({spread, std::fabs(l1.slope - slope), std::fabs(l2.slope - slope)});
-    }
-    if (r.kantz.steps.size() >= 3) {
-        DivergenceCurve kc = r.kantz;
-        r.kantz_exponent = fit_scaling_region(kc, nullptr) / dt;
-        r.kantz = kc;
-    }
-    r.uncertainty = spread / dt;
+    fit_exponent(dt, r);
     r.ok = true;
     r.status = LyapunovResult::Status::ok;
     return r;
