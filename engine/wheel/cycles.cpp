@@ -227,6 +227,68 @@ Cycle settle_librating(const Params& p, double phi_c, double t_settle) {
     return find_cycle(p, CycleKind::librating, phi_c, q.end[0], q.end[2]);
 }
 
+namespace {
+
+// The parts of continue_cycle: the tangent, the corrector, the point recorded, why it stops.
+
+/// The unit tangent of the branch: the null direction of the map's 2 x 3 Jacobian.
+Eigen::Vector3d branch_tangent(const Eigen::Matrix<double, 2, 3>& m) {
+    Eigen::Vector3d t = Eigen::Vector3d(m.row(0)).cross(Eigen::Vector3d(m.row(1)));
+    return Eigen::Vector3d(t.normalized());
+}
+
+/// Newton from the predicted point `up` onto the branch, in the plane normal to t through up
+/// (at most 8 iterations): true when it converged; w, g, dg, period at the corrected point,
+/// its the iterations taken.
+bool correct(const Params& p, CycleKind kind, double phi_s, const ContinuationOptions& opt, const Eigen::Vector3d& up,
+             const Eigen::Vector3d& t, Eigen::Vector3d& w, Eigen::Vector2d& g, Eigen::Matrix<double, 2, 3>& dg, double& period,
+             int& its) {
+    w = up;
+    for (its = 0; its < 8; ++its) {
+        if (!residual(p, kind, phi_s, w, opt.max_period, g, &dg, &period)) return false;
+        const double arc = t.dot(w - up);
+        // The map amplifies integration errors by its largest multiplier: scale the tolerance.
+        const double tol = 1e-10 * std::max(1.0, dg.norm());
+        if (g.norm() < tol && std::fabs(arc) < 1e-10) return true;
+        Eigen::Matrix3d j;
+        j.topRows<2>() = dg;
+        j.row(2) = t.transpose();
+        const Eigen::Vector3d rhs(-g[0], -g[1], -arc);
+        w += j.fullPivLu().solve(rhs);
+    }
+    return false;
+}
+
+/// The cycle at the branch point v = (x, omega, k), with its multipliers.
+Cycle branch_point(const Params& p, CycleKind kind, double phi_s, const Eigen::Vector3d& v, double period,
+                   const Eigen::Vector2d& g, const Eigen::Matrix<double, 2, 3>& dg) {
+    Params pk = p;
+    pk.k = v[2];
+    Cycle c;
+    c.kind = kind;
+    c.section_phi = phi_s;
+    c.k = v[2];
+    c.x = v[0];
+    c.omega = v[1];
+    c.period = period;
+    c.converged = true;
+    c.residual = g.norm();
+    describe(pk, c, dg.leftCols<2>() + Eigen::Matrix2d::Identity());
+    return c;
+}
+
+/// Why the branch ends at cycle c ("" while it goes on).
+std::string branch_end(const Cycle& c, double period, const ContinuationOptions& opt) {
+    if (c.k < opt.k_min || c.k > opt.k_max) return "k left [k_min, k_max]";
+    if (std::max(std::abs(c.multipliers[0]), std::abs(c.multipliers[1])) > opt.max_multiplier)
+        return "Floquet multiplier above max_multiplier: single shooting is ill-conditioned here (the branch "
+               "goes on towards a homoclinic or heteroclinic orbit)";
+    if (period > opt.max_period) return "period above max_period (near a homoclinic or heteroclinic orbit)";
+    return "";
+}
+
+}  // namespace
+
 Branch continue_cycle(const Params& p, const Cycle& start, int dk_sign, const ContinuationOptions& opt) {
     Branch br;
     if (!start.converged) {
@@ -243,35 +305,14 @@ Branch continue_cycle(const Params& p, const Cycle& start, int dk_sign, const Co
         br.end = "the section map fails at the start";
         return br;
     }
-    auto tangent = [](const Eigen::Matrix<double, 2, 3>& m) {
-        Eigen::Vector3d t = Eigen::Vector3d(m.row(0)).cross(Eigen::Vector3d(m.row(1)));
-        return Eigen::Vector3d(t.normalized());
-    };
-    Eigen::Vector3d t = tangent(dg);
+    Eigen::Vector3d t = branch_tangent(dg);
     if (t[2] * dk_sign < 0) t = -t;
     br.points.push_back(start);
     double ds = opt.ds;
     while (static_cast<int>(br.points.size()) < opt.max_points) {
-        const Eigen::Vector3d up = v + ds * t;
-        Eigen::Vector3d w = up;
-        bool ok = false;
+        Eigen::Vector3d w;
         int its = 0;
-        for (; its < 8; ++its) {
-            if (!residual(p, kind, phi_s, w, opt.max_period, g, &dg, &period)) break;
-            const double arc = t.dot(w - up);
-            // The map amplifies integration errors by its largest multiplier: scale the tolerance.
-            const double tol = 1e-10 * std::max(1.0, dg.norm());
-            if (g.norm() < tol && std::fabs(arc) < 1e-10) {
-                ok = true;
-                break;
-            }
-            Eigen::Matrix3d j;
-            j.topRows<2>() = dg;
-            j.row(2) = t.transpose();
-            const Eigen::Vector3d rhs(-g[0], -g[1], -arc);
-            w += j.fullPivLu().solve(rhs);
-        }
-        if (!ok) {
+        if (!correct(p, kind, phi_s, opt, v + ds * t, t, w, g, dg, period, its)) {
             ds /= 2;
             if (ds < opt.ds_min) {
                 br.end = "step below ds_min (the branch ends or turns too sharply)";
@@ -279,7 +320,7 @@ Branch continue_cycle(const Params& p, const Cycle& start, int dk_sign, const Co
             }
             continue;
         }
-        Eigen::Vector3d tn = tangent(dg);
+        Eigen::Vector3d tn = branch_tangent(dg);
         if (tn.dot(t) < 0) tn = -tn;
         if (tn[2] * t[2] < 0) {
             // dk/ds changed sign: a turning point (saddle-node of cycles) between v and w.
@@ -292,32 +333,9 @@ Branch continue_cycle(const Params& p, const Cycle& start, int dk_sign, const Co
         }
         v = w;
         t = tn;
-        Params pk = p;
-        pk.k = v[2];
-        Cycle c;
-        c.kind = kind;
-        c.section_phi = phi_s;
-        c.k = v[2];
-        c.x = v[0];
-        c.omega = v[1];
-        c.period = period;
-        c.converged = true;
-        c.residual = g.norm();
-        describe(pk, c, dg.leftCols<2>() + Eigen::Matrix2d::Identity());
-        br.points.push_back(c);
-        if (v[2] < opt.k_min || v[2] > opt.k_max) {
-            br.end = "k left [k_min, k_max]";
-            return br;
-        }
-        if (std::max(std::abs(c.multipliers[0]), std::abs(c.multipliers[1])) > opt.max_multiplier) {
-            br.end = "Floquet multiplier above max_multiplier: single shooting is ill-conditioned here (the branch "
-                     "goes on towards a homoclinic or heteroclinic orbit)";
-            return br;
-        }
-        if (period > opt.max_period) {
-            br.end = "period above max_period (near a homoclinic or heteroclinic orbit)";
-            return br;
-        }
+        br.points.push_back(branch_point(p, kind, phi_s, v, period, g, dg));
+        br.end = branch_end(br.points.back(), period, opt);
+        if (!br.end.empty()) return br;
         if (its <= 3) ds = std::min(opt.ds_max, ds * 1.3);
     }
     br.end = "max_points reached";
