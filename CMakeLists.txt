@@ -14,7 +14,7 @@ endif()
 # The warnings, through an INTERFACE target that every target of the project links privately
 # (not a global flag: a project that adds snakesweep as a subdirectory keeps its own).
 add_library(snake_warnings INTERFACE)
-target_compile_options(snake_warnings INTERFACE -Wall -Wextra -Wpedantic)
+target_compile_options(snake_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow)
 
 option(SNAKESWEEP_BUILD_TESTS "Build the Catch2 tests" ON)
 if(DEFINED SNAKESWEEP_TESTS)  # the option's former name, taken once

@@ -39,10 +39,10 @@ inline std::vector<double> henon(std::size_t n) {
 inline std::vector<double> lorenz(std::size_t n, double dt) {
     double x = 1, y = 1, z = 1;
     const double h = dt / 10;
-    auto f = [](double x, double y, double z, double& a, double& b, double& c) {
-        a = 10 * (y - x);
-        b = x * (28 - z) - y;
-        c = x * y - 8.0 / 3 * z;
+    auto f = [](double u, double v, double w, double& a, double& b, double& c) {
+        a = 10 * (v - u);
+        b = u * (28 - w) - v;
+        c = u * v - 8.0 / 3 * w;
     };
     std::vector<double> out;
     for (std::size_t i = 0; i < n + 5000; ++i) {

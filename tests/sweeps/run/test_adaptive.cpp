@@ -91,11 +91,11 @@ TEST_CASE("an adaptive sweep runs a subset of the full grid whose runs equal the
         CHECK(std::get<std::int64_t>(root.at("adaptive_levels")) == 1);
         // the grid's values as the config expands them (0.1 + 3 x 0.3 is 0.9999999999999999),
         // stored as arrays in /grid (sweeps/file/sweep_schema.hpp)
-        const snake::SweepGrid grid = snake::read_sweep_grid(fa);
-        REQUIRE(grid.values("k"));
-        REQUIRE(grid.values("a"));
-        CHECK(*grid.values("k") == ad.axes[1].values.front());
-        CHECK(*grid.values("a") == std::vector<double>{0.6, 1.0, 1.4});
+        const snake::SweepGrid stored = snake::read_sweep_grid(fa);
+        REQUIRE(stored.values("k"));
+        REQUIRE(stored.values("a"));
+        CHECK(*stored.values("k") == ad.axes[1].values.front());
+        CHECK(*stored.values("a") == std::vector<double>{0.6, 1.0, 1.4});
         ids = fa.run_ids();
         CHECK(static_cast<std::int64_t>(ids.size()) == std::get<std::int64_t>(root.at("adaptive_runs")));
         CHECK(ids.size() == r.runs_per_level.back());
@@ -105,11 +105,11 @@ TEST_CASE("an adaptive sweep runs a subset of the full grid whose runs equal the
             CHECK(fa.read_array("runs/" + id + "/omega") == ff.read_array("runs/" + id + "/omega"));
         }
         // the cells kept tile the 3 x 5 grid, every corner a run: what the diagram fills from
-        CHECK(grid.cell_axes == std::vector<std::string>{"a", "k"});
+        CHECK(stored.cell_axes == std::vector<std::string>{"a", "k"});
         const std::set<std::string> run_set(ids.begin(), ids.end());
         std::vector<int> covered(15, 0);
-        REQUIRE(!grid.cells.empty());
-        for (const auto& [i0, i1, j0, j1] : grid.cells) {
+        REQUIRE(!stored.cells.empty());
+        for (const auto& [i0, i1, j0, j1] : stored.cells) {
             REQUIRE((i1 < 3 && j1 < 5 && i0 <= i1 && j0 <= j1));
             for (std::int64_t i : {i0, i1})
                 for (std::int64_t j : {j0, j1}) CHECK(run_set.count(snake::run_group_name(i * 5 + j)));
