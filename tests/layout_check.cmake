@@ -16,8 +16,8 @@ cmake_minimum_required(VERSION 3.20)  # the policies of today (GLOB_RECURSE does
 #   6. comments and docs cite no design document outside this repository;
 #   7. every public header says what its functions throw (a line "// Errors: ..." in its
 #      first comment; engine/detail/, output/h5_inspect.hpp and sweeps/cli/ are private);
-#   8. the tests mirror the sources: tests/X/test_Y.cpp tests X/Y.{hpp,cpp} where those exist,
-#      and no test lies in a folder the sources do not have.
+#   8. the tests mirror the sources: no test lies in a folder the sources do not have, and a
+#      test program is named for its file (tests/a/b/test_c.cpp: test_a_b_c).
 # Run: cmake -DROOT=<source dir> -P tests/layout_check.cmake
 set(errors "")
 file(GLOB_RECURSE sources RELATIVE ${ROOT}
@@ -122,6 +122,20 @@ foreach(f ${sources})
     set(dir ${CMAKE_MATCH_1})
     if(NOT IS_DIRECTORY ${ROOT}/${dir} AND NOT dir MATCHES "^(scripts|python|docs|package)")
       set(errors "${errors}\n  ${f}: tests/${dir}/ mirrors no source folder ${dir}/")
+    endif()
+  endif()
+endforeach()
+
+# ... and a test program is named for its file: tests/a/b/test_c.cpp is test_a_b_c
+file(STRINGS ${ROOT}/tests/CMakeLists.txt test_lines REGEX "^snake_test\\(")
+foreach(line ${test_lines})
+  if(line MATCHES "^snake_test\\(([a-z0-9_]+) +(\"[^\"]*\"|[^ ]+) +([a-z0-9_/]+)\\.cpp")
+    set(name ${CMAKE_MATCH_1})
+    set(source ${CMAKE_MATCH_3})
+    string(REGEX REPLACE "/test_([a-z0-9_]+)$" "/\\1" path "${source}")
+    string(REPLACE "/" "_" path "${path}")
+    if(NOT name STREQUAL "test_${path}")
+      set(errors "${errors}\n  tests/CMakeLists.txt: ${name} tests ${source}.cpp: name it test_${path}")
     endif()
   endif()
 endforeach()
