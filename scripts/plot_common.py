@@ -44,10 +44,13 @@ def subplots(a, screen, *args, paper_aspect=None, **kw):
     return plt.subplots(*args, figsize=(w, w * screen[1] / screen[0]), **kw)
 
 
-def legend_beside(ax, a=None, **kw):
+def legend_beside(ax, a=None, under=None, **kw):
     """A legend outside the axes, never over the data (the layout test checks it): to their right,
-    or under them in a paper's narrow column (--size one-column)."""
-    if getattr(a, "size", "screen") == "one-column":
+    or under them in a paper's narrow column (--size one-column) or where `under` says so (a colour
+    bar holds the right)."""
+    if under is None:
+        under = getattr(a, "size", "screen") == "one-column"
+    if under:
         kw.setdefault("ncol", 2)
         leg = ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.32), borderaxespad=0, **kw)
         leg._snakesweep_under = True  # put under the x label and ticks once the layout is known

@@ -300,14 +300,13 @@ def main():
     ax.set_ylim(ye[0], ye[-1])
     if contour_grid is not None:  # along the cells' edges, labelled at each level
         levels = cell_contours(ax, xe, ye, contour_grid)
-        u = units.get(a.contour, "")
-        handles.append(ax.plot([], [], "k-", lw=1.2, label=f"{a.contour}" + (f" [{u}]" if u and u != "1" else "") +
+        handles.append(ax.plot([], [], "k-", lw=1.2, label=axis_label(a.contour, units, {}) +
                                (f": {', '.join(f'{v:g}' for v in levels)}" if levels else ": constant, no line"))[0])
     # The legend: beside the axes on screen, unless a colour bar is there (then under them, where
     # it cannot cover the bar); under them in a paper's column.
     if handles:
-        a_size = argparse.Namespace(size="one-column" if paper or not by_label else "screen")
-        legend_beside(ax, a_size, handles=handles, ncol=min(2, len(handles)) if a_size.size != "screen" else 1,
+        under = paper or not by_label
+        legend_beside(ax, under=under, handles=handles, ncol=min(2, len(handles)) if under else 1,
                       facecolor="0.9", fontsize="small" if paper else 8)
     ax.set_xlabel(a.xlabel or axis_label(x, units, short), fontsize="medium" if paper else 9)
     ax.set_ylabel(a.ylabel or axis_label(y, units, short), fontsize="medium" if paper else 9)

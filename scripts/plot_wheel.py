@@ -110,12 +110,10 @@ def diagram(rows, a, title):
     for r in rows:
         branches[r["branch"]].append(r)
     lo, hi, source = k_range(branches)
-    rest = {True: [], False: []}
+    stable_rest = set()  # the ks in view where some fixpoint (omega = 0) is stable
     for name, rs in branches.items():
         if name.startswith("fixpoint"):
-            for r in rs:
-                if lo <= float(r["k"]) <= hi:
-                    rest[r["stable"] == "1"].append(float(r["k"]))
+            stable_rest.update(float(r["k"]) for r in rs if r["stable"] == "1" and lo <= float(r["k"]) <= hi)
             continue
         for stable in (True, False):
             seg = [r for r in rs if (r["stable"] == "1") == stable]
@@ -130,8 +128,8 @@ def diagram(rows, a, title):
             ax.plot(k, [float(r["omega_min"]) for r in seg], ls, color=col, lw=0.7, alpha=0.6)
     # the rest states (omega = 0): a line where some fixpoint is stable (phi = 0 and pi are at
     # every k); the unstable ones lie on the same line and are not drawn apart
-    if rest[True]:
-        ks = sorted(set(rest[True]))
+    if stable_rest:
+        ks = sorted(stable_rest)
         ax.plot(ks, [0.0] * len(ks), color="tab:green", lw=3, alpha=0.5, zorder=1, solid_capstyle="butt",
                 label="rest (omega = 0), stable")
     ax.set_xlim(lo, hi)

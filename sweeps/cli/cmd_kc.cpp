@@ -55,14 +55,13 @@ std::string tsv(const std::vector<KcResult>& results, const VariedCases& cases, 
     return t;
 }
 
-/// The units of a case's numbers, by key: the brackets' (start, cycle), the criterion's,
-/// the varied parameter's ("1": a pure number).
+/// The units of a case's numbers, by key: the varied parameter's ("1": a pure number), then
+/// the brackets' and the criterion's (add_kc_units).
 std::string units_json(const VariedCases& cases) {
     JsonObject u;
     if (cases.parameter) u.add(cases.parameter->name, *cases.parameter->units ? cases.parameter->units : "1");
-    return u.add("value", "N").add("below", "N").add("above", "N").add("simulated_s", "s")
-        .add("moving_omega", "rad/s").add("horizon_s", "s").add("hold", "1").add("window_s", "s").add("trial_s", "s")
-        .add("settle_s", "s").add("cycle_step", "N").add("tol", "N").str();
+    add_kc_units(u);
+    return u.str();
 }
 
 std::string json(const std::vector<KcResult>& results, const VariedCases& cases, const KcOptions& o) {

@@ -385,18 +385,33 @@ std::string to_text(const KcBracket& b) {
            "] N";
 }
 
-std::string criterion_json(const KcOptions& o) {
+namespace {
+
+/// The criterion's and the search's numbers as `kc --json` names them, each with its unit: one
+/// table for criterion_json and kc_units_json.
+struct CriterionField {
+    const char* key;
+    double value;
+    const char* unit;
+};
+std::vector<CriterionField> criterion_fields(const KcOptions& o) {
     const KcCriterion& c = o.criterion;
-    return JsonObject()
-        .add("moving_omega", c.moving_omega)
-        .add("horizon_s", c.horizon)
-        .add("hold", c.hold)
-        .add("window_s", c.window)
-        .add("trial_s", c.trial)
-        .add("settle_s", c.settle)
-        .add("cycle_step", o.cycle_step)
-        .add("tol", o.tol)
-        .str();
+    return {{"moving_omega", c.moving_omega, "rad/s"}, {"horizon_s", c.horizon, "s"}, {"hold", c.hold, "1"},
+            {"window_s", c.window, "s"},           {"trial_s", c.trial, "s"},      {"settle_s", c.settle, "s"},
+            {"cycle_step", o.cycle_step, "N"},      {"tol", o.tol, "N"}};
+}
+
+}  // namespace
+
+std::string criterion_json(const KcOptions& o) {
+    JsonObject j;
+    for (const CriterionField& f : criterion_fields(o)) j.add(f.key, f.value);
+    return j.str();
+}
+
+void add_kc_units(JsonObject& u) {
+    u.add("value", "N").add("below", "N").add("above", "N").add("simulated_s", "s");  // a bracket's (to_json)
+    for (const CriterionField& f : criterion_fields(KcOptions{})) u.add(f.key, f.unit);
 }
 
 std::string criterion_text(const KcOptions& o) {

@@ -35,6 +35,8 @@
 
 namespace snake {
 
+class JsonObject;  // base/json.hpp
+
 struct KcCriterion {
     double trial = 120;         ///< s, length of a start trial (from rest)
     double settle = 60;         ///< s at each k of the continuation (and of its bisection trials)
@@ -128,6 +130,9 @@ std::string to_json(const KcBracket& b);
 std::string to_text(const KcBracket& b);
 /// The criterion and the search's steps as one JSON object ("criterion" of `kc --json`).
 std::string criterion_json(const KcOptions& o);
+/// Adds the unit of every number of a bracket (to_json) and of the criterion to `u`, by key
+/// ("units" of `kc --json`; "1": a pure number).
+void add_kc_units(JsonObject& u);
 /// The criterion in one sentence ("moving: mean |omega| of all wheels over the last 10 s ...").
 std::string criterion_text(const KcOptions& o);
 /// The two lines of a case in text: k_c(start) and k_c(cycle) with how they were found.
