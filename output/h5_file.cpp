@@ -217,7 +217,8 @@ std::vector<std::string> link_names(hid_t g, const std::string& at) {
 H5File::H5File(long long id, std::string path, Schema schema)
     : id_(id), path_(std::move(path)), schema_(std::make_shared<const Schema>(std::move(schema))) {}
 
-H5File::H5File(H5File&& o) noexcept : id_(o.id_), path_(std::move(o.path_)), schema_(std::move(o.schema_)) {
+H5File::H5File(H5File&& o) noexcept
+    : id_(o.id_), path_(std::move(o.path_)), schema_(std::move(o.schema_)), writable_(o.writable_) {
     o.id_ = -1;
 }
 H5File& H5File::operator=(H5File&& o) noexcept {
@@ -226,6 +227,7 @@ H5File& H5File::operator=(H5File&& o) noexcept {
         id_ = o.id_;
         path_ = std::move(o.path_);
         schema_ = std::move(o.schema_);
+        writable_ = o.writable_;
         o.id_ = -1;
     }
     return *this;
@@ -234,7 +236,8 @@ H5File::~H5File() { close(); }
 
 void H5File::close() {
     quiet_hdf5();
-    if (id_ >= 0) H5Fclose(static_cast<hid_t>(id_));
+    // A file this process wrote (after it probed what it opened) need not be probed again.
+    if (id_ >= 0 && H5Fclose(static_cast<hid_t>(id_)) >= 0 && writable_) remember_written(path_);
     id_ = -1;
 }
 
@@ -283,6 +286,7 @@ H5File H5File::create(const std::string& path, const Attrs& root, const std::vec
     const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
     if (f < 0) throw H5Error(why("cannot create HDF5 file " + path) + " (is the directory writable?)");
     H5File file(f, path);
+    file.writable_ = true;
     write_attr(f, "format_version", kFormatVersion);
     for (const auto& [k, v] : root) write_attr(f, k, v);
     Hid runs(H5Gcreate2(f, "runs", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose, "create /runs");
@@ -313,6 +317,7 @@ H5File H5File::open(const std::string& path, bool writable, const Schema& schema
     const hid_t f = H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, fapl);
     if (f < 0) throw H5Error(why("cannot open HDF5 file " + path) + (writable ? " for writing" : ""));
     H5File file(f, path, schema);
+    file.writable_ = writable;
     if (H5Aexists(f, "format_version") <= 0 || !local_exists(f, "summary", path))
         throw H5Error(path + " is not a snakesweep file (no format_version or /summary)");
     // The format's invariants before any caller relies on them: every root attribute,

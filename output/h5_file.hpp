@@ -157,6 +157,7 @@ private:
     long long id_ = -1;  // hid_t
     std::string path_;
     std::shared_ptr<const Schema> schema_;
+    bool writable_ = false;  ///< created or opened for writing: closed, its metadata is ours
 };
 
 }  // namespace snake::out

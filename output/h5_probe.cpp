@@ -5,12 +5,16 @@
 
 #include <hdf5.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <mutex>
 #include <thread>
+#include <tuple>
+#include <vector>
 
 namespace snake::out {
 
@@ -76,10 +80,71 @@ herr_t visit_cb(hid_t root, const char* name, const H5O_info_t* info, void* data
     std::_Exit(0);  // no atexit handlers, no HDF5 shutdown: nothing of the parent's is touched
 }
 
+// A file that passed the probe, as stat(2) saw it then: the same device, inode, size and
+// modification and change times (nanoseconds) are the same bytes, unless someone wrote them
+// back within one timestamp tick at the same size. A command that opens its file two or three
+// times (info, classify, a sweep's --resume and its labels) probes it once; any write, ours
+// included, changes the times and so probes again.
+using FileIdentity = std::tuple<dev_t, ino_t, off_t, long long, long long, long long, long long>;
+
+bool identity_of(const std::string& path, FileIdentity& id) {
+    struct stat st;
+    if (::stat(path.c_str(), &st) != 0) return false;
+    id = {st.st_dev, st.st_ino, st.st_size, st.st_mtim.tv_sec, st.st_mtim.tv_nsec, st.st_ctim.tv_sec,
+          st.st_ctim.tv_nsec};
+    return true;
+}
+
+std::mutex g_probed_mutex;
+std::vector<FileIdentity> g_probed;  // a handful per process
+long g_probes_started = 0;
+
+bool probed_before(const FileIdentity& id) {
+    std::lock_guard<std::mutex> lock(g_probed_mutex);
+    for (const FileIdentity& p : g_probed)
+        if (p == id) return true;
+    return false;
+}
+
+void remember_probed(const FileIdentity& id) {
+    std::lock_guard<std::mutex> lock(g_probed_mutex);
+    if (g_probed.size() >= 64) g_probed.erase(g_probed.begin());
+    g_probed.push_back(id);
+}
+
+std::string probe_child_of(const std::string& path);
+
 }  // namespace
 
 std::string probe_metadata(const std::string& path) {
     if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("SNAKESWEEP_NO_PROBE")) return {};
+    FileIdentity before;
+    const bool known = identity_of(path, before);
+    if (known && probed_before(before)) return {};
+    std::string crash = probe_child_of(path);
+    FileIdentity after;
+    // remembered only if the file did not change while the child read it
+    if (crash.empty() && known && identity_of(path, after) && after == before) remember_probed(before);
+    return crash;
+}
+
+long probes_started() {
+    std::lock_guard<std::mutex> lock(g_probed_mutex);
+    return g_probes_started;
+}
+
+void remember_written(const std::string& path) {
+    FileIdentity id;
+    if (identity_of(path, id)) remember_probed(id);
+}
+
+namespace {
+
+std::string probe_child_of(const std::string& path) {
+    {
+        std::lock_guard<std::mutex> lock(g_probed_mutex);
+        ++g_probes_started;
+    }
     const pid_t pid = ::fork();
     if (pid < 0) return {};  // no process to spare: the parent reads as before
     if (pid == 0) probe_child(path);
@@ -105,5 +170,7 @@ std::string probe_metadata(const std::string& path) {
                "): the file is damaged";
     return {};
 }
+
+}  // namespace
 
 }  // namespace snake::out

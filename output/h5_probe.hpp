@@ -20,7 +20,16 @@ namespace snake::out {
 /// open it at all: the parent's checks then speak), else what happened to it ("the HDF5
 /// library crashed reading its metadata (signal 11)"). Skipped ("") in a process started by
 /// mpirun (fork is not for MPI processes) and when SNAKESWEEP_NO_PROBE is set (to fuzz the
-/// reading layer itself).
+/// reading layer itself). A file this process probed before and that has not changed since
+/// (device, inode, size, modification and change times) is not probed again.
 std::string probe_metadata(const std::string& path);
+
+/// `path` was just written and closed by this process (output/h5_file.cpp: a file it created,
+/// or opened for writing after probing it): its metadata is the library's own writing, so
+/// probe_metadata does not probe it again while it is unchanged.
+void remember_written(const std::string& path);
+
+/// How many child processes probe_metadata has started in this process (for its tests).
+long probes_started();
 
 }  // namespace snake::out

@@ -89,6 +89,7 @@ snake_test(test_classify_signal_fft snake_classify classify/signal/test_fft.cpp 
 snake_test(test_classify_labels_label snake_classify classify/labels/test_label.cpp UNIT)
 snake_test(test_classify_labels_label_stages snake_classify classify/labels/test_label_stages.cpp UNIT)
 snake_test(test_output_h5_file snake_output output/test_h5_file.cpp UNIT)
+snake_test(test_output_h5_probe snake_output output/test_h5_probe.cpp)
 snake_test(test_output_output_file snake_output output/test_output_file.cpp UNIT)
 snake_test(test_output_atomic_file snake_output output/test_atomic_file.cpp)
 snake_test(test_output_chunk_pack snake_output output/test_chunk_pack.cpp UNIT)

@@ -57,6 +57,13 @@ void near_callback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher, co
 
 }  // namespace
 
+btDefaultCollisionConstructionInfo World::pool_sizes() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = kPoolManifolds;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = kPoolAlgorithms;
+    return info;
+}
+
 World::World() {
     plane_cylinder.m_swapped = true;
     dispatcher.registerCollisionCreateFunc(CYLINDER_SHAPE_PROXYTYPE, STATIC_PLANE_PROXYTYPE, &cylinder_plane);

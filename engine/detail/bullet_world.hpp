@@ -26,7 +26,16 @@ btTransform yaw_pose(double x, double y, double z, double yaw);
 /// A dynamics world with the original's contact model (engine/detail/contact_model.hpp):
 /// cylinders touch a plane at their rim edges, friction rows slip.
 struct World {
-    btDefaultCollisionConfiguration config;
+    /// Bullet's default pools hold 4096 contact manifolds and 4096 collision algorithms
+    /// (7 MB, every page written when the world is made: about 20 ms, most of a short run's
+    /// set-up and of clone()). A train of N cars touches far fewer pairs (about 3N + the
+    /// arena's objects); past the pool Bullet allocates each one on the heap (its dispatcher's
+    /// fallback), so the pool's size changes the cost of making a world, not what is simulated.
+    static constexpr int kPoolManifolds = 128;
+    static constexpr int kPoolAlgorithms = 256;
+    static btDefaultCollisionConstructionInfo pool_sizes();
+
+    btDefaultCollisionConfiguration config{pool_sizes()};
     btCollisionDispatcher dispatcher{&config};
     btDbvtBroadphase broadphase;
     SlipSolver solver;

@@ -22,6 +22,7 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 # Commands shown but not run here, with the reason (matched at the start of the line).
 SKIP = {
@@ -163,12 +164,13 @@ def run_page(page, source, build):
                 shell = " | ".join(" ".join(shlex.quote(w) for w in prepared(part.strip(), binary))
                                    for part in line.split(" | "))
                 words = ["bash", "-o", "pipefail", "-c", shell]
+                t0 = time.monotonic()
                 try:
                     r = subprocess.run(words, cwd=work, capture_output=True, text=True, timeout=300)
                     status, output = r.returncode, (r.stdout + r.stderr)
                 except subprocess.TimeoutExpired:
                     status, output = "timeout (300 s)", ""
-                ran.append(line)
+                ran.append((line, time.monotonic() - t0))
                 if status != 0:
                     failures.append((line, shell, status, output[-1500:]))
     return ran, skipped, failures
@@ -188,8 +190,8 @@ def main():
         ran, skipped, failures = run_page(page, source, build)
         rel = os.path.relpath(page, source)
         total += len(ran)
-        for line in ran:
-            print(f"{'FAIL' if any(f[0] == line for f in failures) else 'ok  '}  {rel}: {line}")
+        for line, seconds in ran:
+            print(f"{'FAIL' if any(f[0] == line for f in failures) else 'ok  '}  {seconds:5.1f} s  {rel}: {line}")
         for line, why in skipped:
             print(f"skip  {rel}: {line}  ({why})")
         for line, words, status, output in failures:
