@@ -256,8 +256,8 @@ def open_sweep(path, who):
 
 
 def summary_records(sweep):
-    """The sweep's /summary as a numpy record array (text columns as str)."""
-    return sweep.summary.to_records(index=False)
+    """The sweep's /summary as a numpy record array (text columns as str), read without pandas."""
+    return sweep.records
 
 
 def label_colours(who):

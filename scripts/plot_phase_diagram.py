@@ -182,7 +182,7 @@ def main():
     sweep = open_sweep(a.file, WHO)  # snakesweep.open: the program's reader, either format
     s = summary_records(sweep)
     swept = sweep.swept
-    units = sweep.summary.attrs["units"]
+    units = sweep.units
     short = {k["name"]: k["label"] for k in import_snakesweep(WHO).keys()}  # the program's short names
     name = str(sweep.attrs.get("config_name", ""))
     if len(s) == 0:

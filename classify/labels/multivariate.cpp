@@ -2,6 +2,7 @@
 #include "classify/exponents/global_model.hpp"
 
 #include "classify/signal/fft.hpp"
+#include "classify/signal/ranks.hpp"
 #include "classify/embedding/knn.hpp"
 
 #include <algorithm>
@@ -111,18 +112,28 @@ std::vector<std::size_t> choose_mixed_delays(const Columns& columns, const std::
     return delays;
 }
 
+namespace {
+/// z / |z|, and 1 for z = 0 (the direction std::arg gives it: angle 0).
+std::complex<double> unit(std::complex<double> z) {
+    const double a = std::abs(z);
+    return a > 0 ? z / a : std::complex<double>(1, 0);
+}
+}  // namespace
+
 Columns multivariate_iaaft(const Columns& columns, std::uint64_t seed, int iterations) {
     const std::size_t nc = columns.size(), n = columns.empty() ? 0 : columns[0].size();
-    std::vector<std::vector<double>> sorted(nc), amp(nc), phase(nc);
+    // each column's sorted values, spectrum's amplitudes and conjugate phase factors e^(-i phase)
+    std::vector<std::vector<double>> sorted(nc), amp(nc);
+    std::vector<std::vector<std::complex<double>>> back(nc);
     for (std::size_t c = 0; c < nc; ++c) {
         sorted[c] = columns[c];
         std::sort(sorted[c].begin(), sorted[c].end());
         const auto X = rfft(columns[c]);
         amp[c].resize(X.size());
-        phase[c].resize(X.size());
+        back[c].resize(X.size());
         for (std::size_t k = 0; k < X.size(); ++k) {
             amp[c][k] = std::abs(X[k]);
-            phase[c][k] = std::arg(X[k]);
+            back[c][k] = std::conj(unit(X[k]));
         }
     }
     Columns s = columns;
@@ -130,26 +141,26 @@ Columns multivariate_iaaft(const Columns& columns, std::uint64_t seed, int itera
     for (auto& col : s) std::shuffle(col.begin(), col.end(), rng);
     std::vector<std::size_t> order(n);
     std::vector<std::vector<std::complex<double>>> S(nc);
+    RankBuffers work;
+    std::vector<double> before;
     for (int it = 0; it < iterations; ++it) {
         for (std::size_t c = 0; c < nc; ++c) S[c] = rfft(s[c]);
         const std::size_t bins = S[0].size();
         for (std::size_t k = 0; k < bins; ++k) {
-            // the common rotation that brings the surrogate's phases closest to the data's
-            double sn = 0, cs = 0;
-            for (std::size_t c = 0; c < nc; ++c) {
-                const double dpsi = std::arg(S[c][k]) - phase[c][k];
-                sn += std::sin(dpsi);
-                cs += std::cos(dpsi);
-            }
-            const double alpha = std::atan2(sn, cs);
-            for (std::size_t c = 0; c < nc; ++c) S[c][k] = std::polar(amp[c][k], phase[c][k] + alpha);
+            // The common rotation alpha that brings the surrogate's phases closest to the data's:
+            // alpha = atan2(sum sin dpsi, sum cos dpsi) with dpsi = arg S - phase, the angle of
+            // sum e^(i dpsi); each column then takes amp e^(i (phase + alpha)). No angle is
+            // computed: e^(i dpsi) = unit(S) e^(-i phase), e^(i (phase + alpha)) = unit(X) rot.
+            std::complex<double> sum(0, 0);
+            for (std::size_t c = 0; c < nc; ++c) sum += unit(S[c][k]) * back[c][k];
+            const std::complex<double> rot = unit(sum);
+            for (std::size_t c = 0; c < nc; ++c) S[c][k] = amp[c][k] * (std::conj(back[c][k]) * rot);
         }
         bool changed = false;  // converged once no column's rank order changes any more
         for (std::size_t c = 0; c < nc; ++c) {
-            const std::vector<double> before = s[c];
+            before = s[c];
             s[c] = irfft(S[c], n);
-            std::iota(order.begin(), order.end(), 0);
-            std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s[c][a] < s[c][b]; });
+            rank_order(s[c], work, order);  // ties by index: the same order on every machine
             for (std::size_t r = 0; r < n; ++r) s[c][order[r]] = sorted[c][r];
             changed = changed || s[c] != before;
         }

@@ -391,6 +391,8 @@ class Sweep:
     config_text: str
     swept: list[str]
     summary: Any  # pandas.DataFrame
+    records: np.recarray
+    units: dict[str, str]
     def info(self) -> dict[str, Any]: ...
     def ensembles(self) -> Any: ...  # pandas.DataFrame
     def to_xarray(self, value: Union[None, str, Sequence[str]] = None) -> Any: ...  # xarray.Dataset

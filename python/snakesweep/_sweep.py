@@ -115,6 +115,7 @@ class Sweep:
 
     summary         /summary as a pandas DataFrame, one row per finished run; .attrs["units"] and
                     .attrs["descriptions"]: column -> text (the schema's)
+    records         /summary as a numpy record array (no pandas); units: column -> text
     columns         the summary's columns: dicts of name, type (f64, i64, str), units,
                     description and writer (run, classify)
     config          the config the sweep ran (a dict of its TOML tables; {} for a simulate file);
@@ -167,6 +168,21 @@ class Sweep:
     def swept(self):
         """The swept parameters in the config's order."""
         return list(self._swept)
+
+    @property
+    def records(self):
+        """/summary as a numpy record array (text columns as Python str objects): the table
+        without pandas, for scripts that only index it (pandas' import alone takes 0.25 s)."""
+        import numpy as np
+
+        arrays = [np.asarray(self._data[c["name"]], dtype=object if c["type"] == "str" else None)
+                  for c in self.columns]
+        return np.rec.fromarrays(arrays, names=[c["name"] for c in self.columns])
+
+    @property
+    def units(self):
+        """The summary's units: column -> text (the schema's)."""
+        return {c["name"]: c["units"] for c in self.columns}
 
     @property
     def summary(self):

@@ -41,9 +41,13 @@ INSTEAD = {
 # Flags whose values make a command run long, and the short values used here.
 SHORTEN = {"--duration": "4", "--transient": "2", "--warmup": "4", "--settle": "2", "--window": "1",
            "--record": "2", "--trial": "4", "--horizon": "2", "--k-hi": "0.6", "--tol": "0.1"}
-# Flags added where a command does not give them, for the same reason.
+# Flags added where a command does not give them, for the same reason (by subcommand, or by
+# subcommand and its own subcommand).
 ADD = {"continuation": ["--warmup", "--settle", "--window"], "kc": ["--trial", "--settle", "--window", "--horizon",
                                                                   "--k-hi", "--tol"]}
+# Flags of one subcommand given a smaller range: the wheel's curves over 0.9 <= a <= 1.1 (where
+# most of them meet) instead of 0.6..2.
+SHORTEN_OF = {"wheel curves": {"--a": "0.9:1.1"}}
 PLACEHOLDER = re.compile(r"\b(CONFIG|OUT|OUTDIR|FILE|PICTURE|T|NAME|DIR)\.(toml|h5|tsv|png|csv)\b|\bOUTDIR\b|\$\w|[\[\]]")
 OPTIONAL = re.compile(r"\s*\[-[^\]|]*\]")  # "[--tol 0.005]": an optional part, left out
 EXECUTABLES = ("snakesweep", "build/sweeps/snakesweep", "/usr/bin/python3", "python3", "bash", "mpirun", "sbatch",
@@ -51,10 +55,20 @@ EXECUTABLES = ("snakesweep", "build/sweeps/snakesweep", "/usr/bin/python3", "pyt
 
 
 def shorten_config(text):
-    """A config's runs made short: [fixed] duration and transient, [continuation] times."""
+    """A config's runs made short: [fixed] duration and transient, [continuation] times; and
+    a sweep that does not ask for model tests runs none (by default the twin simulations run
+    100-200 s per residual run whatever the run's length; tests/sweeps/studies and
+    tests/sweeps/cli run them)."""
     for key, value in (("duration", "4"), ("transient", "2"), ("warmup", "4"), ("settle", "2"), ("window", "1")):
         text = re.sub(rf"^(\s*{key}\s*=\s*)[0-9.e+]+", rf"\g<1>{value}", text, flags=re.M)
-    return text
+    if not re.search(r"^\s*\[vary\]|^\s*\[fixed\]", text, flags=re.M):
+        return text  # not a sweep config
+    if re.search(r"^\s*model_tests\s*=", text, flags=re.M):
+        return text  # a config that asks for them shows them
+    if re.search(r"^\s*\[classify\]\s*$", text, flags=re.M):
+        return re.sub(r"^(\s*\[classify\]\s*)$", r'\1\nmodel_tests = "off"', text, count=1, flags=re.M)
+    return text + '\n[classify]\nmodel_tests = "off"\n'
+
 
 
 def blocks(page):
@@ -119,6 +133,10 @@ def prepared(line, binary):
         for flag in ADD.get(sub, []):
             if flag not in words:
                 words += [flag, SHORTEN[flag]]
+        own = SHORTEN_OF.get(" ".join(words[1:3]), {})
+        for n in range(len(words) - 1):
+            if words[n] in own:
+                words[n + 1] = own[words[n]]
     elif words[0].endswith(".py"):
         words = ["/usr/bin/python3"] + words
     for n in range(len(words) - 1):

@@ -57,6 +57,17 @@ class Open(unittest.TestCase):
         writers = {c["name"]: c["writer"] for c in self.sweep.columns}
         self.assertEqual((writers["mean_omega"], writers["label"]), ("run", "classify"))
 
+    def test_the_records_are_the_summary_without_pandas(self):
+        r, s = self.sweep.records, self.sweep.summary.to_records(index=False)
+        self.assertEqual(r.dtype, s.dtype)
+        for name in r.dtype.names:
+            if r.dtype[name].kind == "O":
+                self.assertEqual(list(r[name]), list(s[name]), name)
+            else:
+                np.testing.assert_array_equal(r[name], s[name], err_msg=name)
+        self.assertIsInstance(r.label[0], str)
+        self.assertEqual(self.sweep.units, self.sweep.summary.attrs["units"])
+
     def test_the_sweep_knows_its_format_grid_config_and_info(self):
         sw = self.sweep
         self.assertEqual(sw.format_version, 2)
