@@ -42,10 +42,13 @@ def check(ok, what):
         sys.exit(1)
 
 
+TIMEOUT = [15.0]  # s a condition is waited for (--timeout)
+
+
 def wait_for(d, condition, what):
-    """Waits up to 15 s for `condition`; a timeout is a failed check that shows the run panel."""
+    """Waits up to TIMEOUT s for `condition`; a timeout is a failed check that shows the run panel."""
     try:
-        WebDriverWait(d, 15).until(condition)
+        WebDriverWait(d, TIMEOUT[0]).until(condition)
     except TimeoutException:
         panel = d.find_element(By.ID, "run-panel").text.replace("\n", " | ")[:300]
         check(False, f"{what} (the run panel shows: {panel})")
@@ -59,7 +62,10 @@ def main():
     p.add_argument("--cells", type=int, help="the number of cells the diagram must have")
     p.add_argument("--members", type=int, help="an ensemble: the members the run's cell must list")
     p.add_argument("--screenshot", required=True, help="PNG to write")
+    p.add_argument("--timeout", type=float, default=15.0,
+                   help="seconds each condition is waited for (default 15; a check meant to fail needs less)")
     a = p.parse_args()
+    TIMEOUT[0] = a.timeout
     index = os.path.abspath(os.path.join(a.dir, "index.html"))
     if not os.path.exists(index):
         sys.stderr.write(f"report_in_browser: no {index}\n")

@@ -149,7 +149,8 @@ TEST_CASE("the browser check fails on a page that does not show the run", "[repo
     const std::string dir = tmp("rep_broken");
     REQUIRE(snakesweep("report " + sweep() + " -o " + dir).status == 0);
     std::remove((dir + "/data/run_000002.js").c_str());
-    const Result r = browser(dir + " --run 000002 --screenshot " + tmp("rep_broken.png"));
+    // the page is local: what it shows, it shows within a second; 3 s for what it never will
+    const Result r = browser(dir + " --run 000002 --timeout 3 --screenshot " + tmp("rep_broken.png"));
     INFO(r.text());
     CHECK(r.status == 1);
     CHECK_THAT(r.text(), Catch::Contains("FAIL"));
