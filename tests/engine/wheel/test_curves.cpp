@@ -32,68 +32,72 @@ const Curve& named(const std::string& name) {
 }
 }  // namespace
 
-TEST_CASE("every connection curve passes through the one-parameter values at its points", "[wheel]") {
-    for (const char* name : {"het", "SHE", "HE"}) {
-        const Curve& c = named(name);
-        INFO(name << ": " << c.end);
-        REQUIRE(c.points.size() >= 5);
-        for (std::size_t i = 0; i < c.points.size(); i += 4) {
-            Params p;
-            p.a = c.points[i].a;
-            Connection conn;
-            for (const Connection& x : route_connections(p.a))
-                if (x.name == name) conn = x;
-            const Crossing one = connection_k(p, conn, 0.01, 100, 1e-9);
-            REQUIRE(one.found);
-            CHECK(c.points[i].k == Approx(one.k).epsilon(1e-6));
+// One test case (one process under CTest) for the three checks of the curves: they share the
+// curves, computed once (6 s), and Catch2 runs each section on its own.
+TEST_CASE("the curves of the a-k plane pass through the one-parameter values and the closed forms and meet where the theory says", "[wheel]") {
+    SECTION("every connection curve passes through the one-parameter values at its points") {
+        for (const char* name : {"het", "SHE", "HE"}) {
+            const Curve& c = named(name);
+            INFO(name << ": " << c.end);
+            REQUIRE(c.points.size() >= 5);
+            for (std::size_t i = 0; i < c.points.size(); i += 4) {
+                Params p;
+                p.a = c.points[i].a;
+                Connection conn;
+                for (const Connection& x : route_connections(p.a))
+                    if (x.name == name) conn = x;
+                const Crossing one = connection_k(p, conn, 0.01, 100, 1e-9);
+                REQUIRE(one.found);
+                CHECK(c.points[i].k == Approx(one.k).epsilon(1e-6));
+            }
         }
     }
-}
 
-TEST_CASE("the Hopf curve is the closed form and the fold curve the fold of the one-parameter diagram", "[wheel]") {
-    const Curve& hb = named("HB");
-    for (const CurvePoint& q : hb.points) {
-        Params p;
-        p.a = q.a;
-        CHECK(q.k == Approx(q.a > 1 ? hopf_k(p) : p.f / p.tau));
+    SECTION("the Hopf curve is the closed form and the fold curve the fold of the one-parameter diagram") {
+        const Curve& hb = named("HB");
+        for (const CurvePoint& q : hb.points) {
+            Params p;
+            p.a = q.a;
+            CHECK(q.k == Approx(q.a > 1 ? hopf_k(p) : p.f / p.tau));
+        }
+        const Curve& snc = named("SNC");
+        INFO(snc.end);
+        REQUIRE(snc.points.size() >= 4);
+        // where the one-parameter diagram finds the fold from its rotating start (a = 0.8 it does
+        // not: its start at 1.3 k_het settles at rest; the curve gets there by continuation)
+        for (const double a : {0.95, 1.1}) {
+            const CurvePoint* q = &snc.points.front();
+            for (const CurvePoint& c : snc.points)
+                if (std::fabs(c.a - a) < std::fabs(q->a - a)) q = &c;
+            Params p;
+            p.a = q->a;
+            const Diagram d = bifurcation_diagram(p, DiagramOptions{});
+            REQUIRE(!d.branches.empty());
+            REQUIRE(!d.branches.front().second.folds.empty());
+            CHECK(q->k == Approx(d.branches.front().second.folds.front()).epsilon(1e-4));
+        }
     }
-    const Curve& snc = named("SNC");
-    INFO(snc.end);
-    REQUIRE(snc.points.size() >= 4);
-    // where the one-parameter diagram finds the fold from its rotating start (a = 0.8 it does
-    // not: its start at 1.3 k_het settles at rest; the curve gets there by continuation)
-    for (const double a : {0.95, 1.1}) {
-        const CurvePoint* q = &snc.points.front();
-        for (const CurvePoint& c : snc.points)
-            if (std::fabs(c.a - a) < std::fabs(q->a - a)) q = &c;
-        Params p;
-        p.a = q->a;
-        const Diagram d = bifurcation_diagram(p, DiagramOptions{});
-        REQUIRE(!d.branches.empty());
-        REQUIRE(!d.branches.front().second.folds.empty());
-        CHECK(q->k == Approx(d.branches.front().second.folds.front()).epsilon(1e-4));
-    }
-}
 
-TEST_CASE("the curves meet where the theory puts them: HB, SHE and the pitchfork at (1, f/tau)", "[wheel]") {
-    const Curve& she = named("SHE");
-    CHECK(she.points.back().a == Approx(1.002));
-    CHECK(she.points.back().k == Approx(2.5).epsilon(0.01));  // the SHE curve comes down to k = f/tau = 2.5
-    const Curve& het = named("het");
-    const Curve& he = named("HE");
-    CHECK(het.points.back().k == Approx(he.points.back().k).epsilon(0.15));  // they join across a = 1
-    // the fold ends on the HE curve (a saddle-node heteroclinic point)
-    const Curve& snc = named("SNC");
-    CHECK(snc.points.back().k == Approx(curve_k(he, snc.points.back().a)).epsilon(0.01));
-    bool point = false;
-    for (const SpecialPoint& s : curves().points) point = point || s.name == "HB-SHE-pitchfork";
-    CHECK(point);
-    // the regions sample each phase
-    std::string phases;
-    for (const Region& r : curves().regions) phases += r.phase + ";";
-    CHECK_THAT(phases, Catch::Contains("back-and-forth") && Catch::Contains("rotating;") && Catch::Contains("bistable"));
-    const std::string json = to_json(curves());
-    CHECK_THAT(json, Catch::Contains("{\"name\": \"SHE\", \"points\": [[1.6, "));
+    SECTION("the curves meet where the theory puts them: HB, SHE and the pitchfork at (1, f/tau)") {
+        const Curve& she = named("SHE");
+        CHECK(she.points.back().a == Approx(1.002));
+        CHECK(she.points.back().k == Approx(2.5).epsilon(0.01));  // the SHE curve comes down to k = f/tau = 2.5
+        const Curve& het = named("het");
+        const Curve& he = named("HE");
+        CHECK(het.points.back().k == Approx(he.points.back().k).epsilon(0.15));  // they join across a = 1
+        // the fold ends on the HE curve (a saddle-node heteroclinic point)
+        const Curve& snc = named("SNC");
+        CHECK(snc.points.back().k == Approx(curve_k(he, snc.points.back().a)).epsilon(0.01));
+        bool point = false;
+        for (const SpecialPoint& s : curves().points) point = point || s.name == "HB-SHE-pitchfork";
+        CHECK(point);
+        // the regions sample each phase
+        std::string phases;
+        for (const Region& r : curves().regions) phases += r.phase + ";";
+        CHECK_THAT(phases, Catch::Contains("back-and-forth") && Catch::Contains("rotating;") && Catch::Contains("bistable"));
+        const std::string json = to_json(curves());
+        CHECK_THAT(json, Catch::Contains("{\"name\": \"SHE\", \"points\": [[1.6, "));
+    }
 }
 
 #include "base/constants.hpp"
