@@ -4,13 +4,16 @@
 add_library(snake_catch_main OBJECT catch_main.cpp)
 target_link_libraries(snake_catch_main PUBLIC Catch2::Catch2 PRIVATE snake_warnings)
 
-# snake_test(NAME LIBRARY SOURCES... [BINARY] [UNIT]): BINARY when it runs the snakesweep
-# executable; UNIT for the fast tier (CTest label "unit", beside "default"): no subprocess, no
-# browser, no physics beyond a few steps; `ctest -L unit` runs the tier (under 60 s on 2 cores:
-# docs/validation/benchmarks.md).
+# snake_test(NAME LIBRARY SOURCES... [BINARY] [UNIT] [COST SECONDS]): BINARY when it runs the
+# snakesweep executable; UNIT for the fast tier (CTest label "unit", beside "default"): no
+# subprocess, no browser, no physics beyond a few steps; `ctest -L unit` runs the tier (under
+# 60 s on 2 cores: docs/validation/benchmarks.md). COST: about the seconds of the program's
+# longest case (ctest -j2), so that `ctest -j` starts the long ones first: CTest learns no cost
+# of a Catch2 case by itself (its cost file cuts names at the first space), and on a fresh
+# checkout every test costs 0 and runs in the order written here, the long ones last.
 function(snake_test name library)
-  set(sources ${ARGN})
-  list(REMOVE_ITEM sources BINARY UNIT)
+  cmake_parse_arguments(PARSE_ARGV 2 opt "BINARY;UNIT" "COST" "")
+  set(sources ${opt_UNPARSED_ARGUMENTS})
   add_executable(${name} ${sources} $<TARGET_OBJECTS:snake_catch_main>)
   # the libraries' private dependencies too: tests reach behind the public headers (engine/detail/, ...)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${library} snake_warnings PkgConfig::BULLET Eigen3::Eigen HDF5::HDF5
@@ -20,7 +23,7 @@ function(snake_test name library)
                                              SNAKESWEEP_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp"
                                              SNAKESWEEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                              SNAKESWEEP_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  if("BINARY" IN_LIST ARGN)
+  if(opt_BINARY)
     add_dependencies(${name} snakesweep)
   endif()
   # "-w NoTests": a CTest entry whose filter runs no test case fails instead of passing.
@@ -33,11 +36,16 @@ function(snake_test name library)
   endif()
   catch_discover_tests(${name} TEST_SPEC "~[slow]" TEST_PREFIX "${name}:" EXTRA_ARGS -w NoTests
                        TEST_LIST ${name}_DEFAULT_TESTS PROPERTIES LABELS default ${env})
-  if("UNIT" IN_LIST ARGN)
+  if(opt_UNIT)
     # a second label: Catch2's discovery passes no list-valued property, so a script run after
     # the discovered tests' own (CTest's TEST_INCLUDE_FILES, in order) labels them
     set(script ${CMAKE_CURRENT_BINARY_DIR}/${name}_unit_label.cmake)
     file(WRITE ${script} "foreach(t IN LISTS ${name}_DEFAULT_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES LABELS \"default;unit\")\nendforeach()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
+  endif()
+  if(opt_COST)
+    set(script ${CMAKE_CURRENT_BINARY_DIR}/${name}_cost.cmake)
+    file(WRITE ${script} "foreach(t IN LISTS ${name}_DEFAULT_TESTS)\n  set_tests_properties(\"\${t}\" PROPERTIES COST ${opt_COST})\nendforeach()\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
   endif()
   catch_discover_tests(${name} TEST_SPEC "[slow]" TEST_PREFIX "${name}:" EXTRA_ARGS -w NoTests
@@ -70,15 +78,15 @@ snake_test(test_engine_wheel_model snake_wheel engine/wheel/test_model.cpp UNIT)
 snake_test(test_engine_wheel_fixpoints snake_wheel engine/wheel/test_fixpoints.cpp UNIT)
 snake_test(test_engine_wheel_bifurcations snake_wheel engine/wheel/test_bifurcations.cpp UNIT)
 snake_test(test_engine_wheel_curves snake_wheel engine/wheel/test_curves.cpp)
-snake_test(test_classify_labels_classify snake_classify classify/labels/test_classify.cpp)
-snake_test(test_classify_labels_false_positives snake_classify classify/labels/test_false_positives.cpp)
+snake_test(test_classify_labels_classify snake_classify classify/labels/test_classify.cpp COST 9)
+snake_test(test_classify_labels_false_positives snake_classify classify/labels/test_false_positives.cpp COST 15)
 snake_test(test_classify_signal_stationarity snake_classify classify/signal/test_stationarity.cpp UNIT)
 snake_test(test_classify_testing_published_flows snake_classify classify/testing/test_published_flows.cpp)
 snake_test(test_sweeps_studies_robot_labels snake_sweeps sweeps/studies/test_robot_labels.cpp UNIT)
 snake_test(test_classify_signal_spectrum snake_classify classify/signal/test_spectrum.cpp UNIT)
 snake_test(test_classify_model_tests_benettin "snake_classify;snake_wheel" classify/model_tests/test_benettin.cpp UNIT)
 snake_test(test_classify_embedding_noise snake_classify classify/embedding/test_noise.cpp)
-snake_test(test_classify_labels_multivariate snake_classify classify/labels/test_multivariate.cpp)
+snake_test(test_classify_labels_multivariate snake_classify classify/labels/test_multivariate.cpp COST 12)
 snake_test(test_classify_exponents_global_model snake_classify classify/exponents/test_global_model.cpp UNIT)
 snake_test(test_classify_model_tests_cross_distance snake_classify classify/model_tests/test_cross_distance.cpp UNIT)
 snake_test(test_classify_embedding_surrogates snake_classify classify/embedding/test_surrogates.cpp UNIT)
@@ -107,29 +115,29 @@ snake_test(test_sweeps_run_finished_run snake_sweeps sweeps/run/test_finished_ru
 snake_test(test_sweeps_run_early_stop snake_sweeps sweeps/run/test_early_stop.cpp)
 snake_test(test_sweeps_file_ensembles snake_sweeps sweeps/file/test_ensembles.cpp UNIT)
 snake_test(test_sweeps_file_sweep_schema snake_sweeps sweeps/file/test_sweep_schema.cpp UNIT)
-snake_test(test_sweeps_run_driver snake_sweeps sweeps/run/test_driver.cpp BINARY)
+snake_test(test_sweeps_run_driver snake_sweeps sweeps/run/test_driver.cpp BINARY COST 9)
 snake_test(test_sweeps_studies_critical_k "snake_sweeps;snake_wheel" sweeps/studies/test_critical_k.cpp)
 snake_test(test_sweeps_studies_continuation snake_sweeps sweeps/studies/test_continuation.cpp)
 snake_test(test_sweeps_studies_robot_twin snake_sweeps sweeps/studies/test_robot_twin.cpp)
 snake_test(test_sweeps_studies_model_chaos snake_sweeps sweeps/studies/test_model_chaos.cpp)
 snake_test(test_sweeps_run_adaptive snake_sweeps sweeps/run/test_adaptive.cpp)
 snake_test(test_sweeps_config_examples snake_sweeps sweeps/config/test_examples.cpp)
-snake_test(test_sweeps_run_mpi_and_merge snake_sweeps sweeps/run/test_mpi_and_merge.cpp BINARY)
+snake_test(test_sweeps_run_mpi_and_merge snake_sweeps sweeps/run/test_mpi_and_merge.cpp BINARY COST 9)
 snake_test(test_sweeps_cli_cmd_simulate snake_output sweeps/cli/test_cmd_simulate.cpp BINARY)
 snake_test(test_sweeps_cli_cmd_run snake_output sweeps/cli/test_cmd_run.cpp BINARY)
 snake_test(test_sweeps_cli_cmd_keys snake_engine sweeps/cli/test_cmd_keys.cpp BINARY)
 snake_test(test_sweeps_cli_parse_errors snake_engine sweeps/cli/test_parse_errors.cpp BINARY)
-snake_test(test_sweeps_cli_cmd_series snake_classify sweeps/cli/test_cmd_series.cpp BINARY)
-snake_test(test_sweeps_cli_cmd_kc snake_output sweeps/cli/test_cmd_kc.cpp BINARY)
+snake_test(test_sweeps_cli_cmd_series snake_classify sweeps/cli/test_cmd_series.cpp BINARY COST 8)
+snake_test(test_sweeps_cli_cmd_kc snake_output sweeps/cli/test_cmd_kc.cpp BINARY COST 5)
 snake_test(test_sweeps_cli_cmd_continuation snake_output sweeps/cli/test_cmd_continuation.cpp BINARY)
-snake_test(test_sweeps_cli_cmd_report snake_output sweeps/cli/test_cmd_report.cpp BINARY)
+snake_test(test_sweeps_cli_cmd_report snake_output sweeps/cli/test_cmd_report.cpp BINARY COST 12)
 snake_test(test_sweeps_cli_cmd_info snake_output sweeps/cli/test_cmd_info.cpp BINARY)
 snake_test(test_sweeps_cli_cmd_classify snake_output sweeps/cli/test_cmd_classify.cpp BINARY)
 snake_test(test_sweeps_cli_outputs snake_output sweeps/cli/test_outputs.cpp BINARY)
 snake_test(test_sweeps_cli_hostile_input snake_output sweeps/cli/test_hostile_input.cpp BINARY)
-snake_test(test_scripts_plot_scripts snake_output scripts/test_plot_scripts.cpp BINARY)
+snake_test(test_scripts_plot_scripts snake_output scripts/test_plot_scripts.cpp BINARY COST 38)
 snake_test(test_scripts_slurm_array snake_output scripts/test_slurm_array.cpp BINARY)
-snake_test(test_sweeps_cli_crash_consistency snake_output sweeps/cli/test_crash_consistency.cpp BINARY)
+snake_test(test_sweeps_cli_crash_consistency snake_output sweeps/cli/test_crash_consistency.cpp BINARY COST 42)
 add_dependencies(test_sweeps_cli_crash_consistency fault_shim)
 target_compile_definitions(test_sweeps_cli_crash_consistency PRIVATE FAULT_SHIM="$<TARGET_FILE:fault_shim>")
 
@@ -142,7 +150,7 @@ set_tests_properties(layout_check PROPERTIES LABELS "default;unit")
 add_test(NAME test_output_hostile_h5
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output/hostile_h5.py $<TARGET_FILE:snakesweep>
                  ${CMAKE_CURRENT_BINARY_DIR}/tmp/hostile_h5)
-set_tests_properties(test_output_hostile_h5 PROPERTIES LABELS default TIMEOUT 900)
+set_tests_properties(test_output_hostile_h5 PROPERTIES LABELS default TIMEOUT 900 COST 85)
 
 # The command line stays thin: no file in sweeps/cli over 250 lines, no function over 60
 # (tests/sweeps/cli/thin_cli.py; docs/architecture.md).
@@ -165,7 +173,7 @@ set_tests_properties(test_sweeps_thin_cli PROPERTIES LABELS default)
 # the checker fails on a page whose example does not (tests/docs/docs_commands.py).
 add_test(NAME test_docs_commands
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
-set_tests_properties(test_docs_commands PROPERTIES LABELS default TIMEOUT 900 DEPENDS snakesweep)
+set_tests_properties(test_docs_commands PROPERTIES LABELS default TIMEOUT 900 COST 68)
 add_test(NAME test_docs_commands_fail_on_a_broken_page
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_commands.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_SOURCE_DIR}/docs/broken_page.md)
@@ -191,7 +199,7 @@ if(TARGET _snakesweep)
   add_test(NAME test_package_pip
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/package/pip_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}
                    ${CMAKE_CURRENT_BINARY_DIR}/tmp/pip)
-  set_tests_properties(test_package_pip PROPERTIES LABELS default TIMEOUT 900)
+  set_tests_properties(test_package_pip PROPERTIES LABELS default TIMEOUT 900 COST 24)
 endif()
 
 # cmake --install and a user's project against the installed package (tests/package/).
