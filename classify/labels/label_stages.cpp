@@ -52,6 +52,17 @@ std::string lines_overruled_reason(double sharp_share, ExponentMethod method, bo
 
 Verdict broadband_stage(const Determinism& d, double line_share, const ExponentChoice& e, const LyapunovResult& divergence) {
     const bool positive = positive_beyond_error(e.value, e.uncertainty);
+    if (!d.deterministic && d.data_error < kNoiseMinError) {
+        char b[240];
+        std::snprintf(b, sizeof b,
+                      "not noise: predicted to %.2g %% of its variance, as its linear stochastic surrogates are (", 100 * d.data_error);
+        char tail[240];
+        std::snprintf(tail, sizeof tail,
+                      "): a smooth signal, its spectral lines not resolved in %.3g mean periods; neither noise nor chaos shown "
+                      "(observe a longer series)",
+                      e.mean_periods);
+        return {Label::undetermined, Rule::smooth, b + d.errors + tail};
+    }
     if (!d.deterministic)
         return {Label::noise, Rule::surrogates, "not distinguishable from linear stochastic surrogates (" + d.errors + ")"};
     if (positive) {
@@ -129,6 +140,8 @@ ExponentStatus exponent_status(Rule rule, int independent, const ExponentChoice&
             return {ExponentUse::not_applicable,
                     independent >= 2 ? "line spectrum, " + std::to_string(independent) + " independent frequencies" : "line spectrum"};
         case Rule::surrogates: return {ExponentUse::not_applicable, "noise: no deterministic divergence to measure"};
+        case Rule::smooth:
+            return {ExponentUse::not_applicable, "undetermined: a smooth signal, its lines not resolved; no exponent to measure"};
         case Rule::weak_determinism:
             return {ExponentUse::not_applicable, "undetermined: weakly deterministic, and no exponent is resolved in one coordinate"};
         case Rule::time_irreversible:

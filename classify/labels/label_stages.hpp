@@ -26,6 +26,7 @@
 #include "classify/embedding/surrogates.hpp"
 
 #include <optional>
+#include <cmath>
 #include <string>
 
 namespace snake::cls {
@@ -50,6 +51,13 @@ const char* to_string(ExponentMethod method);
 /// coordinate of a flow) is fitted to every sample and needs no such length.
 inline constexpr double kMinMeanPeriods = 50;
 
+/// A series that beats no linear stochastic surrogate is called noise only if it is not itself
+/// predictable: its prediction error (at the surrogate test's horizon, a fraction of its
+/// variance) at least this. A few periods of a sine (or any smooth signal whose spectral lines
+/// the record does not resolve) are predicted to 0.1 % and so are their surrogates; the test
+/// then says nothing. Noise, white or red or a random walk, leaves 30-130 % unpredicted.
+inline constexpr double kNoiseMinError = 0.05;
+
 struct ExponentChoice {
     double value = 0, uncertainty = 0;  ///< per time unit
     ExponentMethod method = ExponentMethod::divergence;
@@ -71,6 +79,7 @@ enum class Rule {
     weak_determinism,   ///< undetermined: below every surrogate in short embeddings, not by the margin
     time_irreversible,  ///< undetermined: not predictable, but time-irreversible against the surrogates
     surrogates,         ///< noise: not distinguishable from linear stochastic surrogates
+    smooth,             ///< undetermined: no better predicted than the surrogates, but predictable: no noise
 };
 
 struct Verdict {
@@ -111,13 +120,17 @@ bool lines_overruled(const ExponentChoice& e, const LyapunovResult& divergence, 
 struct Determinism {
     bool deterministic = false;
     std::string errors;
+    /// the data's prediction error against which noise is judged (a fraction of the variance;
+    /// NaN: not judged, kNoiseMinError does not apply)
+    double data_error = std::nan("");
 };
 
 /// 3. Broadband: chaotic if deterministic and the exponent is positive beyond twice its
 /// uncertainty and its value is resolved (exponent_unresolved); undetermined if deterministic
 /// and positive but not resolved (Rule::unresolved: chaos is not shown, the reason says what is
-/// missing), or deterministic but not positive (Rule::split); else noise. `line_share`: the
-/// power share in lines, for the reason.
+/// missing), or deterministic but not positive (Rule::split); else noise, unless the data are
+/// themselves predictable (d.data_error below kNoiseMinError: Rule::smooth, undetermined).
+/// `line_share`: the power share in lines, for the reason.
 Verdict broadband_stage(const Determinism& d, double line_share, const ExponentChoice& e, const LyapunovResult& divergence);
 
 /// 4. Stationarity: a chaotic, unresolved or split verdict becomes undetermined

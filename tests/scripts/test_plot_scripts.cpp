@@ -25,6 +25,30 @@ Result script(const std::string& name, const std::string& args) {
     // the scripts read sweep files with the module this build made (plot_common.import_snakesweep)
     return shell("BUILD_DIR=" SNAKESWEEP_BINARY_DIR " /usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/scripts/" + name + " " + args);
 }
+// Many script invocations at once (tests/scripts/script_batch.py: third-party modules imported
+// once, each invocation in a fresh forked child): {script path, environment words, arguments}.
+struct Invocation {
+    std::string script, env, args;
+};
+std::vector<Result> scripts_batch(const std::vector<Invocation>& runs, const std::string& tag) {
+    const std::string batch = tmp(tag + ".batch"), prefix = tmp(tag);
+    {
+        std::ofstream f(batch);
+        for (const Invocation& r : runs) f << r.script << '\t' << r.env << '\t' << r.args << '\n';
+    }
+    const Result all = shell("/usr/bin/python3 " SNAKESWEEP_SOURCE_DIR "/tests/scripts/script_batch.py " + batch + " " + prefix);
+    INFO(all.text());
+    REQUIRE(all.status == 0);
+    std::ifstream statuses(prefix + ".status");
+    std::vector<Result> out;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        int status = -1;
+        statuses >> status;
+        const std::string n = prefix + "_" + std::to_string(i);
+        out.push_back({status, slurp(n + ".out"), slurp(n + ".err")});
+    }
+    return out;
+}
 // The count the script printed for its picture.
 int colours(const Result& r) {
     const auto at = r.text().rfind(": ", r.text().find(" distinct colours"));
@@ -561,26 +585,31 @@ TEST_CASE("no figure script cuts a text or lays a legend over its data, on scree
         {"plot_wheel.py", "portrait " + tmp("layout_portrait.csv")}};
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " wheel bifurcations --a 1.5 --force -o " + tmp("layout_diagram.csv")).status == 0);
     REQUIRE(shell(std::string(SNAKESWEEP_BIN) + " wheel portrait --a 0.95 --k 15 --force -o " + tmp("layout_portrait.csv")).status == 0);
-    // the two figure scripts whose -o is not the picture: the fidelity figure (the committed
-    // tables) and the climb figure (its table to -o, the picture to --figure)
+    // every figure at both sizes in one batch; the two figure scripts whose -o is not the
+    // picture too: the fidelity figure (the committed tables) and the climb figure (its table
+    // to -o, the picture to --figure)
+    const std::string env = "SNAKESWEEP_FIGURE_CHECK=1 BUILD_DIR=" SNAKESWEEP_BINARY_DIR;
+    std::vector<Invocation> runs;
+    std::vector<std::string> what;
     for (const char* size : {"screen", "one-column"}) {
-        const std::string env = "SNAKESWEEP_FIGURE_CHECK=1 BUILD_DIR=" SNAKESWEEP_BINARY_DIR " /usr/bin/python3 " + src;
-        const Result fidelity = shell(env + "/scripts/fidelity/plot_fidelity.py --size " + size + " -o " + tmp("layout_fidelity.png"));
-        INFO("plot_fidelity at " << size << ": " << fidelity.text());
-        CHECK(fidelity.status == 0);
-        const Result climb = shell(env + "/scripts/kc_climb.py " + src + "/docs/validation/kc/climb_up.tsv " + src +
-                                   "/docs/validation/kc/climb_down.tsv -o " + tmp("layout_climb.tsv") + " --figure " +
-                                   tmp("layout_climb.png") + " --size " + size);
-        INFO("kc_climb at " << size << ": " << climb.text());
-        CHECK(climb.status == 0);
+        runs.push_back({src + "/scripts/fidelity/plot_fidelity.py", env,
+                        std::string("--size ") + size + " -o " + tmp("layout_fidelity.png")});
+        what.push_back(std::string("plot_fidelity at ") + size);
+        runs.push_back({src + "/scripts/kc_climb.py", env,
+                        src + "/docs/validation/kc/climb_up.tsv " + src + "/docs/validation/kc/climb_down.tsv -o " +
+                            tmp("layout_climb.tsv") + " --figure " + tmp("layout_climb.png") + " --size " + size});
+        what.push_back(std::string("kc_climb at ") + size);
     }
     for (const auto& [name, args] : figures)
         for (const char* size : {"screen", "one-column"}) {
-            const Result r = shell("SNAKESWEEP_FIGURE_CHECK=1 BUILD_DIR=" SNAKESWEEP_BINARY_DIR " /usr/bin/python3 " +
-                                   src + "/scripts/" + name + " " + args + " --size " + size + " -o " +
-                                   tmp("layout_" + name + "_" + size + ".png"));
-            INFO(name << " at " << size << ": " << r.text());
-            CHECK(r.status == 0);
-            CHECK_THAT(r.text(), !Catch::Contains("layout:"));
+            runs.push_back({src + "/scripts/" + name, env,
+                            args + " --size " + size + " -o " + tmp("layout_" + name + "_" + size + ".png")});
+            what.push_back(name + " at " + size);
         }
+    const std::vector<Result> results = scripts_batch(runs, "layout");
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+        INFO(what[i] << ": " << results[i].text());
+        CHECK(results[i].status == 0);
+        CHECK_THAT(results[i].text(), !Catch::Contains("layout:"));
+    }
 }

@@ -238,6 +238,15 @@ TEST_CASE("the issue's examples: undetermined or regular, with the reason", "[cl
     CHECK_THAT(chirp.reason, Catch::Contains("not stationary") && Catch::Contains("RMS frequency"));
     CHECK(chirp.stationarity.tested);
     CHECK(chirp.stationarity.first == Approx(0.5 + 0.004 * 12.5 / 2).epsilon(0.15));  // the first segment's frequency, cycles per time unit
+    // a clean sine of 3 and of 15 periods: its lines not resolved yet, and no better predicted
+    // than its surrogates, but predictable: not noise (both were "noise" before)
+    for (std::size_t n : {300, 1500}) {
+        const auto sine = classify_series(of(n, 0.01, [](double t) { return std::sin(2 * kPi * t); }), 0.01);
+        INFO(n << " samples: " << to_string(sine.label) << " because " << sine.reason);
+        CHECK(sine.label == Label::undetermined);
+        CHECK(sine.rule == snake::cls::Rule::smooth);
+        CHECK_THAT(sine.reason, Catch::Contains("not noise") && Catch::Contains("mean periods"));
+    }
 }
 
 TEST_CASE("labels do not depend on the series' scale and offset (1e-200 .. 1e200)", "[classify][false_positives]") {

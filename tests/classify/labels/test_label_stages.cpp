@@ -71,6 +71,14 @@ TEST_CASE("each stage decides its labels or passes to the next", "[classify][sta
     const Verdict noise = broadband_stage({false, "E"}, 0.3, by_divergence, unresolved);
     CHECK(noise.label == Label::noise);
     CHECK(noise.rule == Rule::surrogates);
+    // no better predicted than its surrogates, but predicted to 0.1 %: a smooth signal, no noise
+    const Verdict smooth = broadband_stage({false, "E", 0.001}, 0.3, by_divergence, unresolved);
+    CHECK(smooth.label == Label::undetermined);
+    CHECK(smooth.rule == Rule::smooth);
+    CHECK_THAT(smooth.reason, Catch::Contains("not noise: predicted to 0.1 % of its variance") && Catch::Contains("(E)"));
+    CHECK(broadband_stage({false, "E", 0.5}, 0.3, by_divergence, unresolved).label == Label::noise);
+    CHECK(broadband_stage({false, "E", kNoiseMinError}, 0.3, by_divergence, unresolved).label == Label::noise);
+    CHECK(broadband_stage({true, "E", 0.001}, 0.3, by_divergence, resolved).label == Label::chaotic);  // only for the non-deterministic
     drifting.stationary = false;
     CHECK(stationarity_stage(noise, drifting).rule == Rule::surrogates);
 }
@@ -118,7 +126,8 @@ TEST_CASE("what the exponent is follows from the rule, not from the words of a m
     CHECK(exponent_status(Rule::chaotic, 0, short_maps, unresolved).why == too_short.why);
     CHECK(exponent_status(Rule::chaotic, 0, short_model, unresolved).use == ExponentUse::measured);
     CHECK(exponent_status(Rule::chaotic, 0, long_maps, unresolved).use == ExponentUse::measured);  // its own checks, not the divergence's
-    for (Rule r : {Rule::settled, Rule::lines, Rule::split, Rule::weak_determinism, Rule::time_irreversible, Rule::surrogates}) {
+    for (Rule r : {Rule::settled, Rule::lines, Rule::split, Rule::weak_determinism, Rule::time_irreversible, Rule::surrogates,
+                   Rule::smooth}) {
         const ExponentStatus s = exponent_status(r, 2, divergence, resolved);
         CHECK(s.use == ExponentUse::not_applicable);
         CHECK_FALSE(s.why.empty());
