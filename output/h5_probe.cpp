@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <thread>
 #include <tuple>
 #include <vector>
@@ -112,7 +113,9 @@ void remember_probed(const FileIdentity& id) {
     g_probed.push_back(id);
 }
 
-std::string probe_child_of(const std::string& path);
+/// What the child found ("" for nothing), or nullopt where no child read the file (no process
+/// to spare): then nothing is remembered.
+std::optional<std::string> probe_child_of(const std::string& path);
 
 }  // namespace
 
@@ -121,11 +124,12 @@ std::string probe_metadata(const std::string& path) {
     FileIdentity before;
     const bool known = identity_of(path, before);
     if (known && probed_before(before)) return {};
-    std::string crash = probe_child_of(path);
+    const std::optional<std::string> crash = probe_child_of(path);
+    if (!crash) return {};  // not probed: the parent reads as before
     FileIdentity after;
     // remembered only if the file did not change while the child read it
-    if (crash.empty() && known && identity_of(path, after) && after == before) remember_probed(before);
-    return crash;
+    if (crash->empty() && known && identity_of(path, after) && after == before) remember_probed(before);
+    return *crash;
 }
 
 long probes_started() {
@@ -140,20 +144,20 @@ void remember_written(const std::string& path) {
 
 namespace {
 
-std::string probe_child_of(const std::string& path) {
+std::optional<std::string> probe_child_of(const std::string& path) {
     {
         std::lock_guard<std::mutex> lock(g_probed_mutex);
         ++g_probes_started;
     }
     const pid_t pid = ::fork();
-    if (pid < 0) return {};  // no process to spare: the parent reads as before
+    if (pid < 0) return std::nullopt;  // no process to spare
     if (pid == 0) probe_child(path);
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(kProbeSeconds);
     int status = 0;
     for (auto wait = std::chrono::microseconds(20);; wait = std::min(wait * 2, std::chrono::microseconds(2000))) {
         const pid_t r = ::waitpid(pid, &status, WNOHANG);
         if (r == pid) break;
-        if (r < 0) return {};
+        if (r < 0) return std::nullopt;
         if (std::chrono::steady_clock::now() > until) {
             ::kill(pid, SIGKILL);
             ::waitpid(pid, &status, 0);
@@ -168,7 +172,7 @@ std::string probe_child_of(const std::string& path) {
     if (WIFEXITED(status) && WEXITSTATUS(status) != 0)  // a sanitizer's report in the child
         return "the HDF5 library failed reading its metadata (status " + std::to_string(WEXITSTATUS(status)) +
                "): the file is damaged";
-    return {};
+    return std::string();  // read to the end: nothing found
 }
 
 }  // namespace
