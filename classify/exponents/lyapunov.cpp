@@ -276,11 +276,13 @@ void kantz_sums(const Embedding& e, KdTree& tree, std::size_t theiler, std::size
     std::sort(nn_dist.begin(), nn_dist.end());
     const double eps = nn_dist[nn_dist.size() / 2] * 2;
     std::vector<std::pair<std::size_t, double>> found;
+    std::vector<std::pair<double, std::size_t>> within;
+    std::vector<double> s(steps + 1);
     const std::size_t kstride = std::max<std::size_t>(stride, usable / 4000);
     for (std::size_t i = 0; i < usable; i += kstride) {
         found.clear();
         tree.radiusSearch(&e.points[i * e.m], eps * eps, found, nanoflann::SearchParams(32, 0, false));
-        std::vector<std::pair<double, std::size_t>> within;
+        within.clear();
         for (const auto& [j, d2] : found) {
             const std::size_t gap = j > i ? j - i : i - j;
             if (gap > theiler && j < usable) within.emplace_back(d2, j);
@@ -290,14 +292,16 @@ void kantz_sums(const Embedding& e, KdTree& tree, std::size_t theiler, std::size
             std::nth_element(within.begin(), within.begin() + kKantzNeighbours, within.end());
             within.resize(kKantzNeighbours);
         }
-        std::vector<std::size_t> nbrs;
-        for (const auto& w : within) nbrs.push_back(w.second);
+        // neighbour by neighbour along its trajectory (consecutive rows of the embedding, not a
+        // jump to another neighbour's row at every step); each step's sum in the same order as
+        // before (the neighbours' order), so the same numbers
+        std::fill(s.begin(), s.end(), 0.0);
+        for (const auto& w : within)
+            for (std::size_t k = 0; k <= steps; ++k) s[k] += vector_distance(e, i + k, w.second + k);
         for (std::size_t k = 0; k <= steps; ++k) {
-            double s = 0;
-            for (std::size_t j : nbrs) s += vector_distance(e, i + k, j + k);
-            s /= static_cast<double>(nbrs.size());
-            if (s > 0) {
-                out.sum[k] += std::log(s);
+            s[k] /= static_cast<double>(within.size());
+            if (s[k] > 0) {
+                out.sum[k] += std::log(s[k]);
                 ++out.count[k];
             }
         }
