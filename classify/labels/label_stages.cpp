@@ -52,19 +52,17 @@ std::string lines_overruled_reason(double sharp_share, ExponentMethod method, bo
 
 Verdict broadband_stage(const Determinism& d, double line_share, const ExponentChoice& e, const LyapunovResult& divergence) {
     const bool positive = positive_beyond_error(e.value, e.uncertainty);
-    if (!d.deterministic && d.data_error < kNoiseMinError) {
-        char b[240];
-        std::snprintf(b, sizeof b,
-                      "not noise: predicted to %.2g %% of its variance, as its linear stochastic surrogates are (", 100 * d.data_error);
-        char tail[240];
-        std::snprintf(tail, sizeof tail,
-                      "): a smooth signal, its spectral lines not resolved in %.3g mean periods; neither noise nor chaos shown "
-                      "(observe a longer series)",
-                      e.mean_periods);
-        return {Label::undetermined, Rule::smooth, b + d.errors + tail};
+    if (!d.deterministic) {
+        if (!(d.data_error < kNoiseMinError))
+            return {Label::noise, Rule::surrogates, "not distinguishable from linear stochastic surrogates (" + d.errors + ")"};
+        char percent[32], periods[32];
+        std::snprintf(percent, sizeof percent, "%.2g", 100 * d.data_error);
+        std::snprintf(periods, sizeof periods, "%.3g", e.mean_periods);
+        return {Label::undetermined, Rule::smooth,
+                std::string("not noise: predicted to ") + percent + " % of its variance, as its linear stochastic surrogates are (" +
+                    d.errors + "): a smooth signal, its spectral lines not resolved in " + periods +
+                    " mean periods; neither noise nor chaos shown (observe a longer series)"};
     }
-    if (!d.deterministic)
-        return {Label::noise, Rule::surrogates, "not distinguishable from linear stochastic surrogates (" + d.errors + ")"};
     if (positive) {
         // Chaos is shown by a resolved positive exponent only: broadband, predictable and a
         // positive slope are also what a short quasiperiodic or periodic record, or a chirp, give.

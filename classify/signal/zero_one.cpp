@@ -13,8 +13,8 @@ namespace {
 
 /// (1 / (N - n)) sum over j < N - n of (p[j+n] - p[j])^2 + (q[j+n] - q[j])^2: the mean square
 /// displacement at lag n. Four running sums (j mod 4) added at the end: the additions no longer
-/// wait on each other (about 3x faster than one sum), in an order fixed by the code, not by the
-/// compiler's flags.
+/// wait on each other (the test 1.7x faster on a coupled-map lattice's columns), in an order
+/// fixed by the code, not by the compiler's flags.
 double mean_square_increment(const double* p, const double* q, std::size_t N, std::size_t n) {
     const std::size_t len = N - n;
     double m0 = 0, m1 = 0, m2 = 0, m3 = 0;

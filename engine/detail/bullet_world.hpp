@@ -27,8 +27,8 @@ btTransform yaw_pose(double x, double y, double z, double yaw);
 /// cylinders touch a plane at their rim edges, friction rows slip.
 struct World {
     /// Bullet's default pools hold 4096 contact manifolds and 4096 collision algorithms
-    /// (7 MB, every page written when the world is made: about 20 ms, most of a short run's
-    /// set-up and of clone()). A train of N cars touches far fewer pairs (about 3N + the
+    /// (7 MB, every page written when the world is made: about 20 ms for a process's first
+    /// world, 0.4-1.8 ms per clone() after it). A train of N cars touches far fewer pairs (about 3N + the
     /// arena's objects); past the pool Bullet allocates each one on the heap (its dispatcher's
     /// fallback), so the pool's size changes the cost of making a world, not what is simulated.
     static constexpr int kPoolManifolds = 128;

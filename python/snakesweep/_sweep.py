@@ -190,7 +190,7 @@ class Sweep:
             import pandas as pd
 
             df = pd.DataFrame({c["name"]: self._data[c["name"]] for c in self.columns})
-            df.attrs["units"] = {c["name"]: c["units"] for c in self.columns}
+            df.attrs["units"] = self.units
             df.attrs["descriptions"] = {c["name"]: c["description"] for c in self.columns}
             df.attrs["path"] = self.path
             self._summary = df

@@ -20,7 +20,7 @@ import sys
 import traceback
 
 import numpy  # noqa: F401  (imported once for every child)
-import matplotlib
+import matplotlib  # noqa: F401
 import matplotlib.pyplot  # noqa: F401
 import PIL.Image  # noqa: F401
 
@@ -85,7 +85,6 @@ def main():
             run_child(script, env, args, f"{prefix}_{i}.out", f"{prefix}_{i}.err")
         _, status = os.waitpid(pid, 0)
         statuses.append(os.WEXITSTATUS(status) if os.WIFEXITED(status) else 128 + os.WTERMSIG(status))
-        matplotlib.pyplot.close("all")  # nothing was drawn here; kept clean all the same
     with open(prefix + ".status", "w", encoding="utf-8") as f:
         f.write("".join(f"{s}\n" for s in statuses))
     return 0
