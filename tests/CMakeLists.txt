@@ -59,6 +59,10 @@ add_library(fault_shim SHARED support/fault_shim.c)
 target_link_libraries(fault_shim PRIVATE ${CMAKE_DL_LIBS})
 target_compile_options(fault_shim PRIVATE -Wall -Wextra)  # not snake_warnings: its -Wpedantic would come after -Wno-pedantic
 target_compile_options(fault_shim PRIVATE -Wno-pedantic)  # dlsym's object-to-function pointer casts
+# The command line in forked children, for tests of thousands of commands: support/cli_forkserver.cpp.
+add_executable(cli_forkserver support/cli_forkserver.cpp)
+target_link_libraries(cli_forkserver PRIVATE snake_cli snake_warnings)
+target_include_directories(cli_forkserver PRIVATE ${PROJECT_SOURCE_DIR})
 
 snake_test(test_engine_controller snake_wheel engine/test_controller.cpp UNIT)
 snake_test(test_engine_robot_spec snake_engine engine/test_robot_spec.cpp UNIT)
@@ -146,10 +150,11 @@ add_test(NAME layout_check COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR}
 set_tests_properties(layout_check PROPERTIES LABELS "default;unit")
 
 # The HDF5 reading layer against damaged and crafted files: every reader command on ~200
-# mutations of a valid sweep file (tests/output/hostile_h5.py; about a minute on 2 cores).
+# mutations of a valid sweep file (tests/output/hostile_h5.py; about a minute on 2 cores): every
+# 8th variant through the executable, the others through the fork server.
 add_test(NAME test_output_hostile_h5
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output/hostile_h5.py $<TARGET_FILE:snakesweep>
-                 ${CMAKE_CURRENT_BINARY_DIR}/tmp/hostile_h5)
+                 ${CMAKE_CURRENT_BINARY_DIR}/tmp/hostile_h5 --server $<TARGET_FILE:cli_forkserver>)
 set_tests_properties(test_output_hostile_h5 PROPERTIES LABELS default TIMEOUT 900 COST 85)
 
 # The command line stays thin: no file in sweeps/cli over 250 lines, no function over 60

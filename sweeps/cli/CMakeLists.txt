@@ -1,7 +1,8 @@
 # The `snakesweep` executable: one file per sub-command, the flags of the spec; the domain
-# logic it calls lives in the libraries.
-add_executable(snakesweep
-  main.cpp
+# logic it calls lives in the libraries. The command line is an object library (cli_main.hpp)
+# that the executable and the tests' fork server (tests/sweeps/cli/cli_forkserver.cpp) link.
+add_library(snake_cli OBJECT
+  cli_main.cpp
   spec_options.cpp
   cmd_simulate.cpp
   cmd_run.cpp
@@ -20,6 +21,8 @@ add_executable(snakesweep
   parse_errors.cpp
   command_record.cpp
 )
-target_link_libraries(snakesweep PRIVATE snake_sweeps snake_wheel CLI11::CLI11 PkgConfig::TOMLPP snake_warnings)
+target_link_libraries(snake_cli PUBLIC snake_sweeps snake_wheel CLI11::CLI11 PkgConfig::TOMLPP PRIVATE snake_warnings)
+add_executable(snakesweep main.cpp)
+target_link_libraries(snakesweep PRIVATE snake_cli snake_warnings)
 # Users (README, scripts) run it as build/sweeps/snakesweep.
 set_target_properties(snakesweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/sweeps)

@@ -12,13 +12,18 @@ abort), print no sanitizer report, leave the file byte for byte as it was when i
 for the variants that break what the format promises it must exit 2 with a message naming
 the file.
 
-    hostile_h5.py SNAKESWEEP WORKDIR [--only NAME] [--list]
+    hostile_h5.py SNAKESWEEP WORKDIR [--only NAME] [--list] [--server CLI_FORKSERVER]
+
+With --server, the commands of every variant but each 8th run in forked children of the fork
+server (tests/support/cli_forkserver.cpp: the executable's main, without its start-up), the
+8th by the executable itself.
 """
 import concurrent.futures as cf
 import os
 import shutil
 import subprocess
 import sys
+import threading
 
 import h5py
 import numpy as np
@@ -272,11 +277,55 @@ class Finished:
         self.returncode, self.stderr = returncode, stderr
 
 
-def run_measured(argv, cwd):
-    """(result, wall seconds, peak resident MB) of one command. The peak is GNU time's (%M):
-    a child forked from this Python process would count the parent's pages as its own."""
+class ForkServer:
+    """One tests/support/cli_forkserver process per worker thread: a command line runs in a
+    forked child of it (snake::cli_main, the executable's whole main) without the dynamic
+    loader's ~25 ms per command. Its children's peak is their own (the server holds no heap)."""
+    local = threading.local()
+    path = None
+    scratch = None  # where the children's standard output and error go (not beside the file)
+    counts = {"server": 0, "executable": 0}
+    started = []
+
+    @classmethod
+    def stop_all(cls):
+        for proc in cls.started:
+            proc.stdin.close()
+            proc.wait()
+
+    @classmethod
+    def run(cls, args, cwd):
+        if getattr(cls.local, "proc", None) is None:
+            # LD_BIND_NOW: the server resolves every symbol once, not each child lazily (7 % of a command)
+            cls.local.proc = subprocess.Popen([cls.path, "--timeout", "120"], stdin=subprocess.PIPE,
+                                              stdout=subprocess.PIPE, text=True, env=dict(os.environ, LD_BIND_NOW="1"))
+            cls.started.append(cls.local.proc)
+        out = os.path.join(cls.scratch, f"out_{threading.get_ident()}")
+        err = os.path.join(cls.scratch, f"err_{threading.get_ident()}")
+        proc = cls.local.proc
+        proc.stdin.write("\x1f".join([cwd, out, err] + list(args)) + "\n")
+        proc.stdin.flush()
+        kind, number, kb = proc.stdout.readline().split()
+        with open(err, errors="replace") as f:
+            stderr = f.read()
+        os.remove(out)
+        os.remove(err)
+        code = -int(number) if kind == "signal" else int(number)
+        return code, stderr, float(kb)
+
+
+def run_measured(argv, cwd, server=False):
+    """(result, wall seconds, peak resident MB) of one command, run by the executable or (server)
+    by the fork server. The executable's peak is GNU time's (%M): a child forked from this Python
+    process would count the parent's pages as its own."""
     import tempfile
     import time
+    if server:
+        t0 = time.monotonic()
+        code, err, kb = ForkServer.run(argv[1:], cwd)
+        if code == -14:
+            err += "\n(killed after 120 s)"
+        return Finished(code, err), time.monotonic() - t0, kb / 1024.0
     with tempfile.NamedTemporaryFile(mode="r") as peak:
         t0 = time.monotonic()
         try:
@@ -325,6 +374,7 @@ def commands(bin_, h5, work):
 
 
 SAMPLED = {"export": 8, "classify": 8}  # command -> every n-th variant
+EXECUTABLE_EVERY = 8  # with --server: every 8th variant's commands run by the executable itself
 
 
 def run_variant(bin_, root, good, index, name, mutate):
@@ -346,7 +396,9 @@ def run_variant(bin_, root, good, index, name, mutate):
             p = os.path.join(work, side)
             shutil.rmtree(p, ignore_errors=True) if os.path.isdir(p) else (os.path.exists(p) and os.remove(p))
         before = digest(h5)
-        r, seconds, peak_mb = run_measured(argv, work)
+        by_server = ForkServer.path is not None and index % EXECUTABLE_EVERY != 0
+        ForkServer.counts["server" if by_server else "executable"] += 1
+        r, seconds, peak_mb = run_measured(argv, work, server=by_server)
         err = r.stderr
         if r.returncode == 2:
             # a refusal: the file as it was, one line, at once, in little memory
@@ -389,8 +441,12 @@ def run_variant(bin_, root, good, index, name, mutate):
 def main():
     bin_, root = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
     only = sys.argv[sys.argv.index("--only") + 1] if "--only" in sys.argv else None
+    if "--server" in sys.argv:
+        ForkServer.path = os.path.abspath(sys.argv[sys.argv.index("--server") + 1])
+        ForkServer.scratch = os.path.join(root, "server")
     shutil.rmtree(root, ignore_errors=True)
     os.makedirs(os.path.join(root, "v"))
+    os.makedirs(os.path.join(root, "server"))
     cfg = os.path.join(root, "hostile.toml")
     with open(cfg, "w") as f:
         f.write(CONFIG)
@@ -411,12 +467,14 @@ def main():
     with cf.ThreadPoolExecutor(jobs) as ex:
         for name, p in ex.map(lambda iv: run_variant(bin_, root, good, iv[0], *iv[1]), enumerate(variants)):
             problems += p
+    ForkServer.stop_all()
     names = [c for c, _ in commands(bin_, "", "")]
     for p in problems:
         print("FAIL", p)
     print(f"hostile_h5: {len(variants)} variants x {len(names)} commands ({', '.join(names)}; "
           f"{', '.join(f'{c} on every {k}th' for c, k in SAMPLED.items())}), {len(problems)} problems; "
-          f"{STATS['refusals']} refusals, the slowest {STATS['slowest']:.2f} s, the largest {STATS['largest']:.0f} MB")
+          f"{STATS['refusals']} refusals, the slowest {STATS['slowest']:.2f} s, the largest {STATS['largest']:.0f} MB; "
+          f"{ForkServer.counts['executable']} commands by the executable, {ForkServer.counts['server']} by the fork server")
     return 1 if problems else 0
 
 
