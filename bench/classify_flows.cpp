@@ -1,6 +1,6 @@
 // The classifier on published chaotic flows (classify/testing/published_flows.hpp), as a markdown table
 // for docs/validation/classify.md ("Published flows"):
-//   build/bench/classify_flows [--only NAME] [--periods P]
+//   build/bench/classify_flows [--only NAME] [--periods P] [--series DIR]
 // For each flow: its mean period P (crossings of the mean of its first coordinate, finely
 // sampled), its largest exponent by Benettin's method on the equations (RK4 at P/400, 1000
 // periods after 100), then its first coordinate sampled at 15 and 50 points per mean period
@@ -8,13 +8,15 @@
 // exponent with its method where it is resolved, its error against Benettin's, or why it is not
 // resolved. The summary counts, at 50 points per period, the goals: chaotic labels,
 // exponents within 25 % and 10 %, and exponents more than 25 % off yet reported as resolved.
-// About 5 minutes on one core.
+// --series DIR: each observed series also as DIR/<flow>_<points per period>.csv (t, x), to look
+// at one row with `snakesweep series FILE.csv --json`. About 5 minutes on one core.
 #include "classify/model_tests/benettin.hpp"
 #include "classify/labels/classify.hpp"
 #include "classify/exponents/lyapunov.hpp"
 #include "classify/testing/published_flows.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -54,6 +56,18 @@ struct Counts {
     int classic = 0, classic10 = 0;
 };
 
+/// DIR/<name, spaces and punctuation as '_'>_<rate>.csv with the header t,x; false on a write error.
+bool write_series(const std::string& dir, const std::string& name, double rate, const std::vector<double>& x, double dt) {
+    std::string file;
+    for (char c : name) file += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    const std::string path = dir + "/" + file + "_" + std::to_string(static_cast<int>(rate)) + ".csv";
+    std::FILE* out = std::fopen(path.c_str(), "wx");  // never over an existing file
+    if (!out) return false;
+    bool ok = std::fprintf(out, "t,x\n") > 0;
+    for (std::size_t i = 0; i < x.size() && ok; ++i) ok = std::fprintf(out, "%.17g,%.17g\n", static_cast<double>(i) * dt, x[i]) > 0;
+    return std::fclose(out) == 0 && ok;
+}
+
 std::string short_reason(const Evidence& ev) {
     std::string why = exponent_status(ev).why;
     if (ev.rule == Rule::non_stationary) why = "not stationary";
@@ -64,13 +78,14 @@ std::string short_reason(const Evidence& ev) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    std::string only;
+    std::string only, series_dir;
     double periods = 400;
     for (int i = 1; i < argc; ++i) {
         if (!std::strcmp(argv[i], "--only") && i + 1 < argc) only = argv[++i];
         else if (!std::strcmp(argv[i], "--periods") && i + 1 < argc) periods = std::atof(argv[++i]);
+        else if (!std::strcmp(argv[i], "--series") && i + 1 < argc) series_dir = argv[++i];
         else {
-            std::fprintf(stderr, "usage: classify_flows [--only NAME] [--periods P]\n");
+            std::fprintf(stderr, "usage: classify_flows [--only NAME] [--periods P] [--series DIR]\n");
             return 2;
         }
     }
@@ -97,6 +112,10 @@ int main(int argc, char** argv) {
             Counts& k = rate == 50 ? c50 : c15;
             ++k.flows;
             std::string label = "(left every bound)", exponent = "-", error = "-";
+            if (!series_dir.empty() && !x.empty() && !write_series(series_dir, f.name, rate, x, dt)) {
+                std::fprintf(stderr, "classify_flows: error: cannot write the series into %s\n", series_dir.c_str());
+                return 1;
+            }
             if (!x.empty()) {
                 try {
                     const Evidence ev = classify_series(x, dt);

@@ -119,6 +119,7 @@ Determinism series_noise_guard(const SurrogateSet& set, double dt, const Thresho
     d.errors = "prediction error " + std::to_string(ev.surrogates.data_error) + " vs >= " +
                std::to_string(ev.surrogates.surrogate_min) + " for surrogates";
     d.data_error = ev.surrogates.data_error;
+    if (ev.noise.estimated) d.noise_level = ev.noise.relative;
     if (ev.model.accepted) {
         ev.model_guard = true;
         const auto error = [&](const std::vector<double>& y) {

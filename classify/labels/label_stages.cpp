@@ -53,15 +53,24 @@ std::string lines_overruled_reason(double sharp_share, ExponentMethod method, bo
 Verdict broadband_stage(const Determinism& d, double line_share, const ExponentChoice& e, const LyapunovResult& divergence) {
     const bool positive = positive_beyond_error(e.value, e.uncertainty);
     if (!d.deterministic) {
-        if (!(d.data_error < kNoiseMinError))
-            return {Label::noise, Rule::surrogates, "not distinguishable from linear stochastic surrogates (" + d.errors + ")"};
         char percent[32], periods[32];
         std::snprintf(percent, sizeof percent, "%.2g", 100 * d.data_error);
         std::snprintf(periods, sizeof periods, "%.3g", e.mean_periods);
-        return {Label::undetermined, Rule::smooth,
-                std::string("not noise: predicted to ") + percent + " % of its variance, as its linear stochastic surrogates are (" +
-                    d.errors + "): a smooth signal, its spectral lines not resolved in " + periods +
-                    " mean periods; neither noise nor chaos shown (observe a longer series)"};
+        if (d.data_error < kNoiseMinError)
+            return {Label::undetermined, Rule::smooth,
+                    std::string("not noise: predicted to ") + percent + " % of its variance, as its linear stochastic surrogates are (" +
+                        d.errors + "): a smooth signal, its spectral lines not resolved in " + periods +
+                        " mean periods; neither noise nor chaos shown (observe a longer series)"};
+        if (d.noise_level < kSmoothNoiseLevel && e.mean_periods < kMinMeanPeriods) {
+            char level[32];
+            std::snprintf(level, sizeof level, "%.2g", 100 * d.noise_level);
+            return {Label::undetermined, Rule::smooth,
+                    std::string("not shown to be noise: no better predicted than its linear stochastic surrogates (") + d.errors +
+                        "), but smooth (measurement noise " + level + " % of its spread) and " + periods +
+                        " mean periods long: too few recurrences for the test to tell a deterministic signal from noise (at least " +
+                        std::to_string(static_cast<int>(kMinMeanPeriods)) + " needed; observe a longer series)"};
+        }
+        return {Label::noise, Rule::surrogates, "not distinguishable from linear stochastic surrogates (" + d.errors + ")"};
     }
     if (positive) {
         // Chaos is shown by a resolved positive exponent only: broadband, predictable and a
@@ -139,7 +148,7 @@ ExponentStatus exponent_status(Rule rule, int independent, const ExponentChoice&
                     independent >= 2 ? "line spectrum, " + std::to_string(independent) + " independent frequencies" : "line spectrum"};
         case Rule::surrogates: return {ExponentUse::not_applicable, "noise: no deterministic divergence to measure"};
         case Rule::smooth:
-            return {ExponentUse::not_applicable, "undetermined: a smooth signal, its lines not resolved; no exponent to measure"};
+            return {ExponentUse::not_applicable, "undetermined: a smooth signal, too short for its lines or the noise test to decide; no exponent to measure"};
         case Rule::weak_determinism:
             return {ExponentUse::not_applicable, "undetermined: weakly deterministic, and no exponent is resolved in one coordinate"};
         case Rule::time_irreversible:

@@ -58,6 +58,16 @@ inline constexpr double kMinMeanPeriods = 50;
 /// then says nothing. Noise, white or red or a random walk, leaves 30-130 % unpredicted.
 inline constexpr double kNoiseMinError = 0.05;
 
+/// Nor is a series called noise that is smooth at its sampling (its measurement-noise estimate,
+/// noise.hpp, below this fraction of its spread in every column: what reduce_noise calls
+/// negligible) and shorter than kMinMeanPeriods: the surrogate test compares predictions from
+/// neighbours, and a few periods hold too few recurrences for a deterministic signal to be
+/// predicted better than its surrogates (3 periods of two incommensurate sines: 62 % of the
+/// variance unpredicted, as much as its surrogates). Sampled noise that is rough (white, AR(1),
+/// a random walk, 1/f noise) keeps a measurable level; smooth noise observed this briefly is
+/// undetermined too.
+inline constexpr double kSmoothNoiseLevel = 1e-3;
+
 struct ExponentChoice {
     double value = 0, uncertainty = 0;  ///< per time unit
     ExponentMethod method = ExponentMethod::divergence;
@@ -123,13 +133,17 @@ struct Determinism {
     /// the data's prediction error against which noise is judged (a fraction of the variance;
     /// NaN: not judged, kNoiseMinError does not apply)
     double data_error = std::nan("");
+    /// the largest measurement-noise level of a column, a fraction of its spread (NaN: a column
+    /// is not oversampled, no level; kSmoothNoiseLevel does not apply)
+    double noise_level = std::nan("");
 };
 
 /// 3. Broadband: chaotic if deterministic and the exponent is positive beyond twice its
 /// uncertainty and its value is resolved (exponent_unresolved); undetermined if deterministic
 /// and positive but not resolved (Rule::unresolved: chaos is not shown, the reason says what is
 /// missing), or deterministic but not positive (Rule::split); else noise, unless the data are
-/// themselves predictable (d.data_error below kNoiseMinError: Rule::smooth, undetermined).
+/// themselves predictable (d.data_error below kNoiseMinError) or smooth and short
+/// (d.noise_level below kSmoothNoiseLevel, fewer than kMinMeanPeriods): Rule::smooth, undetermined.
 /// `line_share`: the power share in lines, for the reason.
 Verdict broadband_stage(const Determinism& d, double line_share, const ExponentChoice& e, const LyapunovResult& divergence);
 

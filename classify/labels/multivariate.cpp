@@ -4,6 +4,7 @@
 #include "classify/signal/fft.hpp"
 #include "classify/signal/ranks.hpp"
 #include "classify/embedding/knn.hpp"
+#include "classify/embedding/noise.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -332,6 +333,8 @@ struct AsymmetryData {
 /// embedding lacks); where no model is accepted or it does not beat them, the locally
 /// constant predictor in the chosen embedding and in a short one (a quarter of each lag, 3
 /// delays per column), each at three horizons: the combination where the data do best decides.
+/// The smoothness the broadband stage weighs against "noise" is judged as for one column: the
+/// data's error in the chosen embedding a lag ahead, and the roughest column's noise level.
 Determinism noise_guard(const Columns& head, double dt, const Thresholds& th, bool flow, MultivariateEvidence& ev,
                         AsymmetryData& q) {
     const std::size_t n_columns = head.size();
@@ -356,6 +359,7 @@ Determinism noise_guard(const Columns& head, double dt, const Thresholds& th, bo
     // The locally constant predictor (the same surrogates: the same seeds).
     ev.predictor_run = !deterministic;
     ev.data_error = ev.surrogate_min = std::nan("");
+    double guards_error_a_lag_ahead = std::nan("");
     q.taus.assign(n_columns, {});
     q.data.assign(n_columns, {});
     q.surrogates.assign(n_columns, {});
@@ -387,6 +391,7 @@ Determinism noise_guard(const Columns& head, double dt, const Thresholds& th, bo
                 g.best = std::min(g.best, mixed_prediction_error(sur, mixed_embedding(sur, g.lags, g.delays), g.horizon, ev.theiler));
             for (std::size_t c = 0; c < n_columns; ++c) q.surrogates[c].push_back(rank_asymmetry(sur[c], q.taus[c]));
         }
+        guards_error_a_lag_ahead = guards[guards.size() - 2].data;  // {chosen, short} x {1, lag / 4, lag}
         std::size_t pick = 0;
         for (std::size_t i = 0; i < guards.size(); ++i)
             if (guards[i].data / guards[i].best < guards[pick].data / guards[pick].best) pick = i;
@@ -399,7 +404,19 @@ Determinism noise_guard(const Columns& head, double dt, const Thresholds& th, bo
                   std::to_string(ev.surrogate_min) + " for multivariate surrogates, " + std::to_string(ev.horizon) +
                   " samples ahead" + (ev.guard_short ? " in the short embedding" : "");
     }
-    return Determinism{deterministic, errors};
+    Determinism d{deterministic, errors};
+    if (ev.predictor_run) {
+        // judged as one column is: the chosen embedding, a lag ahead (the last guard), and
+        // the roughest column's measurement noise
+        d.data_error = guards_error_a_lag_ahead;
+        double level = 0;
+        for (std::size_t c = 0; c < n_columns && std::isfinite(level); ++c) {
+            const NoiseEstimate e = estimate_noise(head[c], ev.lags[c]);
+            level = e.estimated ? std::max(level, e.relative) : std::nan("");
+        }
+        d.noise_level = level;
+    }
+    return d;
 }
 
 /// A chaotic label's exponent from the divergence: the same slope with one delay more per

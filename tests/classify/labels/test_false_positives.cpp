@@ -2,6 +2,7 @@
 // labelled chaotic (each may be periodic, quasiperiodic, fixedpoint, noise or undetermined),
 // and the chaotic references, which must stay chaotic, at any scale and offset.
 #include "classify/labels/classify.hpp"
+#include "classify/labels/multivariate.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -9,6 +10,7 @@
 #include <functional>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "classify/testing/reference_series.hpp"
@@ -247,6 +249,30 @@ TEST_CASE("the issue's examples: undetermined or regular, with the reason", "[cl
         CHECK(sine.rule == snake::cls::Rule::smooth);
         CHECK_THAT(sine.reason, Catch::Contains("not noise") && Catch::Contains("mean periods"));
     }
+}
+
+TEST_CASE("a smooth record too short for the surrogate test is not called noise and rough short noise still is", "[classify][false_positives]") {
+    // 3 periods of two incommensurate sines: 62 % of the variance unpredicted, as much as its
+    // surrogates' (too few recurrences), but smooth: undetermined (was "noise"), in one column
+    // and in two (two phase-shifted sines, predicted to 0.1 %: was "noise" in two columns)
+    const auto two = [](double t) { return std::sin(2 * kPi * t) + std::sin(2 * kPi * 1.618034 * t); };
+    const auto one = classify_series(of(300, 0.01, two), 0.01);
+    INFO(to_string(one.label) << " because " << one.reason);
+    CHECK(one.label == Label::undetermined);
+    CHECK(one.rule == snake::cls::Rule::smooth);
+    CHECK_THAT(one.reason, Catch::Contains("not shown to be noise") && Catch::Contains("too few recurrences"));
+    using Pair = std::pair<std::function<double(double)>, std::function<double(double)>>;
+    for (const Pair& p : {Pair{two, [](double t) { return std::cos(2 * kPi * t); }},
+                          Pair{[](double t) { return std::sin(2 * kPi * t); }, [](double t) { return std::sin(2 * kPi * t + 1); }}}) {
+        const snake::cls::MultivariateEvidence m = snake::cls::classify_multivariate({of(300, 0.01, p.first), of(300, 0.01, p.second)}, 0.01);
+        INFO("two columns: " << to_string(m.label) << " because " << m.reason);
+        CHECK(m.label == Label::undetermined);
+        CHECK(m.rule == snake::cls::Rule::smooth);
+    }
+    // AR(1) noise as short (300 samples): rough, still noise
+    const auto ar = classify_series(snake::cls::reference::ar1(300, 0.9, 3), 1);
+    INFO("AR(1): " << ar.reason);
+    CHECK(ar.label == Label::noise);
 }
 
 TEST_CASE("labels do not depend on the series' scale and offset (1e-200 .. 1e200)", "[classify][false_positives]") {

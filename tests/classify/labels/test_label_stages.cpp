@@ -79,6 +79,18 @@ TEST_CASE("each stage decides its labels or passes to the next", "[classify][sta
     CHECK(broadband_stage({false, "E", 0.5}, 0.3, by_divergence, unresolved).label == Label::noise);
     CHECK(broadband_stage({false, "E", kNoiseMinError}, 0.3, by_divergence, unresolved).label == Label::noise);
     CHECK(broadband_stage({true, "E", 0.001}, 0.3, by_divergence, resolved).label == Label::chaotic);  // only for the non-deterministic
+    // no better predicted, but smooth (noise 1e-6 of its spread) and shorter than 50 mean
+    // periods: too short to tell noise; rough, or long enough: noise
+    const ExponentChoice short_record{0.1, 0.5, ExponentMethod::divergence, 3};
+    const Verdict short_smooth = broadband_stage({false, "E", 0.6, 1e-6}, 0.3, short_record, unresolved);
+    CHECK(short_smooth.label == Label::undetermined);
+    CHECK(short_smooth.rule == Rule::smooth);
+    CHECK_THAT(short_smooth.reason, Catch::Contains("not shown to be noise") && Catch::Contains("3 mean periods long") &&
+                                        Catch::Contains("at least 50 needed") && Catch::Contains("(E)"));
+    CHECK(broadband_stage({false, "E", 0.6, 0.01}, 0.3, short_record, unresolved).label == Label::noise);  // rough
+    CHECK(broadband_stage({false, "E", 0.6}, 0.3, short_record, unresolved).label == Label::noise);  // no level (not oversampled)
+    CHECK(broadband_stage({false, "E", 0.6, 1e-6}, 0.3, {0.1, 0.5, ExponentMethod::divergence, kMinMeanPeriods}, unresolved).label ==
+          Label::noise);  // long enough for the test
     drifting.stationary = false;
     CHECK(stationarity_stage(noise, drifting).rule == Rule::surrogates);
 }
