@@ -58,6 +58,12 @@ void report(const ConfigRun& r, const SweepOptions& o, bool quiet) {
     }
     for (const std::string& repaired : r.sweep.repaired) warning(repaired);
     if (quiet || r.sweep.interrupted) return;
+    if (r.sweep.unchanged && !r.adaptive) {
+        note("nothing to do: " + o.output + " is complete (" + std::to_string(r.sweep.skipped) + " runs" +
+             (r.sweep.labelled ? ", labelled" : ", labelled now") + "); it was left as it was" +
+             (r.sweep.labelled ? " (snakesweep classify labels it again)" : " but for the labels"));
+        return;
+    }
     char b[320];
     std::snprintf(b, sizeof b, "%zu runs done, %zu already there, %zu failed, %.1f s -> %s (writing %.3f s in %zu "
                   "commits, simulations waiting on the writer %.3f s)", r.sweep.done, r.sweep.skipped, r.sweep.failed,

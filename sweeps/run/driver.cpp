@@ -86,6 +86,7 @@ SweepResult run_sweep(const SweepConfig& c, const SweepOptions& o) {
     SweepWriter writer(c, o);
     const std::vector<std::size_t>& pending = writer.pending();
     SweepResult& res = writer.result();
+    if (res.unchanged) return writer.conclude("", t0);  // a complete file resumed: nothing to run or write
 
     const int threads = thread_count(o.threads);
     Queue queue(static_cast<std::size_t>(2 * threads));

@@ -61,6 +61,9 @@ struct SweepResult {
     /// time from receiving a run to handing that worker its next one; the write comes after)
     double writer_wait_seconds = 0;
     std::vector<std::string> repaired;  ///< runs of a resumed file that failed their check (then run again)
+    /// a resumed file that was complete, every run trusted: nothing written
+    bool unchanged = false;
+    bool labelled = false;  ///< the resumed file's /summary held the label columns (with unchanged: not labelled again)
 };
 
 

@@ -25,7 +25,9 @@ ConfigRun run_config(const SweepConfig& config, const SweepOptions& options, boo
     } else {
         r.sweep = r.ranks ? run_sweep_mpi(config, options, *mpi) : run_sweep(config, options);
     }
-    if (label && !r.worker && !r.sweep.interrupted) {
+    // a complete file resumed is relabelled only if it holds no labels (snakesweep classify
+    // labels it again on demand)
+    if (label && !r.worker && !r.sweep.interrupted && !(r.sweep.unchanged && r.sweep.labelled)) {
         label_sweep_file(options.output, cls::RobotThresholds{}, config.multivariate_labels);
         r.labelled = true;
     }

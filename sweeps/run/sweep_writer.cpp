@@ -3,6 +3,7 @@
 #include "sweeps/run/interrupt.hpp"
 #include "sweeps/file/run_to_h5.hpp"
 #include "sweeps/file/sweep_file.hpp"
+#include "sweeps/file/sweep_schema.hpp"
 
 #include <sys/resource.h>
 
@@ -37,6 +38,7 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
     // them while runs are added; classify labels the completed file again.
     const std::vector<out::Column> own = summary_columns(), have = file_.summary_columns();
     const bool labelled = have.size() != own.size();
+    result_.labelled = labelled;
     if (labelled) {
         bool prefix = have.size() > own.size();
         for (std::size_t i = 0; prefix && i < own.size(); ++i) prefix = have[i].name == own[i].name;
@@ -77,12 +79,6 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
         done.insert(id);
         trusted.push_back(std::move(r));
     }
-    // Then the changes: the summary of the trusted runs, and every other group removed.
-    if (labelled) file_.rewrite_summary(own, trusted);
-    else if (trusted.size() != rows.size()) file_.replace_summary(trusted);
-    for (const std::string& g : groups)
-        if (!done.count(std::stoll(g))) file_.delete_run(g);
-    file_.flush();
     std::vector<std::size_t> mine = shard_runs(c.run_count(), o.shard_index, o.shard_count);
     if (!o.only.empty()) {
         std::vector<std::size_t> only = o.only, subset;
@@ -94,6 +90,20 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
     for (std::size_t id : mine)
         if (done.count(static_cast<std::int64_t>(id))) ++result_.skipped;
         else pending_.push_back(id);
+    // A resumed file with every run trusted, nothing to remove and nothing to do, already
+    // complete where this pass would complete it: left as it is, labels and all (rewriting it
+    // would only grow it, and relabelling would redo the model tests).
+    std::size_t stray = 0;
+    for (const std::string& g : groups) stray += !done.count(std::stoll(g));
+    result_.unchanged = o.resume && pending_.empty() && trusted.size() == rows.size() && stray == 0 &&
+                        (!final_pass_ || integer_attr(file_.root_attrs(), "complete") == 1);
+    if (result_.unchanged) return;
+    // Then the changes: the summary of the trusted runs, and every other group removed.
+    if (labelled) file_.rewrite_summary(own, trusted);
+    else if (trusted.size() != rows.size()) file_.replace_summary(trusted);
+    for (const std::string& g : groups)
+        if (!done.count(std::stoll(g))) file_.delete_run(g);
+    file_.flush();
 }
 
 void SweepWriter::write(const FinishedRun& run) {
@@ -147,7 +157,7 @@ SweepResult SweepWriter::conclude(const std::string& error, std::chrono::steady_
     if (interrupt_signal() != 0) {
         commit();  // every run written is kept
         result_.interrupted = interrupt_signal();  // not complete: --resume continues
-    } else {
+    } else if (!result_.unchanged) {
         finish();  // the summary in run order: the file does not depend on who finished first
     }
     result_.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -72,6 +72,29 @@ TEST_CASE("run writes the sweep and export writes its summary as CSV", "[cli]") 
     CHECK(forced.status == 0);
 }
 
+TEST_CASE("run --resume of a complete file leaves it byte for byte as it was and labels an unlabelled one", "[cli]") {
+    const std::string cfg = write("tiny_resume.toml", kTiny), out = tmp("tiny_resume.h5"), bare = tmp("tiny_resume_bare.h5");
+    std::remove(out.c_str());
+    std::remove(bare.c_str());
+    REQUIRE(run("run " + cfg + " -o " + out + " -q").status == 0);
+    const std::string before = slurp(out);
+    const auto again = run("run " + cfg + " -o " + out + " --resume");
+    INFO(again.err);
+    CHECK(again.status == 0);
+    CHECK_THAT(again.err, Catch::Contains("nothing to do: " + out + " is complete (2 runs, labelled); it was left as it was"));
+    CHECK_THAT(again.err, !Catch::Contains("progress"));
+    CHECK(slurp(out) == before);  // was rewritten (and grew) at every resume
+    // a complete file without labels: the runs left alone, the labels added
+    REQUIRE(run("run " + cfg + " -o " + bare + " -q --no-classify").status == 0);
+    const auto labelled = run("run " + cfg + " -o " + bare + " --resume");
+    INFO(labelled.err);
+    CHECK(labelled.status == 0);
+    CHECK_THAT(labelled.err, Catch::Contains("labelled now"));
+    const auto f = snake::out::H5File::open(bare, false);
+    const auto cols = f.summary_columns();
+    CHECK(std::any_of(cols.begin(), cols.end(), [](const auto& c) { return c.name == "label"; }));
+}
+
 TEST_CASE("run --preset applies a preset first, the file says which, and a config that names one too is refused", "[cli]") {
     const std::string cfg = write("preset_run.toml", kTiny), out = tmp("preset_run.h5");
     std::remove(out.c_str());
