@@ -119,6 +119,7 @@ snake_test(test_sweeps_run_finished_run snake_sweeps sweeps/run/test_finished_ru
 snake_test(test_sweeps_run_early_stop snake_sweeps sweeps/run/test_early_stop.cpp)
 snake_test(test_sweeps_file_ensembles snake_sweeps sweeps/file/test_ensembles.cpp UNIT)
 snake_test(test_sweeps_file_sweep_schema snake_sweeps sweeps/file/test_sweep_schema.cpp UNIT)
+snake_test(test_sweeps_file_label_sweep snake_sweeps sweeps/file/test_label_sweep.cpp)
 snake_test(test_sweeps_run_driver snake_sweeps sweeps/run/test_driver.cpp BINARY COST 9)
 snake_test(test_sweeps_studies_critical_k "snake_sweeps;snake_wheel" sweeps/studies/test_critical_k.cpp)
 snake_test(test_sweeps_studies_continuation snake_sweeps sweeps/studies/test_continuation.cpp)

@@ -2,12 +2,16 @@
 
 #include "classify/labels/multivariate.hpp"
 #include "base/format.hpp"
+#include "base/thread_count.hpp"
 #include "output/h5_file.hpp"
 #include "sweeps/file/sweep_file.hpp"
 #include "sweeps/file/writer_lock.hpp"
 #include "sweeps/studies/model_chaos.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
+#include <map>
 #include <cstdio>
 #include <limits>
 #include <stdexcept>
@@ -162,8 +166,68 @@ LabelValues label_run(const std::vector<double>& t, const std::vector<double>& o
 
 namespace {
 
+/// One run's inputs to label_run, read from the file.
+struct RunInput {
+    out::Attrs attrs;
+    std::vector<double> t, omega, yaw;
+    std::size_t W = 0, J = 0;
+};
+
+RunInput read_run_input(const out::H5File& f, const SummaryTable& table, std::size_t ri, std::size_t status_col) {
+    RunInput in;
+    const std::string g = run_path(table.run_id(ri));
+    in.attrs["status"] = table.text(ri, status_col);
+    if (table.text(ri, status_col) == "ok") {
+        in.attrs = f.attrs(g);
+        in.attrs["status"] = table.text(ri, status_col);  // the summary's word decides, as it always has
+        // every shape checked against the run's record before it is read (sweep_file.hpp)
+        in.t = f.read_array(g + "/t", nullptr, nullptr, run_array_expect(in.attrs, "t"));
+        out::ArrayExpect we = run_array_expect(in.attrs, "omega", in.t.size()), ye = run_array_expect(in.attrs, "joint_yaw", in.t.size());
+        we.rank = ye.rank = 2;
+        we.min_cols = 1;
+        in.omega = f.read_array(g + "/omega", nullptr, &in.W, we);
+        in.yaw = f.read_array(g + "/joint_yaw", nullptr, &in.J, ye);
+    }
+    return in;
+}
+
+/// Labels the rows `rows` of `table` (row indices, in order): each run's data read here, one
+/// after another (the HDF5 library is serial), and labelled on `threads` threads in batches of
+/// a few runs per thread (the memory of a batch, not of the file). done(row, values) is called
+/// in row order; a run whose data are not numbers is reported on standard error, labelled error.
+template <class Done>
+void label_rows(const std::string& path, const out::H5File& f, const SummaryTable& table, const std::vector<std::size_t>& rows,
+                const cls::RobotThresholds& th, bool multivariate, int threads, Done done) {
+    const std::size_t status_col = table.column("status");
+    const std::size_t batch = 4 * static_cast<std::size_t>(std::max(threads, 1));
+    for (std::size_t from = 0; from < rows.size(); from += batch) {
+        const std::size_t n = std::min(batch, rows.size() - from);
+        std::vector<RunInput> in;
+        for (std::size_t k = 0; k < n; ++k) in.push_back(read_run_input(f, table, rows[from + k], status_col));
+        std::vector<LabelValues> values(n);
+        std::vector<std::string> bad(n);
+        std::vector<std::exception_ptr> failed(n);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+        for (long long k = 0; k < static_cast<long long>(n); ++k) {
+            const auto i = static_cast<std::size_t>(k);
+            try {
+                values[i] = label_run(in[i].t, in[i].omega, in[i].W, in[i].yaw, in[i].J, in[i].attrs, th, multivariate, &bad[i]);
+            } catch (...) {
+                failed[i] = std::current_exception();  // rethrown below, in row order
+            }
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            if (failed[k]) std::rethrow_exception(failed[k]);
+            if (!bad[k].empty())
+                std::fprintf(stderr, "snakesweep classify: %s: /%s/%s; labelled error\n", path.c_str(),
+                             run_path(table.run_id(rows[from + k])).c_str(), bad[k].c_str());
+            done(rows[from + k], values[k]);
+        }
+    }
+}
+
 // Reads every run through a read-only handle (HDF5's evicting cache) and labels it.
-Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, bool multivariate) {
+Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, bool multivariate, int threads) {
     out::H5File f = open_sweep_file(path, false);
     SummaryTable table = SummaryTable::read(f);
     const std::vector<Column>& cols = table.columns();
@@ -173,36 +237,16 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
         if (!is_label_column(cols[c].name)) keep.push_back(c);
     std::vector<Column> new_cols;
     for (std::size_t c : keep) new_cols.push_back(cols[c]);
-    const std::size_t status_col = table.column("status");
     new_cols.insert(new_cols.end(), label_columns().begin(), label_columns().end());
     std::vector<out::Row>& rows = table.rows();
-    for (std::size_t ri = 0; ri < rows.size(); ++ri) {
-        out::Row& r = rows[ri];
+    std::vector<std::size_t> all(rows.size());
+    for (std::size_t ri = 0; ri < rows.size(); ++ri) all[ri] = ri;
+    label_rows(path, f, table, all, th, multivariate, thread_count(threads), [&](std::size_t ri, const LabelValues& v) {
         out::Row nr;
-        for (std::size_t c : keep) nr.push_back(r[c]);
-        const std::int64_t id = table.run_id(ri);
-        const std::string g = run_path(id);
-        out::Attrs at;
-        std::vector<double> t, omega, yaw;
-        std::size_t W = 0, J = 0;
-        at["status"] = table.text(ri, status_col);
-        if (table.text(ri, status_col) == "ok") {
-            at = f.attrs(g);
-            at["status"] = table.text(ri, status_col);  // the summary's word decides, as it always has
-            // every shape checked against the run's record before it is read (sweep_file.hpp)
-            t = f.read_array(g + "/t", nullptr, nullptr, run_array_expect(at, "t"));
-            out::ArrayExpect we = run_array_expect(at, "omega", t.size()), ye = run_array_expect(at, "joint_yaw", t.size());
-            we.rank = ye.rank = 2;
-            we.min_cols = 1;
-            omega = f.read_array(g + "/omega", nullptr, &W, we);
-            yaw = f.read_array(g + "/joint_yaw", nullptr, &J, ye);
-        }
-        std::string bad;
-        append_label_values(nr, label_run(t, omega, W, yaw, J, at, th, multivariate, &bad));
-        if (!bad.empty())
-            std::fprintf(stderr, "snakesweep classify: %s: /%s/%s; labelled error\n", path.c_str(), g.c_str(), bad.c_str());
-        r = std::move(nr);
-    }
+        for (std::size_t c : keep) nr.push_back(rows[ri][c]);
+        append_label_values(nr, v);
+        rows[ri] = std::move(nr);
+    });
     return {std::move(new_cols), std::move(rows)};
 }
 
@@ -221,20 +265,33 @@ cls::RobotEvidence robot_evidence(const std::vector<double>& t, const std::vecto
 }
 
 std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std::string& path,
-                                                                       const cls::RobotThresholds& th, bool multivariate) {
-    const Labelled l = label_runs(path, th, multivariate);
-    const SummaryTable t(path, l.columns, l.rows);
-    const std::size_t label_col = t.column("label");
-    std::vector<std::pair<std::int64_t, std::string>> out;
-    for (std::size_t r = 0; r < t.size(); ++r) out.emplace_back(t.run_id(r), t.text(r, label_col));
+                                                                       const cls::RobotThresholds& th, bool multivariate,
+                                                                       int threads, const std::map<std::int64_t, std::string>* known) {
+    out::H5File f = open_sweep_file(path, false);
+    const SummaryTable table = SummaryTable::read(f);
+    std::vector<std::pair<std::int64_t, std::string>> out(table.size());
+    std::vector<std::size_t> rows;
+    for (std::size_t r = 0; r < table.size(); ++r) {
+        out[r].first = table.run_id(r);
+        if (known) {
+            const auto it = known->find(out[r].first);
+            if (it != known->end()) {
+                out[r].second = it->second;
+                continue;
+            }
+        }
+        rows.push_back(r);
+    }
+    label_rows(path, f, table, rows, th, multivariate, thread_count(threads),
+               [&](std::size_t r, const LabelValues& v) { out[r].second = v.label; });
     return out;
 }
 
 std::size_t label_sweep_file(const std::string& path) { return label_sweep_file(path, cls::RobotThresholds{}); }
 
-std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& th, bool multivariate) {
+std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& th, bool multivariate, int threads) {
     const WriterLock lock(path);
-    const Labelled l = label_runs(path, th, multivariate);
+    const Labelled l = label_runs(path, th, multivariate, threads);
     out::H5File w = open_sweep_file(path, true);
     w.rewrite_summary(l.columns, l.rows);
     w.flush();

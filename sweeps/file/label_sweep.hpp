@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <utility>
 #include <vector>
 #include <string>
@@ -22,10 +23,13 @@
 namespace snake {
 
 /// Every run's id and label, as label_sweep_file would write them, without writing anything
-/// and without the writer's lock (readable while the sweep runs: its last commit).
+/// and without the writer's lock (readable while the sweep runs: its last commit). Runs whose
+/// label is in `known` (a run's label depends on its data only) are not read again: an
+/// adaptive sweep labels each run once over its levels. threads: 0 for thread_count's default.
 std::vector<std::pair<std::int64_t, std::string>> labels_of_sweep_file(const std::string& path,
                                                                        const cls::RobotThresholds& thresholds,
-                                                                       bool multivariate = false);
+                                                                       bool multivariate = false, int threads = 0,
+                                                                       const std::map<std::int64_t, std::string>* known = nullptr);
 
 /// A run's robot label from its arrays as the file holds them (t: T sample times; omega: T x W;
 /// yaw: T x J joint yaws), the samples from `transient` (s) on, the last joint's yaw as the
@@ -43,8 +47,11 @@ LabelValues label_run(const std::vector<double>& t, const std::vector<double>& o
                       const std::vector<double>& yaw, std::size_t J, const out::Attrs& attrs,
                       const cls::RobotThresholds& thresholds, bool multivariate = false, std::string* unusable = nullptr);
 
-/// Returns the number of runs labelled; throws out::H5Error.
+/// Returns the number of runs labelled; throws out::H5Error. The runs are read one after
+/// another and labelled on `threads` threads (0: thread_count's default), a few per thread at a
+/// time; the labels do not depend on the number of threads.
 std::size_t label_sweep_file(const std::string& path);
-std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& thresholds, bool multivariate = false);
+std::size_t label_sweep_file(const std::string& path, const cls::RobotThresholds& thresholds, bool multivariate = false,
+                             int threads = 0);
 
 }  // namespace snake

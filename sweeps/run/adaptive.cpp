@@ -62,6 +62,7 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
         r.total.repaired.insert(r.total.repaired.end(), level.repaired.begin(), level.repaired.end());
         r.total.interrupted = level.interrupted;
     };
+    std::map<std::int64_t, std::string> label;  // every run's, labelled once over the levels
     while (true) {
         if (chosen.size() > ran) {
             lo.only.assign(chosen.begin(), chosen.end());
@@ -74,8 +75,7 @@ AdaptiveResult run_adaptive(const SweepConfig& c, const SweepOptions& o) {
             if (r.last.interrupted) return r;
         }
         if (cells.empty()) break;
-        std::map<std::int64_t, std::string> label;
-        for (auto& [run, lab] : labels_of_sweep_file(o.output, cls::RobotThresholds{})) label[run] = lab;
+        for (auto& [run, lab] : labels_of_sweep_file(o.output, cls::RobotThresholds{}, false, o.threads, &label)) label[run] = lab;
         cells = refine(
             cells,
             [&](std::size_t i, std::size_t j) {

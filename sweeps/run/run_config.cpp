@@ -28,7 +28,7 @@ ConfigRun run_config(const SweepConfig& config, const SweepOptions& options, boo
     // a complete file resumed is relabelled only if it holds no labels (snakesweep classify
     // labels it again on demand)
     if (label && !r.worker && !r.sweep.interrupted && !(r.sweep.unchanged && r.sweep.labelled)) {
-        label_sweep_file(options.output, cls::RobotThresholds{}, config.multivariate_labels);
+        label_sweep_file(options.output, cls::RobotThresholds{}, config.multivariate_labels, options.threads);
         r.labelled = true;
     }
     return r;
