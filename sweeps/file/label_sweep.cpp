@@ -241,6 +241,7 @@ Labelled label_runs(const std::string& path, const cls::RobotThresholds& th, boo
     std::vector<out::Row>& rows = table.rows();
     std::vector<std::size_t> all(rows.size());
     for (std::size_t ri = 0; ri < rows.size(); ++ri) all[ri] = ri;
+    // done() replaces a row only after its whole batch was read: no row is read after it changed
     label_rows(path, f, table, all, th, multivariate, thread_count(threads), [&](std::size_t ri, const LabelValues& v) {
         out::Row nr;
         for (std::size_t c : keep) nr.push_back(rows[ri][c]);
