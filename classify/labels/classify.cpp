@@ -175,7 +175,11 @@ Evidence classify_series(const std::vector<double>& raw, double dt, const Thresh
     // Roessler's phase-coherent band, is no line at the series' full resolution)
     const std::optional<Verdict> lines = line_stage(ev.spectrum.sharp_share, ev.spectrum.independent, th, false);
     ev.lines_overruled = lines && lines_overruled(ex.exponent, ev.lyapunov, static_cast<double>(ex.period) * dt);
-    if (lines && !ev.lines_overruled) return record(ev, *lines);
+    if (lines && !ev.lines_overruled) {
+        if (auto contested = contested_lines_stage(*lines, ev.local_maps, static_cast<double>(ex.period) * dt))
+            return record(ev, *contested);
+        return record(ev, *lines);
+    }
     ev.stationarity = stationarity_test(x, ex.period, dt);
     const SurrogateSet set = surrogate_set(x);  // one set for every statistic below
     const Determinism d = series_noise_guard(set, dt, th, ex.model_m, ev);

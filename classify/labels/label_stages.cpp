@@ -1,5 +1,6 @@
 #include "classify/labels/label_stages.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace snake::cls {
@@ -42,6 +43,18 @@ bool lines_overruled(const ExponentChoice& e, const LyapunovResult& divergence, 
     if (e.method == ExponentMethod::divergence) return false;
     return positive_beyond_error(e.value, e.uncertainty) && e.value * period >= kMinExponentPerPeriod &&
            exponent_unresolved(e, divergence).empty();
+}
+
+std::optional<Verdict> contested_lines_stage(const Verdict& lines, const JacobianExponent& local_maps, double period) {
+    if (local_maps.status != JacobianExponent::Status::span_dependent) return std::nullopt;
+    const double a = local_maps.at_lag.exponents[0], b = local_maps.at_half_lag.exponents[0];
+    if (!(std::min(a, b) * period >= kMinExponentPerPeriod)) return std::nullopt;
+    char values[160];
+    std::snprintf(values, sizeof values, "%.3g and %.3g per time unit over %zu and %zu samples", a, b, local_maps.at_lag.span,
+                  local_maps.at_half_lag.span);
+    return Verdict{Label::undetermined, Rule::contested_lines,
+                   lines.reason + ", but the local maps find a positive exponent above the flow's zero one (" + values +
+                       "), its value not resolved (the spans disagree): phase-coherent chaos or a regular orbit, not decided"};
 }
 
 std::string lines_overruled_reason(double sharp_share, ExponentMethod method, bool columns) {
@@ -154,6 +167,8 @@ ExponentStatus exponent_status(Rule rule, int independent, const ExponentChoice&
         case Rule::time_irreversible:
             return {ExponentUse::not_applicable, "undetermined: time-irreversible but not predictable, no exponent to measure"};
         case Rule::split: return {ExponentUse::not_applicable, "undetermined: the exponent is not positive beyond its error"};
+        case Rule::contested_lines:
+            return {ExponentUse::not_applicable, "undetermined: sharp lines against a positive local-map exponent whose value is not resolved"};
     }
     return {};
 }

@@ -90,6 +90,7 @@ enum class Rule {
     time_irreversible,  ///< undetermined: not predictable, but time-irreversible against the surrogates
     surrogates,         ///< noise: not distinguishable from linear stochastic surrogates
     smooth,             ///< undetermined: no better predicted than the surrogates, but predictable: no noise
+    contested_lines,    ///< undetermined: sharp lines, but the local maps find a positive exponent above the flow's zero one
 };
 
 struct Verdict {
@@ -124,6 +125,16 @@ inline constexpr double kMinExponentPerPeriod = 0.05;
 /// Roessler at c = 10) holds 90 % of its power in lines sharp at 400 periods; a limit cycle's
 /// or a torus' largest exponent is zero. The divergence alone never overrules lines.
 bool lines_overruled(const ExponentChoice& e, const LyapunovResult& divergence, double period);
+
+/// 2b. Sharp lines contested: where they are not overruled, but the local maps found the
+/// flow's zero exponent below a positive largest one at both spans (at least
+/// kMinExponentPerPeriod e-folds per mean period each) and failed only because the two spans'
+/// values differ (JacobianExponent::Status::span_dependent), the lines do not decide either: a
+/// limit cycle's largest exponent is its zero one, a torus' too. The verdict is then
+/// undetermined (Rule::contested_lines) with both values, else none. (Sprott's flow L at 15
+/// samples per period: 94 % in lines, a period-2 orbit to the spectrum, maps 0.086 and 0.073 with
+/// the second at 0.002: was "periodic"; its exponent is 0.064.) `period`: time units.
+std::optional<Verdict> contested_lines_stage(const Verdict& lines, const JacobianExponent& local_maps, double period);
 
 /// The surrogate test's verdict as the broadband stage reads it: deterministic or not, and
 /// the errors it compared in words ("prediction error A vs >= B for surrogates; ...").

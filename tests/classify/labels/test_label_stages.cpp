@@ -95,6 +95,25 @@ TEST_CASE("each stage decides its labels or passes to the next", "[classify][sta
     CHECK(stationarity_stage(noise, drifting).rule == Rule::surrogates);
 }
 
+TEST_CASE("sharp lines are contested by local maps that find a positive exponent above the zero one", "[classify][stages]") {
+    const Verdict lines{Label::periodic, Rule::lines, "94 % of the power in sharp spectral lines, 1 independent frequency"};
+    snake::cls::JacobianExponent maps;
+    maps.status = snake::cls::JacobianExponent::Status::span_dependent;
+    maps.at_lag.exponents = {0.0865, 0.002, -1.0};
+    maps.at_half_lag.exponents = {0.073, 0.001, -1.1};
+    maps.at_lag.span = 4;
+    maps.at_half_lag.span = 2;
+    const auto contested = contested_lines_stage(lines, maps, 3.38);
+    REQUIRE(contested);
+    CHECK(contested->label == Label::undetermined);
+    CHECK(contested->rule == Rule::contested_lines);
+    CHECK_THAT(contested->reason, Catch::StartsWith(lines.reason) && Catch::Contains("0.0865 and 0.073 per time unit over 4 and 2 samples"));
+    CHECK_FALSE(contested_lines_stage(lines, maps, 0.5));  // 0.036 e-folds per period: a torus' neutral drift
+    for (auto status : {snake::cls::JacobianExponent::Status::accepted, snake::cls::JacobianExponent::Status::no_zero_exponent,
+                        snake::cls::JacobianExponent::Status::not_positive, snake::cls::JacobianExponent::Status::not_tried})
+        CHECK_FALSE(contested_lines_stage(lines, [&] { auto m = maps; m.status = status; return m; }(), 3.38));
+}
+
 TEST_CASE("a noise verdict is revisited: weak determinism first, then time irreversibility", "[classify][stages]") {
     const Verdict noise{Label::noise, Rule::surrogates, "noise"};
     WeakDeterminism weak;
@@ -139,7 +158,7 @@ TEST_CASE("what the exponent is follows from the rule, not from the words of a m
     CHECK(exponent_status(Rule::chaotic, 0, short_model, unresolved).use == ExponentUse::measured);
     CHECK(exponent_status(Rule::chaotic, 0, long_maps, unresolved).use == ExponentUse::measured);  // its own checks, not the divergence's
     for (Rule r : {Rule::settled, Rule::lines, Rule::split, Rule::weak_determinism, Rule::time_irreversible, Rule::surrogates,
-                   Rule::smooth}) {
+                   Rule::smooth, Rule::contested_lines}) {
         const ExponentStatus s = exponent_status(r, 2, divergence, resolved);
         CHECK(s.use == ExponentUse::not_applicable);
         CHECK_FALSE(s.why.empty());

@@ -127,3 +127,32 @@ TEST_CASE("phase-coherent chaos observed in every coordinate: the model's expone
     CHECK(ev.lines_overruled);
     CHECK(ev.exponent == Approx(benettin).epsilon(0.15));
 }
+
+TEST_CASE("sharp lines against a positive local-map exponent are undetermined, a limit cycle's stay periodic (Sprott L at 15 samples per period)",
+          "[classify][flows]") {
+    // Sprott L at 15 samples per mean period: 94 % of its power in the lines of a period-2 orbit,
+    // the local maps' largest 0.086 and 0.073 above a zero second (the spans differ by 18 %):
+    // was "periodic"; its exponent is 0.064
+    const auto at_15 = [](const PublishedFlow& f, double period, double h) {
+        const double dt = period / 15;
+        return cls::classify_series(first_coordinate(f, dt, 6000, 200 + 100 * period, h), dt);
+    };
+    const PublishedFlow& l = flow("Sprott L");
+    const std::vector<double> fine = first_coordinate(l, 0.01, 100000, 200, 0.002);
+    const double period = 0.01 * static_cast<double>(cls::mean_period(fine));
+    const cls::Evidence ev = at_15(l, period, std::min(0.01, period / 400));
+    INFO(to_string(ev.label) << " because " << ev.reason);
+    CHECK(ev.label == cls::Label::undetermined);
+    CHECK(ev.rule == cls::Rule::contested_lines);
+    CHECK_THAT(ev.reason, Catch::Contains("in sharp spectral lines") && Catch::Contains("positive exponent above the flow's zero one"));
+    CHECK(exponent_status(ev).use == cls::ExponentUse::not_applicable);
+    // a limit cycle (van der Pol, mu = 1; period 6.66) at the same sampling: its largest local-map
+    // exponent is its zero one, the lines decide
+    const PublishedFlow vdp{"van der Pol (1)", "test", [](const std::vector<double>& s, std::vector<double>& d) {
+                                d = {s[1], (1 - s[0] * s[0]) * s[1] - s[0], 0.0};
+                            },
+                            {2, 0, 0}};
+    const cls::Evidence cycle = at_15(vdp, 6.66, 0.01);
+    INFO("van der Pol: " << to_string(cycle.label) << " because " << cycle.reason);
+    CHECK(cycle.label == cls::Label::periodic);
+}
