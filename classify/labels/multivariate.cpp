@@ -391,7 +391,8 @@ Determinism noise_guard(const Columns& head, double dt, const Thresholds& th, bo
                 g.best = std::min(g.best, mixed_prediction_error(sur, mixed_embedding(sur, g.lags, g.delays), g.horizon, ev.theiler));
             for (std::size_t c = 0; c < n_columns; ++c) q.surrogates[c].push_back(rank_asymmetry(sur[c], q.taus[c]));
         }
-        guards_error_a_lag_ahead = guards[guards.size() - 2].data;  // {chosen, short} x {1, lag / 4, lag}
+        const Guard& a_lag_ahead = guards[guards.size() - 2];  // {chosen, short} x {1, lag / 4, lag}
+        guards_error_a_lag_ahead = a_lag_ahead.data;
         std::size_t pick = 0;
         for (std::size_t i = 0; i < guards.size(); ++i)
             if (guards[i].data / guards[i].best < guards[pick].data / guards[pick].best) pick = i;
@@ -403,6 +404,9 @@ Determinism noise_guard(const Columns& head, double dt, const Thresholds& th, bo
         errors += (errors.empty() ? "" : "; ") + std::string("prediction error ") + std::to_string(ev.data_error) + " vs >= " +
                   std::to_string(ev.surrogate_min) + " for multivariate surrogates, " + std::to_string(ev.horizon) +
                   " samples ahead" + (ev.guard_short ? " in the short embedding" : "");
+        if (pick != guards.size() - 2)  // the error the smoothness is judged by (broadband_stage), where it is another
+            errors += "; a lag ahead in the chosen embedding " + std::to_string(a_lag_ahead.data) + " vs >= " +
+                      std::to_string(a_lag_ahead.best);
     }
     Determinism d{deterministic, errors};
     if (ev.predictor_run) {
