@@ -163,6 +163,19 @@ ModelFit fit_model(const StateSeries& s, double dt, bool flow, int degree, const
     return f;
 }
 
+std::size_t distinct_states(const StateSeries& s, std::size_t rows) {
+    rows = std::min(rows, s.n);
+    std::vector<std::size_t> order(rows);
+    for (std::size_t i = 0; i < rows; ++i) order[i] = i;
+    const auto less = [&](std::size_t a, std::size_t b) {
+        return std::lexicographical_compare(s.row(a), s.row(a) + s.d, s.row(b), s.row(b) + s.d);
+    };
+    std::sort(order.begin(), order.end(), less);
+    std::size_t count = rows ? 1 : 0;
+    for (std::size_t i = 1; i < rows; ++i) count += less(order[i - 1], order[i]);
+    return count;
+}
+
 ModelExponent model_exponent(const StateSeries& s, double dt, bool flow, const ModelOptions& opt) {
     ModelExponent out;
     out.flow = flow;
@@ -187,6 +200,11 @@ ModelExponent model_exponent(const StateSeries& s, double dt, bool flow, const M
     if (!(out.fit.error * opt.accept_gain < out.linear_error)) {
         out.note = "the best model is (nearly) linear (error " + std::to_string(out.fit.error) + ", linear " +
                    std::to_string(out.linear_error) + "): no nonlinear dynamics to model";
+        return out;
+    }
+    if (const std::size_t states = distinct_states(s, out.fit.fit_rows); states < kMinStatesPerTerm * out.fit.terms) {
+        out.note = "the fit rows hold " + std::to_string(states) + " distinct states for " + std::to_string(out.fit.terms) +
+                   " terms: the data do not determine the model (a periodic orbit of a map revisits its points), nor its Jacobians";
         return out;
     }
     // The tangent vector along the observed trajectory.

@@ -45,6 +45,15 @@ StateSeries states_of_columns(const std::vector<std::vector<double>>& columns);
 /// The delay vectors of an embedding as states (row i + 1 is one sample after row i).
 StateSeries states_of_embedding(const Embedding& e);
 
+/// A model is accepted only if its fit rows hold at least this many distinct states per term:
+/// a map's periodic orbit (the logistic map at r = 3.74 in two delays: its 5 points, 10 distinct
+/// states to the last bit, for a cubic model's 10 terms) is fitted exactly by many polynomials
+/// whose Jacobians differ, and one of them gave a "resolved" positive exponent to a period-5 window.
+inline constexpr std::size_t kMinStatesPerTerm = 2;
+
+/// Distinct rows (exactly equal coordinates count once) among the first `rows` of s.
+std::size_t distinct_states(const StateSeries& s, std::size_t rows);
+
 struct ModelOptions {
     std::size_t max_rows = 16000;   ///< rows used for the fit (the first ones); the exponent uses all
     std::size_t max_terms = 1000;   ///< a degree with more monomials (per coordinate) is not tried

@@ -117,3 +117,27 @@ TEST_CASE("linear stochastic processes get no model", "[classify][model]") {
         CHECK_FALSE(r.accepted);
     }
 }
+
+TEST_CASE("a periodic orbit of a map does not determine a model: refused, not an exponent", "[classify][model]") {
+    // the logistic map at r = 3.74 (a period-5 window) in two delays: the orbit's 5 points (10
+    // distinct states to the last bit) for a cubic model's 10 terms, fitted exactly by many
+    // polynomials whose Jacobians differ (one gave a "resolved" positive exponent and a chaotic
+    // label to two columns of the window)
+    std::vector<double> x(5000);
+    double v = 0.3;
+    for (int i = 0; i < 2000; ++i) v = 3.74 * v * (1 - v);
+    for (double& s : x) s = v = 3.74 * v * (1 - v);
+    const std::vector<double> a(x.begin(), x.end() - 1), b(x.begin() + 1, x.end());
+    const StateSeries s = states_of_columns({a, b});
+    CHECK(distinct_states(s, s.n) <= 10);
+    const ModelExponent r = model_exponent(s, 1, false);
+    INFO(r.note);
+    CHECK_FALSE(r.accepted);
+    CHECK_THAT(r.note, Catch::Contains("distinct states for") && Catch::Contains("do not determine the model"));
+    // the chaotic logistic map in the same two delays: every state distinct, the model stands
+    std::vector<double> y(5000);
+    v = 0.3;
+    for (double& s2 : y) s2 = v = 4 * v * (1 - v) * 0.999 + 0.0005;
+    const StateSeries c = states_of_columns({std::vector<double>(y.begin(), y.end() - 1), std::vector<double>(y.begin() + 1, y.end())});
+    CHECK(distinct_states(c, c.n) == c.n);
+}

@@ -275,6 +275,19 @@ TEST_CASE("a smooth record too short for the surrogate test is not called noise 
     CHECK(ar.label == Label::noise);
 }
 
+TEST_CASE("periodic windows of a map in two delays are periodic, not chaotic", "[classify][false_positives]") {
+    // two columns (x_n, x_n+1): the model of the next state was fitted to the orbit's few points
+    // and its Jacobians gave a resolved positive exponent (r = 3.74 was "chaotic", the others
+    // "undetermined")
+    for (double r : {3.2, 3.5, 3.74, 3.83, 3.845}) {
+        const std::vector<double> x = map_orbit(r, 5001);
+        const snake::cls::MultivariateEvidence m = snake::cls::classify_multivariate(
+            {std::vector<double>(x.begin(), x.end() - 1), std::vector<double>(x.begin() + 1, x.end())}, 1);
+        INFO("r = " << r << ": " << to_string(m.label) << " because " << m.reason);
+        CHECK(m.label == Label::periodic);
+    }
+}
+
 TEST_CASE("labels do not depend on the series' scale and offset (1e-200 .. 1e200)", "[classify][false_positives]") {
     using snake::cls::reference::henon;
     using snake::cls::reference::lorenz;
