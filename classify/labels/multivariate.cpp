@@ -359,7 +359,9 @@ Determinism noise_guard(const Columns& head, double dt, const Thresholds& th, bo
     // The locally constant predictor (the same surrogates: the same seeds).
     ev.predictor_run = !deterministic;
     ev.data_error = ev.surrogate_min = std::nan("");
-    double guards_error_a_lag_ahead = std::nan("");
+    // what the broadband stage weighs against "noise", as for one column: the error a lag
+    // ahead in the chosen embedding and the roughest column's measurement noise
+    double smooth_error = std::nan(""), noise_level = std::nan("");
     q.taus.assign(n_columns, {});
     q.data.assign(n_columns, {});
     q.surrogates.assign(n_columns, {});
@@ -392,7 +394,12 @@ Determinism noise_guard(const Columns& head, double dt, const Thresholds& th, bo
             for (std::size_t c = 0; c < n_columns; ++c) q.surrogates[c].push_back(rank_asymmetry(sur[c], q.taus[c]));
         }
         const Guard& a_lag_ahead = guards[guards.size() - 2];  // {chosen, short} x {1, lag / 4, lag}
-        guards_error_a_lag_ahead = a_lag_ahead.data;
+        smooth_error = a_lag_ahead.data;
+        noise_level = 0;
+        for (std::size_t c = 0; c < n_columns && std::isfinite(noise_level); ++c) {
+            const NoiseEstimate e = estimate_noise(head[c], ev.lags[c]);
+            noise_level = e.estimated ? std::max(noise_level, e.relative) : std::nan("");
+        }
         std::size_t pick = 0;
         for (std::size_t i = 0; i < guards.size(); ++i)
             if (guards[i].data / guards[i].best < guards[pick].data / guards[pick].best) pick = i;
@@ -408,19 +415,7 @@ Determinism noise_guard(const Columns& head, double dt, const Thresholds& th, bo
             errors += "; a lag ahead in the chosen embedding " + std::to_string(a_lag_ahead.data) + " vs >= " +
                       std::to_string(a_lag_ahead.best);
     }
-    Determinism d{deterministic, errors};
-    if (ev.predictor_run) {
-        // judged as one column is: the chosen embedding, a lag ahead (the last guard), and
-        // the roughest column's measurement noise
-        d.data_error = guards_error_a_lag_ahead;
-        double level = 0;
-        for (std::size_t c = 0; c < n_columns && std::isfinite(level); ++c) {
-            const NoiseEstimate e = estimate_noise(head[c], ev.lags[c]);
-            level = e.estimated ? std::max(level, e.relative) : std::nan("");
-        }
-        d.noise_level = level;
-    }
-    return d;
+    return Determinism{deterministic, errors, smooth_error, noise_level};
 }
 
 /// A chaotic label's exponent from the divergence: the same slope with one delay more per

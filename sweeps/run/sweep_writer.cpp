@@ -93,16 +93,16 @@ SweepWriter::SweepWriter(const SweepConfig& c, const SweepOptions& o)
     // A resumed file with every run trusted, nothing to remove and nothing to do, already
     // complete where this pass would complete it: left as it is, labels and all (rewriting it
     // would only grow it, and relabelling would redo the model tests).
-    std::size_t stray = 0;
-    for (const std::string& g : groups) stray += !done.count(std::stoll(g));
-    result_.unchanged = o.resume && pending_.empty() && trusted.size() == rows.size() && stray == 0 &&
+    std::vector<std::string> stray;  // groups of no trusted run
+    for (const std::string& g : groups)
+        if (!done.count(std::stoll(g))) stray.push_back(g);
+    result_.unchanged = o.resume && pending_.empty() && trusted.size() == rows.size() && stray.empty() &&
                         (!final_pass_ || integer_attr(file_.root_attrs(), "complete") == 1);
     if (result_.unchanged) return;
     // Then the changes: the summary of the trusted runs, and every other group removed.
     if (labelled) file_.rewrite_summary(own, trusted);
     else if (trusted.size() != rows.size()) file_.replace_summary(trusted);
-    for (const std::string& g : groups)
-        if (!done.count(std::stoll(g))) file_.delete_run(g);
+    for (const std::string& g : stray) file_.delete_run(g);
     file_.flush();
 }
 
