@@ -165,8 +165,9 @@ def save_and_count(fig, path, who, dpi=120, fmt=None):
         sys.stderr.write(f"{who}: cannot write {path}: {e.strerror or e}\n")
         sys.exit(1)
     fig.canvas.draw()
-    pixels = np.asarray(fig.canvas.buffer_rgba())[:, :, :3].reshape(-1, 3)
-    n = len(np.unique(pixels, axis=0))
+    rgb = np.asarray(fig.canvas.buffer_rgba())[:, :, :3].astype(np.uint32)
+    # one 24-bit key per pixel: a 1-D unique, several times faster than unique rows
+    n = len(np.unique((rgb[:, :, 0] << 16) | (rgb[:, :, 1] << 8) | rgb[:, :, 2]))
     print(f"{who}: {path}: {n} distinct colours")
     problems = layout_problems(fig)
     for p in problems:

@@ -33,6 +33,8 @@ SKIP = {
     "sbatch ": "needs a Slurm cluster",
     "pip ": "installs into an environment: tests/package/pip_test.sh does, in throw-away ones",
     "SNAKESWEEP_PREBUILT=": "installs into an environment: tests/package/pip_test.sh does, in throw-away ones",
+    "PYTHONPATH=build/python /usr/bin/python3 python/examples/quickstart.py":
+        "the same command is the test test_python_quickstart (tests/CMakeLists.txt)",
 }
 # Stand-ins: a command that sets up a machine is replaced by the part later lines need.
 INSTEAD = {
@@ -48,6 +50,9 @@ ADD = {"continuation": ["--warmup", "--settle", "--window"], "kc": ["--trial", "
 # Flags of one subcommand given a smaller range: the wheel's curves over 0.9 <= a <= 1.1 (where
 # most of them meet) instead of 0.6..2.
 SHORTEN_OF = {"wheel curves": {"--a": "0.9:1.1"}}
+# A `--vary NAME=v1,v2,...` list of more than two values runs its first two here (kc's search
+# over eight car counts is the same search eight times).
+VARY_LIST = re.compile(r"^([A-Za-z_]+=)([^,]+,[^,]+),.*$")
 PLACEHOLDER = re.compile(r"\b(CONFIG|OUT|OUTDIR|FILE|PICTURE|T|NAME|DIR)\.(toml|h5|tsv|png|csv)\b|\bOUTDIR\b|\$\w|[\[\]]")
 OPTIONAL = re.compile(r"\s*\[-[^\]|]*\]")  # "[--tol 0.005]": an optional part, left out
 EXECUTABLES = ("snakesweep", "build/sweeps/snakesweep", "/usr/bin/python3", "python3", "bash", "mpirun", "sbatch",
@@ -55,12 +60,16 @@ EXECUTABLES = ("snakesweep", "build/sweeps/snakesweep", "/usr/bin/python3", "pyt
 
 
 def shorten_config(text):
-    """A config's runs made short: [fixed] duration and transient, [continuation] times; and
+    """A config's runs made short: [fixed] duration and transient, [continuation] times, an
+    ensemble's seed range two members; and
     a sweep that does not ask for model tests runs none (by default the twin simulations run
     100-200 s per residual run whatever the run's length; tests/sweeps/studies and
     tests/sweeps/cli run them)."""
     for key, value in (("duration", "4"), ("transient", "2"), ("warmup", "4"), ("settle", "2"), ("window", "1")):
         text = re.sub(rf"^(\s*{key}\s*=\s*)[0-9.e+]+", rf"\g<1>{value}", text, flags=re.M)
+    # an ensemble's seeds: two members per cell (an ensemble of eight is the same runs 4x)
+    text = re.sub(r"^(\s*seed\s*=\s*\{\s*from\s*=\s*)(\d+)(\s*,\s*to\s*=\s*)\d+",
+                  lambda m: f"{m.group(1)}{m.group(2)}{m.group(3)}{int(m.group(2)) + 1}", text, flags=re.M)
     if not re.search(r"^\s*\[vary\]|^\s*\[fixed\]", text, flags=re.M):
         return text  # not a sweep config
     if re.search(r"^\s*model_tests\s*=", text, flags=re.M):
@@ -142,6 +151,8 @@ def prepared(line, binary):
     for n in range(len(words) - 1):
         if words[n] in SHORTEN:
             words[n + 1] = SHORTEN[words[n]]
+        elif words[n] == "--vary":
+            words[n + 1] = VARY_LIST.sub(r"\1\2", words[n + 1])
     return env + words
 
 
