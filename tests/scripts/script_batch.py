@@ -7,12 +7,19 @@ would, with the third-party modules already loaded. The project's own modules (p
 the snakesweep package) are imported by each script as usual.
 
     script_batch.py BATCH PREFIX
+    script_batch.py --serve
+
 
 BATCH: one invocation per line, `SCRIPT<TAB>ENV<TAB>ARGS` (ENV: NAME=VALUE words or empty;
 ARGS: a shell-quoted argument string). For invocation i (from 0) the child's standard output
 and error go to PREFIX_i.out and PREFIX_i.err, and line i of PREFIX.status holds its exit
 status (what `sys.exit` gave, 1 for an uncaught exception, 128 + N for signal N).
-Exit status 0 when every invocation ran (whatever its own status), 2 for a bad batch."""
+Exit status 0 when every invocation ran (whatever its own status), 2 for a bad batch.
+
+--serve: the same, one invocation at a time as a test asks for it: a line
+`SCRIPT<TAB>ENV<TAB>ARGS<TAB>OUT<TAB>ERR` on standard input runs it (standard output and error
+to the files OUT and ERR) and answers its exit status as a line on standard output; ends at
+the end of its input (tests/scripts/test_plot_scripts.cpp starts one per test process)."""
 import os
 import runpy
 import shlex
@@ -59,7 +66,35 @@ def run_child(script, env, args, out, err):
             os._exit(code if 0 <= code < 256 else 1)
 
 
+def run_one(script, env, args, out, err):
+    """Runs one invocation in a forked child; its exit status (128 + N for signal N)."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    pid = os.fork()
+    if pid == 0:
+        run_child(script, env, args, out, err)
+    _, status = os.waitpid(pid, 0)
+    return os.WEXITSTATUS(status) if os.WIFEXITED(status) else 128 + os.WTERMSIG(status)
+
+
+def parse_env(words):
+    return dict(w.split("=", 1) for w in words.split() if "=" in w)
+
+
+def serve():
+    for line in sys.stdin:
+        parts = line.rstrip("\n").split("\t")
+        if len(parts) != 5:
+            sys.stderr.write("script_batch --serve: expected SCRIPT<TAB>ENV<TAB>ARGS<TAB>OUT<TAB>ERR\n")
+            return 2
+        script, env, args, out, err = parts
+        print(run_one(script, parse_env(env), shlex.split(args), out, err), flush=True)
+    return 0
+
+
 def main():
+    if sys.argv[1:] == ["--serve"]:
+        return serve()
     if len(sys.argv) != 3:
         sys.stderr.write(__doc__)
         return 2
@@ -74,17 +109,9 @@ def main():
             if len(parts) != 3:
                 sys.stderr.write(f"script_batch: {batch}:{n}: expected SCRIPT<TAB>ENV<TAB>ARGS\n")
                 return 2
-            env = dict(w.split("=", 1) for w in parts[1].split() if "=" in w)
-            jobs.append((parts[0], env, shlex.split(parts[2])))
-    statuses = []
-    for i, (script, env, args) in enumerate(jobs):
-        sys.stdout.flush()
-        sys.stderr.flush()
-        pid = os.fork()
-        if pid == 0:
-            run_child(script, env, args, f"{prefix}_{i}.out", f"{prefix}_{i}.err")
-        _, status = os.waitpid(pid, 0)
-        statuses.append(os.WEXITSTATUS(status) if os.WIFEXITED(status) else 128 + os.WTERMSIG(status))
+            jobs.append((parts[0], parse_env(parts[1]), shlex.split(parts[2])))
+    statuses = [run_one(script, env, args, f"{prefix}_{i}.out", f"{prefix}_{i}.err")
+                for i, (script, env, args) in enumerate(jobs)]
     with open(prefix + ".status", "w", encoding="utf-8") as f:
         f.write("".join(f"{s}\n" for s in statuses))
     return 0
