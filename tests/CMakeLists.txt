@@ -144,7 +144,9 @@ snake_test(test_scripts_plot_scripts snake_output scripts/test_plot_scripts.cpp 
 snake_test(test_scripts_slurm_array snake_output scripts/test_slurm_array.cpp BINARY)
 snake_test(test_sweeps_cli_crash_consistency snake_output sweeps/cli/test_crash_consistency.cpp BINARY COST 42)
 add_dependencies(test_sweeps_cli_crash_consistency fault_shim)
-target_compile_definitions(test_sweeps_cli_crash_consistency PRIVATE FAULT_SHIM="$<TARGET_FILE:fault_shim>")
+add_dependencies(test_sweeps_cli_crash_consistency cli_forkserver)
+target_compile_definitions(test_sweeps_cli_crash_consistency PRIVATE FAULT_SHIM="$<TARGET_FILE:fault_shim>"
+                                                                     CLI_FORKSERVER="$<TARGET_FILE:cli_forkserver>")
 
 # The architecture's rules (docs/architecture.md), checked on the sources.
 add_test(NAME layout_check COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout_check.cmake)

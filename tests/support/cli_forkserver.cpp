@@ -8,7 +8,9 @@
 //   cli_forkserver [--timeout SECONDS]
 //
 // One job per line on standard input, its fields separated by the unit separator 0x1f:
-//   CWD 0x1f STDOUT_FILE 0x1f STDERR_FILE 0x1f ARG1 0x1f ARG2 ...
+//   [0x1e NAME=VALUE 0x1f ...] CWD 0x1f STDOUT_FILE 0x1f STDERR_FILE 0x1f ARG1 0x1f ARG2 ...
+// (leading fields that start with the record separator 0x1e: variables set in the child's
+// environment, e.g. the fault injector's FAULT_AT when the server runs under it, LD_PRELOAD).
 // One line per job on standard output: "exit STATUS MAXRSS_KB" or "signal N MAXRSS_KB". The
 // child's standard input is /dev/null; a child that runs longer than the timeout (default 120 s)
 // is ended by SIGALRM (reported as "signal 14": a hang is a finding).
@@ -50,7 +52,14 @@ bool write_all(int fd, const std::string& s) {
     return true;
 }
 
-[[noreturn]] void child(const std::vector<std::string>& f, unsigned timeout) {
+[[noreturn]] void child(std::vector<std::string> f, unsigned timeout) {
+    std::size_t vars = 0;
+    for (; vars < f.size() && !f[vars].empty() && f[vars][0] == '\x1e'; ++vars) {
+        const std::size_t eq = f[vars].find('=');
+        if (eq == std::string::npos || ::setenv(f[vars].substr(1, eq - 1).c_str(), f[vars].c_str() + eq + 1, 1) != 0) _exit(127);
+    }
+    f.erase(f.begin(), f.begin() + static_cast<long>(vars));
+    if (f.size() < 3) _exit(127);
     const int in = ::open("/dev/null", O_RDONLY);
     const int out = ::open(f[1].c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     const int err = ::open(f[2].c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);

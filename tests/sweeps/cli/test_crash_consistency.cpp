@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "tests/support/cli_server.hpp"
 #include "tests/support/fault_run.hpp"
 #include "tests/sweeps/same_sweep.hpp"
 #include "tests/test_tmp.hpp"
@@ -36,12 +37,35 @@ void copy_file(const std::string& from, const std::string& to) {
     std::ofstream(to, std::ios::binary) << std::ifstream(from, std::ios::binary).rdbuf();
 }
 
-snake_test::Outcome snakesweep(std::vector<std::string> args, const snake_test::Fault& f = {}) {
+// The commands of the kill loops run through tests/support/cli_forkserver.cpp, under the fault
+// injector (inert until a job sets FAULT_MATCH): each in a fresh forked child calling the
+// executable's main, without the dynamic loader's ~25 ms per command. Every command that
+// counts calls, makes a reference, and every 16th command of a loop run the executable itself.
+snake_test::Outcome snakesweep(std::vector<std::string> args, const snake_test::Fault& f = {}, bool executable = true) {
+    static long jobs = 0;
+    if (!executable && ++jobs % 16 != 0) {
+        static snake_test::CliServer server(FAULT_SHIM);
+        std::vector<std::string> env;
+        if (!f.match.empty()) {
+            env = {"FAULT_MATCH=" + f.match, "FAULT_AT=" + std::to_string(f.at),
+                   std::string("FAULT_MODE=") + (f.enospc ? "enospc" : "kill")};
+            if (!f.count_file.empty()) env.push_back("FAULT_COUNT_FILE=" + f.count_file);
+        }
+        const auto o = server.run(args, SNAKESWEEP_TEST_TMP, tmp("crash.log"), tmp("crash.err"), env);
+        snake_test::Outcome out;
+        out.killed = o.signalled && o.code == SIGKILL;
+        out.status = o.signalled ? -1 : o.code;
+        return out;
+    }
+    std::remove(tmp("crash.err").c_str());
     args.insert(args.begin(), SNAKESWEEP_BIN);
     return snake_test::run_with_fault(args, f, tmp("crash.log"));
 }
+snake_test::Outcome served(const std::vector<std::string>& args, const snake_test::Fault& f = {}) {
+    return snakesweep(args, f, false);
+}
 
-std::string log_text() { return snake_test::slurp(tmp("crash.log")); }
+std::string log_text() { return snake_test::slurp(tmp("crash.log")) + snake_test::slurp(tmp("crash.err")); }
 
 // Calls the shim counts on `match` while args run uninterrupted.
 long count_calls(const std::vector<std::string>& args, const std::string& match) {
@@ -68,10 +92,10 @@ TEST_CASE("run killed at every write of its file then --resume gives the uninter
     for (long n = 1; n <= calls; ++n) {
         INFO("killed at call " << n);
         remove_output(out);
-        const auto first = snakesweep(args, {"crash_run.h5", n, false, ""});
+        const auto first = served(args, {"crash_run.h5", n, false, ""});
         if (first.killed) ++killed;
         else REQUIRE(first.status == 0);
-        const auto resumed = snakesweep({"run", cfg, "-o", out, "--threads", "1", "-q", "--resume"});
+        const auto resumed = served({"run", cfg, "-o", out, "--threads", "1", "-q", "--resume"});
         INFO(log_text());
         REQUIRE(resumed.status == 0);
         snake_test::require_same_sweep(ref, out);
@@ -93,9 +117,9 @@ TEST_CASE("classify killed at every write of its commit leaves a file that class
     for (long n = 1; n <= calls; ++n) {
         INFO("killed at call " << n);
         copy_file(plain, out);
-        REQUIRE(snakesweep({"classify", out}, {"crash_classify.h5", n, false, ""}).killed);
-        REQUIRE(snakesweep({"export", out, "--csv", "--force", "-o", tmp("crash.csv")}).status == 0);  // it opens and reads
-        REQUIRE(snakesweep({"classify", out}).status == 0);
+        REQUIRE(served({"classify", out}, {"crash_classify.h5", n, false, ""}).killed);
+        REQUIRE(served({"export", out, "--csv", "--force", "-o", tmp("crash.csv")}).status == 0);  // it opens and reads
+        REQUIRE(served({"classify", out}).status == 0);
         snake_test::require_same_sweep(ref, out);
     }
 }
@@ -115,9 +139,9 @@ TEST_CASE("merge killed at every write leaves no output or a whole one and merge
     for (long n = 1; n <= calls; ++n) {
         INFO("killed at call " << n);
         remove_output(out);
-        REQUIRE(snakesweep({"merge", s0, s1, "-o", out}, {"crash_merged.h5", n, false, ""}).killed);
+        REQUIRE(served({"merge", s0, s1, "-o", out}, {"crash_merged.h5", n, false, ""}).killed);
         if (snake_test::exists(out)) snake_test::require_same_sweep(ref, out);  // whole, or not there at all
-        REQUIRE(snakesweep({"merge", s0, s1, "-o", out, "--force"}).status == 0);
+        REQUIRE(served({"merge", s0, s1, "-o", out, "--force"}).status == 0);
         snake_test::require_same_sweep(ref, out);
     }
 }
@@ -132,7 +156,7 @@ TEST_CASE("a full disk stops run with exit status 1 and --resume completes the f
     for (long n = 1; n <= calls; n += 4) {
         INFO("ENOSPC from call " << n);
         remove_output(out);
-        const auto o = snakesweep(args, {"full_run.h5", n, true, ""});
+        const auto o = served(args, {"full_run.h5", n, true, ""});
         INFO(log_text());
         if (o.status == 0) {  // only calls that need no new space were left (the last unlink)
             snake_test::require_same_sweep(ref, out);
@@ -141,7 +165,7 @@ TEST_CASE("a full disk stops run with exit status 1 and --resume completes the f
         REQUIRE(o.status == 1);  // exited by itself: no crash in HDF5's shutdown
         CHECK_THAT(log_text(), Catch::Contains("No space left on device"));
         CHECK_THAT(log_text(), Catch::Contains("--resume"));
-        REQUIRE(snakesweep({"run", cfg, "-o", out, "--threads", "1", "-q", "--resume"}).status == 0);
+        REQUIRE(served({"run", cfg, "-o", out, "--threads", "1", "-q", "--resume"}).status == 0);
         snake_test::require_same_sweep(ref, out);
     }
 }
