@@ -1,5 +1,7 @@
 #include "classify/exponents/global_model.hpp"
 
+#include "base/format.hpp"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -80,7 +82,156 @@ void jacobian_times(const ModelFit& f, std::size_t d, const double* z, const dou
     }
 }
 
+/// The gradient (in the raw coordinates, times a common positive factor) of relation k,
+/// sum_t w_t phi_t(u), at the state z, u = (z - mean) / scale.
+void relation_gradient(const ModelFit& f, const Relations& rel, std::size_t k, const double* z, double* u,
+                       double* out) {
+    const std::size_t d = rel.mean.size();
+    for (std::size_t c = 0; c < d; ++c) u[c] = (z[c] - rel.mean[c]) / rel.scale[c];
+    for (std::size_t c = 0; c < d; ++c) out[c] = 0;
+    const std::vector<double>& w = rel.weights[k];
+    for (std::size_t t = 0; t < f.monomials.size(); ++t) {
+        if (w[t] == 0) continue;
+        const auto& m = f.monomials[t];
+        for (std::size_t a = 0; a < m.size(); ++a) {
+            double prod = w[t];
+            for (std::size_t b = 0; b < m.size(); ++b)
+                if (b != a) prod *= u[m[b]];
+            out[m[a]] += prod;
+        }
+    }
+    // d/dz_c = (1 / scale_c) d/du_c, here times the largest scale (no underflow for tiny data)
+    const double top = *std::max_element(rel.scale.begin(), rel.scale.end());
+    for (std::size_t c = 0; c < d; ++c) out[c] *= top / rel.scale[c];
+}
+
+/// Removes from v its components normal to the manifold the relations define, at z: the
+/// directions their gradients span there (the eigenvectors of the sum of the gradients' outer
+/// products whose eigenvalue is at least kNormalShare of the largest). A degree brings
+/// relations that are one relation times coordinates (N, x N, y N, ...): their gradients on the
+/// manifold N = 0 all lie along grad N but for what the fit blurs, and a single one can vanish
+/// at a point where its factor does; the sum sees the normal directions they share.
+constexpr double kNormalShare = 1e-2;  // (a tenth in the gradients' norm)
+
+void project_on_manifold(const ModelFit& f, const Relations& rel, const double* z, std::vector<double>& v,
+                         std::vector<double>& u, std::vector<double>& g) {
+    const std::size_t d = v.size();
+    u.resize(d);
+    g.resize(d);
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(d), static_cast<Eigen::Index>(d));
+    for (std::size_t k = 0; k < rel.weights.size(); ++k) {
+        relation_gradient(f, rel, k, z, u.data(), g.data());
+        const Eigen::Map<const Eigen::VectorXd> gk(g.data(), static_cast<Eigen::Index>(d));
+        m.noalias() += gk * gk.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(m);
+    if (eig.info() != Eigen::Success) return;
+    const Eigen::VectorXd& lambda = eig.eigenvalues();  // ascending
+    const double top = lambda(lambda.size() - 1);
+    if (!(top > 0)) return;
+    Eigen::Index normals = 0;
+    for (Eigen::Index j = 0; j < lambda.size(); ++j) normals += lambda(j) >= kNormalShare * top;
+    if (normals >= lambda.size()) return;  // no tangent space: a state off the manifold (a departure)
+    Eigen::Map<Eigen::VectorXd> vv(v.data(), static_cast<Eigen::Index>(d));
+    for (Eigen::Index j = 0; j < lambda.size(); ++j)
+        if (lambda(j) >= kNormalShare * top) {
+            const auto q = eig.eigenvectors().col(j);
+            vv -= q.dot(vv) * q;
+        }
+}
+
 }  // namespace
+
+namespace {
+
+/// The design of the rows `keep` in the standardized coordinates (polynomials of the same span
+/// as the raw ones'), its columns of unit norm (their norms in `norm`), and its SVD (from the
+/// R of a QR decomposition).
+struct Design {
+    Eigen::MatrixXd b;
+    Eigen::VectorXd norm;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+};
+
+Design design_of(const StateSeries& s, const ModelFit& f, const Relations& rel, const std::vector<std::size_t>& keep) {
+    const std::size_t d = s.d, p = f.terms;
+    Design out;
+    out.b.resize(static_cast<Eigen::Index>(keep.size()), static_cast<Eigen::Index>(p));
+    std::vector<double> u(d), phi(p);
+    for (std::size_t r = 0; r < keep.size(); ++r) {
+        for (std::size_t c = 0; c < d; ++c) u[c] = (s.row(keep[r])[c] - rel.mean[c]) / rel.scale[c];
+        features(f.monomials, u.data(), phi.data());
+        for (std::size_t t = 0; t < p; ++t) out.b(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = phi[t];
+    }
+    out.norm = out.b.colwise().norm().transpose();
+    for (Eigen::Index t = 0; t < out.norm.size(); ++t)
+        if (!(out.norm(t) > 0)) out.norm(t) = 1;  // a zero column: itself a relation
+    out.b = out.b * out.norm.cwiseInverse().asDiagonal();
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(out.b);
+    const Eigen::MatrixXd r = qr.matrixQR().topRows(static_cast<Eigen::Index>(p)).triangularView<Eigen::Upper>();
+    out.svd.compute(r, Eigen::ComputeFullV);
+    return out;
+}
+
+}  // namespace
+
+Relations relations_of(const StateSeries& s, const ModelFit& f, bool flow) {
+    Relations rel;
+    const std::size_t d = s.d, p = f.terms, rows = f.fit_rows, r0 = first_row(flow);
+    if (rows == 0 || p == 0 || rows < p) return rel;
+    rel.mean.assign(d, 0);
+    rel.scale.assign(d, 0);
+    for (std::size_t r = 0; r < rows; ++r)
+        for (std::size_t c = 0; c < d; ++c) rel.mean[c] += s.row(r0 + r)[c] / static_cast<double>(rows);
+    for (std::size_t r = 0; r < rows; ++r)
+        for (std::size_t c = 0; c < d; ++c) {
+            const double x = s.row(r0 + r)[c] - rel.mean[c];
+            rel.scale[c] += x * x;
+        }
+    for (std::size_t c = 0; c < d; ++c) {
+        rel.scale[c] = std::sqrt(rel.scale[c] / static_cast<double>(rows));
+        if (!(rel.scale[c] > 0) || !std::isfinite(rel.scale[c])) rel.scale[c] = 1;  // a constant coordinate: u = 0
+    }
+    std::vector<std::size_t> keep(rows);
+    for (std::size_t r = 0; r < rows; ++r) keep[r] = r0 + r;
+    // First pass, all rows: a small direction that only a few rows carry (its participation
+    // number (sum r^2)^2 / sum r^4 over the rows' residuals r) marks those rows as departures
+    // (a sine with two phase jumps and its delayed copy: on an ellipse but for 4 rows).
+    Design all = design_of(s, f, rel, keep);
+    const Eigen::VectorXd& sv = all.svd.singularValues();
+    if (!(sv.size() && sv(0) > 0)) return rel;
+    const std::size_t few = static_cast<std::size_t>(std::max(kRelationFewRows, kRelationRowShare * static_cast<double>(rows)));
+    std::vector<char> departs(rows, 0);
+    for (Eigen::Index k = 0; k < sv.size(); ++k) {
+        if (!(sv(k) < kRelationSmall * sv(0)) || sv(k) < kRelationTolerance * sv(0)) continue;
+        const Eigen::ArrayXd res = (all.b * all.svd.matrixV().col(k)).array().square();
+        const double s2 = res.sum(), s4 = res.square().sum();
+        if (!(s4 > 0) || !(s2 * s2 / s4 < static_cast<double>(few))) continue;
+        std::vector<std::size_t> order(rows);
+        for (std::size_t r = 0; r < rows; ++r) order[r] = r;
+        std::partial_sort(order.begin(), order.begin() + static_cast<long>(few), order.end(),
+                          [&](std::size_t x, std::size_t y) { return res(static_cast<Eigen::Index>(x)) > res(static_cast<Eigen::Index>(y)); });
+        for (std::size_t j = 0; j < few; ++j) departs[order[j]] = 1;
+    }
+    // Second pass, without the departures: the relations that hold to rounding.
+    keep.clear();
+    for (std::size_t r = 0; r < rows; ++r)
+        if (!departs[r]) keep.push_back(r0 + r);
+    rel.departures = rows - keep.size();
+    const Design bulk = rel.departures ? design_of(s, f, rel, keep) : std::move(all);
+    const Eigen::VectorXd& bv = bulk.svd.singularValues();
+    if (!(bv.size() && bv(0) > 0)) return rel;
+    rel.smallest = bv(bv.size() - 1) / bv(0);
+    for (Eigen::Index k = 0; k < bv.size(); ++k) {
+        if (!(bv(k) < kRelationTolerance * bv(0))) continue;
+        std::vector<double> w(p);
+        for (std::size_t t = 0; t < p; ++t)
+            w[t] = bulk.svd.matrixV()(static_cast<Eigen::Index>(t), k) / bulk.norm(static_cast<Eigen::Index>(t));
+        rel.weights.push_back(std::move(w));
+    }
+    if (rel.weights.empty()) rel.departures = 0;  // no relation: nothing departs from one
+    return rel;
+}
 
 StateSeries states_of_columns(const std::vector<std::vector<double>>& columns) {
     StateSeries s;
@@ -207,14 +358,20 @@ ModelExponent model_exponent(const StateSeries& s, double dt, bool flow, const M
                    " terms: the data do not determine the model (a periodic orbit of a map revisits its points), nor its Jacobians";
         return out;
     }
+    // Polynomial relations the states obey (they lie on a curve or surface: a delay vector of a
+    // map holds the map's own relation, a sine and its delayed copy lie on an ellipse): the data
+    // determine the Jacobians only along that manifold, so the tangent vector is kept in it.
+    out.relations = relations_of(s, out.fit, flow);
+    const bool on_manifold = !out.relations.weights.empty();
     // The tangent vector along the observed trajectory.
     const std::size_t d = s.d;
-    std::vector<double> v(d), k1(d), k2(d), k3(d), k4(d), tmp(d), mid(d), dphi;
+    std::vector<double> v(d), k1(d), k2(d), k3(d), k4(d), tmp(d), mid(d), dphi, pu, pg;
     std::mt19937_64 rng(1);
     std::normal_distribution<double> nd;
     double norm = 0;
     for (double& x : v) x = nd(rng), norm += x * x;
     for (double& x : v) x /= std::sqrt(norm);
+    if (on_manifold) project_on_manifold(out.fit, out.relations, s.row(0), v, pu, pg);
     std::vector<double> logs;
     logs.reserve(s.n);
     for (std::size_t i = 0; i + 1 < s.n; ++i) {
@@ -234,6 +391,7 @@ ModelExponent model_exponent(const StateSeries& s, double dt, bool flow, const M
             jacobian_times(out.fit, d, z1, tmp.data(), dphi, k4.data());
             for (std::size_t c = 0; c < d; ++c) v[c] += dt / 6 * (k1[c] + 2 * k2[c] + 2 * k3[c] + k4[c]);
         }
+        if (on_manifold) project_on_manifold(out.fit, out.relations, z1, v, pu, pg);
         double g = 0;
         for (double x : v) g += x * x;
         g = std::sqrt(g);
@@ -271,6 +429,15 @@ ModelExponent model_exponent(const StateSeries& s, double dt, bool flow, const M
     out.note = "Jacobians of a degree-" + std::to_string(out.fit.degree) + " polynomial model of the " +
                (flow ? "time derivative" : "next state") + " (" + std::to_string(out.fit.terms) + " terms, out-of-sample error " +
                std::to_string(out.fit.error) + ", linear " + std::to_string(out.linear_error) + ")";
+    if (on_manifold)
+        out.note += "; the states obey " + std::to_string(out.relations.weights.size()) +
+                    " polynomial relation(s) among its terms" +
+                    (out.relations.departures
+                         ? " (all but " + std::to_string(out.relations.departures) + " of the " + std::to_string(out.fit.fit_rows) + " fit rows)"
+                         : std::string()) +
+                    " (least singular value " +
+                    strprintf("%.1e", out.relations.smallest) +
+                    " of the largest): the tangent vector kept on the manifold they define, where the data determine the Jacobians";
     return out;
 }
 

@@ -70,12 +70,41 @@ struct ModelFit {
     std::vector<double> coefficients;                  ///< terms x d, row-major
 };
 
+/// A design singular value below this fraction of the largest (the standardized coordinates'
+/// monomials, columns of unit norm) is a relation the states obey: an exact one holds to about
+/// 1e-15 in double and 1e-7 in float data; a state that fills its space (the Henon map's, the
+/// Lorenz flow's, noise) gives 1e-4 and more.
+inline constexpr double kRelationTolerance = 1e-6;
+/// A direction below this fraction of the largest singular value that fewer rows than the
+/// larger of kRelationFewRows and kRelationRowShare of the fit rows carry (their participation
+/// number) marks those rows as departures: the relations are then sought without them (the
+/// bulk obeys them, and a few rows cannot determine the Jacobian across them). Measured: such
+/// directions of a sine with two phase jumps and its delayed copy are carried by 2-5 of 7,494
+/// rows; the smallest directions of the Lorenz flow, the Lorenz-96 lattices and the coupled
+/// logistic maps by 10-95 % of the rows.
+inline constexpr double kRelationSmall = 0.1;
+inline constexpr double kRelationFewRows = 10;
+inline constexpr double kRelationRowShare = 0.01;
+
+/// Polynomial relations sum_t w_t phi_t(u) = 0 (u: the coordinates standardized by their
+/// mean and spread over the fit rows) the fit rows obey: the design's near-null directions.
+struct Relations {
+    std::vector<double> mean, scale;           ///< per coordinate
+    std::vector<std::vector<double>> weights;  ///< per relation, one weight per monomial of the fit
+    double smallest = 1;                       ///< the least singular value / the largest (without the departures)
+    std::size_t departures = 0;                ///< fit rows left out: the few that carry a direction the rest obey
+};
+
+/// The relations of the fit's monomials on its fit rows (empty: the terms are independent).
+Relations relations_of(const StateSeries& s, const ModelFit& f, bool flow);
+
 struct ModelExponent {
     bool accepted = false;
     bool flow = false;              ///< the model is of the time derivative (else of the next state)
     ModelFit fit;                   ///< the degree kept
     double linear_error = 1;        ///< the degree-1 model's error
     double exponent = 0, uncertainty = 0;  ///< per time unit
+    Relations relations;            ///< relations the states obey: the tangent vector is kept on their manifold
     std::string note;               ///< why it was not accepted, or what it is
 };
 

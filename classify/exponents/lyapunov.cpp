@@ -134,6 +134,11 @@ std::string unresolved_reason(const LyapunovResult& r) {
                       "not resolved: the nearest neighbours are only %.3g times closer than unrelated points (at least 10 needed "
                       "for a scaling region below saturation)",
                       std::exp(r.range));
+    else if (r.range > kMaxDivergenceRange)
+        std::snprintf(b, sizeof b,
+                      "not resolved: the nearest neighbours are %.3g times closer than unrelated points: the series revisits "
+                      "its states to rounding (a periodic orbit), and the divergence from there measures rounding, not an exponent",
+                      std::exp(r.range));
     else
         std::snprintf(b, sizeof b,
                       "not resolved: the slope depends on the embedding (%.4g per time unit with %zu coordinates, %.4g with %zu)",

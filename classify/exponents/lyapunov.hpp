@@ -30,6 +30,13 @@ struct DivergenceCurve {
 /// of the exponent; every series whose neighbours were 14 or more times closer gave it within
 /// the method's usual error (docs/classify.md, "Resolution").
 inline constexpr double kMinDivergenceRange = 2.302585092994046;  // ln 10
+/// Nor where they are more than 1e9 times closer: the series revisits its states to rounding
+/// (a periodic orbit sampled in step with its period: a sine at 100 samples a period and its
+/// copy 7 samples later were 1e15 times closer), and the divergence from there measures
+/// rounding and jumps (two phase jumps gave a clean "exponent" of 1.5 per time unit), not an
+/// exponent. A chaotic series cannot come that close: 10^5 points of a one-dimensional map are
+/// about 1e5 apart, float data (a quantum of 6e-8) 1e7 at most.
+inline constexpr double kMaxDivergenceRange = 20.72326583694641;  // ln 1e9
 
 /// Nor does a slope that depends on the embedding: with more coordinates (two more delays of
 /// a scalar, one more per column of a mixed embedding) it may differ by at most this fraction.
@@ -66,7 +73,7 @@ struct LyapunovResult {
     /// True if the curve starts far enough below saturation to resolve an exponent and, where
     /// it was checked, the slope does not depend on the embedding.
     bool resolved() const {
-        return ok && range >= kMinDivergenceRange &&
+        return ok && range >= kMinDivergenceRange && range <= kMaxDivergenceRange &&
                !(std::fabs(check_exponent - exponent) > kMaxDimensionDrift * std::fabs(exponent));
     }
 };

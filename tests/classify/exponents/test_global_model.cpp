@@ -141,3 +141,47 @@ TEST_CASE("a periodic orbit of a map does not determine a model: refused, not an
     const StateSeries c = states_of_columns({std::vector<double>(y.begin(), y.end() - 1), std::vector<double>(y.begin() + 1, y.end())});
     CHECK(distinct_states(c, c.n) == c.n);
 }
+
+TEST_CASE("states on a curve: the tangent vector kept on it, where the data determine the Jacobians", "[classify][model]") {
+    constexpr double kPi = 3.14159265358979323846;
+    // A sine with two phase jumps and its copy 2 samples later: the states lie on an ellipse
+    // (but for the rows across a jump), where the monomials of a cubic are dependent. Fitted as
+    // a flow, the Jacobians across the ellipse are not determined by the data: they gave a
+    // "resolved" exponent of 150 per time unit and a chaotic label to two columns.
+    std::vector<double> x(10000);
+    double phase = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (i == 3000 || i == 7000) phase += 2.0;
+        x[i] = std::sin(2 * kPi * 0.01 * static_cast<double>(i) + phase);
+    }
+    const StateSeries e = states_of_columns({std::vector<double>(x.begin(), x.end() - 2), std::vector<double>(x.begin() + 2, x.end())});
+    const ModelExponent r = model_exponent(e, 0.01, true);
+    INFO(r.note << ": " << r.exponent << " +- " << r.uncertainty);
+    REQUIRE(r.accepted);
+    CHECK(r.relations.weights.size() == 3);  // the ellipse's equation times 1, x and y
+    CHECK(r.relations.departures > 0);       // the rows across the jumps
+    CHECK(r.relations.departures < e.n / 10);
+    CHECK_FALSE(r.exponent - 2 * r.uncertainty > 0);  // the motion along the ellipse: no positive exponent
+    CHECK_THAT(r.note, Catch::Contains("polynomial relation") && Catch::Contains("kept on the manifold"));
+    // A chaotic logistic map in two delays lies on its own graph x_n+1 = f(x_n): the exponent
+    // along the graph is the map's, the mean of ln |f'(x)| over the orbit.
+    std::vector<double> y(8000);
+    double v = 0.3, want = 0;
+    for (double& s2 : y) {
+        want += std::log(std::fabs(3.996 * (1 - 2 * v))) / static_cast<double>(y.size());
+        s2 = v = 3.996 * v * (1 - v) + 0.0005;
+    }
+    const StateSeries g = states_of_columns({std::vector<double>(y.begin(), y.end() - 1), std::vector<double>(y.begin() + 1, y.end())});
+    const ModelExponent l = model_exponent(g, 1, false);
+    INFO(l.note << ": " << l.exponent << " +- " << l.uncertainty);
+    REQUIRE(l.accepted);
+    CHECK_FALSE(l.relations.weights.empty());
+    CHECK(l.relations.departures == 0);
+    CHECK(l.exponent == Approx(want).epsilon(0.03));
+    // The Henon map's state fills its attractor: no relation among a quadratic's terms.
+    auto h = snake::henon_twin();
+    const ModelExponent hm = model_exponent(observe(*h, 1, 5000, 100), 1, false);
+    REQUIRE(hm.accepted);
+    CHECK(hm.relations.weights.empty());
+    CHECK(hm.relations.smallest > 1e-4);
+}

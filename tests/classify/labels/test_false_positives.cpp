@@ -275,6 +275,25 @@ TEST_CASE("a smooth record too short for the surrogate test is not called noise 
     CHECK(ar.label == Label::noise);
 }
 
+TEST_CASE("a sine with rare phase jumps and its delayed copy are not chaotic in two columns", "[classify][false_positives]") {
+    // the states lie on an ellipse but for the rows across the jumps: the model's Jacobians
+    // across it are not determined by the data and gave a resolved exponent of 150 per time
+    // unit ("chaotic"); now the tangent vector is kept on the ellipse
+    std::vector<double> x(10000);
+    double phase = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        if (i == 3000 || i == 7000) phase += 2.0;
+        x[i] = std::sin(2 * kPi * 0.01 * static_cast<double>(i) + phase);
+    }
+    for (std::size_t delay : {2, 7}) {
+        const snake::cls::MultivariateEvidence m = snake::cls::classify_multivariate(
+            {std::vector<double>(x.begin(), x.end() - static_cast<long>(delay)), std::vector<double>(x.begin() + static_cast<long>(delay), x.end())},
+            0.01);
+        INFO("delay " << delay << ": " << to_string(m.label) << " because " << m.reason);
+        CHECK(m.label != Label::chaotic);
+    }
+}
+
 TEST_CASE("periodic windows of a map in two delays are periodic, not chaotic", "[classify][false_positives]") {
     // two columns (x_n, x_n+1): the model of the next state was fitted to the orbit's few points
     // and its Jacobians gave a resolved positive exponent (r = 3.74 was "chaotic", the others
