@@ -227,6 +227,23 @@ TEST_CASE("the false-positive suite: no series that is not chaotic is labelled c
     CHECK(fixedpoint + regular + noise >= static_cast<int>(cases.size()) / 2);
 }
 
+TEST_CASE("the false-positive suite in two columns: no series with its delayed copy is labelled chaotic", "[classify][false_positives][slow]") {
+    // each series and its copy a few samples later (one for a map) as two columns of one
+    // system, through the multivariate path (its model, its mixed embedding): found this way,
+    // the logistic map's period-5 window and a sine with rare phase jumps were chaotic
+    for (const Case& c : non_chaotic()) {
+        const std::vector<std::size_t> delays = c.dt == 1 ? std::vector<std::size_t>{1} : std::vector<std::size_t>{2, 7};
+        for (std::size_t d : delays) {
+            if (c.x.size() < 200 + d) continue;  // the multivariate path needs 200 points
+            const auto m = snake::cls::classify_multivariate(
+                {std::vector<double>(c.x.begin(), c.x.end() - static_cast<long>(d)), std::vector<double>(c.x.begin() + static_cast<long>(d), c.x.end())},
+                c.dt);
+            INFO(c.name << ", copy " << d << " samples later: " << to_string(m.label) << " because " << m.reason);
+            CHECK(m.label != Label::chaotic);
+        }
+    }
+}
+
 TEST_CASE("the issue's examples: undetermined or regular, with the reason", "[classify][false_positives]") {
     const double golden = (1 + std::sqrt(5.0)) / 2;
     const auto torus = classify_series(of(1000, 0.01, [&](double t) { return std::sin(2 * kPi * t) + std::sin(2 * kPi * golden * t); }), 0.01);
