@@ -144,22 +144,20 @@ void project_on_manifold(const ModelFit& f, const Relations& rel, const double* 
 
 namespace {
 
-/// The design of the rows `keep` in the standardized coordinates (polynomials of the same span
-/// as the raw ones'), its columns of unit norm (their norms in `norm`), and its SVD (from the
-/// R of a QR decomposition).
+/// The design of the fit rows in the standardized coordinates (polynomials of the same span as
+/// the raw ones'), its columns of unit norm (their norms in `norm`), and its Gram matrix.
 struct Design {
-    Eigen::MatrixXd b;
+    Eigen::MatrixXd b, gram;
     Eigen::VectorXd norm;
-    Eigen::JacobiSVD<Eigen::MatrixXd> svd;
 };
 
-Design design_of(const StateSeries& s, const ModelFit& f, const Relations& rel, const std::vector<std::size_t>& keep) {
+Design design_of(const StateSeries& s, const ModelFit& f, const Relations& rel, std::size_t r0, std::size_t rows) {
     const std::size_t d = s.d, p = f.terms;
     Design out;
-    out.b.resize(static_cast<Eigen::Index>(keep.size()), static_cast<Eigen::Index>(p));
+    out.b.resize(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(p));
     std::vector<double> u(d), phi(p);
-    for (std::size_t r = 0; r < keep.size(); ++r) {
-        for (std::size_t c = 0; c < d; ++c) u[c] = (s.row(keep[r])[c] - rel.mean[c]) / rel.scale[c];
+    for (std::size_t r = 0; r < rows; ++r) {
+        for (std::size_t c = 0; c < d; ++c) u[c] = (s.row(r0 + r)[c] - rel.mean[c]) / rel.scale[c];
         features(f.monomials, u.data(), phi.data());
         for (std::size_t t = 0; t < p; ++t) out.b(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(t)) = phi[t];
     }
@@ -167,9 +165,9 @@ Design design_of(const StateSeries& s, const ModelFit& f, const Relations& rel, 
     for (Eigen::Index t = 0; t < out.norm.size(); ++t)
         if (!(out.norm(t) > 0)) out.norm(t) = 1;  // a zero column: itself a relation
     out.b = out.b * out.norm.cwiseInverse().asDiagonal();
-    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(out.b);
-    const Eigen::MatrixXd r = qr.matrixQR().topRows(static_cast<Eigen::Index>(p)).triangularView<Eigen::Upper>();
-    out.svd.compute(r, Eigen::ComputeFullV);
+    out.gram = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(p), static_cast<Eigen::Index>(p));
+    out.gram.selfadjointView<Eigen::Lower>().rankUpdate(out.b.transpose());
+    out.gram = out.gram.selfadjointView<Eigen::Lower>();
     return out;
 }
 
@@ -192,19 +190,29 @@ Relations relations_of(const StateSeries& s, const ModelFit& f, bool flow) {
         rel.scale[c] = std::sqrt(rel.scale[c] / static_cast<double>(rows));
         if (!(rel.scale[c] > 0) || !std::isfinite(rel.scale[c])) rel.scale[c] = 1;  // a constant coordinate: u = 0
     }
-    std::vector<std::size_t> keep(rows);
-    for (std::size_t r = 0; r < rows; ++r) keep[r] = r0 + r;
+    // The singular values squared are the Gram matrix's eigenvalues (ascending): a relation
+    // below 1e-6 of the largest singular value is one below 1e-12 of the largest eigenvalue,
+    // well above the eigensolver's rounding (1e-16 of the largest) and well below what a
+    // state that fills its space gives (1e-8 and more).
+    Design all = design_of(s, f, rel, r0, rows);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(all.gram);
+    if (eig.info() != Eigen::Success) return rel;
+    const double top = eig.eigenvalues()(static_cast<Eigen::Index>(p) - 1);
+    if (!(top > 0)) return rel;
+    const double tol = kRelationTolerance * kRelationTolerance * top, small = kRelationSmall * kRelationSmall * top;
     // First pass, all rows: a small direction that only a few rows carry (its participation
     // number (sum r^2)^2 / sum r^4 over the rows' residuals r) marks those rows as departures
-    // (a sine with two phase jumps and its delayed copy: on an ellipse but for 4 rows).
-    Design all = design_of(s, f, rel, keep);
-    const Eigen::VectorXd& sv = all.svd.singularValues();
-    if (!(sv.size() && sv(0) > 0)) return rel;
+    // (a sine with two phase jumps and its delayed copy: on an ellipse but for 4 rows). The
+    // smallest kRelationCandidates directions above the tolerance are looked at.
     const std::size_t few = static_cast<std::size_t>(std::max(kRelationFewRows, kRelationRowShare * static_cast<double>(rows)));
     std::vector<char> departs(rows, 0);
-    for (Eigen::Index k = 0; k < sv.size(); ++k) {
-        if (!(sv(k) < kRelationSmall * sv(0)) || sv(k) < kRelationTolerance * sv(0)) continue;
-        const Eigen::ArrayXd res = (all.b * all.svd.matrixV().col(k)).array().square();
+    std::size_t looked = 0;
+    for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(p) && looked < kRelationCandidates; ++k) {
+        const double lambda = eig.eigenvalues()(k);
+        if (lambda < tol) continue;
+        if (!(lambda < small)) break;
+        ++looked;
+        const Eigen::ArrayXd res = (all.b * eig.eigenvectors().col(k)).array().square();
         const double s2 = res.sum(), s4 = res.square().sum();
         if (!(s4 > 0) || !(s2 * s2 / s4 < static_cast<double>(few))) continue;
         std::vector<std::size_t> order(rows);
@@ -213,20 +221,27 @@ Relations relations_of(const StateSeries& s, const ModelFit& f, bool flow) {
                           [&](std::size_t x, std::size_t y) { return res(static_cast<Eigen::Index>(x)) > res(static_cast<Eigen::Index>(y)); });
         for (std::size_t j = 0; j < few; ++j) departs[order[j]] = 1;
     }
-    // Second pass, without the departures: the relations that hold to rounding.
-    keep.clear();
+    // Second pass, without the departures (their rows' products taken out of the Gram matrix):
+    // the relations that hold to rounding.
     for (std::size_t r = 0; r < rows; ++r)
-        if (!departs[r]) keep.push_back(r0 + r);
-    rel.departures = rows - keep.size();
-    const Design bulk = rel.departures ? design_of(s, f, rel, keep) : std::move(all);
-    const Eigen::VectorXd& bv = bulk.svd.singularValues();
-    if (!(bv.size() && bv(0) > 0)) return rel;
-    rel.smallest = bv(bv.size() - 1) / bv(0);
-    for (Eigen::Index k = 0; k < bv.size(); ++k) {
-        if (!(bv(k) < kRelationTolerance * bv(0))) continue;
+        if (departs[r]) {
+            const auto row = all.b.row(static_cast<Eigen::Index>(r));
+            all.gram.noalias() -= row.transpose() * row;
+            ++rel.departures;
+        }
+    if (rel.departures) {
+        eig.compute(all.gram);
+        if (eig.info() != Eigen::Success) return Relations{};
+    }
+    const Eigen::VectorXd& ev = eig.eigenvalues();
+    const double bulk_top = ev(static_cast<Eigen::Index>(p) - 1);
+    if (!(bulk_top > 0)) return Relations{};
+    rel.smallest = std::sqrt(std::max(0.0, ev(0)) / bulk_top);
+    for (Eigen::Index k = 0; k < static_cast<Eigen::Index>(p); ++k) {
+        if (!(ev(k) < kRelationTolerance * kRelationTolerance * bulk_top)) break;
         std::vector<double> w(p);
         for (std::size_t t = 0; t < p; ++t)
-            w[t] = bulk.svd.matrixV()(static_cast<Eigen::Index>(t), k) / bulk.norm(static_cast<Eigen::Index>(t));
+            w[t] = eig.eigenvectors()(static_cast<Eigen::Index>(t), k) / all.norm(static_cast<Eigen::Index>(t));
         rel.weights.push_back(std::move(w));
     }
     if (rel.weights.empty()) rel.departures = 0;  // no relation: nothing departs from one
@@ -435,9 +450,9 @@ ModelExponent model_exponent(const StateSeries& s, double dt, bool flow, const M
                     (out.relations.departures
                          ? " (all but " + std::to_string(out.relations.departures) + " of the " + std::to_string(out.fit.fit_rows) + " fit rows)"
                          : std::string()) +
-                    " (least singular value " +
-                    strprintf("%.1e", out.relations.smallest) +
-                    " of the largest): the tangent vector kept on the manifold they define, where the data determine the Jacobians";
+                    (out.relations.smallest < 1e-7 ? std::string(" (to rounding: least singular value below 1e-7 of the largest)")
+                                                    : " (least singular value " + strprintf("%.1e", out.relations.smallest) + " of the largest)") +
+                    ": the tangent vector kept on the manifold they define, where the data determine the Jacobians";
     return out;
 }
 

@@ -85,6 +85,9 @@ inline constexpr double kRelationTolerance = 1e-6;
 inline constexpr double kRelationSmall = 0.1;
 inline constexpr double kRelationFewRows = 10;
 inline constexpr double kRelationRowShare = 0.01;
+/// The smallest directions looked at for departures (the sine's needed 3; a lattice in 40
+/// coordinates has hundreds below kRelationSmall, each a pass over the fit rows).
+inline constexpr std::size_t kRelationCandidates = 8;
 
 /// Polynomial relations sum_t w_t phi_t(u) = 0 (u: the coordinates standardized by their
 /// mean and spread over the fit rows) the fit rows obey: the design's near-null directions.
