@@ -330,7 +330,9 @@ TEST_CASE("labels do not depend on the series' scale and offset (1e-200 .. 1e200
     const std::vector<Case> cases = {
         {"Lorenz x", lorenz(20000, 0.01), 0.01},
         {"Henon", henon(5000), 1},
-        {"linear chirp", of(20000, 0.01, [](double t) { return std::sin(2 * kPi * (0.5 * t + 0.002 * t * t)); }), 0.01},
+        // the suite's shorter chirp (the issue's 20,000 samples cost 1 s a classification; the
+        // issue's examples test has that one)
+        {"linear chirp", of(5000, 0.02, [](double t) { return std::sin(2 * kPi * (0.3 * t + 0.005 * t * t)); }), 0.02},
         {"two sines, 10 periods", of(1000, 0.01, [](double t) { return std::sin(2 * kPi * t) + std::sin(2 * kPi * 1.618034 * t); }),
          0.01},
         {"red noise", snake::cls::reference::ar1(5000, 0.9, 12), 1},
