@@ -6,7 +6,9 @@
 # second CMake build here; setup.py's own CMake build is what `pip install .` without it
 # does). Checks: the package imports outside the source tree with the project's version, the
 # `snakesweep` command is on the environment's PATH, and the wheel installed into a fresh
-# environment passes the Python tests there (no PYTHONPATH: the installed package only).
+# environment passes the Python tests there (no PYTHONPATH: the installed package only). The
+# environments are made without their own pip (ensurepip: 2.5 s each): Debian's pip, a system
+# package, runs in them as `python -m pip` and installs into them.
 set -euo pipefail
 SRC=$1; BUILD=$2; WORK=$3
 rm -rf "$WORK"; mkdir -p "$WORK/tmp"
@@ -14,8 +16,8 @@ export PIP_NO_INDEX=1 PIP_DISABLE_PIP_VERSION_CHECK=1 PIP_NO_CACHE_DIR=1
 unset PYTHONPATH
 VERSION=$(sed -n 's/^project(snakesweep VERSION \([0-9.]*\).*/\1/p' "$SRC/CMakeLists.txt")
 
-/usr/bin/python3 -m venv --system-site-packages "$WORK/install"
-(cd "$SRC" && SNAKESWEEP_PREBUILT="$BUILD" "$WORK/install/bin/pip" install -q --no-build-isolation --no-deps .)
+/usr/bin/python3 -m venv --system-site-packages --without-pip "$WORK/install"
+(cd "$SRC" && SNAKESWEEP_PREBUILT="$BUILD" "$WORK/install/bin/python" -m pip install -q --no-build-isolation --no-deps .)
 cd "$WORK"
 said=$("$WORK/install/bin/python" -c 'import snakesweep; print(snakesweep.__version__, snakesweep.__file__)')
 echo "pip install .: $said"
@@ -26,11 +28,11 @@ case "$said" in "$VERSION $WORK/install/lib/python3"*"/site-packages/snakesweep/
 cli=$("$WORK/install/bin/snakesweep" --version)
 [ "$cli" = "$VERSION" ] || { echo "pip_test: the installed snakesweep --version says '$cli', not $VERSION" >&2; exit 1; }
 
-(cd "$SRC" && SNAKESWEEP_PREBUILT="$BUILD" "$WORK/install/bin/pip" wheel -q --no-build-isolation --no-deps . -w "$WORK/wheels")
+(cd "$SRC" && SNAKESWEEP_PREBUILT="$BUILD" "$WORK/install/bin/python" -m pip wheel -q --no-build-isolation --no-deps . -w "$WORK/wheels")
 wheel=$(ls "$WORK"/wheels/snakesweep-"$VERSION"-*.whl)
 echo "pip wheel .: $(basename "$wheel")"
-/usr/bin/python3 -m venv --system-site-packages "$WORK/fresh"
-"$WORK/fresh/bin/pip" install -q --no-deps "$wheel"
+/usr/bin/python3 -m venv --system-site-packages --without-pip "$WORK/fresh"
+"$WORK/fresh/bin/python" -m pip install -q --no-deps "$wheel"
 cd "$SRC/tests/python"
 PATH="$WORK/fresh/bin:$PATH" SNAKESWEEP_TEST_TMP="$WORK/tmp" SNAKESWEEP_SOURCE_DIR="$SRC" \
   "$WORK/fresh/bin/python" -m unittest -q test_simulate test_simulation test_series test_sweep test_read
