@@ -140,10 +140,6 @@ void project_on_manifold(const ModelFit& f, const Relations& rel, const double* 
         }
 }
 
-}  // namespace
-
-namespace {
-
 /// The design of the fit rows in the standardized coordinates (polynomials of the same span as
 /// the raw ones'), its columns of unit norm (their norms in `norm`), and its Gram matrix.
 struct Design {

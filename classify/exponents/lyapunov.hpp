@@ -34,8 +34,8 @@ inline constexpr double kMinDivergenceRange = 2.302585092994046;  // ln 10
 /// (a periodic orbit sampled in step with its period: a sine at 100 samples a period and its
 /// copy 7 samples later were 1e15 times closer), and the divergence from there measures
 /// rounding and jumps (two phase jumps gave a clean "exponent" of 1.5 per time unit), not an
-/// exponent. A chaotic series cannot come that close: 10^5 points of a one-dimensional map are
-/// about 1e5 apart, float data (a quantum of 6e-8) 1e7 at most.
+/// exponent. A chaotic series cannot come that close: the neighbours among 10^5 points of a
+/// one-dimensional map are about 1e5 times closer, in float data (a quantum of 6e-8) 1e7 at most.
 inline constexpr double kMaxDivergenceRange = 20.72326583694641;  // ln 1e9
 
 /// Nor does a slope that depends on the embedding: with more coordinates (two more delays of
@@ -70,8 +70,9 @@ struct LyapunovResult {
     /// Why not ok, as a code (control flow) beside `note` (the words for the reader).
     enum class Status { ok, too_few_points, no_neighbours, not_run } status = Status::not_run;
     std::string note;
-    /// True if the curve starts far enough below saturation to resolve an exponent and, where
-    /// it was checked, the slope does not depend on the embedding.
+    /// True if the curve starts far enough below saturation to resolve an exponent (and not at
+    /// the rounding floor of exact recurrences) and, where it was checked, the slope does not
+    /// depend on the embedding.
     bool resolved() const {
         return ok && range >= kMinDivergenceRange && range <= kMaxDivergenceRange &&
                !(std::fabs(check_exponent - exponent) > kMaxDimensionDrift * std::fabs(exponent));

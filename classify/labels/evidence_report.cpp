@@ -71,6 +71,8 @@ void exponent_json(JsonObject& t, const Ev& ev, const ExponentStatus& status) {
                        .add("terms", m.fit.terms)
                        .add("error", m.fit.error)
                        .add("linear_error", m.linear_error)
+                       .add("relations", m.relations.weights.size())
+                       .add("departures", m.relations.departures)
                        .add("note", m.note)
                        .add("surrogate_test", ev.model_guard)
                        .add("data_error", json_if(ev.model_guard, ev.model_error))
