@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include "tests/command.hpp"
+#include "tests/support/line_server.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -11,7 +12,6 @@
 #include <fstream>
 #include <string>
 #include <sys/wait.h>
-#include <unistd.h>
 #include <utility>
 #include <vector>
 
@@ -25,53 +25,15 @@ Result shell(const std::string& cmd) { return snake_test::run_command(cmd, "scri
 // One figure script at a time through tests/scripts/script_batch.py --serve, started at the
 // first call and ended with this process (the end of its input): numpy, matplotlib and PIL
 // imported once, each script in a fresh forked child, as `/usr/bin/python3 SCRIPT ARGS` runs it.
-class ScriptServer {
-public:
-    ScriptServer() {
-        int to[2], from[2];
-        REQUIRE(::pipe(to) == 0);
-        REQUIRE(::pipe(from) == 0);
-        pid_ = ::fork();
-        REQUIRE(pid_ >= 0);
-        if (pid_ == 0) {
-            ::dup2(to[0], 0);
-            ::dup2(from[1], 1);
-            for (int fd : {to[0], to[1], from[0], from[1]}) ::close(fd);
-            ::execl("/usr/bin/python3", "python3", SNAKESWEEP_SOURCE_DIR "/tests/scripts/script_batch.py", "--serve",
-                    static_cast<char*>(nullptr));
-            std::_Exit(127);
-        }
-        ::close(to[0]);
-        ::close(from[1]);
-        requests_ = ::fdopen(to[1], "w");
-        answers_ = ::fdopen(from[0], "r");
-        REQUIRE(requests_ != nullptr);
-        REQUIRE(answers_ != nullptr);
-    }
-    ~ScriptServer() {
-        std::fclose(requests_);  // the server's end of input: it exits
-        std::fclose(answers_);
-        int st = 0;
-        ::waitpid(pid_, &st, 0);
-    }
-    Result run(const std::string& script, const std::string& env, const std::string& args) {
-        const std::string out = tmp("script_out.txt"), err = tmp("script_err.txt");
-        std::fprintf(requests_, "%s\t%s\t%s\t%s\t%s\n", script.c_str(), env.c_str(), args.c_str(), out.c_str(), err.c_str());
-        std::fflush(requests_);
-        int status = -1;
-        if (std::fscanf(answers_, "%d", &status) != 1) status = -1;  // the server died: no status
-        return {status, slurp(out), slurp(err)};
-    }
-
-private:
-    pid_t pid_ = -1;
-    std::FILE* requests_ = nullptr;
-    std::FILE* answers_ = nullptr;
-};
 Result script(const std::string& name, const std::string& args) {
     // the scripts read sweep files with the module this build made (plot_common.import_snakesweep)
-    static ScriptServer server;
-    return server.run(SNAKESWEEP_SOURCE_DIR "/scripts/" + name, "BUILD_DIR=" SNAKESWEEP_BINARY_DIR, args);
+    static snake_test::LineServer server({"/usr/bin/python3", SNAKESWEEP_SOURCE_DIR "/tests/scripts/script_batch.py", "--serve"}, {});
+    const std::string out = tmp("script_out.txt"), err = tmp("script_err.txt");
+    std::string answer;
+    const bool answered = server.ask(SNAKESWEEP_SOURCE_DIR "/scripts/" + name + "\tBUILD_DIR=" SNAKESWEEP_BINARY_DIR "\t" + args +
+                                         "\t" + out + "\t" + err,
+                                     answer);
+    return {answered ? std::atoi(answer.c_str()) : -1, slurp(out), slurp(err)};  // -1: the server died
 }
 // Many script invocations at once (tests/scripts/script_batch.py: third-party modules imported
 // once, each invocation in a fresh forked child): {script path, environment words, arguments}.
