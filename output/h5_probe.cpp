@@ -4,11 +4,15 @@
 #include "output/h5_inspect.hpp"
 
 #include <hdf5.h>
+#include <poll.h>
 #include <signal.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
 #include <mutex>
@@ -115,16 +119,18 @@ void remember_probed(const FileIdentity& id) {
 
 /// What the child found ("" for nothing), or nullopt where no child read the file (no process
 /// to spare): then nothing is remembered.
-std::optional<std::string> probe_child_of(const std::string& path);
+std::optional<std::string> probe_child_of(const std::string& path, long limit_ms);
 
 }  // namespace
 
-std::string probe_metadata(const std::string& path) {
+std::string probe_metadata(const std::string& path) { return probe_metadata_within(path, kProbeSeconds * 1000L); }
+
+std::string probe_metadata_within(const std::string& path, long limit_ms) {
     if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK") || std::getenv("SNAKESWEEP_NO_PROBE")) return {};
     FileIdentity before;
     const bool known = identity_of(path, before);
     if (known && probed_before(before)) return {};
-    const std::optional<std::string> crash = probe_child_of(path);
+    const std::optional<std::string> crash = probe_child_of(path, limit_ms);
     if (!crash) return {};  // not probed: the parent reads as before
     FileIdentity after;
     // remembered only if the file did not change while the child read it
@@ -144,7 +150,53 @@ void remember_written(const std::string& path) {
 
 namespace {
 
-std::optional<std::string> probe_child_of(const std::string& path) {
+std::string seconds_text(long ms) {
+    return ms % 1000 == 0 ? std::to_string(ms / 1000) + " s" : std::to_string(ms) + " ms";
+}
+
+bool wait_child_polling(pid_t pid, std::chrono::steady_clock::time_point until, int& status, bool& failed) {
+    for (auto wait = std::chrono::microseconds(20);; wait = std::min(wait * 2, std::chrono::microseconds(2000))) {
+        const pid_t r = ::waitpid(pid, &status, WNOHANG);
+        if (r == pid) return true;
+        if (r < 0) {
+            failed = true;
+            return false;
+        }
+        if (std::chrono::steady_clock::now() > until) return false;
+        std::this_thread::sleep_for(wait);
+    }
+}
+
+// Waits for the child `pid` at most `limit_ms`: true once it has ended (its status in
+// `status`), false at the limit or where waiting failed (`failed` set). A pidfd (Linux 5.3)
+// wakes the parent the moment the child ends; without one, waitpid is polled at a growing
+// interval of at most 2 ms.
+bool wait_child(pid_t pid, long limit_ms, int& status, bool& failed) {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(limit_ms);
+    const int pidfd = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+    if (pidfd >= 0) {
+        for (;;) {
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
+            pollfd p{pidfd, POLLIN, 0};
+            const int r = ::poll(&p, 1, static_cast<int>(std::max<long long>(0, left.count())));
+            if (r > 0) break;
+            if (r == 0) {
+                ::close(pidfd);
+                return false;
+            }
+            if (errno != EINTR) {  // cannot wait on the pidfd: poll waitpid instead
+                ::close(pidfd);
+                return wait_child_polling(pid, until, status, failed);
+            }
+        }
+        ::close(pidfd);
+        if (::waitpid(pid, &status, 0) != pid) failed = true;
+        return !failed;
+    }
+    return wait_child_polling(pid, until, status, failed);
+}
+
+std::optional<std::string> probe_child_of(const std::string& path, long limit_ms) {
     {
         std::lock_guard<std::mutex> lock(g_probed_mutex);
         ++g_probes_started;
@@ -152,19 +204,14 @@ std::optional<std::string> probe_child_of(const std::string& path) {
     const pid_t pid = ::fork();
     if (pid < 0) return std::nullopt;  // no process to spare
     if (pid == 0) probe_child(path);
-    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(kProbeSeconds);
     int status = 0;
-    for (auto wait = std::chrono::microseconds(20);; wait = std::min(wait * 2, std::chrono::microseconds(2000))) {
-        const pid_t r = ::waitpid(pid, &status, WNOHANG);
-        if (r == pid) break;
-        if (r < 0) return std::nullopt;
-        if (std::chrono::steady_clock::now() > until) {
-            ::kill(pid, SIGKILL);
-            ::waitpid(pid, &status, 0);
-            return "the HDF5 library did not finish reading its metadata in " + std::to_string(kProbeSeconds) +
-                   " s (a damaged file that makes it loop)";
-        }
-        std::this_thread::sleep_for(wait);
+    bool failed = false;
+    if (!wait_child(pid, limit_ms, status, failed)) {
+        if (failed) return std::nullopt;
+        ::kill(pid, SIGKILL);
+        ::waitpid(pid, &status, 0);
+        return "the HDF5 library did not finish reading its metadata in " + seconds_text(limit_ms) +
+               " (a damaged file that makes it loop)";
     }
     if (WIFSIGNALED(status))
         return "the HDF5 library crashed reading its metadata (signal " + std::to_string(WTERMSIG(status)) +

@@ -24,6 +24,10 @@ namespace snake::out {
 /// (device, inode, size, modification and change times) is not probed again.
 std::string probe_metadata(const std::string& path);
 
+/// probe_metadata with the child given at most `limit_ms` milliseconds (probe_metadata: 30 s)
+/// before it is killed and the file taken as one that hangs the library.
+std::string probe_metadata_within(const std::string& path, long limit_ms);
+
 /// `path` was just written and closed by this process (output/h5_file.cpp: a file it created,
 /// or opened for writing after probing it): its metadata is the library's own writing, so
 /// probe_metadata does not probe it again while it is unchanged.

@@ -11,6 +11,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -85,4 +86,26 @@ TEST_CASE("a file this process did not write is probed once while it is unchange
     std::ofstream(foreign, std::ios::binary | std::ios::app) << '\0';  // one byte more: another file
     CHECK(probe_metadata(foreign).empty());
     CHECK(probes_started() == before + 2);
+}
+
+TEST_CASE("a probe that does not finish in its time is killed and the file refused as one that hangs the library", "[output]") {
+    // a FIFO nobody writes: the child's open blocks as a looping library would
+    const std::string fifo = tmp("probe_hang.fifo");
+    std::remove(fifo.c_str());
+    REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+    const long before = probes_started();
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string why = probe_metadata_within(fifo, 300);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    CHECK_THAT(why, Catch::Contains("did not finish reading its metadata in 300 ms"));
+    CHECK(probes_started() == before + 1);
+    CHECK(seconds >= 0.29);
+    CHECK(seconds < 10);  // killed at its limit, not waited for
+    // a file that ends in its time: nothing found, and the wait ends with the child
+    const std::string good = good_file("probe_in_time_src.h5"), copy = tmp("probe_in_time.h5");
+    std::remove(copy.c_str());
+    std::ofstream(copy, std::ios::binary) << bytes_of(good);
+    CHECK(probe_metadata_within(copy, 10000).empty());
+    CHECK(probes_started() == before + 2);
+    std::remove(fifo.c_str());
 }

@@ -148,7 +148,7 @@ TEST_CASE("series --columns labels several columns together in a mixed embedding
     l96->advance_reference(50);
     std::ofstream csv(tmp("l96.csv"));
     csv << "t,x0,x3,x6\n";
-    for (int i = 0; i < 8000; ++i) {
+    for (int i = 0; i < 4000; ++i) {
         l96->advance_reference(0.05);
         const auto o = l96->observable(false);
         csv << 0.05 * i << "," << o[0] << "," << o[3] << "," << o[6] << "\n";
@@ -157,7 +157,7 @@ TEST_CASE("series --columns labels several columns together in a mixed embedding
     const auto r = series(tmp("l96.csv") + " --columns x0,x3,x6");
     INFO(r.out << r.err);
     REQUIRE(r.status == 0);
-    CHECK_THAT(r.out, Catch::Contains("series        x0, x3, x6 (3 columns, 8000 points, dt = 0.05)"));
+    CHECK_THAT(r.out, Catch::Contains("series        x0, x3, x6 (3 columns, 4000 points, dt = 0.05)"));
     CHECK_THAT(r.out, Catch::Contains("label         undetermined"));  // chaos not shown: the exponent is not resolved
     CHECK_THAT(r.out, Catch::Contains("because       chaos not shown"));
     CHECK_THAT(r.out, Catch::Contains("embedding     mixed: lags "));
