@@ -52,6 +52,11 @@ inline constexpr double kPlateauSpread = 0.10;
 /// (Lorenz x, 10^5 points: 0.8791 against 0.8799 from 20,000) at a fraction of the time.
 inline constexpr std::size_t kCheckReferences = 2000;
 
+/// Delay coordinates at least for a flow's divergence (a lag of 2 samples or more), whatever
+/// the false neighbours say: a flow's chaotic attractor has more than two dimensions. Thomas'
+/// flow in x at 50 samples per period: 2 chosen, the slope 0.051 against 0.0275 with 4.
+inline constexpr std::size_t kMinFlowDimension = 3;
+
 struct LyapunovResult {
     double exponent = 0;           ///< per time unit (slope / dt)
     double uncertainty = 0;        ///< per time unit: spread of the slope over the region's halves and its fit error
