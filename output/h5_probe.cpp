@@ -150,6 +150,14 @@ void remember_written(const std::string& path) {
 
 namespace {
 
+/// waitpid(pid, &status, 0), again where a signal interrupted it.
+pid_t wait_ended(pid_t pid, int& status) {
+    pid_t r;
+    do r = ::waitpid(pid, &status, 0);
+    while (r < 0 && errno == EINTR);
+    return r;
+}
+
 std::string seconds_text(long ms) {
     return ms % 1000 == 0 ? std::to_string(ms / 1000) + " s" : std::to_string(ms) + " ms";
 }
@@ -158,7 +166,7 @@ bool wait_child_polling(pid_t pid, std::chrono::steady_clock::time_point until, 
     for (auto wait = std::chrono::microseconds(20);; wait = std::min(wait * 2, std::chrono::microseconds(2000))) {
         const pid_t r = ::waitpid(pid, &status, WNOHANG);
         if (r == pid) return true;
-        if (r < 0) {
+        if (r < 0 && errno != EINTR) {
             failed = true;
             return false;
         }
@@ -190,7 +198,7 @@ bool wait_child(pid_t pid, long limit_ms, int& status, bool& failed) {
             }
         }
         ::close(pidfd);
-        if (::waitpid(pid, &status, 0) != pid) failed = true;
+        if (wait_ended(pid, status) != pid) failed = true;
         return !failed;
     }
     return wait_child_polling(pid, until, status, failed);
@@ -209,7 +217,7 @@ std::optional<std::string> probe_child_of(const std::string& path, long limit_ms
     if (!wait_child(pid, limit_ms, status, failed)) {
         if (failed) return std::nullopt;
         ::kill(pid, SIGKILL);
-        ::waitpid(pid, &status, 0);
+        wait_ended(pid, status);
         return "the HDF5 library did not finish reading its metadata in " + seconds_text(limit_ms) +
                " (a damaged file that makes it loop)";
     }

@@ -113,11 +113,8 @@ std::size_t theiler_window(std::size_t period, std::size_t n, std::size_t lag, s
 LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const LyapunovOptions& opt) {
     const std::size_t lag = opt.lag ? opt.lag : choose_lag(x);
     const std::size_t period = mean_period(x);
-    // A flow (lag >= 2) is chaotic only on an attractor of more than two dimensions, which two
-    // delay coordinates cannot unfold (Poincare-Bendixson): at least three for its divergence.
-    const std::size_t dimension = opt.dimension ? opt.dimension
-                                                : std::max<std::size_t>(choose_dimension(x, lag, std::max<std::size_t>(lag, 1)),
-                                                                        lag > 1 ? kMinFlowDimension : 1);
+    const std::size_t dimension =
+        opt.dimension ? opt.dimension : std::max(choose_dimension(x, lag, std::max<std::size_t>(lag, 1)), opt.min_dimension);
     const std::size_t theiler = opt.theiler ? opt.theiler : theiler_window(period, x.size(), lag, dimension);
     std::size_t steps = opt.max_steps;
     if (!steps) steps = std::max<std::size_t>(3 * period, 10 * lag);
