@@ -55,9 +55,9 @@ inline constexpr std::size_t kCheckReferences = 2000;
 /// Delay coordinates at least for a flow's divergence in a series' label (a lag of 2 samples or
 /// more; classify.cpp), whatever the false neighbours say: a flow's chaotic attractor has more
 /// than two dimensions, which two delays cannot unfold. Thomas' flow in x at 50 samples per
-/// period: 2 chosen, the slope 0.051 against 0.0275 with 4. Not for a robot run's lateral swing
-/// (sweeps/studies/robot_labels.cpp), which has no surrogate test before its exponent: a swing
-/// of random phase, noise, has a steady slope in 3 delays (tests/sweeps/studies/test_robot_labels.cpp).
+/// period: 2 chosen, the slope 0.051 against 0.0275 with 4. Noise has a steady slope in 3
+/// delays too (a swing of random phase: tests/sweeps/studies/test_robot_labels.cpp): the
+/// series' surrogate test, not the slope, tells it apart.
 inline constexpr std::size_t kMinFlowDimension = 3;
 
 struct LyapunovResult {

@@ -1,13 +1,15 @@
 #include "sweeps/studies/robot_labels.hpp"
 
+#include "classify/embedding/embedding.hpp"
+#include "classify/labels/classify.hpp"
 #include "classify/labels/label_stages.hpp"
-#include "classify/exponents/lyapunov.hpp"
 #include "classify/signal/spectrum.hpp"
 #include "classify/signal/zero_one.hpp"
 
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <stdexcept>
 #include <string>
 
 namespace snake::cls {
@@ -121,27 +123,27 @@ RobotEvidence classify_robot(const std::vector<double>& omega, std::size_t wheel
     RobotEvidence r = motion_stages(omega, wheels, dt, th, swing, &diff_last);
     if (r.label != RobotLabel::irregular) return r;
     const std::vector<double>& lateral = lateral_of(swing, diff_last);
-    LyapunovOptions lo;
-    lo.max_references = 5000;
-    LyapunovResult ly = largest_lyapunov(lateral, dt, lo);
-    if (ly.resolved()) check_dimension(ly, lateral, dt, lo);
-    if (!ly.resolved()) plateau_dimension(ly, lateral, dt, lo);  // (as a series' divergence: classify.cpp)
-    // chaotic only where the data resolve a positive exponent (as a series' label: label_stages.hpp)
-    const ExponentChoice e{ly.exponent, ly.uncertainty, ExponentMethod::divergence,
-                           static_cast<double>(lateral.size()) / static_cast<double>(mean_period(lateral))};
-    const std::string why = exponent_unresolved(e, ly);
-    if (why.empty() && positive_beyond_error(ly.exponent, ly.uncertainty)) {
+    // chaotic only where the swing, as a series, is chaotic: deterministic against its
+    // surrogates and with a resolved positive exponent (classify_series, every check of a
+    // series' label); a swing of random phase has a steady divergence slope of its own
+    Evidence ev;
+    std::string refused;
+    try {
+        ev = classify_series(lateral, dt);
+    } catch (const std::invalid_argument& e) {
+        refused = e.what();
+    }
+    if (refused.empty() && ev.label == Label::chaotic) {
         r.label = RobotLabel::chaotic;
-        r.lyapunov = ly.exponent;
+        r.lyapunov = ev.exponent;
         r.reason = "broadband lateral swing (K = " + std::to_string(r.k01) + ") with a resolved positive exponent " +
-                   std::to_string(ly.exponent) + " +- " + std::to_string(ly.uncertainty) + " 1/s";
+                   std::to_string(ev.exponent) + " +- " + std::to_string(ev.uncertainty) + " 1/s (" +
+                   to_string(ev.exponent_method) + ")";
     } else {
-        // one coordinate of a many-body flow: the slope is no exponent (the model tests give it)
+        // one coordinate of a many-body flow: chaos not shown by it (the model tests give the exponent)
         r.lyapunov = std::numeric_limits<double>::quiet_NaN();
-        r.reason += "; chaos not shown by the data: exponent " +
-                    (why.empty() ? "not positive beyond its error (" + std::to_string(ly.exponent) + " +- " +
-                                       std::to_string(ly.uncertainty) + ")"
-                                 : why) +
+        r.reason += "; chaos not shown by the data: the swing as a series is " +
+                    (refused.empty() ? std::string(to_string(ev.label)) + " (" + ev.reason + ")" : "not labelled (" + refused + ")") +
                     "; the model tests decide";
     }
     return r;

@@ -43,9 +43,10 @@ struct RobotEvidence {
     double sync = kNotComputed;          ///< std(left - right) / mean |omega|, averaged over cars (moving runs)
     double swing_freq = kNotComputed;    ///< dominant frequency of the left-right difference (moving runs with a line)
     double swing_phase = kNotComputed;   ///< phase of the right wheel relative to the left at swing_freq (pi: anti-phase)
-    /// 1/s: the swing's largest exponent for a residual run where the divergence resolves one
-    /// (lyapunov.hpp: one coordinate of the train's many-body flow seldom does; the model tests
-    /// measure it on the model); NaN otherwise
+    /// 1/s: the swing's largest exponent for a residual run whose swing, as a series, is chaotic
+    /// (classify_series: deterministic against its surrogates, the exponent resolved; one
+    /// coordinate of the train's many-body flow seldom is; the model tests measure it on the
+    /// model); NaN otherwise
     double lyapunov = kNotComputed;
     double k01 = kNotComputed;           ///< 0-1 test of the swing (runs that are neither still, oscillating nor straight)
     double dominant_freq = kNotComputed; ///< of the head car's left wheel, if its spectrum has a line

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "classify/model_tests/reference_flows.hpp"
 #include "classify/testing/reference_series.hpp"
@@ -116,4 +117,27 @@ TEST_CASE("a residual run is chaotic where the swing's exponent is resolved, els
     REQUIRE(u.label == snake::cls::RobotLabel::irregular);
     CHECK(std::isnan(u.lyapunov));
     CHECK_THAT(u.reason, Catch::Contains("not resolved: the slope depends on the embedding"));
+}
+
+TEST_CASE("a swing of random phase is not chaotic even where its divergence has a steady slope", "[classify][robot]") {
+    // a sine whose phase walks at random (noise, not chaos): its divergence alone had a slope
+    // of 17.5 1/s that passed every check of the divergence (the dimension drift, the plateau),
+    // and the run was chaotic; as a series it is not
+    for (const auto& [seed, walk, jitter] : {std::tuple<unsigned, double, double>{6, 0.2, 0.0}, {6, 0.3, 0.3}}) {
+        const std::size_t T = 6000, W = 10;
+        std::vector<double> om(T * W), swing(T);
+        std::mt19937 g(seed);
+        std::normal_distribution<double> nd;
+        double phase = 0;
+        for (std::size_t t = 0; t < T; ++t) {
+            phase += 2 * M_PI * 0.8 * 0.01 + walk * nd(g);
+            swing[t] = jitter > 0 ? std::sin(phase + jitter * nd(g)) : std::sin(phase);
+            for (std::size_t w = 0; w < W; ++w) om[t * W + w] = 40 + (w % 2 ? -1.0 : 1.0) * 10 * swing[t];
+        }
+        const auto r = classify_robot(om, W, 0.01, {}, &swing);
+        INFO("seed " << seed << ", walk " << walk << ": " << r.reason);
+        CHECK(r.label == snake::cls::RobotLabel::irregular);
+        CHECK(std::isnan(r.lyapunov));
+        CHECK_THAT(r.reason, Catch::Contains("the swing as a series is"));
+    }
 }
