@@ -58,6 +58,13 @@ void target(const StateSeries& s, double dt, bool flow, std::size_t i, double* o
     }
 }
 
+/// first x the product of monomial m's factors at z but its a-th (a term of the product rule).
+double partial_term(const std::vector<std::size_t>& m, std::size_t a, const double* z, double first) {
+    for (std::size_t b = 0; b < m.size(); ++b)
+        if (b != a) first *= z[m[b]];
+    return first;
+}
+
 /// out = J(z) v for the model (terms x d coefficients).
 void jacobian_times(const ModelFit& f, std::size_t d, const double* z, const double* v, std::vector<double>& dphi,
                     double* out) {
@@ -66,12 +73,7 @@ void jacobian_times(const ModelFit& f, std::size_t d, const double* z, const dou
     for (std::size_t t = 0; t < p; ++t) {
         const auto& m = f.monomials[t];
         double sum = 0;
-        for (std::size_t a = 0; a < m.size(); ++a) {
-            double prod = v[m[a]];
-            for (std::size_t b = 0; b < m.size(); ++b)
-                if (b != a) prod *= z[m[b]];
-            sum += prod;
-        }
+        for (std::size_t a = 0; a < m.size(); ++a) sum += partial_term(m, a, z, v[m[a]]);
         dphi[t] = sum;
     }
     for (std::size_t c = 0; c < d; ++c) out[c] = 0;
@@ -93,12 +95,7 @@ void relation_gradient(const ModelFit& f, const Relations& rel, std::size_t k, c
     for (std::size_t t = 0; t < f.monomials.size(); ++t) {
         if (w[t] == 0) continue;
         const auto& m = f.monomials[t];
-        for (std::size_t a = 0; a < m.size(); ++a) {
-            double prod = w[t];
-            for (std::size_t b = 0; b < m.size(); ++b)
-                if (b != a) prod *= u[m[b]];
-            out[m[a]] += prod;
-        }
+        for (std::size_t a = 0; a < m.size(); ++a) out[m[a]] += partial_term(m, a, u, w[t]);
     }
     // d/dz_c = (1 / scale_c) d/du_c, here times the largest scale (no underflow for tiny data)
     const double top = *std::max_element(rel.scale.begin(), rel.scale.end());

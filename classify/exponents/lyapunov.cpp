@@ -114,7 +114,8 @@ LyapunovResult largest_lyapunov(const std::vector<double>& x, double dt, const L
     const std::size_t lag = opt.lag ? opt.lag : choose_lag(x);
     const std::size_t period = mean_period(x);
     const std::size_t dimension =
-        opt.dimension ? opt.dimension : std::max(choose_dimension(x, lag, std::max<std::size_t>(lag, 1)), opt.min_dimension);
+        opt.dimension ? opt.dimension
+                      : std::max(choose_dimension(x, lag, std::max<std::size_t>(lag, 1)), lag > 1 ? kMinFlowDimension : std::size_t{1});
     const std::size_t theiler = opt.theiler ? opt.theiler : theiler_window(period, x.size(), lag, dimension);
     std::size_t steps = opt.max_steps;
     if (!steps) steps = std::max<std::size_t>(3 * period, 10 * lag);

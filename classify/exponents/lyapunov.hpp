@@ -52,8 +52,8 @@ inline constexpr double kPlateauSpread = 0.10;
 /// (Lorenz x, 10^5 points: 0.8791 against 0.8799 from 20,000) at a fraction of the time.
 inline constexpr std::size_t kCheckReferences = 2000;
 
-/// Delay coordinates at least for a flow's divergence in a series' label (a lag of 2 samples or
-/// more; classify.cpp), whatever the false neighbours say: a flow's chaotic attractor has more
+/// Delay coordinates at least for a flow's divergence (a lag of 2 samples or more, the
+/// dimension taken from the data), whatever the false neighbours say: a flow's chaotic attractor has more
 /// than two dimensions, which two delays cannot unfold. Thomas' flow in x at 50 samples per
 /// period: 2 chosen, the slope 0.051 against 0.0275 with 4. Noise has a steady slope in 3
 /// delays too (a swing of random phase: tests/sweeps/studies/test_robot_labels.cpp): the
@@ -89,8 +89,7 @@ struct LyapunovResult {
 
 struct LyapunovOptions {
     std::size_t lag = 0;           ///< 0: from the data
-    std::size_t dimension = 0;     ///< 0: from the data
-    std::size_t min_dimension = 1;  ///< the least dimension taken from the data (kMinFlowDimension for a flow's series)
+    std::size_t dimension = 0;     ///< 0: from the data (for a flow at least kMinFlowDimension)
     std::size_t theiler = 0;       ///< 0: lag x dimension, at least the mean period estimate
     std::size_t max_steps = 0;     ///< divergence curve length; 0: automatic (3 mean periods, lengthened until it levels off)
     std::size_t max_references = 20000;  ///< reference points used (evenly spread)

@@ -90,7 +90,6 @@ struct SeriesExponents {
 SeriesExponents series_exponents(const std::vector<double>& x, double dt, Evidence& ev) {
     SeriesExponents out;
     out.options.lag = ev.lag;
-    if (ev.lag > 1) out.options.min_dimension = kMinFlowDimension;  // a flow's chaos needs 3 dimensions
     out.noise = reduce_noise(x, ev.lag);
     ev.noise = out.noise.before;
     ev.noise_method = out.noise.method;
